@@ -1,0 +1,113 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
+import java.util.List;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.run.EvolutionRun;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code evolve}: headless batch evolution into a run folder. */
+@Command(name = "evolve", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        defaultValueProvider = SettingsOptions.Defaults.class,
+        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's",
+                "population format), best-<g>.txt, stats.csv and run.properties.",
+                "The same seed and settings give byte-identical files for any --threads."})
+public final class EvolveCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Mixin
+    SettingsOptions settings;
+
+    @Option(names = "--threads", paramLabel = "N",
+            description = "Threads that evaluate worms, at least 1 (default: all ${sys:available.cores} cores).")
+    Integer threads;
+
+    @Option(names = "--from", paramLabel = "FILE",
+            description = "Start from a saved population file (ours or the original program's) instead of a random one.")
+    Path from;
+
+    @Option(names = "--out", paramLabel = "DIR",
+            description = "Run folder to write (default: a new folder under runs/).")
+    Path out;
+
+    static {
+        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        if (threadCount < 1 || threadCount > 1024) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--threads must be in 1..1024, was " + threadCount);
+        }
+        RunConfig config = settings.resolve(SettingsFile.defaults());
+        List<Genome> start = null;
+        String startText = null;
+        if (from != null) {
+            List<PopulationFile.Entry> entries = PopulationFile.read(from, Worm.GENOME_LENGTH);
+            config = withPopulationOf(config, entries.size());
+            start = entries.stream().map(PopulationFile.Entry::genome).toList();
+            startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
+        }
+        PrintWriter console = spec.commandLine().getOut();
+        Path folderPath = out != null ? out : newRunFolderPath(config.seed());
+        RunFolder folder = RunFolder.create(folderPath, config, Version.current());
+        if (startText != null) {
+            folder.recordInitialPopulation(startText);
+        }
+        console.printf("Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
+                config.generations(), config.ga().populationSize(), config.seed(), threadCount,
+                threadCount == 1 ? "" : "s", folder.directory());
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        Generation last = new EvolutionRun(config, folder, threadCount).execute(start, report);
+        report.finished(folder, last);
+        return Main.OK;
+    }
+
+    /** The config with the population size of a starting file, unless --population says otherwise. */
+    private RunConfig withPopulationOf(RunConfig config, int size) throws InputFileException {
+        if (settings.given(Setting.POPULATION) && config.ga().populationSize() != size) {
+            throw new InputFileException(from, 0, "holds " + size + " individuals but --population is "
+                    + config.ga().populationSize());
+        }
+        if (size < 2) {
+            throw new InputFileException(from, 0, "holds " + size + " individual; a population needs at least 2");
+        }
+        GaSettings ga = config.ga();
+        int elite = Math.min(ga.eliteCount(), size);
+        return new RunConfig(config.generations(), config.seed(), config.lifespan(),
+                new GaSettings(size, ga.crossoverRate(), ga.mutationRate(), ga.tournamentSize(), elite),
+                config.physics());
+    }
+
+    /** runs/run-&lt;date-time&gt;-seed&lt;seed&gt;; the clock names the folder only, it never touches results. */
+    private static Path newRunFolderPath(long seed) {
+        String stamp = LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss"));
+        Path base = Path.of("runs", "run-" + stamp + "-seed" + seed);
+        Path candidate = base;
+        for (int i = 2; Files.exists(candidate); i++) {
+            candidate = Path.of(base + "-" + i);
+        }
+        return candidate;
+    }
+
+}

@@ -1,0 +1,61 @@
+package net.geneticreanimation.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import picocli.CommandLine;
+
+/**
+ * Turns the failures a user can cause into one readable line and an exit code, with no stack
+ * trace unless {@code --verbose}: a bad option or setting and a bad input file exit 2, a file
+ * that cannot be written exits 1. Anything else is a bug: it is reported as such, exit 1.
+ */
+final class Failures {
+    private Failures() {
+    }
+
+    static void install(CommandLine commandLine) {
+        commandLine.setParameterExceptionHandler(Failures::usage);
+        commandLine.setExecutionExceptionHandler(Failures::execution);
+    }
+
+    private static int usage(CommandLine.ParameterException e, String[] args) {
+        CommandLine command = e.getCommandLine();
+        PrintWriter err = command.getErr();
+        err.println(command.getCommandSpec().qualifiedName() + ": " + e.getMessage()
+                + " (see '" + command.getCommandSpec().qualifiedName() + " --help')");
+        if (isVerbose(command)) {
+            e.printStackTrace(err);
+        }
+        return Main.USAGE;
+    }
+
+    private static int execution(Exception e, CommandLine command, CommandLine.ParseResult parseResult) {
+        PrintWriter err = command.getErr();
+        int code;
+        if (e instanceof InputFileException || e instanceof InvalidSettingException) {
+            err.println(e.getMessage());
+            code = Main.USAGE;
+        } else if (e instanceof IOException) {
+            err.println(command.getCommandSpec().qualifiedName() + ": cannot write: " + e.getMessage());
+            code = Main.FAILURE;
+        } else if (e instanceof InterruptedException) {
+            err.println(command.getCommandSpec().qualifiedName() + ": interrupted");
+            code = Main.FAILURE;
+        } else {
+            err.println(command.getCommandSpec().qualifiedName() + ": internal error: " + e
+                    + (isVerbose(command) ? "" : " (run with --verbose for details)"));
+            code = Main.FAILURE;
+        }
+        if (isVerbose(command)) {
+            e.printStackTrace(err);
+        }
+        return code;
+    }
+
+    private static boolean isVerbose(CommandLine command) {
+        Object root = command.getCommandSpec().root().userObject();
+        return root instanceof Main main && main.verbose;
+    }
+}

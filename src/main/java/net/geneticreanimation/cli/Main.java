@@ -1,0 +1,55 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.util.concurrent.Callable;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.ScopeType;
+import picocli.CommandLine.Spec;
+
+/**
+ * The {@code genetic-reanimation} command. Only {@link #main} exits the JVM; everything else
+ * returns exit codes: 0 success, 1 failure (including a replay that does not match under
+ * {@code --check}), 2 bad usage or bad input file.
+ */
+@Command(name = "genetic-reanimation",
+        mixinStandardHelpOptions = true,
+        versionProvider = Version.class,
+        description = {"A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm,",
+                "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\"."},
+        subcommands = {EvolveCommand.class, ReplayCommand.class, CommandLine.HelpCommand.class})
+public final class Main implements Callable<Integer> {
+    public static final int OK = 0;
+    public static final int FAILURE = 1;
+    public static final int USAGE = 2;
+
+    @Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--verbose", scope = ScopeType.INHERIT,
+            description = "On an error, also print the stack trace.")
+    boolean verbose;
+
+    public static void main(String[] args) {
+        System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+    }
+
+    /** Runs the command line with the given streams and returns the exit code. */
+    public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        CommandLine commandLine = new CommandLine(new Main());
+        commandLine.setOut(out);
+        commandLine.setErr(err);
+        Failures.install(commandLine);
+        int code = commandLine.execute(args);
+        out.flush();
+        err.flush();
+        return code;
+    }
+
+    @Override
+    public Integer call() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+        return OK;
+    }
+}

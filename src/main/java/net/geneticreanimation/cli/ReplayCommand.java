@@ -1,0 +1,74 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.sim.Trial;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code replay}: simulate a saved genome again and compare with the fitness it was recorded with. */
+@Command(name = "replay", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a",
+                "population file (the fittest by default). Settings come from the run.properties",
+                "beside the file, else the built-in defaults; --config overrides either."})
+public final class ReplayCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "Genome or population file.")
+    Path file;
+
+    @Option(names = "--index", paramLabel = "I",
+            description = "Which individual of a population file, from 0 (default: the fittest recorded).")
+    Integer index;
+
+    @Option(names = "--config", paramLabel = "FILE", description = "Settings file overriding run.properties or the defaults.")
+    Path config;
+
+    @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
+    boolean headless;
+
+    @Option(names = "--check", description = "With --headless: exit 1 unless the recomputed fitness equals the recorded one exactly.")
+    boolean check;
+
+    @Override
+    public Integer call() throws Exception {
+        if (index != null && index < 0) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
+        }
+        if (check && !headless) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless");
+        }
+        SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
+        if (!headless) {
+            spec.commandLine().getErr().println("replay: the replay window is not available in this build; use --headless");
+            return Main.USAGE;
+        }
+        Score score = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().lifespan());
+        return report(saved, score);
+    }
+
+    private int report(SavedGenome saved, Score score) {
+        PrintWriter out = spec.commandLine().getOut();
+        double recorded = saved.recordedFitness();
+        boolean match = Double.compare(score.fitness(), recorded) == 0;
+        out.printf("%s #%d (settings: %s, %d steps)%n", saved.file(), saved.index(), saved.settingsSource(),
+                saved.config().lifespan());
+        out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
+        out.println("  recorded fitness:   " + recorded);
+        if (match) {
+            out.println("  exact match");
+        } else if (Double.isNaN(recorded)) {
+            out.println("  no recorded fitness to compare with");
+        } else {
+            out.println("  MISMATCH: differs by " + (score.fitness() - recorded));
+        }
+        return check && !match ? Main.FAILURE : Main.OK;
+    }
+}

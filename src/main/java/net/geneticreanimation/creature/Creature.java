@@ -1,0 +1,27 @@
+package net.geneticreanimation.creature;
+
+import net.geneticreanimation.brain.Brain;
+
+/**
+ * A body in a jbox2d world that a {@link Brain} drives: it senses, acts once per physics step,
+ * and reports where it is. {@link Worm} is the original's creature.
+ */
+public interface Creature {
+    /** How many weights a brain for this creature has. */
+    int genomeLength();
+
+    /** Senses, thinks, and sets the motors for the next physics step. */
+    void act(Brain brain);
+
+    /** x of the segment whose displacement is the fitness, in original pixels. */
+    double trackedXPx();
+
+    /**
+     * Whether the simulation of this creature is still sound: every position and velocity
+     * finite and every body within {@code boundPx} original pixels of the origin on each axis.
+     */
+    boolean isSound(double boundPx);
+
+    /** Where every segment is now, in original pixels and angles. */
+    Pose pose();
+}

@@ -1,0 +1,27 @@
+package net.geneticreanimation.evolution;
+
+import java.util.List;
+
+/**
+ * Gives genomes their scores. The genetic algorithm sees fitness only through this; how (and
+ * on how many threads) the simulation runs is the implementation's business. Implementations
+ * must be deterministic: the same genome always gets the same score, whatever the order or
+ * the parallelism.
+ */
+public interface Evaluator {
+    /**
+     * Scores every genome, results in the order of {@code genomes}.
+     *
+     * @param progress told after each finished evaluation (from any thread)
+     * @throws InterruptedException if the calling thread is interrupted while waiting
+     */
+    List<Score> evaluate(List<Genome> genomes, Progress progress) throws InterruptedException;
+
+    /** Receives the number of finished evaluations; must be thread-safe. */
+    @FunctionalInterface
+    interface Progress {
+        Progress NONE = done -> { };
+
+        void finished(int done);
+    }
+}

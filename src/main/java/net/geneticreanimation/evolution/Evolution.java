@@ -1,0 +1,52 @@
+package net.geneticreanimation.evolution;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Runs generations: evaluates a first population, then breeds and evaluates one generation
+ * after another. Each generation's randomness comes from {@link RunRandom} (seed and number),
+ * and evaluation goes through the {@link Evaluator}, so a run is a pure function of its seed,
+ * settings and starting population.
+ *
+ * <p>Runs on the calling thread (the evaluator may use others); interrupting that thread
+ * abandons the generation in progress. Not thread-safe.
+ */
+public final class Evolution {
+    private final GeneticAlgorithm algorithm;
+    private final Evaluator evaluator;
+    private final long seed;
+
+    public Evolution(GeneticAlgorithm algorithm, Evaluator evaluator, long seed) {
+        this.algorithm = algorithm;
+        this.evaluator = evaluator;
+        this.seed = seed;
+    }
+
+    /** A random first population for genomes of {@code genomeLength} genes, drawn from generation 0's generator. */
+    public List<Genome> randomPopulation(int genomeLength) {
+        return algorithm.initialPopulation(genomeLength, RunRandom.forGeneration(seed, 0));
+    }
+
+    /** Evaluates a first population as generation 0. */
+    public Generation first(List<Genome> population, Evaluator.Progress progress) throws InterruptedException {
+        List<Score> scores = evaluator.evaluate(population, progress);
+        List<Individual> individuals = new ArrayList<>(population.size());
+        for (int i = 0; i < population.size(); i++) {
+            individuals.add(new Individual(population.get(i), scores.get(i)));
+        }
+        return new Generation(0, individuals);
+    }
+
+    /** Breeds and evaluates the generation after {@code previous}. */
+    public Generation next(Generation previous, Evaluator.Progress progress) throws InterruptedException {
+        int number = previous.number() + 1;
+        Offspring offspring = algorithm.breed(previous, RunRandom.forGeneration(seed, number));
+        List<Score> scores = evaluator.evaluate(offspring.newcomers(), progress);
+        List<Individual> individuals = new ArrayList<>(offspring.elite());
+        for (int i = 0; i < scores.size(); i++) {
+            individuals.add(new Individual(offspring.newcomers().get(i), scores.get(i)));
+        }
+        return new Generation(number, individuals);
+    }
+}

@@ -1,0 +1,37 @@
+package net.geneticreanimation.evolution;
+
+/**
+ * The genetic algorithm's parameters. Immutable; validated on construction.
+ *
+ * @param populationSize individuals per generation, at least 2
+ * @param crossoverRate  share of the population made by crossover, in [0, 1]
+ * @param mutationRate   probability that one gene is replaced, in [0, 1]
+ * @param tournamentSize individuals drawn (with replacement) per tournament, at least 1
+ * @param eliteCount     fittest individuals copied unchanged, in [0, populationSize]
+ */
+public record GaSettings(int populationSize, double crossoverRate, double mutationRate,
+                         int tournamentSize, int eliteCount) {
+    /** The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1. */
+    public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1);
+
+    public GaSettings {
+        if (populationSize < 2) {
+            throw new IllegalArgumentException("population must be at least 2, was " + populationSize);
+        }
+        requireRate("crossover rate", crossoverRate);
+        requireRate("mutation rate", mutationRate);
+        if (tournamentSize < 1) {
+            throw new IllegalArgumentException("tournament size must be at least 1, was " + tournamentSize);
+        }
+        if (eliteCount < 0 || eliteCount > populationSize) {
+            throw new IllegalArgumentException(
+                    "elite must be in [0, population " + populationSize + "], was " + eliteCount);
+        }
+    }
+
+    private static void requireRate(String name, double rate) {
+        if (!(rate >= 0.0 && rate <= 1.0)) {
+            throw new IllegalArgumentException(name + " must be in [0, 1], was " + rate);
+        }
+    }
+}

@@ -1,0 +1,89 @@
+package net.geneticreanimation.evolution;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.stream.IntStream;
+
+/**
+ * The original's generation step:
+ * <ol>
+ * <li>copy the {@code eliteCount} fittest individuals, with their scores;</li>
+ * <li>while fewer than {@code population × crossoverRate} crossover slots are used (counted
+ *     in steps of two), pick two parents by tournament and add crossover(p1, p2) and
+ *     crossover(p2, p1), never beyond the population size;</li>
+ * <li>fill up with tournament winners (copies);</li>
+ * <li>mutate everyone but the elite.</li>
+ * </ol>
+ * With the defaults that is 1 elite + 8 children + 1 copy.
+ *
+ * <p>Randomness: the caller passes one generator per generation. Parents are drawn from it in
+ * a fixed order, and each newcomer's crossover and mutation use a generator split from it in
+ * population order, so the result depends on the seed and the input alone. Stateless apart
+ * from its settings; thread-safe.
+ */
+public final class GeneticAlgorithm {
+    private final GaSettings settings;
+    private final Tournament tournament;
+    private final Mutation mutation;
+
+    public GeneticAlgorithm(GaSettings settings) {
+        this.settings = settings;
+        this.tournament = new Tournament(settings.tournamentSize());
+        this.mutation = new Mutation(settings.mutationRate());
+    }
+
+    public GaSettings settings() {
+        return settings;
+    }
+
+    /** A random first population of {@code genomeLength} genes each; one split generator per genome. */
+    public List<Genome> initialPopulation(int genomeLength, SplittableRandom random) {
+        List<Genome> genomes = new ArrayList<>(settings.populationSize());
+        for (int i = 0; i < settings.populationSize(); i++) {
+            genomes.add(Genome.random(genomeLength, random.split()));
+        }
+        return genomes;
+    }
+
+    /** Breeds the next population from an evaluated one. */
+    public Offspring breed(Generation previous, SplittableRandom random) {
+        List<Individual> parents = previous.individuals();
+        int size = settings.populationSize();
+        List<Individual> elite = elite(parents, Math.min(settings.eliteCount(), size));
+
+        List<Genome> unmutated = new ArrayList<>(size - elite.size());
+        int crossoverSlots = 0;
+        double crossoverTarget = size * settings.crossoverRate();
+        while (crossoverSlots < crossoverTarget && elite.size() + unmutated.size() < size) {
+            Genome first = tournament.select(parents, random).genome();
+            Genome second = tournament.select(parents, random).genome();
+            unmutated.add(Crossover.cross(first, second, random));
+            if (elite.size() + unmutated.size() < size) {
+                unmutated.add(Crossover.cross(second, first, random));
+            }
+            crossoverSlots += 2;
+        }
+        while (elite.size() + unmutated.size() < size) {
+            unmutated.add(tournament.select(parents, random).genome());
+        }
+
+        List<Genome> newcomers = new ArrayList<>(unmutated.size());
+        for (Genome genome : unmutated) {
+            newcomers.add(mutation.mutate(genome, random.split()));
+        }
+        return new Offspring(elite, newcomers);
+    }
+
+    /** The {@code count} fittest, best first; ties keep population order. */
+    static List<Individual> elite(List<Individual> population, int count) {
+        return IntStream.range(0, population.size())
+                .boxed()
+                .sorted(Comparator.<Integer>comparingDouble(i -> population.get(i).fitness()).reversed()
+                        .thenComparing(Comparator.naturalOrder()))
+                .limit(count)
+                .map(population::get)
+                .toList();
+    }
+}

@@ -1,0 +1,216 @@
+package net.geneticreanimation.io;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.regex.Pattern;
+import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Individual;
+
+/**
+ * The original's population file, the one format for populations and single genomes:
+ * <pre>
+ * #   populationeSize
+ * #   genotypeSize
+ * # * fitness genotype
+ * 10
+ * 25
+ * 412.3779 0.1234 -0.98 ... (25 weights)
+ * </pre>
+ * Three comment lines, the population size, the genotype size, then one line per individual:
+ * its fitness and its weights as Java prints doubles, each followed by a space. The header's
+ * spelling is the original's, so the original program can read what we write. A genome file
+ * is a population file of one individual.
+ *
+ * <p>Reading is strict, since users share and hand-edit these files: every problem is reported
+ * as {@code file:line: problem}. Windows line endings and trailing white space are accepted;
+ * a recorded fitness may be {@code NaN} (the original wrote that for a vanished worm).
+ * Stateless and thread-safe.
+ */
+public final class PopulationFile {
+    public static final String HEADER = "#   populationeSize\n#   genotypeSize\n# * fitness genotype\n";
+    /** Guards against absurd sizes before any memory is spent on them. */
+    public static final int MAX_POPULATION = 100_000;
+    public static final int MAX_GENOTYPE = 10_000;
+    public static final long MAX_FILE_BYTES = 256L * 1024 * 1024;
+
+    private static final Pattern WHITE_SPACE = Pattern.compile("\\s+");
+
+    private PopulationFile() {
+    }
+
+    /** One individual as read: its recorded fitness (NaN when the file says so) and its genome. */
+    public record Entry(double recordedFitness, Genome genome) {
+    }
+
+    /** The file's text for {@code individuals}, in order. */
+    public static String format(List<Individual> individuals) {
+        if (individuals.isEmpty()) {
+            throw new IllegalArgumentException("nothing to write");
+        }
+        int length = individuals.get(0).genome().length();
+        StringBuilder text = new StringBuilder(HEADER);
+        text.append(individuals.size()).append('\n').append(length).append('\n');
+        for (Individual individual : individuals) {
+            if (individual.genome().length() != length) {
+                throw new IllegalArgumentException("genomes differ in length");
+            }
+            text.append(individual.fitness()).append(' ');
+            for (int i = 0; i < length; i++) {
+                text.append(individual.genome().gene(i)).append(' ');
+            }
+            text.append('\n');
+        }
+        return text.toString();
+    }
+
+    /** Writes {@code individuals} atomically to {@code file}. */
+    public static void write(Path file, List<Individual> individuals) throws IOException {
+        AtomicFiles.write(file, format(individuals));
+    }
+
+    /**
+     * Reads a population file whose genomes must have {@code genomeLength} genes.
+     *
+     * @throws InputFileException naming the file and line of the first problem
+     */
+    public static List<Entry> read(Path file, int genomeLength) throws InputFileException {
+        try {
+            long bytes = Files.size(file);
+            if (bytes > MAX_FILE_BYTES) {
+                throw new InputFileException(file, 0, "file is too large (" + bytes + " bytes; at most "
+                        + MAX_FILE_BYTES + ")");
+            }
+            if (Files.isDirectory(file)) {
+                throw new InputFileException(file, 0, "is a directory, not a population file");
+            }
+            // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
+            // reported with its line instead of failing as a decoding error.
+            try (BufferedReader reader = Files.newBufferedReader(file, StandardCharsets.ISO_8859_1)) {
+                return new Parser(file, reader, genomeLength).parse();
+            }
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(file, 0, "no such file");
+        } catch (IOException e) {
+            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    private static final class Parser {
+        private final Path file;
+        private final BufferedReader reader;
+        private final int genomeLength;
+        private int lineNumber;
+
+        Parser(Path file, BufferedReader reader, int genomeLength) {
+            this.file = file;
+            this.reader = reader;
+            this.genomeLength = genomeLength;
+        }
+
+        List<Entry> parse() throws IOException, InputFileException {
+            for (int i = 0; i < 3; i++) {
+                String line = next("the three comment lines of the header");
+                if (!line.startsWith("#")) {
+                    throw error("expected header comment line " + (i + 1) + " of 3 starting with '#', found '"
+                            + Numbers.excerpt(line) + "'");
+                }
+            }
+            int population = readSize("population size", MAX_POPULATION);
+            int genotype = readSize("genotype size", MAX_GENOTYPE);
+            if (!isSquare(genotype)) {
+                throw error("genotype size " + genotype + " is not a square N x N (the brain is fully connected)");
+            }
+            if (genotype != genomeLength) {
+                throw error("genotype size " + genotype + " does not fit the worm, which needs "
+                        + genomeLength + " weights");
+            }
+            List<Entry> entries = new ArrayList<>(population);
+            for (int i = 0; i < population; i++) {
+                String line = reader.readLine();
+                lineNumber++;
+                if (line == null) {
+                    throw error("truncated: the header announces " + population + " individuals, found " + i);
+                }
+                entries.add(readIndividual(line.strip(), genotype));
+            }
+            String extra;
+            while ((extra = reader.readLine()) != null) {
+                lineNumber++;
+                if (!extra.isBlank()) {
+                    throw error("more individuals than the " + population + " the header announces");
+                }
+            }
+            return entries;
+        }
+
+        private Entry readIndividual(String line, int genotype) throws InputFileException {
+            if (line.isEmpty()) {
+                throw error("empty line where an individual was expected");
+            }
+            String[] tokens = WHITE_SPACE.split(line);
+            if (tokens.length != genotype + 1) {
+                throw error("expected " + (genotype + 1) + " numbers (fitness and " + genotype
+                        + " weights), found " + tokens.length);
+            }
+            double fitness = tokens[0].equals("NaN") ? Double.NaN : number(tokens[0], "fitness");
+            double[] genes = new double[genotype];
+            for (int i = 0; i < genotype; i++) {
+                genes[i] = number(tokens[i + 1], "weight " + (i + 1));
+                String problem = Genome.geneProblem(genes[i]);
+                if (problem != null) {
+                    throw error("weight " + (i + 1) + " " + problem);
+                }
+            }
+            return new Entry(fitness, new Genome(genes));
+        }
+
+        private double number(String token, String what) throws InputFileException {
+            Double value = Numbers.decimal(token);
+            if (value == null) {
+                throw error(what + " is not a finite decimal number: '" + Numbers.excerpt(token) + "'");
+            }
+            return value;
+        }
+
+        private int readSize(String what, int max) throws IOException, InputFileException {
+            String line = next("the " + what).strip();
+            Long value = Numbers.integer(line);
+            if (value == null) {
+                throw error(what + " is not a whole number: '" + Numbers.excerpt(line) + "'");
+            }
+            if (value < 1 || value > max) {
+                throw error(what + " " + value + " is outside 1.." + max);
+            }
+            return (int) (long) value;
+        }
+
+        private String next(String expected) throws IOException, InputFileException {
+            String line = reader.readLine();
+            lineNumber++;
+            if (line == null) {
+                throw error(lineNumber == 1 ? "file is empty" : "truncated: expected " + expected);
+            }
+            return line;
+        }
+
+        private InputFileException error(String problem) {
+            return new InputFileException(file, lineNumber, problem);
+        }
+    }
+
+    private static boolean isSquare(int n) {
+        try {
+            Brain.sideOf(n);
+            return true;
+        } catch (IllegalArgumentException e) {
+            return false;
+        }
+    }
+}

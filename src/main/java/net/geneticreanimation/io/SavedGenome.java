@@ -1,0 +1,68 @@
+package net.geneticreanimation.io;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+
+/**
+ * A genome picked from a saved population or genome file, with the settings to replay it:
+ * those of the {@code run.properties} beside the file if there is one, else the built-in
+ * defaults, in either case overridden by an explicit {@code --config} file. Immutable.
+ *
+ * @param file            where it was read from
+ * @param index           its 0-based position in that file
+ * @param genome          the genome
+ * @param recordedFitness the fitness the file records (NaN if it records none)
+ * @param config          the settings to simulate it with
+ * @param settingsSource  a human-readable account of where the settings came from
+ */
+public record SavedGenome(Path file, int index, Genome genome, double recordedFitness, RunConfig config,
+                          String settingsSource) {
+
+    /**
+     * Loads the individual at {@code index} of {@code file}, or its fittest by recorded fitness
+     * (ignoring NaN; ties go to the first) when {@code index} is empty.
+     */
+    public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        int chosen = index.orElseGet(() -> fittest(entries));
+        if (chosen < 0 || chosen >= entries.size()) {
+            throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
+                    + " is outside 0.." + (entries.size() - 1));
+        }
+        SettingValues values = SettingsFile.defaults();
+        String source = "built-in defaults";
+        Path beside = besideSettings(file);
+        if (Files.isRegularFile(beside)) {
+            values = values.overriddenBy(SettingsFile.read(beside));
+            source = beside.toString();
+        }
+        if (configOverride.isPresent()) {
+            values = values.overriddenBy(SettingsFile.read(configOverride.get()));
+            source = source + " + " + configOverride.get();
+        }
+        PopulationFile.Entry entry = entries.get(chosen);
+        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), RunConfig.from(values), source);
+    }
+
+    /** The {@code run.properties} in the folder of {@code file}. */
+    public static Path besideSettings(Path file) {
+        Path parent = file.toAbsolutePath().getParent();
+        return parent.resolve(RunFolder.SETTINGS);
+    }
+
+    static int fittest(List<PopulationFile.Entry> entries) {
+        int best = -1;
+        for (int i = 0; i < entries.size(); i++) {
+            double f = entries.get(i).recordedFitness();
+            if (!Double.isNaN(f) && (best < 0 || f > entries.get(best).recordedFitness())) {
+                best = i;
+            }
+        }
+        return Math.max(best, 0);
+    }
+}

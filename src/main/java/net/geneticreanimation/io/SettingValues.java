@@ -1,0 +1,52 @@
+package net.geneticreanimation.io;
+
+import java.util.EnumMap;
+import java.util.Map;
+
+/**
+ * Raw setting values, each with where it came from ({@code file:line} or {@code --option}),
+ * before they are checked. Layers combine with {@link #overriddenBy}. Immutable.
+ */
+public final class SettingValues {
+    /** A raw value and its origin. */
+    public record Value(String text, String origin) {
+    }
+
+    private final Map<Setting, Value> values;
+
+    SettingValues(Map<Setting, Value> values) {
+        this.values = values.isEmpty() ? new EnumMap<>(Setting.class) : new EnumMap<>(values);
+    }
+
+    public static SettingValues empty() {
+        return new SettingValues(new EnumMap<>(Setting.class));
+    }
+
+    public boolean has(Setting setting) {
+        return values.containsKey(setting);
+    }
+
+    public Value get(Setting setting) {
+        Value value = values.get(setting);
+        if (value == null) {
+            throw new IllegalStateException("no value for " + setting.key());
+        }
+        return value;
+    }
+
+    /** These values with {@code setting} set to {@code text}, from {@code origin}. */
+    public SettingValues with(Setting setting, String text, String origin) {
+        Map<Setting, Value> copy = new EnumMap<>(Setting.class);
+        copy.putAll(values);
+        copy.put(setting, new Value(text, origin));
+        return new SettingValues(copy);
+    }
+
+    /** These values, with every value that {@code overrides} has taking precedence. */
+    public SettingValues overriddenBy(SettingValues overrides) {
+        Map<Setting, Value> copy = new EnumMap<>(Setting.class);
+        copy.putAll(values);
+        copy.putAll(overrides.values);
+        return new SettingValues(copy);
+    }
+}

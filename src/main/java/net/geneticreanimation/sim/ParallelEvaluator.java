@@ -1,0 +1,86 @@
+package net.geneticreanimation.sim;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.ThreadFactory;
+import java.util.concurrent.atomic.AtomicInteger;
+import net.geneticreanimation.evolution.Evaluator;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * Evaluates genomes on a fixed pool of threads, one fresh world per evaluation. Each result is
+ * written by index, and a world never shares mutable state with another, so the scores are
+ * the same bits for any number of threads. Thread-safe; close it to stop its threads.
+ */
+public final class ParallelEvaluator implements Evaluator, AutoCloseable {
+    private final PhysicsSettings settings;
+    private final int lifespan;
+    private final int threads;
+    private final ExecutorService pool;
+
+    public ParallelEvaluator(PhysicsSettings settings, int lifespan, int threads) {
+        if (lifespan < 1) {
+            throw new IllegalArgumentException("life span must be at least 1 step, was " + lifespan);
+        }
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1, was " + threads);
+        }
+        this.settings = settings;
+        this.lifespan = lifespan;
+        this.threads = threads;
+        this.pool = Executors.newFixedThreadPool(threads, daemonThreads());
+    }
+
+    private static ThreadFactory daemonThreads() {
+        AtomicInteger count = new AtomicInteger();
+        return task -> {
+            Thread thread = new Thread(task, "evaluator-" + count.incrementAndGet());
+            thread.setDaemon(true);
+            return thread;
+        };
+    }
+
+    public int threads() {
+        return threads;
+    }
+
+    @Override
+    public List<Score> evaluate(List<Genome> genomes, Progress progress) throws InterruptedException {
+        AtomicInteger done = new AtomicInteger();
+        List<Future<Score>> futures = new ArrayList<>(genomes.size());
+        for (Genome genome : genomes) {
+            futures.add(pool.submit(() -> {
+                Score score = Trial.evaluate(genome, settings, lifespan);
+                progress.finished(done.incrementAndGet());
+                return score;
+            }));
+        }
+        List<Score> scores = new ArrayList<>(genomes.size());
+        try {
+            for (Future<Score> future : futures) {
+                scores.add(future.get());
+            }
+        } catch (InterruptedException e) {
+            futures.forEach(f -> f.cancel(true));
+            throw e;
+        } catch (ExecutionException e) {
+            futures.forEach(f -> f.cancel(true));
+            Throwable cause = e.getCause();
+            if (cause instanceof RuntimeException runtime) {
+                throw runtime;
+            }
+            throw new IllegalStateException("evaluation failed", cause);
+        }
+        return scores;
+    }
+
+    @Override
+    public void close() {
+        pool.shutdownNow();
+    }
+}

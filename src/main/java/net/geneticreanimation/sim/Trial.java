@@ -1,0 +1,93 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.creature.Creature;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * One creature's life in a fresh {@link World}: each step advances the physics once and then
+ * lets the creature act once, as the original did. After every step the simulation is checked;
+ * a broken one stops at once and scores {@link Score#failure()}. Evaluation and replay both
+ * use this class, so a replay is the evaluation, step for step.
+ *
+ * <p>Fitness is the x displacement of the front segment, in original pixels (positive is
+ * rightwards, away from the wall). Not thread-safe.
+ */
+public final class Trial {
+    /** A body farther than this from the origin, in original pixels, counts as broken. */
+    public static final double SANE_BOUND_PX = 1.0e5;
+
+    private final World world;
+    private final Creature creature;
+    private final Brain brain;
+    private final double startXPx;
+    private int steps;
+    private boolean failed;
+
+    public Trial(Genome genome, PhysicsSettings settings) {
+        if (genome.length() != Worm.GENOME_LENGTH) {
+            throw new IllegalArgumentException("the worm needs " + Worm.GENOME_LENGTH
+                    + " weights, the genome has " + genome.length());
+        }
+        this.world = new World(settings);
+        this.creature = new Worm(world.physics(), settings.scale(), settings.servo(), (float) settings.friction());
+        this.brain = new Brain(genome.genes());
+        this.startXPx = creature.trackedXPx();
+    }
+
+    /** Runs a whole life span and scores it. */
+    public static Score evaluate(Genome genome, PhysicsSettings settings, int lifespan) {
+        Trial trial = new Trial(genome, settings);
+        trial.advance(lifespan);
+        return trial.score();
+    }
+
+    /**
+     * Advances up to {@code count} steps, stopping early if the simulation breaks.
+     *
+     * @return the number of steps actually taken
+     */
+    public int advance(int count) {
+        int taken = 0;
+        while (taken < count && !failed) {
+            world.step();
+            steps++;
+            taken++;
+            if (!creature.isSound(SANE_BOUND_PX)) {
+                failed = true;
+                break;
+            }
+            creature.act(brain);
+        }
+        return taken;
+    }
+
+    /** The score so far: the front segment's displacement, or the failure score. */
+    public Score score() {
+        return failed ? Score.failure() : Score.of(creature.trackedXPx() - startXPx);
+    }
+
+    public int steps() {
+        return steps;
+    }
+
+    public boolean failed() {
+        return failed;
+    }
+
+    public Pose pose() {
+        return creature.pose();
+    }
+
+    /** The creature, for open-loop benchmarks. */
+    Creature creature() {
+        return creature;
+    }
+
+    World world() {
+        return world;
+    }
+}

@@ -1,0 +1,72 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.creature.PixelScale;
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyDef;
+import org.jbox2d.dynamics.FixtureDef;
+
+/**
+ * The original's world in a fresh jbox2d world: gravity, a static box ground whose top is the
+ * original's y = 190 px, and a static box wall at the left so the worm cannot escape
+ * backwards. Stepped at a fixed time step only.
+ *
+ * <p>Choices that keep results reproducible: a fresh jbox2d world per evaluation (a reused one
+ * remembers what ran in it), sleeping off (a sleeping worm's velocities are zeroed on a timer
+ * that motor commands do not reset), and box shapes only (edge shapes share static scratch
+ * objects between worlds, which breaks parallel runs). Not thread-safe: one thread steps it.
+ */
+public final class World {
+    /** The original's ground: 8000 x 100 px centred at (400, 240). Its left end is kept. */
+    public static final double GROUND_LEFT_PX = 400 - 8000 / 2.0;
+    /**
+     * The ground is longer than the original's 8000 px so that good worms, which travel
+     * thousands of pixels, never run off its end (see docs/model.md).
+     */
+    public static final double GROUND_LENGTH_PX = 80_000;
+    public static final double GROUND_HEIGHT_PX = 100;
+    /** The original's wall: 20 x 300 px centred at (-400, 40). */
+    public static final double WALL_X_PX = -400;
+    public static final double WALL_Y_PX = 40;
+    public static final double WALL_WIDTH_PX = 20;
+    public static final double WALL_HEIGHT_PX = 300;
+
+    private final org.jbox2d.dynamics.World physics;
+    private final PhysicsSettings settings;
+    private final float timeStep;
+
+    public World(PhysicsSettings settings) {
+        this.settings = settings;
+        this.timeStep = (float) settings.timeStep();
+        PixelScale scale = settings.scale();
+        physics = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())));
+        physics.setAllowSleep(false);
+        physics.setContinuousPhysics(settings.continuousCollision());
+        addStaticBox(scale, GROUND_LEFT_PX + GROUND_LENGTH_PX / 2,
+                PixelScale.GROUND_TOP_PX + GROUND_HEIGHT_PX / 2, GROUND_LENGTH_PX, GROUND_HEIGHT_PX);
+        addStaticBox(scale, WALL_X_PX, WALL_Y_PX, WALL_WIDTH_PX, WALL_HEIGHT_PX);
+    }
+
+    private void addStaticBox(PixelScale scale, double centreXPx, double centreYPx, double widthPx, double heightPx) {
+        BodyDef def = new BodyDef();
+        def.position.set(scale.x(centreXPx), scale.y(centreYPx));
+        Body body = physics.createBody(def);
+        PolygonShape box = new PolygonShape();
+        box.setAsBox(scale.length(widthPx / 2), scale.length(heightPx / 2));
+        FixtureDef fixture = new FixtureDef();
+        fixture.shape = box;
+        fixture.friction = (float) settings.friction();
+        body.createFixture(fixture);
+    }
+
+    /** The jbox2d world, for building creatures into it. */
+    public org.jbox2d.dynamics.World physics() {
+        return physics;
+    }
+
+    /** Advances one fixed step. */
+    public void step() {
+        physics.step(timeStep, settings.velocityIterations(), settings.positionIterations());
+    }
+}
