@@ -1,10 +1,12 @@
 package net.geneticreanimation.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Worm;
@@ -13,6 +15,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.Setting;
@@ -48,6 +51,11 @@ public final class EvolveCommand implements Callable<Integer> {
             description = "Run folder to write (default: a new folder under runs/).")
     Path out;
 
+    @Option(names = "--resume", paramLabel = "DIR",
+            description = {"Continue the run in DIR from its last complete generation, with the settings of its",
+                    "run.properties; the folder ends up byte-identical to a run that never stopped."})
+    Path resume;
+
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
     }
@@ -58,6 +66,9 @@ public final class EvolveCommand implements Callable<Integer> {
         if (threadCount < 1 || threadCount > 1024) {
             throw new CommandLine.ParameterException(spec.commandLine(),
                     "--threads must be in 1..1024, was " + threadCount);
+        }
+        if (resume != null) {
+            return resume(threadCount);
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         List<Genome> start = null;
@@ -70,17 +81,71 @@ public final class EvolveCommand implements Callable<Integer> {
         }
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : newRunFolderPath(config.seed());
-        RunFolder folder = RunFolder.create(folderPath, config, Version.current());
-        if (startText != null) {
-            folder.recordInitialPopulation(startText);
-        }
+        RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startText);
         console.printf("Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
-        Generation last = new EvolutionRun(config, folder, threadCount).execute(start, report);
-        report.finished(folder, last);
-        return Main.OK;
+        EvolutionRun run = new EvolutionRun(config, folder, threadCount);
+        List<Genome> first = start;
+        return watch(folder, report, () -> run.execute(first, report));
+    }
+
+    private int resume(int threadCount) throws Exception {
+        List<String> conflicting = new ArrayList<>();
+        for (Setting setting : Setting.values()) {
+            if (settings.given(setting)) {
+                conflicting.add("--" + setting.key());
+            }
+        }
+        settings.configFile().ifPresent(file -> conflicting.add("--config"));
+        if (from != null) {
+            conflicting.add("--from");
+        }
+        if (out != null) {
+            conflicting.add("--out");
+        }
+        if (!conflicting.isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--resume continues with the run's own "
+                    + "settings and folder; it cannot be combined with " + String.join(", ", conflicting));
+        }
+        ResumePoint point = ResumePoint.read(resume);
+        PrintWriter console = spec.commandLine().getOut();
+        RunConfig config = point.config();
+        if (point.finished()) {
+            console.printf("The run in %s is already complete (%d generations).%n", resume, config.generations());
+        } else {
+            console.printf("Resuming %s at generation %d of %d (seed %d, %d thread%s)%n", resume,
+                    point.nextGeneration(), config.generations(), config.seed(), threadCount,
+                    threadCount == 1 ? "" : "s");
+        }
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        report.resumingAfter(point.nextGeneration() - 1);
+        EvolutionRun run = EvolutionRun.resuming(point, threadCount);
+        return watch(point.folder(), report, () -> run.resume(point, report));
+    }
+
+    /** A run to carry out: a fresh one or a resumed one. */
+    private interface RunSteps {
+        Generation run() throws IOException, InterruptedException;
+    }
+
+    /**
+     * Carries out a run so that Ctrl-C stops it cleanly (exit 130, with how to resume) and a
+     * failed write says which generations are safe and how to go on once the disk has room.
+     */
+    private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
+        try (StopOnSignal stop = new StopOnSignal()) {
+            try {
+                report.finished(folder, steps.run());
+                return Main.OK;
+            } catch (InterruptedException e) {
+                report.stopped(folder);
+                return Main.INTERRUPTED;
+            } catch (IOException e) {
+                throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder), e);
+            }
+        }
     }
 
     /** The config with the population size of a starting file, unless --population says otherwise. */

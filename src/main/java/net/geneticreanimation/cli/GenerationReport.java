@@ -23,6 +23,7 @@ final class GenerationReport implements EvolutionRun.Observer {
     private long generationStart;
     private int toEvaluate;
     private int number;
+    private volatile int lastDone = -1;
 
     GenerationReport(PrintWriter out, PrintWriter err, RunConfig config) {
         this.out = out;
@@ -52,6 +53,7 @@ final class GenerationReport implements EvolutionRun.Observer {
 
     @Override
     public void generationDone(Generation generation) {
+        lastDone = generation.number();
         double seconds = (System.nanoTime() - generationStart) / 1e9;
         double rate = toEvaluate / Math.max(seconds, 1e-9);
         FitnessStats stats = generation.stats();
@@ -64,6 +66,36 @@ final class GenerationReport implements EvolutionRun.Observer {
         out.printf("generation %4d  min %10.2f  mean %10.2f  max %10.2f  failed %d  %7.1f evals/s%n",
                 generation.number(), stats.min(), stats.mean(), stats.max(), stats.failed(), rate);
         out.flush();
+    }
+
+    /** A resumed run: generations 0..{@code number} were complete before it started. */
+    void resumingAfter(int number) {
+        lastDone = number;
+    }
+
+    /** After Ctrl-C: how far the run got and the exact command that continues it. */
+    void stopped(RunFolder folder) {
+        if (interactive) {
+            synchronized (err) {
+                err.print("\r\033[K");
+                err.flush();
+            }
+        }
+        out.printf("Stopped; %s:%n  genetic-reanimation evolve --resume %s%n", safeSoFar(folder),
+                shellWord(folder.directory().toString()));
+        out.flush();
+    }
+
+    /** Which generations are safely on disk, and that the run can be continued. */
+    String safeSoFar(RunFolder folder) {
+        String done = lastDone < 0 ? "no generation is complete yet"
+                : lastDone == 0 ? "generation 0 is complete" : "generations 0.." + lastDone + " are complete";
+        return done + " in " + folder.directory() + "; continue the run with --resume";
+    }
+
+    /** {@code text} as one word for a POSIX shell: quoted unless it holds only safe characters. */
+    static String shellWord(String text) {
+        return text.matches("[A-Za-z0-9_./:@%+=,-]+") ? text : "'" + text.replace("'", "'\\''") + "'";
     }
 
     void finished(RunFolder folder, Generation last) {

@@ -11,7 +11,7 @@ import picocli.CommandLine.Spec;
 /**
  * The {@code genetic-reanimation} command. Only {@link #main} exits the JVM; everything else
  * returns exit codes: 0 success, 1 failure (including a replay that does not match under
- * {@code --check}), 2 bad usage or bad input file.
+ * {@code --check}), 2 bad usage or bad input file, 130 an evolution stopped by Ctrl-C.
  */
 @Command(name = "genetic-reanimation",
         mixinStandardHelpOptions = true,
@@ -23,6 +23,8 @@ public final class Main implements Callable<Integer> {
     public static final int OK = 0;
     public static final int FAILURE = 1;
     public static final int USAGE = 2;
+    /** Stopped by Ctrl-C: 128 + SIGINT, as shells report it. */
+    public static final int INTERRUPTED = 130;
 
     @Spec
     private CommandLine.Model.CommandSpec spec;

@@ -2,10 +2,14 @@ package net.geneticreanimation.io;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
+import java.nio.channels.ClosedByInterruptException;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
@@ -13,7 +17,9 @@ import java.nio.file.StandardOpenOption;
 /**
  * Writes a file so that readers (and a crash) see either the old content or the new, never a
  * part: the text goes to a temporary file beside the target, is forced to disk, and is then
- * moved over the target in one step. Stateless and thread-safe for distinct targets.
+ * moved over the target in one step, and the folder is forced to disk too, so that the move
+ * itself survives a power cut. A failed write leaves the old content and no temporary file, and
+ * its message names the file. Stateless and thread-safe for distinct targets.
  */
 public final class AtomicFiles {
     /** Temporary files end in this; a reader of a run folder ignores them. */
@@ -22,6 +28,12 @@ public final class AtomicFiles {
     private AtomicFiles() {
     }
 
+    /**
+     * Replaces {@code target}'s content with {@code text} (UTF-8) in one step.
+     *
+     * @throws ClosedByInterruptException if the calling thread was interrupted: nothing changed
+     * @throws IOException naming {@code target}, if it cannot be written (disk full, no permission)
+     */
     public static void write(Path target, String text) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path directory = absolute.getParent();
@@ -40,9 +52,49 @@ public final class AtomicFiles {
             } catch (AtomicMoveNotSupportedException e) {
                 Files.move(temporary, absolute, StandardCopyOption.REPLACE_EXISTING);
             }
-        } catch (IOException e) {
+        } catch (ClosedByInterruptException e) {
             Files.deleteIfExists(temporary);
             throw e;
+        } catch (IOException e) {
+            deleteQuietly(temporary);
+            throw new IOException(target + ": " + reason(e), e);
         }
+        forceDirectory(directory);
+    }
+
+    /**
+     * Makes a finished move durable. Linux lets a folder be opened and forced; where a platform
+     * does not, the move is still atomic, only not yet on disk, which a crash of the program
+     * (as opposed to the machine) never notices.
+     */
+    private static void forceDirectory(Path directory) {
+        try (FileChannel channel = FileChannel.open(directory, StandardOpenOption.READ)) {
+            channel.force(true);
+        } catch (IOException | UnsupportedOperationException e) {
+            // Not supported here; see above.
+        }
+    }
+
+    private static void deleteQuietly(Path temporary) {
+        try {
+            Files.deleteIfExists(temporary);
+        } catch (IOException e) {
+            // The write already failed; that is the error worth reporting. A stale temporary
+            // file is ignored by every reader and removed when the run resumes.
+        }
+    }
+
+    /** The problem in words: the JDK's messages for these are a bare path or empty. */
+    private static String reason(IOException e) {
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof NoSuchFileException) {
+            return "its folder does not exist";
+        }
+        if (e instanceof FileSystemException fs && fs.getReason() != null) {
+            return fs.getReason();
+        }
+        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 }

@@ -39,6 +39,9 @@ public final class PopulationFile {
     public static final int MAX_POPULATION = 100_000;
     public static final int MAX_GENOTYPE = 10_000;
     public static final long MAX_FILE_BYTES = 256L * 1024 * 1024;
+    /** The line of the population size, and of the first individual (1-based). */
+    public static final int SIZE_LINE = 4;
+    public static final int FIRST_INDIVIDUAL_LINE = 6;
 
     private static final Pattern WHITE_SPACE = Pattern.compile("\\s+");
 

@@ -1,6 +1,7 @@
 package net.geneticreanimation.io;
 
 import java.io.IOException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -18,8 +19,9 @@ import net.geneticreanimation.evolution.Generation;
  *     with the same seed give identical bytes);</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file.</li>
  * </ul>
- * Every file is written atomically, so a crash leaves each one complete or absent. Not
- * thread-safe: one thread records generations.
+ * Every file is written atomically, so a crash leaves each one complete or absent; generation g
+ * is complete once {@code stats.csv} holds its line, which is written last (see
+ * {@link ResumePoint}). Not thread-safe: one thread records generations.
  */
 public final class RunFolder {
     public static final String SETTINGS = "run.properties";
@@ -40,15 +42,43 @@ public final class RunFolder {
      * @throws IOException if the folder cannot be made or written, or already holds a run
      */
     public static RunFolder create(Path directory, RunConfig config, String version) throws IOException {
+        return create(directory, config, version, null);
+    }
+
+    /**
+     * Creates a folder for a new run that starts from a population read from a file, keeping a
+     * copy of that file's text ({@code null}: a random start). The copy is written before
+     * {@code run.properties}, which marks the folder as a run, so a crash between the two can
+     * never leave a run that resumes from a random population instead.
+     *
+     * @throws IOException if the folder cannot be made or written, or already holds a run
+     */
+    public static RunFolder create(Path directory, RunConfig config, String version, String initialPopulationText)
+            throws IOException {
         if (Files.exists(directory) && !Files.isDirectory(directory)) {
             throw new IOException(directory + ": exists and is not a folder");
         }
-        Files.createDirectories(directory);
+        try {
+            Files.createDirectories(directory);
+        } catch (FileSystemException e) {
+            throw new IOException(directory + ": cannot create the folder"
+                    + (e.getReason() != null ? ": " + e.getReason() : ""), e);
+        }
         if (Files.exists(directory.resolve(SETTINGS))) {
             throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another --out");
         }
         RunFolder folder = new RunFolder(directory);
+        if (initialPopulationText != null) {
+            folder.recordInitialPopulation(initialPopulationText);
+        }
         AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
+        return folder;
+    }
+
+    /** A folder that already holds the first {@code statsLines.size()} generations, to continue it. */
+    static RunFolder reopen(Path directory, List<String> statsLines) {
+        RunFolder folder = new RunFolder(directory);
+        folder.statsLines.addAll(statsLines);
         return folder;
     }
 
@@ -72,7 +102,11 @@ public final class RunFolder {
         return directory.resolve(bestFileName(number));
     }
 
-    /** Keeps a copy of a starting population read from a file. */
+    /**
+     * Keeps a copy of a starting population read from a file. Prefer the {@code create} that
+     * takes the text: written after {@code run.properties}, as here, a crash in between leaves a
+     * run that resumes from a random population.
+     */
     public void recordInitialPopulation(String populationText) throws IOException {
         AtomicFiles.write(directory.resolve(INITIAL_POPULATION), populationText);
     }
@@ -81,10 +115,18 @@ public final class RunFolder {
     public void record(Generation generation) throws IOException {
         PopulationFile.write(generationFile(generation.number()), generation.individuals());
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()));
-        statsLines.add(statsLine(generation.number(), generation.stats()));
+        String line = statsLine(generation.number(), generation.stats());
         StringBuilder stats = new StringBuilder(STATS_HEADER).append('\n');
-        statsLines.forEach(line -> stats.append(line).append('\n'));
+        statsLines.forEach(earlier -> stats.append(earlier).append('\n'));
+        stats.append(line).append('\n');
         AtomicFiles.write(directory.resolve(STATS), stats.toString());
+        // Only now: a failed write must not leave a line in memory that the file lacks.
+        statsLines.add(line);
+    }
+
+    /** How many generations are recorded, so the next one to record is this number. */
+    public int recordedGenerations() {
+        return statsLines.size();
     }
 
     static String statsLine(int number, FitnessStats stats) {

@@ -1,6 +1,7 @@
 package net.geneticreanimation.run;
 
 import java.io.IOException;
+import java.nio.channels.ClosedByInterruptException;
 import java.util.List;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
@@ -8,6 +9,7 @@ import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.sim.ParallelEvaluator;
@@ -18,7 +20,8 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  *
  * <p>Runs on the calling thread and evaluates on {@code threads} worker threads. Interrupt the
  * calling thread to stop: the generation in progress is abandoned and every finished one is
- * already on disk. Not thread-safe; the observer is called from the calling thread, except
+ * already on disk; {@link #resume} continues it later, with the same result as if it had never
+ * stopped. Not thread-safe; the observer is called from the calling thread, except
  * {@link Observer#evaluated}, which comes from worker threads.
  */
 public final class EvolutionRun {
@@ -58,13 +61,53 @@ public final class EvolutionRun {
      */
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
-            Evolution evolution = new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed());
-            List<Genome> first = start != null ? start : evolution.randomPopulation(Worm.GENOME_LENGTH);
-            observer.generationStarted(0, first.size());
-            Generation current = evolution.first(first, progress(observer));
-            finish(current, observer);
+            Evolution evolution = evolution(evaluator);
+            return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
+        }
+    }
+
+    /**
+     * Continues the run saved in {@code point}, which must be this run's folder and settings
+     * (see {@link #resuming}): first removes what a cut-short generation left, then evolves from
+     * the last complete generation (or evaluates generation 0 again if none is complete) until
+     * the configured number of generations is done. The folder ends up byte for byte as if the
+     * run had never stopped.
+     *
+     * @return the last generation
+     */
+    public Generation resume(ResumePoint point, Observer observer) throws IOException, InterruptedException {
+        if (point.folder() != folder || !point.config().equals(config)) {
+            throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
+        }
+        point.discardUnfinished();
+        if (point.lastComplete().isPresent() && point.finished()) {
+            return point.lastComplete().get();
+        }
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            Evolution evolution = evolution(evaluator);
+            Generation current = point.lastComplete().isPresent()
+                    ? point.lastComplete().get()
+                    : evaluateFirst(evolution, point.startPopulation().orElse(null), observer);
             return continueFrom(evolution, current, observer);
         }
+    }
+
+    /** The run that continues {@code point}: call {@link #resume} with the same point. */
+    public static EvolutionRun resuming(ResumePoint point, int threads) {
+        return new EvolutionRun(point.config(), point.folder(), threads);
+    }
+
+    private Evolution evolution(ParallelEvaluator evaluator) {
+        return new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed());
+    }
+
+    private Generation evaluateFirst(Evolution evolution, List<Genome> start, Observer observer)
+            throws IOException, InterruptedException {
+        List<Genome> first = start != null ? start : evolution.randomPopulation(Worm.GENOME_LENGTH);
+        observer.generationStarted(0, first.size());
+        Generation generation = evolution.first(first, progress(observer));
+        finish(generation, observer);
+        return generation;
     }
 
     private Generation continueFrom(Evolution evolution, Generation current, Observer observer)
@@ -82,8 +125,13 @@ public final class EvolutionRun {
         return current;
     }
 
-    private void finish(Generation generation, Observer observer) throws IOException {
-        folder.record(generation);
+    private void finish(Generation generation, Observer observer) throws IOException, InterruptedException {
+        try {
+            folder.record(generation);
+        } catch (ClosedByInterruptException e) {
+            // Stopped while writing: the file being written keeps its old content (or stays absent).
+            throw new InterruptedException("stopped while writing generation " + generation.number());
+        }
         observer.generationDone(generation);
     }
 

@@ -1,0 +1,206 @@
+package net.geneticreanimation.io;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * Where a run saved in a {@link RunFolder} continues: its settings, its last complete
+ * generation (if any) and, for a run that had not finished generation 0, the population it
+ * started from.
+ *
+ * <p>The folder is written in this order per generation: {@code generation-<g>.txt}, then
+ * {@code best-<g>.txt}, then {@code stats.csv} with line g, each atomically. So generation g is
+ * <em>complete</em> exactly when {@code stats.csv} holds lines 0..g; anything of a later
+ * generation is the remains of one that was cut short. Reading checks that the folder tells one
+ * consistent story (the last generation's file reproduces its statistics line), so a
+ * hand-edited or damaged folder is refused with {@code file:line: problem} rather than
+ * continued into a run that differs from an uninterrupted one.
+ *
+ * <p>Every generation's randomness depends on the seed and its number alone, and a generation
+ * read back from its file breeds exactly as the one in memory did (genes and fitness are
+ * written as Java prints doubles, which reads back to the same bits, and
+ * {@link Score#fromRecorded} restores a failed score), so the continued run writes the same
+ * bytes as a run that was never interrupted. Immutable.
+ *
+ * @param folder            the folder, ready to record the next generation
+ * @param config            the run's settings, from its {@code run.properties}
+ * @param lastComplete      the last complete generation; empty if generation 0 was not finished
+ * @param startPopulation   the population to evaluate as generation 0 when none is complete:
+ *                          {@code initial-population.txt} if the run started from a file;
+ *                          empty for a random start (or when a generation is complete)
+ */
+public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generation> lastComplete,
+                          Optional<List<Genome>> startPopulation) {
+    private static final Pattern LEFTOVER = Pattern.compile("(?:generation|best)-(\\d{1,9})\\.txt");
+
+    public ResumePoint {
+        startPopulation = startPopulation.map(List::copyOf);
+    }
+
+    /** The number of the next generation to evaluate. */
+    public int nextGeneration() {
+        return lastComplete.map(g -> g.number() + 1).orElse(0);
+    }
+
+    /** Whether every configured generation is already complete. */
+    public boolean finished() {
+        return nextGeneration() >= config.generations();
+    }
+
+    /**
+     * Reads the run in {@code directory} without changing it.
+     *
+     * @throws InputFileException    if it is not a run folder, or a file in it is malformed or
+     *                               contradicts another
+     * @throws InvalidSettingException if {@code run.properties} holds a value out of range
+     */
+    public static ResumePoint read(Path directory) throws InputFileException, InvalidSettingException {
+        if (!Files.isDirectory(directory)) {
+            throw new InputFileException(directory, 0, Files.exists(directory)
+                    ? "is not a run folder" : "no such run folder");
+        }
+        RunConfig config = readSettings(directory.resolve(RunFolder.SETTINGS));
+        Path statsFile = directory.resolve(RunFolder.STATS);
+        List<String> statsLines = readStatsLines(statsFile, config.generations());
+        RunFolder folder = RunFolder.reopen(directory, statsLines);
+        if (statsLines.isEmpty()) {
+            return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config));
+        }
+        int last = statsLines.size() - 1;
+        Generation generation = readGeneration(folder.generationFile(last), last, config);
+        String expected = RunFolder.statsLine(last, generation.stats());
+        if (!expected.equals(statsLines.get(last))) {
+            throw new InputFileException(statsFile, last + 2, "does not match " + RunFolder.generationFileName(last)
+                    + ", which gives '" + expected + "'");
+        }
+        return new ResumePoint(folder, config, Optional.of(generation), Optional.empty());
+    }
+
+    /**
+     * Removes what a cut-short generation left behind, so that the folder holds complete
+     * generations only: generation and best files after the last complete generation, and
+     * temporary files of interrupted writes. Rewrites the last complete generation's best file
+     * if it is missing. The files removed would be rewritten with the same bytes anyway; they go
+     * so that a run stopped again before reaching them leaves no stale file.
+     */
+    public void discardUnfinished() throws IOException {
+        Path directory = folder.directory();
+        int next = nextGeneration();
+        List<Path> stale = new ArrayList<>();
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            for (Path file : files) {
+                String name = file.getFileName().toString();
+                Matcher leftover = LEFTOVER.matcher(name);
+                boolean cutShort = leftover.matches() && Integer.parseInt(leftover.group(1)) >= next;
+                boolean temporary = name.startsWith(".") && name.endsWith(AtomicFiles.TEMPORARY_SUFFIX);
+                if (cutShort || temporary) {
+                    stale.add(file);
+                }
+            }
+        }
+        for (Path file : stale) {
+            Files.deleteIfExists(file);
+        }
+        if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
+            PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()));
+        }
+    }
+
+    private static RunConfig readSettings(Path file) throws InputFileException, InvalidSettingException {
+        if (!Files.exists(file)) {
+            throw new InputFileException(file.getParent(), 0, "is not a run folder: it has no " + RunFolder.SETTINGS);
+        }
+        SettingValues values = SettingsFile.read(file);
+        for (Setting setting : Setting.values()) {
+            if (!values.has(setting)) {
+                // A default would silently change the run; a run's settings must all be its own.
+                throw new InputFileException(file, 0, "lacks '" + setting.key() + "', which a run's settings must hold");
+            }
+        }
+        return RunConfig.from(values);
+    }
+
+    /** The data lines of {@code stats.csv} (absent: none), each checked to be line g of generation g. */
+    private static List<String> readStatsLines(Path file, int generations) throws InputFileException {
+        if (!Files.exists(file)) {
+            return List.of();
+        }
+        List<String> lines = readLines(file, (long) generations * 200 + 1000);
+        if (lines.isEmpty() || !lines.get(0).equals(RunFolder.STATS_HEADER)) {
+            throw new InputFileException(file, 1, "expected the header '" + RunFolder.STATS_HEADER + "'");
+        }
+        List<String> data = lines.subList(1, lines.size());
+        if (data.size() > generations) {
+            throw new InputFileException(file, generations + 2, "holds more generations than the "
+                    + generations + " that " + RunFolder.SETTINGS + " sets");
+        }
+        for (int g = 0; g < data.size(); g++) {
+            String line = data.get(g);
+            if (!line.startsWith(g + ",") || line.split(",", -1).length != 5) {
+                throw new InputFileException(file, g + 2, "expected generation " + g
+                        + " as 5 comma-separated values, found '" + Numbers.excerpt(line) + "'");
+            }
+        }
+        return List.copyOf(data);
+    }
+
+    private static List<String> readLines(Path file, long maxBytes) throws InputFileException {
+        try {
+            if (Files.size(file) > maxBytes) {
+                throw new InputFileException(file, 0, "is too large for this run (" + Files.size(file) + " bytes)");
+            }
+            // ISO-8859-1 maps every byte to a character, so junk is reported, not a decoding error.
+            return Files.readString(file, StandardCharsets.ISO_8859_1).lines().toList();
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(file, 0, "no such file");
+        } catch (IOException e) {
+            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    private static Generation readGeneration(Path file, int number, RunConfig config) throws InputFileException {
+        List<PopulationFile.Entry> entries = readPopulation(file, config);
+        List<Individual> individuals = new ArrayList<>(entries.size());
+        for (int i = 0; i < entries.size(); i++) {
+            double fitness = entries.get(i).recordedFitness();
+            if (!Double.isFinite(fitness)) {
+                throw new InputFileException(file, PopulationFile.FIRST_INDIVIDUAL_LINE + i,
+                        "records no fitness (NaN); a generation of this run always does");
+            }
+            individuals.add(new Individual(entries.get(i).genome(), Score.fromRecorded(fitness)));
+        }
+        return new Generation(number, individuals);
+    }
+
+    private static Optional<List<Genome>> readStartPopulation(Path directory, RunConfig config)
+            throws InputFileException {
+        Path file = directory.resolve(RunFolder.INITIAL_POPULATION);
+        if (!Files.exists(file)) {
+            return Optional.empty();
+        }
+        return Optional.of(readPopulation(file, config).stream().map(PopulationFile.Entry::genome).toList());
+    }
+
+    private static List<PopulationFile.Entry> readPopulation(Path file, RunConfig config) throws InputFileException {
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        if (entries.size() != config.ga().populationSize()) {
+            throw new InputFileException(file, PopulationFile.SIZE_LINE, "holds " + entries.size()
+                    + " individuals but the run's population is " + config.ga().populationSize());
+        }
+        return entries;
+    }
+}
