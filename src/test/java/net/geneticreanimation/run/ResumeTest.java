@@ -1,0 +1,246 @@
+package net.geneticreanimation.run;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static net.geneticreanimation.testing.Folders.copy;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.concurrent.atomic.AtomicInteger;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.SmallRuns;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Resuming from every state a crash can leave. The folder is written per generation as
+ * generation file, best file, stats.csv (each atomically, through a temporary file), so a kill
+ * leaves one of the states built here from an uninterrupted run; each must resume to the
+ * uninterrupted run's exact bytes.
+ */
+class ResumeTest {
+    private static final RunConfig CONFIG = SmallRuns.config(6, 4, 60, 11);
+
+    @TempDir
+    static Path shared;
+    @TempDir
+    Path temp;
+
+    private static Path uninterrupted;
+
+    @BeforeAll
+    static void runOnce() {
+        uninterrupted = SmallRuns.run(CONFIG, shared.resolve("uninterrupted"));
+    }
+
+    private static void resume(Path folder) throws Exception {
+        ResumePoint point = ResumePoint.read(folder);
+        EvolutionRun.resuming(point, 2).resume(point, new EvolutionRun.Observer() {
+        });
+    }
+
+    /** The uninterrupted folder as a kill after generation {@code last} was complete leaves it. */
+    private Path crashedAfter(int last, String name) throws IOException {
+        Path folder = copy(uninterrupted, temp.resolve(name));
+        for (int g = last + 1; g < CONFIG.generations(); g++) {
+            Files.delete(folder.resolve(RunFolder.generationFileName(g)));
+            Files.delete(folder.resolve(RunFolder.bestFileName(g)));
+        }
+        List<String> stats = Files.readAllLines(folder.resolve(RunFolder.STATS));
+        if (last < 0) {
+            Files.delete(folder.resolve(RunFolder.STATS));
+        } else {
+            Files.writeString(folder.resolve(RunFolder.STATS), String.join("\n", stats.subList(0, last + 2)) + "\n");
+        }
+        return folder;
+    }
+
+    @Test
+    void aKillBeforeGenerationZeroIsCompleteStartsAgain() throws Exception {
+        Path folder = crashedAfter(-1, "before-0");
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aKillBetweenGenerationAndBestFileDiscardsTheHalfGeneration() throws Exception {
+        Path folder = crashedAfter(2, "half");
+        Files.copy(uninterrupted.resolve(RunFolder.generationFileName(3)), folder.resolve(RunFolder.generationFileName(3)));
+        assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(3);
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aKillBeforeStatsLineDiscardsTheGenerationAndBestFiles() throws Exception {
+        Path folder = crashedAfter(2, "no-stats-line");
+        for (String name : List.of(RunFolder.generationFileName(3), RunFolder.bestFileName(3))) {
+            Files.copy(uninterrupted.resolve(name), folder.resolve(name));
+        }
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aKillMidWriteLeavesOnlyATemporaryFileWhichResumeRemoves() throws Exception {
+        Path folder = crashedAfter(3, "temporary");
+        Files.writeString(folder.resolve(".stats.csv.tmp"), "generation,min,mean,max,failed\n0,-1");
+        Files.writeString(folder.resolve(".generation-4.txt.tmp"), "#   populationeSize\n");
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aMissingBestFileOfTheLastCompleteGenerationIsRewritten() throws Exception {
+        Path folder = crashedAfter(4, "no-best");
+        Files.delete(folder.resolve(RunFolder.bestFileName(4)));
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void resumingAFinishedRunChangesNothing() throws Exception {
+        Path folder = copy(uninterrupted, temp.resolve("finished"));
+        ResumePoint point = ResumePoint.read(folder);
+        assertThat(point.finished()).isTrue();
+        resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aRunStoppedByInterruptAtAnyGenerationResumesToTheSameBytes() throws Exception {
+        for (int stopAfter : new int[] {0, 2, 4}) {
+            Path folder = temp.resolve("stopped-" + stopAfter);
+            RunFolder runFolder = RunFolder.create(folder, CONFIG, SmallRuns.VERSION);
+            EvolutionRun run = new EvolutionRun(CONFIG, runFolder, 2);
+            assertThatThrownBy(() -> run.execute(null, stopAfter(stopAfter)))
+                    .isInstanceOf(InterruptedException.class);
+            Thread.interrupted();
+            assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(stopAfter + 1);
+            resume(folder);
+            assertIdentical(folder, uninterrupted);
+        }
+    }
+
+    /** An observer that interrupts the run thread once generation {@code number} is written. */
+    static EvolutionRun.Observer stopAfter(int number) {
+        return new EvolutionRun.Observer() {
+            @Override
+            public void generationDone(Generation generation) {
+                if (generation.number() == number) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+    }
+
+    @Test
+    void aRunFromAFileResumesFromItsCopyWhenGenerationZeroWasNotFinished() throws Exception {
+        SplittableRandom random = new SplittableRandom(5);
+        List<Genome> start = List.of(Genome.random(Worm.GENOME_LENGTH, random), Genome.random(Worm.GENOME_LENGTH, random),
+                Genome.random(Worm.GENOME_LENGTH, random), Genome.random(Worm.GENOME_LENGTH, random));
+        Path expected = SmallRuns.run(CONFIG, temp.resolve("from-file"), start);
+        Path folder = copy(expected, temp.resolve("from-file-crashed"));
+        try (var files = Files.list(folder)) {
+            for (Path file : files.toList()) {
+                String name = file.getFileName().toString();
+                if (!name.equals(RunFolder.SETTINGS) && !name.equals(RunFolder.INITIAL_POPULATION)) {
+                    Files.delete(file);
+                }
+            }
+        }
+        assertThat(ResumePoint.read(folder).startPopulation()).contains(start);
+        resume(folder);
+        assertIdentical(folder, expected);
+    }
+
+    @Test
+    void resumeCallsTheObserverForTheRemainingGenerationsOnly() throws Exception {
+        Path folder = crashedAfter(3, "observed");
+        ResumePoint point = ResumePoint.read(folder);
+        AtomicInteger first = new AtomicInteger(-1);
+        AtomicInteger count = new AtomicInteger();
+        EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+            @Override
+            public void generationDone(Generation generation) {
+                first.compareAndSet(-1, generation.number());
+                count.incrementAndGet();
+            }
+        });
+        assertThat(first.get()).isEqualTo(4);
+        assertThat(count.get()).isEqualTo(CONFIG.generations() - 4);
+    }
+
+    @Test
+    void aStatsLineThatContradictsItsGenerationFileIsRefused() throws Exception {
+        Path folder = crashedAfter(3, "tampered");
+        Path stats = folder.resolve(RunFolder.STATS);
+        List<String> lines = Files.readAllLines(stats);
+        String last = lines.get(4);
+        lines.set(4, last.substring(0, last.lastIndexOf(',')) + ",3");
+        Files.write(stats, lines);
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessage(stats + ":5: does not match generation-3.txt, which gives '" + last + "'");
+    }
+
+    @Test
+    void aMissingGenerationFileIsRefused() throws Exception {
+        Path folder = crashedAfter(3, "missing");
+        Files.delete(folder.resolve(RunFolder.generationFileName(3)));
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessage(folder.resolve(RunFolder.generationFileName(3)) + ": no such file");
+    }
+
+    @Test
+    void aGenerationFileOfAnotherPopulationSizeIsRefused() throws Exception {
+        Path folder = crashedAfter(3, "other-size");
+        Files.copy(uninterrupted.resolve(RunFolder.bestFileName(3)), folder.resolve(RunFolder.generationFileName(3)),
+                java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessageEndingWith("generation-3.txt:4: holds 1 individuals but the run's population is 4");
+    }
+
+    @Test
+    void aRunPropertiesThatLacksASettingIsRefused() throws Exception {
+        Path folder = crashedAfter(3, "lacking");
+        Path settings = folder.resolve(RunFolder.SETTINGS);
+        String text = Files.readString(settings).replaceAll("(?m)^seed=.*\n", "");
+        Files.writeString(settings, text);
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessage(settings + ": lacks 'seed', which a run's settings must hold");
+    }
+
+    @Test
+    void aFolderWithoutRunPropertiesIsNotARun() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("empty"));
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessage(folder + ": is not a run folder: it has no run.properties");
+    }
+
+    @Test
+    void statsWithMoreGenerationsThanTheSettingsAreRefused() throws Exception {
+        Path folder = copy(uninterrupted, temp.resolve("too-many"));
+        Path stats = folder.resolve(RunFolder.STATS);
+        Files.writeString(stats, Files.readString(stats) + "6,1,1,1,0\n", StandardCharsets.UTF_8);
+        assertThatThrownBy(() -> ResumePoint.read(folder))
+                .isInstanceOf(InputFileException.class)
+                .hasMessage(stats + ":8: holds more generations than the 6 that run.properties sets");
+    }
+}
