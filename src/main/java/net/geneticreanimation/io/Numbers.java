@@ -28,6 +28,14 @@ final class Numbers {
         return INTEGER.matcher(text).matches() ? Long.parseLong(text) : null;
     }
 
+    /** The UTF-8 byte order mark as read byte for byte (ISO-8859-1), which Windows editors may put first. */
+    private static final String BYTE_ORDER_MARK = "\u00ef\u00bb\u00bf";
+
+    /** {@code firstLine} without a leading UTF-8 byte order mark. */
+    static String withoutByteOrderMark(String firstLine) {
+        return firstLine.startsWith(BYTE_ORDER_MARK) ? firstLine.substring(BYTE_ORDER_MARK.length()) : firstLine;
+    }
+
     /** {@code text} cut to a printable excerpt for an error message. */
     static String excerpt(String text) {
         String shown = text.length() > 40 ? text.substring(0, 40) + "..." : text;

@@ -29,7 +29,8 @@ import net.geneticreanimation.evolution.Individual;
  * is a population file of one individual.
  *
  * <p>Reading is strict, since users share and hand-edit these files: every problem is reported
- * as {@code file:line: problem}. Windows line endings and trailing white space are accepted;
+ * as {@code file:line: problem}. Windows line endings, trailing white space and the byte order
+ * mark some Windows editors put first are accepted;
  * a recorded fitness may be {@code NaN} (the original wrote that for a vanished worm).
  * Stateless and thread-safe.
  */
@@ -39,6 +40,8 @@ public final class PopulationFile {
     public static final int MAX_POPULATION = 100_000;
     public static final int MAX_GENOTYPE = 10_000;
     public static final long MAX_FILE_BYTES = 256L * 1024 * 1024;
+    /** Room for an individual of the largest genotype, each number printed in full. */
+    static final int MAX_LINE_CHARS = 32 * (MAX_GENOTYPE + 1);
     /** The line of the population size, and of the first individual (1-based). */
     public static final int SIZE_LINE = 4;
     public static final int FIRST_INDIVIDUAL_LINE = 6;
@@ -120,6 +123,9 @@ public final class PopulationFile {
         List<Entry> parse() throws IOException, InputFileException {
             for (int i = 0; i < 3; i++) {
                 String line = next("the three comment lines of the header");
+                if (i == 0) {
+                    line = Numbers.withoutByteOrderMark(line);
+                }
                 if (!line.startsWith("#")) {
                     throw error("expected header comment line " + (i + 1) + " of 3 starting with '#', found '"
                             + Numbers.excerpt(line) + "'");
@@ -136,7 +142,7 @@ public final class PopulationFile {
             }
             List<Entry> entries = new ArrayList<>(population);
             for (int i = 0; i < population; i++) {
-                String line = reader.readLine();
+                String line = readLine();
                 lineNumber++;
                 if (line == null) {
                     throw error("truncated: the header announces " + population + " individuals, found " + i);
@@ -144,7 +150,7 @@ public final class PopulationFile {
                 entries.add(readIndividual(line.strip(), genotype));
             }
             String extra;
-            while ((extra = reader.readLine()) != null) {
+            while ((extra = readLine()) != null) {
                 lineNumber++;
                 if (!extra.isBlank()) {
                     throw error("more individuals than the " + population + " the header announces");
@@ -194,8 +200,36 @@ public final class PopulationFile {
             return (int) (long) value;
         }
 
+        /**
+         * The next line without its terminator ({@code \n}, {@code \r\n} or {@code \r}), or null at
+         * the end. Unlike {@link BufferedReader#readLine} it gives up on a line too long to be an
+         * individual, so junk without line breaks cannot exhaust memory.
+         */
+        private String readLine() throws IOException, InputFileException {
+            StringBuilder line = new StringBuilder();
+            int c = reader.read();
+            if (c < 0) {
+                return null;
+            }
+            while (c >= 0 && c != '\n' && c != '\r') {
+                if (line.length() == MAX_LINE_CHARS) {
+                    throw new InputFileException(file, lineNumber + 1, "line is longer than " + MAX_LINE_CHARS
+                            + " characters; this is not a population file");
+                }
+                line.append((char) c);
+                c = reader.read();
+            }
+            if (c == '\r') {
+                reader.mark(1);
+                if (reader.read() != '\n') {
+                    reader.reset();
+                }
+            }
+            return line.toString();
+        }
+
         private String next(String expected) throws IOException, InputFileException {
-            String line = reader.readLine();
+            String line = readLine();
             lineNumber++;
             if (line == null) {
                 throw error(lineNumber == 1 ? "file is empty" : "truncated: expected " + expected);

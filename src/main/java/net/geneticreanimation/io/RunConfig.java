@@ -49,14 +49,15 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 r.integer(Setting.TOURNAMENT_SIZE, 1, 1000),
                 r.integer(Setting.ELITE, 0, populationSize));
         PhysicsSettings physics = new PhysicsSettings(
-                r.decimal(Setting.METRES_PER_PIXEL, 0.001, 1.0),
+                r.decimal(Setting.METRES_PER_PIXEL, PhysicsSettings.MIN_METRES_PER_PIXEL,
+                        PhysicsSettings.MAX_METRES_PER_PIXEL),
                 r.decimal(Setting.TIME_STEP, PhysicsSettings.MIN_TIME_STEP, PhysicsSettings.MAX_TIME_STEP),
                 r.integer(Setting.VELOCITY_ITERATIONS, 1, 200),
                 r.integer(Setting.POSITION_ITERATIONS, 1, 200),
                 r.decimal(Setting.GRAVITY, 0, 1000),
                 r.decimal(Setting.FRICTION, 0, 10),
                 r.decimal(Setting.SERVO_GAIN, 0.01, 1000),
-                r.decimal(Setting.SERVO_MAX_TORQUE, 0.01, 1.0e6),
+                r.decimal(Setting.SERVO_MAX_TORQUE, 0.01, PhysicsSettings.MAX_SERVO_TORQUE),
                 r.bool(Setting.CONTINUOUS_COLLISION));
         return new RunConfig(
                 r.integer(Setting.GENERATIONS, 1, MAX_GENERATIONS),

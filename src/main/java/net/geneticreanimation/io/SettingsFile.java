@@ -53,7 +53,8 @@ public final class SettingsFile {
             if (Files.size(file) > 1024 * 1024) {
                 throw new InputFileException(file, 0, "too large for a settings file");
             }
-            return parse(file, new String(Files.readAllBytes(file), StandardCharsets.ISO_8859_1));
+            String text = new String(Files.readAllBytes(file), StandardCharsets.ISO_8859_1);
+            return parse(file, Numbers.withoutByteOrderMark(text));
         } catch (NoSuchFileException e) {
             throw new InputFileException(file, 0, "no such file");
         } catch (IOException e) {

@@ -26,16 +26,31 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
+    /**
+     * jbox2d is tuned for moving bodies of 0.1 to 10 m (its contact skin is 0.01 m and a body
+     * moves at most 2 m per step): at this scale a 20 x 10 px segment is 0.2 x 0.1 m. Below it,
+     * measured, extreme worms fly off beyond {@code Trial.SANE_BOUND_PX} (up to 12 of 12 at
+     * 0.001 m/px with the longest time step); see docs/reliability.md.
+     */
+    public static final double MIN_METRES_PER_PIXEL = 0.01;
+    /** At this scale a segment is 10 x 5 m, the top of jbox2d's range. */
+    public static final double MAX_METRES_PER_PIXEL = 0.5;
+    /**
+     * About 13 times the original spring's strongest push (785). Measured over the corners of
+     * the allowed ranges with 12 extreme genomes: no simulation broke at 10^4, while at 10^5
+     * with the longest time step every worm did (they fling themselves beyond the sane bound).
+     */
+    public static final double MAX_SERVO_TORQUE = 1.0e4;
 
     public PhysicsSettings {
-        requireIn("metres per pixel", metresPerPixel, 0.001, 1.0);
+        requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
         requireIn("time step", timeStep, MIN_TIME_STEP, MAX_TIME_STEP);
         requireIn("velocity iterations", velocityIterations, 1, 200);
         requireIn("position iterations", positionIterations, 1, 200);
         requireIn("gravity", gravity, 0.0, 1000.0);
         requireIn("friction", friction, 0.0, 10.0);
         requireIn("servo gain", servoGain, 0.01, 1000.0);
-        requireIn("servo torque", servoMaxTorque, 0.01, 1.0e6);
+        requireIn("servo torque", servoMaxTorque, 0.01, MAX_SERVO_TORQUE);
     }
 
     private static void requireIn(String name, double value, double min, double max) {

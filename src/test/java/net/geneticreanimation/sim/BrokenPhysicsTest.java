@@ -1,0 +1,166 @@
+package net.geneticreanimation.sim;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.stream.Stream;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.run.EvolutionRun;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+
+/**
+ * Genomes and settings chosen to provoke the physics: saturated and alternating weights, and
+ * the corners of every allowed setting range. Within the ranges nothing may break (that is
+ * what the ranges promise); outside them the settings are refused before anything runs.
+ */
+class BrokenPhysicsTest {
+    private static final PhysicsSettings DEFAULTS = RunConfig.defaults().physics();
+
+    /** Weights at the edge of the range, in the patterns that drive the joints hardest. */
+    static List<Genome> extremeGenomes() {
+        List<Genome> genomes = new ArrayList<>();
+        genomes.add(pattern(i -> 1));
+        genomes.add(pattern(i -> -1));
+        genomes.add(pattern(i -> i % 2 == 0 ? 1 : -1));
+        genomes.add(pattern(i -> i % 2 == 0 ? -1 : 1));
+        genomes.add(pattern(i -> (i / Worm.SEGMENTS) % 2 == 0 ? 1 : -1));
+        genomes.add(pattern(i -> i / Worm.SEGMENTS == i % Worm.SEGMENTS ? 1 : -1));
+        return genomes;
+    }
+
+    private static Genome pattern(java.util.function.IntToDoubleFunction gene) {
+        double[] genes = new double[Worm.GENOME_LENGTH];
+        Arrays.setAll(genes, gene::applyAsDouble);
+        return new Genome(genes);
+    }
+
+    private static PhysicsSettings physics(double metresPerPixel, double timeStep, int iterations, double gravity,
+                                           double friction, double gain, double torque) {
+        return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, gain, torque,
+                false);
+    }
+
+    /**
+     * The corners measured to be the hardest (docs/reliability.md): strongest servo with the
+     * smallest and largest scale and time step, strongest gravity, fewest iterations.
+     */
+    static Stream<Arguments> hardCorners() {
+        double maxTorque = PhysicsSettings.MAX_SERVO_TORQUE;
+        double minScale = PhysicsSettings.MIN_METRES_PER_PIXEL;
+        double maxScale = PhysicsSettings.MAX_METRES_PER_PIXEL;
+        double shortStep = PhysicsSettings.MIN_TIME_STEP;
+        double longStep = PhysicsSettings.MAX_TIME_STEP;
+        return Stream.of(
+                Arguments.of("defaults", DEFAULTS),
+                Arguments.of("strongest servo, smallest scale, longest step, strong gravity, 1 iteration",
+                        physics(minScale, longStep, 1, 1000, 0.2, 1000, maxTorque)),
+                Arguments.of("strongest servo, smallest scale, default step, strong gravity, 1 iteration",
+                        physics(minScale, DEFAULTS.timeStep(), 1, 1000, 0.2, 1000, maxTorque)),
+                Arguments.of("strongest servo, smallest scale, longest step, no gravity, no friction",
+                        physics(minScale, longStep, 20, 0, 0, 1000, maxTorque)),
+                Arguments.of("strongest servo, smallest scale, longest step, no gravity, most friction",
+                        physics(minScale, longStep, 1, 0, 10, 1000, maxTorque)),
+                Arguments.of("strongest servo, largest scale, longest step, strong gravity",
+                        physics(maxScale, longStep, 1, 1000, 10, 1000, maxTorque)),
+                Arguments.of("strongest servo, shortest step",
+                        physics(minScale, shortStep, 1, 1000, 0.2, 1000, maxTorque)),
+                Arguments.of("weakest servo, longest step",
+                        physics(maxScale, longStep, 1, 1000, 10, 0.01, 0.01)),
+                Arguments.of("continuous collision with the strongest servo",
+                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, 1000, maxTorque, true)));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("hardCorners")
+    void extremeGenomesAtTheCornersOfTheAllowedRangesLiveTheirWholeLife(String name, PhysicsSettings physics) {
+        for (Genome genome : extremeGenomes()) {
+            Trial trial = new Trial(genome, physics);
+            assertThat(trial.advance(2000)).as(name).isEqualTo(2000);
+            assertThat(trial.failed()).as(name).isFalse();
+            assertThat(Double.isFinite(trial.score().fitness())).isTrue();
+            assertFinite(trial.pose());
+        }
+    }
+
+    private static void assertFinite(Pose pose) {
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            assertThat(Double.isFinite(pose.x(i)) && Double.isFinite(pose.y(i)) && Double.isFinite(pose.angle(i)))
+                    .as("segment " + i + " of the pose").isTrue();
+        }
+    }
+
+    @Test
+    void aLifeOfOneStepIsScored() {
+        for (Genome genome : extremeGenomes()) {
+            Score score = Trial.evaluate(genome, DEFAULTS, 1);
+            assertThat(score.failed()).isFalse();
+            assertThat(Double.isFinite(score.fitness())).isTrue();
+        }
+    }
+
+    @Test
+    void anEvolutionAtTheHardestCornerWritesNoNonFiniteNumber(@TempDir Path temp) throws Exception {
+        PhysicsSettings physics = (PhysicsSettings) hardCorners().skip(1).findFirst().orElseThrow().get()[1];
+        for (int lifespan : new int[] {1, 300}) {
+            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics);
+            Path folder = temp.resolve("life-" + lifespan);
+            new EvolutionRun(config, RunFolder.create(folder, config, "test"), 2).execute(null,
+                    new EvolutionRun.Observer() {
+                    });
+            try (Stream<Path> files = Files.list(folder)) {
+                for (Path file : files.toList()) {
+                    assertThat(Files.readString(file)).as(file.toString())
+                            .doesNotContain("NaN").doesNotContain("Infinity");
+                }
+            }
+            assertThat(Files.readAllLines(folder.resolve(RunFolder.STATS))).hasSize(5);
+        }
+    }
+
+    @ParameterizedTest(name = "{0}={1} is refused")
+    @MethodSource("unstableSettings")
+    void settingsOutsideTheStableRangeAreRefusedUpFront(Setting setting, String value, String problem) {
+        var values = SettingsFile.defaults().with(setting, value, "test.properties:3");
+        assertThatThrownBy(() -> RunConfig.from(values))
+                .isInstanceOf(InvalidSettingException.class)
+                .hasMessage("test.properties:3: " + setting.key() + " " + problem);
+    }
+
+    static Stream<Arguments> unstableSettings() {
+        return Stream.of(
+                Arguments.of(Setting.METRES_PER_PIXEL, "0.001", "must be in [0.01, 0.5], was 0.001"),
+                Arguments.of(Setting.METRES_PER_PIXEL, "1", "must be in [0.01, 0.5], was 1.0"),
+                Arguments.of(Setting.SERVO_MAX_TORQUE, "100000", "must be in [0.01, 10000.0], was 100000.0"),
+                Arguments.of(Setting.TIME_STEP, "0.1", "must be in [0.001, 0.06666666666666667], was 0.1"),
+                Arguments.of(Setting.TIME_STEP, "0.0001", "must be in [0.001, 0.06666666666666667], was 1.0E-4"),
+                Arguments.of(Setting.SERVO_GAIN, "1e9", "must be in [0.01, 1000.0], was 1.0E9"),
+                Arguments.of(Setting.GRAVITY, "-10", "must be in [0.0, 1000.0], was -10.0"),
+                Arguments.of(Setting.VELOCITY_ITERATIONS, "0", "must be in 1..200, was 0"),
+                Arguments.of(Setting.LIFESPAN, "0", "must be in 1..10000000, was 0"));
+    }
+
+    @Test
+    void theStableRangesAdmitTheDefaults() {
+        assertThat(DEFAULTS.metresPerPixel()).isBetween(PhysicsSettings.MIN_METRES_PER_PIXEL,
+                PhysicsSettings.MAX_METRES_PER_PIXEL);
+        assertThat(DEFAULTS.servoMaxTorque()).isLessThanOrEqualTo(PhysicsSettings.MAX_SERVO_TORQUE);
+    }
+}
