@@ -143,7 +143,8 @@ public final class EvolveCommand implements Callable<Integer> {
                 report.stopped(folder);
                 return Main.INTERRUPTED;
             } catch (IOException e) {
-                throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder), e);
+                throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder)
+                        + "; once it can be written, continue with: " + GenerationReport.resumeCommand(folder), e);
             }
         }
     }

@@ -81,16 +81,20 @@ final class GenerationReport implements EvolutionRun.Observer {
                 err.flush();
             }
         }
-        out.printf("Stopped; %s:%n  genetic-reanimation evolve --resume %s%n", safeSoFar(folder),
-                shellWord(folder.directory().toString()));
+        out.printf("Stopped: %s; continue it with:%n  %s%n", safeSoFar(folder), resumeCommand(folder));
         out.flush();
     }
 
-    /** Which generations are safely on disk, and that the run can be continued. */
+    /** Which generations are safely on disk. */
     String safeSoFar(RunFolder folder) {
         String done = lastDone < 0 ? "no generation is complete yet"
                 : lastDone == 0 ? "generation 0 is complete" : "generations 0.." + lastDone + " are complete";
-        return done + " in " + folder.directory() + "; continue the run with --resume";
+        return done + " in " + folder.directory();
+    }
+
+    /** The exact command that continues the run in {@code folder}. */
+    static String resumeCommand(RunFolder folder) {
+        return "genetic-reanimation evolve --resume " + shellWord(folder.directory().toString());
     }
 
     /** {@code text} as one word for a POSIX shell: quoted unless it holds only safe characters. */

@@ -85,12 +85,12 @@ public final class AtomicFiles {
     }
 
     /** The problem in words: the JDK's messages for these are a bare path or empty. */
-    private static String reason(IOException e) {
+    static String reason(IOException e) {
         if (e instanceof AccessDeniedException) {
             return "permission denied";
         }
         if (e instanceof NoSuchFileException) {
-            return "its folder does not exist";
+            return "no such file or folder";
         }
         if (e instanceof FileSystemException fs && fs.getReason() != null) {
             return fs.getReason();

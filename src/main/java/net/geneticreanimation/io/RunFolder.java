@@ -1,7 +1,6 @@
 package net.geneticreanimation.io;
 
 import java.io.IOException;
-import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -60,9 +59,8 @@ public final class RunFolder {
         }
         try {
             Files.createDirectories(directory);
-        } catch (FileSystemException e) {
-            throw new IOException(directory + ": cannot create the folder"
-                    + (e.getReason() != null ? ": " + e.getReason() : ""), e);
+        } catch (IOException e) {
+            throw new IOException(directory + ": cannot create the folder: " + AtomicFiles.reason(e), e);
         }
         if (Files.exists(directory.resolve(SETTINGS))) {
             throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another --out");
