@@ -1,0 +1,87 @@
+package net.geneticreanimation.cli;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.Cli;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Real {@code evolve} processes stopped the hard way (SIGKILL) and the polite way (SIGTERM, as
+ * Ctrl-C), then resumed: the folder must end up byte for byte as an uninterrupted run's.
+ */
+class CrashAndResumeTest {
+    private static final int GENERATIONS = 100;
+    private static final String[] SETTINGS = {"--seed", "5", "--population", "4", "--lifespan", "60",
+            "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--threads", "1"};
+
+    @TempDir
+    static Path shared;
+    @TempDir
+    Path temp;
+
+    private static Path uninterrupted;
+
+    @BeforeAll
+    static void runUninterrupted() {
+        uninterrupted = shared.resolve("uninterrupted");
+        assertThat(Cli.run(evolve("--out", uninterrupted.toString())).exitCode()).isZero();
+    }
+
+    private static String[] evolve(String... more) {
+        List<String> args = new ArrayList<>(List.of("evolve"));
+        args.addAll(List.of(SETTINGS));
+        args.addAll(List.of(more));
+        return args.toArray(String[]::new);
+    }
+
+    /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
+    private static void killAfter(Process process, Path folder, int g) throws Exception {
+        assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(g), process))
+                .as("generation %d written before the process ended", g).isTrue();
+        process.destroyForcibly();
+        assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
+        assertThat(folder.resolve(RunFolder.bestFileName(GENERATIONS - 1))).as("killed before the end").doesNotExist();
+    }
+
+    @Test
+    void aRunKilledTwiceAndResumedTwiceEqualsAnUninterruptedOneByteForByte() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("killed"));
+        killAfter(Cli.start(temp.resolve("logs-1"), evolve("--out", folder.toString())), folder, 15);
+
+        killAfter(Cli.start(temp.resolve("logs-2"), "evolve", "--resume", folder.toString(), "--threads", "2"),
+                folder, 45);
+
+        Cli.Result resumed = Cli.run("evolve", "--resume", folder.toString());
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertThat(resumed.out()).startsWith("Resuming " + folder + " at generation ");
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aTerminatedRunStopsCleanlySaysHowToResumeAndResumesToTheSameBytes() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("terminated"));
+        Path logs = temp.resolve("logs");
+        Process process = Cli.start(logs, evolve("--out", folder.toString()));
+        assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(10), process)).isTrue();
+        process.destroy();
+        assertThat(process.waitFor()).as("exit status after SIGTERM").isEqualTo(128 + 15);
+
+        String out = Files.readString(logs.resolve("out.txt"));
+        assertThat(out).containsPattern("Stopped: generations 0\\.\\.\\d+ are complete in " + folder
+                + "; continue it with:\n  genetic-reanimation evolve --resume " + folder + "\n$");
+        assertThat(Files.readString(logs.resolve("err.txt"))).isEmpty();
+        int reached = Integer.parseInt(out.replaceAll("(?s).*Stopped: generations 0\\.\\.(\\d+).*", "$1"));
+        assertThat(Files.readAllLines(folder.resolve(RunFolder.STATS))).hasSize(reached + 2);
+
+        assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
+        assertIdentical(folder, uninterrupted);
+    }
+}
