@@ -17,9 +17,10 @@ import java.nio.file.StandardOpenOption;
 /**
  * Writes a file so that readers (and a crash) see either the old content or the new, never a
  * part: the text goes to a temporary file beside the target, is forced to disk, and is then
- * moved over the target in one step, and the folder is forced to disk too, so that the move
- * itself survives a power cut. A failed write leaves the old content and no temporary file, and
- * its message names the file. Stateless and thread-safe for distinct targets.
+ * moved over the target in one step. A failed write leaves the old content and no temporary
+ * file, and its message names the file. That is all a crash of the program needs; to survive a
+ * power cut as well, {@link #forceFolder} the folder after a batch of writes. Stateless and
+ * thread-safe for distinct targets.
  */
 public final class AtomicFiles {
     /** Temporary files end in this; a reader of a run folder ignores them. */
@@ -59,15 +60,15 @@ public final class AtomicFiles {
             deleteQuietly(temporary);
             throw new IOException(target + ": " + reason(e), e);
         }
-        forceDirectory(directory);
     }
 
     /**
-     * Makes a finished move durable. Linux lets a folder be opened and forced; where a platform
-     * does not, the move is still atomic, only not yet on disk, which a crash of the program
-     * (as opposed to the machine) never notices.
+     * Makes finished moves into {@code directory} durable: once it returns, they survive a power
+     * cut. Linux lets a folder be opened and forced; where a platform does not, the moves are
+     * still atomic, only not yet on disk, which a crash of the program (as opposed to the
+     * machine) never notices. One call covers every move before it, so callers batch.
      */
-    private static void forceDirectory(Path directory) {
+    public static void forceFolder(Path directory) {
         try (FileChannel channel = FileChannel.open(directory, StandardOpenOption.READ)) {
             channel.force(true);
         } catch (IOException | UnsupportedOperationException e) {

@@ -70,6 +70,7 @@ public final class RunFolder {
             folder.recordInitialPopulation(initialPopulationText);
         }
         AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
+        AtomicFiles.forceFolder(directory);
         return folder;
     }
 
@@ -118,6 +119,7 @@ public final class RunFolder {
         statsLines.forEach(earlier -> stats.append(earlier).append('\n'));
         stats.append(line).append('\n');
         AtomicFiles.write(directory.resolve(STATS), stats.toString());
+        AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.
         statsLines.add(line);
     }
