@@ -1,0 +1,137 @@
+package net.geneticreanimation.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Comparator;
+import java.util.concurrent.Callable;
+import java.util.stream.Stream;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.run.Soak;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code soak}: the long-run reliability check (heap stays flat; resuming in pieces changes nothing). */
+@Command(name = "soak", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        defaultValueProvider = SoakCommand.Defaults.class,
+        description = {"Long-run check. Evolves once straight through, sampling the heap after a",
+                "full garbage collection, then the same run stopped and resumed in pieces.",
+                "Passes (exit 0) when both run folders are identical byte for byte and the",
+                "heap does not grow. Takes the settings options of evolve."})
+public final class SoakCommand implements Callable<Integer> {
+    static final String GENERATIONS = "1000";
+    static final String LIFESPAN = "20";
+
+    /** Help's defaults: a long run of short lives, otherwise those of evolve. */
+    static final class Defaults implements CommandLine.IDefaultValueProvider {
+        private final SettingsOptions.Defaults evolve = new SettingsOptions.Defaults();
+
+        @Override
+        public String defaultValue(CommandLine.Model.ArgSpec argSpec) throws Exception {
+            if (argSpec instanceof CommandLine.Model.OptionSpec option) {
+                switch (option.longestName()) {
+                    case "--generations":
+                        return GENERATIONS;
+                    case "--lifespan":
+                        return LIFESPAN;
+                    default:
+                        break;
+                }
+            }
+            return evolve.defaultValue(argSpec);
+        }
+    }
+
+    /** Heap growth over the run that still counts as flat: far above noise, far below a leak per generation. */
+    static final long FLAT_HEAP_BYTES = 16L * 1024 * 1024;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Mixin
+    SettingsOptions settings;
+
+    @Option(names = "--pieces", paramLabel = "N", defaultValue = "4",
+            description = "Pieces the second run is made in, stopping and resuming between them (default: ${DEFAULT-VALUE}).")
+    int pieces;
+
+    @Option(names = "--sample-every", paramLabel = "N", defaultValue = "100",
+            description = "Generations between heap samples (default: ${DEFAULT-VALUE}).")
+    int sampleEvery;
+
+    @Option(names = "--threads", paramLabel = "N", defaultValue = "1",
+            description = "Threads that evaluate worms (default: ${DEFAULT-VALUE}).")
+    int threads;
+
+    @Option(names = "--dir", paramLabel = "DIR",
+            description = "Keep both run folders under DIR (default: a temporary folder, removed afterwards).")
+    Path dir;
+
+    @Override
+    public Integer call() throws Exception {
+        RunConfig defaults = settings.resolve(SettingsFile.defaults()
+                .with(Setting.GENERATIONS, GENERATIONS, "soak default")
+                .with(Setting.LIFESPAN, LIFESPAN, "soak default"));
+        if (pieces < 1 || pieces > defaults.generations()) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--pieces must be in 1.." + defaults.generations() + ", was " + pieces);
+        }
+        if (sampleEvery < 1 || threads < 1 || threads > 1024) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--sample-every must be at least 1 and --threads in 1..1024");
+        }
+        Path base = dir != null ? dir : Files.createTempDirectory("genetic-reanimation-soak");
+        Path whole = base.resolve("uninterrupted");
+        Path inPieces = base.resolve("in-pieces");
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf("Soak: %d generations of %d worms, life span %d steps, seed %d%n", defaults.generations(),
+                defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
+        out.flush();
+        Soak.Result result;
+        try {
+            result = new Soak(defaults, pieces, sampleEvery, threads).execute(whole, inPieces, Version.current());
+        } finally {
+            if (dir == null) {
+                deleteTree(base);
+            }
+        }
+        report(out, result);
+        boolean flat = result.heapGrowth() < FLAT_HEAP_BYTES;
+        boolean identical = result.differences().isEmpty();
+        out.println(flat && identical ? "PASS" : "FAIL");
+        return flat && identical ? Main.OK : Main.FAILURE;
+    }
+
+    private void report(PrintWriter out, Soak.Result result) {
+        out.printf("  uninterrupted run: %.1f s%n", result.wholeSeconds());
+        for (Soak.HeapSample sample : result.heap()) {
+            out.printf("    heap used after GC at generation %6d: %7.2f MB%n", sample.generation(), mb(sample.usedBytes()));
+        }
+        out.printf("  heap growth from first to last sample: %+.2f MB (flat: below %.0f MB)%n",
+                mb(result.heapGrowth()), mb(FLAT_HEAP_BYTES));
+        out.printf("  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n", pieces,
+                result.stops().isEmpty() ? "none" : result.stops(), result.piecesSeconds());
+        out.printf("  folders identical byte for byte: %s (%d files)%n",
+                result.differences().isEmpty() ? "yes" : "NO, differing: " + result.differences(), result.files());
+        if (dir != null) {
+            out.printf("  folders kept in %s%n", dir);
+        }
+    }
+
+    private static double mb(long bytes) {
+        return bytes / (1024.0 * 1024.0);
+    }
+
+    private static void deleteTree(Path root) throws IOException {
+        try (Stream<Path> paths = Files.walk(root)) {
+            for (Path path : paths.sorted(Comparator.reverseOrder()).toList()) {
+                Files.delete(path);
+            }
+        }
+    }
+}

@@ -1,0 +1,155 @@
+package net.geneticreanimation.run;
+
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.stream.Stream;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+
+/**
+ * The long-run check: one run straight through, sampling the heap after a full collection as
+ * it goes, and the same run stopped and resumed in several pieces; the two folders must be
+ * identical byte for byte and the heap must not grow with the generations. Not thread-safe.
+ *
+ * @param config     the run to make twice
+ * @param pieces     how many pieces the second run is made in (1: not stopped at all)
+ * @param sampleEvery sample the heap after every this many generations
+ * @param threads    evaluation threads
+ */
+public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
+    public Soak {
+        if (pieces < 1 || pieces > config.generations()) {
+            throw new IllegalArgumentException("pieces must be in 1.." + config.generations() + ", was " + pieces);
+        }
+        if (sampleEvery < 1) {
+            throw new IllegalArgumentException("sampleEvery must be at least 1, was " + sampleEvery);
+        }
+    }
+
+    /** The used heap, after a full collection, once generation {@code generation} was written. */
+    public record HeapSample(int generation, long usedBytes) {
+    }
+
+    /**
+     * What the soak found.
+     *
+     * @param heap           heap samples of the uninterrupted run
+     * @param stops          the generations after which the second run was stopped
+     * @param differences    files that differ between the two folders (by name), none if identical
+     * @param files          how many files the uninterrupted folder holds
+     * @param wholeSeconds   wall time of the uninterrupted run
+     * @param piecesSeconds  wall time of the run in pieces
+     */
+    public record Result(List<HeapSample> heap, List<Integer> stops, List<String> differences, int files,
+                         double wholeSeconds, double piecesSeconds) {
+        /** Heap growth from the first sample to the last, in bytes (negative if it shrank). */
+        public long heapGrowth() {
+            return heap.isEmpty() ? 0 : heap.get(heap.size() - 1).usedBytes() - heap.get(0).usedBytes();
+        }
+    }
+
+    /** Makes both runs in new folders {@code whole} and {@code inPieces} and compares them. */
+    public Result execute(Path whole, Path inPieces, String version)
+            throws IOException, InterruptedException, InputFileException, InvalidSettingException {
+        List<HeapSample> heap = new ArrayList<>();
+        long start = System.nanoTime();
+        new EvolutionRun(config, RunFolder.create(whole, config, version), threads).execute(null,
+                new EvolutionRun.Observer() {
+                    @Override
+                    public void generationDone(Generation generation) {
+                        if ((generation.number() + 1) % sampleEvery == 0) {
+                            heap.add(new HeapSample(generation.number(), usedHeapAfterCollection()));
+                        }
+                    }
+                });
+        double wholeSeconds = (System.nanoTime() - start) / 1e9;
+
+        start = System.nanoTime();
+        List<Integer> stops = stops();
+        RunFolder folder = RunFolder.create(inPieces, config, version);
+        EvolutionRun first = new EvolutionRun(config, folder, threads);
+        int firstStop = stops.isEmpty() ? -1 : stops.get(0);
+        piece(() -> first.execute(null, stopAfter(firstStop)));
+        for (int piece = 1; piece < pieces; piece++) {
+            ResumePoint point = ResumePoint.read(inPieces);
+            EvolutionRun run = EvolutionRun.resuming(point, threads);
+            int stop = piece < stops.size() ? stops.get(piece) : -1;
+            piece(() -> run.resume(point, stopAfter(stop)));
+        }
+        double piecesSeconds = (System.nanoTime() - start) / 1e9;
+        List<String> names = names(whole);
+        return new Result(heap, stops, differences(whole, inPieces, names), names.size(), wholeSeconds, piecesSeconds);
+    }
+
+    /** One piece of a run, which ends when the run is done or stopped by interrupt. */
+    private interface Piece {
+        Generation run() throws IOException, InterruptedException;
+    }
+
+    private static void piece(Piece piece) throws IOException {
+        try {
+            piece.run();
+        } catch (InterruptedException stopped) {
+            // The stop this piece was meant to end with.
+        } finally {
+            Thread.interrupted();
+        }
+    }
+
+    /**
+     * The generations after which the second run stops: spread evenly, every other one moved
+     * by one so that the pieces differ in size, and never at the last generation.
+     */
+    List<Integer> stops() {
+        List<Integer> stops = new ArrayList<>();
+        for (int piece = 1; piece < pieces; piece++) {
+            int stop = (int) ((long) config.generations() * piece / pieces) - 1 + piece % 2;
+            stops.add(Math.min(stop, config.generations() - 2));
+        }
+        return stops;
+    }
+
+    private static EvolutionRun.Observer stopAfter(int number) {
+        return new EvolutionRun.Observer() {
+            @Override
+            public void generationDone(Generation generation) {
+                if (generation.number() == number) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+    }
+
+    private static long usedHeapAfterCollection() {
+        System.gc();
+        return ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed();
+    }
+
+    private static List<String> names(Path folder) throws IOException {
+        try (Stream<Path> files = Files.list(folder)) {
+            return files.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    private static List<String> differences(Path a, Path b, List<String> namesOfA) throws IOException {
+        List<String> differences = new ArrayList<>();
+        List<String> namesOfB = names(b);
+        for (String name : namesOfA) {
+            if (!namesOfB.contains(name)
+                    || !Arrays.equals(Files.readAllBytes(a.resolve(name)), Files.readAllBytes(b.resolve(name)))) {
+                differences.add(name);
+            }
+        }
+        namesOfB.stream().filter(name -> !namesOfA.contains(name)).forEach(differences::add);
+        return differences;
+    }
+}
