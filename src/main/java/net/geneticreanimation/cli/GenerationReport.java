@@ -1,9 +1,11 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.util.StringJoiner;
 import java.util.concurrent.atomic.AtomicInteger;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
@@ -65,7 +67,22 @@ final class GenerationReport implements EvolutionRun.Observer {
         }
         out.printf("generation %4d  min %10.2f  mean %10.2f  max %10.2f  failed %d  %7.1f evals/s%n",
                 generation.number(), stats.min(), stats.mean(), stats.max(), stats.failed(), rate);
+        if (stats.failed() > 0) {
+            out.println("  broken simulations (scored " + Score.FAILED_FITNESS + "): "
+                    + failedIndividuals(generation) + " of " + RunFolder.generationFileName(generation.number()));
+        }
         out.flush();
+    }
+
+    /** The population indices of the failed individuals, as "#3, #7". */
+    static String failedIndividuals(Generation generation) {
+        StringJoiner indices = new StringJoiner(", ");
+        for (int i = 0; i < generation.size(); i++) {
+            if (generation.individuals().get(i).score().failed()) {
+                indices.add("#" + i);
+            }
+        }
+        return indices.toString();
     }
 
     /** A resumed run: generations 0..{@code number} were complete before it started. */
