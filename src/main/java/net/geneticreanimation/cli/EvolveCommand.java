@@ -119,6 +119,11 @@ public final class EvolveCommand implements Callable<Integer> {
                     point.nextGeneration(), config.generations(), config.seed(), threadCount,
                     threadCount == 1 ? "" : "s");
         }
+        if (!point.version().equals(Version.current())) {
+            console.printf("Note: version %s began this run and this is version %s; if the simulation changed"
+                    + " between them, the generations from now on differ from what %1$s would make.%n",
+                    point.version().isEmpty() ? "(unknown)" : point.version(), Version.current());
+        }
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
         report.resumingAfter(point.nextGeneration() - 1);
         EvolutionRun run = EvolutionRun.resuming(point, threadCount);

@@ -42,9 +42,11 @@ import net.geneticreanimation.evolution.Score;
  * @param startPopulation   the population to evaluate as generation 0 when none is complete:
  *                          {@code initial-population.txt} if the run started from a file;
  *                          empty for a random start (or when a generation is complete)
+ * @param version           the program version that began the run, from {@code run.properties}
+ *                          (empty if it names none): another version may simulate differently
  */
 public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generation> lastComplete,
-                          Optional<List<Genome>> startPopulation) {
+                          Optional<List<Genome>> startPopulation, String version) {
     private static final Pattern LEFTOVER = Pattern.compile("(?:generation|best)-(\\d{1,9})\\.txt");
 
     public ResumePoint {
@@ -73,12 +75,14 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             throw new InputFileException(directory, 0, Files.exists(directory)
                     ? "is not a run folder" : "no such run folder");
         }
-        RunConfig config = readSettings(directory.resolve(RunFolder.SETTINGS));
+        Path settingsFile = directory.resolve(RunFolder.SETTINGS);
+        RunConfig config = readSettings(settingsFile);
+        String version = recordedVersion(settingsFile);
         Path statsFile = directory.resolve(RunFolder.STATS);
         List<String> statsLines = readStatsLines(statsFile, config.generations());
         RunFolder folder = RunFolder.reopen(directory, statsLines);
         if (statsLines.isEmpty()) {
-            return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config));
+            return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version);
         }
         int last = statsLines.size() - 1;
         Generation generation = readGeneration(folder.generationFile(last), last, config);
@@ -87,7 +91,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             throw new InputFileException(statsFile, last + 2, "does not match " + RunFolder.generationFileName(last)
                     + ", which gives '" + expected + "'");
         }
-        return new ResumePoint(folder, config, Optional.of(generation), Optional.empty());
+        return new ResumePoint(folder, config, Optional.of(generation), Optional.empty(), version);
     }
 
     /**
@@ -132,6 +136,13 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             }
         }
         return RunConfig.from(values);
+    }
+
+    /** The value of the {@code version} line of a settings file already read without error, or "". */
+    private static String recordedVersion(Path file) throws InputFileException {
+        String prefix = SettingsFile.VERSION_KEY + "=";
+        return readLines(file, Long.MAX_VALUE).stream().map(String::strip).filter(line -> line.startsWith(prefix))
+                .map(line -> line.substring(prefix.length()).strip()).findFirst().orElse("");
     }
 
     /** The data lines of {@code stats.csv} (absent: none), each checked to be line g of generation g. */
