@@ -124,10 +124,6 @@ public final class RunFolder {
         statsLines.add(line);
     }
 
-    /** How many generations are recorded, so the next one to record is this number. */
-    public int recordedGenerations() {
-        return statsLines.size();
-    }
 
     static String statsLine(int number, FitnessStats stats) {
         return number + "," + stats.min() + "," + stats.mean() + "," + stats.max() + "," + stats.failed();

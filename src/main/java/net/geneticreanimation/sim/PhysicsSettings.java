@@ -37,8 +37,9 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final double MAX_METRES_PER_PIXEL = 0.5;
     /**
      * About 13 times the original spring's strongest push (785). Measured over the corners of
-     * the allowed ranges with 12 extreme genomes: no simulation broke at 10^4, while at 10^5
-     * with the longest time step every worm did (they fling themselves beyond the sane bound).
+     * the allowed ranges with 12 extreme genomes: no simulation broke at 10^4, while at 10^5,
+     * at the corner with the smallest scale, longest step, strongest gravity and one solver
+     * iteration, every worm did (they fling themselves beyond the sane bound).
      */
     public static final double MAX_SERVO_TORQUE = 1.0e4;
 
