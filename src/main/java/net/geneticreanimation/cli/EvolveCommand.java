@@ -8,6 +8,7 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
@@ -52,8 +53,8 @@ public final class EvolveCommand implements Callable<Integer> {
     Path out;
 
     @Option(names = "--resume", paramLabel = "DIR",
-            description = {"Continue the run in DIR from its last complete generation, with the settings of its",
-                    "run.properties; the folder ends up byte-identical to a run that never stopped."})
+            description = "Continue the run in DIR from its last complete generation, with the settings of its "
+                    + "run.properties; the folder ends up byte-identical to a run that never stopped.")
     Path resume;
 
     static {
@@ -113,15 +114,16 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
         if (point.finished()) {
-            console.printf("The run in %s is already complete (%d generations).%n", resume, config.generations());
+            console.printf(Locale.ROOT, "The run in %s is already complete (%d generations).%n", resume,
+                    config.generations());
         } else {
-            console.printf("Resuming %s at generation %d of %d (seed %d, %d thread%s)%n", resume,
+            console.printf(Locale.ROOT, "Resuming %s at generation %d of %d (seed %d, %d thread%s)%n", resume,
                     point.nextGeneration(), config.generations(), config.seed(), threadCount,
                     threadCount == 1 ? "" : "s");
         }
         if (!point.version().equals(Version.current())) {
-            console.printf("Note: version %s began this run and this is version %s; if the simulation changed"
-                    + " between them, the generations from now on differ from what %1$s would make.%n",
+            console.printf(Locale.ROOT, "Note: version %s began this run and this is version %s; if the "
+                    + "simulation changed between them, the generations from now on differ from what %1$s would make.%n",
                     point.version().isEmpty() ? "(unknown)" : point.version(), Version.current());
         }
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);

@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.util.Locale;
 import java.util.StringJoiner;
 import java.util.concurrent.atomic.AtomicInteger;
 import net.geneticreanimation.evolution.FitnessStats;
@@ -98,7 +99,7 @@ final class GenerationReport implements EvolutionRun.Observer {
                 err.flush();
             }
         }
-        out.printf("Stopped: %s; continue it with:%n  %s%n", safeSoFar(folder), resumeCommand(folder));
+        out.printf(Locale.ROOT, "Stopped: %s; continue it with:%n  %s%n", safeSoFar(folder), resumeCommand(folder));
         out.flush();
     }
 

@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
 import net.geneticreanimation.io.RunConfig;
@@ -19,10 +20,10 @@ import picocli.CommandLine.Option;
 /** {@code soak}: the long-run reliability check (heap stays flat; resuming in pieces changes nothing). */
 @Command(name = "soak", mixinStandardHelpOptions = true, versionProvider = Version.class,
         defaultValueProvider = SoakCommand.Defaults.class,
-        description = {"Long-run check. Evolves once straight through, sampling the heap after a",
-                "full garbage collection, then the same run stopped and resumed in pieces.",
-                "Passes (exit 0) when both run folders are identical byte for byte and the",
-                "heap does not grow. Takes the settings options of evolve."})
+        description = {"Long-run check. Evolves once straight through, sampling the heap after a full "
+                + "garbage collection, then the same run stopped and resumed in pieces. Passes (exit 0) when "
+                + "both run folders are identical byte for byte and the heap does not grow. Takes the "
+                + "settings options of evolve."})
 public final class SoakCommand implements Callable<Integer> {
     static final String GENERATIONS = "1000";
     static final String LIFESPAN = "20";
@@ -89,8 +90,8 @@ public final class SoakCommand implements Callable<Integer> {
         Path whole = base.resolve("uninterrupted");
         Path inPieces = base.resolve("in-pieces");
         PrintWriter out = spec.commandLine().getOut();
-        out.printf("Soak: %d generations of %d worms, life span %d steps, seed %d%n", defaults.generations(),
-                defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
+        out.printf(Locale.ROOT, "Soak: %d generations of %d worms, life span %d steps, seed %d%n",
+                defaults.generations(), defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
         out.flush();
         Soak.Result result;
         try {
@@ -108,18 +109,19 @@ public final class SoakCommand implements Callable<Integer> {
     }
 
     private void report(PrintWriter out, Soak.Result result) {
-        out.printf("  uninterrupted run: %.1f s%n", result.wholeSeconds());
+        out.printf(Locale.ROOT, "  uninterrupted run: %.1f s%n", result.wholeSeconds());
         for (Soak.HeapSample sample : result.heap()) {
-            out.printf("    heap used after GC at generation %6d: %7.2f MB%n", sample.generation(), mb(sample.usedBytes()));
+            out.printf(Locale.ROOT, "    heap used after GC at generation %6d: %7.2f MB%n", sample.generation(),
+                    mb(sample.usedBytes()));
         }
-        out.printf("  heap growth from first to last sample: %+.2f MB (flat: below %.0f MB)%n",
+        out.printf(Locale.ROOT, "  heap growth from first to last sample: %+.2f MB (flat: below %.0f MB)%n",
                 mb(result.heapGrowth()), mb(FLAT_HEAP_BYTES));
-        out.printf("  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n", pieces,
+        out.printf(Locale.ROOT, "  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n", pieces,
                 result.stops().isEmpty() ? "none" : result.stops(), result.piecesSeconds());
-        out.printf("  folders identical byte for byte: %s (%d files)%n",
+        out.printf(Locale.ROOT, "  folders identical byte for byte: %s (%d files)%n",
                 result.differences().isEmpty() ? "yes" : "NO, differing: " + result.differences(), result.files());
         if (dir != null) {
-            out.printf("  folders kept in %s%n", dir);
+            out.printf(Locale.ROOT, "  folders kept in %s%n", dir);
         }
     }
 
