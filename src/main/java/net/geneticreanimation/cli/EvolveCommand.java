@@ -17,6 +17,7 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.Setting;
@@ -149,6 +150,8 @@ public final class EvolveCommand implements Callable<Integer> {
             } catch (InterruptedException e) {
                 report.stopped(folder);
                 return Main.INTERRUPTED;
+            } catch (RunClaim.Busy e) {
+                throw e;
             } catch (IOException e) {
                 throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder)
                         + "; once it can be written, continue with: " + GenerationReport.resumeCommand(folder), e);

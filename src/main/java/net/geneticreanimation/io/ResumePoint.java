@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import java.util.stream.Stream;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
@@ -99,11 +100,19 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
      * generations only: generation and best files after the last complete generation, and
      * temporary files of interrupted writes. Rewrites the last complete generation's best file
      * if it is missing. The files removed would be rewritten with the same bytes anyway; they go
-     * so that a run stopped again before reaching them leaves no stale file.
+     * so that a run stopped again before reaching them leaves no stale file. Call it holding the
+     * folder's {@link RunClaim}, as {@code EvolutionRun.resume} does.
+     *
+     * @throws IOException if a file cannot be removed or written, or {@code stats.csv} counts
+     *                     other generations than when this point was read (another run wrote it)
      */
     public void discardUnfinished() throws IOException {
         Path directory = folder.directory();
         int next = nextGeneration();
+        if (recordedGenerations(directory.resolve(RunFolder.STATS)) != next) {
+            // Another run wrote generations since this point was read: removing them would undo its work.
+            throw new IOException(directory + ": the run changed since it was read; read it again");
+        }
         List<Path> stale = new ArrayList<>();
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
             for (Path file : files) {
@@ -121,6 +130,16 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
             PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()));
+        }
+    }
+
+    /** How many generations {@code stats.csv} counts now (its lines after the header). */
+    private static int recordedGenerations(Path stats) throws IOException {
+        if (!Files.exists(stats)) {
+            return 0;
+        }
+        try (Stream<String> lines = Files.lines(stats, StandardCharsets.ISO_8859_1)) {
+            return (int) Math.max(0, lines.count() - 1);
         }
     }
 

@@ -10,6 +10,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.sim.ParallelEvaluator;
@@ -21,7 +22,8 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * <p>Runs on the calling thread and evaluates on {@code threads} worker threads. Interrupt the
  * calling thread to stop: the generation in progress is abandoned and every finished one is
  * already on disk; {@link #resume} continues it later, with the same result as if it had never
- * stopped. Not thread-safe; the observer is called from the calling thread, except
+ * stopped. While it runs, it holds a {@link RunClaim} on the folder, so no other run writes
+ * it at the same time. Not thread-safe; the observer is called from the calling thread, except
  * {@link Observer#evaluated}, which comes from worker threads.
  */
 public final class EvolutionRun {
@@ -60,7 +62,8 @@ public final class EvolutionRun {
      * @return the last generation
      */
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+        try (RunClaim claim = RunClaim.take(folder);
+             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
             Evolution evolution = evolution(evaluator);
             return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
         }
@@ -79,16 +82,18 @@ public final class EvolutionRun {
         if (point.folder() != folder || !point.config().equals(config)) {
             throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
         }
-        point.discardUnfinished();
-        if (point.lastComplete().isPresent() && point.finished()) {
-            return point.lastComplete().get();
-        }
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
-            Evolution evolution = evolution(evaluator);
-            Generation current = point.lastComplete().isPresent()
-                    ? point.lastComplete().get()
-                    : evaluateFirst(evolution, point.startPopulation().orElse(null), observer);
-            return continueFrom(evolution, current, observer);
+        try (RunClaim claim = RunClaim.take(folder)) {
+            point.discardUnfinished();
+            if (point.lastComplete().isPresent() && point.finished()) {
+                return point.lastComplete().get();
+            }
+            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+                Evolution evolution = evolution(evaluator);
+                Generation current = point.lastComplete().isPresent()
+                        ? point.lastComplete().get()
+                        : evaluateFirst(evolution, point.startPopulation().orElse(null), observer);
+                return continueFrom(evolution, current, observer);
+            }
         }
     }
 

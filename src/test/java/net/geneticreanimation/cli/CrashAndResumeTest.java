@@ -84,4 +84,22 @@ class CrashAndResumeTest {
         assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
         assertIdentical(folder, uninterrupted);
     }
+
+    @Test
+    void aRunThatAnotherProcessIsWritingIsNotResumedBesideIt() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("busy"));
+        Process process = Cli.start(temp.resolve("logs"), evolve("--out", folder.toString()));
+        try {
+            assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(3), process)).isTrue();
+            Cli.Result second = Cli.run("evolve", "--resume", folder.toString());
+            assertThat(second.exitCode()).isEqualTo(Main.FAILURE);
+            assertThat(second.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + folder
+                    + ": another process is writing this run; let it finish or stop it first\n");
+        } finally {
+            process.destroyForcibly();
+            process.waitFor();
+        }
+        assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
+        assertIdentical(folder, uninterrupted);
+    }
 }

@@ -17,6 +17,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.SmallRuns;
@@ -242,5 +243,26 @@ class ResumeTest {
         assertThatThrownBy(() -> ResumePoint.read(folder))
                 .isInstanceOf(InputFileException.class)
                 .hasMessage(stats + ":8: holds more generations than the 6 that run.properties sets");
+    }
+
+    @Test
+    void aFolderThatChangedSinceItWasReadIsNotTouched() throws Exception {
+        Path folder = crashedAfter(2, "changed");
+        ResumePoint point = ResumePoint.read(folder);
+        Files.copy(uninterrupted.resolve(RunFolder.STATS), folder.resolve(RunFolder.STATS),
+                java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        })).isInstanceOf(IOException.class).hasMessage(folder + ": the run changed since it was read; read it again");
+    }
+
+    @Test
+    void aFolderThisProgramIsAlreadyWritingIsNotResumedTwice() throws Exception {
+        Path folder = crashedAfter(2, "claimed");
+        ResumePoint point = ResumePoint.read(folder);
+        try (RunClaim claim = RunClaim.take(point.folder())) {
+            assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+            })).isInstanceOf(RunClaim.Busy.class).hasMessage(folder + ": this program is already writing this run");
+        }
+        assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(3);
     }
 }
