@@ -43,7 +43,9 @@ public final class RunClaim implements AutoCloseable {
         Path settings = folder.directory().resolve(RunFolder.SETTINGS);
         FileChannel channel = FileChannel.open(settings, StandardOpenOption.READ, StandardOpenOption.WRITE);
         try {
-            FileLock lock = channel.tryLock();
+            // One byte far beyond the end: where locks are mandatory (Windows), a lock on the
+            // content would stop replays from reading the settings during the run.
+            FileLock lock = channel.tryLock(Long.MAX_VALUE - 1, 1, false);
             if (lock == null) {
                 throw new Busy(folder.directory() + ": another process is writing this run; let it finish"
                         + " or stop it first");
