@@ -124,7 +124,8 @@ public final class EvolveCommand implements Callable<Integer> {
         }
         if (!point.version().equals(Version.current())) {
             console.printf(Locale.ROOT, "Note: version %s began this run and this is version %s; if the "
-                    + "simulation changed between them, the generations from now on differ from what %1$s would make.%n",
+                    + "simulation changed between them, the generations from now on differ from what %1$s "
+                    + "would make.%n",
                     point.version().isEmpty() ? "(unknown)" : point.version(), Version.current());
         }
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
@@ -142,6 +143,7 @@ public final class EvolveCommand implements Callable<Integer> {
      * Carries out a run so that Ctrl-C stops it cleanly (exit 130, with how to resume) and a
      * failed write says which generations are safe and how to go on once the disk has room.
      */
+    @SuppressWarnings("try") // the signal handler is needed for its scope only, never named in it
     private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {

@@ -17,13 +17,11 @@ final class StopOnSignal implements AutoCloseable {
 
     private final CountDownLatch done = new CountDownLatch(1);
     private final Thread hook;
-    private volatile boolean signalled;
 
     /** Starts listening: a signal from now on interrupts the calling thread. */
     StopOnSignal() {
         Thread worker = Thread.currentThread();
         hook = new Thread(() -> {
-            signalled = true;
             worker.interrupt();
             try {
                 done.await(GRACE_SECONDS, TimeUnit.SECONDS);
@@ -32,11 +30,6 @@ final class StopOnSignal implements AutoCloseable {
             }
         }, "stop-on-signal");
         Runtime.getRuntime().addShutdownHook(hook);
-    }
-
-    /** Whether a signal asked the run to stop. */
-    boolean signalled() {
-        return signalled;
     }
 
     /** The run thread is done (and has printed what it had to): lets the JVM go, or stops listening. */

@@ -124,7 +124,6 @@ public final class RunFolder {
         statsLines.add(line);
     }
 
-
     static String statsLine(int number, FitnessStats stats) {
         return number + "," + stats.min() + "," + stats.mean() + "," + stats.max() + "," + stats.failed();
     }

@@ -61,6 +61,7 @@ public final class EvolutionRun {
      *
      * @return the last generation
      */
+    @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (RunClaim claim = RunClaim.take(folder);
              ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
@@ -78,6 +79,7 @@ public final class EvolutionRun {
      *
      * @return the last generation
      */
+    @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation resume(ResumePoint point, Observer observer) throws IOException, InterruptedException {
         if (point.folder() != folder || !point.config().equals(config)) {
             throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");

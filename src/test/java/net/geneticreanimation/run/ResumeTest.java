@@ -256,6 +256,7 @@ class ResumeTest {
     }
 
     @Test
+    @SuppressWarnings("try") // the claim is held for its scope
     void aFolderThisProgramIsAlreadyWritingIsNotResumedTwice() throws Exception {
         Path folder = crashedAfter(2, "claimed");
         ResumePoint point = ResumePoint.read(folder);
