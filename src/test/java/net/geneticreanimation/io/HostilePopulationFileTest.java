@@ -127,15 +127,21 @@ class HostilePopulationFileTest {
         assertThat(PopulationFile.read(windows, Worm.GENOME_LENGTH)).isEqualTo(PopulationFile.read(plain, Worm.GENOME_LENGTH));
     }
 
-    @Test
-    void aLineWithoutEndIsRefusedBeforeItFillsMemory() throws IOException {
-        Path file = temp.resolve("one-long-line.txt");
+    /** A file of {@code head} followed by {@code tail} written {@code times} times. */
+    private Path repeated(String name, String head, String tail, int times) throws IOException {
+        Path file = temp.resolve(name);
         try (Writer writer = Files.newBufferedWriter(file, StandardCharsets.ISO_8859_1)) {
-            writer.write(HEADER + "1\n25\n");
-            for (int i = 0; i < PopulationFile.MAX_LINE_CHARS / 4 + 1; i++) {
-                writer.write("0.5 ");
+            writer.write(head);
+            for (int i = 0; i < times; i++) {
+                writer.write(tail);
             }
         }
+        return file;
+    }
+
+    @Test
+    void aLineWithoutEndIsRefusedBeforeItFillsMemory() throws IOException {
+        Path file = repeated("one-long-line.txt", HEADER + "1\n25\n", "0.5 ", PopulationFile.MAX_LINE_CHARS / 4 + 1);
         assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
                 .isInstanceOf(InputFileException.class)
                 .hasMessage(file + ":6: line is longer than " + PopulationFile.MAX_LINE_CHARS
@@ -144,25 +150,13 @@ class HostilePopulationFileTest {
 
     @Test
     void millionsOfTrailingBlankLinesAreIgnored() throws Exception {
-        Path file = temp.resolve("blank-tail.txt");
-        try (Writer writer = Files.newBufferedWriter(file, StandardCharsets.ISO_8859_1)) {
-            writer.write(validText(2, 2));
-            for (int i = 0; i < 2_000_000; i++) {
-                writer.write('\n');
-            }
-        }
+        Path file = repeated("blank-tail.txt", validText(2, 2), "\n", 2_000_000);
         assertThat(PopulationFile.read(file, Worm.GENOME_LENGTH)).hasSize(2);
     }
 
     @Test
     void millionsOfIndividualsBeyondTheAnnouncedOnesAreRefusedAtTheFirst() throws IOException {
-        Path file = temp.resolve("long-tail.txt");
-        try (Writer writer = Files.newBufferedWriter(file, StandardCharsets.ISO_8859_1)) {
-            writer.write(validText(2, 3));
-            for (int i = 0; i < 1_000_000; i++) {
-                writer.write("0 0\n");
-            }
-        }
+        Path file = repeated("long-tail.txt", validText(2, 3), "0 0\n", 1_000_000);
         assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
                 .hasMessage(file + ":8: more individuals than the 2 the header announces");
     }
