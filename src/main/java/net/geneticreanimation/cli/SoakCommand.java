@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
+import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
@@ -93,35 +94,37 @@ public final class SoakCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "Soak: %d generations of %d worms, life span %d steps, seed %d%n",
                 defaults.generations(), defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
         out.flush();
-        Soak.Result result;
+        Soak soak = new Soak(defaults, pieces, sampleEvery, threads);
         try {
-            result = new Soak(defaults, pieces, sampleEvery, threads).execute(whole, inPieces, Version.current());
+            long start = System.nanoTime();
+            List<Soak.HeapSample> heap = soak.runWhole(whole, Version.current());
+            out.printf(Locale.ROOT, "  uninterrupted run: %.1f s%n", (System.nanoTime() - start) / 1e9);
+            for (Soak.HeapSample sample : heap) {
+                out.printf(Locale.ROOT, "    heap used after GC at generation %6d: %7.2f MB%n", sample.generation(),
+                        mb(sample.usedBytes()));
+            }
+            long growth = heap.isEmpty() ? 0 : heap.get(heap.size() - 1).usedBytes() - heap.get(0).usedBytes();
+            out.printf(Locale.ROOT, "  heap growth from first to last sample: %+.2f MB (flat: below %.0f MB)%n",
+                    mb(growth), mb(FLAT_HEAP_BYTES));
+            out.flush();
+
+            start = System.nanoTime();
+            soak.runInPieces(inPieces, Version.current());
+            out.printf(Locale.ROOT, "  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n",
+                    pieces, soak.stops().isEmpty() ? "none" : soak.stops(), (System.nanoTime() - start) / 1e9);
+            List<String> differences = Soak.differences(whole, inPieces);
+            out.printf(Locale.ROOT, "  folders identical byte for byte: %s (%d files)%n",
+                    differences.isEmpty() ? "yes" : "NO, differing: " + differences, Soak.names(whole).size());
+            if (dir != null) {
+                out.printf(Locale.ROOT, "  folders kept in %s%n", dir);
+            }
+            boolean pass = growth < FLAT_HEAP_BYTES && differences.isEmpty();
+            out.println(pass ? "PASS" : "FAIL");
+            return pass ? Main.OK : Main.FAILURE;
         } finally {
             if (dir == null) {
                 deleteTree(base);
             }
-        }
-        report(out, result);
-        boolean flat = result.heapGrowth() < FLAT_HEAP_BYTES;
-        boolean identical = result.differences().isEmpty();
-        out.println(flat && identical ? "PASS" : "FAIL");
-        return flat && identical ? Main.OK : Main.FAILURE;
-    }
-
-    private void report(PrintWriter out, Soak.Result result) {
-        out.printf(Locale.ROOT, "  uninterrupted run: %.1f s%n", result.wholeSeconds());
-        for (Soak.HeapSample sample : result.heap()) {
-            out.printf(Locale.ROOT, "    heap used after GC at generation %6d: %7.2f MB%n", sample.generation(),
-                    mb(sample.usedBytes()));
-        }
-        out.printf(Locale.ROOT, "  heap growth from first to last sample: %+.2f MB (flat: below %.0f MB)%n",
-                mb(result.heapGrowth()), mb(FLAT_HEAP_BYTES));
-        out.printf(Locale.ROOT, "  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n", pieces,
-                result.stops().isEmpty() ? "none" : result.stops(), result.piecesSeconds());
-        out.printf(Locale.ROOT, "  folders identical byte for byte: %s (%d files)%n",
-                result.differences().isEmpty() ? "yes" : "NO, differing: " + result.differences(), result.files());
-        if (dir != null) {
-            out.printf(Locale.ROOT, "  folders kept in %s%n", dir);
         }
     }
 

@@ -63,7 +63,8 @@ public final class RunFolder {
             throw new IOException(directory + ": cannot create the folder: " + AtomicFiles.reason(e), e);
         }
         if (Files.exists(directory.resolve(SETTINGS))) {
-            throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another --out");
+            throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another --out,"
+                    + " or continue that run with --resume");
         }
         RunFolder folder = new RunFolder(directory);
         if (initialPopulationText != null) {

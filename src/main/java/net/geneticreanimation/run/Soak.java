@@ -18,7 +18,8 @@ import net.geneticreanimation.io.RunFolder;
 /**
  * The long-run check: one run straight through, sampling the heap after a full collection as
  * it goes, and the same run stopped and resumed in several pieces; the two folders must be
- * identical byte for byte and the heap must not grow with the generations. Not thread-safe.
+ * identical byte for byte ({@link #differences}) and the heap must not grow with the
+ * generations. Timing is left to the caller: nothing here reads the clock. Not thread-safe.
  *
  * @param config     the run to make twice
  * @param pieces     how many pieces the second run is made in (1: not stopped at all)
@@ -39,30 +40,10 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
     public record HeapSample(int generation, long usedBytes) {
     }
 
-    /**
-     * What the soak found.
-     *
-     * @param heap           heap samples of the uninterrupted run
-     * @param stops          the generations after which the second run was stopped
-     * @param differences    files that differ between the two folders (by name), none if identical
-     * @param files          how many files the uninterrupted folder holds
-     * @param wholeSeconds   wall time of the uninterrupted run
-     * @param piecesSeconds  wall time of the run in pieces
-     */
-    public record Result(List<HeapSample> heap, List<Integer> stops, List<String> differences, int files,
-                         double wholeSeconds, double piecesSeconds) {
-        /** Heap growth from the first sample to the last, in bytes (negative if it shrank). */
-        public long heapGrowth() {
-            return heap.isEmpty() ? 0 : heap.get(heap.size() - 1).usedBytes() - heap.get(0).usedBytes();
-        }
-    }
-
-    /** Makes both runs in new folders {@code whole} and {@code inPieces} and compares them. */
-    public Result execute(Path whole, Path inPieces, String version)
-            throws IOException, InterruptedException, InputFileException, InvalidSettingException {
+    /** Makes the run straight through into a new folder, sampling the heap as it goes. */
+    public List<HeapSample> runWhole(Path directory, String version) throws IOException, InterruptedException {
         List<HeapSample> heap = new ArrayList<>();
-        long start = System.nanoTime();
-        new EvolutionRun(config, RunFolder.create(whole, config, version), threads).execute(null,
+        new EvolutionRun(config, RunFolder.create(directory, config, version), threads).execute(null,
                 new EvolutionRun.Observer() {
                     @Override
                     public void generationDone(Generation generation) {
@@ -71,23 +52,25 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
                         }
                     }
                 });
-        double wholeSeconds = (System.nanoTime() - start) / 1e9;
+        return heap;
+    }
 
-        start = System.nanoTime();
+    /**
+     * Makes the run into a new folder in {@link #pieces} pieces: stopped (by interrupt, as
+     * Ctrl-C stops it) after each generation of {@link #stops}, then resumed from the folder.
+     */
+    public void runInPieces(Path directory, String version)
+            throws IOException, InputFileException, InvalidSettingException {
         List<Integer> stops = stops();
-        RunFolder folder = RunFolder.create(inPieces, config, version);
-        EvolutionRun first = new EvolutionRun(config, folder, threads);
+        EvolutionRun first = new EvolutionRun(config, RunFolder.create(directory, config, version), threads);
         int firstStop = stops.isEmpty() ? -1 : stops.get(0);
         piece(() -> first.execute(null, stopAfter(firstStop)));
         for (int piece = 1; piece < pieces; piece++) {
-            ResumePoint point = ResumePoint.read(inPieces);
+            ResumePoint point = ResumePoint.read(directory);
             EvolutionRun run = EvolutionRun.resuming(point, threads);
             int stop = piece < stops.size() ? stops.get(piece) : -1;
             piece(() -> run.resume(point, stopAfter(stop)));
         }
-        double piecesSeconds = (System.nanoTime() - start) / 1e9;
-        List<String> names = names(whole);
-        return new Result(heap, stops, differences(whole, inPieces, names), names.size(), wholeSeconds, piecesSeconds);
     }
 
     /** One piece of a run, which ends when the run is done or stopped by interrupt. */
@@ -109,7 +92,7 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
      * The generations after which the second run stops: spread evenly, every other one moved
      * by one so that the pieces differ in size, and never at the last generation.
      */
-    List<Integer> stops() {
+    public List<Integer> stops() {
         List<Integer> stops = new ArrayList<>();
         for (int piece = 1; piece < pieces; piece++) {
             int stop = (int) ((long) config.generations() * piece / pieces) - 1 + piece % 2;
@@ -134,14 +117,17 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
         return ManagementFactory.getMemoryMXBean().getHeapMemoryUsage().getUsed();
     }
 
-    private static List<String> names(Path folder) throws IOException {
+    /** The names of the files in {@code folder}, hidden ones included, sorted. */
+    public static List<String> names(Path folder) throws IOException {
         try (Stream<Path> files = Files.list(folder)) {
             return files.map(p -> p.getFileName().toString()).sorted().toList();
         }
     }
 
-    private static List<String> differences(Path a, Path b, List<String> namesOfA) throws IOException {
+    /** The names of the files that differ between two folders, or are in one only; empty if identical. */
+    public static List<String> differences(Path a, Path b) throws IOException {
         List<String> differences = new ArrayList<>();
+        List<String> namesOfA = names(a);
         List<String> namesOfB = names(b);
         for (String name : namesOfA) {
             if (!namesOfB.contains(name)

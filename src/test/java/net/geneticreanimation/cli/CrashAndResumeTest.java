@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.Cli;
+import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -32,7 +32,7 @@ class CrashAndResumeTest {
     @BeforeAll
     static void runUninterrupted() {
         uninterrupted = shared.resolve("uninterrupted");
-        assertThat(Cli.run(evolve("--out", uninterrupted.toString())).exitCode()).isZero();
+        assertThat(GeneticReanimation.run(evolve("--out", uninterrupted.toString())).exitCode()).isZero();
     }
 
     private static String[] evolve(String... more) {
@@ -44,7 +44,7 @@ class CrashAndResumeTest {
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
     private static void killAfter(Process process, Path folder, int g) throws Exception {
-        assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(g), process))
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process))
                 .as("generation %d written before the process ended", g).isTrue();
         process.destroyForcibly();
         assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
@@ -54,12 +54,12 @@ class CrashAndResumeTest {
     @Test
     void aRunKilledTwiceAndResumedTwiceEqualsAnUninterruptedOneByteForByte() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("killed"));
-        killAfter(Cli.start(temp.resolve("logs-1"), evolve("--out", folder.toString())), folder, 15);
+        killAfter(GeneticReanimation.start(temp.resolve("logs-1"), evolve("--out", folder.toString())), folder, 15);
 
-        killAfter(Cli.start(temp.resolve("logs-2"), "evolve", "--resume", folder.toString(), "--threads", "2"),
+        killAfter(GeneticReanimation.start(temp.resolve("logs-2"), "evolve", "--resume", folder.toString(), "--threads", "2"),
                 folder, 45);
 
-        Cli.Result resumed = Cli.run("evolve", "--resume", folder.toString());
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString());
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertThat(resumed.out()).startsWith("Resuming " + folder + " at generation ");
         assertIdentical(folder, uninterrupted);
@@ -69,8 +69,8 @@ class CrashAndResumeTest {
     void aTerminatedRunStopsCleanlySaysHowToResumeAndResumesToTheSameBytes() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
-        Process process = Cli.start(logs, evolve("--out", folder.toString()));
-        assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(10), process)).isTrue();
+        Process process = GeneticReanimation.start(logs, evolve("--out", folder.toString()));
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process)).isTrue();
         process.destroy();
         assertThat(process.waitFor()).as("exit status after SIGTERM").isEqualTo(128 + 15);
 
@@ -81,17 +81,17 @@ class CrashAndResumeTest {
         int reached = Integer.parseInt(out.replaceAll("(?s).*Stopped: generations 0\\.\\.(\\d+).*", "$1"));
         assertThat(Files.readAllLines(folder.resolve(RunFolder.STATS))).hasSize(reached + 2);
 
-        assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
+        assertThat(GeneticReanimation.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
         assertIdentical(folder, uninterrupted);
     }
 
     @Test
     void aRunThatAnotherProcessIsWritingIsNotResumedBesideIt() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("busy"));
-        Process process = Cli.start(temp.resolve("logs"), evolve("--out", folder.toString()));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString()));
         try {
-            assertThat(Cli.awaitFile(folder, RunFolder.generationFileName(3), process)).isTrue();
-            Cli.Result second = Cli.run("evolve", "--resume", folder.toString());
+            assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process)).isTrue();
+            GeneticReanimation.Result second = GeneticReanimation.run("evolve", "--resume", folder.toString());
             assertThat(second.exitCode()).isEqualTo(Main.FAILURE);
             assertThat(second.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + folder
                     + ": another process is writing this run; let it finish or stop it first\n");
@@ -99,7 +99,7 @@ class CrashAndResumeTest {
             process.destroyForcibly();
             process.waitFor();
         }
-        assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
+        assertThat(GeneticReanimation.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
         assertIdentical(folder, uninterrupted);
     }
 }

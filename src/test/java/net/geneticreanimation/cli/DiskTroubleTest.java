@@ -9,7 +9,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.Cli;
+import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -33,7 +33,7 @@ class DiskTroubleTest {
     @Test
     void anOutFolderUnderARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
-        Cli.Result result = Cli.run(evolve(file.resolve("run")));
+        GeneticReanimation.Result result = GeneticReanimation.run(evolve(file.resolve("run")));
         assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + file.resolve("run")
                 + ": cannot create the folder: Not a directory\n");
@@ -42,7 +42,7 @@ class DiskTroubleTest {
     @Test
     void anOutFolderThatIsARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
-        Cli.Result result = Cli.run(evolve(file));
+        GeneticReanimation.Result result = GeneticReanimation.run(evolve(file));
         assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + file
                 + ": exists and is not a folder\n");
@@ -52,7 +52,7 @@ class DiskTroubleTest {
     void anOutFolderInAFileSystemThatRefusesFoldersIsOneClearError() {
         Path proc = Path.of("/proc");
         assumeThat(Files.isDirectory(proc.resolve("self"))).as("a Linux /proc").isTrue();
-        Cli.Result result = Cli.run(evolve(proc.resolve("genetic-reanimation-run")));
+        GeneticReanimation.Result result = GeneticReanimation.run(evolve(proc.resolve("genetic-reanimation-run")));
         assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
         assertThat(result.err()).startsWith("genetic-reanimation evolve: cannot write: /proc/genetic-reanimation-run: "
                 + "cannot create the folder: ").hasLineCount(1);
@@ -70,7 +70,7 @@ class DiskTroubleTest {
         Path logs = temp.resolve("logs");
         Files.createDirectories(logs);
         List<String> command = new ArrayList<>(List.of(bash.toString(), "-c", "ulimit -f 4 && exec \"$@\"", "evolve"));
-        command.addAll(Cli.javaCommand(evolve(folder)));
+        command.addAll(GeneticReanimation.javaCommand(evolve(folder)));
         Process process = new ProcessBuilder(command)
                 .redirectOutput(ProcessBuilder.Redirect.DISCARD)
                 .redirectError(logs.resolve("err.txt").toFile())
@@ -85,13 +85,13 @@ class DiskTroubleTest {
                 + folder + "; once it can be written, continue with: genetic-reanimation evolve --resume " + folder + "\n");
 
         Path uninterrupted = temp.resolve("uninterrupted");
-        assertThat(Cli.run(evolve(uninterrupted)).exitCode()).isZero();
+        assertThat(GeneticReanimation.run(evolve(uninterrupted)).exitCode()).isZero();
         for (int g = 0; g <= last; g++) {
             for (String name : List.of(RunFolder.generationFileName(g), RunFolder.bestFileName(g))) {
                 assertThat(folder.resolve(name)).hasSameBinaryContentAs(uninterrupted.resolve(name));
             }
         }
-        assertThat(Cli.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
+        assertThat(GeneticReanimation.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
         assertIdentical(folder, uninterrupted);
     }
 }

@@ -2,7 +2,9 @@ package net.geneticreanimation.run;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -18,10 +20,21 @@ class SoakTest {
     @Test
     void aRunInFivePiecesEqualsTheRunStraightThrough() throws Exception {
         Soak soak = new Soak(SmallRuns.config(40, 4, 20, 21), 5, 10, 2);
-        Soak.Result result = soak.execute(temp.resolve("whole"), temp.resolve("pieces"), SmallRuns.VERSION);
-        assertThat(result.stops()).containsExactly(8, 15, 24, 31);
-        assertThat(result.differences()).isEmpty();
-        assertThat(result.files()).isEqualTo(2 * 40 + 2);
-        assertThat(result.heap()).extracting(Soak.HeapSample::generation).containsExactly(9, 19, 29, 39);
+        List<Soak.HeapSample> heap = soak.runWhole(temp.resolve("whole"), SmallRuns.VERSION);
+        soak.runInPieces(temp.resolve("pieces"), SmallRuns.VERSION);
+        assertThat(soak.stops()).containsExactly(8, 15, 24, 31);
+        assertThat(Soak.differences(temp.resolve("whole"), temp.resolve("pieces"))).isEmpty();
+        assertThat(Soak.names(temp.resolve("pieces"))).hasSize(2 * 40 + 2);
+        assertThat(heap).extracting(Soak.HeapSample::generation).containsExactly(9, 19, 29, 39);
+    }
+
+    @Test
+    void aDifferenceBetweenTheFoldersIsFound() throws Exception {
+        Soak soak = new Soak(SmallRuns.config(4, 3, 10, 21), 2, 10, 1);
+        soak.runWhole(temp.resolve("a"), SmallRuns.VERSION);
+        soak.runInPieces(temp.resolve("b"), SmallRuns.VERSION);
+        Files.writeString(temp.resolve("b").resolve("stats.csv"), "changed\n");
+        Files.delete(temp.resolve("a").resolve("best-3.txt"));
+        assertThat(Soak.differences(temp.resolve("a"), temp.resolve("b"))).containsExactly("stats.csv", "best-3.txt");
     }
 }

@@ -13,9 +13,9 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.cli.Main;
 
-/** The command line in tests: in this JVM through {@link Main#run}, or as a real separate process. */
-public final class Cli {
-    private Cli() {
+/** The program as tests run it: in this JVM through {@link Main#run}, or as a real separate process. */
+public final class GeneticReanimation {
+    private GeneticReanimation() {
     }
 
     /** What a command printed and returned. */

@@ -7,17 +7,17 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.Cli;
+import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /** Hostile files through the command line: one line naming file, line and problem; exit 2; no stack trace. */
-class BadInputTest {
+class HostileInputCommandTest {
     @TempDir
     Path temp;
 
-    private static void assertRefused(Cli.Result result, String firstWords) {
+    private static void assertRefused(GeneticReanimation.Result result, String firstWords) {
         assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err()).startsWith(firstWords).hasLineCount(1).doesNotContain("Exception").doesNotContain("\tat ");
     }
@@ -31,7 +31,7 @@ class BadInputTest {
     @Test
     void evolveFromBinaryJunk() throws Exception {
         Path junk = junk();
-        assertRefused(Cli.run("evolve", "--from", junk.toString(), "--out", temp.resolve("run").toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--from", junk.toString(), "--out", temp.resolve("run").toString()),
                 junk + ":1: expected header comment line 1 of 3");
         assertThat(temp.resolve("run")).doesNotExist();
     }
@@ -39,35 +39,35 @@ class BadInputTest {
     @Test
     void evolveFromAPopulationOfAnotherCreature() throws Exception {
         Path file = Files.writeString(temp.resolve("other.txt"), PopulationFile.HEADER + "2\n16\n");
-        assertRefused(Cli.run("evolve", "--from", file.toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--from", file.toString()),
                 file + ":5: genotype size 16 does not fit the worm, which needs 25 weights");
     }
 
     @Test
     void evolveWithAConfigHoldingInfinity() throws Exception {
         Path config = Files.writeString(temp.resolve("bad.properties"), "# mine\ngravity=Infinity\n");
-        assertRefused(Cli.run("evolve", "--config", config.toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--config", config.toString()),
                 config + ":2: gravity must be a finite decimal number, was 'Infinity'");
     }
 
     @Test
     void evolveWithAConfigOutsideTheStableRange() throws Exception {
         Path config = Files.writeString(temp.resolve("unstable.properties"), "servo-max-torque=1e6\r\n");
-        assertRefused(Cli.run("evolve", "--config", config.toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--config", config.toString()),
                 config + ":1: servo-max-torque must be in [0.01, 10000.0], was 1000000.0");
     }
 
     @Test
     void replayOfBinaryJunk() throws Exception {
         Path junk = junk();
-        assertRefused(Cli.run("replay", junk.toString(), "--headless"), junk + ":1: ");
+        assertRefused(GeneticReanimation.run("replay", junk.toString(), "--headless"), junk + ":1: ");
     }
 
     @Test
     void resumeOfAFolderWhoseSettingsAreJunk() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("run"));
         Files.write(folder.resolve(RunFolder.SETTINGS), "\u0000\u0001garbage".getBytes(StandardCharsets.ISO_8859_1));
-        assertRefused(Cli.run("evolve", "--resume", folder.toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--resume", folder.toString()),
                 folder.resolve(RunFolder.SETTINGS) + ":1: expected key=value");
     }
 
@@ -76,19 +76,19 @@ class BadInputTest {
         Path folder = SmallRuns.run(SmallRuns.config(2, 3, 10, 1), temp.resolve("old"));
         Path settings = folder.resolve(RunFolder.SETTINGS);
         Files.writeString(settings, Files.readString(settings).replaceAll("metres-per-pixel=.*", "metres-per-pixel=0.001"));
-        assertRefused(Cli.run("evolve", "--resume", folder.toString()),
+        assertRefused(GeneticReanimation.run("evolve", "--resume", folder.toString()),
                 settings + ":11: metres-per-pixel must be in [0.01, 0.5], was 0.001");
     }
 
     @Test
     void resumeOfAMissingFolder() {
         Path missing = temp.resolve("missing");
-        assertRefused(Cli.run("evolve", "--resume", missing.toString()), missing + ": no such run folder");
+        assertRefused(GeneticReanimation.run("evolve", "--resume", missing.toString()), missing + ": no such run folder");
     }
 
     @Test
     void resumeWithSettingsOfItsOwn() {
-        assertRefused(Cli.run("evolve", "--resume", temp.toString(), "--seed", "3", "--lifespan", "9"),
+        assertRefused(GeneticReanimation.run("evolve", "--resume", temp.toString(), "--seed", "3", "--lifespan", "9"),
                 "genetic-reanimation evolve: --resume continues with the run's own settings and folder; "
                         + "it cannot be combined with --seed, --lifespan");
     }
