@@ -54,16 +54,14 @@ public final class GeneticAlgorithm {
         List<Individual> elite = elite(parents, Math.min(settings.eliteCount(), size));
 
         List<Genome> unmutated = new ArrayList<>(size - elite.size());
-        int crossoverSlots = 0;
-        double crossoverTarget = size * settings.crossoverRate();
-        while (crossoverSlots < crossoverTarget && elite.size() + unmutated.size() < size) {
+        int children = crossoverChildren(size, settings.crossoverRate(), elite.size());
+        while (unmutated.size() < children) {
             Genome first = tournament.select(parents, random).genome();
             Genome second = tournament.select(parents, random).genome();
             unmutated.add(Crossover.cross(first, second, random));
-            if (elite.size() + unmutated.size() < size) {
+            if (unmutated.size() < children) {
                 unmutated.add(Crossover.cross(second, first, random));
             }
-            crossoverSlots += 2;
         }
         while (elite.size() + unmutated.size() < size) {
             unmutated.add(tournament.select(parents, random).genome());
@@ -74,6 +72,19 @@ public final class GeneticAlgorithm {
             newcomers.add(mutation.mutate(genome, random.split()));
         }
         return new Offspring(elite, newcomers);
+    }
+
+    /**
+     * How many children crossover makes: pairs are added while fewer than
+     * {@code size × rate} slots are used, counting two per pair, but never beyond the room the
+     * elite leaves (the original could overshoot; here the last pair may give one child).
+     */
+    static int crossoverChildren(int size, double rate, int elite) {
+        int slots = 0;
+        while (slots < size * rate) {
+            slots += 2;
+        }
+        return Math.min(slots, size - elite);
     }
 
     /** The {@code count} fittest, best first; ties keep population order. */
