@@ -26,8 +26,8 @@ import picocli.CommandLine.Option;
 /** {@code evolve}: headless batch evolution into a run folder. */
 @Command(name = "evolve", mixinStandardHelpOptions = true, versionProvider = Version.class,
         defaultValueProvider = SettingsOptions.Defaults.class,
-        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's",
-                "population format), best-<g>.txt, stats.csv and run.properties.",
+        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's "
+                + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})
 public final class EvolveCommand implements Callable<Integer> {
     @CommandLine.Spec

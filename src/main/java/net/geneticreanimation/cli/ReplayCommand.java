@@ -14,9 +14,9 @@ import picocli.CommandLine.Parameters;
 
 /** {@code replay}: simulate a saved genome again and compare with the fitness it was recorded with. */
 @Command(name = "replay", mixinStandardHelpOptions = true, versionProvider = Version.class,
-        description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a",
-                "population file (the fittest by default). Settings come from the run.properties",
-                "beside the file, else the built-in defaults; --config overrides either."})
+        description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a "
+                + "population file (the fittest by default). Settings come from the run.properties "
+                + "beside the file, else the built-in defaults; --config overrides either."})
 public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;

@@ -18,9 +18,10 @@ public interface Creature {
 
     /**
      * Whether the simulation of this creature is still sound: every position and velocity
-     * finite and every body within {@code boundPx} original pixels of the origin on each axis.
+     * finite, every body within {@code boundPx} original pixels of the origin on each axis and
+     * slower than {@code speedBoundPx} original pixels per second on each axis.
      */
-    boolean isSound(double boundPx);
+    boolean isSound(double boundPx, double speedBoundPx);
 
     /** Where every segment is now, in original pixels and angles. */
     Pose pose();

@@ -108,13 +108,13 @@ public final class Worm implements Creature {
     }
 
     @Override
-    public boolean isSound(double boundPx) {
+    public boolean isSound(double boundPx, double speedBoundPx) {
         for (Body segment : segments) {
             Vec2 p = segment.getPosition();
             Vec2 v = segment.getLinearVelocity();
             // Written so that NaN fails every test: !(a < b) is true for NaN.
             if (!(Math.abs(scale.xPx(p.x)) < boundPx) || !(Math.abs(scale.yPx(p.y)) < boundPx)
-                    || !Float.isFinite(v.x) || !Float.isFinite(v.y)
+                    || !(Math.abs(scale.xPx(v.x)) < speedBoundPx) || !(Math.abs(scale.xPx(v.y)) < speedBoundPx)
                     || !Float.isFinite(segment.getAngle()) || !Float.isFinite(segment.getAngularVelocity())) {
                 return false;
             }

@@ -13,7 +13,7 @@ package net.geneticreanimation.evolution;
 public record Score(double fitness, boolean failed) {
     /**
      * The fitness of a failed creature. The simulation stops a creature that goes beyond
-     * 10^6 original pixels from the origin, so no working worm scores below -2·10^6.
+     * 10^5 original pixels from the origin, so no working worm scores below -2·10^5.
      */
     public static final double FAILED_FITNESS = -1.0e9;
 

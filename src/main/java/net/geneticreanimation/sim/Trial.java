@@ -19,6 +19,12 @@ import net.geneticreanimation.evolution.Score;
 public final class Trial {
     /** A body farther than this from the origin, in original pixels, counts as broken. */
     public static final double SANE_BOUND_PX = 1.0e5;
+    /**
+     * A body faster than this, in original pixels per second, counts as broken. Evolved worms
+     * move at a few hundred px/s; jbox2d caps a body at 2 m per step (6000 px/s at the default
+     * scale and step), and a solver that has blown up pins bodies at that cap.
+     */
+    public static final double SANE_SPEED_PX_PER_S = 5.0e3;
 
     private final World world;
     private final Creature creature;
@@ -56,7 +62,7 @@ public final class Trial {
             world.step();
             steps++;
             taken++;
-            if (!creature.isSound(SANE_BOUND_PX)) {
+            if (!creature.isSound(SANE_BOUND_PX, SANE_SPEED_PX_PER_S)) {
                 failed = true;
                 break;
             }

@@ -1,0 +1,113 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Every mistake a user can make gets one line naming the problem, exit code 2, and no stack trace. */
+class BadInputTest {
+    @TempDir
+    Path dir;
+    private Path malformed;
+    private Path badConfig;
+
+    @BeforeEach
+    void writeBadFiles() throws IOException {
+        malformed = dir.resolve("malformed.txt");
+        Files.writeString(malformed, "#\n#\n#\n1\n25\n1.0 0.5 oops\n");
+        badConfig = dir.resolve("bad.properties");
+        Files.writeString(badConfig, "# mine\npopulation=1\n");
+    }
+
+    private static void assertOneLineError(Cli result, int expectedCode, String expectedText) {
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(expectedCode);
+        assertThat(result.err().strip()).contains(expectedText);
+        assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
+        assertThat(result.err()).doesNotContain("Exception").doesNotContain("\tat ");
+    }
+
+    private Cli evolve(String... options) {
+        String[] args = new String[options.length + 3];
+        args[0] = "evolve";
+        args[1] = "--out";
+        args[2] = dir.resolve("run").toString();
+        System.arraycopy(options, 0, args, 3, options.length);
+        return Cli.run(args);
+    }
+
+    @Test
+    void populationBelowTwo() {
+        assertOneLineError(evolve("--population", "1"), 2, "--population: population must be in 2..100000, was 1");
+    }
+
+    @Test
+    void ratesOutsideZeroToOne() {
+        assertOneLineError(evolve("--crossover-rate", "1.5"), 2, "--crossover-rate: crossover-rate must be in [0.0, 1.0], was 1.5");
+        assertOneLineError(evolve("--mutation-rate", "-0.1"), 2, "--mutation-rate: mutation-rate must be in [0.0, 1.0], was -0.1");
+    }
+
+    @Test
+    void lifeSpanGenerationsAndThreadsBelowOne() {
+        assertOneLineError(evolve("--lifespan", "0"), 2, "--lifespan: lifespan must be in 1..10000000, was 0");
+        assertOneLineError(evolve("--generations", "0"), 2, "--generations: generations must be in 1..10000000, was 0");
+        assertOneLineError(evolve("--threads", "0"), 2, "--threads must be in 1..1024, was 0");
+    }
+
+    @Test
+    void unknownOptionAndMalformedNumber() {
+        assertOneLineError(evolve("--populaton", "5"), 2, "Unknown options: '--populaton'");
+        assertOneLineError(evolve("--population", "ten"), 2, "Invalid value for option '--population': 'ten' is not an int");
+    }
+
+    @Test
+    void missingOrMalformedStartingPopulation() {
+        Path missing = dir.resolve("missing.txt");
+        assertOneLineError(evolve("--from", missing.toString()), 2, missing + ": no such file");
+        assertOneLineError(evolve("--from", malformed.toString()), 2, malformed + ":6: expected 26 numbers");
+    }
+
+    @Test
+    void badConfigFileNamesItsLine() {
+        assertOneLineError(evolve("--config", badConfig.toString()), 2, badConfig + ":2: population must be in 2..100000, was 1");
+        assertOneLineError(evolve("--config", dir.resolve("none.properties").toString()), 2, "none.properties: no such file");
+    }
+
+    @Test
+    void aCommandLineOptionOverridesTheConfigFile() {
+        Cli run = evolve("--config", badConfig.toString(), "--population", "3", "--generations", "1", "--lifespan", "10");
+        assertThat(run.exitCode()).as(run.err()).isZero();
+    }
+
+    @Test
+    void replayOfABadFileOrIndex() throws IOException {
+        assertOneLineError(Cli.run("replay", malformed.toString(), "--headless"), 2, malformed + ":6:");
+        Path good = dir.resolve("good.txt");
+        Files.writeString(good, "#\n#\n#\n1\n25\n1.0 " + "0.5 ".repeat(25) + "\n");
+        assertOneLineError(Cli.run("replay", good.toString(), "--headless", "--index", "3"), 2,
+                good + ": has 1 individuals; index 3 is outside 0..0");
+        assertOneLineError(Cli.run("replay", good.toString(), "--check"), 2, "--check needs --headless");
+        assertOneLineError(Cli.run("replay"), 2, "Missing required parameter: 'FILE'");
+    }
+
+    @Test
+    void anOutputFolderThatCannotBeCreatedFailsWithExitOne() throws IOException {
+        Path file = dir.resolve("plain-file");
+        Files.writeString(file, "not a folder");
+        Cli run = Cli.run("evolve", "--out", file.resolve("run").toString(), "--generations", "1");
+        assertOneLineError(run, 1, "cannot write");
+    }
+
+    @Test
+    void anExistingRunIsNeverOverwritten() throws IOException {
+        Path out = dir.resolve("run");
+        assertThat(evolve("--generations", "1", "--lifespan", "10", "--population", "2").exitCode()).isZero();
+        byte[] before = Files.readAllBytes(out.resolve("generation-0.txt"));
+        assertOneLineError(evolve("--generations", "1", "--lifespan", "20"), 1, "already holds a run");
+        assertThat(Files.readAllBytes(out.resolve("generation-0.txt"))).isEqualTo(before);
+    }
+}

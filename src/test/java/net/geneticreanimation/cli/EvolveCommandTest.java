@@ -1,0 +1,147 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Optional;
+import java.util.stream.Stream;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.sim.Trial;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class EvolveCommandTest {
+    @TempDir
+    static Path dir;
+    private static Path oneThread;
+    private static Path twoThreads;
+    private static Cli firstRun;
+
+    @BeforeAll
+    static void evolveTheSameSeedOnOneAndTwoThreads() {
+        oneThread = dir.resolve("one");
+        twoThreads = dir.resolve("two");
+        firstRun = Cli.run("evolve", "--seed", "7", "--generations", "3", "--threads", "1", "--out", oneThread.toString());
+        assertThat(firstRun.exitCode()).as(firstRun.err()).isZero();
+        Cli second = Cli.run("evolve", "--seed", "7", "--generations", "3", "--threads", "2", "--out", twoThreads.toString());
+        assertThat(second.exitCode()).as(second.err()).isZero();
+    }
+
+    private static List<String> fileNames(Path folder) throws IOException {
+        try (Stream<Path> files = Files.list(folder)) {
+            return files.map(p -> p.getFileName().toString()).sorted().toList();
+        }
+    }
+
+    @Test
+    void writesTheRunFolder() throws IOException {
+        assertThat(fileNames(oneThread)).containsExactly("best-0.txt", "best-1.txt", "best-2.txt",
+                "generation-0.txt", "generation-1.txt", "generation-2.txt", "run.properties", "stats.csv");
+    }
+
+    @Test
+    void oneAndTwoThreadsGiveByteIdenticalFolders() throws IOException {
+        for (String name : fileNames(oneThread)) {
+            assertThat(Files.readAllBytes(twoThreads.resolve(name))).as(name).isEqualTo(Files.readAllBytes(oneThread.resolve(name)));
+        }
+    }
+
+    @Test
+    void theSameSeedTwiceGivesIdenticalFilesAndAnotherSeedDoesNot() throws IOException {
+        Path again = dir.resolve("again");
+        Path other = dir.resolve("other");
+        assertThat(Cli.run("evolve", "--seed", "7", "--generations", "2", "--out", again.toString()).exitCode()).isZero();
+        assertThat(Cli.run("evolve", "--seed", "8", "--generations", "2", "--out", other.toString()).exitCode()).isZero();
+        assertThat(Files.readString(again.resolve("generation-1.txt"))).isEqualTo(Files.readString(oneThread.resolve("generation-1.txt")));
+        assertThat(Files.readString(other.resolve("generation-1.txt"))).isNotEqualTo(Files.readString(oneThread.resolve("generation-1.txt")));
+    }
+
+    @Test
+    void everyIndividualOfEveryGenerationReplaysToItsRecordedFitnessExactly() throws Exception {
+        for (int g = 0; g < 3; g++) {
+            Path file = oneThread.resolve("generation-" + g + ".txt");
+            int size = PopulationFile.read(file, Worm.GENOME_LENGTH).size();
+            for (int i = 0; i < size; i++) {
+                SavedGenome saved = SavedGenome.load(file, Optional.of(i), Optional.empty());
+                double replayed = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().lifespan()).fitness();
+                assertThat(replayed).as(file + " #" + i).isEqualTo(saved.recordedFitness());
+            }
+        }
+    }
+
+    @Test
+    void replayCheckConfirmsEveryBestGenome() {
+        for (int g = 0; g < 3; g++) {
+            Cli replay = Cli.run("replay", oneThread.resolve("best-" + g + ".txt").toString(), "--headless", "--check");
+            assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
+            assertThat(replay.out()).contains("exact match");
+        }
+    }
+
+    @Test
+    void replayCheckFailsWhenTheRecordedFitnessIsWrong() throws IOException {
+        Path folder = dir.resolve("tampered");
+        Files.createDirectories(folder);
+        Files.copy(oneThread.resolve("run.properties"), folder.resolve("run.properties"));
+        List<String> lines = Files.readAllLines(oneThread.resolve("best-2.txt"));
+        String individual = lines.get(5);
+        lines.set(5, "1.5" + individual.substring(individual.indexOf(' ')));
+        Files.write(folder.resolve("best-2.txt"), lines);
+        Cli replay = Cli.run("replay", folder.resolve("best-2.txt").toString(), "--headless", "--check");
+        assertThat(replay.exitCode()).isEqualTo(1);
+        assertThat(replay.out()).contains("MISMATCH");
+    }
+
+    @Test
+    void maxFitnessNeverDecreases() throws IOException {
+        List<String> lines = Files.readAllLines(oneThread.resolve("stats.csv"));
+        assertThat(lines.get(0)).isEqualTo("generation,min,mean,max,failed");
+        double previous = Double.NEGATIVE_INFINITY;
+        for (String line : lines.subList(1, lines.size())) {
+            double max = Double.parseDouble(line.split(",")[3]);
+            assertThat(max).isGreaterThanOrEqualTo(previous);
+            previous = max;
+        }
+        assertThat(lines).hasSize(4);
+    }
+
+    @Test
+    void runPropertiesRecordsEverySettingTheSeedAndTheVersion() throws IOException {
+        String properties = Files.readString(oneThread.resolve("run.properties"));
+        for (Setting setting : Setting.values()) {
+            assertThat(properties).contains("\n" + setting.key() + "=");
+        }
+        assertThat(properties).contains("\nseed=7\n").contains("\nversion=" + Version.current() + "\n");
+    }
+
+    @Test
+    void printsOneLinePerGenerationAndHowToReplay() {
+        assertThat(firstRun.out().lines().filter(l -> l.startsWith("generation ")).count()).isEqualTo(3);
+        assertThat(firstRun.out()).contains("evals/s").contains("replay " + oneThread.resolve("best-2.txt"));
+    }
+
+    @Test
+    void startsFromAPopulationFileOfTheOriginalProgram() throws IOException {
+        String weights = "0.25 -0.5 0.75 -1.0 1.0 ".repeat(5);
+        String original = "#   populationeSize\n#   genotypeSize\n# * fitness genotype\n3\n25\n"
+                + "412.3779 " + weights + "\nNaN " + weights + "\n-3.5 " + weights + "\n";
+        Path from = dir.resolve("original-generation-9.txt");
+        Files.writeString(from, original);
+        Path out = dir.resolve("from");
+        Cli run = Cli.run("evolve", "--from", from.toString(), "--generations", "2", "--lifespan", "300", "--out", out.toString());
+        assertThat(run.exitCode()).as(run.err()).isZero();
+        assertThat(Files.readString(out.resolve("initial-population.txt"))).isEqualTo(original);
+        assertThat(Files.readString(out.resolve("run.properties"))).contains("\npopulation=3\n");
+        List<String> generation0 = Files.readAllLines(out.resolve("generation-0.txt"));
+        assertThat(generation0.get(3)).isEqualTo("3");
+        assertThat(generation0.get(5)).endsWith(" " + weights);
+        assertThat(generation0.get(6)).doesNotStartWith("NaN");
+    }
+}

@@ -1,0 +1,32 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import org.junit.jupiter.api.Test;
+
+class HelpTest {
+    @Test
+    void rootHelpListsTheCommands() {
+        Cli help = Cli.run("--help");
+        assertThat(help.exitCode()).isZero();
+        assertThat(help.out()).contains("genetic-reanimation").contains("evolve").contains("replay");
+    }
+
+    @Test
+    void evolveHelpShowsTheBuiltInDefaults() {
+        Cli help = Cli.run("evolve", "--help");
+        assertThat(help.exitCode()).isZero();
+        assertThat(help.out())
+                .contains("--generations=N").contains("(default: 50)")
+                .contains("(default: 0.7)").contains("(default: 0.01)").contains("4000)")
+                .contains("--threads").contains("--from").contains("--out").contains("--config");
+    }
+
+    @Test
+    void versionIsTheBuildVersion() {
+        Cli version = Cli.run("--version");
+        assertThat(version.exitCode()).isZero();
+        assertThat(version.out().strip()).isEqualTo("genetic-reanimation " + Version.current());
+        assertThat(Version.current()).matches("\\d+\\.\\d+\\.\\d+.*");
+    }
+}

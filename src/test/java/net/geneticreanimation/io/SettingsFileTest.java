@@ -1,0 +1,80 @@
+package net.geneticreanimation.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import net.geneticreanimation.evolution.GaSettings;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class SettingsFileTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void builtInDefaultsAreTheOriginals() {
+        RunConfig defaults = RunConfig.defaults();
+        assertThat(defaults.ga()).isEqualTo(GaSettings.ORIGINAL);
+        assertThat(defaults.generations()).isEqualTo(50);
+        assertThat(defaults.lifespan()).isEqualTo(4000);
+        assertThat(defaults.physics().timeStep()).isEqualTo(1.0 / 60);
+        assertThat(defaults.physics().gravity()).isEqualTo(10.0);
+    }
+
+    @Test
+    void builtInDefaultsAreTheShippedConfigFile() throws Exception {
+        SettingValues shipped = SettingsFile.read(Path.of("config", "default.properties"));
+        assertThat(RunConfig.from(SettingsFile.defaults().overriddenBy(shipped))).isEqualTo(RunConfig.defaults());
+        for (Setting setting : Setting.values()) {
+            assertThat(shipped.has(setting)).as(setting.key()).isTrue();
+        }
+    }
+
+    @Test
+    void formattedConfigReadsBackExactly() throws Exception {
+        RunConfig config = RunConfig.defaults();
+        Path file = dir.resolve("run.properties");
+        Files.writeString(file, SettingsFile.format(config, "1.2.3"));
+        assertThat(RunConfig.from(SettingsFile.read(file))).isEqualTo(config);
+    }
+
+    @Test
+    void aPartialFileOverridesOnlyItsKeys() throws Exception {
+        Path file = dir.resolve("mine.properties");
+        Files.writeString(file, "# mine\n\npopulation = 20\r\nmutation-rate=0.05   \n");
+        RunConfig config = RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file)));
+        assertThat(config.ga().populationSize()).isEqualTo(20);
+        assertThat(config.ga().mutationRate()).isEqualTo(0.05);
+        assertThat(config.lifespan()).isEqualTo(4000);
+    }
+
+    @Test
+    void reportsTheLineOfAnUnknownKeyAMalformedLineAndADuplicate() throws Exception {
+        Path unknown = dir.resolve("a.properties");
+        Files.writeString(unknown, "population=10\npopulaton=12\n");
+        assertThatThrownBy(() -> SettingsFile.read(unknown)).hasMessage(unknown + ":2: unknown setting 'populaton'");
+        Path malformed = dir.resolve("b.properties");
+        Files.writeString(malformed, "# ok\njust words\n");
+        assertThatThrownBy(() -> SettingsFile.read(malformed)).hasMessage(malformed + ":2: expected key=value, found 'just words'");
+        Path twice = dir.resolve("c.properties");
+        Files.writeString(twice, "seed=1\nseed=2\n");
+        assertThatThrownBy(() -> SettingsFile.read(twice)).hasMessage(twice + ":2: 'seed' is set twice");
+    }
+
+    @Test
+    void reportsTheLineOfAnOutOfRangeOrMalformedValue() throws Exception {
+        Path file = dir.resolve("d.properties");
+        Files.writeString(file, "\ncrossover-rate=1.5\n");
+        assertThatThrownBy(() -> RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))))
+                .isInstanceOf(InvalidSettingException.class)
+                .hasMessage(file + ":2: crossover-rate must be in [0.0, 1.0], was 1.5");
+        Files.writeString(file, "lifespan=lots\n");
+        assertThatThrownBy(() -> RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))))
+                .hasMessage(file + ":1: lifespan must be a whole number, was 'lots'");
+        Files.writeString(file, "continuous-collision=yes\n");
+        assertThatThrownBy(() -> RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))))
+                .hasMessage(file + ":1: continuous-collision must be true or false, was 'yes'");
+    }
+}
