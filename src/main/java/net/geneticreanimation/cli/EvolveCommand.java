@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.List;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
@@ -74,7 +75,7 @@ public final class EvolveCommand implements Callable<Integer> {
         if (startText != null) {
             folder.recordInitialPopulation(startText);
         }
-        console.printf("Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
+        console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);

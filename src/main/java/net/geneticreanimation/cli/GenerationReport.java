@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.util.Locale;
 import java.util.concurrent.atomic.AtomicInteger;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
@@ -43,7 +44,7 @@ final class GenerationReport implements EvolutionRun.Observer {
         if (interactive && done > lastShown.get()) {
             lastShown.set(done);
             synchronized (err) {
-                err.printf("\r  generation %d/%d: %d of %d worms evaluated ", number + 1,
+                err.printf(Locale.ROOT, "\r  generation %d/%d: %d of %d worms evaluated ", number + 1,
                         config.generations(), done, toEvaluate);
                 err.flush();
             }
@@ -61,14 +62,14 @@ final class GenerationReport implements EvolutionRun.Observer {
                 err.flush();
             }
         }
-        out.printf("generation %4d  min %10.2f  mean %10.2f  max %10.2f  failed %d  %7.1f evals/s%n",
+        out.printf(Locale.ROOT, "generation %4d  min %10.2f  mean %10.2f  max %10.2f  failed %d  %7.1f evals/s%n",
                 generation.number(), stats.min(), stats.mean(), stats.max(), stats.failed(), rate);
         out.flush();
     }
 
     void finished(RunFolder folder, Generation last) {
         int bestGeneration = last.number();
-        out.printf("Best fitness %.2f px (generation %d). Replay it with:%n  genetic-reanimation replay %s%n",
+        out.printf(Locale.ROOT, "Best fitness %.2f px (generation %d). Replay it with:%n  genetic-reanimation replay %s%n",
                 last.best().fitness(), bestGeneration, folder.bestFile(bestGeneration));
     }
 }

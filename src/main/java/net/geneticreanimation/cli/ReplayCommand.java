@@ -4,8 +4,12 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Trial;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -37,24 +41,57 @@ public final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--check", description = "With --headless: exit 1 unless the recomputed fitness equals the recorded one exactly.")
     boolean check;
 
+    @Option(names = "--trace", paramLabel = "CSV",
+            description = "With --headless: write every step's segment positions (original pixels, y down) and angles to CSV.")
+    Path trace;
+
     @Override
     public Integer call() throws Exception {
         if (index != null && index < 0) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
         }
-        if (check && !headless) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless");
+        if ((check || trace != null) && !headless) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    (check ? "--check" : "--trace") + " needs --headless");
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
         if (!headless) {
             spec.commandLine().getErr().println("replay: the replay window is not available in this build; use --headless");
             return Main.USAGE;
         }
-        Score score = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().lifespan());
-        return report(saved, score);
+        Trial trial = new Trial(saved.genome(), saved.config().physics());
+        Gait gait = new Gait();
+        StringBuilder csv = trace == null ? null : new StringBuilder(traceHeader());
+        while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
+            Pose pose = trial.pose();
+            gait.observe(pose);
+            if (csv != null) {
+                appendTraceLine(csv, trial.steps(), trial.score().fitness(), pose);
+            }
+        }
+        if (csv != null) {
+            AtomicFiles.write(trace, csv.toString());
+        }
+        return report(saved, trial.score(), gait);
     }
 
-    private int report(SavedGenome saved, Score score) {
+    private static String traceHeader() {
+        StringBuilder header = new StringBuilder("step,fitness");
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
+        }
+        return header.append('\n').toString();
+    }
+
+    private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose) {
+        csv.append(step).append(',').append(fitness);
+        for (int i = 0; i < pose.segments(); i++) {
+            csv.append(',').append(pose.x(i)).append(',').append(pose.y(i)).append(',').append(pose.angle(i));
+        }
+        csv.append('\n');
+    }
+
+    private int report(SavedGenome saved, Score score, Gait gait) {
         PrintWriter out = spec.commandLine().getOut();
         double recorded = saved.recordedFitness();
         boolean match = Double.compare(score.fitness(), recorded) == 0;
@@ -62,6 +99,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 saved.config().lifespan());
         out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
         out.println("  recorded fitness:   " + recorded);
+        out.println("  gait: " + gait);
         if (match) {
             out.println("  exact match");
         } else if (Double.isNaN(recorded)) {

@@ -86,6 +86,23 @@ class EvolveCommandTest {
     }
 
     @Test
+    void replayTraceWritesEveryStepAndNamesTheGait() throws IOException {
+        Path trace = dir.resolve("trace.csv");
+        Cli replay = Cli.run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
+        assertThat(replay.exitCode()).as(replay.err()).isZero();
+        assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|other) \\(");
+        List<String> lines = Files.readAllLines(trace);
+        assertThat(lines).hasSize(4001);
+        assertThat(lines.get(0)).startsWith("step,fitness,x0,y0,angle0,").endsWith(",x4,y4,angle4");
+        assertThat(lines.get(4000)).startsWith("4000," + firstRunBestFitness() + ",");
+    }
+
+    private static String firstRunBestFitness() throws IOException {
+        String individual = Files.readAllLines(oneThread.resolve("best-2.txt")).get(5);
+        return individual.substring(0, individual.indexOf(' '));
+    }
+
+    @Test
     void replayCheckFailsWhenTheRecordedFitnessIsWrong() throws IOException {
         Path folder = dir.resolve("tampered");
         Files.createDirectories(folder);

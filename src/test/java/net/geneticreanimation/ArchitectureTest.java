@@ -1,0 +1,104 @@
+package net.geneticreanimation;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Keeps the arrows of docs/architecture.md true by reading the sources: which of our packages
+ * each package may use, that the simulation core knows nothing of Swing, JFreeChart or
+ * picocli, and that nothing which affects results reads the clock or an unseeded random source.
+ */
+class ArchitectureTest {
+    private static final Path SOURCES = Path.of("src", "main", "java", "net", "geneticreanimation");
+    private static final Pattern OWN_IMPORT = Pattern.compile("(?m)^import (?:static )?net\\.geneticreanimation\\.(\\w+)\\.");
+
+    /** Our packages each package may import; a package not listed here fails the test until it is placed. */
+    private static final Map<String, Set<String>> ALLOWED = Map.of(
+            "brain", Set.of(),
+            "evolution", Set.of(),
+            "creature", Set.of("brain"),
+            "sim", Set.of("creature", "brain", "evolution"),
+            "io", Set.of("evolution", "brain", "creature", "sim"),
+            "run", Set.of("sim", "evolution", "io", "creature", "brain"),
+            "gui", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "bench", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench"));
+
+    private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run");
+    private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");
+    private static final List<String> NONDETERMINISM = List.of("Math.random", "new Random(", "ThreadLocalRandom",
+            "System.currentTimeMillis", "System.nanoTime", "Instant.now", "LocalDateTime.now", "new HashMap",
+            "new HashSet", "Collectors.toSet", "Collectors.groupingBy");
+
+    private record Source(String packageName, Path path, String text) {
+    }
+
+    private static List<Source> sources() throws IOException {
+        List<Source> sources = new ArrayList<>();
+        try (Stream<Path> files = Files.walk(SOURCES)) {
+            for (Path file : files.filter(f -> f.toString().endsWith(".java")).sorted().toList()) {
+                String packageName = SOURCES.relativize(file).getName(0).toString();
+                sources.add(new Source(packageName, file, Files.readString(file)));
+            }
+        }
+        return sources;
+    }
+
+    @Test
+    void everyPackageImportsOnlyThePackagesItMayUse() throws IOException {
+        for (Source source : sources()) {
+            assertThat(ALLOWED).as("package of " + source.path() + " must be placed in the architecture")
+                    .containsKey(source.packageName());
+            Matcher imports = OWN_IMPORT.matcher(source.text());
+            while (imports.find()) {
+                String used = imports.group(1);
+                if (!used.equals(source.packageName())) {
+                    assertThat(ALLOWED.get(source.packageName())).as(source.path() + " imports " + used).contains(used);
+                }
+            }
+        }
+    }
+
+    @Test
+    void theSimulationCoreKnowsNothingOfTheUserInterface() throws IOException {
+        for (Source source : sources()) {
+            if (CORE.contains(source.packageName())) {
+                for (String library : USER_INTERFACE_LIBRARIES) {
+                    assertThat(source.text()).as(source.path() + " uses " + library).doesNotContain(library + ".");
+                }
+            }
+        }
+    }
+
+    @Test
+    void theBrainAndTheGeneticAlgorithmUseTheJdkOnly() throws IOException {
+        for (Source source : sources()) {
+            if (source.packageName().equals("brain") || source.packageName().equals("evolution")) {
+                assertThat(source.text()).as(source.path().toString()).doesNotContain("org.jbox2d");
+            }
+        }
+    }
+
+    @Test
+    void nothingThatAffectsResultsReadsTheClockOrAnUnseededRandomSource() throws IOException {
+        for (Source source : sources()) {
+            assertThat(source.text()).as(source.path().toString()).doesNotContain("Math.random");
+            if (CORE.contains(source.packageName())) {
+                for (String call : NONDETERMINISM) {
+                    assertThat(source.text()).as(source.path() + " uses " + call).doesNotContain(call);
+                }
+            }
+        }
+    }
+}

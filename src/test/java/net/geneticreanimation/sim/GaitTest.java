@@ -1,0 +1,63 @@
+package net.geneticreanimation.sim;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.util.Arrays;
+import net.geneticreanimation.creature.Pose;
+import org.junit.jupiter.api.Test;
+
+class GaitTest {
+    /** Five flat segments with centres at height {@code y} (px, y down) and one common angle. */
+    private static Pose pose(double y, double angle) {
+        double[] xs = {-360, -330, -300, -270, -240};
+        double[] ys = new double[5];
+        double[] angles = new double[5];
+        Arrays.fill(ys, y);
+        Arrays.fill(angles, angle);
+        return new Pose(xs, ys, angles);
+    }
+
+    /** Five segments at {@code angle}, each resting with its lowest corner on the ground's top (190 px). */
+    private static Pose onGround(double angle) {
+        double halfExtent = 10 * Math.abs(Math.sin(angle)) + 5 * Math.abs(Math.cos(angle));
+        return pose(190 - halfExtent, angle);
+    }
+
+    @Test
+    void aWormLyingOnTheGroundIsNotAirborneAndDoesNotRoll() {
+        Gait gait = new Gait();
+        for (int i = 0; i < 100; i++) {
+            gait.observe(pose(185, 0));
+        }
+        assertThat(gait.airborneShare()).isZero();
+        assertThat(gait.turns()).isZero();
+        assertThat(gait.name()).isEqualTo("other");
+    }
+
+    @Test
+    void turningOverTwiceOnTheGroundIsRolling() {
+        Gait gait = new Gait();
+        for (int i = 0; i <= 100; i++) {
+            gait.observe(onGround(4 * Math.PI * i / 100));
+        }
+        assertThat(gait.turns()).isCloseTo(2.0, within(1e-12));
+        assertThat(gait.airborneShare()).isZero();
+        assertThat(gait.name()).isEqualTo("rolling");
+    }
+
+    @Test
+    void rollingWithTimeInTheAirIsHopRolling() {
+        Gait gait = new Gait();
+        for (int i = 0; i <= 100; i++) {
+            double height = i % 10 == 0 ? 150 : 185;
+            gait.observe(pose(height, 0));
+        }
+        for (int i = 0; i <= 100; i++) {
+            gait.observe(onGround(2 * Math.PI * i / 100));
+        }
+        assertThat(gait.airborneShare()).isCloseTo(11.0 / 202, within(1e-12));
+        assertThat(gait.highestJumpPx()).isCloseTo(35, within(1e-9));
+        assertThat(gait.name()).isEqualTo("hop-rolling");
+    }
+}
