@@ -11,32 +11,52 @@ import net.geneticreanimation.creature.Worm;
  *
  * <p>Turns are the net rotation of the middle segment, in whole revolutions (positive is
  * clockwise on screen, which rolls the worm to the right). The worm is airborne in a step when
- * the lowest corner of every segment is more than {@link #CLEARANCE_PX} above the ground.
+ * the lowest corner of every segment is more than {@link #CLEARANCE_PX} above the ground; a
+ * jump's height is that lowest corner's clearance.
  * Not thread-safe: feed it from one thread.
  *
  * @see #observe(Pose)
  */
 public final class Gait {
-    /** How high above the ground a corner must be to count as off it, in original pixels. */
-    public static final double CLEARANCE_PX = 1.0;
+    /**
+     * How high above the ground a corner must be to count as off it, in original pixels. A box
+     * resting on the ground shows about 0.9 px: jbox2d keeps a skin of 0.01 m (0.5 px) around
+     * polygons, plus its contact slop.
+     */
+    public static final double CLEARANCE_PX = 2.0;
     /** Turns needed to call a gait rolling. */
     public static final double ROLLING_TURNS = 1.0;
-    /** Share of airborne steps needed to call a rolling gait hop-rolling. */
-    public static final double HOPPING_SHARE = 0.05;
+    /**
+     * How high a jump must lift the whole worm to call a rolling gait hop-rolling: one segment
+     * length, in original pixels. Under the original's weak gravity every roller leaves the
+     * ground now and then; a hop-roller flies clearly higher than the worm is thick.
+     */
+    public static final double HOP_HEIGHT_PX = Worm.SEGMENT_WIDTH_PX;
+    /** How far a worm that does not roll must travel to call it crawling: its length, in original pixels. */
+    public static final double CRAWLING_DISTANCE_PX = Worm.SEGMENTS * Worm.SEGMENT_WIDTH_PX
+            + (Worm.SEGMENTS - 1) * (Worm.SPACING_PX - Worm.SEGMENT_WIDTH_PX);
 
     private int steps;
     private int airborneSteps;
     private double firstAngle = Double.NaN;
     private double lastAngle;
+    private double firstCentreX;
+    private double lastCentreX;
     private double highestJumpPx;
 
     /** Takes the pose after one more step. */
     public void observe(Pose pose) {
         double middleAngle = pose.angle(Worm.SEGMENTS / 2);
+        double centreX = 0;
+        for (int i = 0; i < pose.segments(); i++) {
+            centreX += pose.x(i) / pose.segments();
+        }
         if (Double.isNaN(firstAngle)) {
             firstAngle = middleAngle;
+            firstCentreX = centreX;
         }
         lastAngle = middleAngle;
+        lastCentreX = centreX;
         double lowestClearance = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.segments(); i++) {
             double halfExtent = Worm.SEGMENT_WIDTH_PX / 2 * Math.abs(Math.sin(pose.angle(i)))
@@ -65,12 +85,20 @@ public final class Gait {
         return highestJumpPx;
     }
 
-    /** "hop-rolling", "rolling", or "other" (crawling, twitching or stuck). */
+    /** How far the worm's centre moved to the right, in original pixels. */
+    public double distancePx() {
+        return lastCentreX - firstCentreX;
+    }
+
+    /**
+     * "hop-rolling" or "rolling" when it turned over at least once; otherwise "crawling" when it
+     * still travelled its own length forward, else "twitching" (spasmodic or stuck).
+     */
     public String name() {
         if (Math.abs(turns()) < ROLLING_TURNS) {
-            return "other";
+            return distancePx() >= CRAWLING_DISTANCE_PX ? "crawling" : "twitching";
         }
-        return airborneShare() >= HOPPING_SHARE ? "hop-rolling" : "rolling";
+        return highestJumpPx() >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
     }
 
     @Override

@@ -32,7 +32,17 @@ class GaitTest {
         }
         assertThat(gait.airborneShare()).isZero();
         assertThat(gait.turns()).isZero();
-        assertThat(gait.name()).isEqualTo("other");
+        assertThat(gait.name()).isEqualTo("twitching");
+    }
+
+    @Test
+    void travellingItsOwnLengthWithoutTurningOverIsCrawling() {
+        Gait gait = new Gait();
+        gait.observe(pose(185, 0));
+        double[] xs = {-200, -170, -140, -110, -80};
+        gait.observe(new Pose(xs, new double[] {185, 185, 185, 185, 185}, new double[5]));
+        assertThat(gait.distancePx()).isEqualTo(160.0);
+        assertThat(gait.name()).isEqualTo("crawling");
     }
 
     @Test
