@@ -31,8 +31,8 @@ import picocli.CommandLine.Option;
 /** {@code evolve}: headless batch evolution into a run folder. */
 @Command(name = "evolve", mixinStandardHelpOptions = true, versionProvider = Version.class,
         defaultValueProvider = SettingsOptions.Defaults.class,
-        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's",
-                "population format), best-<g>.txt, stats.csv and run.properties.",
+        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's "
+                + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})
 public final class EvolveCommand implements Callable<Integer> {
     @CommandLine.Spec
@@ -84,7 +84,7 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : newRunFolderPath(config.seed());
         RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startText);
-        console.printf("Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
+        console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);

@@ -1,0 +1,109 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+
+/**
+ * A summary of how a worm moved, from its pose at every step, to name the gaits the original
+ * report describes: <em>rolling</em> (the body turns over and over) and <em>hop-rolling</em>
+ * (rolling with jumps, the whole worm in the air for part of the time).
+ *
+ * <p>Turns are the net rotation of the middle segment, in whole revolutions (positive is
+ * clockwise on screen, which rolls the worm to the right). The worm is airborne in a step when
+ * the lowest corner of every segment is more than {@link #CLEARANCE_PX} above the ground; a
+ * jump's height is that lowest corner's clearance.
+ * Not thread-safe: feed it from one thread.
+ *
+ * @see #observe(Pose)
+ */
+public final class Gait {
+    /**
+     * How high above the ground a corner must be to count as off it, in original pixels. A box
+     * resting on the ground shows about 0.9 px: jbox2d keeps a skin of 0.01 m (0.5 px) around
+     * polygons, plus its contact slop.
+     */
+    public static final double CLEARANCE_PX = 2.0;
+    /** Turns needed to call a gait rolling. */
+    public static final double ROLLING_TURNS = 1.0;
+    /**
+     * How high a jump must lift the whole worm to call a rolling gait hop-rolling: one segment
+     * length, in original pixels. Under the original's weak gravity every roller leaves the
+     * ground now and then; a hop-roller flies clearly higher than the worm is thick.
+     */
+    public static final double HOP_HEIGHT_PX = Worm.SEGMENT_WIDTH_PX;
+    /** How far a worm that does not roll must travel to call it crawling: its length, in original pixels. */
+    public static final double CRAWLING_DISTANCE_PX = Worm.SEGMENTS * Worm.SEGMENT_WIDTH_PX
+            + (Worm.SEGMENTS - 1) * (Worm.SPACING_PX - Worm.SEGMENT_WIDTH_PX);
+
+    private int steps;
+    private int airborneSteps;
+    private double firstAngle = Double.NaN;
+    private double lastAngle;
+    private double firstCentreX;
+    private double lastCentreX;
+    private double highestJumpPx;
+
+    /** Takes the pose after one more step. */
+    public void observe(Pose pose) {
+        double middleAngle = pose.angle(Worm.SEGMENTS / 2);
+        double centreX = 0;
+        for (int i = 0; i < pose.segments(); i++) {
+            centreX += pose.x(i) / pose.segments();
+        }
+        if (Double.isNaN(firstAngle)) {
+            firstAngle = middleAngle;
+            firstCentreX = centreX;
+        }
+        lastAngle = middleAngle;
+        lastCentreX = centreX;
+        double lowestClearance = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < pose.segments(); i++) {
+            double halfExtent = Worm.SEGMENT_WIDTH_PX / 2 * Math.abs(Math.sin(pose.angle(i)))
+                    + Worm.SEGMENT_HEIGHT_PX / 2 * Math.abs(Math.cos(pose.angle(i)));
+            lowestClearance = Math.min(lowestClearance, PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent));
+        }
+        steps++;
+        if (lowestClearance > CLEARANCE_PX) {
+            airborneSteps++;
+            highestJumpPx = Math.max(highestJumpPx, lowestClearance);
+        }
+    }
+
+    /** Net revolutions of the middle segment so far. */
+    public double turns() {
+        return Double.isNaN(firstAngle) ? 0 : (lastAngle - firstAngle) / (2 * Math.PI);
+    }
+
+    /** Share of observed steps with the whole worm off the ground. */
+    public double airborneShare() {
+        return steps == 0 ? 0 : (double) airborneSteps / steps;
+    }
+
+    /** The largest gap between the worm and the ground, in original pixels. */
+    public double highestJumpPx() {
+        return highestJumpPx;
+    }
+
+    /** How far the worm's centre moved to the right, in original pixels. */
+    public double distancePx() {
+        return lastCentreX - firstCentreX;
+    }
+
+    /**
+     * "hop-rolling" or "rolling" when it turned over at least once; otherwise "crawling" when it
+     * still travelled its own length forward, else "twitching" (spasmodic or stuck).
+     */
+    public String name() {
+        if (Math.abs(turns()) < ROLLING_TURNS) {
+            return distancePx() >= CRAWLING_DISTANCE_PX ? "crawling" : "twitching";
+        }
+        return highestJumpPx() >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
+    }
+
+    @Override
+    public String toString() {
+        return String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump %.0f px)",
+                name(), turns(), 100 * airborneShare(), highestJumpPx);
+    }
+}
