@@ -10,7 +10,7 @@ import net.geneticreanimation.evolution.Score;
 /**
  * The measurement behind the physics setting ranges (docs/reliability.md): extreme genomes
  * live whole lives at every corner of the allowed ranges, with the strongest servo allowed;
- * it prints how many simulations broke. Takes a minute or two, so it is a program, not a
+ * it prints how many simulations broke. Takes about half a minute, so it is a program, not a
  * test: see docs/reliability.md for the command.
  */
 public final class StabilitySweep {
