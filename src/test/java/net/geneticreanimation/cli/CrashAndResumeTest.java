@@ -44,7 +44,7 @@ class CrashAndResumeTest {
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
     private static void killAfter(Process process, Path folder, int g) throws Exception {
-        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process))
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process::isAlive))
                 .as("generation %d written before the process ended", g).isTrue();
         process.destroyForcibly();
         assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
@@ -70,7 +70,7 @@ class CrashAndResumeTest {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
         Process process = GeneticReanimation.start(logs, evolve("--out", folder.toString()));
-        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process)).isTrue();
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process::isAlive)).isTrue();
         process.destroy();
         assertThat(process.waitFor()).as("exit status after SIGTERM").isEqualTo(128 + 15);
 
@@ -90,7 +90,7 @@ class CrashAndResumeTest {
         Path folder = Files.createDirectories(temp.resolve("busy"));
         Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString()));
         try {
-            assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process)).isTrue();
+            assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process::isAlive)).isTrue();
             GeneticReanimation.Result second = GeneticReanimation.run("evolve", "--resume", folder.toString());
             assertThat(second.exitCode()).isEqualTo(Main.FAILURE);
             assertThat(second.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + folder

@@ -11,6 +11,7 @@ import java.nio.file.WatchService;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.function.BooleanSupplier;
 import net.geneticreanimation.cli.Main;
 
 /** The program as tests run it: in this JVM through {@link Main#run}, or as a real separate process. */
@@ -57,18 +58,19 @@ public final class GeneticReanimation {
 
     /**
      * Waits, woken by the file system rather than a clock, until {@code file} exists in
-     * {@code folder} (which must exist) or {@code process} ends.
+     * {@code folder} (which must exist) or what writes it is no longer {@code running}.
      *
      * @return whether the file exists
      */
-    public static boolean awaitFile(Path folder, String file, Process process) throws IOException, InterruptedException {
+    public static boolean awaitFile(Path folder, String file, BooleanSupplier running)
+            throws IOException, InterruptedException {
         try (WatchService watcher = folder.getFileSystem().newWatchService()) {
             folder.register(watcher, StandardWatchEventKinds.ENTRY_CREATE);
             while (!Files.exists(folder.resolve(file))) {
-                if (!process.isAlive()) {
+                if (!running.getAsBoolean()) {
                     return Files.exists(folder.resolve(file));
                 }
-                // The time-out only re-checks whether the process is still alive; nothing depends on it.
+                // The time-out only re-checks whether the writer still runs; nothing depends on it.
                 var key = watcher.poll(1, TimeUnit.SECONDS);
                 if (key != null) {
                     key.pollEvents();
