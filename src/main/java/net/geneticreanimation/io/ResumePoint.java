@@ -35,7 +35,10 @@ import net.geneticreanimation.evolution.Score;
  * read back from its file breeds exactly as the one in memory did (genes and fitness are
  * written as Java prints doubles, which reads back to the same bits, and
  * {@link Score#fromRecorded} restores a failed score), so the continued run writes the same
- * bytes as a run that was never interrupted. Immutable.
+ * bytes as a run that was never interrupted.
+ *
+ * <p>Its values are immutable, but its folder is the one the resumed run records into: use a
+ * point for one resume, from one thread, and read the folder again for the next.
  *
  * @param folder            the folder, ready to record the next generation
  * @param config            the run's settings, from its {@code run.properties}
