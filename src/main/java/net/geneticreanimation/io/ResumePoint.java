@@ -52,6 +52,10 @@ import net.geneticreanimation.evolution.Score;
 public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generation> lastComplete,
                           Optional<List<Genome>> startPopulation, String version) {
     private static final Pattern LEFTOVER = Pattern.compile("(?:generation|best)-(\\d{1,9})\\.txt");
+    /** Temporary files of {@link AtomicFiles} for the files of a run, and only those. */
+    private static final Pattern TEMPORARY = Pattern.compile("\\.(?:(?:generation|best)-\\d{1,9}\\.txt|"
+            + Pattern.quote(RunFolder.STATS) + "|" + Pattern.quote(RunFolder.SETTINGS) + "|"
+            + Pattern.quote(RunFolder.INITIAL_POPULATION) + ")" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
 
     public ResumePoint {
         startPopulation = startPopulation.map(List::copyOf);
@@ -122,7 +126,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
                 String name = file.getFileName().toString();
                 Matcher leftover = LEFTOVER.matcher(name);
                 boolean cutShort = leftover.matches() && Integer.parseInt(leftover.group(1)) >= next;
-                boolean temporary = name.startsWith(".") && name.endsWith(AtomicFiles.TEMPORARY_SUFFIX);
+                boolean temporary = TEMPORARY.matcher(name).matches();
                 if (cutShort || temporary) {
                     stale.add(file);
                 }

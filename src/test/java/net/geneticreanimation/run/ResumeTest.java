@@ -99,7 +99,19 @@ class ResumeTest {
         Path folder = crashedAfter(3, "temporary");
         Files.writeString(folder.resolve(".stats.csv.tmp"), "generation,min,mean,max,failed\n0,-1");
         Files.writeString(folder.resolve(".generation-4.txt.tmp"), "#   populationeSize\n");
+        Files.writeString(folder.resolve(".run.properties.tmp"), "seed=");
         resume(folder);
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void filesThatAreNotTheRunsOwnAreLeftAlone() throws Exception {
+        Path folder = crashedAfter(3, "foreign");
+        Files.writeString(folder.resolve(".notes.tmp"), "mine");
+        Files.writeString(folder.resolve("generation-4.txt.bak"), "mine");
+        resume(folder);
+        Files.delete(folder.resolve(".notes.tmp"));
+        Files.delete(folder.resolve("generation-4.txt.bak"));
         assertIdentical(folder, uninterrupted);
     }
 
