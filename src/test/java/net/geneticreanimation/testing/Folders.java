@@ -7,33 +7,20 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
-import java.util.List;
-import java.util.stream.Stream;
+import net.geneticreanimation.run.Soak;
 
 /** Run folders in tests: copying them and comparing them byte for byte. */
 public final class Folders {
     private Folders() {
     }
 
-    /** The names of the files in {@code folder}, hidden ones included, sorted. */
-    public static List<String> names(Path folder) {
-        try (Stream<Path> files = Files.list(folder)) {
-            return files.map(p -> p.getFileName().toString()).sorted().toList();
+    /** Asserts that both folders hold the same files (hidden ones included) with the same bytes. */
+    public static void assertIdentical(Path actual, Path expected) {
+        try {
+            assertThat(Soak.differences(actual, expected)).as("files differing between " + actual + " and " + expected)
+                    .isEmpty();
         } catch (IOException e) {
             throw new UncheckedIOException(e);
-        }
-    }
-
-    /** Asserts that both folders hold the same files with the same bytes. */
-    public static void assertIdentical(Path actual, Path expected) {
-        assertThat(names(actual)).as("files of " + actual).isEqualTo(names(expected));
-        for (String name : names(expected)) {
-            try {
-                assertThat(Files.readAllBytes(actual.resolve(name))).as(name)
-                        .isEqualTo(Files.readAllBytes(expected.resolve(name)));
-            } catch (IOException e) {
-                throw new UncheckedIOException(e);
-            }
         }
     }
 
@@ -41,7 +28,7 @@ public final class Folders {
     public static Path copy(Path from, Path to) {
         try {
             Files.createDirectories(to);
-            for (String name : names(from)) {
+            for (String name : Soak.names(from)) {
                 Files.copy(from.resolve(name), to.resolve(name), StandardCopyOption.REPLACE_EXISTING);
             }
             return to;
