@@ -1,16 +1,17 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.time.LocalDateTime;
-import java.time.format.DateTimeFormatter;
 import java.util.List;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.gui.BestGifRecorder;
+import net.geneticreanimation.gui.ReplayTrack;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
@@ -48,6 +49,9 @@ public final class EvolveCommand implements Callable<Integer> {
             description = "Run folder to write (default: a new folder under runs/).")
     Path out;
 
+    @Option(names = "--record", description = "Also write each generation's best as a looping animated GIF, best-<g>.gif, into the run folder.")
+    boolean record;
+
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
     }
@@ -60,6 +64,10 @@ public final class EvolveCommand implements Callable<Integer> {
                     "--threads must be in 1..1024, was " + threadCount);
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
+        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
+                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
         List<Genome> start = null;
         String startText = null;
         if (from != null) {
@@ -69,7 +77,7 @@ public final class EvolveCommand implements Callable<Integer> {
             startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
         }
         PrintWriter console = spec.commandLine().getOut();
-        Path folderPath = out != null ? out : newRunFolderPath(config.seed());
+        Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed());
         RunFolder folder = RunFolder.create(folderPath, config, Version.current());
         if (startText != null) {
             folder.recordInitialPopulation(startText);
@@ -78,7 +86,13 @@ public final class EvolveCommand implements Callable<Integer> {
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
-        Generation last = new EvolutionRun(config, folder, threadCount).execute(start, report);
+        EvolutionRun.Observer observer = record ? new BestGifRecorder(config, folder, report) : report;
+        Generation last;
+        try {
+            last = new EvolutionRun(config, folder, threadCount).execute(start, observer);
+        } catch (UncheckedIOException e) {
+            throw e.getCause();
+        }
         report.finished(folder, last);
         return Main.OK;
     }
@@ -97,17 +111,6 @@ public final class EvolveCommand implements Callable<Integer> {
         return new RunConfig(config.generations(), config.seed(), config.lifespan(),
                 new GaSettings(size, ga.crossoverRate(), ga.mutationRate(), ga.tournamentSize(), elite),
                 config.physics());
-    }
-
-    /** runs/run-&lt;date-time&gt;-seed&lt;seed&gt;; the clock names the folder only, it never touches results. */
-    private static Path newRunFolderPath(long seed) {
-        String stamp = LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss"));
-        Path base = Path.of("runs", "run-" + stamp + "-seed" + seed);
-        Path candidate = base;
-        for (int i = 2; Files.exists(candidate); i++) {
-            candidate = Path.of(base + "-" + i);
-        }
-        return candidate;
     }
 
 }

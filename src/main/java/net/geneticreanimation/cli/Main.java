@@ -17,8 +17,9 @@ import picocli.CommandLine.Spec;
         mixinStandardHelpOptions = true,
         versionProvider = Version.class,
         description = {"A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm,",
-                "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\"."},
-        subcommands = {EvolveCommand.class, ReplayCommand.class, CommandLine.HelpCommand.class})
+                "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\".",
+                "With no command, opens the viewer window (the gui command)."},
+        subcommands = {GuiCommand.class, EvolveCommand.class, ReplayCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {
     public static final int OK = 0;
     public static final int FAILURE = 1;
@@ -48,8 +49,7 @@ public final class Main implements Callable<Integer> {
     }
 
     @Override
-    public Integer call() {
-        spec.commandLine().usage(spec.commandLine().getOut());
-        return OK;
+    public Integer call() throws InterruptedException {
+        return GuiCommand.openWithDefaults(spec);
     }
 }

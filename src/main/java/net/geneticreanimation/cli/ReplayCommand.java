@@ -1,10 +1,13 @@
 package net.geneticreanimation.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.gui.ReplayGif;
+import net.geneticreanimation.gui.ReplayTrack;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Trial;
 import picocli.CommandLine;
@@ -34,24 +37,41 @@ public final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
     boolean headless;
 
-    @Option(names = "--check", description = "With --headless: exit 1 unless the recomputed fitness equals the recorded one exactly.")
+    @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly.")
     boolean check;
+
+    @Option(names = "--gif", paramLabel = "OUT.gif",
+            description = "Record the replay to a looping animated GIF at the 1x pace, with no window (no display needed), and print the fitness as --headless does.")
+    Path gif;
 
     @Override
     public Integer call() throws Exception {
         if (index != null && index < 0) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
         }
-        if (check && !headless) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless");
+        if (check && !headless && gif == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless or --gif");
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
+        if (gif != null) {
+            return report(saved, recordGif(saved));
+        }
         if (!headless) {
-            spec.commandLine().getErr().println("replay: the replay window is not available in this build; use --headless");
-            return Main.USAGE;
+            return GuiCommand.openWindow(spec, saved);
         }
         Score score = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().lifespan());
         return report(saved, score);
+    }
+
+    private Score recordGif(SavedGenome saved) throws IOException, InterruptedException {
+        if (saved.config().lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "a life span of " + saved.config().lifespan()
+                    + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
+        ReplayTrack track = ReplayTrack.of(saved);
+        int frames = ReplayGif.write(track, gif);
+        spec.commandLine().getOut().printf("wrote %s (%d frames)%n", gif, frames);
+        return track.finalScore();
     }
 
     private int report(SavedGenome saved, Score score) {

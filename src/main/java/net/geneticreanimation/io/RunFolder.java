@@ -3,6 +3,8 @@ package net.geneticreanimation.io;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.LocalDateTime;
+import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.evolution.FitnessStats;
@@ -14,6 +16,7 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code run.properties}: every setting that affects results, the seed and the version;</li>
  * <li>{@code generation-<g>.txt}: generation g in the original's population format;</li>
  * <li>{@code best-<g>.txt}: generation g's fittest, a population file of one, replayable alone;</li>
+ * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
  * <li>{@code stats.csv}: generation, min, mean, max, failed (no timings, so that two runs
  *     with the same seed give identical bytes);</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file.</li>
@@ -52,12 +55,31 @@ public final class RunFolder {
         return folder;
     }
 
+    /**
+     * A new folder under {@code runs/}: run-&lt;date-time&gt;-seed&lt;seed&gt;, with a suffix if taken. The
+     * clock names the folder only; it never touches results.
+     */
+    public static Path newDefaultPath(long seed) {
+        String stamp = LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss"));
+        Path base = Path.of("runs", "run-" + stamp + "-seed" + seed);
+        Path candidate = base;
+        for (int i = 2; Files.exists(candidate); i++) {
+            candidate = Path.of(base + "-" + i);
+        }
+        return candidate;
+    }
+
     public static String generationFileName(int number) {
         return "generation-" + number + ".txt";
     }
 
     public static String bestFileName(int number) {
         return "best-" + number + ".txt";
+    }
+
+    /** The animated GIF of generation g's best, written when a run records ({@code evolve --record}). */
+    public static String bestGifFileName(int number) {
+        return "best-" + number + ".gif";
     }
 
     public Path directory() {
@@ -70,6 +92,10 @@ public final class RunFolder {
 
     public Path bestFile(int number) {
         return directory.resolve(bestFileName(number));
+    }
+
+    public Path bestGifFile(int number) {
+        return directory.resolve(bestGifFileName(number));
     }
 
     /** Keeps a copy of a starting population read from a file. */

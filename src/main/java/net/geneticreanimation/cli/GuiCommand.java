@@ -1,0 +1,87 @@
+package net.geneticreanimation.cli;
+
+import java.awt.GraphicsEnvironment;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.gui.Viewer;
+import net.geneticreanimation.gui.ViewerRequest;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.io.SettingsFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code gui} (and the program with no command): the viewer window. */
+@Command(name = "gui", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        defaultValueProvider = SettingsOptions.Defaults.class,
+        description = {"Open the viewer: evolve worms live (F5), replay the best of any generation, and plot",
+                "min, mean and max fitness as each generation finishes. Runs write the same folder as evolve.",
+                "The settings below fill the window's fields; the run starts when you press Start, or at",
+                "once with --screenshot or --exit-when-done (for scripts and figures)."})
+public final class GuiCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Mixin
+    SettingsOptions settings;
+
+    @Option(names = "--threads", paramLabel = "N",
+            description = "Threads that evaluate worms, 1..1024 (default: all ${sys:available.cores} cores).")
+    Integer threads;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
+    Path out;
+
+    @Option(names = "--screenshot", paramLabel = "OUT.png",
+            description = "Start evolving at once; when the run is done, replay the last generation's best to its end and save a PNG picture of the window.")
+    Path screenshot;
+
+    @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
+    boolean exitWhenDone;
+
+    static {
+        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        if (threadCount < 1 || threadCount > 1024) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--threads must be in 1..1024, was " + threadCount);
+        }
+        RunConfig config = settings.resolve(SettingsFile.defaults());
+        return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current()));
+    }
+
+    /** The window with the built-in defaults: what the program does with no command. */
+    static int openWithDefaults(CommandLine.Model.CommandSpec spec) throws InterruptedException {
+        return open(spec, new ViewerRequest(RunConfig.defaults(), Runtime.getRuntime().availableProcessors(),
+                Optional.empty(), Optional.empty(), Optional.empty(), false, Version.current()));
+    }
+
+    /** The window replaying {@code saved}, with its settings in the fields. */
+    static int openWindow(CommandLine.Model.CommandSpec spec, SavedGenome saved) throws InterruptedException {
+        return open(spec, new ViewerRequest(saved.config(), Runtime.getRuntime().availableProcessors(),
+                Optional.empty(), Optional.of(saved), Optional.empty(), false, Version.current()));
+    }
+
+    private static int open(CommandLine.Model.CommandSpec spec, ViewerRequest request) throws InterruptedException {
+        String name = spec.qualifiedName();
+        if (GraphicsEnvironment.isHeadless()) {
+            spec.commandLine().getErr().println(name + ": no display to open a window on (is DISPLAY set?);"
+                    + " use 'evolve', or 'replay FILE --headless' or '--gif OUT.gif'");
+            return Main.FAILURE;
+        }
+        Optional<String> problem = Viewer.show(request);
+        if (problem.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + problem.get());
+            return Main.FAILURE;
+        }
+        return Main.OK;
+    }
+}

@@ -1,0 +1,56 @@
+package net.geneticreanimation.gui;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.run.EvolutionRun;
+
+/**
+ * Records the best of each finished generation as {@code best-<g>.gif} in the run folder, as
+ * the original recorded each generation's best to a movie, then passes every event on to
+ * another observer. The replay is simulated again with the run's settings, on the run's
+ * thread, after the generation's files are written: recording adds about a replay's
+ * simulation plus its encoding to each generation and never changes results.
+ *
+ * <p>Not thread-safe; used by the one thread that drives the run.
+ */
+public final class BestGifRecorder implements EvolutionRun.Observer {
+    private final RunConfig config;
+    private final RunFolder folder;
+    private final EvolutionRun.Observer next;
+
+    public BestGifRecorder(RunConfig config, RunFolder folder, EvolutionRun.Observer next) {
+        this.config = config;
+        this.folder = folder;
+        this.next = next;
+    }
+
+    @Override
+    public void generationStarted(int number, int evaluations) {
+        next.generationStarted(number, evaluations);
+    }
+
+    @Override
+    public void evaluated(int done) {
+        next.evaluated(done);
+    }
+
+    @Override
+    public void generationDone(Generation generation) {
+        Individual best = generation.best();
+        ReplayTrack track = new ReplayTrack("generation " + generation.number() + ", best", best.genome(),
+                config.physics(), config.lifespan(), best.fitness());
+        try {
+            ReplayGif.write(track, folder.bestGifFile(generation.number()));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } catch (InterruptedException e) {
+            // The run is being stopped: leave this GIF unwritten and let the run see the interrupt.
+            Thread.currentThread().interrupt();
+        }
+        next.generationDone(generation);
+    }
+}

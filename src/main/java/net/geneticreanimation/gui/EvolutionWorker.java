@@ -1,0 +1,145 @@
+package net.geneticreanimation.gui;
+
+import java.io.IOException;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicInteger;
+import javax.swing.SwingUtilities;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.run.EvolutionRun;
+
+/**
+ * Runs one {@link EvolutionRun} on its own thread, so evolving never waits for the screen,
+ * and reports to a {@link Listener} on the Event Dispatch Thread: each finished generation
+ * (an immutable value), progress within the running one, and how the run ended.
+ *
+ * <p>Pause takes effect between generations: the run thread waits before it starts the next
+ * one, and every finished generation is already on disk. Stop interrupts the run thread,
+ * which abandons the generation in progress. Thread-safe.
+ */
+final class EvolutionWorker {
+    /** Hears of the run, always on the Event Dispatch Thread. */
+    interface Listener {
+        void generationStarted(int number, int evaluations);
+
+        void evaluated(int done);
+
+        /** @param evaluationsPerSecond the generation's simulation rate, for display only */
+        void generationDone(Generation generation, double evaluationsPerSecond);
+
+        /** The run is over: {@code last} is its last finished generation (null if none). */
+        void ended(Generation last, boolean stopped, String problem);
+    }
+
+    private final EvolutionRun run;
+    private final List<Genome> start;
+    private final Listener listener;
+    private final Object pauseLock = new Object();
+    private final AtomicInteger latestDone = new AtomicInteger();
+    private final AtomicBoolean progressPosted = new AtomicBoolean();
+    private volatile Generation last;
+    private boolean paused;
+    private Thread thread;
+
+    /** @param start the first population, or null for a random one from the seed */
+    EvolutionWorker(EvolutionRun run, List<Genome> start, Listener listener) {
+        this.run = run;
+        this.start = start;
+        this.listener = listener;
+    }
+
+    synchronized void start() {
+        if (thread != null) {
+            throw new IllegalStateException("already started");
+        }
+        thread = new Thread(this::execute, "evolution");
+        thread.setDaemon(true);
+        thread.start();
+    }
+
+    private void execute() {
+        String problem = null;
+        boolean stopped = false;
+        try {
+            run.execute(start, new Observer());
+        } catch (InterruptedException e) {
+            stopped = true;
+        } catch (IOException e) {
+            problem = "cannot write the run folder: " + e.getMessage();
+        } catch (RuntimeException e) {
+            problem = "the run failed: " + e;
+        }
+        Generation finalGeneration = last;
+        boolean wasStopped = stopped;
+        String finalProblem = problem;
+        SwingUtilities.invokeLater(() -> listener.ended(finalGeneration, wasStopped, finalProblem));
+    }
+
+    void setPaused(boolean pause) {
+        synchronized (pauseLock) {
+            paused = pause;
+            pauseLock.notifyAll();
+        }
+    }
+
+    boolean paused() {
+        synchronized (pauseLock) {
+            return paused;
+        }
+    }
+
+    /** Stops the run; the generation in progress is abandoned. */
+    synchronized void stop() {
+        if (thread != null) {
+            thread.interrupt();
+        }
+    }
+
+    private final class Observer implements EvolutionRun.Observer {
+        private long generationStart;
+        private int evaluations;
+
+        @Override
+        public void generationStarted(int number, int count) {
+            waitWhilePaused();
+            evaluations = count;
+            latestDone.set(0);
+            generationStart = System.nanoTime();
+            SwingUtilities.invokeLater(() -> listener.generationStarted(number, count));
+        }
+
+        private void waitWhilePaused() {
+            synchronized (pauseLock) {
+                while (paused && !Thread.currentThread().isInterrupted()) {
+                    try {
+                        pauseLock.wait();
+                    } catch (InterruptedException e) {
+                        // Stop while paused: keep the interrupt for the run, which then ends.
+                        Thread.currentThread().interrupt();
+                    }
+                }
+            }
+        }
+
+        @Override
+        public void evaluated(int done) {
+            latestDone.accumulateAndGet(done, Math::max);
+            // One pending update at a time: worker threads never flood the Event Dispatch Thread.
+            if (progressPosted.compareAndSet(false, true)) {
+                SwingUtilities.invokeLater(() -> {
+                    progressPosted.set(false);
+                    listener.evaluated(latestDone.get());
+                });
+            }
+        }
+
+        @Override
+        public void generationDone(Generation generation) {
+            double seconds = Math.max((System.nanoTime() - generationStart) / 1e9, 1e-9);
+            double rate = evaluations / seconds;
+            last = generation;
+            SwingUtilities.invokeLater(() -> listener.generationDone(generation, rate));
+        }
+    }
+}

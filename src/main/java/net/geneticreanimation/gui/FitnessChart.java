@@ -1,0 +1,194 @@
+package net.geneticreanimation.gui;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.function.IntConsumer;
+import net.geneticreanimation.evolution.FitnessStats;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.io.AtomicFiles;
+import org.jfree.chart.ChartMouseEvent;
+import org.jfree.chart.ChartMouseListener;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.ValueAxis;
+import org.jfree.chart.plot.ValueMarker;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.StandardXYBarPainter;
+import org.jfree.chart.renderer.xy.XYBarRenderer;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.chart.title.LegendTitle;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * The fitness chart: maximum, mean and minimum fitness per generation (over the creatures
+ * whose simulation completed), and the number of failed creatures as bars on a second axis.
+ * A generation in which every creature failed has no fitness points. Clicking the chart picks
+ * the nearest generation. The chart itself needs no display; {@link #component()} makes the
+ * Swing panel that shows it.
+ *
+ * <p>Confined to the Event Dispatch Thread once shown: JFreeChart fires change events
+ * synchronously, so series are changed there only, one {@code fireSeriesChanged} per
+ * generation.
+ */
+public final class FitnessChart {
+    public static final Color MAX_COLOUR = new Color(120, 219, 80);
+    public static final Color MEAN_COLOUR = new Color(235, 190, 80);
+    public static final Color MIN_COLOUR = new Color(225, 95, 95);
+    public static final Color FAILED_COLOUR = new Color(150, 150, 175);
+    static final Color PLOT_BACKGROUND = new Color(27, 30, 40);
+    static final Color GRID = new Color(70, 74, 88);
+    static final Color LABEL = new Color(200, 202, 212);
+
+    private final XYSeries max = new XYSeries("max", true, false);
+    private final XYSeries mean = new XYSeries("mean", true, false);
+    private final XYSeries min = new XYSeries("min", true, false);
+    private final XYSeries failed = new XYSeries("failed", true, false);
+    private final JFreeChart chart;
+    private final XYPlot plot;
+    private ValueMarker selected;
+
+    public FitnessChart() {
+        XYSeriesCollection fitness = new XYSeriesCollection();
+        fitness.addSeries(max);
+        fitness.addSeries(mean);
+        fitness.addSeries(min);
+        NumberAxis generations = new NumberAxis("generation");
+        generations.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        generations.setAutoRangeIncludesZero(true);
+        NumberAxis fitnessAxis = new NumberAxis("fitness (px)");
+        fitnessAxis.setAutoRangeIncludesZero(false);
+        XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
+        Color[] colours = {MAX_COLOUR, MEAN_COLOUR, MIN_COLOUR};
+        for (int i = 0; i < colours.length; i++) {
+            lines.setSeriesPaint(i, colours[i]);
+            lines.setSeriesStroke(i, new BasicStroke(2f));
+        }
+        plot = new XYPlot(fitness, generations, fitnessAxis, lines);
+        NumberAxis failedAxis = new NumberAxis("failed");
+        failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        failedAxis.setUpperMargin(2.0);
+        plot.setRangeAxis(1, failedAxis);
+        plot.setDataset(1, new XYSeriesCollection(failed));
+        plot.mapDatasetToRangeAxis(1, 1);
+        XYBarRenderer bars = new XYBarRenderer(0.6);
+        bars.setBarPainter(new StandardXYBarPainter());
+        bars.setShadowVisible(false);
+        bars.setSeriesPaint(0, new Color(FAILED_COLOUR.getRed(), FAILED_COLOUR.getGreen(), FAILED_COLOUR.getBlue(), 140));
+        plot.setRenderer(1, bars);
+        chart = new JFreeChart(null, new Font(Font.SANS_SERIF, Font.BOLD, 13), plot, true);
+        style();
+    }
+
+    private void style() {
+        chart.setBackgroundPaint(WorldPainter.BACKGROUND);
+        plot.setBackgroundPaint(PLOT_BACKGROUND);
+        plot.setDomainGridlinePaint(GRID);
+        plot.setRangeGridlinePaint(GRID);
+        plot.setOutlinePaint(GRID);
+        for (int i = 0; i < plot.getRangeAxisCount(); i++) {
+            styleAxis(plot.getRangeAxis(i));
+        }
+        styleAxis(plot.getDomainAxis());
+        LegendTitle legend = chart.getLegend();
+        legend.setBackgroundPaint(WorldPainter.BACKGROUND);
+        legend.setItemPaint(LABEL);
+    }
+
+    private static void styleAxis(ValueAxis axis) {
+        axis.setLabelPaint(LABEL);
+        axis.setTickLabelPaint(LABEL);
+        axis.setAxisLinePaint(GRID);
+        axis.setTickMarkPaint(GRID);
+    }
+
+    /** Adds (or replaces) one generation's points. */
+    public void add(Generation generation) {
+        FitnessStats stats = generation.stats();
+        Integer x = generation.number();
+        boolean anyCompleted = stats.failed() < stats.size();
+        // No point (a gap in the line) when every creature failed: FAILED_FITNESS is not a fitness.
+        max.addOrUpdate(x, anyCompleted ? (Double) stats.max() : null);
+        mean.addOrUpdate(x, anyCompleted ? (Double) stats.mean() : null);
+        min.addOrUpdate(x, anyCompleted ? (Double) stats.min() : null);
+        failed.addOrUpdate(x, (Integer) stats.failed());
+    }
+
+    /** Removes every point, for a new run. */
+    public void clear() {
+        max.clear();
+        mean.clear();
+        min.clear();
+        failed.clear();
+        select(-1);
+    }
+
+    /** Marks generation {@code number} as the one replayed; -1 marks none. */
+    public void select(int number) {
+        if (selected != null) {
+            plot.removeDomainMarker(selected);
+            selected = null;
+        }
+        if (number >= 0) {
+            selected = new ValueMarker(number, new Color(220, 222, 230, 150), new BasicStroke(1f));
+            plot.addDomainMarker(selected);
+        }
+    }
+
+    public int generations() {
+        return failed.getItemCount();
+    }
+
+    JFreeChart chart() {
+        return chart;
+    }
+
+    /** The chart drawn into a new image. */
+    public BufferedImage render(int width, int height) {
+        BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        chart.draw(g, new Rectangle2D.Double(0, 0, width, height));
+        g.dispose();
+        return image;
+    }
+
+    /** Writes the chart as a PNG, atomically. */
+    public void writePng(Path file, int width, int height) throws IOException {
+        ByteArrayOutputStream png = new ByteArrayOutputStream();
+        ChartUtils.writeChartAsPNG(png, chart, width, height);
+        AtomicFiles.write(file, png.toByteArray());
+    }
+
+    /** A Swing panel showing the chart; clicking tells {@code onGeneration} the generation nearest the click. */
+    ChartPanel component(IntConsumer onGeneration) {
+        ChartPanel panel = new ChartPanel(chart, false, false, false, false, true);
+        panel.setMouseZoomable(false);
+        panel.setPopupMenu(null);
+        panel.addChartMouseListener(new ChartMouseListener() {
+            @Override
+            public void chartMouseClicked(ChartMouseEvent event) {
+                Rectangle2D area = panel.getScreenDataArea();
+                double x = plot.getDomainAxis().java2DToValue(event.getTrigger().getX(), area,
+                        plot.getDomainAxisEdge());
+                int number = (int) Math.round(x);
+                if (number >= 0 && failed.indexOf(number) >= 0) {
+                    onGeneration.accept(number);
+                }
+            }
+
+            @Override
+            public void chartMouseMoved(ChartMouseEvent event) {
+            }
+        });
+        return panel;
+    }
+}

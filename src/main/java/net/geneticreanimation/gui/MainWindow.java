@@ -1,0 +1,495 @@
+package net.geneticreanimation.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.EventQueue;
+import java.awt.Graphics2D;
+import java.awt.KeyboardFocusManager;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.function.Consumer;
+import javax.imageio.ImageIO;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JSplitPane;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.text.JTextComponent;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.run.EvolutionRun;
+
+/**
+ * The viewer's window: settings and generations on the left, the replayed worm above the
+ * fitness chart, a status line with the running generation's progress at the bottom, and
+ * menus whose shortcuts drive everything. Evolution runs in an {@link EvolutionWorker}, replays
+ * in a {@link ReplayPlayer}; this class only reacts to them on the Event Dispatch Thread.
+ * File actions live in {@link FileActions}.
+ *
+ * <p>Confined to the Event Dispatch Thread.
+ */
+final class MainWindow extends JFrame implements EvolutionWorker.Listener {
+    private final ViewerRequest request;
+    private final Consumer<String> onClosed;
+    private final SettingsPanel settings;
+    private final GenerationList generationList = new GenerationList(this::chooseGeneration);
+    private final ReplayPanel replay = new ReplayPanel(this::replayEnded);
+    private final FitnessChart chart = new FitnessChart();
+    private final JProgressBar progress = new JProgressBar();
+    private final JLabel status = new JLabel("Ready. Press F5 to start evolving.");
+    private final FileActions files;
+    private final List<Generation> generations = new ArrayList<>();
+    private final Action start = action("Start", KeyStroke.getKeyStroke(KeyEvent.VK_F5, 0), e -> startRun());
+    private final Action pause = action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> togglePause());
+    private final Action stop = action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
+            e -> stopRun());
+    private EvolutionWorker worker;
+    private RunConfig runConfig;
+    private Path runDirectory;
+    private int runGenerations;
+    private Replayable replayed;
+    private Individual bestSoFar;
+    private int bestSoFarGeneration;
+    private double evaluationsPerSecond;
+    private int running = -1;
+    private boolean finishing;
+    private String problem;
+
+    /** @param onClosed told, once the window is gone, the problem that ended a scripted run (null if none) */
+    MainWindow(ViewerRequest request, Consumer<String> onClosed) {
+        super("Genetic Reanimation");
+        this.request = request;
+        this.onClosed = onClosed;
+        this.settings = new SettingsPanel(request.settings(), request.threads(), request.runFolder());
+        this.files = new FileActions(this, request.version());
+        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosing(WindowEvent e) {
+                stopRun();
+            }
+
+            @Override
+            public void windowClosed(WindowEvent e) {
+                replay.player().dispose();
+                files.dispose();
+                MainWindow.this.onClosed.accept(problem);
+            }
+        });
+        setJMenuBar(menus());
+        add(toolBar(), BorderLayout.NORTH);
+        add(layoutContent(), BorderLayout.CENTER);
+        add(statusBar(), BorderLayout.SOUTH);
+        pause.setEnabled(false);
+        stop.setEnabled(false);
+        setMinimumSize(new Dimension(900, 600));
+        setSize(1200, 780);
+        setLocationByPlatform(true);
+    }
+
+    /** Shows the window and does what the request asks at once: replay a file, or start a scripted run. */
+    void open() {
+        setVisible(true);
+        request.replay().ifPresent(saved -> replay(Replayable.of(saved)));
+        request.replay().ifPresent(saved -> settings.show(saved.config(), request.threads()));
+        if (request.startsAtOnce()) {
+            startRun();
+        }
+    }
+
+    private JPanel layoutContent() {
+        JPanel left = new JPanel(new BorderLayout());
+        left.add(settings, BorderLayout.NORTH);
+        left.add(generationList, BorderLayout.CENTER);
+        left.setPreferredSize(new Dimension(290, 600));
+        JPanel chartPanel = new JPanel(new BorderLayout());
+        chartPanel.add(chart.component(this::chooseGeneration), BorderLayout.CENTER);
+        chartPanel.setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
+        JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chartPanel);
+        views.setResizeWeight(0.45);
+        views.setDividerLocation(330);
+        JPanel content = new JPanel(new BorderLayout());
+        content.add(left, BorderLayout.WEST);
+        content.add(views, BorderLayout.CENTER);
+        return content;
+    }
+
+    private JToolBar toolBar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        for (Action a : new Action[] {start, pause, stop}) {
+            JButton button = bar.add(a);
+            button.setFocusable(false);
+        }
+        bar.addSeparator();
+        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.exportChart(),
+                files.recordGif()}) {
+            JButton button = bar.add(a);
+            button.setFocusable(false);
+        }
+        return bar;
+    }
+
+    private JPanel statusBar() {
+        JPanel bar = new JPanel(new BorderLayout(8, 0));
+        bar.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
+        progress.setStringPainted(true);
+        progress.setString("idle");
+        progress.setPreferredSize(new Dimension(260, 18));
+        bar.add(progress, BorderLayout.WEST);
+        bar.add(status, BorderLayout.CENTER);
+        return bar;
+    }
+
+    private JMenuBar menus() {
+        JMenuBar bar = new JMenuBar();
+        JMenu file = new JMenu("File");
+        file.setMnemonic(KeyEvent.VK_F);
+        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.exportChart(),
+                files.recordGif()}) {
+            file.add(new JMenuItem(a));
+        }
+        file.addSeparator();
+        file.add(new JMenuItem(action("Quit", KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK),
+                e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)))));
+        JMenu evolution = new JMenu("Evolution");
+        evolution.setMnemonic(KeyEvent.VK_E);
+        evolution.add(new JMenuItem(start));
+        evolution.add(new JMenuItem(pause));
+        evolution.add(new JMenuItem(stop));
+        JMenu replayMenu = new JMenu("Replay");
+        replayMenu.setMnemonic(KeyEvent.VK_R);
+        ReplayPlayer player = replay.player();
+        replayMenu.add(new JMenuItem(unlessTyping(action("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
+                e -> player.togglePlaying()))));
+        replayMenu.add(new JMenuItem(action("Restart", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0),
+                e -> player.restart())));
+        replayMenu.add(new JMenuItem(unlessTyping(action("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
+                e -> replay.changeSpeed(true)))));
+        replayMenu.add(new JMenuItem(unlessTyping(action("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
+                e -> replay.changeSpeed(false)))));
+        replayMenu.addSeparator();
+        replayMenu.add(new JMenuItem(action("Previous generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0),
+                e -> stepGeneration(-1))));
+        replayMenu.add(new JMenuItem(action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
+                e -> stepGeneration(1))));
+        bar.add(file);
+        bar.add(evolution);
+        bar.add(replayMenu);
+        return bar;
+    }
+
+    static Action action(String name, KeyStroke key, Consumer<ActionEvent> body) {
+        Action action = new AbstractAction(name) {
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                body.accept(e);
+            }
+        };
+        action.putValue(Action.ACCELERATOR_KEY, key);
+        return action;
+    }
+
+    /** A shortcut without modifiers must not fire while the user types into a settings field. */
+    private static Action unlessTyping(Action action) {
+        return new AbstractAction((String) action.getValue(Action.NAME)) {
+            {
+                putValue(Action.ACCELERATOR_KEY, action.getValue(Action.ACCELERATOR_KEY));
+            }
+
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                boolean typing = KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner()
+                        instanceof JTextComponent text && text.isEditable();
+                if (!(typing && EventQueue.getCurrentEvent() instanceof KeyEvent)) {
+                    action.actionPerformed(e);
+                }
+            }
+        };
+    }
+
+    // ---- evolution ----
+
+    private void startRun() {
+        if (worker != null) {
+            return;
+        }
+        RunConfig config;
+        int threads;
+        try {
+            config = settings.config();
+            threads = settings.threads();
+        } catch (InvalidSettingException e) {
+            files.showProblem("Cannot start", e.getMessage());
+            return;
+        }
+        Path directory = settings.runFolder().orElseGet(() -> RunFolder.newDefaultPath(config.seed()));
+        RunFolder folder;
+        try {
+            folder = files.createRunFolder(directory, config);
+        } catch (IOException e) {
+            files.showProblem("Cannot start", "cannot write the run folder: " + e.getMessage());
+            return;
+        }
+        runConfig = config;
+        runDirectory = folder.directory();
+        runGenerations = config.generations();
+        generations.clear();
+        generationList.clear();
+        chart.clear();
+        bestSoFar = null;
+        settings.setEditable(false);
+        worker = new EvolutionWorker(new EvolutionRun(config, folder, threads), files.takeStartPopulation(), this);
+        start.setEnabled(false);
+        pause.setEnabled(true);
+        pause.putValue(Action.NAME, "Pause");
+        stop.setEnabled(true);
+        status.setText("Evolving into " + runDirectory + " ...");
+        worker.start();
+    }
+
+    private void togglePause() {
+        if (worker == null) {
+            return;
+        }
+        boolean nowPaused = !worker.paused();
+        worker.setPaused(nowPaused);
+        pause.putValue(Action.NAME, nowPaused ? "Resume" : "Pause");
+        updateStatus();
+    }
+
+    private void stopRun() {
+        if (worker != null) {
+            worker.stop();
+        }
+    }
+
+    @Override
+    public void generationStarted(int number, int evaluations) {
+        running = number;
+        progress.setMaximum(Math.max(1, evaluations));
+        progress.setValue(0);
+        progress.setString("generation " + number + ": 0 / " + evaluations);
+        updateStatus();
+    }
+
+    @Override
+    public void evaluated(int done) {
+        if (running >= 0) {
+            progress.setValue(done);
+            progress.setString("generation " + running + ": " + done + " / " + progress.getMaximum());
+        }
+    }
+
+    @Override
+    public void generationDone(Generation generation, double rate) {
+        generations.add(generation);
+        generationList.add(generation);
+        chart.add(generation);
+        evaluationsPerSecond = rate;
+        Individual best = generation.best();
+        if (bestSoFar == null || best.fitness() > bestSoFar.fitness()) {
+            bestSoFar = best;
+            bestSoFarGeneration = generation.number();
+        }
+        progress.setValue(progress.getMaximum());
+        updateStatus();
+        boolean idle = replay.player().track() == null || replay.player().atEnd();
+        if (replay.followsLatest() && idle && !finishing) {
+            replayGeneration(generation.number());
+        }
+    }
+
+    @Override
+    public void ended(Generation last, boolean stopped, String runProblem) {
+        worker = null;
+        running = -1;
+        settings.setEditable(true);
+        settings.releasePopulation(true);
+        settings.clearRunFolder();
+        start.setEnabled(true);
+        pause.setEnabled(false);
+        pause.putValue(Action.NAME, "Pause");
+        stop.setEnabled(false);
+        progress.setValue(0);
+        progress.setString(stopped ? "stopped" : runProblem != null ? "failed" : "done");
+        String where = " Files: " + runDirectory;
+        if (runProblem != null) {
+            problem = runProblem;
+            status.setText("Run failed: " + runProblem + "." + where);
+            if (!request.startsAtOnce()) {
+                files.showProblem("Run failed", runProblem);
+            }
+        } else {
+            status.setText((stopped ? "Stopped after " + generations.size() + " generations."
+                    : "Done: " + generations.size() + " generations.") + bestText() + where);
+        }
+        if (request.startsAtOnce()) {
+            finishScripted(last);
+        }
+    }
+
+    /** A scripted run is over: replay the last best to its end, then screenshot and exit (see {@link #replayEnded}). */
+    private void finishScripted(Generation last) {
+        if (last == null || problem != null) {
+            closeIfScripted();
+            return;
+        }
+        finishing = true;
+        replay.player().setSpeed(ReplaySpeed.FASTEST);
+        replayGeneration(last.number());
+    }
+
+    private void replayEnded() {
+        if (finishing) {
+            finishing = false;
+            replay.player().setSpeed(ReplaySpeed.NORMAL);
+            replay.player().showEnd();
+            request.screenshot().ifPresent(this::saveScreenshot);
+            closeIfScripted();
+            return;
+        }
+        if (replay.followsLatest() && !generations.isEmpty()) {
+            int newest = generations.get(generations.size() - 1).number();
+            if (replayed == null || replayed.generation() != newest) {
+                replayGeneration(newest);
+            }
+        }
+    }
+
+    private void closeIfScripted() {
+        if (request.exitWhenDone()) {
+            dispose();
+        }
+    }
+
+    private void saveScreenshot(Path file) {
+        validate();
+        BufferedImage image = new BufferedImage(getRootPane().getWidth(), getRootPane().getHeight(),
+                BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        getRootPane().paint(g);
+        g.dispose();
+        try {
+            ByteArrayOutputStream png = new ByteArrayOutputStream();
+            ImageIO.write(image, "png", png);
+            AtomicFiles.write(file, png.toByteArray());
+            status.setText("Screenshot saved to " + file);
+        } catch (IOException e) {
+            problem = "cannot write the screenshot " + file + ": " + e.getMessage();
+        }
+    }
+
+    private String bestText() {
+        return bestSoFar == null ? "" : String.format(Locale.ROOT, " Best so far %.2f (generation %d).",
+                bestSoFar.fitness(), bestSoFarGeneration);
+    }
+
+    private void updateStatus() {
+        if (worker == null) {
+            return;
+        }
+        StringBuilder text = new StringBuilder();
+        if (worker.paused()) {
+            text.append(running >= 0 && generations.size() > running ? "Paused after generation " + running + "."
+                    : "Pausing after this generation.");
+        } else {
+            text.append("Generation ").append(running).append(" of ").append(runGenerations - 1).append('.');
+        }
+        if (evaluationsPerSecond > 0) {
+            text.append(String.format(Locale.ROOT, " %.1f evaluations/s.", evaluationsPerSecond));
+        }
+        text.append(bestText());
+        status.setText(text.toString());
+    }
+
+    // ---- replays ----
+
+    private void chooseGeneration(int number) {
+        replay.setFollowsLatest(false);
+        replayGeneration(number);
+    }
+
+    private void stepGeneration(int delta) {
+        if (generations.isEmpty()) {
+            return;
+        }
+        int current = replayed != null && replayed.generation() >= 0 ? replayed.generation()
+                : generations.get(generations.size() - 1).number();
+        int next = Math.max(generations.get(0).number(),
+                Math.min(current + delta, generations.get(generations.size() - 1).number()));
+        chooseGeneration(next);
+    }
+
+    private void replayGeneration(int number) {
+        for (Generation generation : generations) {
+            if (generation.number() == number) {
+                Individual best = generation.best();
+                replay(new Replayable("generation " + number + ", best", number, best.genome(), best.fitness(),
+                        runConfig));
+                return;
+            }
+        }
+    }
+
+    /** Replays {@code next} from its start. */
+    void replay(Replayable next) {
+        if (!next.replayable()) {
+            files.showProblem("Cannot replay", "a life span of " + next.config().lifespan()
+                    + " steps is too long to replay; at most " + ReplayTrack.MAX_STEPS);
+            return;
+        }
+        replayed = next;
+        generationList.highlight(next.generation());
+        chart.select(next.generation());
+        replay.player().play(next.track());
+    }
+
+    /** What is replayed now, or null. */
+    Replayable replayed() {
+        return replayed;
+    }
+
+    ReplayTrack replayedTrack() {
+        return replay.player().track();
+    }
+
+    FitnessChart chart() {
+        return chart;
+    }
+
+    SettingsPanel settings() {
+        return settings;
+    }
+
+    boolean running() {
+        return worker != null;
+    }
+
+    void setStatus(String text) {
+        status.setText(text);
+    }
+}

@@ -1,0 +1,159 @@
+package net.geneticreanimation.gui;
+
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
+
+/**
+ * A whole replay, simulated once with {@link Trial} (the class evaluation uses, so the final
+ * fitness is exactly the evaluated one) and kept pose by pose, so a viewer can show any step,
+ * restart, or change speed without simulating again.
+ *
+ * <p>One thread {@link #simulate}s; any thread may read meanwhile. Steps are published one at
+ * a time through a volatile counter: a reader sees every frame below {@link #available()}
+ * complete. Thread-safe in that one-writer, many-readers sense.
+ */
+public final class ReplayTrack {
+    /** Longer lives are refused: the track keeps about 68 bytes per step. */
+    public static final int MAX_STEPS = 2_000_000;
+    private static final int VALUES_PER_SEGMENT = 3;
+    private static final int STEPS_BETWEEN_INTERRUPT_CHECKS = 256;
+
+    private final String caption;
+    private final Genome genome;
+    private final PhysicsSettings physics;
+    private final int lifespan;
+    private final double recordedFitness;
+    private final float[] poses;
+    private final double[] fitness;
+    private volatile int available;
+    private volatile Score finalScore;
+    private double startXPx;
+
+    /**
+     * @param recordedFitness the fitness the genome was saved with, NaN if none
+     * @throws IllegalArgumentException if {@code lifespan} is outside 1..{@link #MAX_STEPS}
+     */
+    public ReplayTrack(String caption, Genome genome, PhysicsSettings physics, int lifespan, double recordedFitness) {
+        if (lifespan < 1 || lifespan > MAX_STEPS) {
+            throw new IllegalArgumentException("a replay can show 1.." + MAX_STEPS + " steps, the life span is "
+                    + lifespan);
+        }
+        this.caption = caption;
+        this.genome = genome;
+        this.physics = physics;
+        this.lifespan = lifespan;
+        this.recordedFitness = recordedFitness;
+        this.poses = new float[(lifespan + 1) * Worm.SEGMENTS * VALUES_PER_SEGMENT];
+        this.fitness = new double[lifespan + 1];
+    }
+
+    /** The replay of a genome read from a file, captioned with the file's name and the genome's index. */
+    public static ReplayTrack of(SavedGenome saved) {
+        return Replayable.of(saved).track();
+    }
+
+    /**
+     * Simulates the whole life, publishing each step as it is taken. Call once, from one thread.
+     *
+     * @throws InterruptedException if the thread is interrupted (checked every few hundred steps)
+     */
+    public void simulate() throws InterruptedException {
+        if (available > 0) {
+            throw new IllegalStateException("already simulated");
+        }
+        Trial trial = new Trial(genome, physics);
+        startXPx = trial.pose().x(Worm.TRACKED_SEGMENT);
+        store(0, trial);
+        while (trial.steps() < lifespan && !trial.failed()) {
+            if (trial.steps() % STEPS_BETWEEN_INTERRUPT_CHECKS == 0 && Thread.currentThread().isInterrupted()) {
+                throw new InterruptedException("replay abandoned");
+            }
+            trial.advance(1);
+            if (!trial.failed()) {
+                store(trial.steps(), trial);
+            }
+        }
+        finalScore = trial.score();
+    }
+
+    private void store(int step, Trial trial) {
+        Pose pose = trial.pose();
+        int base = step * Worm.SEGMENTS * VALUES_PER_SEGMENT;
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            poses[base + VALUES_PER_SEGMENT * i] = (float) pose.x(i);
+            poses[base + VALUES_PER_SEGMENT * i + 1] = (float) pose.y(i);
+            poses[base + VALUES_PER_SEGMENT * i + 2] = (float) pose.angle(i);
+        }
+        fitness[step] = trial.score().fitness();
+        available = step + 1;
+    }
+
+    /** How many frames (steps 0..available-1) can be read now. */
+    public int available() {
+        return available;
+    }
+
+    /** Whether the simulation is over; then {@link #available()} no longer grows. */
+    public boolean complete() {
+        return finalScore != null;
+    }
+
+    /** The last step that will ever be available: the life span, or less if the simulation broke. */
+    public int lastStep() {
+        Score score = finalScore;
+        return score != null ? available - 1 : lifespan;
+    }
+
+    public int lifespan() {
+        return lifespan;
+    }
+
+    public Genome genome() {
+        return genome;
+    }
+
+    public String caption() {
+        return caption;
+    }
+
+    public double recordedFitness() {
+        return recordedFitness;
+    }
+
+    /** The final score, once {@link #complete()}. */
+    public Score finalScore() {
+        Score score = finalScore;
+        if (score == null) {
+            throw new IllegalStateException("the replay is still being simulated");
+        }
+        return score;
+    }
+
+    /** The frame after {@code step} steps; {@code step} must be below {@link #available()}. */
+    public ReplayFrame frame(int step) {
+        int ready = available;
+        if (step < 0 || step >= ready) {
+            throw new IndexOutOfBoundsException("step " + step + " of " + ready + " available");
+        }
+        Score score = finalScore;
+        boolean finished = score != null && step == ready - 1;
+        double[] x = new double[Worm.SEGMENTS];
+        double[] y = new double[Worm.SEGMENTS];
+        double[] angle = new double[Worm.SEGMENTS];
+        int base = step * Worm.SEGMENTS * VALUES_PER_SEGMENT;
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            x[i] = poses[base + VALUES_PER_SEGMENT * i];
+            y[i] = poses[base + VALUES_PER_SEGMENT * i + 1];
+            angle[i] = poses[base + VALUES_PER_SEGMENT * i + 2];
+        }
+        boolean failed = finished && score.failed();
+        double shownFitness = finished ? score.fitness() : fitness[step];
+        return new ReplayFrame(caption, new Pose(x, y, angle), startXPx, step, lifespan, shownFitness, failed,
+                finished, recordedFitness, physics.metresPerPixel());
+    }
+}

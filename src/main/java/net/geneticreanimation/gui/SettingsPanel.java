@@ -1,0 +1,160 @@
+package net.geneticreanimation.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Component;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import java.nio.file.Path;
+import java.util.EnumMap;
+import java.util.Map;
+import java.util.Optional;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JTextField;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingValues;
+
+/**
+ * The run's settings: editable before a run, read-only during it. The fields hold text; a
+ * run's config is the window's base settings overridden by the fields and checked by
+ * {@link RunConfig#from}, so a bad value is reported as {@code <field> field: problem}, the
+ * way the command line reports {@code --option: problem}. Settings without a field (physics,
+ * tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
+ * Confined to the Event Dispatch Thread.
+ */
+final class SettingsPanel extends JPanel {
+    static final int MAX_THREADS = 1024;
+    private static final Setting[] EDITABLE = {Setting.POPULATION, Setting.GENERATIONS, Setting.CROSSOVER_RATE,
+            Setting.MUTATION_RATE, Setting.LIFESPAN, Setting.SEED};
+
+    private final Map<Setting, JTextField> fields = new EnumMap<>(Setting.class);
+    private final JTextField threads = new JTextField(6);
+    private final JTextField folder = new JTextField(14);
+    private final JButton chooseFolder = new JButton("...");
+    private final JLabel origin = new JLabel(" ");
+    private RunConfig base;
+
+    SettingsPanel(RunConfig initial, int threadCount, Optional<Path> runFolder) {
+        super(new GridBagLayout());
+        setBorder(BorderFactory.createTitledBorder("Settings"));
+        int row = 0;
+        for (Setting setting : EDITABLE) {
+            JTextField field = new JTextField(8);
+            field.setName(setting.key());
+            fields.put(setting, field);
+            addRow(row++, setting.key(), field);
+        }
+        threads.setName("threads");
+        addRow(row++, "threads", threads);
+        folder.setToolTipText("Run folder to write; empty: a new folder under runs/");
+        folder.setName("run folder");
+        chooseFolder.setToolTipText("Choose the run folder");
+        chooseFolder.addActionListener(e -> chooseFolder());
+        JPanel folderRow = new JPanel(new BorderLayout(2, 0));
+        folderRow.add(folder, BorderLayout.CENTER);
+        folderRow.add(chooseFolder, BorderLayout.EAST);
+        addRow(row++, "run folder", folderRow);
+        GridBagConstraints c = constraints(0, row);
+        c.gridwidth = 2;
+        add(origin, c);
+        show(initial, threadCount);
+        runFolder.ifPresent(p -> folder.setText(p.toString()));
+    }
+
+    private void addRow(int row, String label, Component field) {
+        add(new JLabel(label), constraints(0, row));
+        GridBagConstraints c = constraints(1, row);
+        c.fill = GridBagConstraints.HORIZONTAL;
+        c.weightx = 1;
+        add(field, c);
+    }
+
+    private static GridBagConstraints constraints(int x, int y) {
+        GridBagConstraints c = new GridBagConstraints();
+        c.gridx = x;
+        c.gridy = y;
+        c.anchor = GridBagConstraints.WEST;
+        c.insets = new Insets(2, 4, 2, 4);
+        return c;
+    }
+
+    /** Shows {@code config}'s values, which become the base of the next run. */
+    void show(RunConfig config, int threadCount) {
+        base = config;
+        Map<Setting, String> values = config.toValues();
+        fields.forEach((setting, field) -> field.setText(values.get(setting)));
+        threads.setText(Integer.toString(threadCount));
+    }
+
+    /** Shows a population size that a starting population file dictates, and locks it. */
+    void fixPopulation(int size) {
+        JTextField field = fields.get(Setting.POPULATION);
+        field.setText(Integer.toString(size));
+        field.setEditable(false);
+        origin.setText("population: from the starting file");
+    }
+
+    /** Forgets a starting file's population size. */
+    void releasePopulation(boolean editable) {
+        fields.get(Setting.POPULATION).setEditable(editable);
+        origin.setText(" ");
+    }
+
+    void setEditable(boolean editable) {
+        fields.forEach((setting, field) -> field.setEditable(editable));
+        threads.setEditable(editable);
+        folder.setEditable(editable);
+        chooseFolder.setEnabled(editable);
+    }
+
+    /** The config the fields describe. */
+    RunConfig config() throws InvalidSettingException {
+        SettingValues values = base.toSettingValues("settings");
+        for (Map.Entry<Setting, JTextField> e : fields.entrySet()) {
+            values = values.with(e.getKey(), e.getValue().getText().strip(), e.getKey().key() + " field");
+        }
+        return RunConfig.from(values);
+    }
+
+    int threads() throws InvalidSettingException {
+        String text = threads.getText().strip();
+        int value;
+        try {
+            value = Integer.parseInt(text);
+        } catch (NumberFormatException e) {
+            value = 0;
+        }
+        if (value < 1 || value > MAX_THREADS) {
+            String shown = text.length() > 20 ? text.substring(0, 20) + "..." : text;
+            throw new InvalidSettingException("threads field", "threads must be a whole number in 1.."
+                    + MAX_THREADS + ", was '" + shown + "'");
+        }
+        return value;
+    }
+
+    /** The run folder typed or chosen, if any. */
+    Optional<Path> runFolder() {
+        String text = folder.getText().strip();
+        return text.isEmpty() ? Optional.empty() : Optional.of(Path.of(text));
+    }
+
+    /** Clears the run folder, so the next run gets a new one. */
+    void clearRunFolder() {
+        folder.setText("");
+    }
+
+    private void chooseFolder() {
+        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
+        chooser.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        chooser.setDialogTitle("Run folder (new or empty)");
+        if (chooser.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
+            folder.setText(chooser.getSelectedFile().toPath().toString());
+        }
+    }
+}

@@ -1,0 +1,36 @@
+package net.geneticreanimation.gui;
+
+import java.nio.file.Path;
+import java.util.Objects;
+import java.util.Optional;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SavedGenome;
+
+/**
+ * How to open the viewer. Immutable.
+ *
+ * @param settings      the settings the window starts with (editable until a run starts)
+ * @param threads       evaluation threads, at least 1
+ * @param runFolder     where the first run writes, or empty for a new folder under runs/
+ * @param replay        a saved genome to replay at once, or empty
+ * @param screenshot    where to save a picture of the window once the run is done, or empty
+ * @param exitWhenDone  close the window once the run is done (and the screenshot saved)
+ * @param version       the program's version, written into run folders
+ */
+public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
+                            Optional<Path> screenshot, boolean exitWhenDone, String version) {
+    public ViewerRequest {
+        Objects.requireNonNull(settings, "settings");
+        Objects.requireNonNull(runFolder, "runFolder");
+        Objects.requireNonNull(replay, "replay");
+        Objects.requireNonNull(screenshot, "screenshot");
+        if (threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1, was " + threads);
+        }
+    }
+
+    /** Whether the window starts evolving at once, without waiting for the user: when scripted. */
+    public boolean startsAtOnce() {
+        return screenshot.isPresent() || exitWhenDone;
+    }
+}

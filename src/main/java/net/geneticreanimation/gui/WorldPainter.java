@@ -1,0 +1,214 @@
+package net.geneticreanimation.gui;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.AffineTransform;
+import java.awt.geom.Line2D;
+import java.awt.geom.Rectangle2D;
+import java.util.Locale;
+import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.World;
+
+/**
+ * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
+ * ground, the wall, the worm, a distance scale along the ground (in original pixels from the
+ * front segment's start, the unit of fitness), a metre bar, and the fitness so far in the top
+ * right corner. The view is the original's 250 px of height scaled to the target; it follows
+ * the worm to the right and up, and never shows more than the original's 400 px behind the
+ * world's centre.
+ *
+ * <p>Needs no display: it paints into any {@code Graphics2D}, a window's or a
+ * {@code BufferedImage}'s. Stateless and thread-safe.
+ */
+public final class WorldPainter {
+    public static final Color BACKGROUND = new Color(19, 21, 28);
+    public static final Color GROUND_OUTLINE = new Color(139, 120, 103);
+    public static final Color GROUND_FILL = new Color(50, 40, 40);
+    public static final Color WORM_OUTLINE = new Color(120, 219, 80);
+    public static final Color WORM_FILL = new Color(40, 50, 40);
+    static final Color TEXT = new Color(220, 222, 230);
+    static final Color SCALE = new Color(139, 120, 103, 200);
+
+    /** The original window: 800 x 250 px, world x = 0 at its centre. */
+    public static final double VIEW_HEIGHT_PX = 250;
+    public static final double VIEW_LEFT_PX = -400;
+    /** Distance scale: a tick every 50 px, a label every 100 px. */
+    private static final int TICK_PX = 50;
+    private static final int LABEL_PX = 100;
+    private static final double HEADROOM_PX = 30;
+
+    /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
+    public void paint(Graphics2D g, int width, int height, ReplayFrame frame) {
+        Graphics2D g2 = (Graphics2D) g.create();
+        try {
+            g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g2.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
+            g2.setColor(BACKGROUND);
+            g2.fillRect(0, 0, width, height);
+            double zoom = height / VIEW_HEIGHT_PX;
+            Camera camera = Camera.following(frame == null ? null : frame.pose(), width / zoom);
+            paintWorld(g2, camera, zoom, width);
+            if (frame != null) {
+                paintScale(g2, camera, zoom, width, height, frame);
+                paintWorm(g2, camera, zoom, frame.pose());
+                paintText(g2, width, height, frame);
+            }
+        } finally {
+            g2.dispose();
+        }
+    }
+
+    /** The part of the world in view: its left and top edges in original pixels. */
+    record Camera(double leftPx, double topPx) {
+        static Camera following(Pose pose, double visibleWidthPx) {
+            if (pose == null) {
+                return new Camera(VIEW_LEFT_PX, 0);
+            }
+            double centre = 0;
+            double highest = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < pose.segments(); i++) {
+                centre += pose.x(i) / pose.segments();
+                highest = Math.min(highest, pose.y(i));
+            }
+            double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
+            double top = Math.min(0, highest - HEADROOM_PX);
+            return new Camera(left, top);
+        }
+
+        double x(double xPx, double zoom) {
+            return (xPx - leftPx) * zoom;
+        }
+
+        double y(double yPx, double zoom) {
+            return (yPx - topPx) * zoom;
+        }
+    }
+
+    private static void paintWorld(Graphics2D g, Camera camera, double zoom, int width) {
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
+        double groundLeft = Math.max(World.GROUND_LEFT_PX, camera.leftPx() - 10);
+        double groundRight = Math.min(World.GROUND_LEFT_PX + World.GROUND_LENGTH_PX,
+                camera.leftPx() + width / zoom + 10);
+        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, World.GROUND_HEIGHT_PX,
+                GROUND_FILL, GROUND_OUTLINE);
+        box(g, camera, zoom, World.WALL_X_PX - World.WALL_WIDTH_PX / 2, World.WALL_Y_PX - World.WALL_HEIGHT_PX / 2,
+                World.WALL_WIDTH_PX, World.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
+    }
+
+    private static void box(Graphics2D g, Camera camera, double zoom, double leftPx, double topPx, double widthPx,
+                            double heightPx, Color fill, Color outline) {
+        if (widthPx <= 0) {
+            return;
+        }
+        Rectangle2D.Double r = new Rectangle2D.Double(camera.x(leftPx, zoom), camera.y(topPx, zoom),
+                widthPx * zoom, heightPx * zoom);
+        g.setColor(fill);
+        g.fill(r);
+        g.setColor(outline);
+        g.draw(r);
+    }
+
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose) {
+        AffineTransform saved = g.getTransform();
+        Rectangle2D.Double body = new Rectangle2D.Double(-Worm.SEGMENT_WIDTH_PX / 2 * zoom,
+                -Worm.SEGMENT_HEIGHT_PX / 2 * zoom, Worm.SEGMENT_WIDTH_PX * zoom, Worm.SEGMENT_HEIGHT_PX * zoom);
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
+        for (int i = 0; i < pose.segments(); i++) {
+            g.translate(camera.x(pose.x(i), zoom), camera.y(pose.y(i), zoom));
+            // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
+            g.rotate(pose.angle(i));
+            g.setColor(WORM_FILL);
+            g.fill(body);
+            g.setColor(WORM_OUTLINE);
+            g.draw(body);
+            g.setTransform(saved);
+        }
+    }
+
+    private static void paintScale(Graphics2D g, Camera camera, double zoom, int width, int height,
+                                   ReplayFrame frame) {
+        Font font = labelFont(height);
+        g.setFont(font);
+        FontMetrics metrics = g.getFontMetrics();
+        g.setStroke(new BasicStroke(1f));
+        double groundY = camera.y(PixelScale.GROUND_TOP_PX, zoom);
+        double start = frame.startXPx();
+        long first = (long) Math.floor((camera.leftPx() - start) / TICK_PX);
+        long last = (long) Math.ceil((camera.leftPx() + width / zoom - start) / TICK_PX);
+        for (long k = first; k <= last; k++) {
+            long distance = k * TICK_PX;
+            double x = camera.x(start + distance, zoom);
+            boolean labelled = distance % LABEL_PX == 0;
+            double tick = (labelled ? 8 : 4) * zoom;
+            g.setColor(distance == 0 ? WORM_OUTLINE : SCALE);
+            g.draw(new Line2D.Double(x, groundY, x, groundY + tick));
+            if (labelled) {
+                String label = Long.toString(distance);
+                g.drawString(label, (float) (x - metrics.stringWidth(label) / 2.0),
+                        (float) (groundY + tick + metrics.getAscent() + 1));
+            }
+        }
+        double metrePx = 1.0 / frame.metresPerPixel();
+        float barY = height - metrics.getDescent() - 4;
+        float barX = 8;
+        g.setColor(SCALE);
+        g.draw(new Line2D.Double(barX, barY, barX + metrePx * zoom, barY));
+        g.draw(new Line2D.Double(barX, barY - 3, barX, barY + 3));
+        g.draw(new Line2D.Double(barX + metrePx * zoom, barY - 3, barX + metrePx * zoom, barY + 3));
+        g.drawString("1 m", (float) (barX + metrePx * zoom + 5), barY + metrics.getAscent() / 2f - 1);
+    }
+
+    private static void paintText(Graphics2D g, int width, int height, ReplayFrame frame) {
+        Font big = labelFont(height).deriveFont(Font.BOLD, Math.max(11f, height / 14f));
+        Font small = labelFont(height);
+        String fitness = frame.failed() ? "simulation broke" : "fitness " + format(frame.fitness());
+        String steps = "step " + frame.step() + " / " + frame.lifespan();
+        String record = recordLine(frame);
+        int margin = Math.max(6, height / 40);
+        g.setColor(TEXT);
+        g.setFont(big);
+        FontMetrics bigMetrics = g.getFontMetrics();
+        float y = margin + bigMetrics.getAscent();
+        g.drawString(fitness, width - margin - bigMetrics.stringWidth(fitness), y);
+        g.setFont(small);
+        FontMetrics smallMetrics = g.getFontMetrics();
+        y += smallMetrics.getHeight();
+        g.drawString(steps, width - margin - smallMetrics.stringWidth(steps), y);
+        if (record != null) {
+            y += smallMetrics.getHeight();
+            g.drawString(record, width - margin - smallMetrics.stringWidth(record), y);
+        }
+        if (frame.caption() != null && !frame.caption().isEmpty()) {
+            g.drawString(frame.caption(), margin, margin + smallMetrics.getAscent());
+        }
+    }
+
+    /** At the end of a replay: the recorded fitness and whether the replay reproduced it. */
+    private static String recordLine(ReplayFrame frame) {
+        if (!frame.finished() || Double.isNaN(frame.recordedFitness())) {
+            return Double.isNaN(frame.recordedFitness()) ? null : "recorded " + formatRecorded(frame.recordedFitness());
+        }
+        return "recorded " + formatRecorded(frame.recordedFitness())
+                + (frame.matchesRecord() ? ": exact match" : ": differs");
+    }
+
+    private static String formatRecorded(double fitness) {
+        return fitness == Score.FAILED_FITNESS ? "failed" : format(fitness);
+    }
+
+    static String format(double fitness) {
+        return String.format(Locale.ROOT, "%.2f", fitness);
+    }
+
+    private static Font labelFont(int height) {
+        return new Font(Font.SANS_SERIF, Font.PLAIN, Math.round(Math.max(9f, height / 22f)));
+    }
+}

@@ -1,0 +1,35 @@
+package net.geneticreanimation.gui;
+
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import javax.swing.JComponent;
+
+/**
+ * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}.
+ * Confined to the Event Dispatch Thread.
+ */
+final class WorldView extends JComponent {
+    private final WorldPainter painter = new WorldPainter();
+    private ReplayFrame frame;
+
+    WorldView() {
+        setPreferredSize(new Dimension(800, 250));
+        setMinimumSize(new Dimension(320, 100));
+        setOpaque(true);
+    }
+
+    void show(ReplayFrame next) {
+        frame = next;
+        repaint();
+    }
+
+    ReplayFrame frame() {
+        return frame;
+    }
+
+    @Override
+    protected void paintComponent(Graphics g) {
+        painter.paint((Graphics2D) g, getWidth(), getHeight(), frame);
+    }
+}
