@@ -4,6 +4,9 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Font;
 import java.awt.Graphics2D;
+import java.awt.Polygon;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
@@ -21,6 +24,7 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.plot.ValueMarker;
+import org.jfree.chart.ui.Layer;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.StandardXYBarPainter;
 import org.jfree.chart.renderer.xy.XYBarRenderer;
@@ -55,6 +59,7 @@ public final class FitnessChart {
     private final XYSeries failed = new XYSeries("failed", true, false);
     private final JFreeChart chart;
     private final XYPlot plot;
+    private final NumberAxis failedAxis = new NumberAxis("failed");
     private ValueMarker selected;
 
     public FitnessChart() {
@@ -69,14 +74,16 @@ public final class FitnessChart {
         fitnessAxis.setAutoRangeIncludesZero(false);
         XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
         Color[] colours = {MAX_COLOUR, MEAN_COLOUR, MIN_COLOUR};
+        Shape[] markers = {new Rectangle2D.Double(-4, -4, 8, 8), new Ellipse2D.Double(-4.5, -4.5, 9, 9),
+                new Polygon(new int[] {0, 5, 0, -5}, new int[] {-5, 0, 5, 0}, 4)};
         for (int i = 0; i < colours.length; i++) {
             lines.setSeriesPaint(i, colours[i]);
             lines.setSeriesStroke(i, new BasicStroke(2f));
+            lines.setSeriesShape(i, markers[i]);
         }
         plot = new XYPlot(fitness, generations, fitnessAxis, lines);
-        NumberAxis failedAxis = new NumberAxis("failed");
         failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
-        failedAxis.setUpperMargin(2.0);
+        failedAxis.setRange(0, 3);
         plot.setRangeAxis(1, failedAxis);
         plot.setDataset(1, new XYSeriesCollection(failed));
         plot.mapDatasetToRangeAxis(1, 1);
@@ -123,8 +130,12 @@ public final class FitnessChart {
         failed.addOrUpdate(x, (Integer) stats.failed());
     }
 
-    /** Removes every point, for a new run. */
-    public void clear() {
+    /**
+     * Removes every point, for a new run of {@code populationSize} worms per generation. The
+     * failed-count axis then spans three populations, so its bars stay in the bottom third.
+     */
+    public void clear(int populationSize) {
+        failedAxis.setRange(0, 3.0 * populationSize);
         max.clear();
         mean.clear();
         min.clear();
@@ -140,7 +151,7 @@ public final class FitnessChart {
         }
         if (number >= 0) {
             selected = new ValueMarker(number, new Color(220, 222, 230, 150), new BasicStroke(1f));
-            plot.addDomainMarker(selected);
+            plot.addDomainMarker(selected, Layer.BACKGROUND);
         }
     }
 

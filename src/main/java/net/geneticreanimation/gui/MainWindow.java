@@ -259,7 +259,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         runGenerations = config.generations();
         generations.clear();
         generationList.clear();
-        chart.clear();
+        chart.clear(config.ga().populationSize());
         bestSoFar = null;
         settings.setEditable(false);
         worker = new EvolutionWorker(new EvolutionRun(config, folder, threads), files.takeStartPopulation(), this);

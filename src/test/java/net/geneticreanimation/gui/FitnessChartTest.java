@@ -1,0 +1,104 @@
+package net.geneticreanimation.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Color;
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import javax.imageio.ImageIO;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.evolution.Score;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class FitnessChartTest {
+    private static Generation generation(int number, Score... scores) {
+        List<Individual> individuals = new ArrayList<>();
+        for (Score score : scores) {
+            individuals.add(new Individual(ReplayTrackTest.genome(number), score));
+        }
+        return new Generation(number, individuals);
+    }
+
+    private static FitnessChart chartOf(Generation... generations) {
+        FitnessChart chart = new FitnessChart();
+        chart.clear(3);
+        for (Generation g : generations) {
+            chart.add(g);
+        }
+        return chart;
+    }
+
+    /** The chart's 800 x 400 picture without the legend below the plot, whose key repeats each marker. */
+    private static final Rectangle PLOT = new Rectangle(0, 0, 800, 370);
+
+    @Test
+    void theChartDrawsMaxMeanAndMinInTheirColours() {
+        FitnessChart chart = chartOf(
+                generation(0, Score.of(-50), Score.of(10), Score.of(100)),
+                generation(1, Score.of(-20), Score.of(60), Score.of(200)),
+                generation(2, Score.of(0), Score.of(150), Score.of(300)));
+
+        BufferedImage image = chart.render(800, 400);
+
+        assertThat(chart.generations()).isEqualTo(3);
+        assertThat(Pixels.solidBlocks(image, PLOT, FitnessChart.MAX_COLOUR, 4)).as("max markers").isEqualTo(3);
+        assertThat(Pixels.count(image, FitnessChart.MEAN_COLOUR, 0)).as("mean").isGreaterThan(50);
+        assertThat(Pixels.count(image, FitnessChart.MIN_COLOUR, 0)).as("min").isGreaterThan(50);
+    }
+
+    @Test
+    void theMaxLineLiesAboveTheMinLine() {
+        BufferedImage image = chartOf(
+                generation(0, Score.of(-500), Score.of(500)),
+                generation(1, Score.of(-500), Score.of(500))).render(800, 400);
+
+        assertThat(averageRow(image, FitnessChart.MAX_COLOUR)).isLessThan(averageRow(image, FitnessChart.MIN_COLOUR));
+    }
+
+    @Test
+    void aGenerationWhoseWormsAllFailedHasABarButNoFitnessPoint() {
+        FitnessChart chart = chartOf(
+                generation(0, Score.of(1), Score.of(2)),
+                generation(1, Score.failure(), Score.failure()),
+                generation(2, Score.of(3), Score.of(4)));
+
+        BufferedImage image = chart.render(800, 400);
+
+        assertThat(Pixels.solidBlocks(image, PLOT, FitnessChart.MAX_COLOUR, 4)).isEqualTo(2);
+        assertThat(Pixels.count(image, FitnessChart.FAILED_COLOUR, 40)).as("failed bar").isGreaterThan(100);
+    }
+
+    @Test
+    void theChartIsExportedAsAPng(@TempDir Path folder) throws IOException {
+        Path file = folder.resolve("chart.png");
+
+        chartOf(generation(0, Score.of(1), Score.of(2))).writePng(file, 640, 320);
+
+        BufferedImage read = ImageIO.read(file.toFile());
+        assertThat(read.getWidth()).isEqualTo(640);
+        assertThat(read.getHeight()).isEqualTo(320);
+        assertThat(Files.list(folder)).containsExactly(file);
+    }
+
+    private static double averageRow(BufferedImage image, Color colour) {
+        long sum = 0;
+        int count = 0;
+        for (int y = 0; y < image.getHeight(); y++) {
+            for (int x = 0; x < image.getWidth(); x++) {
+                if (Pixels.near(image.getRGB(x, y), colour, 0)) {
+                    sum += y;
+                    count++;
+                }
+            }
+        }
+        assertThat(count).isPositive();
+        return (double) sum / count;
+    }
+}

@@ -1,0 +1,76 @@
+package net.geneticreanimation.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.offset;
+
+import java.util.SplittableRandom;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
+import org.junit.jupiter.api.Test;
+
+class ReplayTrackTest {
+    static final PhysicsSettings PHYSICS = RunConfig.defaults().physics();
+
+    static Genome genome(long seed) {
+        SplittableRandom random = new SplittableRandom(seed);
+        double[] genes = new double[Worm.GENOME_LENGTH];
+        for (int i = 0; i < genes.length; i++) {
+            genes[i] = random.nextDouble(-1, 1);
+        }
+        return new Genome(genes);
+    }
+
+    @Test
+    void aReplayEndsWithExactlyTheFitnessEvaluationGives() throws InterruptedException {
+        Genome genome = genome(3);
+        Score evaluated = Trial.evaluate(genome, PHYSICS, 500);
+        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, 500, evaluated.fitness());
+
+        track.simulate();
+
+        assertThat(track.complete()).isTrue();
+        assertThat(track.available()).isEqualTo(501);
+        assertThat(track.finalScore()).isEqualTo(evaluated);
+        ReplayFrame last = track.frame(500);
+        assertThat(last.finished()).isTrue();
+        assertThat(last.fitness()).isEqualTo(evaluated.fitness());
+        assertThat(last.matchesRecord()).isTrue();
+    }
+
+    @Test
+    void everyStepShowsThePoseTheTrialHadThen() throws InterruptedException {
+        Genome genome = genome(5);
+        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, 120, Double.NaN);
+        track.simulate();
+        Trial trial = new Trial(genome, PHYSICS);
+        trial.advance(77);
+        Pose expected = trial.pose();
+
+        Pose shown = track.frame(77).pose();
+
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            assertThat(shown.x(i)).isEqualTo((float) expected.x(i));
+            assertThat(shown.y(i)).isEqualTo((float) expected.y(i));
+            assertThat(shown.angle(i)).isEqualTo((float) expected.angle(i));
+        }
+        assertThat(track.frame(77).finished()).isFalse();
+        assertThat(track.frame(77).fitness()).isEqualTo(trial.score().fitness());
+    }
+
+    @Test
+    void theFirstFrameIsTheWormLyingAtItsStart() throws InterruptedException {
+        ReplayTrack track = new ReplayTrack("test", genome(1), PHYSICS, 10, Double.NaN);
+        track.simulate();
+
+        ReplayFrame first = track.frame(0);
+
+        assertThat(first.step()).isZero();
+        assertThat(first.fitness()).isZero();
+        assertThat(first.startXPx()).isCloseTo(Worm.startXPx(Worm.TRACKED_SEGMENT), offset(1e-3));
+    }
+}
