@@ -11,14 +11,17 @@ import net.geneticreanimation.io.AtomicFiles;
  * showed 8 physics steps per frame at 60 frames/s (480 steps/s), and a GIF here shows
  * {@link #STEPS_PER_FRAME} steps per frame for {@link #DELAY_CENTISECONDS} cs, which is the
  * same 480 steps/s with a third of the frames, so a whole life of 4000 steps is 168 frames and
- * a few hundred kilobytes. The last frame (the final and recorded fitness) is always shown.
+ * a few hundred kilobytes. It shows the world at the original's size, one image pixel per
+ * original pixel, 480 x 160 of it. The last frame (the final and recorded fitness) is always shown.
  * Needs no display. Stateless and thread-safe.
  */
 public final class ReplayGif {
     public static final int STEPS_PER_FRAME = 24;
     public static final int DELAY_CENTISECONDS = 5;
     public static final int WIDTH = 480;
-    public static final int HEIGHT = 150;
+    public static final int HEIGHT = 160;
+    /** The GIF shows 160 px of the world's height at full size: the worm as large as in the original window. */
+    static final double VIEW_HEIGHT_PX = HEIGHT;
 
     private ReplayGif() {
     }
@@ -39,7 +42,7 @@ public final class ReplayGif {
 
     /** The GIF of a simulated track. */
     static byte[] encode(ReplayTrack track) throws IOException {
-        WorldPainter painter = new WorldPainter();
+        WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
         BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
         try (GifWriter gif = new GifWriter(DELAY_CENTISECONDS)) {
             int last = track.lastStep();

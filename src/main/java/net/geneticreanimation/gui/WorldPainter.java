@@ -20,9 +20,9 @@ import net.geneticreanimation.sim.World;
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
  * ground, the wall, the worm, a distance scale along the ground (in original pixels from the
  * front segment's start, the unit of fitness), a metre bar, and the fitness so far in the top
- * right corner. The view is the original's 250 px of height scaled to the target; it follows
- * the worm to the right and up, and never shows more than the original's 400 px behind the
- * world's centre.
+ * right corner. The view shows a fixed height of the world (the original window's 250 px
+ * unless told otherwise) scaled to the target; it follows the worm to the right and up, and
+ * never shows more than the original's 400 px behind the world's centre.
  *
  * <p>Needs no display: it paints into any {@code Graphics2D}, a window's or a
  * {@code BufferedImage}'s. Stateless and thread-safe.
@@ -36,13 +36,33 @@ public final class WorldPainter {
     static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
 
-    /** The original window: 800 x 250 px, world x = 0 at its centre. */
-    public static final double VIEW_HEIGHT_PX = 250;
+    /** The original window: 800 x 250 px, world x = 0 at its centre, 60 px of ground below its top. */
+    public static final double ORIGINAL_VIEW_HEIGHT_PX = 250;
     public static final double VIEW_LEFT_PX = -400;
+    static final double GROUND_SHOWN_PX = 60;
     /** Distance scale: a tick every 50 px, a label every 100 px. */
     private static final int TICK_PX = 50;
     private static final int LABEL_PX = 100;
     private static final double HEADROOM_PX = 30;
+
+    private final double viewHeightPx;
+
+    /** A painter showing the original window's 250 px of height. */
+    public WorldPainter() {
+        this(ORIGINAL_VIEW_HEIGHT_PX);
+    }
+
+    /**
+     * A painter showing {@code viewHeightPx} original pixels of height, the bottom
+     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger.
+     */
+    public WorldPainter(double viewHeightPx) {
+        if (!(viewHeightPx > GROUND_SHOWN_PX + HEADROOM_PX) || !Double.isFinite(viewHeightPx)) {
+            throw new IllegalArgumentException("the view must show more than " + (GROUND_SHOWN_PX + HEADROOM_PX)
+                    + " px of height, was " + viewHeightPx);
+        }
+        this.viewHeightPx = viewHeightPx;
+    }
 
     /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame) {
@@ -52,8 +72,8 @@ public final class WorldPainter {
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
-            double zoom = height / VIEW_HEIGHT_PX;
-            Camera camera = Camera.following(frame == null ? null : frame.pose(), width / zoom);
+            double zoom = height / viewHeightPx;
+            Camera camera = Camera.following(frame == null ? null : frame.pose(), width / zoom, viewHeightPx);
             paintWorld(g2, camera, zoom, width);
             if (frame != null) {
                 paintScale(g2, camera, zoom, width, height, frame);
@@ -67,9 +87,10 @@ public final class WorldPainter {
 
     /** The part of the world in view: its left and top edges in original pixels. */
     record Camera(double leftPx, double topPx) {
-        static Camera following(Pose pose, double visibleWidthPx) {
+        static Camera following(Pose pose, double visibleWidthPx, double visibleHeightPx) {
+            double restingTop = PixelScale.GROUND_TOP_PX + GROUND_SHOWN_PX - visibleHeightPx;
             if (pose == null) {
-                return new Camera(VIEW_LEFT_PX, 0);
+                return new Camera(VIEW_LEFT_PX, restingTop);
             }
             double centre = 0;
             double highest = Double.POSITIVE_INFINITY;
@@ -78,7 +99,7 @@ public final class WorldPainter {
                 highest = Math.min(highest, pose.y(i));
             }
             double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
-            double top = Math.min(0, highest - HEADROOM_PX);
+            double top = Math.min(restingTop, highest - HEADROOM_PX);
             return new Camera(left, top);
         }
 
