@@ -1,5 +1,6 @@
 package net.geneticreanimation.gui;
 
+import java.nio.file.Path;
 import java.util.Objects;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
@@ -19,9 +20,13 @@ record Replayable(String caption, int generation, Genome genome, double recorded
         Objects.requireNonNull(config, "config");
     }
 
+    /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
     static Replayable of(SavedGenome saved) {
-        return new Replayable(saved.file().getFileName() + " #" + saved.index(), -1, saved.genome(),
-                saved.recordedFitness(), saved.config());
+        Path file = saved.file().toAbsolutePath().normalize();
+        Path folder = file.getParent() == null ? null : file.getParent().getFileName();
+        String name = (folder == null ? "" : folder + "/") + file.getFileName();
+        return new Replayable(name + " #" + saved.index(), -1, saved.genome(), saved.recordedFitness(),
+                saved.config());
     }
 
     /** Whether its life span fits a {@link ReplayTrack}. */
