@@ -1,6 +1,7 @@
 package net.geneticreanimation.gui;
 
 import java.io.IOException;
+import java.nio.channels.ClosedByInterruptException;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -63,7 +64,8 @@ final class EvolutionWorker {
         boolean stopped = false;
         try {
             run.execute(start, new Observer());
-        } catch (InterruptedException e) {
+        } catch (InterruptedException | ClosedByInterruptException e) {
+            // Stop may land while a file is written: the atomic write then leaves the old file.
             stopped = true;
         } catch (IOException e) {
             problem = "cannot write the run folder: " + e.getMessage();
@@ -93,6 +95,17 @@ final class EvolutionWorker {
     synchronized void stop() {
         if (thread != null) {
             thread.interrupt();
+        }
+    }
+
+    /** Waits until the run thread has ended, e.g. so that the program exits only after its last write. */
+    void awaitEnd() throws InterruptedException {
+        Thread running;
+        synchronized (this) {
+            running = thread;
+        }
+        if (running != null) {
+            running.join();
         }
     }
 

@@ -67,6 +67,10 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     private final Action stop = action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
             e -> stopRun());
     private EvolutionWorker worker;
+    /** The latest run's worker, for the thread that waits for the window to close. */
+    private volatile EvolutionWorker lastWorker;
+    /** A new run replaces whatever is replayed with its first generation's best, if following. */
+    private boolean showFirstGeneration;
     private RunConfig runConfig;
     private Path runDirectory;
     private int runGenerations;
@@ -113,8 +117,12 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     /** Shows the window and does what the request asks at once: replay a file, or start a scripted run. */
     void open() {
         setVisible(true);
-        request.replay().ifPresent(saved -> replay(Replayable.of(saved)));
-        request.replay().ifPresent(saved -> settings.show(saved.config(), request.threads()));
+        request.replay().ifPresent(saved -> {
+            settings.show(saved.config(), request.threads());
+            replay(Replayable.of(saved));
+            status.setText("Replaying " + saved.file() + " #" + saved.index() + " (settings: "
+                    + saved.settingsSource() + "). Press F5 to evolve with these settings.");
+        });
         if (request.startsAtOnce()) {
             startRun();
         }
@@ -263,6 +271,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         bestSoFar = null;
         settings.setEditable(false);
         worker = new EvolutionWorker(new EvolutionRun(config, folder, threads), files.takeStartPopulation(), this);
+        lastWorker = worker;
+        showFirstGeneration = true;
         start.setEnabled(false);
         pause.setEnabled(true);
         pause.putValue(Action.NAME, "Pause");
@@ -317,7 +327,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         }
         progress.setValue(progress.getMaximum());
         updateStatus();
-        boolean idle = replay.player().track() == null || replay.player().atEnd();
+        boolean idle = replay.player().track() == null || replay.player().atEnd() || showFirstGeneration;
+        showFirstGeneration = false;
         if (replay.followsLatest() && idle && !finishing) {
             replayGeneration(generation.number());
         }
@@ -466,6 +477,14 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         generationList.highlight(next.generation());
         chart.select(next.generation());
         replay.player().play(next.track());
+    }
+
+    /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */
+    void awaitRunEnd() throws InterruptedException {
+        EvolutionWorker latest = lastWorker;
+        if (latest != null) {
+            latest.awaitEnd();
+        }
     }
 
     /** What is replayed now, or null. */

@@ -136,11 +136,12 @@ public final class ReplayTrack {
 
     /** The frame after {@code step} steps; {@code step} must be below {@link #available()}. */
     public ReplayFrame frame(int step) {
+        // The final score first: once it is set, the count read after it is final too.
+        Score score = finalScore;
         int ready = available;
         if (step < 0 || step >= ready) {
             throw new IndexOutOfBoundsException("step " + step + " of " + ready + " available");
         }
-        Score score = finalScore;
         boolean finished = score != null && step == ready - 1;
         double[] x = new double[Worm.SEGMENTS];
         double[] y = new double[Worm.SEGMENTS];

@@ -4,6 +4,7 @@ import java.lang.reflect.InvocationTargetException;
 import java.util.Optional;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
+import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.SwingUtilities;
 
 /**
@@ -22,9 +23,16 @@ public final class Viewer {
      */
     public static Optional<String> show(ViewerRequest request) throws InterruptedException {
         CompletableFuture<String> closed = new CompletableFuture<>();
+        AtomicReference<MainWindow> window = new AtomicReference<>();
         try {
-            SwingUtilities.invokeAndWait(() -> new MainWindow(request, closed::complete).open());
-            return Optional.ofNullable(closed.get());
+            SwingUtilities.invokeAndWait(() -> {
+                window.set(new MainWindow(request, closed::complete));
+                window.get().open();
+            });
+            String problem = closed.get();
+            // Closing stops a run; let it finish its last write before the program exits.
+            window.get().awaitRunEnd();
+            return Optional.ofNullable(problem);
         } catch (InvocationTargetException | ExecutionException e) {
             Throwable cause = e.getCause();
             if (cause instanceof RuntimeException runtime) {
