@@ -37,9 +37,8 @@ public final class EvolveCommand implements Callable<Integer> {
     @Mixin
     SettingsOptions settings;
 
-    @Option(names = "--threads", paramLabel = "N",
-            description = "Threads that evaluate worms, at least 1 (default: all ${sys:available.cores} cores).")
-    Integer threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--from", paramLabel = "FILE",
             description = "Start from a saved population file (ours or the original program's) instead of a random one.")
@@ -52,17 +51,9 @@ public final class EvolveCommand implements Callable<Integer> {
     @Option(names = "--record", description = "Also write each generation's best as a looping animated GIF, best-<g>.gif, into the run folder.")
     boolean record;
 
-    static {
-        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
-    }
-
     @Override
     public Integer call() throws Exception {
-        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-        if (threadCount < 1 || threadCount > 1024) {
-            throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--threads must be in 1..1024, was " + threadCount);
-        }
+        int threadCount = threads.count();
         RunConfig config = settings.resolve(SettingsFile.defaults());
         if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "

@@ -28,9 +28,8 @@ public final class GuiCommand implements Callable<Integer> {
     @Mixin
     SettingsOptions settings;
 
-    @Option(names = "--threads", paramLabel = "N",
-            description = "Threads that evaluate worms, 1..1024 (default: all ${sys:available.cores} cores).")
-    Integer threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
     Path out;
@@ -42,17 +41,9 @@ public final class GuiCommand implements Callable<Integer> {
     @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
     boolean exitWhenDone;
 
-    static {
-        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
-    }
-
     @Override
     public Integer call() throws Exception {
-        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-        if (threadCount < 1 || threadCount > 1024) {
-            throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--threads must be in 1..1024, was " + threadCount);
-        }
+        int threadCount = threads.count();
         RunConfig config = settings.resolve(SettingsFile.defaults());
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current()));

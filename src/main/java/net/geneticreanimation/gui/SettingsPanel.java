@@ -19,6 +19,7 @@ import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
+import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
  * The run's settings: editable before a run, read-only during it. The fields hold text; a
@@ -29,7 +30,6 @@ import net.geneticreanimation.io.SettingValues;
  * Confined to the Event Dispatch Thread.
  */
 final class SettingsPanel extends JPanel {
-    static final int MAX_THREADS = 1024;
     private static final Setting[] EDITABLE = {Setting.POPULATION, Setting.GENERATIONS, Setting.CROSSOVER_RATE,
             Setting.MUTATION_RATE, Setting.LIFESPAN, Setting.SEED};
 
@@ -130,10 +130,10 @@ final class SettingsPanel extends JPanel {
         } catch (NumberFormatException e) {
             value = 0;
         }
-        if (value < 1 || value > MAX_THREADS) {
+        if (value < 1 || value > ParallelEvaluator.MAX_THREADS) {
             String shown = text.length() > 20 ? text.substring(0, 20) + "..." : text;
             throw new InvalidSettingException("threads field", "threads must be a whole number in 1.."
-                    + MAX_THREADS + ", was '" + shown + "'");
+                    + ParallelEvaluator.MAX_THREADS + ", was '" + shown + "'");
         }
         return value;
     }

@@ -18,6 +18,9 @@ import net.geneticreanimation.evolution.Score;
  * the same bits for any number of threads. Thread-safe; close it to stop its threads.
  */
 public final class ParallelEvaluator implements Evaluator, AutoCloseable {
+    /** The most threads a user may ask for: far more than any machine here has cores. */
+    public static final int MAX_THREADS = 1024;
+
     private final PhysicsSettings settings;
     private final int lifespan;
     private final int threads;
