@@ -33,7 +33,7 @@ import net.geneticreanimation.io.SettingsFile;
 
 /**
  * The window's file actions: open a genome to replay, evolve from a population file, save the
- * replayed genome, export the chart, record the replay as a GIF. A file the user gives is
+ * replayed genome or the run's best so far, export the chart, record the replay as a GIF. A file the user gives is
  * read completely and checked before anything changes, so a bad one gets a dialog naming the
  * file, line and problem and leaves the current run and its files alone. Recording a GIF
  * simulates and encodes on a thread of its own.
@@ -54,6 +54,7 @@ final class FileActions {
     private final Action openGenome;
     private final Action evolveFrom;
     private final Action saveGenome;
+    private final Action saveBest;
     private final Action exportChart;
     private final Action recordGif;
     private File lastFolder = Path.of("").toAbsolutePath().toFile();
@@ -67,11 +68,14 @@ final class FileActions {
         evolveFrom = MainWindow.action("Evolve from population...",
                 KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> chooseStartPopulation());
         saveGenome = MainWindow.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL), e -> saveReplayedGenome());
+        saveBest = MainWindow.action("Save best so far...",
+                KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> saveBestSoFar());
         exportChart = MainWindow.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng());
         recordGif = MainWindow.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif());
         openGenome.putValue(Action.SHORT_DESCRIPTION, "Replay a genome or the fittest of a population file (Ctrl+O)");
         evolveFrom.putValue(Action.SHORT_DESCRIPTION, "Start the next run from a saved population (Ctrl+Shift+O)");
         saveGenome.putValue(Action.SHORT_DESCRIPTION, "Save the replayed genome as a genome file (Ctrl+S)");
+        saveBest.putValue(Action.SHORT_DESCRIPTION, "Save the run's fittest genome so far (Ctrl+Shift+S)");
         exportChart.putValue(Action.SHORT_DESCRIPTION, "Save the fitness chart as a PNG (Ctrl+E)");
         recordGif.putValue(Action.SHORT_DESCRIPTION, "Record the replayed worm as an animated GIF (Ctrl+G)");
     }
@@ -86,6 +90,10 @@ final class FileActions {
 
     Action saveGenome() {
         return saveGenome;
+    }
+
+    Action saveBest() {
+        return saveBest;
     }
 
     Action exportChart() {
@@ -161,12 +169,20 @@ final class FileActions {
     }
 
     private void saveReplayedGenome() {
-        Replayable replayed = window.replayed();
+        save(window.replayed(), "the replayed genome", "no genome is replayed yet");
+    }
+
+    private void saveBestSoFar() {
+        save(window.bestSoFar(), "the run's best genome so far", "no generation has finished yet");
+    }
+
+    /** Saves {@code replayed} as a genome file, with its settings beside it where the folder has none. */
+    private void save(Replayable replayed, String what, String whyNothing) {
         if (replayed == null) {
-            showProblem("Nothing to save", "no genome is replayed yet");
+            showProblem("Nothing to save", whyNothing);
             return;
         }
-        Optional<Path> chosen = choose("Save the replayed genome", true, TEXT);
+        Optional<Path> chosen = choose("Save " + what, true, TEXT);
         if (chosen.isEmpty()) {
             return;
         }

@@ -60,6 +60,7 @@ public final class FitnessChart {
     private final JFreeChart chart;
     private final XYPlot plot;
     private final NumberAxis failedAxis = new NumberAxis("failed");
+    private final NumberAxis generationAxis = new NumberAxis("generation");
     private ValueMarker selected;
 
     public FitnessChart() {
@@ -67,9 +68,8 @@ public final class FitnessChart {
         fitness.addSeries(max);
         fitness.addSeries(mean);
         fitness.addSeries(min);
-        NumberAxis generations = new NumberAxis("generation");
-        generations.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
-        generations.setAutoRangeIncludesZero(true);
+        generationAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        generationAxis.setRange(-0.5, 1.5);
         NumberAxis fitnessAxis = new NumberAxis("fitness (px)");
         fitnessAxis.setAutoRangeIncludesZero(false);
         XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
@@ -81,7 +81,7 @@ public final class FitnessChart {
             lines.setSeriesStroke(i, new BasicStroke(2f));
             lines.setSeriesShape(i, markers[i]);
         }
-        plot = new XYPlot(fitness, generations, fitnessAxis, lines);
+        plot = new XYPlot(fitness, generationAxis, fitnessAxis, lines);
         failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         failedAxis.setRange(0, 3);
         plot.setRangeAxis(1, failedAxis);
@@ -128,6 +128,8 @@ public final class FitnessChart {
         mean.addOrUpdate(x, anyCompleted ? (Double) stats.mean() : null);
         min.addOrUpdate(x, anyCompleted ? (Double) stats.min() : null);
         failed.addOrUpdate(x, (Integer) stats.failed());
+        // Whole generations only, from the first: auto-ranging would pad to generation -1.
+        generationAxis.setRange(failed.getMinX() - 0.5, Math.max(failed.getMaxX(), failed.getMinX() + 1) + 0.5);
     }
 
     /**
@@ -136,6 +138,7 @@ public final class FitnessChart {
      */
     public void clear(int populationSize) {
         failedAxis.setRange(0, 3.0 * populationSize);
+        generationAxis.setRange(-0.5, 1.5);
         max.clear();
         mean.clear();
         min.clear();
@@ -146,7 +149,7 @@ public final class FitnessChart {
     /** Marks generation {@code number} as the one replayed; -1 marks none. */
     public void select(int number) {
         if (selected != null) {
-            plot.removeDomainMarker(selected);
+            plot.removeDomainMarker(0, selected, Layer.BACKGROUND);
             selected = null;
         }
         if (number >= 0) {

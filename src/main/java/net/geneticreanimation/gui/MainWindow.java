@@ -22,7 +22,9 @@ import javax.imageio.ImageIO;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.BorderFactory;
+import javax.swing.InputMap;
 import javax.swing.JButton;
+import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
 import javax.swing.JMenu;
@@ -117,6 +119,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     /** Shows the window and does what the request asks at once: replay a file, or start a scripted run. */
     void open() {
         setVisible(true);
+        replay.world().requestFocusInWindow();
         request.replay().ifPresent(saved -> {
             settings.show(saved.config(), request.threads());
             replay(Replayable.of(saved));
@@ -138,6 +141,10 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         chartPanel.setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chartPanel);
         views.setResizeWeight(0.45);
+        // A split pane takes F6 and F8 for itself; F6 is Pause here.
+        InputMap keys = views.getInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT);
+        keys.put(KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), "none");
+        keys.put(KeyStroke.getKeyStroke(KeyEvent.VK_F8, 0), "none");
         views.setDividerLocation(330);
         JPanel content = new JPanel(new BorderLayout());
         content.add(left, BorderLayout.WEST);
@@ -176,8 +183,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         JMenuBar bar = new JMenuBar();
         JMenu file = new JMenu("File");
         file.setMnemonic(KeyEvent.VK_F);
-        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.exportChart(),
-                files.recordGif()}) {
+        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.saveBest(),
+                files.exportChart(), files.recordGif()}) {
             file.add(new JMenuItem(a));
         }
         file.addSeparator();
@@ -485,6 +492,12 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         if (latest != null) {
             latest.awaitEnd();
         }
+    }
+
+    /** The fittest genome of the run shown so far, or null before its first generation. */
+    Replayable bestSoFar() {
+        return bestSoFar == null ? null : new Replayable("best so far", bestSoFarGeneration, bestSoFar.genome(),
+                bestSoFar.fitness(), runConfig);
     }
 
     /** What is replayed now, or null. */

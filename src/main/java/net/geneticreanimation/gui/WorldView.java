@@ -3,6 +3,8 @@ package net.geneticreanimation.gui;
 import java.awt.Dimension;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import javax.swing.JComponent;
 
 /**
@@ -17,6 +19,14 @@ final class WorldView extends JComponent {
         setPreferredSize(new Dimension(800, 250));
         setMinimumSize(new Dimension(320, 100));
         setOpaque(true);
+        // Focus here, not in a settings field, lets the one-key replay shortcuts work.
+        setFocusable(true);
+        addMouseListener(new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                requestFocusInWindow();
+            }
+        });
     }
 
     void show(ReplayFrame next) {
