@@ -122,14 +122,17 @@ public final class FitnessChart {
     public void add(Generation generation) {
         FitnessStats stats = generation.stats();
         Integer x = generation.number();
+        // Whole generations only, from the first: auto-ranging would pad to generation -1. Set it
+        // before the points, since the fitness axis fits itself to the points in this range.
+        double first = failed.getItemCount() == 0 ? x : Math.min(failed.getMinX(), x);
+        double last = failed.getItemCount() == 0 ? x : Math.max(failed.getMaxX(), x);
+        generationAxis.setRange(first - 0.5, Math.max(last, first + 1) + 0.5);
         boolean anyCompleted = stats.failed() < stats.size();
         // No point (a gap in the line) when every creature failed: FAILED_FITNESS is not a fitness.
         max.addOrUpdate(x, anyCompleted ? (Double) stats.max() : null);
         mean.addOrUpdate(x, anyCompleted ? (Double) stats.mean() : null);
         min.addOrUpdate(x, anyCompleted ? (Double) stats.min() : null);
         failed.addOrUpdate(x, (Integer) stats.failed());
-        // Whole generations only, from the first: auto-ranging would pad to generation -1.
-        generationAxis.setRange(failed.getMinX() - 0.5, Math.max(failed.getMaxX(), failed.getMinX() + 1) + 0.5);
     }
 
     /**
