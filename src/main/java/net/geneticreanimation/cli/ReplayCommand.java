@@ -19,7 +19,8 @@ import picocli.CommandLine.Parameters;
 @Command(name = "replay", mixinStandardHelpOptions = true, versionProvider = Version.class,
         description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a",
                 "population file (the fittest by default). Settings come from the run.properties",
-                "beside the file, else the built-in defaults; --config overrides either."})
+                "beside the file, else the built-in defaults; --config overrides either.",
+                "Opens the viewer window on it, unless --headless or --gif is given."})
 public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;

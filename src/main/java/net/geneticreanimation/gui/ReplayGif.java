@@ -27,7 +27,8 @@ public final class ReplayGif {
     }
 
     /**
-     * Simulates {@code track} on the calling thread and writes it to {@code file} atomically.
+     * Writes {@code track} to {@code file} atomically, first simulating it on the calling thread
+     * unless it is complete. A track another thread is simulating must not be given.
      *
      * @return the number of frames written
      */

@@ -3,7 +3,7 @@ package net.geneticreanimation.gui;
 /**
  * How fast a replay is shown, as physics steps per displayed frame at 60 frames/s. 1x is the
  * original's pace: 8 steps per frame. The physics never changes with the speed; only how
- * many of its fixed steps pass between two pictures.
+ * many of its fixed steps pass between two pictures. Immutable.
  */
 public enum ReplaySpeed {
     QUARTER("0.25x", 2),
