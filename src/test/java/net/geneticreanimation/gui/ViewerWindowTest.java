@@ -4,13 +4,18 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
 import javax.imageio.ImageIO;
+import net.geneticreanimation.cli.Main;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -46,7 +51,8 @@ class ViewerWindowTest {
 
         assertThat(exit).as(Files.readString(log, StandardCharsets.UTF_8)).isZero();
         assertThat(Files.readAllLines(run.resolve("stats.csv"))).hasSize(3);
-        assertThat(run.resolve("best-1.txt")).exists();
+        // Byte for byte the folder evolve writes: GUI and command-line runs are interchangeable.
+        assertSameFolder(run, evolveAlike(folder.resolve("evolved")));
         BufferedImage image = ImageIO.read(screenshot.toFile());
         assertThat(image.getWidth()).isGreaterThan(800);
         int w = image.getWidth();
@@ -59,6 +65,27 @@ class ViewerWindowTest {
         assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MAX_COLOUR, 4)).as("max points").isEqualTo(2);
         assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MEAN_COLOUR, 4)).as("mean points").isEqualTo(2);
         assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MIN_COLOUR, 4)).as("min points").isEqualTo(2);
+    }
+
+    /** The folder {@code evolve} writes with the window test's settings. */
+    private static Path evolveAlike(Path out) {
+        int exit = Main.run(new String[] {"evolve", "--seed", "1", "--population", "6", "--generations", "2",
+                "--lifespan", "600", "--out", out.toString()}, new PrintWriter(new StringWriter()),
+                new PrintWriter(new StringWriter()));
+        assertThat(exit).isZero();
+        return out;
+    }
+
+    private static void assertSameFolder(Path actual, Path expected) throws IOException {
+        try (Stream<Path> files = Files.list(expected)) {
+            List<Path> names = files.map(Path::getFileName).sorted().toList();
+            try (Stream<Path> actualFiles = Files.list(actual)) {
+                assertThat(actualFiles.map(Path::getFileName).sorted().toList()).isEqualTo(names);
+            }
+            for (Path name : names) {
+                assertThat(actual.resolve(name)).as("the window's %s", name).hasSameBinaryContentAs(expected.resolve(name));
+            }
+        }
     }
 
     @Test
