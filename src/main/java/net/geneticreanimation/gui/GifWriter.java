@@ -18,7 +18,10 @@ import javax.imageio.stream.MemoryCacheImageOutputStream;
  * Writes an animated GIF with the JDK's own GIF encoder: every frame shown for the same delay,
  * looping forever. The delay and the loop live in the per-frame metadata tree (the Graphic
  * Control Extension and the NETSCAPE2.0 application extension), which is the only way
- * ImageIO offers to set them. The GIF is built in memory; {@link #toBytes()} gives the file.
+ * ImageIO offers to set them. An indexed frame keeps its own palette, and frames that share
+ * the first one's palette are written without a colour table of their own; an RGB frame is
+ * given a palette by the encoder, which is slow. The GIF is built in memory; {@link #toBytes()}
+ * gives the file.
  *
  * <p>Not thread-safe.
  */
@@ -54,7 +57,9 @@ public final class GifWriter implements AutoCloseable {
             throw new IllegalStateException("the GIF is finished");
         }
         ImageWriteParam param = writer.getDefaultWriteParam();
-        IIOMetadata metadata = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(image), param);
+        // The constructor, not createFromRenderedImage: that one gives an indexed image of a
+        // standard type the standard palette instead of the image's own.
+        IIOMetadata metadata = writer.getDefaultImageMetadata(new ImageTypeSpecifier(image), param);
         IIOMetadataNode root = (IIOMetadataNode) metadata.getAsTree(FORMAT);
         IIOMetadataNode control = child(root, "GraphicControlExtension");
         control.setAttribute("disposalMethod", "none");

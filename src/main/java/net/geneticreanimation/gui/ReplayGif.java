@@ -44,6 +44,7 @@ public final class ReplayGif {
     /** The GIF of a simulated track. */
     static byte[] encode(ReplayTrack track) throws IOException {
         WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
+        GifPalette palette = GifPalette.ofWorldView();
         BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
         try (GifWriter gif = new GifWriter(DELAY_CENTISECONDS)) {
             int last = track.lastStep();
@@ -51,7 +52,7 @@ public final class ReplayGif {
                 Graphics2D g = image.createGraphics();
                 painter.paint(g, WIDTH, HEIGHT, track.frame(step));
                 g.dispose();
-                gif.add(image);
+                gif.add(palette.index(image));
                 if (step == last) {
                     break;
                 }

@@ -20,7 +20,8 @@ class GifWriterTest {
     private static final String FORMAT = "javax_imageio_gif_image_1.0";
 
     /** What a GIF holds, as ImageIO reads it. */
-    record ReadGif(int frames, List<Integer> delays, boolean loopsForever, int width, int height) {
+    record ReadGif(int frames, List<Integer> delays, boolean loopsForever, int width, int height,
+                   BufferedImage first) {
         static ReadGif of(byte[] gif) throws IOException {
             ImageReader reader = ImageIO.getImageReadersByFormatName("gif").next();
             try (ImageInputStream in = ImageIO.createImageInputStream(new ByteArrayInputStream(gif))) {
@@ -37,7 +38,7 @@ class GifWriterTest {
                     }
                 }
                 BufferedImage first = reader.read(0);
-                return new ReadGif(frames, delays, loops, first.getWidth(), first.getHeight());
+                return new ReadGif(frames, delays, loops, first.getWidth(), first.getHeight(), first);
             } finally {
                 reader.dispose();
             }
@@ -92,6 +93,10 @@ class GifWriterTest {
         assertThat(read.delays()).containsOnly(ReplayGif.DELAY_CENTISECONDS);
         assertThat(read.loopsForever()).isTrue();
         assertThat(read.width()).isEqualTo(ReplayGif.WIDTH);
+        // The indexed frames keep the original's colours exactly.
+        assertThat(read.first().getRGB(240, 40) & 0xFFFFFF).isEqualTo(WorldPainter.BACKGROUND.getRGB() & 0xFFFFFF);
+        assertThat(read.first().getRGB(240, 150) & 0xFFFFFF).isEqualTo(WorldPainter.GROUND_FILL.getRGB() & 0xFFFFFF);
+        assertThat(Pixels.count(read.first(), WorldPainter.WORM_OUTLINE, 0)).isGreaterThan(100);
         // 24 steps per 5 cs is the viewer's 1x pace of 8 steps per frame at 60 frames/s.
         assertThat(ReplayGif.STEPS_PER_FRAME * 100.0 / ReplayGif.DELAY_CENTISECONDS)
                 .isEqualTo(ReplaySpeed.NORMAL.stepsPerFrame() * ReplaySpeed.FRAMES_PER_SECOND);

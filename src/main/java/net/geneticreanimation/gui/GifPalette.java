@@ -1,0 +1,138 @@
+package net.geneticreanimation.gui;
+
+import java.awt.Color;
+import java.awt.image.BufferedImage;
+import java.awt.image.IndexColorModel;
+import java.util.HashMap;
+import java.util.LinkedHashSet;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * A fixed palette of at most 256 colours for the world view's pictures: its handful of
+ * colours and the anti-aliasing blends between the pairs that meet on screen. Mapping a
+ * picture to it is a table look-up per pixel, so the GIF encoder gets indexed images and
+ * need not build a palette for every frame (which took most of a recording's time), and
+ * consecutive frames share one palette. Immutable and thread-safe.
+ */
+final class GifPalette {
+    private static final int BLEND_STEPS = 12;
+    private static final int LEVELS = 32;
+
+    private final IndexColorModel model;
+    /** Palette index of each colour with 5 bits per channel. */
+    private final byte[] nearest = new byte[LEVELS * LEVELS * LEVELS];
+    /** The palette's own colours, which must map to themselves exactly. */
+    private final Map<Integer, Byte> exact = new HashMap<>();
+
+    /** A palette holding {@code colours} and the blends of each pair in {@code pairs} (as colours, two by two). */
+    GifPalette(Color[] colours, Color[] pairs) {
+        Set<Integer> rgb = new LinkedHashSet<>();
+        for (Color c : colours) {
+            rgb.add(c.getRGB() & 0xFFFFFF);
+        }
+        for (int i = 0; i + 1 < pairs.length; i += 2) {
+            for (int step = 1; step < BLEND_STEPS; step++) {
+                rgb.add(blend(pairs[i], pairs[i + 1], step / (double) BLEND_STEPS));
+            }
+        }
+        if (rgb.size() > 256) {
+            throw new IllegalArgumentException("a GIF palette holds 256 colours, these make " + rgb.size());
+        }
+        int[] entries = rgb.stream().mapToInt(Integer::intValue).toArray();
+        byte[] r = new byte[entries.length];
+        byte[] g = new byte[entries.length];
+        byte[] b = new byte[entries.length];
+        for (int i = 0; i < entries.length; i++) {
+            r[i] = (byte) (entries[i] >> 16);
+            g[i] = (byte) (entries[i] >> 8);
+            b[i] = (byte) entries[i];
+        }
+        model = new IndexColorModel(8, entries.length, r, g, b);
+        for (int i = 0; i < entries.length; i++) {
+            exact.put(entries[i], (byte) i);
+        }
+        for (int key = 0; key < nearest.length; key++) {
+            nearest[key] = (byte) closest(entries, key);
+        }
+    }
+
+    /** The palette of {@link WorldPainter}'s pictures. */
+    static GifPalette ofWorldView() {
+        Color background = WorldPainter.BACKGROUND;
+        Color groundFill = WorldPainter.GROUND_FILL;
+        Color groundLine = WorldPainter.GROUND_OUTLINE;
+        Color wormFill = WorldPainter.WORM_FILL;
+        Color wormLine = WorldPainter.WORM_OUTLINE;
+        Color text = WorldPainter.TEXT;
+        Color scaleOnGround = over(WorldPainter.SCALE, groundFill);
+        Color scaleOnSky = over(WorldPainter.SCALE, background);
+        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text},
+                new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
+                        groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
+                        background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
+                        groundLine, wormFill, groundFill, text, wormFill, text});
+    }
+
+    /** {@code image}, an RGB picture, as an indexed picture in this palette. */
+    BufferedImage index(BufferedImage image) {
+        int width = image.getWidth();
+        int height = image.getHeight();
+        BufferedImage indexed = new BufferedImage(width, height, BufferedImage.TYPE_BYTE_INDEXED, model);
+        int[] row = new int[width];
+        byte[] out = new byte[width];
+        int previous = -1;
+        byte previousIndex = 0;
+        for (int y = 0; y < height; y++) {
+            image.getRGB(0, y, width, 1, row, 0, width);
+            for (int x = 0; x < width; x++) {
+                int c = row[x] & 0xFFFFFF;
+                if (c != previous) {
+                    // Most pixels repeat their neighbour's colour: look up only where it changes.
+                    Byte own = exact.get(c);
+                    previousIndex = own != null ? own
+                            : nearest[(c >> 19 & 0x1F) << 10 | (c >> 11 & 0x1F) << 5 | (c >> 3 & 0x1F)];
+                    previous = c;
+                }
+                out[x] = previousIndex;
+            }
+            indexed.getRaster().setDataElements(0, y, width, 1, out);
+        }
+        return indexed;
+    }
+
+    int size() {
+        return model.getMapSize();
+    }
+
+    private static int closest(int[] entries, int key) {
+        int r = ((key >> 10) & 0x1F) * 255 / 31;
+        int g = ((key >> 5) & 0x1F) * 255 / 31;
+        int b = (key & 0x1F) * 255 / 31;
+        int best = 0;
+        int bestDistance = Integer.MAX_VALUE;
+        for (int i = 0; i < entries.length; i++) {
+            int dr = (entries[i] >> 16 & 0xFF) - r;
+            int dg = (entries[i] >> 8 & 0xFF) - g;
+            int db = (entries[i] & 0xFF) - b;
+            int distance = dr * dr + dg * dg + db * db;
+            if (distance < bestDistance) {
+                bestDistance = distance;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    private static int blend(Color from, Color to, double t) {
+        int r = (int) Math.round(from.getRed() + (to.getRed() - from.getRed()) * t);
+        int g = (int) Math.round(from.getGreen() + (to.getGreen() - from.getGreen()) * t);
+        int b = (int) Math.round(from.getBlue() + (to.getBlue() - from.getBlue()) * t);
+        return r << 16 | g << 8 | b;
+    }
+
+    /** A translucent colour drawn over an opaque one. */
+    private static Color over(Color top, Color below) {
+        return new Color(blend(below, new Color(top.getRGB() & 0xFFFFFF), top.getAlpha() / 255.0));
+    }
+}
