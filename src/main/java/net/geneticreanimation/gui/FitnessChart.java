@@ -22,6 +22,7 @@ import org.jfree.chart.ChartPanel;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.NumberTickUnit;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.ui.Layer;
@@ -141,6 +142,7 @@ public final class FitnessChart {
      */
     public void clear(int populationSize) {
         failedAxis.setRange(0, 3.0 * populationSize);
+        failedAxis.setTickUnit(new NumberTickUnit(Math.max(1, populationSize / 2)));
         generationAxis.setRange(-0.5, 1.5);
         max.clear();
         mean.clear();
