@@ -64,14 +64,14 @@ final class FileActions {
     FileActions(MainWindow window, String version) {
         this.window = window;
         this.version = version;
-        openGenome = MainWindow.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile());
-        evolveFrom = MainWindow.action("Evolve from population...",
+        openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile());
+        evolveFrom = Shortcuts.action("Evolve from population...",
                 KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> chooseStartPopulation());
-        saveGenome = MainWindow.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL), e -> saveReplayedGenome());
-        saveBest = MainWindow.action("Save best so far...",
+        saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL), e -> saveReplayedGenome());
+        saveBest = Shortcuts.action("Save best so far...",
                 KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> saveBestSoFar());
-        exportChart = MainWindow.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng());
-        recordGif = MainWindow.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif());
+        exportChart = Shortcuts.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng());
+        recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif());
         openGenome.putValue(Action.SHORT_DESCRIPTION, "Replay a genome or the fittest of a population file (Ctrl+O)");
         evolveFrom.putValue(Action.SHORT_DESCRIPTION, "Start the next run from a saved population (Ctrl+Shift+O)");
         saveGenome.putValue(Action.SHORT_DESCRIPTION, "Save the replayed genome as a genome file (Ctrl+S)");

@@ -2,10 +2,7 @@ package net.geneticreanimation.gui;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
-import java.awt.EventQueue;
 import java.awt.Graphics2D;
-import java.awt.KeyboardFocusManager;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
@@ -15,27 +12,20 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.Consumer;
 import javax.imageio.ImageIO;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.BorderFactory;
 import javax.swing.InputMap;
-import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
-import javax.swing.JLabel;
-import javax.swing.JMenu;
 import javax.swing.JMenuBar;
-import javax.swing.JMenuItem;
 import javax.swing.JPanel;
-import javax.swing.JProgressBar;
 import javax.swing.JSplitPane;
-import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import javax.swing.text.JTextComponent;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.AtomicFiles;
@@ -60,13 +50,12 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     private final GenerationList generationList = new GenerationList(this::chooseGeneration);
     private final ReplayPanel replay = new ReplayPanel(this::replayEnded);
     private final FitnessChart chart = new FitnessChart();
-    private final JProgressBar progress = new JProgressBar();
-    private final JLabel status = new JLabel("Ready. Press F5 to start evolving.");
+    private final StatusBar status = new StatusBar();
     private final FileActions files;
     private final List<Generation> generations = new ArrayList<>();
-    private final Action start = action("Start", KeyStroke.getKeyStroke(KeyEvent.VK_F5, 0), e -> startRun());
-    private final Action pause = action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> togglePause());
-    private final Action stop = action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
+    private final Action start = Shortcuts.action("Start", KeyStroke.getKeyStroke(KeyEvent.VK_F5, 0), e -> startRun());
+    private final Action pause = Shortcuts.action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> togglePause());
+    private final Action stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
             e -> stopRun());
     private EvolutionWorker worker;
     /** The latest run's worker, for the thread that waits for the window to close. */
@@ -106,9 +95,10 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             }
         });
         setJMenuBar(menus());
-        add(toolBar(), BorderLayout.NORTH);
+        add(Shortcuts.toolBar(Arrays.asList(start, pause, stop, null, files.openGenome(), files.evolveFrom(),
+                files.saveGenome(), files.exportChart(), files.recordGif())), BorderLayout.NORTH);
         add(layoutContent(), BorderLayout.CENTER);
-        add(statusBar(), BorderLayout.SOUTH);
+        add(status, BorderLayout.SOUTH);
         pause.setEnabled(false);
         stop.setEnabled(false);
         setMinimumSize(new Dimension(900, 600));
@@ -131,6 +121,29 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         }
     }
 
+    private JMenuBar menus() {
+        ReplayPlayer player = replay.player();
+        Action quit = Shortcuts.action("Quit", KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK),
+                e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)));
+        return Shortcuts.menuBar(
+                Shortcuts.menu("File", KeyEvent.VK_F, Arrays.asList(files.openGenome(), files.evolveFrom(),
+                        files.saveGenome(), files.saveBest(), files.exportChart(), files.recordGif(), null, quit)),
+                Shortcuts.menu("Evolution", KeyEvent.VK_E, List.of(start, pause, stop)),
+                Shortcuts.menu("Replay", KeyEvent.VK_R, Arrays.asList(
+                        Shortcuts.unlessTyping("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
+                                e -> player.togglePlaying()),
+                        Shortcuts.action("Restart", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), e -> player.restart()),
+                        Shortcuts.unlessTyping("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
+                                e -> replay.changeSpeed(true)),
+                        Shortcuts.unlessTyping("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
+                                e -> replay.changeSpeed(false)),
+                        null,
+                        Shortcuts.action("Previous generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0),
+                                e -> stepGeneration(-1)),
+                        Shortcuts.action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
+                                e -> stepGeneration(1)))));
+    }
+
     private JPanel layoutContent() {
         JPanel left = new JPanel(new BorderLayout());
         left.add(settings, BorderLayout.NORTH);
@@ -151,102 +164,6 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         content.add(views, BorderLayout.CENTER);
         return content;
     }
-
-    private JToolBar toolBar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        for (Action a : new Action[] {start, pause, stop}) {
-            JButton button = bar.add(a);
-            button.setFocusable(false);
-        }
-        bar.addSeparator();
-        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.exportChart(),
-                files.recordGif()}) {
-            JButton button = bar.add(a);
-            button.setFocusable(false);
-        }
-        return bar;
-    }
-
-    private JPanel statusBar() {
-        JPanel bar = new JPanel(new BorderLayout(8, 0));
-        bar.setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
-        progress.setStringPainted(true);
-        progress.setString("idle");
-        progress.setPreferredSize(new Dimension(260, 18));
-        bar.add(progress, BorderLayout.WEST);
-        bar.add(status, BorderLayout.CENTER);
-        return bar;
-    }
-
-    private JMenuBar menus() {
-        JMenuBar bar = new JMenuBar();
-        JMenu file = new JMenu("File");
-        file.setMnemonic(KeyEvent.VK_F);
-        for (Action a : new Action[] {files.openGenome(), files.evolveFrom(), files.saveGenome(), files.saveBest(),
-                files.exportChart(), files.recordGif()}) {
-            file.add(new JMenuItem(a));
-        }
-        file.addSeparator();
-        file.add(new JMenuItem(action("Quit", KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK),
-                e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)))));
-        JMenu evolution = new JMenu("Evolution");
-        evolution.setMnemonic(KeyEvent.VK_E);
-        evolution.add(new JMenuItem(start));
-        evolution.add(new JMenuItem(pause));
-        evolution.add(new JMenuItem(stop));
-        JMenu replayMenu = new JMenu("Replay");
-        replayMenu.setMnemonic(KeyEvent.VK_R);
-        ReplayPlayer player = replay.player();
-        replayMenu.add(new JMenuItem(unlessTyping(action("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
-                e -> player.togglePlaying()))));
-        replayMenu.add(new JMenuItem(action("Restart", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0),
-                e -> player.restart())));
-        replayMenu.add(new JMenuItem(unlessTyping(action("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
-                e -> replay.changeSpeed(true)))));
-        replayMenu.add(new JMenuItem(unlessTyping(action("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
-                e -> replay.changeSpeed(false)))));
-        replayMenu.addSeparator();
-        replayMenu.add(new JMenuItem(action("Previous generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0),
-                e -> stepGeneration(-1))));
-        replayMenu.add(new JMenuItem(action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
-                e -> stepGeneration(1))));
-        bar.add(file);
-        bar.add(evolution);
-        bar.add(replayMenu);
-        return bar;
-    }
-
-    static Action action(String name, KeyStroke key, Consumer<ActionEvent> body) {
-        Action action = new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                body.accept(e);
-            }
-        };
-        action.putValue(Action.ACCELERATOR_KEY, key);
-        return action;
-    }
-
-    /** A shortcut without modifiers must not fire while the user types into a settings field. */
-    private static Action unlessTyping(Action action) {
-        return new AbstractAction((String) action.getValue(Action.NAME)) {
-            {
-                putValue(Action.ACCELERATOR_KEY, action.getValue(Action.ACCELERATOR_KEY));
-            }
-
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                boolean typing = KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner()
-                        instanceof JTextComponent text && text.isEditable();
-                if (!(typing && EventQueue.getCurrentEvent() instanceof KeyEvent)) {
-                    action.actionPerformed(e);
-                }
-            }
-        };
-    }
-
-    // ---- evolution ----
 
     private void startRun() {
         if (worker != null) {
@@ -307,18 +224,13 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     @Override
     public void generationStarted(int number, int evaluations) {
         running = number;
-        progress.setMaximum(Math.max(1, evaluations));
-        progress.setValue(0);
-        progress.setString("generation " + number + ": 0 / " + evaluations);
+        status.generationStarted(number, evaluations);
         updateStatus();
     }
 
     @Override
     public void evaluated(int done) {
-        if (running >= 0) {
-            progress.setValue(done);
-            progress.setString("generation " + running + ": " + done + " / " + progress.getMaximum());
-        }
+        status.evaluated(done);
     }
 
     @Override
@@ -332,7 +244,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             bestSoFar = best;
             bestSoFarGeneration = generation.number();
         }
-        progress.setValue(progress.getMaximum());
+        status.generationDone();
         updateStatus();
         boolean idle = replay.player().track() == null || replay.player().atEnd() || showFirstGeneration;
         showFirstGeneration = false;
@@ -352,8 +264,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         pause.setEnabled(false);
         pause.putValue(Action.NAME, "Pause");
         stop.setEnabled(false);
-        progress.setValue(0);
-        progress.setString(stopped ? "stopped" : runProblem != null ? "failed" : "done");
+        status.runEnded(stopped ? "stopped" : runProblem != null ? "failed" : "done");
         String where = " Files: " + runDirectory;
         if (runProblem != null) {
             problem = runProblem;
@@ -372,7 +283,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
 
     /** A scripted run is over: replay the last best to its end, then screenshot and exit (see {@link #replayEnded}). */
     private void finishScripted(Generation last) {
-        if (last == null || problem != null) {
+        if (last == null || problem != null || runConfig.lifespan() > ReplayTrack.MAX_STEPS) {
+            request.screenshot().filter(file -> problem == null).ifPresent(this::saveScreenshot);
             closeIfScripted();
             return;
         }
@@ -443,8 +355,6 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         text.append(bestText());
         status.setText(text.toString());
     }
-
-    // ---- replays ----
 
     private void chooseGeneration(int number) {
         replay.setFollowsLatest(false);
