@@ -133,8 +133,7 @@ final class ReplayPlayer {
         }
         int available = track.available();
         if (playing && available > 0) {
-            long target = (long) step + speed.stepsPerFrame();
-            step = (int) Math.min(target, available - 1);
+            step = nextStep(step, speed, available);
         }
         show();
         if (atEnd()) {
@@ -148,6 +147,11 @@ final class ReplayPlayer {
         } else if (!playing) {
             timer.stop();
         }
+    }
+
+    /** The step to show one frame after {@code step}: the speed's steps on, never past the last simulated. */
+    static int nextStep(int step, ReplaySpeed speed, int available) {
+        return (int) Math.min((long) step + speed.stepsPerFrame(), available - 1);
     }
 
     private void show() {
