@@ -17,7 +17,7 @@ final class ReplayPanel extends JPanel {
     private final JButton playPause = new JButton("Pause");
     private final JButton restart = new JButton("Restart");
     private final JComboBox<ReplaySpeed> speed = new JComboBox<>(ReplaySpeed.values());
-    private final JLabel steps = new JLabel(" ");
+    private final StepCounter steps = new StepCounter();
     private final JCheckBox followLatest = new JCheckBox("Follow the newest generation", true);
     private final ReplayPlayer player;
 
@@ -67,7 +67,7 @@ final class ReplayPanel extends JPanel {
 
     private void showFrame(ReplayFrame frame) {
         world.show(frame);
-        steps.setText("step " + frame.step() + " / " + frame.lifespan());
+        steps.show(frame.step(), frame.lifespan());
     }
 
     private void refresh() {
@@ -76,7 +76,7 @@ final class ReplayPanel extends JPanel {
         restart.setEnabled(track != null);
         playPause.setText(player.playing() ? "Pause" : "Play");
         if (track == null) {
-            steps.setText("no replay yet");
+            steps.showNone();
         }
         if (speed.getSelectedItem() != player.speed()) {
             speed.setSelectedItem(player.speed());
