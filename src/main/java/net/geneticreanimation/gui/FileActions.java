@@ -115,7 +115,7 @@ final class FileActions {
         }
         try {
             SavedGenome saved = SavedGenome.load(file.get(), Optional.empty(), Optional.empty());
-            window.replay(Replayable.of(saved));
+            window.replayChosen(Replayable.of(saved));
             window.setStatus("Replaying " + saved.file() + " #" + saved.index() + " (settings: "
                     + saved.settingsSource() + ")");
         } catch (InputFileException | InvalidSettingException e) {

@@ -101,6 +101,9 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         add(status, BorderLayout.SOUTH);
         pause.setEnabled(false);
         stop.setEnabled(false);
+        start.putValue(Action.SHORT_DESCRIPTION, "Start evolving with these settings (F5)");
+        pause.putValue(Action.SHORT_DESCRIPTION, "Pause or resume after the running generation (F6)");
+        stop.putValue(Action.SHORT_DESCRIPTION, "Stop the run; finished generations stay on disk (Shift+F5)");
         setMinimumSize(new Dimension(900, 600));
         setSize(1200, 780);
         setLocationByPlatform(true);
@@ -359,6 +362,12 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     private void chooseGeneration(int number) {
         replay.setFollowsLatest(false);
         replayGeneration(number);
+    }
+
+    /** Replays what the user chose, and stops following the newest generation so it stays. */
+    void replayChosen(Replayable chosen) {
+        replay.setFollowsLatest(false);
+        replay(chosen);
     }
 
     private void stepGeneration(int delta) {
