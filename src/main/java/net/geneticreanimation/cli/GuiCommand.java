@@ -1,6 +1,8 @@
 package net.geneticreanimation.cli;
 
+import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
+import java.awt.HeadlessException;
 import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
@@ -61,11 +63,25 @@ public final class GuiCommand implements Callable<Integer> {
                 Optional.empty(), Optional.of(saved), Optional.empty(), false, Version.current()));
     }
 
+    /** Why no window can be opened, if so: no display at all, or one that cannot be reached. */
+    private static Optional<String> displayProblem() {
+        if (GraphicsEnvironment.isHeadless()) {
+            return Optional.of("no display to open a window on (is DISPLAY set?)");
+        }
+        try {
+            GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices();
+            return Optional.empty();
+        } catch (AWTError | HeadlessException e) {
+            return Optional.of("no display to open a window on: " + e.getMessage().replaceFirst("\\.$", ""));
+        }
+    }
+
     private static int open(CommandLine.Model.CommandSpec spec, ViewerRequest request) throws InterruptedException {
         String name = spec.qualifiedName();
-        if (GraphicsEnvironment.isHeadless()) {
-            spec.commandLine().getErr().println(name + ": no display to open a window on (is DISPLAY set?);"
-                    + " use 'evolve', or 'replay FILE --headless' or '--gif OUT.gif'");
+        Optional<String> noDisplay = displayProblem();
+        if (noDisplay.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + noDisplay.get()
+                    + "; use 'evolve', or 'replay FILE --headless' or '--gif OUT.gif'");
             return Main.FAILURE;
         }
         Optional<String> problem = Viewer.show(request);

@@ -89,6 +89,22 @@ class ViewerWindowTest {
     }
 
     @Test
+    void withADisplayThatCannotBeReachedTheGuiSaysSoAndExitsOne(@TempDir Path folder) throws Exception {
+        Path log = folder.resolve("output.txt");
+        List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), "net.geneticreanimation.cli.Main", "gui");
+        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile());
+        // Display 32767 has no server: nobody starts that many.
+        builder.environment().put("DISPLAY", ":32767");
+        Process gui = builder.start();
+        assertThat(gui.waitFor(2, TimeUnit.MINUTES)).isTrue();
+
+        assertThat(gui.exitValue()).isEqualTo(1);
+        assertThat(Files.readAllLines(log)).singleElement().asString()
+                .startsWith("genetic-reanimation gui: no display to open a window on: ");
+    }
+
+    @Test
     void withoutADisplayTheGuiSaysSoAndExitsOne(@TempDir Path folder) throws Exception {
         Path log = folder.resolve("output.txt");
         List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
