@@ -19,10 +19,11 @@ import picocli.CommandLine.Option;
 /** {@code gui} (and the program with no command): the viewer window. */
 @Command(name = "gui", mixinStandardHelpOptions = true, versionProvider = Version.class,
         defaultValueProvider = SettingsOptions.Defaults.class,
-        description = {"Open the viewer: evolve worms live (F5), replay the best of any generation, and plot",
-                "min, mean and max fitness as each generation finishes. Runs write the same folder as evolve.",
-                "The settings below fill the window's fields; the run starts when you press Start, or at",
-                "once with --screenshot or --exit-when-done (for scripts and figures)."})
+        description = {"Open the viewer window: evolve live, replay any generation's best, plot fitness.",
+                "A run (F5) writes the same folder as evolve; the chart shows min, mean and max",
+                "fitness as each generation finishes. The settings below fill the window's",
+                "fields; the run starts when you press Start, or at once with --screenshot or",
+                "--exit-when-done (for scripts and figures)."})
 public final class GuiCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
