@@ -20,7 +20,11 @@ final class ReplayPlayer {
         thread.setDaemon(true);
         return thread;
     });
-    private final Timer timer = new Timer(1000 / ReplaySpeed.FRAMES_PER_SECOND, e -> tick());
+    /** 17, 17 and 16 ms: three frames in 50 ms, 60 frames/s exactly, with a timer that counts whole ms. */
+    private static final int[] FRAME_DELAYS_MS = {17, 17, 16};
+
+    private final Timer timer = new Timer(frameDelayMs(0), e -> tick());
+    private int frames;
     private final Consumer<ReplayFrame> view;
     private final Runnable onStateChange;
     private final Runnable onEnd;
@@ -127,6 +131,8 @@ final class ReplayPlayer {
     }
 
     private void tick() {
+        frames++;
+        timer.setDelay(frameDelayMs(frames));
         if (track == null) {
             timer.stop();
             return;
@@ -147,6 +153,11 @@ final class ReplayPlayer {
         } else if (!playing) {
             timer.stop();
         }
+    }
+
+    /** How long frame {@code frame} shows, in ms. */
+    static int frameDelayMs(int frame) {
+        return FRAME_DELAYS_MS[frame % FRAME_DELAYS_MS.length];
     }
 
     /** The step to show one frame after {@code step}: the speed's steps on, never past the last simulated. */

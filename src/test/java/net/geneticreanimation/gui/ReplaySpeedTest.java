@@ -14,6 +14,15 @@ class ReplaySpeedTest {
     }
 
     @Test
+    void sixtyFramesLastOneSecond() {
+        int total = 0;
+        for (int frame = 0; frame < ReplaySpeed.FRAMES_PER_SECOND; frame++) {
+            total += ReplayPlayer.frameDelayMs(frame);
+        }
+        assertThat(total).isEqualTo(1000);
+    }
+
+    @Test
     void aFrameMovesOnByTheSpeedsStepsButNotPastWhatIsSimulated() {
         assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.NORMAL, 4001)).isEqualTo(8);
         assertThat(ReplayPlayer.nextStep(100, ReplaySpeed.HALF, 4001)).isEqualTo(104);
