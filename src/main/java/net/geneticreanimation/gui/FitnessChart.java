@@ -12,6 +12,9 @@ import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.text.DecimalFormat;
+import java.text.DecimalFormatSymbols;
+import java.util.Locale;
 import java.util.function.IntConsumer;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
@@ -24,6 +27,7 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.NumberTickUnit;
 import org.jfree.chart.axis.ValueAxis;
+import org.jfree.chart.labels.StandardXYToolTipGenerator;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.ui.Layer;
 import org.jfree.chart.plot.XYPlot;
@@ -82,6 +86,9 @@ public final class FitnessChart {
             lines.setSeriesStroke(i, new BasicStroke(2f));
             lines.setSeriesShape(i, markers[i]);
         }
+        lines.setDefaultToolTipGenerator(new StandardXYToolTipGenerator("{0} fitness of generation {1}: {2}",
+                new DecimalFormat("0", DecimalFormatSymbols.getInstance(Locale.ROOT)),
+                new DecimalFormat("0.00", DecimalFormatSymbols.getInstance(Locale.ROOT))));
         plot = new XYPlot(fitness, generationAxis, fitnessAxis, lines);
         failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         failedAxis.setRange(0, 3);
