@@ -2,10 +2,9 @@ package net.geneticreanimation.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.time.LocalDateTime;
-import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -14,6 +13,8 @@ import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.gui.BestGifRecorder;
+import net.geneticreanimation.gui.ReplayTrack;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
@@ -41,9 +42,8 @@ public final class EvolveCommand implements Callable<Integer> {
     @Mixin
     SettingsOptions settings;
 
-    @Option(names = "--threads", paramLabel = "N",
-            description = "Threads that evaluate worms, at least 1 (default: all ${sys:available.cores} cores).")
-    Integer threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--from", paramLabel = "FILE",
             description = "Start from a saved population file (ours or the original program's) instead of a random one.")
@@ -58,21 +58,20 @@ public final class EvolveCommand implements Callable<Integer> {
                     + "run.properties; the folder ends up byte-identical to a run that never stopped.")
     Path resume;
 
-    static {
-        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
-    }
+    @Option(names = "--record", description = "Also write each generation's best as a looping animated GIF, best-<g>.gif, into the run folder.")
+    boolean record;
 
     @Override
     public Integer call() throws Exception {
-        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
-        if (threadCount < 1 || threadCount > 1024) {
-            throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--threads must be in 1..1024, was " + threadCount);
-        }
+        int threadCount = threads.count();
         if (resume != null) {
             return resume(threadCount);
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
+        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
+                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
         List<Genome> start = null;
         String startText = null;
         if (from != null) {
@@ -82,7 +81,7 @@ public final class EvolveCommand implements Callable<Integer> {
             startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
         }
         PrintWriter console = spec.commandLine().getOut();
-        Path folderPath = out != null ? out : newRunFolderPath(config.seed());
+        Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now());
         RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startText);
         console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
@@ -90,7 +89,8 @@ public final class EvolveCommand implements Callable<Integer> {
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
         EvolutionRun run = new EvolutionRun(config, folder, threadCount);
         List<Genome> first = start;
-        return watch(folder, report, () -> run.execute(first, report));
+        EvolutionRun.Observer observer = observer(config, folder, report);
+        return watch(folder, report, () -> run.execute(first, observer));
     }
 
     private int resume(int threadCount) throws Exception {
@@ -131,7 +131,12 @@ public final class EvolveCommand implements Callable<Integer> {
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
         report.resumingAfter(point.nextGeneration() - 1);
         EvolutionRun run = EvolutionRun.resuming(point, threadCount);
-        return watch(point.folder(), report, () -> run.resume(point, report));
+        return watch(point.folder(), report, () -> run.resume(point, observer(config, point.folder(), report)));
+    }
+
+    /** The report, and with --record a GIF of each generation's best as well. */
+    private EvolutionRun.Observer observer(RunConfig config, RunFolder folder, GenerationReport report) {
+        return record ? new BestGifRecorder(config, folder, report) : report;
     }
 
     /** A run to carry out: a fresh one or a resumed one. */
@@ -147,7 +152,11 @@ public final class EvolveCommand implements Callable<Integer> {
     private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
-                report.finished(folder, steps.run());
+                try {
+                    report.finished(folder, steps.run());
+                } catch (UncheckedIOException e) {
+                    throw e.getCause(); // a GIF that could not be written, reported as any write failure
+                }
                 return Main.OK;
             } catch (InterruptedException e) {
                 report.stopped(folder);
@@ -175,17 +184,6 @@ public final class EvolveCommand implements Callable<Integer> {
         return new RunConfig(config.generations(), config.seed(), config.lifespan(),
                 new GaSettings(size, ga.crossoverRate(), ga.mutationRate(), ga.tournamentSize(), elite),
                 config.physics());
-    }
-
-    /** runs/run-&lt;date-time&gt;-seed&lt;seed&gt;; the clock names the folder only, it never touches results. */
-    private static Path newRunFolderPath(long seed) {
-        String stamp = LocalDateTime.now().format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss"));
-        Path base = Path.of("runs", "run-" + stamp + "-seed" + seed);
-        Path candidate = base;
-        for (int i = 2; Files.exists(candidate); i++) {
-            candidate = Path.of(base + "-" + i);
-        }
-        return candidate;
     }
 
 }

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Optional;
@@ -8,6 +9,8 @@ import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.gui.ReplayGif;
+import net.geneticreanimation.gui.ReplayTrack;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Trial;
@@ -20,7 +23,8 @@ import picocli.CommandLine.Parameters;
 @Command(name = "replay", mixinStandardHelpOptions = true, versionProvider = Version.class,
         description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a "
                 + "population file (the fittest by default). Settings come from the run.properties "
-                + "beside the file, else the built-in defaults; --config overrides either."})
+                + "beside the file, else the built-in defaults; --config overrides either.",
+                "Opens the viewer window on it, unless --headless or --gif is given."})
 public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -38,26 +42,34 @@ public final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
     boolean headless;
 
-    @Option(names = "--check", description = "With --headless: exit 1 unless the recomputed fitness equals the recorded one exactly.")
+    @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly.")
     boolean check;
 
     @Option(names = "--trace", paramLabel = "CSV",
             description = "With --headless: write every step's segment positions (original pixels, y down) and angles to CSV.")
     Path trace;
 
+    @Option(names = "--gif", paramLabel = "OUT.gif",
+            description = "Record the replay to a looping animated GIF at the 1x pace, with no window (no display needed), and print the fitness as --headless does.")
+    Path gif;
+
     @Override
     public Integer call() throws Exception {
         if (index != null && index < 0) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
         }
-        if ((check || trace != null) && !headless) {
-            throw new CommandLine.ParameterException(spec.commandLine(),
-                    (check ? "--check" : "--trace") + " needs --headless");
+        if (check && !headless && gif == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless or --gif");
+        }
+        if (trace != null && !headless) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless");
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
+        if (gif != null) {
+            return report(saved, recordGif(saved), null);
+        }
         if (!headless) {
-            spec.commandLine().getErr().println("replay: the replay window is not available in this build; use --headless");
-            return Main.USAGE;
+            return GuiCommand.openWindow(spec, saved);
         }
         Trial trial = new Trial(saved.genome(), saved.config().physics());
         Gait gait = new Gait();
@@ -91,6 +103,18 @@ public final class ReplayCommand implements Callable<Integer> {
         csv.append('\n');
     }
 
+    private Score recordGif(SavedGenome saved) throws IOException, InterruptedException {
+        if (saved.config().lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "a life span of " + saved.config().lifespan()
+                    + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
+        ReplayTrack track = ReplayTrack.of(saved);
+        int frames = ReplayGif.write(track, gif);
+        spec.commandLine().getOut().printf(java.util.Locale.ROOT, "wrote %s (%d frames)%n", gif, frames);
+        return track.finalScore();
+    }
+
+    /** Prints recomputed and recorded fitness (and the gait, when {@code gait} is not null). */
     private int report(SavedGenome saved, Score score, Gait gait) {
         PrintWriter out = spec.commandLine().getOut();
         double recorded = saved.recordedFitness();
@@ -99,7 +123,9 @@ public final class ReplayCommand implements Callable<Integer> {
                 saved.config().lifespan());
         out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
         out.println("  recorded fitness:   " + recorded);
-        out.println("  gait: " + gait);
+        if (gait != null) {
+            out.println("  gait: " + gait);
+        }
         if (match) {
             out.println("  exact match");
         } else if (Double.isNaN(recorded)) {

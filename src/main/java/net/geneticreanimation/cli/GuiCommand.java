@@ -1,0 +1,95 @@
+package net.geneticreanimation.cli;
+
+import java.awt.AWTError;
+import java.awt.GraphicsEnvironment;
+import java.awt.HeadlessException;
+import java.nio.file.Path;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.gui.Viewer;
+import net.geneticreanimation.gui.ViewerRequest;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.io.SettingsFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/** {@code gui} (and the program with no command): the viewer window. */
+@Command(name = "gui", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        defaultValueProvider = SettingsOptions.Defaults.class,
+        description = {"Open the viewer window: evolve live, replay any generation's best, plot fitness.",
+                "A run (F5) writes the same folder as evolve; the chart shows min, mean and max",
+                "fitness as each generation finishes. The settings below fill the window's",
+                "fields; the run starts when you press Start, or at once with --screenshot or",
+                "--exit-when-done (for scripts and figures)."})
+public final class GuiCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Mixin
+    SettingsOptions settings;
+
+    @Mixin
+    ThreadsOption threads;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
+    Path out;
+
+    @Option(names = "--screenshot", paramLabel = "OUT.png",
+            description = "Start evolving at once; when the run is done, replay the last generation's best to its end and save a PNG picture of the window.")
+    Path screenshot;
+
+    @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
+    boolean exitWhenDone;
+
+    @Override
+    public Integer call() throws Exception {
+        int threadCount = threads.count();
+        RunConfig config = settings.resolve(SettingsFile.defaults());
+        return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current()));
+    }
+
+    /** The window with the built-in defaults: what the program does with no command. */
+    static int openWithDefaults(CommandLine.Model.CommandSpec spec) throws InterruptedException {
+        return open(spec, new ViewerRequest(RunConfig.defaults(), Runtime.getRuntime().availableProcessors(),
+                Optional.empty(), Optional.empty(), Optional.empty(), false, Version.current()));
+    }
+
+    /** The window replaying {@code saved}, with its settings in the fields. */
+    static int openWindow(CommandLine.Model.CommandSpec spec, SavedGenome saved) throws InterruptedException {
+        return open(spec, new ViewerRequest(saved.config(), Runtime.getRuntime().availableProcessors(),
+                Optional.empty(), Optional.of(saved), Optional.empty(), false, Version.current()));
+    }
+
+    /** Why no window can be opened, if so: no display at all, or one that cannot be reached. */
+    private static Optional<String> displayProblem() {
+        if (GraphicsEnvironment.isHeadless()) {
+            return Optional.of("no display to open a window on (is DISPLAY set?)");
+        }
+        try {
+            GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices();
+            return Optional.empty();
+        } catch (AWTError | HeadlessException e) {
+            return Optional.of("no display to open a window on: " + e.getMessage().replaceFirst("\\.$", ""));
+        }
+    }
+
+    private static int open(CommandLine.Model.CommandSpec spec, ViewerRequest request) throws InterruptedException {
+        String name = spec.qualifiedName();
+        Optional<String> noDisplay = displayProblem();
+        if (noDisplay.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + noDisplay.get()
+                    + "; use 'evolve', or 'replay FILE --headless' or '--gif OUT.gif'");
+            return Main.FAILURE;
+        }
+        Optional<String> problem = Viewer.show(request);
+        if (problem.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + problem.get());
+            return Main.FAILURE;
+        }
+        return Main.OK;
+    }
+}
