@@ -1,0 +1,30 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * The motor speeds a full trial of {@code genome} set after each of its {@code steps} steps,
+ * {@link Worm#JOINTS} per step, and the score it ended with: what {@link OpenLoopReplay}
+ * feeds back. Immutable: the speeds are copied in and never handed out.
+ */
+public record MotorRecording(Genome genome, int steps, float[] motorSpeeds, Score score) {
+    public MotorRecording {
+        if (steps < 0 || motorSpeeds.length < steps * Worm.JOINTS) {
+            throw new IllegalArgumentException(steps + " steps need " + steps * Worm.JOINTS
+                    + " motor speeds, got " + motorSpeeds.length);
+        }
+        motorSpeeds = java.util.Arrays.copyOf(motorSpeeds, steps * Worm.JOINTS);
+    }
+
+    /** Motor speed number {@code index}: step {@code index / JOINTS}, joint {@code index % JOINTS}. */
+    public float speed(int index) {
+        return motorSpeeds[index];
+    }
+
+    @Override
+    public float[] motorSpeeds() {
+        return motorSpeeds.clone();
+    }
+}

@@ -1,0 +1,88 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * The physics of a worm's life without its brain: a fresh world and worm stepped with the
+ * motor speeds that a full {@link Trial} of the same genome set at each step, fed in
+ * open-loop. Since a fresh world is deterministic, this is the same trajectory bit for bit, so
+ * the physics work is identical and the time it takes is the floor under an evaluation: the
+ * difference is exactly what sensing, thinking and checking cost. Used by benchmarks only.
+ *
+ * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
+ */
+public final class OpenLoopReplay {
+    private final Trial trial;
+    private final Worm worm;
+    private final MotorRecording recording;
+    private int steps;
+
+    /** A fresh world and worm, ready to replay {@code recording} from its first step. */
+    public OpenLoopReplay(MotorRecording recording, PhysicsSettings settings) {
+        this.recording = recording;
+        this.trial = new Trial(recording.genome(), settings);
+        this.worm = (Worm) trial.creature();
+    }
+
+    /**
+     * Runs a full trial of {@code genome} and records the motor speeds it set after each step.
+     * The recording ends where the trial ended: after {@code lifespan} steps, or earlier if
+     * the simulation broke.
+     */
+    public static MotorRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
+        Trial trial = new Trial(genome, settings);
+        Worm worm = (Worm) trial.creature();
+        float[] speeds = new float[lifespan * Worm.JOINTS];
+        while (trial.steps() < lifespan && trial.advance(1) == 1) {
+            int offset = (trial.steps() - 1) * Worm.JOINTS;
+            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+                speeds[offset + joint] = worm.motorSpeed(joint);
+            }
+        }
+        return new MotorRecording(genome, trial.steps(), speeds, trial.score());
+    }
+
+    /**
+     * Advances up to {@code count} recorded steps: one physics step, then the motor speeds the
+     * creature set after that step in the full trial.
+     *
+     * @return the number of steps taken, fewer than {@code count} at the end of the recording
+     */
+    public int advance(int count) {
+        int taken = 0;
+        World world = trial.world();
+        while (taken < count && steps < recording.steps()) {
+            world.step();
+            int offset = steps * Worm.JOINTS;
+            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+                worm.setMotorSpeed(joint, recording.speed(offset + joint));
+            }
+            steps++;
+            taken++;
+        }
+        return taken;
+    }
+
+    /** Steps taken so far. */
+    public int steps() {
+        return steps;
+    }
+
+    /** Whether every recorded step has been replayed. */
+    public boolean finished() {
+        return steps == recording.steps();
+    }
+
+    /** Where every segment is now. */
+    public Pose pose() {
+        return worm.pose();
+    }
+
+    /** The score the recorded trial ended with. */
+    public Score recordedScore() {
+        return recording.score();
+    }
+}
