@@ -18,7 +18,7 @@ import picocli.CommandLine.Spec;
         versionProvider = Version.class,
         description = {"A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm,",
                 "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\"."},
-        subcommands = {EvolveCommand.class, ReplayCommand.class, CommandLine.HelpCommand.class})
+        subcommands = {EvolveCommand.class, ReplayCommand.class, BenchCommand.class, CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {
     public static final int OK = 0;
     public static final int FAILURE = 1;

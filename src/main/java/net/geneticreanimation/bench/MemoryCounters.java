@@ -1,0 +1,49 @@
+package net.geneticreanimation.bench;
+
+import java.lang.management.GarbageCollectorMXBean;
+import java.lang.management.ManagementFactory;
+
+/**
+ * The JVM's own counters of memory work: bytes allocated by the current thread (HotSpot's
+ * per-thread allocation counter, exact to the TLAB) and collections so far. A full collection
+ * is one by a collector of the old generation ("G1 Old Generation", "MarkSweepCompact",
+ * "PS MarkSweep" and the like). Stateless; thread-safe.
+ */
+public final class MemoryCounters {
+    private MemoryCounters() {
+    }
+
+    /** Bytes allocated so far by the calling thread. */
+    public static long allocatedByThisThread() {
+        java.lang.management.ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+        if (threads instanceof com.sun.management.ThreadMXBean hotspot && hotspot.isThreadAllocatedMemorySupported()) {
+            return hotspot.getThreadAllocatedBytes(Thread.currentThread().getId());
+        }
+        throw new UnsupportedOperationException("this JVM does not count allocated bytes per thread");
+    }
+
+    /** Collections of any kind so far. */
+    public static long collections() {
+        long count = 0;
+        for (GarbageCollectorMXBean gc : ManagementFactory.getGarbageCollectorMXBeans()) {
+            count += Math.max(0, gc.getCollectionCount());
+        }
+        return count;
+    }
+
+    /** Full (old generation) collections so far. */
+    public static long fullCollections() {
+        long count = 0;
+        for (GarbageCollectorMXBean gc : ManagementFactory.getGarbageCollectorMXBeans()) {
+            if (isFull(gc.getName())) {
+                count += Math.max(0, gc.getCollectionCount());
+            }
+        }
+        return count;
+    }
+
+    static boolean isFull(String collectorName) {
+        return collectorName.contains("Old") || collectorName.contains("MarkSweep")
+                || collectorName.contains("Full");
+    }
+}

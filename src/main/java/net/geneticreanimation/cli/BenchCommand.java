@@ -1,0 +1,112 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.bench.Bench;
+import net.geneticreanimation.bench.BenchReport;
+import net.geneticreanimation.bench.BenchSettings;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SettingValues;
+import net.geneticreanimation.io.SettingsFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code bench}: how fast evaluation runs next to the physics floor, and how it scales over cores. */
+@Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        description = {"Measure evaluation speed against the physics floor (the same worlds stepped open-loop,",
+                "with no brain), parallel speed-up, whole generations, allocation and collections.",
+                "Prints a table, then key=value lines. Medians over the rounds, with min and max.",
+                "See docs/performance.md."})
+public final class BenchCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--config", paramLabel = "FILE",
+            description = "Settings file overriding the built-in physics, population and life span.")
+    Path config;
+
+    @Option(names = "--lifespan", paramLabel = "STEPS",
+            description = "Steps per evaluation (default: the configured life span, 4000 built in).")
+    Integer lifespan;
+
+    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
+            description = "Measured rounds; figures are medians over them (default: ${DEFAULT-VALUE}).")
+    int repetitions;
+
+    @Option(names = "--warmups", paramLabel = "N", defaultValue = "1",
+            description = "Unmeasured rounds first, so the JIT compiles the hot code (default: ${DEFAULT-VALUE}).")
+    int warmups;
+
+    @Option(names = "--threads", paramLabel = "N",
+            description = "Threads of the parallel measurements (default: all ${sys:available.cores} cores).")
+    Integer threads;
+
+    @Option(names = "--genomes", paramLabel = "N", defaultValue = "24",
+            description = "Evaluations per round (default: ${DEFAULT-VALUE}).")
+    int genomes;
+
+    @Option(names = "--genome-seed", paramLabel = "SEED", defaultValue = "1",
+            description = "Seed of the random genomes evaluated (default: ${DEFAULT-VALUE}).")
+    long genomeSeed;
+
+    @Option(names = "--scaling-lifespan", paramLabel = "STEPS", defaultValue = "250",
+            description = "Steps per evaluation when comparing populations of 10, 100 and 1000 (default: ${DEFAULT-VALUE}).")
+    int scalingLifespan;
+
+    @Option(names = "--no-scaling", description = "Skip the comparison of population sizes.")
+    boolean noScaling;
+
+    @Option(names = "--compare-solver",
+            description = "Also compare jbox2d settings (solver iterations, continuous collision, sleeping) for speed and fitness.")
+    boolean compareSolver;
+
+    static {
+        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        BenchSettings settings = settings();
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        BenchReport report = new Bench(settings, step -> {
+            err.println("  " + step);
+            err.flush();
+        }).run(compareSolver);
+        report.table().forEach(out::println);
+        out.println();
+        for (Map.Entry<String, String> entry : report.keyValues().entrySet()) {
+            out.println(entry.getKey() + "=" + entry.getValue());
+        }
+        return Main.OK;
+    }
+
+    private BenchSettings settings() throws Exception {
+        requireInRange("--repetitions", repetitions, 1, 1000);
+        requireInRange("--warmups", warmups, 0, 1000);
+        requireInRange("--genomes", genomes, 1, 100_000);
+        requireInRange("--scaling-lifespan", scalingLifespan, 1, RunConfig.MAX_LIFESPAN);
+        int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        requireInRange("--threads", threadCount, 1, 1024);
+        SettingValues values = SettingsFile.defaults();
+        if (config != null) {
+            values = values.overriddenBy(SettingsFile.read(config));
+        }
+        RunConfig run = RunConfig.from(values);
+        int steps = lifespan == null ? run.lifespan() : lifespan;
+        requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
+        return new BenchSettings(run.physics(), run.ga(), steps, genomes, genomeSeed, warmups, repetitions,
+                threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
+    }
+
+    private void requireInRange(String option, int value, int min, int max) {
+        if (value < min || value > max) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    option + " must be in " + min + ".." + max + ", was " + value);
+        }
+    }
+}
