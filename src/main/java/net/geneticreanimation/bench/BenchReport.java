@@ -43,6 +43,8 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         lines.add(row("overhead against the floor (%)", e.overhead().dividedBy(0.01), "%.2f"));
         lines.add(row("speed-up on " + threads + " thread" + plural(threads), e.speedUp(), "%.3f"));
         lines.add(row("parallel efficiency (%)", e.efficiency().dividedBy(0.01), "%.1f"));
+        lines.add(String.format(Locale.ROOT, "best of rounds (each genome's fastest round): overhead %.2f %%,"
+                + " parallel efficiency %.1f %%", 100 * e.overheadBestOfRounds(), 100 * e.efficiencyBestOfRounds()));
         lines.add(generationRow(defaultGeneration));
         for (GenerationBench.Figures g : scaling) {
             lines.add(generationRow(g));
@@ -119,6 +121,8 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         spread(kv, "overhead", e.overhead(), "%.4f");
         spread(kv, "speedup", e.speedUp(), "%.3f");
         spread(kv, "efficiency", e.efficiency(), "%.4f");
+        kv.put("overhead_best", format("%.4f", e.overheadBestOfRounds()));
+        kv.put("efficiency_best", format("%.4f", e.efficiencyBestOfRounds()));
         kv.put("identical", Boolean.toString(e.identicalResults()));
         spread(kv, "generation_ms", defaultGeneration.milliseconds(), "%.1f");
         for (GenerationBench.Figures g : scaling) {

@@ -1,6 +1,7 @@
 package net.geneticreanimation.bench;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.Consumer;
@@ -36,7 +37,8 @@ public final class EvaluationBench {
     public record Figures(int evaluations, long stepsPerRound, Spread floorStepsPerSecond,
                           Spread stepsPerSecondOneThread, Spread evaluationsPerSecondOneThread,
                           Spread evaluationsPerSecondAllThreads, Spread overhead, Spread speedUp,
-                          Spread efficiency, boolean identicalResults, double bytesPerEvaluation,
+                          Spread efficiency, double overheadBestOfRounds, double efficiencyBestOfRounds,
+                          boolean identicalResults, double bytesPerEvaluation,
                           double bytesPerWorld, double bytesPerStepEvaluation, double bytesPerStepFloor,
                           long collections, long fullCollections) {
     }
@@ -53,83 +55,140 @@ public final class EvaluationBench {
 
     public Figures run() throws InterruptedException {
         PhysicsSettings physics = settings.physics();
-        int lifespan = settings.lifespan();
         List<Genome> genomes = sampleGenomes(settings.genomes(), settings.genomeSeed());
         progress.accept("recording motor speeds of " + genomes.size() + " evaluations");
         List<MotorRecording> recordings = new ArrayList<>(genomes.size());
         long stepsPerRound = 0;
         for (Genome genome : genomes) {
-            MotorRecording recording = OpenLoopReplay.record(genome, physics, lifespan);
+            MotorRecording recording = OpenLoopReplay.record(genome, physics, settings.lifespan());
             recordings.add(recording);
             stepsPerRound += recording.steps();
         }
         List<Score> expected = recordings.stream().map(MotorRecording::score).toList();
+        int rounds = settings.warmups() + settings.repetitions();
+        Meter floor = new Meter(rounds, genomes.size());
+        Meter one = new Meter(rounds, genomes.size());
+        Meter all = new Meter(rounds, 1);
         boolean identical = true;
-        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, lifespan, settings.threads())) {
-            for (int round = 0; round < settings.warmups(); round++) {
-                progress.accept("warm-up round " + (round + 1) + " of " + settings.warmups());
-                replayAll(recordings, physics);
-                identical &= evaluateAll(genomes).equals(expected);
-                identical &= parallel.evaluate(genomes, Evaluator.Progress.NONE).equals(expected);
+        long collectionsBefore = 0;
+        long fullBefore = 0;
+        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, settings.lifespan(), settings.threads())) {
+            for (int round = 0; round < rounds; round++) {
+                boolean warmup = round < settings.warmups();
+                progress.accept(warmup ? "warm-up round " + (round + 1) + " of " + settings.warmups()
+                        : "evaluation round " + (round - settings.warmups() + 1) + " of " + settings.repetitions());
+                if (round == settings.warmups()) {
+                    collectionsBefore = MemoryCounters.collections();
+                    fullBefore = MemoryCounters.fullCollections();
+                }
+                List<Score> scores = new ArrayList<>(genomes.size());
+                for (int g = 0; g < genomes.size(); g++) {
+                    // Floor and full evaluation of each genome back to back, in alternating order,
+                    // so that noise from other work on the machine falls on both alike.
+                    MotorRecording recording = recordings.get(g);
+                    Genome genome = genomes.get(g);
+                    if (g % 2 == 0) {
+                        floor.measure(round, g, () -> replay(recording, physics));
+                        scores.add(one.measure(round, g, () -> evaluate(genome)));
+                    } else {
+                        scores.add(one.measure(round, g, () -> evaluate(genome)));
+                        floor.measure(round, g, () -> replay(recording, physics));
+                    }
+                }
+                List<Score> parallelScores = all.measure(round, 0, () -> evaluateInParallel(parallel, genomes));
+                identical &= scores.equals(expected) && parallelScores.equals(expected);
             }
-            int reps = settings.repetitions();
-            double[] floorNs = new double[reps];
-            double[] oneNs = new double[reps];
-            double[] allNs = new double[reps];
-            long floorBytes = 0;
-            long oneBytes = 0;
-            long collectionsBefore = MemoryCounters.collections();
-            long fullBefore = MemoryCounters.fullCollections();
-            for (int r = 0; r < reps; r++) {
-                progress.accept("evaluation round " + (r + 1) + " of " + reps);
-                long bytes = MemoryCounters.allocatedByThisThread();
-                long start = System.nanoTime();
-                replayAll(recordings, physics);
-                floorNs[r] = System.nanoTime() - start;
-                floorBytes += MemoryCounters.allocatedByThisThread() - bytes;
+        }
+        long collections = MemoryCounters.collections() - collectionsBefore;
+        long full = MemoryCounters.fullCollections() - fullBefore;
+        int measured = settings.repetitions() * genomes.size();
+        double bytesPerWorld = bytesPerWorld(genomes, physics);
+        double stepsPerEvaluation = (double) stepsPerRound / genomes.size();
+        double bytesPerEvaluation = (double) one.measuredBytes() / measured;
+        double bytesPerFloorEvaluation = (double) floor.measuredBytes() / measured;
+        double[] floorNs = floor.measuredNanos();
+        double[] oneNs = one.measuredNanos();
+        double[] allNs = all.measuredNanos();
+        return new Figures(genomes.size(), stepsPerRound,
+                rates(stepsPerRound, floorNs), rates(stepsPerRound, oneNs), rates(genomes.size(), oneNs),
+                rates(genomes.size(), allNs),
+                perRound(oneNs, r -> 1 - floorNs[r] / oneNs[r]),
+                perRound(oneNs, r -> oneNs[r] / allNs[r]),
+                perRound(oneNs, r -> oneNs[r] / allNs[r] / settings.threads()),
+                1 - floor.bestNanos() / one.bestNanos(), one.bestNanos() / all.bestNanos() / settings.threads(),
+                identical, bytesPerEvaluation, bytesPerWorld,
+                (bytesPerEvaluation - bytesPerWorld) / stepsPerEvaluation,
+                (bytesPerFloorEvaluation - bytesPerWorld) / stepsPerEvaluation,
+                collections, full);
+    }
 
-                bytes = MemoryCounters.allocatedByThisThread();
-                start = System.nanoTime();
-                List<Score> one = evaluateAll(genomes);
-                oneNs[r] = System.nanoTime() - start;
-                oneBytes += MemoryCounters.allocatedByThisThread() - bytes;
+    /**
+     * Times of each item (a genome, or a whole batch) in each round, and bytes allocated by this
+     * thread summed over the measured rounds (the first {@code warmups} rounds are left out).
+     */
+    private final class Meter {
+        private final long[][] nanos;
+        private long measuredBytes;
 
-                start = System.nanoTime();
-                List<Score> all = parallel.evaluate(genomes, Evaluator.Progress.NONE);
-                allNs[r] = System.nanoTime() - start;
-                identical &= one.equals(expected) && all.equals(expected);
+        Meter(int rounds, int items) {
+            nanos = new long[rounds][items];
+        }
+
+        <T> T measure(int round, int item, Work<T> work) throws InterruptedException {
+            long allocated = MemoryCounters.allocatedByThisThread();
+            long start = System.nanoTime();
+            T result = work.run();
+            nanos[round][item] = System.nanoTime() - start;
+            if (round >= settings.warmups()) {
+                measuredBytes += MemoryCounters.allocatedByThisThread() - allocated;
             }
-            long collections = MemoryCounters.collections() - collectionsBefore;
-            long full = MemoryCounters.fullCollections() - fullBefore;
-            double evaluations = genomes.size();
-            double bytesPerEvaluation = (double) oneBytes / (reps * evaluations);
-            double bytesPerWorld = bytesPerWorld(genomes, physics);
-            double stepsPerEvaluation = stepsPerRound / evaluations;
-            return new Figures(genomes.size(), stepsPerRound,
-                    rates(stepsPerRound, floorNs), rates(stepsPerRound, oneNs), rates(evaluations, oneNs),
-                    rates(evaluations, allNs),
-                    perRound(reps, r -> 1 - floorNs[r] / oneNs[r]),
-                    perRound(reps, r -> oneNs[r] / allNs[r]),
-                    perRound(reps, r -> oneNs[r] / allNs[r] / settings.threads()),
-                    identical, bytesPerEvaluation, bytesPerWorld,
-                    (bytesPerEvaluation - bytesPerWorld) / stepsPerEvaluation,
-                    ((double) floorBytes / (reps * evaluations) - bytesPerWorld) / stepsPerEvaluation,
-                    collections, full);
+            return result;
+        }
+
+        /** Each measured round's total time. */
+        double[] measuredNanos() {
+            return Arrays.stream(nanos, settings.warmups(), nanos.length)
+                    .mapToDouble(round -> Arrays.stream(round).sum()).toArray();
+        }
+
+        /**
+         * The sum over items of each item's fastest measured time: noise from other work on the
+         * machine only ever adds time, so this is the least disturbed estimate.
+         */
+        double bestNanos() {
+            double sum = 0;
+            for (int item = 0; item < nanos[0].length; item++) {
+                long best = Long.MAX_VALUE;
+                for (int round = settings.warmups(); round < nanos.length; round++) {
+                    best = Math.min(best, nanos[round][item]);
+                }
+                sum += best;
+            }
+            return sum;
+        }
+
+        long measuredBytes() {
+            return measuredBytes;
         }
     }
 
-    private static void replayAll(List<MotorRecording> recordings, PhysicsSettings physics) {
-        for (MotorRecording recording : recordings) {
-            new OpenLoopReplay(recording, physics).advance(recording.steps());
-        }
+    @FunctionalInterface
+    private interface Work<T> {
+        T run() throws InterruptedException;
     }
 
-    private List<Score> evaluateAll(List<Genome> genomes) {
-        List<Score> scores = new ArrayList<>(genomes.size());
-        for (Genome genome : genomes) {
-            scores.add(Trial.evaluate(genome, settings.physics(), settings.lifespan()));
-        }
-        return scores;
+    private static Void replay(MotorRecording recording, PhysicsSettings physics) {
+        new OpenLoopReplay(recording, physics).advance(recording.steps());
+        return null;
+    }
+
+    private Score evaluate(Genome genome) {
+        return Trial.evaluate(genome, settings.physics(), settings.lifespan());
+    }
+
+    private static List<Score> evaluateInParallel(ParallelEvaluator parallel, List<Genome> genomes)
+            throws InterruptedException {
+        return parallel.evaluate(genomes, Evaluator.Progress.NONE);
     }
 
     /** Bytes allocated to build one fresh world with its worm, before any step. */
@@ -150,9 +209,9 @@ public final class EvaluationBench {
         return Spread.of(rates);
     }
 
-    private static Spread perRound(int rounds, java.util.function.IntToDoubleFunction figure) {
-        double[] values = new double[rounds];
-        for (int r = 0; r < rounds; r++) {
+    private static Spread perRound(double[] rounds, java.util.function.IntToDoubleFunction figure) {
+        double[] values = new double[rounds.length];
+        for (int r = 0; r < rounds.length; r++) {
             values[r] = figure.applyAsDouble(r);
         }
         return Spread.of(values);

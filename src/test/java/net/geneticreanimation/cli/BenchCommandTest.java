@@ -1,0 +1,80 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.util.HashMap;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+
+class BenchCommandTest {
+    private final StringWriter out = new StringWriter();
+    private final StringWriter err = new StringWriter();
+
+    private int bench(String... args) {
+        String[] command = new String[args.length + 1];
+        command[0] = "bench";
+        System.arraycopy(args, 0, command, 1, args.length);
+        return Main.run(command, new PrintWriter(out), new PrintWriter(err));
+    }
+
+    private Map<String, String> keyValues() {
+        Map<String, String> values = new HashMap<>();
+        for (String line : out.toString().split("\n")) {
+            int eq = line.indexOf('=');
+            if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_]+")) {
+                values.put(line.substring(0, eq), line.substring(eq + 1).trim());
+            }
+        }
+        return values;
+    }
+
+    @Test
+    void printsTheRatiosAsKeyValueLinesAndFindsResultsIdenticalOnAllThreads() {
+        int code = bench("--lifespan", "120", "--repetitions", "2", "--genomes", "4", "--threads", "2",
+                "--scaling-lifespan", "10");
+        assertThat(code).as(err.toString()).isZero();
+        Map<String, String> kv = keyValues();
+        assertThat(kv).containsKeys("floor_steps_per_s", "evals_per_s_1", "evals_per_s_all", "threads", "overhead",
+                "efficiency", "speedup", "generation_ms", "generation_ms_pop_10", "generation_ms_pop_100",
+                "generation_ms_pop_1000", "alloc_bytes_per_eval", "alloc_bytes_per_world", "gc_count", "gc_full_count");
+        assertThat(kv.get("threads")).isEqualTo("2");
+        assertThat(kv.get("identical")).isEqualTo("true");
+        assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
+        assertThat(Double.parseDouble(kv.get("overhead"))).isLessThan(1.0);
+        assertThat(Double.parseDouble(kv.get("efficiency"))).isPositive();
+        assertThat(out.toString()).contains("physics floor, open-loop", "parallel efficiency", "result: overhead");
+    }
+
+    @Test
+    void worldConstructionDominatesTheAllocationOfAnEvaluation() {
+        assertThat(bench("--lifespan", "400", "--repetitions", "1", "--genomes", "2", "--threads", "1",
+                "--no-scaling")).as(err.toString()).isZero();
+        Map<String, String> kv = keyValues();
+        double perEvaluation = Double.parseDouble(kv.get("alloc_bytes_per_eval"));
+        double perWorld = Double.parseDouble(kv.get("alloc_bytes_per_world"));
+        assertThat(perWorld).isPositive().isLessThanOrEqualTo(perEvaluation);
+        assertThat(perWorld / perEvaluation).isGreaterThan(0.95);
+        // What our code adds per step on top of the physics (the open-loop floor allocates jbox2d's share).
+        double ours = Double.parseDouble(kv.get("alloc_bytes_per_step")) - Double.parseDouble(kv.get("alloc_bytes_per_step_floor"));
+        assertThat(ours).isLessThan(0.5);
+    }
+
+    @Test
+    void comparesTheSolverSettingsWhenAsked() {
+        assertThat(bench("--lifespan", "60", "--repetitions", "1", "--warmups", "0", "--genomes", "3",
+                "--no-scaling", "--compare-solver")).as(err.toString()).isZero();
+        Map<String, String> kv = keyValues();
+        assertThat(kv).containsKeys("solver_configured_20_10_speed", "solver_iterations_8_3_speed",
+                "solver_continuous_collision_on_rank_correlation", "solver_sleeping_on_mean_abs_change_px");
+        assertThat(kv.get("solver_configured_20_10_mean_abs_change_px")).isEqualTo("0.00");
+    }
+
+    @Test
+    void refusesABadOptionWithOneLineAndExitCode2() {
+        assertThat(bench("--repetitions", "0")).isEqualTo(Main.USAGE);
+        assertThat(err.toString().strip()).doesNotContain("\n").contains("--repetitions must be in 1..1000");
+        assertThat(out.toString()).isEmpty();
+    }
+}
