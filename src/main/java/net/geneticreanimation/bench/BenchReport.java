@@ -59,6 +59,13 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
                 e.collections(), e.fullCollections()));
         lines.add("results bit-identical on 1 and " + threads + " thread" + plural(threads) + ": "
                 + (e.identicalResults() ? "yes" : "NO"));
+        lines.add(String.format(Locale.ROOT, "writing a generation's files (synced to disk): %.1f ms for %d worms",
+                defaultGeneration.recordMilliseconds().median(), defaultGeneration.population()));
+        double[] fit = GenerationBench.linearFit(scaling);
+        if (fit != null) {
+            lines.add(String.format(Locale.ROOT, "generation time = %.1f ms + %.3f ms x evaluated worms (least squares"
+                    + " over the population sizes)", fit[1], fit[0]));
+        }
         if (!scaling.isEmpty()) {
             lines.add("(the population sizes are compared at a life span of " + settings.scalingLifespan()
                     + " steps so that they fit in the run)");
@@ -132,6 +139,12 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         if (!scaling.isEmpty()) {
             kv.put("scaling_lifespan", Integer.toString(settings.scalingLifespan()));
         }
+        double[] fit = GenerationBench.linearFit(scaling);
+        if (fit != null) {
+            kv.put("generation_fit_ms_per_eval", format("%.4f", fit[0]));
+            kv.put("generation_fit_fixed_ms", format("%.2f", fit[1]));
+        }
+        kv.put("record_ms", format("%.2f", defaultGeneration.recordMilliseconds().median()));
         kv.put("alloc_bytes_per_eval", format("%.0f", e.bytesPerEvaluation()));
         kv.put("alloc_bytes_per_world", format("%.0f", e.bytesPerWorld()));
         kv.put("alloc_bytes_per_step", format("%.3f", e.bytesPerStepEvaluation()));

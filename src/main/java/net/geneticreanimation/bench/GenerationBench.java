@@ -29,8 +29,14 @@ public final class GenerationBench {
         this.settings = settings;
     }
 
-    /** Time per generation, ms, and how many worms each generation evaluated. */
-    public record Figures(int population, int lifespan, int evaluationsPerGeneration, Spread milliseconds) {
+    /**
+     * Time per generation, ms, and how many worms each generation evaluated.
+     *
+     * @param milliseconds       whole generations: breeding, evaluating and writing the files
+     * @param recordMilliseconds writing the generation's files alone (each is synced to disk)
+     */
+    public record Figures(int population, int lifespan, int evaluationsPerGeneration, Spread milliseconds,
+                          Spread recordMilliseconds) {
         /** Milliseconds per evaluated worm, the figure that stays flat when cost grows linearly. */
         public Spread millisecondsPerEvaluation() {
             return milliseconds.dividedBy(evaluationsPerGeneration);
@@ -56,16 +62,49 @@ public final class GenerationBench {
                 folder.record(current);
             }
             double[] ms = new double[repetitions];
+            double[] recordMs = new double[repetitions];
             for (int r = 0; r < repetitions; r++) {
                 long start = System.nanoTime();
                 current = evolution.next(current, Evaluator.Progress.NONE);
+                long evaluated = System.nanoTime();
                 folder.record(current);
-                ms[r] = (System.nanoTime() - start) / 1e6;
+                long end = System.nanoTime();
+                ms[r] = (end - start) / 1e6;
+                recordMs[r] = (end - evaluated) / 1e6;
             }
-            return new Figures(population, lifespan, population - ga.eliteCount(), Spread.of(ms));
+            return new Figures(population, lifespan, population - ga.eliteCount(), Spread.of(ms), Spread.of(recordMs));
         } finally {
             deleteTree(directory);
         }
+    }
+
+    /**
+     * The straight line through generation time against evaluations per generation, by least
+     * squares over {@code figures} (medians): its slope is the cost of one more worm and its
+     * intercept the cost of a generation apart from its worms. Linear growth means the points
+     * lie on it.
+     *
+     * @return {slope ms per evaluation, intercept ms}, or null with fewer than two population sizes
+     */
+    public static double[] linearFit(java.util.List<Figures> figures) {
+        if (figures.size() < 2) {
+            return null;
+        }
+        double n = figures.size();
+        double sx = 0;
+        double sy = 0;
+        double sxx = 0;
+        double sxy = 0;
+        for (Figures f : figures) {
+            double x = f.evaluationsPerGeneration();
+            double y = f.milliseconds().median();
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            sxy += x * y;
+        }
+        double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        return new double[] {slope, (sy - slope * sx) / n};
     }
 
     private static void deleteTree(Path directory) throws IOException {
