@@ -89,7 +89,7 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         lines.add(String.format(Locale.ROOT, "%-28s %9s %14s %11s %11s %11s %8s %7s %6s", "variant", "evals/s",
                 "speed (min-max)", "mean fit", "mean |chg|", "max |chg|", "changed", "failed", "rank r"));
         for (SolverComparison.Figures f : solver) {
-            lines.add(String.format(Locale.ROOT, "%-28s %9.2f %5.2f (%.2f-%.2f) %11.1f %11.1f %11.1f %8d %7d %6.3f",
+            lines.add(String.format(Locale.ROOT, "%-28s %9.2f %5.2f (%.2f-%.2f) %11.1f %11.3f %11.3f %8d %7d %6.3f",
                     f.variant().name(), f.evaluationsPerSecond().median(), f.speed().median(), f.speed().min(),
                     f.speed().max(), f.meanFitness(), f.meanAbsoluteChange(), f.maxAbsoluteChange(), f.changed(),
                     f.failed(), f.rankCorrelation()));
@@ -154,7 +154,8 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         for (SolverComparison.Figures f : solver) {
             String key = "solver_" + f.variant().name().replaceAll("[^A-Za-z0-9]+", "_").replaceAll("_$", "");
             kv.put(key + "_speed", format("%.3f", f.speed().median()));
-            kv.put(key + "_mean_abs_change_px", format("%.2f", f.meanAbsoluteChange()));
+            kv.put(key + "_mean_abs_change_px", format("%.4f", f.meanAbsoluteChange()));
+            kv.put(key + "_changed", Integer.toString(f.changed()));
             kv.put(key + "_rank_correlation", format("%.4f", f.rankCorrelation()));
         }
         return kv;

@@ -89,7 +89,9 @@ public final class SolverComparison {
         for (int round = -settings.warmups(); round < reps; round++) {
             progress.accept(round < 0 ? "solver comparison: warm-up" : "solver comparison round " + (round + 1)
                     + " of " + reps);
-            for (int v = 0; v < variants.size(); v++) {
+            for (int k = 0; k < variants.size(); k++) {
+                // Each round starts with another variant, so that no variant always runs first.
+                int v = Math.floorMod(round + k, variants.size());
                 long start = System.nanoTime();
                 List<Score> scores = evaluate(variants.get(v), genomes);
                 long elapsed = System.nanoTime() - start;

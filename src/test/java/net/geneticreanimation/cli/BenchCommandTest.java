@@ -68,7 +68,7 @@ class BenchCommandTest {
         Map<String, String> kv = keyValues();
         assertThat(kv).containsKeys("solver_configured_20_10_speed", "solver_iterations_8_3_speed",
                 "solver_continuous_collision_on_rank_correlation", "solver_sleeping_on_mean_abs_change_px");
-        assertThat(kv.get("solver_configured_20_10_mean_abs_change_px")).isEqualTo("0.00");
+        assertThat(kv.get("solver_configured_20_10_mean_abs_change_px")).isEqualTo("0.0000");
     }
 
     @Test
