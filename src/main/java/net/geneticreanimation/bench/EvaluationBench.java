@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.Consumer;
+import java.util.function.IntToDoubleFunction;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
@@ -209,7 +210,7 @@ public final class EvaluationBench {
         return Spread.of(rates);
     }
 
-    private static Spread perRound(double[] rounds, java.util.function.IntToDoubleFunction figure) {
+    private static Spread perRound(double[] rounds, IntToDoubleFunction figure) {
         double[] values = new double[rounds.length];
         for (int r = 0; r < rounds.length; r++) {
             values[r] = figure.applyAsDouble(r);

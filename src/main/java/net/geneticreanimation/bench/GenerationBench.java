@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
+import java.util.List;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
@@ -86,7 +87,7 @@ public final class GenerationBench {
      *
      * @return {slope ms per evaluation, intercept ms}, or null with fewer than two population sizes
      */
-    public static double[] linearFit(java.util.List<Figures> figures) {
+    public static double[] linearFit(List<Figures> figures) {
         if (figures.size() < 2) {
             return null;
         }

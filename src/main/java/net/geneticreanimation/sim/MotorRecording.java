@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import java.util.Arrays;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -15,7 +16,7 @@ public record MotorRecording(Genome genome, int steps, float[] motorSpeeds, Scor
             throw new IllegalArgumentException(steps + " steps need " + steps * Worm.JOINTS
                     + " motor speeds, got " + motorSpeeds.length);
         }
-        motorSpeeds = java.util.Arrays.copyOf(motorSpeeds, steps * Worm.JOINTS);
+        motorSpeeds = Arrays.copyOf(motorSpeeds, steps * Worm.JOINTS);
     }
 
     /** Motor speed number {@code index}: step {@code index / JOINTS}, joint {@code index % JOINTS}. */
