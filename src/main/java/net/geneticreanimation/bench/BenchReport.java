@@ -61,11 +61,6 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
                 + (e.identicalResults() ? "yes" : "NO"));
         lines.add(String.format(Locale.ROOT, "writing a generation's files (synced to disk): %.1f ms for %d worms",
                 defaultGeneration.recordMilliseconds().median(), defaultGeneration.population()));
-        double[] fit = GenerationBench.linearFit(scaling);
-        if (fit != null) {
-            lines.add(String.format(Locale.ROOT, "generation time = %.1f ms + %.3f ms x evaluated worms (least squares"
-                    + " over the population sizes)", fit[1], fit[0]));
-        }
         if (!scaling.isEmpty()) {
             lines.add("(the population sizes are compared at a life span of " + settings.scalingLifespan()
                     + " steps so that they fit in the run)");
@@ -135,14 +130,10 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         for (GenerationBench.Figures g : scaling) {
             kv.put("generation_ms_pop_" + g.population(), format("%.1f", g.milliseconds().median()));
             kv.put("ms_per_eval_pop_" + g.population(), format("%.4f", g.millisecondsPerEvaluation().median()));
+            kv.put("ms_per_eval_pop_" + g.population() + "_min", format("%.4f", g.millisecondsPerEvaluation().min()));
         }
         if (!scaling.isEmpty()) {
             kv.put("scaling_lifespan", Integer.toString(settings.scalingLifespan()));
-        }
-        double[] fit = GenerationBench.linearFit(scaling);
-        if (fit != null) {
-            kv.put("generation_fit_ms_per_eval", format("%.4f", fit[0]));
-            kv.put("generation_fit_fixed_ms", format("%.2f", fit[1]));
         }
         kv.put("record_ms", format("%.2f", defaultGeneration.recordMilliseconds().median()));
         kv.put("alloc_bytes_per_eval", format("%.0f", e.bytesPerEvaluation()));

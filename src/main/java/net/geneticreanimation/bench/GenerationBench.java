@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
-import java.util.List;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
@@ -77,35 +76,6 @@ public final class GenerationBench {
         } finally {
             deleteTree(directory);
         }
-    }
-
-    /**
-     * The straight line through generation time against evaluations per generation, by least
-     * squares over {@code figures} (medians): its slope is the cost of one more worm and its
-     * intercept the cost of a generation apart from its worms. Linear growth means the points
-     * lie on it.
-     *
-     * @return {slope ms per evaluation, intercept ms}, or null with fewer than two population sizes
-     */
-    public static double[] linearFit(List<Figures> figures) {
-        if (figures.size() < 2) {
-            return null;
-        }
-        double n = figures.size();
-        double sx = 0;
-        double sy = 0;
-        double sxx = 0;
-        double sxy = 0;
-        for (Figures f : figures) {
-            double x = f.evaluationsPerGeneration();
-            double y = f.milliseconds().median();
-            sx += x;
-            sy += y;
-            sxx += x * x;
-            sxy += x * y;
-        }
-        double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-        return new double[] {slope, (sy - slope * sx) / n};
     }
 
     private static void deleteTree(Path directory) throws IOException {
