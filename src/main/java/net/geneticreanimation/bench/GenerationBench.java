@@ -4,21 +4,19 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Comparator;
+import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.stream.Stream;
-import net.geneticreanimation.creature.Worm;
-import net.geneticreanimation.evolution.Evaluator;
-import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.sim.ParallelEvaluator;
+import net.geneticreanimation.run.EvolutionRun;
 
 /**
- * Times whole generations end to end as {@code evolve} runs them: breeding, evaluating the
- * newcomers on all threads, and writing the generation's files to a run folder (a temporary
- * one, deleted afterwards). Each measured generation follows the one before, as in a run.
+ * Times whole generations end to end as {@code evolve} runs them, through the same
+ * {@link EvolutionRun}: breeding, evaluating the newcomers on all threads, and writing the
+ * generation's files to a run folder (a temporary one, deleted afterwards). Generation 0 and
+ * the warm-up generations are not measured.
  *
  * <p>Not thread-safe: one thread runs it.
  */
@@ -33,7 +31,8 @@ public final class GenerationBench {
      * Time per generation, ms, and how many worms each generation evaluated.
      *
      * @param milliseconds       whole generations: breeding, evaluating and writing the files
-     * @param recordMilliseconds writing the generation's files alone (each is synced to disk)
+     * @param recordMilliseconds from the last evaluation's end to the generation's files being
+     *                           written (each is synced to disk)
      */
     public record Figures(int population, int lifespan, int evaluationsPerGeneration, Spread milliseconds,
                           Spread recordMilliseconds) {
@@ -48,33 +47,57 @@ public final class GenerationBench {
         GaSettings base = settings.ga();
         GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
-        RunConfig config = new RunConfig(1 + settings.warmups() + repetitions, settings.genomeSeed(), lifespan, ga,
-                settings.physics());
+        int first = 1 + settings.warmups();
+        RunConfig config = new RunConfig(first + repetitions, settings.genomeSeed(), lifespan, ga, settings.physics());
         Path directory = Files.createTempDirectory("bench-run");
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(settings.physics(), lifespan, settings.threads())) {
-            RunFolder folder = RunFolder.create(directory, config, "bench");
-            Evolution evolution = new Evolution(new GeneticAlgorithm(ga), evaluator, config.seed());
-            Generation current = evolution.first(evolution.randomPopulation(Worm.GENOME_LENGTH),
-                    Evaluator.Progress.NONE);
-            folder.record(current);
-            for (int w = 0; w < settings.warmups(); w++) {
-                current = evolution.next(current, Evaluator.Progress.NONE);
-                folder.record(current);
-            }
+        try {
+            Timings timings = new Timings(config.generations());
+            new EvolutionRun(config, RunFolder.create(directory, config, "bench"), settings.threads())
+                    .execute(null, timings);
             double[] ms = new double[repetitions];
             double[] recordMs = new double[repetitions];
             for (int r = 0; r < repetitions; r++) {
-                long start = System.nanoTime();
-                current = evolution.next(current, Evaluator.Progress.NONE);
-                long evaluated = System.nanoTime();
-                folder.record(current);
-                long end = System.nanoTime();
-                ms[r] = (end - start) / 1e6;
-                recordMs[r] = (end - evaluated) / 1e6;
+                int g = first + r;
+                ms[r] = (timings.done.get(g) - timings.started.get(g)) / 1e6;
+                recordMs[r] = (timings.done.get(g) - timings.evaluated.get(g)) / 1e6;
             }
             return new Figures(population, lifespan, population - ga.eliteCount(), Spread.of(ms), Spread.of(recordMs));
         } finally {
             deleteTree(directory);
+        }
+    }
+
+    /** When each generation started, finished its last evaluation, and was written. */
+    private static final class Timings implements EvolutionRun.Observer {
+        final AtomicLongArray started;
+        final AtomicLongArray evaluated;
+        final AtomicLongArray done;
+        private volatile int current;
+        private volatile int evaluations;
+
+        Timings(int generations) {
+            started = new AtomicLongArray(generations);
+            evaluated = new AtomicLongArray(generations);
+            done = new AtomicLongArray(generations);
+        }
+
+        @Override
+        public void generationStarted(int number, int evaluationCount) {
+            current = number;
+            evaluations = evaluationCount;
+            started.set(number, System.nanoTime());
+        }
+
+        @Override
+        public void evaluated(int finished) {
+            if (finished == evaluations) {
+                evaluated.set(current, System.nanoTime());
+            }
+        }
+
+        @Override
+        public void generationDone(Generation generation) {
+            done.set(generation.number(), System.nanoTime());
         }
     }
 
