@@ -3,6 +3,7 @@ package net.geneticreanimation.bench;
 import java.util.List;
 import java.util.Objects;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.sim.PhysicsSettings;
 
 /**
@@ -11,15 +12,15 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * @param physics          the physics every measurement uses
  * @param ga               the genetic algorithm of the generation measurements (its population is the default one)
  * @param lifespan         steps per evaluation in the evaluation and default-generation measurements
- * @param genomes          how many genomes the evaluation measurements evaluate per repetition
- * @param genomeSeed       seed of those genomes (uniform random, as a first generation)
+ * @param genomes          the genomes the evaluation measurements evaluate in each round
+ * @param seed             seed of the evolution runs whose generations are timed
  * @param warmups          unmeasured rounds before measuring, so the JIT has compiled the hot code
  * @param repetitions      measured rounds; figures are medians over them
  * @param threads          threads of the "all cores" measurements
  * @param scalingLifespan  steps per evaluation when comparing population sizes
  * @param scalingPopulations the population sizes compared
  */
-public record BenchSettings(PhysicsSettings physics, GaSettings ga, int lifespan, int genomes, long genomeSeed,
+public record BenchSettings(PhysicsSettings physics, GaSettings ga, int lifespan, List<Genome> genomes, long seed,
                             int warmups, int repetitions, int threads, int scalingLifespan,
                             List<Integer> scalingPopulations) {
     /** The population sizes whose generation times show that cost grows linearly. */
@@ -29,7 +30,10 @@ public record BenchSettings(PhysicsSettings physics, GaSettings ga, int lifespan
         Objects.requireNonNull(physics, "physics");
         Objects.requireNonNull(ga, "ga");
         requireAtLeast("life span", lifespan, 1);
-        requireAtLeast("genomes", genomes, 1);
+        genomes = List.copyOf(genomes);
+        if (genomes.isEmpty()) {
+            throw new IllegalArgumentException("the benchmark needs at least one genome");
+        }
         requireAtLeast("warm-up rounds", warmups, 0);
         requireAtLeast("repetitions", repetitions, 1);
         requireAtLeast("threads", threads, 1);

@@ -44,7 +44,7 @@ public final class EvaluationBench {
                           long collections, long fullCollections) {
     }
 
-    /** The benchmark's genomes: uniform random, like a first generation, from the seed alone. */
+    /** Uniform random genomes, like a first generation, from the seed alone. */
     public static List<Genome> sampleGenomes(int count, long seed) {
         SplittableRandom random = new SplittableRandom(seed);
         List<Genome> genomes = new ArrayList<>(count);
@@ -56,7 +56,7 @@ public final class EvaluationBench {
 
     public Figures run() throws InterruptedException {
         PhysicsSettings physics = settings.physics();
-        List<Genome> genomes = sampleGenomes(settings.genomes(), settings.genomeSeed());
+        List<Genome> genomes = settings.genomes();
         progress.accept("recording motor speeds of " + genomes.size() + " evaluations");
         List<MotorRecording> recordings = new ArrayList<>(genomes.size());
         long stepsPerRound = 0;

@@ -48,7 +48,7 @@ public final class GenerationBench {
         GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
         int first = 1 + settings.warmups();
-        RunConfig config = new RunConfig(first + repetitions, settings.genomeSeed(), lifespan, ga, settings.physics());
+        RunConfig config = new RunConfig(first + repetitions, settings.seed(), lifespan, ga, settings.physics());
         Path directory = Files.createTempDirectory("bench-run");
         try {
             Timings timings = new Timings(config.generations());

@@ -81,7 +81,7 @@ public final class SolverComparison {
 
     public List<Figures> run() {
         List<Variant> variants = variants(settings.physics());
-        List<Genome> genomes = EvaluationBench.sampleGenomes(settings.genomes(), settings.genomeSeed());
+        List<Genome> genomes = settings.genomes();
         int reps = settings.repetitions();
         double[][] nanos = new double[variants.size()][reps];
         double[][] fitness = new double[variants.size()][];

@@ -8,6 +8,10 @@ import java.util.concurrent.Callable;
 import net.geneticreanimation.bench.Bench;
 import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
+import net.geneticreanimation.bench.EvaluationBench;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SettingValues;
 import net.geneticreanimation.io.SettingsFile;
@@ -46,12 +50,16 @@ public final class BenchCommand implements Callable<Integer> {
     Integer threads;
 
     @Option(names = "--genomes", paramLabel = "N", defaultValue = "24",
-            description = "Evaluations per round (default: ${DEFAULT-VALUE}).")
+            description = "Random genomes evaluated per round (default: ${DEFAULT-VALUE}).")
     int genomes;
 
-    @Option(names = "--genome-seed", paramLabel = "SEED", defaultValue = "1",
-            description = "Seed of the random genomes evaluated (default: ${DEFAULT-VALUE}).")
-    long genomeSeed;
+    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "1",
+            description = "Seed of the random genomes and of the timed generations (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--genomes-from", paramLabel = "FILE",
+            description = "Evaluate the genomes of this population or genome file (for example evolved worms) instead of random ones.")
+    Path genomesFrom;
 
     @Option(names = "--scaling-lifespan", paramLabel = "STEPS", defaultValue = "250",
             description = "Steps per evaluation when comparing populations of 10, 100 and 1000 (default: ${DEFAULT-VALUE}).")
@@ -99,7 +107,10 @@ public final class BenchCommand implements Callable<Integer> {
         RunConfig run = RunConfig.from(values);
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
-        return new BenchSettings(run.physics(), run.ga(), steps, genomes, genomeSeed, warmups, repetitions,
+        List<Genome> sample = genomesFrom != null
+                ? PopulationFile.read(genomesFrom, Worm.GENOME_LENGTH).stream().map(PopulationFile.Entry::genome).toList()
+                : EvaluationBench.sampleGenomes(genomes, seed);
+        return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
     }
 
