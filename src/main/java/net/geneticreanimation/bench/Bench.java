@@ -21,6 +21,7 @@ public final class Bench {
     }
 
     public BenchReport run(boolean compareSolverSettings) throws IOException, InterruptedException {
+        double loadBefore = MemoryCounters.systemLoadAverage();
         EvaluationBench.Figures evaluation = new EvaluationBench(settings, progress).run();
         GenerationBench generations = new GenerationBench(settings);
         int population = settings.ga().populationSize();
@@ -35,6 +36,7 @@ public final class Bench {
         List<SolverComparison.Figures> solver = compareSolverSettings
                 ? new SolverComparison(settings, progress).run() : List.of();
         return new BenchReport(settings, Runtime.getRuntime().availableProcessors(),
-                System.getProperty("java.version"), evaluation, defaultGeneration, scaling, solver);
+                System.getProperty("java.version"), loadBefore, MemoryCounters.systemLoadAverage(), evaluation,
+                defaultGeneration, scaling, solver);
     }
 }

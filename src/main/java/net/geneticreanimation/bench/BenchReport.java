@@ -11,9 +11,12 @@ import java.util.Map;
  * for scripts. The ratios (overhead against the physics floor, parallel efficiency) are the
  * result; the absolute rates depend on the machine. Immutable.
  *
- * @param solver empty unless the solver settings were compared
+ * @param loadBefore the machine's load average when the run began (negative if unknown)
+ * @param loadAfter  the same when it ended, this run's own threads included
+ * @param solver     empty unless the solver settings were compared
  */
-public record BenchReport(BenchSettings settings, int cores, String javaVersion, EvaluationBench.Figures evaluation,
+public record BenchReport(BenchSettings settings, int cores, String javaVersion, double loadBefore,
+                          double loadAfter, EvaluationBench.Figures evaluation,
                           GenerationBench.Figures defaultGeneration, List<GenerationBench.Figures> scaling,
                           List<SolverComparison.Figures> solver) {
     public BenchReport {
@@ -33,6 +36,10 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         lines.add(String.format(Locale.ROOT, "physics: solver iterations %d velocity / %d position, continuous collision %s,"
                         + " sleeping off", settings.physics().velocityIterations(), settings.physics().positionIterations(),
                 settings.physics().continuousCollision() ? "on" : "off"));
+        if (loadBefore >= 0) {
+            lines.add(String.format(Locale.ROOT, "machine load average: %.2f before, %.2f after (including this run);"
+                    + " other work on the machine adds noise", loadBefore, loadAfter));
+        }
         lines.add("");
         lines.add(String.format(Locale.ROOT, "%-46s %12s %12s %12s", "", "median", "min", "max"));
         lines.add(row("physics floor, open-loop (steps/s)", e.floorStepsPerSecond(), "%,.0f"));
@@ -116,6 +123,8 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         kv.put("lifespan", Integer.toString(settings.lifespan()));
         kv.put("evaluations_per_round", Integer.toString(e.evaluations()));
         kv.put("repetitions", Integer.toString(settings.repetitions()));
+        kv.put("load_average_before", format("%.2f", loadBefore));
+        kv.put("load_average_after", format("%.2f", loadAfter));
         spread(kv, "floor_steps_per_s", e.floorStepsPerSecond(), "%.0f");
         spread(kv, "eval_steps_per_s_1", e.stepsPerSecondOneThread(), "%.0f");
         spread(kv, "evals_per_s_1", e.evaluationsPerSecondOneThread(), "%.3f");

@@ -5,7 +5,7 @@ import java.lang.management.ManagementFactory;
 
 /**
  * The JVM's own counters of memory work: bytes allocated by the current thread (HotSpot's
- * per-thread allocation counter, exact to the TLAB) and collections so far. A full collection
+ * per-thread allocation counter) and collections so far; and the machine's load. A full collection
  * is one by a collector of the old generation ("G1 Old Generation", "MarkSweepCompact",
  * "PS MarkSweep" and the like). Stateless; thread-safe.
  */
@@ -40,6 +40,15 @@ public final class MemoryCounters {
             }
         }
         return count;
+    }
+
+    /**
+     * The machine's load average over the last minute (runnable processes, this one
+     * included), or a negative number where the system does not say: other work on the
+     * machine makes every figure noisier.
+     */
+    public static double systemLoadAverage() {
+        return ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
     }
 
     static boolean isFull(String collectorName) {
