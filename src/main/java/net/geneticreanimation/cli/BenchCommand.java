@@ -49,9 +49,10 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Threads of the parallel measurements (default: all ${sys:available.cores} cores).")
     Integer threads;
 
-    @Option(names = "--genomes", paramLabel = "N", defaultValue = "24",
-            description = "Random genomes evaluated per round (default: ${DEFAULT-VALUE}).")
-    int genomes;
+    @Option(names = "--genomes", paramLabel = "N",
+            description = "Random genomes evaluated per round (default: " + GENOMES_PER_THREAD
+                    + " per thread, so that the threads finish together).")
+    Integer genomes;
 
     @Option(names = "--seed", paramLabel = "SEED", defaultValue = "1",
             description = "Seed of the random genomes and of the timed generations (default: ${DEFAULT-VALUE}).")
@@ -71,6 +72,9 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--compare-solver",
             description = "Also compare jbox2d settings (solver iterations, continuous collision, sleeping) for speed and fitness.")
     boolean compareSolver;
+
+    /** Enough evaluations per thread that the last one to finish hardly leaves the others idle. */
+    private static final int GENOMES_PER_THREAD = 12;
 
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
@@ -96,10 +100,11 @@ public final class BenchCommand implements Callable<Integer> {
     private BenchSettings settings() throws Exception {
         requireInRange("--repetitions", repetitions, 1, 1000);
         requireInRange("--warmups", warmups, 0, 1000);
-        requireInRange("--genomes", genomes, 1, 100_000);
         requireInRange("--scaling-lifespan", scalingLifespan, 1, RunConfig.MAX_LIFESPAN);
         int threadCount = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
         requireInRange("--threads", threadCount, 1, 1024);
+        int genomeCount = genomes == null ? GENOMES_PER_THREAD * threadCount : genomes;
+        requireInRange("--genomes", genomeCount, 1, 100_000);
         SettingValues values = SettingsFile.defaults();
         if (config != null) {
             values = values.overriddenBy(SettingsFile.read(config));
@@ -109,7 +114,7 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
                 ? PopulationFile.read(genomesFrom, Worm.GENOME_LENGTH).stream().map(PopulationFile.Entry::genome).toList()
-                : EvaluationBench.sampleGenomes(genomes, seed);
+                : EvaluationBench.sampleGenomes(genomeCount, seed);
         return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
     }
