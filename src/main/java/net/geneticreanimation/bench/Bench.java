@@ -27,16 +27,19 @@ public final class Bench {
         int population = settings.ga().populationSize();
         progress.accept("generations of " + population + " worms, " + settings.lifespan() + " steps");
         GenerationBench.Figures defaultGeneration = generations.run(population, settings.lifespan(),
-                settings.repetitions());
+                settings.repetitions(), settings.threads());
+        progress.accept("generations of " + population + " worms, " + settings.lifespan() + " steps, 1 thread");
+        GenerationBench.Figures defaultGenerationOneThread = generations.run(population, settings.lifespan(),
+                settings.repetitions(), 1);
         List<GenerationBench.Figures> scaling = new ArrayList<>();
         for (int size : settings.scalingPopulations()) {
             progress.accept("generations of " + size + " worms, " + settings.scalingLifespan() + " steps");
-            scaling.add(generations.run(size, settings.scalingLifespan(), settings.repetitions()));
+            scaling.add(generations.run(size, settings.scalingLifespan(), settings.repetitions(), settings.threads()));
         }
         List<SolverComparison.Figures> solver = compareSolverSettings
                 ? new SolverComparison(settings, progress).run() : List.of();
         return new BenchReport(settings, Runtime.getRuntime().availableProcessors(),
                 System.getProperty("java.version"), loadBefore, MemoryCounters.systemLoadAverage(), evaluation,
-                defaultGeneration, scaling, solver);
+                defaultGeneration, defaultGenerationOneThread, scaling, solver);
     }
 }

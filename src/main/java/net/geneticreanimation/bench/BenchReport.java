@@ -17,7 +17,8 @@ import java.util.Map;
  */
 public record BenchReport(BenchSettings settings, int cores, String javaVersion, double loadBefore,
                           double loadAfter, EvaluationBench.Figures evaluation,
-                          GenerationBench.Figures defaultGeneration, List<GenerationBench.Figures> scaling,
+                          GenerationBench.Figures defaultGeneration, GenerationBench.Figures defaultGenerationOneThread,
+                          List<GenerationBench.Figures> scaling,
                           List<SolverComparison.Figures> solver) {
     public BenchReport {
         scaling = List.copyOf(scaling);
@@ -53,6 +54,9 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         lines.add(String.format(Locale.ROOT, "best of rounds (each genome's fastest round): overhead %.2f %%,"
                 + " parallel efficiency %.1f %%", 100 * e.overheadBestOfRounds(), 100 * e.efficiencyBestOfRounds()));
         lines.add(generationRow(defaultGeneration));
+        lines.add(generationRow(defaultGenerationOneThread));
+        lines.add(String.format(Locale.ROOT, "%-46s %12.1f", "    parallel efficiency of a generation (%)",
+                100 * generationEfficiency()));
         for (GenerationBench.Figures g : scaling) {
             lines.add(generationRow(g));
             lines.add(row("    per evaluated worm (ms)", g.millisecondsPerEvaluation(), "%.3f"));
@@ -100,8 +104,17 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
     }
 
     private String generationRow(GenerationBench.Figures g) {
-        return row("generation of " + g.population() + ", " + g.lifespan() + " steps, end to end (ms)",
-                g.milliseconds(), "%.1f");
+        return row("generation of " + g.population() + ", " + g.lifespan() + " steps, " + g.threads() + " thread"
+                + plural(g.threads()) + " (ms)", g.milliseconds(), "%.1f");
+    }
+
+    /**
+     * One-thread generation time ÷ all-thread time ÷ threads, from the medians: below the
+     * evaluation efficiency when the newcomers do not divide evenly among the threads.
+     */
+    public double generationEfficiency() {
+        return defaultGenerationOneThread.milliseconds().median() / defaultGeneration.milliseconds().median()
+                / settings.threads();
     }
 
     private static String row(String label, Spread spread, String format) {
@@ -136,6 +149,8 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
         kv.put("efficiency_best", format("%.4f", e.efficiencyBestOfRounds()));
         kv.put("identical", Boolean.toString(e.identicalResults()));
         spread(kv, "generation_ms", defaultGeneration.milliseconds(), "%.1f");
+        spread(kv, "generation_ms_1", defaultGenerationOneThread.milliseconds(), "%.1f");
+        kv.put("generation_efficiency", format("%.4f", generationEfficiency()));
         for (GenerationBench.Figures g : scaling) {
             kv.put("generation_ms_pop_" + g.population(), format("%.1f", g.milliseconds().median()));
             kv.put("ms_per_eval_pop_" + g.population(), format("%.4f", g.millisecondsPerEvaluation().median()));

@@ -34,16 +34,20 @@ public final class GenerationBench {
      * @param recordMilliseconds from the last evaluation's end to the generation's files being
      *                           written (each is synced to disk)
      */
-    public record Figures(int population, int lifespan, int evaluationsPerGeneration, Spread milliseconds,
-                          Spread recordMilliseconds) {
+    public record Figures(int population, int lifespan, int threads, int evaluationsPerGeneration,
+                          Spread milliseconds, Spread recordMilliseconds) {
         /** Milliseconds per evaluated worm, the figure that stays flat when cost grows linearly. */
         public Spread millisecondsPerEvaluation() {
             return milliseconds.dividedBy(evaluationsPerGeneration);
         }
     }
 
-    /** Times {@code repetitions} generations of {@code population} worms living {@code lifespan} steps. */
-    public Figures run(int population, int lifespan, int repetitions) throws IOException, InterruptedException {
+    /**
+     * Times {@code repetitions} generations of {@code population} worms living {@code lifespan}
+     * steps, evaluated on {@code threads} threads.
+     */
+    public Figures run(int population, int lifespan, int repetitions, int threads)
+            throws IOException, InterruptedException {
         GaSettings base = settings.ga();
         GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
@@ -52,7 +56,7 @@ public final class GenerationBench {
         Path directory = Files.createTempDirectory("bench-run");
         try {
             Timings timings = new Timings(config.generations());
-            new EvolutionRun(config, RunFolder.create(directory, config, "bench"), settings.threads())
+            new EvolutionRun(config, RunFolder.create(directory, config, "bench"), threads)
                     .execute(null, timings);
             double[] ms = new double[repetitions];
             double[] recordMs = new double[repetitions];
@@ -61,7 +65,8 @@ public final class GenerationBench {
                 ms[r] = (timings.done.get(g) - timings.started.get(g)) / 1e6;
                 recordMs[r] = (timings.done.get(g) - timings.evaluated.get(g)) / 1e6;
             }
-            return new Figures(population, lifespan, population - ga.eliteCount(), Spread.of(ms), Spread.of(recordMs));
+            return new Figures(population, lifespan, threads, population - ga.eliteCount(), Spread.of(ms),
+                    Spread.of(recordMs));
         } finally {
             deleteTree(directory);
         }
