@@ -37,7 +37,7 @@ class BenchCommandTest {
         assertThat(code).as(err.toString()).isZero();
         Map<String, String> kv = keyValues();
         assertThat(kv).containsKeys("floor_steps_per_s", "evals_per_s_1", "evals_per_s_all", "threads", "overhead",
-                "efficiency", "speedup", "generation_ms", "generation_ms_pop_10", "generation_ms_pop_100",
+                "efficiency", "speedup", "generation_ms", "generation_ms_1", "generation_efficiency", "generation_ms_pop_10", "generation_ms_pop_100",
                 "generation_ms_pop_1000", "alloc_bytes_per_eval", "alloc_bytes_per_world", "gc_count", "gc_full_count");
         assertThat(kv.get("threads")).isEqualTo("2");
         assertThat(kv.get("identical")).isEqualTo("true");
