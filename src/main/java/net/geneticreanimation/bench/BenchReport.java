@@ -80,10 +80,11 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
             lines.addAll(solverTable());
         }
         lines.add("");
-        lines.add(String.format(Locale.ROOT, "result: overhead %.2f %% of the physics floor (%.2f .. %.2f),"
-                        + " parallel efficiency %.3f (%.3f .. %.3f) on %d threads",
+        lines.add(String.format(Locale.ROOT, "result: overhead %.2f %% of the physics floor (%.2f .. %.2f; best of"
+                        + " rounds %.2f), parallel efficiency %.3f (%.3f .. %.3f; best of rounds %.3f) on %d thread%s",
                 100 * e.overhead().median(), 100 * e.overhead().min(), 100 * e.overhead().max(),
-                e.efficiency().median(), e.efficiency().min(), e.efficiency().max(), threads));
+                100 * e.overheadBestOfRounds(), e.efficiency().median(), e.efficiency().min(), e.efficiency().max(),
+                e.efficiencyBestOfRounds(), threads, plural(threads)));
         return lines;
     }
 
