@@ -1,0 +1,122 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.bench.Bench;
+import net.geneticreanimation.bench.BenchReport;
+import net.geneticreanimation.bench.BenchSettings;
+import net.geneticreanimation.bench.EvaluationBench;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SettingValues;
+import net.geneticreanimation.io.SettingsFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** {@code bench}: how fast evaluation runs next to the physics floor, and how it scales over cores. */
+@Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        description = {"Measure evaluation speed against the physics floor (the same worlds",
+                "stepped open-loop, with no brain), the parallel speed-up, whole generations,",
+                "allocation and collections. Prints a table, then key=value lines: medians",
+                "over the rounds, with min and max. See docs/performance.md."})
+public final class BenchCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Option(names = "--config", paramLabel = "FILE",
+            description = "Settings file overriding the built-in physics, population and life span.")
+    Path config;
+
+    @Option(names = "--lifespan", paramLabel = "STEPS",
+            description = "Steps per evaluation (default: the configured life span, 4000 built in).")
+    Integer lifespan;
+
+    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
+            description = "Measured rounds; figures are medians over them (default: ${DEFAULT-VALUE}).")
+    int repetitions;
+
+    @Option(names = "--warmups", paramLabel = "N", defaultValue = "1",
+            description = "Unmeasured rounds first, so the JIT compiles the hot code (default: ${DEFAULT-VALUE}).")
+    int warmups;
+
+    @CommandLine.Mixin
+    ThreadsOption threads;
+
+    @Option(names = "--genomes", paramLabel = "N",
+            description = "Random genomes evaluated per round (default: " + GENOMES_PER_THREAD
+                    + " per thread, so that the threads finish together).")
+    Integer genomes;
+
+    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "1",
+            description = "Seed of the random genomes and of the timed generations (default: ${DEFAULT-VALUE}).")
+    long seed;
+
+    @Option(names = "--genomes-from", paramLabel = "FILE",
+            description = "Evaluate the genomes of this population or genome file (for example evolved worms) instead of random ones.")
+    Path genomesFrom;
+
+    @Option(names = "--scaling-lifespan", paramLabel = "STEPS", defaultValue = "250",
+            description = "Steps per evaluation when comparing populations of 10, 100 and 1000 (default: ${DEFAULT-VALUE}).")
+    int scalingLifespan;
+
+    @Option(names = "--no-scaling", description = "Skip the comparison of population sizes.")
+    boolean noScaling;
+
+    @Option(names = "--compare-solver",
+            description = "Also compare jbox2d settings (solver iterations, continuous collision, sleeping) for speed and fitness.")
+    boolean compareSolver;
+
+    /** Enough evaluations per thread that the last one to finish hardly leaves the others idle. */
+    private static final int GENOMES_PER_THREAD = 12;
+
+    @Override
+    public Integer call() throws Exception {
+        BenchSettings settings = settings();
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        BenchReport report = new Bench(settings, step -> {
+            err.println("  " + step);
+            err.flush();
+        }).run(compareSolver);
+        report.table().forEach(out::println);
+        out.println();
+        for (Map.Entry<String, String> entry : report.keyValues().entrySet()) {
+            out.println(entry.getKey() + "=" + entry.getValue());
+        }
+        return Main.OK;
+    }
+
+    private BenchSettings settings() throws Exception {
+        requireInRange("--repetitions", repetitions, 1, 1000);
+        requireInRange("--warmups", warmups, 0, 1000);
+        requireInRange("--scaling-lifespan", scalingLifespan, 1, RunConfig.MAX_LIFESPAN);
+        int threadCount = threads.count();
+        int genomeCount = genomes == null ? GENOMES_PER_THREAD * threadCount : genomes;
+        requireInRange("--genomes", genomeCount, 1, 100_000);
+        SettingValues values = SettingsFile.defaults();
+        if (config != null) {
+            values = values.overriddenBy(SettingsFile.read(config));
+        }
+        RunConfig run = RunConfig.from(values);
+        int steps = lifespan == null ? run.lifespan() : lifespan;
+        requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
+        List<Genome> sample = genomesFrom != null
+                ? PopulationFile.read(genomesFrom, Worm.GENOME_LENGTH).stream().map(PopulationFile.Entry::genome).toList()
+                : EvaluationBench.sampleGenomes(genomeCount, seed);
+        return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
+                threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
+    }
+
+    private void requireInRange(String option, int value, int min, int max) {
+        if (value < min || value > max) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    option + " must be in " + min + ".." + max + ", was " + value);
+        }
+    }
+}
