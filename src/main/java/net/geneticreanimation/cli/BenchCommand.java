@@ -21,10 +21,11 @@ import picocli.CommandLine.Option;
 
 /** {@code bench}: how fast evaluation runs next to the physics floor, and how it scales over cores. */
 @Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = Version.class,
-        description = {"Measure evaluation speed against the physics floor (the same worlds",
-                "stepped open-loop, with no brain), the parallel speed-up, whole generations,",
-                "allocation and collections. Prints a table, then key=value lines: medians",
-                "over the rounds, with min and max. See docs/performance.md."})
+        description = {"Measure evaluation speed against the physics floor (the same worlds "
+                + "stepped open-loop, with no brain), the parallel speed-up, whole generations, "
+                + "allocation and collections.",
+                "Prints a table, then key=value lines: medians over the rounds, with min and max. "
+                + "See docs/performance.md."})
 public final class BenchCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
