@@ -95,22 +95,13 @@ public final class EvolveCommand implements Callable<Integer> {
 
     private int resume(int threadCount) throws Exception {
         List<String> conflicting = new ArrayList<>();
-        for (Setting setting : Setting.values()) {
-            if (settings.given(setting)) {
-                conflicting.add("--" + setting.key());
-            }
-        }
-        settings.configFile().ifPresent(file -> conflicting.add("--config"));
         if (from != null) {
             conflicting.add("--from");
         }
         if (out != null) {
             conflicting.add("--out");
         }
-        if (!conflicting.isEmpty()) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--resume continues with the run's own "
-                    + "settings and folder; it cannot be combined with " + String.join(", ", conflicting));
-        }
+        settings.refuseWithResume(conflicting);
         ResumePoint point = ResumePoint.read(resume);
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();

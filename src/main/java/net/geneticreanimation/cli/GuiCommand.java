@@ -4,8 +4,10 @@ import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.awt.HeadlessException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.gui.ResumedRun;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.ViewerRequest;
 import net.geneticreanimation.io.RunConfig;
@@ -23,7 +25,7 @@ import picocli.CommandLine.Option;
                 "A run (F5) writes the same folder as evolve; the chart shows min, mean and max",
                 "fitness as each generation finishes. The settings below fill the window's",
                 "fields; the run starts when you press Start, or at once with --screenshot or",
-                "--exit-when-done (for scripts and figures)."})
+                "--exit-when-done (for scripts and figures). --resume DIR continues a saved run."})
 public final class GuiCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -37,6 +39,10 @@ public final class GuiCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
     Path out;
 
+    @Option(names = "--resume", paramLabel = "DIR",
+            description = "Continue the run in DIR at once, as evolve --resume does, showing the generations already in it.")
+    Path resume;
+
     @Option(names = "--screenshot", paramLabel = "OUT.png",
             description = "Start evolving at once; when the run is done, replay the last generation's best to its end and save a PNG picture of the window.")
     Path screenshot;
@@ -47,9 +53,24 @@ public final class GuiCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         int threadCount = threads.count();
+        if (resume != null) {
+            return resume(threadCount);
+        }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current()));
+    }
+
+    /** The window continuing the run in {@code resume}, read and checked before any window opens. */
+    private int resume(int threadCount) throws Exception {
+        settings.refuseWithResume(out != null ? List.of("--out") : List.of());
+        ResumedRun saved = ResumedRun.read(resume);
+        if (saved.finished()) {
+            spec.commandLine().getOut().println(spec.qualifiedName() + ": " + saved.finishedText());
+            return Main.OK;
+        }
+        return open(spec, new ViewerRequest(saved.point().config(), threadCount, Optional.empty(), Optional.empty(),
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved)));
     }
 
     /** The window with the built-in defaults: what the program does with no command. */

@@ -1,6 +1,8 @@
 package net.geneticreanimation.cli;
 
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Optional;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
@@ -71,6 +73,26 @@ public final class SettingsOptions {
     /** Whether {@code setting}'s option was given on the command line. */
     public boolean given(Setting setting) {
         return mixee.commandLine().getParseResult().hasMatchedOption("--" + setting.key());
+    }
+
+    /**
+     * Refuses, as a usage error, what {@code --resume} cannot take: the options of this mixin
+     * (a resumed run keeps its own settings) and {@code others}, the other conflicting options
+     * given (such as "--out").
+     */
+    public void refuseWithResume(List<String> others) {
+        List<String> conflicting = new ArrayList<>();
+        for (Setting setting : Setting.values()) {
+            if (given(setting)) {
+                conflicting.add("--" + setting.key());
+            }
+        }
+        configFile().ifPresent(file -> conflicting.add("--config"));
+        conflicting.addAll(others);
+        if (!conflicting.isEmpty()) {
+            throw new CommandLine.ParameterException(mixee.commandLine(), "--resume continues with the run's own "
+                    + "settings and folder; it cannot be combined with " + String.join(", ", conflicting));
+        }
     }
 
     /** The run config: {@code base}, overridden by --config, overridden by the options given. */

@@ -8,11 +8,12 @@ import java.util.concurrent.atomic.AtomicInteger;
 import javax.swing.SwingUtilities;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.run.EvolutionRun;
 
 /**
- * Runs one {@link EvolutionRun} on its own thread, so evolving never waits for the screen,
- * and reports to a {@link Listener} on the Event Dispatch Thread: each finished generation
+ * Runs one {@link EvolutionRun}, new or resumed, on its own thread, so evolving never waits
+ * for the screen, and reports to a {@link Listener} on the Event Dispatch Thread: each finished generation
  * (an immutable value), progress within the running one, and how the run ended.
  *
  * <p>Pause takes effect between generations: the run thread waits before it starts the next
@@ -33,8 +34,12 @@ final class EvolutionWorker {
         void ended(Generation last, boolean stopped, String problem);
     }
 
-    private final EvolutionRun run;
-    private final List<Genome> start;
+    /** What the run thread carries out: a new run, or a resumed one. */
+    private interface Steps {
+        Generation run(EvolutionRun.Observer observer) throws IOException, InterruptedException;
+    }
+
+    private final Steps steps;
     private final Listener listener;
     private final Object pauseLock = new Object();
     private final AtomicInteger latestDone = new AtomicInteger();
@@ -45,8 +50,16 @@ final class EvolutionWorker {
 
     /** @param start the first population, or null for a random one from the seed */
     EvolutionWorker(EvolutionRun run, List<Genome> start, Listener listener) {
-        this.run = run;
-        this.start = start;
+        this(observer -> run.execute(start, observer), listener);
+    }
+
+    /** Continues the run saved in {@code point}; {@code run} is {@code EvolutionRun.resuming(point, threads)}. */
+    EvolutionWorker(EvolutionRun run, ResumePoint point, Listener listener) {
+        this(observer -> run.resume(point, observer), listener);
+    }
+
+    private EvolutionWorker(Steps steps, Listener listener) {
+        this.steps = steps;
         this.listener = listener;
     }
 
@@ -63,7 +76,7 @@ final class EvolutionWorker {
         String problem = null;
         boolean stopped = false;
         try {
-            run.execute(start, new Observer());
+            steps.run(new Observer());
         } catch (InterruptedException | ClosedByInterruptException e) {
             // Stop may land while a file is written: the atomic write then leaves the old file.
             stopped = true;

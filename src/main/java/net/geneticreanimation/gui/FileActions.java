@@ -32,8 +32,8 @@ import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
 
 /**
- * The window's file actions: open a genome to replay, evolve from a population file, save the
- * replayed genome or the run's best so far, export the chart, record the replay as a GIF. A file the user gives is
+ * The window's file actions: open a genome to replay, evolve from a population file, resume a
+ * saved run, save the replayed genome or the run's best so far, export the chart, record the replay as a GIF. A file the user gives is
  * read completely and checked before anything changes, so a bad one gets a dialog naming the
  * file, line and problem and leaves the current run and its files alone. Recording a GIF
  * simulates and encodes on a thread of its own.
@@ -53,6 +53,7 @@ final class FileActions {
     });
     private final Action openGenome;
     private final Action evolveFrom;
+    private final Action resumeRun;
     private final Action saveGenome;
     private final Action saveBest;
     private final Action exportChart;
@@ -67,6 +68,7 @@ final class FileActions {
         openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile());
         evolveFrom = Shortcuts.action("Evolve from population...",
                 KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> chooseStartPopulation());
+        resumeRun = Shortcuts.action("Resume run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL), e -> chooseRunToResume());
         saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL), e -> saveReplayedGenome());
         saveBest = Shortcuts.action("Save best so far...",
                 KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> saveBestSoFar());
@@ -74,6 +76,7 @@ final class FileActions {
         recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif());
         openGenome.putValue(Action.SHORT_DESCRIPTION, "Replay a genome or the fittest of a population file (Ctrl+O)");
         evolveFrom.putValue(Action.SHORT_DESCRIPTION, "Start the next run from a saved population (Ctrl+Shift+O)");
+        resumeRun.putValue(Action.SHORT_DESCRIPTION, "Continue a run folder from its last complete generation (Ctrl+R)");
         saveGenome.putValue(Action.SHORT_DESCRIPTION, "Save the replayed genome as a genome file (Ctrl+S)");
         saveBest.putValue(Action.SHORT_DESCRIPTION, "Save the run's fittest genome so far (Ctrl+Shift+S)");
         exportChart.putValue(Action.SHORT_DESCRIPTION, "Save the fitness chart as a PNG (Ctrl+E)");
@@ -86,6 +89,10 @@ final class FileActions {
 
     Action evolveFrom() {
         return evolveFrom;
+    }
+
+    Action resumeRun() {
+        return resumeRun;
     }
 
     Action saveGenome() {
@@ -149,6 +156,32 @@ final class FileActions {
         } catch (IOException e) {
             showProblem("Cannot open", file.get() + ": cannot read: " + e.getMessage());
         }
+    }
+
+    private void chooseRunToResume() {
+        if (window.running()) {
+            showProblem("Cannot resume", "a run is going; stop it first");
+            return;
+        }
+        JFileChooser chooser = new JFileChooser(lastFolder);
+        chooser.setDialogTitle("Resume a run folder");
+        chooser.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        if (chooser.showOpenDialog(window) != JFileChooser.APPROVE_OPTION) {
+            return;
+        }
+        lastFolder = chooser.getCurrentDirectory();
+        Path directory = chooser.getSelectedFile().toPath();
+        try {
+            window.resume(ResumedRun.read(directory));
+        } catch (InputFileException | InvalidSettingException e) {
+            showProblem("Cannot resume", e.getMessage());
+        }
+    }
+
+    /** Drops a starting population chosen for the next run: a resumed run has its own. */
+    void forgetStartPopulation() {
+        startPopulation = null;
+        startText = null;
     }
 
     /** The starting population chosen for the next run (null: random), which the run takes. */

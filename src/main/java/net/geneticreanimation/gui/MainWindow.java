@@ -23,6 +23,7 @@ import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.JMenuBar;
+import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
@@ -30,6 +31,8 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
@@ -96,7 +99,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         });
         setJMenuBar(menus());
         add(Shortcuts.toolBar(Arrays.asList(start, pause, stop, null, files.openGenome(), files.evolveFrom(),
-                files.saveGenome(), files.exportChart(), files.recordGif())), BorderLayout.NORTH);
+                files.resumeRun(), files.saveGenome(), files.exportChart(), files.recordGif())), BorderLayout.NORTH);
         add(layoutContent(), BorderLayout.CENTER);
         add(status, BorderLayout.SOUTH);
         pause.setEnabled(false);
@@ -119,7 +122,9 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             status.setText("Replaying " + saved.file() + " #" + saved.index() + " (settings: "
                     + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         });
-        if (request.startsAtOnce()) {
+        if (request.resume().isPresent()) {
+            resume(request.resume().get());
+        } else if (request.startsAtOnce()) {
             startRun();
         }
     }
@@ -130,7 +135,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
                 e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)));
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, Arrays.asList(files.openGenome(), files.evolveFrom(),
-                        files.saveGenome(), files.saveBest(), files.exportChart(), files.recordGif(), null, quit)),
+                        files.resumeRun(), files.saveGenome(), files.saveBest(), files.exportChart(), files.recordGif(), null, quit)),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, List.of(start, pause, stop)),
                 Shortcuts.menu("Replay", KeyEvent.VK_R, Arrays.asList(
                         Shortcuts.unlessTyping("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
@@ -189,23 +194,103 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             files.showProblem("Cannot start", "cannot write the run folder: " + e.getMessage());
             return;
         }
+        begin(config, folder.directory(), List.of(),
+                new EvolutionWorker(new EvolutionRun(config, folder, threads), files.takeStartPopulation(), this),
+                "Evolving into " + folder.directory() + " ...");
+    }
+
+    /**
+     * Continues a saved run as {@code evolve --resume} does, with the threads of the settings
+     * panel: shows its settings (read-only) and the generations already in its folder, then
+     * evolves on from the last complete one. A run that is complete, or that another process
+     * is writing, gets a dialog and changes nothing.
+     */
+    void resume(ResumedRun saved) {
+        if (worker != null) {
+            report("Cannot resume", "a run is going; stop it first");
+            return;
+        }
+        if (saved.finished()) {
+            status.setText("Nothing to resume: " + saved.finishedText() + ".");
+            JOptionPane.showMessageDialog(this, saved.finishedText(), "Nothing to resume",
+                    JOptionPane.INFORMATION_MESSAGE);
+            return;
+        }
+        ResumePoint point = saved.point();
+        int threads;
+        try {
+            threads = settings.threads();
+            // Claimed and let go at once, so that a folder another process writes changes nothing here;
+            // the run claims it again for as long as it writes.
+            RunClaim.take(point.folder()).close();
+        } catch (InvalidSettingException e) {
+            report("Cannot resume", e.getMessage());
+            return;
+        } catch (RunClaim.Busy e) {
+            report("Cannot resume", e.getMessage());
+            return;
+        } catch (IOException e) {
+            report("Cannot resume", "cannot write the run folder: " + e.getMessage());
+            return;
+        }
+        RunConfig config = point.config();
+        files.forgetStartPopulation();
+        settings.releasePopulation(false);
+        settings.show(config, threads);
+        settings.showRunFolder(point.folder().directory());
+        begin(config, point.folder().directory(), saved.generations(),
+                new EvolutionWorker(EvolutionRun.resuming(point, threads), point, this),
+                "Resuming " + point.folder().directory() + " at generation " + point.nextGeneration() + " of "
+                        + config.generations() + " ...");
+    }
+
+    /** Shows a new or resumed run with the generations it already has and starts its worker. */
+    private void begin(RunConfig config, Path directory, List<Generation> history, EvolutionWorker next,
+                       String text) {
         runConfig = config;
-        runDirectory = folder.directory();
+        runDirectory = directory;
         runGenerations = config.generations();
         generations.clear();
         generationList.clear();
         chart.clear(config.ga().populationSize());
         bestSoFar = null;
+        history.forEach(this::addGeneration);
         settings.setEditable(false);
-        worker = new EvolutionWorker(new EvolutionRun(config, folder, threads), files.takeStartPopulation(), this);
+        worker = next;
         lastWorker = worker;
-        showFirstGeneration = true;
+        showFirstGeneration = history.isEmpty();
         start.setEnabled(false);
         pause.setEnabled(true);
         pause.putValue(Action.NAME, "Pause");
         stop.setEnabled(true);
-        status.setText("Evolving into " + runDirectory + " ...");
+        status.setText(text);
         worker.start();
+        if (!history.isEmpty() && replay.followsLatest()) {
+            replayGeneration(history.get(history.size() - 1).number());
+        }
+    }
+
+    /** A problem that keeps a run from starting: a dialog, or when scripted the problem that ends the program. */
+    private void report(String title, String message) {
+        status.setText(title + ": " + message + ".");
+        if (request.startsAtOnce()) {
+            problem = message;
+            closeIfScripted();
+        } else {
+            files.showProblem(title, message);
+        }
+    }
+
+    /** Adds a finished generation to the list, the chart and the best so far. */
+    private void addGeneration(Generation generation) {
+        generations.add(generation);
+        generationList.add(generation);
+        chart.add(generation);
+        Individual best = generation.best();
+        if (bestSoFar == null || best.fitness() > bestSoFar.fitness()) {
+            bestSoFar = best;
+            bestSoFarGeneration = generation.number();
+        }
     }
 
     private void togglePause() {
@@ -238,15 +323,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
 
     @Override
     public void generationDone(Generation generation, double rate) {
-        generations.add(generation);
-        generationList.add(generation);
-        chart.add(generation);
+        addGeneration(generation);
         evaluationsPerSecond = rate;
-        Individual best = generation.best();
-        if (bestSoFar == null || best.fitness() > bestSoFar.fitness()) {
-            bestSoFar = best;
-            bestSoFarGeneration = generation.number();
-        }
         status.generationDone();
         updateStatus();
         boolean idle = replay.player().track() == null || replay.player().atEnd() || showFirstGeneration;

@@ -144,6 +144,11 @@ final class SettingsPanel extends JPanel {
         return text.isEmpty() ? Optional.empty() : Optional.of(Path.of(text));
     }
 
+    /** Shows the folder a resumed run writes. */
+    void showRunFolder(Path directory) {
+        folder.setText(directory.toString());
+    }
+
     /** Clears the run folder, so the next run gets a new one. */
     void clearRunFolder() {
         folder.setText("");

@@ -16,17 +16,26 @@ import net.geneticreanimation.io.SavedGenome;
  * @param screenshot    where to save a picture of the window once the run is done, or empty
  * @param exitWhenDone  close the window once the run is done (and the screenshot saved)
  * @param version       the program's version, written into run folders
+ * @param resume        a saved run to continue at once (with its own settings), or empty
  */
 public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
-                            Optional<Path> screenshot, boolean exitWhenDone, String version) {
+                            Optional<Path> screenshot, boolean exitWhenDone, String version,
+                            Optional<ResumedRun> resume) {
     public ViewerRequest {
         Objects.requireNonNull(settings, "settings");
+        Objects.requireNonNull(resume, "resume");
         Objects.requireNonNull(runFolder, "runFolder");
         Objects.requireNonNull(replay, "replay");
         Objects.requireNonNull(screenshot, "screenshot");
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
+    }
+
+    /** A request that resumes no run. */
+    public ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
+                         Optional<Path> screenshot, boolean exitWhenDone, String version) {
+        this(settings, threads, runFolder, replay, screenshot, exitWhenDone, version, Optional.empty());
     }
 
     /** Whether the window starts evolving at once, without waiting for the user: when scripted. */

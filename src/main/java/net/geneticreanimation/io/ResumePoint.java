@@ -94,12 +94,35 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         int last = statsLines.size() - 1;
         Generation generation = readGeneration(folder.generationFile(last), last, config);
-        String expected = RunFolder.statsLine(last, generation.stats());
-        if (!expected.equals(statsLines.get(last))) {
-            throw new InputFileException(statsFile, last + 2, "does not match " + RunFolder.generationFileName(last)
-                    + ", which gives '" + expected + "'");
-        }
+        checkStatsLine(statsFile, statsLines, generation);
         return new ResumePoint(folder, config, Optional.of(generation), Optional.empty(), version);
+    }
+
+    /**
+     * Reads every complete generation of the run, oldest first (the last is
+     * {@link #lastComplete}), for a viewer that shows the whole history before it continues.
+     * Changes nothing. Each generation file must reproduce its {@code stats.csv} line, as the
+     * last one does when the point is read.
+     *
+     * @throws InputFileException if a generation file is missing, malformed or contradicts
+     *                            {@code stats.csv}, or {@code stats.csv} changed since the point was read
+     */
+    public List<Generation> completeGenerations() throws InputFileException {
+        Path statsFile = folder.directory().resolve(RunFolder.STATS);
+        List<String> statsLines = readStatsLines(statsFile, config.generations());
+        int complete = nextGeneration();
+        if (statsLines.size() != complete) {
+            throw new InputFileException(statsFile, 0, "counts " + statsLines.size()
+                    + " generations now but " + complete + " when the run was read; read it again");
+        }
+        List<Generation> generations = new ArrayList<>(complete);
+        for (int g = 0; g < complete - 1; g++) {
+            Generation generation = readGeneration(folder.generationFile(g), g, config);
+            checkStatsLine(statsFile, statsLines, generation);
+            generations.add(generation);
+        }
+        lastComplete.ifPresent(generations::add);
+        return List.copyOf(generations);
     }
 
     /**
@@ -137,6 +160,17 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
             PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()));
+        }
+    }
+
+    /** Checks that {@code generation}'s line of {@code stats.csv} gives the statistics of its file. */
+    private static void checkStatsLine(Path statsFile, List<String> statsLines, Generation generation)
+            throws InputFileException {
+        int number = generation.number();
+        String expected = RunFolder.statsLine(number, generation.stats());
+        if (!expected.equals(statsLines.get(number))) {
+            throw new InputFileException(statsFile, number + 2, "does not match "
+                    + RunFolder.generationFileName(number) + ", which gives '" + expected + "'");
         }
     }
 
