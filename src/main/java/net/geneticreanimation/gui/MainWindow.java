@@ -211,7 +211,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             return;
         }
         if (saved.finished()) {
-            status.setText("Nothing to resume: " + saved.finishedText() + ".");
+            status.setText(Character.toUpperCase(saved.finishedText().charAt(0)) + saved.finishedText().substring(1)
+                    + ".");
             JOptionPane.showMessageDialog(this, saved.finishedText(), "Nothing to resume",
                     JOptionPane.INFORMATION_MESSAGE);
             return;
