@@ -38,7 +38,8 @@ import net.geneticreanimation.io.SettingsFile;
  * file, line and problem and leaves the current run and its files alone. Recording a GIF
  * simulates and encodes on a thread of its own.
  *
- * <p>Confined to the Event Dispatch Thread, apart from the recording thread it owns.
+ * <p>Confined to the Event Dispatch Thread, apart from the recording thread it owns and the
+ * thread that reads a run to resume.
  */
 final class FileActions {
     private static final int CTRL = InputEvent.CTRL_DOWN_MASK;
@@ -171,11 +172,28 @@ final class FileActions {
         }
         lastFolder = chooser.getCurrentDirectory();
         Path directory = chooser.getSelectedFile().toPath();
-        try {
-            window.resume(ResumedRun.read(directory));
-        } catch (InputFileException | InvalidSettingException e) {
-            showProblem("Cannot resume", e.getMessage());
-        }
+        resumeRun.setEnabled(false);
+        window.setStatus("Reading " + directory + " ...");
+        // A long run takes seconds to read; the window stays responsive meanwhile.
+        Thread reader = new Thread(() -> {
+            Runnable then;
+            try {
+                ResumedRun saved = ResumedRun.read(directory);
+                then = () -> window.resume(saved);
+            } catch (InputFileException | InvalidSettingException e) {
+                then = () -> {
+                    window.setStatus("Cannot resume " + directory + ".");
+                    showProblem("Cannot resume", e.getMessage());
+                };
+            }
+            Runnable next = then;
+            SwingUtilities.invokeLater(() -> {
+                resumeRun.setEnabled(true);
+                next.run();
+            });
+        }, "run-reader");
+        reader.setDaemon(true);
+        reader.start();
     }
 
     /** Drops a starting population chosen for the next run: a resumed run has its own. */

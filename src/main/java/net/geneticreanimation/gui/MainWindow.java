@@ -206,6 +206,9 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
      * is writing, gets a dialog and changes nothing.
      */
     void resume(ResumedRun saved) {
+        if (!isDisplayable()) {
+            return; // closed while the run was being read
+        }
         if (worker != null) {
             report("Cannot resume", "a run is going; stop it first");
             return;

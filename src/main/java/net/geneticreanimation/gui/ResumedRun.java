@@ -11,11 +11,14 @@ import net.geneticreanimation.io.ResumePoint;
 /**
  * A saved run for the window to continue: where it continues, and the generations already in
  * its folder, which the window shows before the run goes on. Read completely and checked
- * before the window changes anything, so a bad folder changes nothing. Its values are
- * immutable; like its {@link ResumePoint}, it serves one resume.
+ * before the window changes anything, so a bad folder changes nothing. Reading a long run
+ * takes a while (about 2 s for 1000 generations of 100 worms), so the window reads off the
+ * Event Dispatch Thread. Its values are immutable; like its {@link ResumePoint}, it serves
+ * one resume, handed from the thread that read it to the one that resumes it.
  *
  * @param point        where the run continues
- * @param generations  every complete generation in the folder, oldest first
+ * @param generations  every complete generation in the folder, oldest first; none for a
+ *                     finished run, which has nothing to resume and is not read further
  */
 public record ResumedRun(ResumePoint point, List<Generation> generations) {
     public ResumedRun {
@@ -32,7 +35,7 @@ public record ResumedRun(ResumePoint point, List<Generation> generations) {
      */
     public static ResumedRun read(Path directory) throws InputFileException, InvalidSettingException {
         ResumePoint point = ResumePoint.read(directory);
-        return new ResumedRun(point, point.completeGenerations());
+        return new ResumedRun(point, point.finished() ? List.of() : point.completeGenerations());
     }
 
     /** Whether every configured generation is already complete: nothing to resume. */
