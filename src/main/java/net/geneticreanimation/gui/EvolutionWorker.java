@@ -13,8 +13,9 @@ import net.geneticreanimation.run.EvolutionRun;
 
 /**
  * Runs one {@link EvolutionRun}, new or resumed, on its own thread, so evolving never waits
- * for the screen, and reports to a {@link Listener} on the Event Dispatch Thread: each finished generation
- * (an immutable value), progress within the running one, and how the run ended.
+ * for the screen, and reports to a {@link Listener} on the Event Dispatch Thread: each
+ * finished generation (an immutable value), progress within the running one, and how the run
+ * ended.
  *
  * <p>Pause takes effect between generations: the run thread waits before it starts the next
  * one, and every finished generation is already on disk. Stop interrupts the run thread,

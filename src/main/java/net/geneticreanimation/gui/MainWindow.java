@@ -135,7 +135,8 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
                 e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)));
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, Arrays.asList(files.openGenome(), files.evolveFrom(),
-                        files.resumeRun(), files.saveGenome(), files.saveBest(), files.exportChart(), files.recordGif(), null, quit)),
+                        files.resumeRun(), files.saveGenome(), files.saveBest(), files.exportChart(), files.recordGif(),
+                        null, quit)),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, List.of(start, pause, stop)),
                 Shortcuts.menu("Replay", KeyEvent.VK_R, Arrays.asList(
                         Shortcuts.unlessTyping("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
@@ -214,8 +215,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             return;
         }
         if (saved.finished()) {
-            status.setText(Character.toUpperCase(saved.finishedText().charAt(0)) + saved.finishedText().substring(1)
-                    + ".");
+            status.setText("Nothing to resume in " + saved.point().folder().directory() + ".");
             JOptionPane.showMessageDialog(this, saved.finishedText(), "Nothing to resume",
                     JOptionPane.INFORMATION_MESSAGE);
             return;
@@ -227,10 +227,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             // Claimed and let go at once, so that a folder another process writes changes nothing here;
             // the run claims it again for as long as it writes.
             RunClaim.take(point.folder()).close();
-        } catch (InvalidSettingException e) {
-            report("Cannot resume", e.getMessage());
-            return;
-        } catch (RunClaim.Busy e) {
+        } catch (InvalidSettingException | RunClaim.Busy e) {
             report("Cannot resume", e.getMessage());
             return;
         } catch (IOException e) {
