@@ -149,6 +149,18 @@ class ResumeWindowTest {
     }
 
     @Test
+    void aMissingEarlierGenerationFileIsRefused() throws IOException {
+        Path folder = cutShort("missing");
+        Path first = folder.resolve(RunFolder.generationFileName(0));
+        Files.delete(first);
+
+        GeneticReanimation.Result result = GeneticReanimation.run("gui", "--resume", folder.toString());
+
+        assertThat(result.exitCode()).isEqualTo(2);
+        assertThat(result.err().lines()).singleElement().isEqualTo(first + ": no such file");
+    }
+
+    @Test
     void settingsOptionsCannotBeCombinedWithResume() throws IOException {
         Path folder = cutShort("with-options");
 
