@@ -300,7 +300,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         }
         boolean nowPaused = !worker.paused();
         worker.setPaused(nowPaused);
-        pause.putValue(Action.NAME, nowPaused ? "Resume" : "Pause");
+        pause.putValue(Action.NAME, nowPaused ? "Continue" : "Pause");
         updateStatus();
     }
 
