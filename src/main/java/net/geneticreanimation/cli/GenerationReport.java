@@ -112,7 +112,7 @@ final class GenerationReport implements EvolutionRun.Observer {
 
     /** The exact command that continues the run in {@code folder}. */
     static String resumeCommand(RunFolder folder) {
-        return "genetic-reanimation evolve --resume " + shellWord(folder.directory().toString());
+        return Invocation.command() + " evolve --resume " + shellWord(folder.directory().toString());
     }
 
     /** {@code text} as one word for a POSIX shell: quoted unless it holds only safe characters. */
@@ -122,7 +122,8 @@ final class GenerationReport implements EvolutionRun.Observer {
 
     void finished(RunFolder folder, Generation last) {
         int bestGeneration = last.number();
-        out.printf(Locale.ROOT, "Best fitness %.2f px (generation %d). Replay it with:%n  genetic-reanimation replay %s%n",
-                last.best().fitness(), bestGeneration, folder.bestFile(bestGeneration));
+        out.printf(Locale.ROOT, "Best fitness %.2f px (generation %d). Replay it with:%n  %s replay %s%n",
+                last.best().fitness(), bestGeneration, Invocation.command(),
+                shellWord(folder.bestFile(bestGeneration).toString()));
     }
 }
