@@ -16,6 +16,7 @@ import java.text.DecimalFormat;
 import java.text.DecimalFormatSymbols;
 import java.util.Locale;
 import java.util.function.IntConsumer;
+import javax.swing.Timer;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.AtomicFiles;
@@ -46,8 +47,10 @@ import org.jfree.data.xy.XYSeriesCollection;
  * Swing panel that shows it.
  *
  * <p>Confined to the Event Dispatch Thread once shown: JFreeChart fires change events
- * synchronously, so series are changed there only, one {@code fireSeriesChanged} per
- * generation.
+ * synchronously, so series are changed there only. Every change redraws the whole chart, which
+ * costs the evolution threads real time when generations arrive several times a second, so
+ * changes are gathered and shown at most every {@link #REDRAW_DELAY_MS} ms ({@link #flush}
+ * shows them at once).
  */
 public final class FitnessChart {
     public static final Color MAX_COLOUR = new Color(120, 219, 80);
@@ -62,13 +65,20 @@ public final class FitnessChart {
     private final XYSeries mean = new XYSeries("mean", true, false);
     private final XYSeries min = new XYSeries("min", true, false);
     private final XYSeries failed = new XYSeries("failed", true, false);
+    /** How long new points may wait before the chart is redrawn. */
+    static final int REDRAW_DELAY_MS = 250;
+
     private final JFreeChart chart;
+    private final Timer redraw = new Timer(REDRAW_DELAY_MS, e -> flush());
+    /** Whether a Swing panel shows the chart: only then are redraws gathered. */
+    private boolean shown;
     private final XYPlot plot;
     private final NumberAxis failedAxis = new NumberAxis("failed");
     private final NumberAxis generationAxis = new NumberAxis("generation");
     private ValueMarker selected;
 
     public FitnessChart() {
+        redraw.setRepeats(false);
         XYSeriesCollection fitness = new XYSeriesCollection();
         fitness.addSeries(max);
         fitness.addSeries(mean);
@@ -128,6 +138,12 @@ public final class FitnessChart {
 
     /** Adds (or replaces) one generation's points. */
     public void add(Generation generation) {
+        if (shown) {
+            chart.setNotify(false);
+            if (!redraw.isRunning()) {
+                redraw.start();
+            }
+        }
         FitnessStats stats = generation.stats();
         Integer x = generation.number();
         // Whole generations only, from the first: auto-ranging would pad to generation -1. Set it
@@ -156,6 +172,13 @@ public final class FitnessChart {
         min.clear();
         failed.clear();
         select(-1);
+        flush();
+    }
+
+    /** Shows every point added so far now, in one redraw. */
+    public void flush() {
+        redraw.stop();
+        chart.setNotify(true);
     }
 
     /** Marks generation {@code number} as the one replayed; -1 marks none. */
@@ -197,6 +220,7 @@ public final class FitnessChart {
     /** A Swing panel showing the chart; clicking tells {@code onGeneration} the generation nearest the click. */
     ChartPanel component(IntConsumer onGeneration) {
         ChartPanel panel = new ChartPanel(chart, false, false, false, false, true);
+        shown = true;
         panel.setMouseZoomable(false);
         panel.setPopupMenu(null);
         panel.addChartMouseListener(new ChartMouseListener() {

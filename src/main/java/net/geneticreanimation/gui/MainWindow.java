@@ -337,6 +337,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
 
     @Override
     public void ended(Generation last, boolean stopped, String runProblem) {
+        chart.flush();
         worker = null;
         running = -1;
         settings.setEditable(true);
@@ -399,6 +400,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
     }
 
     private void saveScreenshot(Path file) {
+        chart.flush();
         validate();
         BufferedImage image = new BufferedImage(getRootPane().getWidth(), getRootPane().getHeight(),
                 BufferedImage.TYPE_INT_RGB);
