@@ -84,8 +84,9 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
                     ? "is not a run folder" : "no such run folder");
         }
         Path settingsFile = directory.resolve(RunFolder.SETTINGS);
-        RunConfig config = readSettings(settingsFile);
-        String version = recordedVersion(settingsFile);
+        SettingValues settings = readSettings(settingsFile);
+        RunConfig config = RunConfig.from(settings);
+        String version = settings.version();
         Path statsFile = directory.resolve(RunFolder.STATS);
         List<String> statsLines = readStatsLines(statsFile, config.generations());
         RunFolder folder = RunFolder.reopen(directory, statsLines);
@@ -184,7 +185,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
     }
 
-    private static RunConfig readSettings(Path file) throws InputFileException, InvalidSettingException {
+    private static SettingValues readSettings(Path file) throws InputFileException {
         if (!Files.exists(file)) {
             throw new InputFileException(file.getParent(), 0, "is not a run folder: it has no " + RunFolder.SETTINGS);
         }
@@ -195,14 +196,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
                 throw new InputFileException(file, 0, "lacks '" + setting.key() + "', which a run's settings must hold");
             }
         }
-        return RunConfig.from(values);
-    }
-
-    /** The value of the {@code version} line of a settings file already read without error, or "". */
-    private static String recordedVersion(Path file) throws InputFileException {
-        String prefix = SettingsFile.VERSION_KEY + "=";
-        return readLines(file, Long.MAX_VALUE).stream().map(String::strip).filter(line -> line.startsWith(prefix))
-                .map(line -> line.substring(prefix.length()).strip()).findFirst().orElse("");
+        return values;
     }
 
     /** The data lines of {@code stats.csv} (absent: none), each checked to be line g of generation g. */

@@ -5,7 +5,8 @@ import java.util.Map;
 
 /**
  * Raw setting values, each with where it came from ({@code file:line} or {@code --option}),
- * before they are checked. Layers combine with {@link #overriddenBy}. Immutable.
+ * before they are checked, and the program version a settings file records (or ""). Layers
+ * combine with {@link #overriddenBy}. Immutable.
  */
 public final class SettingValues {
     /** A raw value and its origin. */
@@ -13,9 +14,15 @@ public final class SettingValues {
     }
 
     private final Map<Setting, Value> values;
+    private final String version;
+
+    SettingValues(Map<Setting, Value> values, String version) {
+        this.values = values.isEmpty() ? new EnumMap<>(Setting.class) : new EnumMap<>(values);
+        this.version = version;
+    }
 
     SettingValues(Map<Setting, Value> values) {
-        this.values = values.isEmpty() ? new EnumMap<>(Setting.class) : new EnumMap<>(values);
+        this(values, "");
     }
 
     public static SettingValues empty() {
@@ -24,6 +31,11 @@ public final class SettingValues {
 
     public boolean has(Setting setting) {
         return values.containsKey(setting);
+    }
+
+    /** The version line of the settings file these values were read from, or "" if it has none. */
+    public String version() {
+        return version;
     }
 
     public Value get(Setting setting) {
@@ -39,14 +51,14 @@ public final class SettingValues {
         Map<Setting, Value> copy = new EnumMap<>(Setting.class);
         copy.putAll(values);
         copy.put(setting, new Value(text, origin));
-        return new SettingValues(copy);
+        return new SettingValues(copy, version);
     }
 
-    /** These values, with every value that {@code overrides} has taking precedence. */
+    /** These values, with every value (and the version) that {@code overrides} has taking precedence. */
     public SettingValues overriddenBy(SettingValues overrides) {
         Map<Setting, Value> copy = new EnumMap<>(Setting.class);
         copy.putAll(values);
         copy.putAll(overrides.values);
-        return new SettingValues(copy);
+        return new SettingValues(copy, overrides.version.isEmpty() ? version : overrides.version);
     }
 }

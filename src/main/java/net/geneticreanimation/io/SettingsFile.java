@@ -64,6 +64,7 @@ public final class SettingsFile {
 
     static SettingValues parse(Path file, String text) throws InputFileException {
         Map<Setting, SettingValues.Value> values = new EnumMap<>(Setting.class);
+        String version = null;
         List<String> lines = text.lines().toList();
         if (lines.size() > MAX_LINES) {
             throw new InputFileException(file, MAX_LINES + 1, "too many lines for a settings file");
@@ -81,6 +82,7 @@ public final class SettingsFile {
             String key = line.substring(0, equals).strip();
             String value = line.substring(equals + 1).strip();
             if (key.equals(VERSION_KEY)) {
+                version = version == null ? value : version;
                 continue;
             }
             Setting setting = Setting.ofKey(key);
@@ -92,7 +94,7 @@ public final class SettingsFile {
             }
             values.put(setting, new SettingValues.Value(value, file + ":" + lineNumber));
         }
-        return new SettingValues(values);
+        return new SettingValues(values, version == null ? "" : version);
     }
 
     /** The text of a settings file holding every setting of {@code config}, in a fixed order. */

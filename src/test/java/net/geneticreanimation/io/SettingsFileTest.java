@@ -38,6 +38,7 @@ class SettingsFileTest {
         Path file = dir.resolve("run.properties");
         Files.writeString(file, SettingsFile.format(config, "1.2.3"));
         assertThat(RunConfig.from(SettingsFile.read(file))).isEqualTo(config);
+        assertThat(SettingsFile.read(file).version()).isEqualTo("1.2.3");
     }
 
     @Test
