@@ -13,6 +13,7 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.run.Soak;
+import net.geneticreanimation.sim.ParallelEvaluator;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -83,9 +84,9 @@ public final class SoakCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(),
                     "--pieces must be in 1.." + defaults.generations() + ", was " + pieces);
         }
-        if (sampleEvery < 1 || threads < 1 || threads > 1024) {
+        if (sampleEvery < 1 || threads < 1 || threads > ParallelEvaluator.MAX_THREADS) {
             throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--sample-every must be at least 1 and --threads in 1..1024");
+                    "--sample-every must be at least 1 and --threads in 1.." + ParallelEvaluator.MAX_THREADS);
         }
         Path base = dir != null ? dir : Files.createTempDirectory("genetic-reanimation-soak");
         Path whole = base.resolve("uninterrupted");
