@@ -7,7 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.gui.ResumedRun;
+import net.geneticreanimation.gui.RunHistory;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.ViewerRequest;
 import net.geneticreanimation.io.RunConfig;
@@ -25,7 +25,9 @@ import picocli.CommandLine.Option;
                 "A run (F5) writes the same folder as evolve; the chart shows min, mean and max",
                 "fitness as each generation finishes. The settings below fill the window's",
                 "fields; the run starts when you press Start, or at once with --screenshot or",
-                "--exit-when-done (for scripts and figures). --resume DIR continues a saved run."})
+                "--exit-when-done (for scripts and figures). 'gui DIR' shows the run folder DIR",
+                "(complete, cut short, or still being written), writing nothing; --resume DIR",
+                "continues a run that was cut short."})
 public final class GuiCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -35,6 +37,10 @@ public final class GuiCommand implements Callable<Integer> {
 
     @Mixin
     ThreadsOption threads;
+
+    @CommandLine.Parameters(index = "0", arity = "0..1", paramLabel = "DIR",
+            description = "A run folder to show: its whole history, every generation's best replayable; if another process is writing it, new generations appear as they are written. Nothing is written.")
+    Path runFolder;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
     Path out;
@@ -54,7 +60,15 @@ public final class GuiCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         int threadCount = threads.count();
         if (resume != null) {
+            if (runFolder != null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "give a run folder to show or"
+                        + " --resume DIR to continue, not both");
+            }
             return resume(threadCount);
+        }
+        if (runFolder != null) {
+            settings.refuseWithRun("a run folder is shown", out != null ? List.of("--out") : List.of());
+            return open(spec, ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current()));
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
@@ -64,13 +78,25 @@ public final class GuiCommand implements Callable<Integer> {
     /** The window continuing the run in {@code resume}, read and checked before any window opens. */
     private int resume(int threadCount) throws Exception {
         settings.refuseWithResume(out != null ? List.of("--out") : List.of());
-        ResumedRun saved = ResumedRun.read(resume);
-        if (saved.finished()) {
-            spec.commandLine().getOut().println(spec.qualifiedName() + ": " + saved.finishedText());
+        RunHistory saved = RunHistory.read(resume);
+        if (saved.complete()) {
+            spec.commandLine().getOut().println(spec.qualifiedName() + ": " + saved.completeText()
+                    + "; to look at it, open it with: " + Invocation.command() + " gui " + GenerationReport.shellWord(
+                    resume.toString()));
             return Main.OK;
         }
-        return open(spec, new ViewerRequest(saved.point().config(), threadCount, Optional.empty(), Optional.empty(),
-                Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved)));
+        if (!saved.foreignFiles().isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), saved.whyNotContinuable());
+        }
+        return open(spec, new ViewerRequest(saved.config(), threadCount, Optional.empty(), Optional.empty(),
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved),
+                Optional.empty()));
+    }
+
+    /** The window showing the run folder in {@code history}: {@code replay DIR}. */
+    static int openRun(CommandLine.Model.CommandSpec spec, RunHistory history) throws InterruptedException {
+        return open(spec, ViewerRequest.showing(history, Runtime.getRuntime().availableProcessors(),
+                Version.current()));
     }
 
     /** The window with the built-in defaults: what the program does with no command. */

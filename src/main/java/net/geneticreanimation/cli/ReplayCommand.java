@@ -11,6 +11,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.gui.ReplayGif;
 import net.geneticreanimation.gui.ReplayTrack;
+import net.geneticreanimation.gui.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Trial;
@@ -29,7 +30,8 @@ public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "FILE", description = "Genome or population file.")
+    @Parameters(index = "0", paramLabel = "FILE", description = "Genome or population file; or a run folder, to"
+            + " show its whole history in the window (writing nothing).")
     Path file;
 
     @Option(names = "--index", paramLabel = "I",
@@ -63,6 +65,14 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         if (trace != null && !headless) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless");
+        }
+        if (java.nio.file.Files.isDirectory(file)) {
+            if (headless || gif != null || index != null || config != null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
+                        + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
+                        net.geneticreanimation.io.RunFolder.bestFileName(0)));
+            }
+            return GuiCommand.openRun(spec, RunHistory.read(file));
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
         if (gif != null) {

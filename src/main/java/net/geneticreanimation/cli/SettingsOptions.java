@@ -81,6 +81,14 @@ public final class SettingsOptions {
      * given (such as "--out").
      */
     public void refuseWithResume(List<String> others) {
+        refuseWithRun("--resume continues", others);
+    }
+
+    /**
+     * Refuses settings options next to a run folder whose own settings are used; {@code doing}
+     * says what is done with it, e.g. "a run folder DIR is shown".
+     */
+    public void refuseWithRun(String doing, List<String> others) {
         List<String> conflicting = new ArrayList<>();
         for (Setting setting : Setting.values()) {
             if (given(setting)) {
@@ -90,7 +98,7 @@ public final class SettingsOptions {
         configFile().ifPresent(file -> conflicting.add("--config"));
         conflicting.addAll(others);
         if (!conflicting.isEmpty()) {
-            throw new CommandLine.ParameterException(mixee.commandLine(), "--resume continues with the run's own "
+            throw new CommandLine.ParameterException(mixee.commandLine(), doing + " with the run's own "
                     + "settings and folder; it cannot be combined with " + String.join(", ", conflicting));
         }
     }

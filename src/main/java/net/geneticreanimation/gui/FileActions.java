@@ -1,142 +1,150 @@
 package net.geneticreanimation.gui;
 
+import java.awt.Component;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import java.io.File;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
+import java.util.function.Consumer;
 import javax.swing.Action;
-import javax.swing.JFileChooser;
-import javax.swing.JOptionPane;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import net.geneticreanimation.creature.Worm;
-import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
-import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
 
 /**
- * The window's file actions: open a genome to replay, evolve from a population file, resume a
- * saved run, save the replayed genome or the run's best so far, export the chart, record the replay as a GIF. A file the user gives is
- * read completely and checked before anything changes, so a bad one gets a dialog naming the
- * file, line and problem and leaves the current run and its files alone. Recording a GIF
- * simulates and encodes on a thread of its own.
+ * The window's file actions: open a genome to replay, open a run folder, continue a run cut
+ * short, evolve from a population file, save the replayed genome or the run's best so far,
+ * export the chart, record the replay as a GIF. Each reads what the user chose completely and
+ * checks it before it calls the {@link ViewerModel}, so a bad file gets a dialog naming the
+ * file, line and problem and changes nothing. Nothing is written without the user choosing
+ * where, and nothing is overwritten without asking ({@link FileDialogs}). Actions with nothing
+ * to act on are disabled. Reading a run folder and recording a GIF run on threads of their own.
  *
- * <p>Confined to the Event Dispatch Thread, apart from the recording thread it owns and the
- * thread that reads a run to resume.
+ * <p>Confined to the Event Dispatch Thread, apart from those threads.
  */
 final class FileActions {
     private static final int CTRL = InputEvent.CTRL_DOWN_MASK;
+    private static final int SHIFT = InputEvent.SHIFT_DOWN_MASK;
     private static final FileNameExtensionFilter TEXT = new FileNameExtensionFilter("Genome and population files (*.txt)", "txt");
 
-    private final MainWindow window;
+    /** The threads field of the settings, which may hold a bad value. */
+    interface Threads {
+        int threads() throws InvalidSettingException;
+    }
+
+    private final ViewerModel model;
+    private final FileDialogs dialogs;
+    private final Threads threads;
+    private final FitnessChart chart;
     private final String version;
-    private final ExecutorService recorder = Executors.newSingleThreadExecutor(task -> {
-        Thread thread = new Thread(task, "gif-recorder");
+    private final ExecutorService background = Executors.newSingleThreadExecutor(task -> {
+        Thread thread = new Thread(task, "file-worker");
         thread.setDaemon(true);
         return thread;
     });
     private final Action openGenome;
+    private final Action openRun;
+    private final Action continueRun;
     private final Action evolveFrom;
-    private final Action resumeRun;
     private final Action saveGenome;
     private final Action saveBest;
     private final Action exportChart;
     private final Action recordGif;
-    private File lastFolder = Path.of("").toAbsolutePath().toFile();
-    private List<Genome> startPopulation;
-    private String startText;
 
-    FileActions(MainWindow window, String version) {
-        this.window = window;
+    FileActions(ViewerModel model, Component parent, Threads threads, FitnessChart chart, String version) {
+        this.model = model;
+        this.dialogs = new FileDialogs(parent);
+        this.threads = threads;
+        this.chart = chart;
         this.version = version;
-        openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile());
-        evolveFrom = Shortcuts.action("Evolve from population...",
-                KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> chooseStartPopulation());
-        resumeRun = Shortcuts.action("Resume run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL), e -> chooseRunToResume());
-        saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL), e -> saveReplayedGenome());
-        saveBest = Shortcuts.action("Save best so far...",
-                KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | InputEvent.SHIFT_DOWN_MASK), e -> saveBestSoFar());
-        exportChart = Shortcuts.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng());
-        recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif());
-        openGenome.putValue(Action.SHORT_DESCRIPTION, "Replay a genome or the fittest of a population file (Ctrl+O)");
-        evolveFrom.putValue(Action.SHORT_DESCRIPTION, "Start the next run from a saved population (Ctrl+Shift+O)");
-        resumeRun.putValue(Action.SHORT_DESCRIPTION, "Continue a run folder from its last complete generation (Ctrl+R)");
-        saveGenome.putValue(Action.SHORT_DESCRIPTION, "Save the replayed genome as a genome file (Ctrl+S)");
-        saveBest.putValue(Action.SHORT_DESCRIPTION, "Save the run's fittest genome so far (Ctrl+Shift+S)");
-        exportChart.putValue(Action.SHORT_DESCRIPTION, "Save the fitness chart as a PNG (Ctrl+E)");
-        recordGif.putValue(Action.SHORT_DESCRIPTION, "Record the replayed worm as an animated GIF (Ctrl+G)");
+        openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile(),
+                "Replay a genome or the fittest of a population file (Ctrl+O)");
+        openRun = Shortcuts.action("Open run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL), e -> chooseRun(false),
+                "Show a run folder's whole history, complete, cut short or being written; writes nothing (Ctrl+R)");
+        continueRun = Shortcuts.action("Continue run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL | SHIFT),
+                e -> chooseRun(true), "Continue a run that was cut short, after asking (Ctrl+Shift+R)");
+        evolveFrom = Shortcuts.action("Evolve from population...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | SHIFT),
+                e -> chooseStartPopulation(), "Start the next run from a saved population (Ctrl+Shift+O)");
+        saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL),
+                e -> save(model.replayed(), "the replayed genome"),
+                "Save the replayed genome with its settings (Ctrl+S)");
+        saveBest = Shortcuts.action("Save best so far...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | SHIFT),
+                e -> save(model.bestSoFar(), "the run's best genome so far"),
+                "Save the run's fittest genome so far with its settings (Ctrl+Shift+S)");
+        exportChart = Shortcuts.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng(),
+                "Save the fitness chart as a PNG (Ctrl+E)");
+        recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif(),
+                "Record the replayed worm as an animated GIF (Ctrl+G)");
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                updateEnabled();
+            }
+        });
+        updateEnabled();
     }
 
-    Action openGenome() {
-        return openGenome;
+    /** Only what has something to act on is enabled: never an action that would answer with an error. */
+    private void updateEnabled() {
+        boolean replaying = model.replayed() != null;
+        saveGenome.setEnabled(replaying);
+        recordGif.setEnabled(replaying);
+        saveBest.setEnabled(model.bestSoFar() != null);
+        exportChart.setEnabled(!model.generations().isEmpty());
+        boolean free = !model.busy();
+        openRun.setEnabled(free);
+        continueRun.setEnabled(free);
+        evolveFrom.setEnabled(free);
     }
 
-    Action evolveFrom() {
-        return evolveFrom;
+    /** File menu order; null stands for a separator. */
+    List<Action> menu() {
+        return java.util.Arrays.asList(openGenome, openRun, continueRun, evolveFrom, null, saveGenome, saveBest,
+                exportChart, recordGif);
     }
 
-    Action resumeRun() {
-        return resumeRun;
+    /** The tool bar's file buttons. */
+    List<Action> toolBar() {
+        return List.of(openGenome, openRun, saveGenome, recordGif);
     }
 
-    Action saveGenome() {
-        return saveGenome;
-    }
-
-    Action saveBest() {
-        return saveBest;
-    }
-
-    Action exportChart() {
-        return exportChart;
-    }
-
-    Action recordGif() {
-        return recordGif;
-    }
-
-    void showProblem(String title, String message) {
-        JOptionPane.showMessageDialog(window, message, title, JOptionPane.ERROR_MESSAGE);
+    private void showProblem(String title, String message) {
+        dialogs.problem(title, message);
     }
 
     private void replayFromFile() {
-        Optional<Path> file = choose("Open a genome or population file", false, TEXT);
+        Optional<Path> file = dialogs.open("Open a genome or population file", TEXT);
         if (file.isEmpty()) {
             return;
         }
         try {
             SavedGenome saved = SavedGenome.load(file.get(), Optional.empty(), Optional.empty());
-            window.replayChosen(Replayable.of(saved));
-            window.setStatus("Replaying " + saved.file() + " #" + saved.index() + " (settings: "
-                    + saved.settingsSource() + ")");
-        } catch (InputFileException | InvalidSettingException e) {
+            model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
+                    + " (settings: " + saved.settingsSource() + ").");
+        } catch (InputFileException e) {
+            showProblem("Cannot open", Problems.forPerson(e));
+        } catch (InvalidSettingException e) {
             showProblem("Cannot open", e.getMessage());
         }
     }
 
     private void chooseStartPopulation() {
-        if (window.running()) {
-            showProblem("Cannot change the start", "a run is going; stop it first");
-            return;
-        }
-        Optional<Path> file = choose("Evolve from a population file", false, TEXT);
+        Optional<Path> file = dialogs.open("Evolve from a population file", TEXT);
         if (file.isEmpty()) {
             return;
         }
@@ -147,166 +155,147 @@ final class FileActions {
                         + " individual; a population needs at least 2");
             }
             String text = Files.readString(file.get(), StandardCharsets.ISO_8859_1);
-            startPopulation = entries.stream().map(PopulationFile.Entry::genome).toList();
-            startText = text;
-            window.settings().fixPopulation(entries.size());
-            window.setStatus("The next run starts from " + file.get() + " (" + entries.size()
-                    + " individuals). Press F5 to start.");
+            model.chooseStartPopulation(new ViewerModel.StartPopulation(file.get(),
+                    entries.stream().map(PopulationFile.Entry::genome).toList(), text));
         } catch (InputFileException e) {
-            showProblem("Cannot open", e.getMessage());
+            showProblem("Cannot open", Problems.forPerson(e));
         } catch (IOException e) {
             showProblem("Cannot open", file.get() + ": cannot read: " + e.getMessage());
         }
     }
 
-    private void chooseRunToResume() {
-        if (window.running()) {
-            showProblem("Cannot resume", "a run is going; stop it first");
-            return;
-        }
-        JFileChooser chooser = new JFileChooser(lastFolder);
-        chooser.setDialogTitle("Resume a run folder");
-        chooser.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
-        if (chooser.showOpenDialog(window) != JFileChooser.APPROVE_OPTION) {
-            return;
-        }
-        lastFolder = chooser.getCurrentDirectory();
-        Path directory = chooser.getSelectedFile().toPath();
-        resumeRun.setEnabled(false);
-        window.setStatus("Reading " + directory + " ...");
+    /** Chooses a run folder and shows it; to continue it, asks first. */
+    private void chooseRun(boolean toContinue) {
+        Optional<Path> directory = dialogs.folder(toContinue ? "Continue a run cut short" : "Open a run folder");
+        directory.ifPresent(d -> readRun(d, history -> {
+            if (toContinue) {
+                continueAfterAsking(history);
+            } else {
+                model.open(history);
+            }
+        }));
+    }
+
+    /** Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there. */
+    void readRun(Path directory, Consumer<RunHistory> then) {
+        openRun.setEnabled(false);
+        continueRun.setEnabled(false);
+        model.setMessage("Reading " + directory + " ...");
         // A long run takes seconds to read; the window stays responsive meanwhile.
-        Thread reader = new Thread(() -> {
-            Runnable then;
+        background.submit(() -> {
+            Runnable next;
             try {
-                ResumedRun saved = ResumedRun.read(directory);
-                then = () -> window.resume(saved);
+                RunHistory history = RunHistory.read(directory);
+                next = () -> then.accept(history);
             } catch (InputFileException | InvalidSettingException e) {
-                then = () -> {
-                    window.setStatus("Cannot resume " + directory + ".");
-                    showProblem("Cannot resume", e.getMessage());
+                next = () -> {
+                    model.setMessage("Cannot open " + directory + ".");
+                    showProblem("Cannot open the run", e instanceof InputFileException input
+                            ? Problems.forPerson(input) : e.getMessage());
                 };
             }
-            Runnable next = then;
+            Runnable shown = next;
             SwingUtilities.invokeLater(() -> {
-                resumeRun.setEnabled(true);
-                next.run();
+                updateEnabled();
+                shown.run();
             });
-        }, "run-reader");
-        reader.setDaemon(true);
-        reader.start();
+        });
     }
 
-    /** Drops a starting population chosen for the next run: a resumed run has its own. */
-    void forgetStartPopulation() {
-        startPopulation = null;
-        startText = null;
-    }
-
-    /** The starting population chosen for the next run (null: random), which the run takes. */
-    List<Genome> takeStartPopulation() {
-        List<Genome> population = startPopulation;
-        startPopulation = null;
-        return population;
-    }
-
-    /** Creates the run folder and, if the run starts from a file, records that population in it. */
-    RunFolder createRunFolder(Path directory, RunConfig config) throws IOException {
-        RunFolder folder = RunFolder.create(directory, config, version, startPopulation != null ? startText : null);
-        startText = null;
-        return folder;
-    }
-
-    private void saveReplayedGenome() {
-        save(window.replayed(), "the replayed genome", "no genome is replayed yet");
-    }
-
-    private void saveBestSoFar() {
-        save(window.bestSoFar(), "the run's best genome so far", "no generation has finished yet");
-    }
-
-    /** Saves {@code replayed} as a genome file, with its settings beside it where the folder has none. */
-    private void save(Replayable replayed, String what, String whyNothing) {
-        if (replayed == null) {
-            showProblem("Nothing to save", whyNothing);
+    /** Continues {@code history} once the user has agreed to what will be written where. */
+    void continueAfterAsking(RunHistory history) {
+        String why = history.whyNotContinuable();
+        if (why != null) {
+            model.open(history);
+            if (!history.beingWritten()) {
+                dialogs.note("Nothing to continue", why + ". It is shown read-only.");
+            }
             return;
         }
-        Optional<Path> chosen = choose("Save " + what, true, TEXT);
+        int threadCount;
+        try {
+            threadCount = threads.threads();
+        } catch (InvalidSettingException e) {
+            showProblem("Cannot continue", e.getMessage());
+            return;
+        }
+        if (dialogs.confirm("Continue this run?", history.continueQuestion(), "Continue", "Cancel")) {
+            model.continueRun(history, threadCount);
+        } else {
+            model.open(history);
+        }
+    }
+
+    /**
+     * Saves {@code replayable} as a genome file (a population file of one) with its settings
+     * in a file of its own beside it, asking before either replaces a file.
+     */
+    private void save(Replayable replayable, String what) {
+        if (replayable == null) {
+            return;
+        }
+        Optional<Score> score = recordedScore(replayable);
+        if (score.isEmpty()) {
+            dialogs.note("Not yet", "the genome has no recorded fitness and its replay is still being simulated;"
+                    + " save it once the replay has ended");
+            return;
+        }
+        Optional<Path> chosen = dialogs.save("Save " + what, TEXT, ".txt", SavedGenome::ownSettings);
         if (chosen.isEmpty()) {
             return;
         }
-        Path file = withExtension(chosen.get(), ".txt");
-        Optional<Score> score = recordedScore(replayed);
-        if (score.isEmpty()) {
-            showProblem("Cannot save yet", "the genome has no recorded fitness and its replay is still being simulated");
-            return;
-        }
+        Path file = chosen.get();
+        Path settings = SavedGenome.ownSettings(file);
         try {
-            PopulationFile.write(file, List.of(new Individual(replayed.genome(), score.get())));
-            Path settings = SavedGenome.besideSettings(file);
-            String wanted = SettingsFile.format(replayed.config(), version);
-            String note = "";
-            if (!Files.exists(settings)) {
-                AtomicFiles.write(settings, wanted);
-                note = " and its settings to " + settings;
-            } else if (!sameSettings(settings, replayed.config())) {
-                note = ". Note: " + settings + " holds other settings, which a replay of this file will use";
-            }
-            window.setStatus("Saved " + file + note);
+            AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
+            PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())));
+            model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
         } catch (IOException e) {
             showProblem("Cannot save", file + ": " + e.getMessage());
         }
     }
 
-    private static boolean sameSettings(Path file, RunConfig config) {
-        try {
-            return RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))).equals(config);
-        } catch (InputFileException | InvalidSettingException e) {
-            return false;
-        }
-    }
-
     /** The fitness to record: the recorded one, or the replay's own once it is complete. */
-    private Optional<Score> recordedScore(Replayable replayed) {
-        if (!Double.isNaN(replayed.recordedFitness())) {
-            return Optional.of(Score.fromRecorded(replayed.recordedFitness()));
+    private Optional<Score> recordedScore(Replayable replayable) {
+        if (!Double.isNaN(replayable.recordedFitness())) {
+            return Optional.of(Score.fromRecorded(replayable.recordedFitness()));
         }
-        ReplayTrack track = window.replayedTrack();
-        return track != null && track.complete() ? Optional.of(track.finalScore()) : Optional.empty();
+        ReplayTrack track = model.player().track();
+        return track != null && replayable == model.replayed() && track.complete()
+                ? Optional.of(track.finalScore()) : Optional.empty();
     }
 
     private void exportChartPng() {
-        Optional<Path> chosen = choose("Export the fitness chart", true,
-                new FileNameExtensionFilter("PNG images (*.png)", "png"));
+        Optional<Path> chosen = dialogs.save("Export the fitness chart",
+                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null);
         if (chosen.isEmpty()) {
             return;
         }
-        Path file = withExtension(chosen.get(), ".png");
         try {
-            window.chart().writePng(file, 1000, 500);
-            window.setStatus("Chart saved to " + file);
+            chart.writePng(chosen.get(), 1000, 500);
+            model.setMessage("Chart saved to " + chosen.get() + ".");
         } catch (IOException e) {
-            showProblem("Cannot export", file + ": " + e.getMessage());
+            showProblem("Cannot export", chosen.get() + ": " + e.getMessage());
         }
     }
 
     private void recordReplayGif() {
-        Replayable replayed = window.replayed();
+        Replayable replayed = model.replayed();
         if (replayed == null) {
-            showProblem("Nothing to record", "no genome is replayed yet");
             return;
         }
-        Optional<Path> chosen = choose("Record the replay as a GIF", true,
-                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"));
+        Optional<Path> chosen = dialogs.save("Record the replay as a GIF",
+                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null);
         if (chosen.isEmpty()) {
             return;
         }
-        Path file = withExtension(chosen.get(), ".gif");
-        window.setStatus("Recording " + file + " ...");
-        recorder.submit(() -> {
+        Path file = chosen.get();
+        model.setMessage("Recording " + file + " ...");
+        background.submit(() -> {
             String message;
             try {
                 int frames = ReplayGif.write(replayed.track(), file);
-                message = "Recorded " + file + " (" + frames + " frames)";
+                message = "Recorded " + file + " (" + frames + " frames).";
             } catch (IOException e) {
                 message = "Cannot record " + file + ": " + e.getMessage();
             } catch (InterruptedException e) {
@@ -314,28 +303,11 @@ final class FileActions {
                 return;
             }
             String shown = message;
-            SwingUtilities.invokeLater(() -> window.setStatus(shown));
+            SwingUtilities.invokeLater(() -> model.setMessage(shown));
         });
     }
 
-    private Optional<Path> choose(String title, boolean save, FileNameExtensionFilter filter) {
-        JFileChooser chooser = new JFileChooser(lastFolder);
-        chooser.setDialogTitle(title);
-        chooser.setFileFilter(filter);
-        int answer = save ? chooser.showSaveDialog(window) : chooser.showOpenDialog(window);
-        if (answer != JFileChooser.APPROVE_OPTION) {
-            return Optional.empty();
-        }
-        lastFolder = chooser.getCurrentDirectory();
-        return Optional.of(chooser.getSelectedFile().toPath());
-    }
-
-    private static Path withExtension(Path file, String extension) {
-        String name = file.getFileName().toString();
-        return name.toLowerCase(Locale.ROOT).endsWith(extension) ? file : file.resolveSibling(name + extension);
-    }
-
     void dispose() {
-        recorder.shutdownNow();
+        background.shutdownNow();
     }
 }

@@ -72,6 +72,8 @@ public final class FitnessChart {
     private final Timer redraw = new Timer(REDRAW_DELAY_MS, e -> flush());
     /** Whether a Swing panel shows the chart: only then are redraws gathered. */
     private boolean shown;
+    /** Whether the pointer is over the chart: then new points wait, so nothing moves under it. */
+    private boolean held;
     private final XYPlot plot;
     private final NumberAxis failedAxis = new NumberAxis("failed");
     private final NumberAxis generationAxis = new NumberAxis("generation");
@@ -175,10 +177,20 @@ public final class FitnessChart {
         flush();
     }
 
-    /** Shows every point added so far now, in one redraw. */
+    /** Shows every point added so far now, in one redraw (unless {@link #hold held}). */
     public void flush() {
         redraw.stop();
-        chart.setNotify(true);
+        if (!held) {
+            chart.setNotify(true);
+        }
+    }
+
+    /** While held, points added wait unseen, so the chart's range stays still; letting go shows them. */
+    void hold(boolean hold) {
+        held = hold;
+        if (!hold) {
+            flush();
+        }
     }
 
     /** Marks generation {@code number} as the one replayed; -1 marks none. */
@@ -213,7 +225,18 @@ public final class FitnessChart {
     /** Writes the chart as a PNG, atomically. */
     public void writePng(Path file, int width, int height) throws IOException {
         ByteArrayOutputStream png = new ByteArrayOutputStream();
-        ChartUtils.writeChartAsPNG(png, chart, width, height);
+        // The picture shows the run, not which generation the window replays.
+        ValueMarker marker = selected;
+        if (marker != null) {
+            plot.removeDomainMarker(0, marker, Layer.BACKGROUND, false);
+        }
+        try {
+            ChartUtils.writeChartAsPNG(png, chart, width, height);
+        } finally {
+            if (marker != null) {
+                plot.addDomainMarker(0, marker, Layer.BACKGROUND, false);
+            }
+        }
         AtomicFiles.write(file, png.toByteArray());
     }
 

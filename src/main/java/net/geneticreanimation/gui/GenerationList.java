@@ -1,11 +1,13 @@
 package net.geneticreanimation.gui;
 
 import java.awt.Component;
+import java.awt.Font;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import java.util.Locale;
-import java.util.function.IntConsumer;
+import javax.swing.AbstractListModel;
 import javax.swing.BorderFactory;
 import javax.swing.DefaultListCellRenderer;
-import javax.swing.DefaultListModel;
 import javax.swing.JList;
 import javax.swing.JScrollPane;
 import javax.swing.ListSelectionModel;
@@ -13,17 +15,46 @@ import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 
 /**
- * The finished generations of the run shown, newest last; choosing one asks for its best to
- * be replayed. Confined to the Event Dispatch Thread.
+ * The finished generations of the run shown, newest last, read from the {@link ViewerModel}
+ * (which stores them; this list keeps none of its own). Choosing one asks the model to replay
+ * its best; the one replayed is highlighted. While the pointer is over the list the model
+ * holds still, so a running evolution never scrolls or changes what is under the pointer.
+ * Confined to the Event Dispatch Thread.
  */
 final class GenerationList extends JScrollPane {
-    private final DefaultListModel<Generation> model = new DefaultListModel<>();
-    private final JList<Generation> list = new JList<>(model);
+    private final ViewerModel model;
+    private final Rows rows = new Rows();
+    private final JList<Generation> list = new JList<>(rows);
     private boolean quiet;
 
-    /** @param onChosen told the number of a generation the user chose */
-    GenerationList(IntConsumer onChosen) {
+    /** The model's generations as list rows. */
+    private final class Rows extends AbstractListModel<Generation> {
+        @Override
+        public int getSize() {
+            return model.generations().size();
+        }
+
+        @Override
+        public Generation getElementAt(int index) {
+            return model.generations().get(index);
+        }
+
+        void added() {
+            int last = getSize() - 1;
+            fireIntervalAdded(this, last, last);
+        }
+
+        void replaced() {
+            fireContentsChanged(this, 0, Integer.MAX_VALUE);
+        }
+    }
+
+    GenerationList(ViewerModel model) {
+        this.model = model;
+        list.setName("generations");
         list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        // Fixed-width digits, so the columns line up whatever the number of digits.
+        list.setFont(new Font(Font.MONOSPACED, Font.PLAIN, list.getFont().getSize()));
         list.setCellRenderer(new DefaultListCellRenderer() {
             @Override
             public Component getListCellRendererComponent(JList<?> l, Object value, int index, boolean selected,
@@ -33,42 +64,58 @@ final class GenerationList extends JScrollPane {
         });
         list.addListSelectionListener(e -> {
             if (!quiet && !e.getValueIsAdjusting() && list.getSelectedValue() != null) {
-                onChosen.accept(list.getSelectedValue().number());
+                model.chooseGeneration(list.getSelectedValue().number());
             }
         });
+        MouseAdapter pointer = new MouseAdapter() {
+            @Override
+            public void mouseEntered(MouseEvent e) {
+                model.setHeld(true);
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                model.setHeld(false);
+            }
+        };
+        list.addMouseListener(pointer);
+        addMouseListener(pointer);
         setViewportView(list);
         setBorder(BorderFactory.createTitledBorder("Generations"));
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                switch (change) {
+                    case HISTORY -> {
+                        rows.replaced();
+                        highlightReplayed();
+                    }
+                    case GENERATION_ADDED -> rows.added();
+                    case REPLAYED -> highlightReplayed();
+                    default -> {
+                    }
+                }
+            }
+        });
     }
 
+    /** One row: the generation and its fitness, two decimals as everywhere else, in fixed columns. */
     static String describe(Generation generation) {
         FitnessStats stats = generation.stats();
-        String text = String.format(Locale.ROOT, "%3d   max %8.1f  mean %8.1f", generation.number(),
+        String text = String.format(Locale.ROOT, "%4d  max %9.2f  mean %9.2f", generation.number(),
                 stats.max(), stats.mean());
         return stats.failed() == 0 ? text : text + "  (" + stats.failed() + " failed)";
     }
 
-    void add(Generation generation) {
-        model.addElement(generation);
+    JList<Generation> rows() {
+        return list;
     }
 
-    private int indexOf(int number) {
-        for (int i = 0; i < model.size(); i++) {
-            if (model.get(i).number() == number) {
-                return i;
-            }
-        }
-        return -1;
-    }
-
-    void clear() {
-        model.clear();
-    }
-
-    /** Highlights generation {@code number} without telling anyone; -1 highlights none. */
-    void highlight(int number) {
+    private void highlightReplayed() {
+        Replayable replayed = model.replayed();
+        int index = replayed == null ? -1 : model.indexOf(replayed.generation());
         quiet = true;
         try {
-            int index = indexOf(number);
             if (index < 0) {
                 list.clearSelection();
             } else {

@@ -9,65 +9,73 @@ import javax.swing.JLabel;
 import javax.swing.JPanel;
 
 /**
- * The world view with its replay controls: play/pause, restart, speed, the step counter, and
- * whether to follow the newest generation. Confined to the Event Dispatch Thread.
+ * The world view with its replay controls: play/pause, restart, speed, and
+ * whether to follow the newest generation. It draws what the {@link ViewerModel}'s player
+ * shows and only calls the model. Confined to the Event Dispatch Thread.
  */
 final class ReplayPanel extends JPanel {
+    private final ViewerModel model;
+    private final ReplayPlayer player;
     private final WorldView world = new WorldView();
     private final JButton playPause = new JButton("Pause");
     private final JButton restart = new JButton("Restart");
     private final JComboBox<ReplaySpeed> speed = new JComboBox<>(ReplaySpeed.values());
-    private final StepCounter steps = new StepCounter();
-    private final JCheckBox followLatest = new JCheckBox("Follow the newest generation", true);
-    private final ReplayPlayer player;
+    private final JCheckBox followNewest = new JCheckBox("Follow newest", true);
 
-    /** @param onEnd told once each time a replay has shown its last step */
-    ReplayPanel(Runnable onEnd) {
+    ReplayPanel(ViewerModel model) {
         super(new BorderLayout());
-        player = new ReplayPlayer(this::showFrame, this::refresh, onEnd);
+        this.model = model;
+        this.player = model.player();
+        player.addView(this::showFrame);
+        player.addStateListener(this::refresh);
         speed.setSelectedItem(ReplaySpeed.NORMAL);
         speed.setFocusable(false);
         speed.setToolTipText("Physics steps shown per frame; 1x is the original's 8 steps per frame at 60 frames/s");
-        speed.addActionListener(e -> player.setSpeed((ReplaySpeed) speed.getSelectedItem()));
+        speed.addActionListener(e -> {
+            if (speed.getSelectedItem() != player.speed()) {
+                player.setSpeed((ReplaySpeed) speed.getSelectedItem());
+            }
+        });
+        playPause.setName("play");
         playPause.addActionListener(e -> player.togglePlaying());
         restart.addActionListener(e -> player.restart());
-        followLatest.setToolTipText("When a replay ends, replay the best of the newest finished generation");
-        JPanel controls = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 2));
+        followNewest.setToolTipText("When a replay ends, replay the best of the newest finished generation"
+                + " (never while the pointer is over the list or the chart)");
+        followNewest.addActionListener(e -> model.setFollowNewest(followNewest.isSelected()));
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                if (change == ViewerModel.Change.FOLLOW) {
+                    followNewest.setSelected(model.followsNewest());
+                }
+            }
+        });
+        JPanel controls = new JPanel(new WrapLayout(FlowLayout.LEFT, 6, 2));
         controls.add(playPause);
         controls.add(restart);
         controls.add(new JLabel("Speed"));
         controls.add(speed);
-        controls.add(steps);
-        controls.add(followLatest);
+        controls.add(followNewest);
         add(world, BorderLayout.CENTER);
         add(controls, BorderLayout.SOUTH);
         refresh();
-    }
-
-    ReplayPlayer player() {
-        return player;
     }
 
     WorldView world() {
         return world;
     }
 
-    boolean followsLatest() {
-        return followLatest.isSelected();
-    }
-
-    void setFollowsLatest(boolean follow) {
-        followLatest.setSelected(follow);
+    JButton playButton() {
+        return playPause;
     }
 
     void changeSpeed(boolean faster) {
         ReplaySpeed current = player.speed();
-        speed.setSelectedItem(faster ? current.faster() : current.slower());
+        player.setSpeed(faster ? current.faster() : current.slower());
     }
 
     private void showFrame(ReplayFrame frame) {
         world.show(frame);
-        steps.show(frame.step(), frame.lifespan());
     }
 
     private void refresh() {
@@ -75,9 +83,6 @@ final class ReplayPanel extends JPanel {
         playPause.setEnabled(track != null);
         restart.setEnabled(track != null);
         playPause.setText(player.playing() ? "Pause" : "Play");
-        if (track == null) {
-            steps.showNone();
-        }
         if (speed.getSelectedItem() != player.speed()) {
             speed.setSelectedItem(player.speed());
         }

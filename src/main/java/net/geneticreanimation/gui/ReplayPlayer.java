@@ -1,5 +1,7 @@
 package net.geneticreanimation.gui;
 
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
@@ -25,8 +27,8 @@ final class ReplayPlayer {
 
     private final Timer timer = new Timer(frameDelayMs(0), e -> tick());
     private int frames;
-    private final Consumer<ReplayFrame> view;
-    private final Runnable onStateChange;
+    private final List<Consumer<ReplayFrame>> views = new ArrayList<>();
+    private final List<Runnable> stateListeners = new ArrayList<>();
     private final Runnable onEnd;
     private ReplayTrack track;
     private Future<?> simulation;
@@ -35,16 +37,24 @@ final class ReplayPlayer {
     private boolean playing;
     private boolean announcedEnd;
 
-    /**
-     * @param view          shows a frame (null: nothing to show yet)
-     * @param onStateChange told when playing, speed or track change
-     * @param onEnd         told once when a replay has shown its last step
-     */
-    ReplayPlayer(Consumer<ReplayFrame> view, Runnable onStateChange, Runnable onEnd) {
-        this.view = view;
-        this.onStateChange = onStateChange;
+    /** @param onEnd told once when a replay has shown its last step */
+    ReplayPlayer(Runnable onEnd) {
         this.onEnd = onEnd;
         timer.setCoalesce(true);
+    }
+
+    /** {@code view} is shown each frame as it comes up. */
+    void addView(Consumer<ReplayFrame> view) {
+        views.add(view);
+    }
+
+    /** {@code listener} is told when playing, speed, step or track change. */
+    void addStateListener(Runnable listener) {
+        stateListeners.add(listener);
+    }
+
+    private void stateChanged() {
+        stateListeners.forEach(Runnable::run);
     }
 
     /** Starts playing {@code next} from its first step; the previous replay is abandoned. */
@@ -64,7 +74,7 @@ final class ReplayPlayer {
         announcedEnd = false;
         playing = true;
         timer.start();
-        onStateChange.run();
+        stateChanged();
     }
 
     void togglePlaying() {
@@ -79,7 +89,7 @@ final class ReplayPlayer {
         if (playing) {
             timer.start();
         }
-        onStateChange.run();
+        stateChanged();
     }
 
     void restart() {
@@ -90,12 +100,12 @@ final class ReplayPlayer {
         announcedEnd = false;
         playing = true;
         timer.start();
-        onStateChange.run();
+        stateChanged();
     }
 
     void setSpeed(ReplaySpeed newSpeed) {
         speed = newSpeed;
-        onStateChange.run();
+        stateChanged();
     }
 
     ReplaySpeed speed() {
@@ -126,7 +136,7 @@ final class ReplayPlayer {
             step = track.lastStep();
             playing = false;
             show();
-            onStateChange.run();
+            stateChanged();
         }
     }
 
@@ -145,7 +155,7 @@ final class ReplayPlayer {
         if (atEnd()) {
             playing = false;
             timer.stop();
-            onStateChange.run();
+            stateChanged();
             if (!announcedEnd) {
                 announcedEnd = true;
                 onEnd.run();
@@ -167,7 +177,8 @@ final class ReplayPlayer {
 
     private void show() {
         if (track.available() > step) {
-            view.accept(track.frame(step));
+            ReplayFrame frame = track.frame(step);
+            views.forEach(view -> view.accept(frame));
         }
     }
 

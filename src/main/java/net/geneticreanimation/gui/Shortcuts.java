@@ -1,13 +1,18 @@
 package net.geneticreanimation.gui;
 
+import java.awt.Component;
+import java.awt.Container;
 import java.awt.EventQueue;
 import java.awt.KeyboardFocusManager;
 import java.awt.event.ActionEvent;
 import java.awt.event.KeyEvent;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 import javax.swing.AbstractAction;
 import javax.swing.Action;
+import javax.swing.InputMap;
+import javax.swing.JComponent;
 import javax.swing.JButton;
 import javax.swing.JMenu;
 import javax.swing.JMenuBar;
@@ -35,6 +40,47 @@ final class Shortcuts {
         };
         action.putValue(Action.ACCELERATOR_KEY, key);
         return action;
+    }
+
+    /** A named action with a shortcut and a tooltip. */
+    static Action action(String name, KeyStroke key, Consumer<ActionEvent> body, String description) {
+        Action action = action(name, key, body);
+        action.putValue(Action.SHORT_DESCRIPTION, description);
+        return action;
+    }
+
+    /**
+     * Makes the shortcuts of {@code actions} work wherever the focus is in {@code root}: their
+     * menu items bind them on the window ({@code WHEN_IN_FOCUSED_WINDOW}), which Swing asks
+     * last, after the focused component and its ancestors; so every component but a text field
+     * (where Home, Space, = and - edit the text) is told to let them pass. Otherwise a list
+     * would take Home and Page Down for itself, a split pane F6 and Home, a button Space.
+     */
+    static void reserve(Container root, List<Action> actions) {
+        List<KeyStroke> keys = new ArrayList<>();
+        for (Action action : actions) {
+            if (action != null && action.getValue(Action.ACCELERATOR_KEY) instanceof KeyStroke key) {
+                keys.add(key);
+                keys.add(KeyStroke.getKeyStroke(key.getKeyCode(), key.getModifiers(), true));
+            }
+        }
+        reserve(root, keys);
+    }
+
+    private static void reserve(Component component, List<KeyStroke> keys) {
+        if (component instanceof JComponent c && !(component instanceof JTextComponent)) {
+            for (int condition : new int[] {JComponent.WHEN_FOCUSED, JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT}) {
+                InputMap map = c.getInputMap(condition);
+                for (KeyStroke key : keys) {
+                    map.put(key, "none");
+                }
+            }
+        }
+        if (component instanceof Container container) {
+            for (Component child : container.getComponents()) {
+                reserve(child, keys);
+            }
+        }
     }
 
     /** A shortcut without modifiers, which must not fire while the user types into a settings field. */
@@ -77,6 +123,8 @@ final class Shortcuts {
     static JToolBar toolBar(List<Action> actions) {
         JToolBar bar = new JToolBar();
         bar.setFloatable(false);
+        // Buttons that do not fit wrap into a second row instead of vanishing.
+        bar.setLayout(new WrapLayout(java.awt.FlowLayout.LEFT, 2, 1));
         for (Action action : actions) {
             if (action == null) {
                 bar.addSeparator();

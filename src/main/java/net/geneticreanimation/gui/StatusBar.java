@@ -8,53 +8,69 @@ import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 
 /**
- * The bottom line of the window: the running generation's progress and a line of status.
- * Confined to the Event Dispatch Thread.
+ * The bottom line of the window: the running generation's progress and the model's status
+ * line, which may take two lines rather than be cut off. Confined to the Event Dispatch Thread.
  */
 final class StatusBar extends JPanel {
+    private final ViewerModel model;
     private final JProgressBar progress = new JProgressBar();
-    private final JLabel status = new JLabel("Ready. Press F5 to start evolving.");
-    private int generation = -1;
+    private final JLabel status = new JLabel();
 
-    StatusBar() {
+    StatusBar(ViewerModel model) {
         super(new BorderLayout(8, 0));
+        this.model = model;
         setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         progress.setStringPainted(true);
-        progress.setString("idle");
-        progress.setPreferredSize(new Dimension(260, 18));
-        add(progress, BorderLayout.WEST);
+        progress.setPreferredSize(new Dimension(240, 18));
+        progress.setToolTipText("Creatures evaluated in the running generation; the elite keeps its fitness"
+                + " and is not evaluated again");
+        status.setName("status");
+        JPanel bar = new JPanel(new BorderLayout());
+        bar.add(progress, BorderLayout.NORTH);
+        add(bar, BorderLayout.WEST);
         add(status, BorderLayout.CENTER);
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                switch (change) {
+                    case PROGRESS, RUN_STATE -> showProgress();
+                    case STATUS -> showStatus();
+                    default -> {
+                    }
+                }
+            }
+        });
+        showProgress();
+        showStatus();
     }
 
-    void generationStarted(int number, int evaluations) {
-        generation = number;
-        progress.setMaximum(Math.max(1, evaluations));
-        show(0);
-    }
-
-    void evaluated(int done) {
-        if (generation >= 0) {
-            show(done);
+    private void showProgress() {
+        int running = model.runningGeneration();
+        if (!model.evolving() || running < 0) {
+            progress.setMaximum(1);
+            progress.setValue(0);
+            progress.setString(switch (model.state()) {
+                case WATCHED -> "watching";
+                default -> model.generations().isEmpty() ? "idle" : model.generations().size() + " generations";
+            });
+            return;
         }
+        int total = Math.max(1, model.evaluations());
+        progress.setMaximum(total);
+        progress.setValue(model.evaluated());
+        progress.setString("generation " + running + ": " + model.evaluated() + " of " + model.evaluations()
+                + " evaluated");
     }
 
-    void generationDone() {
-        show(progress.getMaximum());
+    private void showStatus() {
+        String text = model.status();
+        status.setToolTipText(text);
+        // HTML lets a long line wrap within the window's width instead of being cut.
+        status.setText("<html>" + text.replace("&", "&amp;").replace("<", "&lt;") + "</html>");
     }
 
-    private void show(int done) {
-        progress.setValue(done);
-        progress.setString("generation " + generation + ": " + done + " / " + progress.getMaximum());
-    }
-
-    /** The run is over; {@code how} says how, e.g. "done". */
-    void runEnded(String how) {
-        generation = -1;
-        progress.setValue(0);
-        progress.setString(how);
-    }
-
-    void setText(String text) {
-        status.setText(text);
+    /** The status line's plain text. */
+    String text() {
+        return model.status();
     }
 }

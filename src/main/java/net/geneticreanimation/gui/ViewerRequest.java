@@ -16,14 +16,16 @@ import net.geneticreanimation.io.SavedGenome;
  * @param screenshot    where to save a picture of the window once the run is done, or empty
  * @param exitWhenDone  close the window once the run is done (and the screenshot saved)
  * @param version       the program's version, written into run folders
- * @param resume        a saved run to continue at once (with its own settings), or empty
+ * @param resume        a run cut short to continue at once (with its own settings), or empty
+ * @param show          a run folder to show at once, writing nothing, or empty
  */
 public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
                             Optional<Path> screenshot, boolean exitWhenDone, String version,
-                            Optional<ResumedRun> resume) {
+                            Optional<RunHistory> resume, Optional<RunHistory> show) {
     public ViewerRequest {
         Objects.requireNonNull(settings, "settings");
         Objects.requireNonNull(resume, "resume");
+        Objects.requireNonNull(show, "show");
         Objects.requireNonNull(runFolder, "runFolder");
         Objects.requireNonNull(replay, "replay");
         Objects.requireNonNull(screenshot, "screenshot");
@@ -35,10 +37,17 @@ public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runF
     /** A request that resumes no run. */
     public ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
                          Optional<Path> screenshot, boolean exitWhenDone, String version) {
-        this(settings, threads, runFolder, replay, screenshot, exitWhenDone, version, Optional.empty());
+        this(settings, threads, runFolder, replay, screenshot, exitWhenDone, version, Optional.empty(),
+                Optional.empty());
     }
 
-    /** Whether the window starts evolving at once, without waiting for the user: when scripted. */
+    /** A request that shows the run {@code history} at once, writing nothing. */
+    public static ViewerRequest showing(RunHistory history, int threads, String version) {
+        return new ViewerRequest(history.config(), threads, Optional.empty(), Optional.empty(), Optional.empty(),
+                false, version, Optional.empty(), Optional.of(history));
+    }
+
+    /** Whether the window acts at once, without waiting for the user: when scripted. */
     public boolean startsAtOnce() {
         return screenshot.isPresent() || exitWhenDone;
     }

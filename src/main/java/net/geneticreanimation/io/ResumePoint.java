@@ -109,6 +109,17 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
      *                            {@code stats.csv}, or {@code stats.csv} changed since the point was read
      */
     public List<Generation> completeGenerations() throws InputFileException {
+        return completeGenerations(0);
+    }
+
+    /**
+     * Reads the complete generations from {@code first} on, oldest first, as
+     * {@link #completeGenerations()} does: for a viewer that follows a run another process
+     * writes and has read the earlier ones already.
+     *
+     * @throws InputFileException as {@link #completeGenerations()} does
+     */
+    public List<Generation> completeGenerations(int first) throws InputFileException {
         Path statsFile = folder.directory().resolve(RunFolder.STATS);
         List<String> statsLines = readStatsLines(statsFile, config.generations());
         int complete = nextGeneration();
@@ -116,13 +127,13 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             throw new InputFileException(statsFile, 0, "counts " + statsLines.size()
                     + " generations now but " + complete + " when the run was read; read it again");
         }
-        List<Generation> generations = new ArrayList<>(complete);
-        for (int g = 0; g < complete - 1; g++) {
+        List<Generation> generations = new ArrayList<>(Math.max(0, complete - first));
+        for (int g = Math.max(0, first); g < complete - 1; g++) {
             Generation generation = readGeneration(folder.generationFile(g), g, config);
             checkStatsLine(statsFile, statsLines, generation);
             generations.add(generation);
         }
-        lastComplete.ifPresent(generations::add);
+        lastComplete.filter(last -> last.number() >= first).ifPresent(generations::add);
         return List.copyOf(generations);
     }
 

@@ -3,14 +3,16 @@ package net.geneticreanimation.io;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
 import java.util.Optional;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 
 /**
  * A genome picked from a saved population or genome file, with the settings to replay it:
- * those of the {@code run.properties} beside the file if there is one, else the built-in
- * defaults, in either case overridden by an explicit {@code --config} file. Immutable.
+ * those of its own settings file ({@link #ownSettings}) if there is one, else of the
+ * {@code run.properties} beside the file, else the built-in defaults, in each case
+ * overridden by an explicit {@code --config} file. Immutable.
  *
  * @param file            where it was read from
  * @param index           its 0-based position in that file
@@ -21,6 +23,8 @@ import net.geneticreanimation.evolution.Genome;
  */
 public record SavedGenome(Path file, int index, Genome genome, double recordedFitness, RunConfig config,
                           String settingsSource) {
+    /** How the settings file of a genome saved on its own ends. */
+    public static final String OWN_SETTINGS_SUFFIX = ".settings.properties";
 
     /**
      * Loads the individual at {@code index} of {@code file}, or its fittest by recorded fitness
@@ -36,7 +40,8 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         }
         SettingValues values = SettingsFile.defaults();
         String source = "built-in defaults";
-        Path beside = besideSettings(file);
+        Path own = ownSettings(file);
+        Path beside = Files.isRegularFile(own) ? own : besideSettings(file);
         if (Files.isRegularFile(beside)) {
             values = values.overriddenBy(SettingsFile.read(beside));
             source = beside.toString();
@@ -47,6 +52,19 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         }
         PopulationFile.Entry entry = entries.get(chosen);
         return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), RunConfig.from(values), source);
+    }
+
+    /**
+     * The settings file of a genome saved on its own (e.g. {@code worm.txt}: {@code
+     * worm.settings.properties} beside it), which a replay reads before any {@code run.properties}
+     * of the folder. It is named after the genome, never {@code run.properties}, so saving a
+     * genome never makes its folder look like a run folder.
+     */
+    public static Path ownSettings(Path file) {
+        Path absolute = file.toAbsolutePath();
+        String name = absolute.getFileName().toString();
+        String stem = name.toLowerCase(Locale.ROOT).endsWith(".txt") ? name.substring(0, name.length() - 4) : name;
+        return absolute.resolveSibling(stem + OWN_SETTINGS_SUFFIX);
     }
 
     /** The {@code run.properties} in the folder of {@code file}. */

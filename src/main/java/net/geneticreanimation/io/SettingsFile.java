@@ -21,6 +21,8 @@ public final class SettingsFile {
     public static final String VERSION_KEY = "version";
     static final String DEFAULTS_RESOURCE = "default.properties";
     static final int MAX_LINES = 10_000;
+    /** The first line of every settings file this program writes for a run (and only for a run). */
+    public static final String RUN_HEADER = "# Every setting that affects this run's results: replay and resume read this file.";
 
     private SettingsFile() {
     }
@@ -100,7 +102,7 @@ public final class SettingsFile {
     /** The text of a settings file holding every setting of {@code config}, in a fixed order. */
     public static String format(RunConfig config, String version) {
         StringBuilder text = new StringBuilder();
-        text.append("# Every setting that affects this run's results: replay and resume read this file.\n");
+        text.append(RUN_HEADER).append('\n');
         text.append(VERSION_KEY).append('=').append(version).append('\n');
         Map<Setting, String> values = config.toValues();
         for (Setting setting : Setting.values()) {

@@ -178,8 +178,9 @@ class ResumeWindowTest {
                 "--exit-when-done");
 
         assertThat(result.exitCode()).isZero();
-        assertThat(result.out().lines()).singleElement().isEqualTo("genetic-reanimation gui: the run in " + complete
-                + " is already complete (3 generations); there is nothing to resume");
+        assertThat(result.out().lines()).singleElement().asString().startsWith("genetic-reanimation gui: the run in "
+                + complete + " is already complete (3 generations); there is nothing to continue; to look at it,"
+                + " open it with: ").endsWith(" gui " + complete);
         assertThat(result.err()).isEmpty();
     }
 }

@@ -1,0 +1,77 @@
+package net.geneticreanimation.gui;
+
+import java.awt.BorderLayout;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import javax.swing.BorderFactory;
+import javax.swing.JPanel;
+import net.geneticreanimation.evolution.Generation;
+import org.jfree.chart.ChartPanel;
+
+/**
+ * The {@link FitnessChart} of the run the {@link ViewerModel} shows, kept up to date from the
+ * model's events; a click replays the nearest generation's best. While the pointer is over
+ * the chart, new generations wait (the chart neither grows nor rescales) and the model does
+ * not follow the newest generation, so what the tooltip names is what a click replays.
+ * Confined to the Event Dispatch Thread.
+ */
+final class ChartView extends JPanel {
+    private final ViewerModel model;
+    private final FitnessChart chart = new FitnessChart();
+
+    ChartView(ViewerModel model) {
+        super(new BorderLayout());
+        this.model = model;
+        ChartPanel panel = chart.component(model::chooseGeneration);
+        panel.addMouseListener(new MouseAdapter() {
+            @Override
+            public void mouseEntered(MouseEvent e) {
+                chart.hold(true);
+                model.setHeld(true);
+            }
+
+            @Override
+            public void mouseExited(MouseEvent e) {
+                chart.hold(false);
+                model.setHeld(false);
+            }
+        });
+        add(panel, BorderLayout.CENTER);
+        setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                switch (change) {
+                    case HISTORY -> showHistory();
+                    case GENERATION_ADDED -> chart.add(model.generations().get(model.generations().size() - 1));
+                    case REPLAYED -> select();
+                    case RUN_STATE -> {
+                        if (!model.busy()) {
+                            chart.flush();
+                        }
+                    }
+                    default -> {
+                    }
+                }
+            }
+        });
+    }
+
+    private void showHistory() {
+        chart.clear(model.runConfig() == null ? 1 : model.runConfig().ga().populationSize());
+        for (Generation generation : model.generations()) {
+            chart.add(generation);
+        }
+        chart.flush();
+        select();
+    }
+
+    private void select() {
+        Replayable replayed = model.replayed();
+        chart.select(replayed == null || model.indexOf(replayed.generation()) < 0 ? -1 : replayed.generation());
+    }
+
+    FitnessChart chart() {
+        return chart;
+    }
+}

@@ -1,0 +1,573 @@
+package net.geneticreanimation.gui;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.io.RunClaim;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.run.EvolutionRun;
+
+/**
+ * What the window shows and runs, without a single widget: the run shown (its settings,
+ * folder and generations, each stored here once), whether it is evolving, paused, watched
+ * while another process writes it, or at rest; the generation's progress; what is replayed
+ * and whether the newest generation is followed; the starting population chosen for the next
+ * run; the status line. Views draw from it and hear of its {@link Change}s; actions only call
+ * its methods. Evolution runs in an {@link EvolutionWorker}, replays in the {@link ReplayPlayer}
+ * it owns, a watched run in a {@link RunWatcher}; all report here on the Event Dispatch Thread.
+ *
+ * <p>Confined to the Event Dispatch Thread.
+ */
+final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener {
+    /** What changed, for the views to redraw. */
+    enum Change {
+        /** The run shown is another one, or its history was replaced: redraw list and chart. */
+        HISTORY,
+        /** One generation was added at the end of {@link #generations()}. */
+        GENERATION_ADDED,
+        /** Something else is replayed ({@link #replayed()}). */
+        REPLAYED,
+        /** The run's state changed: started, paused, continued, ended, watched. */
+        RUN_STATE,
+        /** The running generation's progress. */
+        PROGRESS,
+        /** The status line's text. */
+        STATUS,
+        /** Whether the newest generation is followed. */
+        FOLLOW,
+        /** The starting population chosen for the next run. */
+        START_POPULATION
+    }
+
+    /** What the run shown is doing. */
+    enum RunState {
+        /** Nothing runs: no run, or a run finished, stopped or opened from a folder. */
+        AT_REST,
+        EVOLVING,
+        /** Evolving, but waiting before the next generation. */
+        PAUSED,
+        /** Another process writes the run; its new generations are shown as they appear. */
+        WATCHED
+    }
+
+    /** Hears of the model, on the Event Dispatch Thread. */
+    interface Listener {
+        default void changed(Change change) {
+        }
+
+        /** A problem the user must hear of: a dialog, or the end of a scripted run. */
+        default void problem(String title, String message) {
+        }
+
+        /** A run evolved here ended; {@code problem} is null unless it failed. */
+        default void runEnded(Generation last, String problem) {
+        }
+    }
+
+    /** A population read from a file for the next run to start from. */
+    record StartPopulation(Path file, List<Genome> genomes, String text) {
+        StartPopulation {
+            genomes = List.copyOf(genomes);
+        }
+    }
+
+    private final String version;
+    private final List<Listener> listeners = new ArrayList<>();
+    private final List<Generation> generations = new ArrayList<>();
+    private final ReplayPlayer player;
+    private RunState state = RunState.AT_REST;
+    private RunConfig runConfig;
+    private Path runDirectory;
+    private Individual bestSoFar;
+    private int bestSoFarGeneration;
+    private Replayable replayed;
+    private boolean followNewest = true;
+    private boolean held;
+    private boolean showFirstGeneration;
+    private EvolutionWorker worker;
+    /** The latest run's worker, for the thread that waits for the window to close. */
+    private volatile EvolutionWorker lastWorker;
+    private RunWatcher watcher;
+    private int running = -1;
+    private int evaluated;
+    private int evaluations;
+    private double evaluationsPerSecond;
+    private StartPopulation start;
+    private String status = "Ready. Press F5 to start evolving.";
+    private String message;
+
+    ViewerModel(String version) {
+        this.version = version;
+        this.player = new ReplayPlayer(this::replayEnded);
+    }
+
+    void addListener(Listener listener) {
+        listeners.add(listener);
+    }
+
+    private void fire(Change change) {
+        for (Listener listener : List.copyOf(listeners)) {
+            listener.changed(change);
+        }
+    }
+
+    private void problem(String title, String text) {
+        setMessage(title + ": " + text + ".");
+        for (Listener listener : List.copyOf(listeners)) {
+            listener.problem(title, text);
+        }
+    }
+
+    // ---- the run ----------------------------------------------------------------------------
+
+    /**
+     * Starts a new run of {@code config} into {@code directory}, from the chosen starting
+     * population if there is one (which the run then takes, and records in its folder), else
+     * from the seed.
+     */
+    void startRun(RunConfig config, int threads, Path directory) {
+        if (busy()) {
+            problem("Cannot start", "a run is going; stop it first");
+            return;
+        }
+        StartPopulation from = start;
+        RunFolder folder;
+        try {
+            folder = RunFolder.create(directory, config, version, from == null ? null : from.text());
+        } catch (IOException e) {
+            problem("Cannot start", e.getMessage());
+            return;
+        }
+        start = null;
+        fire(Change.START_POPULATION);
+        show(config, folder.directory(), List.of());
+        showFirstGeneration = true;
+        begin(new EvolutionWorker(new EvolutionRun(config, folder, threads), from == null ? null : from.genomes(),
+                this), "Evolving into " + folder.directory() + " ...");
+    }
+
+    /**
+     * Continues the cut-short run {@code history} (already shown or not) with {@code threads}
+     * threads, as {@code evolve --resume} does; the caller has asked the user.
+     */
+    void continueRun(RunHistory history, int threads) {
+        if (busy()) {
+            problem("Cannot continue", "a run is going; stop it first");
+            return;
+        }
+        if (history.complete()) {
+            problem("Nothing to continue", history.completeText());
+            return;
+        }
+        try {
+            // Claimed and let go at once, so that a folder another process writes changes nothing here;
+            // the run claims it again for as long as it writes.
+            RunClaim.take(history.point().folder()).close();
+        } catch (RunClaim.Busy e) {
+            problem("Cannot continue", e.getMessage());
+            return;
+        } catch (IOException e) {
+            problem("Cannot continue", "cannot write the run folder: " + e.getMessage());
+            return;
+        }
+        start = null;
+        fire(Change.START_POPULATION);
+        show(history.config(), history.directory(), history.generations());
+        showFirstGeneration = history.generations().isEmpty();
+        begin(new EvolutionWorker(EvolutionRun.resuming(history.point(), threads), history.point(), this),
+                "Continuing " + history.directory() + " at generation " + history.point().nextGeneration()
+                        + " of 0.." + (history.config().generations() - 1) + " ...");
+        followNewestIfIdle(true);
+    }
+
+    /**
+     * Shows the run in {@code history} without writing anything: its whole history, replayable;
+     * while another process writes it, new generations as they appear.
+     */
+    void open(RunHistory history) {
+        if (busy()) {
+            problem("Cannot open", "a run is going; stop it first");
+            return;
+        }
+        show(history.config(), history.directory(), history.generations());
+        if (history.beingWritten()) {
+            state = RunState.WATCHED;
+            watcher = new RunWatcher(history, this);
+            watcher.start();
+            setMessage("Watching " + history.directory() + ": another process is writing it; new generations"
+                    + " appear as they are written. Nothing is written here.");
+        } else {
+            setMessage("Opened " + history.directory() + ": " + history.describe() + ".");
+        }
+        fire(Change.RUN_STATE);
+        followNewestIfIdle(true);
+    }
+
+    private void show(RunConfig config, Path directory, List<Generation> history) {
+        stopWatching();
+        runConfig = config;
+        runDirectory = directory;
+        generations.clear();
+        bestSoFar = null;
+        running = -1;
+        evaluationsPerSecond = 0;
+        history.forEach(this::remember);
+        fire(Change.HISTORY);
+    }
+
+    private void begin(EvolutionWorker next, String text) {
+        worker = next;
+        lastWorker = next;
+        state = RunState.EVOLVING;
+        message = text;
+        fire(Change.RUN_STATE);
+        fire(Change.STATUS);
+        worker.start();
+    }
+
+    /** Adds a finished generation and keeps the best so far: the first to reach the top fitness. */
+    private void remember(Generation generation) {
+        generations.add(generation);
+        Individual best = generation.best();
+        if (bestSoFar == null || best.fitness() > bestSoFar.fitness()) {
+            bestSoFar = best;
+            bestSoFarGeneration = generation.number();
+        }
+    }
+
+    private void add(Generation generation) {
+        remember(generation);
+        fire(Change.GENERATION_ADDED);
+        boolean idle = player.track() == null || player.atEnd() || showFirstGeneration;
+        showFirstGeneration = false;
+        followNewestIfIdle(idle);
+    }
+
+    /** Replays the newest generation's best if following, {@code idle} and the pointer is elsewhere. */
+    private void followNewestIfIdle(boolean idle) {
+        if (followNewest && !held && idle && !generations.isEmpty()) {
+            Generation newest = generations.get(generations.size() - 1);
+            if (replayed == null || replayed.generation() != newest.number()) {
+                replayGeneration(newest.number());
+            }
+        }
+    }
+
+    void togglePause() {
+        if (worker == null) {
+            return;
+        }
+        boolean nowPaused = !worker.paused();
+        worker.setPaused(nowPaused);
+        state = nowPaused ? RunState.PAUSED : RunState.EVOLVING;
+        fire(Change.RUN_STATE);
+        fire(Change.STATUS);
+    }
+
+    /** Stops a run evolving here (the generation in progress is abandoned), or stops watching one. */
+    void stop() {
+        if (worker != null) {
+            worker.stop();
+        } else if (watcher != null) {
+            stopWatching();
+            setMessage("Stopped watching " + runDirectory + ".");
+            fire(Change.RUN_STATE);
+        }
+    }
+
+    private void stopWatching() {
+        if (watcher != null) {
+            watcher.stop();
+            watcher = null;
+            state = RunState.AT_REST;
+        }
+    }
+
+    @Override
+    public void generationStarted(int number, int count) {
+        running = number;
+        evaluated = 0;
+        evaluations = count;
+        fire(Change.PROGRESS);
+        fire(Change.STATUS);
+    }
+
+    @Override
+    public void evaluated(int done) {
+        evaluated = done;
+        fire(Change.PROGRESS);
+    }
+
+    @Override
+    public void generationDone(Generation generation, double rate) {
+        evaluated = evaluations;
+        evaluationsPerSecond = rate;
+        add(generation);
+        fire(Change.PROGRESS);
+        fire(Change.STATUS);
+    }
+
+    @Override
+    public void ended(Generation last, boolean stopped, String runProblem) {
+        worker = null;
+        running = -1;
+        state = RunState.AT_REST;
+        String where = " Files: " + runDirectory;
+        if (runProblem != null) {
+            message = "Run failed: " + runProblem + "." + where;
+        } else {
+            message = (stopped ? "Stopped after " + generations.size() + " generations."
+                    : "Done: " + generations.size() + " generations.") + bestText() + where;
+        }
+        fire(Change.RUN_STATE);
+        fire(Change.PROGRESS);
+        fire(Change.STATUS);
+        for (Listener listener : List.copyOf(listeners)) {
+            listener.runEnded(last, runProblem);
+        }
+    }
+
+    @Override
+    public void appeared(List<Generation> added) {
+        if (watcher == null) {
+            return;
+        }
+        for (Generation generation : added) {
+            add(generation);
+        }
+        fire(Change.STATUS);
+    }
+
+    @Override
+    public void writerGone(RunHistory last, String how) {
+        if (watcher == null) {
+            return;
+        }
+        watcher = null;
+        state = RunState.AT_REST;
+        setMessage("The process writing " + runDirectory + " " + how + ": " + last.describe() + ".");
+        fire(Change.RUN_STATE);
+    }
+
+    // ---- the replay -------------------------------------------------------------------------
+
+    /** The user chose generation {@code number}: replay its best, and stop following the newest. */
+    void chooseGeneration(int number) {
+        setFollowNewest(false);
+        replayGeneration(number);
+    }
+
+    /** The user chose {@code chosen} (say from a file): replay it, and stop following the newest. */
+    void replayChosen(Replayable chosen, String text) {
+        setFollowNewest(false);
+        replay(chosen);
+        if (replayed == chosen) {
+            setMessage(text);
+        }
+    }
+
+    /** Replays the previous ({@code delta} −1) or next (+1) generation's best. */
+    void stepGeneration(int delta) {
+        if (generations.isEmpty()) {
+            return;
+        }
+        int first = generations.get(0).number();
+        int newest = generations.get(generations.size() - 1).number();
+        int current = replayed != null && replayed.generation() >= 0 ? replayed.generation() : newest;
+        chooseGeneration(Math.max(first, Math.min(current + delta, newest)));
+    }
+
+    void replayGeneration(int number) {
+        generation(number).ifPresent(generation -> {
+            Individual best = generation.best();
+            replay(new Replayable("generation " + number + ", best", number, best.genome(), best.fitness(),
+                    runConfig));
+        });
+    }
+
+    /** Replays {@code next} from its start. */
+    void replay(Replayable next) {
+        if (!next.replayable()) {
+            problem("Cannot replay", "a life span of " + next.config().lifespan()
+                    + " steps is too long to replay; at most " + ReplayTrack.MAX_STEPS);
+            return;
+        }
+        replayed = next;
+        player.play(next.track());
+        fire(Change.REPLAYED);
+    }
+
+    private void replayEnded() {
+        followNewestIfIdle(true);
+    }
+
+    void setFollowNewest(boolean follow) {
+        if (follow != followNewest) {
+            followNewest = follow;
+            fire(Change.FOLLOW);
+            followNewestIfIdle(player.track() == null || player.atEnd());
+        }
+    }
+
+    /**
+     * Whether the pointer is over the generation list or the chart: while it is, following the
+     * newest generation never changes what is replayed or highlighted, so nothing moves under it.
+     */
+    void setHeld(boolean pointerOver) {
+        if (pointerOver != held) {
+            held = pointerOver;
+            if (!held) {
+                followNewestIfIdle(player.track() == null || player.atEnd());
+            }
+        }
+    }
+
+    // ---- the next run's start ---------------------------------------------------------------
+
+    void chooseStartPopulation(StartPopulation population) {
+        if (busy()) {
+            problem("Cannot change the start", "a run is going; stop it first");
+            return;
+        }
+        start = population;
+        fire(Change.START_POPULATION);
+        setMessage("The next run starts from " + population.file() + " (" + population.genomes().size()
+                + " individuals). Press F5 to start.");
+    }
+
+    Optional<StartPopulation> startPopulation() {
+        return Optional.ofNullable(start);
+    }
+
+    // ---- what views read --------------------------------------------------------------------
+
+    /** The generations of the run shown, oldest first; unmodifiable, and live. */
+    List<Generation> generations() {
+        return Collections.unmodifiableList(generations);
+    }
+
+    Optional<Generation> generation(int number) {
+        int index = indexOf(number);
+        return index < 0 ? Optional.empty() : Optional.of(generations.get(index));
+    }
+
+    /** The position of generation {@code number} in {@link #generations()}, or -1. */
+    int indexOf(int number) {
+        if (!generations.isEmpty()) {
+            int index = number - generations.get(0).number();
+            if (index >= 0 && index < generations.size() && generations.get(index).number() == number) {
+                return index;
+            }
+        }
+        return -1;
+    }
+
+    RunState state() {
+        return state;
+    }
+
+    /** Whether a run evolves here or is watched: then no other may start. */
+    boolean busy() {
+        return worker != null || watcher != null;
+    }
+
+    boolean evolving() {
+        return worker != null;
+    }
+
+    RunConfig runConfig() {
+        return runConfig;
+    }
+
+    Path runDirectory() {
+        return runDirectory;
+    }
+
+    /** What is replayed now, or null. */
+    Replayable replayed() {
+        return replayed;
+    }
+
+    ReplayPlayer player() {
+        return player;
+    }
+
+    boolean followsNewest() {
+        return followNewest;
+    }
+
+    /** The fittest genome of the run shown so far, or null before its first generation. */
+    Replayable bestSoFar() {
+        return bestSoFar == null ? null : new Replayable("best so far (generation " + bestSoFarGeneration + ")",
+                bestSoFarGeneration, bestSoFar.genome(), bestSoFar.fitness(), runConfig);
+    }
+
+    /** The generation running now, or -1. */
+    int runningGeneration() {
+        return running;
+    }
+
+    /** Creatures evaluated so far in the running generation, and how many it evaluates. */
+    int evaluated() {
+        return evaluated;
+    }
+
+    int evaluations() {
+        return evaluations;
+    }
+
+    /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */
+    void awaitRunEnd() throws InterruptedException {
+        EvolutionWorker latest = lastWorker;
+        if (latest != null) {
+            latest.awaitEnd();
+        }
+    }
+
+    /** Sets the message the status line shows when no run is evolving. */
+    void setMessage(String text) {
+        message = text;
+        fire(Change.STATUS);
+    }
+
+    /** The status line: the running generation while evolving, else the latest message. */
+    String status() {
+        if (worker == null || running < 0) {
+            return message != null ? message : status;
+        }
+        StringBuilder text = new StringBuilder();
+        int total = runConfig.generations();
+        if (worker.paused()) {
+            text.append(generations.size() > 0 && generations.get(generations.size() - 1).number() == running
+                    ? "Paused after generation " + running + "." : "Pausing after generation " + running + ".");
+        } else {
+            text.append("Generation ").append(running).append(" (").append(running + 1).append(" of ")
+                    .append(total).append(").");
+        }
+        if (evaluationsPerSecond > 0) {
+            text.append(String.format(Locale.ROOT, " %.1f evaluations/s.", evaluationsPerSecond));
+        }
+        text.append(bestText());
+        return text.toString();
+    }
+
+    private String bestText() {
+        return bestSoFar == null ? "" : String.format(Locale.ROOT, " Best so far %.2f px, first reached in"
+                + " generation %d.", bestSoFar.fitness(), bestSoFarGeneration);
+    }
+
+    /** Stops the replay, the watcher and any run. */
+    void dispose() {
+        stop();
+        stopWatching();
+        player.dispose();
+    }
+}
