@@ -23,9 +23,10 @@ final class ChartView extends JPanel {
         super(new BorderLayout());
         this.model = model;
         ChartPanel panel = chart.component(model::chooseGeneration);
-        panel.addMouseListener(new MouseAdapter() {
+        // Held on a move, not on entering: a window that opens under a resting pointer holds nothing.
+        MouseAdapter pointer = new MouseAdapter() {
             @Override
-            public void mouseEntered(MouseEvent e) {
+            public void mouseMoved(MouseEvent e) {
                 chart.hold(true);
                 model.setHeld(true);
             }
@@ -35,7 +36,9 @@ final class ChartView extends JPanel {
                 chart.hold(false);
                 model.setHeld(false);
             }
-        });
+        };
+        panel.addMouseListener(pointer);
+        panel.addMouseMotionListener(pointer);
         add(panel, BorderLayout.CENTER);
         setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
         model.addListener(new ViewerModel.Listener() {

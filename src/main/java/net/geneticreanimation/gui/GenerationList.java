@@ -69,7 +69,7 @@ final class GenerationList extends JScrollPane {
         });
         MouseAdapter pointer = new MouseAdapter() {
             @Override
-            public void mouseEntered(MouseEvent e) {
+            public void mouseMoved(MouseEvent e) {
                 model.setHeld(true);
             }
 
@@ -78,8 +78,9 @@ final class GenerationList extends JScrollPane {
                 model.setHeld(false);
             }
         };
+        // Held on a move, not on entering: a window that opens under a resting pointer holds nothing.
         list.addMouseListener(pointer);
-        addMouseListener(pointer);
+        list.addMouseMotionListener(pointer);
         setViewportView(list);
         setBorder(BorderFactory.createTitledBorder("Generations"));
         model.addListener(new ViewerModel.Listener() {

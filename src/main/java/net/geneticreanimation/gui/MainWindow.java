@@ -54,6 +54,7 @@ final class MainWindow extends JFrame {
     private final List<Action> allActions = new ArrayList<>();
     /** Scripted: replaying the last generation's best to its end before the screenshot. */
     private boolean finishing;
+    private boolean wasBusy;
     private String problem;
 
     /** @param onClosed told, once the window is gone, the problem that ended a scripted run (null if none) */
@@ -223,10 +224,12 @@ final class MainWindow extends JFrame {
         stop.setEnabled(busy);
         stop.putValue(Action.NAME, model.state() == ViewerModel.RunState.WATCHED ? "Stop watching" : "Stop");
         settings.setEditable(!busy);
-        if (!busy) {
+        if (wasBusy && !busy) {
+            // The next run gets a new folder: never the one just written or watched.
             settings.clearRunFolder();
             showStartPopulation();
         }
+        wasBusy = busy;
     }
 
     /** The run shown is another one: its settings fill the fields (read-only while it runs). */
@@ -291,7 +294,7 @@ final class MainWindow extends JFrame {
     }
 
     private void saveScreenshot(Path file) {
-        chart.chart().flush();
+        chart.chart().hold(false);
         validate();
         BufferedImage image = new BufferedImage(getRootPane().getWidth(), getRootPane().getHeight(),
                 BufferedImage.TYPE_INT_RGB);

@@ -1,0 +1,108 @@
+package net.geneticreanimation.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+/**
+ * The real window driven as a user drives it, on a real (virtual) X display: real key presses,
+ * real dialogs. Each case runs a {@link WindowScenarios} scenario in a process of its own.
+ */
+class WindowInteractionTest {
+    private static final int GENERATIONS = 5;
+
+    @TempDir
+    static Path shared;
+    @TempDir
+    Path temp;
+
+    /** A complete run of 5 generations of 6 worms, written by {@code evolve}; a replay at 0.25x lasts 25 s. */
+    private static Path complete;
+
+    @BeforeAll
+    static void evolveOnce() {
+        complete = shared.resolve("complete");
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--seed", "4", "--population", "6",
+                "--generations", Integer.toString(GENERATIONS), "--lifespan", "3000", "--threads", "1",
+                "--out", complete.toString());
+        assertThat(result.exitCode()).as(result.err()).isZero();
+    }
+
+    /** Runs a scenario in its own process (working in {@code temp}), returning what it printed. */
+    private String scenario(String... args) throws Exception {
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), WindowScenarios.class.getName()));
+        command.addAll(List.of(args));
+        Path log = temp.resolve("scenario.txt");
+        try (VirtualDisplay display = VirtualDisplay.open()) {
+            ProcessBuilder builder = new ProcessBuilder(command).directory(temp.toFile()).redirectErrorStream(true)
+                    .redirectOutput(log.toFile());
+            builder.environment().put("DISPLAY", display.name());
+            Process process = builder.start();
+            // A bound for a hung window, not a measurement.
+            assertThat(process.waitFor(5, TimeUnit.MINUTES)).as("the scenario ended").isTrue();
+            String output = Files.readString(log, StandardCharsets.UTF_8);
+            assertThat(process.exitValue()).as(output).isZero();
+            assertThat(output).contains("PASS");
+            return output;
+        }
+    }
+
+    @Test
+    void aCompleteRunOpensWithEveryGenerationAndItsGenerationThreeReplaysExactly() throws Exception {
+        scenario("open-run", complete.toString(), "3");
+    }
+
+    @Test
+    void aFolderWhoseRunPropertiesThisProgramDidNotWriteIsRefusedAndLeftAsItWas() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("foreign"));
+        Files.writeString(folder.resolve(RunFolder.SETTINGS), "# my own notes\npopulation=10\n");
+        Files.writeString(folder.resolve("notes.txt"), "mine\n");
+        Map<String, String> before = listing(folder);
+
+        scenario("refuse-foreign", folder.toString());
+
+        assertThat(listing(folder)).isEqualTo(before);
+    }
+
+    @Test
+    void savingOverAnExistingFileAsksFirstAndCancelKeepsIt() throws Exception {
+        Path genome = complete.resolve(RunFolder.bestFileName(GENERATIONS - 1));
+        Path existing = Files.writeString(temp.resolve("keep.txt"), "not a genome, but mine\n");
+
+        scenario("save-asks", genome.toString(), existing.toString());
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"list", "world", "button"})
+    void everyShortcutWorksWhereverTheFocusIs(String focus) throws Exception {
+        scenario("shortcuts", complete.toString(), focus);
+    }
+
+    /** Every file's name, size and modification time. */
+    private static Map<String, String> listing(Path folder) throws IOException {
+        Map<String, String> files = new TreeMap<>();
+        try (Stream<Path> all = Files.list(folder)) {
+            for (Path file : all.toList()) {
+                files.put(file.getFileName().toString(), Files.size(file) + " " + Files.getLastModifiedTime(file));
+            }
+        }
+        return files;
+    }
+}

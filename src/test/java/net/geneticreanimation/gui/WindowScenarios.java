@@ -1,0 +1,336 @@
+package net.geneticreanimation.gui;
+
+import java.awt.Component;
+import java.awt.Container;
+import java.awt.Robot;
+import java.awt.Window;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.concurrent.Callable;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.AbstractButton;
+import javax.swing.JDialog;
+import javax.swing.JFileChooser;
+import javax.swing.JOptionPane;
+import javax.swing.SwingUtilities;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SavedGenome;
+
+/**
+ * Scripted sessions with the real window, each run as a program of its own on a (virtual) X
+ * display by {@link WindowInteractionTest}: real key presses through {@link Robot}, real
+ * dialogs found among the open windows. A scenario prints {@code PASS} and exits 0, or prints
+ * what went wrong and exits 1. Waits are bounded only against a hung window; every wait is
+ * for a state of the window, never for a time.
+ */
+final class WindowScenarios {
+    /** A bound for a hung window, not a measurement. */
+    private static final long PATIENCE_MS = 60_000;
+    private static MainWindow window;
+    private static Robot robot;
+
+    private WindowScenarios() {
+    }
+
+    public static void main(String[] args) throws Exception {
+        try {
+            robot = new Robot();
+            robot.setAutoDelay(20);
+            switch (args[0]) {
+                case "open-run" -> openRunAndReplayGeneration(Path.of(args[1]), Integer.parseInt(args[2]));
+                case "refuse-foreign" -> refuseForeignRunFolder(Path.of(args[1]));
+                case "save-asks" -> saveOverAnExistingFileAsks(Path.of(args[1]), Path.of(args[2]));
+                case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
+                default -> throw new IllegalArgumentException("no scenario " + args[0]);
+            }
+            System.out.println("PASS");
+            System.out.flush();
+            System.exit(0);
+        } catch (Throwable e) {
+            System.out.println("FAIL: " + e);
+            e.printStackTrace(System.out);
+            System.out.flush();
+            System.exit(1);
+        }
+    }
+
+    private static void openWindow(ViewerRequest request) throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            window = new MainWindow(request, problem -> { });
+            window.open();
+        });
+        await("the window is shown", () -> onEdt(() -> window.isShowing()));
+    }
+
+    private static ViewerRequest showing(Path run) throws Exception {
+        return ViewerRequest.showing(RunHistory.read(run), 1, "test");
+    }
+
+    // ---- scenarios ----------------------------------------------------------------------------
+
+    static void openRunAndReplayGeneration(Path run, int generation) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        int expected = RunHistory.read(run).config().generations();
+        await("every generation listed", () -> onEdt(() -> window.generationList().rows().getModel().getSize() == expected));
+        check(onEdt(() -> model.state() == ViewerModel.RunState.AT_REST), "the complete run is at rest");
+        // Choose the generation in the list, as a click does.
+        SwingUtilities.invokeAndWait(() -> window.generationList().rows().setSelectedIndex(generation));
+        await("generation " + generation + " replayed", () -> onEdt(() -> model.replayed() != null
+                && model.replayed().generation() == generation));
+        SwingUtilities.invokeAndWait(() -> model.player().setSpeed(ReplaySpeed.FASTEST));
+        await("the replay ends", () -> onEdt(() -> model.player().atEnd()));
+        ReplayFrame last = onEdt(() -> window.replayPanel().world().frame());
+        check(last.finished(), "the last frame is the end of the life");
+        double recorded = onEdt(() -> model.generation(generation).orElseThrow().best().fitness());
+        check(Double.compare(last.fitness(), recorded) == 0, "replayed fitness " + last.fitness()
+                + " equals the recorded " + recorded);
+        check(last.matchesRecord(), "the view says exact match");
+    }
+
+    static void refuseForeignRunFolder(Path folder) throws Exception {
+        openWindow(new ViewerRequest(RunConfig.defaults(), 1, Optional.empty(), Optional.empty(), Optional.empty(),
+                false, "test"));
+        SwingUtilities.invokeAndWait(() -> window.files().readRun(folder, history -> window.model().open(history)));
+        JDialog dialog = awaitDialog("Cannot open the run");
+        String text = messageOf(dialog);
+        check(text.replace('\n', ' ').contains("was not written by this program"), "the dialog says why: " + text);
+        close(dialog);
+        check(onEdt(() -> window.model().generations().isEmpty() && window.model().runDirectory() == null),
+                "nothing is shown");
+    }
+
+    static void saveOverAnExistingFileAsks(Path genome, Path existing) throws Exception {
+        SavedGenome saved = SavedGenome.load(genome, Optional.empty(), Optional.empty());
+        openWindow(new ViewerRequest(saved.config(), 1, Optional.empty(), Optional.of(saved), Optional.empty(),
+                false, "test"));
+        byte[] before = Files.readAllBytes(existing);
+        SwingUtilities.invokeLater(() -> window.files().menu().get(5).actionPerformed(null));
+        JDialog chooserDialog = awaitDialog("Save the replayed genome");
+        JFileChooser chooser = find(chooserDialog, JFileChooser.class);
+        SwingUtilities.invokeLater(() -> {
+            chooser.setSelectedFile(existing.toFile());
+            chooser.approveSelection();
+        });
+        JDialog question = awaitDialog("Replace?");
+        String text = messageOf(question);
+        check(text.contains(existing.toString()), "the question names the file: " + text);
+        press(question, "Cancel");
+        await("the question is gone", () -> onEdt(() -> !question.isShowing()));
+        check(onEdt(chooserDialog::isShowing), "the chooser stays open to choose again");
+        check(java.util.Arrays.equals(before, Files.readAllBytes(existing)), "the file is unchanged");
+        SwingUtilities.invokeLater(chooser::approveSelection);
+        JDialog again = awaitDialog("Replace?");
+        press(again, "Replace");
+        await("the chooser is gone", () -> onEdt(() -> !chooserDialog.isShowing()));
+        await("the genome is saved", () -> !java.util.Arrays.equals(before, Files.readAllBytes(existing)));
+        check(Files.isRegularFile(SavedGenome.ownSettings(existing)), "its settings are saved beside it");
+        check(SavedGenome.load(existing, Optional.empty(), Optional.empty()).genome().equals(saved.genome()),
+                "the saved genome is the replayed one");
+    }
+
+    /**
+     * Each shortcut of docs/gui.md, with the focus in the generation list, the world view and
+     * the play button in turn ({@code target}).
+     */
+    static void shortcutsWorkWhereverTheFocusIs(Path run, String target) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        Component focus = onEdt(() -> switch (target) {
+            case "list" -> window.generationList().rows();
+            case "world" -> window.replayPanel().world();
+            case "button" -> window.replayPanel().playButton();
+            default -> throw new IllegalArgumentException(target);
+        });
+        SwingUtilities.invokeAndWait(focus::requestFocusInWindow);
+        await("the focus is in the " + target, () -> onEdt(focus::isFocusOwner));
+        ReplayPlayer player = model.player();
+
+        SwingUtilities.invokeAndWait(() -> player.setSpeed(ReplaySpeed.QUARTER));
+        boolean playing = onEdt(player::playing);
+        key(KeyEvent.VK_SPACE, 0);
+        await("Space plays or pauses", () -> onEdt(() -> player.playing() != playing));
+        key(KeyEvent.VK_SPACE, 0);
+        await("Space again", () -> onEdt(() -> player.playing() == playing));
+
+        SwingUtilities.invokeAndWait(() -> player.setSpeed(ReplaySpeed.NORMAL));
+        key(KeyEvent.VK_EQUALS, 0);
+        await("= is faster", () -> onEdt(() -> player.speed() == ReplaySpeed.DOUBLE));
+        key(KeyEvent.VK_MINUS, 0);
+        await("- is slower", () -> onEdt(() -> player.speed() == ReplaySpeed.NORMAL));
+
+        await("the replay moves on", () -> onEdt(() -> player.step() > 200 || player.atEnd()));
+        int before = onEdt(player::step);
+        key(KeyEvent.VK_HOME, 0);
+        await("Home restarts the replay", () -> onEdt(() -> player.step() < before && player.playing()));
+
+        int shown = onEdt(() -> model.replayed().generation());
+        key(KeyEvent.VK_PAGE_UP, 0);
+        await("Page Up replays the previous generation", () -> onEdt(() -> model.replayed().generation() == shown - 1));
+        key(KeyEvent.VK_PAGE_DOWN, 0);
+        await("Page Down replays the next generation", () -> onEdt(() -> model.replayed().generation() == shown));
+        check(onEdt(focus::isFocusOwner), "the focus stayed in the " + target);
+
+        int ctrl = InputEvent.CTRL_DOWN_MASK;
+        int shift = InputEvent.SHIFT_DOWN_MASK;
+        dialogKey(KeyEvent.VK_O, ctrl, "Open a genome or population file", focus);
+        dialogKey(KeyEvent.VK_O, ctrl | shift, "Evolve from a population file", focus);
+        dialogKey(KeyEvent.VK_R, ctrl, "Open a run folder", focus);
+        dialogKey(KeyEvent.VK_R, ctrl | shift, "Continue a run cut short", focus);
+        dialogKey(KeyEvent.VK_S, ctrl, "Save the replayed genome", focus);
+        dialogKey(KeyEvent.VK_S, ctrl | shift, "Save the run's best genome so far", focus);
+        dialogKey(KeyEvent.VK_E, ctrl, "Export the fitness chart", focus);
+        dialogKey(KeyEvent.VK_G, ctrl, "Record the replay as a GIF", focus);
+
+        refocus(focus);
+        key(KeyEvent.VK_F5, 0);
+        await("F5 starts a run", () -> onEdt(model::evolving));
+        key(KeyEvent.VK_F6, 0);
+        await("F6 pauses it", () -> onEdt(() -> model.state() == ViewerModel.RunState.PAUSED));
+        key(KeyEvent.VK_F6, 0);
+        await("F6 continues it", () -> onEdt(() -> model.state() == ViewerModel.RunState.EVOLVING));
+        key(KeyEvent.VK_F5, shift);
+        await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
+
+        key(KeyEvent.VK_Q, ctrl);
+        await("Ctrl+Q closes the window", () -> onEdt(() -> !window.isDisplayable()));
+        window.awaitRunEnd();
+    }
+
+    // ---- helpers ----------------------------------------------------------------------------
+
+    /** Presses a shortcut that opens a dialog, checks its title, closes it with Escape and focuses {@code focus} again. */
+    private static void dialogKey(int code, int modifiers, String title, Component focus) throws Exception {
+        key(code, modifiers);
+        JDialog dialog = awaitDialog(title);
+        key(KeyEvent.VK_ESCAPE, 0);
+        await("Escape closes '" + title + "'", () -> onEdt(() -> !dialog.isShowing()));
+        refocus(focus);
+    }
+
+    /** Gives {@code focus} the keyboard focus again, the window first (no window manager does it here). */
+    private static void refocus(Component focus) throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            window.toFront();
+            window.requestFocus();
+            focus.requestFocus();
+        });
+        await("the focus is back in " + focus.getClass().getSimpleName(), () -> onEdt(focus::isFocusOwner));
+    }
+
+    private static void key(int code, int modifiers) {
+        List<Integer> held = new ArrayList<>();
+        if ((modifiers & InputEvent.CTRL_DOWN_MASK) != 0) {
+            held.add(KeyEvent.VK_CONTROL);
+        }
+        if ((modifiers & InputEvent.SHIFT_DOWN_MASK) != 0) {
+            held.add(KeyEvent.VK_SHIFT);
+        }
+        held.forEach(robot::keyPress);
+        robot.keyPress(code);
+        robot.keyRelease(code);
+        for (int i = held.size() - 1; i >= 0; i--) {
+            robot.keyRelease(held.get(i));
+        }
+        robot.waitForIdle();
+    }
+
+    private static JDialog awaitDialog(String title) throws Exception {
+        AtomicReference<JDialog> found = new AtomicReference<>();
+        await("a dialog '" + title + "'", () -> onEdt(() -> {
+            for (Window w : Window.getWindows()) {
+                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
+                    found.set(d);
+                    return true;
+                }
+            }
+            return false;
+        }));
+        return found.get();
+    }
+
+    private static String messageOf(JDialog dialog) throws Exception {
+        return onEdt(() -> String.valueOf(find(dialog, JOptionPane.class).getMessage()));
+    }
+
+    private static void press(JDialog dialog, String label) throws Exception {
+        AbstractButton button = onEdt(() -> {
+            for (AbstractButton b : all(dialog, AbstractButton.class)) {
+                if (label.equals(b.getText())) {
+                    return b;
+                }
+            }
+            throw new AssertionError("no button '" + label + "'");
+        });
+        SwingUtilities.invokeLater(button::doClick);
+    }
+
+    private static void close(JDialog dialog) throws Exception {
+        SwingUtilities.invokeLater(() -> find(dialog, JOptionPane.class).setValue(JOptionPane.OK_OPTION));
+        await("the dialog is gone", () -> onEdt(() -> !dialog.isShowing()));
+    }
+
+    static <T> T find(Container root, Class<T> type) {
+        List<T> found = all(root, type);
+        if (found.isEmpty()) {
+            throw new AssertionError("no " + type.getSimpleName() + " in " + root);
+        }
+        return found.get(0);
+    }
+
+    static <T> List<T> all(Container root, Class<T> type) {
+        List<T> found = new ArrayList<>();
+        for (Component c : root.getComponents()) {
+            if (type.isInstance(c)) {
+                found.add(type.cast(c));
+            }
+            if (c instanceof Container inner) {
+                found.addAll(all(inner, type));
+            }
+        }
+        return found;
+    }
+
+    interface Check {
+        boolean holds() throws Exception;
+    }
+
+    private static void await(String what, Check condition) throws Exception {
+        long end = System.nanoTime() + PATIENCE_MS * 1_000_000;
+        while (!condition.holds()) {
+            if (System.nanoTime() > end) {
+                throw new AssertionError("never happened: " + what);
+            }
+            Thread.sleep(20);
+        }
+    }
+
+    private static void check(boolean condition, String what) {
+        if (!condition) {
+            throw new AssertionError("not so: " + what);
+        }
+    }
+
+    static <T> T onEdt(Callable<T> query) throws Exception {
+        AtomicReference<T> result = new AtomicReference<>();
+        AtomicReference<Exception> failure = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                result.set(query.call());
+            } catch (Exception e) {
+                failure.set(e);
+            }
+        });
+        if (failure.get() != null) {
+            throw failure.get();
+        }
+        return result.get();
+    }
+
+}
