@@ -82,14 +82,6 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
       </resource>
-      <!-- config/default.properties is the single source of the defaults: the jar carries it. -->
-      <resource>
-        <directory>config</directory>
-        <targetPath>net/geneticreanimation/io</targetPath>
-        <includes>
-          <include>default.properties</include>
-        </includes>
-      </resource>
     </resources>
     <plugins>
       <plugin>

@@ -100,11 +100,8 @@ public final class BenchCommand implements Callable<Integer> {
         int threadCount = threads.count();
         int genomeCount = genomes == null ? GENOMES_PER_THREAD * threadCount : genomes;
         requireInRange("--genomes", genomeCount, 1, 100_000);
-        SettingValues values = SettingsFile.defaults();
-        if (config != null) {
-            values = values.overriddenBy(SettingsFile.read(config));
-        }
-        RunConfig run = RunConfig.from(values);
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config),
+                SettingValues.empty());
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null

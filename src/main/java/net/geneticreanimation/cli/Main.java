@@ -42,6 +42,7 @@ public final class Main implements Callable<Integer> {
     /** Runs the command line with the given streams and returns the exit code. */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
         CommandLine commandLine = new CommandLine(new Main());
+        SettingsOptions.addSettingOptions(commandLine);
         commandLine.setOut(out);
         commandLine.setErr(err);
         Failures.install(commandLine);

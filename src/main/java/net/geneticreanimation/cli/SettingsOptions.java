@@ -9,15 +9,15 @@ import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
-import net.geneticreanimation.io.SettingsFile;
 import picocli.CommandLine;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 
 /**
- * The options that set a run's results. Precedence, lowest first: the built-in
- * {@code config/default.properties}, then {@code --config FILE}, then options given on the
- * command line. Help shows the built-in defaults.
+ * The options that set a run's results: {@code --config FILE} and one option {@code --key} per
+ * {@link Setting}, made from its declaration by {@link #addSettingOptions}. Precedence, lowest
+ * first: the built-in defaults, then {@code --config FILE}, then options given on the command
+ * line ({@link RunConfig#layered}). Help shows the built-in defaults.
  */
 public final class SettingsOptions {
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE)
@@ -27,30 +27,6 @@ public final class SettingsOptions {
             description = "Settings file overriding the built-in defaults (same keys as config/default.properties).")
     Path config;
 
-    @Option(names = "--generations", paramLabel = "N", description = "Generations to run, counting generation 0 (default: ${DEFAULT-VALUE}).")
-    Integer generations;
-
-    @Option(names = "--population", paramLabel = "N", description = "Individuals per generation, at least 2 (default: ${DEFAULT-VALUE}).")
-    Integer population;
-
-    @Option(names = "--crossover-rate", paramLabel = "RATE", description = "Share of a generation made by crossover, in [0, 1] (default: ${DEFAULT-VALUE}).")
-    Double crossoverRate;
-
-    @Option(names = "--mutation-rate", paramLabel = "RATE", description = "Probability that a weight is replaced, in [0, 1] (default: ${DEFAULT-VALUE}).")
-    Double mutationRate;
-
-    @Option(names = "--lifespan", paramLabel = "STEPS", description = "Physics steps per creature, at least 1 (default: ${DEFAULT-VALUE}).")
-    Integer lifespan;
-
-    @Option(names = "--tournament-size", paramLabel = "N", description = "Individuals per tournament (default: ${DEFAULT-VALUE}).")
-    Integer tournamentSize;
-
-    @Option(names = "--elite", paramLabel = "N", description = "Fittest individuals kept unchanged (default: ${DEFAULT-VALUE}).")
-    Integer elite;
-
-    @Option(names = "--seed", paramLabel = "SEED", description = "Seed of the run's random source (default: ${DEFAULT-VALUE}).")
-    Long seed;
-
     /** Supplies help's defaults from the built-in settings. */
     static final class Defaults implements CommandLine.IDefaultValueProvider {
         @Override
@@ -58,7 +34,7 @@ public final class SettingsOptions {
             if (argSpec instanceof CommandLine.Model.OptionSpec option) {
                 Setting setting = Setting.ofKey(option.longestName().replaceFirst("^--", ""));
                 if (setting != null) {
-                    return SettingsFile.defaults().get(setting).text();
+                    return setting.defaultText();
                 }
             }
             return null;
@@ -72,7 +48,7 @@ public final class SettingsOptions {
 
     /** Whether {@code setting}'s option was given on the command line. */
     public boolean given(Setting setting) {
-        return mixee.commandLine().getParseResult().hasMatchedOption("--" + setting.key());
+        return mixee.commandLine().getParseResult().hasMatchedOption(option(setting));
     }
 
     /**
@@ -84,7 +60,7 @@ public final class SettingsOptions {
         List<String> conflicting = new ArrayList<>();
         for (Setting setting : Setting.values()) {
             if (given(setting)) {
-                conflicting.add("--" + setting.key());
+                conflicting.add(option(setting));
             }
         }
         configFile().ifPresent(file -> conflicting.add("--config"));
@@ -97,26 +73,45 @@ public final class SettingsOptions {
 
     /** The run config: {@code base}, overridden by --config, overridden by the options given. */
     public RunConfig resolve(SettingValues base) throws InputFileException, InvalidSettingException {
-        SettingValues values = base;
-        if (config != null) {
-            values = values.overriddenBy(SettingsFile.read(config));
-        }
-        return RunConfig.from(values.overriddenBy(explicitOptions()));
+        return RunConfig.layered(base, configFile().stream().toList(), explicitOptions());
     }
 
     private SettingValues explicitOptions() {
         SettingValues values = SettingValues.empty();
-        Object[][] options = {
-                {Setting.GENERATIONS, generations}, {Setting.POPULATION, population},
-                {Setting.CROSSOVER_RATE, crossoverRate}, {Setting.MUTATION_RATE, mutationRate},
-                {Setting.LIFESPAN, lifespan}, {Setting.TOURNAMENT_SIZE, tournamentSize},
-                {Setting.ELITE, elite}, {Setting.SEED, seed}};
-        for (Object[] option : options) {
-            Setting setting = (Setting) option[0];
+        CommandLine.ParseResult parsed = mixee.commandLine().getParseResult();
+        for (Setting setting : Setting.values()) {
             if (given(setting)) {
-                values = values.with(setting, String.valueOf(option[1]), "--" + setting.key());
+                Object value = parsed.matchedOptionValue(option(setting), null);
+                values = values.with(setting, String.valueOf(value), option(setting));
             }
         }
         return values;
+    }
+
+    private static String option(Setting setting) {
+        return "--" + setting.key();
+    }
+
+    /**
+     * Gives every command of {@code root} that mixes these options in an option per setting,
+     * from the setting's declaration. Options are typed as before they were declared once
+     * (whole numbers, decimals), so that picocli's own messages for a malformed number stay.
+     */
+    static void addSettingOptions(CommandLine root) {
+        for (CommandLine command : root.getSubcommands().values()) {
+            CommandSpec spec = command.getCommandSpec();
+            boolean mixesThese = spec.mixins().values().stream().anyMatch(m -> m.userObject() instanceof SettingsOptions);
+            if (mixesThese && spec.findOption(option(Setting.values()[0])) == null) {
+                for (Setting setting : Setting.values()) {
+                    spec.addOption(CommandLine.Model.OptionSpec.builder(option(setting))
+                            .paramLabel(setting.paramLabel())
+                            .type(setting.type().optionType())
+                            .description(setting.help() + " Allowed: " + setting.type().range()
+                                    + " (default: ${DEFAULT-VALUE}).")
+                            .build());
+                }
+            }
+            addSettingOptions(command);
+        }
     }
 }

@@ -13,9 +13,12 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
                          int tournamentSize, int eliteCount) {
     /** The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1. */
     public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1);
+    public static final int MIN_POPULATION = 2;
+    /** More than any population a tournament is drawn from in practice; settings are refused above it. */
+    public static final int MAX_TOURNAMENT_SIZE = 1000;
 
     public GaSettings {
-        if (populationSize < 2) {
+        if (populationSize < MIN_POPULATION) {
             throw new IllegalArgumentException("population must be at least 2, was " + populationSize);
         }
         requireRate("crossover rate", crossoverRate);

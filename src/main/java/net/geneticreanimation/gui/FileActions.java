@@ -29,6 +29,7 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.io.SettingValues;
 import net.geneticreanimation.io.SettingsFile;
 
 /**
@@ -259,7 +260,8 @@ final class FileActions {
 
     private static boolean sameSettings(Path file, RunConfig config) {
         try {
-            return RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))).equals(config);
+            return RunConfig.layered(SettingsFile.defaults().overriddenBy(SettingsFile.readRun(file)), List.of(),
+                    SettingValues.empty()).equals(config);
         } catch (InputFileException | InvalidSettingException e) {
             return false;
         }

@@ -25,14 +25,12 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * The run's settings: editable before a run, read-only during it. The fields hold text; a
  * run's config is the window's base settings overridden by the fields and checked by
  * {@link RunConfig#from}, so a bad value is reported as {@code <field> field: problem}, the
- * way the command line reports {@code --option: problem}. Settings without a field (physics,
- * tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
+ * way the command line reports {@code --option: problem}. The fields are the settings declared
+ * {@link Setting#inWindow}, in declaration order, each with its help as a tooltip; the others
+ * (physics, tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
  * Confined to the Event Dispatch Thread.
  */
 final class SettingsPanel extends JPanel {
-    private static final Setting[] EDITABLE = {Setting.POPULATION, Setting.GENERATIONS, Setting.CROSSOVER_RATE,
-            Setting.MUTATION_RATE, Setting.LIFESPAN, Setting.SEED};
-
     private final Map<Setting, JTextField> fields = new EnumMap<>(Setting.class);
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
@@ -44,9 +42,13 @@ final class SettingsPanel extends JPanel {
         super(new GridBagLayout());
         setBorder(BorderFactory.createTitledBorder("Settings"));
         int row = 0;
-        for (Setting setting : EDITABLE) {
+        for (Setting setting : Setting.values()) {
+            if (!setting.inWindow()) {
+                continue;
+            }
             JTextField field = new JTextField(8);
             field.setName(setting.key());
+            field.setToolTipText(setting.help() + " Allowed: " + setting.type().range() + ".");
             fields.put(setting, field);
             addRow(row++, setting.key(), field);
         }

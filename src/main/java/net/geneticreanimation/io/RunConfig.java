@@ -1,6 +1,8 @@
 package net.geneticreanimation.io;
 
+import java.nio.file.Path;
 import java.util.EnumMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import net.geneticreanimation.evolution.GaSettings;
@@ -29,7 +31,15 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         }
     }
 
-    /** The built-in defaults, from {@code config/default.properties}. */
+    /**
+     * The model version this program simulates: what it computes from a run's settings. It
+     * changes whenever the same settings would give other results, so that a run folder of
+     * another model is refused instead of replayed differently. A {@code run.properties}
+     * without it is of model version 1.
+     */
+    public static final int MODEL_VERSION = 1;
+
+    /** The built-in defaults, as {@link Setting} declares them. */
     public static RunConfig defaults() {
         try {
             return from(SettingsFile.defaults());
@@ -38,55 +48,66 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         }
     }
 
-    /** Checks and converts raw values, which must hold every setting. */
+    /**
+     * The one layering of settings, lowest first: {@code base} (the built-in defaults, or a
+     * run's own settings), then each settings file in order (such as {@code --config}), then
+     * {@code options} (the command line).
+     */
+    public static RunConfig layered(SettingValues base, List<Path> files, SettingValues options)
+            throws InputFileException, InvalidSettingException {
+        SettingValues values = base;
+        for (Path file : files) {
+            values = values.overriddenBy(SettingsFile.read(file));
+        }
+        return from(values.overriddenBy(options));
+    }
+
+    /** Checks and converts raw values, which must hold every setting, and their model version. */
     public static RunConfig from(SettingValues values) throws InvalidSettingException {
-        Reader r = new Reader(values);
-        int populationSize = r.integer(Setting.POPULATION, 2, PopulationFile.MAX_POPULATION);
-        GaSettings ga = new GaSettings(
-                populationSize,
-                r.decimal(Setting.CROSSOVER_RATE, 0, 1),
-                r.decimal(Setting.MUTATION_RATE, 0, 1),
-                r.integer(Setting.TOURNAMENT_SIZE, 1, 1000),
-                r.integer(Setting.ELITE, 0, populationSize));
+        checkModel(values.model());
+        Map<Setting, Object> v = new EnumMap<>(Setting.class);
+        for (Setting setting : Setting.values()) {
+            v.put(setting, setting.parse(values.get(setting)));
+        }
+        int populationSize = (Integer) v.get(Setting.POPULATION);
+        int elite = (Integer) v.get(Setting.ELITE);
+        if (elite > populationSize) {
+            throw new InvalidSettingException(values.get(Setting.ELITE).origin(),
+                    Setting.ELITE.key() + " must be in 0.." + populationSize + ", was " + elite);
+        }
+        GaSettings ga = new GaSettings(populationSize, (Double) v.get(Setting.CROSSOVER_RATE),
+                (Double) v.get(Setting.MUTATION_RATE), (Integer) v.get(Setting.TOURNAMENT_SIZE), elite);
         PhysicsSettings physics = new PhysicsSettings(
-                r.decimal(Setting.METRES_PER_PIXEL, PhysicsSettings.MIN_METRES_PER_PIXEL,
-                        PhysicsSettings.MAX_METRES_PER_PIXEL),
-                r.decimal(Setting.TIME_STEP, PhysicsSettings.MIN_TIME_STEP, PhysicsSettings.MAX_TIME_STEP),
-                r.integer(Setting.VELOCITY_ITERATIONS, 1, 200),
-                r.integer(Setting.POSITION_ITERATIONS, 1, 200),
-                r.decimal(Setting.GRAVITY, 0, 1000),
-                r.decimal(Setting.FRICTION, 0, 10),
-                r.decimal(Setting.SERVO_GAIN, 0.01, 1000),
-                r.decimal(Setting.SERVO_MAX_TORQUE, 0.01, PhysicsSettings.MAX_SERVO_TORQUE),
-                r.bool(Setting.CONTINUOUS_COLLISION));
-        return new RunConfig(
-                r.integer(Setting.GENERATIONS, 1, MAX_GENERATIONS),
-                r.seed(Setting.SEED),
-                r.integer(Setting.LIFESPAN, 1, MAX_LIFESPAN),
-                ga, physics);
+                (Double) v.get(Setting.METRES_PER_PIXEL),
+                (Double) v.get(Setting.TIME_STEP),
+                (Integer) v.get(Setting.VELOCITY_ITERATIONS),
+                (Integer) v.get(Setting.POSITION_ITERATIONS),
+                (Double) v.get(Setting.GRAVITY),
+                (Double) v.get(Setting.FRICTION),
+                (Double) v.get(Setting.SERVO_GAIN),
+                (Double) v.get(Setting.SERVO_MAX_TORQUE),
+                (Boolean) v.get(Setting.CONTINUOUS_COLLISION));
+        return new RunConfig((Integer) v.get(Setting.GENERATIONS), (Long) v.get(Setting.SEED),
+                (Integer) v.get(Setting.LIFESPAN), ga, physics);
+    }
+
+    /** Refuses a model version other than this program's; none given means model version 1. */
+    private static void checkModel(SettingValues.Value model) throws InvalidSettingException {
+        if (model == null || model.text().equals(Integer.toString(MODEL_VERSION))) {
+            return;
+        }
+        throw new InvalidSettingException(model.origin(), "written for model version '"
+                + Numbers.excerpt(model.text()) + "', but this program simulates model version " + MODEL_VERSION
+                + " only; replay or resume it with the program version that wrote it");
     }
 
     /** Every setting as the text a settings file holds; doubles as Java prints them, so they read back exactly. */
     public Map<Setting, String> toValues() {
-        Map<Setting, String> v = new EnumMap<>(Setting.class);
-        v.put(Setting.GENERATIONS, Integer.toString(generations));
-        v.put(Setting.POPULATION, Integer.toString(ga.populationSize()));
-        v.put(Setting.CROSSOVER_RATE, Double.toString(ga.crossoverRate()));
-        v.put(Setting.MUTATION_RATE, Double.toString(ga.mutationRate()));
-        v.put(Setting.TOURNAMENT_SIZE, Integer.toString(ga.tournamentSize()));
-        v.put(Setting.ELITE, Integer.toString(ga.eliteCount()));
-        v.put(Setting.SEED, Long.toString(seed));
-        v.put(Setting.LIFESPAN, Integer.toString(lifespan));
-        v.put(Setting.METRES_PER_PIXEL, Double.toString(physics.metresPerPixel()));
-        v.put(Setting.TIME_STEP, Double.toString(physics.timeStep()));
-        v.put(Setting.VELOCITY_ITERATIONS, Integer.toString(physics.velocityIterations()));
-        v.put(Setting.POSITION_ITERATIONS, Integer.toString(physics.positionIterations()));
-        v.put(Setting.GRAVITY, Double.toString(physics.gravity()));
-        v.put(Setting.FRICTION, Double.toString(physics.friction()));
-        v.put(Setting.SERVO_GAIN, Double.toString(physics.servoGain()));
-        v.put(Setting.SERVO_MAX_TORQUE, Double.toString(physics.servoMaxTorque()));
-        v.put(Setting.CONTINUOUS_COLLISION, Boolean.toString(physics.continuousCollision()));
-        return v;
+        Map<Setting, String> values = new EnumMap<>(Setting.class);
+        for (Setting setting : Setting.values()) {
+            values.put(setting, setting.textIn(this));
+        }
+        return values;
     }
 
     /** This config as raw values from {@code origin}, e.g. to layer command-line options over it. */
@@ -96,56 +117,5 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             values = values.with(e.getKey(), e.getValue(), origin);
         }
         return values;
-    }
-
-    private record Reader(SettingValues values) {
-        int integer(Setting setting, long min, long max) throws InvalidSettingException {
-            SettingValues.Value value = values.get(setting);
-            Long number = Numbers.integer(value.text());
-            if (number == null) {
-                throw invalid(value, setting.key() + " must be a whole number, was '" + Numbers.excerpt(value.text()) + "'");
-            }
-            if (number < min || number > max) {
-                throw invalid(value, setting.key() + " must be in " + min + ".." + max + ", was " + number);
-            }
-            return (int) (long) number;
-        }
-
-        long seed(Setting setting) throws InvalidSettingException {
-            SettingValues.Value value = values.get(setting);
-            try {
-                return Long.parseLong(value.text());
-            } catch (NumberFormatException e) {
-                throw invalid(value, setting.key() + " must be a whole number that fits in 64 bits, was '"
-                        + Numbers.excerpt(value.text()) + "'");
-            }
-        }
-
-        double decimal(Setting setting, double min, double max) throws InvalidSettingException {
-            SettingValues.Value value = values.get(setting);
-            Double number = Numbers.decimal(value.text());
-            if (number == null) {
-                throw invalid(value, setting.key() + " must be a finite decimal number, was '"
-                        + Numbers.excerpt(value.text()) + "'");
-            }
-            if (number < min || number > max) {
-                throw invalid(value, setting.key() + " must be in [" + min + ", " + max + "], was " + number);
-            }
-            return number;
-        }
-
-        boolean bool(Setting setting) throws InvalidSettingException {
-            SettingValues.Value value = values.get(setting);
-            return switch (value.text()) {
-                case "true" -> true;
-                case "false" -> false;
-                default -> throw invalid(value, setting.key() + " must be true or false, was '"
-                        + Numbers.excerpt(value.text()) + "'");
-            };
-        }
-
-        private static InvalidSettingException invalid(SettingValues.Value value, String problem) {
-            return new InvalidSettingException(value.origin(), problem);
-        }
     }
 }

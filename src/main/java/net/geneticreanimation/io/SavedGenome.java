@@ -28,25 +28,26 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
      */
     public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        SettingValues base = SettingsFile.defaults();
+        String source = "built-in defaults";
+        Path beside = besideSettings(file);
+        if (Files.isRegularFile(beside)) {
+            base = base.overriddenBy(SettingsFile.readRun(beside));
+            source = beside.toString();
+        }
+        if (configOverride.isPresent()) {
+            source = source + " + " + configOverride.get();
+        }
+        // The settings first: they say how long the genomes in the file must be.
+        RunConfig config = RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty());
         List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
         int chosen = index.orElseGet(() -> fittest(entries));
         if (chosen < 0 || chosen >= entries.size()) {
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
                     + " is outside 0.." + (entries.size() - 1));
         }
-        SettingValues values = SettingsFile.defaults();
-        String source = "built-in defaults";
-        Path beside = besideSettings(file);
-        if (Files.isRegularFile(beside)) {
-            values = values.overriddenBy(SettingsFile.read(beside));
-            source = beside.toString();
-        }
-        if (configOverride.isPresent()) {
-            values = values.overriddenBy(SettingsFile.read(configOverride.get()));
-            source = source + " + " + configOverride.get();
-        }
         PopulationFile.Entry entry = entries.get(chosen);
-        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), RunConfig.from(values), source);
+        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), config, source);
     }
 
     /** The {@code run.properties} in the folder of {@code file}. */

@@ -1,37 +1,166 @@
 package net.geneticreanimation.io;
 
+import java.util.function.Function;
+import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.sim.PhysicsSettings;
+
 /**
- * Every setting that affects a run's results, by its key in {@code config/default.properties},
- * {@code --config} files and {@code run.properties}; the command-line option of the same name
- * is {@code --key}. The declaration order is the order in which files list them.
+ * Every setting that affects a run's results, each declared once: its key (in
+ * {@code config/default.properties}, {@code --config} files and {@code run.properties}; the
+ * command-line option is {@code --key}), its type and range, its default, its help text, whether
+ * the window has a field for it, and how its value is read off a {@link RunConfig}. Everything
+ * else is driven from here: the built-in defaults, the checking of every settings file and
+ * field, {@code run.properties}, the command-line options and the window's fields. The
+ * declaration order is the order in which files list them.
+ *
+ * <p>Adding a setting: declare it here (settings a first-model {@code run.properties} lacks
+ * give {@link #absentFromOldRuns}), then use it where {@link RunConfig#from} builds the value it
+ * belongs to, and regenerate {@code config/default.properties} (the test that pins it prints
+ * the new text).
  */
 public enum Setting {
-    GENERATIONS("generations"),
-    POPULATION("population"),
-    CROSSOVER_RATE("crossover-rate"),
-    MUTATION_RATE("mutation-rate"),
-    TOURNAMENT_SIZE("tournament-size"),
-    ELITE("elite"),
-    SEED("seed"),
-    LIFESPAN("lifespan"),
-    METRES_PER_PIXEL("metres-per-pixel"),
-    TIME_STEP("time-step"),
-    VELOCITY_ITERATIONS("velocity-iterations"),
-    POSITION_ITERATIONS("position-iterations"),
-    GRAVITY("gravity"),
-    FRICTION("friction"),
-    SERVO_GAIN("servo-gain"),
-    SERVO_MAX_TORQUE("servo-max-torque"),
-    CONTINUOUS_COLLISION("continuous-collision");
+    GENERATIONS("generations", Group.GA, new SettingType.Whole(1, RunConfig.MAX_GENERATIONS), "50", "N", true,
+            "Generations to run, counting generation 0 (the first population).", RunConfig::generations),
+    POPULATION("population", Group.GA, new SettingType.Whole(GaSettings.MIN_POPULATION, PopulationFile.MAX_POPULATION),
+            "10", "N", true, "Individuals per generation.", c -> c.ga().populationSize()),
+    CROSSOVER_RATE("crossover-rate", Group.GA, new SettingType.Decimal(0, 1), "0.7", "RATE", true,
+            "Share of each new generation made by crossover.", c -> c.ga().crossoverRate()),
+    MUTATION_RATE("mutation-rate", Group.GA, new SettingType.Decimal(0, 1), "0.01", "RATE", true,
+            "Probability that one weight is replaced by a new random one.", c -> c.ga().mutationRate()),
+    TOURNAMENT_SIZE("tournament-size", Group.GA, new SettingType.Whole(1, GaSettings.MAX_TOURNAMENT_SIZE), "3", "N",
+            false, "Individuals drawn (with replacement) per tournament.", c -> c.ga().tournamentSize()),
+    ELITE("elite", Group.GA, new SettingType.Whole(0, PopulationFile.MAX_POPULATION), "1", "N", false,
+            "Fittest individuals copied unchanged into the next generation, at most the population.",
+            c -> c.ga().eliteCount()),
+    SEED("seed", Group.GA, new SettingType.Seed(), "1", "SEED", true,
+            "Seed of the run's single random source: the same seed gives the same run, bit for bit.", RunConfig::seed),
+
+    LIFESPAN("lifespan", Group.SIMULATION, new SettingType.Whole(1, RunConfig.MAX_LIFESPAN), "4000", "STEPS", true,
+            "Physics steps per creature (4000 steps = 66.7 s of simulated time at 1/60 s).", RunConfig::lifespan),
+    METRES_PER_PIXEL("metres-per-pixel", Group.SIMULATION, new SettingType.Decimal(
+            PhysicsSettings.MIN_METRES_PER_PIXEL, PhysicsSettings.MAX_METRES_PER_PIXEL), "0.02", "M", false,
+            "Metres per original pixel: a 20 x 10 px segment is a 0.4 x 0.2 m box.",
+            c -> c.physics().metresPerPixel()),
+    TIME_STEP("time-step", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_TIME_STEP,
+            PhysicsSettings.MAX_TIME_STEP), "0.016666666666666666", "SECONDS", false,
+            "Fixed physics step, seconds (the original's 1/60 s).", c -> c.physics().timeStep()),
+    VELOCITY_ITERATIONS("velocity-iterations", Group.SIMULATION, new SettingType.Whole(1,
+            PhysicsSettings.MAX_ITERATIONS), "20", "N", false,
+            "jbox2d velocity solver iterations per step. The original's engine ran 20 iterations.",
+            c -> c.physics().velocityIterations()),
+    POSITION_ITERATIONS("position-iterations", Group.SIMULATION, new SettingType.Whole(1,
+            PhysicsSettings.MAX_ITERATIONS), "10", "N", false, "jbox2d position solver iterations per step.",
+            c -> c.physics().positionIterations()),
+    GRAVITY("gravity", Group.SIMULATION, new SettingType.Decimal(0, PhysicsSettings.MAX_GRAVITY), "10", "PX_PER_S2",
+            false, "Downward gravity in px/s^2 (the original's 10: a slow, floaty world).",
+            c -> c.physics().gravity()),
+    FRICTION("friction", Group.SIMULATION, new SettingType.Decimal(0, PhysicsSettings.MAX_FRICTION), "0.2", "MU",
+            false, "Friction of worm and ground (the original engine's default, 0.2).", c -> c.physics().friction()),
+    SERVO_GAIN("servo-gain", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_SERVO_GAIN,
+            PhysicsSettings.MAX_SERVO_GAIN), "5", "PER_S", false,
+            "Joint servo: motor speed = gain x (rest angle - joint angle), in 1/s; see docs/model.md.",
+            c -> c.physics().servoGain()),
+    SERVO_MAX_TORQUE("servo-max-torque", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_SERVO_TORQUE,
+            PhysicsSettings.MAX_SERVO_TORQUE), "785.3981633974483", "TORQUE", false,
+            "Servo torque cap in kg px^2/s^2: the original spring (constant 500) at its largest push, 500 x pi/2.",
+            c -> c.physics().servoMaxTorque()),
+    CONTINUOUS_COLLISION("continuous-collision", Group.SIMULATION, new SettingType.Flag(), "false", "BOOLEAN", false,
+            "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
+            c -> c.physics().continuousCollision());
+
+    /** The sections of {@code config/default.properties}, in order. */
+    public enum Group {
+        GA("Genetic algorithm (the original's defaults)"),
+        SIMULATION("Simulation");
+
+        private final String title;
+
+        Group(String title) {
+            this.title = title;
+        }
+
+        public String title() {
+            return title;
+        }
+    }
 
     private final String key;
+    private final Group group;
+    private final SettingType type;
+    private final String defaultText;
+    private final String paramLabel;
+    private final boolean inWindow;
+    private final String help;
+    private final Function<RunConfig, Object> valueIn;
+    private final String absentFromOldRuns;
 
-    Setting(String key) {
+    Setting(String key, Group group, SettingType type, String defaultText, String paramLabel, boolean inWindow,
+            String help, Function<RunConfig, Object> valueIn) {
+        this(key, group, type, defaultText, paramLabel, inWindow, help, valueIn, null);
+    }
+
+    Setting(String key, Group group, SettingType type, String defaultText, String paramLabel, boolean inWindow,
+            String help, Function<RunConfig, Object> valueIn, String absentFromOldRuns) {
         this.key = key;
+        this.group = group;
+        this.type = type;
+        this.defaultText = defaultText;
+        this.paramLabel = paramLabel;
+        this.inWindow = inWindow;
+        this.help = help;
+        this.valueIn = valueIn;
+        this.absentFromOldRuns = absentFromOldRuns;
     }
 
     public String key() {
         return key;
+    }
+
+    public Group group() {
+        return group;
+    }
+
+    public SettingType type() {
+        return type;
+    }
+
+    /** The built-in default, as a settings file writes it. */
+    public String defaultText() {
+        return defaultText;
+    }
+
+    /** The placeholder for the value in help, e.g. {@code N}. */
+    public String paramLabel() {
+        return paramLabel;
+    }
+
+    /** Whether the window has a field for it (the others come from the defaults or a {@code --config} file). */
+    public boolean inWindow() {
+        return inWindow;
+    }
+
+    /** What it means, in a sentence or two. */
+    public String help() {
+        return help;
+    }
+
+    /**
+     * The value a {@code run.properties} without this setting means: the behaviour from before
+     * the setting existed. Null for the settings every run's file holds, so that a file lacking
+     * one is refused rather than silently completed.
+     */
+    public String absentFromOldRuns() {
+        return absentFromOldRuns;
+    }
+
+    /** This setting's value in {@code config}, as a settings file writes it. */
+    public String textIn(RunConfig config) {
+        return type.format(valueIn.apply(config));
+    }
+
+    /** The value of {@code value}'s text, checked: an error names its origin. */
+    Object parse(SettingValues.Value value) throws InvalidSettingException {
+        return type.parse(key, value.text(), value.origin());
     }
 
     /** The setting with this key, or null. */

@@ -1,7 +1,6 @@
 package net.geneticreanimation.io;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -19,29 +18,75 @@ import java.util.Map;
 public final class SettingsFile {
     /** Keys that may appear in a settings file without affecting results. */
     public static final String VERSION_KEY = "version";
-    static final String DEFAULTS_RESOURCE = "default.properties";
+    /**
+     * The model version a {@code run.properties} records: what the program computes from the
+     * settings. A file without it is of model version 1.
+     */
+    public static final String MODEL_KEY = "model";
+    /** Where the built-in defaults are written out for users to read and copy. */
+    public static final Path DEFAULTS_FILE = Path.of("config", "default.properties");
     static final int MAX_LINES = 10_000;
+    private static final int COMMENT_WIDTH = 96;
+    private static final String DEFAULTS_HEADER = """
+            # Genetic Reanimation: the built-in defaults. The program declares every setting once (its
+            # key, range, default and meaning); this file is written from those declarations, and a test
+            # keeps the two equal. Override any of these with `--config FILE` (a file of the same form,
+            # any subset of keys) or with the command-line option of the same name, --key. Lengths are
+            # in the original's pixels.
+            """;
 
     private SettingsFile() {
     }
 
-    /** The built-in defaults, {@code config/default.properties} as shipped in the jar. */
+    /** The built-in defaults, as declared by {@link Setting}; origins are lines of {@link #DEFAULTS_FILE}. */
     public static SettingValues defaults() {
-        try (InputStream in = SettingsFile.class.getResourceAsStream(DEFAULTS_RESOURCE)) {
-            if (in == null) {
-                throw new IllegalStateException("built-in " + DEFAULTS_RESOURCE + " is missing from the build");
-            }
-            String text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
-            SettingValues values = parse(Path.of("config", DEFAULTS_RESOURCE), text);
-            for (Setting setting : Setting.values()) {
-                if (!values.has(setting)) {
-                    throw new IllegalStateException("built-in defaults lack '" + setting.key() + "'");
-                }
-            }
-            return values;
-        } catch (IOException | InputFileException e) {
-            throw new IllegalStateException("built-in defaults are unreadable: " + e.getMessage(), e);
+        try {
+            return parse(DEFAULTS_FILE, defaultsText());
+        } catch (InputFileException e) {
+            throw new IllegalStateException("built-in defaults are malformed: " + e.getMessage(), e);
         }
+    }
+
+    /** The text of {@link #DEFAULTS_FILE}: every setting with its meaning, range and default, by group. */
+    public static String defaultsText() {
+        StringBuilder text = new StringBuilder(DEFAULTS_HEADER);
+        Setting.Group group = null;
+        for (Setting setting : Setting.values()) {
+            if (setting.group() != group) {
+                group = setting.group();
+                text.append("\n# --- ").append(group.title()).append(" ---\n");
+            }
+            appendComment(text, setting.help() + " Allowed: " + setting.type().range() + ".");
+            text.append(setting.key()).append('=').append(setting.defaultText()).append('\n');
+        }
+        return text.toString();
+    }
+
+    private static void appendComment(StringBuilder text, String comment) {
+        StringBuilder line = new StringBuilder("#");
+        for (String word : comment.split(" ")) {
+            if (line.length() + 1 + word.length() > COMMENT_WIDTH && line.length() > 1) {
+                text.append(line).append('\n');
+                line = new StringBuilder("#");
+            }
+            line.append(' ').append(word);
+        }
+        text.append(line).append('\n');
+    }
+
+    /**
+     * The values a {@code run.properties} stands for: those it holds, and for every setting it
+     * lacks that was added after its model version, the value that means the behaviour from
+     * before that setting existed. Settings every run's file holds are not completed.
+     */
+    public static SettingValues readRun(Path file) throws InputFileException {
+        SettingValues values = SettingValues.empty();
+        for (Setting setting : Setting.values()) {
+            if (setting.absentFromOldRuns() != null) {
+                values = values.with(setting, setting.absentFromOldRuns(), file + " (no " + setting.key() + ")");
+            }
+        }
+        return values.overriddenBy(read(file));
     }
 
     /** Reads a settings file; any subset of the keys may be present. */
@@ -65,6 +110,7 @@ public final class SettingsFile {
     static SettingValues parse(Path file, String text) throws InputFileException {
         Map<Setting, SettingValues.Value> values = new EnumMap<>(Setting.class);
         String version = null;
+        SettingValues.Value model = null;
         List<String> lines = text.lines().toList();
         if (lines.size() > MAX_LINES) {
             throw new InputFileException(file, MAX_LINES + 1, "too many lines for a settings file");
@@ -85,6 +131,13 @@ public final class SettingsFile {
                 version = version == null ? value : version;
                 continue;
             }
+            if (key.equals(MODEL_KEY)) {
+                if (model != null) {
+                    throw new InputFileException(file, lineNumber, "'" + key + "' is set twice");
+                }
+                model = new SettingValues.Value(value, file + ":" + lineNumber);
+                continue;
+            }
             Setting setting = Setting.ofKey(key);
             if (setting == null) {
                 throw new InputFileException(file, lineNumber, "unknown setting '" + Numbers.excerpt(key) + "'");
@@ -94,7 +147,7 @@ public final class SettingsFile {
             }
             values.put(setting, new SettingValues.Value(value, file + ":" + lineNumber));
         }
-        return new SettingValues(values, version == null ? "" : version);
+        return new SettingValues(values, version == null ? "" : version, model);
     }
 
     /** The text of a settings file holding every setting of {@code config}, in a fixed order. */
@@ -102,6 +155,7 @@ public final class SettingsFile {
         StringBuilder text = new StringBuilder();
         text.append("# Every setting that affects this run's results: replay and resume read this file.\n");
         text.append(VERSION_KEY).append('=').append(version).append('\n');
+        text.append(MODEL_KEY).append('=').append(RunConfig.MODEL_VERSION).append('\n');
         Map<Setting, String> values = config.toValues();
         for (Setting setting : Setting.values()) {
             text.append(setting.key()).append('=').append(values.get(setting)).append('\n');

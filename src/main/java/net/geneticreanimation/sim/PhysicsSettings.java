@@ -42,16 +42,22 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * iteration, every worm did (they fling themselves beyond the sane bound).
      */
     public static final double MAX_SERVO_TORQUE = 1.0e4;
+    public static final double MIN_SERVO_TORQUE = 0.01;
+    public static final double MIN_SERVO_GAIN = 0.01;
+    public static final double MAX_SERVO_GAIN = 1000;
+    public static final int MAX_ITERATIONS = 200;
+    public static final double MAX_GRAVITY = 1000;
+    public static final double MAX_FRICTION = 10;
 
     public PhysicsSettings {
         requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
         requireIn("time step", timeStep, MIN_TIME_STEP, MAX_TIME_STEP);
-        requireIn("velocity iterations", velocityIterations, 1, 200);
-        requireIn("position iterations", positionIterations, 1, 200);
-        requireIn("gravity", gravity, 0.0, 1000.0);
-        requireIn("friction", friction, 0.0, 10.0);
-        requireIn("servo gain", servoGain, 0.01, 1000.0);
-        requireIn("servo torque", servoMaxTorque, 0.01, MAX_SERVO_TORQUE);
+        requireIn("velocity iterations", velocityIterations, 1, MAX_ITERATIONS);
+        requireIn("position iterations", positionIterations, 1, MAX_ITERATIONS);
+        requireIn("gravity", gravity, 0.0, MAX_GRAVITY);
+        requireIn("friction", friction, 0.0, MAX_FRICTION);
+        requireIn("servo gain", servoGain, MIN_SERVO_GAIN, MAX_SERVO_GAIN);
+        requireIn("servo torque", servoMaxTorque, MIN_SERVO_TORQUE, MAX_SERVO_TORQUE);
     }
 
     private static void requireIn(String name, double value, double min, double max) {

@@ -24,12 +24,40 @@ class SettingsFileTest {
     }
 
     @Test
-    void builtInDefaultsAreTheShippedConfigFile() throws Exception {
-        SettingValues shipped = SettingsFile.read(Path.of("config", "default.properties"));
-        assertThat(RunConfig.from(SettingsFile.defaults().overriddenBy(shipped))).isEqualTo(RunConfig.defaults());
+    void theShippedConfigFileIsWrittenFromTheDeclarations() throws Exception {
+        String shipped = Files.readString(SettingsFile.DEFAULTS_FILE);
+        assertThat(shipped).as("config/default.properties must be SettingsFile.defaultsText(); write it anew "
+                + "after changing a declaration in Setting").isEqualTo(SettingsFile.defaultsText());
+        SettingValues read = SettingsFile.read(SettingsFile.DEFAULTS_FILE);
         for (Setting setting : Setting.values()) {
-            assertThat(shipped.has(setting)).as(setting.key()).isTrue();
+            assertThat(read.get(setting).text()).as(setting.key()).isEqualTo(setting.defaultText());
         }
+    }
+
+    @Test
+    void aRunFileRecordsTheModelVersion() throws Exception {
+        Path file = dir.resolve("run.properties");
+        Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "1.2.3"));
+        assertThat(SettingsFile.read(file).model().text()).isEqualTo(Integer.toString(RunConfig.MODEL_VERSION));
+        assertThat(Files.readAllLines(file).get(2)).isEqualTo("model=" + RunConfig.MODEL_VERSION);
+    }
+
+    @Test
+    void aFileWithoutAModelVersionIsOfTheFirstModel() throws Exception {
+        Path file = dir.resolve("run.properties");
+        Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "1.2.3").replaceAll("(?m)^model=.*\n", ""));
+        assertThat(SettingsFile.read(file).model()).isNull();
+        assertThat(RunConfig.from(SettingsFile.read(file))).isEqualTo(RunConfig.defaults());
+    }
+
+    @Test
+    void anUnknownModelVersionIsRefusedNamingBoth() throws Exception {
+        Path file = dir.resolve("run.properties");
+        Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "9.0.0").replace("model=1", "model=7"));
+        assertThatThrownBy(() -> RunConfig.from(SettingsFile.read(file)))
+                .isInstanceOf(InvalidSettingException.class)
+                .hasMessage(file + ":3: written for model version '7', but this program simulates model version 1"
+                        + " only; replay or resume it with the program version that wrote it");
     }
 
     @Test
