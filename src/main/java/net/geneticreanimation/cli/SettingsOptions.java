@@ -24,7 +24,7 @@ public final class SettingsOptions {
     private CommandSpec mixee;
 
     @Option(names = "--config", paramLabel = "FILE",
-            description = "Settings file overriding the built-in defaults (same keys as config/default.properties).")
+            description = "Settings file overriding the built-in defaults: any of the settings below, as key=value lines (the form of config/default.properties).")
     Path config;
 
     /** Supplies help's defaults from the built-in settings. */
@@ -102,13 +102,21 @@ public final class SettingsOptions {
             CommandSpec spec = command.getCommandSpec();
             boolean mixesThese = spec.mixins().values().stream().anyMatch(m -> m.userObject() instanceof SettingsOptions);
             if (mixesThese && spec.findOption(option(Setting.values()[0])) == null) {
-                for (Setting setting : Setting.values()) {
-                    spec.addOption(CommandLine.Model.OptionSpec.builder(option(setting))
-                            .paramLabel(setting.paramLabel())
-                            .type(setting.type().optionType())
-                            .description(setting.help() + " Allowed: " + setting.type().range()
-                                    + " (default: ${DEFAULT-VALUE}).")
-                            .build());
+                for (Setting.Group group : Setting.Group.values()) {
+                    CommandLine.Model.ArgGroupSpec.Builder section = CommandLine.Model.ArgGroupSpec.builder()
+                            .heading("%nSettings: " + group.title() + ":%n")
+                            .exclusive(false).validate(false).multiplicity("0..1");
+                    for (Setting setting : Setting.values()) {
+                        if (setting.group() == group) {
+                            section.addArg(CommandLine.Model.OptionSpec.builder(option(setting))
+                                    .paramLabel(setting.paramLabel())
+                                    .type(setting.type().optionType())
+                                    .description(setting.help() + " Allowed: " + setting.type().range()
+                                            + " (default: ${DEFAULT-VALUE}).")
+                                    .build());
+                        }
+                    }
+                    spec.addArgGroup(section.build());
                 }
             }
             addSettingOptions(command);
