@@ -14,7 +14,7 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * declaration order is the order in which files list them.
  *
  * <p>Adding a setting: declare it here (settings a first-model {@code run.properties} lacks
- * give {@link #absentFromOldRuns}), then use it where {@link RunConfig#from} builds the value it
+ * give {@link #valueBeforeItExisted}), then use it where {@link RunConfig#from} builds the value it
  * belongs to, and regenerate {@code config/default.properties} (the test that pins it prints
  * the new text).
  */
@@ -92,7 +92,7 @@ public enum Setting {
     private final boolean inWindow;
     private final String help;
     private final Function<RunConfig, Object> valueIn;
-    private final String absentFromOldRuns;
+    private final String valueBeforeItExisted;
 
     Setting(String key, Group group, SettingType type, String defaultText, String paramLabel, boolean inWindow,
             String help, Function<RunConfig, Object> valueIn) {
@@ -100,7 +100,7 @@ public enum Setting {
     }
 
     Setting(String key, Group group, SettingType type, String defaultText, String paramLabel, boolean inWindow,
-            String help, Function<RunConfig, Object> valueIn, String absentFromOldRuns) {
+            String help, Function<RunConfig, Object> valueIn, String valueBeforeItExisted) {
         this.key = key;
         this.group = group;
         this.type = type;
@@ -109,7 +109,7 @@ public enum Setting {
         this.inWindow = inWindow;
         this.help = help;
         this.valueIn = valueIn;
-        this.absentFromOldRuns = absentFromOldRuns;
+        this.valueBeforeItExisted = valueBeforeItExisted;
     }
 
     public String key() {
@@ -149,8 +149,8 @@ public enum Setting {
      * the setting existed. Null for the settings every run's file holds, so that a file lacking
      * one is refused rather than silently completed.
      */
-    public String absentFromOldRuns() {
-        return absentFromOldRuns;
+    public String valueBeforeItExisted() {
+        return valueBeforeItExisted;
     }
 
     /** This setting's value in {@code config}, as a settings file writes it. */

@@ -82,8 +82,8 @@ public final class SettingsFile {
     public static SettingValues readRun(Path file) throws InputFileException {
         SettingValues values = SettingValues.empty();
         for (Setting setting : Setting.values()) {
-            if (setting.absentFromOldRuns() != null) {
-                values = values.with(setting, setting.absentFromOldRuns(), file + " (no " + setting.key() + ")");
+            if (setting.valueBeforeItExisted() != null) {
+                values = values.with(setting, setting.valueBeforeItExisted(), file + " (no " + setting.key() + ")");
             }
         }
         return values.overriddenBy(read(file));
