@@ -31,9 +31,10 @@ class ArchitectureTest {
             "sim", Set.of("creature", "brain", "evolution"),
             "io", Set.of("evolution", "brain", "creature", "sim"),
             "run", Set.of("sim", "evolution", "io", "creature", "brain"),
-            "gui", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "render", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render"),
             "bench", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
-            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench"));
+            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render"));
 
     private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run");
     private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");
@@ -76,6 +77,19 @@ class ArchitectureTest {
             if (CORE.contains(source.packageName())) {
                 for (String library : USER_INTERFACE_LIBRARIES) {
                     assertThat(source.text()).as(source.path() + " uses " + library).doesNotContain(library + ".");
+                }
+            }
+        }
+    }
+
+    /** Drawing without a window: JFreeChart and AWT imaging, never a Swing widget or picocli. */
+    @Test
+    void renderingNeedsNoWindow() throws IOException {
+        for (Source source : sources()) {
+            if (source.packageName().equals("render")) {
+                for (String library : List.of("javax.swing", "picocli", "org.jfree.chart.ChartPanel", "java.awt.Frame",
+                        "java.awt.Window", "java.awt.Component")) {
+                    assertThat(source.text()).as(source.path() + " uses " + library).doesNotContain(library);
                 }
             }
         }

@@ -14,6 +14,7 @@ import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.sim.World;
 
 /**
@@ -28,7 +29,7 @@ import net.geneticreanimation.sim.World;
  * {@code BufferedImage}'s. Stateless and thread-safe.
  */
 public final class WorldPainter {
-    public static final Color BACKGROUND = new Color(19, 21, 28);
+    public static final Color BACKGROUND = Palette.BACKGROUND;
     public static final Color GROUND_OUTLINE = new Color(139, 120, 103);
     public static final Color GROUND_FILL = new Color(50, 40, 40);
     public static final Color WORM_OUTLINE = new Color(120, 219, 80);

@@ -1,17 +1,14 @@
 package net.geneticreanimation.io;
 
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import java.util.stream.Stream;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
@@ -88,14 +85,14 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         RunConfig config = RunConfig.from(settings);
         String version = settings.version();
         Path statsFile = directory.resolve(RunFolder.STATS);
-        List<String> statsLines = readStatsLines(statsFile, config.generations());
-        RunFolder folder = RunFolder.reopen(directory, statsLines);
-        if (statsLines.isEmpty()) {
+        List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config.generations());
+        RunFolder folder = RunFolder.reopen(directory, statsRows);
+        if (statsRows.isEmpty()) {
             return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version);
         }
-        int last = statsLines.size() - 1;
+        int last = statsRows.size() - 1;
         Generation generation = readGeneration(folder.generationFile(last), last, config);
-        checkStatsLine(statsFile, statsLines, generation);
+        checkStatsRow(statsFile, statsRows, generation);
         return new ResumePoint(folder, config, Optional.of(generation), Optional.empty(), version);
     }
 
@@ -110,16 +107,16 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
      */
     public List<Generation> completeGenerations() throws InputFileException {
         Path statsFile = folder.directory().resolve(RunFolder.STATS);
-        List<String> statsLines = readStatsLines(statsFile, config.generations());
+        List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config.generations());
         int complete = nextGeneration();
-        if (statsLines.size() != complete) {
-            throw new InputFileException(statsFile, 0, "counts " + statsLines.size()
+        if (statsRows.size() != complete) {
+            throw new InputFileException(statsFile, 0, "counts " + statsRows.size()
                     + " generations now but " + complete + " when the run was read; read it again");
         }
         List<Generation> generations = new ArrayList<>(complete);
         for (int g = 0; g < complete - 1; g++) {
             Generation generation = readGeneration(folder.generationFile(g), g, config);
-            checkStatsLine(statsFile, statsLines, generation);
+            checkStatsRow(statsFile, statsRows, generation);
             generations.add(generation);
         }
         lastComplete.ifPresent(generations::add);
@@ -140,7 +137,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     public void discardUnfinished() throws IOException {
         Path directory = folder.directory();
         int next = nextGeneration();
-        if (recordedGenerations(directory.resolve(RunFolder.STATS)) != next) {
+        if (StatsFile.count(directory.resolve(RunFolder.STATS)) != next) {
             // Another run wrote generations since this point was read: removing them would undo its work.
             throw new IOException(directory + ": the run changed since it was read; read it again");
         }
@@ -165,23 +162,13 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     /** Checks that {@code generation}'s line of {@code stats.csv} gives the statistics of its file. */
-    private static void checkStatsLine(Path statsFile, List<String> statsLines, Generation generation)
+    private static void checkStatsRow(Path statsFile, List<StatsFile.Row> statsRows, Generation generation)
             throws InputFileException {
         int number = generation.number();
-        String expected = RunFolder.statsLine(number, generation.stats());
-        if (!expected.equals(statsLines.get(number))) {
+        StatsFile.Row expected = StatsFile.Row.of(generation);
+        if (!expected.equals(statsRows.get(number))) {
             throw new InputFileException(statsFile, number + 2, "does not match "
-                    + RunFolder.generationFileName(number) + ", which gives '" + expected + "'");
-        }
-    }
-
-    /** How many generations {@code stats.csv} counts now (its lines after the header). */
-    private static int recordedGenerations(Path stats) throws IOException {
-        if (!Files.exists(stats)) {
-            return 0;
-        }
-        try (Stream<String> lines = Files.lines(stats, StandardCharsets.ISO_8859_1)) {
-            return (int) Math.max(0, lines.count() - 1);
+                    + RunFolder.generationFileName(number) + ", which gives '" + expected.line() + "'");
         }
     }
 
@@ -197,44 +184,6 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             }
         }
         return values;
-    }
-
-    /** The data lines of {@code stats.csv} (absent: none), each checked to be line g of generation g. */
-    private static List<String> readStatsLines(Path file, int generations) throws InputFileException {
-        if (!Files.exists(file)) {
-            return List.of();
-        }
-        List<String> lines = readLines(file, (long) generations * 200 + 1000);
-        if (lines.isEmpty() || !lines.get(0).equals(RunFolder.STATS_HEADER)) {
-            throw new InputFileException(file, 1, "expected the header '" + RunFolder.STATS_HEADER + "'");
-        }
-        List<String> data = lines.subList(1, lines.size());
-        if (data.size() > generations) {
-            throw new InputFileException(file, generations + 2, "holds more generations than the "
-                    + generations + " that " + RunFolder.SETTINGS + " sets");
-        }
-        for (int g = 0; g < data.size(); g++) {
-            String line = data.get(g);
-            if (!line.startsWith(g + ",") || line.split(",", -1).length != 5) {
-                throw new InputFileException(file, g + 2, "expected generation " + g
-                        + " as 5 comma-separated values, found '" + Numbers.excerpt(line) + "'");
-            }
-        }
-        return List.copyOf(data);
-    }
-
-    private static List<String> readLines(Path file, long maxBytes) throws InputFileException {
-        try {
-            if (Files.size(file) > maxBytes) {
-                throw new InputFileException(file, 0, "is too large for this run (" + Files.size(file) + " bytes)");
-            }
-            // ISO-8859-1 maps every byte to a character, so junk is reported, not a decoding error.
-            return Files.readString(file, StandardCharsets.ISO_8859_1).lines().toList();
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, "no such file");
-        } catch (IOException e) {
-            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
-        }
     }
 
     private static Generation readGeneration(Path file, int number, RunConfig config) throws InputFileException {

@@ -7,7 +7,6 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 
 /**
@@ -17,8 +16,7 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code generation-<g>.txt}: generation g in the original's population format;</li>
  * <li>{@code best-<g>.txt}: generation g's fittest, a population file of one, replayable alone;</li>
  * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
- * <li>{@code stats.csv}: generation, min, mean, max, failed (no timings, so that two runs
- *     with the same seed give identical bytes);</li>
+ * <li>{@code stats.csv}: generation, min, mean, max, failed (see {@link StatsFile});</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file.</li>
  * </ul>
  * Every file is written atomically, so a crash leaves each one complete or absent; generation g
@@ -29,10 +27,9 @@ public final class RunFolder {
     public static final String SETTINGS = "run.properties";
     public static final String STATS = "stats.csv";
     public static final String INITIAL_POPULATION = "initial-population.txt";
-    public static final String STATS_HEADER = "generation,min,mean,max,failed";
 
     private final Path directory;
-    private final List<String> statsLines = new ArrayList<>();
+    private final List<StatsFile.Row> statsRows = new ArrayList<>();
 
     private RunFolder(Path directory) {
         this.directory = directory;
@@ -78,10 +75,10 @@ public final class RunFolder {
         return folder;
     }
 
-    /** A folder that already holds the first {@code statsLines.size()} generations, to continue it. */
-    static RunFolder reopen(Path directory, List<String> statsLines) {
+    /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
+    static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) {
         RunFolder folder = new RunFolder(directory);
-        folder.statsLines.addAll(statsLines);
+        folder.statsRows.addAll(statsRows);
         return folder;
     }
 
@@ -132,17 +129,11 @@ public final class RunFolder {
     public void record(Generation generation) throws IOException {
         PopulationFile.write(generationFile(generation.number()), generation.individuals());
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()));
-        String line = statsLine(generation.number(), generation.stats());
-        StringBuilder stats = new StringBuilder(STATS_HEADER).append('\n');
-        statsLines.forEach(earlier -> stats.append(earlier).append('\n'));
-        stats.append(line).append('\n');
-        AtomicFiles.write(directory.resolve(STATS), stats.toString());
+        List<StatsFile.Row> rows = new ArrayList<>(statsRows);
+        rows.add(StatsFile.Row.of(generation));
+        StatsFile.write(directory.resolve(STATS), rows);
         AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.
-        statsLines.add(line);
-    }
-
-    static String statsLine(int number, FitnessStats stats) {
-        return number + "," + stats.min() + "," + stats.mean() + "," + stats.max() + "," + stats.failed();
+        statsRows.add(rows.get(rows.size() - 1));
     }
 }

@@ -16,6 +16,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.StatsFile;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -55,7 +56,7 @@ class FailedCreatureReportTest {
         RunFolder folder = RunFolder.create(directory, CONFIG, SmallRuns.VERSION);
         folder.record(withFailures());
         assertThat(Files.readAllLines(directory.resolve(RunFolder.STATS))).containsExactly(
-                RunFolder.STATS_HEADER, "0,12.5,12.5,12.5,2");
+                StatsFile.HEADER, "0,12.5,12.5,12.5,2");
         assertThat(Files.readString(directory.resolve(RunFolder.generationFileName(0)))).contains("\n-1.0E9 ");
 
         Generation read = ResumePoint.read(directory).lastComplete().orElseThrow();

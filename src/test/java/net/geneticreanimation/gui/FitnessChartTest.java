@@ -14,6 +14,7 @@ import javax.imageio.ImageIO;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.render.Palette;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -48,9 +49,9 @@ class FitnessChartTest {
         BufferedImage image = chart.render(800, 400);
 
         assertThat(chart.generations()).isEqualTo(3);
-        assertThat(Pixels.solidBlocks(image, PLOT, FitnessChart.MAX_COLOUR, 4)).as("max markers").isEqualTo(3);
-        assertThat(Pixels.count(image, FitnessChart.MEAN_COLOUR, 0)).as("mean").isGreaterThan(50);
-        assertThat(Pixels.count(image, FitnessChart.MIN_COLOUR, 0)).as("min").isGreaterThan(50);
+        assertThat(Pixels.solidBlocks(image, PLOT, Palette.MAX, 4)).as("max markers").isEqualTo(3);
+        assertThat(Pixels.count(image, Palette.MEAN, 0)).as("mean").isGreaterThan(50);
+        assertThat(Pixels.count(image, Palette.MIN, 0)).as("min").isGreaterThan(50);
     }
 
     @Test
@@ -59,7 +60,7 @@ class FitnessChartTest {
                 generation(0, Score.of(-500), Score.of(500)),
                 generation(1, Score.of(-500), Score.of(500))).render(800, 400);
 
-        assertThat(averageRow(image, FitnessChart.MAX_COLOUR)).isLessThan(averageRow(image, FitnessChart.MIN_COLOUR));
+        assertThat(averageRow(image, Palette.MAX)).isLessThan(averageRow(image, Palette.MIN));
     }
 
     @Test
@@ -71,8 +72,8 @@ class FitnessChartTest {
 
         BufferedImage image = chart.render(800, 400);
 
-        assertThat(Pixels.solidBlocks(image, PLOT, FitnessChart.MAX_COLOUR, 4)).isEqualTo(2);
-        assertThat(Pixels.count(image, FitnessChart.FAILED_COLOUR, 40)).as("failed bar").isGreaterThan(100);
+        assertThat(Pixels.solidBlocks(image, PLOT, Palette.MAX, 4)).isEqualTo(2);
+        assertThat(Pixels.count(image, Palette.FAILED, 40)).as("failed bar").isGreaterThan(100);
     }
 
     @Test

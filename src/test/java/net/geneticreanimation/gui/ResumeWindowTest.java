@@ -17,6 +17,7 @@ import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.render.Palette;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -91,9 +92,9 @@ class ResumeWindowTest {
         // The chart fills the lower part of the right-hand side: the two generations read from
         // the folder and the one evolved after them.
         Rectangle lower = new Rectangle(w / 4, h / 2, w * 3 / 4, h / 2 - 60);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MAX_COLOUR, 4)).as("max points").isEqualTo(GENERATIONS);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MEAN_COLOUR, 4)).as("mean points").isEqualTo(GENERATIONS);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MIN_COLOUR, 4)).as("min points").isEqualTo(GENERATIONS);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MAX, 4)).as("max points").isEqualTo(GENERATIONS);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MEAN, 4)).as("mean points").isEqualTo(GENERATIONS);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MIN, 4)).as("min points").isEqualTo(GENERATIONS);
     }
 
     @Test

@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import net.geneticreanimation.cli.Main;
+import net.geneticreanimation.render.Palette;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -62,9 +63,9 @@ class ViewerWindowTest {
         Rectangle lower = new Rectangle(w / 4, h / 2, w * 3 / 4, h / 2 - 60);
         assertThat(Pixels.count(image, upper, WorldPainter.GROUND_FILL, 0)).as("ground").isGreaterThan(5000);
         assertThat(Pixels.count(image, upper, WorldPainter.WORM_OUTLINE, 10)).as("worm").isGreaterThan(40);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MAX_COLOUR, 4)).as("max points").isEqualTo(2);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MEAN_COLOUR, 4)).as("mean points").isEqualTo(2);
-        assertThat(Pixels.solidBlocks(image, lower, FitnessChart.MIN_COLOUR, 4)).as("min points").isEqualTo(2);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MAX, 4)).as("max points").isEqualTo(2);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MEAN, 4)).as("mean points").isEqualTo(2);
+        assertThat(Pixels.solidBlocks(image, lower, Palette.MIN, 4)).as("min points").isEqualTo(2);
     }
 
     /** The folder {@code evolve} writes with the window test's settings. */

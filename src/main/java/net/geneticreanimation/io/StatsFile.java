@@ -1,0 +1,169 @@
+package net.geneticreanimation.io;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import net.geneticreanimation.evolution.FitnessStats;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Score;
+
+/**
+ * The one reader and writer of a run's {@code stats.csv}: a header, then one line per finished
+ * generation, {@code generation,min,mean,max,failed}, in generation order from 0. Numbers are
+ * written as Java prints them, which reads back to the same bits, so a file read and written
+ * again keeps its bytes (a resumed run's file equals an uninterrupted run's). There are no
+ * timings in it, so two runs with the same seed write identical files.
+ *
+ * <p>The reader accepts exactly what the writer writes: any other spelling of a number (a
+ * hand edit) is refused with {@code file:line: problem}, since a run continued from it would
+ * no longer be byte-identical to the original. Stateless and thread-safe.
+ */
+public final class StatsFile {
+    public static final String HEADER = "generation,min,mean,max,failed";
+    /** Far above any line this program writes (five numbers of at most 24 characters each). */
+    private static final int MAX_LINE_BYTES = 200;
+
+    private StatsFile() {
+    }
+
+    /**
+     * One generation's line. Immutable.
+     *
+     * @param min    lowest fitness of the worms whose simulation completed ({@link Score#FAILED_FITNESS} if none did)
+     * @param mean   their mean fitness (likewise)
+     * @param max    their highest fitness (likewise)
+     * @param failed how many worms of the generation failed
+     */
+    public record Row(int generation, double min, double mean, double max, int failed) {
+        public Row {
+            if (generation < 0 || failed < 0) {
+                throw new IllegalArgumentException("generation and failed must not be negative: " + generation
+                        + ", " + failed);
+            }
+            if (!Double.isFinite(min) || !Double.isFinite(mean) || !Double.isFinite(max)) {
+                throw new IllegalArgumentException("fitness must be finite: " + min + ", " + mean + ", " + max);
+            }
+        }
+
+        public static Row of(int generation, FitnessStats stats) {
+            return new Row(generation, stats.min(), stats.mean(), stats.max(), stats.failed());
+        }
+
+        public static Row of(Generation generation) {
+            return of(generation.number(), generation.stats());
+        }
+
+        /**
+         * Whether any worm of the generation completed its life span, so that min, mean and max are
+         * fitnesses. When every worm failed they are {@link Score#FAILED_FITNESS}, which no completed
+         * worm can score.
+         */
+        public boolean anyCompleted() {
+            return max != Score.FAILED_FITNESS;
+        }
+
+        /** The line as the file holds it, without the line break. */
+        public String line() {
+            return generation + "," + min + "," + mean + "," + max + "," + failed;
+        }
+    }
+
+    /** The whole file's text for {@code rows}, which must be generations 0, 1, 2, ... in order. */
+    public static String format(List<Row> rows) {
+        StringBuilder text = new StringBuilder(HEADER).append('\n');
+        for (int g = 0; g < rows.size(); g++) {
+            Row row = rows.get(g);
+            if (row.generation() != g) {
+                throw new IllegalArgumentException("row " + g + " is of generation " + row.generation());
+            }
+            text.append(row.line()).append('\n');
+        }
+        return text.toString();
+    }
+
+    /** Writes {@code rows} to {@code file} atomically (see {@link AtomicFiles}). */
+    public static void write(Path file, List<Row> rows) throws IOException {
+        AtomicFiles.write(file, format(rows));
+    }
+
+    /**
+     * Reads the rows of {@code file}; an absent file holds none (no generation finished yet).
+     *
+     * @param maxGenerations the run's configured generations, from its {@code run.properties}:
+     *                       a file holding more is refused
+     * @throws InputFileException if the file cannot be read or is not as {@link #write} writes it
+     */
+    public static List<Row> read(Path file, int maxGenerations) throws InputFileException {
+        if (!Files.exists(file)) {
+            return List.of();
+        }
+        List<String> lines = readLines(file, (long) maxGenerations * MAX_LINE_BYTES + 1000);
+        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) {
+            throw new InputFileException(file, 1, "expected the header '" + HEADER + "'");
+        }
+        List<String> data = lines.subList(1, lines.size());
+        if (data.size() > maxGenerations) {
+            throw new InputFileException(file, maxGenerations + 2, "holds more generations than the "
+                    + maxGenerations + " that " + RunFolder.SETTINGS + " sets");
+        }
+        List<Row> rows = new ArrayList<>(data.size());
+        for (int g = 0; g < data.size(); g++) {
+            rows.add(parse(file, g + 2, g, data.get(g)));
+        }
+        return List.copyOf(rows);
+    }
+
+    /**
+     * How many generations {@code file} counts (its lines after the header; absent: none), without
+     * checking them: to see cheaply whether another process has written it since it was read.
+     */
+    public static int count(Path file) throws IOException {
+        if (!Files.exists(file)) {
+            return 0;
+        }
+        try (Stream<String> lines = Files.lines(file, StandardCharsets.ISO_8859_1)) {
+            return (int) Math.max(0, lines.count() - 1);
+        }
+    }
+
+    private static Row parse(Path file, int lineNumber, int generation, String line) throws InputFileException {
+        String[] fields = line.split(",", -1);
+        if (fields.length != 5 || !fields[0].equals(Integer.toString(generation))) {
+            throw new InputFileException(file, lineNumber, "expected generation " + generation
+                    + " as 5 comma-separated values, found '" + Numbers.excerpt(line) + "'");
+        }
+        Double min = Numbers.decimal(fields[1]);
+        Double mean = Numbers.decimal(fields[2]);
+        Double max = Numbers.decimal(fields[3]);
+        Long failed = Numbers.integer(fields[4]);
+        if (min == null || mean == null || max == null || failed == null || failed < 0 || failed > Integer.MAX_VALUE) {
+            throw new InputFileException(file, lineNumber, "expected finite numbers min,mean,max and a failed count,"
+                    + " found '" + Numbers.excerpt(line) + "'");
+        }
+        Row row = new Row(generation, min, mean, max, (int) (long) failed);
+        if (!row.line().equals(line)) {
+            throw new InputFileException(file, lineNumber, "is not written as this program writes it ('"
+                    + Numbers.excerpt(row.line()) + "'); was it edited?");
+        }
+        return row;
+    }
+
+    private static List<String> readLines(Path file, long maxBytes) throws InputFileException {
+        try {
+            if (Files.size(file) > maxBytes) {
+                throw new InputFileException(file, 0, "is too large for this run (" + Files.size(file) + " bytes)");
+            }
+            // ISO-8859-1 maps every byte to a character, so junk is reported, not a decoding error.
+            return Files.readString(file, StandardCharsets.ISO_8859_1).lines().toList();
+        } catch (NoSuchFileException e) {
+            throw new InputFileException(file, 0, "no such file");
+        } catch (IOException e) {
+            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
+        }
+    }
+}

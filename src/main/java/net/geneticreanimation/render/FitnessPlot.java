@@ -1,0 +1,140 @@
+package net.geneticreanimation.render;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Polygon;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.text.DecimalFormat;
+import java.text.DecimalFormatSymbols;
+import java.util.List;
+import java.util.Locale;
+import net.geneticreanimation.io.StatsFile;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.NumberTickUnit;
+import org.jfree.chart.labels.StandardXYToolTipGenerator;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.StandardXYBarPainter;
+import org.jfree.chart.renderer.xy.XYBarRenderer;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * One run's fitness chart: maximum, mean and minimum fitness per generation (over the worms
+ * whose simulation completed) as lines with markers, and the number of failed worms as bars on
+ * a second axis. A generation in which every worm failed has a bar but no fitness points. The
+ * window shows it live; {@code plot} draws it from a run's {@code stats.csv}; both through this
+ * class, so they look the same.
+ *
+ * <p>Not thread-safe: JFreeChart fires change events synchronously, so change it from the
+ * thread that draws it (in the window, the Event Dispatch Thread).
+ */
+public final class FitnessPlot {
+    private final XYSeries max = new XYSeries("max", true, false);
+    private final XYSeries mean = new XYSeries("mean", true, false);
+    private final XYSeries min = new XYSeries("min", true, false);
+    private final XYSeries failed = new XYSeries("failed", true, false);
+    private final NumberAxis generationAxis = new NumberAxis("generation");
+    private final NumberAxis failedAxis = new NumberAxis("failed");
+    private final XYPlot plot;
+    private final JFreeChart chart;
+
+    /** An empty chart for runs of {@code populationSize} worms per generation, titled {@code title} (null: none). */
+    public FitnessPlot(String title, int populationSize) {
+        XYSeriesCollection fitness = new XYSeriesCollection();
+        fitness.addSeries(max);
+        fitness.addSeries(mean);
+        fitness.addSeries(min);
+        generationAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        NumberAxis fitnessAxis = new NumberAxis("fitness (px)");
+        fitnessAxis.setAutoRangeIncludesZero(false);
+        XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
+        Color[] colours = {Palette.MAX, Palette.MEAN, Palette.MIN};
+        Shape[] markers = {new Rectangle2D.Double(-4, -4, 8, 8), new Ellipse2D.Double(-4.5, -4.5, 9, 9),
+                new Polygon(new int[] {0, 5, 0, -5}, new int[] {-5, 0, 5, 0}, 4)};
+        for (int i = 0; i < colours.length; i++) {
+            lines.setSeriesPaint(i, colours[i]);
+            lines.setSeriesStroke(i, new BasicStroke(2f));
+            lines.setSeriesShape(i, markers[i]);
+        }
+        lines.setDefaultToolTipGenerator(new StandardXYToolTipGenerator("{0} fitness of generation {1}: {2}",
+                new DecimalFormat("0", DecimalFormatSymbols.getInstance(Locale.ROOT)),
+                new DecimalFormat("0.00", DecimalFormatSymbols.getInstance(Locale.ROOT))));
+        plot = new XYPlot(fitness, generationAxis, fitnessAxis, lines);
+        failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
+        plot.setRangeAxis(1, failedAxis);
+        plot.setDataset(1, new XYSeriesCollection(failed));
+        plot.mapDatasetToRangeAxis(1, 1);
+        XYBarRenderer bars = new XYBarRenderer(0.6);
+        bars.setBarPainter(new StandardXYBarPainter());
+        bars.setShadowVisible(false);
+        bars.setSeriesPaint(0, new Color(Palette.FAILED.getRed(), Palette.FAILED.getGreen(), Palette.FAILED.getBlue(), 140));
+        plot.setRenderer(1, bars);
+        chart = ChartLook.chart(title, plot);
+        clear(populationSize);
+    }
+
+    /** The chart of a whole {@code stats.csv}. */
+    public static FitnessPlot of(String title, int populationSize, List<StatsFile.Row> rows) {
+        FitnessPlot plot = new FitnessPlot(title, populationSize);
+        rows.forEach(plot::add);
+        return plot;
+    }
+
+    /** Adds (or replaces) one generation's points. */
+    public void add(StatsFile.Row row) {
+        Integer x = row.generation();
+        // Whole generations only, from the first: auto-ranging would pad to generation -1. Set it
+        // before the points, since the fitness axis fits itself to the points in this range.
+        double first = failed.getItemCount() == 0 ? x : Math.min(failed.getMinX(), x);
+        double last = failed.getItemCount() == 0 ? x : Math.max(failed.getMaxX(), x);
+        generationAxis.setRange(first - 0.5, Math.max(last, first + 1) + 0.5);
+        boolean anyCompleted = row.anyCompleted();
+        // No point (a gap in the line) when every worm failed: FAILED_FITNESS is not a fitness.
+        max.addOrUpdate(x, anyCompleted ? (Double) row.max() : null);
+        mean.addOrUpdate(x, anyCompleted ? (Double) row.mean() : null);
+        min.addOrUpdate(x, anyCompleted ? (Double) row.min() : null);
+        failed.addOrUpdate(x, (Integer) row.failed());
+    }
+
+    /**
+     * Removes every point, for a new run of {@code populationSize} worms per generation. The
+     * failed-count axis then spans three populations, so its bars stay in the bottom third.
+     */
+    public void clear(int populationSize) {
+        failedAxis.setRange(0, 3.0 * Math.max(1, populationSize));
+        failedAxis.setTickUnit(new NumberTickUnit(Math.max(1, populationSize / 2)));
+        generationAxis.setRange(-0.5, 1.5);
+        max.clear();
+        mean.clear();
+        min.clear();
+        failed.clear();
+    }
+
+    /** How many generations the chart shows. */
+    public int generations() {
+        return failed.getItemCount();
+    }
+
+    /** Whether generation {@code number} is on the chart. */
+    public boolean shows(int number) {
+        return failed.indexOf(number) >= 0;
+    }
+
+    public JFreeChart chart() {
+        return chart;
+    }
+
+    public XYPlot plot() {
+        return plot;
+    }
+
+    /** The chart drawn into a new image. */
+    public BufferedImage render(int width, int height) {
+        return ChartLook.draw(chart, width, height);
+    }
+}
