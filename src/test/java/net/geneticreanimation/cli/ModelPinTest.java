@@ -1,0 +1,101 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.security.MessageDigest;
+import java.security.NoSuchAlgorithmException;
+import java.util.ArrayList;
+import java.util.HexFormat;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Pins what the model computes: a change of these bytes is a change of the model, which must
+ * be a deliberate, versioned one (old run folders and {@code recordings/} keep replaying
+ * exactly). run.properties is not pinned by its bytes, since new settings may add keys to it;
+ * instead an old run.properties without them must still load and replay exactly.
+ */
+class ModelPinTest {
+    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3} with the revolute servo joint. */
+    private static final Map<String, String> SERVO_SEED_7 = new LinkedHashMap<>();
+
+    static {
+        SERVO_SEED_7.put("generation-0.txt", "a1186385650fa8e66713e1400d392d6dc9e3217d1433a1f9c747b70430932508");
+        SERVO_SEED_7.put("generation-1.txt", "59231db757733b6bdce75dcdfa17d3ccc8522f308288e401edc7f9c727a3b4ec");
+        SERVO_SEED_7.put("generation-2.txt", "06641316b741b17ef41430141b4f460ea6929494dc041b2fd276e79f3c41ee3c");
+        SERVO_SEED_7.put("best-0.txt", "cf8c02befe297ae7bc28e936c9be45a4a8263960d15cd1d303e6cae117d10502");
+        SERVO_SEED_7.put("best-1.txt", "cf8c02befe297ae7bc28e936c9be45a4a8263960d15cd1d303e6cae117d10502");
+        SERVO_SEED_7.put("best-2.txt", "cf8c02befe297ae7bc28e936c9be45a4a8263960d15cd1d303e6cae117d10502");
+        SERVO_SEED_7.put("stats.csv", "b3c01ba1abd5f7e88d3a2875629006b6ba0ab92c791c6f2d50f7f3848023037e");
+    }
+
+    private static final String FIXTURES = "/net/geneticreanimation/model/";
+
+    static String sha256(Path file) throws IOException {
+        try {
+            return HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(file)));
+        } catch (NoSuchAlgorithmException e) {
+            throw new AssertionError(e);
+        }
+    }
+
+    private static Map<String, String> hashes(Path folder, Iterable<String> names) throws IOException {
+        Map<String, String> hashes = new LinkedHashMap<>();
+        for (String name : names) {
+            hashes.put(name, sha256(folder.resolve(name)));
+        }
+        return hashes;
+    }
+
+    private static void copyFixture(String name, Path to) throws IOException {
+        try (InputStream in = ModelPinTest.class.getResourceAsStream(FIXTURES + name)) {
+            assertThat(in).as(name).isNotNull();
+            Files.copy(in, to);
+        }
+    }
+
+    @Test
+    void theServoJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
+        Path run = dir.resolve("run");
+
+        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--out", run.toString());
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(hashes(run, SERVO_SEED_7.keySet())).containsExactlyEntriesOf(SERVO_SEED_7);
+    }
+
+    @Test
+    void anOldRunPropertiesStillLoadsAndReplaysExactly(@TempDir Path dir) throws IOException {
+        copyFixture("servo-seed7-run.properties", dir.resolve("run.properties"));
+        copyFixture("servo-seed7-best-2.txt", dir.resolve("best-2.txt"));
+        assertThat(sha256(dir.resolve("best-2.txt"))).isEqualTo(SERVO_SEED_7.get("best-2.txt"));
+
+        Cli result = Cli.run("replay", dir.resolve("best-2.txt").toString(), "--headless", "--check");
+
+        assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
+        assertThat(result.out()).contains("exact match");
+    }
+
+    @Test
+    void everyShippedRecordingReplaysExactly() throws IOException {
+        List<Path> recordings = new ArrayList<>();
+        try (DirectoryStream<Path> folders = Files.newDirectoryStream(Path.of("recordings"), Files::isDirectory)) {
+            folders.forEach(folder -> recordings.add(folder.resolve("best.txt")));
+        }
+        assertThat(recordings).isNotEmpty();
+        for (Path best : recordings) {
+            Cli result = Cli.run("replay", best.toString(), "--headless", "--check");
+
+            assertThat(result.exitCode()).as(best + ": " + result.out() + result.err()).isZero();
+            assertThat(result.out()).as(best.toString()).contains("exact match");
+        }
+    }
+}
