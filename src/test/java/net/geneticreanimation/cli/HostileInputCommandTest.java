@@ -77,7 +77,7 @@ class HostileInputCommandTest {
         Path settings = folder.resolve(RunFolder.SETTINGS);
         Files.writeString(settings, Files.readString(settings).replaceAll("metres-per-pixel=.*", "metres-per-pixel=0.001"));
         assertRefused(GeneticReanimation.run("evolve", "--resume", folder.toString()),
-                settings + ":11: metres-per-pixel must be in [0.01, 0.5], was 0.001");
+                settings + ":12: metres-per-pixel must be in [0.01, 0.5], was 0.001");
     }
 
     @Test
