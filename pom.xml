@@ -55,6 +55,12 @@
       <artifactId>jfreechart</artifactId>
       <version>${jfreechart.version}</version>
     </dependency>
+    <dependency>
+      <!-- the Mann-Whitney U test of experiment reports -->
+      <groupId>org.hipparchus</groupId>
+      <artifactId>hipparchus-stat</artifactId>
+      <version>4.1</version>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>

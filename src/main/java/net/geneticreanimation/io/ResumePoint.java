@@ -97,6 +97,21 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     /**
+     * Reads only the settings of the run in {@code directory}, for a reader that needs no more
+     * (a chart of its {@code stats.csv}, a report over many runs).
+     *
+     * @throws InputFileException    if it is not a run folder or its {@code run.properties} is malformed
+     * @throws InvalidSettingException if {@code run.properties} holds a value out of range
+     */
+    public static RunConfig settings(Path directory) throws InputFileException, InvalidSettingException {
+        if (!Files.isDirectory(directory)) {
+            throw new InputFileException(directory, 0, Files.exists(directory)
+                    ? "is not a run folder" : "no such run folder");
+        }
+        return RunConfig.from(readSettings(directory.resolve(RunFolder.SETTINGS)));
+    }
+
+    /**
      * Reads every complete generation of the run, oldest first (the last is
      * {@link #lastComplete}), for a viewer that shows the whole history before it continues.
      * Changes nothing. Each generation file must reproduce its {@code stats.csv} line, as the

@@ -4,7 +4,12 @@ import java.awt.Font;
 import java.awt.Graphics2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Path;
 import java.util.List;
+import javax.imageio.ImageIO;
+import net.geneticreanimation.io.AtomicFiles;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.ValueAxis;
 import org.jfree.chart.plot.XYPlot;
@@ -82,5 +87,12 @@ public final class ChartLook {
             g.dispose();
         }
         return image;
+    }
+
+    /** Writes {@code image} to {@code file} as a PNG, atomically. */
+    public static void writePng(Path file, BufferedImage image) throws IOException {
+        ByteArrayOutputStream png = new ByteArrayOutputStream();
+        ImageIO.write(image, "png", png);
+        AtomicFiles.write(file, png.toByteArray());
     }
 }

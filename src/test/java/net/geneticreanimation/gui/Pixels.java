@@ -6,12 +6,12 @@ import java.awt.image.BufferedImage;
 import java.util.ArrayDeque;
 
 /** Counting pixels of a colour in a picture, for rendering tests. */
-final class Pixels {
+public final class Pixels {
     private Pixels() {
     }
 
     /** Pixels in {@code area} within {@code tolerance} of {@code colour} on every channel. */
-    static int count(BufferedImage image, Rectangle area, Color colour, int tolerance) {
+    public static int count(BufferedImage image, Rectangle area, Color colour, int tolerance) {
         int count = 0;
         Rectangle clipped = area.intersection(new Rectangle(0, 0, image.getWidth(), image.getHeight()));
         for (int y = clipped.y; y < clipped.y + clipped.height; y++) {
@@ -24,11 +24,11 @@ final class Pixels {
         return count;
     }
 
-    static int count(BufferedImage image, Color colour, int tolerance) {
+    public static int count(BufferedImage image, Color colour, int tolerance) {
         return count(image, new Rectangle(0, 0, image.getWidth(), image.getHeight()), colour, tolerance);
     }
 
-    static boolean near(int rgb, Color colour, int tolerance) {
+    public static boolean near(int rgb, Color colour, int tolerance) {
         Color c = new Color(rgb);
         return Math.abs(c.getRed() - colour.getRed()) <= tolerance
                 && Math.abs(c.getGreen() - colour.getGreen()) <= tolerance
@@ -39,7 +39,7 @@ final class Pixels {
      * How many separate solid blocks of {@code colour} (at least {@code size} x {@code size}
      * pixels, exact colour) {@code area} holds: a chart's point markers, not its thinner lines.
      */
-    static int solidBlocks(BufferedImage image, Rectangle area, Color colour, int size) {
+    public static int solidBlocks(BufferedImage image, Rectangle area, Color colour, int size) {
         int width = image.getWidth();
         int height = image.getHeight();
         boolean[][] corner = new boolean[height][width];

@@ -1,0 +1,102 @@
+package net.geneticreanimation.cli;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.StatsFile;
+import net.geneticreanimation.render.ChartLook;
+import net.geneticreanimation.render.FitnessOverlay;
+import net.geneticreanimation.render.FitnessPlot;
+import org.jfree.chart.JFreeChart;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code plot}: the fitness chart of one or more run folders as a PNG, with no window. */
+@Command(name = "plot", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        description = {"Draw min, mean and max fitness per generation of run folders (from their stats.csv) "
+                + "into a PNG, as the window's chart looks: one panel per run, one below the other, or every "
+                + "run on one chart with --overlay (max solid, mean dashed, min dotted; failed counts left out).",
+                "Needs no display: runs with -Djava.awt.headless=true and no X server. A run still in progress "
+                        + "is drawn as far as it got."})
+public final class PlotCommand implements Callable<Integer> {
+    static final int DEFAULT_WIDTH = 800;
+    static final int DEFAULT_PANEL_HEIGHT = 400;
+    private static final int MAX_PIXELS = 8000;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Parameters(paramLabel = "RUN_FOLDER", arity = "1..*", description = "Run folders to draw.")
+    List<Path> folders;
+
+    @Option(names = "--out", paramLabel = "FILE.png", required = true, description = "The picture to write.")
+    Path out;
+
+    @Option(names = "--overlay", description = "Draw every run on one chart instead of one panel per run.")
+    boolean overlay;
+
+    @Option(names = "--width", paramLabel = "PX", description = "Width of the picture (default: " + DEFAULT_WIDTH + ").")
+    Integer width;
+
+    @Option(names = "--height", paramLabel = "PX", description = "Height of the whole picture (default: "
+            + DEFAULT_PANEL_HEIGHT + " per panel).")
+    Integer height;
+
+    @Override
+    public Integer call() throws IOException, InputFileException, InvalidSettingException {
+        int panels = overlay ? 1 : folders.size();
+        int w = size("--width", width, DEFAULT_WIDTH, 1);
+        int h = size("--height", height, DEFAULT_PANEL_HEIGHT * panels, panels);
+        List<JFreeChart> charts = new ArrayList<>();
+        List<FitnessOverlay.Run> runs = new ArrayList<>();
+        for (Path folder : folders) {
+            RunConfig config = ResumePoint.settings(folder);
+            List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config.generations());
+            String name = name(folder);
+            if (overlay) {
+                runs.add(new FitnessOverlay.Run(name, rows));
+            } else {
+                charts.add(FitnessPlot.of(name, config.ga().populationSize(), rows).chart());
+            }
+        }
+        if (overlay) {
+            charts.add(FitnessOverlay.chart(null, runs));
+        }
+        ChartLook.writePng(out, ChartLook.stack(charts, w, h));
+        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %d run%s)%n", out, w, h, folders.size(),
+                folders.size() == 1 ? "" : "s");
+        return Main.OK;
+    }
+
+    private int size(String option, Integer given, int fallback, int panels) {
+        int value = given == null ? fallback : given;
+        if (value < 16 * panels || value > MAX_PIXELS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), option + " must be in " + 16 * panels
+                    + ".." + MAX_PIXELS + " pixels" + (panels > 1 ? " for " + panels + " panels" : "") + ", was " + value);
+        }
+        return value;
+    }
+
+    /** A run's name on its chart: its folder's name (the whole path if it has none, like "."). */
+    static String name(Path folder) {
+        Path absolute = folder.toAbsolutePath().normalize();
+        Path last = absolute.getFileName();
+        Path parent = absolute.getParent();
+        if (last == null) {
+            return absolute.toString();
+        }
+        // An experiment's runs are all called seed-<s>: name their arm too.
+        return parent != null && parent.getFileName() != null && last.toString().startsWith("seed-")
+                ? parent.getFileName() + "/" + last : last.toString();
+    }
+}
