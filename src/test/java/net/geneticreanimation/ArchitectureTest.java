@@ -95,6 +95,16 @@ class ArchitectureTest {
         }
     }
 
+    /** Only the command that opens the window knows the window: recording and replaying headless draw with render. */
+    @Test
+    void onlyTheGuiCommandImportsTheGui() throws IOException {
+        for (Source source : sources()) {
+            if (source.packageName().equals("cli") && !source.path().endsWith("GuiCommand.java")) {
+                assertThat(source.text()).as(source.path().toString()).doesNotContain("import net.geneticreanimation.gui.");
+            }
+        }
+    }
+
     @Test
     void theBrainAndTheGeneticAlgorithmUseTheJdkOnly() throws IOException {
         for (Source source : sources()) {

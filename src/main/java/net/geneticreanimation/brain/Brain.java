@@ -96,6 +96,16 @@ public final class Brain {
         return state[i];
     }
 
+    /** Input i as the nodes receive it, squashed into [-1, 1]; the last node has none (0). */
+    public double input(int i) {
+        return squashedInputs[i];
+    }
+
+    /** Weight of the arc from node {@code from} into node {@code to}. */
+    public double weight(int to, int from) {
+        return weights[to * nodes + from];
+    }
+
     /** The target angle of output i (0 .. N - 2), node_i · π, in radians. */
     public double targetAngle(int i) {
         if (i < 0 || i >= nodes - 1) {

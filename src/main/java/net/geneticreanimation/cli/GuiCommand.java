@@ -4,13 +4,17 @@ import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.awt.HeadlessException;
 import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.EnumSet;
 import java.util.List;
 import java.util.Optional;
+import java.util.Set;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.gui.RunHistory;
 import net.geneticreanimation.gui.Viewer;
+import net.geneticreanimation.gui.View;
 import net.geneticreanimation.gui.ViewerRequest;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
 import picocli.CommandLine;
@@ -53,6 +57,10 @@ public final class GuiCommand implements Callable<Integer> {
             description = "Start evolving at once; when the run is done, replay the last generation's best to its end and save a PNG picture of the window.")
     Path screenshot;
 
+    @Option(names = "--show", paramLabel = "VIEW", split = ",",
+            description = "Views to show from the start: brain (the replayed worm's brain at work), generation (every worm of the replayed generation at once).")
+    List<String> show = List.of();
+
     @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
     boolean exitWhenDone;
 
@@ -68,11 +76,14 @@ public final class GuiCommand implements Callable<Integer> {
         }
         if (runFolder != null) {
             settings.refuseWithRun("a run folder is shown", out != null ? List.of("--out") : List.of());
-            return open(spec, ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current()));
+            ViewerRequest request = ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current());
+            return open(spec, new ViewerRequest(request.settings(), threadCount, Optional.empty(), Optional.empty(),
+                    Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.empty(), request.show(),
+                    views()));
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
-                Optional.ofNullable(screenshot), exitWhenDone, Version.current()));
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views()));
     }
 
     /** The window continuing the run in {@code resume}, read and checked before any window opens. */
@@ -90,7 +101,19 @@ public final class GuiCommand implements Callable<Integer> {
         }
         return open(spec, new ViewerRequest(saved.config(), threadCount, Optional.empty(), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved),
-                Optional.empty()));
+                Optional.empty(), views()));
+    }
+
+    /** The views given with --show. */
+    private Set<View> views() {
+        Set<View> views = EnumSet.noneOf(View.class);
+        for (String name : show) {
+            View view = Arrays.stream(View.values()).filter(v -> v.key().equals(name.strip())).findFirst()
+                    .orElseThrow(() -> new CommandLine.ParameterException(spec.commandLine(), "--show: no view '"
+                            + name + "'; the views are brain and generation"));
+            views.add(view);
+        }
+        return views;
     }
 
     /** The window showing the run folder in {@code history}: {@code replay DIR}. */

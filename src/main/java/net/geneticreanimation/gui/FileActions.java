@@ -23,8 +23,11 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.render.ReplayGif;
+import net.geneticreanimation.render.ReplayTrack;
 
 /**
  * The window's file actions: open a genome to replay, open a run folder, continue a run cut

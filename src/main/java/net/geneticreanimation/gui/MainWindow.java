@@ -27,6 +27,7 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.render.ReplayTrack;
 
 /**
  * The viewer's window: settings and generations on the left, the replayed worm above the
@@ -63,6 +64,7 @@ final class MainWindow extends JFrame {
         this.request = request;
         this.onClosed = onClosed;
         this.model = new ViewerModel(request.version());
+        request.views().forEach(view -> model.setShown(view, true));
         this.settings = new SettingsPanel(request.settings(), request.threads(), request.runFolder());
         this.generationList = new GenerationList(model);
         this.replay = new ReplayPanel(model);
@@ -140,7 +142,14 @@ final class MainWindow extends JFrame {
             model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
                     + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         });
-        request.show().ifPresent(model::open);
+        request.show().ifPresent(history -> {
+            model.open(history);
+            if (request.startsAtOnce()) {
+                // Scripted: show the newest generation's best to its end, as at the end of a run.
+                finishScripted(history.generations().isEmpty() ? null
+                        : history.generations().get(history.generations().size() - 1));
+            }
+        });
         if (request.resume().isPresent()) {
             int threads;
             try {
@@ -175,13 +184,44 @@ final class MainWindow extends JFrame {
                         e -> model.stepGeneration(-1)),
                 Shortcuts.action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
                         e -> model.stepGeneration(1)));
-        for (List<Action> menu : List.of(file, evolution, replaying)) {
+        WorldView world = replay.world();
+        List<Action> view = Arrays.asList(
+                toggle("Brain", KeyEvent.VK_B, View.BRAIN,
+                        "The replayed worm's brain at work beside the world (B)"),
+                toggle("Whole generation", KeyEvent.VK_W, View.WHOLE_GENERATION,
+                        "Every worm of the replayed generation at once, the best highlighted (W)"),
+                null,
+                Shortcuts.action("Zoom in", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK),
+                        e -> world.zoomBy(1.25)),
+                Shortcuts.action("Zoom out", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, InputEvent.CTRL_DOWN_MASK),
+                        e -> world.zoomBy(1 / 1.25)),
+                Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
+                        e -> world.setZoom(1)));
+        for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, file),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, evolution),
-                Shortcuts.menu("Replay", KeyEvent.VK_R, replaying));
+                Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
+                Shortcuts.menu("View", KeyEvent.VK_V, view));
+    }
+
+    /** A check-box action that shows or hides {@code view}, following the model. */
+    private Action toggle(String name, int key, View view, String description) {
+        Action action = Shortcuts.unlessTyping(name, KeyStroke.getKeyStroke(key, 0),
+                e -> model.setShown(view, !model.shows(view)));
+        action.putValue(Action.SHORT_DESCRIPTION, description);
+        action.putValue(Action.SELECTED_KEY, model.shows(view));
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                if (change == ViewerModel.Change.VIEWS) {
+                    action.putValue(Action.SELECTED_KEY, model.shows(view));
+                }
+            }
+        });
+        return action;
     }
 
     private JPanel layoutContent() {

@@ -7,16 +7,20 @@ import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.render.ReplayTrack;
 
 /**
- * The world view with its replay controls: play/pause, restart, speed, and
+ * The world view, the brain view beside it when shown, and the replay controls:
+ * play/pause, restart, speed, and
  * whether to follow the newest generation. It draws what the {@link ViewerModel}'s player
  * shows and only calls the model. Confined to the Event Dispatch Thread.
  */
 final class ReplayPanel extends JPanel {
     private final ViewerModel model;
     private final ReplayPlayer player;
-    private final WorldView world = new WorldView();
+    private final WorldView world;
+    private final BrainView brain;
     private final JButton playPause = new JButton("Pause");
     private final JButton restart = new JButton("Restart");
     private final JComboBox<ReplaySpeed> speed = new JComboBox<>(ReplaySpeed.values());
@@ -26,6 +30,8 @@ final class ReplayPanel extends JPanel {
         super(new BorderLayout());
         this.model = model;
         this.player = model.player();
+        this.world = new WorldView(player::companionFrames);
+        this.brain = new BrainView(model);
         player.addView(this::showFrame);
         player.addStateListener(this::refresh);
         speed.setSelectedItem(ReplaySpeed.NORMAL);
@@ -47,6 +53,10 @@ final class ReplayPanel extends JPanel {
             public void changed(ViewerModel.Change change) {
                 if (change == ViewerModel.Change.FOLLOW) {
                     followNewest.setSelected(model.followsNewest());
+                } else if (change == ViewerModel.Change.VIEWS) {
+                    brain.setVisible(model.shows(View.BRAIN));
+                    revalidate();
+                    repaint();
                 }
             }
         });
@@ -57,12 +67,18 @@ final class ReplayPanel extends JPanel {
         controls.add(speed);
         controls.add(followNewest);
         add(world, BorderLayout.CENTER);
+        add(brain, BorderLayout.EAST);
+        brain.setVisible(model.shows(View.BRAIN));
         add(controls, BorderLayout.SOUTH);
         refresh();
     }
 
     WorldView world() {
         return world;
+    }
+
+    BrainView brain() {
+        return brain;
     }
 
     JButton playButton() {

@@ -7,6 +7,8 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.Consumer;
 import javax.swing.Timer;
+import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.render.ReplayTrack;
 
 /**
  * Plays a {@link ReplayTrack}: a replay thread simulates the track at full speed, and a
@@ -31,6 +33,7 @@ final class ReplayPlayer {
     private final List<Runnable> stateListeners = new ArrayList<>();
     private final Runnable onEnd;
     private ReplayTrack track;
+    private List<ReplayTrack> companions = List.of();
     private Future<?> simulation;
     private ReplaySpeed speed = ReplaySpeed.NORMAL;
     private int step;
@@ -59,13 +62,26 @@ final class ReplayPlayer {
 
     /** Starts playing {@code next} from its first step; the previous replay is abandoned. */
     void play(ReplayTrack next) {
+        play(next, List.of());
+    }
+
+    /**
+     * Starts playing {@code next} from its first step with {@code others} shown beside it at
+     * the same step (say, the rest of its generation); the previous replay is abandoned. The
+     * others are simulated after {@code next}, on the same thread, so it shows at once.
+     */
+    void play(ReplayTrack next, List<ReplayTrack> others) {
         if (simulation != null) {
             simulation.cancel(true);
         }
         track = next;
+        companions = List.copyOf(others);
         simulation = simulator.submit(() -> {
             try {
                 next.simulate();
+                for (ReplayTrack other : others) {
+                    other.simulate();
+                }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
@@ -118,6 +134,26 @@ final class ReplayPlayer {
 
     ReplayTrack track() {
         return track;
+    }
+
+    /**
+     * The frames of the tracks shown beside the replay, at the step shown (or their last, if
+     * their life ended sooner); those not simulated that far yet are left out.
+     */
+    List<ReplayFrame> companionFrames() {
+        List<ReplayFrame> frames = new ArrayList<>(companions.size());
+        for (ReplayTrack other : companions) {
+            int ready = other.available();
+            if (ready > step || (other.complete() && ready > 0)) {
+                frames.add(other.frame(Math.min(step, ready - 1)));
+            }
+        }
+        return frames;
+    }
+
+    /** How many tracks are shown beside the replay. */
+    int companions() {
+        return companions.size();
     }
 
     /** The step shown now. */

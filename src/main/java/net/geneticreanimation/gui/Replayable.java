@@ -1,10 +1,10 @@
 package net.geneticreanimation.gui;
 
-import java.nio.file.Path;
 import java.util.Objects;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.render.ReplayTrack;
 
 /**
  * A genome the viewer can replay, with the settings it was evaluated under and the fitness it
@@ -22,11 +22,7 @@ record Replayable(String caption, int generation, Genome genome, double recorded
 
     /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
     static Replayable of(SavedGenome saved) {
-        Path file = saved.file().toAbsolutePath().normalize();
-        Path folder = file.getParent() == null ? null : file.getParent().getFileName();
-        String name = (folder == null ? "" : folder + "/") + file.getFileName();
-        return new Replayable(name + " #" + saved.index(), -1, saved.genome(), saved.recordedFitness(),
-                saved.config());
+        return new Replayable(ReplayTrack.captionOf(saved), -1, saved.genome(), saved.recordedFitness(), saved.config());
     }
 
     /** Whether its life span fits a {@link ReplayTrack}. */

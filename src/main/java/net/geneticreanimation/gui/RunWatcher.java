@@ -5,6 +5,7 @@ import javax.swing.SwingUtilities;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunHistory;
 
 /**
  * Follows a run that another process writes, without writing anything: a thread of its own

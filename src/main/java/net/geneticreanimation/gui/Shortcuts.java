@@ -14,6 +14,7 @@ import javax.swing.Action;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
 import javax.swing.JButton;
+import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JMenuBar;
 import javax.swing.JMenuItem;
@@ -101,6 +102,8 @@ final class Shortcuts {
         for (Action action : actions) {
             if (action == null) {
                 menu.addSeparator();
+            } else if (action.getValue(Action.SELECTED_KEY) != null) {
+                menu.add(new JCheckBoxMenuItem(action));
             } else {
                 menu.add(new JMenuItem(action));
             }

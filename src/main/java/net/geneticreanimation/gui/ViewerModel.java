@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
+import java.util.EnumSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
@@ -13,6 +14,8 @@ import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.RunHistory;
+import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.run.EvolutionRun;
 
 /**
@@ -44,8 +47,11 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         /** Whether the newest generation is followed. */
         FOLLOW,
         /** The starting population chosen for the next run. */
-        START_POPULATION
+        START_POPULATION,
+        /** Which optional views are shown ({@link #shows}). */
+        VIEWS
     }
+
 
     /** What the run shown is doing. */
     enum RunState {
@@ -90,6 +96,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     private int bestSoFarGeneration;
     private Replayable replayed;
     private boolean followNewest = true;
+    private final EnumSet<View> shown = EnumSet.noneOf(View.class);
     private boolean held;
     private boolean showFirstGeneration;
     private EvolutionWorker worker;
@@ -401,8 +408,45 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return;
         }
         replayed = next;
-        player.play(next.track());
+        player.play(next.track(), companionsOf(next));
         fire(Change.REPLAYED);
+    }
+
+    /** With the whole generation shown, the replays of its other worms; else none. */
+    private List<ReplayTrack> companionsOf(Replayable next) {
+        if (!shown.contains(View.WHOLE_GENERATION) || next.generation() < 0 || next.config() != runConfig) {
+            return List.of();
+        }
+        Optional<Generation> generation = generation(next.generation());
+        if (generation.isEmpty()) {
+            return List.of();
+        }
+        List<Individual> individuals = generation.get().individuals();
+        int best = generation.get().bestIndex();
+        List<ReplayTrack> tracks = new ArrayList<>(individuals.size() - 1);
+        for (int i = 0; i < individuals.size(); i++) {
+            if (i != best) {
+                Individual other = individuals.get(i);
+                tracks.add(new ReplayTrack("", other.genome(), runConfig.physics(), runConfig.lifespan(),
+                        other.fitness()));
+            }
+        }
+        return tracks;
+    }
+
+    /** Shows or hides an optional view; showing the whole generation replays the current one with it. */
+    void setShown(View view, boolean show) {
+        boolean changed = show ? shown.add(view) : shown.remove(view);
+        if (changed) {
+            fire(Change.VIEWS);
+            if (view == View.WHOLE_GENERATION && replayed != null && replayed.generation() >= 0) {
+                replay(replayed);
+            }
+        }
+    }
+
+    boolean shows(View view) {
+        return shown.contains(view);
     }
 
     private void replayEnded() {

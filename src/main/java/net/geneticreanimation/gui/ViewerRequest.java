@@ -3,7 +3,9 @@ package net.geneticreanimation.gui;
 import java.nio.file.Path;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.Set;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 
 /**
@@ -18,11 +20,13 @@ import net.geneticreanimation.io.SavedGenome;
  * @param version       the program's version, written into run folders
  * @param resume        a run cut short to continue at once (with its own settings), or empty
  * @param show          a run folder to show at once, writing nothing, or empty
+ * @param views         the optional views shown from the start
  */
 public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
                             Optional<Path> screenshot, boolean exitWhenDone, String version,
-                            Optional<RunHistory> resume, Optional<RunHistory> show) {
+                            Optional<RunHistory> resume, Optional<RunHistory> show, Set<View> views) {
     public ViewerRequest {
+        views = Set.copyOf(views);
         Objects.requireNonNull(settings, "settings");
         Objects.requireNonNull(resume, "resume");
         Objects.requireNonNull(show, "show");
@@ -38,13 +42,19 @@ public record ViewerRequest(RunConfig settings, int threads, Optional<Path> runF
     public ViewerRequest(RunConfig settings, int threads, Optional<Path> runFolder, Optional<SavedGenome> replay,
                          Optional<Path> screenshot, boolean exitWhenDone, String version) {
         this(settings, threads, runFolder, replay, screenshot, exitWhenDone, version, Optional.empty(),
-                Optional.empty());
+                Optional.empty(), Set.of());
     }
 
     /** A request that shows the run {@code history} at once, writing nothing. */
     public static ViewerRequest showing(RunHistory history, int threads, String version) {
         return new ViewerRequest(history.config(), threads, Optional.empty(), Optional.empty(), Optional.empty(),
-                false, version, Optional.empty(), Optional.of(history));
+                false, version, Optional.empty(), Optional.of(history), Set.of());
+    }
+
+    /** This request with {@code shown} views shown from the start. */
+    public ViewerRequest showingViews(Set<View> shown) {
+        return new ViewerRequest(settings, threads, runFolder, replay, screenshot, exitWhenDone, version, resume, show,
+                shown);
     }
 
     /** Whether the window acts at once, without waiting for the user: when scripted. */

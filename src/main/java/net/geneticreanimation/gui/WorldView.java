@@ -8,19 +8,34 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
+import java.util.List;
+import java.util.function.Supplier;
 import javax.swing.JComponent;
+import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.render.WorldPainter;
 
 /**
- * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}.
- * Confined to the Event Dispatch Thread.
+ * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}, with
+ * the other worms of its generation when those are shown. The view follows the worm at any
+ * zoom: the mouse wheel or Ctrl+= and Ctrl+- zoom in and out, Ctrl+0 goes back to the
+ * original's 250 px of height. Confined to the Event Dispatch Thread.
  */
 final class WorldView extends JComponent {
-    private final WorldPainter painter = new WorldPainter();
-    private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left,",
-            "or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
+    /** Zoom limits: from twice the original's height in view to a 100 px tall close-up. */
+    static final double MIN_ZOOM = 0.5;
+    static final double MAX_ZOOM = 2.5;
+    private static final double WHEEL_STEP = 1.15;
+    private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left, Ctrl+R to",
+            "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
+    private final Supplier<List<ReplayFrame>> others;
+    private WorldPainter painter = new WorldPainter();
+    private double zoom = 1;
     private ReplayFrame frame;
 
-    WorldView() {
+    /** @param others the frames to draw beside the shown one, at its step */
+    WorldView(Supplier<List<ReplayFrame>> others) {
+        this.others = others;
+        setName("world");
         setPreferredSize(new Dimension(800, 250));
         setMinimumSize(new Dimension(320, 100));
         setOpaque(true);
@@ -32,6 +47,7 @@ final class WorldView extends JComponent {
                 requestFocusInWindow();
             }
         });
+        addMouseWheelListener(e -> zoomBy(Math.pow(WHEEL_STEP, -e.getPreciseWheelRotation())));
     }
 
     void show(ReplayFrame next) {
@@ -43,19 +59,37 @@ final class WorldView extends JComponent {
         return frame;
     }
 
+    /** Zooms in ({@code factor} above 1) or out, within the limits, keeping the worm in view. */
+    void zoomBy(double factor) {
+        setZoom(zoom * factor);
+    }
+
+    void setZoom(double next) {
+        double limited = Math.max(MIN_ZOOM, Math.min(MAX_ZOOM, next));
+        if (limited != zoom) {
+            zoom = limited;
+            painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX / zoom);
+            repaint();
+        }
+    }
+
+    double zoom() {
+        return zoom;
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         Graphics2D g2 = (Graphics2D) g;
-        painter.paint(g2, getWidth(), getHeight(), frame);
+        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get());
         if (frame == null) {
             // What a newcomer sees first: how to get a worm onto this empty stage.
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);
-            g2.setFont(getFont().deriveFont(Font.PLAIN, 15f));
+            g2.setFont(getFont().deriveFont(Font.PLAIN, 14f));
             FontMetrics metrics = g2.getFontMetrics();
             int y = getHeight() / 3;
             for (String line : HINT) {
-                g2.drawString(line, (getWidth() - metrics.stringWidth(line)) / 2, y);
+                g2.drawString(line, Math.max(4, (getWidth() - metrics.stringWidth(line)) / 2), y);
                 y += metrics.getHeight();
             }
         }

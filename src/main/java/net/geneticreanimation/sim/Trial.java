@@ -88,6 +88,21 @@ public final class Trial {
         return creature.pose();
     }
 
+    /** How many nodes the brain has. */
+    public int brainNodes() {
+        return brain.nodes();
+    }
+
+    /** Brain node {@code i}'s value now, in [-1, 1]; for a viewer that shows the brain at work. */
+    public double node(int i) {
+        return brain.node(i);
+    }
+
+    /** Brain input {@code i} as the nodes received it in the latest step, squashed into [-1, 1]. */
+    public double input(int i) {
+        return brain.input(i);
+    }
+
     /** The creature, for open-loop benchmarks. */
     Creature creature() {
         return creature;

@@ -15,6 +15,8 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
+import net.geneticreanimation.render.ReplayTrackTest;
+import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

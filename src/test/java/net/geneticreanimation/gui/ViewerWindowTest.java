@@ -17,6 +17,8 @@ import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import net.geneticreanimation.cli.Main;
 import net.geneticreanimation.render.Palette;
+import net.geneticreanimation.render.WorldPainter;
+import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

@@ -89,6 +89,11 @@ class WindowInteractionTest {
         scenario("save-asks", genome.toString(), existing.toString());
     }
 
+    @Test
+    void theWholeGenerationShowsEveryWormAndTheBrainsColoursStepWithTheReplay() throws Exception {
+        scenario("views", complete.toString());
+    }
+
     @ParameterizedTest
     @ValueSource(strings = {"list", "world", "button"})
     void everyShortcutWorksWhereverTheFocusIs(String focus) throws Exception {

@@ -6,11 +6,14 @@ import java.awt.Robot;
 import java.awt.Window;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
+import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Optional;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.AbstractButton;
@@ -19,7 +22,9 @@ import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
 import javax.swing.SwingUtilities;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
+import net.geneticreanimation.render.ReplayFrame;
 
 /**
  * Scripted sessions with the real window, each run as a program of its own on a (virtual) X
@@ -45,6 +50,7 @@ final class WindowScenarios {
                 case "open-run" -> openRunAndReplayGeneration(Path.of(args[1]), Integer.parseInt(args[2]));
                 case "refuse-foreign" -> refuseForeignRunFolder(Path.of(args[1]));
                 case "save-asks" -> saveOverAnExistingFileAsks(Path.of(args[1]), Path.of(args[2]));
+                case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
                 case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
                 default -> throw new IllegalArgumentException("no scenario " + args[0]);
             }
@@ -132,6 +138,58 @@ final class WindowScenarios {
         check(Files.isRegularFile(SavedGenome.ownSettings(existing)), "its settings are saved beside it");
         check(SavedGenome.load(existing, Optional.empty(), Optional.empty()).genome().equals(saved.genome()),
                 "the saved genome is the replayed one");
+    }
+
+    /** W shows every worm of the replayed generation, B the brain, whose colours step with the replay. */
+    static void wholeGenerationAndBrain(Path run) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        int population = onEdt(() -> model.runConfig().ga().populationSize());
+        SwingUtilities.invokeAndWait(() -> window.replayPanel().world().requestFocusInWindow());
+        await("the focus is in the world", () -> onEdt(() -> window.replayPanel().world().isFocusOwner()));
+        key(KeyEvent.VK_W, 0);
+        await("the whole generation is shown", () -> onEdt(() -> model.shows(View.WHOLE_GENERATION)));
+        ReplayPlayer player = model.player();
+        await("every worm of the generation is replayed", () -> onEdt(() -> player.companions() == population - 1
+                && player.companionFrames().size() == population - 1));
+        BufferedImage world = onEdt(() -> picture(window.replayPanel().world()));
+        check(world.getWidth() > 0, "the world view is drawn");
+
+        key(KeyEvent.VK_B, 0);
+        BrainView brain = window.replayPanel().brain();
+        await("the brain is shown", () -> onEdt(brain::isShowing));
+        SwingUtilities.invokeAndWait(() -> player.setSpeed(ReplaySpeed.QUARTER));
+        Set<String> pictures = new HashSet<>();
+        Set<Integer> steps = new HashSet<>();
+        for (int k = 0; k < 4; k++) {
+            int step = onEdt(() -> brain.frame().step());
+            await("the replay steps on", () -> onEdt(() -> brain.frame().step() >= step + 40 || player.atEnd()));
+            steps.add(onEdt(() -> brain.frame().step()));
+            pictures.add(onEdt(() -> nodeColours(brain)));
+        }
+        check(pictures.size() > 1, "the brain's node colours change as the replay steps: " + pictures + " at " + steps);
+    }
+
+    /** The colour in the middle of each node of the brain view, as it draws itself now. */
+    private static String nodeColours(BrainView brain) {
+        BufferedImage image = picture(brain);
+        int nodes = net.geneticreanimation.brain.Brain.sideOf(window.model().replayed().genome().length());
+        StringBuilder colours = new StringBuilder();
+        for (int i = 0; i < nodes; i++) {
+            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(i, nodes,
+                    image.getWidth(), image.getHeight());
+            colours.append(Integer.toHexString(image.getRGB((int) c.x - 3, (int) c.y + 3) & 0xFFFFFF)).append(' ');
+        }
+        return colours.toString();
+    }
+
+    private static BufferedImage picture(javax.swing.JComponent component) {
+        BufferedImage image = new BufferedImage(component.getWidth(), component.getHeight(), BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = image.createGraphics();
+        component.paint(g);
+        g.dispose();
+        return image;
     }
 
     /**

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import java.awt.Color;
 import java.awt.image.BufferedImage;
@@ -65,13 +65,15 @@ final class GifPalette {
         Color wormFill = WorldPainter.WORM_FILL;
         Color wormLine = WorldPainter.WORM_OUTLINE;
         Color text = WorldPainter.TEXT;
+        Color joint = WorldPainter.JOINT;
         Color scaleOnGround = over(WorldPainter.SCALE, groundFill);
         Color scaleOnSky = over(WorldPainter.SCALE, background);
-        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text},
+        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text, joint},
                 new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
                         groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
                         background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
-                        groundLine, wormFill, groundFill, text, wormFill, text});
+                        groundLine, wormFill, groundFill, text, wormFill, text,
+                        joint, wormFill, joint, background, joint, groundFill, joint, wormLine});
     }
 
     /** {@code image}, an RGB picture, as an indexed picture in this palette. */

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.io;
 
 import java.io.BufferedReader;
 import java.io.IOException;
@@ -63,7 +63,7 @@ public record RunHistory(ResumePoint point, List<Generation> generations, boolea
      * Reads the run in {@code directory} again, knowing its first generations already: only the
      * generation files after {@code known} are read, so following a long run costs little.
      */
-    static RunHistory readAfter(Path directory, List<Generation> known) throws InputFileException,
+    public static RunHistory readAfter(Path directory, List<Generation> known) throws InputFileException,
             InvalidSettingException {
         checkWrittenByThisProgram(directory);
         InputFileException changing = null;

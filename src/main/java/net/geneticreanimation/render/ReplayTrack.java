@@ -1,5 +1,7 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
+import java.nio.file.Path;
+import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
@@ -18,7 +20,7 @@ import net.geneticreanimation.sim.Trial;
  * complete. Thread-safe in that one-writer, many-readers sense.
  */
 public final class ReplayTrack {
-    /** Longer lives are refused: the track keeps about 68 bytes per step. */
+    /** Longer lives are refused: the track keeps about 100 bytes per step (poses, fitness, brain). */
     public static final int MAX_STEPS = 2_000_000;
     private static final int VALUES_PER_SEGMENT = 3;
     private static final int STEPS_BETWEEN_INTERRUPT_CHECKS = 256;
@@ -30,6 +32,9 @@ public final class ReplayTrack {
     private final double recordedFitness;
     private final float[] poses;
     private final double[] fitness;
+    /** Brain nodes, then inputs, per step. */
+    private final int brainNodes;
+    private final float[] brain;
     private volatile int available;
     private volatile Score finalScore;
     private double startXPx;
@@ -50,11 +55,21 @@ public final class ReplayTrack {
         this.recordedFitness = recordedFitness;
         this.poses = new float[(lifespan + 1) * Worm.SEGMENTS * VALUES_PER_SEGMENT];
         this.fitness = new double[lifespan + 1];
+        this.brainNodes = Brain.sideOf(genome.length());
+        this.brain = new float[(lifespan + 1) * 2 * brainNodes];
     }
 
     /** The replay of a genome read from a file, captioned with the file's name and the genome's index. */
     public static ReplayTrack of(SavedGenome saved) {
-        return Replayable.of(saved).track();
+        return new ReplayTrack(captionOf(saved), saved.genome(), saved.config().physics(), saved.config().lifespan(),
+                saved.recordedFitness());
+    }
+
+    /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
+    public static String captionOf(SavedGenome saved) {
+        Path file = saved.file().toAbsolutePath().normalize();
+        Path folder = file.getParent() == null ? null : file.getParent().getFileName();
+        return (folder == null ? "" : folder + "/") + file.getFileName() + " #" + saved.index();
     }
 
     /**
@@ -90,6 +105,11 @@ public final class ReplayTrack {
             poses[base + VALUES_PER_SEGMENT * i + 2] = (float) pose.angle(i);
         }
         fitness[step] = trial.score().fitness();
+        int brainBase = step * 2 * brainNodes;
+        for (int i = 0; i < brainNodes; i++) {
+            brain[brainBase + i] = (float) trial.node(i);
+            brain[brainBase + brainNodes + i] = (float) trial.input(i);
+        }
         available = step + 1;
     }
 
@@ -154,7 +174,14 @@ public final class ReplayTrack {
         }
         boolean failed = finished && score.failed();
         double shownFitness = finished ? score.fitness() : fitness[step];
+        double[] nodes = new double[brainNodes];
+        double[] inputs = new double[brainNodes];
+        int brainBase = step * 2 * brainNodes;
+        for (int i = 0; i < brainNodes; i++) {
+            nodes[i] = brain[brainBase + i];
+            inputs[i] = brain[brainBase + brainNodes + i];
+        }
         return new ReplayFrame(caption, new Pose(x, y, angle), startXPx, step, lifespan, shownFitness, failed,
-                finished, recordedFitness, physics.metresPerPixel());
+                finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs));
     }
 }

@@ -1,14 +1,18 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
+import java.awt.AlphaComposite;
 import java.awt.BasicStroke;
 import java.awt.Color;
+import java.awt.Composite;
 import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.AffineTransform;
+import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Rectangle2D;
+import java.util.List;
 import java.util.Locale;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
@@ -34,7 +38,15 @@ public final class WorldPainter {
     public static final Color GROUND_FILL = new Color(50, 40, 40);
     public static final Color WORM_OUTLINE = new Color(120, 219, 80);
     public static final Color WORM_FILL = new Color(40, 50, 40);
-    static final Color TEXT = new Color(220, 222, 230);
+    /** The joints, lighter than the segments' outline so they read as separate parts. */
+    public static final Color JOINT = new Color(200, 240, 170);
+    static final double JOINT_RADIUS_PX = 3;
+    /** The best of a whole generation, among the others. */
+    public static final Color HIGHLIGHT = new Color(250, 230, 120);
+    static final Color OTHERS_LABEL = new Color(170, 190, 160);
+    /** How opaque the other worms of a whole generation are drawn. */
+    public static final float OTHERS_ALPHA = 0.35f;
+    public static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
 
     /** The original window: 800 x 250 px, world x = 0 at its centre, 60 px of ground below its top. */
@@ -67,6 +79,16 @@ public final class WorldPainter {
 
     /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame) {
+        paint(g, width, height, frame, List.of());
+    }
+
+    /**
+     * Paints {@code frame} as {@link #paint(Graphics2D, int, int, ReplayFrame)} does, with the
+     * worms of {@code others} (say, the rest of its generation, each simulated in a world of
+     * its own) drawn translucent behind it, each labelled with its fitness so far; the view
+     * follows {@code frame}'s worm, which is drawn opaque and labelled in the highlight colour.
+     */
+    public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others) {
         Graphics2D g2 = (Graphics2D) g.create();
         try {
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -78,12 +100,43 @@ public final class WorldPainter {
             paintWorld(g2, camera, zoom, width);
             if (frame != null) {
                 paintScale(g2, camera, zoom, width, height, frame);
+                if (!others.isEmpty()) {
+                    Composite opaque = g2.getComposite();
+                    g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
+                    for (ReplayFrame other : others) {
+                        paintWorm(g2, camera, zoom, other.pose());
+                    }
+                    g2.setComposite(opaque);
+                    g2.setFont(labelFont(height));
+                    for (ReplayFrame other : others) {
+                        label(g2, camera, zoom, other, OTHERS_LABEL);
+                    }
+                }
                 paintWorm(g2, camera, zoom, frame.pose());
+                if (!others.isEmpty()) {
+                    label(g2, camera, zoom, frame, HIGHLIGHT);
+                }
                 paintText(g2, width, height, frame);
             }
         } finally {
             g2.dispose();
         }
+    }
+
+    /** A worm's fitness so far, above its highest segment. */
+    private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, Color colour) {
+        Pose pose = frame.pose();
+        double centre = 0;
+        double top = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < pose.segments(); i++) {
+            centre += pose.x(i) / pose.segments();
+            top = Math.min(top, pose.y(i));
+        }
+        String text = frame.failed() ? "broke" : String.format(Locale.ROOT, "%.0f", frame.fitness());
+        FontMetrics metrics = g.getFontMetrics();
+        g.setColor(colour);
+        g.drawString(text, (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0),
+                (float) (camera.y(top - Worm.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent()));
     }
 
     /** The part of the world in view: its left and top edges in original pixels. */
@@ -151,6 +204,42 @@ public final class WorldPainter {
             g.setColor(WORM_OUTLINE);
             g.draw(body);
             g.setTransform(saved);
+        }
+        paintJoints(g, camera, zoom, pose);
+    }
+
+    /**
+     * The joints: between facing ends of neighbouring segments, a pin from each end to the
+     * joint, which sits where the two segments' pins meet (halfway along the spacing, as built)
+     * and is drawn as a ring. Works for any number of segments.
+     */
+    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose) {
+        double half = Worm.SEGMENT_WIDTH_PX / 2;
+        double reach = Worm.SPACING_PX / 2;
+        double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        for (int i = 0; i + 1 < pose.segments(); i++) {
+            double cosA = Math.cos(pose.angle(i));
+            double sinA = Math.sin(pose.angle(i));
+            double cosB = Math.cos(pose.angle(i + 1));
+            double sinB = Math.sin(pose.angle(i + 1));
+            double endAx = pose.x(i) + cosA * half;
+            double endAy = pose.y(i) + sinA * half;
+            double endBx = pose.x(i + 1) - cosB * half;
+            double endBy = pose.y(i + 1) - sinB * half;
+            // Where each segment holds the joint; they coincide up to the solver's slack: draw the middle.
+            double jointX = (pose.x(i) + cosA * reach + pose.x(i + 1) - cosB * reach) / 2;
+            double jointY = (pose.y(i) + sinA * reach + pose.y(i + 1) - sinB * reach) / 2;
+            double jx = camera.x(jointX, zoom);
+            double jy = camera.y(jointY, zoom);
+            g.setColor(JOINT);
+            g.draw(new Line2D.Double(camera.x(endAx, zoom), camera.y(endAy, zoom), jx, jy));
+            g.draw(new Line2D.Double(jx, jy, camera.x(endBx, zoom), camera.y(endBy, zoom)));
+            Ellipse2D.Double ring = new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius);
+            g.setColor(WORM_FILL);
+            g.fill(ring);
+            g.setColor(JOINT);
+            g.draw(ring);
         }
     }
 

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.testing;
 
 import java.awt.Color;
 import java.awt.Rectangle;

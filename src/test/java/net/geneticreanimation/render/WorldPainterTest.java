@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -8,6 +8,7 @@ import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
 
 /** The painter draws into images, with no display: pixels say what it drew where. */

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.offset;
@@ -13,10 +13,10 @@ import net.geneticreanimation.sim.PhysicsSettings;
 import net.geneticreanimation.sim.Trial;
 import org.junit.jupiter.api.Test;
 
-class ReplayTrackTest {
+public class ReplayTrackTest {
     static final PhysicsSettings PHYSICS = RunConfig.defaults().physics();
 
-    static Genome genome(long seed) {
+    public static Genome genome(long seed) {
         SplittableRandom random = new SplittableRandom(seed);
         double[] genes = new double[Worm.GENOME_LENGTH];
         for (int i = 0; i < genes.length; i++) {

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -13,6 +13,8 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
+import net.geneticreanimation.gui.ReplaySpeed;
+import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
 
 /** GIFs read back with ImageIO: frames, per-frame delay and the loop extension. */

@@ -1,4 +1,4 @@
-package net.geneticreanimation.gui;
+package net.geneticreanimation.render;
 
 import net.geneticreanimation.creature.Pose;
 
@@ -17,9 +17,17 @@ import net.geneticreanimation.creature.Pose;
  * @param finished        whether the life is over: all steps taken, or failed
  * @param recordedFitness the fitness the file or run recorded, NaN if none
  * @param metresPerPixel  the run's scale, for the metre bar
+ * @param brain           the brain after {@code step} steps ({@link BrainReading#NONE} if not recorded)
  */
 public record ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
-                          boolean failed, boolean finished, double recordedFitness, double metresPerPixel) {
+                          boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
+                          BrainReading brain) {
+    /** A frame without a brain reading. */
+    public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
+                       boolean failed, boolean finished, double recordedFitness, double metresPerPixel) {
+        this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,
+                BrainReading.NONE);
+    }
 
     /** Whether the finished replay gave exactly the recorded fitness. */
     public boolean matchesRecord() {

@@ -1,0 +1,181 @@
+package net.geneticreanimation.render;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Point2D;
+import java.awt.geom.QuadCurve2D;
+import java.awt.geom.Rectangle2D;
+import java.util.Locale;
+import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.evolution.Genome;
+
+/**
+ * Draws the brain at work: its nodes on a circle, each filled with its value's colour (blue
+ * for -1, dark for 0, amber for +1); every weight as an arc from node j to node i (a loop for a
+ * node's arc to itself), amber for positive and blue for negative, the stronger the thicker
+ * and more opaque, with a dot where it arrives; each input, as the node receives it, in a small
+ * square outside its node; and each joint's target angle (node value times π) as a needle
+ * from its node. Any number of nodes: the count comes from the genome.
+ *
+ * <p>Needs no display. Stateless and thread-safe.
+ */
+public final class BrainPainter {
+    public static final Color BACKGROUND = Palette.BACKGROUND;
+    public static final Color NEGATIVE = new Color(90, 160, 240);
+    public static final Color POSITIVE = new Color(235, 170, 60);
+    public static final Color NEUTRAL = new Color(45, 48, 58);
+    private static final Color LABEL = Palette.LABEL;
+    private static final Color NEEDLE = new Color(235, 237, 245);
+
+    /** Where node {@code i} of {@code nodes} sits in a {@code width} x {@code height} view. */
+    public static Point2D.Double nodeCentre(int i, int nodes, int width, int height) {
+        double cx = width / 2.0;
+        double cy = height / 2.0 + 6;
+        double radius = ringRadius(width, height);
+        // Node 0 at the top, then clockwise.
+        double angle = -Math.PI / 2 + 2 * Math.PI * i / nodes;
+        return new Point2D.Double(cx + radius * Math.cos(angle), cy + radius * Math.sin(angle));
+    }
+
+    private static double ringRadius(int width, int height) {
+        return Math.max(10, Math.min(width, height - 12) / 2.0 - 34);
+    }
+
+    /** The colour of a value in [-1, 1]. */
+    public static Color colourOf(double value) {
+        double v = Math.max(-1, Math.min(1, Double.isFinite(value) ? value : 0));
+        return v >= 0 ? mix(NEUTRAL, POSITIVE, v) : mix(NEUTRAL, NEGATIVE, -v);
+    }
+
+    private static Color mix(Color a, Color b, double t) {
+        return new Color((int) Math.round(a.getRed() + (b.getRed() - a.getRed()) * t),
+                (int) Math.round(a.getGreen() + (b.getGreen() - a.getGreen()) * t),
+                (int) Math.round(a.getBlue() + (b.getBlue() - a.getBlue()) * t));
+    }
+
+    /**
+     * Paints the brain of {@code genome} as {@code reading} shows it (NONE: at rest) over the
+     * whole {@code width} x {@code height} area at the origin of {@code g}.
+     *
+     * @param outputs how many nodes set a joint's target angle (the first ones)
+     */
+    public void paint(Graphics2D g, int width, int height, Genome genome, BrainReading reading, int outputs) {
+        Graphics2D g2 = (Graphics2D) g.create();
+        try {
+            g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g2.setColor(BACKGROUND);
+            g2.fillRect(0, 0, width, height);
+            g2.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
+            g2.setColor(LABEL);
+            g2.drawString("brain: nodes, weights, inputs, joint targets", 6, 13);
+            if (genome == null) {
+                return;
+            }
+            int nodes = Brain.sideOf(genome.length());
+            double strongest = 1e-9;
+            for (int k = 0; k < genome.length(); k++) {
+                strongest = Math.max(strongest, Math.abs(genome.gene(k)));
+            }
+            double nodeRadius = Math.max(5, Math.min(16, ringRadius(width, height) * Math.sin(Math.PI / nodes) * 0.45));
+            for (int to = 0; to < nodes; to++) {
+                for (int from = 0; from < nodes; from++) {
+                    paintArc(g2, width, height, nodes, from, to, genome.gene(to * nodes + from) / strongest, nodeRadius);
+                }
+            }
+            boolean read = reading.size() == nodes;
+            for (int i = 0; i < nodes; i++) {
+                paintNode(g2, width, height, nodes, i, read ? reading.node(i) : 0, read ? reading.input(i) : 0,
+                        i < nodes - 1, i < outputs, nodeRadius);
+            }
+        } finally {
+            g2.dispose();
+        }
+    }
+
+    private static void paintArc(Graphics2D g, int width, int height, int nodes, int from, int to, double strength,
+                                 double nodeRadius) {
+        Color base = strength >= 0 ? POSITIVE : NEGATIVE;
+        double magnitude = Math.min(1, Math.abs(strength));
+        g.setColor(new Color(base.getRed(), base.getGreen(), base.getBlue(), (int) Math.round(40 + 200 * magnitude)));
+        g.setStroke(new BasicStroke((float) (0.5 + 3.0 * magnitude), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        Point2D.Double a = nodeCentre(from, nodes, width, height);
+        Point2D.Double b = nodeCentre(to, nodes, width, height);
+        Point2D.Double centre = new Point2D.Double(width / 2.0, height / 2.0 + 6);
+        if (from == to) {
+            // A loop just outside the ring.
+            double dx = a.x - centre.x;
+            double dy = a.y - centre.y;
+            double length = Math.max(1e-9, Math.hypot(dx, dy));
+            double loop = nodeRadius * 0.9;
+            double lx = a.x + dx / length * (nodeRadius + loop * 0.6);
+            double ly = a.y + dy / length * (nodeRadius + loop * 0.6);
+            g.draw(new Ellipse2D.Double(lx - loop, ly - loop, 2 * loop, 2 * loop));
+            return;
+        }
+        // Bent to the right of its direction, so the arcs j->i and i->j never lie on each other.
+        double mx = (a.x + b.x) / 2;
+        double my = (a.y + b.y) / 2;
+        double nx = -(b.y - a.y);
+        double ny = b.x - a.x;
+        double bend = 0.18;
+        QuadCurve2D.Double curve = new QuadCurve2D.Double(a.x, a.y, mx + nx * bend, my + ny * bend, b.x, b.y);
+        g.draw(curve);
+        // Where it arrives: a dot on the curve just outside the target node.
+        double t = 1 - Math.min(0.45, (nodeRadius + 4) / Math.max(1, a.distance(b)));
+        double px = (1 - t) * (1 - t) * a.x + 2 * (1 - t) * t * (mx + nx * bend) + t * t * b.x;
+        double py = (1 - t) * (1 - t) * a.y + 2 * (1 - t) * t * (my + ny * bend) + t * t * b.y;
+        double dot = 1.5 + 2 * magnitude;
+        g.fill(new Ellipse2D.Double(px - dot, py - dot, 2 * dot, 2 * dot));
+    }
+
+    private static void paintNode(Graphics2D g, int width, int height, int nodes, int i, double value, double input,
+                                  boolean hasInput, boolean drivesJoint, double radius) {
+        Point2D.Double c = nodeCentre(i, nodes, width, height);
+        Point2D.Double centre = new Point2D.Double(width / 2.0, height / 2.0 + 6);
+        double dx = c.x - centre.x;
+        double dy = c.y - centre.y;
+        double length = Math.max(1e-9, Math.hypot(dx, dy));
+        double ux = dx / length;
+        double uy = dy / length;
+        if (hasInput) {
+            double side = Math.max(6, radius * 0.9);
+            double sx = c.x + ux * (radius + side * 1.9);
+            double sy = c.y + uy * (radius + side * 1.9);
+            g.setColor(LABEL);
+            g.setStroke(new BasicStroke(1f));
+            g.draw(new Line2D.Double(sx - ux * side / 2, sy - uy * side / 2, c.x + ux * radius, c.y + uy * radius));
+            Rectangle2D.Double box = new Rectangle2D.Double(sx - side / 2, sy - side / 2, side, side);
+            g.setColor(colourOf(input));
+            g.fill(box);
+            g.setColor(LABEL);
+            g.draw(box);
+        }
+        Ellipse2D.Double disc = new Ellipse2D.Double(c.x - radius, c.y - radius, 2 * radius, 2 * radius);
+        g.setColor(colourOf(value));
+        g.fill(disc);
+        g.setColor(LABEL);
+        g.setStroke(new BasicStroke(1.2f));
+        g.draw(disc);
+        if (drivesJoint) {
+            // The joint's target angle, node value times pi, as a needle (0: pointing right).
+            double angle = value * Math.PI;
+            g.setColor(NEEDLE);
+            g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            g.draw(new Line2D.Double(c.x, c.y, c.x + Math.cos(angle) * radius * 0.95, c.y + Math.sin(angle) * radius * 0.95));
+        }
+        String label = String.format(Locale.ROOT, "%d: %+.2f", i, value);
+        FontMetrics metrics = g.getFontMetrics();
+        double lx = c.x - ux * (radius + 4) - metrics.stringWidth(label) / 2.0 * (1 + ux);
+        double ly = c.y - uy * (radius + 4) + metrics.getAscent() / 2.0 * (1 - uy);
+        g.setColor(LABEL);
+        g.drawString(label, (float) Math.max(2, Math.min(width - metrics.stringWidth(label) - 2, lx)),
+                (float) Math.max(metrics.getAscent() + 14, Math.min(height - 2, ly)));
+    }
+}

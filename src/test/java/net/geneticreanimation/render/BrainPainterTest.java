@@ -1,0 +1,77 @@
+package net.geneticreanimation.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Graphics2D;
+import java.awt.geom.Point2D;
+import java.awt.image.BufferedImage;
+import java.util.HashSet;
+import java.util.Set;
+import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.evolution.Genome;
+import org.junit.jupiter.api.Test;
+
+/** The brain drawn from a replay: node colours follow the node values step by step. */
+class BrainPainterTest {
+    private static final int SIZE = 240;
+
+    private static BufferedImage paint(Genome genome, ReplayFrame frame) {
+        BufferedImage image = new BufferedImage(SIZE, SIZE, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new BrainPainter().paint(g, SIZE, SIZE, genome, frame.brain(), frame.pose().segments() - 1);
+        g.dispose();
+        return image;
+    }
+
+    /** The colour at the middle of each node's disc. */
+    private static int[] nodeColours(BufferedImage image, int nodes) {
+        int[] colours = new int[nodes];
+        for (int i = 0; i < nodes; i++) {
+            Point2D.Double c = BrainPainter.nodeCentre(i, nodes, SIZE, SIZE);
+            // A little off the centre: the joint's needle starts there.
+            colours[i] = image.getRGB((int) Math.round(c.x - 3), (int) Math.round(c.y + 3)) & 0xFFFFFF;
+        }
+        return colours;
+    }
+
+    @Test
+    void theNodesColoursChangeAsTheReplaySteps() throws InterruptedException {
+        Genome genome = ReplayTrackTest.genome(11);
+        ReplayTrack track = new ReplayTrack("brain", genome, ReplayTrackTest.PHYSICS, 400, Double.NaN);
+        track.simulate();
+        int nodes = Brain.sideOf(genome.length());
+
+        Set<String> seen = new HashSet<>();
+        int[] atRest = nodeColours(paint(genome, track.frame(0)), nodes);
+        for (int colour : atRest) {
+            assertThat(colour).as("a node at rest is neutral").isEqualTo(BrainPainter.colourOf(0).getRGB() & 0xFFFFFF);
+        }
+        for (int step : new int[] {1, 50, 100, 200, 400}) {
+            ReplayFrame frame = track.frame(step);
+            int[] colours = nodeColours(paint(genome, frame), nodes);
+            for (int i = 0; i < nodes; i++) {
+                assertThat(colours[i]).as("node %d at step %d shows its value", i, step)
+                        .isEqualTo(BrainPainter.colourOf(frame.brain().node(i)).getRGB() & 0xFFFFFF);
+            }
+            seen.add(java.util.Arrays.toString(colours));
+        }
+        assertThat(seen).as("distinct pictures of the nodes over the replay").hasSizeGreaterThan(2);
+    }
+
+    @Test
+    void anyNumberOfNodesIsDrawn() {
+        for (int nodes : new int[] {3, 5, 8}) {
+            double[] genes = new double[nodes * nodes];
+            java.util.Arrays.fill(genes, 0.5);
+            double[] values = new double[nodes];
+            java.util.Arrays.fill(values, 1.0);
+            BufferedImage image = new BufferedImage(SIZE, SIZE, BufferedImage.TYPE_INT_RGB);
+            Graphics2D g = image.createGraphics();
+            new BrainPainter().paint(g, SIZE, SIZE, new Genome(genes), new BrainReading(values, new double[nodes]), 0);
+            g.dispose();
+            for (int colour : nodeColours(image, nodes)) {
+                assertThat(colour).isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
+            }
+        }
+    }
+}

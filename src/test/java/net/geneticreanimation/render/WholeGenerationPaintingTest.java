@@ -1,0 +1,85 @@
+package net.geneticreanimation.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.testing.Pixels;
+import org.junit.jupiter.api.Test;
+
+/** A whole generation drawn at once: every worm, the others translucent, the best opaque. */
+class WholeGenerationPaintingTest {
+    private static final int WIDTH = 1600;
+    private static final int HEIGHT = 250;
+    private static final int POPULATION = 7;
+    private static final double APART_PX = 200;
+
+    private static ReplayFrame wormAt(double shiftXPx, double fitness) {
+        double[] x = new double[Worm.SEGMENTS];
+        double[] y = new double[Worm.SEGMENTS];
+        double[] angle = new double[Worm.SEGMENTS];
+        for (int i = 0; i < Worm.SEGMENTS; i++) {
+            x[i] = Worm.startXPx(i) + shiftXPx;
+            y[i] = Worm.START_Y_PX;
+        }
+        return new ReplayFrame("", new Pose(x, y, angle), Worm.startXPx(Worm.TRACKED_SEGMENT), 100, 100, fitness,
+                false, true, fitness, 0.02);
+    }
+
+    /**
+     * Columns of the image above the ground (where the distance scale's ticks are) holding
+     * {@code colour}, grouped into runs: one run per worm drawn in it.
+     */
+    private static int wormsIn(BufferedImage image, Color colour) {
+        int runs = 0;
+        boolean inRun = false;
+        int gap = 0;
+        for (int x = 0; x < image.getWidth(); x++) {
+            boolean found = false;
+            for (int y = 0; y < HEIGHT - WorldPainter.GROUND_SHOWN_PX - 2 && !found; y++) {
+                found = Pixels.near(image.getRGB(x, y), colour, 6);
+            }
+            if (found) {
+                if (!inRun) {
+                    runs++;
+                }
+                inRun = true;
+                gap = 0;
+            } else if (inRun && ++gap > 20) {
+                inRun = false;
+            }
+        }
+        return runs;
+    }
+
+    private static Color over(Color top, float alpha, Color below) {
+        return new Color(Math.round(top.getRed() * alpha + below.getRed() * (1 - alpha)),
+                Math.round(top.getGreen() * alpha + below.getGreen() * (1 - alpha)),
+                Math.round(top.getBlue() * alpha + below.getBlue() * (1 - alpha)));
+    }
+
+    @Test
+    void everyWormOfTheGenerationIsDrawnTheOthersTranslucentAndTheBestOpaque() {
+        ReplayFrame best = wormAt(APART_PX * 3, 300);
+        List<ReplayFrame> others = new ArrayList<>();
+        for (int k = 0; k < POPULATION; k++) {
+            if (k != 3) {
+                others.add(wormAt(APART_PX * k, 100 * k));
+            }
+        }
+        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, best, others);
+        g.dispose();
+
+        Color translucentOutline = over(WorldPainter.WORM_OUTLINE, WorldPainter.OTHERS_ALPHA, WorldPainter.BACKGROUND);
+        assertThat(wormsIn(image, translucentOutline)).as("translucent worms").isEqualTo(POPULATION - 1);
+        assertThat(wormsIn(image, WorldPainter.WORM_OUTLINE)).as("opaque worms").isEqualTo(1);
+        assertThat(Pixels.count(image, WorldPainter.HIGHLIGHT, 10)).as("the best's label").isGreaterThan(10);
+    }
+}
