@@ -3,7 +3,7 @@ package net.geneticreanimation.bench;
 import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.sim.MotorRecording;
+import net.geneticreanimation.sim.RestAngleRecording;
 import net.geneticreanimation.sim.OpenLoopReplay;
 import net.geneticreanimation.sim.PhysicsSettings;
 import net.geneticreanimation.sim.Trial;
@@ -19,7 +19,7 @@ import org.openjdk.jmh.annotations.State;
 import org.openjdk.jmh.annotations.Warmup;
 
 /**
- * One step of the worm world, two ways: the physics alone (open-loop, fed the motor speeds a
+ * One step of the worm world, two ways: the physics alone (open-loop, fed the rest angles a
  * full trial recorded) and a full trial step (physics, soundness check, sensors, brain and
  * servo). Both walk through a whole 4000-step life and start a fresh world at its end, so they
  * see the same mix of states; building the world adds about 0.15 ms per 4000 steps to both.
@@ -35,7 +35,7 @@ public class PhysicsStepBenchmark {
 
     private PhysicsSettings physics;
     private Genome genome;
-    private MotorRecording recording;
+    private RestAngleRecording recording;
     private OpenLoopReplay replay;
     private Trial trial;
 

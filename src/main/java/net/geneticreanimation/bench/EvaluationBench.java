@@ -10,7 +10,7 @@ import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.sim.MotorRecording;
+import net.geneticreanimation.sim.RestAngleRecording;
 import net.geneticreanimation.sim.OpenLoopReplay;
 import net.geneticreanimation.sim.ParallelEvaluator;
 import net.geneticreanimation.sim.PhysicsSettings;
@@ -18,7 +18,7 @@ import net.geneticreanimation.sim.Trial;
 
 /**
  * Measures evaluations against the physics floor, side by side: in every repetition the same
- * genomes are (1) re-stepped open-loop from their recorded motor speeds, (2) evaluated in full
+ * genomes are (1) re-stepped open-loop from their recorded rest angles, (2) evaluated in full
  * on this thread, and (3) evaluated in full by a {@link ParallelEvaluator} on all threads. The
  * three do the same physics work, so their ratios are our overhead and the parallel speed-up.
  * Allocation is counted on this thread during (1) and (2); collections during all of it.
@@ -57,15 +57,15 @@ public final class EvaluationBench {
     public Figures run() throws InterruptedException {
         PhysicsSettings physics = settings.physics();
         List<Genome> genomes = settings.genomes();
-        progress.accept("recording motor speeds of " + genomes.size() + " evaluations");
-        List<MotorRecording> recordings = new ArrayList<>(genomes.size());
+        progress.accept("recording rest angles of " + genomes.size() + " evaluations");
+        List<RestAngleRecording> recordings = new ArrayList<>(genomes.size());
         long stepsPerRound = 0;
         for (Genome genome : genomes) {
-            MotorRecording recording = OpenLoopReplay.record(genome, physics, settings.lifespan());
+            RestAngleRecording recording = OpenLoopReplay.record(genome, physics, settings.lifespan());
             recordings.add(recording);
             stepsPerRound += recording.steps();
         }
-        List<Score> expected = recordings.stream().map(MotorRecording::score).toList();
+        List<Score> expected = recordings.stream().map(RestAngleRecording::score).toList();
         int rounds = settings.warmups() + settings.repetitions();
         Meter floor = new Meter(rounds, genomes.size());
         Meter one = new Meter(rounds, genomes.size());
@@ -86,7 +86,7 @@ public final class EvaluationBench {
                 for (int g = 0; g < genomes.size(); g++) {
                     // Floor and full evaluation of each genome back to back, in alternating order,
                     // so that noise from other work on the machine falls on both alike.
-                    MotorRecording recording = recordings.get(g);
+                    RestAngleRecording recording = recordings.get(g);
                     Genome genome = genomes.get(g);
                     if (g % 2 == 0) {
                         floor.measure(round, g, () -> replay(recording, physics));
@@ -178,7 +178,7 @@ public final class EvaluationBench {
         T run() throws InterruptedException;
     }
 
-    private static Void replay(MotorRecording recording, PhysicsSettings physics) {
+    private static Void replay(RestAngleRecording recording, PhysicsSettings physics) {
         new OpenLoopReplay(recording, physics).advance(recording.steps());
         return null;
     }

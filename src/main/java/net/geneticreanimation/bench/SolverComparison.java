@@ -70,13 +70,13 @@ public final class SolverComparison {
 
     private static Variant iterations(PhysicsSettings p, int velocity, int position) {
         return new Variant("iterations " + velocity + "/" + position, new PhysicsSettings(p.metresPerPixel(),
-                p.timeStep(), velocity, position, p.gravity(), p.friction(), p.servoGain(), p.servoMaxTorque(),
+                p.timeStep(), velocity, position, p.gravity(), p.friction(), p.joint(), p.servoGain(), p.servoMaxTorque(),
                 p.continuousCollision()), false);
     }
 
     private static PhysicsSettings withContinuousCollision(PhysicsSettings p, boolean on) {
         return new PhysicsSettings(p.metresPerPixel(), p.timeStep(), p.velocityIterations(), p.positionIterations(),
-                p.gravity(), p.friction(), p.servoGain(), p.servoMaxTorque(), on);
+                p.gravity(), p.friction(), p.joint(), p.servoGain(), p.servoMaxTorque(), on);
     }
 
     public List<Figures> run() {

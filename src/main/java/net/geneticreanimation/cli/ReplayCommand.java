@@ -3,6 +3,9 @@ package net.geneticreanimation.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Pose;
@@ -13,6 +16,8 @@ import net.geneticreanimation.gui.ReplayGif;
 import net.geneticreanimation.gui.ReplayTrack;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Gait;
+import net.geneticreanimation.sim.Motion;
+import net.geneticreanimation.sim.MotionSummary;
 import net.geneticreanimation.sim.Trial;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -24,13 +29,15 @@ import picocli.CommandLine.Parameters;
         description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a "
                 + "population file (the fittest by default). Settings come from the run.properties "
                 + "beside the file, else the built-in defaults; --config overrides either.",
-                "Opens the viewer window on it, unless --headless or --gif is given."})
+                "Opens the viewer window on it, unless --headless or --gif is given.",
+                "With --headless --all: simulates every individual of one or more population files and "
+                        + "prints one CSV line each, then a summary of how they moved (see docs/model.md)."})
 public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "FILE", description = "Genome or population file.")
-    Path file;
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "Genome or population file (several with --all).")
+    List<Path> files;
 
     @Option(names = "--index", paramLabel = "I",
             description = "Which individual of a population file, from 0 (default: the fittest recorded).")
@@ -42,8 +49,16 @@ public final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
     boolean headless;
 
-    @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly.")
+    @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly (with --all: every one).")
     boolean check;
+
+    @Option(names = "--all", description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
+            + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
+            + "step " + Motion.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
+    boolean all;
+
+    @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
+    Path csvOut;
 
     @Option(names = "--trace", paramLabel = "CSV",
             description = "With --headless: write every step's segment positions (original pixels, y down) and angles to CSV.")
@@ -64,6 +79,16 @@ public final class ReplayCommand implements Callable<Integer> {
         if (trace != null && !headless) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless");
         }
+        if (all) {
+            return replayAll();
+        }
+        if (csvOut != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--csv needs --all");
+        }
+        if (files.size() > 1) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "several files need --all");
+        }
+        Path file = files.get(0);
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
         if (gif != null) {
             return report(saved, recordGif(saved), null);
@@ -85,6 +110,90 @@ public final class ReplayCommand implements Callable<Integer> {
             AtomicFiles.write(trace, csv.toString());
         }
         return report(saved, trial.score(), gait);
+    }
+
+    /** The CSV header of {@code --all}; the column names of the original's measured results where they overlap. */
+    static final String ALL_HEADER = "file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
+            + "highest_jump_px,airborne_share_after_step_" + Motion.SETTLING_STEPS + ",highest_jump_after_step_"
+            + Motion.SETTLING_STEPS + "_px\n";
+
+    private int replayAll() throws Exception {
+        if (!headless || index != null || gif != null || trace != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--all needs --headless and takes neither --index, --gif nor --trace");
+        }
+        List<List<SavedGenome>> populations = new ArrayList<>();
+        for (Path file : files) {
+            populations.add(SavedGenome.loadAll(file, Optional.ofNullable(config)));
+        }
+        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter summaryOut = csvOut == null ? err : spec.commandLine().getOut();
+        StringBuilder csv = new StringBuilder(ALL_HEADER);
+        List<Motion> motions = new ArrayList<>();
+        List<Double> recorded = new ArrayList<>();
+        int mismatches = 0;
+        for (List<SavedGenome> population : populations) {
+            SavedGenome first = population.get(0);
+            summaryOut.printf(Locale.ROOT, "%s: %d individuals (settings: %s, %d steps)%n", first.file(),
+                    population.size(), first.settingsSource(), first.config().lifespan());
+            summaryOut.flush();
+            for (SavedGenome saved : population) {
+                Motion m = Motion.of(saved.genome(), saved.config().physics(), saved.config().lifespan());
+                motions.add(m);
+                if (!Double.isNaN(saved.recordedFitness())) {
+                    recorded.add(saved.recordedFitness());
+                }
+                if (Double.compare(m.fitness(), saved.recordedFitness()) != 0) {
+                    mismatches++;
+                }
+                String line = csvField(saved.file().toString()) + ',' + saved.index() + ',' + saved.recordedFitness()
+                        + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
+                        + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
+                        + m.settledHighestJumpPx() + '\n';
+                if (csvOut == null) {
+                    spec.commandLine().getOut().print(line);
+                } else {
+                    csv.append(line);
+                }
+            }
+        }
+        if (csvOut == null) {
+            spec.commandLine().getOut().flush();
+        } else {
+            AtomicFiles.write(csvOut, csv.toString());
+            summaryOut.println("wrote " + csvOut);
+        }
+        printSummary(summaryOut, MotionSummary.of(motions), recorded);
+        if (check) {
+            summaryOut.println(mismatches == 0 ? "  every recomputed fitness matches the recorded one exactly"
+                    : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");
+        }
+        summaryOut.flush();
+        return check && mismatches > 0 ? Main.FAILURE : Main.OK;
+    }
+
+    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded) {
+        out.printf(Locale.ROOT, "%d worms, %d failed%n", s.worms(), s.failed());
+        out.printf(Locale.ROOT, "  fitness median %.1f px (p10 %.1f, p90 %.1f)%n", s.fitnessMedian(), s.fitnessP10(),
+                s.fitnessP90());
+        out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %%%n", MotionSummary.MOVING_PX, 100 * s.movingShare());
+        out.printf(Locale.ROOT, "  after step %d: median airborne share %.2f, median highest jump %.1f px, "
+                        + "jumping >= %.0f px: %.1f %%%n", Motion.SETTLING_STEPS, s.settledAirborneMedian(),
+                s.settledJumpMedian(), MotionSummary.JUMP_PX, 100 * s.jumpingShare());
+        out.printf(Locale.ROOT, "  rolling (|turns| >= %.0f): %.1f %%%n", Gait.ROLLING_TURNS, 100 * s.rollingShare());
+        out.printf(Locale.ROOT, "  gaits %s: %s%n", MotionSummary.gaitNames(), s.gaitCounts());
+        if (!recorded.isEmpty()) {
+            double[] sorted = recorded.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+            out.printf(Locale.ROOT, "  recorded fitness median %.1f px%n", MotionSummary.percentile(sorted, 50));
+        }
+    }
+
+    /** A file name as a CSV field: quoted when it holds a comma, quote or line break. */
+    private static String csvField(String text) {
+        if (text.indexOf(',') < 0 && text.indexOf('"') < 0 && text.indexOf('\n') < 0 && text.indexOf('\r') < 0) {
+            return text;
+        }
+        return '"' + text.replace("\"", "\"\"") + '"';
     }
 
     private static String traceHeader() {

@@ -51,6 +51,12 @@ public final class SettingsOptions {
     @Option(names = "--seed", paramLabel = "SEED", description = "Seed of the run's random source (default: ${DEFAULT-VALUE}).")
     Long seed;
 
+    @Option(names = "--joint", paramLabel = "KIND", description = "How the segments are joined and driven: "
+            + "original (the 2009 program's rod and spring), servo (a stiff revolute servo) or revolute-spring "
+            + "(a revolute motor pushing with the original spring's torque); see docs/model.md "
+            + "(default: ${DEFAULT-VALUE}).")
+    String joint;
+
     /** Supplies help's defaults from the built-in settings. */
     static final class Defaults implements CommandLine.IDefaultValueProvider {
         @Override
@@ -110,7 +116,7 @@ public final class SettingsOptions {
                 {Setting.GENERATIONS, generations}, {Setting.POPULATION, population},
                 {Setting.CROSSOVER_RATE, crossoverRate}, {Setting.MUTATION_RATE, mutationRate},
                 {Setting.LIFESPAN, lifespan}, {Setting.TOURNAMENT_SIZE, tournamentSize},
-                {Setting.ELITE, elite}, {Setting.SEED, seed}};
+                {Setting.ELITE, elite}, {Setting.SEED, seed}, {Setting.JOINT, joint}};
         for (Object[] option : options) {
             Setting setting = (Setting) option[0];
             if (given(setting)) {

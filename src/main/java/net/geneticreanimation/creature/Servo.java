@@ -1,19 +1,21 @@
 package net.geneticreanimation.creature;
 
-/**
- * How a joint motor follows its rest angle: the motor speed is {@code gain × (rest − angle)},
- * with the torque capped at {@code maxTorque}. This stands in for the original's "springy
- * angle" joint, which pushed with a torque of 500 × (angle error) (capped at the error of
- * π/2 that its arcsine saturates at), in kg·px²/s². Immutable.
- *
- * @param gain             motor speed per radian of error, 1/s
- * @param maxTorque        torque cap, in the original's units kg·px²/s² (scale-free)
- * @param maxRestAngleStep how far the rest angle may move towards the brain's target per step, rad
- */
-public record Servo(double gain, double maxTorque, double maxRestAngleStep) {
-    /** The original's effector: the rest angle moves at most π/10 per physics step. */
-    public static final double ORIGINAL_REST_ANGLE_STEP = Math.PI / 10;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.joints.RevoluteJoint;
+import org.jbox2d.dynamics.joints.RevoluteJointDef;
 
+/**
+ * {@code joint=servo}: a revolute joint at the middle of the gap whose motor is a servo on the
+ * angle between the two segments: the motor speed is {@code gain × (rest − angle)}, with the
+ * torque capped at {@code maxTorque}. The connected segments do not collide. Stiffer and
+ * stronger than the original's spring, and like every pair of equal and opposite torques it
+ * conserves the worm's angular momentum. Immutable.
+ *
+ * @param gain      motor speed per radian of error, 1/s
+ * @param maxTorque torque cap, in the original's units kg·px²/s² (scale-free)
+ */
+public record Servo(double gain, double maxTorque) implements JointDrive {
     public Servo {
         if (!(gain > 0.0) || !Double.isFinite(gain)) {
             throw new IllegalArgumentException("servo gain must be positive and finite, was " + gain);
@@ -21,21 +23,17 @@ public record Servo(double gain, double maxTorque, double maxRestAngleStep) {
         if (!(maxTorque > 0.0) || !Double.isFinite(maxTorque)) {
             throw new IllegalArgumentException("servo torque must be positive and finite, was " + maxTorque);
         }
-        if (!(maxRestAngleStep > 0.0) || !Double.isFinite(maxRestAngleStep)) {
-            throw new IllegalArgumentException("rest angle step must be positive and finite, was " + maxRestAngleStep);
-        }
     }
 
-    /** The rest angle after one step towards {@code target}. */
-    public double nextRestAngle(double rest, double target) {
-        double delta = target - rest;
-        if (delta > maxRestAngleStep) {
-            return rest + maxRestAngleStep;
-        }
-        if (delta < -maxRestAngleStep) {
-            return rest - maxRestAngleStep;
-        }
-        return target;
+    @Override
+    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+        RevoluteJointDef def = new RevoluteJointDef();
+        def.initialize(left, right, gap.middle());
+        def.enableMotor = true;
+        def.maxMotorTorque = scale.torque(maxTorque);
+        def.motorSpeed = 0f;
+        RevoluteJoint joint = (RevoluteJoint) world.createJoint(def);
+        return restAngle -> joint.setMotorSpeed(motorSpeed(restAngle, joint.getJointAngle()));
     }
 
     /** The motor speed that drives {@code angle} towards {@code rest}; 0 if anything is not finite. */

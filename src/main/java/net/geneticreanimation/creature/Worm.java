@@ -8,13 +8,10 @@ import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
-import org.jbox2d.dynamics.joints.RevoluteJoint;
-import org.jbox2d.dynamics.joints.RevoluteJointDef;
 
 /**
  * The original's worm: five 20 x 10 px boxes of mass 1 lying in a row 20 px above the ground,
- * 10 px apart, joined at the middle of each gap by a revolute joint whose motor is a
- * {@link Servo}. Sensor i is y(segment i) − y(segment i+1) in original pixels (y down), so the
+ * 10 px apart, each gap joined and driven by a {@link JointDrive}. Sensor i is y(segment i) − y(segment i+1) in original pixels (y down), so the
  * brain sees the numbers the original's brain saw. Joint i follows brain output i.
  *
  * <p>Not thread-safe: it lives in one jbox2d world, stepped by one thread. Nothing is
@@ -39,17 +36,15 @@ public final class Worm implements Creature {
     public static final int TRACKED_SEGMENT = SEGMENTS - 1;
 
     private final PixelScale scale;
-    private final Servo servo;
     private final Body[] segments = new Body[SEGMENTS];
-    private final RevoluteJoint[] joints = new RevoluteJoint[JOINTS];
+    private final DrivenJoint[] joints = new DrivenJoint[JOINTS];
     /** Rest angles in jbox2d's sense (mirrored from the original's). */
     private final double[] restAngles = new double[JOINTS];
     private final double[] sensors = new double[JOINTS];
 
     /** Builds the worm into {@code world}. */
-    public Worm(World world, PixelScale scale, Servo servo, float friction) {
+    public Worm(World world, PixelScale scale, JointDrive drive, float friction) {
         this.scale = scale;
-        this.servo = servo;
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(SEGMENT_WIDTH_PX / 2), scale.length(SEGMENT_HEIGHT_PX / 2));
         FixtureDef fixture = new FixtureDef();
@@ -67,15 +62,12 @@ public final class Worm implements Creature {
         }
         segments[SEGMENTS - 1].setAngularVelocity(
                 (float) PixelScale.mirrorAngle(KICK_OFF_ANGULAR_VELOCITY));
-        float torque = scale.torque(servo.maxTorque());
+        float y = scale.y(START_Y_PX);
         for (int i = 0; i < JOINTS; i++) {
-            RevoluteJointDef def = new RevoluteJointDef();
             double gapMiddle = (startXPx(i) + startXPx(i + 1)) / 2;
-            def.initialize(segments[i], segments[i + 1], new Vec2(scale.x(gapMiddle), scale.y(START_Y_PX)));
-            def.enableMotor = true;
-            def.maxMotorTorque = torque;
-            def.motorSpeed = 0f;
-            joints[i] = (RevoluteJoint) world.createJoint(def);
+            Gap gap = new Gap(new Vec2(scale.x(startXPx(i) + SEGMENT_WIDTH_PX / 2), y),
+                    new Vec2(scale.x(gapMiddle), y), new Vec2(scale.x(startXPx(i + 1) - SEGMENT_WIDTH_PX / 2), y));
+            joints[i] = drive.join(world, segments[i], segments[i + 1], gap, scale);
         }
     }
 
@@ -97,8 +89,8 @@ public final class Worm implements Creature {
         brain.think(sensors);
         for (int i = 0; i < JOINTS; i++) {
             double target = PixelScale.mirrorAngle(brain.targetAngle(i));
-            restAngles[i] = servo.nextRestAngle(restAngles[i], target);
-            joints[i].setMotorSpeed(servo.motorSpeed(restAngles[i], joints[i].getJointAngle()));
+            restAngles[i] = Effector.ORIGINAL.nextRestAngle(restAngles[i], target);
+            joints[i].drive(restAngles[i]);
         }
     }
 
@@ -135,13 +127,14 @@ public final class Worm implements Creature {
         return new Pose(x, y, a);
     }
 
-    /** Joint i's motor speed as last set, rad/s (jbox2d's sense); for open-loop benchmarks. */
-    public float motorSpeed(int joint) {
-        return joints[joint].getMotorSpeed();
+    /** Joint i's rest angle as last set, rad (jbox2d's sense); for open-loop benchmarks. */
+    public double restAngle(int joint) {
+        return restAngles[joint];
     }
 
-    /** Sets joint i's motor speed directly, bypassing brain and servo; for open-loop benchmarks. */
-    public void setMotorSpeed(int joint, float speed) {
-        joints[joint].setMotorSpeed(speed);
+    /** Drives joint i towards {@code restAngle} directly, bypassing sensors, brain and effector; for open-loop benchmarks. */
+    public void holdRestAngle(int joint, double restAngle) {
+        restAngles[joint] = restAngle;
+        joints[joint].drive(restAngle);
     }
 }

@@ -259,7 +259,7 @@ final class FileActions {
 
     private static boolean sameSettings(Path file, RunConfig config) {
         try {
-            return RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.read(file))).equals(config);
+            return RunConfig.from(SettingsFile.defaults().overriddenBy(SettingsFile.readRun(file))).equals(config);
         } catch (InputFileException | InvalidSettingException e) {
             return false;
         }

@@ -11,10 +11,12 @@ import java.util.Map;
 import java.util.Optional;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import javax.swing.JComboBox;
 import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JTextField;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
@@ -25,8 +27,8 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * The run's settings: editable before a run, read-only during it. The fields hold text; a
  * run's config is the window's base settings overridden by the fields and checked by
  * {@link RunConfig#from}, so a bad value is reported as {@code <field> field: problem}, the
- * way the command line reports {@code --option: problem}. Settings without a field (physics,
- * tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
+ * way the command line reports {@code --option: problem}. The joint is chosen from a list.
+ * Settings without a field (the other physics, tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
  * Confined to the Event Dispatch Thread.
  */
 final class SettingsPanel extends JPanel {
@@ -34,6 +36,7 @@ final class SettingsPanel extends JPanel {
             Setting.MUTATION_RATE, Setting.LIFESPAN, Setting.SEED};
 
     private final Map<Setting, JTextField> fields = new EnumMap<>(Setting.class);
+    private final JComboBox<String> joint = new JComboBox<>(jointKeys());
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
     private final JButton chooseFolder = new JButton("...");
@@ -50,6 +53,9 @@ final class SettingsPanel extends JPanel {
             fields.put(setting, field);
             addRow(row++, setting.key(), field);
         }
+        joint.setName(Setting.JOINT.key());
+        joint.setToolTipText("How the segments are joined and driven; see docs/model.md");
+        addRow(row++, Setting.JOINT.key(), joint);
         threads.setName("threads");
         addRow(row++, "threads", threads);
         folder.setToolTipText("Run folder to write; empty: a new folder under runs/");
@@ -65,6 +71,15 @@ final class SettingsPanel extends JPanel {
         add(origin, c);
         show(initial, threadCount);
         runFolder.ifPresent(p -> folder.setText(p.toString()));
+    }
+
+    private static String[] jointKeys() {
+        JointKind[] kinds = JointKind.values();
+        String[] keys = new String[kinds.length];
+        for (int i = 0; i < kinds.length; i++) {
+            keys[i] = kinds[i].key();
+        }
+        return keys;
     }
 
     private void addRow(int row, String label, Component field) {
@@ -89,6 +104,7 @@ final class SettingsPanel extends JPanel {
         base = config;
         Map<Setting, String> values = config.toValues();
         fields.forEach((setting, field) -> field.setText(values.get(setting)));
+        joint.setSelectedItem(values.get(Setting.JOINT));
         threads.setText(Integer.toString(threadCount));
     }
 
@@ -108,6 +124,7 @@ final class SettingsPanel extends JPanel {
 
     void setEditable(boolean editable) {
         fields.forEach((setting, field) -> field.setEditable(editable));
+        joint.setEnabled(editable);
         threads.setEditable(editable);
         folder.setEditable(editable);
         chooseFolder.setEnabled(editable);
@@ -119,6 +136,7 @@ final class SettingsPanel extends JPanel {
         for (Map.Entry<Setting, JTextField> e : fields.entrySet()) {
             values = values.with(e.getKey(), e.getValue().getText().strip(), e.getKey().key() + " field");
         }
+        values = values.with(Setting.JOINT, (String) joint.getSelectedItem(), Setting.JOINT.key() + " field");
         return RunConfig.from(values);
     }
 

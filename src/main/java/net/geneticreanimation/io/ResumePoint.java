@@ -189,7 +189,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         if (!Files.exists(file)) {
             throw new InputFileException(file.getParent(), 0, "is not a run folder: it has no " + RunFolder.SETTINGS);
         }
-        SettingValues values = SettingsFile.read(file);
+        SettingValues values = SettingsFile.readRun(file);
         for (Setting setting : Setting.values()) {
             if (!values.has(setting)) {
                 // A default would silently change the run; a run's settings must all be its own.

@@ -3,6 +3,7 @@ package net.geneticreanimation.io;
 import java.util.EnumMap;
 import java.util.Map;
 import java.util.Objects;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -56,6 +57,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 r.integer(Setting.POSITION_ITERATIONS, 1, 200),
                 r.decimal(Setting.GRAVITY, 0, 1000),
                 r.decimal(Setting.FRICTION, 0, 10),
+                r.joint(Setting.JOINT),
                 r.decimal(Setting.SERVO_GAIN, 0.01, 1000),
                 r.decimal(Setting.SERVO_MAX_TORQUE, 0.01, PhysicsSettings.MAX_SERVO_TORQUE),
                 r.bool(Setting.CONTINUOUS_COLLISION));
@@ -83,6 +85,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         v.put(Setting.POSITION_ITERATIONS, Integer.toString(physics.positionIterations()));
         v.put(Setting.GRAVITY, Double.toString(physics.gravity()));
         v.put(Setting.FRICTION, Double.toString(physics.friction()));
+        v.put(Setting.JOINT, physics.joint().key());
         v.put(Setting.SERVO_GAIN, Double.toString(physics.servoGain()));
         v.put(Setting.SERVO_MAX_TORQUE, Double.toString(physics.servoMaxTorque()));
         v.put(Setting.CONTINUOUS_COLLISION, Boolean.toString(physics.continuousCollision()));
@@ -132,6 +135,16 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 throw invalid(value, setting.key() + " must be in [" + min + ", " + max + "], was " + number);
             }
             return number;
+        }
+
+        JointKind joint(Setting setting) throws InvalidSettingException {
+            SettingValues.Value value = values.get(setting);
+            JointKind kind = JointKind.ofKey(value.text());
+            if (kind == null) {
+                throw invalid(value, setting.key() + " must be one of " + JointKind.keys() + ", was '"
+                        + Numbers.excerpt(value.text()) + "'");
+            }
+            return kind;
         }
 
         boolean bool(Setting setting) throws InvalidSettingException {

@@ -2,6 +2,7 @@ package net.geneticreanimation.io;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import net.geneticreanimation.creature.Worm;
@@ -34,11 +35,30 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
                     + " is outside 0.." + (entries.size() - 1));
         }
+        return of(file, entries, chosen, configOverride);
+    }
+
+    /** Every individual of {@code file}, in order, each with the settings {@link #load} would give it. */
+    public static List<SavedGenome> loadAll(Path file, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        SavedGenome first = of(file, entries, 0, configOverride);
+        List<SavedGenome> all = new ArrayList<>(entries.size());
+        for (int i = 0; i < entries.size(); i++) {
+            PopulationFile.Entry entry = entries.get(i);
+            all.add(new SavedGenome(file, i, entry.genome(), entry.recordedFitness(), first.config(),
+                    first.settingsSource()));
+        }
+        return all;
+    }
+
+    private static SavedGenome of(Path file, List<PopulationFile.Entry> entries, int chosen,
+                                  Optional<Path> configOverride) throws InputFileException, InvalidSettingException {
         SettingValues values = SettingsFile.defaults();
         String source = "built-in defaults";
         Path beside = besideSettings(file);
         if (Files.isRegularFile(beside)) {
-            values = values.overriddenBy(SettingsFile.read(beside));
+            values = values.overriddenBy(SettingsFile.readRun(beside));
             source = beside.toString();
         }
         if (configOverride.isPresent()) {

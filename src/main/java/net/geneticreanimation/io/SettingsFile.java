@@ -62,6 +62,22 @@ public final class SettingsFile {
         }
     }
 
+    /**
+     * Reads a run's {@code run.properties}: a setting it lacks that was added after such runs
+     * were recorded takes the value those runs used ({@link Setting#valueBeforeItExisted}), never
+     * today's default, so an old run replays as it ran. Other settings it lacks stay absent.
+     */
+    public static SettingValues readRun(Path file) throws InputFileException {
+        SettingValues values = read(file);
+        for (Setting setting : Setting.values()) {
+            if (!values.has(setting) && setting.valueBeforeItExisted() != null) {
+                values = values.with(setting, setting.valueBeforeItExisted(),
+                        file + " (no '" + setting.key() + "': a run from before it existed)");
+            }
+        }
+        return values;
+    }
+
     static SettingValues parse(Path file, String text) throws InputFileException {
         Map<Setting, SettingValues.Value> values = new EnumMap<>(Setting.class);
         String version = null;

@@ -6,48 +6,49 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
 /**
- * The physics of a worm's life without its brain: a fresh world and worm stepped with the
- * motor speeds that a full {@link Trial} of the same genome set at each step, fed in
- * open-loop. Since a fresh world is deterministic, this is the same trajectory bit for bit, so
- * the physics work is identical and the time it takes is the floor under an evaluation: the
- * difference is exactly what sensing, thinking and checking cost. Used by benchmarks only.
+ * The physics of a worm's life without its brain: a fresh world and worm whose joint drives are
+ * fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
+ * Since a fresh world is deterministic, this is the same trajectory bit for bit, so the physics
+ * work (the joint drives' own few operations included) is identical and the time it takes is the
+ * floor under an evaluation: the difference is what sensing, thinking and checking cost. Used by
+ * benchmarks only.
  *
  * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
  */
 public final class OpenLoopReplay {
     private final Trial trial;
     private final Worm worm;
-    private final MotorRecording recording;
+    private final RestAngleRecording recording;
     private int steps;
 
     /** A fresh world and worm, ready to replay {@code recording} from its first step. */
-    public OpenLoopReplay(MotorRecording recording, PhysicsSettings settings) {
+    public OpenLoopReplay(RestAngleRecording recording, PhysicsSettings settings) {
         this.recording = recording;
         this.trial = new Trial(recording.genome(), settings);
         this.worm = (Worm) trial.creature();
     }
 
     /**
-     * Runs a full trial of {@code genome} and records the motor speeds it set after each step.
+     * Runs a full trial of {@code genome} and records the rest angles it set after each step.
      * The recording ends where the trial ended: after {@code lifespan} steps, or earlier if
      * the simulation broke.
      */
-    public static MotorRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
+    public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
         Trial trial = new Trial(genome, settings);
         Worm worm = (Worm) trial.creature();
-        float[] speeds = new float[lifespan * Worm.JOINTS];
+        double[] angles = new double[lifespan * Worm.JOINTS];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             int offset = (trial.steps() - 1) * Worm.JOINTS;
             for (int joint = 0; joint < Worm.JOINTS; joint++) {
-                speeds[offset + joint] = worm.motorSpeed(joint);
+                angles[offset + joint] = worm.restAngle(joint);
             }
         }
-        return new MotorRecording(genome, trial.steps(), speeds, trial.score());
+        return new RestAngleRecording(genome, trial.steps(), angles, trial.score());
     }
 
     /**
-     * Advances up to {@code count} recorded steps: one physics step, then the motor speeds the
-     * creature set after that step in the full trial.
+     * Advances up to {@code count} recorded steps: one physics step, then the joints driven
+     * towards the rest angles the creature set after that step in the full trial.
      *
      * @return the number of steps taken, fewer than {@code count} at the end of the recording
      */
@@ -58,7 +59,7 @@ public final class OpenLoopReplay {
             world.step();
             int offset = steps * Worm.JOINTS;
             for (int joint = 0; joint < Worm.JOINTS; joint++) {
-                worm.setMotorSpeed(joint, recording.speed(offset + joint));
+                worm.holdRestAngle(joint, recording.restAngle(offset + joint));
             }
             steps++;
             taken++;

@@ -1,7 +1,9 @@
 package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.PixelScale;
-import net.geneticreanimation.creature.Servo;
+import java.util.Objects;
+import net.geneticreanimation.creature.JointDrive;
+import net.geneticreanimation.creature.JointKind;
 
 /**
  * Every physics constant of the worm world, with names, so that velocity and position
@@ -16,13 +18,14 @@ import net.geneticreanimation.creature.Servo;
  * @param positionIterations   jbox2d position solver iterations per step
  * @param gravity              downward gravity, original px/s²
  * @param friction             friction coefficient of worm and ground
- * @param servoGain            motor speed per radian of error, 1/s
- * @param servoMaxTorque       motor torque cap, kg·px²/s²
+ * @param joint                how the segments are joined and driven
+ * @param servoGain            with {@code joint=servo}: motor speed per radian of error, 1/s
+ * @param servoMaxTorque       with {@code joint=servo}: motor torque cap, kg·px²/s²
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
-                              double servoGain, double servoMaxTorque, boolean continuousCollision) {
+                              JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -50,6 +53,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("position iterations", positionIterations, 1, 200);
         requireIn("gravity", gravity, 0.0, 1000.0);
         requireIn("friction", friction, 0.0, 10.0);
+        Objects.requireNonNull(joint, "joint");
         requireIn("servo gain", servoGain, 0.01, 1000.0);
         requireIn("servo torque", servoMaxTorque, 0.01, MAX_SERVO_TORQUE);
     }
@@ -64,7 +68,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return new PixelScale(metresPerPixel);
     }
 
-    public Servo servo() {
-        return new Servo(servoGain, servoMaxTorque, Servo.ORIGINAL_REST_ANGLE_STEP);
+    public JointDrive drive() {
+        return JointDrive.of(joint, servoGain, servoMaxTorque, timeStep);
     }
 }

@@ -39,7 +39,7 @@ public final class Trial {
                     + " weights, the genome has " + genome.length());
         }
         this.world = new World(settings);
-        this.creature = new Worm(world.physics(), settings.scale(), settings.servo(), (float) settings.friction());
+        this.creature = new Worm(world.physics(), settings.scale(), settings.drive(), (float) settings.friction());
         this.brain = new Brain(genome.genes());
         this.startXPx = creature.trackedXPx();
     }

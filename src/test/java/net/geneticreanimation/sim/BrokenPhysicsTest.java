@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.stream.Stream;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
@@ -54,7 +55,8 @@ class BrokenPhysicsTest {
 
     private static PhysicsSettings physics(double metresPerPixel, double timeStep, int iterations, double gravity,
                                            double friction, double gain, double torque) {
-        return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, gain, torque,
+        return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, JointKind.SERVO,
+                gain, torque,
                 false);
     }
 
@@ -85,7 +87,7 @@ class BrokenPhysicsTest {
                 Arguments.of("weakest servo, longest step",
                         physics(maxScale, longStep, 1, 1000, 10, 0.01, 0.01)),
                 Arguments.of("continuous collision with the strongest servo",
-                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, 1000, maxTorque, true)));
+                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, JointKind.SERVO, 1000, maxTorque, true)));
     }
 
     @ParameterizedTest(name = "{0}")

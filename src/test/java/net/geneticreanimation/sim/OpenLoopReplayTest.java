@@ -18,7 +18,7 @@ class OpenLoopReplayTest {
         SplittableRandom random = new SplittableRandom(11);
         for (int g = 0; g < 6; g++) {
             Genome genome = Genome.random(Worm.GENOME_LENGTH, random.split());
-            MotorRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
+            RestAngleRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
             Trial closedLoop = new Trial(genome, PHYSICS);
             OpenLoopReplay openLoop = new OpenLoopReplay(recording, PHYSICS);
             while (closedLoop.advance(1) == 1) {
@@ -36,7 +36,7 @@ class OpenLoopReplayTest {
     @Test
     void recordingEndsWithTheScoreOfAFullEvaluation() {
         Genome genome = Genome.random(Worm.GENOME_LENGTH, new SplittableRandom(5));
-        MotorRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
+        RestAngleRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
         assertThat(recording.steps()).isEqualTo(LIFESPAN);
         assertThat(recording.score()).isEqualTo(Trial.evaluate(genome, PHYSICS, LIFESPAN));
     }

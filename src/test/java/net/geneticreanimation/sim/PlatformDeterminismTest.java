@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import org.jbox2d.common.MathUtils;
@@ -54,7 +55,8 @@ class PlatformDeterminismTest {
             alternating[i] = i % 2 == 0 ? 1 : -1;
         }
         genomes.add(new Genome(alternating));
-        PhysicsSettings physics = new PhysicsSettings(0.02, 1.0 / 60, 20, 10, 10, 0.2, 5, 785.3981633974483, false);
+        PhysicsSettings physics = new PhysicsSettings(0.02, 1.0 / 60, 20, 10, 10, 0.2, JointKind.SERVO, 5, 785.3981633974483,
+                false);
         List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, 4000).fitness()).toList();
         assertThat(fitness).containsExactly(-50.287795066833496, -22.916030883789062, -59.64558124542236,
                 -45.87559700012207, -51.036953926086426);

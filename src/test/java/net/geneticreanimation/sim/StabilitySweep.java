@@ -3,6 +3,7 @@ package net.geneticreanimation.sim;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -44,7 +45,7 @@ public final class StabilitySweep {
                         for (double friction : new double[] {0, 10}) {
                             for (double gain : new double[] {0.01, 1000}) {
                                 corners.add(new PhysicsSettings(scale, step, iterations, iterations, gravity,
-                                        friction, gain, torque, false));
+                                        friction, JointKind.SERVO, gain, torque, false));
                             }
                         }
                     }

@@ -1,0 +1,44 @@
+package net.geneticreanimation.creature;
+
+/**
+ * The ways a gap between two segments can be joined and driven, by the name the {@code joint}
+ * setting gives them. See {@link JointDrive} for what each one computes.
+ */
+public enum JointKind {
+    /** The 2009 program's mechanism: a 10 px rod plus a spring impulse that turns the rod ({@link RodSpring}). */
+    ORIGINAL("original"),
+    /** A revolute joint whose motor is a stiff servo on the angle between the segments ({@link Servo}). */
+    SERVO("servo"),
+    /** A revolute joint whose motor pushes with the original spring's torque ({@link RevoluteSpring}). */
+    REVOLUTE_SPRING("revolute-spring");
+
+    private final String key;
+
+    JointKind(String key) {
+        this.key = key;
+    }
+
+    /** The name the {@code joint} setting uses. */
+    public String key() {
+        return key;
+    }
+
+    /** The kind with this name, or null. */
+    public static JointKind ofKey(String key) {
+        for (JointKind kind : values()) {
+            if (kind.key.equals(key)) {
+                return kind;
+            }
+        }
+        return null;
+    }
+
+    /** Every name, for help texts and error messages: "original, servo, revolute-spring". */
+    public static String keys() {
+        StringBuilder names = new StringBuilder();
+        for (JointKind kind : values()) {
+            names.append(names.length() == 0 ? "" : ", ").append(kind.key);
+        }
+        return names.toString();
+    }
+}

@@ -1,0 +1,119 @@
+package net.geneticreanimation.creature;
+
+import org.jbox2d.common.Rot;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.joints.DistanceJointDef;
+
+/**
+ * {@code joint=original}: the 2009 program's joint rebuilt in jbox2d. A rigid rod (a distance
+ * joint) joins the centres of the two facing ends and pivots freely at both; nothing else
+ * connects the segments, and they collide with each other. Once per step, before the solver, a
+ * spring impulse turns the <em>rod</em> towards the rest angle relative to the left segment,
+ * exactly as the original's "springy angle" joint did in its pre-step (see docs/model.md):
+ *
+ * <pre>
+ * dp = p2 − p1, L = |dp|, u = dp / L, V = (cos(r + θ1), sin(r + θ1))
+ * e  = asin(u × V)          P = e · k · dt / L          J = P · (u.y, −u.x)
+ * left:  v1 += J / m1,  ω1 += (dp × J) / I1      (the lever arm is the rod, not the anchor)
+ * right: v2 −= J / m2,  ω2 −= (r2 × J) / I2
+ * </pre>
+ *
+ * The right segment hangs free on the rod's far end. The two lever arms differ, so the pair's
+ * angular momentum is not conserved: the worm can turn itself in the air, as the original's
+ * could. Under jbox2d's mirrored y every 2D cross product flips sign together with every angle,
+ * so the formula holds as written in metres and jbox2d angles. The one deliberate difference:
+ * the argument of asin is clamped to [−1, 1], where the original's float rounding could give
+ * 1.0000001 and make the worm NaN.
+ *
+ * <p>Adding the impulse to the velocities just before {@code world.step} is the original's
+ * pre-step: jbox2d adds gravity inside the step, there is no damping, and the impulse depends on
+ * positions only. The worm starts straight with every rest angle 0, where the impulse is 0, so
+ * the first step (which no command precedes) needs none. Immutable.
+ *
+ * @param stiffness the spring constant k, in the original's units kg·px²/s² per radian
+ * @param timeStep  the fixed physics step dt, seconds
+ */
+public record RodSpring(double stiffness, double timeStep) implements JointDrive {
+    public RodSpring {
+        if (!(stiffness > 0.0) || !Double.isFinite(stiffness)) {
+            throw new IllegalArgumentException("spring constant must be positive and finite, was " + stiffness);
+        }
+        if (!(timeStep > 0.0) || !Double.isFinite(timeStep)) {
+            throw new IllegalArgumentException("time step must be positive and finite, was " + timeStep);
+        }
+    }
+
+    @Override
+    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+        DistanceJointDef def = new DistanceJointDef();
+        def.initialize(left, right, gap.leftEnd(), gap.rightEnd());
+        def.frequencyHz = 0f;
+        def.dampingRatio = 0f;
+        def.collideConnected = true;
+        world.createJoint(def);
+        return new Rod(left, left.getLocalPoint(gap.leftEnd()), right, right.getLocalPoint(gap.rightEnd()),
+                scale.torque(stiffness) * (float) timeStep);
+    }
+
+    /** One gap's rod and spring; in float, as the original computed it. */
+    private static final class Rod implements DrivenJoint {
+        private final Body left;
+        private final Body right;
+        private final float leftAnchorX;
+        private final float leftAnchorY;
+        private final float rightAnchorX;
+        private final float rightAnchorY;
+        /** k · dt, N·m·s per radian. */
+        private final float stiffnessTimesStep;
+
+        Rod(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float stiffnessTimesStep) {
+            this.left = left;
+            this.right = right;
+            this.leftAnchorX = leftAnchor.x;
+            this.leftAnchorY = leftAnchor.y;
+            this.rightAnchorX = rightAnchor.x;
+            this.rightAnchorY = rightAnchor.y;
+            this.stiffnessTimesStep = stiffnessTimesStep;
+        }
+
+        @Override
+        public void drive(double restAngle) {
+            Rot q1 = left.getTransform().q;
+            Rot q2 = right.getTransform().q;
+            Vec2 c1 = left.getPosition();
+            Vec2 c2 = right.getPosition();
+            float r1x = q1.c * leftAnchorX - q1.s * leftAnchorY;
+            float r1y = q1.s * leftAnchorX + q1.c * leftAnchorY;
+            float r2x = q2.c * rightAnchorX - q2.s * rightAnchorY;
+            float r2y = q2.s * rightAnchorX + q2.c * rightAnchorY;
+            float dpx = (c2.x + r2x) - (c1.x + r1x);
+            float dpy = (c2.y + r2y) - (c1.y + r1y);
+            float length = (float) StrictMath.sqrt(dpx * dpx + dpy * dpy);
+            if (!(length > 0f)) {
+                return;
+            }
+            float ux = dpx / length;
+            float uy = dpy / length;
+            double heading = restAngle + left.getAngle();
+            float vx = (float) StrictMath.cos(heading);
+            float vy = (float) StrictMath.sin(heading);
+            float sine = ux * vy - uy * vx;
+            // The clamp: float rounding can push |u × V| just above 1, where asin is NaN.
+            float error = (float) StrictMath.asin(Math.max(-1f, Math.min(1f, sine)));
+            float push = error * stiffnessTimesStep / length;
+            if (!Float.isFinite(push)) {
+                return;
+            }
+            float jx = push * uy;
+            float jy = -push * ux;
+            left.m_linearVelocity.x += jx * left.m_invMass;
+            left.m_linearVelocity.y += jy * left.m_invMass;
+            left.m_angularVelocity += (dpx * jy - dpy * jx) * left.m_invI;
+            right.m_linearVelocity.x -= jx * right.m_invMass;
+            right.m_linearVelocity.y -= jy * right.m_invMass;
+            right.m_angularVelocity -= (r2x * jy - r2y * jx) * right.m_invI;
+        }
+    }
+}

@@ -1,0 +1,97 @@
+package net.geneticreanimation.sim;
+
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * The figures by which a set of worms is compared with the 2009 program's on the same genomes:
+ * fitness percentiles, how many move forward, how much they fly and roll, and their gaits.
+ * Shares and percentiles are over the worms whose simulation did not fail, as the original's
+ * statistics left out its vanished worms. Percentiles interpolate linearly between ranks.
+ * Immutable.
+ *
+ * @param worms                 how many worms
+ * @param failed                how many of them failed
+ * @param fitnessP10            10th percentile of fitness, px
+ * @param fitnessMedian         median fitness, px
+ * @param fitnessP90            90th percentile of fitness, px
+ * @param movingShare           share moving more than {@link #MOVING_PX} forward
+ * @param settledAirborneMedian median share of steps airborne after the start
+ * @param settledJumpMedian     median highest jump after the start, px
+ * @param jumpingShare          share with a jump of at least {@link #JUMP_PX} after the start
+ * @param rollingShare          share turning over at least once
+ * @param gaits                 how many worms have each gait, in the order rolling, hop-rolling,
+ *                              crawling, twitching, failed
+ */
+public record MotionSummary(int worms, int failed, double fitnessP10, double fitnessMedian, double fitnessP90,
+                            double movingShare, double settledAirborneMedian, double settledJumpMedian,
+                            double jumpingShare, double rollingShare, Map<String, Integer> gaits) {
+    /** "Moving" means more than this forward, px. */
+    public static final double MOVING_PX = 20;
+    /** "Jumping" means the whole worm this far off the ground after the start, px: a segment's length. */
+    public static final double JUMP_PX = 20;
+    private static final List<String> GAIT_ORDER = List.of("rolling", "hop-rolling", "crawling", "twitching",
+            Motion.FAILED);
+
+    public MotionSummary {
+        gaits = Collections.unmodifiableMap(new LinkedHashMap<>(gaits));
+    }
+
+    public static MotionSummary of(List<Motion> motions) {
+        List<Motion> sound = motions.stream().filter(m -> !m.failed()).toList();
+        Map<String, Integer> gaits = new LinkedHashMap<>();
+        GAIT_ORDER.forEach(name -> gaits.put(name, 0));
+        motions.forEach(m -> gaits.merge(m.gait(), 1, Integer::sum));
+        double[] fitness = sorted(sound.stream().mapToDouble(Motion::fitness).toArray());
+        return new MotionSummary(motions.size(), motions.size() - sound.size(),
+                percentile(fitness, 10), percentile(fitness, 50), percentile(fitness, 90),
+                share(sound, sound.stream().filter(m -> m.fitness() > MOVING_PX).count()),
+                percentile(sorted(sound.stream().mapToDouble(Motion::settledAirborneShare).toArray()), 50),
+                percentile(sorted(sound.stream().mapToDouble(Motion::settledHighestJumpPx).toArray()), 50),
+                share(sound, sound.stream().filter(m -> m.settledHighestJumpPx() >= JUMP_PX).count()),
+                share(sound, sound.stream().filter(Motion::rolls).count()),
+                gaits);
+    }
+
+    /** How many worms have gait {@code name}. */
+    public int gait(String name) {
+        return gaits.getOrDefault(name, 0);
+    }
+
+    /** The gait counts as "rolling / hop-rolling / crawling / twitching / failed" numbers. */
+    public String gaitCounts() {
+        StringBuilder text = new StringBuilder();
+        for (String name : GAIT_ORDER) {
+            text.append(text.length() == 0 ? "" : " / ").append(gait(name));
+        }
+        return text.toString();
+    }
+
+    /** The gait names in the order of {@link #gaitCounts()}. */
+    public static String gaitNames() {
+        return String.join(" / ", GAIT_ORDER);
+    }
+
+    private static double[] sorted(double[] values) {
+        Arrays.sort(values);
+        return values;
+    }
+
+    private static double share(List<Motion> of, long count) {
+        return of.isEmpty() ? Double.NaN : (double) count / of.size();
+    }
+
+    /** The p-th percentile of sorted values, interpolating linearly between ranks; NaN if there are none. */
+    public static double percentile(double[] sorted, double p) {
+        if (sorted.length == 0) {
+            return Double.NaN;
+        }
+        double rank = p / 100 * (sorted.length - 1);
+        int below = (int) Math.floor(rank);
+        int above = Math.min(below + 1, sorted.length - 1);
+        return sorted[below] + (rank - below) * (sorted[above] - sorted[below]);
+    }
+}
