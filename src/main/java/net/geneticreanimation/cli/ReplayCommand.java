@@ -132,6 +132,9 @@ public final class ReplayCommand implements Callable<Integer> {
         List<Motion> motions = new ArrayList<>();
         List<Double> recorded = new ArrayList<>();
         int mismatches = 0;
+        if (csvOut == null) {
+            spec.commandLine().getOut().print(ALL_HEADER);
+        }
         for (List<SavedGenome> population : populations) {
             SavedGenome first = population.get(0);
             summaryOut.printf(Locale.ROOT, "%s: %d individuals (settings: %s, %d steps)%n", first.file(),

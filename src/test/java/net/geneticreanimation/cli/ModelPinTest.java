@@ -14,6 +14,9 @@ import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.SettingsFile;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -82,6 +85,17 @@ class ModelPinTest {
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         assertThat(result.out()).contains("exact match");
+    }
+
+    @Test
+    void anOldRunPropertiesWithoutAJointMeansTheServoItRanWith(@TempDir Path dir) throws Exception {
+        Path settings = dir.resolve("run.properties");
+        copyFixture("servo-seed7-run.properties", settings);
+        assertThat(Files.readString(settings)).doesNotContain("joint");
+
+        RunConfig config = RunConfig.from(SettingsFile.readRun(settings));
+
+        assertThat(config.physics().joint()).isEqualTo(JointKind.SERVO);
     }
 
     @Test

@@ -1,0 +1,93 @@
+package net.geneticreanimation.cli;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
+
+/** Every joint keeps the contracts: any thread count gives the same bytes, replays are exact, resume after a kill is exact. */
+class JointModesTest {
+    private static final int GENERATIONS = 30;
+
+    @TempDir
+    Path temp;
+
+    private static String[] evolve(JointKind joint, String... more) {
+        List<String> args = new ArrayList<>(List.of("evolve", "--joint", joint.key(), "--seed", "3", "--population",
+                "5", "--lifespan", "300", "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS)));
+        args.addAll(List.of(more));
+        return args.toArray(String[]::new);
+    }
+
+    private static List<Path> files(Path folder) throws IOException {
+        try (Stream<Path> files = Files.list(folder)) {
+            return files.sorted().toList();
+        }
+    }
+
+    @ParameterizedTest
+    @EnumSource(JointKind.class)
+    void oneAndTwoThreadsGiveTheSameBytesAndEveryBestReplaysExactly(JointKind joint) throws IOException {
+        Path one = temp.resolve("one");
+        Path two = temp.resolve("two");
+        assertThat(Cli.run(evolve(joint, "--threads", "1", "--out", one.toString())).exitCode()).isZero();
+        assertThat(Cli.run(evolve(joint, "--threads", "2", "--out", two.toString())).exitCode()).isZero();
+
+        assertIdentical(two, one);
+        assertThat(Files.readString(one.resolve(RunFolder.SETTINGS))).contains("\njoint=" + joint.key() + "\n");
+        for (Path file : files(one)) {
+            assertThat(Files.readString(file)).as(file.toString()).doesNotContainIgnoringCase("nan");
+        }
+        for (int g = 0; g < GENERATIONS; g += 7) {
+            Cli replay = Cli.run("replay", one.resolve(RunFolder.bestFileName(g)).toString(), "--headless", "--check");
+            assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
+        }
+    }
+
+    @ParameterizedTest
+    @EnumSource(JointKind.class)
+    void aKilledRunResumesToTheBytesOfAnUninterruptedOne(JointKind joint) throws Exception {
+        Path uninterrupted = temp.resolve("uninterrupted");
+        assertThat(Cli.run(evolve(joint, "--threads", "1", "--out", uninterrupted.toString())).exitCode()).isZero();
+        Path folder = Files.createDirectories(temp.resolve("killed"));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve(joint, "--threads", "2", "--out",
+                folder.toString()));
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(5), process::isAlive)).isTrue();
+        process.destroyForcibly();
+        process.waitFor();
+
+        Cli resumed = Cli.run("evolve", "--resume", folder.toString());
+
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void anUnknownJointIsAUsageErrorNamingTheChoices() {
+        Cli result = Cli.run("evolve", "--joint", "hinge", "--generations", "1");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, "
+                + "was 'hinge'").doesNotContain("Exception");
+    }
+
+    @Test
+    void helpNamesTheJointsAndTheDefault() {
+        Cli result = Cli.run("evolve", "--help");
+
+        assertThat(result.out()).contains("--joint=KIND").contains("original").contains("revolute-spring")
+                .containsPattern("default:\\s+servo\\)");
+    }
+}

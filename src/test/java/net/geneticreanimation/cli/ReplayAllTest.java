@@ -1,0 +1,79 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import net.geneticreanimation.io.RunFolder;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code replay --headless --all}: one CSV line per individual, then a summary of how they moved. */
+class ReplayAllTest {
+    @TempDir
+    static Path dir;
+    private static Path run;
+
+    @BeforeAll
+    static void evolveASmallRun() {
+        run = dir.resolve("run");
+        Cli result = Cli.run("evolve", "--seed", "2", "--population", "4", "--generations", "2", "--lifespan", "400",
+                "--out", run.toString());
+        assertThat(result.exitCode()).as(result.err()).isZero();
+    }
+
+    @Test
+    void everyIndividualGetsALineWithItsRecordedAndRecomputedFitness() throws IOException {
+        Path csv = dir.resolve("all.csv");
+        Path population = run.resolve(RunFolder.generationFileName(1));
+
+        Cli result = Cli.run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
+
+        assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
+        List<String> lines = Files.readAllLines(csv);
+        assertThat(lines).hasSize(5);
+        assertThat(lines.get(0)).isEqualTo("file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
+                + "highest_jump_px,airborne_share_after_step_300,highest_jump_after_step_300_px");
+        for (int i = 1; i < lines.size(); i++) {
+            String[] fields = lines.get(i).split(",");
+            assertThat(fields).hasSize(11);
+            assertThat(fields[0]).isEqualTo(population.toString());
+            assertThat(fields[1]).isEqualTo(Integer.toString(i - 1));
+            assertThat(fields[3]).as("recomputed equals recorded").isEqualTo(fields[2]);
+            assertThat(fields[5]).isIn("rolling", "hop-rolling", "crawling", "twitching");
+        }
+        assertThat(result.out()).contains("4 worms, 0 failed").contains("fitness median")
+                .contains("gaits rolling / hop-rolling / crawling / twitching / failed: ")
+                .contains("every recomputed fitness matches the recorded one exactly");
+    }
+
+    @Test
+    void severalFilesGoIntoOneTableAndTheCsvGoesToStandardOutputWithoutCsv() {
+        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+                "--headless", "--all");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(result.out().lines().toList()).hasSize(3).first().asString().startsWith("file,index,");
+        assertThat(result.err()).contains("2 worms, 0 failed");
+    }
+
+    @Test
+    void allNeedsHeadless() {
+        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), "--all");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).contains("--all needs --headless");
+    }
+
+    @Test
+    void severalFilesNeedAll() {
+        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+                "--headless");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).contains("several files need --all");
+    }
+}
