@@ -29,44 +29,49 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
      */
     public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        Settings settings = settings(file, configOverride);
         List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
         int chosen = index.orElseGet(() -> fittest(entries));
         if (chosen < 0 || chosen >= entries.size()) {
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
                     + " is outside 0.." + (entries.size() - 1));
         }
-        return of(file, entries, chosen, configOverride);
+        PopulationFile.Entry entry = entries.get(chosen);
+        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), settings.config(),
+                settings.source());
     }
 
     /** Every individual of {@code file}, in order, each with the settings {@link #load} would give it. */
     public static List<SavedGenome> loadAll(Path file, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        Settings settings = settings(file, configOverride);
         List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
-        SavedGenome first = of(file, entries, 0, configOverride);
         List<SavedGenome> all = new ArrayList<>(entries.size());
         for (int i = 0; i < entries.size(); i++) {
             PopulationFile.Entry entry = entries.get(i);
-            all.add(new SavedGenome(file, i, entry.genome(), entry.recordedFitness(), first.config(),
-                    first.settingsSource()));
+            all.add(new SavedGenome(file, i, entry.genome(), entry.recordedFitness(), settings.config(),
+                    settings.source()));
         }
         return all;
     }
 
-    private static SavedGenome of(Path file, List<PopulationFile.Entry> entries, int chosen,
-                                  Optional<Path> configOverride) throws InputFileException, InvalidSettingException {
-        SettingValues values = SettingsFile.defaults();
+    private record Settings(RunConfig config, String source) {
+    }
+
+    private static Settings settings(Path file, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
+        SettingValues base = SettingsFile.defaults();
         String source = "built-in defaults";
         Path beside = besideSettings(file);
         if (Files.isRegularFile(beside)) {
-            values = values.overriddenBy(SettingsFile.readRun(beside));
+            base = base.overriddenBy(SettingsFile.readRun(beside));
             source = beside.toString();
         }
         if (configOverride.isPresent()) {
-            values = values.overriddenBy(SettingsFile.read(configOverride.get()));
             source = source + " + " + configOverride.get();
         }
-        PopulationFile.Entry entry = entries.get(chosen);
-        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), RunConfig.from(values), source);
+        // The settings first: they say how long the genomes in the file must be.
+        return new Settings(RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty()), source);
     }
 
     /** The {@code run.properties} in the folder of {@code file}. */
