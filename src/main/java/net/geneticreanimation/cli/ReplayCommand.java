@@ -14,6 +14,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.gui.ReplayGif;
 import net.geneticreanimation.gui.ReplayTrack;
+import net.geneticreanimation.gui.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Motion;
@@ -36,7 +37,8 @@ public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
-    @Parameters(arity = "1..*", paramLabel = "FILE", description = "Genome or population file (several with --all).")
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "Genome or population file (several with --all); "
+            + "or a run folder, to show its whole history in the window (writing nothing).")
     List<Path> files;
 
     @Option(names = "--index", paramLabel = "I",
@@ -89,6 +91,14 @@ public final class ReplayCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "several files need --all");
         }
         Path file = files.get(0);
+        if (java.nio.file.Files.isDirectory(file)) {
+            if (headless || gif != null || index != null || config != null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
+                        + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
+                        net.geneticreanimation.io.RunFolder.bestFileName(0)));
+            }
+            return GuiCommand.openRun(spec, RunHistory.read(file));
+        }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
         if (gif != null) {
             return report(saved, recordGif(saved), null);
