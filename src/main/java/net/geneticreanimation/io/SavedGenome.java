@@ -2,6 +2,7 @@ package net.geneticreanimation.io;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
@@ -32,6 +33,37 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
      */
     public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        Settings settings = settings(file, configOverride);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        int chosen = index.orElseGet(() -> fittest(entries));
+        if (chosen < 0 || chosen >= entries.size()) {
+            throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
+                    + " is outside 0.." + (entries.size() - 1));
+        }
+        PopulationFile.Entry entry = entries.get(chosen);
+        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), settings.config(),
+                settings.source());
+    }
+
+    /** Every individual of {@code file}, in order, each with the settings {@link #load} would give it. */
+    public static List<SavedGenome> loadAll(Path file, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
+        Settings settings = settings(file, configOverride);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<SavedGenome> all = new ArrayList<>(entries.size());
+        for (int i = 0; i < entries.size(); i++) {
+            PopulationFile.Entry entry = entries.get(i);
+            all.add(new SavedGenome(file, i, entry.genome(), entry.recordedFitness(), settings.config(),
+                    settings.source()));
+        }
+        return all;
+    }
+
+    private record Settings(RunConfig config, String source) {
+    }
+
+    private static Settings settings(Path file, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
         SettingValues base = SettingsFile.defaults();
         String source = "built-in defaults";
         Path own = ownSettings(file);
@@ -44,15 +76,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             source = source + " + " + configOverride.get();
         }
         // The settings first: they say how long the genomes in the file must be.
-        RunConfig config = RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty());
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
-        int chosen = index.orElseGet(() -> fittest(entries));
-        if (chosen < 0 || chosen >= entries.size()) {
-            throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
-                    + " is outside 0.." + (entries.size() - 1));
-        }
-        PopulationFile.Entry entry = entries.get(chosen);
-        return new SavedGenome(file, chosen, entry.genome(), entry.recordedFitness(), config, source);
+        return new Settings(RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty()), source);
     }
 
     /**
