@@ -1,6 +1,8 @@
 package net.geneticreanimation.gui;
 
 import java.io.IOException;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collections;
@@ -145,6 +147,11 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             problem("Cannot start", "a run is going; stop it first");
             return;
         }
+        String why = whyNotNewRunFolder(directory);
+        if (why != null) {
+            problem("Cannot start", why);
+            return;
+        }
         StartPopulation from = start;
         RunFolder folder;
         try {
@@ -159,6 +166,29 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         showFirstGeneration = true;
         begin(new EvolutionWorker(new EvolutionRun(config, folder, threads), from == null ? null : from.genomes(),
                 this), "Evolving into " + folder.directory() + " ...");
+    }
+
+    /** Why a new run must not write into {@code directory}, or null: only a new or empty folder will do. */
+    static String whyNotNewRunFolder(Path directory) {
+        if (!Files.exists(directory)) {
+            return null;
+        }
+        if (!Files.isDirectory(directory)) {
+            return directory + " is a file, not a folder; choose a new or empty run folder";
+        }
+        if (Files.exists(directory.resolve(RunFolder.SETTINGS))) {
+            return directory + " already holds a run; choose a new or empty run folder, or open that run"
+                    + " (File > Open run) to look at it or continue it";
+        }
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            if (files.iterator().hasNext()) {
+                return directory + " is not empty and is not a run folder; a new run needs a new or empty folder,"
+                        + " so that it never writes among other files";
+            }
+        } catch (IOException e) {
+            return directory + ": cannot read the folder: " + e.getMessage();
+        }
+        return null;
     }
 
     /**

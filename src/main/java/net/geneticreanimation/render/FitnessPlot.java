@@ -42,6 +42,10 @@ public final class FitnessPlot {
     private final NumberAxis failedAxis = new NumberAxis("failed");
     private final XYPlot plot;
     private final JFreeChart chart;
+    private final XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
+    /** Beyond this many generations the points' markers would merge into bands: lines only. */
+    static final int MARKERS_UP_TO = 100;
+    private int mostFailed;
 
     /** An empty chart for runs of {@code populationSize} worms per generation, titled {@code title} (null: none). */
     public FitnessPlot(String title, int populationSize) {
@@ -52,7 +56,6 @@ public final class FitnessPlot {
         generationAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         NumberAxis fitnessAxis = new NumberAxis("fitness (px)");
         fitnessAxis.setAutoRangeIncludesZero(false);
-        XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
         Color[] colours = {Palette.MAX, Palette.MEAN, Palette.MIN};
         Shape[] markers = {new Rectangle2D.Double(-4, -4, 8, 8), new Ellipse2D.Double(-4.5, -4.5, 9, 9),
                 new Polygon(new int[] {0, 5, 0, -5}, new int[] {-5, 0, 5, 0}, 4)};
@@ -99,15 +102,28 @@ public final class FitnessPlot {
         mean.addOrUpdate(x, anyCompleted ? (Double) row.mean() : null);
         min.addOrUpdate(x, anyCompleted ? (Double) row.min() : null);
         failed.addOrUpdate(x, (Integer) row.failed());
+        lines.setDefaultShapesVisible(failed.getItemCount() <= MARKERS_UP_TO);
+        if (row.failed() > mostFailed) {
+            mostFailed = row.failed();
+            showFailedAxis();
+        }
     }
 
     /**
-     * Removes every point, for a new run of {@code populationSize} worms per generation. The
-     * failed-count axis then spans three populations, so its bars stay in the bottom third.
+     * The failed-count axis spans three times the most failures so far, so its bars stay in the
+     * bottom third; with none, it is not shown at all (a 0 to 30 axis over nothing says nothing).
      */
+    private void showFailedAxis() {
+        failedAxis.setVisible(mostFailed > 0);
+        failedAxis.setRange(0, 3.0 * Math.max(1, mostFailed));
+        failedAxis.setTickUnit(new NumberTickUnit(Math.max(1, mostFailed / 2)));
+    }
+
+    /** Removes every point, for a new run of {@code populationSize} worms per generation. */
     public void clear(int populationSize) {
-        failedAxis.setRange(0, 3.0 * Math.max(1, populationSize));
-        failedAxis.setTickUnit(new NumberTickUnit(Math.max(1, populationSize / 2)));
+        mostFailed = 0;
+        showFailedAxis();
+        lines.setDefaultShapesVisible(true);
         generationAxis.setRange(-0.5, 1.5);
         max.clear();
         mean.clear();
