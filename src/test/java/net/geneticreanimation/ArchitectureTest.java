@@ -31,12 +31,14 @@ class ArchitectureTest {
             "sim", Set.of("creature", "brain", "evolution"),
             "io", Set.of("evolution", "brain", "creature", "sim"),
             "run", Set.of("sim", "evolution", "io", "creature", "brain"),
-            "render", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "experiment", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
+            "render", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment"),
             "gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render"),
             "bench", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
-            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render"));
+            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render",
+                    "experiment"));
 
-    private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run");
+    private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run", "experiment");
     private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");
     private static final List<String> NONDETERMINISM = List.of("Math.random", "new Random(", "ThreadLocalRandom",
             "System.currentTimeMillis", "System.nanoTime", "Instant.now", "LocalDateTime.now", "new HashMap",

@@ -19,7 +19,8 @@ import picocli.CommandLine.Spec;
         description = {"A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm, "
                 + "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\".",
                 "With no command, opens the viewer window (the gui command)."},
-        subcommands = {GuiCommand.class, EvolveCommand.class, ReplayCommand.class, PlotCommand.class, BenchCommand.class,
+        subcommands = {GuiCommand.class, EvolveCommand.class, ReplayCommand.class, PlotCommand.class, ExperimentCommand.class,
+                BenchCommand.class,
                 SoakCommand.class,
                 CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {

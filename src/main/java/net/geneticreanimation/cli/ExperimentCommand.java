@@ -1,0 +1,150 @@
+package net.geneticreanimation.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import net.geneticreanimation.experiment.Arm;
+import net.geneticreanimation.experiment.Experiment;
+import net.geneticreanimation.experiment.ExperimentFile;
+import net.geneticreanimation.experiment.ExperimentRunner;
+import net.geneticreanimation.experiment.Seeds;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.sim.ParallelEvaluator;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code experiment}: every arm of an experiment file over many seeds, its cluster tasks, its report. */
+@Command(name = "experiment", mixinStandardHelpOptions = true, versionProvider = Version.class,
+        description = {"Run an experiment: every arm (a name and the settings it changes) of FILE once per seed, each "
+                + "run an ordinary run folder DIR/<arm>/seed-<s>, several runs at once with one evaluation thread "
+                + "each. Run it again on the same DIR to continue: finished runs are skipped, cut-short ones resumed "
+                + "(they end byte-identical to uninterrupted runs). The file format is in docs/experiments.md.",
+                "With --tasks, print one self-contained command per run instead (for a Slurm array job or GNU "
+                        + "Parallel); with --report, write DIR/report.md, DIR/summary.csv, DIR/runs.csv and charts "
+                        + "from whatever runs have finished."})
+public final class ExperimentCommand implements Callable<Integer> {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Parameters(paramLabel = "FILE", description = "The experiment file (see config/example-experiment.properties).")
+    Path file;
+
+    @Option(names = "--out", paramLabel = "DIR", required = true, description = "The experiment's folder.")
+    Path out;
+
+    @Option(names = "--seeds", paramLabel = "A-B", description = "Run these seeds instead of the file's (A-B or one seed).")
+    String seeds;
+
+    @Option(names = "--generations", paramLabel = "N", description = "Run N generations instead of the file's.")
+    Integer generations;
+
+    @Option(names = "--arm", paramLabel = "NAME", description = "Run (or list tasks of) this arm only.")
+    String arm;
+
+    @Option(names = "--jobs", paramLabel = "N", description = "Runs at once, each on one thread, 1.."
+            + ParallelEvaluator.MAX_THREADS + " (default: all ${sys:available.cores} cores).")
+    Integer jobs;
+
+    @Option(names = "--tasks", description = "Print one command per (arm, seed), to run elsewhere; run nothing.")
+    boolean tasks;
+
+    @Option(names = "--report", description = "Write the report of the finished runs; run nothing.")
+    boolean report;
+
+    static {
+        System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
+    }
+
+    @Override
+    public Integer call() throws Exception {
+        if (tasks && report) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--tasks and --report cannot be combined");
+        }
+        Experiment experiment = selected(ExperimentFile.read(file));
+        if (tasks) {
+            printTasks(experiment);
+            return Main.OK;
+        }
+        if (report) {
+            return ExperimentReportWriter.write(experiment, out, spec.commandLine().getOut());
+        }
+        return run(experiment);
+    }
+
+    /** The experiment as the options narrow it. */
+    private Experiment selected(Experiment experiment) {
+        if (seeds != null) {
+            Seeds parsed = Seeds.parse(seeds);
+            if (parsed == null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--seeds: expected A-B (0 <= A <= B, at "
+                        + "most " + Seeds.MAX_COUNT + " seeds) or one seed, found '" + seeds + "'");
+            }
+            experiment = experiment.withSeeds(parsed);
+        }
+        if (generations != null) {
+            if (generations < 1 || generations > RunConfig.MAX_GENERATIONS) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--generations must be in 1.."
+                        + RunConfig.MAX_GENERATIONS + ", was " + generations);
+            }
+            experiment = experiment.withGenerations(generations);
+        }
+        if (arm != null) {
+            Arm chosen = experiment.arm(arm).orElseThrow(() -> new CommandLine.ParameterException(spec.commandLine(),
+                    "--arm: " + file + " has no arm '" + arm + "'"));
+            experiment = experiment.only(chosen);
+        }
+        return experiment;
+    }
+
+    private void printTasks(Experiment experiment) {
+        PrintWriter console = spec.commandLine().getOut();
+        String program = Invocation.selfContained();
+        String fileWord = GenerationReport.shellWord(file.toAbsolutePath().toString());
+        String outWord = GenerationReport.shellWord(out.toAbsolutePath().toString());
+        for (Experiment.Task task : experiment.tasks()) {
+            List<String> words = new ArrayList<>(List.of(program, "experiment", fileWord, "--out", outWord,
+                    "--arm", GenerationReport.shellWord(task.arm().name()), "--seeds", Long.toString(task.seed())));
+            if (generations != null) {
+                words.addAll(List.of("--generations", Integer.toString(generations)));
+            }
+            words.addAll(List.of("--jobs", "1"));
+            console.println(String.join(" ", words));
+        }
+    }
+
+    @SuppressWarnings("try") // the signal handler is needed for its scope only, never named in it
+    private int run(Experiment experiment) throws Exception {
+        int jobCount = jobs == null ? Runtime.getRuntime().availableProcessors() : jobs;
+        if (jobCount < 1 || jobCount > ParallelEvaluator.MAX_THREADS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--jobs must be in 1.."
+                    + ParallelEvaluator.MAX_THREADS + ", was " + jobCount);
+        }
+        PrintWriter console = spec.commandLine().getOut();
+        int runs = experiment.tasks().size();
+        console.printf(Locale.ROOT, "Experiment %s: %d arm%s x %d seed%s (%s) = %d runs of %d generations into %s, "
+                        + "%d at once%n", file, experiment.arms().size(), experiment.arms().size() == 1 ? "" : "s",
+                experiment.seeds().count(), experiment.seeds().count() == 1 ? "" : "s", experiment.seeds(), runs,
+                experiment.generations(), out, jobCount);
+        ExperimentProgress progress = new ExperimentProgress(console, System::nanoTime);
+        ExperimentRunner runner = new ExperimentRunner(experiment, out, jobCount, Version.current());
+        try (StopOnSignal stop = new StopOnSignal()) {
+            try {
+                runner.run(progress);
+            } catch (InterruptedException e) {
+                console.printf(Locale.ROOT, "Stopped: %d of %d runs finished, the others keep what they finished. "
+                        + "Run the same command again to continue.%n", progress.runsDone(), runs);
+                console.flush();
+                return Main.INTERRUPTED;
+            }
+        }
+        console.printf(Locale.ROOT, "All %d runs finished. Report: %s experiment %s --out %s --report%n", runs,
+                Invocation.command(), GenerationReport.shellWord(file.toString()),
+                GenerationReport.shellWord(out.toString()));
+        return Main.OK;
+    }
+}

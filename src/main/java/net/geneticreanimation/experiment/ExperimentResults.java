@@ -1,0 +1,84 @@
+package net.geneticreanimation.experiment;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.StatsFile;
+import net.geneticreanimation.sim.Gait;
+import net.geneticreanimation.sim.Trial;
+
+/**
+ * Reads what has finished of an experiment: for every arm, its runs that hold all their
+ * generations. Runs not started or cut short are left out (and counted as such); a folder of
+ * other settings is refused. Stateless and thread-safe.
+ */
+public final class ExperimentResults {
+    private ExperimentResults() {
+    }
+
+    /**
+     * The finished runs of every arm of {@code experiment} under {@code out}, arm by arm in file
+     * order, seed by seed.
+     *
+     * @throws InputFileException if a run folder is damaged, of other settings, or its final
+     *                            best does not replay to its recorded fitness
+     */
+    public static List<ArmResult> read(Experiment experiment, Path out) throws InputFileException,
+            InvalidSettingException {
+        List<ArmResult> arms = new ArrayList<>();
+        for (Arm arm : experiment.arms()) {
+            List<RunResult> runs = new ArrayList<>();
+            for (long seed : experiment.seeds().list()) {
+                Experiment.Task task = new Experiment.Task(arm, seed);
+                RunResult run = readRun(experiment, task, task.folder(out));
+                if (run != null) {
+                    runs.add(run);
+                }
+            }
+            arms.add(new ArmResult(arm, runs, experiment.seeds().count()));
+        }
+        return List.copyOf(arms);
+    }
+
+    /** The run in {@code folder} if it is finished; null if it is absent or not finished. */
+    private static RunResult readRun(Experiment experiment, Experiment.Task task, Path folder)
+            throws InputFileException, InvalidSettingException {
+        if (!Files.exists(folder.resolve(RunFolder.SETTINGS))) {
+            return null;
+        }
+        RunConfig config = ResumePoint.settings(folder);
+        if (!config.equals(experiment.config(task))) {
+            throw new InputFileException(folder.resolve(RunFolder.SETTINGS), 0, "holds a run of other settings than"
+                    + " arm '" + task.arm().name() + "' with seed " + task.seed() + " of " + experiment.file());
+        }
+        List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config.generations());
+        if (rows.size() < config.generations()) {
+            return null;
+        }
+        Path best = folder.resolve(RunFolder.bestFileName(config.generations() - 1));
+        PopulationFile.Entry entry = PopulationFile.read(best, Worm.GENOME_LENGTH).get(0);
+        return new RunResult(task, rows, gait(best, entry, config));
+    }
+
+    /** Replays the final best and names its gait, checking that it reproduces its recorded fitness. */
+    private static String gait(Path file, PopulationFile.Entry entry, RunConfig config) throws InputFileException {
+        Trial trial = new Trial(entry.genome(), config.physics());
+        Gait gait = new Gait();
+        while (trial.steps() < config.lifespan() && trial.advance(1) == 1) {
+            gait.observe(trial.pose());
+        }
+        if (Double.compare(trial.score().fitness(), entry.recordedFitness()) != 0) {
+            throw new InputFileException(file, 0, "replays to fitness " + trial.score().fitness() + ", not the "
+                    + "recorded " + entry.recordedFitness() + "; was the run made by another version of the model?");
+        }
+        return trial.score().failed() ? "failed" : gait.name();
+    }
+}

@@ -1,0 +1,38 @@
+package net.geneticreanimation.experiment;
+
+import java.util.List;
+import net.geneticreanimation.io.StatsFile;
+
+/**
+ * A finished run of an experiment: its statistics per generation and the gait of its final
+ * best worm. Immutable.
+ *
+ * @param gait the gait of the last generation's best, replayed ({@code sim.Gait} names, or "failed")
+ */
+public record RunResult(Experiment.Task task, List<StatsFile.Row> rows, String gait) {
+    public RunResult {
+        rows = List.copyOf(rows);
+        if (rows.isEmpty()) {
+            throw new IllegalArgumentException(task + " has no generation");
+        }
+    }
+
+    /** The best fitness of generation {@code number}. */
+    public double best(int number) {
+        return rows.get(number).max();
+    }
+
+    /** The best fitness of the last generation. */
+    public double finalBest() {
+        return rows.get(rows.size() - 1).max();
+    }
+
+    public double finalMean() {
+        return rows.get(rows.size() - 1).mean();
+    }
+
+    /** How many worms failed (broke the simulation) over the whole run. */
+    public int failedWorms() {
+        return rows.stream().mapToInt(StatsFile.Row::failed).sum();
+    }
+}
