@@ -24,19 +24,18 @@ class ArchitectureTest {
     private static final Pattern OWN_IMPORT = Pattern.compile("(?m)^import (?:static )?net\\.geneticreanimation\\.(\\w+)\\.");
 
     /** Our packages each package may import; a package not listed here fails the test until it is placed. */
-    private static final Map<String, Set<String>> ALLOWED = Map.of(
-            "brain", Set.of(),
-            "evolution", Set.of(),
-            "creature", Set.of("brain"),
-            "sim", Set.of("creature", "brain", "evolution"),
-            "io", Set.of("evolution", "brain", "creature", "sim"),
-            "run", Set.of("sim", "evolution", "io", "creature", "brain"),
-            "experiment", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
-            "render", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment"),
-            "gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render"),
-            "bench", Set.of("sim", "evolution", "io", "run", "creature", "brain"),
-            "cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render",
-                    "experiment"));
+    private static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
+            Map.entry("brain", Set.of()),
+            Map.entry("evolution", Set.of()),
+            Map.entry("creature", Set.of("brain")),
+            Map.entry("sim", Set.of("creature", "brain", "evolution")),
+            Map.entry("io", Set.of("evolution", "brain", "creature", "sim")),
+            Map.entry("run", Set.of("sim", "evolution", "io", "creature", "brain")),
+            Map.entry("experiment", Set.of("sim", "evolution", "io", "run", "creature", "brain")),
+            Map.entry("render", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment")),
+            Map.entry("gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render")),
+            Map.entry("bench", Set.of("sim", "evolution", "io", "run", "creature", "brain")),
+            Map.entry("cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
 
     private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run", "experiment");
     private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");

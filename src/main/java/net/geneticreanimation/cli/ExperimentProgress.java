@@ -39,7 +39,9 @@ final class ExperimentProgress implements ExperimentRunner.Observer {
         this.generationsAtStart = generationsDone;
         this.startedAt = clock.getAsLong();
         this.lastLineAt = startedAt;
-        if (finished > 0 || generationsDone > 0) {
+        if (finished == runs) {
+            out.printf(Locale.ROOT, "All %d runs already finished; nothing to run%n", runs);
+        } else if (finished > 0 || generationsDone > 0) {
             out.printf(Locale.ROOT, "%d of %d runs already finished, %d of %d generations on disk; carrying on%n",
                     finished, runs, generationsDone, generations);
         }

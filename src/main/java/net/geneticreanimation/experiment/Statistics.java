@@ -67,11 +67,12 @@ public final class Statistics {
         if (Double.isNaN(a)) {
             return "n/a";
         }
-        double distance = Math.abs(a - 0.5);
-        if (distance < 0.06) {
+        // Rounded as the thresholds are given, so that 0.71 and 0.29 are both large.
+        double larger = Math.round(1000 * Math.max(a, 1 - a)) / 1000.0;
+        if (larger < 0.56) {
             return "negligible";
         }
-        return distance < 0.14 ? "small" : distance < 0.21 ? "medium" : "large";
+        return larger < 0.64 ? "small" : larger < 0.71 ? "medium" : "large";
     }
 
     /**
