@@ -34,7 +34,7 @@ class ArchitectureTest {
             Map.entry("experiment", Set.of("sim", "evolution", "io", "run", "creature", "brain")),
             Map.entry("render", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment")),
             Map.entry("gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render")),
-            Map.entry("bench", Set.of("sim", "evolution", "io", "run", "creature", "brain")),
+            Map.entry("bench", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment")),
             Map.entry("cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
 
     private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run", "experiment");

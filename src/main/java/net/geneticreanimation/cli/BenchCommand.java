@@ -3,16 +3,20 @@ package net.geneticreanimation.cli;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.bench.Bench;
 import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
 import net.geneticreanimation.bench.EvaluationBench;
+import net.geneticreanimation.bench.ExperimentBench;
+import net.geneticreanimation.bench.Spread;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
 import net.geneticreanimation.io.SettingsFile;
 import picocli.CommandLine;
@@ -73,11 +77,27 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Also compare jbox2d settings (solver iterations, continuous collision, sleeping) for speed and fitness.")
     boolean compareSolver;
 
+    @Option(names = "--experiment", description = "Instead, measure how much faster an experiment's runs go "
+            + "--threads at once (one evaluation thread each) than one at a time: --experiment-runs runs of "
+            + "--experiment-generations generations, the configured population and life span.")
+    boolean experiment;
+
+    @Option(names = "--experiment-runs", paramLabel = "N", defaultValue = "4",
+            description = "Runs per round with --experiment (default: ${DEFAULT-VALUE}).")
+    int experimentRuns;
+
+    @Option(names = "--experiment-generations", paramLabel = "N", defaultValue = "5",
+            description = "Generations per run with --experiment (default: ${DEFAULT-VALUE}).")
+    int experimentGenerations;
+
     /** Enough evaluations per thread that the last one to finish hardly leaves the others idle. */
     private static final int GENOMES_PER_THREAD = 12;
 
     @Override
     public Integer call() throws Exception {
+        if (experiment) {
+            return experimentSpeedUp();
+        }
         BenchSettings settings = settings();
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
@@ -109,6 +129,45 @@ public final class BenchCommand implements Callable<Integer> {
                 : EvaluationBench.sampleGenomes(genomeCount, seed);
         return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
+    }
+
+    private int experimentSpeedUp() throws Exception {
+        requireInRange("--repetitions", repetitions, 1, 1000);
+        requireInRange("--warmups", warmups, 0, 1000);
+        requireInRange("--experiment-runs", experimentRuns, 1, 10_000);
+        requireInRange("--experiment-generations", experimentGenerations, 1, RunConfig.MAX_GENERATIONS);
+        int jobs = threads.count();
+        SettingValues base = SettingsFile.defaults();
+        if (config != null) {
+            base = base.overriddenBy(SettingsFile.read(config));
+        }
+        if (lifespan != null) {
+            base = base.with(Setting.LIFESPAN, Integer.toString(lifespan), "--lifespan");
+        }
+        RunConfig.from(base);
+        PrintWriter out = spec.commandLine().getOut();
+        spec.commandLine().getErr().printf(Locale.ROOT, "  %d round%s of %d runs x %d generations, one at a time "
+                        + "and %d at once%n", warmups + repetitions, warmups + repetitions == 1 ? "" : "s",
+                experimentRuns, experimentGenerations, jobs);
+        ExperimentBench.Figures figures = ExperimentBench.run(base, experimentRuns, experimentGenerations, jobs,
+                warmups, repetitions);
+        out.printf(Locale.ROOT, "experiment of %d runs x %d generations: one at a time %.1f s, %d at once %.1f s "
+                        + "(medians of %d rounds): speed-up %.2f, %.0f%% of the ideal %d%n", figures.runs(),
+                figures.generations(), figures.oneAtATimeSeconds().median(), jobs, figures.atOnceSeconds().median(),
+                repetitions, figures.speedUp(), 100 * figures.efficiency(), jobs);
+        out.println();
+        out.println("experiment.runs=" + figures.runs());
+        out.println("experiment.generations=" + figures.generations());
+        out.println("experiment.jobs=" + jobs);
+        Spread single = figures.oneAtATimeSeconds();
+        Spread parallel = figures.atOnceSeconds();
+        out.printf(Locale.ROOT, "experiment.one_at_a_time_seconds=%.2f (min %.2f, max %.2f)%n", single.median(),
+                single.min(), single.max());
+        out.printf(Locale.ROOT, "experiment.at_once_seconds=%.2f (min %.2f, max %.2f)%n", parallel.median(),
+                parallel.min(), parallel.max());
+        out.printf(Locale.ROOT, "experiment.speed_up=%.3f%n", figures.speedUp());
+        out.printf(Locale.ROOT, "experiment.efficiency=%.3f%n", figures.efficiency());
+        return Main.OK;
     }
 
     private void requireInRange(String option, int value, int min, int max) {
