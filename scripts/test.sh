@@ -24,4 +24,6 @@ if [ ${#missing[@]} -gt 0 ]; then
         echo "the window test needs: ${missing[*]}; install them (as root: apt-get install ${missing[*]})" >&2
     fi
 fi
-exec mvn -B -ntp verify "$@"
+mvn -B -ntp verify "$@"
+# A real one-node Slurm cluster runs a small experiment as an array job (root only; else skipped).
+scripts/slurm-test.sh
