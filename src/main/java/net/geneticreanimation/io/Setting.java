@@ -1,6 +1,8 @@
 package net.geneticreanimation.io;
 
+import java.util.List;
 import java.util.function.Function;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -56,13 +58,20 @@ public enum Setting {
             c -> c.physics().gravity()),
     FRICTION("friction", Group.SIMULATION, new SettingType.Decimal(0, PhysicsSettings.MAX_FRICTION), "0.2", "MU",
             false, "Friction of worm and ground (the original engine's default, 0.2).", c -> c.physics().friction()),
+    /** Runs from before the setting existed all used the revolute servo. */
+    JOINT("joint", Group.SIMULATION, SettingType.Named.one(List.of(JointKind.values()), JointKind::key), "servo", "KIND",
+            true, "How each gap between two segments is joined and driven: original (the 2009 program's joint, a "
+            + "10 px rod plus a spring impulse that turns the rod), servo (a revolute joint whose motor is a stiff "
+            + "servo on the angle between the segments) or revolute-spring (a revolute joint whose motor pushes with "
+            + "the original spring's torque); see docs/model.md.", c -> c.physics().joint(), "servo"),
     SERVO_GAIN("servo-gain", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_SERVO_GAIN,
             PhysicsSettings.MAX_SERVO_GAIN), "5", "PER_S", false,
-            "Joint servo: motor speed = gain x (rest angle - joint angle), in 1/s; see docs/model.md.",
+            "joint=servo only: motor speed = gain x (rest angle - joint angle), in 1/s.",
             c -> c.physics().servoGain()),
     SERVO_MAX_TORQUE("servo-max-torque", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_SERVO_TORQUE,
             PhysicsSettings.MAX_SERVO_TORQUE), "785.3981633974483", "TORQUE", false,
-            "Servo torque cap in kg px^2/s^2: the original spring (constant 500) at its largest push, 500 x pi/2.",
+            "joint=servo only: torque cap in kg px^2/s^2: the original spring (constant 500) at its largest push, "
+            + "500 x pi/2.",
             c -> c.physics().servoMaxTorque()),
     CONTINUOUS_COLLISION("continuous-collision", Group.SIMULATION, new SettingType.Flag(), "false", "BOOLEAN", false,
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
