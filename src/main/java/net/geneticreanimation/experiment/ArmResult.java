@@ -1,6 +1,7 @@
 package net.geneticreanimation.experiment;
 
 import java.util.List;
+import net.geneticreanimation.sim.Motion;
 
 /**
  * The finished runs of one arm, and what the report says of them. Immutable.
@@ -9,7 +10,7 @@ import java.util.List;
  */
 public record ArmResult(Arm arm, List<RunResult> runs, int expected) {
     /** The gaits counted in reports, in this order; a final best whose replay fails counts as "failed". */
-    public static final List<String> GAITS = List.of("rolling", "hop-rolling", "crawling", "twitching", "failed");
+    public static final List<String> GAITS = List.of("rolling", "hop-rolling", "crawling", "twitching", Motion.FAILED);
 
     public ArmResult {
         runs = List.copyOf(runs);

@@ -12,8 +12,7 @@ import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
-import net.geneticreanimation.sim.Gait;
-import net.geneticreanimation.sim.Trial;
+import net.geneticreanimation.sim.Motion;
 
 /**
  * Reads what has finished of an experiment: for every arm, its runs that hold all their
@@ -70,15 +69,11 @@ public final class ExperimentResults {
 
     /** Replays the final best and names its gait, checking that it reproduces its recorded fitness. */
     private static String gait(Path file, PopulationFile.Entry entry, RunConfig config) throws InputFileException {
-        Trial trial = new Trial(entry.genome(), config.physics());
-        Gait gait = new Gait();
-        while (trial.steps() < config.lifespan() && trial.advance(1) == 1) {
-            gait.observe(trial.pose());
-        }
-        if (Double.compare(trial.score().fitness(), entry.recordedFitness()) != 0) {
-            throw new InputFileException(file, 0, "replays to fitness " + trial.score().fitness() + ", not the "
+        Motion motion = Motion.of(entry.genome(), config.physics(), config.lifespan());
+        if (Double.compare(motion.fitness(), entry.recordedFitness()) != 0) {
+            throw new InputFileException(file, 0, "replays to fitness " + motion.fitness() + ", not the "
                     + "recorded " + entry.recordedFitness() + "; was the run made by another version of the model?");
         }
-        return trial.score().failed() ? "failed" : gait.name();
+        return motion.gait();
     }
 }
