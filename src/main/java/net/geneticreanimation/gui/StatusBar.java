@@ -3,18 +3,20 @@ package net.geneticreanimation.gui;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
 import javax.swing.BorderFactory;
-import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JProgressBar;
+import javax.swing.JTextArea;
+import javax.swing.UIManager;
 
 /**
- * The bottom line of the window: the running generation's progress and the model's status
- * line, which may take two lines rather than be cut off. Confined to the Event Dispatch Thread.
+ * The bottom of the window: the running generation's progress and the model's status line,
+ * which wraps into a second line rather than be cut off. Confined to the Event Dispatch Thread.
  */
 final class StatusBar extends JPanel {
     private final ViewerModel model;
     private final JProgressBar progress = new JProgressBar();
-    private final JLabel status = new JLabel();
+    /** Two lines that wrap at words, so a long status is never cut off. */
+    private final JTextArea status = new JTextArea(2, 20);
 
     StatusBar(ViewerModel model) {
         super(new BorderLayout(8, 0));
@@ -25,6 +27,13 @@ final class StatusBar extends JPanel {
         progress.setToolTipText("Creatures evaluated in the running generation; the elite keeps its fitness"
                 + " and is not evaluated again");
         status.setName("status");
+        status.setLineWrap(true);
+        status.setWrapStyleWord(true);
+        status.setEditable(false);
+        status.setFocusable(false);
+        status.setOpaque(false);
+        status.setBorder(null);
+        status.setFont(UIManager.getFont("Label.font"));
         JPanel bar = new JPanel(new BorderLayout());
         bar.add(progress, BorderLayout.NORTH);
         add(bar, BorderLayout.WEST);
@@ -42,6 +51,15 @@ final class StatusBar extends JPanel {
         });
         showProgress();
         showStatus();
+    }
+
+    /**
+     * The bar keeps its height whatever its text, so a change of text lays out the bar alone,
+     * not the whole window, several times a second during a run.
+     */
+    @Override
+    public boolean isValidateRoot() {
+        return true;
     }
 
     private void showProgress() {
@@ -64,9 +82,10 @@ final class StatusBar extends JPanel {
 
     private void showStatus() {
         String text = model.status();
-        status.setToolTipText(text);
-        // HTML lets a long line wrap within the window's width instead of being cut.
-        status.setText("<html>" + text.replace("&", "&amp;").replace("<", "&lt;") + "</html>");
+        if (!text.equals(status.getText())) {
+            status.setToolTipText(text);
+            status.setText(text);
+        }
     }
 
     /** The status line's plain text. */

@@ -87,6 +87,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         }
     }
 
+    private static final String REPLAYING = "Replaying ";
     private final String version;
     private final List<Listener> listeners = new ArrayList<>();
     private final List<Generation> generations = new ArrayList<>();
@@ -440,6 +441,10 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         replayed = next;
         player.play(next.track(), companionsOf(next));
         fire(Change.REPLAYED);
+        if (!busy() && (message == null || message.startsWith(REPLAYING))) {
+            // Never a stale "Replaying ..." about what was replayed before.
+            setMessage(REPLAYING + next.caption() + ".");
+        }
     }
 
     /** With the whole generation shown, the replays of its other worms; else none. */
