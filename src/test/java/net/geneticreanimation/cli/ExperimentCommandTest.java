@@ -235,7 +235,7 @@ class ExperimentCommandTest {
                 .contains("![best fitness per generation](best-fitness.png)");
         java.awt.image.BufferedImage chart = javax.imageio.ImageIO.read(report.resolve("best-fitness.png").toFile());
         assertThat(chart.getWidth()).isEqualTo(ExperimentReportWriter.CHART_WIDTH);
-        assertThat(net.geneticreanimation.gui.Pixels.count(chart, net.geneticreanimation.render.Palette.series(1), 0))
+        assertThat(net.geneticreanimation.testing.Pixels.count(chart, net.geneticreanimation.render.Palette.series(1), 0))
                 .as("the second arm's median line").isGreaterThan(50);
     }
 
