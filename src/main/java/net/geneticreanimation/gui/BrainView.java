@@ -3,6 +3,7 @@ package net.geneticreanimation.gui;
 import java.awt.Dimension;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
+import java.awt.image.BufferedImage;
 import javax.swing.JComponent;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.render.BrainPainter;
@@ -18,6 +19,8 @@ final class BrainView extends JComponent {
     private final BrainPainter painter = new BrainPainter();
     private final ViewerModel model;
     private ReplayFrame frame;
+    private BufferedImage weights;
+    private Genome weightsGenome;
 
     BrainView(ViewerModel model) {
         this.model = model;
@@ -43,6 +46,16 @@ final class BrainView extends JComponent {
         Genome genome = replayed == null ? null : replayed.genome();
         BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
         int outputs = frame == null ? 0 : frame.pose().segments() - 1;
-        painter.paint((Graphics2D) g, getWidth(), getHeight(), genome, reading, outputs);
+        // The weights never change during a replay: drawn once per genome and size, then copied.
+        if (weights == null || weightsGenome != genome || weights.getWidth() != getWidth()
+                || weights.getHeight() != getHeight()) {
+            weights = new BufferedImage(Math.max(1, getWidth()), Math.max(1, getHeight()), BufferedImage.TYPE_INT_RGB);
+            Graphics2D w = weights.createGraphics();
+            painter.paintWeights(w, getWidth(), getHeight(), genome);
+            w.dispose();
+            weightsGenome = genome;
+        }
+        g.drawImage(weights, 0, 0, null);
+        painter.paintState((Graphics2D) g, getWidth(), getHeight(), genome, reading, outputs);
     }
 }

@@ -36,7 +36,7 @@ import org.jfree.chart.ui.Layer;
  */
 public final class FitnessChart {
     /** How long new points may wait before the chart is redrawn. */
-    static final int REDRAW_DELAY_MS = 250;
+    static final int REDRAW_DELAY_MS = 1000;
 
     private final FitnessPlot fitness = new FitnessPlot(null, 1);
     private final JFreeChart chart = fitness.chart();

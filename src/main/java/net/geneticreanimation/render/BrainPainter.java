@@ -66,13 +66,19 @@ public final class BrainPainter {
      * @param outputs how many nodes set a joint's target angle (the first ones)
      */
     public void paint(Graphics2D g, int width, int height, Genome genome, BrainReading reading, int outputs) {
-        Graphics2D g2 = (Graphics2D) g.create();
+        paintWeights(g, width, height, genome);
+        paintState(g, width, height, genome, reading, outputs);
+    }
+
+    /**
+     * The part that never changes during a replay: the background, the title and the weights'
+     * arcs. A view may draw it once into an image and then only {@link #paintState} per frame.
+     */
+    public void paintWeights(Graphics2D g, int width, int height, Genome genome) {
+        Graphics2D g2 = prepare(g);
         try {
-            g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
-            g2.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
             g2.setColor(LABEL);
             g2.drawString("brain: nodes, weights, inputs, joint targets", 6, 13);
             if (genome == null) {
@@ -83,12 +89,26 @@ public final class BrainPainter {
             for (int k = 0; k < genome.length(); k++) {
                 strongest = Math.max(strongest, Math.abs(genome.gene(k)));
             }
-            double nodeRadius = Math.max(5, Math.min(16, ringRadius(width, height) * Math.sin(Math.PI / nodes) * 0.45));
+            double nodeRadius = nodeRadius(width, height, nodes);
             for (int to = 0; to < nodes; to++) {
                 for (int from = 0; from < nodes; from++) {
                     paintArc(g2, width, height, nodes, from, to, genome.gene(to * nodes + from) / strongest, nodeRadius);
                 }
             }
+        } finally {
+            g2.dispose();
+        }
+    }
+
+    /** The part that changes step by step: nodes, inputs and the joints' target angles, over {@link #paintWeights}. */
+    public void paintState(Graphics2D g, int width, int height, Genome genome, BrainReading reading, int outputs) {
+        if (genome == null) {
+            return;
+        }
+        Graphics2D g2 = prepare(g);
+        try {
+            int nodes = Brain.sideOf(genome.length());
+            double nodeRadius = nodeRadius(width, height, nodes);
             boolean read = reading.size() == nodes;
             for (int i = 0; i < nodes; i++) {
                 paintNode(g2, width, height, nodes, i, read ? reading.node(i) : 0, read ? reading.input(i) : 0,
@@ -97,6 +117,20 @@ public final class BrainPainter {
         } finally {
             g2.dispose();
         }
+    }
+
+    private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 10);
+
+    private static Graphics2D prepare(Graphics2D g) {
+        Graphics2D g2 = (Graphics2D) g.create();
+        g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g2.setFont(FONT);
+        return g2;
+    }
+
+    private static double nodeRadius(int width, int height, int nodes) {
+        return Math.max(5, Math.min(16, ringRadius(width, height) * Math.sin(Math.PI / nodes) * 0.45));
     }
 
     private static void paintArc(Graphics2D g, int width, int height, int nodes, int from, int to, double strength,

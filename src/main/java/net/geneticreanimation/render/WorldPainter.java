@@ -8,9 +8,9 @@ import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
-import java.awt.geom.AffineTransform;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
 import java.util.Locale;
@@ -104,7 +104,7 @@ public final class WorldPainter {
                     Composite opaque = g2.getComposite();
                     g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
                     for (ReplayFrame other : others) {
-                        paintWorm(g2, camera, zoom, other.pose());
+                        paintWorm(g2, camera, zoom, other.pose(), false);
                     }
                     g2.setComposite(opaque);
                     g2.setFont(labelFont(height));
@@ -112,7 +112,7 @@ public final class WorldPainter {
                         label(g2, camera, zoom, other, OTHERS_LABEL);
                     }
                 }
-                paintWorm(g2, camera, zoom, frame.pose());
+                paintWorm(g2, camera, zoom, frame.pose(), true);
                 if (!others.isEmpty()) {
                     label(g2, camera, zoom, frame, HIGHLIGHT);
                 }
@@ -132,7 +132,7 @@ public final class WorldPainter {
             centre += pose.x(i) / pose.segments();
             top = Math.min(top, pose.y(i));
         }
-        String text = frame.failed() ? "broke" : String.format(Locale.ROOT, "%.0f", frame.fitness());
+        String text = frame.failed() ? "broke" : Long.toString(Math.round(frame.fitness()));
         FontMetrics metrics = g.getFontMetrics();
         g.setColor(colour);
         g.drawString(text, (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0),
@@ -190,34 +190,59 @@ public final class WorldPainter {
         g.draw(r);
     }
 
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose) {
-        AffineTransform saved = g.getTransform();
-        Rectangle2D.Double body = new Rectangle2D.Double(-Worm.SEGMENT_WIDTH_PX / 2 * zoom,
-                -Worm.SEGMENT_HEIGHT_PX / 2 * zoom, Worm.SEGMENT_WIDTH_PX * zoom, Worm.SEGMENT_HEIGHT_PX * zoom);
-        g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
+    /**
+     * The worm: its segments as one path of rotated boxes, filled then outlined, then its
+     * joints. One path per colour rather than a shape per segment: drawing a whole generation
+     * 60 times a second costs a few calls per worm, not dozens.
+     */
+    /** @param full whether to draw it in full (outlines, joint rings) or as one of a generation's others */
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean full) {
+        boolean rings = full;
+        Path2D.Double bodies = new Path2D.Double();
+        double halfWidth = Worm.SEGMENT_WIDTH_PX / 2 * zoom;
+        double halfHeight = Worm.SEGMENT_HEIGHT_PX / 2 * zoom;
         for (int i = 0; i < pose.segments(); i++) {
-            g.translate(camera.x(pose.x(i), zoom), camera.y(pose.y(i), zoom));
             // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
-            g.rotate(pose.angle(i));
-            g.setColor(WORM_FILL);
-            g.fill(body);
-            g.setColor(WORM_OUTLINE);
-            g.draw(body);
-            g.setTransform(saved);
+            double cos = Math.cos(pose.angle(i));
+            double sin = Math.sin(pose.angle(i));
+            double cx = camera.x(pose.x(i), zoom);
+            double cy = camera.y(pose.y(i), zoom);
+            double ux = cos * halfWidth;
+            double uy = sin * halfWidth;
+            double vx = -sin * halfHeight;
+            double vy = cos * halfHeight;
+            bodies.moveTo(cx - ux - vx, cy - uy - vy);
+            bodies.lineTo(cx + ux - vx, cy + uy - vy);
+            bodies.lineTo(cx + ux + vx, cy + uy + vy);
+            bodies.lineTo(cx - ux + vx, cy - uy + vy);
+            bodies.closePath();
         }
-        paintJoints(g, camera, zoom, pose);
+        if (rings) {
+            g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
+            g.setColor(WORM_FILL);
+            g.fill(bodies);
+            g.setColor(WORM_OUTLINE);
+            g.draw(bodies);
+        } else {
+            // One of the others of a generation: a plain silhouette in the worm's colour, no outline to stroke.
+            g.setColor(WORM_OUTLINE);
+            g.fill(bodies);
+        }
+        paintJoints(g, camera, zoom, pose, rings);
     }
 
     /**
      * The joints: between facing ends of neighbouring segments, a pin from each end to the
      * joint, which sits where the two segments' pins meet (halfway along the spacing, as built)
-     * and is drawn as a ring. Works for any number of segments.
+     * and is drawn as a ring ({@code rings}; the other worms of a generation, faint anyway, do
+     * without, which keeps drawing them cheap). Works for any number of segments.
      */
-    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose) {
+    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose, boolean rings) {
         double half = Worm.SEGMENT_WIDTH_PX / 2;
         double reach = Worm.SPACING_PX / 2;
         double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
-        g.setStroke(new BasicStroke((float) Math.max(1, zoom), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        Path2D.Double pins = new Path2D.Double();
+        Path2D.Double ringPath = new Path2D.Double();
         for (int i = 0; i + 1 < pose.segments(); i++) {
             double cosA = Math.cos(pose.angle(i));
             double sinA = Math.sin(pose.angle(i));
@@ -232,14 +257,21 @@ public final class WorldPainter {
             double jointY = (pose.y(i) + sinA * reach + pose.y(i + 1) - sinB * reach) / 2;
             double jx = camera.x(jointX, zoom);
             double jy = camera.y(jointY, zoom);
-            g.setColor(JOINT);
-            g.draw(new Line2D.Double(camera.x(endAx, zoom), camera.y(endAy, zoom), jx, jy));
-            g.draw(new Line2D.Double(jx, jy, camera.x(endBx, zoom), camera.y(endBy, zoom)));
-            Ellipse2D.Double ring = new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius);
+            pins.moveTo(camera.x(endAx, zoom), camera.y(endAy, zoom));
+            pins.lineTo(jx, jy);
+            pins.lineTo(camera.x(endBx, zoom), camera.y(endBy, zoom));
+            if (rings) {
+                ringPath.append(new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius), false);
+            }
+        }
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.setColor(JOINT);
+        g.draw(pins);
+        if (rings) {
             g.setColor(WORM_FILL);
-            g.fill(ring);
+            g.fill(ringPath);
             g.setColor(JOINT);
-            g.draw(ring);
+            g.draw(ringPath);
         }
     }
 
@@ -319,6 +351,20 @@ public final class WorldPainter {
     }
 
     private static Font labelFont(int height) {
-        return new Font(Font.SANS_SERIF, Font.PLAIN, Math.round(Math.max(9f, height / 22f)));
+        int size = Math.round(Math.max(9f, height / 22f));
+        Font[] fonts = LABEL_FONTS;
+        if (size < fonts.length) {
+            return fonts[size];
+        }
+        return new Font(Font.SANS_SERIF, Font.PLAIN, size);
+    }
+
+    /** The label fonts of the usual sizes, made once: fonts are immutable, and a frame asks for several. */
+    private static final Font[] LABEL_FONTS = new Font[64];
+
+    static {
+        for (int size = 0; size < LABEL_FONTS.length; size++) {
+            LABEL_FONTS[size] = new Font(Font.SANS_SERIF, Font.PLAIN, size);
+        }
     }
 }
