@@ -44,7 +44,8 @@ public final class BrainPainter {
     }
 
     private static double ringRadius(int width, int height) {
-        return Math.max(10, Math.min(width, height - 12) / 2.0 - 34);
+        // Room outside the ring for each node's input square and label.
+        return Math.max(10, Math.min(width, height - 16) / 2.0 - 46);
     }
 
     /** The colour of a value in [-1, 1]. */
@@ -180,8 +181,8 @@ public final class BrainPainter {
         double uy = dy / length;
         if (hasInput) {
             double side = Math.max(6, radius * 0.9);
-            double sx = c.x + ux * (radius + side * 1.9);
-            double sy = c.y + uy * (radius + side * 1.9);
+            double sx = c.x + ux * (radius + side * 1.4);
+            double sy = c.y + uy * (radius + side * 1.4);
             g.setColor(LABEL);
             g.setStroke(new BasicStroke(1f));
             g.draw(new Line2D.Double(sx - ux * side / 2, sy - uy * side / 2, c.x + ux * radius, c.y + uy * radius));

@@ -90,6 +90,11 @@ class WindowInteractionTest {
     }
 
     @Test
+    void atTheMinimumSizeEveryControlIsShownWhole() throws Exception {
+        scenario("layout", complete.toString());
+    }
+
+    @Test
     void theWholeGenerationShowsEveryWormAndTheBrainsColoursStepWithTheReplay() throws Exception {
         scenario("views", complete.toString());
     }

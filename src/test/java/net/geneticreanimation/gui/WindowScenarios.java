@@ -50,6 +50,7 @@ final class WindowScenarios {
                 case "open-run" -> openRunAndReplayGeneration(Path.of(args[1]), Integer.parseInt(args[2]));
                 case "refuse-foreign" -> refuseForeignRunFolder(Path.of(args[1]));
                 case "save-asks" -> saveOverAnExistingFileAsks(Path.of(args[1]), Path.of(args[2]));
+                case "layout" -> everythingIsReachableAtTheMinimumSize(Path.of(args[1]));
                 case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
                 case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
                 default -> throw new IllegalArgumentException("no scenario " + args[0]);
@@ -138,6 +139,42 @@ final class WindowScenarios {
         check(Files.isRegularFile(SavedGenome.ownSettings(existing)), "its settings are saved beside it");
         check(SavedGenome.load(existing, Optional.empty(), Optional.empty()).genome().equals(saved.genome()),
                 "the saved genome is the replayed one");
+    }
+
+    /** At the window's minimum size, 900 x 600, every button, check box and choice is shown whole. */
+    static void everythingIsReachableAtTheMinimumSize(Path run) throws Exception {
+        openWindow(showing(run));
+        SwingUtilities.invokeAndWait(() -> {
+            window.setSize(window.getMinimumSize());
+            window.validate();
+        });
+        await("the window is 900 x 600", () -> onEdt(() -> window.getWidth() == 900 && window.getHeight() == 600));
+        SwingUtilities.invokeAndWait(() -> window.model().setShown(View.BRAIN, true));
+        List<String> hidden = onEdt(() -> {
+            window.validate();
+            List<String> problems = new ArrayList<>();
+            java.awt.Rectangle visible = new java.awt.Rectangle(0, 0, window.getRootPane().getWidth(),
+                    window.getRootPane().getHeight());
+            List<javax.swing.JComponent> controls = new ArrayList<>();
+            controls.addAll(all(window.getRootPane(), AbstractButton.class));
+            controls.addAll(all(window.getRootPane(), javax.swing.JComboBox.class));
+            for (javax.swing.JComponent c : controls) {
+                if (c.getParent() instanceof javax.swing.JComboBox || c.getParent() instanceof javax.swing.JScrollBar
+                        || c instanceof javax.swing.JMenuItem && !(c instanceof javax.swing.JMenu)) {
+                    continue; // a combo box's arrow, a scroll bar's, an item of a closed menu
+                }
+                java.awt.Rectangle bounds = SwingUtilities.convertRectangle(c.getParent(), c.getBounds(),
+                        window.getRootPane());
+                boolean whole = c.isShowing() && visible.contains(bounds)
+                        && c.getWidth() >= c.getPreferredSize().width - 1;
+                if (!whole) {
+                    problems.add(c.getClass().getSimpleName() + " '" + (c instanceof AbstractButton b ? b.getText() : "")
+                            + "' at " + bounds);
+                }
+            }
+            return problems;
+        });
+        check(hidden.isEmpty(), "every control shows whole at 900 x 600, but not " + hidden);
     }
 
     /** W shows every worm of the replayed generation, B the brain, whose colours step with the replay. */
