@@ -24,10 +24,13 @@ import net.geneticreanimation.io.SettingValues;
  */
 public final class ExperimentBench {
     /**
-     * @param oneAtATimeSeconds the runs one after the other
-     * @param atOnceSeconds     the same runs, {@code jobs} at once
+     * @param oneAtATimeSeconds    the runs one after the other, wall-clock
+     * @param atOnceSeconds        the same runs, {@code jobs} at once, wall-clock
+     * @param oneAtATimeCpuSeconds CPU time the process spent on the runs one after the other
+     * @param atOnceCpuSeconds     CPU time the process spent on them {@code jobs} at once
      */
-    public record Figures(int runs, int generations, int jobs, Spread oneAtATimeSeconds, Spread atOnceSeconds) {
+    public record Figures(int runs, int generations, int jobs, Spread oneAtATimeSeconds, Spread atOnceSeconds,
+                          Spread oneAtATimeCpuSeconds, Spread atOnceCpuSeconds) {
         /** How many times faster the runs went at once (medians). */
         public double speedUp() {
             return oneAtATimeSeconds.median() / atOnceSeconds.median();
@@ -36,6 +39,16 @@ public final class ExperimentBench {
         /** The speed-up as a share of the ideal one, {@code jobs} times. */
         public double efficiency() {
             return speedUp() / jobs;
+        }
+
+        /**
+         * The CPU time of the runs one at a time over that of the same runs at once (medians): 1
+         * when running together costs the runs nothing (no waiting, no contention for caches or
+         * memory). Unlike the wall-clock speed-up it hardly depends on what else the machine runs,
+         * so on a busy machine it tells what the speed-up would be on free cores.
+         */
+        public double cpuEfficiency() {
+            return oneAtATimeCpuSeconds.median() / atOnceCpuSeconds.median();
         }
     }
 
@@ -50,27 +63,32 @@ public final class ExperimentBench {
             throws IOException, InterruptedException, InputFileException, InvalidSettingException {
         Experiment experiment = new Experiment(Path.of("bench"), base,
                 List.of(new Arm("bench", SettingValues.empty(), List.of())), new Seeds(1, runs), generations);
-        double[] oneAtATime = new double[repetitions];
-        double[] atOnce = new double[repetitions];
+        double[][] oneAtATime = new double[2][repetitions];
+        double[][] atOnce = new double[2][repetitions];
         for (int round = -warmups; round < repetitions; round++) {
-            double single = seconds(experiment, 1);
-            double parallel = seconds(experiment, jobs);
+            double[] single = seconds(experiment, 1);
+            double[] parallel = seconds(experiment, jobs);
             if (round >= 0) {
-                oneAtATime[round] = single;
-                atOnce[round] = parallel;
+                for (int k = 0; k < 2; k++) {
+                    oneAtATime[k][round] = single[k];
+                    atOnce[k][round] = parallel[k];
+                }
             }
         }
-        return new Figures(runs, generations, jobs, Spread.of(oneAtATime), Spread.of(atOnce));
+        return new Figures(runs, generations, jobs, Spread.of(oneAtATime[0]), Spread.of(atOnce[0]),
+                Spread.of(oneAtATime[1]), Spread.of(atOnce[1]));
     }
 
-    private static double seconds(Experiment experiment, int jobs)
+    /** Wall-clock and process CPU seconds of carrying out the experiment with {@code jobs} runs at once. */
+    private static double[] seconds(Experiment experiment, int jobs)
             throws IOException, InterruptedException, InputFileException, InvalidSettingException {
         Path directory = Files.createTempDirectory("bench-experiment");
         try {
+            long cpuStart = MemoryCounters.processCpuNanos();
             long start = System.nanoTime();
             new ExperimentRunner(experiment, directory, jobs, "bench").run(new ExperimentRunner.Observer() {
             });
-            return (System.nanoTime() - start) / 1e9;
+            return new double[] {(System.nanoTime() - start) / 1e9, (MemoryCounters.processCpuNanos() - cpuStart) / 1e9};
         } finally {
             try (Stream<Path> files = Files.walk(directory)) {
                 for (Path file : files.sorted(Comparator.reverseOrder()).toList()) {

@@ -51,6 +51,15 @@ public final class MemoryCounters {
         return ManagementFactory.getOperatingSystemMXBean().getSystemLoadAverage();
     }
 
+    /** CPU time this process has used so far, every thread together, in nanoseconds. */
+    public static long processCpuNanos() {
+        if (ManagementFactory.getOperatingSystemMXBean() instanceof com.sun.management.OperatingSystemMXBean os
+                && os.getProcessCpuTime() >= 0) {
+            return os.getProcessCpuTime();
+        }
+        throw new UnsupportedOperationException("this JVM does not report the process's CPU time");
+    }
+
     static boolean isFull(String collectorName) {
         return collectorName.contains("Old") || collectorName.contains("MarkSweep")
                 || collectorName.contains("Full");

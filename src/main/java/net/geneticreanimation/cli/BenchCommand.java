@@ -11,6 +11,7 @@ import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
 import net.geneticreanimation.bench.EvaluationBench;
 import net.geneticreanimation.bench.ExperimentBench;
+import net.geneticreanimation.bench.MemoryCounters;
 import net.geneticreanimation.bench.Spread;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
@@ -155,6 +156,10 @@ public final class BenchCommand implements Callable<Integer> {
                         + "(medians of %d rounds): speed-up %.2f, %.0f%% of the ideal %d%n", figures.runs(),
                 figures.generations(), figures.oneAtATimeSeconds().median(), jobs, figures.atOnceSeconds().median(),
                 repetitions, figures.speedUp(), 100 * figures.efficiency(), jobs);
+        out.printf(Locale.ROOT, "CPU time: one at a time %.1f s, %d at once %.1f s: CPU efficiency %.3f (1: running "
+                        + "together costs the runs nothing); load average %.1f%n",
+                figures.oneAtATimeCpuSeconds().median(), jobs, figures.atOnceCpuSeconds().median(),
+                figures.cpuEfficiency(), MemoryCounters.systemLoadAverage());
         out.println();
         out.println("experiment.runs=" + figures.runs());
         out.println("experiment.generations=" + figures.generations());
@@ -167,6 +172,8 @@ public final class BenchCommand implements Callable<Integer> {
                 parallel.min(), parallel.max());
         out.printf(Locale.ROOT, "experiment.speed_up=%.3f%n", figures.speedUp());
         out.printf(Locale.ROOT, "experiment.efficiency=%.3f%n", figures.efficiency());
+        out.printf(Locale.ROOT, "experiment.cpu_efficiency=%.3f%n", figures.cpuEfficiency());
+        out.printf(Locale.ROOT, "experiment.load_average=%.2f%n", MemoryCounters.systemLoadAverage());
         return Main.OK;
     }
 
