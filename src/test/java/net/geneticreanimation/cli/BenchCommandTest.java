@@ -23,7 +23,7 @@ class BenchCommandTest {
         Map<String, String> values = new HashMap<>();
         for (String line : out.toString().split("\n")) {
             int eq = line.indexOf('=');
-            if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_]+")) {
+            if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_.]+")) {
                 values.put(line.substring(0, eq), line.substring(eq + 1).trim());
             }
         }
@@ -76,5 +76,18 @@ class BenchCommandTest {
         assertThat(bench("--repetitions", "0")).isEqualTo(Main.USAGE);
         assertThat(err.toString().strip()).doesNotContain("\n").contains("--repetitions must be in 1..1000");
         assertThat(out.toString()).isEmpty();
+    }
+
+    @Test
+    void theExperimentMeasureTimesTheSameRunsOneAtATimeAndAtOnce() {
+        int code = bench("--experiment", "--experiment-runs", "2", "--experiment-generations", "2", "--lifespan", "30",
+                "--repetitions", "1", "--warmups", "0", "--threads", "2");
+        assertThat(code).as(err.toString()).isZero();
+        Map<String, String> kv = keyValues();
+        assertThat(kv).containsEntry("experiment.runs", "2").containsEntry("experiment.jobs", "2")
+                .containsKeys("experiment.one_at_a_time_seconds", "experiment.at_once_seconds", "experiment.cpu_efficiency");
+        assertThat(Double.parseDouble(kv.get("experiment.speed_up"))).isPositive();
+        assertThat(Double.parseDouble(kv.get("experiment.efficiency")))
+                .isEqualTo(Double.parseDouble(kv.get("experiment.speed_up")) / 2, org.assertj.core.api.Assertions.within(0.001));
     }
 }
