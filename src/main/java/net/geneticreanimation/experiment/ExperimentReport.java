@@ -99,10 +99,11 @@ public final class ExperimentReport {
         }
         if (arms.size() > 1) {
             md.append("\n## Each arm against ").append(arms.get(0).arm().name()).append("\n\n");
+            long comparisons = java.util.Arrays.stream(p).filter(v -> !Double.isNaN(v)).count();
             md.append("Final best fitness compared with the first arm: the two-sided Mann-Whitney U test (exact "
                     + "for at most 50 runs in all without ties, else the normal approximation), its p-value "
-                    + "adjusted by Holm's method over the " + (arms.size() - 1) + " comparison"
-                    + (arms.size() == 2 ? "" : "s") + ", and the Vargha-Delaney A: the chance that a run of the arm "
+                    + "adjusted by Holm's method over the " + comparisons + " comparison"
+                    + (comparisons == 1 ? "" : "s") + " with finished runs, and the Vargha-Delaney A: the chance that a run of the arm "
                     + "ends better than a run of " + arms.get(0).arm().name() + " (0.5: no difference; 0.56, 0.64, "
                     + "0.71 and their mirrors: small, medium, large). Significant: Holm-adjusted p < "
                     + ALPHA + ".\n\n");
