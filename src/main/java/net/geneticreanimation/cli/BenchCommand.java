@@ -13,6 +13,7 @@ import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
 import net.geneticreanimation.io.SettingsFile;
 import picocli.CommandLine;
@@ -33,6 +34,10 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--config", paramLabel = "FILE",
             description = "Settings file overriding the built-in physics, population and life span.")
     Path config;
+
+    @Option(names = "--joint", paramLabel = "KIND",
+            description = "The joint to measure, overriding the configured one: original, servo or revolute-spring.")
+    String joint;
 
     @Option(names = "--lifespan", paramLabel = "STEPS",
             description = "Steps per evaluation (default: the configured life span, 4000 built in).")
@@ -100,8 +105,9 @@ public final class BenchCommand implements Callable<Integer> {
         int threadCount = threads.count();
         int genomeCount = genomes == null ? GENOMES_PER_THREAD * threadCount : genomes;
         requireInRange("--genomes", genomeCount, 1, 100_000);
-        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config),
-                SettingValues.empty());
+        SettingValues options = joint == null ? SettingValues.empty()
+                : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config), options);
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
