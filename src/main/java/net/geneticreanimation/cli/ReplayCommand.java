@@ -56,7 +56,7 @@ public final class ReplayCommand implements Callable<Integer> {
 
     @Option(names = "--all", description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
             + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
-            + "step " + Motion.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
+            + "step " + Gait.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
     boolean all;
 
     @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
@@ -124,8 +124,8 @@ public final class ReplayCommand implements Callable<Integer> {
 
     /** The CSV header of {@code --all}; the column names of the original's measured results where they overlap. */
     static final String ALL_HEADER = "file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
-            + "highest_jump_px,airborne_share_after_step_" + Motion.SETTLING_STEPS + ",highest_jump_after_step_"
-            + Motion.SETTLING_STEPS + "_px\n";
+            + "highest_jump_px,airborne_share_after_step_" + Gait.SETTLING_STEPS + ",highest_jump_after_step_"
+            + Gait.SETTLING_STEPS + "_px\n";
 
     private int replayAll() throws Exception {
         if (!headless || index != null || gif != null || trace != null) {
@@ -191,7 +191,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 s.fitnessP90());
         out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %%%n", MotionSummary.MOVING_PX, 100 * s.movingShare());
         out.printf(Locale.ROOT, "  after step %d: median airborne share %.2f, median highest jump %.1f px, "
-                        + "jumping >= %.0f px: %.1f %%%n", Motion.SETTLING_STEPS, s.settledAirborneMedian(),
+                        + "jumping >= %.0f px: %.1f %%%n", Gait.SETTLING_STEPS, s.settledAirborneMedian(),
                 s.settledJumpMedian(), MotionSummary.JUMP_PX, 100 * s.jumpingShare());
         out.printf(Locale.ROOT, "  rolling (|turns| >= %.0f): %.1f %%%n", Gait.ROLLING_TURNS, 100 * s.rollingShare());
         out.printf(Locale.ROOT, "  gaits %s: %s%n", MotionSummary.gaitNames(), s.gaitCounts());

@@ -59,7 +59,7 @@ public enum Setting {
     FRICTION("friction", Group.SIMULATION, new SettingType.Decimal(0, PhysicsSettings.MAX_FRICTION), "0.2", "MU",
             false, "Friction of worm and ground (the original engine's default, 0.2).", c -> c.physics().friction()),
     /** Runs from before the setting existed all used the revolute servo. */
-    JOINT("joint", Group.SIMULATION, SettingType.Named.one(List.of(JointKind.values()), JointKind::key), "servo", "KIND",
+    JOINT("joint", Group.SIMULATION, SettingType.Named.one(List.of(JointKind.values()), JointKind::key), "original", "KIND",
             true, "How each gap between two segments is joined and driven: original (the 2009 program's joint, a "
             + "10 px rod plus a spring impulse that turns the rod), servo (a revolute joint whose motor is a stiff "
             + "servo on the angle between the segments) or revolute-spring (a revolute joint whose motor pushes with "

@@ -12,7 +12,9 @@ import net.geneticreanimation.creature.Worm;
  * <p>Turns are the net rotation of the middle segment, in whole revolutions (positive is
  * clockwise on screen, which rolls the worm to the right). The worm is airborne in a step when
  * the lowest corner of every segment is more than {@link #CLEARANCE_PX} above the ground; a
- * jump's height is that lowest corner's clearance.
+ * jump's height is that lowest corner's clearance. The airborne share and the highest jump are
+ * kept for the whole life and once more for the life after the first {@link #SETTLING_STEPS}
+ * observed steps, which leaves out the start's drop (the worm starts 15 px above the ground).
  * Not thread-safe: feed it from one thread.
  *
  * @see #observe(Pose)
@@ -27,11 +29,14 @@ public final class Gait {
     /** Turns needed to call a gait rolling. */
     public static final double ROLLING_TURNS = 1.0;
     /**
-     * How high a jump must lift the whole worm to call a rolling gait hop-rolling: one segment
-     * length, in original pixels. Under the original's weak gravity every roller leaves the
-     * ground now and then; a hop-roller flies clearly higher than the worm is thick.
+     * How high a jump after the start must lift the whole worm to call a rolling gait
+     * hop-rolling: the worm's own thickness, one segment height, in original pixels. Measured in
+     * the 2009 program (docs/model.md, "Gaits"): its rollers never lift 20 px, but some rise more
+     * than their own thickness after the start (13 and 19 px) while others stay within 7 px.
      */
-    public static final double HOP_HEIGHT_PX = Worm.SEGMENT_WIDTH_PX;
+    public static final double HOP_HEIGHT_PX = Worm.SEGMENT_HEIGHT_PX;
+    /** The start left out of the settled figures: the drop onto the ground is over well before. */
+    public static final int SETTLING_STEPS = 300;
     /** How far a worm that does not roll must travel to call it crawling: its length, in original pixels. */
     public static final double CRAWLING_DISTANCE_PX = Worm.SEGMENTS * Worm.SEGMENT_WIDTH_PX
             + (Worm.SEGMENTS - 1) * (Worm.SPACING_PX - Worm.SEGMENT_WIDTH_PX);
@@ -43,6 +48,9 @@ public final class Gait {
     private double firstCentreX;
     private double lastCentreX;
     private double highestJumpPx;
+    private int settledSteps;
+    private int settledAirborneSteps;
+    private double settledHighestJumpPx;
 
     /** Takes the pose after one more step. */
     public void observe(Pose pose) {
@@ -64,9 +72,17 @@ public final class Gait {
             lowestClearance = Math.min(lowestClearance, PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent));
         }
         steps++;
+        boolean settled = steps > SETTLING_STEPS;
+        if (settled) {
+            settledSteps++;
+        }
         if (lowestClearance > CLEARANCE_PX) {
             airborneSteps++;
             highestJumpPx = Math.max(highestJumpPx, lowestClearance);
+            if (settled) {
+                settledAirborneSteps++;
+                settledHighestJumpPx = Math.max(settledHighestJumpPx, lowestClearance);
+            }
         }
     }
 
@@ -85,25 +101,37 @@ public final class Gait {
         return highestJumpPx;
     }
 
+    /** Share of the steps after the first {@link #SETTLING_STEPS} with the whole worm off the ground. */
+    public double settledAirborneShare() {
+        return settledSteps == 0 ? 0 : (double) settledAirborneSteps / settledSteps;
+    }
+
+    /** The largest gap between the worm and the ground after the first {@link #SETTLING_STEPS} steps, px. */
+    public double settledHighestJumpPx() {
+        return settledHighestJumpPx;
+    }
+
     /** How far the worm's centre moved to the right, in original pixels. */
     public double distancePx() {
         return lastCentreX - firstCentreX;
     }
 
     /**
-     * "hop-rolling" or "rolling" when it turned over at least once; otherwise "crawling" when it
+     * "hop-rolling" (when a jump after the start lifted it at least {@link #HOP_HEIGHT_PX}) or
+     * "rolling" when it turned over at least once; otherwise "crawling" when it
      * still travelled its own length forward, else "twitching" (spasmodic or stuck).
      */
     public String name() {
         if (Math.abs(turns()) < ROLLING_TURNS) {
             return distancePx() >= CRAWLING_DISTANCE_PX ? "crawling" : "twitching";
         }
-        return highestJumpPx() >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
+        return settledHighestJumpPx >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
     }
 
     @Override
     public String toString() {
-        return String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump %.0f px)",
-                name(), turns(), 100 * airborneShare(), highestJumpPx);
+        return String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump "
+                        + "%.0f px after step %d)", name(), turns(), 100 * settledAirborneShare(), settledHighestJumpPx,
+                SETTLING_STEPS);
     }
 }

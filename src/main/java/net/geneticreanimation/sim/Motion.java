@@ -6,7 +6,7 @@ import net.geneticreanimation.evolution.Score;
 /**
  * How one worm moved in a whole life, as {@code replay --all} reports it and the comparison with
  * the 2009 program uses it: the fitness, the {@link Gait} of the whole life, and its airborne
- * share and highest jump once more after the start's first {@link #SETTLING_STEPS} steps (the
+ * share and highest jump once more after the start's first {@link Gait#SETTLING_STEPS} steps (the
  * worm starts 15 px above the ground and drops). Immutable.
  *
  * @param fitness               the score's fitness, px (the failure score if it failed)
@@ -15,29 +15,23 @@ import net.geneticreanimation.evolution.Score;
  * @param turns                 net turns of the middle segment
  * @param airborneShare         share of steps with the whole worm off the ground
  * @param highestJumpPx         the largest clearance, px
- * @param settledAirborneShare  the same after step {@link #SETTLING_STEPS}
- * @param settledHighestJumpPx  the same after step {@link #SETTLING_STEPS}, px
+ * @param settledAirborneShare  the same after step {@link Gait#SETTLING_STEPS}
+ * @param settledHighestJumpPx  the same after step {@link Gait#SETTLING_STEPS}, px
  */
 public record Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
                      double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx) {
-    /** The start left out of the settled figures: the drop onto the ground is over well before. */
-    public static final int SETTLING_STEPS = 300;
     public static final String FAILED = "failed";
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
     public static Motion of(Genome genome, PhysicsSettings physics, int lifespan) {
         Trial trial = new Trial(genome, physics);
-        Gait whole = new Gait();
-        Gait settled = new Gait();
+        Gait gait = new Gait();
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
-            whole.observe(trial.pose());
-            if (trial.steps() > SETTLING_STEPS) {
-                settled.observe(trial.pose());
-            }
+            gait.observe(trial.pose());
         }
         Score score = trial.score();
-        return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : whole.name(), whole.turns(),
-                whole.airborneShare(), whole.highestJumpPx(), settled.airborneShare(), settled.highestJumpPx());
+        return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
+                gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx());
     }
 
     /** Whether it turned over at least once, either way. */

@@ -84,10 +84,10 @@ class JointModesTest {
     }
 
     @Test
-    void helpNamesTheJointsAndTheDefault() {
+    void helpNamesTheJointsAndTheDefaultTheOriginals() {
         Cli result = Cli.run("evolve", "--help");
 
         assertThat(result.out()).contains("--joint=KIND").contains("original").contains("revolute-spring")
-                .containsPattern("default:\\s+servo\\)");
+                .containsPattern("default:\\s+original\\)");
     }
 }

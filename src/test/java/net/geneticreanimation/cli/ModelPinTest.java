@@ -27,8 +27,10 @@ import org.junit.jupiter.api.io.TempDir;
  * instead an old run.properties without them must still load and replay exactly.
  */
 class ModelPinTest {
-    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3} with the revolute servo joint. */
+    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3 --joint servo}: the model as it was before the joint setting. */
     private static final Map<String, String> SERVO_SEED_7 = new LinkedHashMap<>();
+    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3} with the default joint, the original's. */
+    private static final Map<String, String> ORIGINAL_SEED_7 = new LinkedHashMap<>();
 
     static {
         SERVO_SEED_7.put("generation-0.txt", "a1186385650fa8e66713e1400d392d6dc9e3217d1433a1f9c747b70430932508");
@@ -38,6 +40,13 @@ class ModelPinTest {
         SERVO_SEED_7.put("best-1.txt", "cf8c02befe297ae7bc28e936c9be45a4a8263960d15cd1d303e6cae117d10502");
         SERVO_SEED_7.put("best-2.txt", "cf8c02befe297ae7bc28e936c9be45a4a8263960d15cd1d303e6cae117d10502");
         SERVO_SEED_7.put("stats.csv", "b3c01ba1abd5f7e88d3a2875629006b6ba0ab92c791c6f2d50f7f3848023037e");
+        ORIGINAL_SEED_7.put("generation-0.txt", "64cf8e0750a55bae1555ac98b4c7bd9883fe98fabf084082c2d9c8be1ca2e350");
+        ORIGINAL_SEED_7.put("generation-1.txt", "71dcf52d3c7c6cb1c2f5dd823471b4feb21977e6c8c4f87124e230727b27ded1");
+        ORIGINAL_SEED_7.put("generation-2.txt", "9e055c8601c2359bf5d20d8d7324d5c125b0deb3bdf1813c2ce0845f01b2694a");
+        ORIGINAL_SEED_7.put("best-0.txt", "40c67560caaff813f7a234edc8095d722872f8147a5271bcc0ef4b9960441644");
+        ORIGINAL_SEED_7.put("best-1.txt", "40c67560caaff813f7a234edc8095d722872f8147a5271bcc0ef4b9960441644");
+        ORIGINAL_SEED_7.put("best-2.txt", "40c67560caaff813f7a234edc8095d722872f8147a5271bcc0ef4b9960441644");
+        ORIGINAL_SEED_7.put("stats.csv", "23aad8b7ae2ad38b82dc2c7561ce4487ed1ceb81f3f894ea237efbf1fe4f6b1d");
     }
 
     private static final String FIXTURES = "/net/geneticreanimation/model/";
@@ -69,10 +78,21 @@ class ModelPinTest {
     void theServoJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
         Path run = dir.resolve("run");
 
-        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--out", run.toString());
+        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--joint", "servo", "--out", run.toString());
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(hashes(run, SERVO_SEED_7.keySet())).containsExactlyEntriesOf(SERVO_SEED_7);
+    }
+
+    @Test
+    void theDefaultOriginalJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
+        Path run = dir.resolve("run");
+
+        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--out", run.toString());
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(Files.readString(run.resolve("run.properties"))).contains("\njoint=original\n");
+        assertThat(hashes(run, ORIGINAL_SEED_7.keySet())).containsExactlyEntriesOf(ORIGINAL_SEED_7);
     }
 
     @Test

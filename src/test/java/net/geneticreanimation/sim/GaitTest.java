@@ -56,18 +56,55 @@ class GaitTest {
         assertThat(gait.name()).isEqualTo("rolling");
     }
 
-    @Test
-    void rollingWithTimeInTheAirIsHopRolling() {
+    /** The start: the worm lies still for the settling steps. */
+    private static Gait settled() {
         Gait gait = new Gait();
+        for (int i = 0; i < Gait.SETTLING_STEPS; i++) {
+            gait.observe(pose(185, 0));
+        }
+        return gait;
+    }
+
+    @Test
+    void rollingWithAJumpOfTheWormsThicknessAfterTheStartIsHopRolling() {
+        Gait gait = settled();
         for (int i = 0; i <= 100; i++) {
-            double height = i % 10 == 0 ? 150 : 185;
+            double height = i % 10 == 0 ? 174 : 185;
             gait.observe(pose(height, 0));
         }
         for (int i = 0; i <= 100; i++) {
             gait.observe(onGround(2 * Math.PI * i / 100));
         }
-        assertThat(gait.airborneShare()).isCloseTo(11.0 / 202, within(1e-12));
-        assertThat(gait.highestJumpPx()).isCloseTo(35, within(1e-9));
+        assertThat(gait.settledAirborneShare()).isCloseTo(11.0 / 202, within(1e-12));
+        assertThat(gait.settledHighestJumpPx()).isCloseTo(11, within(1e-9));
         assertThat(gait.name()).isEqualTo("hop-rolling");
+    }
+
+    @Test
+    void rollingWithLowHopsIsStillRolling() {
+        Gait gait = settled();
+        for (int i = 0; i <= 100; i++) {
+            gait.observe(pose(i % 10 == 0 ? 179 : 185, 0));
+        }
+        for (int i = 0; i <= 100; i++) {
+            gait.observe(onGround(2 * Math.PI * i / 100));
+        }
+        assertThat(gait.settledHighestJumpPx()).isCloseTo(6, within(1e-9));
+        assertThat(gait.name()).isEqualTo("rolling");
+    }
+
+    @Test
+    void theDropAtTheStartIsNoHop() {
+        Gait gait = new Gait();
+        gait.observe(pose(150, 0));
+        for (int i = 1; i < Gait.SETTLING_STEPS; i++) {
+            gait.observe(pose(185, 0));
+        }
+        for (int i = 0; i <= 100; i++) {
+            gait.observe(onGround(2 * Math.PI * i / 100));
+        }
+        assertThat(gait.highestJumpPx()).isCloseTo(35, within(1e-9));
+        assertThat(gait.settledHighestJumpPx()).isZero();
+        assertThat(gait.name()).isEqualTo("rolling");
     }
 }
