@@ -11,6 +11,7 @@ import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
 import net.geneticreanimation.bench.EvaluationBench;
 import net.geneticreanimation.bench.ExperimentBench;
+import net.geneticreanimation.bench.MemoryCounters;
 import net.geneticreanimation.bench.Spread;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
@@ -37,6 +38,10 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--config", paramLabel = "FILE",
             description = "Settings file overriding the built-in physics, population and life span.")
     Path config;
+
+    @Option(names = "--joint", paramLabel = "KIND",
+            description = "The joint to measure, overriding the configured one: original, servo or revolute-spring.")
+    String joint;
 
     @Option(names = "--lifespan", paramLabel = "STEPS",
             description = "Steps per evaluation (default: the configured life span, 4000 built in).")
@@ -120,8 +125,9 @@ public final class BenchCommand implements Callable<Integer> {
         int threadCount = threads.count();
         int genomeCount = genomes == null ? GENOMES_PER_THREAD * threadCount : genomes;
         requireInRange("--genomes", genomeCount, 1, 100_000);
-        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config),
-                SettingValues.empty());
+        SettingValues options = joint == null ? SettingValues.empty()
+                : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config), options);
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
@@ -155,6 +161,10 @@ public final class BenchCommand implements Callable<Integer> {
                         + "(medians of %d rounds): speed-up %.2f, %.0f%% of the ideal %d%n", figures.runs(),
                 figures.generations(), figures.oneAtATimeSeconds().median(), jobs, figures.atOnceSeconds().median(),
                 repetitions, figures.speedUp(), 100 * figures.efficiency(), jobs);
+        out.printf(Locale.ROOT, "CPU time: one at a time %.1f s, %d at once %.1f s: CPU efficiency %.3f (1: running "
+                        + "together costs the runs nothing); load average %.1f%n",
+                figures.oneAtATimeCpuSeconds().median(), jobs, figures.atOnceCpuSeconds().median(),
+                figures.cpuEfficiency(), MemoryCounters.systemLoadAverage());
         out.println();
         out.println("experiment.runs=" + figures.runs());
         out.println("experiment.generations=" + figures.generations());
@@ -167,6 +177,8 @@ public final class BenchCommand implements Callable<Integer> {
                 parallel.min(), parallel.max());
         out.printf(Locale.ROOT, "experiment.speed_up=%.3f%n", figures.speedUp());
         out.printf(Locale.ROOT, "experiment.efficiency=%.3f%n", figures.efficiency());
+        out.printf(Locale.ROOT, "experiment.cpu_efficiency=%.3f%n", figures.cpuEfficiency());
+        out.printf(Locale.ROOT, "experiment.load_average=%.2f%n", MemoryCounters.systemLoadAverage());
         return Main.OK;
     }
 
