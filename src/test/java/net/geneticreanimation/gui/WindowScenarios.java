@@ -274,6 +274,22 @@ final class WindowScenarios {
 
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         int shift = InputEvent.SHIFT_DOWN_MASK;
+        key(KeyEvent.VK_B, 0);
+        await("B shows the brain", () -> onEdt(() -> model.shows(View.BRAIN)));
+        key(KeyEvent.VK_B, 0);
+        await("B hides it", () -> onEdt(() -> !model.shows(View.BRAIN)));
+        key(KeyEvent.VK_W, 0);
+        await("W shows the whole generation", () -> onEdt(() -> model.shows(View.WHOLE_GENERATION)));
+        key(KeyEvent.VK_W, 0);
+        await("W hides it", () -> onEdt(() -> !model.shows(View.WHOLE_GENERATION)));
+        WorldView world = window.replayPanel().world();
+        key(KeyEvent.VK_EQUALS, ctrl);
+        await("Ctrl+= zooms in", () -> onEdt(() -> world.zoom() > 1));
+        key(KeyEvent.VK_0, ctrl);
+        await("Ctrl+0 goes back to the original size", () -> onEdt(() -> world.zoom() == 1));
+        key(KeyEvent.VK_MINUS, ctrl);
+        await("Ctrl+- zooms out", () -> onEdt(() -> world.zoom() < 1));
+        check(onEdt(() -> player.speed() == ReplaySpeed.NORMAL), "zooming leaves the speed alone");
         dialogKey(KeyEvent.VK_O, ctrl, "Open a genome or population file", focus);
         dialogKey(KeyEvent.VK_O, ctrl | shift, "Evolve from a population file", focus);
         dialogKey(KeyEvent.VK_R, ctrl, "Open a run folder", focus);

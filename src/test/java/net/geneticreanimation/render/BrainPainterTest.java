@@ -23,13 +23,18 @@ class BrainPainterTest {
         return image;
     }
 
-    /** The colour at the middle of each node's disc. */
-    private static int[] nodeColours(BufferedImage image, int nodes) {
+    /**
+     * The colour of each node's disc, a little off its centre on the side away from its joint's
+     * needle (which starts at the centre and points at the target angle, value times pi).
+     */
+    private static int[] nodeColours(BufferedImage image, double[] values) {
+        int nodes = values.length;
         int[] colours = new int[nodes];
         for (int i = 0; i < nodes; i++) {
             Point2D.Double c = BrainPainter.nodeCentre(i, nodes, SIZE, SIZE);
-            // A little off the centre: the joint's needle starts there.
-            colours[i] = image.getRGB((int) Math.round(c.x - 3), (int) Math.round(c.y + 3)) & 0xFFFFFF;
+            double away = values[i] * Math.PI + Math.PI;
+            colours[i] = image.getRGB((int) Math.round(c.x + 3 * Math.cos(away)),
+                    (int) Math.round(c.y + 3 * Math.sin(away))) & 0xFFFFFF;
         }
         return colours;
     }
@@ -42,13 +47,13 @@ class BrainPainterTest {
         int nodes = Brain.sideOf(genome.length());
 
         Set<String> seen = new HashSet<>();
-        int[] atRest = nodeColours(paint(genome, track.frame(0)), nodes);
+        int[] atRest = nodeColours(paint(genome, track.frame(0)), track.frame(0).brain().nodes());
         for (int colour : atRest) {
             assertThat(colour).as("a node at rest is neutral").isEqualTo(BrainPainter.colourOf(0).getRGB() & 0xFFFFFF);
         }
         for (int step : new int[] {1, 50, 100, 200, 400}) {
             ReplayFrame frame = track.frame(step);
-            int[] colours = nodeColours(paint(genome, frame), nodes);
+            int[] colours = nodeColours(paint(genome, frame), frame.brain().nodes());
             for (int i = 0; i < nodes; i++) {
                 assertThat(colours[i]).as("node %d at step %d shows its value", i, step)
                         .isEqualTo(BrainPainter.colourOf(frame.brain().node(i)).getRGB() & 0xFFFFFF);
@@ -69,7 +74,7 @@ class BrainPainterTest {
             Graphics2D g = image.createGraphics();
             new BrainPainter().paint(g, SIZE, SIZE, new Genome(genes), new BrainReading(values, new double[nodes]), 0);
             g.dispose();
-            for (int colour : nodeColours(image, nodes)) {
+            for (int colour : nodeColours(image, values)) {
                 assertThat(colour).isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
             }
         }
