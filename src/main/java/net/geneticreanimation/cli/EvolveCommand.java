@@ -3,7 +3,6 @@ package net.geneticreanimation.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -72,17 +71,21 @@ public final class EvolveCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
                     + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
         }
+        if (out != null && out.toString().isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
+        }
         List<Genome> start = null;
-        String startText = null;
+        byte[] startBytes = null;
         if (from != null) {
-            List<PopulationFile.Entry> entries = PopulationFile.read(from, Worm.GENOME_LENGTH);
-            config = withPopulationOf(config, entries.size());
-            start = entries.stream().map(PopulationFile.Entry::genome).toList();
-            startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
+            // Read once (a pipe cannot be read twice); the folder keeps these very bytes.
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(from, Worm.GENOME_LENGTH);
+            config = withPopulationOf(config, contents.entries().size());
+            start = contents.entries().stream().map(PopulationFile.Entry::genome).toList();
+            startBytes = contents.bytes();
         }
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now());
-        RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startText);
+        RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startBytes);
         console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());

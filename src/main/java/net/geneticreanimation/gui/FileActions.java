@@ -4,7 +4,6 @@ import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.io.File;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -61,7 +60,7 @@ final class FileActions {
     private final Action recordGif;
     private File lastFolder = Path.of("").toAbsolutePath().toFile();
     private List<Genome> startPopulation;
-    private String startText;
+    private byte[] startBytes;
 
     FileActions(MainWindow window, String version) {
         this.window = window;
@@ -141,21 +140,19 @@ final class FileActions {
             return;
         }
         try {
-            List<PopulationFile.Entry> entries = PopulationFile.read(file.get(), Worm.GENOME_LENGTH);
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file.get(), Worm.GENOME_LENGTH);
+            List<PopulationFile.Entry> entries = contents.entries();
             if (entries.size() < 2) {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
             }
-            String text = Files.readString(file.get(), StandardCharsets.ISO_8859_1);
             startPopulation = entries.stream().map(PopulationFile.Entry::genome).toList();
-            startText = text;
+            startBytes = contents.bytes();
             window.settings().fixPopulation(entries.size());
             window.setStatus("The next run starts from " + file.get() + " (" + entries.size()
                     + " individuals). Press F5 to start.");
         } catch (InputFileException e) {
             showProblem("Cannot open", e.getMessage());
-        } catch (IOException e) {
-            showProblem("Cannot open", file.get() + ": cannot read: " + e.getMessage());
         }
     }
 
@@ -199,7 +196,7 @@ final class FileActions {
     /** Drops a starting population chosen for the next run: a resumed run has its own. */
     void forgetStartPopulation() {
         startPopulation = null;
-        startText = null;
+        startBytes = null;
     }
 
     /** The starting population chosen for the next run (null: random), which the run takes. */
@@ -211,8 +208,8 @@ final class FileActions {
 
     /** Creates the run folder and, if the run starts from a file, records that population in it. */
     RunFolder createRunFolder(Path directory, RunConfig config) throws IOException {
-        RunFolder folder = RunFolder.create(directory, config, version, startPopulation != null ? startText : null);
-        startText = null;
+        RunFolder folder = RunFolder.create(directory, config, version, startPopulation != null ? startBytes : null);
+        startBytes = null;
         return folder;
     }
 

@@ -8,23 +8,32 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.FileSystemException;
+import java.nio.file.LinkOption;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.BasicFileAttributes;
+import java.util.concurrent.atomic.AtomicLong;
 
 /**
  * Writes a file so that readers (and a crash) see either the old content or the new, never a
  * part: the text goes to a temporary file beside the target, is forced to disk, and is then
  * moved over the target in one step. A failed write leaves the old content and no temporary
- * file, and its message names the file. That is all a crash of the program needs; to survive a
+ * file, and its message names the file. Temporary files are named
+ * {@code .<name>.<process>-<count>.tmp}, unique to one write. That is all a crash of the program needs; to survive a
  * power cut as well, {@link #forceFolder} the folder after a batch of writes. Stateless and
  * thread-safe for distinct targets.
  */
 public final class AtomicFiles {
     /** Temporary files end in this; a reader of a run folder ignores them. */
     public static final String TEMPORARY_SUFFIX = ".tmp";
+    /**
+     * Makes temporary names unique within this process; the process id makes them unique among
+     * processes, so two writers of one target never share a temporary file.
+     */
+    private static final AtomicLong TEMPORARY_COUNT = new AtomicLong();
 
     private AtomicFiles() {
     }
@@ -39,14 +48,22 @@ public final class AtomicFiles {
         write(target, text.getBytes(StandardCharsets.UTF_8));
     }
 
-    /** Writes binary content, e.g. an image, the same way. */
+    /**
+     * Writes binary content, e.g. an image, the same way. Only a regular file (or nothing) is
+     * replaced: a symbolic link, a folder, a FIFO or a device is refused and left as it is.
+     */
     public static void write(Path target, byte[] content) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path directory = absolute.getParent();
-        Path temporary = directory.resolve("." + absolute.getFileName() + TEMPORARY_SUFFIX);
+        if (directory == null || absolute.getFileName() == null) {
+            throw new IOException(target + ": not a file name");
+        }
+        refuseUnlessRegular(target);
+        Path temporary = directory.resolve("." + absolute.getFileName() + "." + ProcessHandle.current().pid() + "-"
+                + TEMPORARY_COUNT.incrementAndGet() + TEMPORARY_SUFFIX);
         try {
-            try (FileChannel channel = FileChannel.open(temporary, StandardOpenOption.CREATE,
-                    StandardOpenOption.TRUNCATE_EXISTING, StandardOpenOption.WRITE)) {
+            try (FileChannel channel = FileChannel.open(temporary, StandardOpenOption.CREATE_NEW,
+                    StandardOpenOption.WRITE)) {
                 ByteBuffer bytes = ByteBuffer.wrap(content);
                 while (bytes.hasRemaining()) {
                     channel.write(bytes);
@@ -79,6 +96,36 @@ public final class AtomicFiles {
         } catch (IOException | UnsupportedOperationException e) {
             // Not supported here; see above.
         }
+    }
+
+    /**
+     * Refuses {@code target} if it exists and is anything but a regular file: replacing a
+     * symbolic link, FIFO or device by a regular file would change what it is, for everyone
+     * who uses it.
+     *
+     * @throws IOException naming the target and what it is
+     */
+    public static void refuseUnlessRegular(Path target) throws IOException {
+        BasicFileAttributes attributes;
+        try {
+            attributes = Files.readAttributes(target, BasicFileAttributes.class, LinkOption.NOFOLLOW_LINKS);
+        } catch (NoSuchFileException e) {
+            return;
+        }
+        if (!attributes.isRegularFile()) {
+            throw new IOException(target + ": is " + kind(attributes) + ", not a regular file; it is left as it is");
+        }
+    }
+
+    /** What a file that is not a regular one is, in words. */
+    static String kind(BasicFileAttributes attributes) {
+        if (attributes.isSymbolicLink()) {
+            return "a symbolic link";
+        }
+        if (attributes.isDirectory()) {
+            return "a folder";
+        }
+        return "a special file (a FIFO, socket or device)";
     }
 
     private static void deleteQuietly(Path temporary) {

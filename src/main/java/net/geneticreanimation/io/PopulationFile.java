@@ -1,10 +1,10 @@
 package net.geneticreanimation.io;
 
 import java.io.BufferedReader;
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
+import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -87,22 +87,33 @@ public final class PopulationFile {
      * @throws InputFileException naming the file and line of the first problem
      */
     public static List<Entry> read(Path file, int genomeLength) throws InputFileException {
-        try {
-            long bytes = Files.size(file);
-            if (bytes > MAX_FILE_BYTES) {
-                throw new InputFileException(file, 0, "file is too large (" + bytes + " bytes; at most "
-                        + MAX_FILE_BYTES + ")");
-            }
-            if (Files.isDirectory(file)) {
-                throw new InputFileException(file, 0, "is a directory, not a population file");
-            }
-            // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
-            // reported with its line instead of failing as a decoding error.
-            try (BufferedReader reader = Files.newBufferedReader(file, StandardCharsets.ISO_8859_1)) {
-                return new Parser(file, reader, genomeLength).parse();
-            }
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, "no such file");
+        return readKeepingBytes(file, genomeLength).entries();
+    }
+
+    /**
+     * A population file as read: its individuals, and its bytes exactly as they were (to keep a
+     * copy). The bytes are shared, not copied, since they may be hundreds of megabytes: read them only.
+     */
+    public record Contents(List<Entry> entries, byte[] bytes) {
+        public Contents {
+            entries = List.copyOf(entries);
+        }
+    }
+
+    /**
+     * Reads a population file once (it may be a pipe, which cannot be read twice) and keeps its
+     * bytes, so that a copy of it is the file itself, byte order mark and any encoding included.
+     *
+     * @throws InputFileException naming the file and line of the first problem
+     */
+    public static Contents readKeepingBytes(Path file, int genomeLength) throws InputFileException {
+        byte[] bytes = InputFiles.read(file, MAX_FILE_BYTES, "population file");
+        // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
+        // reported with its line instead of failing as a decoding error. The reader decodes as
+        // it goes: the text is never held beside the bytes.
+        try (BufferedReader reader = new BufferedReader(new InputStreamReader(new ByteArrayInputStream(bytes),
+                StandardCharsets.ISO_8859_1))) {
+            return new Contents(new Parser(file, reader, genomeLength).parse(), bytes);
         } catch (IOException e) {
             throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
         }

@@ -9,8 +9,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Generation;
@@ -51,12 +49,6 @@ import net.geneticreanimation.evolution.Score;
  */
 public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generation> lastComplete,
                           Optional<List<Genome>> startPopulation, String version) {
-    private static final Pattern LEFTOVER = Pattern.compile("(?:generation|best)-(\\d{1,9})\\.txt");
-    /** Temporary files of {@link AtomicFiles} for the files of a run, and only those. */
-    private static final Pattern TEMPORARY = Pattern.compile("\\.(?:(?:generation|best)-\\d{1,9}\\.txt|"
-            + Pattern.quote(RunFolder.STATS) + "|" + Pattern.quote(RunFolder.SETTINGS) + "|"
-            + Pattern.quote(RunFolder.INITIAL_POPULATION) + ")" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
-
     public ResumePoint {
         startPopulation = startPopulation.map(List::copyOf);
     }
@@ -148,10 +140,9 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
             for (Path file : files) {
                 String name = file.getFileName().toString();
-                Matcher leftover = LEFTOVER.matcher(name);
-                boolean cutShort = leftover.matches() && Integer.parseInt(leftover.group(1)) >= next;
-                boolean temporary = TEMPORARY.matcher(name).matches();
-                if (cutShort || temporary) {
+                int generation = RunFolder.generationOf(name);
+                boolean cutShort = generation >= next && generation < config.generations();
+                if (cutShort || RunFolder.isTemporary(name)) {
                     stale.add(file);
                 }
             }

@@ -9,22 +9,21 @@ import java.nio.file.StandardOpenOption;
 
 /**
  * A run folder claimed for writing by this process, so that two runs never write one folder at
- * once (say, a forgotten run in another terminal and a resume of it). The claim is an
- * operating-system lock on the folder's {@code run.properties}, which nothing rewrites during a
- * run; it ends when closed or when the process ends, however it ends, so a killed run never
- * leaves a stale claim. The lock is advisory: it keeps out other instances of this program.
- *
- * <p>Where locks belong to the process (POSIX), closing any other channel to {@code run.properties}
- * in this process drops the claim: the command line never opens it during a run, but a GUI
- * that replays a genome of the run it is writing (which reads the settings beside it) weakens
- * the protection for the rest of that run, nothing more. Not thread-safe.
+ * once (two {@code evolve --out} of the same folder started together, or a forgotten run in
+ * another terminal and a resume of it). The claim is an operating-system lock on the folder's
+ * own lock file, {@value RunFolder#LOCK}, which holds nothing and which nothing else opens:
+ * where locks belong to the process (POSIX), closing any other handle on a locked file would
+ * drop the lock, so it cannot sit on a file that replays read. It ends when closed or when the
+ * process ends, however it ends, so a killed run never leaves a stale claim; the empty file
+ * stays (removing it would let two processes lock two different files of one name). The lock
+ * is advisory: it keeps out other instances of this program. Not thread-safe.
  */
 public final class RunClaim implements AutoCloseable {
     private final FileChannel channel;
 
     /** The folder is being written by another run; nothing was changed. */
     public static final class Busy extends IOException {
-        Busy(String message) {
+        public Busy(String message) {
             super(message);
         }
     }
@@ -33,27 +32,37 @@ public final class RunClaim implements AutoCloseable {
         this.channel = channel;
     }
 
+    /** Claims {@code folder} until the claim is closed; see {@link #take(Path)}. */
+    public static RunClaim take(RunFolder folder) throws IOException {
+        return take(folder.directory());
+    }
+
     /**
-     * Claims {@code folder} until the claim is closed.
+     * Claims the run folder {@code directory}, which must exist, until the claim is closed.
+     * Creates its lock file if needed (a folder written before there was one has none).
      *
      * @throws Busy        if another process (or another run in this one) is writing it
-     * @throws IOException if its {@code run.properties} cannot be opened
+     * @throws IOException if its lock file cannot be opened or created
      */
-    public static RunClaim take(RunFolder folder) throws IOException {
-        Path settings = folder.directory().resolve(RunFolder.SETTINGS);
-        FileChannel channel = FileChannel.open(settings, StandardOpenOption.READ, StandardOpenOption.WRITE);
+    public static RunClaim take(Path directory) throws IOException {
+        Path lockFile = directory.resolve(RunFolder.LOCK);
+        AtomicFiles.refuseUnlessRegular(lockFile);
+        FileChannel channel;
         try {
-            // One byte far beyond the end: where locks are mandatory (Windows), a lock on the
-            // content would stop replays from reading the settings during the run.
-            FileLock lock = channel.tryLock(Long.MAX_VALUE - 1, 1, false);
+            channel = FileChannel.open(lockFile, StandardOpenOption.CREATE, StandardOpenOption.READ,
+                    StandardOpenOption.WRITE);
+        } catch (IOException e) {
+            throw new IOException(lockFile + ": " + AtomicFiles.reason(e), e);
+        }
+        try {
+            FileLock lock = channel.tryLock();
             if (lock == null) {
-                throw new Busy(folder.directory() + ": another process is writing this run; let it finish"
-                        + " or stop it first");
+                throw new Busy(directory + ": another process is writing this run; let it finish or stop it first");
             }
             return new RunClaim(channel);
         } catch (OverlappingFileLockException e) {
             channel.close();
-            throw new Busy(folder.directory() + ": this program is already writing this run");
+            throw new Busy(directory + ": this program is already writing this run");
         } catch (IOException e) {
             channel.close();
             throw e;

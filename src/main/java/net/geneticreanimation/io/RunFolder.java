@@ -1,12 +1,16 @@
 package net.geneticreanimation.io;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 
@@ -19,7 +23,8 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
  * <li>{@code stats.csv}: generation, min, mean, max, failed (no timings, so that two runs
  *     with the same seed give identical bytes);</li>
- * <li>{@code initial-population.txt}: the starting population, when it came from a file.</li>
+ * <li>{@code initial-population.txt}: the starting population, when it came from a file, byte for byte;</li>
+ * <li>{@code run.lock}: empty; locked while a process writes the folder ({@link RunClaim}).</li>
  * </ul>
  * Every file is written atomically, so a crash leaves each one complete or absent; generation g
  * is complete once {@code stats.csv} holds its line, which is written last (see
@@ -30,6 +35,15 @@ public final class RunFolder {
     public static final String STATS = "stats.csv";
     public static final String INITIAL_POPULATION = "initial-population.txt";
     public static final String STATS_HEADER = "generation,min,mean,max,failed";
+    /** Empty; its operating-system lock marks the folder as being written (see {@link RunClaim}). */
+    public static final String LOCK = "run.lock";
+    /** The per-generation files, named exactly as the run names them (no leading zeros). */
+    private static final Pattern GENERATION_FILE = Pattern.compile(
+            "(?:generation-(0|[1-9]\\d{0,8})\\.txt|best-(0|[1-9]\\d{0,8})\\.(?:txt|gif))");
+    /** Temporary files of {@link AtomicFiles} for the files of a run, and only those. */
+    private static final Pattern TEMPORARY = Pattern.compile("\\.(?:" + GENERATION_FILE.pattern() + "|"
+            + Pattern.quote(STATS) + "|" + Pattern.quote(SETTINGS) + "|" + Pattern.quote(INITIAL_POPULATION)
+            + ")(?:\\.\\d+-\\d+)?" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
 
     private final Path directory;
     private final List<String> statsLines = new ArrayList<>();
@@ -44,19 +58,35 @@ public final class RunFolder {
      * @throws IOException if the folder cannot be made or written, or already holds a run
      */
     public static RunFolder create(Path directory, RunConfig config, String version) throws IOException {
-        return create(directory, config, version, null);
+        return create(directory, config, version, (byte[]) null);
+    }
+
+    /** As {@link #create(Path, RunConfig, String, byte[])}, the starting population given as text (UTF-8). */
+    public static RunFolder create(Path directory, RunConfig config, String version, String initialPopulationText)
+            throws IOException {
+        return create(directory, config, version,
+                initialPopulationText == null ? null : initialPopulationText.getBytes(StandardCharsets.UTF_8));
     }
 
     /**
-     * Creates a folder for a new run that starts from a population read from a file, keeping a
-     * copy of that file's text ({@code null}: a random start). The copy is written before
-     * {@code run.properties}, which marks the folder as a run, so a crash between the two can
-     * never leave a run that resumes from a random population instead.
+     * Creates a folder for a new run that starts from a population file, keeping a copy of the
+     * file's bytes exactly as they were read ({@code null}: a random start), so that the copy
+     * reads as the file did, whatever its encoding or byte order mark. The copy is written
+     * before {@code run.properties}, which marks the folder as a run, so a crash between the two
+     * can never leave a run that resumes from a random population instead.
      *
-     * @throws IOException if the folder cannot be made or written, or already holds a run
+     * @throws IOException if the folder cannot be made or written, already holds a run or other
+     *                     files, or another process is creating or writing it
      */
-    public static RunFolder create(Path directory, RunConfig config, String version, String initialPopulationText)
+    public static RunFolder create(Path directory, RunConfig config, String version, byte[] initialPopulation)
             throws IOException {
+        if (directory.toString().isEmpty()) {
+            throw new IOException("the run folder's path is empty; name a folder");
+        }
+        if (Files.isSymbolicLink(directory) && !Files.exists(directory)) {
+            throw new IOException(directory + ": is a symbolic link that leads nowhere (its target is missing,"
+                    + " or links form a loop)");
+        }
         if (Files.exists(directory) && !Files.isDirectory(directory)) {
             throw new IOException(directory + ": exists and is not a folder");
         }
@@ -65,17 +95,39 @@ public final class RunFolder {
         } catch (IOException e) {
             throw new IOException(directory + ": cannot create the folder: " + AtomicFiles.reason(e), e);
         }
-        if (Files.exists(directory.resolve(SETTINGS))) {
-            throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another --out,"
-                    + " or continue that run with --resume");
+        // Claimed before anything is checked or written, so that of two runs started on one
+        // folder at once, one writes it and the other is refused. The claim ends here; the run
+        // claims the folder again for as long as it writes (see EvolutionRun.execute).
+        try (RunClaim claim = RunClaim.take(directory)) {
+            if (Files.exists(directory.resolve(SETTINGS))) {
+                throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
+                        + " --out, or continue that run with --resume");
+            }
+            refuseForeignFiles(directory);
+            if (initialPopulation != null) {
+                AtomicFiles.write(directory.resolve(INITIAL_POPULATION), initialPopulation);
+            }
+            AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
+            AtomicFiles.forceFolder(directory);
+            return new RunFolder(directory);
         }
-        RunFolder folder = new RunFolder(directory);
-        if (initialPopulationText != null) {
-            AtomicFiles.write(directory.resolve(INITIAL_POPULATION), initialPopulationText);
+    }
+
+    /**
+     * Refuses a folder that holds anything but what a run leaves before {@code run.properties}
+     * exists (a run killed while it was being created): the user's own files would be
+     * overwritten or mixed into the run.
+     */
+    private static void refuseForeignFiles(Path directory) throws IOException {
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            for (Path file : files) {
+                String name = file.getFileName().toString();
+                if (!name.equals(LOCK) && !name.equals(INITIAL_POPULATION) && !isTemporary(name)) {
+                    throw new IOException(directory + ": is not empty and holds no run (" + SETTINGS + " is missing,"
+                            + " " + name + " is there); choose a new or empty folder");
+                }
+            }
         }
-        AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
-        AtomicFiles.forceFolder(directory);
-        return folder;
     }
 
     /** A folder that already holds the first {@code statsLines.size()} generations, to continue it. */
@@ -97,6 +149,23 @@ public final class RunFolder {
             candidate = Path.of(base + "-" + i);
         }
         return candidate;
+    }
+
+    /**
+     * The generation whose file {@code name} is ({@code generation-<g>.txt}, {@code best-<g>.txt}
+     * or {@code best-<g>.gif}, exactly as the run names them), or -1 if it is none of those.
+     */
+    public static int generationOf(String name) {
+        Matcher matcher = GENERATION_FILE.matcher(name);
+        if (!matcher.matches()) {
+            return -1;
+        }
+        return Integer.parseInt(matcher.group(1) != null ? matcher.group(1) : matcher.group(2));
+    }
+
+    /** Whether {@code name} is a temporary file of an interrupted write of one of the run's files. */
+    public static boolean isTemporary(String name) {
+        return TEMPORARY.matcher(name).matches();
     }
 
     public static String generationFileName(int number) {

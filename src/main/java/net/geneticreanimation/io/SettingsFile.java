@@ -3,8 +3,6 @@ package net.geneticreanimation.io;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.EnumMap;
 import java.util.List;
@@ -21,6 +19,7 @@ public final class SettingsFile {
     public static final String VERSION_KEY = "version";
     static final String DEFAULTS_RESOURCE = "default.properties";
     static final int MAX_LINES = 10_000;
+    static final long MAX_BYTES = 1024 * 1024;
 
     private SettingsFile() {
     }
@@ -46,20 +45,8 @@ public final class SettingsFile {
 
     /** Reads a settings file; any subset of the keys may be present. */
     public static SettingValues read(Path file) throws InputFileException {
-        try {
-            if (Files.isDirectory(file)) {
-                throw new InputFileException(file, 0, "is a directory, not a settings file");
-            }
-            if (Files.size(file) > 1024 * 1024) {
-                throw new InputFileException(file, 0, "too large for a settings file");
-            }
-            String text = new String(Files.readAllBytes(file), StandardCharsets.ISO_8859_1);
-            return parse(file, Numbers.withoutByteOrderMark(text));
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, "no such file");
-        } catch (IOException e) {
-            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
-        }
+        byte[] bytes = InputFiles.read(file, MAX_BYTES, "settings file");
+        return parse(file, Numbers.withoutByteOrderMark(new String(bytes, StandardCharsets.ISO_8859_1)));
     }
 
     static SettingValues parse(Path file, String text) throws InputFileException {

@@ -2,6 +2,7 @@ package net.geneticreanimation.run;
 
 import java.io.IOException;
 import java.nio.channels.ClosedByInterruptException;
+import java.nio.file.Files;
 import java.util.List;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
@@ -65,6 +66,11 @@ public final class EvolutionRun {
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (RunClaim claim = RunClaim.take(folder);
              ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
+                // Resumed by another process since it was created: starting again would undo its work.
+                throw new RunClaim.Busy(folder.directory() + ": another process has written this run since it was"
+                        + " created; continue it with --resume");
+            }
             Evolution evolution = evolution(evaluator);
             return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
         }

@@ -43,7 +43,7 @@ class EvolveCommandTest {
     @Test
     void writesTheRunFolder() throws IOException {
         assertThat(fileNames(oneThread)).containsExactly("best-0.txt", "best-1.txt", "best-2.txt",
-                "generation-0.txt", "generation-1.txt", "generation-2.txt", "run.properties", "stats.csv");
+                "generation-0.txt", "generation-1.txt", "generation-2.txt", "run.lock", "run.properties", "stats.csv");
     }
 
     @Test
