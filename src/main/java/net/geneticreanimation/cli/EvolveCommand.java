@@ -2,7 +2,6 @@ package net.geneticreanimation.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -67,10 +66,7 @@ public final class EvolveCommand implements Callable<Integer> {
             return resume(threadCount);
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
-        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
-                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
-        }
+        refuseRecordingTooLong(config);
         if (out != null && out.toString().isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
         }
@@ -89,7 +85,7 @@ public final class EvolveCommand implements Callable<Integer> {
         console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
-        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         EvolutionRun run = new EvolutionRun(config, folder, threadCount);
         List<Genome> first = start;
         EvolutionRun.Observer observer = observer(config, folder, report);
@@ -108,6 +104,7 @@ public final class EvolveCommand implements Callable<Integer> {
         ResumePoint point = ResumePoint.read(resume);
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
+        refuseRecordingTooLong(config);
         if (point.finished()) {
             console.printf(Locale.ROOT, "The run in %s is already complete (%d generations).%n", resume,
                     config.generations());
@@ -122,10 +119,17 @@ public final class EvolveCommand implements Callable<Integer> {
                     + "would make.%n",
                     point.version().isEmpty() ? "(unknown)" : point.version(), Version.current());
         }
-        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         report.resumingAfter(point.nextGeneration() - 1);
         EvolutionRun run = EvolutionRun.resuming(point, threadCount);
         return watch(point.folder(), report, () -> run.resume(point, observer(config, point.folder(), report)));
+    }
+
+    private void refuseRecordingTooLong(RunConfig config) {
+        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
+                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
     }
 
     /** The report, and with --record a GIF of each generation's best as well. */
@@ -146,11 +150,7 @@ public final class EvolveCommand implements Callable<Integer> {
     private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
-                try {
-                    report.finished(folder, steps.run());
-                } catch (UncheckedIOException e) {
-                    throw e.getCause(); // a GIF that could not be written, reported as any write failure
-                }
+                report.finished(folder, steps.run());
                 return Main.OK;
             } catch (InterruptedException e) {
                 report.stopped(folder);
@@ -158,8 +158,13 @@ public final class EvolveCommand implements Callable<Integer> {
             } catch (RunClaim.Busy e) {
                 throw e;
             } catch (IOException e) {
+                if (stop.signalled()) {
+                    // A write cut off by the stop. Said here: once this scope closes, the JVM may end.
+                    report.stopped(folder);
+                    return Main.INTERRUPTED;
+                }
                 throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder)
-                        + "; once it can be written, continue with: " + GenerationReport.resumeCommand(folder), e);
+                        + "; once it can be written, continue with: " + report.resumeCommand(folder), e);
             }
         }
     }

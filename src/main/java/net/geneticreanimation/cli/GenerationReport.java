@@ -28,10 +28,18 @@ final class GenerationReport implements EvolutionRun.Observer {
     private int number;
     private volatile int lastDone = -1;
 
+    private final boolean record;
+
     GenerationReport(PrintWriter out, PrintWriter err, RunConfig config) {
+        this(out, err, config, false);
+    }
+
+    /** @param record whether the run records GIFs ({@code --record}), which its resume command keeps */
+    GenerationReport(PrintWriter out, PrintWriter err, RunConfig config, boolean record) {
         this.out = out;
         this.err = err;
         this.config = config;
+        this.record = record;
     }
 
     @Override
@@ -110,9 +118,10 @@ final class GenerationReport implements EvolutionRun.Observer {
         return done + " in " + folder.directory();
     }
 
-    /** The exact command that continues the run in {@code folder}. */
-    static String resumeCommand(RunFolder folder) {
-        return Invocation.command() + " evolve --resume " + shellWord(folder.directory().toString());
+    /** The exact command that continues the run in {@code folder}, recording as this run does. */
+    String resumeCommand(RunFolder folder) {
+        return Invocation.command() + " evolve --resume " + shellWord(folder.directory().toString())
+                + (record ? " --record" : "");
     }
 
     /** {@code text} as one word for a POSIX shell: quoted unless it holds only safe characters. */

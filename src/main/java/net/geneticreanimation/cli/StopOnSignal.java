@@ -17,11 +17,13 @@ final class StopOnSignal implements AutoCloseable {
 
     private final CountDownLatch done = new CountDownLatch(1);
     private final Thread hook;
+    private volatile boolean signalled;
 
     /** Starts listening: a signal from now on interrupts the calling thread. */
     StopOnSignal() {
         Thread worker = Thread.currentThread();
         hook = new Thread(() -> {
+            signalled = true;
             worker.interrupt();
             try {
                 done.await(GRACE_SECONDS, TimeUnit.SECONDS);
@@ -30,6 +32,14 @@ final class StopOnSignal implements AutoCloseable {
             }
         }, "stop-on-signal");
         Runtime.getRuntime().addShutdownHook(hook);
+    }
+
+    /**
+     * Whether a signal came: whatever the run thread failed with since is the stop's doing, and
+     * must be reported before {@link #close}, which lets the JVM end.
+     */
+    boolean signalled() {
+        return signalled;
     }
 
     /** The run thread is done (and has printed what it had to): lets the JVM go, or stops listening. */

@@ -1,7 +1,6 @@
 package net.geneticreanimation.gui;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
@@ -12,8 +11,9 @@ import net.geneticreanimation.run.EvolutionRun;
  * Records the best of each finished generation as {@code best-<g>.gif} in the run folder, as
  * the original recorded each generation's best to a movie, then passes every event on to
  * another observer. The replay is simulated again with the run's settings, on the run's
- * thread, after the generation's files are written: recording adds about a replay's
- * simulation plus its encoding to each generation and never changes results.
+ * thread, before the generation's files are written (a stop at any moment leaves every complete
+ * generation with its GIF, and a resumed run ends with every GIF): recording adds about a
+ * replay's simulation plus its encoding to each generation and never changes results.
  *
  * <p>Not thread-safe; used by the one thread that drives the run.
  */
@@ -38,19 +38,18 @@ public final class BestGifRecorder implements EvolutionRun.Observer {
         next.evaluated(done);
     }
 
+    /** Writes the GIF before the generation's files, so that every complete generation has its GIF. */
     @Override
-    public void generationDone(Generation generation) {
+    public void generationEvaluated(Generation generation) throws IOException, InterruptedException {
         Individual best = generation.best();
         ReplayTrack track = new ReplayTrack("generation " + generation.number() + ", best", best.genome(),
                 config.physics(), config.lifespan(), best.fitness());
-        try {
-            ReplayGif.write(track, folder.bestGifFile(generation.number()));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        } catch (InterruptedException e) {
-            // The run is being stopped: leave this GIF unwritten and let the run see the interrupt.
-            Thread.currentThread().interrupt();
-        }
+        ReplayGif.write(track, folder.bestGifFile(generation.number()));
+        next.generationEvaluated(generation);
+    }
+
+    @Override
+    public void generationDone(Generation generation) {
         next.generationDone(generation);
     }
 }

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -120,8 +121,9 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
 
     /**
      * Removes what a cut-short generation left behind, so that the folder holds complete
-     * generations only: generation and best files after the last complete generation, and
-     * temporary files of interrupted writes. Rewrites the last complete generation's best file
+     * generations only: generation, best and GIF files after the last complete generation, and
+     * temporary files of interrupted writes; only regular files named exactly as the run names
+     * its own (see {@link RunFolder#generationOf}), never anything else. Rewrites the last complete generation's best file
      * if it is missing. The files removed would be rewritten with the same bytes anyway; they go
      * so that a run stopped again before reaching them leaves no stale file. Call it holding the
      * folder's {@link RunClaim}, as {@code EvolutionRun.resume} does.
@@ -142,7 +144,8 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
                 String name = file.getFileName().toString();
                 int generation = RunFolder.generationOf(name);
                 boolean cutShort = generation >= next && generation < config.generations();
-                if (cutShort || RunFolder.isTemporary(name)) {
+                boolean regular = Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS);
+                if (regular && (cutShort || RunFolder.isTemporary(name))) {
                     stale.add(file);
                 }
             }

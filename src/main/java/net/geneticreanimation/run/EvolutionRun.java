@@ -51,6 +51,15 @@ public final class EvolutionRun {
         default void evaluated(int done) {
         }
 
+        /**
+         * Generation {@code generation} is evaluated and its files are written next: a file this
+         * adds to the folder (a GIF of the best) is on disk before {@code stats.csv} marks the
+         * generation complete, so a stop at any moment leaves every complete generation with it.
+         * Called on the calling thread; throwing stops the run before the generation is recorded.
+         */
+        default void generationEvaluated(Generation generation) throws IOException, InterruptedException {
+        }
+
         /** Generation {@code generation} is evaluated and written to the folder. */
         default void generationDone(Generation generation) {
         }
@@ -140,6 +149,7 @@ public final class EvolutionRun {
 
     private void finish(Generation generation, Observer observer) throws IOException, InterruptedException {
         try {
+            observer.generationEvaluated(generation);
             folder.record(generation);
         } catch (ClosedByInterruptException e) {
             // Stopped while writing: the file being written keeps its old content (or stays absent).
