@@ -11,7 +11,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 
 /**
@@ -21,8 +20,7 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code generation-<g>.txt}: generation g in the original's population format;</li>
  * <li>{@code best-<g>.txt}: generation g's fittest, a population file of one, replayable alone;</li>
  * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
- * <li>{@code stats.csv}: generation, min, mean, max, failed (no timings, so that two runs
- *     with the same seed give identical bytes);</li>
+ * <li>{@code stats.csv}: generation, min, mean, max, failed (see {@link StatsFile});</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file, byte for byte;</li>
  * <li>{@code run.lock}: empty; locked while a process writes the folder ({@link RunClaim}).</li>
  * </ul>
@@ -34,7 +32,6 @@ public final class RunFolder {
     public static final String SETTINGS = "run.properties";
     public static final String STATS = "stats.csv";
     public static final String INITIAL_POPULATION = "initial-population.txt";
-    public static final String STATS_HEADER = "generation,min,mean,max,failed";
     /** Empty; its operating-system lock marks the folder as being written (see {@link RunClaim}). */
     public static final String LOCK = "run.lock";
     /** The per-generation files, named exactly as the run names them (no leading zeros). */
@@ -46,7 +43,7 @@ public final class RunFolder {
             + ")(?:\\.\\d+-\\d+)?" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
 
     private final Path directory;
-    private final List<String> statsLines = new ArrayList<>();
+    private final List<StatsFile.Row> statsRows = new ArrayList<>();
 
     private RunFolder(Path directory) {
         this.directory = directory;
@@ -130,10 +127,10 @@ public final class RunFolder {
         }
     }
 
-    /** A folder that already holds the first {@code statsLines.size()} generations, to continue it. */
-    static RunFolder reopen(Path directory, List<String> statsLines) {
+    /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
+    static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) {
         RunFolder folder = new RunFolder(directory);
-        folder.statsLines.addAll(statsLines);
+        folder.statsRows.addAll(statsRows);
         return folder;
     }
 
@@ -201,17 +198,11 @@ public final class RunFolder {
     public void record(Generation generation) throws IOException {
         PopulationFile.write(generationFile(generation.number()), generation.individuals());
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()));
-        String line = statsLine(generation.number(), generation.stats());
-        StringBuilder stats = new StringBuilder(STATS_HEADER).append('\n');
-        statsLines.forEach(earlier -> stats.append(earlier).append('\n'));
-        stats.append(line).append('\n');
-        AtomicFiles.write(directory.resolve(STATS), stats.toString());
+        List<StatsFile.Row> rows = new ArrayList<>(statsRows);
+        rows.add(StatsFile.Row.of(generation));
+        StatsFile.write(directory.resolve(STATS), rows);
         AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.
-        statsLines.add(line);
-    }
-
-    static String statsLine(int number, FitnessStats stats) {
-        return number + "," + stats.min() + "," + stats.mean() + "," + stats.max() + "," + stats.failed();
+        statsRows.add(rows.get(rows.size() - 1));
     }
 }

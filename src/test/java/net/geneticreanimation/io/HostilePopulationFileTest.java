@@ -169,14 +169,14 @@ class HostilePopulationFileTest {
         }
         assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
                 .isInstanceOf(InputFileException.class)
-                .hasMessage(file + ": file is too large (" + (PopulationFile.MAX_FILE_BYTES + 1) + " bytes; at most "
+                .hasMessage(file + ": is too large for a population file (" + (PopulationFile.MAX_FILE_BYTES + 1) + " bytes; at most "
                         + PopulationFile.MAX_FILE_BYTES + ")");
     }
 
     @Test
     void aFolderOrAMissingFileIsNamedAsSuch() {
         assertThatThrownBy(() -> PopulationFile.read(temp, Worm.GENOME_LENGTH))
-                .hasMessage(temp + ": is a directory, not a population file");
+                .hasMessage(temp + ": is a folder, not a population file");
         Path missing = temp.resolve("missing.txt");
         assertThatThrownBy(() -> PopulationFile.read(missing, Worm.GENOME_LENGTH))
                 .hasMessage(missing + ": no such file");
