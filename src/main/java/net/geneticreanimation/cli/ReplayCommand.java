@@ -1,8 +1,14 @@
 package net.geneticreanimation.cli;
 
 import java.io.IOException;
+import java.io.OutputStream;
+import java.io.OutputStreamWriter;
 import java.io.PrintWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Pose;
@@ -11,6 +17,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.gui.ReplayGif;
 import net.geneticreanimation.gui.ReplayTrack;
+import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Trial;
@@ -46,7 +53,7 @@ public final class ReplayCommand implements Callable<Integer> {
     boolean check;
 
     @Option(names = "--trace", paramLabel = "CSV",
-            description = "With --headless: write every step's segment positions (original pixels, y down) and angles to CSV.")
+            description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles to CSV.")
     Path trace;
 
     @Option(names = "--gif", paramLabel = "OUT.gif",
@@ -61,30 +68,91 @@ public final class ReplayCommand implements Callable<Integer> {
         if (check && !headless && gif == null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless or --gif");
         }
-        if (trace != null && !headless) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless");
+        if (trace != null && !headless && gif == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless or --gif");
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
-        if (gif != null) {
-            return report(saved, recordGif(saved), null);
+        refuseAsOutput("--trace", trace);
+        refuseAsOutput("--gif", gif);
+        if (trace != null && gif != null && sameTarget(trace, gif)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif);
         }
-        if (!headless) {
+        if (!headless && gif == null) {
             return GuiCommand.openWindow(spec, saved);
         }
-        Trial trial = new Trial(saved.genome(), saved.config().physics());
-        Gait gait = new Gait();
-        StringBuilder csv = trace == null ? null : new StringBuilder(traceHeader());
+        Score score = null;
+        if (gif != null) {
+            score = recordGif(saved);
+        }
+        Gait gait = null;
+        if (headless || trace != null) {
+            Trial trial = new Trial(saved.genome(), saved.config().physics());
+            gait = new Gait();
+            if (trace != null) {
+                // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
+                Gait observed = gait;
+                AtomicFiles.write(trace, out -> simulate(saved, trial, observed, out));
+            } else {
+                simulate(saved, trial, gait, null);
+            }
+            score = trial.score();
+        }
+        return report(saved, score, gait);
+    }
+
+    /** Simulates the whole life, each step observed by {@code gait} and, unless null, traced to {@code out}. */
+    private static void simulate(SavedGenome saved, Trial trial, Gait gait, OutputStream out) throws IOException {
+        Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+        StringBuilder line = new StringBuilder();
+        if (csv != null) {
+            csv.write(traceHeader());
+        }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
             if (csv != null) {
-                appendTraceLine(csv, trial.steps(), trial.score().fitness(), pose);
+                line.setLength(0);
+                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose);
+                csv.append(line);
             }
         }
         if (csv != null) {
-            AtomicFiles.write(trace, csv.toString());
+            csv.flush();
         }
-        return report(saved, trial.score(), gait);
+    }
+
+    /**
+     * Refuses an output that would destroy something: what is not a regular file (a FIFO, a
+     * device, a link), the input itself or its settings, and a file of a run folder.
+     */
+    private void refuseAsOutput(String option, Path target) throws IOException {
+        if (target == null) {
+            return;
+        }
+        try {
+            AtomicFiles.refuseUnlessRegular(target);
+        } catch (IOException e) {
+            throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + e.getMessage());
+        }
+        for (Path input : new Path[] {file, config, SavedGenome.besideSettings(file)}) {
+            if (input != null && sameTarget(target, input)) {
+                throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + target
+                        + " is an input of this replay; choose another file");
+            }
+        }
+        Path folder = target.toAbsolutePath().getParent();
+        if (folder != null && Files.exists(folder.resolve(RunFolder.SETTINGS))
+                && RunFolder.isRunFile(target.getFileName().toString())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + target
+                    + " is a file of the run in " + folder + "; choose another name");
+        }
+    }
+
+    private static boolean sameTarget(Path a, Path b) throws IOException {
+        if (a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize())) {
+            return true;
+        }
+        return Files.exists(a) && Files.exists(b) && Files.isSameFile(a, b);
     }
 
     private static String traceHeader() {
@@ -110,7 +178,7 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         ReplayTrack track = ReplayTrack.of(saved);
         int frames = ReplayGif.write(track, gif);
-        spec.commandLine().getOut().printf(java.util.Locale.ROOT, "wrote %s (%d frames)%n", gif, frames);
+        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d frames)%n", gif, frames);
         return track.finalScore();
     }
 
@@ -119,7 +187,7 @@ public final class ReplayCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         double recorded = saved.recordedFitness();
         boolean match = Double.compare(score.fitness(), recorded) == 0;
-        out.printf("%s #%d (settings: %s, %d steps)%n", saved.file(), saved.index(), saved.settingsSource(),
+        out.printf(Locale.ROOT, "%s #%d (settings: %s, %d steps)%n", saved.file(), saved.index(), saved.settingsSource(),
                 saved.config().lifespan());
         out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
         out.println("  recorded fitness:   " + recorded);

@@ -3,7 +3,9 @@ package net.geneticreanimation.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
@@ -91,6 +93,12 @@ public final class SoakCommand implements Callable<Integer> {
         Path base = dir != null ? dir : Files.createTempDirectory("genetic-reanimation-soak");
         Path whole = base.resolve("uninterrupted");
         Path inPieces = base.resolve("in-pieces");
+        for (Path used : List.of(whole, inPieces)) {
+            if (Files.exists(used, LinkOption.NOFOLLOW_LINKS)) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--dir " + base + " already holds "
+                        + used.getFileName() + " from an earlier soak; choose another --dir, or remove it first");
+            }
+        }
         PrintWriter out = spec.commandLine().getOut();
         out.printf(Locale.ROOT, "Soak: %d generations of %d worms, life span %d steps, seed %d%n",
                 defaults.generations(), defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
@@ -110,16 +118,21 @@ public final class SoakCommand implements Callable<Integer> {
             out.flush();
 
             start = System.nanoTime();
-            soak.runInPieces(inPieces, Version.current());
+            List<Integer> ends = soak.runInPieces(inPieces, Version.current());
             out.printf(Locale.ROOT, "  run in %d pieces (stopped after generations %s, then resumed): %.1f s%n",
                     pieces, soak.stops().isEmpty() ? "none" : soak.stops(), (System.nanoTime() - start) / 1e9);
+            List<Integer> planned = new ArrayList<>(soak.stops());
+            planned.add(defaults.generations() - 1);
+            boolean stoppedAsPlanned = ends.equals(planned);
+            out.printf(Locale.ROOT, "  pieces ended after generations %s: %s%n", ends,
+                    stoppedAsPlanned ? "as planned" : "NOT as planned " + planned);
             List<String> differences = Soak.differences(whole, inPieces);
             out.printf(Locale.ROOT, "  folders identical byte for byte: %s (%d files)%n",
                     differences.isEmpty() ? "yes" : "NO, differing: " + differences, Soak.names(whole).size());
             if (dir != null) {
                 out.printf(Locale.ROOT, "  folders kept in %s%n", dir);
             }
-            boolean pass = growth < FLAT_HEAP_BYTES && differences.isEmpty();
+            boolean pass = growth < FLAT_HEAP_BYTES && differences.isEmpty() && stoppedAsPlanned;
             out.println(pass ? "PASS" : "FAIL");
             return pass ? Main.OK : Main.FAILURE;
         } finally {

@@ -184,7 +184,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             config = settings.config();
             threads = settings.threads();
         } catch (InvalidSettingException e) {
-            files.showProblem("Cannot start", e.getMessage());
+            report("Cannot start", e.getMessage());
             return;
         }
         Path directory = settings.runFolder().orElseGet(() -> RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now()));
@@ -192,7 +192,7 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
         try {
             folder = files.createRunFolder(directory, config);
         } catch (IOException e) {
-            files.showProblem("Cannot start", "cannot write the run folder: " + e.getMessage());
+            report("Cannot start", "cannot write the run folder: " + e.getMessage());
             return;
         }
         begin(config, folder.directory(), List.of(),

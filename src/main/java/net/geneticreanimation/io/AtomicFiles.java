@@ -1,7 +1,9 @@
 package net.geneticreanimation.io;
 
+import java.io.BufferedOutputStream;
 import java.io.IOException;
-import java.nio.ByteBuffer;
+import java.io.OutputStream;
+import java.nio.channels.Channels;
 import java.nio.channels.ClosedByInterruptException;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
@@ -53,6 +55,20 @@ public final class AtomicFiles {
      * replaced: a symbolic link, a folder, a FIFO or a device is refused and left as it is.
      */
     public static void write(Path target, byte[] content) throws IOException {
+        write(target, out -> out.write(content));
+    }
+
+    /** Content written as it is made, so that a large file is never held in memory whole. */
+    public interface Content {
+        /** Writes the content to {@code out}, which is buffered; the caller closes it. */
+        void writeTo(OutputStream out) throws IOException;
+    }
+
+    /**
+     * Writes {@code content} the same way, streamed: the file appears whole, or not at all,
+     * once {@code content} has written everything.
+     */
+    public static void write(Path target, Content content) throws IOException {
         Path absolute = target.toAbsolutePath();
         Path directory = absolute.getParent();
         if (directory == null || absolute.getFileName() == null) {
@@ -64,10 +80,9 @@ public final class AtomicFiles {
         try {
             try (FileChannel channel = FileChannel.open(temporary, StandardOpenOption.CREATE_NEW,
                     StandardOpenOption.WRITE)) {
-                ByteBuffer bytes = ByteBuffer.wrap(content);
-                while (bytes.hasRemaining()) {
-                    channel.write(bytes);
-                }
+                OutputStream out = new BufferedOutputStream(Channels.newOutputStream(channel), 1 << 16);
+                content.writeTo(out);
+                out.flush();
                 channel.force(true);
             }
             try {
@@ -81,6 +96,9 @@ public final class AtomicFiles {
         } catch (IOException e) {
             deleteQuietly(temporary);
             throw new IOException(target + ": " + reason(e), e);
+        } catch (RuntimeException e) {
+            deleteQuietly(temporary);
+            throw e;
         }
     }
 

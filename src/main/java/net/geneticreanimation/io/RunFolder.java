@@ -165,6 +165,12 @@ public final class RunFolder {
         return TEMPORARY.matcher(name).matches();
     }
 
+    /** Whether {@code name} is the name of one of the files a run writes into its folder. */
+    public static boolean isRunFile(String name) {
+        return name.equals(SETTINGS) || name.equals(STATS) || name.equals(INITIAL_POPULATION) || name.equals(LOCK)
+                || generationOf(name) >= 0 || isTemporary(name);
+    }
+
     public static String generationFileName(int number) {
         return "generation-" + number + ".txt";
     }

@@ -1,6 +1,7 @@
 package net.geneticreanimation.io;
 
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
@@ -37,7 +38,8 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         SettingValues values = SettingsFile.defaults();
         String source = "built-in defaults";
         Path beside = besideSettings(file);
-        if (Files.isRegularFile(beside)) {
+        // Anything of that name is read, so a folder or a FIFO there is refused rather than ignored.
+        if (Files.exists(beside, LinkOption.NOFOLLOW_LINKS)) {
             values = values.overriddenBy(SettingsFile.read(beside));
             source = beside.toString();
         }

@@ -14,6 +14,7 @@ import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.StatsFile;
 
 /**
  * The long-run check: one run straight through, sampling the heap after a full collection as
@@ -58,19 +59,26 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
     /**
      * Makes the run into a new folder in {@link #pieces} pieces: stopped (by interrupt, as
      * Ctrl-C stops it) after each generation of {@link #stops}, then resumed from the folder.
+     *
+     * @return the last complete generation when each piece ended, read from the folder: the
+     *         stops, then the last generation, if every piece stopped where it was meant to
      */
-    public void runInPieces(Path directory, String version)
+    public List<Integer> runInPieces(Path directory, String version)
             throws IOException, InputFileException, InvalidSettingException {
         List<Integer> stops = stops();
+        List<Integer> ends = new ArrayList<>();
         EvolutionRun first = new EvolutionRun(config, RunFolder.create(directory, config, version), threads);
         int firstStop = stops.isEmpty() ? -1 : stops.get(0);
         piece(() -> first.execute(null, stopAfter(firstStop)));
+        ends.add(StatsFile.count(directory.resolve(RunFolder.STATS)) - 1);
         for (int piece = 1; piece < pieces; piece++) {
             ResumePoint point = ResumePoint.read(directory);
             EvolutionRun run = EvolutionRun.resuming(point, threads);
             int stop = piece < stops.size() ? stops.get(piece) : -1;
             piece(() -> run.resume(point, stopAfter(stop)));
+            ends.add(StatsFile.count(directory.resolve(RunFolder.STATS)) - 1);
         }
+        return List.copyOf(ends);
     }
 
     /** One piece of a run, which ends when the run is done or stopped by interrupt. */

@@ -17,7 +17,10 @@ import net.geneticreanimation.evolution.Score;
  * rightwards, away from the wall). Not thread-safe.
  */
 public final class Trial {
-    /** A body farther than this from the origin, in original pixels, counts as broken. */
+    /**
+     * A body farther than this from the origin at the start, in original pixels, counts as
+     * broken; the bound then grows with the time simulated (see {@link #boundPx}).
+     */
     public static final double SANE_BOUND_PX = 1.0e5;
     /**
      * A body faster than this, in original pixels per second, counts as broken. Evolved worms
@@ -30,6 +33,7 @@ public final class Trial {
     private final Creature creature;
     private final Brain brain;
     private final double startXPx;
+    private final PhysicsSettings settings;
     private int steps;
     private boolean failed;
 
@@ -42,6 +46,29 @@ public final class Trial {
         this.creature = new Worm(world.physics(), settings.scale(), settings.servo(), (float) settings.friction());
         this.brain = new Brain(genome.genes());
         this.startXPx = creature.trackedXPx();
+        this.settings = settings;
+    }
+
+    /**
+     * How far from the origin a sound body can be after {@code steps} steps, in original pixels:
+     * {@link #SANE_BOUND_PX} plus twice the way the speed bound allows in that time (twice, for
+     * what the position solver moves without velocity). A body slower than the speed bound at
+     * every step cannot get farther, so only a broken simulation (one that moves bodies without
+     * velocity) crosses it; a fixed bound would instead fail sound worms of long lives or no
+     * gravity, which travel steadily. Up to 10⁵ px it is the fixed bound of before, which no
+     * sound worm of the tested ranges reached.
+     */
+    public static double boundPx(PhysicsSettings settings, int steps) {
+        return SANE_BOUND_PX + 2 * SANE_SPEED_PX_PER_S * settings.timeStep() * steps;
+    }
+
+    /**
+     * The largest fitness magnitude a sound life of {@code lifespan} steps can score: the front
+     * segment starts near the origin and stays within {@link #boundPx}. A recorded fitness
+     * beyond it (other than the failure score) came from no simulation.
+     */
+    public static double maxFitnessPx(PhysicsSettings settings, int lifespan) {
+        return 2 * boundPx(settings, lifespan);
     }
 
     /** Runs a whole life span and scores it. */
@@ -62,7 +89,7 @@ public final class Trial {
             world.step();
             steps++;
             taken++;
-            if (!creature.isSound(SANE_BOUND_PX, SANE_SPEED_PX_PER_S)) {
+            if (!creature.isSound(boundPx(settings, steps), SANE_SPEED_PX_PER_S)) {
                 failed = true;
                 break;
             }

@@ -4,11 +4,12 @@ import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import org.junit.jupiter.api.Assumptions;
 
 /**
  * The X display a window test draws on: the one in {@code DISPLAY} if set, else a private
- * Xvfb server started for the test (which fails, saying so, when Xvfb is not installed;
- * {@code scripts/test.sh} installs it). Closing stops a server it started.
+ * Xvfb server started for the test. With neither, the test is skipped with a message naming
+ * what is missing ({@code scripts/test.sh} installs Xvfb, so CI runs every window test). Closing stops a server it started.
  */
 final class VirtualDisplay implements AutoCloseable {
     private final String name;
@@ -30,8 +31,10 @@ final class VirtualDisplay implements AutoCloseable {
             server = new ProcessBuilder("Xvfb", "-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp")
                     .redirectError(ProcessBuilder.Redirect.DISCARD).start();
         } catch (IOException e) {
-            throw new IOException("no DISPLAY and Xvfb cannot be started (install the xvfb package): "
-                    + e.getMessage(), e);
+            // A machine without either cannot run window tests; CI installs Xvfb and runs them.
+            Assumptions.abort("window test skipped: no DISPLAY is set and Xvfb cannot be started (install the xvfb"
+                    + " package, as scripts/test.sh does): " + e.getMessage());
+            throw e;
         }
         BufferedReader out = new BufferedReader(new InputStreamReader(server.getInputStream(), StandardCharsets.US_ASCII));
         String number = out.readLine();

@@ -21,10 +21,11 @@ class SoakTest {
     void aRunInFivePiecesEqualsTheRunStraightThrough() throws Exception {
         Soak soak = new Soak(SmallRuns.config(40, 4, 20, 21), 5, 10, 2);
         List<Soak.HeapSample> heap = soak.runWhole(temp.resolve("whole"), SmallRuns.VERSION);
-        soak.runInPieces(temp.resolve("pieces"), SmallRuns.VERSION);
+        List<Integer> ends = soak.runInPieces(temp.resolve("pieces"), SmallRuns.VERSION);
         assertThat(soak.stops()).containsExactly(8, 15, 24, 31);
+        assertThat(ends).as("where each piece stopped").containsExactly(8, 15, 24, 31, 39);
         assertThat(Soak.differences(temp.resolve("whole"), temp.resolve("pieces"))).isEmpty();
-        assertThat(Soak.names(temp.resolve("pieces"))).hasSize(2 * 40 + 2);
+        assertThat(Soak.names(temp.resolve("pieces"))).hasSize(2 * 40 + 3); // generation and best files, stats.csv, run.properties, run.lock
         assertThat(heap).extracting(Soak.HeapSample::generation).containsExactly(9, 19, 29, 39);
     }
 
