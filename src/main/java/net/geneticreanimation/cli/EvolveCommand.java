@@ -105,6 +105,13 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
         refuseRecordingTooLong(config);
+        if (!point.finished()) {
+            point.checkBySimulation(threadCount);
+        }
+        if (point.statsRebuilt()) {
+            console.printf(Locale.ROOT, "Note: %s was missing; rebuilt from generation files 0..%d, which hold every"
+                    + " fitness.%n", RunFolder.STATS, point.nextGeneration() - 1);
+        }
         if (point.finished()) {
             console.printf(Locale.ROOT, "The run in %s is already complete (%d generations).%n", resume,
                     config.generations());

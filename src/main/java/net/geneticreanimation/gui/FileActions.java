@@ -182,6 +182,8 @@ final class FileActions {
                     window.setStatus("Cannot resume " + directory + ".");
                     showProblem("Cannot resume", e.getMessage());
                 };
+            } catch (InterruptedException e) {
+                return; // the window is closing
             }
             Runnable next = then;
             SwingUtilities.invokeLater(() -> {

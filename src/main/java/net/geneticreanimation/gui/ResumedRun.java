@@ -27,15 +27,21 @@ public record ResumedRun(ResumePoint point, List<Generation> generations) {
     }
 
     /**
-     * Reads the run in {@code directory} without changing it.
+     * Reads the run in {@code directory} without changing it, and simulates its last complete
+     * generation again to check it (see {@link ResumePoint#checkBySimulation}).
      *
      * @throws InputFileException      if it is not a run folder, or a file in it is malformed or
      *                                 contradicts another
      * @throws InvalidSettingException if its {@code run.properties} holds a value out of range
      */
-    public static ResumedRun read(Path directory) throws InputFileException, InvalidSettingException {
+    public static ResumedRun read(Path directory)
+            throws InputFileException, InvalidSettingException, InterruptedException {
         ResumePoint point = ResumePoint.read(directory);
-        return new ResumedRun(point, point.finished() ? List.of() : point.completeGenerations());
+        if (point.finished()) {
+            return new ResumedRun(point, List.of());
+        }
+        point.checkBySimulation(Runtime.getRuntime().availableProcessors());
+        return new ResumedRun(point, point.completeGenerations());
     }
 
     /** Whether every configured generation is already complete: nothing to resume. */

@@ -13,6 +13,9 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.evolution.Evaluator;
+import net.geneticreanimation.sim.ParallelEvaluator;
+import net.geneticreanimation.sim.Trial;
 
 /**
  * Where a run saved in a {@link RunFolder} continues: its settings, its last complete
@@ -44,9 +47,11 @@ import net.geneticreanimation.evolution.Score;
  *                          empty for a random start (or when a generation is complete)
  * @param version           the program version that began the run, from {@code run.properties}
  *                          (empty if it names none): another version may simulate differently
+ * @param statsRebuilt      {@code stats.csv} was missing and its lines were rebuilt from the
+ *                          generation files, which hold every fitness; the resume writes it again
  */
 public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generation> lastComplete,
-                          Optional<List<Genome>> startPopulation, String version) {
+                          Optional<List<Genome>> startPopulation, String version, boolean statsRebuilt) {
     public ResumePoint {
         startPopulation = startPopulation.map(List::copyOf);
     }
@@ -78,15 +83,38 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         RunConfig config = RunConfig.from(settings);
         String version = settings.version();
         Path statsFile = directory.resolve(RunFolder.STATS);
+        if (!Files.exists(statsFile, LinkOption.NOFOLLOW_LINKS)
+                && Files.exists(directory.resolve(RunFolder.generationFileName(0)))) {
+            return rebuilt(directory, config, version);
+        }
         List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config.generations());
         RunFolder folder = RunFolder.reopen(directory, statsRows);
         if (statsRows.isEmpty()) {
-            return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version);
+            return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version,
+                    false);
         }
         int last = statsRows.size() - 1;
         Generation generation = readGeneration(folder.generationFile(last), last, config);
         checkStatsRow(statsFile, statsRows, generation);
-        return new ResumePoint(folder, config, Optional.of(generation), Optional.empty(), version);
+        return new ResumePoint(folder, config, Optional.of(generation), Optional.empty(), version, false);
+    }
+
+    /**
+     * A run whose {@code stats.csv} is gone (deleted by hand, say) while its generation files
+     * are there: its lines are rebuilt from the files, which hold every fitness, rather than
+     * starting again from generation 0 and deleting every generation. Each file is written
+     * whole (atomically), so every generation file from 0 on without a gap is complete.
+     */
+    private static ResumePoint rebuilt(Path directory, RunConfig config, String version) throws InputFileException {
+        List<StatsFile.Row> rows = new ArrayList<>();
+        Generation last = null;
+        for (int g = 0; g < config.generations() && Files.exists(directory.resolve(RunFolder.generationFileName(g)));
+                g++) {
+            last = readGeneration(directory.resolve(RunFolder.generationFileName(g)), g, config);
+            rows.add(StatsFile.Row.of(last));
+        }
+        return new ResumePoint(RunFolder.reopen(directory, rows), config, Optional.of(last), Optional.empty(), version,
+                true);
     }
 
     /**
@@ -100,7 +128,8 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
      */
     public List<Generation> completeGenerations() throws InputFileException {
         Path statsFile = folder.directory().resolve(RunFolder.STATS);
-        List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config.generations());
+        List<StatsFile.Row> statsRows = statsRebuilt && !Files.exists(statsFile, LinkOption.NOFOLLOW_LINKS)
+                ? folder.statsRows() : StatsFile.read(statsFile, config.generations());
         int complete = nextGeneration();
         if (statsRows.size() != complete) {
             throw new InputFileException(statsFile, 0, "counts " + statsRows.size()
@@ -131,6 +160,9 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     public void discardUnfinished() throws IOException {
         Path directory = folder.directory();
         int next = nextGeneration();
+        if (statsRebuilt && !Files.exists(directory.resolve(RunFolder.STATS), LinkOption.NOFOLLOW_LINKS)) {
+            folder.rewriteStats();
+        }
         if (StatsFile.count(directory.resolve(RunFolder.STATS)) != next) {
             // Another run wrote generations since this point was read: removing them would undo its work.
             throw new IOException(directory + ": the run changed since it was read; read it again");
@@ -152,6 +184,38 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
             PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()));
+        }
+    }
+
+    /**
+     * Simulates the last complete generation again and checks that every individual scores
+     * exactly the fitness its file records, as an uninterrupted run would have: this catches
+     * hand-edited weights and a folder made by a program version that simulates differently,
+     * either of which would continue into a run unlike the original. Costs one generation's
+     * evaluation. Results do not depend on {@code threads}.
+     *
+     * @throws InputFileException naming the line of the first individual that scores otherwise
+     */
+    public void checkBySimulation(int threads) throws InputFileException, InterruptedException {
+        if (lastComplete.isEmpty()) {
+            return;
+        }
+        Generation last = lastComplete.get();
+        List<Genome> genomes = last.individuals().stream().map(Individual::genome).toList();
+        List<Score> scores;
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
+        }
+        for (int i = 0; i < genomes.size(); i++) {
+            double recorded = last.individuals().get(i).fitness();
+            double simulated = scores.get(i).fitness();
+            if (Double.compare(recorded, simulated) != 0) {
+                throw new InputFileException(folder.generationFile(last.number()),
+                        PopulationFile.FIRST_INDIVIDUAL_LINE + i, "records fitness " + recorded + " but simulating it"
+                        + " again gives " + simulated + ": the file was edited, or the run was made by a version that"
+                        + " simulates differently (" + (version.isEmpty() ? "unknown" : version) + "); continuing it"
+                        + " would not give the run it began");
+            }
         }
     }
 
@@ -188,6 +252,12 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             if (!Double.isFinite(fitness)) {
                 throw new InputFileException(file, PopulationFile.FIRST_INDIVIDUAL_LINE + i,
                         "records no fitness (NaN); a generation of this run always does");
+            }
+            double possible = Trial.maxFitnessPx(config.physics(), config.lifespan());
+            if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= possible)) {
+                throw new InputFileException(file, PopulationFile.FIRST_INDIVIDUAL_LINE + i, "records fitness "
+                        + fitness + ", which no life of " + config.lifespan() + " steps can score (at most "
+                        + possible + " px either way, or " + Score.FAILED_FITNESS + " for a broken simulation)");
             }
             individuals.add(new Individual(entries.get(i).genome(), Score.fromRecorded(fitness)));
         }

@@ -127,6 +127,17 @@ public final class RunFolder {
         }
     }
 
+    /** The statistics of the generations recorded so far, as {@code stats.csv} holds them. */
+    List<StatsFile.Row> statsRows() {
+        return List.copyOf(statsRows);
+    }
+
+    /** Writes {@code stats.csv} for the generations recorded so far: to restore a lost one. */
+    void rewriteStats() throws IOException {
+        StatsFile.write(directory.resolve(STATS), statsRows);
+        AtomicFiles.forceFolder(directory);
+    }
+
     /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
     static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) {
         RunFolder folder = new RunFolder(directory);

@@ -163,4 +163,33 @@ class BrokenPhysicsTest {
                 PhysicsSettings.MAX_METRES_PER_PIXEL);
         assertThat(DEFAULTS.servoMaxTorque()).isLessThanOrEqualTo(PhysicsSettings.MAX_SERVO_TORQUE);
     }
+
+    @Test
+    void aSoundWormOfALongLifeWithoutGravityTravelsPastTheStartBoundWithoutBeingScoredBroken() {
+        // The settings of a hostile test's finding: a worm that drifts steadily, with finite values throughout.
+        PhysicsSettings drifting = new PhysicsSettings(0.01, 0.0666, 1, 1, 0, 0, 1000, 10000, false);
+        java.util.SplittableRandom random = new java.util.SplittableRandom(1);
+        Genome.random(Worm.GENOME_LENGTH, random);
+        Genome genome = Genome.random(Worm.GENOME_LENGTH, random);
+        Trial trial = new Trial(genome, drifting);
+        double farthest = 0;
+        while (trial.steps() < 20_000 && trial.advance(1) == 1) {
+            Pose pose = trial.pose();
+            for (int i = 0; i < pose.segments(); i++) {
+                farthest = Math.max(farthest, Math.max(Math.abs(pose.x(i)), Math.abs(pose.y(i))));
+            }
+        }
+        assertThat(farthest).as("beyond the bound a body may reach at the start").isGreaterThan(Trial.SANE_BOUND_PX);
+        assertThat(trial.failed()).isFalse();
+        assertThat(trial.steps()).isEqualTo(20_000);
+        assertThat(farthest).isLessThan(Trial.boundPx(drifting, 20_000));
+    }
+
+    @Test
+    void theBoundGrowsOnlyAsFastAsTheSpeedBoundAllows() {
+        assertThat(Trial.boundPx(DEFAULTS, 0)).isEqualTo(Trial.SANE_BOUND_PX);
+        double perStep = 2 * Trial.SANE_SPEED_PX_PER_S * DEFAULTS.timeStep();
+        assertThat(Trial.boundPx(DEFAULTS, 1000) - Trial.boundPx(DEFAULTS, 999)).isCloseTo(perStep,
+                org.assertj.core.data.Offset.offset(1e-6));
+    }
 }

@@ -1,0 +1,106 @@
+package net.geneticreanimation.cli;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.StatsFile;
+import net.geneticreanimation.testing.Folders;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** What resume refuses (fitness no simulation gives, edited weights) and what it repairs (a lost stats.csv). */
+class ResumeChecksTest {
+    private static final int GENERATIONS = 5;
+
+    @TempDir
+    static Path shared;
+    @TempDir
+    Path temp;
+
+    private static Path uninterrupted;
+
+    @BeforeAll
+    static void runUninterrupted() {
+        uninterrupted = SmallRuns.run(SmallRuns.config(GENERATIONS, 4, 40, 12), shared.resolve("uninterrupted"));
+    }
+
+    /** A copy of the run as a stop after generation 2 leaves it. */
+    private Path stoppedAfterTwo(String name) throws Exception {
+        Path folder = Folders.copy(uninterrupted, temp.resolve(name));
+        for (int g = 3; g < GENERATIONS; g++) {
+            Files.delete(folder.resolve(RunFolder.generationFileName(g)));
+            Files.delete(folder.resolve(RunFolder.bestFileName(g)));
+        }
+        Path stats = folder.resolve(RunFolder.STATS);
+        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 4)) + "\n");
+        return folder;
+    }
+
+    /** Replaces token {@code token} of individual {@code individual}'s line in {@code file}. */
+    private static void edit(Path file, int individual, int token, String value) throws Exception {
+        List<String> lines = new ArrayList<>(Files.readAllLines(file, StandardCharsets.ISO_8859_1));
+        int index = PopulationFile.FIRST_INDIVIDUAL_LINE - 1 + individual;
+        String[] tokens = lines.get(index).split(" ");
+        tokens[token] = value;
+        lines.set(index, String.join(" ", tokens) + " ");
+        Files.writeString(file, String.join("\n", lines) + "\n", StandardCharsets.ISO_8859_1);
+    }
+
+    private static void assertRefused(Path folder, String message) throws Exception {
+        List<String> before = net.geneticreanimation.run.Soak.names(folder);
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        assertThat(result.exitCode()).as(result.out()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).hasLineCount(1).contains(message);
+        assertThat(net.geneticreanimation.run.Soak.names(folder)).isEqualTo(before);
+    }
+
+    @Test
+    void aFitnessNoLifeCanScoreIsRefused() throws Exception {
+        Path folder = stoppedAfterTwo("impossible");
+        Path last = folder.resolve(RunFolder.generationFileName(2));
+        edit(last, 0, 0, "1.0E308");
+        edit(last, 1, 0, "1.0E308");
+        assertRefused(folder, last + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE
+                + ": records fitness 1.0E308, which no life of 40 steps can score");
+    }
+
+    @Test
+    void anEditedWeightIsFoundBySimulatingTheLastGenerationAgain() throws Exception {
+        Path folder = stoppedAfterTwo("edited");
+        Path last = folder.resolve(RunFolder.generationFileName(2));
+        String weight = Files.readAllLines(last).get(PopulationFile.FIRST_INDIVIDUAL_LINE).split(" ")[3];
+        edit(last, 1, 3, weight.equals("0.5") ? "-0.5" : "0.5");
+        assertRefused(folder, last + ":" + (PopulationFile.FIRST_INDIVIDUAL_LINE + 1) + ": records fitness ");
+    }
+
+    @Test
+    void aLostStatsFileIsRebuiltFromTheGenerationFilesAndNoGenerationIsLost() throws Exception {
+        Path folder = stoppedAfterTwo("lost-stats");
+        Files.delete(folder.resolve(RunFolder.STATS));
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(result.out()).contains("Note: stats.csv was missing; rebuilt from generation files 0..2")
+                .contains("at generation 3 of 5");
+        assertIdentical(folder, uninterrupted);
+    }
+
+    @Test
+    void aFinishedRunThatLostItsStatsFileGetsItBack() throws Exception {
+        Path folder = Folders.copy(uninterrupted, temp.resolve("finished"));
+        Files.delete(folder.resolve(RunFolder.STATS));
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(StatsFile.read(folder.resolve(RunFolder.STATS), GENERATIONS)).hasSize(GENERATIONS);
+        assertIdentical(folder, uninterrupted);
+    }
+}
