@@ -55,6 +55,12 @@
       <artifactId>jfreechart</artifactId>
       <version>${jfreechart.version}</version>
     </dependency>
+    <dependency>
+      <!-- the Mann-Whitney U test of experiment reports -->
+      <groupId>org.hipparchus</groupId>
+      <artifactId>hipparchus-stat</artifactId>
+      <version>4.1</version>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -81,14 +87,6 @@
       <resource>
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
-      </resource>
-      <!-- config/default.properties is the single source of the defaults: the jar carries it. -->
-      <resource>
-        <directory>config</directory>
-        <targetPath>net/geneticreanimation/io</targetPath>
-        <includes>
-          <include>default.properties</include>
-        </includes>
       </resource>
     </resources>
     <plugins>
