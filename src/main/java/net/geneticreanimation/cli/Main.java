@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -37,7 +38,21 @@ public final class Main implements Callable<Integer> {
     boolean verbose;
 
     public static void main(String[] args) {
-        System.exit(run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true)));
+        // Numbers print the same everywhere (no Arabic-Indic digits, no decimal commas): the
+        // printed figures and commands are read by scripts and pasted back.
+        Locale.setDefault(Locale.Category.FORMAT, Locale.ROOT);
+        int code;
+        try {
+            code = run(args, new PrintWriter(System.out, true), new PrintWriter(System.err, true));
+        } catch (OutOfMemoryError e) {
+            // Out of memory or of threads (the system's limit on them): one line, not a trace.
+            System.err.println("genetic-reanimation: out of resources: " + e.getMessage()
+                    + (String.valueOf(e.getMessage()).contains("thread")
+                    ? "; the system cannot make that many threads: use fewer --threads"
+                    : "; give Java more memory (java -Xmx...) or use smaller settings"));
+            code = FAILURE;
+        }
+        System.exit(code);
     }
 
     /** Runs the command line with the given streams and returns the exit code. */
@@ -46,6 +61,7 @@ public final class Main implements Callable<Integer> {
         SettingsOptions.addSettingOptions(commandLine);
         commandLine.setOut(out);
         commandLine.setErr(err);
+        StrictNumbers.install(commandLine);
         Failures.install(commandLine);
         int code = commandLine.execute(args);
         out.flush();

@@ -3,11 +3,12 @@ package net.geneticreanimation.io;
 import java.util.regex.Pattern;
 
 /**
- * The one strict reading of numbers in our files: plain decimals ({@code -12}, {@code 0.5},
- * {@code 1.0E-4}) only. Java's own parsers also take hexadecimal, type suffixes and
- * {@code Infinity}, which no file of ours holds, so those are refused here. Thread-safe.
+ * The one strict reading of numbers, in our files and on the command line alike: plain
+ * decimals ({@code -12}, {@code 0.5}, {@code 1.0E-4}) only. Java's own parsers also take
+ * hexadecimal, type suffixes and {@code Infinity}, which no file of ours holds, so those are
+ * refused here. Thread-safe.
  */
-final class Numbers {
+public final class Numbers {
     private static final Pattern DECIMAL = Pattern.compile("[+-]?(?:\\d+(?:\\.\\d*)?|\\.\\d+)(?:[eE][+-]?\\d{1,4})?");
     private static final Pattern INTEGER = Pattern.compile("[+-]?\\d{1,18}");
 
@@ -15,7 +16,7 @@ final class Numbers {
     }
 
     /** A finite decimal, or null if {@code text} is not one. */
-    static Double decimal(String text) {
+    public static Double decimal(String text) {
         if (!DECIMAL.matcher(text).matches()) {
             return null;
         }
@@ -24,7 +25,7 @@ final class Numbers {
     }
 
     /** A whole number of at most 18 digits, or null if {@code text} is not one. */
-    static Long integer(String text) {
+    public static Long integer(String text) {
         return INTEGER.matcher(text).matches() ? Long.parseLong(text) : null;
     }
 
