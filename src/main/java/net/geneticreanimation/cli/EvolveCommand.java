@@ -48,7 +48,7 @@ public final class EvolveCommand implements Callable<Integer> {
     Path from;
 
     @Option(names = "--out", paramLabel = "DIR",
-            description = "Run folder to write (default: a new folder under runs/).")
+            description = "Run folder to write: a new or empty folder (default: a new folder under runs/).")
     Path out;
 
     @Option(names = "--resume", paramLabel = "DIR",

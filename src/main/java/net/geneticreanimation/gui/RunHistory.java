@@ -110,14 +110,8 @@ public record RunHistory(ResumePoint point, List<Generation> generations, boolea
     }
 
     private static boolean beingWritten(RunFolder folder) {
-        try {
-            RunClaim.take(folder).close();
-            return false;
-        } catch (RunClaim.Busy e) {
-            return true;
-        } catch (IOException e) {
-            return false; // cannot be claimed here (read-only, say): then nobody here writes it either
-        }
+        // Asked without claiming: a claim would create the lock file of a folder that has none.
+        return RunClaim.held(folder.directory());
     }
 
     private static List<String> foreignFiles(Path directory) throws InputFileException {

@@ -61,7 +61,7 @@ class BadInputTest {
     @Test
     void unknownOptionAndMalformedNumber() {
         assertOneLineError(evolve("--populaton", "5"), 2, "Unknown options: '--populaton'");
-        assertOneLineError(evolve("--population", "ten"), 2, "Invalid value for option '--population': 'ten' is not an int");
+        assertOneLineError(evolve("--population", "ten"), 2, "Invalid value for option '--population': 'ten' is not a whole number");
     }
 
     @Test
