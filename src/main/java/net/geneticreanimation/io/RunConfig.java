@@ -5,6 +5,7 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -84,6 +85,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (Integer) v.get(Setting.POSITION_ITERATIONS),
                 (Double) v.get(Setting.GRAVITY),
                 (Double) v.get(Setting.FRICTION),
+                (JointKind) v.get(Setting.JOINT),
                 (Double) v.get(Setting.SERVO_GAIN),
                 (Double) v.get(Setting.SERVO_MAX_TORQUE),
                 (Boolean) v.get(Setting.CONTINUOUS_COLLISION));
