@@ -43,6 +43,8 @@ public final class RunFolder {
             + ")(?:\\.\\d+-\\d+)?" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
 
     private final Path directory;
+    /** Held from {@link #create} until {@link #claim} hands it on; null otherwise. */
+    private RunClaim claim;
     private final List<StatsFile.Row> statsRows = new ArrayList<>();
 
     private RunFolder(Path directory) {
@@ -93,9 +95,10 @@ public final class RunFolder {
             throw new IOException(directory + ": cannot create the folder: " + AtomicFiles.reason(e), e);
         }
         // Claimed before anything is checked or written, so that of two runs started on one
-        // folder at once, one writes it and the other is refused. The claim ends here; the run
-        // claims the folder again for as long as it writes (see EvolutionRun.execute).
-        try (RunClaim claim = RunClaim.take(directory)) {
+        // folder at once, one writes it and the other is refused; the claim is handed to the run
+        // that writes the folder (see #claim), so that no other process can slip in between.
+        RunClaim claim = RunClaim.take(directory);
+        try {
             if (Files.exists(directory.resolve(SETTINGS))) {
                 throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
                         + " --out, or continue that run with --resume");
@@ -106,8 +109,26 @@ public final class RunFolder {
             }
             AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
             AtomicFiles.forceFolder(directory);
-            return new RunFolder(directory);
+            RunFolder folder = new RunFolder(directory);
+            folder.claim = claim;
+            return folder;
+        } catch (IOException | RuntimeException e) {
+            claim.close();
+            throw e;
         }
+    }
+
+    /**
+     * The claim to write this folder: for a folder just created, the claim taken to create it,
+     * handed over once (the folder stays claimed from its creation until the run that writes it
+     * ends); otherwise a new one. The caller closes it.
+     *
+     * @throws RunClaim.Busy if another process is writing the folder
+     */
+    public RunClaim claim() throws IOException {
+        RunClaim held = claim;
+        claim = null;
+        return held != null ? held : RunClaim.take(directory);
     }
 
     /**

@@ -73,10 +73,11 @@ public final class EvolutionRun {
      */
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
-        try (RunClaim claim = RunClaim.take(folder);
+        try (RunClaim claim = folder.claim();
              ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
             if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
-                // Resumed by another process since it was created: starting again would undo its work.
+                // A folder not claimed since its creation, resumed by another process meanwhile:
+                // starting again would undo that process's work.
                 throw new RunClaim.Busy(folder.directory() + ": another process has written this run since it was"
                         + " created; continue it with --resume");
             }

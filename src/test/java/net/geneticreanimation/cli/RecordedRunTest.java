@@ -79,7 +79,7 @@ class RecordedRunTest {
     @Test
     void aGifThatCannotBeWrittenKeepsItsGenerationIncomplete() throws Exception {
         Path folder = temp.resolve("blocked");
-        RunFolder.create(folder, SmallRuns.config(GENERATIONS, 4, 48, 6), SmallRuns.VERSION);
+        RunFolder.create(folder, SmallRuns.config(GENERATIONS, 4, 48, 6), SmallRuns.VERSION).claim().close();
         Files.createDirectories(folder.resolve(RunFolder.bestGifFileName(1)));
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--record");
         assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
