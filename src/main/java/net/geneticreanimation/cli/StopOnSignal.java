@@ -14,6 +14,7 @@ import java.util.concurrent.TimeUnit;
  */
 final class StopOnSignal implements AutoCloseable {
     static final long GRACE_SECONDS = 10;
+    private static final long REPEAT_MILLISECONDS = 100;
 
     private final CountDownLatch done = new CountDownLatch(1);
     private final Thread hook;
@@ -24,9 +25,14 @@ final class StopOnSignal implements AutoCloseable {
         Thread worker = Thread.currentThread();
         hook = new Thread(() -> {
             signalled = true;
-            worker.interrupt();
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(GRACE_SECONDS);
             try {
-                done.await(GRACE_SECONDS, TimeUnit.SECONDS);
+                // Again and again until the run answers: library code the run calls may swallow an
+                // interrupt (under load, a recording run was once seen to ignore the one interrupt
+                // and go on to its end), and one lost interrupt must not let the run go on.
+                do {
+                    worker.interrupt();
+                } while (!done.await(REPEAT_MILLISECONDS, TimeUnit.MILLISECONDS) && System.nanoTime() < deadline);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
