@@ -9,7 +9,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
-import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
@@ -36,11 +35,6 @@ import net.geneticreanimation.io.SettingsFile;
  */
 public record RunHistory(ResumePoint point, List<Generation> generations, boolean beingWritten,
                          List<String> foreignFiles) {
-    /** Every name a run writes into its folder (and the temporary files of their atomic writes). */
-    private static final Pattern RUN_FILE = Pattern.compile("\\.?(?:(?:generation|best)-(?:0|[1-9]\\d{0,8})\\.txt|"
-            + "best-(?:0|[1-9]\\d{0,8})\\.gif|" + Pattern.quote(RunFolder.STATS) + "|" + Pattern.quote(RunFolder.SETTINGS)
-            + "|" + Pattern.quote(RunFolder.INITIAL_POPULATION) + "|\\.lock|run\\.lock)(?:\\.tmp|\\.\\w+\\.tmp)?");
-
     public RunHistory {
         Objects.requireNonNull(point, "point");
         generations = List.copyOf(generations);
@@ -110,14 +104,8 @@ public record RunHistory(ResumePoint point, List<Generation> generations, boolea
     }
 
     private static boolean beingWritten(RunFolder folder) {
-        try {
-            RunClaim.take(folder).close();
-            return false;
-        } catch (RunClaim.Busy e) {
-            return true;
-        } catch (IOException e) {
-            return false; // cannot be claimed here (read-only, say): then nobody here writes it either
-        }
+        // Asked without claiming: a claim would create the lock file of a folder that has none.
+        return RunClaim.held(folder.directory());
     }
 
     private static List<String> foreignFiles(Path directory) throws InputFileException {
@@ -125,7 +113,7 @@ public record RunHistory(ResumePoint point, List<Generation> generations, boolea
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
             for (Path file : files) {
                 String name = file.getFileName().toString();
-                if (!RUN_FILE.matcher(name).matches()) {
+                if (!RunFolder.isRunFile(name)) {
                     foreign.add(name);
                 }
             }

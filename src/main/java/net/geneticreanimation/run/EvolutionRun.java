@@ -2,6 +2,7 @@ package net.geneticreanimation.run;
 
 import java.io.IOException;
 import java.nio.channels.ClosedByInterruptException;
+import java.nio.file.Files;
 import java.util.List;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
@@ -50,6 +51,15 @@ public final class EvolutionRun {
         default void evaluated(int done) {
         }
 
+        /**
+         * Generation {@code generation} is evaluated and its files are written next: a file this
+         * adds to the folder (a GIF of the best) is on disk before {@code stats.csv} marks the
+         * generation complete, so a stop at any moment leaves every complete generation with it.
+         * Called on the calling thread; throwing stops the run before the generation is recorded.
+         */
+        default void generationEvaluated(Generation generation) throws IOException, InterruptedException {
+        }
+
         /** Generation {@code generation} is evaluated and written to the folder. */
         default void generationDone(Generation generation) {
         }
@@ -63,8 +73,14 @@ public final class EvolutionRun {
      */
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
-        try (RunClaim claim = RunClaim.take(folder);
+        try (RunClaim claim = folder.claim();
              ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
+                // A folder not claimed since its creation, resumed by another process meanwhile:
+                // starting again would undo that process's work.
+                throw new RunClaim.Busy(folder.directory() + ": another process has written this run since it was"
+                        + " created; continue it with --resume");
+            }
             Evolution evolution = evolution(evaluator);
             return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
         }
@@ -134,6 +150,7 @@ public final class EvolutionRun {
 
     private void finish(Generation generation, Observer observer) throws IOException, InterruptedException {
         try {
+            observer.generationEvaluated(generation);
             folder.record(generation);
         } catch (ClosedByInterruptException e) {
             // Stopped while writing: the file being written keeps its old content (or stays absent).
