@@ -176,15 +176,15 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return null;
         }
         if (!Files.isDirectory(directory)) {
-            return directory + " is a file, not a folder; choose a new or empty run folder";
+            return directory + ": is a file, not a folder; choose a new or empty run folder";
         }
         if (Files.exists(directory.resolve(RunFolder.SETTINGS))) {
-            return directory + " already holds a run; choose a new or empty run folder, or open that run"
+            return directory + ": already holds a run; choose a new or empty run folder, or open that run"
                     + " (File > Open run) to look at it or continue it";
         }
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
             if (files.iterator().hasNext()) {
-                return directory + " is not empty and is not a run folder; a new run needs a new or empty folder,"
+                return directory + ": is not empty and is not a run folder; a new run needs a new or empty folder,"
                         + " so that it never writes among other files";
             }
         } catch (IOException e) {
