@@ -31,11 +31,13 @@ public final class StabilitySweep {
             genomes.add(new Genome(signs));
         }
         System.out.printf("%d genomes (weights all +-1), %d steps each%n", genomes.size(), LIFESPAN);
-        sweep("inside the allowed ranges", corners(), genomes);
+        sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes);
+        sweep("original, inside the allowed ranges", corners(JointKind.ORIGINAL), genomes);
+        sweep("revolute-spring, inside the allowed ranges", corners(JointKind.REVOLUTE_SPRING), genomes);
     }
 
-    /** Every combination of the extremes of each setting, with the strongest servo. */
-    private static List<PhysicsSettings> corners() {
+    /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo. */
+    private static List<PhysicsSettings> corners(JointKind joint) {
         double torque = PhysicsSettings.MAX_SERVO_TORQUE;
         List<PhysicsSettings> corners = new ArrayList<>();
         for (double scale : new double[] {PhysicsSettings.MIN_METRES_PER_PIXEL, PhysicsSettings.MAX_METRES_PER_PIXEL}) {
@@ -43,9 +45,10 @@ public final class StabilitySweep {
                 for (double gravity : new double[] {0, 1000}) {
                     for (int iterations : new int[] {1, 20}) {
                         for (double friction : new double[] {0, 10}) {
-                            for (double gain : new double[] {0.01, 1000}) {
+                            // Only the servo uses the gain.
+                            for (double gain : joint == JointKind.SERVO ? new double[] {0.01, 1000} : new double[] {5}) {
                                 corners.add(new PhysicsSettings(scale, step, iterations, iterations, gravity,
-                                        friction, JointKind.SERVO, gain, torque, false));
+                                        friction, joint, gain, torque, false));
                             }
                         }
                     }
