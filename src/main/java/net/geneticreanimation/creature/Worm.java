@@ -11,8 +11,9 @@ import org.jbox2d.dynamics.World;
 
 /**
  * The original's worm: five 20 x 10 px boxes of mass 1 lying in a row 20 px above the ground,
- * 10 px apart, each gap joined and driven by a {@link JointDrive}. Sensor i is y(segment i) − y(segment i+1) in original pixels (y down), so the
- * brain sees the numbers the original's brain saw. Joint i follows brain output i.
+ * 10 px apart, each gap joined and driven by a {@link JointDrive}. Sensor i is
+ * y(segment i) − y(segment i+1) in original pixels (y down), so the brain sees the numbers the
+ * original's brain saw. Joint i follows brain output i.
  *
  * <p>Not thread-safe: it lives in one jbox2d world, stepped by one thread. Nothing is
  * allocated per step.
