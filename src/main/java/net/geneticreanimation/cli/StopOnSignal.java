@@ -14,22 +14,38 @@ import java.util.concurrent.TimeUnit;
  */
 final class StopOnSignal implements AutoCloseable {
     static final long GRACE_SECONDS = 10;
+    private static final long REPEAT_MILLISECONDS = 100;
 
     private final CountDownLatch done = new CountDownLatch(1);
     private final Thread hook;
+    private volatile boolean signalled;
 
     /** Starts listening: a signal from now on interrupts the calling thread. */
     StopOnSignal() {
         Thread worker = Thread.currentThread();
         hook = new Thread(() -> {
-            worker.interrupt();
+            signalled = true;
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(GRACE_SECONDS);
             try {
-                done.await(GRACE_SECONDS, TimeUnit.SECONDS);
+                // Again and again until the run answers: library code the run calls may swallow an
+                // interrupt (under load, a recording run was once seen to ignore the one interrupt
+                // and go on to its end), and one lost interrupt must not let the run go on.
+                do {
+                    worker.interrupt();
+                } while (!done.await(REPEAT_MILLISECONDS, TimeUnit.MILLISECONDS) && System.nanoTime() < deadline);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
         }, "stop-on-signal");
         Runtime.getRuntime().addShutdownHook(hook);
+    }
+
+    /**
+     * Whether a signal came: whatever the run thread failed with since is the stop's doing, and
+     * must be reported before {@link #close}, which lets the JVM end.
+     */
+    boolean signalled() {
+        return signalled;
     }
 
     /** The run thread is done (and has printed what it had to): lets the JVM go, or stops listening. */
