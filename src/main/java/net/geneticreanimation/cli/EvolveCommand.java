@@ -2,8 +2,6 @@ package net.geneticreanimation.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -50,7 +48,7 @@ public final class EvolveCommand implements Callable<Integer> {
     Path from;
 
     @Option(names = "--out", paramLabel = "DIR",
-            description = "Run folder to write (default: a new folder under runs/).")
+            description = "Run folder to write: a new or empty folder (default: a new folder under runs/).")
     Path out;
 
     @Option(names = "--resume", paramLabel = "DIR",
@@ -68,25 +66,26 @@ public final class EvolveCommand implements Callable<Integer> {
             return resume(threadCount);
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
-        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
-                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        refuseRecordingTooLong(config);
+        if (out != null && out.toString().isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
         }
         List<Genome> start = null;
-        String startText = null;
+        byte[] startBytes = null;
         if (from != null) {
-            List<PopulationFile.Entry> entries = PopulationFile.read(from, Worm.GENOME_LENGTH);
-            config = withPopulationOf(config, entries.size());
-            start = entries.stream().map(PopulationFile.Entry::genome).toList();
-            startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
+            // Read once (a pipe cannot be read twice); the folder keeps these very bytes.
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(from, Worm.GENOME_LENGTH);
+            config = withPopulationOf(config, contents.entries().size());
+            start = contents.entries().stream().map(PopulationFile.Entry::genome).toList();
+            startBytes = contents.bytes();
         }
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now());
-        RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startText);
+        RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startBytes);
         console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
-        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         EvolutionRun run = new EvolutionRun(config, folder, threadCount);
         List<Genome> first = start;
         EvolutionRun.Observer observer = observer(config, folder, report);
@@ -105,6 +104,14 @@ public final class EvolveCommand implements Callable<Integer> {
         ResumePoint point = ResumePoint.read(resume);
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
+        refuseRecordingTooLong(config);
+        if (!point.finished()) {
+            point.checkBySimulation(threadCount);
+        }
+        if (point.statsRebuilt()) {
+            console.printf(Locale.ROOT, "Note: %s was missing; rebuilt from generation files 0..%d, which hold every"
+                    + " fitness.%n", RunFolder.STATS, point.nextGeneration() - 1);
+        }
         if (point.finished()) {
             console.printf(Locale.ROOT, "The run in %s is already complete (%d generations).%n", resume,
                     config.generations());
@@ -119,10 +126,17 @@ public final class EvolveCommand implements Callable<Integer> {
                     + "would make.%n",
                     point.version().isEmpty() ? "(unknown)" : point.version(), Version.current());
         }
-        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config);
+        GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         report.resumingAfter(point.nextGeneration() - 1);
         EvolutionRun run = EvolutionRun.resuming(point, threadCount);
         return watch(point.folder(), report, () -> run.resume(point, observer(config, point.folder(), report)));
+    }
+
+    private void refuseRecordingTooLong(RunConfig config) {
+        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
+                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        }
     }
 
     /** The report, and with --record a GIF of each generation's best as well. */
@@ -143,11 +157,7 @@ public final class EvolveCommand implements Callable<Integer> {
     private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
-                try {
-                    report.finished(folder, steps.run());
-                } catch (UncheckedIOException e) {
-                    throw e.getCause(); // a GIF that could not be written, reported as any write failure
-                }
+                report.finished(folder, steps.run());
                 return Main.OK;
             } catch (InterruptedException e) {
                 report.stopped(folder);
@@ -155,8 +165,13 @@ public final class EvolveCommand implements Callable<Integer> {
             } catch (RunClaim.Busy e) {
                 throw e;
             } catch (IOException e) {
+                if (stop.signalled()) {
+                    // A write cut off by the stop. Said here: once this scope closes, the JVM may end.
+                    report.stopped(folder);
+                    return Main.INTERRUPTED;
+                }
                 throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder)
-                        + "; once it can be written, continue with: " + GenerationReport.resumeCommand(folder), e);
+                        + "; once it can be written, continue with: " + report.resumeCommand(folder), e);
             }
         }
     }

@@ -4,8 +4,6 @@ import java.awt.Component;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
@@ -149,18 +147,17 @@ final class FileActions {
             return;
         }
         try {
-            List<PopulationFile.Entry> entries = PopulationFile.read(file.get(), Worm.GENOME_LENGTH);
+            // Read once, and its bytes kept as they are for the run folder's copy.
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file.get(), Worm.GENOME_LENGTH);
+            List<PopulationFile.Entry> entries = contents.entries();
             if (entries.size() < 2) {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
             }
-            String text = Files.readString(file.get(), StandardCharsets.ISO_8859_1);
             model.chooseStartPopulation(new ViewerModel.StartPopulation(file.get(),
-                    entries.stream().map(PopulationFile.Entry::genome).toList(), text));
+                    entries.stream().map(PopulationFile.Entry::genome).toList(), contents.bytes()));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
-        } catch (IOException e) {
-            showProblem("Cannot open", file.get() + ": cannot read: " + e.getMessage());
         }
     }
 

@@ -3,7 +3,6 @@ package net.geneticreanimation.io;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -154,16 +153,8 @@ public final class StatsFile {
     }
 
     private static List<String> readLines(Path file, long maxBytes) throws InputFileException {
-        try {
-            if (Files.size(file) > maxBytes) {
-                throw new InputFileException(file, 0, "is too large for this run (" + Files.size(file) + " bytes)");
-            }
-            // ISO-8859-1 maps every byte to a character, so junk is reported, not a decoding error.
-            return Files.readString(file, StandardCharsets.ISO_8859_1).lines().toList();
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, "no such file");
-        } catch (IOException e) {
-            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
-        }
+        // ISO-8859-1 maps every byte to a character, so junk is reported, not a decoding error.
+        return new String(InputFiles.read(file, maxBytes, "statistics file"), StandardCharsets.ISO_8859_1).lines()
+                .toList();
     }
 }
