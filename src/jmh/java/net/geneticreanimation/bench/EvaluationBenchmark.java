@@ -1,6 +1,7 @@
 package net.geneticreanimation.bench;
 
 import java.util.concurrent.TimeUnit;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.RunConfig;
@@ -39,6 +40,6 @@ public class EvaluationBenchmark {
 
     @Benchmark
     public Score evaluate() {
-        return Trial.evaluate(genome, physics, lifespan);
+        return Trial.evaluate(genome, physics, Blueprint.ORIGINAL, lifespan);
     }
 }

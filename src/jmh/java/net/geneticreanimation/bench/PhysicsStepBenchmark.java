@@ -1,6 +1,7 @@
 package net.geneticreanimation.bench;
 
 import java.util.concurrent.TimeUnit;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.sim.MotorRecording;
@@ -45,7 +46,7 @@ public class PhysicsStepBenchmark {
         genome = EvaluationBench.sampleGenomes(1, 1).get(0);
         recording = OpenLoopReplay.record(genome, physics, LIFESPAN);
         replay = new OpenLoopReplay(recording, physics);
-        trial = new Trial(genome, physics);
+        trial = new Trial(genome, physics, Blueprint.ORIGINAL);
     }
 
     @Benchmark
@@ -59,7 +60,7 @@ public class PhysicsStepBenchmark {
     @Benchmark
     public int trialStep() {
         if (trial.steps() == recording.steps() || trial.advance(1) == 0) {
-            trial = new Trial(genome, physics);
+            trial = new Trial(genome, physics, Blueprint.ORIGINAL);
         }
         return trial.steps();
     }

@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.Consumer;
 import java.util.function.IntToDoubleFunction;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -49,7 +49,7 @@ public final class EvaluationBench {
         SplittableRandom random = new SplittableRandom(seed);
         List<Genome> genomes = new ArrayList<>(count);
         for (int i = 0; i < count; i++) {
-            genomes.add(Genome.random(Worm.GENOME_LENGTH, random.split()));
+            genomes.add(Genome.random(Blueprint.ORIGINAL.genomeLength(), random.split()));
         }
         return genomes;
     }
@@ -73,7 +73,7 @@ public final class EvaluationBench {
         boolean identical = true;
         long collectionsBefore = 0;
         long fullBefore = 0;
-        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, settings.lifespan(), settings.threads())) {
+        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, Blueprint.ORIGINAL, settings.lifespan(), settings.threads())) {
             for (int round = 0; round < rounds; round++) {
                 boolean warmup = round < settings.warmups();
                 progress.accept(warmup ? "warm-up round " + (round + 1) + " of " + settings.warmups()
@@ -184,7 +184,7 @@ public final class EvaluationBench {
     }
 
     private Score evaluate(Genome genome) {
-        return Trial.evaluate(genome, settings.physics(), settings.lifespan());
+        return Trial.evaluate(genome, settings.physics(), Blueprint.ORIGINAL, settings.lifespan());
     }
 
     private static List<Score> evaluateInParallel(ParallelEvaluator parallel, List<Genome> genomes)
@@ -197,7 +197,7 @@ public final class EvaluationBench {
         List<Trial> built = new ArrayList<>(genomes.size());
         long bytes = MemoryCounters.allocatedByThisThread();
         for (Genome genome : genomes) {
-            built.add(new Trial(genome, physics));
+            built.add(new Trial(genome, physics, Blueprint.ORIGINAL));
         }
         return (double) (MemoryCounters.allocatedByThisThread() - bytes) / built.size();
     }

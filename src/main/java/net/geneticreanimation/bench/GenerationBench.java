@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.Comparator;
 import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.stream.Stream;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
@@ -52,7 +53,8 @@ public final class GenerationBench {
         GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
         int first = 1 + settings.warmups();
-        RunConfig config = new RunConfig(first + repetitions, settings.seed(), lifespan, ga, settings.physics());
+        RunConfig config = new RunConfig(first + repetitions, settings.seed(), lifespan, ga, settings.physics(),
+                Blueprint.ORIGINAL);
         Path directory = Files.createTempDirectory("bench-run");
         try {
             Timings timings = new Timings(config.generations());

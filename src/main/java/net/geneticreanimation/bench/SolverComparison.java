@@ -7,6 +7,7 @@ import java.util.function.Consumer;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.sim.SleepingTrial;
 import net.geneticreanimation.sim.Trial;
 
@@ -32,7 +33,8 @@ public final class SolverComparison {
     /** One way to run the physics; {@code sleeping} turns jbox2d's sleeping on. */
     public record Variant(String name, PhysicsSettings physics, boolean sleeping) {
         Score evaluate(Genome genome, int lifespan) {
-            return sleeping ? SleepingTrial.evaluate(genome, physics, lifespan) : Trial.evaluate(genome, physics, lifespan);
+            return sleeping ? SleepingTrial.evaluate(genome, physics, lifespan)
+                    : Trial.evaluate(genome, physics, Blueprint.ORIGINAL, lifespan);
         }
     }
 

@@ -3,12 +3,13 @@ package net.geneticreanimation.brain;
 import java.util.Arrays;
 
 /**
- * The original's Hopfield-style net: N fully connected nodes (self-arcs included), N - 1
- * sensor inputs, synchronous updates, outputs scaled by π.
+ * The original's Hopfield-style net: N fully connected nodes (self-arcs included), wired by a
+ * {@link BrainLayout} (the original: N - 1 sensor inputs and outputs), synchronous updates,
+ * outputs scaled by π.
  *
  * <p>Weights are row-major: {@code w[i * N + j]} is the arc from node j into node i. One
  * update computes, for every node at once, {@code tmp_i = in_i + Σ_j w[i][j] · node_j}
- * (with {@code in_i = s(input_i)} for i &lt; N - 1 and 0 for the last node) and then
+ * (with {@code in_i = s(input_i)} for the layout's inputs and 0 for the other nodes) and then
  * {@code node_i = s(tmp_i)}. Nodes start at 0. {@link #think} performs the original's two
  * updates per physics step.
  *
@@ -19,6 +20,7 @@ public final class Brain {
     /** How many synchronous updates the original ran per physics step. */
     public static final int UPDATES_PER_STEP = 2;
 
+    private final BrainLayout layout;
     private final int nodes;
     private final double[] weights;
     private final double[] state;
@@ -26,11 +28,27 @@ public final class Brain {
     private final double[] squashedInputs;
 
     /**
+     * A brain wired by the original's rule ({@link BrainLayout#original}) for its N x N weights.
+     *
      * @param weights N x N weights, row-major; copied
-     * @throws IllegalArgumentException if the length is not a positive square or a weight is not finite
+     * @throws IllegalArgumentException if the length is not a square of at least 2 or a weight is not finite
      */
     public Brain(double[] weights) {
-        this.nodes = sideOf(weights.length);
+        this(BrainLayout.original(sideOf(weights.length)), weights);
+    }
+
+    /**
+     * @param layout  how inputs and outputs attach to the nodes
+     * @param weights the layout's nodes x nodes weights, row-major; copied
+     * @throws IllegalArgumentException if the length does not fit the layout or a weight is not finite
+     */
+    public Brain(BrainLayout layout, double[] weights) {
+        if (weights.length != layout.genomeLength()) {
+            throw new IllegalArgumentException("the brain has " + layout.nodes() + " nodes and needs "
+                    + layout.genomeLength() + " weights, got " + weights.length);
+        }
+        this.layout = layout;
+        this.nodes = layout.nodes();
         for (double w : weights) {
             if (!Double.isFinite(w)) {
                 throw new IllegalArgumentException("weight is not finite: " + w);
@@ -56,24 +74,28 @@ public final class Brain {
         return nodes;
     }
 
-    /** Number of sensor inputs, N - 1. */
+    /** Number of sensor inputs. */
     public int inputs() {
-        return nodes - 1;
+        return layout.inputs();
+    }
+
+    public BrainLayout layout() {
+        return layout;
     }
 
     /**
      * Reads the sensors and runs the original's two synchronous updates.
      *
-     * @param sensors N - 1 raw sensor values (y-differences in original pixels)
+     * @param sensors the layout's number of raw sensor values (the original: y-differences in pixels)
      */
     public void think(double[] sensors) {
-        if (sensors.length != nodes - 1) {
-            throw new IllegalArgumentException("expected " + (nodes - 1) + " sensors, got " + sensors.length);
+        int inputs = layout.inputs();
+        if (sensors.length != inputs) {
+            throw new IllegalArgumentException("expected " + inputs + " sensors, got " + sensors.length);
         }
-        for (int i = 0; i < nodes - 1; i++) {
+        for (int i = 0; i < inputs; i++) {
             squashedInputs[i] = Squash.apply(sensors[i]);
         }
-        squashedInputs[nodes - 1] = 0.0;
         for (int u = 0; u < UPDATES_PER_STEP; u++) {
             update();
         }
@@ -96,9 +118,9 @@ public final class Brain {
         return state[i];
     }
 
-    /** The target angle of output i (0 .. N - 2), node_i · π, in radians. */
+    /** The target angle of output i (0 .. outputs - 1), node_i · π, in radians. */
     public double targetAngle(int i) {
-        if (i < 0 || i >= nodes - 1) {
+        if (i < 0 || i >= layout.outputs()) {
             throw new IndexOutOfBoundsException("output " + i);
         }
         return state[i] * Math.PI;

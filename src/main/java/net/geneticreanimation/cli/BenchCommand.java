@@ -9,7 +9,7 @@ import net.geneticreanimation.bench.Bench;
 import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
 import net.geneticreanimation.bench.EvaluationBench;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
@@ -102,10 +102,14 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--genomes", genomeCount, 1, 100_000);
         RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config),
                 SettingValues.empty());
+        if (!run.blueprint().equals(Blueprint.ORIGINAL)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "bench measures the original worm: "
+                    + "--config may not change segments, inputs, sine-period or free-nodes");
+        }
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
-                ? PopulationFile.read(genomesFrom, Worm.GENOME_LENGTH).stream().map(PopulationFile.Entry::genome).toList()
+                ? PopulationFile.read(genomesFrom, run).stream().map(PopulationFile.Entry::genome).toList()
                 : EvaluationBench.sampleGenomes(genomeCount, seed);
         return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);

@@ -9,8 +9,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.creature.Worm;
-import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.gui.BestGifRecorder;
@@ -75,7 +73,7 @@ public final class EvolveCommand implements Callable<Integer> {
         List<Genome> start = null;
         String startText = null;
         if (from != null) {
-            List<PopulationFile.Entry> entries = PopulationFile.read(from, Worm.GENOME_LENGTH);
+            List<PopulationFile.Entry> entries = PopulationFile.read(from, config);
             config = withPopulationOf(config, entries.size());
             start = entries.stream().map(PopulationFile.Entry::genome).toList();
             startText = Files.readString(from, java.nio.charset.StandardCharsets.ISO_8859_1);
@@ -170,11 +168,7 @@ public final class EvolveCommand implements Callable<Integer> {
         if (size < 2) {
             throw new InputFileException(from, 0, "holds " + size + " individual; a population needs at least 2");
         }
-        GaSettings ga = config.ga();
-        int elite = Math.min(ga.eliteCount(), size);
-        return new RunConfig(config.generations(), config.seed(), config.lifespan(),
-                new GaSettings(size, ga.crossoverRate(), ga.mutationRate(), ga.tournamentSize(), elite),
-                config.physics());
+        return config.withPopulation(size);
     }
 
 }

@@ -6,7 +6,6 @@ import java.nio.file.Path;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.gui.ReplayGif;
@@ -71,9 +70,9 @@ public final class ReplayCommand implements Callable<Integer> {
         if (!headless) {
             return GuiCommand.openWindow(spec, saved);
         }
-        Trial trial = new Trial(saved.genome(), saved.config().physics());
-        Gait gait = new Gait();
-        StringBuilder csv = trace == null ? null : new StringBuilder(traceHeader());
+        Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
+        Gait gait = new Gait(saved.config().blueprint().body());
+        StringBuilder csv = trace == null ? null : new StringBuilder(traceHeader(saved.config().blueprint().body().segments()));
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
@@ -87,9 +86,9 @@ public final class ReplayCommand implements Callable<Integer> {
         return report(saved, trial.score(), gait);
     }
 
-    private static String traceHeader() {
+    private static String traceHeader(int segments) {
         StringBuilder header = new StringBuilder("step,fitness");
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        for (int i = 0; i < segments; i++) {
             header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
         }
         return header.append('\n').toString();

@@ -4,12 +4,10 @@ import net.geneticreanimation.brain.Brain;
 
 /**
  * A body in a jbox2d world that a {@link Brain} drives: it senses, acts once per physics step,
- * and reports where it is. {@link Worm} is the original's creature.
+ * and reports where it is. {@link Worm} is the original's creature; how long its genome is
+ * follows from its {@link Blueprint}.
  */
 public interface Creature {
-    /** How many weights a brain for this creature has. */
-    int genomeLength();
-
     /** Senses, thinks, and sets the motors for the next physics step. */
     void act(Brain brain);
 

@@ -8,70 +8,65 @@ import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.contacts.ContactEdge;
 import org.jbox2d.dynamics.joints.RevoluteJoint;
 import org.jbox2d.dynamics.joints.RevoluteJointDef;
 
 /**
- * The original's worm: five 20 x 10 px boxes of mass 1 lying in a row 20 px above the ground,
- * 10 px apart, joined at the middle of each gap by a revolute joint whose motor is a
- * {@link Servo}. Sensor i is y(segment i) − y(segment i+1) in original pixels (y down), so the
- * brain sees the numbers the original's brain saw. Joint i follows brain output i.
+ * A worm of a {@link BodyPlan}'s boxes of mass 1 lying in a row 20 px above the ground, joined
+ * at the middle of each gap by a revolute joint whose motor is a {@link Servo}. Each step its
+ * {@link Sensors} read the body into the brain's inputs and joint i follows brain output i.
+ * With {@link Blueprint#ORIGINAL} this is the original's worm: five segments, and input i is
+ * y(segment i) − y(segment i+1) in original pixels (y down), the numbers the original's brain saw.
  *
  * <p>Not thread-safe: it lives in one jbox2d world, stepped by one thread. Nothing is
  * allocated per step.
  */
-public final class Worm implements Creature {
-    public static final int SEGMENTS = 5;
-    public static final int JOINTS = SEGMENTS - 1;
-    /** The brain has one node per segment, fully connected. */
-    public static final int GENOME_LENGTH = SEGMENTS * SEGMENTS;
-
-    public static final double SEGMENT_WIDTH_PX = 20;
-    public static final double SEGMENT_HEIGHT_PX = 10;
-    public static final double SEGMENT_MASS_KG = 1;
-    /** Centre of segment i is at x = SPACING_PX · i + FIRST_X_PX. */
-    public static final double SPACING_PX = 30;
-    public static final double FIRST_X_PX = -360;
-    public static final double START_Y_PX = 170;
-    /** The original kicks the worm off by spinning its last segment. */
-    public static final double KICK_OFF_ANGULAR_VELOCITY = 0.5;
-    /** The segment whose displacement is the fitness: the rightmost (front). */
-    public static final int TRACKED_SEGMENT = SEGMENTS - 1;
-
+public final class Worm implements Creature, SensedBody {
     private final PixelScale scale;
     private final Servo servo;
-    private final Body[] segments = new Body[SEGMENTS];
-    private final RevoluteJoint[] joints = new RevoluteJoint[JOINTS];
+    private final BodyPlan plan;
+    private final Sensors sensors;
+    private final Body[] segments;
+    private final RevoluteJoint[] joints;
     /** Rest angles in jbox2d's sense (mirrored from the original's). */
-    private final double[] restAngles = new double[JOINTS];
-    private final double[] sensors = new double[JOINTS];
+    private final double[] restAngles;
+    private final double[] inputs;
+    private int steps;
 
-    /** Builds the worm into {@code world}. */
-    public Worm(World world, PixelScale scale, Servo servo, float friction) {
+    /** Builds the worm of {@code blueprint} into {@code world}. */
+    public Worm(World world, Blueprint blueprint, PixelScale scale, Servo servo, float friction) {
         this.scale = scale;
         this.servo = servo;
+        this.plan = blueprint.body();
+        this.sensors = blueprint.sensors();
+        int count = plan.segments();
+        this.segments = new Body[count];
+        this.joints = new RevoluteJoint[plan.joints()];
+        this.restAngles = new double[plan.joints()];
+        this.inputs = new double[sensors.count(plan)];
         PolygonShape box = new PolygonShape();
-        box.setAsBox(scale.length(SEGMENT_WIDTH_PX / 2), scale.length(SEGMENT_HEIGHT_PX / 2));
+        box.setAsBox(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2));
         FixtureDef fixture = new FixtureDef();
         fixture.shape = box;
-        fixture.density = (float) (SEGMENT_MASS_KG
-                / (scale.length(SEGMENT_WIDTH_PX) * scale.length(SEGMENT_HEIGHT_PX)));
+        fixture.density = (float) (BodyPlan.SEGMENT_MASS_KG
+                / (scale.length(BodyPlan.SEGMENT_WIDTH_PX) * scale.length(BodyPlan.SEGMENT_HEIGHT_PX)));
         fixture.friction = friction;
         fixture.restitution = 0f;
-        for (int i = 0; i < SEGMENTS; i++) {
+        for (int i = 0; i < count; i++) {
             BodyDef def = new BodyDef();
             def.type = BodyType.DYNAMIC;
-            def.position.set(scale.x(startXPx(i)), scale.y(START_Y_PX));
+            def.position.set(scale.x(BodyPlan.startXPx(i)), scale.y(BodyPlan.START_Y_PX));
             segments[i] = world.createBody(def);
             segments[i].createFixture(fixture);
         }
-        segments[SEGMENTS - 1].setAngularVelocity(
-                (float) PixelScale.mirrorAngle(KICK_OFF_ANGULAR_VELOCITY));
+        segments[plan.tracked()].setAngularVelocity(
+                (float) PixelScale.mirrorAngle(BodyPlan.KICK_OFF_ANGULAR_VELOCITY));
         float torque = scale.torque(servo.maxTorque());
-        for (int i = 0; i < JOINTS; i++) {
+        for (int i = 0; i < joints.length; i++) {
             RevoluteJointDef def = new RevoluteJointDef();
-            double gapMiddle = (startXPx(i) + startXPx(i + 1)) / 2;
-            def.initialize(segments[i], segments[i + 1], new Vec2(scale.x(gapMiddle), scale.y(START_Y_PX)));
+            double gapMiddle = (BodyPlan.startXPx(i) + BodyPlan.startXPx(i + 1)) / 2;
+            def.initialize(segments[i], segments[i + 1], new Vec2(scale.x(gapMiddle), scale.y(BodyPlan.START_Y_PX)));
             def.enableMotor = true;
             def.maxMotorTorque = torque;
             def.motorSpeed = 0f;
@@ -79,23 +74,12 @@ public final class Worm implements Creature {
         }
     }
 
-    /** x of segment i's centre at the start, in original pixels. */
-    public static double startXPx(int i) {
-        return SPACING_PX * i + FIRST_X_PX;
-    }
-
-    @Override
-    public int genomeLength() {
-        return GENOME_LENGTH;
-    }
-
     @Override
     public void act(Brain brain) {
-        for (int i = 0; i < JOINTS; i++) {
-            sensors[i] = scale.yPx(segments[i].getPosition().y) - scale.yPx(segments[i + 1].getPosition().y);
-        }
-        brain.think(sensors);
-        for (int i = 0; i < JOINTS; i++) {
+        steps++;
+        sensors.read(this, steps, inputs);
+        brain.think(inputs);
+        for (int i = 0; i < joints.length; i++) {
             double target = PixelScale.mirrorAngle(brain.targetAngle(i));
             restAngles[i] = servo.nextRestAngle(restAngles[i], target);
             joints[i].setMotorSpeed(servo.motorSpeed(restAngles[i], joints[i].getJointAngle()));
@@ -104,7 +88,37 @@ public final class Worm implements Creature {
 
     @Override
     public double trackedXPx() {
-        return scale.xPx(segments[TRACKED_SEGMENT].getPosition().x);
+        return xPx(plan.tracked());
+    }
+
+    @Override
+    public int segments() {
+        return segments.length;
+    }
+
+    @Override
+    public double xPx(int i) {
+        return scale.xPx(segments[i].getPosition().x);
+    }
+
+    @Override
+    public double yPx(int i) {
+        return scale.yPx(segments[i].getPosition().y);
+    }
+
+    @Override
+    public double angle(int i) {
+        return PixelScale.mirrorAngle(segments[i].getAngle());
+    }
+
+    @Override
+    public boolean touchesGround(int i) {
+        for (ContactEdge edge = segments[i].getContactList(); edge != null; edge = edge.next) {
+            if (edge.other.getType() == BodyType.STATIC && edge.contact.isTouching()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     @Override
@@ -124,15 +138,23 @@ public final class Worm implements Creature {
 
     @Override
     public Pose pose() {
-        double[] x = new double[SEGMENTS];
-        double[] y = new double[SEGMENTS];
-        double[] a = new double[SEGMENTS];
-        for (int i = 0; i < SEGMENTS; i++) {
-            x[i] = scale.xPx(segments[i].getPosition().x);
-            y[i] = scale.yPx(segments[i].getPosition().y);
-            a[i] = PixelScale.mirrorAngle(segments[i].getAngle());
+        int count = segments.length;
+        double[] x = new double[count];
+        double[] y = new double[count];
+        double[] a = new double[count];
+        boolean[] touching = new boolean[count];
+        for (int i = 0; i < count; i++) {
+            x[i] = xPx(i);
+            y[i] = yPx(i);
+            a[i] = angle(i);
+            touching[i] = touchesGround(i);
         }
-        return new Pose(x, y, a);
+        return new Pose(x, y, a, touching);
+    }
+
+    /** The joints, one per gap. */
+    public int joints() {
+        return joints.length;
     }
 
     /** Joint i's motor speed as last set, rad/s (jbox2d's sense); for open-loop benchmarks. */
@@ -143,5 +165,12 @@ public final class Worm implements Creature {
     /** Sets joint i's motor speed directly, bypassing brain and servo; for open-loop benchmarks. */
     public void setMotorSpeed(int joint, float speed) {
         joints[joint].setMotorSpeed(speed);
+    }
+
+    /** Places segment i at a pose (original pixels and angle) at rest; for tests of the sensors. */
+    void place(int i, double xPx, double yPx, double angle) {
+        segments[i].setTransform(new Vec2(scale.x(xPx), scale.y(yPx)), (float) PixelScale.mirrorAngle(angle));
+        segments[i].setLinearVelocity(new Vec2());
+        segments[i].setAngularVelocity(0f);
     }
 }

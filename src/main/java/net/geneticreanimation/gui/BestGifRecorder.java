@@ -42,7 +42,7 @@ public final class BestGifRecorder implements EvolutionRun.Observer {
     public void generationDone(Generation generation) {
         Individual best = generation.best();
         ReplayTrack track = new ReplayTrack("generation " + generation.number() + ", best", best.genome(),
-                config.physics(), config.lifespan(), best.fitness());
+                config.physics(), config.blueprint(), config.lifespan(), best.fitness());
         try {
             ReplayGif.write(track, folder.bestGifFile(generation.number()));
         } catch (IOException e) {

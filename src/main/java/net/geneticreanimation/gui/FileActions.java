@@ -18,7 +18,6 @@ import javax.swing.JOptionPane;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -142,7 +141,7 @@ final class FileActions {
             return;
         }
         try {
-            List<PopulationFile.Entry> entries = PopulationFile.read(file.get(), Worm.GENOME_LENGTH);
+            List<PopulationFile.Entry> entries = PopulationFile.read(file.get(), window.settings().config());
             if (entries.size() < 2) {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
@@ -153,7 +152,7 @@ final class FileActions {
             window.settings().fixPopulation(entries.size());
             window.setStatus("The next run starts from " + file.get() + " (" + entries.size()
                     + " individuals). Press F5 to start.");
-        } catch (InputFileException e) {
+        } catch (InputFileException | InvalidSettingException e) {
             showProblem("Cannot open", e.getMessage());
         } catch (IOException e) {
             showProblem("Cannot open", file.get() + ": cannot read: " + e.getMessage());
@@ -208,6 +207,18 @@ final class FileActions {
         List<Genome> population = startPopulation;
         startPopulation = null;
         return population;
+    }
+
+    /**
+     * Why the starting population chosen cannot start a run of {@code config}, if so: its
+     * genomes are of another length than the body and brain settings give.
+     */
+    Optional<String> startPopulationMisfit(RunConfig config) {
+        if (startPopulation == null || startPopulation.get(0).length() == config.genomeLength()) {
+            return Optional.empty();
+        }
+        return Optional.of("the starting population's genomes have " + startPopulation.get(0).length()
+                + " weights, but the settings need " + config.genomeLength() + " (" + config.brainSettings() + ")");
     }
 
     /** Creates the run folder and, if the run starts from a file, records that population in it. */

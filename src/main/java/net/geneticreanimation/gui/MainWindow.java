@@ -14,6 +14,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Optional;
 import java.util.Locale;
 import java.util.function.Consumer;
 import javax.imageio.ImageIO;
@@ -185,6 +186,11 @@ final class MainWindow extends JFrame implements EvolutionWorker.Listener {
             threads = settings.threads();
         } catch (InvalidSettingException e) {
             files.showProblem("Cannot start", e.getMessage());
+            return;
+        }
+        Optional<String> misfit = files.startPopulationMisfit(config);
+        if (misfit.isPresent()) {
+            files.showProblem("Cannot start", misfit.get());
             return;
         }
         Path directory = settings.runFolder().orElseGet(() -> RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now()));

@@ -1,7 +1,7 @@
 package net.geneticreanimation.gui;
 
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.SavedGenome;
@@ -18,14 +18,17 @@ import net.geneticreanimation.sim.Trial;
  * complete. Thread-safe in that one-writer, many-readers sense.
  */
 public final class ReplayTrack {
-    /** Longer lives are refused: the track keeps about 68 bytes per step. */
+    /** Longer lives are refused: the track keeps 16 bytes per segment and 8 more per step (88 for five segments). */
     public static final int MAX_STEPS = 2_000_000;
-    private static final int VALUES_PER_SEGMENT = 3;
+    /** x, y, angle and ground contact (1 or 0). */
+    private static final int VALUES_PER_SEGMENT = 4;
     private static final int STEPS_BETWEEN_INTERRUPT_CHECKS = 256;
 
     private final String caption;
     private final Genome genome;
     private final PhysicsSettings physics;
+    private final Blueprint blueprint;
+    private final int segments;
     private final int lifespan;
     private final double recordedFitness;
     private final float[] poses;
@@ -38,7 +41,8 @@ public final class ReplayTrack {
      * @param recordedFitness the fitness the genome was saved with, NaN if none
      * @throws IllegalArgumentException if {@code lifespan} is outside 1..{@link #MAX_STEPS}
      */
-    public ReplayTrack(String caption, Genome genome, PhysicsSettings physics, int lifespan, double recordedFitness) {
+    public ReplayTrack(String caption, Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan,
+                       double recordedFitness) {
         if (lifespan < 1 || lifespan > MAX_STEPS) {
             throw new IllegalArgumentException("a replay can show 1.." + MAX_STEPS + " steps, the life span is "
                     + lifespan);
@@ -46,9 +50,11 @@ public final class ReplayTrack {
         this.caption = caption;
         this.genome = genome;
         this.physics = physics;
+        this.blueprint = blueprint;
+        this.segments = blueprint.body().segments();
         this.lifespan = lifespan;
         this.recordedFitness = recordedFitness;
-        this.poses = new float[(lifespan + 1) * Worm.SEGMENTS * VALUES_PER_SEGMENT];
+        this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
         this.fitness = new double[lifespan + 1];
     }
 
@@ -66,8 +72,8 @@ public final class ReplayTrack {
         if (available > 0) {
             throw new IllegalStateException("already simulated");
         }
-        Trial trial = new Trial(genome, physics);
-        startXPx = trial.pose().x(Worm.TRACKED_SEGMENT);
+        Trial trial = new Trial(genome, physics, blueprint);
+        startXPx = trial.pose().x(blueprint.body().tracked());
         store(0, trial);
         while (trial.steps() < lifespan && !trial.failed()) {
             if (trial.steps() % STEPS_BETWEEN_INTERRUPT_CHECKS == 0 && Thread.currentThread().isInterrupted()) {
@@ -83,11 +89,12 @@ public final class ReplayTrack {
 
     private void store(int step, Trial trial) {
         Pose pose = trial.pose();
-        int base = step * Worm.SEGMENTS * VALUES_PER_SEGMENT;
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        int base = step * segments * VALUES_PER_SEGMENT;
+        for (int i = 0; i < segments; i++) {
             poses[base + VALUES_PER_SEGMENT * i] = (float) pose.x(i);
             poses[base + VALUES_PER_SEGMENT * i + 1] = (float) pose.y(i);
             poses[base + VALUES_PER_SEGMENT * i + 2] = (float) pose.angle(i);
+            poses[base + VALUES_PER_SEGMENT * i + 3] = pose.touches(i) ? 1f : 0f;
         }
         fitness[step] = trial.score().fitness();
         available = step + 1;
@@ -143,18 +150,20 @@ public final class ReplayTrack {
             throw new IndexOutOfBoundsException("step " + step + " of " + ready + " available");
         }
         boolean finished = score != null && step == ready - 1;
-        double[] x = new double[Worm.SEGMENTS];
-        double[] y = new double[Worm.SEGMENTS];
-        double[] angle = new double[Worm.SEGMENTS];
-        int base = step * Worm.SEGMENTS * VALUES_PER_SEGMENT;
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        double[] x = new double[segments];
+        double[] y = new double[segments];
+        double[] angle = new double[segments];
+        boolean[] touching = new boolean[segments];
+        int base = step * segments * VALUES_PER_SEGMENT;
+        for (int i = 0; i < segments; i++) {
             x[i] = poses[base + VALUES_PER_SEGMENT * i];
             y[i] = poses[base + VALUES_PER_SEGMENT * i + 1];
             angle[i] = poses[base + VALUES_PER_SEGMENT * i + 2];
+            touching[i] = poses[base + VALUES_PER_SEGMENT * i + 3] != 0f;
         }
         boolean failed = finished && score.failed();
         double shownFitness = finished ? score.fitness() : fitness[step];
-        return new ReplayFrame(caption, new Pose(x, y, angle), startXPx, step, lifespan, shownFitness, failed,
+        return new ReplayFrame(caption, new Pose(x, y, angle, touching), startXPx, step, lifespan, shownFitness, failed,
                 finished, recordedFitness, physics.metresPerPixel());
     }
 }

@@ -36,6 +36,6 @@ record Replayable(String caption, int generation, Genome genome, double recorded
 
     /** A new track, to be simulated. */
     ReplayTrack track() {
-        return new ReplayTrack(caption, genome, config.physics(), config.lifespan(), recordedFitness);
+        return new ReplayTrack(caption, genome, config.physics(), config.blueprint(), config.lifespan(), recordedFitness);
     }
 }

@@ -12,7 +12,7 @@ import java.awt.geom.Rectangle2D;
 import java.util.Locale;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.sim.World;
@@ -139,8 +139,8 @@ public final class WorldPainter {
 
     private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose) {
         AffineTransform saved = g.getTransform();
-        Rectangle2D.Double body = new Rectangle2D.Double(-Worm.SEGMENT_WIDTH_PX / 2 * zoom,
-                -Worm.SEGMENT_HEIGHT_PX / 2 * zoom, Worm.SEGMENT_WIDTH_PX * zoom, Worm.SEGMENT_HEIGHT_PX * zoom);
+        Rectangle2D.Double body = new Rectangle2D.Double(-BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom,
+                -BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom, BodyPlan.SEGMENT_WIDTH_PX * zoom, BodyPlan.SEGMENT_HEIGHT_PX * zoom);
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
         for (int i = 0; i < pose.segments(); i++) {
             g.translate(camera.x(pose.x(i), zoom), camera.y(pose.y(i), zoom));

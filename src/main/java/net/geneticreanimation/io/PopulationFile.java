@@ -87,6 +87,22 @@ public final class PopulationFile {
      * @throws InputFileException naming the file and line of the first problem
      */
     public static List<Entry> read(Path file, int genomeLength) throws InputFileException {
+        return read(file, genomeLength, "");
+    }
+
+    /**
+     * Reads a population file whose genomes must have the genome length of {@code config}'s
+     * body and brain; a file of another length is refused naming both and the settings.
+     */
+    public static List<Entry> read(Path file, RunConfig config) throws InputFileException {
+        return read(file, config.genomeLength(), config.brainSettings());
+    }
+
+    /**
+     * Reads a population file whose genomes must have {@code genomeLength} genes, as the
+     * settings described by {@code settings} (or "") imply.
+     */
+    private static List<Entry> read(Path file, int genomeLength, String settings) throws InputFileException {
         try {
             long bytes = Files.size(file);
             if (bytes > MAX_FILE_BYTES) {
@@ -99,7 +115,7 @@ public final class PopulationFile {
             // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
             // reported with its line instead of failing as a decoding error.
             try (BufferedReader reader = Files.newBufferedReader(file, StandardCharsets.ISO_8859_1)) {
-                return new Parser(file, reader, genomeLength).parse();
+                return new Parser(file, reader, genomeLength, settings).parse();
             }
         } catch (NoSuchFileException e) {
             throw new InputFileException(file, 0, "no such file");
@@ -112,12 +128,14 @@ public final class PopulationFile {
         private final Path file;
         private final BufferedReader reader;
         private final int genomeLength;
+        private final String settings;
         private int lineNumber;
 
-        Parser(Path file, BufferedReader reader, int genomeLength) {
+        Parser(Path file, BufferedReader reader, int genomeLength, String settings) {
             this.file = file;
             this.reader = reader;
             this.genomeLength = genomeLength;
+            this.settings = settings;
         }
 
         List<Entry> parse() throws IOException, InputFileException {
@@ -138,7 +156,7 @@ public final class PopulationFile {
             }
             if (genotype != genomeLength) {
                 throw error("genotype size " + genotype + " does not fit the worm, which needs "
-                        + genomeLength + " weights");
+                        + genomeLength + " weights" + (settings.isEmpty() ? "" : " (" + settings + ")"));
             }
             List<Entry> entries = new ArrayList<>(population);
             for (int i = 0; i < population; i++) {

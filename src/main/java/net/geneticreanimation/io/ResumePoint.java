@@ -9,7 +9,6 @@ import java.util.List;
 import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
@@ -225,7 +224,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     private static List<PopulationFile.Entry> readPopulation(Path file, RunConfig config) throws InputFileException {
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, config);
         if (entries.size() != config.ga().populationSize()) {
             throw new InputFileException(file, PopulationFile.SIZE_LINE, "holds " + entries.size()
                     + " individuals but the run's population is " + config.ga().populationSize());

@@ -5,6 +5,10 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.SensorKind;
+import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -15,14 +19,17 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * @param generations how many generations, counting generation 0; at least 1
  * @param seed        the run's single random seed
  * @param lifespan    physics steps per creature; at least 1
+ * @param blueprint   the creatures' body, sensors and brain layout, which fix the genome length
  */
-public record RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics) {
+public record RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics,
+                        Blueprint blueprint) {
     public static final int MAX_GENERATIONS = 10_000_000;
     public static final int MAX_LIFESPAN = 10_000_000;
 
     public RunConfig {
         Objects.requireNonNull(ga, "ga");
         Objects.requireNonNull(physics, "physics");
+        Objects.requireNonNull(blueprint, "blueprint");
         if (generations < 1 || generations > MAX_GENERATIONS) {
             throw new IllegalArgumentException("generations must be in 1.." + MAX_GENERATIONS + ", was " + generations);
         }
@@ -87,8 +94,35 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (Double) v.get(Setting.SERVO_GAIN),
                 (Double) v.get(Setting.SERVO_MAX_TORQUE),
                 (Boolean) v.get(Setting.CONTINUOUS_COLLISION));
+        @SuppressWarnings("unchecked")
+        Sensors sensors = new Sensors((List<SensorKind>) v.get(Setting.INPUTS), (Integer) v.get(Setting.SINE_PERIOD));
+        Blueprint blueprint = new Blueprint(new BodyPlan((Integer) v.get(Setting.SEGMENTS)), sensors,
+                (Integer) v.get(Setting.FREE_NODES));
         return new RunConfig((Integer) v.get(Setting.GENERATIONS), (Long) v.get(Setting.SEED),
-                (Integer) v.get(Setting.LIFESPAN), ga, physics);
+                (Integer) v.get(Setting.LIFESPAN), ga, physics, blueprint);
+    }
+
+    /** The number of weights of every genome of this run. */
+    public int genomeLength() {
+        return blueprint.genomeLength();
+    }
+
+    /**
+     * The settings that fix the genome length and what they give, for messages about a file
+     * that does not fit: "segments=5, inputs=height, free-nodes=1: 5 nodes".
+     */
+    public String brainSettings() {
+        return Setting.SEGMENTS.key() + "=" + Setting.SEGMENTS.textIn(this) + ", "
+                + Setting.INPUTS.key() + "=" + Setting.INPUTS.textIn(this) + ", "
+                + Setting.FREE_NODES.key() + "=" + Setting.FREE_NODES.textIn(this) + ": "
+                + blueprint.brain().nodes() + " nodes";
+    }
+
+    /** This config with another population size (and the elite cut to fit it). */
+    public RunConfig withPopulation(int size) {
+        int elite = Math.min(ga.eliteCount(), size);
+        return new RunConfig(generations, seed, lifespan, new GaSettings(size, ga.crossoverRate(),
+                ga.mutationRate(), ga.tournamentSize(), elite), physics, blueprint);
     }
 
     /** Refuses a model version other than this program's; none given means model version 1. */

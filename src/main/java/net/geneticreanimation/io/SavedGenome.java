@@ -4,7 +4,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 
 /**
@@ -40,7 +39,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         }
         // The settings first: they say how long the genomes in the file must be.
         RunConfig config = RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty());
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, config);
         int chosen = index.orElseGet(() -> fittest(entries));
         if (chosen < 0 || chosen >= entries.size()) {
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen

@@ -1,6 +1,10 @@
 package net.geneticreanimation.io;
 
 import java.util.function.Function;
+import net.geneticreanimation.brain.BrainLayout;
+import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.SensorKind;
+import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -66,12 +70,30 @@ public enum Setting {
             c -> c.physics().servoMaxTorque()),
     CONTINUOUS_COLLISION("continuous-collision", Group.SIMULATION, new SettingType.Flag(), "false", "BOOLEAN", false,
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
-            c -> c.physics().continuousCollision());
+            c -> c.physics().continuousCollision()),
+
+    SEGMENTS("segments", Group.BODY, new SettingType.Whole(BodyPlan.MIN_SEGMENTS, BodyPlan.MAX_SEGMENTS), "5", "N",
+            true, "Segments of the worm, each 20 x 10 px, 30 px apart; the rightmost is the front, whose travel is "
+            + "the fitness. The original's worm has 5.", c -> c.blueprint().body().segments(), "5"),
+    INPUTS("inputs", Group.BODY, SettingType.Named.listOf(SensorKind.ALL, SensorKind::key), "height", "LIST", true,
+            "What the brain senses each step, fed to its first nodes in this order: height (per joint, the "
+            + "original's height differences), angles (per joint, its bend), contact (per segment, touching the "
+            + "ground), heading (the body axis as cos and sin), sine (a clock of period sine-period). See "
+            + "docs/model.md.", c -> c.blueprint().sensors().kinds(), "height"),
+    SINE_PERIOD("sine-period", Group.BODY, new SettingType.Whole(Sensors.MIN_SINE_PERIOD, Sensors.MAX_SINE_PERIOD),
+            Integer.toString(Sensors.DEFAULT_SINE_PERIOD), "STEPS", true,
+            "Period of the sine input in physics steps (60 steps = 1 s); used when inputs lists sine.",
+            c -> c.blueprint().sensors().sinePeriodSteps(), Integer.toString(Sensors.DEFAULT_SINE_PERIOD)),
+    FREE_NODES("free-nodes", Group.BODY, new SettingType.Whole(0, BrainLayout.MAX_FREE_NODES), "1", "N", true,
+            "Brain nodes beyond those the inputs and joints need (nodes = max(inputs, joints) + free-nodes; the "
+            + "original's 1 gives its 5 nodes). Every node connects to every node.",
+            c -> c.blueprint().freeNodes(), "1");
 
     /** The sections of {@code config/default.properties}, in order. */
     public enum Group {
         GA("Genetic algorithm (the original's defaults)"),
-        SIMULATION("Simulation");
+        SIMULATION("Simulation"),
+        BODY("Body and brain (the original's 5-segment worm and 5-node brain by default)");
 
         private final String title;
 

@@ -3,7 +3,6 @@ package net.geneticreanimation.run;
 import java.io.IOException;
 import java.nio.channels.ClosedByInterruptException;
 import java.util.List;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
@@ -64,7 +63,7 @@ public final class EvolutionRun {
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (RunClaim claim = RunClaim.take(folder);
-             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
             Evolution evolution = evolution(evaluator);
             return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
         }
@@ -89,7 +88,7 @@ public final class EvolutionRun {
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
             }
-            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
                 Evolution evolution = evolution(evaluator);
                 Generation current = point.lastComplete().isPresent()
                         ? point.lastComplete().get()
@@ -110,7 +109,7 @@ public final class EvolutionRun {
 
     private Generation evaluateFirst(Evolution evolution, List<Genome> start, Observer observer)
             throws IOException, InterruptedException {
-        List<Genome> first = start != null ? start : evolution.randomPopulation(Worm.GENOME_LENGTH);
+        List<Genome> first = start != null ? start : evolution.randomPopulation(config.genomeLength());
         observer.generationStarted(0, first.size());
         Generation generation = evolution.first(first, progress(observer));
         finish(generation, observer);

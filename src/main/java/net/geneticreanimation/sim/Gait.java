@@ -2,14 +2,14 @@ package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.BodyPlan;
 
 /**
  * A summary of how a worm moved, from its pose at every step, to name the gaits the original
  * report describes: <em>rolling</em> (the body turns over and over) and <em>hop-rolling</em>
  * (rolling with jumps, the whole worm in the air for part of the time).
  *
- * <p>Turns are the net rotation of the middle segment, in whole revolutions (positive is
+ * <p>Turns are the net rotation of the middle segment (segment n / 2 of n), in whole revolutions (positive is
  * clockwise on screen, which rolls the worm to the right). The worm is airborne in a step when
  * the lowest corner of every segment is more than {@link #CLEARANCE_PX} above the ground; a
  * jump's height is that lowest corner's clearance.
@@ -31,10 +31,14 @@ public final class Gait {
      * length, in original pixels. Under the original's weak gravity every roller leaves the
      * ground now and then; a hop-roller flies clearly higher than the worm is thick.
      */
-    public static final double HOP_HEIGHT_PX = Worm.SEGMENT_WIDTH_PX;
-    /** How far a worm that does not roll must travel to call it crawling: its length, in original pixels. */
-    public static final double CRAWLING_DISTANCE_PX = Worm.SEGMENTS * Worm.SEGMENT_WIDTH_PX
-            + (Worm.SEGMENTS - 1) * (Worm.SPACING_PX - Worm.SEGMENT_WIDTH_PX);
+    public static final double HOP_HEIGHT_PX = BodyPlan.SEGMENT_WIDTH_PX;
+    /**
+     * How far the original worm must travel, if it does not roll, to call it crawling: its
+     * length, in original pixels. Other bodies use their own length.
+     */
+    public static final double CRAWLING_DISTANCE_PX = BodyPlan.ORIGINAL.lengthPx();
+
+    private final BodyPlan plan;
 
     private int steps;
     private int airborneSteps;
@@ -44,9 +48,19 @@ public final class Gait {
     private double lastCentreX;
     private double highestJumpPx;
 
+    /** A summary for the original's worm. */
+    public Gait() {
+        this(BodyPlan.ORIGINAL);
+    }
+
+    /** A summary for a worm of {@code plan}'s shape. */
+    public Gait(BodyPlan plan) {
+        this.plan = plan;
+    }
+
     /** Takes the pose after one more step. */
     public void observe(Pose pose) {
-        double middleAngle = pose.angle(Worm.SEGMENTS / 2);
+        double middleAngle = pose.angle(pose.segments() / 2);
         double centreX = 0;
         for (int i = 0; i < pose.segments(); i++) {
             centreX += pose.x(i) / pose.segments();
@@ -59,8 +73,8 @@ public final class Gait {
         lastCentreX = centreX;
         double lowestClearance = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.segments(); i++) {
-            double halfExtent = Worm.SEGMENT_WIDTH_PX / 2 * Math.abs(Math.sin(pose.angle(i)))
-                    + Worm.SEGMENT_HEIGHT_PX / 2 * Math.abs(Math.cos(pose.angle(i)));
+            double halfExtent = BodyPlan.SEGMENT_WIDTH_PX / 2 * Math.abs(Math.sin(pose.angle(i)))
+                    + BodyPlan.SEGMENT_HEIGHT_PX / 2 * Math.abs(Math.cos(pose.angle(i)));
             lowestClearance = Math.min(lowestClearance, PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent));
         }
         steps++;
@@ -96,7 +110,7 @@ public final class Gait {
      */
     public String name() {
         if (Math.abs(turns()) < ROLLING_TURNS) {
-            return distancePx() >= CRAWLING_DISTANCE_PX ? "crawling" : "twitching";
+            return distancePx() >= plan.lengthPx() ? "crawling" : "twitching";
         }
         return highestJumpPx() >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
     }

@@ -1,12 +1,13 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
 /**
- * The physics of a worm's life without its brain: a fresh world and worm stepped with the
+ * The physics of the original worm's life without its brain: a fresh world and worm stepped with the
  * motor speeds that a full {@link Trial} of the same genome set at each step, fed in
  * open-loop. Since a fresh world is deterministic, this is the same trajectory bit for bit, so
  * the physics work is identical and the time it takes is the floor under an evaluation: the
@@ -15,6 +16,9 @@ import net.geneticreanimation.evolution.Score;
  * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
  */
 public final class OpenLoopReplay {
+    /** Benchmarks measure the original worm. */
+    static final int JOINTS = Blueprint.ORIGINAL.body().joints();
+
     private final Trial trial;
     private final Worm worm;
     private final MotorRecording recording;
@@ -23,7 +27,7 @@ public final class OpenLoopReplay {
     /** A fresh world and worm, ready to replay {@code recording} from its first step. */
     public OpenLoopReplay(MotorRecording recording, PhysicsSettings settings) {
         this.recording = recording;
-        this.trial = new Trial(recording.genome(), settings);
+        this.trial = new Trial(recording.genome(), settings, Blueprint.ORIGINAL);
         this.worm = (Worm) trial.creature();
     }
 
@@ -33,12 +37,12 @@ public final class OpenLoopReplay {
      * the simulation broke.
      */
     public static MotorRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
-        Trial trial = new Trial(genome, settings);
+        Trial trial = new Trial(genome, settings, Blueprint.ORIGINAL);
         Worm worm = (Worm) trial.creature();
-        float[] speeds = new float[lifespan * Worm.JOINTS];
+        float[] speeds = new float[lifespan * JOINTS];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
-            int offset = (trial.steps() - 1) * Worm.JOINTS;
-            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+            int offset = (trial.steps() - 1) * JOINTS;
+            for (int joint = 0; joint < JOINTS; joint++) {
                 speeds[offset + joint] = worm.motorSpeed(joint);
             }
         }
@@ -56,8 +60,8 @@ public final class OpenLoopReplay {
         World world = trial.world();
         while (taken < count && steps < recording.steps()) {
             world.step();
-            int offset = steps * Worm.JOINTS;
-            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+            int offset = steps * JOINTS;
+            for (int joint = 0; joint < JOINTS; joint++) {
                 worm.setMotorSpeed(joint, recording.speed(offset + joint));
             }
             steps++;

@@ -8,6 +8,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicInteger;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -22,11 +23,12 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
     public static final int MAX_THREADS = 1024;
 
     private final PhysicsSettings settings;
+    private final Blueprint blueprint;
     private final int lifespan;
     private final int threads;
     private final ExecutorService pool;
 
-    public ParallelEvaluator(PhysicsSettings settings, int lifespan, int threads) {
+    public ParallelEvaluator(PhysicsSettings settings, Blueprint blueprint, int lifespan, int threads) {
         if (lifespan < 1) {
             throw new IllegalArgumentException("life span must be at least 1 step, was " + lifespan);
         }
@@ -34,6 +36,7 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
         this.settings = settings;
+        this.blueprint = blueprint;
         this.lifespan = lifespan;
         this.threads = threads;
         this.pool = Executors.newFixedThreadPool(threads, daemonThreads());
@@ -58,7 +61,7 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
         List<Future<Score>> futures = new ArrayList<>(genomes.size());
         for (Genome genome : genomes) {
             futures.add(pool.submit(() -> {
-                Score score = Trial.evaluate(genome, settings, lifespan);
+                Score score = Trial.evaluate(genome, settings, blueprint, lifespan);
                 progress.finished(done.incrementAndGet());
                 return score;
             }));

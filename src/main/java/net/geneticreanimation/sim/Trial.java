@@ -1,6 +1,7 @@
 package net.geneticreanimation.sim;
 
 import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Creature;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
@@ -33,20 +34,22 @@ public final class Trial {
     private int steps;
     private boolean failed;
 
-    public Trial(Genome genome, PhysicsSettings settings) {
-        if (genome.length() != Worm.GENOME_LENGTH) {
-            throw new IllegalArgumentException("the worm needs " + Worm.GENOME_LENGTH
+    /** A fresh world with a creature of {@code blueprint} whose brain has {@code genome}'s weights. */
+    public Trial(Genome genome, PhysicsSettings settings, Blueprint blueprint) {
+        if (genome.length() != blueprint.genomeLength()) {
+            throw new IllegalArgumentException("the worm needs " + blueprint.genomeLength()
                     + " weights, the genome has " + genome.length());
         }
         this.world = new World(settings);
-        this.creature = new Worm(world.physics(), settings.scale(), settings.servo(), (float) settings.friction());
-        this.brain = new Brain(genome.genes());
+        this.creature = new Worm(world.physics(), blueprint, settings.scale(), settings.servo(),
+                (float) settings.friction());
+        this.brain = new Brain(blueprint.brain(), genome.genes());
         this.startXPx = creature.trackedXPx();
     }
 
     /** Runs a whole life span and scores it. */
-    public static Score evaluate(Genome genome, PhysicsSettings settings, int lifespan) {
-        Trial trial = new Trial(genome, settings);
+    public static Score evaluate(Genome genome, PhysicsSettings settings, Blueprint blueprint, int lifespan) {
+        Trial trial = new Trial(genome, settings, blueprint);
         trial.advance(lifespan);
         return trial.score();
     }

@@ -8,7 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
 import java.util.stream.Stream;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.Setting;
@@ -67,10 +67,10 @@ class EvolveCommandTest {
     void everyIndividualOfEveryGenerationReplaysToItsRecordedFitnessExactly() throws Exception {
         for (int g = 0; g < 3; g++) {
             Path file = oneThread.resolve("generation-" + g + ".txt");
-            int size = PopulationFile.read(file, Worm.GENOME_LENGTH).size();
+            int size = PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()).size();
             for (int i = 0; i < size; i++) {
                 SavedGenome saved = SavedGenome.load(file, Optional.of(i), Optional.empty());
-                double replayed = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().lifespan()).fitness();
+                double replayed = Trial.evaluate(saved.genome(), saved.config().physics(), saved.config().blueprint(), saved.config().lifespan()).fitness();
                 assertThat(replayed).as(file + " #" + i).isEqualTo(saved.recordedFitness());
             }
         }

@@ -8,7 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
@@ -35,9 +35,9 @@ class FailedCreatureReportTest {
     private static Generation withFailures() {
         SplittableRandom random = new SplittableRandom(8);
         return new Generation(0, List.of(
-                new Individual(Genome.random(Worm.GENOME_LENGTH, random), Score.failure()),
-                new Individual(Genome.random(Worm.GENOME_LENGTH, random), Score.of(12.5)),
-                new Individual(Genome.random(Worm.GENOME_LENGTH, random), Score.failure())));
+                new Individual(Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Score.failure()),
+                new Individual(Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Score.of(12.5)),
+                new Individual(Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Score.failure())));
     }
 
     @Test

@@ -14,6 +14,7 @@ import javax.imageio.ImageReader;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
 import org.junit.jupiter.api.Test;
+import net.geneticreanimation.creature.Blueprint;
 
 /** GIFs read back with ImageIO: frames, per-frame delay and the loop extension. */
 class GifWriterTest {
@@ -83,7 +84,7 @@ class GifWriterTest {
 
     @Test
     void aReplayGifShowsEveryTwentyFourthStepAndTheLastAtTheOnexPace() throws Exception {
-        ReplayTrack track = new ReplayTrack("gif", ReplayTrackTest.genome(4), ReplayTrackTest.PHYSICS, 100, Double.NaN);
+        ReplayTrack track = new ReplayTrack("gif", ReplayTrackTest.genome(4), ReplayTrackTest.PHYSICS, Blueprint.ORIGINAL, 100, Double.NaN);
         track.simulate();
 
         ReadGif read = ReadGif.of(ReplayGif.encode(track));

@@ -1,11 +1,12 @@
 package net.geneticreanimation.gui;
 
+import net.geneticreanimation.creature.Blueprint;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.offset;
 
 import java.util.SplittableRandom;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.RunConfig;
@@ -18,7 +19,7 @@ class ReplayTrackTest {
 
     static Genome genome(long seed) {
         SplittableRandom random = new SplittableRandom(seed);
-        double[] genes = new double[Worm.GENOME_LENGTH];
+        double[] genes = new double[Blueprint.ORIGINAL.genomeLength()];
         for (int i = 0; i < genes.length; i++) {
             genes[i] = random.nextDouble(-1, 1);
         }
@@ -28,8 +29,8 @@ class ReplayTrackTest {
     @Test
     void aReplayEndsWithExactlyTheFitnessEvaluationGives() throws InterruptedException {
         Genome genome = genome(3);
-        Score evaluated = Trial.evaluate(genome, PHYSICS, 500);
-        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, 500, evaluated.fitness());
+        Score evaluated = Trial.evaluate(genome, PHYSICS, Blueprint.ORIGINAL, 500);
+        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, Blueprint.ORIGINAL, 500, evaluated.fitness());
 
         track.simulate();
 
@@ -45,15 +46,15 @@ class ReplayTrackTest {
     @Test
     void everyStepShowsThePoseTheTrialHadThen() throws InterruptedException {
         Genome genome = genome(5);
-        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, 120, Double.NaN);
+        ReplayTrack track = new ReplayTrack("test", genome, PHYSICS, Blueprint.ORIGINAL, 120, Double.NaN);
         track.simulate();
-        Trial trial = new Trial(genome, PHYSICS);
+        Trial trial = new Trial(genome, PHYSICS, Blueprint.ORIGINAL);
         trial.advance(77);
         Pose expected = trial.pose();
 
         Pose shown = track.frame(77).pose();
 
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
             assertThat(shown.x(i)).isEqualTo((float) expected.x(i));
             assertThat(shown.y(i)).isEqualTo((float) expected.y(i));
             assertThat(shown.angle(i)).isEqualTo((float) expected.angle(i));
@@ -64,13 +65,13 @@ class ReplayTrackTest {
 
     @Test
     void theFirstFrameIsTheWormLyingAtItsStart() throws InterruptedException {
-        ReplayTrack track = new ReplayTrack("test", genome(1), PHYSICS, 10, Double.NaN);
+        ReplayTrack track = new ReplayTrack("test", genome(1), PHYSICS, Blueprint.ORIGINAL, 10, Double.NaN);
         track.simulate();
 
         ReplayFrame first = track.frame(0);
 
         assertThat(first.step()).isZero();
         assertThat(first.fitness()).isZero();
-        assertThat(first.startXPx()).isCloseTo(Worm.startXPx(Worm.TRACKED_SEGMENT), offset(1e-3));
+        assertThat(first.startXPx()).isCloseTo(BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), offset(1e-3));
     }
 }

@@ -1,13 +1,14 @@
 package net.geneticreanimation.gui;
 
+import net.geneticreanimation.creature.Blueprint;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import org.junit.jupiter.api.Test;
 
 /** The painter draws into images, with no display: pixels say what it drew where. */
@@ -24,28 +25,28 @@ class WorldPainterTest {
     }
 
     private static ReplayFrame frameAt(double shiftXPx) {
-        double[] x = new double[Worm.SEGMENTS];
-        double[] y = new double[Worm.SEGMENTS];
-        double[] angle = new double[Worm.SEGMENTS];
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
-            x[i] = Worm.startXPx(i) + shiftXPx;
-            y[i] = Worm.START_Y_PX;
+        double[] x = new double[BodyPlan.ORIGINAL.segments()];
+        double[] y = new double[BodyPlan.ORIGINAL.segments()];
+        double[] angle = new double[BodyPlan.ORIGINAL.segments()];
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+            x[i] = BodyPlan.startXPx(i) + shiftXPx;
+            y[i] = BodyPlan.START_Y_PX;
         }
-        return new ReplayFrame("test", new Pose(x, y, angle), Worm.startXPx(Worm.TRACKED_SEGMENT), 10, 100,
+        return new ReplayFrame("test", new Pose(x, y, angle), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 10, 100,
                 shiftXPx, false, false, Double.NaN, 0.02);
     }
 
     @Test
     void theWormIsDrawnInTheOriginalsColoursWhereItLies() throws InterruptedException {
-        ReplayTrack track = new ReplayTrack("start", ReplayTrackTest.genome(2), ReplayTrackTest.PHYSICS, 1, Double.NaN);
+        ReplayTrack track = new ReplayTrack("start", ReplayTrackTest.genome(2), ReplayTrackTest.PHYSICS, Blueprint.ORIGINAL, 1, Double.NaN);
         track.simulate();
 
         BufferedImage image = paint(track.frame(0));
 
         // At the start the view's left edge is x = -400 px at a scale of 1: segment i's centre
         // is at image (30 i + 40, 170), a 20 x 10 box.
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
-            int centreX = (int) Worm.startXPx(i) + 400;
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+            int centreX = (int) BodyPlan.startXPx(i) + 400;
             assertThat(Pixels.near(image.getRGB(centreX, 170), WorldPainter.WORM_FILL, 3))
                     .as("fill of segment %d", i).isTrue();
             Rectangle segment = new Rectangle(centreX - 11, 170 - 6, 23, 13);

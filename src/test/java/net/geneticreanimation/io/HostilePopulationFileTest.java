@@ -13,7 +13,7 @@ import java.util.Collections;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.stream.Stream;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -29,7 +29,7 @@ import org.junit.jupiter.params.provider.MethodSource;
  */
 class HostilePopulationFileTest {
     private static final String HEADER = PopulationFile.HEADER;
-    private static final String WEIGHTS = String.join(" ", Collections.nCopies(Worm.GENOME_LENGTH, "0.5"));
+    private static final String WEIGHTS = String.join(" ", Collections.nCopies(Blueprint.ORIGINAL.genomeLength(), "0.5"));
 
     @TempDir
     Path temp;
@@ -44,7 +44,7 @@ class HostilePopulationFileTest {
     }
 
     private static String withWeight(String weight) {
-        return "1.0 " + weight + " " + String.join(" ", Collections.nCopies(Worm.GENOME_LENGTH - 1, "0.5"));
+        return "1.0 " + weight + " " + String.join(" ", Collections.nCopies(Blueprint.ORIGINAL.genomeLength() - 1, "0.5"));
     }
 
     static Stream<Arguments> malformed() {
@@ -102,7 +102,7 @@ class HostilePopulationFileTest {
             throws IOException {
         Path file = temp.resolve("population.txt");
         Files.writeString(file, text, StandardCharsets.ISO_8859_1);
-        assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()))
                 .isInstanceOf(InputFileException.class)
                 .hasMessageStartingWith(file + ":" + line + ": " + problem)
                 .hasMessageNotContaining("\n");
@@ -111,7 +111,7 @@ class HostilePopulationFileTest {
     private static String validText(int population, long seed) {
         SplittableRandom random = new SplittableRandom(seed);
         List<Individual> individuals = Stream.generate(() -> new Individual(
-                Genome.random(Worm.GENOME_LENGTH, random), Score.of(random.nextDouble(-100, 100))))
+                Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Score.of(random.nextDouble(-100, 100))))
                 .limit(population).toList();
         return PopulationFile.format(individuals);
     }
@@ -124,7 +124,7 @@ class HostilePopulationFileTest {
         Path windows = temp.resolve("windows.txt");
         Files.writeString(windows, "\ufeff" + text.replace("\n", " \t\r\n") + "\r\n  \r\n",
                 StandardCharsets.UTF_8);
-        assertThat(PopulationFile.read(windows, Worm.GENOME_LENGTH)).isEqualTo(PopulationFile.read(plain, Worm.GENOME_LENGTH));
+        assertThat(PopulationFile.read(windows, Blueprint.ORIGINAL.genomeLength())).isEqualTo(PopulationFile.read(plain, Blueprint.ORIGINAL.genomeLength()));
     }
 
     /** A file of {@code head} followed by {@code tail} written {@code times} times. */
@@ -142,7 +142,7 @@ class HostilePopulationFileTest {
     @Test
     void aLineWithoutEndIsRefusedBeforeItFillsMemory() throws IOException {
         Path file = repeated("one-long-line.txt", HEADER + "1\n25\n", "0.5 ", PopulationFile.MAX_LINE_CHARS / 4 + 1);
-        assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()))
                 .isInstanceOf(InputFileException.class)
                 .hasMessage(file + ":6: line is longer than " + PopulationFile.MAX_LINE_CHARS
                         + " characters; this is not a population file");
@@ -151,13 +151,13 @@ class HostilePopulationFileTest {
     @Test
     void millionsOfTrailingBlankLinesAreIgnored() throws Exception {
         Path file = repeated("blank-tail.txt", validText(2, 2), "\n", 2_000_000);
-        assertThat(PopulationFile.read(file, Worm.GENOME_LENGTH)).hasSize(2);
+        assertThat(PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength())).hasSize(2);
     }
 
     @Test
     void millionsOfIndividualsBeyondTheAnnouncedOnesAreRefusedAtTheFirst() throws IOException {
         Path file = repeated("long-tail.txt", validText(2, 3), "0 0\n", 1_000_000);
-        assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()))
                 .hasMessage(file + ":8: more individuals than the 2 the header announces");
     }
 
@@ -167,7 +167,7 @@ class HostilePopulationFileTest {
         try (RandomAccessFile sparse = new RandomAccessFile(file.toFile(), "rw")) {
             sparse.setLength(PopulationFile.MAX_FILE_BYTES + 1);
         }
-        assertThatThrownBy(() -> PopulationFile.read(file, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()))
                 .isInstanceOf(InputFileException.class)
                 .hasMessage(file + ": file is too large (" + (PopulationFile.MAX_FILE_BYTES + 1) + " bytes; at most "
                         + PopulationFile.MAX_FILE_BYTES + ")");
@@ -175,10 +175,10 @@ class HostilePopulationFileTest {
 
     @Test
     void aFolderOrAMissingFileIsNamedAsSuch() {
-        assertThatThrownBy(() -> PopulationFile.read(temp, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(temp, Blueprint.ORIGINAL.genomeLength()))
                 .hasMessage(temp + ": is a directory, not a population file");
         Path missing = temp.resolve("missing.txt");
-        assertThatThrownBy(() -> PopulationFile.read(missing, Worm.GENOME_LENGTH))
+        assertThatThrownBy(() -> PopulationFile.read(missing, Blueprint.ORIGINAL.genomeLength()))
                 .hasMessage(missing + ": no such file");
     }
 
@@ -186,6 +186,6 @@ class HostilePopulationFileTest {
     void aRecordedNanFitnessOfTheOriginalProgramLoads() throws Exception {
         Path file = temp.resolve("original.txt");
         Files.writeString(file, file("1", individual("NaN")));
-        assertThat(PopulationFile.read(file, Worm.GENOME_LENGTH).get(0).recordedFitness()).isNaN();
+        assertThat(PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength()).get(0).recordedFitness()).isNaN();
     }
 }

@@ -12,7 +12,7 @@ import java.util.SplittableRandom;
 import java.util.function.Consumer;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -101,10 +101,10 @@ class ReaderPropertyTest {
     private static String checkPopulationReader(byte[] bytes) {
         Path file = write(bytes);
         try {
-            List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+            List<PopulationFile.Entry> entries = PopulationFile.read(file, Blueprint.ORIGINAL.genomeLength());
             assertThat(entries).isNotEmpty();
             for (PopulationFile.Entry entry : entries) {
-                assertThat(entry.genome().length()).isEqualTo(Worm.GENOME_LENGTH);
+                assertThat(entry.genome().length()).isEqualTo(Blueprint.ORIGINAL.genomeLength());
                 assertThat(Double.isInfinite(entry.recordedFitness())).isFalse();
             }
             return LOADED;
@@ -150,7 +150,7 @@ class ReaderPropertyTest {
 
     private static String validPopulation(int size, long seed) {
         SplittableRandom random = new SplittableRandom(seed);
-        return PopulationFile.format(Stream.generate(() -> new Individual(Genome.random(Worm.GENOME_LENGTH, random),
+        return PopulationFile.format(Stream.generate(() -> new Individual(Genome.random(Blueprint.ORIGINAL.genomeLength(), random),
                 Score.of(random.nextDouble(-1000, 1000)))).limit(size).toList());
     }
 

@@ -12,7 +12,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.concurrent.atomic.AtomicInteger;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
@@ -162,8 +162,8 @@ class ResumeTest {
     @Test
     void aRunFromAFileResumesFromItsCopyWhenGenerationZeroWasNotFinished() throws Exception {
         SplittableRandom random = new SplittableRandom(5);
-        List<Genome> start = List.of(Genome.random(Worm.GENOME_LENGTH, random), Genome.random(Worm.GENOME_LENGTH, random),
-                Genome.random(Worm.GENOME_LENGTH, random), Genome.random(Worm.GENOME_LENGTH, random));
+        List<Genome> start = List.of(Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Genome.random(Blueprint.ORIGINAL.genomeLength(), random),
+                Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Genome.random(Blueprint.ORIGINAL.genomeLength(), random));
         Path expected = SmallRuns.run(CONFIG, temp.resolve("from-file"), start);
         Path folder = copy(expected, temp.resolve("from-file-crashed"));
         try (var files = Files.list(folder)) {

@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Blueprint;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
@@ -9,8 +10,8 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.stream.Stream;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -41,13 +42,13 @@ class BrokenPhysicsTest {
         genomes.add(pattern(i -> -1));
         genomes.add(pattern(i -> i % 2 == 0 ? 1 : -1));
         genomes.add(pattern(i -> i % 2 == 0 ? -1 : 1));
-        genomes.add(pattern(i -> (i / Worm.SEGMENTS) % 2 == 0 ? 1 : -1));
-        genomes.add(pattern(i -> i / Worm.SEGMENTS == i % Worm.SEGMENTS ? 1 : -1));
+        genomes.add(pattern(i -> (i / BodyPlan.ORIGINAL.segments()) % 2 == 0 ? 1 : -1));
+        genomes.add(pattern(i -> i / BodyPlan.ORIGINAL.segments() == i % BodyPlan.ORIGINAL.segments() ? 1 : -1));
         return genomes;
     }
 
     private static Genome pattern(java.util.function.IntToDoubleFunction gene) {
-        double[] genes = new double[Worm.GENOME_LENGTH];
+        double[] genes = new double[Blueprint.ORIGINAL.genomeLength()];
         Arrays.setAll(genes, gene::applyAsDouble);
         return new Genome(genes);
     }
@@ -92,7 +93,7 @@ class BrokenPhysicsTest {
     @MethodSource("hardCorners")
     void extremeGenomesAtTheCornersOfTheAllowedRangesLiveTheirWholeLife(String name, PhysicsSettings physics) {
         for (Genome genome : extremeGenomes()) {
-            Trial trial = new Trial(genome, physics);
+            Trial trial = new Trial(genome, physics, Blueprint.ORIGINAL);
             assertThat(trial.advance(2000)).as(name).isEqualTo(2000);
             assertThat(trial.failed()).as(name).isFalse();
             assertThat(Double.isFinite(trial.score().fitness())).isTrue();
@@ -101,7 +102,7 @@ class BrokenPhysicsTest {
     }
 
     private static void assertFinite(Pose pose) {
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
             assertThat(Double.isFinite(pose.x(i)) && Double.isFinite(pose.y(i)) && Double.isFinite(pose.angle(i)))
                     .as("segment " + i + " of the pose").isTrue();
         }
@@ -110,7 +111,7 @@ class BrokenPhysicsTest {
     @Test
     void aLifeOfOneStepIsScored() {
         for (Genome genome : extremeGenomes()) {
-            Score score = Trial.evaluate(genome, DEFAULTS, 1);
+            Score score = Trial.evaluate(genome, DEFAULTS, Blueprint.ORIGINAL, 1);
             assertThat(score.failed()).isFalse();
             assertThat(Double.isFinite(score.fitness())).isTrue();
         }
@@ -120,7 +121,7 @@ class BrokenPhysicsTest {
     void anEvolutionAtTheHardestCornerWritesNoNonFiniteNumber(@TempDir Path temp) throws Exception {
         PhysicsSettings physics = (PhysicsSettings) hardCorners().skip(1).findFirst().orElseThrow().get()[1];
         for (int lifespan : new int[] {1, 300}) {
-            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics);
+            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics, Blueprint.ORIGINAL);
             Path folder = temp.resolve("life-" + lifespan);
             new EvolutionRun(config, RunFolder.create(folder, config, "test"), 2).execute(null,
                     new EvolutionRun.Observer() {

@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import static net.geneticreanimation.sim.SimulationFixtures.PHYSICS;
 import static org.assertj.core.api.Assertions.assertThat;
 
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.GaSettings;
@@ -24,9 +24,9 @@ class EvolutionProgressTest {
     @ParameterizedTest
     @ValueSource(longs = {1, 2, 3})
     void afterTenGenerationsTheBestWormMovesClearlyForwardAndMaxNeverDecreases(long seed) throws Exception {
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(PHYSICS, 4000, 2)) {
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(PHYSICS, Blueprint.ORIGINAL, 4000, 2)) {
             Evolution evolution = new Evolution(new GeneticAlgorithm(GaSettings.ORIGINAL), evaluator, seed);
-            Generation generation = evolution.first(evolution.randomPopulation(Worm.GENOME_LENGTH), Evaluator.Progress.NONE);
+            Generation generation = evolution.first(evolution.randomPopulation(Blueprint.ORIGINAL.genomeLength()), Evaluator.Progress.NONE);
             double previousMax = generation.best().fitness();
             while (generation.number() < 9) {
                 generation = evolution.next(generation, Evaluator.Progress.NONE);

@@ -3,8 +3,8 @@ package net.geneticreanimation.sim;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.SplittableRandom;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
 import org.junit.jupiter.api.Test;
@@ -17,9 +17,9 @@ class OpenLoopReplayTest {
     void openLoopTrajectoryIsTheClosedLoopOneBitForBit() {
         SplittableRandom random = new SplittableRandom(11);
         for (int g = 0; g < 6; g++) {
-            Genome genome = Genome.random(Worm.GENOME_LENGTH, random.split());
+            Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random.split());
             MotorRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
-            Trial closedLoop = new Trial(genome, PHYSICS);
+            Trial closedLoop = new Trial(genome, PHYSICS, Blueprint.ORIGINAL);
             OpenLoopReplay openLoop = new OpenLoopReplay(recording, PHYSICS);
             while (closedLoop.advance(1) == 1) {
                 assertThat(openLoop.advance(1)).isEqualTo(1);
@@ -35,15 +35,15 @@ class OpenLoopReplayTest {
 
     @Test
     void recordingEndsWithTheScoreOfAFullEvaluation() {
-        Genome genome = Genome.random(Worm.GENOME_LENGTH, new SplittableRandom(5));
+        Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), new SplittableRandom(5));
         MotorRecording recording = OpenLoopReplay.record(genome, PHYSICS, LIFESPAN);
         assertThat(recording.steps()).isEqualTo(LIFESPAN);
-        assertThat(recording.score()).isEqualTo(Trial.evaluate(genome, PHYSICS, LIFESPAN));
+        assertThat(recording.score()).isEqualTo(Trial.evaluate(genome, PHYSICS, Blueprint.ORIGINAL, LIFESPAN));
     }
 
     @Test
     void replayStopsAtTheEndOfTheRecording() {
-        Genome genome = Genome.random(Worm.GENOME_LENGTH, new SplittableRandom(6));
+        Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), new SplittableRandom(6));
         OpenLoopReplay replay = new OpenLoopReplay(OpenLoopReplay.record(genome, PHYSICS, 50), PHYSICS);
         assertThat(replay.advance(80)).isEqualTo(50);
         assertThat(replay.advance(1)).isZero();

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import org.jbox2d.common.MathUtils;
 import org.jbox2d.common.Settings;
@@ -47,15 +47,15 @@ class PlatformDeterminismTest {
         SplittableRandom random = new SplittableRandom(2009);
         List<Genome> genomes = new ArrayList<>();
         for (int i = 0; i < 4; i++) {
-            genomes.add(Genome.random(Worm.GENOME_LENGTH, random));
+            genomes.add(Genome.random(Blueprint.ORIGINAL.genomeLength(), random));
         }
-        double[] alternating = new double[Worm.GENOME_LENGTH];
+        double[] alternating = new double[Blueprint.ORIGINAL.genomeLength()];
         for (int i = 0; i < alternating.length; i++) {
             alternating[i] = i % 2 == 0 ? 1 : -1;
         }
         genomes.add(new Genome(alternating));
         PhysicsSettings physics = new PhysicsSettings(0.02, 1.0 / 60, 20, 10, 10, 0.2, 5, 785.3981633974483, false);
-        List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, 4000).fitness()).toList();
+        List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, Blueprint.ORIGINAL, 4000).fitness()).toList();
         assertThat(fitness).containsExactly(-50.287795066833496, -22.916030883789062, -59.64558124542236,
                 -45.87559700012207, -51.036953926086426);
     }

@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
 
@@ -18,7 +18,7 @@ final class SimulationFixtures {
         SplittableRandom random = new SplittableRandom(seed);
         List<Genome> genomes = new ArrayList<>();
         for (int i = 0; i < count; i++) {
-            genomes.add(Genome.random(Worm.GENOME_LENGTH, random));
+            genomes.add(Genome.random(Blueprint.ORIGINAL.genomeLength(), random));
         }
         return genomes;
     }

@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
@@ -23,7 +23,7 @@ public final class StabilitySweep {
         List<Genome> genomes = new ArrayList<>(BrokenPhysicsTest.extremeGenomes());
         SplittableRandom random = new SplittableRandom(1);
         for (int k = 0; k < 6; k++) {
-            double[] signs = new double[Worm.GENOME_LENGTH];
+            double[] signs = new double[Blueprint.ORIGINAL.genomeLength()];
             for (int i = 0; i < signs.length; i++) {
                 signs[i] = random.nextBoolean() ? 1 : -1;
             }
@@ -60,7 +60,7 @@ public final class StabilitySweep {
         for (PhysicsSettings physics : settings) {
             int failedHere = 0;
             for (Genome genome : genomes) {
-                Score score = Trial.evaluate(genome, physics, LIFESPAN);
+                Score score = Trial.evaluate(genome, physics, Blueprint.ORIGINAL, LIFESPAN);
                 if (score.failed()) {
                     failedHere++;
                 } else {

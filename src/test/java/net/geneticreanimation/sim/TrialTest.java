@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Blueprint;
 import static net.geneticreanimation.sim.SimulationFixtures.PHYSICS;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -7,8 +8,8 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.time.Duration;
 import java.util.List;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import org.jbox2d.common.Vec2;
@@ -18,12 +19,12 @@ import org.junit.jupiter.api.Assertions;
 import org.junit.jupiter.api.Test;
 
 class TrialTest {
-    private static final Genome ZERO_BRAIN = new Genome(new double[Worm.GENOME_LENGTH]);
+    private static final Genome ZERO_BRAIN = new Genome(new double[Blueprint.ORIGINAL.genomeLength()]);
 
     @Test
     void theWormStartsAsTheOriginalsStraightRowAboveTheGround() {
-        Pose pose = new Trial(ZERO_BRAIN, PHYSICS).pose();
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        Pose pose = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL).pose();
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
             assertThat(pose.x(i)).isCloseTo(30 * i - 360, within(1e-3));
             assertThat(pose.y(i)).isCloseTo(170, within(1e-3));
             assertThat(pose.angle(i)).isZero();
@@ -35,14 +36,14 @@ class TrialTest {
         // Before it touches the ground (15 px below, about 1.7 s away) only gravity acts on the
         // worm as a whole: its centre of mass falls as the fixed-step integrator predicts,
         // g dt^2 n (n + 1) / 2 = 5.083 px after n = 60 steps of 1/60 s, and does not move sideways.
-        Trial trial = new Trial(ZERO_BRAIN, PHYSICS);
+        Trial trial = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL);
         trial.advance(60);
         Pose pose = trial.pose();
         double meanX = 0;
         double meanY = 0;
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
-            meanX += pose.x(i) / Worm.SEGMENTS;
-            meanY += pose.y(i) / Worm.SEGMENTS;
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+            meanX += pose.x(i) / BodyPlan.ORIGINAL.segments();
+            meanY += pose.y(i) / BodyPlan.ORIGINAL.segments();
         }
         assertThat(meanY).isCloseTo(170 + 10.0 / 3600 * 60 * 61 / 2, within(1e-3));
         assertThat(meanX).isCloseTo(-300, within(1e-3));
@@ -50,32 +51,32 @@ class TrialTest {
 
     @Test
     void fitnessIsTheFrontSegmentsDisplacementInOriginalPixels() {
-        Trial trial = new Trial(SimulationFixtures.randomGenomes(1, 3).get(0), PHYSICS);
+        Trial trial = new Trial(SimulationFixtures.randomGenomes(1, 3).get(0), PHYSICS, Blueprint.ORIGINAL);
         assertThat(trial.score()).isEqualTo(Score.of(0));
         trial.advance(500);
-        assertThat(trial.score().fitness()).isCloseTo(trial.pose().x(Worm.TRACKED_SEGMENT) - (-240), within(1e-3));
+        assertThat(trial.score().fitness()).isCloseTo(trial.pose().x(BodyPlan.ORIGINAL.tracked()) - (-240), within(1e-3));
     }
 
     @Test
     void theSameGenomeGivesTheSameBitsEveryTime() {
         for (Genome genome : SimulationFixtures.randomGenomes(4, 17)) {
-            Score first = Trial.evaluate(genome, PHYSICS, 1500);
-            assertThat(Trial.evaluate(genome, PHYSICS, 1500)).isEqualTo(first);
+            Score first = Trial.evaluate(genome, PHYSICS, Blueprint.ORIGINAL, 1500);
+            assertThat(Trial.evaluate(genome, PHYSICS, Blueprint.ORIGINAL, 1500)).isEqualTo(first);
         }
     }
 
     @Test
     void evaluationDoesNotDependOnWhatRanBefore() {
         List<Genome> genomes = SimulationFixtures.randomGenomes(3, 23);
-        Score alone = Trial.evaluate(genomes.get(2), PHYSICS, 1000);
-        Trial.evaluate(genomes.get(0), PHYSICS, 1000);
-        Trial.evaluate(genomes.get(1), PHYSICS, 1000);
-        assertThat(Trial.evaluate(genomes.get(2), PHYSICS, 1000)).isEqualTo(alone);
+        Score alone = Trial.evaluate(genomes.get(2), PHYSICS, Blueprint.ORIGINAL, 1000);
+        Trial.evaluate(genomes.get(0), PHYSICS, Blueprint.ORIGINAL, 1000);
+        Trial.evaluate(genomes.get(1), PHYSICS, Blueprint.ORIGINAL, 1000);
+        assertThat(Trial.evaluate(genomes.get(2), PHYSICS, Blueprint.ORIGINAL, 1000)).isEqualTo(alone);
     }
 
     @Test
     void aBodyBeyondTheSaneBoundIsDetectedAndScoredAsFailed() {
-        Trial trial = new Trial(ZERO_BRAIN, PHYSICS);
+        Trial trial = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL);
         trial.advance(10);
         for (Body segment : wormSegments(trial)) { // the whole worm, 250 000 px to the right
             segment.setTransform(segment.getPosition().add(new Vec2(5_000f, 0f)), segment.getAngle());
@@ -88,7 +89,7 @@ class TrialTest {
 
     @Test
     void aNaNBodyIsDetectedAtOnceInsteadOfHangingTheSolver() {
-        Trial trial = new Trial(ZERO_BRAIN, PHYSICS);
+        Trial trial = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL);
         wormSegments(trial).get(0).setLinearVelocity(new Vec2(Float.NaN, 0f));
         Assertions.assertTimeoutPreemptively(Duration.ofSeconds(20), () -> trial.advance(4000));
         assertThat(trial.failed()).isTrue();
@@ -97,12 +98,12 @@ class TrialTest {
 
     @Test
     void aLifeSpanOfOneStepWorks() {
-        assertThat(Trial.evaluate(ZERO_BRAIN, PHYSICS, 1).failed()).isFalse();
+        assertThat(Trial.evaluate(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL, 1).failed()).isFalse();
     }
 
     @Test
     void rejectsAGenomeThatDoesNotFitTheWorm() {
-        assertThatThrownBy(() -> new Trial(new Genome(new double[16]), PHYSICS))
+        assertThatThrownBy(() -> new Trial(new Genome(new double[16]), PHYSICS, Blueprint.ORIGINAL))
                 .hasMessageContaining("needs 25 weights");
     }
 
@@ -113,7 +114,7 @@ class TrialTest {
                 segments.add(body);
             }
         }
-        assertThat(segments).hasSize(Worm.SEGMENTS);
+        assertThat(segments).hasSize(BodyPlan.ORIGINAL.segments());
         return segments;
     }
 }

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.List;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
@@ -26,7 +27,7 @@ public final class SmallRuns {
         GaSettings ga = defaults.ga();
         return new RunConfig(generations, seed, lifespan,
                 new GaSettings(population, ga.crossoverRate(), 0.2, ga.tournamentSize(), ga.eliteCount()),
-                defaults.physics());
+                defaults.physics(), Blueprint.ORIGINAL);
     }
 
     /** Runs {@code config} from start to end into a new folder {@code directory}. */

@@ -1,0 +1,89 @@
+package net.geneticreanimation.creature;
+
+import java.util.List;
+
+/**
+ * The brain's input vector as a function of the body's state: the chosen kinds' values, kind
+ * after kind in the order chosen, each kind's values by segment or joint. Input k is fed to
+ * brain node k (see {@code BrainLayout}). The original is {@link #ORIGINAL}: height alone.
+ * Immutable and thread-safe; {@link #read} allocates nothing.
+ *
+ * @param kinds           the kinds, in order, each at most once; at least one
+ * @param sinePeriodSteps the period of {@link SensorKind#SINE}, physics steps; at least 2
+ */
+public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
+    public static final int MIN_SINE_PERIOD = 2;
+    public static final int MAX_SINE_PERIOD = 1_000_000;
+    /** One second at the original's 60 steps per second. */
+    public static final int DEFAULT_SINE_PERIOD = 60;
+    public static final Sensors ORIGINAL = new Sensors(List.of(SensorKind.HEIGHT), DEFAULT_SINE_PERIOD);
+    private static final double TWO_PI = 2 * Math.PI;
+
+    public Sensors {
+        kinds = List.copyOf(kinds);
+        if (kinds.isEmpty() || kinds.stream().distinct().count() != kinds.size()) {
+            throw new IllegalArgumentException("sensors need at least one kind, each once: " + kinds);
+        }
+        if (sinePeriodSteps < MIN_SINE_PERIOD || sinePeriodSteps > MAX_SINE_PERIOD) {
+            throw new IllegalArgumentException("sine period must be in " + MIN_SINE_PERIOD + ".." + MAX_SINE_PERIOD
+                    + " steps, was " + sinePeriodSteps);
+        }
+    }
+
+    /** How many values {@link #read} gives for a body of {@code body}'s shape. */
+    public int count(BodyPlan body) {
+        int count = 0;
+        for (SensorKind kind : kinds) {
+            count += kind.count(body);
+        }
+        return count;
+    }
+
+    /**
+     * Writes the input vector for {@code body} after {@code step} physics steps into
+     * {@code inputs}, which must hold {@link #count} values.
+     */
+    public void read(SensedBody body, int step, double[] inputs) {
+        int n = body.segments();
+        int k = 0;
+        for (SensorKind kind : kinds) {
+            switch (kind) {
+                case HEIGHT -> {
+                    for (int i = 0; i < n - 1; i++) {
+                        inputs[k++] = body.yPx(i) - body.yPx(i + 1);
+                    }
+                }
+                case ANGLES -> {
+                    for (int i = 0; i < n - 1; i++) {
+                        inputs[k++] = wrap(body.angle(i + 1) - body.angle(i));
+                    }
+                }
+                case CONTACT -> {
+                    for (int i = 0; i < n; i++) {
+                        inputs[k++] = body.touchesGround(i) ? 1.0 : 0.0;
+                    }
+                }
+                case HEADING -> {
+                    double dx = body.xPx(n - 1) - body.xPx(0);
+                    double up = body.yPx(0) - body.yPx(n - 1);
+                    double length = Math.sqrt(dx * dx + up * up);
+                    boolean defined = length > 0 && Double.isFinite(length);
+                    inputs[k++] = defined ? dx / length : 1.0;
+                    inputs[k++] = defined ? up / length : 0.0;
+                }
+                case SINE -> inputs[k++] = StrictMath.sin(TWO_PI * (step % sinePeriodSteps) / sinePeriodSteps);
+            }
+        }
+    }
+
+    /** {@code radians} wrapped into (−π, π]. */
+    static double wrap(double radians) {
+        double a = radians % TWO_PI;
+        if (a > Math.PI) {
+            a -= TWO_PI;
+        } else if (a <= -Math.PI) {
+            a += TWO_PI;
+        }
+        return a;
+    }
+}
