@@ -4,10 +4,10 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.function.Consumer;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.PhysicsSettings;
-import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.sim.SleepingTrial;
 import net.geneticreanimation.sim.Trial;
 

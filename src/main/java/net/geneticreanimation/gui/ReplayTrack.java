@@ -1,7 +1,7 @@
 package net.geneticreanimation.gui;
 
-import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.SavedGenome;

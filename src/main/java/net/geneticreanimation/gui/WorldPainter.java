@@ -10,16 +10,17 @@ import java.awt.geom.AffineTransform;
 import java.awt.geom.Line2D;
 import java.awt.geom.Rectangle2D;
 import java.util.Locale;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.sim.World;
 
 /**
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
- * ground, the wall, the worm, a distance scale along the ground (in original pixels from the
+ * ground, the wall, the worm of any number of segments (in the window, each segment touching
+ * the ground lighter), a distance scale along the ground (in original pixels from the
  * front segment's start, the unit of fitness), a metre bar, and the fitness so far in the top
  * right corner. The view shows a fixed height of the world (the original window's 250 px
  * unless told otherwise) scaled to the target; it follows the worm to the right and up, and
@@ -34,6 +35,8 @@ public final class WorldPainter {
     public static final Color GROUND_FILL = new Color(50, 40, 40);
     public static final Color WORM_OUTLINE = new Color(120, 219, 80);
     public static final Color WORM_FILL = new Color(40, 50, 40);
+    /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
+    public static final Color CONTACT_FILL = new Color(90, 150, 60);
     static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
 
@@ -47,22 +50,33 @@ public final class WorldPainter {
     private static final double HEADROOM_PX = 30;
 
     private final double viewHeightPx;
+    private final boolean showContact;
 
-    /** A painter showing the original window's 250 px of height. */
+    /** A painter showing the original window's 250 px of height, ground contact not shown. */
     public WorldPainter() {
         this(ORIGINAL_VIEW_HEIGHT_PX);
     }
 
     /**
      * A painter showing {@code viewHeightPx} original pixels of height, the bottom
-     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger.
+     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger. Ground
+     * contact is not shown, so that pictures keep the original's colours (and GIFs their palette).
      */
     public WorldPainter(double viewHeightPx) {
+        this(viewHeightPx, false);
+    }
+
+    /**
+     * A painter showing {@code viewHeightPx} original pixels of height; with {@code showContact},
+     * a segment touching the ground is filled with {@link #CONTACT_FILL}.
+     */
+    public WorldPainter(double viewHeightPx, boolean showContact) {
         if (!(viewHeightPx > GROUND_SHOWN_PX + HEADROOM_PX) || !Double.isFinite(viewHeightPx)) {
             throw new IllegalArgumentException("the view must show more than " + (GROUND_SHOWN_PX + HEADROOM_PX)
                     + " px of height, was " + viewHeightPx);
         }
         this.viewHeightPx = viewHeightPx;
+        this.showContact = showContact;
     }
 
     /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
@@ -78,7 +92,7 @@ public final class WorldPainter {
             paintWorld(g2, camera, zoom, width);
             if (frame != null) {
                 paintScale(g2, camera, zoom, width, height, frame);
-                paintWorm(g2, camera, zoom, frame.pose());
+                paintWorm(g2, camera, zoom, frame.pose(), showContact);
                 paintText(g2, width, height, frame);
             }
         } finally {
@@ -137,7 +151,7 @@ public final class WorldPainter {
         g.draw(r);
     }
 
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose) {
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean showContact) {
         AffineTransform saved = g.getTransform();
         Rectangle2D.Double body = new Rectangle2D.Double(-BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom,
                 -BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom, BodyPlan.SEGMENT_WIDTH_PX * zoom, BodyPlan.SEGMENT_HEIGHT_PX * zoom);
@@ -146,7 +160,7 @@ public final class WorldPainter {
             g.translate(camera.x(pose.x(i), zoom), camera.y(pose.y(i), zoom));
             // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
             g.rotate(pose.angle(i));
-            g.setColor(WORM_FILL);
+            g.setColor(showContact && pose.touches(i) ? CONTACT_FILL : WORM_FILL);
             g.fill(body);
             g.setColor(WORM_OUTLINE);
             g.draw(body);

@@ -15,7 +15,7 @@ import javax.swing.JComponent;
  * Confined to the Event Dispatch Thread.
  */
 final class WorldView extends JComponent {
-    private final WorldPainter painter = new WorldPainter();
+    private final WorldPainter painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true);
     private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left,",
             "or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
     private ReplayFrame frame;

@@ -1,8 +1,8 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.BodyPlan;
 
 /**
  * A summary of how a worm moved, from its pose at every step, to name the gaits the original

@@ -1,10 +1,10 @@
 package net.geneticreanimation.gui;
 
-import net.geneticreanimation.creature.Blueprint;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.offset;
 
 import java.util.SplittableRandom;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;

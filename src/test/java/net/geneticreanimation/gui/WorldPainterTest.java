@@ -1,12 +1,12 @@
 package net.geneticreanimation.gui;
 
-import net.geneticreanimation.creature.Blueprint;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
 import org.junit.jupiter.api.Test;
@@ -86,5 +86,55 @@ class WorldPainterTest {
         Color text = WorldPainter.TEXT;
         assertThat(Pixels.count(image, new Rectangle(WIDTH - 200, 0, 200, 40), text, 60)).isGreaterThan(30);
         assertThat(Pixels.count(image, new Rectangle(WIDTH / 2 - 100, 0, 200, 40), text, 60)).isZero();
+    }
+
+    private static BufferedImage paint(ReplayFrame frame, WorldPainter painter) {
+        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        painter.paint(g, WIDTH, HEIGHT, frame);
+        g.dispose();
+        return image;
+    }
+
+    /** {@code segments} segments lying in a row; those marked touch the ground. */
+    private static ReplayFrame lyingRow(int segments, boolean... touching) {
+        double[] x = new double[segments];
+        double[] y = new double[segments];
+        boolean[] touches = new boolean[segments];
+        for (int i = 0; i < segments; i++) {
+            x[i] = BodyPlan.startXPx(i);
+            y[i] = BodyPlan.START_Y_PX;
+            touches[i] = i < touching.length && touching[i];
+        }
+        return new ReplayFrame("row", new Pose(x, y, new double[segments], touches), BodyPlan.startXPx(segments - 1),
+                10, 100, 0, false, false, Double.NaN, 0.02);
+    }
+
+    @Test
+    void theWindowsPainterFillsASegmentTouchingTheGroundLighter() {
+        ReplayFrame frame = lyingRow(5, true, false, false, false, true);
+
+        BufferedImage shown = paint(frame, new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true));
+        BufferedImage plain = paint(frame, new WorldPainter());
+
+        int[] centres = {40, 70, 100, 130, 160};
+        boolean[] touching = {true, false, false, false, true};
+        for (int i = 0; i < 5; i++) {
+            Color expected = touching[i] ? WorldPainter.CONTACT_FILL : WorldPainter.WORM_FILL;
+            assertThat(Pixels.near(shown.getRGB(centres[i], 170), expected, 3)).as("segment %d shown", i).isTrue();
+            assertThat(Pixels.near(plain.getRGB(centres[i], 170), WorldPainter.WORM_FILL, 3))
+                    .as("segment %d in a picture", i).isTrue();
+        }
+    }
+
+    @Test
+    void everySegmentOfALongWormIsDrawn() {
+        BufferedImage image = paint(lyingRow(BodyPlan.MAX_SEGMENTS), new WorldPainter());
+
+        // The view's left edge stays at x = -400 px: the front segment, at x = -30 px, is at 370.
+        for (int i = 0; i < BodyPlan.MAX_SEGMENTS; i++) {
+            int centreX = (int) BodyPlan.startXPx(i) + 400;
+            assertThat(Pixels.near(image.getRGB(centreX, 170), WorldPainter.WORM_FILL, 3)).as("segment %d", i).isTrue();
+        }
     }
 }

@@ -1,6 +1,5 @@
 package net.geneticreanimation.sim;
 
-import net.geneticreanimation.creature.Blueprint;
 import static net.geneticreanimation.sim.SimulationFixtures.PHYSICS;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -8,6 +7,7 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.time.Duration;
 import java.util.List;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
