@@ -30,7 +30,7 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * (physics, tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
  * Confined to the Event Dispatch Thread.
  */
-final class SettingsPanel extends JPanel {
+final class SettingsPanel extends JPanel implements FileActions.Fields {
     private final Map<Setting, JTextField> fields = new EnumMap<>(Setting.class);
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
@@ -116,7 +116,8 @@ final class SettingsPanel extends JPanel {
     }
 
     /** The config the fields describe. */
-    RunConfig config() throws InvalidSettingException {
+    @Override
+    public RunConfig config() throws InvalidSettingException {
         SettingValues values = base.toSettingValues("settings");
         for (Map.Entry<Setting, JTextField> e : fields.entrySet()) {
             values = values.with(e.getKey(), e.getValue().getText().strip(), e.getKey().key() + " field");
@@ -124,7 +125,8 @@ final class SettingsPanel extends JPanel {
         return RunConfig.from(values);
     }
 
-    int threads() throws InvalidSettingException {
+    @Override
+    public int threads() throws InvalidSettingException {
         String text = threads.getText().strip();
         int value;
         try {

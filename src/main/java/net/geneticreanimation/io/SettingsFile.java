@@ -26,6 +26,8 @@ public final class SettingsFile {
     /** Where the built-in defaults are written out for users to read and copy. */
     public static final Path DEFAULTS_FILE = Path.of("config", "default.properties");
     static final int MAX_LINES = 10_000;
+    /** The first line of every settings file this program writes for a run (and only for a run). */
+    public static final String RUN_HEADER = "# Every setting that affects this run's results: replay and resume read this file.";
     private static final int COMMENT_WIDTH = 96;
     private static final String DEFAULTS_HEADER = """
             # Genetic Reanimation: the built-in defaults. The program declares every setting once (its
@@ -153,7 +155,7 @@ public final class SettingsFile {
     /** The text of a settings file holding every setting of {@code config}, in a fixed order. */
     public static String format(RunConfig config, String version) {
         StringBuilder text = new StringBuilder();
-        text.append("# Every setting that affects this run's results: replay and resume read this file.\n");
+        text.append(RUN_HEADER).append('\n');
         text.append(VERSION_KEY).append('=').append(version).append('\n');
         text.append(MODEL_KEY).append('=').append(RunConfig.MODEL_VERSION).append('\n');
         Map<Setting, String> values = config.toValues();
