@@ -1,0 +1,88 @@
+package net.geneticreanimation.cli;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Runs with a body and brain other than the original's keep every guarantee a default run
+ * has: the same bytes for any thread count, a replay that reproduces the recorded fitness, and
+ * a resume after a kill that ends in the bytes of an uninterrupted run.
+ */
+class BodySettingsRunTest {
+    private static final int GENERATIONS = 40;
+    /** Seven segments, every input kind, a sine of 30 steps, two free nodes: 20 nodes, 400 weights. */
+    private static final String[] SETTINGS = {"--seed", "11", "--population", "4", "--lifespan", "80",
+            "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--segments", "7",
+            "--inputs", "sine,contact,height,heading,angles", "--sine-period", "30", "--free-nodes", "2"};
+
+    @TempDir
+    static Path shared;
+    @TempDir
+    Path temp;
+
+    private static Path oneThread;
+
+    @BeforeAll
+    static void runOnOneThread() {
+        oneThread = shared.resolve("one-thread");
+        GeneticReanimation.Result run = GeneticReanimation.run(evolve("--out", oneThread.toString(), "--threads", "1"));
+        assertThat(run.exitCode()).as(run.err()).isZero();
+    }
+
+    private static String[] evolve(String... more) {
+        List<String> args = new ArrayList<>(List.of("evolve"));
+        args.addAll(List.of(SETTINGS));
+        args.addAll(List.of(more));
+        return args.toArray(String[]::new);
+    }
+
+    @Test
+    void theRunRecordsItsBodyAndBrainAndGenomesOfTheirLength() throws Exception {
+        assertThat(Files.readAllLines(oneThread.resolve(RunFolder.SETTINGS))).contains("segments=7",
+                "inputs=sine,contact,height,heading,angles", "sine-period=30", "free-nodes=2");
+        // Inputs 1 + 7 + 6 + 2 + 6 = 22 > 6 joints, plus 2 free nodes: 24 nodes.
+        assertThat(Files.readAllLines(oneThread.resolve("best-0.txt")).get(4)).isEqualTo(Integer.toString(24 * 24));
+        List<String> stats = Files.readAllLines(oneThread.resolve(RunFolder.STATS));
+        assertThat(stats.subList(1, stats.size())).as("failed simulations").allMatch(line -> line.endsWith(",0"));
+    }
+
+    @Test
+    void twoThreadsWriteTheSameBytesAsOne() {
+        Path twoThreads = temp.resolve("two-threads");
+        assertThat(GeneticReanimation.run(evolve("--out", twoThreads.toString(), "--threads", "2")).exitCode()).isZero();
+        assertIdentical(twoThreads, oneThread);
+    }
+
+    @Test
+    void theBestReplaysToItsRecordedFitness() {
+        Cli replay = Cli.run("replay", oneThread.resolve(RunFolder.bestFileName(GENERATIONS - 1)).toString(),
+                "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
+        assertThat(replay.out()).contains("exact match");
+    }
+
+    @Test
+    void aKilledRunResumesToTheBytesOfAnUninterruptedOne() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("killed"));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString(), "--threads", "2"));
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(5), process::isAlive))
+                .as("generation 5 written before the process ended").isTrue();
+        process.destroyForcibly();
+        assertThat(process.waitFor()).isEqualTo(128 + 9);
+        assertThat(folder.resolve(RunFolder.bestFileName(GENERATIONS - 1))).as("killed before the end").doesNotExist();
+
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "1");
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertIdentical(folder, oneThread);
+    }
+}
