@@ -9,14 +9,12 @@ import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.FixtureDef;
 import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.contacts.ContactEdge;
-import org.jbox2d.dynamics.joints.RevoluteJoint;
-import org.jbox2d.dynamics.joints.RevoluteJointDef;
 
 /**
- * A worm of a {@link BodyPlan}'s boxes of mass 1 lying in a row 20 px above the ground, joined
- * at the middle of each gap by a revolute joint whose motor is a {@link Servo}. Each step its
- * {@link Sensors} read the body into the brain's inputs and joint i follows brain output i.
- * With {@link Blueprint#ORIGINAL} this is the original's worm: five segments, and input i is
+ * A worm of a {@link BodyPlan}'s boxes of mass 1 lying in a row 20 px above the ground, 10 px
+ * apart, each gap joined and driven by a {@link JointDrive}. Each step its {@link Sensors} read
+ * the body into the brain's inputs and joint i follows brain output i. With
+ * {@link Blueprint#ORIGINAL} this is the original's worm: five segments, and input i is
  * y(segment i) − y(segment i+1) in original pixels (y down), the numbers the original's brain saw.
  *
  * <p>Not thread-safe: it lives in one jbox2d world, stepped by one thread. Nothing is
@@ -24,25 +22,23 @@ import org.jbox2d.dynamics.joints.RevoluteJointDef;
  */
 public final class Worm implements Creature, SensedBody {
     private final PixelScale scale;
-    private final Servo servo;
     private final BodyPlan plan;
     private final Sensors sensors;
     private final Body[] segments;
-    private final RevoluteJoint[] joints;
+    private final DrivenJoint[] joints;
     /** Rest angles in jbox2d's sense (mirrored from the original's). */
     private final double[] restAngles;
     private final double[] inputs;
     private int steps;
 
-    /** Builds the worm of {@code blueprint} into {@code world}. */
-    public Worm(World world, Blueprint blueprint, PixelScale scale, Servo servo, float friction) {
+    /** Builds the worm of {@code blueprint} into {@code world}, every joint of {@code drive}'s kind. */
+    public Worm(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, float friction) {
         this.scale = scale;
-        this.servo = servo;
         this.plan = blueprint.body();
         this.sensors = blueprint.sensors();
         int count = plan.segments();
         this.segments = new Body[count];
-        this.joints = new RevoluteJoint[plan.joints()];
+        this.joints = new DrivenJoint[plan.joints()];
         this.restAngles = new double[plan.joints()];
         this.inputs = new double[sensors.count(plan)];
         PolygonShape box = new PolygonShape();
@@ -62,15 +58,13 @@ public final class Worm implements Creature, SensedBody {
         }
         segments[plan.tracked()].setAngularVelocity(
                 (float) PixelScale.mirrorAngle(BodyPlan.KICK_OFF_ANGULAR_VELOCITY));
-        float torque = scale.torque(servo.maxTorque());
+        float y = scale.y(BodyPlan.START_Y_PX);
         for (int i = 0; i < joints.length; i++) {
-            RevoluteJointDef def = new RevoluteJointDef();
             double gapMiddle = (BodyPlan.startXPx(i) + BodyPlan.startXPx(i + 1)) / 2;
-            def.initialize(segments[i], segments[i + 1], new Vec2(scale.x(gapMiddle), scale.y(BodyPlan.START_Y_PX)));
-            def.enableMotor = true;
-            def.maxMotorTorque = torque;
-            def.motorSpeed = 0f;
-            joints[i] = (RevoluteJoint) world.createJoint(def);
+            Gap gap = new Gap(new Vec2(scale.x(BodyPlan.startXPx(i) + BodyPlan.SEGMENT_WIDTH_PX / 2), y),
+                    new Vec2(scale.x(gapMiddle), y),
+                    new Vec2(scale.x(BodyPlan.startXPx(i + 1) - BodyPlan.SEGMENT_WIDTH_PX / 2), y));
+            joints[i] = drive.join(world, segments[i], segments[i + 1], gap, scale);
         }
     }
 
@@ -81,8 +75,8 @@ public final class Worm implements Creature, SensedBody {
         brain.think(inputs);
         for (int i = 0; i < joints.length; i++) {
             double target = PixelScale.mirrorAngle(brain.targetAngle(i));
-            restAngles[i] = servo.nextRestAngle(restAngles[i], target);
-            joints[i].setMotorSpeed(servo.motorSpeed(restAngles[i], joints[i].getJointAngle()));
+            restAngles[i] = Effector.ORIGINAL.nextRestAngle(restAngles[i], target);
+            joints[i].drive(restAngles[i]);
         }
     }
 
@@ -157,14 +151,15 @@ public final class Worm implements Creature, SensedBody {
         return joints.length;
     }
 
-    /** Joint i's motor speed as last set, rad/s (jbox2d's sense); for open-loop benchmarks. */
-    public float motorSpeed(int joint) {
-        return joints[joint].getMotorSpeed();
+    /** Joint i's rest angle as last set, rad (jbox2d's sense); for open-loop benchmarks. */
+    public double restAngle(int joint) {
+        return restAngles[joint];
     }
 
-    /** Sets joint i's motor speed directly, bypassing brain and servo; for open-loop benchmarks. */
-    public void setMotorSpeed(int joint, float speed) {
-        joints[joint].setMotorSpeed(speed);
+    /** Drives joint i towards {@code restAngle} directly, bypassing sensors, brain and effector; for open-loop benchmarks. */
+    public void holdRestAngle(int joint, double restAngle) {
+        restAngles[joint] = restAngle;
+        joints[joint].drive(restAngle);
     }
 
     /** Places segment i at a pose (original pixels and angle) at rest; for tests of the sensors. */

@@ -9,6 +9,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -91,6 +92,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (Integer) v.get(Setting.POSITION_ITERATIONS),
                 (Double) v.get(Setting.GRAVITY),
                 (Double) v.get(Setting.FRICTION),
+                (JointKind) v.get(Setting.JOINT),
                 (Double) v.get(Setting.SERVO_GAIN),
                 (Double) v.get(Setting.SERVO_MAX_TORQUE),
                 (Boolean) v.get(Setting.CONTINUOUS_COLLISION));

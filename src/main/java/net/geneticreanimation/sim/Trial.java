@@ -41,7 +41,7 @@ public final class Trial {
                     + " weights, the genome has " + genome.length());
         }
         this.world = new World(settings);
-        this.creature = new Worm(world.physics(), blueprint, settings.scale(), settings.servo(),
+        this.creature = new Worm(world.physics(), blueprint, settings.scale(), settings.drive(),
                 (float) settings.friction());
         this.brain = new Brain(blueprint.brain(), genome.genes());
         this.startXPx = creature.trackedXPx();
