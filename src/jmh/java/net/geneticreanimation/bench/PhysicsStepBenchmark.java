@@ -4,8 +4,6 @@ import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.sim.RestAngleRecording;
-import net.geneticreanimation.sim.OpenLoopReplay;
 import net.geneticreanimation.sim.PhysicsSettings;
 import net.geneticreanimation.sim.Trial;
 import org.openjdk.jmh.annotations.Benchmark;

@@ -10,8 +10,6 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.sim.RestAngleRecording;
-import net.geneticreanimation.sim.OpenLoopReplay;
 import net.geneticreanimation.sim.ParallelEvaluator;
 import net.geneticreanimation.sim.PhysicsSettings;
 import net.geneticreanimation.sim.Trial;

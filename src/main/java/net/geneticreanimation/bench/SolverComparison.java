@@ -8,7 +8,6 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.PhysicsSettings;
-import net.geneticreanimation.sim.SleepingTrial;
 import net.geneticreanimation.sim.Trial;
 
 /**

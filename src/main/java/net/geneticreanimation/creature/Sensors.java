@@ -46,8 +46,9 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
     public void read(SensedBody body, int step, double[] inputs) {
         int n = body.segments();
         int k = 0;
-        for (SensorKind kind : kinds) {
-            switch (kind) {
+        // Indexed, not for-each: an iterator per step would be the only allocation of a life.
+        for (int kindIndex = 0; kindIndex < kinds.size(); kindIndex++) {
+            switch (kinds.get(kindIndex)) {
                 case HEIGHT -> {
                     for (int i = 0; i < n - 1; i++) {
                         inputs[k++] = body.yPx(i) - body.yPx(i + 1);

@@ -15,7 +15,7 @@ import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
-import net.geneticreanimation.sim.World;
+import net.geneticreanimation.sim.Arena;
 
 /**
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
@@ -129,13 +129,13 @@ public final class WorldPainter {
 
     private static void paintWorld(Graphics2D g, Camera camera, double zoom, int width) {
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
-        double groundLeft = Math.max(World.GROUND_LEFT_PX, camera.leftPx() - 10);
-        double groundRight = Math.min(World.GROUND_LEFT_PX + World.GROUND_LENGTH_PX,
+        double groundLeft = Math.max(Arena.GROUND_LEFT_PX, camera.leftPx() - 10);
+        double groundRight = Math.min(Arena.GROUND_LEFT_PX + Arena.GROUND_LENGTH_PX,
                 camera.leftPx() + width / zoom + 10);
-        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, World.GROUND_HEIGHT_PX,
+        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, Arena.GROUND_HEIGHT_PX,
                 GROUND_FILL, GROUND_OUTLINE);
-        box(g, camera, zoom, World.WALL_X_PX - World.WALL_WIDTH_PX / 2, World.WALL_Y_PX - World.WALL_HEIGHT_PX / 2,
-                World.WALL_WIDTH_PX, World.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
+        box(g, camera, zoom, Arena.WALL_X_PX - Arena.WALL_WIDTH_PX / 2, Arena.WALL_Y_PX - Arena.WALL_HEIGHT_PX / 2,
+                Arena.WALL_WIDTH_PX, Arena.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
     }
 
     private static void box(Graphics2D g, Camera camera, double zoom, double leftPx, double topPx, double widthPx,

@@ -4,12 +4,11 @@ import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Creature;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
 /**
- * One creature's life in a fresh {@link World}: each step advances the physics once and then
+ * One creature's life in a fresh {@link Arena}: each step advances the physics once and then
  * lets the creature act once, as the original did. After every step the simulation is checked;
  * a broken one stops at once and scores {@link Score#failure()}. Evaluation and replay both
  * use this class, so a replay is the evaluation, step for step.
@@ -27,22 +26,29 @@ public final class Trial {
      */
     public static final double SANE_SPEED_PX_PER_S = 5.0e3;
 
-    private final World world;
+    private final Arena arena;
     private final Creature creature;
     private final Brain brain;
     private final double startXPx;
     private int steps;
     private boolean failed;
 
-    /** A fresh world with a creature of {@code blueprint} whose brain has {@code genome}'s weights. */
+    /** A fresh arena with a creature of {@code blueprint} whose brain has {@code genome}'s weights. */
     public Trial(Genome genome, PhysicsSettings settings, Blueprint blueprint) {
+        this(genome, new Arena(settings), blueprint);
+    }
+
+    /**
+     * A creature of {@code blueprint} in {@code arena}, which must be fresh (nothing stepped or
+     * built in it): for a benchmark that measures an arena changed from the settings.
+     */
+    public Trial(Genome genome, Arena arena, Blueprint blueprint) {
         if (genome.length() != blueprint.genomeLength()) {
             throw new IllegalArgumentException("the worm needs " + blueprint.genomeLength()
                     + " weights, the genome has " + genome.length());
         }
-        this.world = new World(settings);
-        this.creature = new Worm(world.physics(), blueprint, settings.scale(), settings.drive(),
-                (float) settings.friction());
+        this.arena = arena;
+        this.creature = arena.addWorm(blueprint);
         this.brain = new Brain(blueprint.brain(), genome.genes());
         this.startXPx = creature.trackedXPx();
     }
@@ -62,7 +68,7 @@ public final class Trial {
     public int advance(int count) {
         int taken = 0;
         while (taken < count && !failed) {
-            world.step();
+            arena.step();
             steps++;
             taken++;
             if (!creature.isSound(SANE_BOUND_PX, SANE_SPEED_PX_PER_S)) {
@@ -89,14 +95,5 @@ public final class Trial {
 
     public Pose pose() {
         return creature.pose();
-    }
-
-    /** The creature, for open-loop benchmarks. */
-    Creature creature() {
-        return creature;
-    }
-
-    World world() {
-        return world;
     }
 }

@@ -76,9 +76,10 @@ class TrialTest {
 
     @Test
     void aBodyBeyondTheSaneBoundIsDetectedAndScoredAsFailed() {
-        Trial trial = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL);
+        Arena arena = new Arena(PHYSICS);
+        Trial trial = new Trial(ZERO_BRAIN, arena, Blueprint.ORIGINAL);
         trial.advance(10);
-        for (Body segment : wormSegments(trial)) { // the whole worm, 250 000 px to the right
+        for (Body segment : wormSegments(arena)) { // the whole worm, 250 000 px to the right
             segment.setTransform(segment.getPosition().add(new Vec2(5_000f, 0f)), segment.getAngle());
         }
         assertThat(trial.advance(100)).isEqualTo(1);
@@ -89,8 +90,9 @@ class TrialTest {
 
     @Test
     void aNaNBodyIsDetectedAtOnceInsteadOfHangingTheSolver() {
-        Trial trial = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL);
-        wormSegments(trial).get(0).setLinearVelocity(new Vec2(Float.NaN, 0f));
+        Arena arena = new Arena(PHYSICS);
+        Trial trial = new Trial(ZERO_BRAIN, arena, Blueprint.ORIGINAL);
+        wormSegments(arena).get(0).setLinearVelocity(new Vec2(Float.NaN, 0f));
         Assertions.assertTimeoutPreemptively(Duration.ofSeconds(20), () -> trial.advance(4000));
         assertThat(trial.failed()).isTrue();
         assertThat(trial.score().fitness()).isEqualTo(Score.FAILED_FITNESS);
@@ -107,9 +109,9 @@ class TrialTest {
                 .hasMessageContaining("needs 25 weights");
     }
 
-    private static List<Body> wormSegments(Trial trial) {
+    private static List<Body> wormSegments(Arena arena) {
         List<Body> segments = new java.util.ArrayList<>();
-        for (Body body = trial.world().physics().getBodyList(); body != null; body = body.getNext()) {
+        for (Body body = arena.physics().getBodyList(); body != null; body = body.getNext()) {
             if (body.getType() == BodyType.DYNAMIC) {
                 segments.add(body);
             }

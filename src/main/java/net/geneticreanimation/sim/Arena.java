@@ -1,6 +1,8 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Worm;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
@@ -8,7 +10,8 @@ import org.jbox2d.dynamics.BodyDef;
 import org.jbox2d.dynamics.FixtureDef;
 
 /**
- * The original's world in a fresh jbox2d world: gravity, a static box ground whose top is the
+ * The arena a creature lives its life in, the original's world in a fresh jbox2d world (named
+ * apart from jbox2d's {@code World}, which it holds): gravity, a static box ground whose top is the
  * original's y = 190 px, and a static box wall at the left so the worm cannot escape
  * backwards. Stepped at a fixed time step only.
  *
@@ -17,7 +20,7 @@ import org.jbox2d.dynamics.FixtureDef;
  * that motor commands do not reset), and box shapes only (edge shapes share static scratch
  * objects between worlds, which breaks parallel runs). Not thread-safe: one thread steps it.
  */
-public final class World {
+public final class Arena {
     /** The original's ground: 8000 x 100 px centred at (400, 240). Its left end is kept. */
     public static final double GROUND_LEFT_PX = 400 - 8000 / 2.0;
     /**
@@ -35,8 +38,9 @@ public final class World {
     private final org.jbox2d.dynamics.World physics;
     private final PhysicsSettings settings;
     private final float timeStep;
+    private Worm worm;
 
-    public World(PhysicsSettings settings) {
+    public Arena(PhysicsSettings settings) {
         this.settings = settings;
         this.timeStep = (float) settings.timeStep();
         PixelScale scale = settings.scale();
@@ -63,6 +67,23 @@ public final class World {
     /** The jbox2d world, for building creatures into it. */
     public org.jbox2d.dynamics.World physics() {
         return physics;
+    }
+
+    /**
+     * Builds the arena's worm, of {@code blueprint}, joined, scaled and rubbed as the settings
+     * say. An arena holds one creature: a second would share its life.
+     */
+    public Worm addWorm(Blueprint blueprint) {
+        if (worm != null) {
+            throw new IllegalStateException("the arena already holds a worm");
+        }
+        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), (float) settings.friction());
+        return worm;
+    }
+
+    /** The worm built into this arena, or null: for benchmarks that drive it open-loop. */
+    public Worm worm() {
+        return worm;
     }
 
     /** Advances one fixed step. */

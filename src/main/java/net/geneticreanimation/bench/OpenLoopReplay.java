@@ -1,14 +1,17 @@
-package net.geneticreanimation.sim;
+package net.geneticreanimation.bench;
 
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.Arena;
+import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
 
 /**
- * The physics of the original worm's life without its brain: a fresh world and worm whose joint drives are
- * fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
+ * The physics of the original worm's life without its brain: a fresh arena and worm whose joint
+ * drives are fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
  * Since a fresh world is deterministic, this is the same trajectory bit for bit, so the physics
  * work (the joint drives' own few operations included) is identical and the time it takes is the
  * floor under an evaluation: the difference is what sensing, thinking and checking cost. Used by
@@ -20,16 +23,19 @@ public final class OpenLoopReplay {
     /** Benchmarks measure the original worm. */
     static final int JOINTS = Blueprint.ORIGINAL.body().joints();
 
-    private final Trial trial;
+    private final Arena arena;
     private final Worm worm;
     private final RestAngleRecording recording;
     private int steps;
 
-    /** A fresh world and worm, ready to replay {@code recording} from its first step. */
+    /** A fresh arena and worm, ready to replay {@code recording} from its first step. */
     public OpenLoopReplay(RestAngleRecording recording, PhysicsSettings settings) {
         this.recording = recording;
-        this.trial = new Trial(recording.genome(), settings, Blueprint.ORIGINAL);
-        this.worm = (Worm) trial.creature();
+        this.arena = new Arena(settings);
+        // Built by a Trial, brain and all, though only the worm is driven: so the floor's set-up
+        // allocates what an evaluation's does, and the two differ by per-step work alone.
+        new Trial(recording.genome(), arena, Blueprint.ORIGINAL);
+        this.worm = arena.worm();
     }
 
     /**
@@ -38,8 +44,9 @@ public final class OpenLoopReplay {
      * the simulation broke.
      */
     public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
-        Trial trial = new Trial(genome, settings, Blueprint.ORIGINAL);
-        Worm worm = (Worm) trial.creature();
+        Arena arena = new Arena(settings);
+        Trial trial = new Trial(genome, arena, Blueprint.ORIGINAL);
+        Worm worm = arena.worm();
         double[] angles = new double[lifespan * JOINTS];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             int offset = (trial.steps() - 1) * JOINTS;
@@ -58,9 +65,8 @@ public final class OpenLoopReplay {
      */
     public int advance(int count) {
         int taken = 0;
-        World world = trial.world();
         while (taken < count && steps < recording.steps()) {
-            world.step();
+            arena.step();
             int offset = steps * JOINTS;
             for (int joint = 0; joint < JOINTS; joint++) {
                 worm.holdRestAngle(joint, recording.restAngle(offset + joint));

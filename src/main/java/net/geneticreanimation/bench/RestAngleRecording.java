@@ -1,8 +1,9 @@
-package net.geneticreanimation.sim;
+package net.geneticreanimation.bench;
 
 import java.util.Arrays;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.Trial;
 
 /**
  * The rest angles the effector set for every joint after each of a full trial's {@code steps}

@@ -1,4 +1,4 @@
-package net.geneticreanimation.sim;
+package net.geneticreanimation.bench;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -7,6 +7,8 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
 import org.junit.jupiter.api.Test;
 
 class OpenLoopReplayTest {
