@@ -4,7 +4,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
@@ -63,13 +62,13 @@ public final class ExperimentResults {
             return null;
         }
         Path best = folder.resolve(RunFolder.bestFileName(config.generations() - 1));
-        PopulationFile.Entry entry = PopulationFile.read(best, Worm.GENOME_LENGTH).get(0);
+        PopulationFile.Entry entry = PopulationFile.read(best, config).get(0);
         return new RunResult(task, rows, gait(best, entry, config));
     }
 
     /** Replays the final best and names its gait, checking that it reproduces its recorded fitness. */
     private static String gait(Path file, PopulationFile.Entry entry, RunConfig config) throws InputFileException {
-        Motion motion = Motion.of(entry.genome(), config.physics(), config.lifespan());
+        Motion motion = Motion.of(entry.genome(), config.physics(), config.blueprint(), config.lifespan());
         if (Double.compare(motion.fitness(), entry.recordedFitness()) != 0) {
             throw new InputFileException(file, 0, "replays to fitness " + motion.fitness() + ", not the "
                     + "recorded " + entry.recordedFitness() + "; was the run made by another version of the model?");
