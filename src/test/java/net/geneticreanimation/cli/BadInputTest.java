@@ -110,4 +110,40 @@ class BadInputTest {
         assertOneLineError(evolve("--generations", "1", "--lifespan", "20"), 1, "already holds a run");
         assertThat(Files.readAllBytes(out.resolve("generation-0.txt"))).isEqualTo(before);
     }
+
+    @Test
+    void bodyAndBrainSettingsOutOfRange() {
+        assertOneLineError(evolve("--segments", "1"), 2, "--segments: segments must be in 2..12, was 1");
+        assertOneLineError(evolve("--segments", "99"), 2, "--segments: segments must be in 2..12, was 99");
+        assertOneLineError(evolve("--inputs", "smell"), 2, "--inputs: inputs must list names from height, angles, "
+                + "contact, heading, sine, separated by commas; 'smell' is none of them");
+        assertOneLineError(evolve("--inputs", ""), 2, "--inputs: inputs must name at least one of height, angles, "
+                + "contact, heading, sine, was empty");
+        assertOneLineError(evolve("--inputs", "height,sine,height"), 2, "--inputs: inputs names 'height' twice");
+        assertOneLineError(evolve("--sine-period", "0"), 2, "--sine-period: sine-period must be in 2..1000000, was 0");
+        assertOneLineError(evolve("--free-nodes", "51"), 2, "--free-nodes: free-nodes must be in 0..50, was 51");
+        assertThat(dir.resolve("run")).doesNotExist();
+    }
+
+    @Test
+    void anEmptyInputListInAConfigFileNamesItsLine() throws IOException {
+        Path config = dir.resolve("inputs.properties");
+        Files.writeString(config, "# no senses\ninputs =\n");
+        assertOneLineError(evolve("--config", config.toString()), 2, config + ":2: inputs must name at least one of "
+                + "height, angles, contact, heading, sine, was empty");
+    }
+
+    @Test
+    void aPopulationOfAnotherGenomeSizeNamesBothSizesAndTheSettings() throws IOException {
+        Path population = dir.resolve("original.txt");
+        StringBuilder text = new StringBuilder("#\n#\n#\n2\n25\n");
+        for (int i = 0; i < 2; i++) {
+            text.append("1.0").append(" 0.5".repeat(25)).append('\n');
+        }
+        Files.writeString(population, text);
+        // Three segments, height and contact: 2 + 3 inputs against 2 joints, one free node: 6 nodes.
+        assertOneLineError(evolve("--from", population.toString(), "--segments", "3", "--inputs", "height,contact"), 2,
+                population + ":5: genotype size 25 does not fit the worm, which needs 36 weights "
+                        + "(segments=3, inputs=height,contact, free-nodes=1: 6 nodes)");
+    }
 }

@@ -23,6 +23,17 @@ class HelpTest {
     }
 
     @Test
+    void everyDeclaredSettingIsAnOptionWithItsRangeAndDefault() {
+        Cli help = Cli.run("evolve", "--help");
+        for (net.geneticreanimation.io.Setting setting : net.geneticreanimation.io.Setting.values()) {
+            assertThat(help.out()).as(setting.key()).contains("--" + setting.key() + "=" + setting.paramLabel());
+        }
+        assertThat(help.out()).contains("Settings: Body and brain").contains("--segments=N")
+                .contains("--inputs=LIST").contains("(default: height)").contains("--sine-period=STEPS")
+                .contains("--free-nodes=N");
+    }
+
+    @Test
     void versionIsTheBuildVersion() {
         Cli version = Cli.run("--version");
         assertThat(version.exitCode()).isZero();

@@ -79,4 +79,30 @@ class SettingsPanelTest {
         assertThat(field("population").isEditable()).isFalse();
         assertThat(panel.config().ga().populationSize()).isEqualTo(7);
     }
+
+    @Test
+    void theBodyAndBrainSettingsHaveFieldsThatARunTakes() throws InvalidSettingException {
+        assertThat(field("segments").getText()).isEqualTo("5");
+        assertThat(field("inputs").getText()).isEqualTo("height");
+        assertThat(field("sine-period").getText()).isEqualTo("60");
+        assertThat(field("free-nodes").getText()).isEqualTo("1");
+        assertThat(field("segments").getToolTipText()).contains("2..12");
+
+        field("segments").setText("7");
+        field("inputs").setText("contact, sine");
+
+        RunConfig config = panel.config();
+        assertThat(config.blueprint().body().segments()).isEqualTo(7);
+        // 7 contacts and a sine against 6 joints, plus one free node: 9 nodes.
+        assertThat(config.genomeLength()).isEqualTo(81);
+    }
+
+    @Test
+    void aBadInputListIsReportedByItsField() {
+        field("inputs").setText("height,smell");
+
+        assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
+                .hasMessage("inputs field: inputs must list names from height, angles, contact, heading, sine, "
+                        + "separated by commas; 'smell' is none of them");
+    }
 }
