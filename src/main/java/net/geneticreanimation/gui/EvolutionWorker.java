@@ -8,6 +8,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import javax.swing.SwingUtilities;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.run.EvolutionRun;
 
@@ -56,7 +57,15 @@ final class EvolutionWorker {
 
     /** Continues the run saved in {@code point}; {@code run} is {@code EvolutionRun.resuming(point, threads)}. */
     EvolutionWorker(EvolutionRun run, ResumePoint point, Listener listener) {
-        this(observer -> run.resume(point, observer), listener);
+        this(observer -> {
+            // Here, off the Event Dispatch Thread: simulating the last generation again takes a generation's time.
+            try {
+                point.checkBySimulation(Runtime.getRuntime().availableProcessors());
+            } catch (InputFileException e) {
+                throw new IOException(e.getMessage(), e);
+            }
+            return run.resume(point, observer);
+        }, listener);
     }
 
     private EvolutionWorker(Steps steps, Listener listener) {

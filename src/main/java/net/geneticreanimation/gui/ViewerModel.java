@@ -73,7 +73,8 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     }
 
     /** A population read from a file for the next run to start from. */
-    record StartPopulation(Path file, List<Genome> genomes, String text) {
+    /** The bytes are the file's as read, kept for the run folder's copy; shared, not copied: read them only. */
+    record StartPopulation(Path file, List<Genome> genomes, byte[] bytes) {
         StartPopulation {
             genomes = List.copyOf(genomes);
         }
@@ -146,7 +147,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         }
         RunFolder folder;
         try {
-            folder = RunFolder.create(directory, config, version, from == null ? null : from.text());
+            folder = RunFolder.create(directory, config, version, from == null ? null : from.bytes());
         } catch (IOException e) {
             problem("Cannot start", e.getMessage());
             return;

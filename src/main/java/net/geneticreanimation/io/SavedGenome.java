@@ -1,6 +1,7 @@
 package net.geneticreanimation.io;
 
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -67,7 +68,8 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         String source = "built-in defaults";
         Path own = ownSettings(file);
         Path beside = Files.isRegularFile(own) ? own : besideSettings(file);
-        if (Files.isRegularFile(beside)) {
+        // Anything of that name is read, so a folder or a FIFO there is refused rather than ignored.
+        if (Files.exists(beside, LinkOption.NOFOLLOW_LINKS)) {
             base = base.overriddenBy(SettingsFile.readRun(beside));
             source = beside.toString();
         }

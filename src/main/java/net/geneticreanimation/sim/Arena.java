@@ -81,6 +81,11 @@ public final class Arena {
         return worm;
     }
 
+    /** The settings this arena was built with. */
+    public PhysicsSettings settings() {
+        return settings;
+    }
+
     /** The worm built into this arena, or null: for benchmarks that drive it open-loop. */
     public Worm worm() {
         return worm;

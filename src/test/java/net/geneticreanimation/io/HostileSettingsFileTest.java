@@ -86,6 +86,6 @@ class HostileSettingsFileTest {
         }
         assertThatThrownBy(() -> SettingsFile.read(file))
                 .isInstanceOf(InputFileException.class)
-                .hasMessage(file + ": too large for a settings file");
+                .hasMessage(file + ": is too large for a settings file (" + (1L << 33) + " bytes; at most 1048576)");
     }
 }
