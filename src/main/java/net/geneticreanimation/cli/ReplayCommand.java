@@ -14,7 +14,6 @@ import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.gui.ReplayGif;
@@ -120,8 +119,8 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         Gait gait = null;
         if (headless || trace != null) {
-            Trial trial = new Trial(saved.genome(), saved.config().physics());
-            gait = new Gait();
+            Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
+            gait = new Gait(saved.config().blueprint().body());
             if (trace != null) {
                 // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
                 Gait observed = gait;
@@ -139,7 +138,7 @@ public final class ReplayCommand implements Callable<Integer> {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
         StringBuilder line = new StringBuilder();
         if (csv != null) {
-            csv.write(traceHeader());
+            csv.write(traceHeader(saved.config().blueprint().body().segments()));
         }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
@@ -218,7 +217,7 @@ public final class ReplayCommand implements Callable<Integer> {
                     population.size(), first.settingsSource(), first.config().lifespan());
             summaryOut.flush();
             for (SavedGenome saved : population) {
-                Motion m = Motion.of(saved.genome(), saved.config().physics(), saved.config().lifespan());
+                Motion m = Motion.of(saved.genome(), saved.config().physics(), saved.config().blueprint(), saved.config().lifespan());
                 motions.add(m);
                 if (!Double.isNaN(saved.recordedFitness())) {
                     recorded.add(saved.recordedFitness());
@@ -276,9 +275,9 @@ public final class ReplayCommand implements Callable<Integer> {
         return '"' + text.replace("\"", "\"\"") + '"';
     }
 
-    private static String traceHeader() {
+    private static String traceHeader(int segments) {
         StringBuilder header = new StringBuilder("step,fitness");
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
+        for (int i = 0; i < segments; i++) {
             header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
         }
         return header.append('\n').toString();

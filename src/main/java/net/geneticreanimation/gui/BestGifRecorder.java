@@ -43,7 +43,7 @@ public final class BestGifRecorder implements EvolutionRun.Observer {
     public void generationEvaluated(Generation generation) throws IOException, InterruptedException {
         Individual best = generation.best();
         ReplayTrack track = new ReplayTrack("generation " + generation.number() + ", best", best.genome(),
-                config.physics(), config.lifespan(), best.fitness());
+                config.physics(), config.blueprint(), config.lifespan(), best.fitness());
         ReplayGif.write(track, folder.bestGifFile(generation.number()));
         next.generationEvaluated(generation);
     }

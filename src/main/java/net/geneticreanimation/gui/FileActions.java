@@ -14,13 +14,13 @@ import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
+import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
 
@@ -40,14 +40,17 @@ final class FileActions {
     private static final int SHIFT = InputEvent.SHIFT_DOWN_MASK;
     private static final FileNameExtensionFilter TEXT = new FileNameExtensionFilter("Genome and population files (*.txt)", "txt");
 
-    /** The threads field of the settings, which may hold a bad value. */
-    interface Threads {
+    /** The settings fields, which may hold bad values. */
+    interface Fields {
         int threads() throws InvalidSettingException;
+
+        /** The settings the fields describe: they say how long a population's genomes must be. */
+        RunConfig config() throws InvalidSettingException;
     }
 
     private final ViewerModel model;
     private final FileDialogs dialogs;
-    private final Threads threads;
+    private final Fields fields;
     private final FitnessChart chart;
     private final String version;
     private final ExecutorService background = Executors.newSingleThreadExecutor(task -> {
@@ -64,10 +67,10 @@ final class FileActions {
     private final Action exportChart;
     private final Action recordGif;
 
-    FileActions(ViewerModel model, Component parent, Threads threads, FitnessChart chart, String version) {
+    FileActions(ViewerModel model, Component parent, Fields fields, FitnessChart chart, String version) {
         this.model = model;
         this.dialogs = new FileDialogs(parent);
-        this.threads = threads;
+        this.fields = fields;
         this.chart = chart;
         this.version = version;
         openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile(),
@@ -148,7 +151,7 @@ final class FileActions {
         }
         try {
             // Read once, and its bytes kept as they are for the run folder's copy.
-            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file.get(), Worm.GENOME_LENGTH);
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file.get(), fields.config());
             List<PopulationFile.Entry> entries = contents.entries();
             if (entries.size() < 2) {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
@@ -158,6 +161,8 @@ final class FileActions {
                     entries.stream().map(PopulationFile.Entry::genome).toList(), contents.bytes()));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
+        } catch (InvalidSettingException e) {
+            showProblem("Cannot open", e.getMessage());
         }
     }
 
@@ -211,7 +216,7 @@ final class FileActions {
         }
         int threadCount;
         try {
-            threadCount = threads.threads();
+            threadCount = fields.threads();
         } catch (InvalidSettingException e) {
             showProblem("Cannot continue", e.getMessage());
             return;

@@ -140,6 +140,11 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return;
         }
         StartPopulation from = start;
+        if (from != null && from.genomes().get(0).length() != config.genomeLength()) {
+            problem("Cannot start", from.file() + " holds genomes of " + from.genomes().get(0).length()
+                    + " weights, but the settings need " + config.genomeLength() + " (" + config.brainSettings() + ")");
+            return;
+        }
         RunFolder folder;
         try {
             folder = RunFolder.create(directory, config, version, from == null ? null : from.bytes());

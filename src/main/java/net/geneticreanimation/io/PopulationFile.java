@@ -87,7 +87,15 @@ public final class PopulationFile {
      * @throws InputFileException naming the file and line of the first problem
      */
     public static List<Entry> read(Path file, int genomeLength) throws InputFileException {
-        return readKeepingBytes(file, genomeLength).entries();
+        return readKeepingBytes(file, genomeLength, "").entries();
+    }
+
+    /**
+     * Reads a population file whose genomes must have the genome length of {@code config}'s
+     * body and brain; a file of another length is refused naming both and the settings.
+     */
+    public static List<Entry> read(Path file, RunConfig config) throws InputFileException {
+        return readKeepingBytes(file, config).entries();
     }
 
     /**
@@ -106,14 +114,19 @@ public final class PopulationFile {
      *
      * @throws InputFileException naming the file and line of the first problem
      */
-    public static Contents readKeepingBytes(Path file, int genomeLength) throws InputFileException {
+    public static Contents readKeepingBytes(Path file, RunConfig config) throws InputFileException {
+        return readKeepingBytes(file, config.genomeLength(), config.brainSettings());
+    }
+
+    /** As {@link #readKeepingBytes(Path, RunConfig)}, for {@code genomeLength} genes that {@code settings} (or "") imply. */
+    private static Contents readKeepingBytes(Path file, int genomeLength, String settings) throws InputFileException {
         byte[] bytes = InputFiles.read(file, MAX_FILE_BYTES, "population file");
         // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
         // reported with its line instead of failing as a decoding error. The reader decodes as
         // it goes: the text is never held beside the bytes.
         try (BufferedReader reader = new BufferedReader(new InputStreamReader(new ByteArrayInputStream(bytes),
                 StandardCharsets.ISO_8859_1))) {
-            return new Contents(new Parser(file, reader, genomeLength).parse(), bytes);
+            return new Contents(new Parser(file, reader, genomeLength, settings).parse(), bytes);
         } catch (IOException e) {
             throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
         }
@@ -123,12 +136,14 @@ public final class PopulationFile {
         private final Path file;
         private final BufferedReader reader;
         private final int genomeLength;
+        private final String settings;
         private int lineNumber;
 
-        Parser(Path file, BufferedReader reader, int genomeLength) {
+        Parser(Path file, BufferedReader reader, int genomeLength, String settings) {
             this.file = file;
             this.reader = reader;
             this.genomeLength = genomeLength;
+            this.settings = settings;
         }
 
         List<Entry> parse() throws IOException, InputFileException {
@@ -149,7 +164,7 @@ public final class PopulationFile {
             }
             if (genotype != genomeLength) {
                 throw error("genotype size " + genotype + " does not fit the worm, which needs "
-                        + genomeLength + " weights");
+                        + genomeLength + " weights" + (settings.isEmpty() ? "" : " (" + settings + ")"));
             }
             List<Entry> entries = new ArrayList<>(population);
             for (int i = 0; i < population; i++) {

@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.nio.channels.ClosedByInterruptException;
 import java.nio.file.Files;
 import java.util.List;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
@@ -74,7 +73,7 @@ public final class EvolutionRun {
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (RunClaim claim = folder.claim();
-             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
             if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
                 // A folder not claimed since its creation, resumed by another process meanwhile:
                 // starting again would undo that process's work.
@@ -105,7 +104,7 @@ public final class EvolutionRun {
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
             }
-            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
                 Evolution evolution = evolution(evaluator);
                 Generation current = point.lastComplete().isPresent()
                         ? point.lastComplete().get()
@@ -126,7 +125,7 @@ public final class EvolutionRun {
 
     private Generation evaluateFirst(Evolution evolution, List<Genome> start, Observer observer)
             throws IOException, InterruptedException {
-        List<Genome> first = start != null ? start : evolution.randomPopulation(Worm.GENOME_LENGTH);
+        List<Genome> first = start != null ? start : evolution.randomPopulation(config.genomeLength());
         observer.generationStarted(0, first.size());
         Generation generation = evolution.first(first, progress(observer));
         finish(generation, observer);

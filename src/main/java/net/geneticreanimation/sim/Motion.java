@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
@@ -23,9 +24,9 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
     public static final String FAILED = "failed";
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
-    public static Motion of(Genome genome, PhysicsSettings physics, int lifespan) {
-        Trial trial = new Trial(genome, physics);
-        Gait gait = new Gait();
+    public static Motion of(Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan) {
+        Trial trial = new Trial(genome, physics, blueprint);
+        Gait gait = new Gait(blueprint.body());
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             gait.observe(trial.pose());
         }

@@ -3,8 +3,8 @@ package net.geneticreanimation.sim;
 import static net.geneticreanimation.sim.SimulationFixtures.PHYSICS;
 import static org.assertj.core.api.Assertions.assertThat;
 
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.GaSettings;
@@ -48,9 +48,9 @@ class EvolutionProgressTest {
 
     /** Ten generations of the original's GA, checking on the way that the maximum never decreases. */
     private static Run tenGenerations(PhysicsSettings physics, long seed) throws Exception {
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(physics, 4000, 2)) {
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(physics, Blueprint.ORIGINAL, 4000, 2)) {
             Evolution evolution = new Evolution(new GeneticAlgorithm(GaSettings.ORIGINAL), evaluator, seed);
-            Generation generation = evolution.first(evolution.randomPopulation(Worm.GENOME_LENGTH), Evaluator.Progress.NONE);
+            Generation generation = evolution.first(evolution.randomPopulation(Blueprint.ORIGINAL.genomeLength()), Evaluator.Progress.NONE);
             double firstBest = generation.best().fitness();
             double previousMax = firstBest;
             while (generation.number() < 9) {

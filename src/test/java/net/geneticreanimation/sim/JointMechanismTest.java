@@ -2,6 +2,8 @@ package net.geneticreanimation.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Worm;
@@ -58,11 +60,11 @@ class JointMechanismTest {
         PhysicsSettings physics = physics(joint, 0);
         org.jbox2d.dynamics.World world = new org.jbox2d.dynamics.World(new Vec2(0, 0));
         world.setAllowSleep(false);
-        Worm worm = new Worm(world, physics.scale(), physics.drive(), (float) physics.friction());
+        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), (float) physics.friction());
         double start = angularMomentum(world, physics.scale());
         double drift = 0;
         for (int step = 0; step < STEPS; step++) {
-            for (int i = 0; i < Worm.JOINTS; i++) {
+            for (int i = 0; i < BodyPlan.ORIGINAL.joints(); i++) {
                 worm.holdRestAngle(i, PixelScale.mirrorAngle(REST_ANGLE));
             }
             world.step((float) physics.timeStep(), physics.velocityIterations(), physics.positionIterations());

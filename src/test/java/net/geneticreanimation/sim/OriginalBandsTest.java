@@ -7,8 +7,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import org.junit.jupiter.api.BeforeAll;
@@ -44,11 +44,11 @@ class OriginalBandsTest {
     }
 
     private static MotionSummary subset(JointKind joint) throws InputFileException {
-        List<PopulationFile.Entry> entries = PopulationFile.read(GENOMES, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(GENOMES, Blueprint.ORIGINAL.genomeLength());
         PhysicsSettings physics = JointMechanismTest.physics(joint, SimulationFixtures.PHYSICS.gravity());
         List<Motion> motions = new ArrayList<>();
         for (int i : SUBSET) {
-            motions.add(Motion.of(entries.get(i).genome(), physics, LIFESPAN));
+            motions.add(Motion.of(entries.get(i).genome(), physics, Blueprint.ORIGINAL, LIFESPAN));
         }
         return MotionSummary.of(motions);
     }
