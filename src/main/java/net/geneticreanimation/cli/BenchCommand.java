@@ -13,7 +13,7 @@ import net.geneticreanimation.bench.EvaluationBench;
 import net.geneticreanimation.bench.ExperimentBench;
 import net.geneticreanimation.bench.MemoryCounters;
 import net.geneticreanimation.bench.Spread;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
@@ -128,10 +128,14 @@ public final class BenchCommand implements Callable<Integer> {
         SettingValues options = joint == null ? SettingValues.empty()
                 : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
         RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config), options);
+        if (!run.blueprint().equals(Blueprint.ORIGINAL)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "bench measures the original worm: "
+                    + "--config may not change segments, inputs, sine-period or free-nodes");
+        }
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
-                ? PopulationFile.read(genomesFrom, Worm.GENOME_LENGTH).stream().map(PopulationFile.Entry::genome).toList()
+                ? PopulationFile.read(genomesFrom, run).stream().map(PopulationFile.Entry::genome).toList()
                 : EvaluationBench.sampleGenomes(genomeCount, seed);
         return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);

@@ -7,8 +7,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.creature.Worm;
-import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
@@ -74,7 +72,7 @@ public final class EvolveCommand implements Callable<Integer> {
         byte[] startBytes = null;
         if (from != null) {
             // Read once (a pipe cannot be read twice); the folder keeps these very bytes.
-            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(from, Worm.GENOME_LENGTH);
+            PopulationFile.Contents contents = PopulationFile.readKeepingBytes(from, config);
             config = withPopulationOf(config, contents.entries().size());
             start = contents.entries().stream().map(PopulationFile.Entry::genome).toList();
             startBytes = contents.bytes();
@@ -185,11 +183,7 @@ public final class EvolveCommand implements Callable<Integer> {
         if (size < 2) {
             throw new InputFileException(from, 0, "holds " + size + " individual; a population needs at least 2");
         }
-        GaSettings ga = config.ga();
-        int elite = Math.min(ga.eliteCount(), size);
-        return new RunConfig(config.generations(), config.seed(), config.lifespan(),
-                new GaSettings(size, ga.crossoverRate(), ga.mutationRate(), ga.tournamentSize(), elite),
-                config.physics());
+        return config.withPopulation(size);
     }
 
 }

@@ -70,7 +70,7 @@ final class MainWindow extends JFrame {
         this.replay = new ReplayPanel(model);
         this.chart = new ChartView(model);
         this.status = new StatusBar(model);
-        this.files = new FileActions(model, this, settings::threads, chart.chart(), request.version());
+        this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         pause = Shortcuts.action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> model.togglePause(),
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),

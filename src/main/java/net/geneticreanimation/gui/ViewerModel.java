@@ -155,6 +155,11 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return;
         }
         StartPopulation from = start;
+        if (from != null && from.genomes().get(0).length() != config.genomeLength()) {
+            problem("Cannot start", from.file() + " holds genomes of " + from.genomes().get(0).length()
+                    + " weights, but the settings need " + config.genomeLength() + " (" + config.brainSettings() + ")");
+            return;
+        }
         RunFolder folder;
         try {
             folder = RunFolder.create(directory, config, version, from == null ? null : from.bytes());
@@ -463,7 +468,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         for (int i = 0; i < individuals.size(); i++) {
             if (i != best) {
                 Individual other = individuals.get(i);
-                tracks.add(new ReplayTrack("", other.genome(), runConfig.physics(), runConfig.lifespan(),
+                tracks.add(new ReplayTrack("", other.genome(), runConfig.physics(), runConfig.blueprint(), runConfig.lifespan(),
                         other.fitness()));
             }
         }

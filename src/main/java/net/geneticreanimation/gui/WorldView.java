@@ -28,7 +28,7 @@ final class WorldView extends JComponent {
     private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left, Ctrl+R to",
             "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
     private final Supplier<List<ReplayFrame>> others;
-    private WorldPainter painter = new WorldPainter();
+    private WorldPainter painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true);
     private double zoom = 1;
     private ReplayFrame frame;
 
@@ -68,7 +68,7 @@ final class WorldView extends JComponent {
         double limited = Math.max(MIN_ZOOM, Math.min(MAX_ZOOM, next));
         if (limited != zoom) {
             zoom = limited;
-            painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX / zoom);
+            painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX / zoom, true);
             repaint();
         }
     }

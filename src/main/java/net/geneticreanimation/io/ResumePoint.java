@@ -8,7 +8,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
@@ -229,7 +228,8 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         Generation last = lastComplete.get();
         List<Genome> genomes = last.individuals().stream().map(Individual::genome).toList();
         List<Score> scores;
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.lifespan(), threads)) {
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(),
+                threads)) {
             scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
         }
         for (int i = 0; i < genomes.size(); i++) {
@@ -300,7 +300,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     private static List<PopulationFile.Entry> readPopulation(Path file, RunConfig config) throws InputFileException {
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, config);
         if (entries.size() != config.ga().populationSize()) {
             throw new InputFileException(file, PopulationFile.SIZE_LINE, "holds " + entries.size()
                     + " individuals but the run's population is " + config.ga().populationSize());

@@ -7,7 +7,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 
 /**
@@ -35,7 +34,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
     public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
         Settings settings = settings(file, configOverride);
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
         int chosen = index.orElseGet(() -> fittest(entries));
         if (chosen < 0 || chosen >= entries.size()) {
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
@@ -50,7 +49,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
     public static List<SavedGenome> loadAll(Path file, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
         Settings settings = settings(file, configOverride);
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, Worm.GENOME_LENGTH);
+        List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
         List<SavedGenome> all = new ArrayList<>(entries.size());
         for (int i = 0; i < entries.size(); i++) {
             PopulationFile.Entry entry = entries.get(i);

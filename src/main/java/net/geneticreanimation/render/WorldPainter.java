@@ -14,16 +14,17 @@ import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
 import java.util.Locale;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
-import net.geneticreanimation.sim.World;
+import net.geneticreanimation.sim.Arena;
 
 /**
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
- * ground, the wall, the worm, a distance scale along the ground (in original pixels from the
+ * ground, the wall, the worm of any number of segments (in the window, each segment touching
+ * the ground lighter), a distance scale along the ground (in original pixels from the
  * front segment's start, the unit of fitness), a metre bar, and the fitness so far in the top
  * right corner. The view shows a fixed height of the world (the original window's 250 px
  * unless told otherwise) scaled to the target; it follows the worm to the right and up, and
@@ -46,6 +47,8 @@ public final class WorldPainter {
     static final Color OTHERS_LABEL = new Color(170, 190, 160);
     /** How opaque the other worms of a whole generation are drawn. */
     public static final float OTHERS_ALPHA = 0.35f;
+    /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
+    public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
 
@@ -59,22 +62,33 @@ public final class WorldPainter {
     private static final double HEADROOM_PX = 30;
 
     private final double viewHeightPx;
+    private final boolean showContact;
 
-    /** A painter showing the original window's 250 px of height. */
+    /** A painter showing the original window's 250 px of height, ground contact not shown. */
     public WorldPainter() {
         this(ORIGINAL_VIEW_HEIGHT_PX);
     }
 
     /**
      * A painter showing {@code viewHeightPx} original pixels of height, the bottom
-     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger.
+     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger. Ground
+     * contact is not shown, so that pictures keep the original's colours (and GIFs their palette).
      */
     public WorldPainter(double viewHeightPx) {
+        this(viewHeightPx, false);
+    }
+
+    /**
+     * A painter showing {@code viewHeightPx} original pixels of height; with {@code showContact},
+     * a segment touching the ground is filled with {@link #CONTACT_FILL}.
+     */
+    public WorldPainter(double viewHeightPx, boolean showContact) {
         if (!(viewHeightPx > GROUND_SHOWN_PX + HEADROOM_PX) || !Double.isFinite(viewHeightPx)) {
             throw new IllegalArgumentException("the view must show more than " + (GROUND_SHOWN_PX + HEADROOM_PX)
                     + " px of height, was " + viewHeightPx);
         }
         this.viewHeightPx = viewHeightPx;
+        this.showContact = showContact;
     }
 
     /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
@@ -104,7 +118,7 @@ public final class WorldPainter {
                     Composite opaque = g2.getComposite();
                     g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
                     for (ReplayFrame other : others) {
-                        paintWorm(g2, camera, zoom, other.pose(), false);
+                        paintWorm(g2, camera, zoom, other.pose(), false, false);
                     }
                     g2.setComposite(opaque);
                     g2.setFont(labelFont(height));
@@ -112,7 +126,7 @@ public final class WorldPainter {
                         label(g2, camera, zoom, other, OTHERS_LABEL);
                     }
                 }
-                paintWorm(g2, camera, zoom, frame.pose(), true);
+                paintWorm(g2, camera, zoom, frame.pose(), true, showContact);
                 if (!others.isEmpty()) {
                     label(g2, camera, zoom, frame, HIGHLIGHT);
                 }
@@ -136,7 +150,7 @@ public final class WorldPainter {
         FontMetrics metrics = g.getFontMetrics();
         g.setColor(colour);
         g.drawString(text, (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0),
-                (float) (camera.y(top - Worm.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent()));
+                (float) (camera.y(top - BodyPlan.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent()));
     }
 
     /** The part of the world in view: its left and top edges in original pixels. */
@@ -168,13 +182,13 @@ public final class WorldPainter {
 
     private static void paintWorld(Graphics2D g, Camera camera, double zoom, int width) {
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
-        double groundLeft = Math.max(World.GROUND_LEFT_PX, camera.leftPx() - 10);
-        double groundRight = Math.min(World.GROUND_LEFT_PX + World.GROUND_LENGTH_PX,
+        double groundLeft = Math.max(Arena.GROUND_LEFT_PX, camera.leftPx() - 10);
+        double groundRight = Math.min(Arena.GROUND_LEFT_PX + Arena.GROUND_LENGTH_PX,
                 camera.leftPx() + width / zoom + 10);
-        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, World.GROUND_HEIGHT_PX,
+        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, Arena.GROUND_HEIGHT_PX,
                 GROUND_FILL, GROUND_OUTLINE);
-        box(g, camera, zoom, World.WALL_X_PX - World.WALL_WIDTH_PX / 2, World.WALL_Y_PX - World.WALL_HEIGHT_PX / 2,
-                World.WALL_WIDTH_PX, World.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
+        box(g, camera, zoom, Arena.WALL_X_PX - Arena.WALL_WIDTH_PX / 2, Arena.WALL_Y_PX - Arena.WALL_HEIGHT_PX / 2,
+                Arena.WALL_WIDTH_PX, Arena.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
     }
 
     private static void box(Graphics2D g, Camera camera, double zoom, double leftPx, double topPx, double widthPx,
@@ -193,14 +207,17 @@ public final class WorldPainter {
     /**
      * The worm: its segments as one path of rotated boxes, filled then outlined, then its
      * joints. One path per colour rather than a shape per segment: drawing a whole generation
-     * 60 times a second costs a few calls per worm, not dozens.
+     * 60 times a second costs a few calls per worm, not dozens. Segments touching the ground go
+     * in a second path with the contact fill when {@code showContact}.
+     *
+     * @param full whether to draw it in full (outlines, joint rings) or as one of a generation's others
      */
-    /** @param full whether to draw it in full (outlines, joint rings) or as one of a generation's others */
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean full) {
-        boolean rings = full;
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean full,
+            boolean showContact) {
         Path2D.Double bodies = new Path2D.Double();
-        double halfWidth = Worm.SEGMENT_WIDTH_PX / 2 * zoom;
-        double halfHeight = Worm.SEGMENT_HEIGHT_PX / 2 * zoom;
+        Path2D.Double touching = new Path2D.Double();
+        double halfWidth = BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom;
+        double halfHeight = BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom;
         for (int i = 0; i < pose.segments(); i++) {
             // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
             double cos = Math.cos(pose.angle(i));
@@ -211,24 +228,29 @@ public final class WorldPainter {
             double uy = sin * halfWidth;
             double vx = -sin * halfHeight;
             double vy = cos * halfHeight;
-            bodies.moveTo(cx - ux - vx, cy - uy - vy);
-            bodies.lineTo(cx + ux - vx, cy + uy - vy);
-            bodies.lineTo(cx + ux + vx, cy + uy + vy);
-            bodies.lineTo(cx - ux + vx, cy - uy + vy);
-            bodies.closePath();
+            Path2D.Double path = showContact && pose.touches(i) ? touching : bodies;
+            path.moveTo(cx - ux - vx, cy - uy - vy);
+            path.lineTo(cx + ux - vx, cy + uy - vy);
+            path.lineTo(cx + ux + vx, cy + uy + vy);
+            path.lineTo(cx - ux + vx, cy - uy + vy);
+            path.closePath();
         }
-        if (rings) {
+        if (full) {
             g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
             g.setColor(WORM_FILL);
             g.fill(bodies);
+            g.setColor(CONTACT_FILL);
+            g.fill(touching);
             g.setColor(WORM_OUTLINE);
             g.draw(bodies);
+            g.draw(touching);
         } else {
             // One of the others of a generation: a plain silhouette in the worm's colour, no outline to stroke.
             g.setColor(WORM_OUTLINE);
             g.fill(bodies);
+            g.fill(touching);
         }
-        paintJoints(g, camera, zoom, pose, rings);
+        paintJoints(g, camera, zoom, pose, full);
     }
 
     /**
@@ -238,8 +260,8 @@ public final class WorldPainter {
      * without, which keeps drawing them cheap). Works for any number of segments.
      */
     private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose, boolean rings) {
-        double half = Worm.SEGMENT_WIDTH_PX / 2;
-        double reach = Worm.SPACING_PX / 2;
+        double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
+        double reach = BodyPlan.SPACING_PX / 2;
         double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
         Path2D.Double pins = new Path2D.Double();
         Path2D.Double ringPath = new Path2D.Double();

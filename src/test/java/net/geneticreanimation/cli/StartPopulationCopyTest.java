@@ -10,7 +10,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.stream.IntStream;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -32,7 +32,7 @@ class StartPopulationCopyTest {
     private static byte[] windowsPopulation() {
         SplittableRandom random = new SplittableRandom(4);
         List<Individual> individuals = IntStream.range(0, 4)
-                .mapToObj(i -> new Individual(Genome.random(Worm.GENOME_LENGTH, random), Score.of(i)))
+                .mapToObj(i -> new Individual(Genome.random(Blueprint.ORIGINAL.genomeLength(), random), Score.of(i)))
                 .toList();
         String text = PopulationFile.format(individuals).replaceFirst("populationeSize", "populationeSize (Umeå, größe)")
                 .replace("\n", "\r\n");

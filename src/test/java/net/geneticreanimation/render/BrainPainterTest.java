@@ -8,6 +8,7 @@ import java.awt.image.BufferedImage;
 import java.util.HashSet;
 import java.util.Set;
 import net.geneticreanimation.brain.Brain;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import org.junit.jupiter.api.Test;
 
@@ -42,7 +43,7 @@ class BrainPainterTest {
     @Test
     void theNodesColoursChangeAsTheReplaySteps() throws InterruptedException {
         Genome genome = ReplayTrackTest.genome(11);
-        ReplayTrack track = new ReplayTrack("brain", genome, ReplayTrackTest.PHYSICS, 400, Double.NaN);
+        ReplayTrack track = new ReplayTrack("brain", genome, ReplayTrackTest.PHYSICS, Blueprint.ORIGINAL, 400, Double.NaN);
         track.simulate();
         int nodes = Brain.sideOf(genome.length());
 

@@ -8,7 +8,7 @@ import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
 
@@ -20,14 +20,14 @@ class WholeGenerationPaintingTest {
     private static final double APART_PX = 200;
 
     private static ReplayFrame wormAt(double shiftXPx, double fitness) {
-        double[] x = new double[Worm.SEGMENTS];
-        double[] y = new double[Worm.SEGMENTS];
-        double[] angle = new double[Worm.SEGMENTS];
-        for (int i = 0; i < Worm.SEGMENTS; i++) {
-            x[i] = Worm.startXPx(i) + shiftXPx;
-            y[i] = Worm.START_Y_PX;
+        double[] x = new double[BodyPlan.ORIGINAL.segments()];
+        double[] y = new double[BodyPlan.ORIGINAL.segments()];
+        double[] angle = new double[BodyPlan.ORIGINAL.segments()];
+        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+            x[i] = BodyPlan.startXPx(i) + shiftXPx;
+            y[i] = BodyPlan.START_Y_PX;
         }
-        return new ReplayFrame("", new Pose(x, y, angle), Worm.startXPx(Worm.TRACKED_SEGMENT), 100, 100, fitness,
+        return new ReplayFrame("", new Pose(x, y, angle), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 100, 100, fitness,
                 false, true, fitness, 0.02);
     }
 

@@ -1,13 +1,17 @@
-package net.geneticreanimation.sim;
+package net.geneticreanimation.bench;
 
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.Arena;
+import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
 
 /**
- * The physics of a worm's life without its brain: a fresh world and worm whose joint drives are
- * fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
+ * The physics of the original worm's life without its brain: a fresh arena and worm whose joint
+ * drives are fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
  * Since a fresh world is deterministic, this is the same trajectory bit for bit, so the physics
  * work (the joint drives' own few operations included) is identical and the time it takes is the
  * floor under an evaluation: the difference is what sensing, thinking and checking cost. Used by
@@ -16,16 +20,22 @@ import net.geneticreanimation.evolution.Score;
  * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
  */
 public final class OpenLoopReplay {
-    private final Trial trial;
+    /** Benchmarks measure the original worm. */
+    static final int JOINTS = Blueprint.ORIGINAL.body().joints();
+
+    private final Arena arena;
     private final Worm worm;
     private final RestAngleRecording recording;
     private int steps;
 
-    /** A fresh world and worm, ready to replay {@code recording} from its first step. */
+    /** A fresh arena and worm, ready to replay {@code recording} from its first step. */
     public OpenLoopReplay(RestAngleRecording recording, PhysicsSettings settings) {
         this.recording = recording;
-        this.trial = new Trial(recording.genome(), settings);
-        this.worm = (Worm) trial.creature();
+        this.arena = new Arena(settings);
+        // Built by a Trial, brain and all, though only the worm is driven: so the floor's set-up
+        // allocates what an evaluation's does, and the two differ by per-step work alone.
+        new Trial(recording.genome(), arena, Blueprint.ORIGINAL);
+        this.worm = arena.worm();
     }
 
     /**
@@ -34,12 +44,13 @@ public final class OpenLoopReplay {
      * the simulation broke.
      */
     public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
-        Trial trial = new Trial(genome, settings);
-        Worm worm = (Worm) trial.creature();
-        double[] angles = new double[lifespan * Worm.JOINTS];
+        Arena arena = new Arena(settings);
+        Trial trial = new Trial(genome, arena, Blueprint.ORIGINAL);
+        Worm worm = arena.worm();
+        double[] angles = new double[lifespan * JOINTS];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
-            int offset = (trial.steps() - 1) * Worm.JOINTS;
-            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+            int offset = (trial.steps() - 1) * JOINTS;
+            for (int joint = 0; joint < JOINTS; joint++) {
                 angles[offset + joint] = worm.restAngle(joint);
             }
         }
@@ -54,11 +65,10 @@ public final class OpenLoopReplay {
      */
     public int advance(int count) {
         int taken = 0;
-        World world = trial.world();
         while (taken < count && steps < recording.steps()) {
-            world.step();
-            int offset = steps * Worm.JOINTS;
-            for (int joint = 0; joint < Worm.JOINTS; joint++) {
+            arena.step();
+            int offset = steps * JOINTS;
+            for (int joint = 0; joint < JOINTS; joint++) {
                 worm.holdRestAngle(joint, recording.restAngle(offset + joint));
             }
             steps++;
