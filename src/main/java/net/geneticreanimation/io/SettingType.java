@@ -37,7 +37,7 @@ public sealed interface SettingType {
                 throw invalid(origin, key + " must be a whole number, was '" + Numbers.excerpt(text) + "'");
             }
             if (number < min || number > max) {
-                throw invalid(origin, key + " must be in " + min + ".." + max + ", was " + number);
+                throw invalid(origin, key + " must be in " + range() + ", was " + number);
             }
             return (int) (long) number;
         }
@@ -95,7 +95,7 @@ public sealed interface SettingType {
                 throw invalid(origin, key + " must be a finite decimal number, was '" + Numbers.excerpt(text) + "'");
             }
             if (number < min || number > max) {
-                throw invalid(origin, key + " must be in [" + min + ", " + max + "], was " + number);
+                throw invalid(origin, key + " must be in " + range() + ", was " + number);
             }
             return number;
         }

@@ -1,7 +1,6 @@
 package net.geneticreanimation.render;
 
 import java.nio.file.Path;
-import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
@@ -64,7 +63,7 @@ public final class ReplayTrack {
         this.recordedFitness = recordedFitness;
         this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
         this.fitness = new double[lifespan + 1];
-        this.brainNodes = Brain.sideOf(genome.length());
+        this.brainNodes = blueprint.brain().nodes();
         this.brain = new float[(lifespan + 1) * 2 * brainNodes];
     }
 
