@@ -19,6 +19,7 @@ final class BrainView extends JComponent {
     private final BrainPainter painter = new BrainPainter();
     private final ViewerModel model;
     private ReplayFrame frame;
+    private final SoftwareBuffer buffer = new SoftwareBuffer();
     private BufferedImage weights;
     private Genome weightsGenome;
 
@@ -42,6 +43,10 @@ final class BrainView extends JComponent {
 
     @Override
     protected void paintComponent(Graphics g) {
+        buffer.paint(this, g, this::paintBrain);
+    }
+
+    private void paintBrain(Graphics2D g) {
         Replayable replayed = model.replayed();
         Genome genome = replayed == null ? null : replayed.genome();
         BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
@@ -56,6 +61,6 @@ final class BrainView extends JComponent {
             weightsGenome = genome;
         }
         g.drawImage(weights, 0, 0, null);
-        painter.paintState((Graphics2D) g, getWidth(), getHeight(), genome, reading, outputs);
+        painter.paintState(g, getWidth(), getHeight(), genome, reading, outputs);
     }
 }

@@ -2,6 +2,7 @@ package net.geneticreanimation.gui;
 
 import java.io.IOException;
 import java.nio.channels.ClosedByInterruptException;
+import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
@@ -10,6 +11,8 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.render.RecordingLife;
+import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.run.EvolutionRun;
 
 /**
@@ -29,8 +32,12 @@ final class EvolutionWorker {
 
         void evaluated(int done);
 
-        /** @param evaluationsPerSecond the generation's simulation rate, for display only */
-        void generationDone(Generation generation, double evaluationsPerSecond);
+        /**
+         * @param evaluationsPerSecond the generation's simulation rate, for display only
+         * @param lives                the generation's lives as simulated, by individual (null where
+         *                             not kept), or empty if the run keeps none
+         */
+        void generationDone(Generation generation, double evaluationsPerSecond, List<ReplayTrack> lives);
 
         /** The run is over: {@code last} is its last finished generation (null if none). */
         void ended(Generation last, boolean stopped, String problem);
@@ -42,6 +49,7 @@ final class EvolutionWorker {
     }
 
     private final Steps steps;
+    private final RecordingLife lives;
     private final Listener listener;
     private final Object pauseLock = new Object();
     private final AtomicInteger latestDone = new AtomicInteger();
@@ -50,13 +58,19 @@ final class EvolutionWorker {
     private boolean paused;
     private Thread thread;
 
-    /** @param start the first population, or null for a random one from the seed */
-    EvolutionWorker(EvolutionRun run, List<Genome> start, Listener listener) {
-        this(observer -> run.execute(start, observer), listener);
+    /**
+     * @param start the first population, or null for a random one from the seed
+     * @param lives the life {@code run} simulates its worms with, if it keeps them; else null
+     */
+    EvolutionWorker(EvolutionRun run, List<Genome> start, RecordingLife lives, Listener listener) {
+        this(observer -> run.execute(start, observer), lives, listener);
     }
 
-    /** Continues the run saved in {@code point}; {@code run} is {@code EvolutionRun.resuming(point, threads)}. */
-    EvolutionWorker(EvolutionRun run, ResumePoint point, Listener listener) {
+    /**
+     * Continues the run saved in {@code point}; {@code run} is {@code EvolutionRun.resuming(point,
+     * threads, ...)}, and {@code lives} as for a new run.
+     */
+    EvolutionWorker(EvolutionRun run, ResumePoint point, RecordingLife lives, Listener listener) {
         this(observer -> {
             // Here, off the Event Dispatch Thread: simulating the last generation again takes a generation's time.
             try {
@@ -65,11 +79,12 @@ final class EvolutionWorker {
                 throw new IOException(e.getMessage(), e);
             }
             return run.resume(point, observer);
-        }, listener);
+        }, lives, listener);
     }
 
-    private EvolutionWorker(Steps steps, Listener listener) {
+    private EvolutionWorker(Steps steps, RecordingLife lives, Listener listener) {
         this.steps = steps;
+        this.lives = lives;
         this.listener = listener;
     }
 
@@ -175,7 +190,9 @@ final class EvolutionWorker {
             double seconds = Math.max((System.nanoTime() - generationStart) / 1e9, 1e-9);
             double rate = evaluations / seconds;
             last = generation;
-            SwingUtilities.invokeLater(() -> listener.generationDone(generation, rate));
+            // Here, on the run thread between two evaluations, as RecordingLife.take requires.
+            List<ReplayTrack> kept = lives == null ? List.of() : Collections.unmodifiableList(lives.take(generation));
+            SwingUtilities.invokeLater(() -> listener.generationDone(generation, rate, kept));
         }
     }
 }

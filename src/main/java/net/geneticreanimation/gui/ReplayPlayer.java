@@ -68,7 +68,8 @@ final class ReplayPlayer {
     /**
      * Starts playing {@code next} from its first step with {@code others} shown beside it at
      * the same step (say, the rest of its generation); the previous replay is abandoned. The
-     * others are simulated after {@code next}, on the same thread, so it shows at once.
+     * others are simulated after {@code next}, on the same thread, so it shows at once; tracks
+     * already simulated (kept while their generation was evaluated) are shown as they are.
      */
     void play(ReplayTrack next, List<ReplayTrack> others) {
         if (simulation != null) {
@@ -78,9 +79,9 @@ final class ReplayPlayer {
         companions = List.copyOf(others);
         simulation = simulator.submit(() -> {
             try {
-                next.simulate();
+                simulateIfNew(next);
                 for (ReplayTrack other : others) {
-                    other.simulate();
+                    simulateIfNew(other);
                 }
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
@@ -91,6 +92,12 @@ final class ReplayPlayer {
         playing = true;
         timer.start();
         stateChanged();
+    }
+
+    private static void simulateIfNew(ReplayTrack track) throws InterruptedException {
+        if (track.available() == 0) {
+            track.simulate();
+        }
     }
 
     void togglePlaying() {

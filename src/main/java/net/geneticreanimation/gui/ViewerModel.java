@@ -17,6 +17,7 @@ import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
+import net.geneticreanimation.render.RecordingLife;
 import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.run.EvolutionRun;
 
@@ -99,6 +100,9 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     private Individual bestSoFar;
     private int bestSoFarGeneration;
     private Replayable replayed;
+    /** The newest generation's lives as the run simulated them, by individual (null where not kept). */
+    private List<ReplayTrack> newestLives = List.of();
+    private int newestLivesGeneration = -1;
     private boolean followNewest = true;
     private final EnumSet<View> shown = EnumSet.noneOf(View.class);
     private boolean held;
@@ -171,8 +175,11 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         fire(Change.START_POPULATION);
         show(config, folder.directory(), List.of());
         showFirstGeneration = true;
-        begin(new EvolutionWorker(new EvolutionRun(config, folder, threads), from == null ? null : from.genomes(),
-                this), "Evolving into " + folder.directory() + " ...");
+        RecordingLife lives = recordingLife(config);
+        EvolutionRun run = lives == null ? new EvolutionRun(config, folder, threads)
+                : new EvolutionRun(config, folder, threads, lives);
+        begin(new EvolutionWorker(run, from == null ? null : from.genomes(), lives, this),
+                "Evolving into " + folder.directory() + " ...");
     }
 
     /** Why a new run must not write into {@code directory}, or null: only a new or empty folder will do. */
@@ -226,7 +233,10 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         fire(Change.START_POPULATION);
         show(history.config(), history.directory(), history.generations());
         showFirstGeneration = history.generations().isEmpty();
-        begin(new EvolutionWorker(EvolutionRun.resuming(history.point(), threads), history.point(), this),
+        RecordingLife lives = recordingLife(history.config());
+        EvolutionRun run = lives == null ? EvolutionRun.resuming(history.point(), threads)
+                : EvolutionRun.resuming(history.point(), threads, lives);
+        begin(new EvolutionWorker(run, history.point(), lives, this),
                 "Continuing " + history.directory() + " at generation " + history.point().nextGeneration()
                         + " of 0.." + (history.config().generations() - 1) + " ...");
         followNewestIfIdle(true);
@@ -255,8 +265,21 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         followNewestIfIdle(true);
     }
 
+    /**
+     * A life that keeps each generation's worms as they are evaluated, so the newest generation
+     * replays without being simulated again (on two cores that would slow evolution by a
+     * third); null if a generation of them would take too much memory.
+     */
+    private static RecordingLife recordingLife(RunConfig config) {
+        return RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
+                ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
+                : null;
+    }
+
     private void show(RunConfig config, Path directory, List<Generation> history) {
         stopWatching();
+        newestLives = List.of();
+        newestLivesGeneration = -1;
         runConfig = config;
         runDirectory = directory;
         generations.clear();
@@ -351,7 +374,9 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     }
 
     @Override
-    public void generationDone(Generation generation, double rate) {
+    public void generationDone(Generation generation, double rate, List<ReplayTrack> lives) {
+        newestLives = lives;
+        newestLivesGeneration = generation.number();
         evaluated = evaluations;
         evaluationsPerSecond = rate;
         add(generation);
@@ -445,7 +470,8 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return;
         }
         replayed = next;
-        player.play(next.track(), companionsOf(next));
+        ReplayTrack kept = keptLife(next);
+        player.play(kept != null ? kept : next.track(), companionsOf(next));
         fire(Change.REPLAYED);
         if (!busy() && (message == null || message.startsWith(REPLAYING))) {
             // Never a stale "Replaying ..." about what was replayed before.
@@ -468,11 +494,32 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         for (int i = 0; i < individuals.size(); i++) {
             if (i != best) {
                 Individual other = individuals.get(i);
-                tracks.add(new ReplayTrack("", other.genome(), runConfig.physics(), runConfig.blueprint(), runConfig.lifespan(),
-                        other.fitness()));
+                ReplayTrack kept = keptLife(next.generation(), i);
+                tracks.add(kept != null ? kept : new ReplayTrack("", other.genome(), runConfig.physics(),
+                        runConfig.blueprint(), runConfig.lifespan(), other.fitness()));
             }
         }
         return tracks;
+    }
+
+    /** {@code next}'s life as the running evolution simulated it, if it is of the newest generation and kept; else null. */
+    private ReplayTrack keptLife(Replayable next) {
+        if (next.config() != runConfig || next.generation() != newestLivesGeneration) {
+            return null;
+        }
+        List<Individual> individuals = generation(next.generation()).map(Generation::individuals).orElse(List.of());
+        for (int i = 0; i < individuals.size(); i++) {
+            ReplayTrack kept = keptLife(next.generation(), i);
+            if (kept != null && kept.genome().equals(next.genome())) {
+                return kept.as(next.caption(), next.recordedFitness());
+            }
+        }
+        return null;
+    }
+
+    /** Individual {@code index}'s kept life in generation {@code number}, or null. */
+    private ReplayTrack keptLife(int number, int index) {
+        return number == newestLivesGeneration && index < newestLives.size() ? newestLives.get(index) : null;
     }
 
     /** Shows or hides an optional view; showing the whole generation replays the current one with it. */

@@ -31,6 +31,7 @@ final class WorldView extends JComponent {
     private WorldPainter painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true);
     private double zoom = 1;
     private ReplayFrame frame;
+    private final SoftwareBuffer buffer = new SoftwareBuffer();
 
     /** @param others the frames to draw beside the shown one, at its step */
     WorldView(Supplier<List<ReplayFrame>> others) {
@@ -79,7 +80,10 @@ final class WorldView extends JComponent {
 
     @Override
     protected void paintComponent(Graphics g) {
-        Graphics2D g2 = (Graphics2D) g;
+        buffer.paint(this, g, this::paintWorld);
+    }
+
+    private void paintWorld(Graphics2D g2) {
         painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get());
         if (frame == null) {
             // What a newcomer sees first: how to get a worm onto this empty stage.

@@ -67,6 +67,43 @@ public final class ReplayTrack {
         this.brain = new float[(lifespan + 1) * 2 * brainNodes];
     }
 
+    /** The same finished replay under another caption and recorded fitness, sharing its frames. */
+    private ReplayTrack(ReplayTrack finished, String caption, double recordedFitness) {
+        this.caption = caption;
+        this.genome = finished.genome;
+        this.physics = finished.physics;
+        this.blueprint = finished.blueprint;
+        this.segments = finished.segments;
+        this.lifespan = finished.lifespan;
+        this.recordedFitness = recordedFitness;
+        this.poses = finished.poses;
+        this.fitness = finished.fitness;
+        this.brainNodes = finished.brainNodes;
+        this.brain = finished.brain;
+        this.startXPx = finished.startXPx;
+        this.available = finished.available;
+        this.finalScore = finished.finalScore;
+    }
+
+    /** The bytes a track of a {@code blueprint} worm living {@code lifespan} steps keeps. */
+    public static long bytesFor(Blueprint blueprint, int lifespan) {
+        long perStep = 4L * VALUES_PER_SEGMENT * blueprint.body().segments() + 8L + 4L * 2 * blueprint.brain().nodes();
+        return perStep * (lifespan + 1L);
+    }
+
+    /**
+     * This finished replay as {@code caption}, recorded with {@code recordedFitness}: for a
+     * track kept while a generation was evaluated, shown later as, say, "generation 3, best".
+     *
+     * @throws IllegalStateException if it is not simulated to the end yet
+     */
+    public ReplayTrack as(String newCaption, double newRecordedFitness) {
+        if (!complete()) {
+            throw new IllegalStateException("the replay is still being simulated");
+        }
+        return new ReplayTrack(this, newCaption, newRecordedFitness);
+    }
+
     /** The replay of a genome read from a file, captioned with the file's name and the genome's index. */
     public static ReplayTrack of(SavedGenome saved) {
         return new ReplayTrack(captionOf(saved), saved.genome(), saved.config().physics(), saved.config().blueprint(),

@@ -13,6 +13,7 @@ import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
@@ -30,14 +31,24 @@ public final class EvolutionRun {
     private final RunConfig config;
     private final RunFolder folder;
     private final int threads;
+    private final Life life;
 
     public EvolutionRun(RunConfig config, RunFolder folder, int threads) {
+        this(config, folder, threads, Life.of(config.physics(), config.blueprint(), config.lifespan()));
+    }
+
+    /**
+     * A run whose worms are simulated by {@code life}, which must be {@code config}'s life (it
+     * may keep what it sees, as the window does to show the newest generation).
+     */
+    public EvolutionRun(RunConfig config, RunFolder folder, int threads, Life life) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
         this.config = config;
         this.folder = folder;
         this.threads = threads;
+        this.life = life;
     }
 
     /** Hears of a run's progress. */
@@ -73,7 +84,7 @@ public final class EvolutionRun {
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
     public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
         try (RunClaim claim = folder.claim();
-             ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
+             ParallelEvaluator evaluator = new ParallelEvaluator(life, threads)) {
             if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
                 // A folder not claimed since its creation, resumed by another process meanwhile:
                 // starting again would undo that process's work.
@@ -104,7 +115,7 @@ public final class EvolutionRun {
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
             }
-            try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
+            try (ParallelEvaluator evaluator = new ParallelEvaluator(life, threads)) {
                 Evolution evolution = evolution(evaluator);
                 Generation current = point.lastComplete().isPresent()
                         ? point.lastComplete().get()
@@ -117,6 +128,11 @@ public final class EvolutionRun {
     /** The run that continues {@code point}: call {@link #resume} with the same point. */
     public static EvolutionRun resuming(ResumePoint point, int threads) {
         return new EvolutionRun(point.config(), point.folder(), threads);
+    }
+
+    /** The run that continues {@code point} with its worms simulated by {@code life} (see the constructor). */
+    public static EvolutionRun resuming(ResumePoint point, int threads, Life life) {
+        return new EvolutionRun(point.config(), point.folder(), threads, life);
     }
 
     private Evolution evolution(ParallelEvaluator evaluator) {

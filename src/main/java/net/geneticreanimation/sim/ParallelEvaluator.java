@@ -22,22 +22,20 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
     /** The most threads a user may ask for: far more than any machine here has cores. */
     public static final int MAX_THREADS = 1024;
 
-    private final PhysicsSettings settings;
-    private final Blueprint blueprint;
-    private final int lifespan;
+    private final Life life;
     private final int threads;
     private final ExecutorService pool;
 
     public ParallelEvaluator(PhysicsSettings settings, Blueprint blueprint, int lifespan, int threads) {
-        if (lifespan < 1) {
-            throw new IllegalArgumentException("life span must be at least 1 step, was " + lifespan);
-        }
+        this(Life.of(settings, blueprint, lifespan), threads);
+    }
+
+    /** Evaluates each genome with {@code life}, which must be thread-safe. */
+    public ParallelEvaluator(Life life, int threads) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
-        this.settings = settings;
-        this.blueprint = blueprint;
-        this.lifespan = lifespan;
+        this.life = life;
         this.threads = threads;
         this.pool = Executors.newFixedThreadPool(threads, daemonThreads());
     }
@@ -61,7 +59,7 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
         List<Future<Score>> futures = new ArrayList<>(genomes.size());
         for (Genome genome : genomes) {
             futures.add(pool.submit(() -> {
-                Score score = Trial.evaluate(genome, settings, blueprint, lifespan);
+                Score score = life.live(genome);
                 progress.finished(done.incrementAndGet());
                 return score;
             }));
