@@ -178,6 +178,10 @@ public final class ExperimentRunner {
             new EvolutionRun(plan.config(), folder, 1).execute(null, progress);
         } else {
             ResumePoint point = ResumePoint.read(directory);
+            if (!point.finished()) {
+                // As evolve --resume does: a hand-edited folder would continue into a run unlike the one it began.
+                point.checkBySimulation(1);
+            }
             EvolutionRun.resuming(point, 1).resume(point, progress);
         }
         observer.runDone(task);

@@ -125,6 +125,37 @@ class ExperimentCommandTest {
     }
 
     @Test
+    void aCutShortRunWhoseLastGenerationWasEditedIsRefusedNotContinued() throws Exception {
+        Path cut = temp.resolve("edited");
+        var first = GeneticReanimation.run("experiment", file.toString(), "--out", cut.toString(), "--seeds", "1",
+                "--arm", "base");
+        assertThat(first.exitCode()).as(first.err()).isZero();
+        // Cut short after generation 1, whose first worm then had a weight changed by hand.
+        Path run = cut.resolve("base").resolve("seed-1");
+        List<String> stats = Files.readAllLines(run.resolve(RunFolder.STATS));
+        Files.writeString(run.resolve(RunFolder.STATS), String.join("\n", stats.subList(0, 3)) + "\n");
+        for (int g = 2; g < GENERATIONS; g++) {
+            Files.delete(run.resolve(RunFolder.generationFileName(g)));
+            Files.delete(run.resolve(RunFolder.bestFileName(g)));
+        }
+        Path last = run.resolve(RunFolder.generationFileName(1));
+        List<String> lines = new ArrayList<>(Files.readAllLines(last));
+        String[] fields = lines.get(5).split(" ");
+        fields[1] = fields[1].startsWith("-") ? "0.5" : "-0.5";
+        lines.set(5, String.join(" ", fields));
+        Files.write(last, lines);
+        Path before = Folders.copy(run, temp.resolve("before"));
+
+        var result = GeneticReanimation.run("experiment", file.toString(), "--out", cut.toString(), "--seeds", "1",
+                "--arm", "base");
+
+        assertThat(result.exitCode()).isNotZero();
+        assertThat(result.err()).contains(last + ":6:").contains("simulating it again gives")
+                .doesNotContain("Exception");
+        assertIdentical(run, before);
+    }
+
+    @Test
     void aKilledExperimentRunAgainEndsByteIdentical() throws Exception {
         Path killed = Files.createDirectories(temp.resolve("killed"));
         String longer = EXPERIMENT.replace("generations = " + GENERATIONS, "generations = 40");
