@@ -26,9 +26,12 @@ final class ReplayPlayer {
     });
     /** 17, 17 and 16 ms: three frames in 50 ms, 60 frames/s exactly, with a timer that counts whole ms. */
     private static final int[] FRAME_DELAYS_MS = {17, 17, 16};
+    /** 33, 33 and 34 ms: 30 frames/s exactly. */
+    private static final int[] HALF_RATE_FRAME_DELAYS_MS = {33, 33, 34};
 
-    private final Timer timer = new Timer(frameDelayMs(0), e -> tick());
+    private final Timer timer = new Timer(frameDelayMs(0, false), e -> tick());
     private int frames;
+    private boolean halfRate;
     private final List<Consumer<ReplayFrame>> views = new ArrayList<>();
     private final List<Runnable> stateListeners = new ArrayList<>();
     private final Runnable onEnd;
@@ -135,6 +138,19 @@ final class ReplayPlayer {
         return speed;
     }
 
+    /**
+     * Whether frames come at 30 a second instead of 60, each then showing twice the steps, so
+     * every speed keeps its pace: while a run evolves in the window, whose drawing would
+     * otherwise take the time evolution needs (see docs/performance.md).
+     */
+    void setHalfRate(boolean half) {
+        halfRate = half;
+    }
+
+    boolean halfRate() {
+        return halfRate;
+    }
+
     boolean playing() {
         return playing;
     }
@@ -185,14 +201,14 @@ final class ReplayPlayer {
 
     private void tick() {
         frames++;
-        timer.setDelay(frameDelayMs(frames));
+        timer.setDelay(frameDelayMs(frames, halfRate));
         if (track == null) {
             timer.stop();
             return;
         }
         int available = track.available();
         if (playing && available > 0) {
-            step = nextStep(step, speed, available);
+            step = nextStep(step, speed, halfRate, available);
         }
         show();
         if (atEnd()) {
@@ -208,14 +224,19 @@ final class ReplayPlayer {
         }
     }
 
-    /** How long frame {@code frame} shows, in ms. */
-    static int frameDelayMs(int frame) {
-        return FRAME_DELAYS_MS[frame % FRAME_DELAYS_MS.length];
+    /** How long frame {@code frame} shows, in ms, at 60 frames/s or at {@code halfRate} 30. */
+    static int frameDelayMs(int frame, boolean halfRate) {
+        int[] delays = halfRate ? HALF_RATE_FRAME_DELAYS_MS : FRAME_DELAYS_MS;
+        return delays[frame % delays.length];
     }
 
-    /** The step to show one frame after {@code step}: the speed's steps on, never past the last simulated. */
-    static int nextStep(int step, ReplaySpeed speed, int available) {
-        return (int) Math.min((long) step + speed.stepsPerFrame(), available - 1);
+    /**
+     * The step to show one frame after {@code step}: the speed's steps on (twice as many at
+     * {@code halfRate}), never past the last simulated.
+     */
+    static int nextStep(int step, ReplaySpeed speed, boolean halfRate, int available) {
+        long steps = (long) speed.stepsPerFrame() * (halfRate ? 2 : 1);
+        return (int) Math.min(step + steps, available - 1L);
     }
 
     private void show() {

@@ -253,7 +253,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         }
         show(history.config(), history.directory(), history.generations());
         if (history.beingWritten()) {
-            state = RunState.WATCHED;
+            setState(RunState.WATCHED);
             watcher = new RunWatcher(history, this);
             watcher.start();
             setMessage("Watching " + history.directory() + ": another process is writing it; new generations"
@@ -290,10 +290,19 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         fire(Change.HISTORY);
     }
 
+    /**
+     * While a run evolves here, the replay shows 30 frames a second instead of 60: on two
+     * cores, drawing 60 took a sixth of evolution's time (docs/performance.md).
+     */
+    private void setState(RunState next) {
+        state = next;
+        player.setHalfRate(next == RunState.EVOLVING);
+    }
+
     private void begin(EvolutionWorker next, String text) {
         worker = next;
         lastWorker = next;
-        state = RunState.EVOLVING;
+        setState(RunState.EVOLVING);
         message = text;
         fire(Change.RUN_STATE);
         fire(Change.STATUS);
@@ -334,7 +343,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         }
         boolean nowPaused = !worker.paused();
         worker.setPaused(nowPaused);
-        state = nowPaused ? RunState.PAUSED : RunState.EVOLVING;
+        setState(nowPaused ? RunState.PAUSED : RunState.EVOLVING);
         fire(Change.RUN_STATE);
         fire(Change.STATUS);
     }
@@ -354,7 +363,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         if (watcher != null) {
             watcher.stop();
             watcher = null;
-            state = RunState.AT_REST;
+            setState(RunState.AT_REST);
         }
     }
 
@@ -388,7 +397,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     public void ended(Generation last, boolean stopped, String runProblem) {
         worker = null;
         running = -1;
-        state = RunState.AT_REST;
+        setState(RunState.AT_REST);
         String where = " Files: " + runDirectory;
         if (runProblem != null) {
             message = "Run failed: " + runProblem + "." + where;
@@ -421,7 +430,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             return;
         }
         watcher = null;
-        state = RunState.AT_REST;
+        setState(RunState.AT_REST);
         setMessage("The process writing " + runDirectory + " " + how + ": " + last.describe() + ".");
         fire(Change.RUN_STATE);
     }

@@ -17,23 +17,37 @@ class ReplaySpeedTest {
     void sixtyFramesLastOneSecond() {
         int total = 0;
         for (int frame = 0; frame < ReplaySpeed.FRAMES_PER_SECOND; frame++) {
-            total += ReplayPlayer.frameDelayMs(frame);
+            total += ReplayPlayer.frameDelayMs(frame, false);
         }
         assertThat(total).isEqualTo(1000);
     }
 
     @Test
     void aFrameMovesOnByTheSpeedsStepsButNotPastWhatIsSimulated() {
-        assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.NORMAL, 4001)).isEqualTo(8);
-        assertThat(ReplayPlayer.nextStep(100, ReplaySpeed.HALF, 4001)).isEqualTo(104);
-        assertThat(ReplayPlayer.nextStep(3996, ReplaySpeed.NORMAL, 4001)).isEqualTo(4000);
-        assertThat(ReplayPlayer.nextStep(10, ReplaySpeed.SIXTEEN, 50)).isEqualTo(49);
+        assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.NORMAL, false, 4001)).isEqualTo(8);
+        assertThat(ReplayPlayer.nextStep(100, ReplaySpeed.HALF, false, 4001)).isEqualTo(104);
+        assertThat(ReplayPlayer.nextStep(3996, ReplaySpeed.NORMAL, false, 4001)).isEqualTo(4000);
+        assertThat(ReplayPlayer.nextStep(10, ReplaySpeed.SIXTEEN, false, 50)).isEqualTo(49);
+    }
+
+    @Test
+    void atHalfTheFrameRateEachSpeedKeepsItsPace() {
+        int total = 0;
+        int step = 0;
+        for (int frame = 0; frame < ReplaySpeed.FRAMES_PER_SECOND / 2; frame++) {
+            total += ReplayPlayer.frameDelayMs(frame, true);
+            step = ReplayPlayer.nextStep(step, ReplaySpeed.NORMAL, true, 4001);
+        }
+        assertThat(total).isEqualTo(1000);
+        assertThat(step).isEqualTo(ReplaySpeed.NORMAL.stepsPerFrame() * ReplaySpeed.FRAMES_PER_SECOND);
+        assertThat(ReplayPlayer.nextStep(3990, ReplaySpeed.NORMAL, true, 4001)).isEqualTo(4000);
+        assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.FASTEST, true, 1234)).isEqualTo(1233);
     }
 
     @Test
     void theFastestShowsTheNewestSimulatedStep() {
-        assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.FASTEST, 1234)).isEqualTo(1233);
-        assertThat(ReplayPlayer.nextStep(Integer.MAX_VALUE - 1, ReplaySpeed.FASTEST, 5)).isEqualTo(4);
+        assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.FASTEST, false, 1234)).isEqualTo(1233);
+        assertThat(ReplayPlayer.nextStep(Integer.MAX_VALUE - 1, ReplaySpeed.FASTEST, false, 5)).isEqualTo(4);
     }
 
     @Test
