@@ -56,6 +56,11 @@ public final class ExperimentCommand implements Callable<Integer> {
     @Option(names = "--report", description = "Write the report of the finished runs; run nothing.")
     boolean report;
 
+    @Option(names = "--compare", paramLabel = "ARM,ARM...", split = ",", description = "With --report: report"
+            + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<first>"
+            + " (say, an arm against a control that is not the file's first arm).")
+    List<String> compare;
+
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
     }
@@ -70,8 +75,16 @@ public final class ExperimentCommand implements Callable<Integer> {
             printTasks(experiment);
             return Main.OK;
         }
+        if (compare != null && !report) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--compare needs --report");
+        }
+        if (report && compare != null) {
+            Experiment compared = compared(experiment);
+            return ExperimentReportWriter.write(compared, out,
+                    out.resolve("compare-" + compared.arms().get(0).name()), spec.commandLine().getOut());
+        }
         if (report) {
-            return ExperimentReportWriter.write(experiment, out, spec.commandLine().getOut());
+            return ExperimentReportWriter.write(experiment, out, out, spec.commandLine().getOut());
         }
         return run(experiment);
     }
@@ -99,6 +112,28 @@ public final class ExperimentCommand implements Callable<Integer> {
             experiment = experiment.only(chosen);
         }
         return experiment;
+    }
+
+    /** The arms {@code --compare} names, in its order. */
+    private Experiment compared(Experiment experiment) {
+        if (arm != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--compare and --arm cannot be combined");
+        }
+        List<Arm> chosen = new ArrayList<>();
+        for (String name : compare) {
+            Arm named = experiment.arm(name.strip()).orElseThrow(() -> new CommandLine.ParameterException(
+                    spec.commandLine(), "--compare: " + file + " has no arm '" + name.strip() + "'"));
+            if (chosen.contains(named)) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--compare names '" + named.name()
+                        + "' twice");
+            }
+            chosen.add(named);
+        }
+        if (chosen.size() < 2) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--compare needs at least two arms: a"
+                    + " baseline and an arm to test against it");
+        }
+        return experiment.only(chosen);
     }
 
     private void printTasks(Experiment experiment) {

@@ -14,7 +14,7 @@ import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.render.BandChart;
 import net.geneticreanimation.render.ChartLook;
 
-/** {@code experiment --report}: writes report.md, summary.csv, runs.csv and the chart into the experiment's folder. */
+/** {@code experiment --report}: writes report.md, summary.csv, runs.csv and the chart, into the experiment's folder or a comparison's. */
 final class ExperimentReportWriter {
     static final int CHART_WIDTH = 900;
     static final int CHART_HEIGHT = 520;
@@ -22,8 +22,9 @@ final class ExperimentReportWriter {
     private ExperimentReportWriter() {
     }
 
-    static int write(Experiment experiment, Path out, PrintWriter console) throws IOException, InputFileException,
-            InvalidSettingException {
+    /** Reads the runs of {@code experiment} in {@code out} and writes the report into {@code into}. */
+    static int write(Experiment experiment, Path out, Path into, PrintWriter console) throws IOException,
+            InputFileException, InvalidSettingException {
         if (!Files.isDirectory(out)) {
             throw new InputFileException(out, 0, "no such experiment folder; run the experiment first");
         }
@@ -31,13 +32,14 @@ final class ExperimentReportWriter {
         if (report.finished() == 0) {
             throw new InputFileException(out, 0, "no run of " + experiment.file() + " has finished yet");
         }
-        ChartLook.writePng(out.resolve(ExperimentReport.BEST_FITNESS_CHART),
+        Files.createDirectories(into);
+        ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
-        AtomicFiles.write(out.resolve(ExperimentReport.SUMMARY), report.summaryCsv());
-        AtomicFiles.write(out.resolve(ExperimentReport.RUNS), report.runsCsv());
-        AtomicFiles.write(out.resolve(ExperimentReport.MARKDOWN), report.markdown());
+        AtomicFiles.write(into.resolve(ExperimentReport.SUMMARY), report.summaryCsv());
+        AtomicFiles.write(into.resolve(ExperimentReport.RUNS), report.runsCsv());
+        AtomicFiles.write(into.resolve(ExperimentReport.MARKDOWN), report.markdown());
         console.printf(Locale.ROOT, "%d of %d runs finished; wrote %s, %s, %s and %s%n", report.finished(),
-                report.expected(), out.resolve(ExperimentReport.MARKDOWN), ExperimentReport.SUMMARY,
+                report.expected(), into.resolve(ExperimentReport.MARKDOWN), ExperimentReport.SUMMARY,
                 ExperimentReport.RUNS, ExperimentReport.BEST_FITNESS_CHART);
         return Main.OK;
     }

@@ -73,7 +73,12 @@ public record Experiment(Path file, SettingValues base, List<Arm> arms, Seeds se
 
     /** This experiment with only {@code arm}. */
     public Experiment only(Arm arm) {
-        return new Experiment(file, base, List.of(arm), seeds, generations);
+        return only(List.of(arm));
+    }
+
+    /** This experiment with only {@code chosen}, in that order: the first is then the baseline. */
+    public Experiment only(List<Arm> chosen) {
+        return new Experiment(file, base, chosen, seeds, generations);
     }
 
     /** The settings of one run: exactly those {@code evolve} would use with the same values. */

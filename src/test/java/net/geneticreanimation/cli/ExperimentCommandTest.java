@@ -271,6 +271,59 @@ class ExperimentCommandTest {
     }
 
     @Test
+    void aComparisonTestsTheArmsItNamesAgainstItsFirstAndLeavesTheMainReportAlone() throws Exception {
+        Path report = temp.resolve("compared");
+        for (String arm : ARMS) {
+            for (long seed : SEEDS) {
+                Folders.copy(uninterrupted.resolve(arm).resolve("seed-" + seed), report.resolve(arm).resolve("seed-" + seed));
+            }
+        }
+
+        var result = GeneticReanimation.run("experiment", file.toString(), "--out", report.toString(), "--report",
+                "--compare", "heavy,base");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(report.resolve("report.md")).doesNotExist();
+        Path compared = report.resolve("compare-heavy");
+        List<String> summary = Files.readAllLines(compared.resolve("summary.csv"));
+        assertThat(summary).hasSize(3);
+        assertThat(summary.get(1)).startsWith("heavy,");
+        String[] base = summary.get(2).split(",", -1);
+        assertThat(base[0]).isEqualTo("base");
+        double[][] finals = new double[ARMS.length][SEEDS.length];
+        for (int a = 0; a < ARMS.length; a++) {
+            for (int s = 0; s < SEEDS.length; s++) {
+                List<String> lines = Files.readAllLines(report.resolve(ARMS[a]).resolve("seed-" + SEEDS[s])
+                        .resolve(RunFolder.STATS));
+                finals[a][s] = Double.parseDouble(lines.get(lines.size() - 1).split(",")[3]);
+            }
+        }
+        // base against heavy now, the mirror of the main report's heavy against base.
+        assertThat(Double.parseDouble(base[11])).as("A").isEqualTo(
+                net.geneticreanimation.experiment.Statistics.varghaDelaneyA(finals[0], finals[1]));
+        assertThat(Files.readString(compared.resolve("report.md"))).contains("## Each arm against heavy");
+    }
+
+    @Test
+    void aComparisonOfUnknownOrTooFewArmsIsRefused() {
+        String[][] cases = {
+                {"base,bogus", "--compare: " + file + " has no arm 'bogus'"},
+                {"base", "--compare needs at least two arms"},
+                {"base,base", "--compare names 'base' twice"},
+        };
+        for (String[] c : cases) {
+            var result = GeneticReanimation.run("experiment", file.toString(), "--out", uninterrupted.toString(),
+                    "--report", "--compare", c[0]);
+            assertThat(result.exitCode()).as(c[0]).isEqualTo(Main.USAGE);
+            assertThat(result.err()).as(c[0]).contains(c[1]).doesNotContain("Exception");
+        }
+        var withoutReport = GeneticReanimation.run("experiment", file.toString(), "--out", temp.toString(),
+                "--compare", "base,heavy");
+        assertThat(withoutReport.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(withoutReport.err()).contains("--compare needs --report");
+    }
+
+    @Test
     void aReportOfAnExperimentWithNothingFinishedSaysSo() throws Exception {
         Path empty = Files.createDirectories(temp.resolve("empty"));
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", empty.toString(), "--report");
