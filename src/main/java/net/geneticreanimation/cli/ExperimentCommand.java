@@ -57,7 +57,7 @@ public final class ExperimentCommand implements Callable<Integer> {
     boolean report;
 
     @Option(names = "--compare", paramLabel = "ARM,ARM...", split = ",", description = "With --report: report"
-            + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<first>"
+            + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<arm>+<arm>..."
             + " (say, an arm against a control that is not the file's first arm).")
     List<String> compare;
 
@@ -80,8 +80,8 @@ public final class ExperimentCommand implements Callable<Integer> {
         }
         if (report && compare != null) {
             Experiment compared = compared(experiment);
-            return ExperimentReportWriter.write(compared, out,
-                    out.resolve("compare-" + compared.arms().get(0).name()), spec.commandLine().getOut());
+            String folder = "compare-" + String.join("+", compared.arms().stream().map(Arm::name).toList());
+            return ExperimentReportWriter.write(compared, out, out.resolve(folder), spec.commandLine().getOut());
         }
         if (report) {
             return ExperimentReportWriter.write(experiment, out, out, spec.commandLine().getOut());

@@ -284,7 +284,7 @@ class ExperimentCommandTest {
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(report.resolve("report.md")).doesNotExist();
-        Path compared = report.resolve("compare-heavy");
+        Path compared = report.resolve("compare-heavy+base");
         List<String> summary = Files.readAllLines(compared.resolve("summary.csv"));
         assertThat(summary).hasSize(3);
         assertThat(summary.get(1)).startsWith("heavy,");
