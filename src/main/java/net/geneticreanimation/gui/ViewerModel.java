@@ -267,8 +267,9 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
 
     /**
      * A life that keeps each generation's worms as they are evaluated, so the newest generation
-     * replays without being simulated again (on two cores that would slow evolution by a
-     * third); null if a generation of them would take too much memory.
+     * replays without being simulated again (on two cores, simulating it again took its time
+     * from evolution: docs/performance.md); null if a generation of them would take too much
+     * memory.
      */
     private static RecordingLife recordingLife(RunConfig config) {
         return RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
@@ -292,7 +293,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
 
     /**
      * While a run evolves here, the replay shows 30 frames a second instead of 60: on two
-     * cores, drawing 60 took a sixth of evolution's time (docs/performance.md).
+     * cores, the window's drawing takes its time from evolution (docs/performance.md).
      */
     private void setState(RunState next) {
         state = next;
