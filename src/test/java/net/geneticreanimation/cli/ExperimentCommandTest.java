@@ -66,6 +66,18 @@ class ExperimentCommandTest {
         }
     }
 
+    /** A copy of the uninterrupted experiment's folder, every arm's and run's files included. */
+    static Path copyOfTheExperiment(Path to) {
+        Path copy = Folders.copy(uninterrupted, to);
+        for (String arm : ARMS) {
+            Folders.copy(uninterrupted.resolve(arm), copy.resolve(arm));
+            for (long seed : SEEDS) {
+                Folders.copy(uninterrupted.resolve(arm).resolve("seed-" + seed), copy.resolve(arm).resolve("seed-" + seed));
+            }
+        }
+        return copy;
+    }
+
     @Test
     void everyRunEqualsTheSameRunMadeWithEvolve() throws Exception {
         Path heavy = Files.writeString(temp.resolve("heavy.properties"), "gravity=100\n");
@@ -87,13 +99,7 @@ class ExperimentCommandTest {
 
     @Test
     void aRerunSkipsFinishedRunsAndChangesNothing() {
-        Path again = Folders.copy(uninterrupted, temp.resolve("again"));
-        for (String arm : ARMS) {
-            Folders.copy(uninterrupted.resolve(arm), again.resolve(arm));
-            for (long seed : SEEDS) {
-                Folders.copy(uninterrupted.resolve(arm).resolve("seed-" + seed), again.resolve(arm).resolve("seed-" + seed));
-            }
-        }
+        Path again = copyOfTheExperiment(temp.resolve("again"));
 
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", again.toString());
 
@@ -229,12 +235,7 @@ class ExperimentCommandTest {
 
     @Test
     void theReportGivesEachArmsFinalBestsTheirStatisticsAndGaits() throws Exception {
-        Path report = Folders.copy(uninterrupted, temp.resolve("report"));
-        for (String arm : ARMS) {
-            for (long seed : SEEDS) {
-                Folders.copy(uninterrupted.resolve(arm).resolve("seed-" + seed), report.resolve(arm).resolve("seed-" + seed));
-            }
-        }
+        Path report = copyOfTheExperiment(temp.resolve("report"));
 
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", report.toString(), "--report");
 
@@ -272,12 +273,7 @@ class ExperimentCommandTest {
 
     @Test
     void aComparisonTestsTheArmsItNamesAgainstItsFirstAndLeavesTheMainReportAlone() throws Exception {
-        Path report = temp.resolve("compared");
-        for (String arm : ARMS) {
-            for (long seed : SEEDS) {
-                Folders.copy(uninterrupted.resolve(arm).resolve("seed-" + seed), report.resolve(arm).resolve("seed-" + seed));
-            }
-        }
+        Path report = copyOfTheExperiment(temp.resolve("compared"));
 
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", report.toString(), "--report",
                 "--compare", "heavy,base");
