@@ -517,9 +517,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         if (next.config() != runConfig || next.generation() != newestLivesGeneration) {
             return null;
         }
-        List<Individual> individuals = generation(next.generation()).map(Generation::individuals).orElse(List.of());
-        for (int i = 0; i < individuals.size(); i++) {
-            ReplayTrack kept = keptLife(next.generation(), i);
+        for (ReplayTrack kept : newestLives) {
             if (kept != null && kept.genome().equals(next.genome())) {
                 return kept.as(next.caption(), next.recordedFitness());
             }
