@@ -5,8 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.BeforeAll;
@@ -36,10 +34,7 @@ class CrashAndResumeTest {
     }
 
     private static String[] evolve(String... more) {
-        List<String> args = new ArrayList<>(List.of("evolve"));
-        args.addAll(List.of(SETTINGS));
-        args.addAll(List.of(more));
-        return args.toArray(String[]::new);
+        return GeneticReanimation.args("evolve", SETTINGS, more);
     }
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */

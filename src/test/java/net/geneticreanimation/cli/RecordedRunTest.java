@@ -5,7 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
@@ -35,10 +34,7 @@ class RecordedRunTest {
     }
 
     private static String[] evolve(String... more) {
-        List<String> args = new ArrayList<>(List.of("evolve"));
-        args.addAll(List.of(SETTINGS));
-        args.addAll(List.of(more));
-        return args.toArray(String[]::new);
+        return GeneticReanimation.args("evolve", SETTINGS, more);
     }
 
     @Test

@@ -7,9 +7,9 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.testing.Pixels;
+import net.geneticreanimation.testing.StraightWorm;
 import org.junit.jupiter.api.Test;
 
 /** A whole generation drawn at once: every worm, the others translucent, the best opaque. */
@@ -20,14 +20,7 @@ class WholeGenerationPaintingTest {
     private static final double APART_PX = 200;
 
     private static ReplayFrame wormAt(double shiftXPx, double fitness) {
-        double[] x = new double[BodyPlan.ORIGINAL.segments()];
-        double[] y = new double[BodyPlan.ORIGINAL.segments()];
-        double[] angle = new double[BodyPlan.ORIGINAL.segments()];
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
-            x[i] = BodyPlan.startXPx(i) + shiftXPx;
-            y[i] = BodyPlan.START_Y_PX;
-        }
-        return new ReplayFrame("", new Pose(x, y, angle), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 100, 100, fitness,
+        return new ReplayFrame("", StraightWorm.poseAt(shiftXPx), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 100, 100, fitness,
                 false, true, fitness, 0.02);
     }
 

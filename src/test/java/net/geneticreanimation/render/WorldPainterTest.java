@@ -10,6 +10,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.testing.Pixels;
+import net.geneticreanimation.testing.StraightWorm;
 import org.junit.jupiter.api.Test;
 
 /** The painter draws into images, with no display: pixels say what it drew where. */
@@ -26,14 +27,7 @@ class WorldPainterTest {
     }
 
     private static ReplayFrame frameAt(double shiftXPx) {
-        double[] x = new double[BodyPlan.ORIGINAL.segments()];
-        double[] y = new double[BodyPlan.ORIGINAL.segments()];
-        double[] angle = new double[BodyPlan.ORIGINAL.segments()];
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
-            x[i] = BodyPlan.startXPx(i) + shiftXPx;
-            y[i] = BodyPlan.START_Y_PX;
-        }
-        return new ReplayFrame("test", new Pose(x, y, angle), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 10, 100,
+        return new ReplayFrame("test", StraightWorm.poseAt(shiftXPx), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 10, 100,
                 shiftXPx, false, false, Double.NaN, 0.02);
     }
 

@@ -23,6 +23,14 @@ public final class GeneticReanimation {
     public record Result(int exitCode, String out, String err) {
     }
 
+    /** {@code command}, then {@code settings}, then {@code more}: a test's fixed options with a call's own. */
+    public static String[] args(String command, String[] settings, String... more) {
+        List<String> args = new ArrayList<>(List.of(command));
+        args.addAll(List.of(settings));
+        args.addAll(List.of(more));
+        return args.toArray(String[]::new);
+    }
+
     /** Runs the command line in this JVM. */
     public static Result run(String... args) {
         StringWriter out = new StringWriter();
