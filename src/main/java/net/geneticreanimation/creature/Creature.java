@@ -5,9 +5,10 @@ import net.geneticreanimation.brain.Brain;
 /**
  * A body in a jbox2d world that a {@link Brain} drives: it senses, acts once per physics step,
  * and reports where it is. {@link Worm} is the original's creature; how long its genome is
- * follows from its {@link Blueprint}.
+ * follows from its {@link Blueprint}. As a {@link SensedBody} it can be read segment by segment
+ * without copying: a viewer that keeps every step of a life reads it so.
  */
-public interface Creature {
+public interface Creature extends SensedBody {
     /** Senses, thinks, and sets the motors for the next physics step. */
     void act(Brain brain);
 
@@ -21,6 +22,19 @@ public interface Creature {
      */
     boolean isSound(double boundPx, double speedBoundPx);
 
-    /** Where every segment is now, in original pixels and angles. */
-    Pose pose();
+    /** Where every segment is now, in original pixels and angles: a copy. */
+    default Pose pose() {
+        int count = segments();
+        double[] x = new double[count];
+        double[] y = new double[count];
+        double[] a = new double[count];
+        boolean[] touching = new boolean[count];
+        for (int i = 0; i < count; i++) {
+            x[i] = xPx(i);
+            y[i] = yPx(i);
+            a[i] = angle(i);
+            touching[i] = touchesGround(i);
+        }
+        return new Pose(x, y, a, touching);
+    }
 }

@@ -130,22 +130,6 @@ public final class Worm implements Creature, SensedBody {
         return true;
     }
 
-    @Override
-    public Pose pose() {
-        int count = segments.length;
-        double[] x = new double[count];
-        double[] y = new double[count];
-        double[] a = new double[count];
-        boolean[] touching = new boolean[count];
-        for (int i = 0; i < count; i++) {
-            x[i] = xPx(i);
-            y[i] = yPx(i);
-            a[i] = angle(i);
-            touching[i] = touchesGround(i);
-        }
-        return new Pose(x, y, a, touching);
-    }
-
     /** The joints, one per gap. */
     public int joints() {
         return joints.length;

@@ -1,6 +1,7 @@
 package net.geneticreanimation.gui;
 
 import java.awt.Component;
+import java.awt.Dimension;
 import java.awt.Font;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
@@ -22,9 +23,19 @@ import net.geneticreanimation.evolution.Generation;
  * Confined to the Event Dispatch Thread.
  */
 final class GenerationList extends JScrollPane {
+    private static final String SAMPLE_ROW = "9999  max 99999.99  mean 99999.99  (99 failed)";
     private final ViewerModel model;
     private final Rows rows = new Rows();
     private final JList<Generation> list = new JList<>(rows);
+    /** Shows a generation as {@link #describe} does; any other value as its text. */
+    private final DefaultListCellRenderer renderer = new DefaultListCellRenderer() {
+        @Override
+        public Component getListCellRendererComponent(JList<?> l, Object value, int index, boolean selected,
+                                                      boolean focus) {
+            Object text = value instanceof Generation generation ? describe(generation) : value;
+            return super.getListCellRendererComponent(l, text, index, selected, focus);
+        }
+    };
     private boolean quiet;
 
     /** The model's generations as list rows. */
@@ -55,13 +66,12 @@ final class GenerationList extends JScrollPane {
         list.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         // Fixed-width digits, so the columns line up whatever the number of digits.
         list.setFont(new Font(Font.MONOSPACED, Font.PLAIN, list.getFont().getSize()));
-        list.setCellRenderer(new DefaultListCellRenderer() {
-            @Override
-            public Component getListCellRendererComponent(JList<?> l, Object value, int index, boolean selected,
-                                                          boolean focus) {
-                return super.getListCellRendererComponent(l, describe((Generation) value), index, selected, focus);
-            }
-        });
+        list.setCellRenderer(renderer);
+        // Fixed row sizes spare the list from measuring every row again each time a generation is
+        // added, which grew with the run (hundreds of rows, several times a second, on the Swing
+        // thread): every row is as high as a sample, and as wide as the widest so far, measured
+        // once per row as it arrives.
+        list.setFixedCellHeight(rowSize(SAMPLE_ROW).height);
         list.addListSelectionListener(e -> {
             if (!quiet && !e.getValueIsAdjusting() && list.getSelectedValue() != null) {
                 model.chooseGeneration(list.getSelectedValue().number());
@@ -88,10 +98,14 @@ final class GenerationList extends JScrollPane {
             public void changed(ViewerModel.Change change) {
                 switch (change) {
                     case HISTORY -> {
+                        fitWidthFrom(0);
                         rows.replaced();
                         highlightReplayed();
                     }
-                    case GENERATION_ADDED -> rows.added();
+                    case GENERATION_ADDED -> {
+                        fitWidthFrom(rows.getSize() - 1);
+                        rows.added();
+                    }
                     case REPLAYED -> highlightReplayed();
                     default -> {
                     }
@@ -106,6 +120,26 @@ final class GenerationList extends JScrollPane {
         String text = String.format(Locale.ROOT, "%4d  max %9.2f  mean %9.2f", generation.number(),
                 stats.max(), stats.mean());
         return stats.failed() == 0 ? text : text + "  (" + stats.failed() + " failed)";
+    }
+
+    private Dimension rowSize(Object value) {
+        return renderer.getListCellRendererComponent(list, value, 0, false, false).getPreferredSize();
+    }
+
+    /** Widens the rows to fit rows {@code from} onwards (from 0: fits all of them, narrower too). */
+    private void fitWidthFrom(int from) {
+        int size = rows.getSize();
+        if (size == 0) {
+            list.setFixedCellWidth(-1);
+            return;
+        }
+        int widest = from == 0 ? 0 : list.getFixedCellWidth();
+        for (int i = Math.max(0, from); i < size; i++) {
+            widest = Math.max(widest, rowSize(rows.getElementAt(i)).width);
+        }
+        if (widest != list.getFixedCellWidth()) {
+            list.setFixedCellWidth(widest);
+        }
     }
 
     JList<Generation> rows() {

@@ -6,6 +6,7 @@ import javax.swing.BorderFactory;
 import javax.swing.JPanel;
 import javax.swing.JProgressBar;
 import javax.swing.JTextArea;
+import javax.swing.Timer;
 import javax.swing.UIManager;
 
 /**
@@ -13,7 +14,14 @@ import javax.swing.UIManager;
  * which wraps into a second line rather than be cut off. Confined to the Event Dispatch Thread.
  */
 final class StatusBar extends JPanel {
+    /**
+     * During a run, progress and status change a dozen times a second or more (every evaluation,
+     * every generation); the bar shows them at most this often. Measured, repainting the bar at
+     * every change cost the Event Dispatch Thread more than 1 % of a core, taken from evolution.
+     */
+    static final int REFRESH_MS = 200;
     private final ViewerModel model;
+    private final Timer refresh = new Timer(REFRESH_MS, e -> showAll());
     private final JProgressBar progress = new JProgressBar();
     /** Two lines that wrap at words, so a long status is never cut off. */
     private final JTextArea status = new JTextArea(2, 20);
@@ -42,13 +50,24 @@ final class StatusBar extends JPanel {
             @Override
             public void changed(ViewerModel.Change change) {
                 switch (change) {
-                    case PROGRESS, RUN_STATE -> showProgress();
-                    case STATUS -> showStatus();
+                    // A run starting or ending shows at once; the changes in between, gathered.
+                    case RUN_STATE -> showAll();
+                    case PROGRESS, STATUS -> {
+                        if (!refresh.isRunning()) {
+                            refresh.start();
+                        }
+                    }
                     default -> {
                     }
                 }
             }
         });
+        refresh.setRepeats(false);
+        showAll();
+    }
+
+    private void showAll() {
+        refresh.stop();
         showProgress();
         showStatus();
     }

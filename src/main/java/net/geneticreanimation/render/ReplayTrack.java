@@ -3,6 +3,7 @@ package net.geneticreanimation.render;
 import java.nio.file.Path;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.SensedBody;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.SavedGenome;
@@ -143,13 +144,14 @@ public final class ReplayTrack {
     }
 
     private void store(int step, Trial trial) {
-        Pose pose = trial.pose();
+        // Read live, not through a Pose copy: in the window this runs on the evaluation threads, every step.
+        SensedBody body = trial.body();
         int base = step * segments * VALUES_PER_SEGMENT;
         for (int i = 0; i < segments; i++) {
-            poses[base + VALUES_PER_SEGMENT * i] = (float) pose.x(i);
-            poses[base + VALUES_PER_SEGMENT * i + 1] = (float) pose.y(i);
-            poses[base + VALUES_PER_SEGMENT * i + 2] = (float) pose.angle(i);
-            poses[base + VALUES_PER_SEGMENT * i + 3] = pose.touches(i) ? 1f : 0f;
+            poses[base + VALUES_PER_SEGMENT * i] = (float) body.xPx(i);
+            poses[base + VALUES_PER_SEGMENT * i + 1] = (float) body.yPx(i);
+            poses[base + VALUES_PER_SEGMENT * i + 2] = (float) body.angle(i);
+            poses[base + VALUES_PER_SEGMENT * i + 3] = body.touchesGround(i) ? 1f : 0f;
         }
         fitness[step] = trial.score().fitness();
         int brainBase = step * 2 * brainNodes;

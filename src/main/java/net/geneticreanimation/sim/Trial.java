@@ -4,6 +4,7 @@ import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Creature;
 import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.SensedBody;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
@@ -122,6 +123,11 @@ public final class Trial {
 
     public Pose pose() {
         return creature.pose();
+    }
+
+    /** The creature as it is now, read live (no copy, unlike {@link #pose}); changes as the trial advances. */
+    public SensedBody body() {
+        return creature;
     }
 
     /** How many nodes the brain has. */
