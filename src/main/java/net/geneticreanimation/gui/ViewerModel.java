@@ -102,6 +102,8 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     private Replayable replayed;
     /** The newest generation's lives as the run simulated them, by individual (null where not kept). */
     private List<ReplayTrack> newestLives = List.of();
+    /** The running evolution's lives, kept while the whole generation is shown; null if none. */
+    private RecordingLife keptLives;
     private int newestLivesGeneration = -1;
     private boolean followNewest = true;
     private final EnumSet<View> shown = EnumSet.noneOf(View.class);
@@ -175,7 +177,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         fire(Change.START_POPULATION);
         show(config, folder.directory(), List.of());
         showFirstGeneration = true;
-        RecordingLife lives = recordingLife(config);
+        RecordingLife lives = keptLives(config);
         EvolutionRun run = lives == null ? new EvolutionRun(config, folder, threads)
                 : new EvolutionRun(config, folder, threads, lives);
         begin(new EvolutionWorker(run, from == null ? null : from.genomes(), lives, this),
@@ -233,7 +235,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         fire(Change.START_POPULATION);
         show(history.config(), history.directory(), history.generations());
         showFirstGeneration = history.generations().isEmpty();
-        RecordingLife lives = recordingLife(history.config());
+        RecordingLife lives = keptLives(history.config());
         EvolutionRun run = lives == null ? EvolutionRun.resuming(history.point(), threads)
                 : EvolutionRun.resuming(history.point(), threads, lives);
         begin(new EvolutionWorker(run, history.point(), lives, this),
@@ -269,12 +271,17 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
      * A life that keeps each generation's worms as they are evaluated, so the newest generation
      * replays without being simulated again (on two cores, simulating it again took its time
      * from evolution: docs/performance.md); null if a generation of them would take too much
-     * memory.
+     * memory. It keeps them only while the whole generation is shown: keeping costs evolution a
+     * few per cent, and the best alone is simulated again for its replay in a fraction of a second.
      */
-    private static RecordingLife recordingLife(RunConfig config) {
-        return RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
+    private RecordingLife keptLives(RunConfig config) {
+        keptLives = RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
                 ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
                 : null;
+        if (keptLives != null) {
+            keptLives.keep(shown.contains(View.WHOLE_GENERATION));
+        }
+        return keptLives;
     }
 
     private void show(RunConfig config, Path directory, List<Generation> history) {
@@ -534,6 +541,9 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     void setShown(View view, boolean show) {
         boolean changed = show ? shown.add(view) : shown.remove(view);
         if (changed) {
+            if (view == View.WHOLE_GENERATION && keptLives != null) {
+                keptLives.keep(show);
+            }
             fire(Change.VIEWS);
             if (view == View.WHOLE_GENERATION && replayed != null && replayed.generation() >= 0) {
                 replay(replayed);

@@ -13,6 +13,7 @@ import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Trial;
 
 /**
  * A {@link Life} that keeps every life it simulates as a {@link ReplayTrack}, so a viewer can
@@ -33,6 +34,11 @@ public final class RecordingLife implements Life {
     private final int lifespan;
     /** Keyed by genome: two individuals with the same genes live the same life. Never iterated for results. */
     private final ConcurrentMap<Genome, ReplayTrack> kept = new ConcurrentHashMap<>();
+    /**
+     * Whether lives are kept now. Keeping costs the evaluation threads a few per cent (measured
+     * in the window: docs/performance.md), so a viewer keeps them only while it shows them.
+     */
+    private volatile boolean keeping = true;
 
     public RecordingLife(PhysicsSettings physics, Blueprint blueprint, int lifespan) {
         if (lifespan < 1 || lifespan > ReplayTrack.MAX_STEPS) {
@@ -53,8 +59,16 @@ public final class RecordingLife implements Life {
                 && ReplayTrack.bytesFor(blueprint, lifespan) * population <= MAX_BYTES_PER_GENERATION;
     }
 
+    /** Keeps the lives simulated from now on, or ({@code false}) only scores them, as the plain life does. */
+    public void keep(boolean on) {
+        keeping = on;
+    }
+
     @Override
     public Score live(Genome genome) throws InterruptedException {
+        if (!keeping) {
+            return Trial.evaluate(genome, physics, blueprint, lifespan);
+        }
         ReplayTrack track = new ReplayTrack("", genome, physics, blueprint, lifespan, Double.NaN);
         track.simulate();
         kept.put(genome, track);

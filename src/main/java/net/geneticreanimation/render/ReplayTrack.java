@@ -15,18 +15,24 @@ import net.geneticreanimation.sim.Trial;
  * fitness is exactly the evaluated one) and kept pose by pose, so a viewer can show any step,
  * restart, or change speed without simulating again.
  *
- * <p>One thread {@link #simulate}s; any thread may read meanwhile. Steps are published one at
- * a time through a volatile counter: a reader sees every frame below {@link #available()}
+ * <p>One thread {@link #simulate}s; any thread may read meanwhile. Steps are published a few
+ * at a time through a volatile counter: a reader sees every frame below {@link #available()}
  * complete. Thread-safe in that one-writer, many-readers sense.
  */
 public final class ReplayTrack {
     /**
-     * Longer lives are refused: the track keeps 16 bytes per segment, 8 per brain node and 8 more
-     * per step (128 for five segments and five nodes).
+     * Longer lives are refused: the track keeps 13 bytes per segment, 8 per brain node and 8 more
+     * per step (113 for five segments and five nodes).
      */
     public static final int MAX_STEPS = 2_000_000;
-    /** x, y, angle and ground contact (1 or 0). */
-    private static final int VALUES_PER_SEGMENT = 4;
+    /** x, y and angle. */
+    private static final int VALUES_PER_SEGMENT = 3;
+    /**
+     * Steps are published to readers this many at a time (and the last ones at the end): the
+     * publication is a volatile write, a full memory fence, and while a window keeps every life
+     * of a run this runs on the evaluation threads at every step.
+     */
+    private static final int STEPS_PER_PUBLICATION = 16;
     private static final int STEPS_BETWEEN_INTERRUPT_CHECKS = 256;
 
     private final String caption;
@@ -37,6 +43,8 @@ public final class ReplayTrack {
     private final int lifespan;
     private final double recordedFitness;
     private final float[] poses;
+    /** Per step and segment, 1 if it touches the ground. */
+    private final byte[] contact;
     private final double[] fitness;
     /** Brain nodes, then inputs, per step. */
     private final int brainNodes;
@@ -63,6 +71,7 @@ public final class ReplayTrack {
         this.lifespan = lifespan;
         this.recordedFitness = recordedFitness;
         this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
+        this.contact = new byte[(lifespan + 1) * segments];
         this.fitness = new double[lifespan + 1];
         this.brainNodes = blueprint.brain().nodes();
         this.brain = new float[(lifespan + 1) * 2 * brainNodes];
@@ -78,6 +87,7 @@ public final class ReplayTrack {
         this.lifespan = finished.lifespan;
         this.recordedFitness = recordedFitness;
         this.poses = finished.poses;
+        this.contact = finished.contact;
         this.fitness = finished.fitness;
         this.brainNodes = finished.brainNodes;
         this.brain = finished.brain;
@@ -88,7 +98,8 @@ public final class ReplayTrack {
 
     /** The bytes a track of a {@code blueprint} worm living {@code lifespan} steps keeps. */
     public static long bytesFor(Blueprint blueprint, int lifespan) {
-        long perStep = 4L * VALUES_PER_SEGMENT * blueprint.body().segments() + 8L + 4L * 2 * blueprint.brain().nodes();
+        long perStep = (4L * VALUES_PER_SEGMENT + 1) * blueprint.body().segments() + 8L
+                + 4L * 2 * blueprint.brain().nodes();
         return perStep * (lifespan + 1L);
     }
 
@@ -131,6 +142,8 @@ public final class ReplayTrack {
         Trial trial = new Trial(genome, physics, blueprint);
         startXPx = trial.pose().x(blueprint.body().tracked());
         store(0, trial);
+        int stored = 1;
+        available = stored;
         while (trial.steps() < lifespan && !trial.failed()) {
             if (trial.steps() % STEPS_BETWEEN_INTERRUPT_CHECKS == 0 && Thread.currentThread().isInterrupted()) {
                 throw new InterruptedException("replay abandoned");
@@ -138,8 +151,14 @@ public final class ReplayTrack {
             trial.advance(1);
             if (!trial.failed()) {
                 store(trial.steps(), trial);
+                stored = trial.steps() + 1;
+                if (stored % STEPS_PER_PUBLICATION == 0) {
+                    available = stored;
+                }
             }
         }
+        // Every stored step before the score: a reader that sees the score sees them all.
+        available = stored;
         finalScore = trial.score();
     }
 
@@ -151,7 +170,7 @@ public final class ReplayTrack {
             poses[base + VALUES_PER_SEGMENT * i] = (float) body.xPx(i);
             poses[base + VALUES_PER_SEGMENT * i + 1] = (float) body.yPx(i);
             poses[base + VALUES_PER_SEGMENT * i + 2] = (float) body.angle(i);
-            poses[base + VALUES_PER_SEGMENT * i + 3] = body.touchesGround(i) ? 1f : 0f;
+            contact[step * segments + i] = (byte) (body.touchesGround(i) ? 1 : 0);
         }
         fitness[step] = trial.score().fitness();
         int brainBase = step * 2 * brainNodes;
@@ -159,7 +178,6 @@ public final class ReplayTrack {
             brain[brainBase + i] = (float) trial.node(i);
             brain[brainBase + brainNodes + i] = (float) trial.input(i);
         }
-        available = step + 1;
     }
 
     /** How many frames (steps 0..available-1) can be read now. */
@@ -221,7 +239,7 @@ public final class ReplayTrack {
             x[i] = poses[base + VALUES_PER_SEGMENT * i];
             y[i] = poses[base + VALUES_PER_SEGMENT * i + 1];
             angle[i] = poses[base + VALUES_PER_SEGMENT * i + 2];
-            touching[i] = poses[base + VALUES_PER_SEGMENT * i + 3] != 0f;
+            touching[i] = contact[step * segments + i] != 0;
         }
         boolean failed = finished && score.failed();
         double shownFitness = finished ? score.fitness() : fitness[step];

@@ -19,8 +19,10 @@ import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.AbstractButton;
 import javax.swing.JDialog;
 import javax.swing.JFileChooser;
+import javax.swing.JList;
 import javax.swing.JOptionPane;
 import javax.swing.SwingUtilities;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
@@ -86,6 +88,7 @@ final class WindowScenarios {
         int expected = RunHistory.read(run).config().generations();
         await("every generation listed", () -> onEdt(() -> window.generationList().rows().getModel().getSize() == expected));
         check(onEdt(() -> model.state() == ViewerModel.RunState.AT_REST), "the complete run is at rest");
+        checkEveryRowShownWhole();
         // Choose the generation in the list, as a click does.
         SwingUtilities.invokeAndWait(() -> window.generationList().rows().setSelectedIndex(generation));
         await("generation " + generation + " replayed", () -> onEdt(() -> model.replayed() != null
@@ -98,6 +101,22 @@ final class WindowScenarios {
         check(Double.compare(last.fitness(), recorded) == 0, "replayed fitness " + last.fitness()
                 + " equals the recorded " + recorded);
         check(last.matchesRecord(), "the view says exact match");
+    }
+
+    /** The list's rows have one fixed width (so it never measures them all again): the widest row's. */
+    private static void checkEveryRowShownWhole() throws Exception {
+        JList<Generation> rows = window.generationList().rows();
+        int widest = onEdt(() -> {
+            int most = 0;
+            for (int i = 0; i < rows.getModel().getSize(); i++) {
+                most = Math.max(most, rows.getCellRenderer().getListCellRendererComponent(rows,
+                        rows.getModel().getElementAt(i), i, false, false).getPreferredSize().width);
+            }
+            return most;
+        });
+        int fixed = onEdt(rows::getFixedCellWidth);
+        check(widest > 0 && fixed == widest, "the rows are as wide as the widest (" + widest + " px): " + fixed);
+        check(onEdt(rows::getFixedCellHeight) > 0, "the rows have a fixed height");
     }
 
     static void refuseForeignRunFolder(Path folder) throws Exception {

@@ -52,6 +52,25 @@ class RecordingLifeTest {
     }
 
     @Test
+    void notKeepingScoresAlikeAndKeepsNothingUntilToldToKeepAgain() throws InterruptedException {
+        List<Generation> plain = evolve(Life.of(CONFIG.physics(), CONFIG.blueprint(), LIFESPAN), 3, null, null);
+        RecordingLife recorder = new RecordingLife(CONFIG.physics(), CONFIG.blueprint(), LIFESPAN);
+        recorder.keep(false);
+        List<List<ReplayTrack>> taken = new ArrayList<>();
+
+        List<Generation> scored = evolve(recorder, 3, taken, recorder);
+
+        assertThat(scored).isEqualTo(plain);
+        assertThat(taken).allSatisfy(tracks -> assertThat(tracks).containsOnlyNulls());
+        recorder.keep(true);
+        Generation last = scored.get(scored.size() - 1);
+        for (Individual individual : last.individuals()) {
+            assertThat(recorder.live(individual.genome())).isEqualTo(individual.score());
+        }
+        assertThat(recorder.take(last)).doesNotContainNull();
+    }
+
+    @Test
     void everyWormOfEachGenerationIsKeptPoseForPoseAsAReplayWouldSimulateIt() throws InterruptedException {
         RecordingLife recorder = new RecordingLife(CONFIG.physics(), CONFIG.blueprint(), LIFESPAN);
         List<List<ReplayTrack>> taken = new ArrayList<>();
