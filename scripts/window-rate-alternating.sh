@@ -34,12 +34,7 @@ cleanup() {
     rm -rf "$work"
 }
 trap cleanup EXIT
-if [ -z "${DISPLAY:-}" ]; then
-    Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" 2>/dev/null &
-    xvfb=$!
-    while [ ! -s "$work/display" ]; do sleep 0.1; done
-    export DISPLAY=":$(cat "$work/display")"
-fi
+. scripts/virtual-display.sh "$work"
 
 java -jar "$jar" evolve "${settings[@]}" --out "$work/evolve" >/dev/null 2>&1 &
 evolve=$!

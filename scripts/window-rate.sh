@@ -24,12 +24,7 @@ fi
 settings=(--seed 5 --population 10 --generations "$generations" --lifespan 4000 --threads 2)
 work=$(mktemp -d)
 trap 'rm -rf "$work"; [ -n "${xvfb:-}" ] && kill "$xvfb"' EXIT
-if [ -z "${DISPLAY:-}" ]; then
-    Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3>"$work/display" 2>/dev/null &
-    xvfb=$!
-    while [ ! -s "$work/display" ]; do sleep 0.1; done
-    export DISPLAY=":$(cat "$work/display")"
-fi
+. scripts/virtual-display.sh "$work"
 
 # Evaluations per second between generation FROM's file and the last generation's, in folder $1.
 rate() {

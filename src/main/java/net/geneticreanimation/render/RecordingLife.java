@@ -13,7 +13,6 @@ import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.PhysicsSettings;
-import net.geneticreanimation.sim.Trial;
 
 /**
  * A {@link Life} that keeps every life it simulates as a {@link ReplayTrack}, so a viewer can
@@ -32,6 +31,8 @@ public final class RecordingLife implements Life {
     private final PhysicsSettings physics;
     private final Blueprint blueprint;
     private final int lifespan;
+    /** The life while nothing is kept: scores only. */
+    private final Life plain;
     /** Keyed by genome: two individuals with the same genes live the same life. Never iterated for results. */
     private final ConcurrentMap<Genome, ReplayTrack> kept = new ConcurrentHashMap<>();
     /**
@@ -48,6 +49,7 @@ public final class RecordingLife implements Life {
         this.physics = physics;
         this.blueprint = blueprint;
         this.lifespan = lifespan;
+        this.plain = Life.of(physics, blueprint, lifespan);
     }
 
     /**
@@ -67,7 +69,7 @@ public final class RecordingLife implements Life {
     @Override
     public Score live(Genome genome) throws InterruptedException {
         if (!keeping) {
-            return Trial.evaluate(genome, physics, blueprint, lifespan);
+            return plain.live(genome);
         }
         ReplayTrack track = new ReplayTrack("", genome, physics, blueprint, lifespan, Double.NaN);
         track.simulate();
