@@ -2,6 +2,7 @@ package net.geneticreanimation.gui;
 
 import java.awt.BasicStroke;
 import java.awt.Color;
+import java.awt.event.MouseEvent;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
@@ -35,8 +36,12 @@ import org.jfree.chart.ui.Layer;
  * shows them at once).
  */
 public final class FitnessChart {
-    /** How long new points may wait before the chart is redrawn. */
-    static final int REDRAW_DELAY_MS = 1000;
+    /**
+     * How long new points may wait before the chart is redrawn. Measured with generations
+     * arriving five times a second, redrawing every second took about 2 % of the machine from
+     * evolution (docs/performance.md); every two seconds halves that.
+     */
+    static final int REDRAW_DELAY_MS = 2000;
 
     private final FitnessPlot fitness = new FitnessPlot(null, 1);
     private final JFreeChart chart = fitness.chart();
@@ -129,20 +134,29 @@ public final class FitnessChart {
         AtomicFiles.write(file, png.toByteArray());
     }
 
+    /** The generation whose points lie nearest {@code x} on {@code panel}, which shows this chart (-1 left of them). */
+    private int nearestGeneration(ChartPanel panel, int x) {
+        Rectangle2D area = panel.getScreenDataArea();
+        double generation = plot.getDomainAxis().java2DToValue(x, area, plot.getDomainAxisEdge());
+        return generation < -0.5 ? -1 : (int) Math.round(generation);
+    }
+
     /** A Swing panel showing the chart; clicking tells {@code onGeneration} the generation nearest the click. */
     ChartPanel component(IntConsumer onGeneration) {
-        ChartPanel panel = new ChartPanel(chart, false, false, false, false, true);
+        ChartPanel panel = new ChartPanel(chart, false, false, false, false, true) {
+            @Override
+            public String getToolTipText(MouseEvent event) {
+                return fitness.describe(nearestGeneration(this, event.getX())).orElse(null);
+            }
+        };
         shown = true;
         panel.setMouseZoomable(false);
         panel.setPopupMenu(null);
         panel.addChartMouseListener(new ChartMouseListener() {
             @Override
             public void chartMouseClicked(ChartMouseEvent event) {
-                Rectangle2D area = panel.getScreenDataArea();
-                double x = plot.getDomainAxis().java2DToValue(event.getTrigger().getX(), area,
-                        plot.getDomainAxisEdge());
-                int number = (int) Math.round(x);
-                if (number >= 0 && fitness.shows(number)) {
+                int number = nearestGeneration(panel, event.getTrigger().getX());
+                if (fitness.shows(number)) {
                     onGeneration.accept(number);
                 }
             }

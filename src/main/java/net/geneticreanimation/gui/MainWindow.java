@@ -20,8 +20,10 @@ import javax.swing.Action;
 import javax.swing.JFrame;
 import javax.swing.JMenuBar;
 import javax.swing.JPanel;
+import javax.swing.JPopupMenu;
 import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
+import javax.swing.ToolTipManager;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InvalidSettingException;
@@ -61,6 +63,11 @@ final class MainWindow extends JFrame {
     /** @param onClosed told, once the window is gone, the problem that ended a scripted run (null if none) */
     MainWindow(ViewerRequest request, Consumer<String> onClosed) {
         super("Genetic Reanimation");
+        // Menus, combo boxes and tooltips open as windows of their own, not drawn inside this
+        // one: the world view draws its frames straight onto the window (WorldView.paintOnScreen),
+        // which would draw over a pop-up drawn inside it. Set before any component is made.
+        JPopupMenu.setDefaultLightWeightPopupEnabled(false);
+        ToolTipManager.sharedInstance().setLightWeightPopupEnabled(false);
         this.request = request;
         this.onClosed = onClosed;
         this.model = new ViewerModel(request.version());

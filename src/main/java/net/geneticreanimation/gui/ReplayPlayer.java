@@ -189,6 +189,27 @@ final class ReplayPlayer {
         return track != null && track.complete() && step >= track.lastStep();
     }
 
+    /**
+     * How long, in seconds at the speed shown, until the replay shows its last step: 0 when
+     * nothing plays or it is at its end, infinite while it is paused before its end. Counts
+     * the whole life span (a broken life may end sooner).
+     */
+    double secondsLeft() {
+        if (track == null || atEnd()) {
+            return 0;
+        }
+        if (!playing) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return secondsLeft(track.lifespan(), step, speed);
+    }
+
+    /** How long a replay showing {@code step} of {@code lifespan} takes to its end at {@code speed}, in seconds. */
+    static double secondsLeft(int lifespan, int step, ReplaySpeed speed) {
+        double stepsPerSecond = (double) speed.stepsPerFrame() * ReplaySpeed.FRAMES_PER_SECOND;
+        return Math.max(0, lifespan - step) / stepsPerSecond;
+    }
+
     /** Shows the last step of the current replay at once, once it is simulated; for scripted screenshots. */
     void showEnd() {
         if (track != null && track.complete()) {

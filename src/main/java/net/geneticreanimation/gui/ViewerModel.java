@@ -90,6 +90,8 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     }
 
     private static final String REPLAYING = "Replaying ";
+    /** How many generations' time before the replay ends the running evolution starts keeping lives. */
+    static final double GENERATIONS_KEPT_AHEAD = 3;
     private final String version;
     private final List<Listener> listeners = new ArrayList<>();
     private final List<Generation> generations = new ArrayList<>();
@@ -102,7 +104,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     private Replayable replayed;
     /** The newest generation's lives as the run simulated them, by individual (null where not kept). */
     private List<ReplayTrack> newestLives = List.of();
-    /** The running evolution's lives, kept while the whole generation is shown; null if none. */
+    /** The running evolution's lives, kept only when the replay will soon want them (see {@link #keepLivesIfSoonShown}); null if none. */
     private RecordingLife keptLives;
     private int newestLivesGeneration = -1;
     private boolean followNewest = true;
@@ -268,20 +270,35 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     }
 
     /**
-     * A life that keeps each generation's worms as they are evaluated, so the newest generation
-     * replays without being simulated again (on two cores, simulating it again took its time
-     * from evolution: docs/performance.md); null if a generation of them would take too much
-     * memory. It keeps them only while the whole generation is shown: keeping costs evolution a
-     * few per cent, and the best alone is simulated again for its replay in a fraction of a second.
+     * A life that keeps a generation's worms as they are evaluated, so the newest generation
+     * replays without being simulated again; null if a generation of them would take too much
+     * memory. It keeps them only when they will soon be shown ({@link #keepLivesIfSoonShown}).
      */
     private RecordingLife keptLives(RunConfig config) {
         keptLives = RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
                 ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
                 : null;
-        if (keptLives != null) {
-            keptLives.keep(shown.contains(View.WHOLE_GENERATION));
-        }
+        keepLivesIfSoonShown();
         return keptLives;
+    }
+
+    /**
+     * Keeps the running evolution's lives only while the whole generation is shown and the
+     * replay, following the newest generation, will end within about {@link
+     * #GENERATIONS_KEPT_AHEAD} generations' time: then the generation it turns to next is kept
+     * as it is evaluated. Keeping every generation cost evolution 1 to 4 per cent of its rate
+     * (docs/performance.md), though at 1x a replay lasts as long as dozens of generations take
+     * to evolve and shows only one of them. A worm whose life was not kept (the generation came
+     * sooner or later than foreseen) is simulated again for its replay, at the cost of one
+     * evaluation.
+     */
+    private void keepLivesIfSoonShown() {
+        if (keptLives == null) {
+            return;
+        }
+        boolean soon = evaluationsPerSecond <= 0
+                || player.secondsLeft() <= GENERATIONS_KEPT_AHEAD * evaluations / evaluationsPerSecond;
+        keptLives.keep(shown.contains(View.WHOLE_GENERATION) && followNewest && soon);
     }
 
     private void show(RunConfig config, Path directory, List<Generation> history) {
@@ -397,6 +414,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         evaluated = evaluations;
         evaluationsPerSecond = rate;
         add(generation);
+        keepLivesIfSoonShown();
         fire(Change.PROGRESS);
         fire(Change.STATUS);
     }
@@ -489,6 +507,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
         replayed = next;
         ReplayTrack kept = keptLife(next);
         player.play(kept != null ? kept : next.track(), companionsOf(next));
+        keepLivesIfSoonShown();
         fire(Change.REPLAYED);
         if (!busy() && (message == null || message.startsWith(REPLAYING))) {
             // Never a stale "Replaying ..." about what was replayed before.
@@ -541,9 +560,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     void setShown(View view, boolean show) {
         boolean changed = show ? shown.add(view) : shown.remove(view);
         if (changed) {
-            if (view == View.WHOLE_GENERATION && keptLives != null) {
-                keptLives.keep(show);
-            }
+            keepLivesIfSoonShown();
             fire(Change.VIEWS);
             if (view == View.WHOLE_GENERATION && replayed != null && replayed.generation() >= 0) {
                 replay(replayed);
@@ -564,6 +581,7 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
             followNewest = follow;
             fire(Change.FOLLOW);
             followNewestIfIdle(player.track() == null || player.atEnd());
+            keepLivesIfSoonShown();
         }
     }
 

@@ -53,7 +53,36 @@ final class WorldView extends JComponent {
 
     void show(ReplayFrame next) {
         frame = next;
-        repaint();
+        if (!paintOnScreen()) {
+            repaint();
+        }
+    }
+
+    /**
+     * Draws the frame straight onto the window, past Swing's back buffer, as the jbox2d
+     * testbed draws its frames: the world changes every frame, and copying each frame from
+     * the back buffer to the window cost more than drawing it (measured, per frame of the
+     * window's world view: about 40 % more Swing-thread time and three times the X server's,
+     * docs/performance.md). Swing still paints the view through its buffer whenever it
+     * repaints the window. Nothing Swing draws lies over the view: the window's pop-ups are
+     * windows of their own ({@link MainWindow}), so this cannot draw over them.
+     *
+     * @return false if the view is not on screen, and must wait for Swing's next repaint
+     */
+    private boolean paintOnScreen() {
+        if (!isShowing() || getWidth() <= 0 || getHeight() <= 0) {
+            return false;
+        }
+        Graphics screen = getGraphics();
+        if (screen == null) {
+            return false;
+        }
+        try {
+            buffer.paint(this, screen, this::paintWorld);
+        } finally {
+            screen.dispose();
+        }
+        return true;
     }
 
     ReplayFrame frame() {

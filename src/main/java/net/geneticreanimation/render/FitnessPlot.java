@@ -10,12 +10,12 @@ import java.awt.image.BufferedImage;
 import java.text.DecimalFormat;
 import java.text.DecimalFormatSymbols;
 import java.util.List;
+import java.util.Optional;
 import java.util.Locale;
 import net.geneticreanimation.io.StatsFile;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.NumberTickUnit;
-import org.jfree.chart.labels.StandardXYToolTipGenerator;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.StandardXYBarPainter;
 import org.jfree.chart.renderer.xy.XYBarRenderer;
@@ -45,6 +45,7 @@ public final class FitnessPlot {
     private final XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
     /** Beyond this many generations the points' markers would merge into bands: lines only. */
     static final int MARKERS_UP_TO = 100;
+    private static final DecimalFormat TWO_DECIMALS = new DecimalFormat("0.00", DecimalFormatSymbols.getInstance(Locale.ROOT));
     private int mostFailed;
 
     /** An empty chart for runs of {@code populationSize} worms per generation, titled {@code title} (null: none). */
@@ -64,9 +65,11 @@ public final class FitnessPlot {
             lines.setSeriesStroke(i, new BasicStroke(2f));
             lines.setSeriesShape(i, markers[i]);
         }
-        lines.setDefaultToolTipGenerator(new StandardXYToolTipGenerator("{0} fitness of generation {1}: {2}",
-                new DecimalFormat("0", DecimalFormatSymbols.getInstance(Locale.ROOT)),
-                new DecimalFormat("0.00", DecimalFormatSymbols.getInstance(Locale.ROOT))));
+        // Each series one path, and no entity (with its tooltip text) per point: both cost each
+        // redraw in proportion to the generations, which a long run in the window made a large
+        // share of its drawing. The window names the generation under the pointer itself (describe).
+        lines.setDrawSeriesLineAsPath(true);
+        lines.setDefaultCreateEntities(false);
         plot = new XYPlot(fitness, generationAxis, fitnessAxis, lines);
         failedAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         plot.setRangeAxis(1, failedAxis);
@@ -75,6 +78,7 @@ public final class FitnessPlot {
         XYBarRenderer bars = new XYBarRenderer(0.6);
         bars.setBarPainter(new StandardXYBarPainter());
         bars.setShadowVisible(false);
+        bars.setDefaultCreateEntities(false);
         bars.setSeriesPaint(0, new Color(Palette.FAILED.getRed(), Palette.FAILED.getGreen(), Palette.FAILED.getBlue(), 140));
         plot.setRenderer(1, bars);
         chart = ChartLook.chart(title, plot);
@@ -139,6 +143,32 @@ public final class FitnessPlot {
     /** Whether generation {@code number} is on the chart. */
     public boolean shows(int number) {
         return failed.indexOf(number) >= 0;
+    }
+
+    /**
+     * What the chart shows of generation {@code number}, for a tooltip: "generation 7: max
+     * 192.88, mean 120.31, min 40.12 px", with the failed worms if any; empty if it is not on
+     * the chart.
+     */
+    public Optional<String> describe(int number) {
+        int index = failed.indexOf(number);
+        if (index < 0) {
+            return Optional.empty();
+        }
+        StringBuilder text = new StringBuilder("generation ").append(number).append(": ");
+        Number top = max.getY(index);
+        if (top == null) {
+            text.append("every worm failed");
+        } else {
+            text.append("max ").append(TWO_DECIMALS.format(top.doubleValue()))
+                    .append(", mean ").append(TWO_DECIMALS.format(mean.getY(index).doubleValue()))
+                    .append(", min ").append(TWO_DECIMALS.format(min.getY(index).doubleValue())).append(" px");
+            int failures = failed.getY(index).intValue();
+            if (failures > 0) {
+                text.append(", ").append(failures).append(" failed");
+            }
+        }
+        return Optional.of(text.toString());
     }
 
     public JFreeChart chart() {

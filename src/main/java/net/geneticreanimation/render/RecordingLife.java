@@ -15,9 +15,8 @@ import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.PhysicsSettings;
 
 /**
- * A {@link Life} that keeps every life it simulates as a {@link ReplayTrack}, so a viewer can
- * show the newest generation, every worm of it, without simulating it again: on two cores, a
- * second simulation of each generation would take the time evolution needs. The score is the
+ * A {@link Life} that keeps the lives it simulates, while told to, as {@link ReplayTrack}s, so
+ * a viewer can show the newest generation, every worm of it, without simulating it again. The score is the
  * track's, which is {@link net.geneticreanimation.sim.Trial}'s (the track runs one), so keeping
  * changes no result.
  *
@@ -37,7 +36,7 @@ public final class RecordingLife implements Life {
     private final ConcurrentMap<Genome, ReplayTrack> kept = new ConcurrentHashMap<>();
     /**
      * Whether lives are kept now. Keeping costs the evaluation threads a few per cent (measured
-     * in the window: docs/performance.md), so a viewer keeps them only while it shows them.
+     * in the window: docs/performance.md), so a viewer keeps them only when it will soon show them.
      */
     private volatile boolean keeping = true;
 

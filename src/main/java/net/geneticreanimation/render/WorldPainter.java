@@ -117,16 +117,14 @@ public final class WorldPainter {
                 if (!others.isEmpty()) {
                     Composite opaque = g2.getComposite();
                     g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
-                    for (ReplayFrame other : others) {
-                        paintWorm(g2, camera, zoom, other.pose(), false, false);
-                    }
+                    paintCrowd(g2, camera, zoom, others);
                     g2.setComposite(opaque);
                     g2.setFont(labelFont(height));
                     for (ReplayFrame other : others) {
                         label(g2, camera, zoom, other, OTHERS_LABEL);
                     }
                 }
-                paintWorm(g2, camera, zoom, frame.pose(), true, showContact);
+                paintWorm(g2, camera, zoom, frame.pose(), showContact);
                 if (!others.isEmpty()) {
                     label(g2, camera, zoom, frame, HIGHLIGHT);
                 }
@@ -205,96 +203,129 @@ public final class WorldPainter {
     }
 
     /**
-     * The worm: its segments as one path of rotated boxes, filled then outlined, then its
-     * joints. One path per colour rather than a shape per segment: drawing a whole generation
-     * 60 times a second costs a few calls per worm, not dozens. Segments touching the ground go
-     * in a second path with the contact fill when {@code showContact}.
-     *
-     * @param full whether to draw it in full (outlines, joint rings) or as one of a generation's others
+     * The worm shown: its segments as one path of rotated boxes, filled then outlined, then its
+     * joints. One path per colour rather than a shape per segment: a few calls per frame, not
+     * dozens. Segments touching the ground go in a second path with the contact fill when
+     * {@code showContact}.
      */
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean full,
-            boolean showContact) {
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean showContact) {
         Path2D.Double bodies = new Path2D.Double();
         Path2D.Double touching = new Path2D.Double();
-        double halfWidth = BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom;
-        double halfHeight = BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom;
         for (int i = 0; i < pose.segments(); i++) {
-            // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
-            double cos = Math.cos(pose.angle(i));
-            double sin = Math.sin(pose.angle(i));
-            double cx = camera.x(pose.x(i), zoom);
-            double cy = camera.y(pose.y(i), zoom);
-            double ux = cos * halfWidth;
-            double uy = sin * halfWidth;
-            double vx = -sin * halfHeight;
-            double vy = cos * halfHeight;
-            Path2D.Double path = showContact && pose.touches(i) ? touching : bodies;
-            path.moveTo(cx - ux - vx, cy - uy - vy);
-            path.lineTo(cx + ux - vx, cy + uy - vy);
-            path.lineTo(cx + ux + vx, cy + uy + vy);
-            path.lineTo(cx - ux + vx, cy - uy + vy);
-            path.closePath();
+            appendSegment(showContact && pose.touches(i) ? touching : bodies, camera, zoom, pose, i);
         }
-        if (full) {
-            g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
-            g.setColor(WORM_FILL);
-            g.fill(bodies);
-            g.setColor(CONTACT_FILL);
-            g.fill(touching);
-            g.setColor(WORM_OUTLINE);
-            g.draw(bodies);
-            g.draw(touching);
-        } else {
-            // One of the others of a generation: a plain silhouette in the worm's colour, no outline to stroke.
-            g.setColor(WORM_OUTLINE);
-            g.fill(bodies);
-            g.fill(touching);
-        }
-        paintJoints(g, camera, zoom, pose, full);
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
+        g.setColor(WORM_FILL);
+        g.fill(bodies);
+        g.setColor(CONTACT_FILL);
+        g.fill(touching);
+        g.setColor(WORM_OUTLINE);
+        g.draw(bodies);
+        g.draw(touching);
+        paintJoints(g, camera, zoom, pose);
     }
 
     /**
-     * The joints: between facing ends of neighbouring segments, a pin from each end to the
-     * joint, which sits where the two segments' pins meet (halfway along the spacing, as built)
-     * and is drawn as a ring ({@code rings}; the other worms of a generation, faint anyway, do
-     * without, which keeps drawing them cheap). Works for any number of segments.
+     * The other worms of a generation, each a plain silhouette of its segments and joint pins,
+     * all in one path filled once: where two overlap they show as one. Measured, one fill of
+     * them all took a third to a half of the time that a fill and a stroke per worm took, and
+     * antialiasing them is most of a frame's drawing (docs/performance.md).
      */
-    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose, boolean rings) {
-        double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
-        double reach = BodyPlan.SPACING_PX / 2;
-        double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
-        Path2D.Double pins = new Path2D.Double();
-        Path2D.Double ringPath = new Path2D.Double();
-        for (int i = 0; i + 1 < pose.segments(); i++) {
+    private static void paintCrowd(Graphics2D g, Camera camera, double zoom, List<ReplayFrame> others) {
+        Path2D.Double crowd = new Path2D.Double();
+        double pinHalfWidth = Math.max(1, zoom) / 2;
+        for (ReplayFrame other : others) {
+            Pose pose = other.pose();
+            for (int i = 0; i < pose.segments(); i++) {
+                appendSegment(crowd, camera, zoom, pose, i);
+            }
+            for (int i = 0; i + 1 < pose.segments(); i++) {
+                Pin pin = Pin.between(pose, i);
+                appendBar(crowd, camera.x(pin.endAx(), zoom), camera.y(pin.endAy(), zoom), camera.x(pin.jointX(), zoom),
+                        camera.y(pin.jointY(), zoom), pinHalfWidth);
+                appendBar(crowd, camera.x(pin.jointX(), zoom), camera.y(pin.jointY(), zoom), camera.x(pin.endBx(), zoom),
+                        camera.y(pin.endBy(), zoom), pinHalfWidth);
+            }
+        }
+        g.setColor(WORM_OUTLINE);
+        g.fill(crowd);
+    }
+
+    /** Segment {@code i} of {@code pose} as a closed outline on {@code path}, in screen pixels. */
+    private static void appendSegment(Path2D.Double path, Camera camera, double zoom, Pose pose, int i) {
+        // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
+        double halfWidth = BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom;
+        double halfHeight = BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom;
+        double cos = Math.cos(pose.angle(i));
+        double sin = Math.sin(pose.angle(i));
+        double cx = camera.x(pose.x(i), zoom);
+        double cy = camera.y(pose.y(i), zoom);
+        double ux = cos * halfWidth;
+        double uy = sin * halfWidth;
+        double vx = -sin * halfHeight;
+        double vy = cos * halfHeight;
+        path.moveTo(cx - ux - vx, cy - uy - vy);
+        path.lineTo(cx + ux - vx, cy + uy - vy);
+        path.lineTo(cx + ux + vx, cy + uy + vy);
+        path.lineTo(cx - ux + vx, cy - uy + vy);
+        path.closePath();
+    }
+
+    /** A straight bar from (x0, y0) to (x1, y1), {@code halfWidth} to each side, as a closed outline on {@code path}. */
+    private static void appendBar(Path2D.Double path, double x0, double y0, double x1, double y1, double halfWidth) {
+        double length = Math.hypot(x1 - x0, y1 - y0);
+        if (length < 1e-9) {
+            return;
+        }
+        double nx = -(y1 - y0) / length * halfWidth;
+        double ny = (x1 - x0) / length * halfWidth;
+        path.moveTo(x0 + nx, y0 + ny);
+        path.lineTo(x1 + nx, y1 + ny);
+        path.lineTo(x1 - nx, y1 - ny);
+        path.lineTo(x0 - nx, y0 - ny);
+        path.closePath();
+    }
+
+    /**
+     * Where joint {@code i} (between segments i and i+1) is drawn, in world pixels: the pin runs
+     * from the end of segment i to the joint and on to the start of segment i+1.
+     */
+    private record Pin(double endAx, double endAy, double jointX, double jointY, double endBx, double endBy) {
+        static Pin between(Pose pose, int i) {
+            double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
+            double reach = BodyPlan.SPACING_PX / 2;
             double cosA = Math.cos(pose.angle(i));
             double sinA = Math.sin(pose.angle(i));
             double cosB = Math.cos(pose.angle(i + 1));
             double sinB = Math.sin(pose.angle(i + 1));
-            double endAx = pose.x(i) + cosA * half;
-            double endAy = pose.y(i) + sinA * half;
-            double endBx = pose.x(i + 1) - cosB * half;
-            double endBy = pose.y(i + 1) - sinB * half;
             // Where each segment holds the joint; they coincide up to the solver's slack: draw the middle.
-            double jointX = (pose.x(i) + cosA * reach + pose.x(i + 1) - cosB * reach) / 2;
-            double jointY = (pose.y(i) + sinA * reach + pose.y(i + 1) - sinB * reach) / 2;
-            double jx = camera.x(jointX, zoom);
-            double jy = camera.y(jointY, zoom);
-            pins.moveTo(camera.x(endAx, zoom), camera.y(endAy, zoom));
+            return new Pin(pose.x(i) + cosA * half, pose.y(i) + sinA * half,
+                    (pose.x(i) + cosA * reach + pose.x(i + 1) - cosB * reach) / 2,
+                    (pose.y(i) + sinA * reach + pose.y(i + 1) - sinB * reach) / 2,
+                    pose.x(i + 1) - cosB * half, pose.y(i + 1) - sinB * half);
+        }
+    }
+
+    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose) {
+        double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
+        Path2D.Double pins = new Path2D.Double();
+        Path2D.Double rings = new Path2D.Double();
+        for (int i = 0; i + 1 < pose.segments(); i++) {
+            Pin pin = Pin.between(pose, i);
+            double jx = camera.x(pin.jointX(), zoom);
+            double jy = camera.y(pin.jointY(), zoom);
+            pins.moveTo(camera.x(pin.endAx(), zoom), camera.y(pin.endAy(), zoom));
             pins.lineTo(jx, jy);
-            pins.lineTo(camera.x(endBx, zoom), camera.y(endBy, zoom));
-            if (rings) {
-                ringPath.append(new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius), false);
-            }
+            pins.lineTo(camera.x(pin.endBx(), zoom), camera.y(pin.endBy(), zoom));
+            rings.append(new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius), false);
         }
         g.setStroke(new BasicStroke((float) Math.max(1, zoom), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.setColor(JOINT);
         g.draw(pins);
-        if (rings) {
-            g.setColor(WORM_FILL);
-            g.fill(ringPath);
-            g.setColor(JOINT);
-            g.draw(ringPath);
-        }
+        g.setColor(WORM_FILL);
+        g.fill(rings);
+        g.setColor(JOINT);
+        g.draw(rings);
     }
 
     private static void paintScale(Graphics2D g, Camera camera, double zoom, int width, int height,

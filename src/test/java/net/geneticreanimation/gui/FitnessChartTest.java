@@ -3,6 +3,8 @@ package net.geneticreanimation.gui;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Color;
+import java.awt.Graphics2D;
+import java.awt.event.MouseEvent;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -17,6 +19,8 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.render.ReplayTrackTest;
 import net.geneticreanimation.testing.Pixels;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.plot.XYPlot;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -63,6 +67,36 @@ class FitnessChartTest {
                 generation(1, Score.of(-500), Score.of(500))).render(800, 400);
 
         assertThat(averageRow(image, Palette.MAX)).isLessThan(averageRow(image, Palette.MIN));
+    }
+
+    @Test
+    void theTooltipNamesTheGenerationUnderThePointerWithItsFitness() {
+        List<Generation> run = new ArrayList<>();
+        for (int g = 0; g < 300; g++) {
+            run.add(g == 200 ? generation(g, Score.failure(), Score.failure())
+                    : generation(g, Score.of(g), Score.of(g + 0.5), Score.failure()));
+        }
+        FitnessChart chart = chartOf(run.toArray(Generation[]::new));
+        ChartPanel panel = chart.component(number -> { });
+        panel.setSize(800, 300);
+        BufferedImage screen = new BufferedImage(800, 300, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = screen.createGraphics();
+        panel.paint(g);
+        g.dispose();
+
+        assertThat(panel.getToolTipText(pointerAt(panel, chart, 117)))
+                .isEqualTo("generation 117: max 117.50, mean 117.25, min 117.00 px, 1 failed");
+        assertThat(panel.getToolTipText(pointerAt(panel, chart, 200))).isEqualTo("generation 200: every worm failed");
+        assertThat(panel.getToolTipText(pointerAt(panel, chart, 299))).startsWith("generation 299: ");
+        assertThat(panel.getToolTipText(new MouseEvent(panel, MouseEvent.MOUSE_MOVED, 0, 0, 1, 150, 0, false)))
+                .as("left of generation 0").isNull();
+    }
+
+    private static MouseEvent pointerAt(ChartPanel panel, FitnessChart chart, int generation) {
+        XYPlot plot = chart.chart().getXYPlot();
+        int x = (int) Math.round(plot.getDomainAxis().valueToJava2D(generation, panel.getScreenDataArea(),
+                plot.getDomainAxisEdge()));
+        return new MouseEvent(panel, MouseEvent.MOUSE_MOVED, 0, 0, x, 150, 0, false);
     }
 
     @Test

@@ -23,6 +23,15 @@ class ReplaySpeedTest {
     }
 
     @Test
+    void aReplayOfTheOriginalsFourThousandStepsLastsAboutEightSecondsAtOneTimes() {
+        assertThat(ReplayPlayer.secondsLeft(4000, 0, ReplaySpeed.NORMAL)).isEqualTo(4000 / 480.0);
+        assertThat(ReplayPlayer.secondsLeft(4000, 3520, ReplaySpeed.NORMAL)).isEqualTo(1.0);
+        assertThat(ReplayPlayer.secondsLeft(4000, 3520, ReplaySpeed.DOUBLE)).isEqualTo(0.5);
+        assertThat(ReplayPlayer.secondsLeft(4000, 4000, ReplaySpeed.QUARTER)).isZero();
+        assertThat(ReplayPlayer.secondsLeft(4000, 0, ReplaySpeed.FASTEST)).isLessThan(1e-5);
+    }
+
+    @Test
     void aFrameMovesOnByTheSpeedsStepsButNotPastWhatIsSimulated() {
         assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.NORMAL, false, 4001)).isEqualTo(8);
         assertThat(ReplayPlayer.nextStep(100, ReplaySpeed.HALF, false, 4001)).isEqualTo(104);
