@@ -11,21 +11,26 @@
 #
 # A program's rate is the generations it finished inside its own slices, times the 9
 # evaluations of each (10 worms, one elite kept), divided by the time its slices lasted. The
-# first WARM slices of each are left out (start-up and the JIT's warm-up: in the window's first
-# minute its JIT compiles Swing, Java2D and JFreeChart). A generation begun in one slice and
+# first WARM slices of each are left out (start-up and the JIT's warm-up: for the window's
+# first minutes its JIT compiles Swing, Java2D and JFreeChart, at 2 to 3 % of the machine). A generation begun in one slice and
 # finished in the next counts in the second: over many slices that averages out. Both runs'
 # stats.csv must agree line for line as far as both got.
 #
+# It also says where each program's processor time went in its measured slices, thread by
+# thread from /proc (in 1/100 s): the evaluation threads, the Swing thread, the JIT compilers,
+# the rest, and the X server when the script started it. On two cores, what is not spent
+# evaluating is what the window takes from evolution.
+#
 # Usage: scripts/window-rate-alternating.sh [JAR] [SLICES] [SLICE] [WARM]
-#        defaults: target/genetic-reanimation.jar, 40 measured slices of 4 s each, 15 warm-up
-#        slices. Needs a display: DISPLAY, or Xvfb installed. WINDOW_JAVA_OPTIONS, if set, go
+#        defaults: target/genetic-reanimation.jar, 40 measured slices of 4 s each after 45
+#        warm-up slices (3 minutes of each program's own time); about 15 minutes in all. Needs a display: DISPLAY, or Xvfb installed. WINDOW_JAVA_OPTIONS, if set, go
 #        to the window's JVM only, and WINDOW_SHOW replaces the views shown (to compare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jar=${1:-target/genetic-reanimation.jar}
 slices=${2:-40}
 slice=${3:-4}
-warm=${4:-15}
+warm=${4:-45}
 settings=(--seed 5 --population 10 --generations 5000 --lifespan 4000 --threads 2)
 work=$(mktemp -d)
 cleanup() {
@@ -42,15 +47,40 @@ kill -STOP "$evolve"
 java ${WINDOW_JAVA_OPTIONS:-} -jar "$jar" gui "${settings[@]}" --show "${WINDOW_SHOW:-generation}" --exit-when-done --out "$work/window" >/dev/null 2>&1 &
 window=$!
 
-# Runs $1 for one slice, the other stopped; appends "start end" to $work/$2.slices.
+# Processor time so far of process $1 by kind of thread: "evaluators swing jit rest x-server".
+cpu() {
+    local threads
+    threads=$(for task in /proc/"$1"/task/*; do
+        echo "$(tr ' ' _ <"$task/comm") $(awk '{ print $14 + $15 }' "$task/stat")"
+    done)
+    awk -v x="$(if [ -n "${xvfb:-}" ]; then awk '{ print $14 + $15 }' /proc/"$xvfb"/stat; else echo 0; fi)" '
+        $1 ~ /^evaluator/ { e += $2; next }
+        $1 ~ /^AWT-EventQueue/ { s += $2; next }
+        $1 ~ /CompilerThre/ { j += $2; next }
+        { r += $2 }
+        END { print e + 0, s + 0, j + 0, r + 0, x }' <<<"$threads"
+}
+
+# Runs $1 for one slice, the other stopped; appends "start end" to $work/$2.slices and the
+# slice's processor time (as cpu gives it) to $work/$2.cpu.
 run_slice() {
-    local pid=$1 name=$2 start end
+    local pid=$1 name=$2 start end before
+    before=$(cpu "$pid")
     start=$(date +%s.%N)
     kill -CONT "$pid"
     sleep "$slice"
     kill -STOP "$pid"
     end=$(date +%s.%N)
     echo "$start $end" >>"$work/$name.slices"
+    paste -d' ' <(echo "$before") <(cpu "$pid") >>"$work/$name.cpu"
+}
+
+# Processor time of program $1 in its measured slices, by kind of thread.
+cpu_report() {
+    tail -n +$((warm + 1)) "$work/$1.cpu" | awk -v name="$1" -v x="${xvfb:+1}" '
+        { for (i = 1; i <= 5; i++) d[i] += $(i + 5) - $i }
+        END { printf "cpu %s: evaluators %d, swing %d, jit %d, rest %d", name, d[1], d[2], d[3], d[4];
+              if (x && name == "window") printf ", x-server %d", d[5]; printf " (1/100 s)\n" }'
 }
 
 for i in $(seq 1 $((warm + slices))); do
@@ -80,3 +110,5 @@ echo "program evaluations_per_s generations seconds"
 echo "evolve $e $eg $es"
 echo "window $w $wg $ws"
 echo "share $(awk -v e="$e" -v w="$w" 'BEGIN { printf "%.3f", w / e }') ($common stats lines alike)"
+cpu_report evolve
+cpu_report window

@@ -26,12 +26,14 @@ final class ReplayPlayer {
     });
     /** 17, 17 and 16 ms: three frames in 50 ms, 60 frames/s exactly, with a timer that counts whole ms. */
     private static final int[] FRAME_DELAYS_MS = {17, 17, 16};
-    /** 33, 33 and 34 ms: 30 frames/s exactly. */
-    private static final int[] HALF_RATE_FRAME_DELAYS_MS = {33, 33, 34};
+    /** Frames per second while a run evolves: cinema's 24. */
+    static final int RUN_FRAMES_PER_SECOND = 24;
+    /** 42, 42 and 41 ms: 24 frames/s exactly. */
+    private static final int[] RUN_RATE_FRAME_DELAYS_MS = {42, 42, 41};
 
     private final Timer timer = new Timer(frameDelayMs(0, false), e -> tick());
     private int frames;
-    private boolean halfRate;
+    private boolean runRate;
     private final List<Consumer<ReplayFrame>> views = new ArrayList<>();
     private final List<Runnable> stateListeners = new ArrayList<>();
     private final Runnable onEnd;
@@ -139,16 +141,16 @@ final class ReplayPlayer {
     }
 
     /**
-     * Whether frames come at 30 a second instead of 60, each then showing twice the steps, so
-     * every speed keeps its pace: while a run evolves in the window, whose drawing would
-     * otherwise take the time evolution needs (see docs/performance.md).
+     * Whether frames come at {@value #RUN_FRAMES_PER_SECOND} a second instead of 60, each then
+     * showing 2.5 times the steps, so every speed keeps its pace: while a run evolves in the
+     * window, where each frame drawn is time taken from evolution (see docs/performance.md).
      */
-    void setHalfRate(boolean half) {
-        halfRate = half;
+    void setRunRate(boolean on) {
+        runRate = on;
     }
 
-    boolean halfRate() {
-        return halfRate;
+    boolean runRate() {
+        return runRate;
     }
 
     boolean playing() {
@@ -222,14 +224,14 @@ final class ReplayPlayer {
 
     private void tick() {
         frames++;
-        timer.setDelay(frameDelayMs(frames, halfRate));
+        timer.setDelay(frameDelayMs(frames, runRate));
         if (track == null) {
             timer.stop();
             return;
         }
         int available = track.available();
         if (playing && available > 0) {
-            step = nextStep(step, speed, halfRate, available);
+            step = nextStep(step, speed, runRate, available);
         }
         show();
         if (atEnd()) {
@@ -245,18 +247,18 @@ final class ReplayPlayer {
         }
     }
 
-    /** How long frame {@code frame} shows, in ms, at 60 frames/s or at {@code halfRate} 30. */
-    static int frameDelayMs(int frame, boolean halfRate) {
-        int[] delays = halfRate ? HALF_RATE_FRAME_DELAYS_MS : FRAME_DELAYS_MS;
+    /** How long frame {@code frame} shows, in ms, at 60 frames/s or at the {@code runRate}'s 24. */
+    static int frameDelayMs(int frame, boolean runRate) {
+        int[] delays = runRate ? RUN_RATE_FRAME_DELAYS_MS : FRAME_DELAYS_MS;
         return delays[frame % delays.length];
     }
 
     /**
-     * The step to show one frame after {@code step}: the speed's steps on (twice as many at
-     * {@code halfRate}), never past the last simulated.
+     * The step to show one frame after {@code step}: the speed's steps on (2.5 times as many
+     * at the {@code runRate}: every speed's steps per frame are even), never past the last simulated.
      */
-    static int nextStep(int step, ReplaySpeed speed, boolean halfRate, int available) {
-        long steps = (long) speed.stepsPerFrame() * (halfRate ? 2 : 1);
+    static int nextStep(int step, ReplaySpeed speed, boolean runRate, int available) {
+        long steps = runRate ? speed.stepsPerFrame() * 5L / 2 : speed.stepsPerFrame();
         return (int) Math.min(step + steps, available - 1L);
     }
 

@@ -316,12 +316,12 @@ final class ViewerModel implements EvolutionWorker.Listener, RunWatcher.Listener
     }
 
     /**
-     * While a run evolves here, the replay shows 30 frames a second instead of 60: on two
+     * While a run evolves here, the replay shows 24 frames a second instead of 60: on two
      * cores, the window's drawing takes its time from evolution (docs/performance.md).
      */
     private void setState(RunState next) {
         state = next;
-        player.setHalfRate(next == RunState.EVOLVING);
+        player.setRunRate(next == RunState.EVOLVING);
     }
 
     private void begin(EvolutionWorker next, String text) {

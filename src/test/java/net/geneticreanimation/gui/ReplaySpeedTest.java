@@ -40,16 +40,22 @@ class ReplaySpeedTest {
     }
 
     @Test
-    void atHalfTheFrameRateEachSpeedKeepsItsPace() {
+    void atTheRunsFrameRateEachSpeedKeepsItsPace() {
         int total = 0;
         int step = 0;
-        for (int frame = 0; frame < ReplaySpeed.FRAMES_PER_SECOND / 2; frame++) {
+        for (int frame = 0; frame < ReplayPlayer.RUN_FRAMES_PER_SECOND; frame++) {
             total += ReplayPlayer.frameDelayMs(frame, true);
             step = ReplayPlayer.nextStep(step, ReplaySpeed.NORMAL, true, 4001);
         }
         assertThat(total).isEqualTo(1000);
         assertThat(step).isEqualTo(ReplaySpeed.NORMAL.stepsPerFrame() * ReplaySpeed.FRAMES_PER_SECOND);
         assertThat(ReplayPlayer.nextStep(3990, ReplaySpeed.NORMAL, true, 4001)).isEqualTo(4000);
+        for (ReplaySpeed speed : ReplaySpeed.values()) {
+            if (speed != ReplaySpeed.FASTEST) {
+                assertThat(ReplayPlayer.nextStep(0, speed, true, 100_000) * 2).as("%s", speed)
+                        .isEqualTo(speed.stepsPerFrame() * 5);
+            }
+        }
         assertThat(ReplayPlayer.nextStep(0, ReplaySpeed.FASTEST, true, 1234)).isEqualTo(1233);
     }
 
