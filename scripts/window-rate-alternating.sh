@@ -23,8 +23,9 @@
 #
 # Usage: scripts/window-rate-alternating.sh [JAR] [SLICES] [SLICE] [WARM]
 #        defaults: target/genetic-reanimation.jar, 40 measured slices of 4 s each after 45
-#        warm-up slices (3 minutes of each program's own time); about 15 minutes in all. Needs a display: DISPLAY, or Xvfb installed. WINDOW_JAVA_OPTIONS, if set, go
-#        to the window's JVM only, and WINDOW_SHOW replaces the views shown (to compare).
+#        warm-up slices (3 minutes of each program's own time); about 15 minutes in all.
+#        Needs a display: DISPLAY, or Xvfb installed. WINDOW_JAVA_OPTIONS, if set, go to the
+#        window's JVM only, and WINDOW_SHOW replaces the views shown (to compare).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jar=${1:-target/genetic-reanimation.jar}

@@ -149,10 +149,6 @@ final class ReplayPlayer {
         runRate = on;
     }
 
-    boolean runRate() {
-        return runRate;
-    }
-
     boolean playing() {
         return playing;
     }
