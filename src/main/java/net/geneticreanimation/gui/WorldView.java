@@ -60,12 +60,13 @@ final class WorldView extends JComponent {
 
     /**
      * Draws the frame straight onto the window, past Swing's back buffer, as the jbox2d
-     * testbed draws its frames: the world changes every frame, and copying each frame from
-     * the back buffer to the window cost more than drawing it (measured, per frame of the
-     * window's world view: about 40 % more Swing-thread time and three times the X server's,
-     * docs/performance.md). Swing still paints the view through its buffer whenever it
-     * repaints the window. Nothing Swing draws lies over the view: the window's pop-ups are
-     * windows of their own ({@link MainWindow}), so this cannot draw over them.
+     * testbed draws its frames: the world changes every frame, and the back buffer's extra
+     * copy of each frame cost the X server and the Swing thread time taken from evolution
+     * (measured in the window, 1102 ticks of processor time outside evaluation against 1167
+     * through the buffer: docs/performance.md). Swing still paints the view through its
+     * buffer whenever it repaints the window. Nothing Swing draws lies over the view: the
+     * window's pop-ups are windows of their own ({@link MainWindow}), so this cannot draw over
+     * them.
      *
      * @return false if the view is not on screen, and must wait for Swing's next repaint
      */

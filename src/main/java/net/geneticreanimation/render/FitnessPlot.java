@@ -7,11 +7,9 @@ import java.awt.Shape;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
-import java.text.DecimalFormat;
-import java.text.DecimalFormatSymbols;
 import java.util.List;
-import java.util.Optional;
 import java.util.Locale;
+import java.util.Optional;
 import net.geneticreanimation.io.StatsFile;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
@@ -45,7 +43,6 @@ public final class FitnessPlot {
     private final XYLineAndShapeRenderer lines = new XYLineAndShapeRenderer(true, true);
     /** Beyond this many generations the points' markers would merge into bands: lines only. */
     static final int MARKERS_UP_TO = 100;
-    private static final DecimalFormat TWO_DECIMALS = new DecimalFormat("0.00", DecimalFormatSymbols.getInstance(Locale.ROOT));
     private int mostFailed;
 
     /** An empty chart for runs of {@code populationSize} worms per generation, titled {@code title} (null: none). */
@@ -155,20 +152,14 @@ public final class FitnessPlot {
         if (index < 0) {
             return Optional.empty();
         }
-        StringBuilder text = new StringBuilder("generation ").append(number).append(": ");
         Number top = max.getY(index);
         if (top == null) {
-            text.append("every worm failed");
-        } else {
-            text.append("max ").append(TWO_DECIMALS.format(top.doubleValue()))
-                    .append(", mean ").append(TWO_DECIMALS.format(mean.getY(index).doubleValue()))
-                    .append(", min ").append(TWO_DECIMALS.format(min.getY(index).doubleValue())).append(" px");
-            int failures = failed.getY(index).intValue();
-            if (failures > 0) {
-                text.append(", ").append(failures).append(" failed");
-            }
+            return Optional.of("generation " + number + ": every worm failed");
         }
-        return Optional.of(text.toString());
+        String text = String.format(Locale.ROOT, "generation %d: max %.2f, mean %.2f, min %.2f px", number,
+                top.doubleValue(), mean.getY(index).doubleValue(), min.getY(index).doubleValue());
+        int failures = failed.getY(index).intValue();
+        return Optional.of(failures == 0 ? text : text + ", " + failures + " failed");
     }
 
     public JFreeChart chart() {
