@@ -59,7 +59,7 @@ public final class SolverComparison {
         variants.add(iterations(configured, 10, 10));
         variants.add(iterations(configured, 8, 3));
         variants.add(new Variant("continuous collision " + (configured.continuousCollision() ? "off" : "on"),
-                withContinuousCollision(configured, !configured.continuousCollision()), false));
+                configured.withContinuousCollision(!configured.continuousCollision()), false));
         variants.add(new Variant("sleeping on", configured, true));
         return variants;
     }
@@ -70,14 +70,7 @@ public final class SolverComparison {
     }
 
     private static Variant iterations(PhysicsSettings p, int velocity, int position) {
-        return new Variant("iterations " + velocity + "/" + position, new PhysicsSettings(p.metresPerPixel(),
-                p.timeStep(), velocity, position, p.gravity(), p.friction(), p.joint(), p.servoGain(), p.servoMaxTorque(),
-                p.continuousCollision()), false);
-    }
-
-    private static PhysicsSettings withContinuousCollision(PhysicsSettings p, boolean on) {
-        return new PhysicsSettings(p.metresPerPixel(), p.timeStep(), p.velocityIterations(), p.positionIterations(),
-                p.gravity(), p.friction(), p.joint(), p.servoGain(), p.servoMaxTorque(), on);
+        return new Variant("iterations " + velocity + "/" + position, p.withIterations(velocity, position), false);
     }
 
     public List<Figures> run() {

@@ -21,7 +21,7 @@ import picocli.CommandLine.Spec;
                 + "simulated with jbox2d. A faithful recreation of the 2009 Umea project \"Genetic reanimation\".",
                 "With no command, opens the viewer window (the gui command)."},
         subcommands = {GuiCommand.class, EvolveCommand.class, ReplayCommand.class, PlotCommand.class, ExperimentCommand.class,
-                BenchCommand.class,
+                CompareOriginalCommand.class, BenchCommand.class,
                 SoakCommand.class,
                 CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {

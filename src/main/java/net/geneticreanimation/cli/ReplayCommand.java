@@ -191,7 +191,8 @@ public final class ReplayCommand implements Callable<Integer> {
     /** The CSV header of {@code --all}; the column names of the original's measured results where they overlap. */
     static final String ALL_HEADER = "file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
             + "highest_jump_px,airborne_share_after_step_" + Gait.SETTLING_STEPS + ",highest_jump_after_step_"
-            + Gait.SETTLING_STEPS + "_px\n";
+            + Gait.SETTLING_STEPS + "_px,largest_bend_after_step_" + Gait.SETTLING_STEPS + ",folded_share_after_step_"
+            + Gait.SETTLING_STEPS + "\n";
 
     private int replayAll() throws Exception {
         if (!headless || index != null || gif != null || trace != null) {
@@ -228,7 +229,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 String line = csvField(saved.file().toString()) + ',' + saved.index() + ',' + saved.recordedFitness()
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
-                        + m.settledHighestJumpPx() + '\n';
+                        + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare() + '\n';
                 if (csvOut == null) {
                     spec.commandLine().getOut().print(line);
                 } else {
@@ -255,11 +256,14 @@ public final class ReplayCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "%d worms, %d failed%n", s.worms(), s.failed());
         out.printf(Locale.ROOT, "  fitness median %.1f px (p10 %.1f, p90 %.1f)%n", s.fitnessMedian(), s.fitnessP10(),
                 s.fitnessP90());
-        out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %%%n", MotionSummary.MOVING_PX, 100 * s.movingShare());
+        out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %% (> %.0f px: %.1f %%)%n", MotionSummary.MOVING_PX,
+                100 * s.movingShare(), MotionSummary.FAR_PX, 100 * s.farShare());
         out.printf(Locale.ROOT, "  after step %d: median airborne share %.2f, median highest jump %.1f px, "
                         + "jumping >= %.0f px: %.1f %%%n", Gait.SETTLING_STEPS, s.settledAirborneMedian(),
                 s.settledJumpMedian(), MotionSummary.JUMP_PX, 100 * s.jumpingShare());
         out.printf(Locale.ROOT, "  rolling (|turns| >= %.0f): %.1f %%%n", Gait.ROLLING_TURNS, 100 * s.rollingShare());
+        out.printf(Locale.ROOT, "  folding after step %d: largest bend %.2f rad, joint-steps bent past %.1f rad: %.1f %%%n",
+                Gait.SETTLING_STEPS, s.largestBend(), Gait.FOLDED_BEND, 100 * s.foldedShare());
         out.printf(Locale.ROOT, "  gaits %s: %s%n", MotionSummary.gaitNames(), s.gaitCounts());
         if (!recorded.isEmpty()) {
             double[] sorted = recorded.stream().mapToDouble(Double::doubleValue).sorted().toArray();

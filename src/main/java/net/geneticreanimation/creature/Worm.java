@@ -31,8 +31,8 @@ public final class Worm implements Creature, SensedBody {
     private final double[] inputs;
     private int steps;
 
-    /** Builds the worm of {@code blueprint} into {@code world}, every joint of {@code drive}'s kind. */
-    public Worm(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, float friction) {
+    /** Builds the worm of {@code blueprint} into {@code world}, every joint of {@code drive}'s kind, every segment of {@code surface}. */
+    public Worm(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, Surface surface) {
         this.scale = scale;
         this.plan = blueprint.body();
         this.sensors = blueprint.sensors();
@@ -43,12 +43,9 @@ public final class Worm implements Creature, SensedBody {
         this.inputs = new double[sensors.count(plan)];
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2));
-        FixtureDef fixture = new FixtureDef();
-        fixture.shape = box;
+        FixtureDef fixture = surface.fixture(box);
         fixture.density = (float) (BodyPlan.SEGMENT_MASS_KG
                 / (scale.length(BodyPlan.SEGMENT_WIDTH_PX) * scale.length(BodyPlan.SEGMENT_HEIGHT_PX)));
-        fixture.friction = friction;
-        fixture.restitution = 0f;
         for (int i = 0; i < count; i++) {
             BodyDef def = new BodyDef();
             def.type = BodyType.DYNAMIC;

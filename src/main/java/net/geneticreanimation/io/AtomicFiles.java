@@ -156,7 +156,7 @@ public final class AtomicFiles {
     }
 
     /** The problem in words: the JDK's messages for these are a bare path or empty. */
-    static String reason(IOException e) {
+    public static String reason(IOException e) {
         if (e instanceof AccessDeniedException) {
             return "permission denied";
         }

@@ -11,6 +11,7 @@ import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
 /**
@@ -39,13 +40,6 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         }
     }
 
-    /**
-     * The model version this program simulates: what it computes from a run's settings. It
-     * changes whenever the same settings would give other results, so that a run folder of
-     * another model is refused instead of replayed differently. A {@code run.properties}
-     * without it is of model version 1.
-     */
-    public static final int MODEL_VERSION = 1;
 
     /** The built-in defaults, as {@link Setting} declares them. */
     public static RunConfig defaults() {
@@ -70,9 +64,9 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         return from(values.overriddenBy(options));
     }
 
-    /** Checks and converts raw values, which must hold every setting, and their model version. */
+    /** Checks and converts raw values, which must hold every setting, the model version among them. */
     public static RunConfig from(SettingValues values) throws InvalidSettingException {
-        checkModel(values.model());
+        checkModel(values.get(Setting.MODEL));
         Map<Setting, Object> v = new EnumMap<>(Setting.class);
         for (Setting setting : Setting.values()) {
             v.put(setting, setting.parse(values.get(setting)));
@@ -95,7 +89,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (JointKind) v.get(Setting.JOINT),
                 (Double) v.get(Setting.SERVO_GAIN),
                 (Double) v.get(Setting.SERVO_MAX_TORQUE),
-                (Boolean) v.get(Setting.CONTINUOUS_COLLISION));
+                (Boolean) v.get(Setting.CONTINUOUS_COLLISION),
+                (ModelVersion) v.get(Setting.MODEL));
         @SuppressWarnings("unchecked")
         Sensors sensors = new Sensors((List<SensorKind>) v.get(Setting.INPUTS), (Integer) v.get(Setting.SINE_PERIOD));
         Blueprint blueprint = new Blueprint(new BodyPlan((Integer) v.get(Setting.SEGMENTS)), sensors,
@@ -127,13 +122,19 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 ga.mutationRate(), ga.tournamentSize(), elite), physics, blueprint);
     }
 
-    /** Refuses a model version other than this program's; none given means model version 1. */
+    /**
+     * Refuses a model version this program does not simulate, naming it: a file of a newer
+     * program's model must not be replayed differently.
+     */
     private static void checkModel(SettingValues.Value model) throws InvalidSettingException {
-        if (model == null || model.text().equals(Integer.toString(MODEL_VERSION))) {
-            return;
+        for (ModelVersion version : ModelVersion.values()) {
+            if (model.text().equals(version.key())) {
+                return;
+            }
         }
         throw new InvalidSettingException(model.origin(), "written for model version '"
-                + Numbers.excerpt(model.text()) + "', but this program simulates model version " + MODEL_VERSION
+                + Numbers.excerpt(model.text()) + "', but this program simulates model versions "
+                + String.join(", ", java.util.Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList())
                 + " only; replay or resume it with the program version that wrote it");
     }
 

@@ -8,6 +8,7 @@ import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
 /**
@@ -25,6 +26,13 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * the new text).
  */
 public enum Setting {
+    /** A run's file without it is of model 1, from before model versions were recorded. */
+    MODEL("model", Group.MODEL, SettingType.Named.one(List.of(ModelVersion.values()), ModelVersion::key),
+            ModelVersion.NEWEST.key(), "VERSION", false, "What the program computes from the settings below, "
+            + "beyond them: 2 (every box with a skin of 0.01 px, so that segments rest against each other and a "
+            + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
+            + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.",
+            c -> c.physics().model(), "1"),
     GENERATIONS("generations", Group.GA, new SettingType.Whole(1, RunConfig.MAX_GENERATIONS), "50", "N", true,
             "Generations to run, counting generation 0 (the first population).", RunConfig::generations),
     POPULATION("population", Group.GA, new SettingType.Whole(GaSettings.MIN_POPULATION, PopulationFile.MAX_POPULATION),
@@ -100,6 +108,7 @@ public enum Setting {
 
     /** The sections of {@code config/default.properties}, in order. */
     public enum Group {
+        MODEL("Model version"),
         GA("Genetic algorithm (the original's defaults)"),
         SIMULATION("Simulation"),
         BODY("Body and brain (the original's 5-segment worm and 5-node brain by default)");

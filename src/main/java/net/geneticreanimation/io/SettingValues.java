@@ -5,8 +5,7 @@ import java.util.Map;
 
 /**
  * Raw setting values, each with where it came from ({@code file:line} or {@code --option}),
- * before they are checked, and the program version and model version a settings file records
- * (or ""/null). Layers combine with {@link #overriddenBy}. Immutable.
+ * before they are checked, and the program version a settings file records (or ""). Layers combine with {@link #overriddenBy}. Immutable.
  */
 public final class SettingValues {
     /** A raw value and its origin. */
@@ -15,16 +14,14 @@ public final class SettingValues {
 
     private final Map<Setting, Value> values;
     private final String version;
-    private final Value model;
 
-    SettingValues(Map<Setting, Value> values, String version, Value model) {
+    SettingValues(Map<Setting, Value> values, String version) {
         this.values = values.isEmpty() ? new EnumMap<>(Setting.class) : new EnumMap<>(values);
         this.version = version;
-        this.model = model;
     }
 
     SettingValues(Map<Setting, Value> values) {
-        this(values, "", null);
+        this(values, "");
     }
 
     public static SettingValues empty() {
@@ -40,11 +37,6 @@ public final class SettingValues {
         return version;
     }
 
-    /** The model version line of the settings file these values were read from, or null if it has none. */
-    public Value model() {
-        return model;
-    }
-
     public Value get(Setting setting) {
         Value value = values.get(setting);
         if (value == null) {
@@ -58,15 +50,14 @@ public final class SettingValues {
         Map<Setting, Value> copy = new EnumMap<>(Setting.class);
         copy.putAll(values);
         copy.put(setting, new Value(text, origin));
-        return new SettingValues(copy, version, model);
+        return new SettingValues(copy, version);
     }
 
-    /** These values, with every value (and the versions) that {@code overrides} has taking precedence. */
+    /** These values, with every value (and the version) that {@code overrides} has taking precedence. */
     public SettingValues overriddenBy(SettingValues overrides) {
         Map<Setting, Value> copy = new EnumMap<>(Setting.class);
         copy.putAll(values);
         copy.putAll(overrides.values);
-        return new SettingValues(copy, overrides.version.isEmpty() ? version : overrides.version,
-                overrides.model == null ? model : overrides.model);
+        return new SettingValues(copy, overrides.version.isEmpty() ? version : overrides.version);
     }
 }

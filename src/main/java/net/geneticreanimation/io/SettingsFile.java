@@ -15,11 +15,6 @@ import java.util.Map;
 public final class SettingsFile {
     /** Keys that may appear in a settings file without affecting results. */
     public static final String VERSION_KEY = "version";
-    /**
-     * The model version a {@code run.properties} records: what the program computes from the
-     * settings. A file without it is of model version 1.
-     */
-    public static final String MODEL_KEY = "model";
     /** Where the built-in defaults are written out for users to read and copy. */
     public static final Path DEFAULTS_FILE = Path.of("config", "default.properties");
     static final int MAX_LINES = 10_000;
@@ -98,7 +93,6 @@ public final class SettingsFile {
     static SettingValues parse(Path file, String text) throws InputFileException {
         Map<Setting, SettingValues.Value> values = new EnumMap<>(Setting.class);
         String version = null;
-        SettingValues.Value model = null;
         List<String> lines = text.lines().toList();
         if (lines.size() > MAX_LINES) {
             throw new InputFileException(file, MAX_LINES + 1, "too many lines for a settings file");
@@ -119,13 +113,6 @@ public final class SettingsFile {
                 version = version == null ? value : version;
                 continue;
             }
-            if (key.equals(MODEL_KEY)) {
-                if (model != null) {
-                    throw new InputFileException(file, lineNumber, "'" + key + "' is set twice");
-                }
-                model = new SettingValues.Value(value, file + ":" + lineNumber);
-                continue;
-            }
             Setting setting = Setting.ofKey(key);
             if (setting == null) {
                 throw new InputFileException(file, lineNumber, "unknown setting '" + Numbers.excerpt(key) + "'");
@@ -135,7 +122,7 @@ public final class SettingsFile {
             }
             values.put(setting, new SettingValues.Value(value, file + ":" + lineNumber));
         }
-        return new SettingValues(values, version == null ? "" : version, model);
+        return new SettingValues(values, version == null ? "" : version);
     }
 
     /** The text of a settings file holding every setting of {@code config}, in a fixed order. */
@@ -143,7 +130,6 @@ public final class SettingsFile {
         StringBuilder text = new StringBuilder();
         text.append(RUN_HEADER).append('\n');
         text.append(VERSION_KEY).append('=').append(version).append('\n');
-        text.append(MODEL_KEY).append('=').append(RunConfig.MODEL_VERSION).append('\n');
         Map<Setting, String> values = config.toValues();
         for (Setting setting : Setting.values()) {
             text.append(setting.key()).append('=').append(values.get(setting)).append('\n');

@@ -7,7 +7,6 @@ import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyDef;
-import org.jbox2d.dynamics.FixtureDef;
 
 /**
  * The arena a creature lives its life in, the original's world in a fresh jbox2d world (named
@@ -58,10 +57,7 @@ public final class Arena {
         Body body = physics.createBody(def);
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(widthPx / 2), scale.length(heightPx / 2));
-        FixtureDef fixture = new FixtureDef();
-        fixture.shape = box;
-        fixture.friction = (float) settings.friction();
-        body.createFixture(fixture);
+        body.createFixture(settings.surface().fixture(box));
     }
 
     /** The jbox2d world, for building creatures into it. */
@@ -77,7 +73,7 @@ public final class Arena {
         if (worm != null) {
             throw new IllegalStateException("the arena already holds a worm");
         }
-        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), (float) settings.friction());
+        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), settings.surface());
         return worm;
     }
 

@@ -21,11 +21,18 @@ import net.geneticreanimation.creature.Pose;
  */
 public final class Gait {
     /**
-     * How high above the ground a corner must be to count as off it, in original pixels. A box
-     * resting on the ground shows about 0.9 px: jbox2d keeps a skin of 0.01 m (0.5 px) around
-     * polygons, plus its contact slop.
+     * How high above the ground a corner must be to count as off it, in original pixels: the
+     * 2009 program's measure, whose boxes rest within 0.01 px of the ground. Model 2's boxes
+     * rest within 0.05 px of it; model 1's about 0.9 px above it (jbox2d's 0.5 px skin on both
+     * sides), still well below this.
      */
     public static final double CLEARANCE_PX = 2.0;
+    /**
+     * A gap bent further than this (segment i+1's angle relative to segment i, either way) is
+     * folded: near flat, the two segments lying on each other, as the 2009 program's worms fold
+     * to curl up and roll. A bend of π is folded flat.
+     */
+    public static final double FOLDED_BEND = 2.6;
     /** Turns needed to call a gait rolling. */
     public static final double ROLLING_TURNS = 1.0;
     /**
@@ -55,6 +62,9 @@ public final class Gait {
     private int settledSteps;
     private int settledAirborneSteps;
     private double settledHighestJumpPx;
+    private double settledLargestBend;
+    private long settledJointSteps;
+    private long settledFoldedJointSteps;
 
     /** A summary for the original's worm. */
     public Gait() {
@@ -89,6 +99,7 @@ public final class Gait {
         boolean settled = steps > SETTLING_STEPS;
         if (settled) {
             settledSteps++;
+            observeBends(pose);
         }
         if (lowestClearance > CLEARANCE_PX) {
             airborneSteps++;
@@ -96,6 +107,17 @@ public final class Gait {
             if (settled) {
                 settledAirborneSteps++;
                 settledHighestJumpPx = Math.max(settledHighestJumpPx, lowestClearance);
+            }
+        }
+    }
+
+    private void observeBends(Pose pose) {
+        for (int i = 0; i + 1 < pose.segments(); i++) {
+            double bend = Math.abs(Math.IEEEremainder(pose.angle(i + 1) - pose.angle(i), 2 * Math.PI));
+            settledLargestBend = Math.max(settledLargestBend, bend);
+            settledJointSteps++;
+            if (bend > FOLDED_BEND) {
+                settledFoldedJointSteps++;
             }
         }
     }
@@ -123,6 +145,16 @@ public final class Gait {
     /** The largest gap between the worm and the ground after the first {@link #SETTLING_STEPS} steps, px. */
     public double settledHighestJumpPx() {
         return settledHighestJumpPx;
+    }
+
+    /** The largest bend of any gap after the first {@link #SETTLING_STEPS} steps, rad in [0, π]. */
+    public double settledLargestBend() {
+        return settledLargestBend;
+    }
+
+    /** Share of joint-steps after the first {@link #SETTLING_STEPS} steps bent past {@link #FOLDED_BEND}. */
+    public double settledFoldedShare() {
+        return settledJointSteps == 0 ? 0 : (double) settledFoldedJointSteps / settledJointSteps;
     }
 
     /** How far the worm's centre moved to the right, in original pixels. */

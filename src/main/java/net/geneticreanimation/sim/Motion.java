@@ -18,9 +18,12 @@ import net.geneticreanimation.evolution.Score;
  * @param highestJumpPx         the largest clearance, px
  * @param settledAirborneShare  the same after step {@link Gait#SETTLING_STEPS}
  * @param settledHighestJumpPx  the same after step {@link Gait#SETTLING_STEPS}, px
+ * @param settledLargestBend    the largest bend of any gap after step {@link Gait#SETTLING_STEPS}, rad
+ * @param settledFoldedShare    share of joint-steps after it bent past {@link Gait#FOLDED_BEND}
  */
 public record Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
-                     double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx) {
+                     double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx,
+                     double settledLargestBend, double settledFoldedShare) {
     public static final String FAILED = "failed";
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
@@ -32,7 +35,8 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
         }
         Score score = trial.score();
         return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
-                gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx());
+                gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx(),
+                gait.settledLargestBend(), gait.settledFoldedShare());
     }
 
     /** Whether it turned over at least once, either way. */

@@ -19,18 +19,24 @@ import java.util.Map;
  * @param fitnessMedian         median fitness, px
  * @param fitnessP90            90th percentile of fitness, px
  * @param movingShare           share moving more than {@link #MOVING_PX} forward
+ * @param farShare              share moving more than {@link #FAR_PX} forward
  * @param settledAirborneMedian median share of steps airborne after the start
  * @param settledJumpMedian     median highest jump after the start, px
  * @param jumpingShare          share with a jump of at least {@link #JUMP_PX} after the start
  * @param rollingShare          share turning over at least once
+ * @param largestBend           the largest bend of any gap of any worm after the start, rad
+ * @param foldedShare           share of all joint-steps after the start bent past {@link Gait#FOLDED_BEND}
  * @param gaits                 how many worms have each gait, in the order rolling, hop-rolling,
  *                              crawling, twitching, failed
  */
 public record MotionSummary(int worms, int failed, double fitnessP10, double fitnessMedian, double fitnessP90,
-                            double movingShare, double settledAirborneMedian, double settledJumpMedian,
-                            double jumpingShare, double rollingShare, Map<String, Integer> gaits) {
+                            double movingShare, double farShare, double settledAirborneMedian,
+                            double settledJumpMedian, double jumpingShare, double rollingShare, double largestBend,
+                            double foldedShare, Map<String, Integer> gaits) {
     /** "Moving" means more than this forward, px. */
     public static final double MOVING_PX = 20;
+    /** "Moving far" means more than this forward, px: two and a half segment lengths. */
+    public static final double FAR_PX = 50;
     /** "Jumping" means the whole worm this far off the ground after the start, px: a segment's length. */
     public static final double JUMP_PX = 20;
     private static final List<String> GAIT_ORDER = List.of("rolling", "hop-rolling", "crawling", "twitching",
@@ -49,10 +55,15 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
         return new MotionSummary(motions.size(), motions.size() - sound.size(),
                 percentile(fitness, 10), percentile(fitness, 50), percentile(fitness, 90),
                 share(sound, sound.stream().filter(m -> m.fitness() > MOVING_PX).count()),
+                share(sound, sound.stream().filter(m -> m.fitness() > FAR_PX).count()),
                 percentile(sorted(sound.stream().mapToDouble(Motion::settledAirborneShare).toArray()), 50),
                 percentile(sorted(sound.stream().mapToDouble(Motion::settledHighestJumpPx).toArray()), 50),
                 share(sound, sound.stream().filter(m -> m.settledHighestJumpPx() >= JUMP_PX).count()),
                 share(sound, sound.stream().filter(Motion::rolls).count()),
+                sound.stream().mapToDouble(Motion::settledLargestBend).max().orElse(Double.NaN),
+                // Every worm of a set lives as many steps with as many joints, so the mean of the
+                // shares is the share of all their joint-steps.
+                sound.stream().mapToDouble(Motion::settledFoldedShare).average().orElse(Double.NaN),
                 gaits);
     }
 

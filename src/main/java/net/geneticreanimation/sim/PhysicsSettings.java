@@ -4,6 +4,7 @@ import net.geneticreanimation.creature.PixelScale;
 import java.util.Objects;
 import net.geneticreanimation.creature.JointDrive;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Surface;
 
 /**
  * Every physics constant of the worm world, with names, so that velocity and position
@@ -22,10 +23,12 @@ import net.geneticreanimation.creature.JointKind;
  * @param servoGain            with {@code joint=servo}: motor speed per radian of error, 1/s
  * @param servoMaxTorque       motor torque cap, kg·px²/s²
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
+ * @param model                what else the simulation computes (the boxes' skin)
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
-                              JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision) {
+                              JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision,
+                              ModelVersion model) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -62,6 +65,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         Objects.requireNonNull(joint, "joint");
         requireIn("servo gain", servoGain, MIN_SERVO_GAIN, MAX_SERVO_GAIN);
         requireIn("servo torque", servoMaxTorque, MIN_SERVO_TORQUE, MAX_SERVO_TORQUE);
+        Objects.requireNonNull(model, "model");
     }
 
     private static void requireIn(String name, double value, double min, double max) {
@@ -70,8 +74,43 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         }
     }
 
+    /** These settings with other solver iteration counts. */
+    public PhysicsSettings withIterations(int velocity, int position) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocity, position, gravity, friction, joint, servoGain,
+                servoMaxTorque, continuousCollision, model);
+    }
+
+    /** These settings with another gravity, px/s². */
+    public PhysicsSettings withGravity(double pxPerSecondSquared) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, pxPerSecondSquared,
+                friction, joint, servoGain, servoMaxTorque, continuousCollision, model);
+    }
+
+    /** These settings with another joint. */
+    public PhysicsSettings withJoint(JointKind kind) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                kind, servoGain, servoMaxTorque, continuousCollision, model);
+    }
+
+    /** These settings with continuous collision on or off. */
+    public PhysicsSettings withContinuousCollision(boolean on) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                joint, servoGain, servoMaxTorque, on, model);
+    }
+
+    /** These settings under another model version. */
+    public PhysicsSettings withModel(ModelVersion version) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                joint, servoGain, servoMaxTorque, continuousCollision, version);
+    }
+
     public PixelScale scale() {
         return new PixelScale(metresPerPixel);
+    }
+
+    /** The surface of every box, worm, ground and wall alike: the friction and the model's skin. */
+    public Surface surface() {
+        return model.surface(scale(), friction);
     }
 
     public JointDrive drive() {

@@ -27,10 +27,18 @@ import org.junit.jupiter.api.io.TempDir;
  * instead an old run.properties without them must still load and replay exactly.
  */
 class ModelPinTest {
-    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3 --joint servo}: the model as it was before the joint setting. */
+    /**
+     * SHA-256 of the files of {@code evolve --seed 7 --generations 3 --joint servo --model 1}: the
+     * model as it was before the joint setting.
+     */
     private static final Map<String, String> SERVO_SEED_7 = new LinkedHashMap<>();
-    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3} with the default joint, the original's. */
+    /**
+     * SHA-256 of the files of {@code evolve --seed 7 --generations 3 --model 1}: model 1's
+     * default, with the original's joint, as it was before model 2.
+     */
     private static final Map<String, String> ORIGINAL_SEED_7 = new LinkedHashMap<>();
+    /** SHA-256 of the files of {@code evolve --seed 7 --generations 3}: the built-in defaults, model 2. */
+    private static final Map<String, String> MODEL_2_SEED_7 = new LinkedHashMap<>();
 
     static {
         SERVO_SEED_7.put("generation-0.txt", "a1186385650fa8e66713e1400d392d6dc9e3217d1433a1f9c747b70430932508");
@@ -47,6 +55,13 @@ class ModelPinTest {
         ORIGINAL_SEED_7.put("best-1.txt", "40c67560caaff813f7a234edc8095d722872f8147a5271bcc0ef4b9960441644");
         ORIGINAL_SEED_7.put("best-2.txt", "40c67560caaff813f7a234edc8095d722872f8147a5271bcc0ef4b9960441644");
         ORIGINAL_SEED_7.put("stats.csv", "23aad8b7ae2ad38b82dc2c7561ce4487ed1ceb81f3f894ea237efbf1fe4f6b1d");
+        MODEL_2_SEED_7.put("generation-0.txt", "1d1565b07a75e8dcf9b11a794f8a0e0816aa636cc5ccf1af1f7d4dda5143740d");
+        MODEL_2_SEED_7.put("generation-1.txt", "11ae37c34047839a7edffba8ac37335fbb72d148949a730256fb62be23e2edfb");
+        MODEL_2_SEED_7.put("generation-2.txt", "bcdc68be45985f8ce79d711819398ab4a97b43e9bb357795e3b968fea6594c14");
+        MODEL_2_SEED_7.put("best-0.txt", "d32e274674f70fddf4d8cebb6335c1f54007d0a45d6464d91de78645091ad31b");
+        MODEL_2_SEED_7.put("best-1.txt", "d32e274674f70fddf4d8cebb6335c1f54007d0a45d6464d91de78645091ad31b");
+        MODEL_2_SEED_7.put("best-2.txt", "d32e274674f70fddf4d8cebb6335c1f54007d0a45d6464d91de78645091ad31b");
+        MODEL_2_SEED_7.put("stats.csv", "d4b857d943922f82b10f7f593ffd6d9095a6898bdaa99da10b5b35576b6e8722");
     }
 
     private static final String FIXTURES = "/net/geneticreanimation/model/";
@@ -78,20 +93,48 @@ class ModelPinTest {
     void theServoJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
         Path run = dir.resolve("run");
 
-        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--joint", "servo", "--out", run.toString());
+        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--joint", "servo", "--model", "1",
+                "--out", run.toString());
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(hashes(run, SERVO_SEED_7.keySet())).containsExactlyEntriesOf(SERVO_SEED_7);
     }
 
     @Test
-    void theDefaultOriginalJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
+    void modelOnesDefaultGivesItsPinnedBytes(@TempDir Path dir) throws IOException {
+        Path run = dir.resolve("run");
+
+        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--model", "1", "--out", run.toString());
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=1\n").contains("\njoint=original\n");
+        assertThat(hashes(run, ORIGINAL_SEED_7.keySet())).containsExactlyEntriesOf(ORIGINAL_SEED_7);
+    }
+
+    @Test
+    void theBuiltInDefaultsGiveModelTwosPinnedBytes(@TempDir Path dir) throws IOException {
         Path run = dir.resolve("run");
 
         Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--out", run.toString());
 
         assertThat(result.exitCode()).as(result.err()).isZero();
-        assertThat(Files.readString(run.resolve("run.properties"))).contains("\njoint=original\n");
+        assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=2\n").contains("\njoint=original\n");
+        assertThat(hashes(run, MODEL_2_SEED_7.keySet())).containsExactlyEntriesOf(MODEL_2_SEED_7);
+    }
+
+    @Test
+    void aModelOneRunCutShortResumesAsModelOne(@TempDir Path dir) throws IOException {
+        Path run = dir.resolve("run");
+        Cli made = Cli.run("evolve", "--seed", "7", "--generations", "3", "--model", "1", "--out", run.toString());
+        assertThat(made.exitCode()).as(made.err()).isZero();
+        Files.delete(run.resolve("generation-2.txt"));
+        Files.delete(run.resolve("best-2.txt"));
+        List<String> stats = Files.readAllLines(run.resolve("stats.csv"));
+        Files.write(run.resolve("stats.csv"), stats.subList(0, stats.size() - 1));
+
+        Cli resumed = Cli.run("evolve", "--resume", run.toString());
+
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertThat(hashes(run, ORIGINAL_SEED_7.keySet())).containsExactlyEntriesOf(ORIGINAL_SEED_7);
     }
 

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.sim.ModelVersion;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -24,15 +24,15 @@ class ModelVersionTest {
         assertThat(made.exitCode()).as(made.err()).isZero();
         Path settings = run.resolve("run.properties");
         String text = Files.readString(settings);
-        assertThat(text).contains("\nmodel=" + RunConfig.MODEL_VERSION + "\n");
-        Files.writeString(settings, text.replace("\nmodel=" + RunConfig.MODEL_VERSION + "\n", "\nmodel=99\n"));
+        assertThat(text).contains("\nmodel=" + ModelVersion.NEWEST.key() + "\n");
+        Files.writeString(settings, text.replace("\nmodel=" + ModelVersion.NEWEST.key() + "\n", "\nmodel=99\n"));
     }
 
     private static void assertRefusedNamingBothVersions(Cli result) {
         assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
         assertThat(result.err()).contains("run.properties:3: written for model version '99'")
-                .contains("simulates model version " + RunConfig.MODEL_VERSION).doesNotContain("\tat ");
+                .contains("simulates model versions 1, 2 only").doesNotContain("\tat ");
     }
 
     @Test

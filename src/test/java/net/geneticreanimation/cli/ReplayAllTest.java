@@ -36,10 +36,11 @@ class ReplayAllTest {
         List<String> lines = Files.readAllLines(csv);
         assertThat(lines).hasSize(5);
         assertThat(lines.get(0)).isEqualTo("file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
-                + "highest_jump_px,airborne_share_after_step_300,highest_jump_after_step_300_px");
+                + "highest_jump_px,airborne_share_after_step_300,highest_jump_after_step_300_px,"
+                + "largest_bend_after_step_300,folded_share_after_step_300");
         for (int i = 1; i < lines.size(); i++) {
             String[] fields = lines.get(i).split(",");
-            assertThat(fields).hasSize(11);
+            assertThat(fields).hasSize(13);
             assertThat(fields[0]).isEqualTo(population.toString());
             assertThat(fields[1]).isEqualTo(Integer.toString(i - 1));
             assertThat(fields[3]).as("recomputed equals recorded").isEqualTo(fields[2]);

@@ -1,11 +1,14 @@
 package net.geneticreanimation.io;
 
+import net.geneticreanimation.sim.ModelVersion;
+
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.sim.ModelVersion;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -38,25 +41,26 @@ class SettingsFileTest {
     void aRunFileRecordsTheModelVersion() throws Exception {
         Path file = dir.resolve("run.properties");
         Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "1.2.3"));
-        assertThat(SettingsFile.read(file).model().text()).isEqualTo(Integer.toString(RunConfig.MODEL_VERSION));
-        assertThat(Files.readAllLines(file).get(2)).isEqualTo("model=" + RunConfig.MODEL_VERSION);
+        assertThat(SettingsFile.read(file).get(Setting.MODEL).text()).isEqualTo(ModelVersion.NEWEST.key());
+        assertThat(Files.readAllLines(file).get(2)).isEqualTo("model=" + ModelVersion.NEWEST.key());
     }
 
     @Test
     void aFileWithoutAModelVersionIsOfTheFirstModel() throws Exception {
         Path file = dir.resolve("run.properties");
         Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "1.2.3").replaceAll("(?m)^model=.*\n", ""));
-        assertThat(SettingsFile.read(file).model()).isNull();
-        assertThat(RunConfig.from(SettingsFile.read(file))).isEqualTo(RunConfig.defaults());
+        assertThat(SettingsFile.read(file).has(Setting.MODEL)).isFalse();
+        assertThat(RunConfig.from(SettingsFile.readRun(file)))
+                .isEqualTo(RunConfig.from(SettingsFile.defaults().with(Setting.MODEL, "1", "test")));
     }
 
     @Test
     void anUnknownModelVersionIsRefusedNamingBoth() throws Exception {
         Path file = dir.resolve("run.properties");
-        Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "9.0.0").replace("model=1", "model=7"));
+        Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "9.0.0").replace("model=" + ModelVersion.NEWEST.key(), "model=7"));
         assertThatThrownBy(() -> RunConfig.from(SettingsFile.read(file)))
                 .isInstanceOf(InvalidSettingException.class)
-                .hasMessage(file + ":3: written for model version '7', but this program simulates model version 1"
+                .hasMessage(file + ":3: written for model version '7', but this program simulates model versions 1, 2"
                         + " only; replay or resume it with the program version that wrote it");
     }
 

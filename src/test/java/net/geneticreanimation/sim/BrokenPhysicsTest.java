@@ -57,8 +57,7 @@ class BrokenPhysicsTest {
     private static PhysicsSettings physics(double metresPerPixel, double timeStep, int iterations, double gravity,
                                            double friction, double gain, double torque) {
         return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, JointKind.SERVO,
-                gain, torque,
-                false);
+                gain, torque, false, ModelVersion.NEWEST);
     }
 
     /**
@@ -88,7 +87,8 @@ class BrokenPhysicsTest {
                 Arguments.of("weakest servo, longest step",
                         physics(maxScale, longStep, 1, 1000, 10, 0.01, 0.01)),
                 Arguments.of("continuous collision with the strongest servo",
-                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, JointKind.SERVO, 1000, maxTorque, true)));
+                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, JointKind.SERVO, 1000, maxTorque, true,
+                                ModelVersion.NEWEST)));
     }
 
     @ParameterizedTest(name = "{0}")
@@ -170,7 +170,8 @@ class BrokenPhysicsTest {
     @Test
     void aSoundWormOfALongLifeWithoutGravityTravelsPastTheStartBoundWithoutBeingScoredBroken() {
         // The settings of a hostile test's finding: a worm that drifts steadily, with finite values throughout.
-        PhysicsSettings drifting = new PhysicsSettings(0.01, 0.0666, 1, 1, 0, 0, JointKind.SERVO, 1000, 10000, false);
+        PhysicsSettings drifting = new PhysicsSettings(0.01, 0.0666, 1, 1, 0, 0, JointKind.SERVO, 1000, 10000, false,
+                ModelVersion.NEWEST);
         java.util.SplittableRandom random = new java.util.SplittableRandom(1);
         Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
         Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random);

@@ -23,9 +23,7 @@ class JointMechanismTest {
     private static final double REST_ANGLE = 0.5;
 
     static PhysicsSettings physics(JointKind joint, double gravity) {
-        PhysicsSettings p = SimulationFixtures.PHYSICS;
-        return new PhysicsSettings(p.metresPerPixel(), p.timeStep(), p.velocityIterations(), p.positionIterations(),
-                gravity, p.friction(), joint, p.servoGain(), p.servoMaxTorque(), p.continuousCollision());
+        return SimulationFixtures.PHYSICS.withJoint(joint).withGravity(gravity);
     }
 
     /** The worm's angular momentum about its centre of mass, in the original's kg·px²/s (y down, clockwise positive). */
@@ -60,7 +58,7 @@ class JointMechanismTest {
         PhysicsSettings physics = physics(joint, 0);
         org.jbox2d.dynamics.World world = new org.jbox2d.dynamics.World(new Vec2(0, 0));
         world.setAllowSleep(false);
-        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), (float) physics.friction());
+        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), physics.surface());
         double start = angularMomentum(world, physics.scale());
         double drift = 0;
         for (int step = 0; step < STEPS; step++) {

@@ -1,0 +1,35 @@
+package net.geneticreanimation.creature;
+
+import org.jbox2d.collision.shapes.PolygonShape;
+import org.jbox2d.dynamics.FixtureDef;
+
+/**
+ * What a box's surface is made of: its friction, and the skin jbox2d keeps around it. jbox2d
+ * treats every polygon as rounded by its radius (the skin): two boxes touch when their skins
+ * meet, so resting boxes stay up to two skins apart. The skin is part of the model: with
+ * jbox2d's own 0.01 m, two touching worm segments stay about 1 px apart and a gap cannot fold
+ * flat (see docs/model.md, "The skin"). Immutable and thread-safe.
+ *
+ * @param friction   friction coefficient
+ * @param skinMetres the polygon radius jbox2d keeps around the box, metres
+ */
+public record Surface(float friction, float skinMetres) {
+    public Surface {
+        if (!(friction >= 0f) || !Float.isFinite(friction)) {
+            throw new IllegalArgumentException("friction must be finite and not negative, was " + friction);
+        }
+        if (!(skinMetres > 0f) || !Float.isFinite(skinMetres)) {
+            throw new IllegalArgumentException("skin must be positive and finite, was " + skinMetres);
+        }
+    }
+
+    /** A fixture of {@code box} with this surface, its skin set on the box, and no restitution. */
+    public FixtureDef fixture(PolygonShape box) {
+        box.m_radius = skinMetres;
+        FixtureDef fixture = new FixtureDef();
+        fixture.shape = box;
+        fixture.friction = friction;
+        fixture.restitution = 0f;
+        return fixture;
+    }
+}

@@ -1,0 +1,57 @@
+package net.geneticreanimation.sim;
+
+import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Surface;
+import org.jbox2d.common.Settings;
+
+/**
+ * What the program computes from a run's settings, beyond the settings themselves. A run folder
+ * records its model version, so that it replays and resumes exactly as it ran: model 1 folders
+ * keep model 1 forever. A new version is added (never an old one changed) whenever the same
+ * settings would give other results. Immutable and thread-safe.
+ */
+public enum ModelVersion {
+    /**
+     * Every box keeps jbox2d's own skin of {@link Settings#polygonRadius} (0.01 m, 0.5 px at the
+     * default scale): touching segments stay about 1 px apart, so a gap cannot fold flat. Every
+     * run before model versions were recorded, and every {@code run.properties} without one.
+     */
+    V1(1, Double.NaN),
+    /**
+     * Every box (segments, ground, wall) has a skin of 0.01 px, so that touching boxes rest
+     * against each other as the original engine's did and a gap folds flat; chosen by measuring
+     * evolution against the 2009 program's (docs/model.md, "The skin").
+     */
+    V2(2, 0.01);
+
+    /** The model new runs get. */
+    public static final ModelVersion NEWEST = V2;
+
+    private final int number;
+    private final double skinPx;
+
+    ModelVersion(int number, double skinPx) {
+        this.number = number;
+        this.skinPx = skinPx;
+    }
+
+    /** The number a settings file records, for example {@code 2}. */
+    public int number() {
+        return number;
+    }
+
+    /** The key of this version in settings files: its number. */
+    public String key() {
+        return Integer.toString(number);
+    }
+
+    /** The skin of every box at {@code scale}, metres. */
+    public float skinMetres(PixelScale scale) {
+        return this == V1 ? Settings.polygonRadius : scale.length(skinPx);
+    }
+
+    /** The surface of every box of this model: {@code friction} and this version's skin. */
+    public Surface surface(PixelScale scale, double friction) {
+        return new Surface((float) friction, skinMetres(scale));
+    }
+}
