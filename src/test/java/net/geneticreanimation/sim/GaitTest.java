@@ -107,4 +107,49 @@ class GaitTest {
         assertThat(gait.settledHighestJumpPx()).isZero();
         assertThat(gait.name()).isEqualTo("rolling");
     }
+
+    @Test
+    void aGapFoldedFlatAfterTheStartIsTheLargestBendAndCountsAsFolded() {
+        Gait gait = new Gait();
+        for (int i = 0; i < Gait.SETTLING_STEPS; i++) {
+            gait.observe(pose(185, 0));
+        }
+        // The front segment lies reversed on its neighbour (a bend of pi, written as -pi) for
+        // 100 steps, then straight for 100: one gap of four is folded in half the steps.
+        double[] folded = {0, 0, 0, 0, -Math.PI};
+        for (int i = 0; i < 100; i++) {
+            gait.observe(new Pose(new double[] {-360, -330, -300, -270, -270}, new double[] {185, 185, 185, 185, 175},
+                    folded));
+        }
+        for (int i = 0; i < 100; i++) {
+            gait.observe(pose(185, 0));
+        }
+
+        assertThat(gait.settledLargestBend()).isCloseTo(Math.PI, within(1e-12));
+        assertThat(gait.settledFoldedShare()).isCloseTo(100.0 / (200 * 4), within(1e-12));
+    }
+
+    @Test
+    void bendsAreMeasuredAcrossTheWrapOfTheAngle() {
+        Gait gait = new Gait();
+        for (int i = 0; i < Gait.SETTLING_STEPS; i++) {
+            gait.observe(pose(185, 0));
+        }
+        // A worm that has rolled over once is straight: angles 2 pi apart bend by nothing.
+        gait.observe(new Pose(new double[] {-360, -330, -300, -270, -240}, new double[] {185, 185, 185, 185, 185},
+                new double[] {2 * Math.PI, 0.1, 0.1, 0.1, 0.1}));
+
+        assertThat(gait.settledLargestBend()).isCloseTo(0.1, within(1e-12));
+        assertThat(gait.settledFoldedShare()).isZero();
+    }
+
+    @Test
+    void beforeTheStartIsOverNoBendIsCounted() {
+        Gait gait = new Gait();
+        gait.observe(new Pose(new double[] {-360, -330, -300, -270, -270}, new double[] {185, 185, 185, 185, 175},
+                new double[] {0, 0, 0, 0, Math.PI}));
+
+        assertThat(gait.settledLargestBend()).isZero();
+        assertThat(gait.settledFoldedShare()).isZero();
+    }
 }

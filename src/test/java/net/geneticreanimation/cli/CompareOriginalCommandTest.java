@@ -1,0 +1,91 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import net.geneticreanimation.experiment.OriginalEvolution;
+import net.geneticreanimation.io.InputFileException;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class CompareOriginalCommandTest {
+    private static final Path ORIGINAL = Path.of("reference", "original-evolution");
+    @TempDir
+    static Path dir;
+    private static Path first;
+    private static Path second;
+
+    @BeforeAll
+    static void evolveTwoShortRuns() {
+        first = dir.resolve("seed-1");
+        second = dir.resolve("seed-2");
+        for (Path run : List.of(first, second)) {
+            Cli made = Cli.run("evolve", "--seed", run.getFileName().toString().substring(5), "--generations", "3",
+                    "--population", "4", "--lifespan", "200", "--out", run.toString());
+            assertThat(made.exitCode()).as(made.err()).isZero();
+        }
+    }
+
+    @Test
+    void theShippedEvolutionOfTheOriginalHoldsTwentyFourSeedsOfTwentyGenerationsInSeedOrder() throws InputFileException {
+        OriginalEvolution original = OriginalEvolution.read(ORIGINAL);
+
+        assertThat(original.seeds()).hasSize(24).isSorted().startsWith(1L, 2L, 3L).endsWith(24L);
+        assertThat(original.generations()).isEqualTo(20);
+        // seed-10's first line of stats.csv, read as written: the max column, not the printed one.
+        assertThat(original.bestsOf(0)[9]).isEqualTo(Double.parseDouble(maxOfGeneration0(ORIGINAL.resolve("seed-10"))));
+    }
+
+    private static String maxOfGeneration0(Path seed) {
+        try {
+            return Files.readAllLines(seed.resolve("stats.csv")).get(1).split(",")[3];
+        } catch (IOException e) {
+            throw new AssertionError(e);
+        }
+    }
+
+    @Test
+    void printsTheMedianOfEachSideAndTheTestPerGeneration() {
+        Cli result = Cli.run("compare-original", first.toString(), second.toString(), "--generations", "0,2");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(result.out()).contains("2 runs here against 24 seeds of the 2009 program")
+                .contains("| best of generation | here: median (IQR), px | 2009 program: median (IQR), px")
+                .containsPattern("\\n\\| 0 \\| -?\\d+ \\(-?\\d+ to -?\\d+\\) \\| -?\\d+ \\(-?\\d+ to -?\\d+\\) \\| [01]\\.\\d{3} \\| [01]\\.\\d{2} \\|\\n")
+                .containsPattern("\\n\\| 2 \\| ")
+                .containsPattern("final bests \\(generation 2\\) rolling here: [012] of 2");
+    }
+
+    @Test
+    void aGenerationARunDoesNotHoldIsRefusedInOneLine() {
+        Cli result = Cli.run("compare-original", first.toString(), "--generations", "0,5");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip()).isEqualTo(first.resolve("stats.csv")
+                + ": holds 3 generations; generation 5 is not among them");
+    }
+
+    @Test
+    void aMalformedLineOfTheOriginalsStatisticsIsNamedByFileAndLine() throws IOException {
+        Path original = dir.resolve("original");
+        Path seed = Files.createDirectories(original.resolve("seed-1"));
+        Files.writeString(seed.resolve("stats.csv"), "generation,min,mean,max,nan\n0,1,2,3,0\n1,1,2,many,0\n2,1,2,3,0\n");
+
+        Cli result = Cli.run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip()).isEqualTo(seed.resolve("stats.csv") + ":3: max must be a number, was 'many'");
+    }
+
+    @Test
+    void aFolderThatIsNotARunIsRefusedInOneLine() {
+        Cli result = Cli.run("compare-original", dir.resolve("missing").toString());
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip()).isEqualTo(dir.resolve("missing") + ": no such run folder");
+    }
+}
