@@ -6,7 +6,7 @@
 
   <groupId>net.geneticreanimation</groupId>
   <artifactId>genetic-reanimation</artifactId>
-  <version>1.0.0</version>
+  <version>1.1.0</version>
   <packaging>jar</packaging>
   <name>Genetic Reanimation</name>
   <description>A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm, simulated with jbox2d.</description>

@@ -7,8 +7,8 @@ import org.jbox2d.dynamics.FixtureDef;
  * What a box's surface is made of: its friction, and the skin jbox2d keeps around it. jbox2d
  * treats every polygon as rounded by its radius (the skin): two boxes touch when their skins
  * meet, so resting boxes stay up to two skins apart. The skin is part of the model: with
- * jbox2d's own 0.01 m, two touching worm segments stay about 1 px apart and a gap cannot fold
- * flat (see docs/model.md, "The skin"). Immutable and thread-safe.
+ * jbox2d's own, two touching worm segments cannot fold flat against each other (see
+ * docs/model.md, "The skin"). Immutable and thread-safe.
  *
  * @param friction   friction coefficient
  * @param skinMetres the polygon radius jbox2d keeps around the box, metres

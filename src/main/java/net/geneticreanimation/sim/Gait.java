@@ -22,9 +22,9 @@ import net.geneticreanimation.creature.Pose;
 public final class Gait {
     /**
      * How high above the ground a corner must be to count as off it, in original pixels: the
-     * 2009 program's measure, whose boxes rest within 0.01 px of the ground. Model 2's boxes
-     * rest within 0.05 px of it; model 1's about 0.9 px above it (jbox2d's 0.5 px skin on both
-     * sides), still well below this.
+     * 2009 program's own measure. Model 2's boxes rest on the ground as the original's did;
+     * model 1's skin holds them just under a pixel above it, still well below this
+     * (docs/model.md, "The skin").
      */
     public static final double CLEARANCE_PX = 2.0;
     /**

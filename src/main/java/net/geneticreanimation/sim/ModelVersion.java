@@ -13,8 +13,8 @@ import org.jbox2d.common.Settings;
 public enum ModelVersion {
     /**
      * Every box keeps jbox2d's own skin of {@link Settings#polygonRadius} (0.01 m, 0.5 px at the
-     * default scale): touching segments stay about 1 px apart, so a gap cannot fold flat. Every
-     * run before model versions were recorded, and every {@code run.properties} without one.
+     * default scale), so touching segments cannot fold flat. Every run before model versions
+     * were recorded, and every {@code run.properties} without one.
      */
     V1(1, Double.NaN),
     /**
