@@ -40,7 +40,7 @@ public final class CompareOriginalCommand implements Callable<Integer> {
     List<Path> folders;
 
     @Option(names = "--original", paramLabel = "DIR", description = "The 2009 program's evolution: seed-S/stats.csv "
-            + "folders (default: " + "reference/original-evolution" + ").")
+            + "folders (default: reference/original-evolution).")
     Path original = DEFAULT_ORIGINAL;
 
     @Option(names = "--generations", paramLabel = "G,G...", split = ",", description = "Generations to compare "

@@ -2,6 +2,7 @@ package net.geneticreanimation.experiment;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.function.IntFunction;
 
 /**
@@ -54,7 +55,7 @@ public record EvolutionComparison(List<Row> rows) {
 
     /** "median (p25 to p75)" of {@code values}, rounded to whole pixels. */
     public static String medianAndQuartiles(double[] values) {
-        return String.format(java.util.Locale.ROOT, "%.0f (%.0f to %.0f)", Statistics.median(values),
+        return String.format(Locale.ROOT, "%.0f (%.0f to %.0f)", Statistics.median(values),
                 Statistics.percentile(values, 25), Statistics.percentile(values, 75));
     }
 }

@@ -1,6 +1,7 @@
 package net.geneticreanimation.io;
 
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
@@ -39,7 +40,6 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             throw new IllegalArgumentException("life span must be in 1.." + MAX_LIFESPAN + " steps, was " + lifespan);
         }
     }
-
 
     /** The built-in defaults, as {@link Setting} declares them. */
     public static RunConfig defaults() {
@@ -134,7 +134,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         }
         throw new InvalidSettingException(model.origin(), "written for model version '"
                 + Numbers.excerpt(model.text()) + "', but this program simulates model versions "
-                + String.join(", ", java.util.Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList())
+                + String.join(", ", Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList())
                 + " only; replay or resume it with the program version that wrote it");
     }
 
