@@ -132,9 +132,13 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 return;
             }
         }
+        String known = String.join(", ", Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList());
+        if (model.origin().startsWith("--")) {
+            throw new InvalidSettingException(model.origin(), "must be one of the model versions this program simulates, "
+                    + known + "; was '" + Numbers.excerpt(model.text()) + "'");
+        }
         throw new InvalidSettingException(model.origin(), "written for model version '"
-                + Numbers.excerpt(model.text()) + "', but this program simulates model versions "
-                + String.join(", ", Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList())
+                + Numbers.excerpt(model.text()) + "', but this program simulates model versions " + known
                 + " only; replay or resume it with the program version that wrote it");
     }
 

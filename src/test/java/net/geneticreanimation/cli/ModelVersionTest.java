@@ -44,4 +44,14 @@ class ModelVersionTest {
     void resumeRefusesIt() {
         assertRefusedNamingBothVersions(Cli.run("evolve", "--resume", run.toString()));
     }
+
+    @Test
+    void anUnknownModelOnTheCommandLineIsRefusedNamingTheKnownOnes() {
+        Cli result = Cli.run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip())
+                .isEqualTo("--model: must be one of the model versions this program simulates, 1, 2; was '3'");
+        assertThat(dir.resolve("new")).doesNotExist();
+    }
 }
