@@ -46,7 +46,7 @@ public final class EvolveCommand implements Callable<Integer> {
     Path from;
 
     @Option(names = "--out", paramLabel = "DIR",
-            description = "Run folder to write: a new or empty folder (default: a new folder under runs/).")
+            description = "Run folder to write: a new or empty folder (default: a new folder under runs/, or, installed, under the user's runs folder that the examples command names).")
     Path out;
 
     @Option(names = "--resume", paramLabel = "DIR",

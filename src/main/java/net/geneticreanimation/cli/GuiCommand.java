@@ -46,7 +46,7 @@ public final class GuiCommand implements Callable<Integer> {
             description = "A run folder to show: its whole history, every generation's best replayable; if another process is writing it, new generations appear as they are written. Nothing is written.")
     Path runFolder;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/).")
+    @Option(names = "--out", paramLabel = "DIR", description = "Run folder of the first run (default: a new folder under runs/, or, installed, under the user's runs folder that the examples command names).")
     Path out;
 
     @Option(names = "--resume", paramLabel = "DIR",

@@ -1,13 +1,18 @@
 package net.geneticreanimation.cli;
 
 import java.io.File;
+import java.io.IOException;
 import java.net.URISyntaxException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Optional;
+import net.geneticreanimation.io.Installation;
 
 /**
  * How the user runs this program, for the commands it prints (how to replay, how to resume):
- * {@code java -jar target/genetic-reanimation.jar} when it was started from the jar, else its
- * name. Thread-safe.
+ * {@code java -jar target/genetic-reanimation.jar} when it was started from the jar; installed,
+ * its name when the PATH finds this very launcher, else the launcher's path; else its name.
+ * Thread-safe.
  */
 final class Invocation {
     private static final String COMMAND = find();
@@ -25,6 +30,10 @@ final class Invocation {
      * started from the jar, the same Java with the class path it was started with.
      */
     static String selfContained() {
+        Optional<Path> launcher = Installation.current().launcher();
+        if (launcher.isPresent()) {
+            return GenerationReport.shellWord(launcher.get().toAbsolutePath().toString());
+        }
         String javaCommand = GenerationReport.shellWord(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         try {
             Path location = Path.of(Main.class.getProtectionDomain().getCodeSource().getLocation().toURI());
@@ -43,6 +52,11 @@ final class Invocation {
     }
 
     private static String find() {
+        Optional<Path> launcher = Installation.current().launcher();
+        if (launcher.isPresent()) {
+            return onPath(launcher.get()) ? launcher.get().getFileName().toString()
+                    : GenerationReport.shellWord(launcher.get().toAbsolutePath().toString());
+        }
         try {
             Path location = Path.of(Main.class.getProtectionDomain().getCodeSource().getLocation().toURI());
             if (location.getFileName() != null && location.getFileName().toString().endsWith(".jar")) {
@@ -54,5 +68,28 @@ final class Invocation {
             // No readable code source (an unusual class loader): fall back to the program's name.
         }
         return "genetic-reanimation";
+    }
+
+    /** Whether the PATH finds {@code launcher} by its name (as the package's link in /usr/bin makes it). */
+    private static boolean onPath(Path launcher) {
+        String path = System.getenv("PATH");
+        if (path == null || launcher.getFileName() == null) {
+            return false;
+        }
+        for (String folder : path.split(File.pathSeparator)) {
+            if (folder.isEmpty()) {
+                continue;
+            }
+            try {
+                Path found = Path.of(folder).resolve(launcher.getFileName());
+                if (Files.isExecutable(found)) {
+                    // The first found is what the shell runs: it must be this launcher, else the name means another program.
+                    return found.toRealPath().equals(launcher.toRealPath());
+                }
+            } catch (IOException | RuntimeException e) {
+                // An unreadable or invalid PATH entry: the shell skips it too.
+            }
+        }
+        return false;
     }
 }

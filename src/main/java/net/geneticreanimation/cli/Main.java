@@ -22,7 +22,7 @@ import picocli.CommandLine.Spec;
                 "With no command, opens the viewer window (the gui command)."},
         subcommands = {GuiCommand.class, EvolveCommand.class, ReplayCommand.class, PlotCommand.class, ExperimentCommand.class,
                 BenchCommand.class,
-                SoakCommand.class,
+                SoakCommand.class, ExamplesCommand.class,
                 CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {
     public static final int OK = 0;

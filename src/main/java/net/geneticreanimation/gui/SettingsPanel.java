@@ -15,6 +15,7 @@ import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JTextField;
+import net.geneticreanimation.io.Installation;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
@@ -54,7 +55,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         }
         threads.setName("threads");
         addRow(row++, "threads", threads);
-        folder.setToolTipText("Run folder to write; empty: a new folder under runs/");
+        folder.setToolTipText("Run folder to write; empty: a new folder under " + Installation.current().runs());
         folder.setName("run folder");
         chooseFolder.setToolTipText("Choose the run folder");
         chooseFolder.addActionListener(e -> chooseFolder());

@@ -13,7 +13,7 @@ import net.geneticreanimation.io.SavedGenome;
  *
  * @param settings      the settings the window starts with (editable until a run starts)
  * @param threads       evaluation threads, at least 1
- * @param runFolder     where the first run writes, or empty for a new folder under runs/
+ * @param runFolder     where the first run writes, or empty for a new folder under the installation's runs folder
  * @param replay        a saved genome to replay at once, or empty
  * @param screenshot    where to save a picture of the window once the run is done, or empty
  * @param exitWhenDone  close the window once the run is done (and the screenshot saved)

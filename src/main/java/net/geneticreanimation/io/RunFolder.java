@@ -167,12 +167,14 @@ public final class RunFolder {
     }
 
     /**
-     * A new folder under {@code runs/}: run-&lt;date-time&gt;-seed&lt;seed&gt;, with a suffix if taken. The
-     * caller reads the clock, which names the folder only and never touches results.
+     * A new folder under the installation's runs folder ({@code runs/} here when started from
+     * the jar, the user's when installed: see {@link Installation}):
+     * run-&lt;date-time&gt;-seed&lt;seed&gt;, with a suffix if taken. The caller reads the clock,
+     * which names the folder only and never touches results.
      */
     public static Path newDefaultPath(long seed, LocalDateTime startedAt) {
         String stamp = startedAt.format(DateTimeFormatter.ofPattern("yyyyMMdd-HHmmss"));
-        Path base = Path.of("runs", "run-" + stamp + "-seed" + seed);
+        Path base = Installation.current().runs().resolve("run-" + stamp + "-seed" + seed);
         Path candidate = base;
         for (int i = 2; Files.exists(candidate); i++) {
             candidate = Path.of(base + "-" + i);
