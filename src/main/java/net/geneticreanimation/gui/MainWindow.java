@@ -30,6 +30,7 @@ import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.render.WormIcon;
 
 /**
  * The viewer's window: settings and generations on the left, the replayed worm above the
@@ -127,6 +128,7 @@ final class MainWindow extends JFrame {
             }
         });
         model.player().addStateListener(this::replayStateChanged);
+        setIconImages(WormIcon.all());
         setJMenuBar(menus());
         List<Action> tools = new ArrayList<>(Arrays.asList(start, pause, stop, null));
         tools.addAll(files.toolBar());
@@ -204,14 +206,16 @@ final class MainWindow extends JFrame {
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                         e -> world.setZoom(1)));
-        for (List<Action> menu : List.of(file, evolution, replaying, view)) {
+        List<Action> help = List.of(Shortcuts.action("About", null, e -> About.show(this, request.version())));
+        for (List<Action> menu : List.of(file, evolution, replaying, view, help)) {
             allActions.addAll(menu);
         }
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, file),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, evolution),
                 Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
-                Shortcuts.menu("View", KeyEvent.VK_V, view));
+                Shortcuts.menu("View", KeyEvent.VK_V, view),
+                Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
     /** A check-box action that shows or hides {@code view}, following the model. */

@@ -63,9 +63,15 @@ public record Installation(Optional<Path> launcher, Path runs, Optional<Path> ex
         if (os.startsWith("mac")) {
             return home.resolve("Library").resolve("Application Support").resolve("Genetic Reanimation");
         }
-        // The XDG base directory specification; a relative value is to be ignored.
-        return Optional.ofNullable(environment.get("XDG_DATA_HOME")).map(Path::of).filter(Path::isAbsolute)
-                .orElse(home.resolve(".local").resolve("share")).resolve(FOLDER);
+        // The XDG base directory specification: $XDG_DATA_HOME, else $HOME/.local/share (HOME,
+        // not Java's user.home, which is the password file's); a relative value is to be ignored.
+        Path xdgHome = absolute(environment.get("HOME")).orElse(home);
+        return absolute(environment.get("XDG_DATA_HOME")).orElse(xdgHome.resolve(".local").resolve("share"))
+                .resolve(FOLDER);
+    }
+
+    private static Optional<Path> absolute(String path) {
+        return Optional.ofNullable(path).filter(p -> !p.isBlank()).map(Path::of).filter(Path::isAbsolute);
     }
 
     private static Optional<String> value(Map<?, ?> properties, String key) {

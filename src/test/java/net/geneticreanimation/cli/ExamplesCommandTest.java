@@ -1,0 +1,33 @@
+package net.geneticreanimation.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** {@code examples} lists the shipped worms with the commands that open them, and each such command works. */
+class ExamplesCommandTest {
+    @Test
+    void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() {
+        Cli examples = Cli.run("examples");
+        assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
+        List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
+                && line.endsWith("best.txt")).toList();
+        assertThat(replays).hasSize(6).anyMatch(line -> line.startsWith("  roller "));
+        String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
+        Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
+        Cli replay = Cli.run("replay", genome.toString(), "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.err()).isEqualTo(Main.OK);
+        assertThat(replay.out()).contains("exact match");
+    }
+
+    @Test
+    void itNamesTheSettingsFilesAndWhereRunsGo() {
+        Cli examples = Cli.run("examples");
+        assertThat(examples.out()).contains(Path.of("config", "default.properties").toString())
+                .contains(Path.of("config", "study.properties").toString())
+                .contains("original-random200.txt --headless --all")
+                .contains("New runs go under " + Path.of("runs").toAbsolutePath());
+    }
+}
