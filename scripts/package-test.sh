@@ -23,7 +23,10 @@ fail() {
 [ "$(id -u)" -eq 0 ] || skip "it needs root, to install and remove the .deb"
 command -v apt-get >/dev/null || skip "it needs apt-get to install the .deb"
 [ -f "$jar" ] || fail "no $jar; build it first (mvn package)"
-if dpkg -s "$name" >/dev/null 2>&1; then
+installed() {
+    [ "$(dpkg-query -W -f='${Status}' "$name" 2>/dev/null)" = "install ok installed" ]
+}
+if installed; then
     fail "$name is installed on this machine already; the test installs and removes it, so remove it first"
 fi
 
@@ -43,8 +46,9 @@ app=
 stop() {
     [ -z "$app" ] || kill "$app" 2>/dev/null || true
     [ -z "$xvfb" ] || kill "$xvfb" 2>/dev/null || true
-    if dpkg -s "$name" >/dev/null 2>&1; then
-        apt-get remove -y -qq "$name" >/dev/null 2>&1 || true
+    # Purged, whatever state it was left in: the next run starts from a machine without it.
+    if dpkg-query -W "$name" >/dev/null 2>&1; then
+        dpkg --purge "$name" >/dev/null 2>&1 || true
     fi
     rm -rf "$work"
 }

@@ -27,3 +27,5 @@ fi
 mvn -B -ntp verify "$@"
 # A real one-node Slurm cluster runs a small experiment as an array job (root only; else skipped).
 scripts/slurm-test.sh
+# The installers: builds the .deb and the app image, installs, runs and removes each (root only; else skipped).
+scripts/package-test.sh
