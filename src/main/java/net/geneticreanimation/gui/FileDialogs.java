@@ -12,6 +12,7 @@ import java.util.function.UnaryOperator;
 import javax.swing.JFileChooser;
 import javax.swing.JOptionPane;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import net.geneticreanimation.io.Installation;
 
 /**
  * The window's dialogs: choosing files and folders, problems, notes and questions. A file to
@@ -24,7 +25,9 @@ final class FileDialogs {
     static final int LINE_CHARS = 80;
 
     private final Component parent;
-    private File lastFolder = Path.of("").toAbsolutePath().toFile();
+    /** At first the folder new runs go under, where a run to open most likely is; else the working folder. */
+    private File lastFolder = (Files.isDirectory(Installation.current().runs()) ? Installation.current().runs()
+            : Path.of("")).toAbsolutePath().toFile();
 
     FileDialogs(Component parent) {
         this.parent = parent;
