@@ -31,7 +31,7 @@ if installed; then
 fi
 
 missing=()
-for pair in fakeroot:fakeroot dpkg-deb:dpkg Xvfb:xvfb xwininfo:x11-utils unzip:unzip; do
+for pair in fakeroot:fakeroot dpkg-deb:dpkg Xvfb:xvfb xwininfo:x11-utils; do
     command -v "${pair%%:*}" >/dev/null || missing+=("${pair#*:}")
 done
 if [ ${#missing[@]} -gt 0 ]; then
@@ -56,7 +56,7 @@ trap stop EXIT
 
 start=$SECONDS
 scripts/package.sh "$jar" > "$work/package.log" 2>&1 || { cat "$work/package.log" >&2; fail "scripts/package.sh failed"; }
-version=$(unzip -p "$jar" net/geneticreanimation/cli/version.properties | sed -n 's/^version=//p' | tr -d '\r')
+version=$(java -Djava.awt.headless=true -jar "$jar" --version | sed -n 's/^genetic-reanimation //p')
 deb=$(ls target/installers/${name}_"$version"-*.deb)
 image=$(ls target/installers/$name-"$version"-linux-*.tar.gz)
 echo "package test: built $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB) and $(basename "$image")" \

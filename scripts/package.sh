@@ -14,11 +14,11 @@ jar=$(realpath "${1:-target/genetic-reanimation.jar}")
 tool() {
     if [ -n "${JAVA_HOME:-}" ] && [ -x "$JAVA_HOME/bin/$1" ]; then echo "$JAVA_HOME/bin/$1"; else command -v "$1"; fi
 }
-jdeps=$(tool jdeps) && jlink=$(tool jlink) && jpackage=$(tool jpackage) \
+java=$(tool java) && jdeps=$(tool jdeps) && jlink=$(tool jlink) && jpackage=$(tool jpackage) \
     || { echo "package: needs a JDK with jdeps, jlink and jpackage (17 or later)" >&2; exit 1; }
 
 name=genetic-reanimation
-version=$(unzip -p "$jar" net/geneticreanimation/cli/version.properties | sed -n 's/^version=//p' | tr -d '\r')
+version=$("$java" -Djava.awt.headless=true -jar "$jar" --version | sed -n 's/^genetic-reanimation //p' | tr -d '\r')
 out=target/installers
 work=$out/work
 rm -rf "$work"
@@ -54,6 +54,9 @@ case "$(uname -s)" in
         arch=$(uname -m)
         tar -C "$work/image" -czf "$out/$name-$version-linux-$arch.tar.gz" "$name"
         if [ "${PACKAGE_TYPES:-deb}" = deb ]; then
+            for command in dpkg-deb fakeroot; do
+                command -v "$command" >/dev/null || { echo "package: a .deb needs $command (apt-get install fakeroot dpkg)" >&2; exit 1; }
+            done
             "$jpackage" --type deb "${common[@]}" --app-image "$work/image/$name" --install-dir /opt \
                 --resource-dir packaging/linux --linux-package-name "$name" --linux-app-category science \
                 --linux-deb-maintainer "genetic-reanimation@users.noreply.github.com" --license-file LICENSE \
