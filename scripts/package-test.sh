@@ -4,10 +4,11 @@
 # would (the command on the PATH, a short run, its exact replay, the examples, the window on a
 # private Xvfb display, at the desktop's scale too, the menu entry and its icons), removes it
 # and checks the program is gone and the runs stay; then the same with the app image unpacked
-# in a temporary folder and run with no Java on the PATH. Needs root (it installs and removes a
+# in a temporary folder and run with no Java on the PATH, its menu entry added for the user by
+# its menu-entry.sh and removed again. Needs root (it installs and removes a
 # package, and what the build needs: fakeroot, Xvfb, xwininfo); elsewhere it is skipped.
 # Usage: scripts/package-test.sh [JAR] (default: target/genetic-reanimation.jar, built by mvn package)
-set -euo pipefail
+set -eEuo pipefail
 cd "$(dirname "$0")/.."
 jar=$(realpath "${1:-target/genetic-reanimation.jar}")
 name=genetic-reanimation
@@ -40,6 +41,8 @@ if [ ${#missing[@]} -gt 0 ]; then
         || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null; }
 fi
 
+# A step that fails without a message of its own still says where.
+trap 'echo "package test FAILED at line $LINENO: $BASH_COMMAND" >&2' ERR
 work=$(mktemp -d /tmp/package-test.XXXXXX)
 xvfb=
 app=
@@ -81,8 +84,9 @@ window_width() {
     app=$!
     width=
     for _ in $(seq 1 300); do
+        # The first match only, read whole: a reader stopping early would fail the pipeline.
         width=$(DISPLAY=$display xwininfo -root -tree 2>/dev/null \
-            | sed -n 's/.*"Genetic Reanimation".* \([0-9][0-9]*\)x[0-9][0-9]*+.*/\1/p' | head -n 1)
+            | sed -n 's/.*"Genetic Reanimation".* \([0-9][0-9]*\)x[0-9][0-9]*+.*/\1/p' | sed -n 1p || true)
         [ -n "$width" ] && break
         kill -0 "$app" 2>/dev/null || { cat "$work/window.log" >&2; fail "the window's program ended"; }
         sleep 0.2
@@ -121,8 +125,9 @@ exercise() {
     roller=$(sed -n 's/^  roller .* replay \(.*\)$/\1/p' "$work/examples.log")
     [ -f "$roller" ] || { cat "$work/examples.log" >&2; fail "$label: examples names no roller"; }
     grep -q 'config/study.properties' "$work/examples.log" || fail "$label: examples names no config files"
-    "${run[@]}" "$program" replay "$roller" --headless --check | grep -q '^  exact match$' \
-        || fail "$label: the shipped roller does not replay exactly"
+    "${run[@]}" "$program" replay "$roller" --headless --check > "$work/roller.log" \
+        && grep -q '^  exact match$' "$work/roller.log" \
+        || { cat "$work/roller.log" >&2; fail "$label: the shipped roller does not replay exactly"; }
 
     # The window: a scripted run's screenshot, then opened with no argument, at scale 1 and 2.
     "${run[@]}" DISPLAY="$display" "$program" gui --generations 2 --population 4 --out "$runs-window" \
@@ -165,9 +170,20 @@ mkdir "$work/unpacked"
 tar -xzf "$image" -C "$work/unpacked"
 launcher=$work/unpacked/$name/bin/$name
 ! PATH=/nonexistent command -v java > /dev/null || fail "java is still found"
-[ -f "$work/unpacked/$name/lib/app/$name.desktop" ] && [ -f "$work/unpacked/$name/lib/app/icons/$name-256.png" ] \
-    || fail "the app image lacks its menu entry or icon"
-exercise image "$launcher" "$work/home-image" PATH=/nonexistent
+home=$work/home-image
+mkdir -p "$home"
+env -u XDG_DATA_HOME HOME="$home" "$work/unpacked/$name/menu-entry.sh" > /dev/null
+entry=$home/.local/share/applications/$name.desktop
+[ -f "$entry" ] && grep -qx "Icon=$name" "$entry" || fail "menu-entry.sh made no menu entry $entry"
+grep -qx "Exec=\"$launcher\"" "$entry" || fail "$entry does not run $launcher"
+for size in 16 32 48 64 128 256; do
+    check_picture "$home/.local/share/icons/hicolor/${size}x${size}/apps/$name.png" "=$size" "=$size" 10
+done
+exercise image "$launcher" "$home" PATH=/nonexistent
+env -u XDG_DATA_HOME HOME="$home" "$work/unpacked/$name/menu-entry.sh" --remove > /dev/null
 rm -rf "$work/unpacked"
-[ -f "$work/runs-image/best-1.txt" ] || fail "the app image's runs are gone with it"
+[ ! -e "$entry" ] && [ ! -e "$home/.local/share/icons/hicolor/48x48/apps/$name.png" ] \
+    || fail "menu-entry.sh --remove left the menu entry or icon"
+[ -f "$work/runs-image/best-1.txt" ] && ls "$home/.local/share/$name/runs/"run-*/best-0.txt > /dev/null \
+    || fail "the app image's runs are gone with it"
 echo "package test passed: the .deb and the app image in $((SECONDS - start)) s"

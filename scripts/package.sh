@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the installers with the JDK's jpackage, each with its own Java runtime made by jlink
 # from only the modules the program uses, so the target machine needs no Java:
-#   Linux:   a .deb, and a portable app image as a .tar.gz (unpack anywhere, run bin/genetic-reanimation)
+#   Linux:   a .deb, and a portable app image as a .tar.gz (unpack anywhere, run bin/genetic-reanimation;
+#            menu-entry.sh adds it to the user's menu)
 #   macOS:   a .dmg (PACKAGE_TYPES=pkg for a .pkg)
 #   Windows (Git Bash): an .msi (PACKAGE_TYPES=exe for an .exe; needs the WiX Toolset 3)
 # into target/installers/. Needs a JDK 17 or later (jdeps, jlink, jpackage on the PATH or in
@@ -51,8 +52,6 @@ case "$(uname -s)" in
         "$jpackage" --type app-image "${common[@]}" --input "$work/input" --main-jar "$name.jar" \
             --main-class net.geneticreanimation.cli.Main --runtime-image "$work/runtime" \
             --icon "packaging/icons/$name-256.png" --java-options "-D$name.examples=\$APPDIR" --dest "$work/image"
-        arch=$(uname -m)
-        tar -C "$work/image" -czf "$out/$name-$version-linux-$arch.tar.gz" "$name"
         if [ "${PACKAGE_TYPES:-deb}" = deb ]; then
             for command in dpkg-deb fakeroot; do
                 command -v "$command" >/dev/null || { echo "package: a .deb needs $command (apt-get install fakeroot dpkg)" >&2; exit 1; }
@@ -62,6 +61,9 @@ case "$(uname -s)" in
                 --linux-deb-maintainer "genetic-reanimation@users.noreply.github.com" --license-file LICENSE \
                 --dest "$out"
         fi
+        # The portable image, with what adds it to its user's menu (the .deb has its postinst).
+        cp packaging/linux/menu-entry.sh "$work/image/$name/"
+        tar -C "$work/image" -czf "$out/$name-$version-linux-$(uname -m).tar.gz" "$name"
         ;;
     Darwin)
         "$jpackage" --type "${PACKAGE_TYPES:-dmg}" "${common[@]}" --input "$work/input" --main-jar "$name.jar" \
