@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The installers' test (docs/install.md): builds the .deb and the app image once with
 # scripts/package.sh, installs the .deb with apt-get and runs the installed program as a user
-# would (the command on the PATH, a short run, its exact replay, the examples, the window on a
-# private Xvfb display, at the desktop's scale too, the menu entry and its icons), removes it
-# and checks the program is gone and the runs stay; then the same with the app image unpacked
-# in a temporary folder and run with no Java on the PATH, its menu entry added for the user by
-# its menu-entry.sh and removed again. Needs root (it installs and removes a
-# package, and what the build needs: fakeroot, Xvfb, xwininfo); elsewhere it is skipped.
+# would (the command on the PATH, a short run, its exact replay, every other command at a small
+# size, the examples, the window on a private Xvfb display, at the desktop's scale too, the menu
+# entry and its icons), removes it and checks the program is gone and the runs stay; then the
+# same with the app image unpacked in a temporary folder and run with no Java on the PATH, its
+# menu entry added for the user by its menu-entry.sh and removed again. Needs root (it installs
+# and removes a package, and what the build needs: fakeroot, Xvfb, xwininfo); else it is skipped.
 # Usage: scripts/package-test.sh [JAR] (default: target/genetic-reanimation.jar, built by mvn package)
 set -eEuo pipefail
 cd "$(dirname "$0")/.."
@@ -118,6 +118,21 @@ exercise() {
         || { cat "$work/default.log" >&2; fail "$label: evolve without --out"; }
     ls "$home/.local/share/$name/runs/"run-*/best-0.txt > /dev/null \
         || { cat "$work/default.log" >&2; fail "$label: evolve without --out wrote no run under $home/.local/share/$name/runs"; }
+
+    # Every other command, small, so that the runtime is shown to hold every module they use.
+    "${run[@]}" "$program" plot "$runs" --out "$work/plot-$label.png" > /dev/null || fail "$label: plot"
+    check_picture "$work/plot-$label.png" =800 =400 20
+    "${run[@]}" "$program" replay "$runs/best-1.txt" --gif "$work/worm-$label.gif" > /dev/null || fail "$label: replay --gif"
+    check_picture "$work/worm-$label.gif" 100 100 3
+    printf 'seeds = 1-1\ngenerations = 2\nlifespan = 300\npopulation = 4\n[base]\n[heavy]\ngravity = 100\n' \
+        > "$work/experiment.properties"
+    "${run[@]}" "$program" experiment "$work/experiment.properties" --out "$work/experiment-$label" --jobs 2 > /dev/null \
+        && "${run[@]}" "$program" experiment "$work/experiment.properties" --out "$work/experiment-$label" --report \
+            > /dev/null && [ -f "$work/experiment-$label/report.md" ] || fail "$label: experiment and its report"
+    "${run[@]}" "$program" bench --genomes 2 --repetitions 1 --warmups 0 --no-scaling --lifespan 100 > "$work/bench.log" \
+        || { cat "$work/bench.log" >&2; fail "$label: bench"; }
+    "${run[@]}" "$program" soak --generations 2 --population 4 --lifespan 100 --pieces 2 --sample-every 1 \
+        > "$work/soak.log" && grep -qx PASS "$work/soak.log" || { cat "$work/soak.log" >&2; fail "$label: soak"; }
 
     # The examples: listed with their commands, and a shipped worm replays exactly.
     "${run[@]}" "$program" examples > "$work/examples.log" || { cat "$work/examples.log" >&2; fail "$label: examples"; }
