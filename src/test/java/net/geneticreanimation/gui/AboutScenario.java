@@ -1,0 +1,100 @@
+package net.geneticreanimation.gui;
+
+import java.awt.Window;
+import java.util.Optional;
+import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.JDialog;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JOptionPane;
+import javax.swing.SwingUtilities;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.render.WormIcon;
+
+/**
+ * Run by {@link AboutWindowTest} as a program of its own on a (virtual) X display: opens the
+ * window, checks it carries the icon at every size, chooses Help &gt; About and checks what the
+ * dialog says, including the display scale given as {@code args[0]} (percent). Prints
+ * {@code PASS} and exits 0, or prints what went wrong and exits 1.
+ */
+final class AboutScenario {
+    private static final long PATIENCE_MS = 60_000;
+
+    private AboutScenario() {
+    }
+
+    public static void main(String[] args) {
+        try {
+            String scale = args[0];
+            AtomicReference<MainWindow> window = new AtomicReference<>();
+            SwingUtilities.invokeAndWait(() -> {
+                window.set(new MainWindow(new ViewerRequest(RunConfig.defaults(), 1, Optional.empty(), Optional.empty(),
+                        Optional.empty(), false, "9.8.7"), problem -> { }));
+                window.get().open();
+            });
+            await("the window is shown", () -> WindowScenarios.onEdt(() -> window.get().isShowing()));
+            int icons = WindowScenarios.onEdt(() -> window.get().getIconImages().size());
+            check(icons == WormIcon.SIZES.size(), "the window has " + icons + " icon sizes");
+            JMenuItem about = WindowScenarios.onEdt(() -> {
+                JMenuBar bar = window.get().getJMenuBar();
+                JMenu help = bar.getMenu(bar.getMenuCount() - 1);
+                check("Help".equals(help.getText()), "the last menu is " + help.getText());
+                return help.getItem(0);
+            });
+            check("About".equals(about.getText()), "Help's item is " + about.getText());
+            SwingUtilities.invokeLater(about::doClick);
+            JDialog dialog = awaitDialog("About Genetic Reanimation");
+            String message = WindowScenarios.onEdt(() ->
+                    String.valueOf(WindowScenarios.find(dialog, JOptionPane.class).getMessage()));
+            check(message.startsWith("Genetic Reanimation 9.8.7\n"), "About says: " + message);
+            check(message.contains("Display scale: " + scale + " %"), "About says: " + message);
+            SwingUtilities.invokeLater(() -> WindowScenarios.find(dialog, JOptionPane.class).setValue(JOptionPane.OK_OPTION));
+            await("the dialog is gone", () -> WindowScenarios.onEdt(() -> !dialog.isShowing()));
+            SwingUtilities.invokeAndWait(() -> window.get().dispose());
+            System.out.println("PASS");
+            System.out.flush();
+            System.exit(0);
+        } catch (Throwable e) {
+            System.out.println("FAIL: " + e);
+            e.printStackTrace(System.out);
+            System.out.flush();
+            System.exit(1);
+        }
+    }
+
+    private static void check(boolean holds, String otherwise) {
+        if (!holds) {
+            throw new AssertionError(otherwise);
+        }
+    }
+
+    private interface Check {
+        boolean holds() throws Exception;
+    }
+
+    /** Waits for a state of the window; the bound is for a hung window, not a measurement. */
+    private static void await(String what, Check condition) throws Exception {
+        long end = System.nanoTime() + PATIENCE_MS * 1_000_000;
+        while (!condition.holds()) {
+            if (System.nanoTime() > end) {
+                throw new AssertionError("never happened: " + what);
+            }
+            Thread.sleep(20);
+        }
+    }
+
+    private static JDialog awaitDialog(String title) throws Exception {
+        AtomicReference<JDialog> found = new AtomicReference<>();
+        await("a dialog '" + title + "'", () -> WindowScenarios.onEdt(() -> {
+            for (Window w : Window.getWindows()) {
+                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
+                    found.set(d);
+                    return true;
+                }
+            }
+            return false;
+        }));
+        return found.get();
+    }
+}
