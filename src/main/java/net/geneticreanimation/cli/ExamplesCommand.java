@@ -41,11 +41,10 @@ public final class ExamplesCommand implements Callable<Integer> {
         Path folder = examples.get().toAbsolutePath();
         out.println("The examples of genetic-reanimation " + Version.current() + ", in " + folder + ":");
         out.println("Evolved worms (recordings/), to replay in the window:");
-        for (Path worm : children(folder.resolve("recordings"), Files::isDirectory)) {
-            Path genome = worm.resolve("best.txt");
-            if (Files.isRegularFile(genome)) {
-                out.printf("  %-11s %s replay %s%n", worm.getFileName(), program, word(genome));
-            }
+        List<Path> worms = children(folder.resolve("recordings"), worm -> Files.isRegularFile(worm.resolve("best.txt")));
+        int width = worms.stream().mapToInt(worm -> worm.getFileName().toString().length()).max().orElse(0);
+        for (Path worm : worms) {
+            out.printf("  %-" + width + "s %s replay %s%n", worm.getFileName(), program, word(worm.resolve("best.txt")));
         }
         out.println("Settings files (config/): every setting with its default, an example experiment, the study:");
         for (Path settings : children(folder.resolve("config"), file -> file.toString().endsWith(".properties"))) {

@@ -2,19 +2,26 @@ package net.geneticreanimation.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
 /** {@code examples} lists the shipped worms with the commands that open them, and each such command works. */
 class ExamplesCommandTest {
     @Test
-    void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() {
+    void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() throws IOException {
         Cli examples = Cli.run("examples");
         assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
         List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
                 && line.endsWith("best.txt")).toList();
-        assertThat(replays).hasSize(6).anyMatch(line -> line.startsWith("  roller "));
+        long recordings;
+        try (Stream<Path> folders = Files.list(Path.of("recordings"))) {
+            recordings = folders.filter(folder -> Files.isRegularFile(folder.resolve("best.txt"))).count();
+        }
+        assertThat(replays).hasSize((int) recordings).anyMatch(line -> line.startsWith("  roller "));
         String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
         Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
         Cli replay = Cli.run("replay", genome.toString(), "--headless", "--check");
