@@ -25,12 +25,15 @@ public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring {
      */
     DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale);
 
-    /** The drive of this kind, with the servo's gain and torque cap (used by {@link JointKind#SERVO} only). */
-    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double timeStep) {
+    /**
+     * The drive of this kind, with the servo's gain and torque cap (used by {@link JointKind#SERVO}
+     * only), and its strength (the spring constant or the torque cap) times {@code strength}.
+     */
+    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double strength, double timeStep) {
         return switch (kind) {
-            case ORIGINAL -> new RodSpring(ORIGINAL_SPRING_CONSTANT, timeStep);
-            case SERVO -> new Servo(servoGain, servoMaxTorque);
-            case REVOLUTE_SPRING -> new RevoluteSpring(ORIGINAL_SPRING_CONSTANT);
+            case ORIGINAL -> new RodSpring(ORIGINAL_SPRING_CONSTANT * strength, timeStep);
+            case SERVO -> new Servo(servoGain, servoMaxTorque * strength);
+            case REVOLUTE_SPRING -> new RevoluteSpring(ORIGINAL_SPRING_CONSTANT * strength);
         };
     }
 }

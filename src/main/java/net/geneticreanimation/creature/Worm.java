@@ -31,8 +31,11 @@ public final class Worm implements Creature, SensedBody {
     private final double[] inputs;
     private int steps;
 
-    /** Builds the worm of {@code blueprint} into {@code world}, every joint of {@code drive}'s kind, every segment of {@code surface}. */
-    public Worm(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, Surface surface) {
+    /**
+     * Builds the worm of {@code blueprint} into {@code world}, every joint of {@code drive}'s
+     * kind, every segment of {@code surface} with {@code setae} on it.
+     */
+    public Worm(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, Surface surface, Setae setae) {
         this.scale = scale;
         this.plan = blueprint.body();
         this.sensors = blueprint.sensors();
@@ -53,6 +56,7 @@ public final class Worm implements Creature, SensedBody {
             segments[i] = world.createBody(def);
             segments[i].createFixture(fixture);
         }
+        setae.grow(world);
         segments[plan.tracked()].setAngularVelocity(
                 (float) PixelScale.mirrorAngle(BodyPlan.KICK_OFF_ANGULAR_VELOCITY));
         float y = scale.y(BodyPlan.START_Y_PX);

@@ -77,6 +77,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             throw new InvalidSettingException(values.get(Setting.ELITE).origin(),
                     Setting.ELITE.key() + " must be in 0.." + populationSize + ", was " + elite);
         }
+        checkJointStrength(values, v);
         GaSettings ga = new GaSettings(populationSize, (Double) v.get(Setting.CROSSOVER_RATE),
                 (Double) v.get(Setting.MUTATION_RATE), (Integer) v.get(Setting.TOURNAMENT_SIZE), elite);
         PhysicsSettings physics = new PhysicsSettings(
@@ -90,7 +91,10 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (Double) v.get(Setting.SERVO_GAIN),
                 (Double) v.get(Setting.SERVO_MAX_TORQUE),
                 (Boolean) v.get(Setting.CONTINUOUS_COLLISION),
-                (ModelVersion) v.get(Setting.MODEL));
+                (ModelVersion) v.get(Setting.MODEL),
+                (Double) v.get(Setting.SETAE),
+                (Double) v.get(Setting.JOINT_STRENGTH),
+                (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY));
         @SuppressWarnings("unchecked")
         Sensors sensors = new Sensors((List<SensorKind>) v.get(Setting.INPUTS), (Integer) v.get(Setting.SINE_PERIOD));
         Blueprint blueprint = new Blueprint(new BodyPlan((Integer) v.get(Setting.SEGMENTS)), sensors,
@@ -120,6 +124,29 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         int elite = Math.min(ga.eliteCount(), size);
         return new RunConfig(generations, seed, lifespan, new GaSettings(size, ga.crossoverRate(),
                 ga.mutationRate(), ga.tournamentSize(), elite), physics, blueprint);
+    }
+
+    /**
+     * Refuses a joint strength that gravity scales beyond the stable range, or a servo whose
+     * torque cap the strength takes beyond its own: each setting is in range, their product not.
+     */
+    private static void checkJointStrength(SettingValues values, Map<Setting, Object> v) throws InvalidSettingException {
+        boolean scales = (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY);
+        double strength = PhysicsSettings.effectiveJointStrength((Double) v.get(Setting.JOINT_STRENGTH), scales,
+                (Double) v.get(Setting.GRAVITY));
+        if (scales) {
+            if (!(strength >= PhysicsSettings.MIN_JOINT_STRENGTH && strength <= PhysicsSettings.MAX_JOINT_STRENGTH)) {
+                throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.JOINT_STRENGTH.key()
+                        + " x gravity / 10 must be in [" + PhysicsSettings.MIN_JOINT_STRENGTH + ", "
+                        + PhysicsSettings.MAX_JOINT_STRENGTH + "] with " + Setting.STRENGTH_SCALES_WITH_GRAVITY.key()
+                        + "=true, was " + strength);
+            }
+        }
+        double torque = (Double) v.get(Setting.SERVO_MAX_TORQUE) * strength;
+        if (v.get(Setting.JOINT) == JointKind.SERVO && torque > PhysicsSettings.MAX_SERVO_TORQUE) {
+            throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.SERVO_MAX_TORQUE.key()
+                    + " x the joint strength must be at most " + PhysicsSettings.MAX_SERVO_TORQUE + ", was " + torque);
+        }
     }
 
     /**

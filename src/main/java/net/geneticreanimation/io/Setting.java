@@ -5,6 +5,7 @@ import java.util.function.Function;
 import net.geneticreanimation.brain.BrainLayout;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.SensorKind;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
@@ -85,6 +86,17 @@ public enum Setting {
             "joint=servo only: torque cap in kg px^2/s^2: the original spring (constant 500) at its largest push, "
             + "500 x pi/2.",
             c -> c.physics().servoMaxTorque()),
+    JOINT_STRENGTH("joint-strength", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_JOINT_STRENGTH,
+            PhysicsSettings.MAX_JOINT_STRENGTH), "1", "FACTOR", false,
+            "Multiplies the joints' strength: the original spring's constant (joint=original, revolute-spring) or "
+            + "the servo's torque cap (joint=servo). 1 is the original's.", c -> c.physics().jointStrength(), "1"),
+    STRENGTH_SCALES_WITH_GRAVITY("strength-scales-with-gravity", Group.SIMULATION, new SettingType.Flag(), "false",
+            "BOOLEAN", false, "Also multiply the joints' strength by gravity / 10, so that a heavier world has "
+            + "proportionally stronger worms (the product with joint-strength at most 10).", c -> c.physics().strengthScalesWithGravity(), "false"),
+    SETAE("setae", Group.SIMULATION, new SettingType.Decimal(Setae.MIN_RATIO, Setae.MAX_RATIO), "1", "RATIO", false,
+            "Bristles on the worm: the friction a segment meets sliding towards its tail over the friction sliding "
+            + "towards its head, along its own axis (1: the original's ground, the same every way; 10: an "
+            + "earthworm's rear-pointing setae).", c -> c.physics().setae(), "1"),
     CONTINUOUS_COLLISION("continuous-collision", Group.SIMULATION, new SettingType.Flag(), "false", "BOOLEAN", false,
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
             c -> c.physics().continuousCollision()),

@@ -73,7 +73,7 @@ public final class Arena {
         if (worm != null) {
             throw new IllegalStateException("the arena already holds a worm");
         }
-        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), settings.surface());
+        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), settings.surface(), settings.bristles());
         return worm;
     }
 

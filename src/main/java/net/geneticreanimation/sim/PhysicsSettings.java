@@ -4,6 +4,7 @@ import net.geneticreanimation.creature.PixelScale;
 import java.util.Objects;
 import net.geneticreanimation.creature.JointDrive;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Surface;
 
 /**
@@ -24,11 +25,15 @@ import net.geneticreanimation.creature.Surface;
  * @param servoMaxTorque       motor torque cap, kg·px²/s²
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
  * @param model                what else the simulation computes (the boxes' skin)
+ * @param setae                the worm's bristles: friction sliding tail-wards over head-wards
+ * @param jointStrength        the joints' spring constant or torque cap, times the original's
+ * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision,
-                              ModelVersion model) {
+                              ModelVersion model, double setae, double jointStrength,
+                              boolean strengthScalesWithGravity) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -54,6 +59,15 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final int MAX_ITERATIONS = 200;
     public static final double MAX_GRAVITY = 1000;
     public static final double MAX_FRICTION = 10;
+    /** The original's gravity, px/s²: the weight at which the joints have their original strength. */
+    public static final double ORIGINAL_GRAVITY = 10;
+    public static final double MIN_JOINT_STRENGTH = 0.01;
+    /**
+     * Ten times the original's spring (or the servo's default torque): the range measured stable
+     * by the stability sweep (docs/reliability.md). Scaled with gravity, the product must stay in
+     * it too.
+     */
+    public static final double MAX_JOINT_STRENGTH = 10;
 
     public PhysicsSettings {
         requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
@@ -66,6 +80,33 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("servo gain", servoGain, MIN_SERVO_GAIN, MAX_SERVO_GAIN);
         requireIn("servo torque", servoMaxTorque, MIN_SERVO_TORQUE, MAX_SERVO_TORQUE);
         Objects.requireNonNull(model, "model");
+        requireIn("setae", setae, Setae.MIN_RATIO, Setae.MAX_RATIO);
+        requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
+        // The fields are not assigned yet in a compact constructor: work from the parameters.
+        double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
+        requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
+        if (joint == JointKind.SERVO) {
+            requireIn("servo torque times the joint strength", servoMaxTorque * effective, 0, MAX_SERVO_TORQUE);
+        }
+    }
+
+    /** The factor on the joints' strength that these three settings give: see {@link #effectiveJointStrength()}. */
+    public static double effectiveJointStrength(double strength, boolean scalesWithGravity, double gravity) {
+        return scalesWithGravity ? strength * (gravity / ORIGINAL_GRAVITY) : strength;
+    }
+
+    /**
+     * The factor on the joints' strength: {@code jointStrength}, and with
+     * {@code strengthScalesWithGravity} times gravity over the original's 10 px/s², so that a
+     * heavier world has proportionally stronger worms.
+     */
+    public double effectiveJointStrength() {
+        return effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
+    }
+
+    /** The worm's bristles. */
+    public Setae bristles() {
+        return new Setae(setae);
     }
 
     private static void requireIn(String name, double value, double min, double max) {
@@ -77,31 +118,45 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** These settings with other solver iteration counts. */
     public PhysicsSettings withIterations(int velocity, int position) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocity, position, gravity, friction, joint, servoGain,
-                servoMaxTorque, continuousCollision, model);
+                servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
     }
 
     /** These settings with another gravity, px/s². */
     public PhysicsSettings withGravity(double pxPerSecondSquared) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, pxPerSecondSquared,
-                friction, joint, servoGain, servoMaxTorque, continuousCollision, model);
+                friction, joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
     }
 
     /** These settings with another joint. */
     public PhysicsSettings withJoint(JointKind kind) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                kind, servoGain, servoMaxTorque, continuousCollision, model);
+                kind, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
     }
 
     /** These settings with continuous collision on or off. */
     public PhysicsSettings withContinuousCollision(boolean on) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, on, model);
+                joint, servoGain, servoMaxTorque, on, model, setae, jointStrength, strengthScalesWithGravity);
+    }
+
+    /** These settings with bristles of {@code ratio} on the worm. */
+    public PhysicsSettings withSetae(double ratio) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                joint, servoGain, servoMaxTorque, continuousCollision, model, ratio, jointStrength,
+                strengthScalesWithGravity);
+    }
+
+    /** These settings with another joint strength, scaled with gravity or not. */
+    public PhysicsSettings withJointStrength(double strength, boolean scalesWithGravity) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, strength, scalesWithGravity);
     }
 
     /** These settings under another model version. */
     public PhysicsSettings withModel(ModelVersion version) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, version);
+                joint, servoGain, servoMaxTorque, continuousCollision, version, setae, jointStrength,
+                strengthScalesWithGravity);
     }
 
     public PixelScale scale() {
@@ -114,6 +169,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     }
 
     public JointDrive drive() {
-        return JointDrive.of(joint, servoGain, servoMaxTorque, timeStep);
+        return JointDrive.of(joint, servoGain, servoMaxTorque, effectiveJointStrength(), timeStep);
     }
 }

@@ -132,7 +132,8 @@ class SensorsTest {
             fixture.shape = box;
             fixture.friction = 0.2f;
             ground.createFixture(fixture);
-            worm = new Worm(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, org.jbox2d.common.Settings.polygonRadius));
+            worm = new Worm(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, org.jbox2d.common.Settings.polygonRadius),
+                    Setae.NONE);
         }
 
         void step(int steps) {

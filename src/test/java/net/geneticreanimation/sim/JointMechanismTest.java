@@ -58,7 +58,7 @@ class JointMechanismTest {
         PhysicsSettings physics = physics(joint, 0);
         org.jbox2d.dynamics.World world = new org.jbox2d.dynamics.World(new Vec2(0, 0));
         world.setAllowSleep(false);
-        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), physics.surface());
+        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), physics.surface(), physics.bristles());
         double start = angularMomentum(world, physics.scale());
         double drift = 0;
         for (int step = 0; step < STEPS; step++) {

@@ -49,7 +49,7 @@ public final class StabilitySweep {
                             // Only the servo uses the gain.
                             for (double gain : joint == JointKind.SERVO ? new double[] {0.01, 1000} : new double[] {5}) {
                                 corners.add(new PhysicsSettings(scale, step, iterations, iterations, gravity,
-                                        friction, joint, gain, torque, false, ModelVersion.NEWEST));
+                                        friction, joint, gain, torque, false, ModelVersion.NEWEST, 1, 1, false));
                             }
                         }
                     }

@@ -1,0 +1,103 @@
+package net.geneticreanimation.creature;
+
+import org.jbox2d.callbacks.ContactImpulse;
+import org.jbox2d.callbacks.ContactListener;
+import org.jbox2d.collision.Manifold;
+import org.jbox2d.collision.WorldManifold;
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.BodyType;
+import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.contacts.Contact;
+
+/**
+ * The worm's bristles (setae): short rear-pointing hairs that let a segment slide towards its
+ * head more easily than towards its tail, as an earthworm's do. {@code ratio} is the friction a
+ * segment meets sliding towards its tail over the friction sliding towards its head, along the
+ * segment's own axis; 1 is the original's ground, the same friction every way. The worm's head
+ * is its rightmost segment, so a segment's head end is its own +x end.
+ *
+ * <p>Applied per contact of a segment with anything that does not move (ground, wall), in
+ * jbox2d's pre-solve, before each step's solver: the contact's friction is the surfaces' own,
+ * times {@code ratio} while the segment's velocity at the contact, along its axis, points
+ * towards its tail. Immutable; {@link #grow} installs them into one world.
+ *
+ * @param ratio friction sliding tail-wards over friction sliding head-wards
+ */
+public record Setae(double ratio) {
+    public static final double MIN_RATIO = 0.01;
+    public static final double MAX_RATIO = 100;
+    /** No bristles: the original's ground, the same friction every way. */
+    public static final Setae NONE = new Setae(1);
+
+    public Setae {
+        if (!(ratio >= MIN_RATIO && ratio <= MAX_RATIO)) {
+            throw new IllegalArgumentException("setae ratio must be in [" + MIN_RATIO + ", " + MAX_RATIO + "], was " + ratio);
+        }
+    }
+
+    /**
+     * Installs the bristles into {@code world} as its contact listener; with a ratio of 1 it
+     * installs nothing, so that a worm without bristles is simulated exactly as before they
+     * existed. A world has one listener: nothing else may set one.
+     */
+    public void grow(World world) {
+        if (ratio != 1) {
+            world.setContactListener(new Bristles((float) ratio));
+        }
+    }
+
+    /** The listener of one world. Not thread-safe: its world's thread calls it. Allocates nothing per call. */
+    private static final class Bristles implements ContactListener {
+        private final Vec2 head = new Vec2(1, 0);
+        private final float ratio;
+        private final WorldManifold manifold = new WorldManifold();
+        private final Vec2 axis = new Vec2();
+        private final Vec2 velocity = new Vec2();
+
+        Bristles(float ratio) {
+            this.ratio = ratio;
+        }
+
+        @Override
+        public void preSolve(Contact contact, Manifold oldManifold) {
+            Body a = contact.getFixtureA().getBody();
+            Body b = contact.getFixtureB().getBody();
+            Body segment;
+            if (a.getType() == BodyType.DYNAMIC && b.getType() == BodyType.STATIC) {
+                segment = a;
+            } else if (b.getType() == BodyType.DYNAMIC && a.getType() == BodyType.STATIC) {
+                segment = b;
+            } else {
+                return;
+            }
+            contact.resetFriction();
+            int points = contact.getManifold().pointCount;
+            if (points == 0) {
+                return;
+            }
+            contact.getWorldManifold(manifold);
+            segment.getWorldVectorToOut(head, axis);
+            float along = 0;
+            for (int i = 0; i < points; i++) {
+                segment.getLinearVelocityFromWorldPointToOut(manifold.points[i], velocity);
+                along += Vec2.dot(velocity, axis);
+            }
+            if (along < 0) {
+                contact.setFriction(contact.getFriction() * ratio);
+            }
+        }
+
+        @Override
+        public void beginContact(Contact contact) {
+        }
+
+        @Override
+        public void endContact(Contact contact) {
+        }
+
+        @Override
+        public void postSolve(Contact contact, ContactImpulse impulse) {
+        }
+    }
+}
