@@ -104,7 +104,7 @@ public final class EvolveCommand implements Callable<Integer> {
         RunConfig config = point.config();
         refuseRecordingTooLong(config);
         if (!point.finished()) {
-            point.checkBySimulation(threadCount);
+            point.checkByRecomputing(threadCount);
         }
         if (point.statsRebuilt()) {
             console.printf(Locale.ROOT, "Note: %s was missing; rebuilt from generation files 0..%d, which hold every"

@@ -4,12 +4,15 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
 import picocli.CommandLine;
 
 /**
  * Turns the failures a user can cause into one readable line and an exit code, with no stack
- * trace unless {@code --verbose}: a bad option or setting and a bad input file exit 2, a file
- * that cannot be written exits 1. Anything else is a bug: it is reported as such, exit 1.
+ * trace unless {@code --verbose}: a bad option or setting, a bad input file and an output
+ * refused before anything is written ({@link OutputFiles.Refused}: what the path is, where it
+ * is, a missing folder, no permission) exit 2; a write that fails once begun (a full disk)
+ * exits 1. Anything else is a bug: it is reported as such, exit 1.
  */
 final class Failures {
     private Failures() {
@@ -36,6 +39,9 @@ final class Failures {
         int code;
         if (e instanceof InputFileException || e instanceof InvalidSettingException) {
             err.println(e.getMessage());
+            code = Main.USAGE;
+        } else if (e instanceof OutputFiles.Refused) {
+            err.println(command.getCommandSpec().qualifiedName() + ": " + e.getMessage());
             code = Main.USAGE;
         } else if (e instanceof IOException) {
             err.println(command.getCommandSpec().qualifiedName() + ": cannot write: " + e.getMessage());

@@ -8,6 +8,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -49,19 +50,29 @@ public final class PlotCommand implements Callable<Integer> {
     Integer width;
 
     @Option(names = "--height", paramLabel = "PX", description = "Height of the whole picture (default: "
-            + DEFAULT_PANEL_HEIGHT + " per panel).")
+            + DEFAULT_PANEL_HEIGHT + " per panel, at most " + MAX_PIXELS + " in all).")
     Integer height;
 
     @Override
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
         int panels = overlay ? 1 : folders.size();
+        if (16 * panels > MAX_PIXELS) {
+            throw new CommandLine.ParameterException(spec.commandLine(), folders.size() + " run folders do not fit"
+                    + " one picture as panels (at most " + MAX_PIXELS / 16 + "); draw them on one chart with --overlay");
+        }
         int w = size("--width", width, DEFAULT_WIDTH, 1);
-        int h = size("--height", height, DEFAULT_PANEL_HEIGHT * panels, panels);
+        // The default shrinks the panels to fit, so that many folders never fail on a height nobody gave.
+        int h = size("--height", height, Math.min(DEFAULT_PANEL_HEIGHT * panels, MAX_PIXELS), panels);
+        List<Path> inputs = new ArrayList<>();
+        for (Path folder : folders) {
+            inputs.addAll(List.of(folder, folder.resolve(RunFolder.SETTINGS), folder.resolve(RunFolder.STATS)));
+        }
+        OutputFiles.check("--out", out, inputs);
         List<JFreeChart> charts = new ArrayList<>();
         List<FitnessOverlay.Run> runs = new ArrayList<>();
         for (Path folder : folders) {
             RunConfig config = ResumePoint.settings(folder);
-            List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config.generations());
+            List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config);
             String name = name(folder);
             if (overlay) {
                 runs.add(new FitnessOverlay.Run(name, rows));
@@ -72,6 +83,7 @@ public final class PlotCommand implements Callable<Integer> {
         if (overlay) {
             charts.add(FitnessOverlay.chart(null, runs));
         }
+        OutputFiles.check("--out", out, inputs);
         ChartLook.writePng(out, ChartLook.stack(charts, w, h));
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %d run%s)%n", out, w, h, folders.size(),
                 folders.size() == 1 ? "" : "s");

@@ -16,7 +16,9 @@ import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.render.ReplayGif;
@@ -96,18 +98,26 @@ public final class ReplayCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "several files need --all");
         }
         Path file = files.get(0);
-        if (java.nio.file.Files.isDirectory(file)) {
+        if (Files.isDirectory(file)) {
+            if (!Files.exists(file.resolve(RunFolder.SETTINGS))) {
+                throw new InputFileException(file, 0, "is a folder that holds no run (it has no " + RunFolder.SETTINGS
+                        + "); give a genome or population file, or a run folder");
+            }
             if (headless || gif != null || index != null || config != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
                         + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
-                        net.geneticreanimation.io.RunFolder.bestFileName(0)));
+                        RunFolder.bestFileName(0)));
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
-        refuseAsOutput("--trace", trace, file);
-        refuseAsOutput("--gif", gif, file);
-        if (trace != null && gif != null && sameTarget(trace, gif)) {
+        if (trace != null) {
+            OutputFiles.check("--trace", trace, inputs());
+        }
+        if (gif != null) {
+            OutputFiles.check("--gif", gif, inputs());
+        }
+        if (trace != null && gif != null && OutputFiles.sameFile(trace, gif)) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif);
         }
         if (!headless && gif == null) {
@@ -154,38 +164,16 @@ public final class ReplayCommand implements Callable<Integer> {
         }
     }
 
-    /**
-     * Refuses an output that would destroy something: what is not a regular file (a FIFO, a
-     * device, a link), the input itself or its settings, and a file of a run folder.
-     */
-    private void refuseAsOutput(String option, Path target, Path file) throws IOException {
-        if (target == null) {
-            return;
+    /** What this replay reads: the files, the settings beside each and its --config (outputs must be none of them). */
+    private List<Path> inputs() {
+        List<Path> inputs = new ArrayList<>();
+        for (Path file : files) {
+            inputs.addAll(List.of(file, SavedGenome.besideSettings(file), SavedGenome.ownSettings(file)));
         }
-        try {
-            AtomicFiles.refuseUnlessRegular(target);
-        } catch (IOException e) {
-            throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + e.getMessage());
+        if (config != null) {
+            inputs.add(config);
         }
-        for (Path input : new Path[] {file, config, SavedGenome.besideSettings(file)}) {
-            if (input != null && sameTarget(target, input)) {
-                throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + target
-                        + " is an input of this replay; choose another file");
-            }
-        }
-        Path folder = target.toAbsolutePath().getParent();
-        if (folder != null && Files.exists(folder.resolve(RunFolder.SETTINGS))
-                && RunFolder.isRunFile(target.getFileName().toString())) {
-            throw new CommandLine.ParameterException(spec.commandLine(), option + ": " + target
-                    + " is a file of the run in " + folder + "; choose another name");
-        }
-    }
-
-    private static boolean sameTarget(Path a, Path b) throws IOException {
-        if (a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize())) {
-            return true;
-        }
-        return Files.exists(a) && Files.exists(b) && Files.isSameFile(a, b);
+        return inputs;
     }
 
     /** The CSV header of {@code --all}; the column names of the original's measured results where they overlap. */
@@ -197,6 +185,9 @@ public final class ReplayCommand implements Callable<Integer> {
         if (!headless || index != null || gif != null || trace != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
                     "--all needs --headless and takes neither --index, --gif nor --trace");
+        }
+        if (csvOut != null) {
+            OutputFiles.check("--csv", csvOut, inputs());
         }
         List<List<SavedGenome>> populations = new ArrayList<>();
         for (Path file : files) {
@@ -239,7 +230,7 @@ public final class ReplayCommand implements Callable<Integer> {
         if (csvOut == null) {
             spec.commandLine().getOut().flush();
         } else {
-            AtomicFiles.write(csvOut, csv.toString());
+            OutputFiles.write("--csv", csvOut, inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
             summaryOut.println("wrote " + csvOut);
         }
         printSummary(summaryOut, MotionSummary.of(motions), recorded);

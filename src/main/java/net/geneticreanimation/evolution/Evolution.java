@@ -38,10 +38,27 @@ public final class Evolution {
         return new Generation(0, individuals);
     }
 
+    /**
+     * The genomes of the generation after {@code previous}, in the order it holds them (the
+     * elite, then the newcomers), without evaluating them: what a saved generation must hold if
+     * it was bred from the one saved before it.
+     */
+    public List<Genome> genomesAfter(Generation previous) {
+        Offspring offspring = breed(previous);
+        List<Genome> genomes = new ArrayList<>(offspring.elite().size() + offspring.newcomers().size());
+        offspring.elite().forEach(individual -> genomes.add(individual.genome()));
+        genomes.addAll(offspring.newcomers());
+        return genomes;
+    }
+
+    private Offspring breed(Generation previous) {
+        return algorithm.breed(previous, RunRandom.forGeneration(seed, previous.number() + 1));
+    }
+
     /** Breeds and evaluates the generation after {@code previous}. */
     public Generation next(Generation previous, Evaluator.Progress progress) throws InterruptedException {
         int number = previous.number() + 1;
-        Offspring offspring = algorithm.breed(previous, RunRandom.forGeneration(seed, number));
+        Offspring offspring = breed(previous);
         List<Score> scores = evaluator.evaluate(offspring.newcomers(), progress);
         List<Individual> individuals = new ArrayList<>(offspring.elite());
         for (int i = 0; i < scores.size(); i++) {

@@ -57,7 +57,7 @@ public final class ExperimentResults {
             throw new InputFileException(folder.resolve(RunFolder.SETTINGS), 0, "holds a run of other settings than"
                     + " arm '" + task.arm().name() + "' with seed " + task.seed() + " of " + experiment.file());
         }
-        List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config.generations());
+        List<StatsFile.Row> rows = StatsFile.read(folder.resolve(RunFolder.STATS), config);
         if (rows.size() < config.generations()) {
             return null;
         }

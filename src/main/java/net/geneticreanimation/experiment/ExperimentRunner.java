@@ -180,7 +180,7 @@ public final class ExperimentRunner {
             ResumePoint point = ResumePoint.read(directory);
             if (!point.finished()) {
                 // As evolve --resume does: a hand-edited folder would continue into a run unlike the one it began.
-                point.checkBySimulation(1);
+                point.checkByRecomputing(1);
             }
             EvolutionRun.resuming(point, 1).resume(point, progress);
         }

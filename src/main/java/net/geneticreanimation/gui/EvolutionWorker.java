@@ -74,7 +74,7 @@ final class EvolutionWorker {
         this(observer -> {
             // Here, off the Event Dispatch Thread: simulating the last generation again takes a generation's time.
             try {
-                point.checkBySimulation(Runtime.getRuntime().availableProcessors());
+                point.checkByRecomputing(Runtime.getRuntime().availableProcessors());
             } catch (InputFileException e) {
                 throw new IOException(e.getMessage(), e);
             }

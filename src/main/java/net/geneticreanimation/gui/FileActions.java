@@ -17,6 +17,7 @@ import javax.swing.filechooser.FileNameExtensionFilter;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
@@ -252,6 +253,8 @@ final class FileActions {
         Path file = chosen.get();
         Path settings = SavedGenome.ownSettings(file);
         try {
+            OutputFiles.check("", file, List.of());
+            OutputFiles.check("", settings, List.of());
             AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
             PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())));
             model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
@@ -277,6 +280,7 @@ final class FileActions {
             return;
         }
         try {
+            OutputFiles.check("", chosen.get(), List.of());
             chart.writePng(chosen.get(), 1000, 500);
             model.setMessage("Chart saved to " + chosen.get() + ".");
         } catch (IOException e) {
@@ -299,6 +303,7 @@ final class FileActions {
         background.submit(() -> {
             String message;
             try {
+                OutputFiles.check("", file, List.of());
                 int frames = ReplayGif.write(replayed.track(), file);
                 message = "Recorded " + file + " (" + frames + " frames).";
             } catch (IOException e) {

@@ -25,7 +25,7 @@ import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
 import javax.swing.ToolTipManager;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -351,7 +351,7 @@ final class MainWindow extends JFrame {
         try {
             ByteArrayOutputStream png = new ByteArrayOutputStream();
             ImageIO.write(image, "png", png);
-            AtomicFiles.write(file, png.toByteArray());
+            OutputFiles.write("--screenshot", file, List.of(), png.toByteArray());
             model.setMessage("Screenshot saved to " + file);
         } catch (IOException e) {
             problem = "cannot write the screenshot " + file + ": " + e.getMessage();

@@ -13,6 +13,8 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.evolution.Evaluator;
+import net.geneticreanimation.evolution.Evolution;
+import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.sim.ParallelEvaluator;
 import net.geneticreanimation.sim.Trial;
 
@@ -86,8 +88,8 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
                 && Files.exists(directory.resolve(RunFolder.generationFileName(0)))) {
             return rebuilt(directory, config, version);
         }
-        List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config.generations());
-        RunFolder folder = RunFolder.reopen(directory, statsRows);
+        List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config);
+        RunFolder folder = reopen(directory, statsRows);
         if (statsRows.isEmpty()) {
             return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version,
                     false);
@@ -112,7 +114,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             last = readGeneration(directory.resolve(RunFolder.generationFileName(g)), g, config);
             rows.add(StatsFile.Row.of(last));
         }
-        return new ResumePoint(RunFolder.reopen(directory, rows), config, Optional.of(last), Optional.empty(), version,
+        return new ResumePoint(reopen(directory, rows), config, Optional.of(last), Optional.empty(), version,
                 true);
     }
 
@@ -154,7 +156,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     public List<Generation> completeGenerations(int first) throws InputFileException {
         Path statsFile = folder.directory().resolve(RunFolder.STATS);
         List<StatsFile.Row> statsRows = statsRebuilt && !Files.exists(statsFile, LinkOption.NOFOLLOW_LINKS)
-                ? folder.statsRows() : StatsFile.read(statsFile, config.generations());
+                ? folder.statsRows() : StatsFile.read(statsFile, config);
         int complete = nextGeneration();
         if (statsRows.size() != complete) {
             throw new InputFileException(statsFile, 0, "counts " + statsRows.size()
@@ -213,15 +215,18 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     /**
-     * Simulates the last complete generation again and checks that every individual scores
-     * exactly the fitness its file records, as an uninterrupted run would have: this catches
-     * hand-edited weights and a folder made by a program version that simulates differently,
-     * either of which would continue into a run unlike the original. Costs one generation's
-     * evaluation. Results do not depend on {@code threads}.
+     * Recomputes the last complete generation and checks that the file holds exactly what an
+     * uninterrupted run would have: first that its individuals are, in order, those that
+     * breeding the generation before gives (generation 0: the run's starting population), since
+     * the next generation is bred from them by position; then, simulating them again, that each
+     * scores exactly the fitness the file records. This catches lines swapped or edited by hand
+     * and a folder made by a program version that simulates differently, any of which would
+     * continue into a run unlike the original. Costs one generation's evaluation. Results do
+     * not depend on {@code threads}.
      *
-     * @throws InputFileException naming the line of the first individual that scores otherwise
+     * @throws InputFileException naming the line of the first individual that differs
      */
-    public void checkBySimulation(int threads) throws InputFileException, InterruptedException {
+    public void checkByRecomputing(int threads) throws InputFileException, InterruptedException {
         if (lastComplete.isEmpty()) {
             return;
         }
@@ -230,6 +235,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         List<Score> scores;
         try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(),
                 threads)) {
+            checkOrder(last, new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed()));
             scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
         }
         for (int i = 0; i < genomes.size(); i++) {
@@ -245,6 +251,35 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
     }
 
+    /** Checks that {@code last} holds, in order, the genomes its run made for it. */
+    private void checkOrder(Generation last, Evolution evolution) throws InputFileException {
+        int number = last.number();
+        List<Genome> expected;
+        String origin;
+        if (number == 0) {
+            Optional<List<Genome>> start = readStartPopulation(folder.directory(), config);
+            expected = start.orElseGet(() -> evolution.randomPopulation(config.genomeLength()));
+            origin = start.isPresent() ? RunFolder.INITIAL_POPULATION : "the seed's random population";
+        } else {
+            Path before = folder.generationFile(number - 1);
+            Generation previous = readGeneration(before, number - 1, config);
+            checkStatsRow(folder.directory().resolve(RunFolder.STATS), folder.statsRows(), previous);
+            expected = evolution.genomesAfter(previous);
+            origin = "breeding " + RunFolder.generationFileName(number - 1);
+        }
+        for (int i = 0; i < expected.size(); i++) {
+            Genome held = last.individuals().get(i).genome();
+            if (!held.equals(expected.get(i))) {
+                int elsewhere = expected.indexOf(held);
+                throw new InputFileException(folder.generationFile(number), PopulationFile.FIRST_INDIVIDUAL_LINE + i,
+                        (elsewhere >= 0 ? "holds the individual that " + origin + " puts on line "
+                                + (PopulationFile.FIRST_INDIVIDUAL_LINE + elsewhere) + ": lines were moved"
+                                : "is not the individual that " + origin + " gives: the file was edited, or the folder"
+                                + " mixes runs") + "; continuing it would not give the run it began");
+            }
+        }
+    }
+
     /** Checks that {@code generation}'s line of {@code stats.csv} gives the statistics of its file. */
     private static void checkStatsRow(Path statsFile, List<StatsFile.Row> statsRows, Generation generation)
             throws InputFileException {
@@ -253,6 +288,14 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         if (!expected.equals(statsRows.get(number))) {
             throw new InputFileException(statsFile, number + 2, "does not match "
                     + RunFolder.generationFileName(number) + ", which gives '" + expected.line() + "'");
+        }
+    }
+
+    private static RunFolder reopen(Path directory, List<StatsFile.Row> rows) throws InputFileException {
+        try {
+            return RunFolder.reopen(directory, rows);
+        } catch (IOException e) {
+            throw new InputFileException(directory, 0, "cannot read the folder: " + e.getMessage(), e);
         }
     }
 

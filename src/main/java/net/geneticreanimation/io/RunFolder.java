@@ -4,7 +4,9 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
@@ -43,12 +45,15 @@ public final class RunFolder {
             + ")(?:\\.\\d+-\\d+)?" + Pattern.quote(AtomicFiles.TEMPORARY_SUFFIX));
 
     private final Path directory;
+    /** Which folder the run writes ({@link #identity}): a path that comes to lead elsewhere is refused. */
+    private final Object identity;
     /** Held from {@link #create} until {@link #claim} hands it on; null otherwise. */
     private RunClaim claim;
     private final List<StatsFile.Row> statsRows = new ArrayList<>();
 
-    private RunFolder(Path directory) {
+    private RunFolder(Path directory, Object identity) {
         this.directory = directory;
+        this.identity = identity;
     }
 
     /**
@@ -79,42 +84,126 @@ public final class RunFolder {
      */
     public static RunFolder create(Path directory, RunConfig config, String version, byte[] initialPopulation)
             throws IOException {
-        if (directory.toString().isEmpty()) {
-            throw new IOException("the run folder's path is empty; name a folder");
-        }
-        if (Files.isSymbolicLink(directory) && !Files.exists(directory)) {
-            throw new IOException(directory + ": is a symbolic link that leads nowhere (its target is missing,"
-                    + " or links form a loop)");
-        }
-        if (Files.exists(directory) && !Files.isDirectory(directory)) {
-            throw new IOException(directory + ": exists and is not a folder");
-        }
+        // Checked before anything is made, so that a refused folder is left exactly as it was
+        // (not even a lock file added to it).
+        checkNew(directory);
         try {
             Files.createDirectories(directory);
         } catch (IOException e) {
-            throw new IOException(directory + ": cannot create the folder: " + AtomicFiles.reason(e), e);
+            throw new OutputFiles.Refused(directory + ": cannot create the folder: " + AtomicFiles.reason(e));
         }
-        // Claimed before anything is checked or written, so that of two runs started on one
-        // folder at once, one writes it and the other is refused; the claim is handed to the run
-        // that writes the folder (see #claim), so that no other process can slip in between.
+        RunFolder folder = new RunFolder(directory, identity(directory));
+        // Claimed before anything is written, so that of two runs started on one folder at once,
+        // one writes it and the other is refused; the claim is handed to the run that writes the
+        // folder (see #claim), so that no other process can slip in between.
         RunClaim claim = RunClaim.take(directory);
         try {
-            if (Files.exists(directory.resolve(SETTINGS))) {
-                throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
-                        + " --out, or continue that run with --resume");
-            }
-            refuseForeignFiles(directory);
+            // Checked again now that the folder is claimed: it may have been filled, or its path
+            // replaced by a link to another folder, since the first check.
+            folder.checkUnchanged();
+            checkNew(directory);
+            removeTemporaries(directory);
             if (initialPopulation != null) {
+                folder.checkUnchanged();
                 AtomicFiles.write(directory.resolve(INITIAL_POPULATION), initialPopulation);
             }
+            folder.checkUnchanged();
             AtomicFiles.write(directory.resolve(SETTINGS), SettingsFile.format(config, version));
             AtomicFiles.forceFolder(directory);
-            RunFolder folder = new RunFolder(directory);
             folder.claim = claim;
             return folder;
         } catch (IOException | RuntimeException e) {
             claim.close();
             throw e;
+        }
+    }
+
+    /**
+     * Refuses, changing nothing, a folder a new run must not write: an empty path, a link that
+     * leads nowhere, a file, a folder that holds a run, the start of a run (a starting population
+     * without {@code run.properties}: a run from a file stopped before it began, whose population
+     * a new run would otherwise take as its own), or any file a run does not leave while it is
+     * being created. A lone {@code run.lock} and temporary files of a run's files are all a new
+     * run may find (the temporary files are removed).
+     *
+     * @throws OutputFiles.Refused saying why
+     */
+    public static void checkNew(Path directory) throws OutputFiles.Refused {
+        if (directory.toString().isEmpty()) {
+            throw new OutputFiles.Refused("the run folder's path is empty; name a folder");
+        }
+        if (Files.isSymbolicLink(directory) && !Files.exists(directory)) {
+            throw new OutputFiles.Refused(directory + ": is a symbolic link that leads nowhere (its target is missing,"
+                    + " or links form a loop)");
+        }
+        if (!Files.exists(directory)) {
+            return;
+        }
+        if (!Files.isDirectory(directory)) {
+            throw new OutputFiles.Refused(directory + ": exists and is not a folder");
+        }
+        if (Files.exists(directory.resolve(SETTINGS), LinkOption.NOFOLLOW_LINKS)) {
+            throw new OutputFiles.Refused(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
+                    + " --out, or continue that run with --resume");
+        }
+        if (Files.exists(directory.resolve(INITIAL_POPULATION), LinkOption.NOFOLLOW_LINKS)) {
+            throw new OutputFiles.Refused(directory + ": holds " + INITIAL_POPULATION + " but no " + SETTINGS + ": a"
+                    + " run from a population file was stopped before it began; a new run here would start from that"
+                    + " population, so remove the folder (or that file) first, or choose another");
+        }
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            for (Path file : files) {
+                String name = file.getFileName().toString();
+                if (!name.equals(LOCK) && !isTemporary(name)) {
+                    throw new OutputFiles.Refused(directory + ": is not empty and holds no run (" + SETTINGS
+                            + " is missing, " + name + " is there); choose a new or empty folder");
+                }
+            }
+        } catch (OutputFiles.Refused e) {
+            throw e;
+        } catch (IOException e) {
+            throw new OutputFiles.Refused(directory + ": cannot read the folder: " + AtomicFiles.reason(e));
+        }
+    }
+
+    /** Removes the temporary files an interrupted creation of a run left (the new run writes its own). */
+    private static void removeTemporaries(Path directory) throws IOException {
+        List<Path> stale = new ArrayList<>();
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            for (Path file : files) {
+                if (isTemporary(file.getFileName().toString()) && Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+                    stale.add(file);
+                }
+            }
+        }
+        for (Path file : stale) {
+            Files.deleteIfExists(file);
+        }
+    }
+
+    /** Which folder {@code directory} leads to (following links, as every write does): its file key, or null where there is none. */
+    private static Object identity(Path directory) throws IOException {
+        return Files.readAttributes(directory, BasicFileAttributes.class).fileKey();
+    }
+
+    /**
+     * Refuses to write on if the folder's path no longer leads to the folder the run began with
+     * (it was removed, or replaced by a link to another folder): checked after the claim is
+     * taken and before each file of the run's start and each generation's files, so that a
+     * swapped path does not have a run's files written among someone else's.
+     *
+     * @throws IOException naming the folder
+     */
+    public void checkUnchanged() throws IOException {
+        Object now;
+        try {
+            now = identity(directory);
+        } catch (IOException e) {
+            now = null;
+        }
+        if (identity != null && !identity.equals(now)) {
+            throw new IOException(directory + ": is no longer the folder this run began writing (it was removed,"
+                    + " or replaced by a link or another folder); nothing more is written there");
         }
     }
 
@@ -131,23 +220,6 @@ public final class RunFolder {
         return held != null ? held : RunClaim.take(directory);
     }
 
-    /**
-     * Refuses a folder that holds anything but what a run leaves before {@code run.properties}
-     * exists (a run killed while it was being created): the user's own files would be
-     * overwritten or mixed into the run.
-     */
-    private static void refuseForeignFiles(Path directory) throws IOException {
-        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
-            for (Path file : files) {
-                String name = file.getFileName().toString();
-                if (!name.equals(LOCK) && !name.equals(INITIAL_POPULATION) && !isTemporary(name)) {
-                    throw new IOException(directory + ": is not empty and holds no run (" + SETTINGS + " is missing,"
-                            + " " + name + " is there); choose a new or empty folder");
-                }
-            }
-        }
-    }
-
     /** The statistics of the generations recorded so far, as {@code stats.csv} holds them. */
     List<StatsFile.Row> statsRows() {
         return List.copyOf(statsRows);
@@ -160,8 +232,8 @@ public final class RunFolder {
     }
 
     /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
-    static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) {
-        RunFolder folder = new RunFolder(directory);
+    static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) throws IOException {
+        RunFolder folder = new RunFolder(directory, identity(directory));
         folder.statsRows.addAll(statsRows);
         return folder;
     }
@@ -234,6 +306,7 @@ public final class RunFolder {
 
     /** Writes one finished generation: its population, its best, and the statistics so far. */
     public void record(Generation generation) throws IOException {
+        checkUnchanged();
         PopulationFile.write(generationFile(generation.number()), generation.individuals());
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()));
         List<StatsFile.Row> rows = new ArrayList<>(statsRows);

@@ -10,6 +10,7 @@ import java.util.stream.Stream;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.Trial;
 
 /**
  * The one reader and writer of a run's {@code stats.csv}: a header, then one line per finished
@@ -98,6 +99,20 @@ public final class StatsFile {
      * @throws InputFileException if the file cannot be read or is not as {@link #write} writes it
      */
     public static List<Row> read(Path file, int maxGenerations) throws InputFileException {
+        return read(file, maxGenerations, Double.MAX_VALUE);
+    }
+
+    /**
+     * Reads the rows of {@code file} of the run of {@code config}, as {@link #read(Path, int)}
+     * does, and refuses a fitness that no life of the run can score (see
+     * {@link Trial#maxFitnessPx}): a value such as 1e308 came from no simulation, and would
+     * overflow every figure drawn or computed from it.
+     */
+    public static List<Row> read(Path file, RunConfig config) throws InputFileException {
+        return read(file, config.generations(), Trial.maxFitnessPx(config.physics(), config.lifespan()));
+    }
+
+    private static List<Row> read(Path file, int maxGenerations, double maxFitness) throws InputFileException {
         if (!Files.exists(file)) {
             return List.of();
         }
@@ -112,7 +127,15 @@ public final class StatsFile {
         }
         List<Row> rows = new ArrayList<>(data.size());
         for (int g = 0; g < data.size(); g++) {
-            rows.add(parse(file, g + 2, g, data.get(g)));
+            Row row = parse(file, g + 2, g, data.get(g));
+            for (double fitness : new double[] {row.min(), row.mean(), row.max()}) {
+                if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= maxFitness)) {
+                    throw new InputFileException(file, g + 2, "records fitness " + fitness + ", which no life of"
+                            + " this run can score (at most " + maxFitness + " px either way, or "
+                            + Score.FAILED_FITNESS + " when every worm failed)");
+                }
+            }
+            rows.add(row);
         }
         return List.copyOf(rows);
     }

@@ -111,6 +111,8 @@ public final class EvolutionRun {
             throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
         }
         try (RunClaim claim = RunClaim.take(folder)) {
+            // Checked again under the claim: the folder read may since have been swapped for another.
+            folder.checkUnchanged();
             point.discardUnfinished();
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
@@ -165,6 +167,7 @@ public final class EvolutionRun {
 
     private void finish(Generation generation, Observer observer) throws IOException, InterruptedException {
         try {
+            folder.checkUnchanged();
             observer.generationEvaluated(generation);
             folder.record(generation);
         } catch (ClosedByInterruptException e) {
