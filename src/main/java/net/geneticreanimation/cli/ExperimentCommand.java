@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -11,6 +12,7 @@ import net.geneticreanimation.experiment.Experiment;
 import net.geneticreanimation.experiment.ExperimentFile;
 import net.geneticreanimation.experiment.ExperimentRunner;
 import net.geneticreanimation.experiment.Seeds;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.sim.ParallelEvaluator;
 import picocli.CommandLine;
@@ -69,6 +71,13 @@ public final class ExperimentCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         if (tasks && report) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--tasks and --report cannot be combined");
+        }
+        if (out.toString().isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
+        }
+        if (OutputFiles.isRunFolder(out)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--out: " + out + " is a run folder, not an"
+                    + " experiment's; choose another folder");
         }
         Experiment experiment = selected(ExperimentFile.read(file));
         if (tasks) {
@@ -137,8 +146,20 @@ public final class ExperimentCommand implements Callable<Integer> {
     }
 
     private void printTasks(Experiment experiment) {
+        if (!Files.isRegularFile(file)) {
+            // A pipe (cat e | ... /dev/stdin) is gone once read; each task would find nothing there.
+            throw new CommandLine.ParameterException(spec.commandLine(), file + " is not a regular file (a pipe?);"
+                    + " each task reads the experiment file again, so save it to a file and name that");
+        }
         PrintWriter console = spec.commandLine().getOut();
         String program = Invocation.selfContained();
+        for (String path : List.of(program, file.toAbsolutePath().toString(), out.toAbsolutePath().toString())) {
+            if (path.indexOf('\n') >= 0 || path.indexOf('\r') >= 0) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "the path '" + path.replaceAll(
+                        "[\r\n]", "?") + "' holds a line break, which would split its tasks over several lines;"
+                        + " rename it");
+            }
+        }
         String fileWord = GenerationReport.shellWord(file.toAbsolutePath().toString());
         String outWord = GenerationReport.shellWord(out.toAbsolutePath().toString());
         for (Experiment.Task task : experiment.tasks()) {

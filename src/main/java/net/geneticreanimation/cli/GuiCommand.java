@@ -4,6 +4,7 @@ import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.awt.HeadlessException;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumSet;
 import java.util.List;
@@ -13,7 +14,9 @@ import java.util.concurrent.Callable;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
 import net.geneticreanimation.gui.ViewerRequest;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
@@ -67,6 +70,15 @@ public final class GuiCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         int threadCount = threads.count();
+        if (screenshot != null) {
+            List<Path> shown = new ArrayList<>();
+            for (Path folder : new Path[] {runFolder, resume}) {
+                if (folder != null) {
+                    shown.addAll(List.of(folder, folder.resolve(RunFolder.SETTINGS), folder.resolve(RunFolder.STATS)));
+                }
+            }
+            OutputFiles.check("--screenshot", screenshot, shown);
+        }
         if (resume != null) {
             if (runFolder != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), "give a run folder to show or"
@@ -82,6 +94,10 @@ public final class GuiCommand implements Callable<Integer> {
                     views()));
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
+        if ((screenshot != null || exitWhenDone) && out != null) {
+            // Nobody is there to read a dialog: a folder the run cannot take is refused here, as evolve refuses it.
+            RunFolder.checkNew(out);
+        }
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views()));
     }

@@ -1,15 +1,13 @@
 package net.geneticreanimation.experiment;
 
-import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Set;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
@@ -137,7 +135,7 @@ public final class ExperimentFile {
             throw new InputFileException(file, 0, "names no arm; add one as a line '[name]', then its settings");
         }
         arms.add(new Arm(armName, armValues, armChanges));
-        int generations = generations(file, base);
+        int generations = generations(base);
         Experiment experiment = new Experiment(file, base, arms, seeds, generations);
         for (Arm arm : arms) {
             check(experiment, arm);
@@ -150,18 +148,10 @@ public final class ExperimentFile {
         experiment.configOf(arm, experiment.seeds().first());
     }
 
-    private static int generations(Path file, SettingValues base) throws InputFileException {
+    /** The experiment's generations, checked as every setting is: its origin (file:line) and its range. */
+    private static int generations(SettingValues base) throws InvalidSettingException {
         SettingValues.Value value = base.get(Setting.GENERATIONS);
-        try {
-            int generations = Integer.parseInt(value.text());
-            if (generations >= 1) {
-                return generations;
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new InputFileException(file, 0, value.origin() + ": generations must be a whole number of at least 1,"
-                + " was '" + excerpt(value.text()) + "'");
+        return (Integer) Setting.GENERATIONS.type().parse(Setting.GENERATIONS.key(), value.text(), value.origin());
     }
 
     private static String withoutComment(String line) {
@@ -174,23 +164,11 @@ public final class ExperimentFile {
     }
 
     private static List<String> readLines(Path file) throws InputFileException {
-        try {
-            if (Files.isDirectory(file)) {
-                throw new InputFileException(file, 0, "is a folder, not an experiment file");
-            }
-            if (Files.size(file) > MAX_BYTES) {
-                throw new InputFileException(file, 0, "is too large for an experiment file");
-            }
-            String text = new String(Files.readAllBytes(file), StandardCharsets.ISO_8859_1);
-            if (text.startsWith("\u00ef\u00bb\u00bf")) {
-                text = text.substring(3);
-            }
-            return text.lines().toList();
-        } catch (NoSuchFileException e) {
-            throw new InputFileException(file, 0, "no such file");
-        } catch (IOException e) {
-            throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
+        String text = new String(InputFiles.read(file, MAX_BYTES, "experiment file"), StandardCharsets.ISO_8859_1);
+        if (text.startsWith("\u00ef\u00bb\u00bf")) {
+            text = text.substring(3);
         }
+        return text.lines().toList();
     }
 
     private static String excerpt(String text) {

@@ -304,8 +304,9 @@ final class MainWindow extends JFrame {
     /** A problem that keeps something from happening: a dialog, or when scripted the problem that ends the program. */
     private void report(String title, String message) {
         if (request.startsAtOnce()) {
+            // Scripted by --screenshot alone too: a problem ends the script, since no picture will come.
             problem = message;
-            closeIfScripted();
+            dispose();
         } else {
             new FileDialogs(this).problem(title, message);
         }
@@ -315,7 +316,11 @@ final class MainWindow extends JFrame {
     private void finishScripted(Generation last) {
         if (last == null || problem != null || model.runConfig().lifespan() > ReplayTrack.MAX_STEPS) {
             request.screenshot().filter(file -> problem == null).ifPresent(this::saveScreenshot);
-            closeIfScripted();
+            if (problem != null) {
+                dispose();
+            } else {
+                closeIfScripted();
+            }
             return;
         }
         finishing = true;

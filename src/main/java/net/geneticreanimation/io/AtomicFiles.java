@@ -36,6 +36,8 @@ public final class AtomicFiles {
      * processes, so two writers of one target never share a temporary file.
      */
     private static final AtomicLong TEMPORARY_COUNT = new AtomicLong();
+    /** The longest file name, in bytes, of the usual file systems (ext4, XFS, Btrfs, tmpfs). */
+    private static final int MAX_NAME_BYTES = 255;
 
     private AtomicFiles() {
     }
@@ -75,8 +77,7 @@ public final class AtomicFiles {
             throw new IOException(target + ": not a file name");
         }
         refuseUnlessRegular(target);
-        Path temporary = directory.resolve("." + absolute.getFileName() + "." + ProcessHandle.current().pid() + "-"
-                + TEMPORARY_COUNT.incrementAndGet() + TEMPORARY_SUFFIX);
+        Path temporary = directory.resolve(temporaryName(absolute.getFileName().toString()));
         try {
             try (FileChannel channel = FileChannel.open(temporary, StandardOpenOption.CREATE_NEW,
                     StandardOpenOption.WRITE)) {
@@ -100,6 +101,30 @@ public final class AtomicFiles {
             deleteQuietly(temporary);
             throw e;
         }
+    }
+
+    /**
+     * The temporary file's name for a write of {@code name}: {@code .<name>.<process>-<count>.tmp},
+     * with {@code name} cut short (at a character's boundary) where the whole would pass the
+     * 255 bytes that file systems allow a name, so that every name valid for the target is
+     * valid for its write.
+     */
+    static String temporaryName(String name) {
+        String suffix = "." + ProcessHandle.current().pid() + "-" + TEMPORARY_COUNT.incrementAndGet() + TEMPORARY_SUFFIX;
+        int room = MAX_NAME_BYTES - 1 - suffix.length();
+        StringBuilder kept = new StringBuilder();
+        int bytes = 0;
+        for (int i = 0; i < name.length(); ) {
+            int codePoint = name.codePointAt(i);
+            int size = new String(Character.toChars(codePoint)).getBytes(StandardCharsets.UTF_8).length;
+            if (bytes + size > room) {
+                break;
+            }
+            kept.appendCodePoint(codePoint);
+            bytes += size;
+            i += Character.charCount(codePoint);
+        }
+        return "." + kept + suffix;
     }
 
     /**

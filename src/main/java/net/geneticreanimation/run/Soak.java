@@ -98,13 +98,19 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
 
     /**
      * The generations after which the second run stops: spread evenly, every other one moved
-     * by one so that the pieces differ in size, and never at the last generation.
+     * by one so that the pieces differ in size, each after the one before (no piece is empty,
+     * however many pieces the generations allow) and never at the last generation.
      */
     public List<Integer> stops() {
         List<Integer> stops = new ArrayList<>();
+        int previous = -1;
         for (int piece = 1; piece < pieces; piece++) {
-            int stop = (int) ((long) config.generations() * piece / pieces) - 1 + piece % 2;
-            stops.add(Math.min(stop, config.generations() - 2));
+            int spread = (int) ((long) config.generations() * piece / pieces) - 1 + piece % 2;
+            // Room for the stops still to come, each at least one generation after this one.
+            int latest = config.generations() - 2 - (pieces - 1 - piece);
+            int stop = Math.max(previous + 1, Math.min(spread, latest));
+            stops.add(stop);
+            previous = stop;
         }
         return stops;
     }
