@@ -63,6 +63,7 @@ public final class Main implements Callable<Integer> {
         commandLine.setOut(out);
         commandLine.setErr(err);
         StrictNumbers.install(commandLine);
+        FileNames.install(commandLine);
         Failures.install(commandLine);
         int code = commandLine.execute(args);
         out.flush();
