@@ -30,11 +30,11 @@ public final class InputFiles {
     public static byte[] read(Path file, long maxBytes, String what) throws InputFileException {
         BasicFileAttributes attributes = attributes(file);
         if (attributes.isDirectory()) {
-            throw new InputFileException(file, 0, "is a folder, not a " + what);
+            throw new InputFileException(file, 0, "is a folder, not " + article(what) + " " + what);
         }
         boolean pipe = !attributes.isRegularFile();
         if (pipe && !isDescriptor(file)) {
-            throw new InputFileException(file, 0, "is not a regular file (a FIFO, device or socket); a " + what
+            throw new InputFileException(file, 0, "is not a regular file (a FIFO, device or socket); " + article(what) + " " + what
                     + " must be one (a pipe is read when given as /dev/stdin or <(command))");
         }
         if (!pipe && attributes.size() > maxBytes) {
@@ -55,7 +55,11 @@ public final class InputFiles {
     }
 
     private static String tooLarge(String size, long maxBytes, String what) {
-        return "is too large for a " + what + " (" + size + "; at most " + maxBytes + ")";
+        return "is too large for " + article(what) + " " + what + " (" + size + "; at most " + maxBytes + ")";
+    }
+
+    private static String article(String what) {
+        return "aeiou".indexOf(what.charAt(0)) >= 0 ? "an" : "a";
     }
 
     /** What {@code file} is, following links; a missing file, a dangling link and a loop of links are refused. */

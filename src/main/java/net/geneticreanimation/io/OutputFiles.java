@@ -38,11 +38,6 @@ public final class OutputFiles {
         if (target.toString().isEmpty() || target.toAbsolutePath().getFileName() == null) {
             throw new Refused(prefix + "the path '" + target + "' names no file; name one");
         }
-        try {
-            AtomicFiles.refuseUnlessRegular(target);
-        } catch (IOException e) {
-            throw new Refused(prefix + e.getMessage());
-        }
         Path folder = target.toAbsolutePath().getParent();
         if (!Files.isDirectory(folder)) {
             throw new Refused(prefix + target + ": " + (Files.exists(folder) ? folder + " is not a folder"
@@ -51,14 +46,19 @@ public final class OutputFiles {
         if (!Files.isWritable(folder)) {
             throw new Refused(prefix + target + ": cannot write into " + folder + ": permission denied");
         }
-        for (Path input : inputs) {
-            if (input != null && sameFile(target, input)) {
-                throw new Refused(prefix + target + " is also an input of this command; choose another file");
-            }
+        try {
+            AtomicFiles.refuseUnlessRegular(target);
+        } catch (IOException e) {
+            throw new Refused(prefix + e.getMessage());
         }
         if (isRunFolder(folder)) {
             throw new Refused(prefix + target + " is in the run folder " + folder + ", which only its run writes;"
                     + " choose another folder");
+        }
+        for (Path input : inputs) {
+            if (input != null && sameFile(target, input)) {
+                throw new Refused(prefix + target + " is also an input of this command; choose another file");
+            }
         }
     }
 

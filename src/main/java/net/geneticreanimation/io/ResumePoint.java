@@ -216,10 +216,10 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
 
     /**
      * Recomputes the last complete generation and checks that the file holds exactly what an
-     * uninterrupted run would have: first that its individuals are, in order, those that
-     * breeding the generation before gives (generation 0: the run's starting population), since
-     * the next generation is bred from them by position; then, simulating them again, that each
-     * scores exactly the fitness the file records. This catches lines swapped or edited by hand
+     * uninterrupted run would have: simulating its individuals again, that each scores exactly
+     * the fitness the file records; then that they are, in order, those that breeding the
+     * generation before gives (generation 0: the run's starting population), since the next
+     * generation is bred from them by position. This catches lines swapped or edited by hand
      * and a folder made by a program version that simulates differently, any of which would
      * continue into a run unlike the original. Costs one generation's evaluation. Results do
      * not depend on {@code threads}.
@@ -232,22 +232,22 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         Generation last = lastComplete.get();
         List<Genome> genomes = last.individuals().stream().map(Individual::genome).toList();
-        List<Score> scores;
         try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(),
                 threads)) {
-            checkOrder(last, new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed()));
-            scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
-        }
-        for (int i = 0; i < genomes.size(); i++) {
-            double recorded = last.individuals().get(i).fitness();
-            double simulated = scores.get(i).fitness();
-            if (Double.compare(recorded, simulated) != 0) {
-                throw new InputFileException(folder.generationFile(last.number()),
-                        PopulationFile.FIRST_INDIVIDUAL_LINE + i, "records fitness " + recorded + " but simulating it"
-                        + " again gives " + simulated + ": the file was edited, or the run was made by a version that"
-                        + " simulates differently (" + (version.isEmpty() ? "unknown" : version) + "); continuing it"
-                        + " would not give the run it began");
+            List<Score> scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
+            for (int i = 0; i < genomes.size(); i++) {
+                double recorded = last.individuals().get(i).fitness();
+                double simulated = scores.get(i).fitness();
+                if (Double.compare(recorded, simulated) != 0) {
+                    throw new InputFileException(folder.generationFile(last.number()),
+                            PopulationFile.FIRST_INDIVIDUAL_LINE + i, "records fitness " + recorded + " but simulating"
+                            + " it again gives " + simulated + ": the file was edited, or the run was made by a version"
+                            + " that simulates differently (" + (version.isEmpty() ? "unknown" : version) + ");"
+                            + " continuing it would not give the run it began");
+                }
             }
+            // Lines moved together with their fitness pass the simulation; the order is checked by breeding.
+            checkOrder(last, new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed()));
         }
     }
 

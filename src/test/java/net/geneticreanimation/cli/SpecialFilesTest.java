@@ -119,13 +119,21 @@ class SpecialFilesTest {
     void outputsReplaceNeitherTheInputNorAFileOfARun() throws Exception {
         byte[] genome = Files.readAllBytes(Path.of(best()));
         byte[] settings = Files.readAllBytes(run.resolve(RunFolder.SETTINGS));
-        refusedAtOnce(Main.USAGE, "is an input of this replay", "replay", best(), "--headless", "--trace", best());
-        refusedAtOnce(Main.USAGE, "is an input of this replay", "replay", best(), "--gif",
+        Path worm = Files.copy(Path.of(best()), temp.resolve("worm.txt"));
+        Path config = Files.writeString(temp.resolve("mine.properties"), "lifespan=30\n");
+        refusedAtOnce(Main.USAGE, "is also an input of this command", "replay", worm.toString(), "--headless",
+                "--trace", worm.toString());
+        refusedAtOnce(Main.USAGE, "is also an input of this command", "replay", worm.toString(), "--config",
+                config.toString(), "--gif", config.toString());
+        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace", best());
+        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--gif",
                 run.resolve(RunFolder.SETTINGS).toString());
-        refusedAtOnce(Main.USAGE, "is a file of the run in " + run, "replay", best(), "--headless", "--trace",
+        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace",
                 run.resolve(RunFolder.bestFileName(1)).toString());
         assertThat(Files.readAllBytes(Path.of(best()))).isEqualTo(genome);
         assertThat(Files.readAllBytes(run.resolve(RunFolder.SETTINGS))).isEqualTo(settings);
+        assertThat(Files.readAllBytes(worm)).isEqualTo(genome);
+        assertThat(config).hasContent("lifespan=30");
     }
 
     @Test
@@ -146,5 +154,136 @@ class SpecialFilesTest {
         Files.createDirectories(folder.resolve(RunFolder.SETTINGS));
         refusedAtOnce(Main.USAGE, folder.resolve(RunFolder.SETTINGS) + ": is a folder, not a settings file", "replay",
                 folder.resolve("best.txt").toString(), "--headless");
+    }
+
+    /** Every file of {@code folder}, by name, with its bytes: to show that a refused command changed none. */
+    private static java.util.Map<String, byte[]> contents(Path folder) throws IOException {
+        java.util.Map<String, byte[]> contents = new java.util.TreeMap<>();
+        for (String name : net.geneticreanimation.run.Soak.names(folder)) {
+            contents.put(name, Files.readAllBytes(folder.resolve(name)));
+        }
+        return contents;
+    }
+
+    private static void assertUnchanged(Path folder, java.util.Map<String, byte[]> before) throws IOException {
+        java.util.Map<String, byte[]> after = contents(folder);
+        assertThat(after.keySet()).isEqualTo(before.keySet());
+        before.forEach((name, bytes) -> assertThat(after.get(name)).as(name).isEqualTo(bytes));
+    }
+
+    @Test
+    void plotOutReplacesNoFileOfARunFolderItsOwnOrAnothers() throws Exception {
+        Path mine = net.geneticreanimation.testing.Folders.copy(run, temp.resolve("mine"));
+        Path other = net.geneticreanimation.testing.Folders.copy(run, temp.resolve("other"));
+        var mineBefore = contents(mine);
+        var otherBefore = contents(other);
+        for (String name : new String[] {RunFolder.STATS, RunFolder.SETTINGS, RunFolder.bestFileName(1),
+                RunFolder.generationFileName(2), RunFolder.LOCK, "chart.png"}) {
+            refusedAtOnce(Main.USAGE, "is in the run folder " + mine, "plot", mine.toString(), "--out",
+                    mine.resolve(name).toString());
+            refusedAtOnce(Main.USAGE, "is in the run folder " + other, "plot", mine.toString(), "--out",
+                    other.resolve(name).toString());
+        }
+        assertUnchanged(mine, mineBefore);
+        assertUnchanged(other, otherBefore);
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", mine.toString());
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+    }
+
+    @Test
+    void replayAllCsvReplacesNeitherAnInputNorAFileOfARun() throws Exception {
+        Path mine = net.geneticreanimation.testing.Folders.copy(run, temp.resolve("mine"));
+        Path config = Files.writeString(temp.resolve("mine.properties"), "lifespan=30\n");
+        Path second = Files.copy(mine.resolve(RunFolder.generationFileName(1)), temp.resolve("second.txt"));
+        var before = contents(mine);
+        String first = Files.copy(mine.resolve(RunFolder.generationFileName(2)), temp.resolve("first.txt")).toString();
+        for (Path csv : new Path[] {Path.of(first), second, config}) {
+            refusedAtOnce(Main.USAGE, "--csv: " + csv + " is also an input of this command", "replay", first,
+                    second.toString(), "--headless", "--all", "--config", config.toString(), "--csv", csv.toString());
+        }
+        for (String name : new String[] {RunFolder.generationFileName(2), RunFolder.STATS, RunFolder.SETTINGS,
+                RunFolder.bestFileName(0), RunFolder.LOCK, "motions.csv"}) {
+            refusedAtOnce(Main.USAGE, "is in the run folder " + mine, "replay", second.toString(),
+                    mine.resolve(RunFolder.generationFileName(2)).toString(), "--headless", "--all", "--csv",
+                    mine.resolve(name).toString());
+        }
+        assertUnchanged(mine, before);
+        assertThat(second).hasSameBinaryContentAs(run.resolve(RunFolder.generationFileName(1)));
+        assertThat(config).hasContent("lifespan=30");
+    }
+
+    @Test
+    void aFifoAsAnExperimentFileIsRefusedAtOnce() throws Exception {
+        Path fifo = fifo(temp.resolve("experiment-fifo"));
+        refusedAtOnce(Main.USAGE, fifo + ": is not a regular file", "experiment", fifo.toString(), "--out",
+                temp.resolve("x").toString(), "--tasks");
+    }
+
+    @Test
+    void anEndlessStreamOrADeviceAsAnExperimentFileStopsAtItsLimit() throws Exception {
+        Process experiment = GeneticReanimation.start(temp.resolve("logs"), "experiment", "/dev/stdin", "--out",
+                temp.resolve("x").toString(), "--tasks");
+        byte[] comments = new byte[64 * 1024];
+        for (int i = 0; i < comments.length; i += 2) {
+            comments[i] = '#';
+            comments[i + 1] = '\n';
+        }
+        try (OutputStream in = experiment.getOutputStream()) {
+            while (experiment.isAlive()) {
+                in.write(comments);
+            }
+        } catch (IOException closedByTheReader) {
+            // The program stopped reading at its limit and ended: what is expected.
+        }
+        assertThat(experiment.waitFor()).isEqualTo(Main.USAGE);
+        assertThat(Files.readString(temp.resolve("logs").resolve("err.txt"))).isEqualTo(
+                "/dev/stdin: is too large for an experiment file (more than 1048576 bytes; at most 1048576)\n");
+        // A zero device of our own, where the system lets us make one.
+        Path zero = temp.resolve("myzero");
+        if (new ProcessBuilder("mknod", zero.toString(), "c", "1", "5").start().waitFor() == 0) {
+            refusedAtOnce(Main.USAGE, zero + ": is not a regular file", "experiment", zero.toString(), "--out",
+                    temp.resolve("x").toString(), "--tasks");
+        }
+    }
+
+    @Test
+    void outputNamesUpTo255BytesAreWritten() throws Exception {
+        String longName = "t".repeat(251) + ".csv";
+        Path trace = temp.resolve(longName);
+        GeneticReanimation.Result traced = GeneticReanimation.run("replay", best(), "--headless", "--trace",
+                trace.toString());
+        assertThat(traced.exitCode()).as(traced.err()).isZero();
+        assertThat(trace).content().hasLineCount(31);
+        Path png = temp.resolve("\u00e9".repeat(125) + ".png"); // 250 bytes in UTF-8
+        GeneticReanimation.Result plotted = GeneticReanimation.run("plot", run.toString(), "--out", png.toString());
+        assertThat(plotted.exitCode()).as(plotted.err()).isZero();
+        assertThat(png).isNotEmptyFile();
+        try (var files = Files.list(temp)) {
+            assertThat(files.map(f -> f.getFileName().toString())).noneMatch(name -> name.endsWith(".tmp"));
+        }
+    }
+
+    @Test
+    void everyRefusedOutputExitsTwoWhateverMakesItBad() throws Exception {
+        Path missing = temp.resolve("no-such-folder").resolve("trace.csv");
+        refusedAtOnce(Main.USAGE, "--trace: " + missing + ": its folder " + missing.getParent() + " does not exist",
+                "replay", best(), "--headless", "--trace", missing.toString());
+        Path file = Files.writeString(temp.resolve("notes.txt"), "mine\n");
+        refusedAtOnce(Main.USAGE, "--gif: " + file.resolve("x.gif") + ": " + file + " is not a folder", "replay", best(),
+                "--gif", file.resolve("x.gif").toString());
+        refusedAtOnce(Main.USAGE, "--out: " + temp + ": is a folder", "plot", run.toString(), "--out", temp.toString());
+        refusedAtOnce(Main.USAGE, file.resolve("run") + ": cannot create the folder: Not a directory", "evolve",
+                "--out", file.resolve("run").toString());
+        Path locked = Files.createDirectories(temp.resolve("locked"));
+        locked.toFile().setWritable(false);
+        try {
+            if (!Files.isWritable(locked)) { // as root every folder is writable: nothing to see there
+                refusedAtOnce(Main.USAGE, "cannot write into " + locked + ": permission denied", "replay", best(),
+                        "--headless", "--trace", locked.resolve("t.csv").toString());
+            }
+        } finally {
+            locked.toFile().setWritable(true);
+        }
+        assertThat(file).hasContent("mine");
     }
 }
