@@ -110,8 +110,10 @@ public final class EvolutionRun {
         if (point.folder() != folder || !point.config().equals(config)) {
             throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
         }
+        // The folder read may since have been swapped for another: checked before the claim
+        // (which would add a lock file to the other folder) and again under it.
+        folder.checkUnchanged();
         try (RunClaim claim = RunClaim.take(folder)) {
-            // Checked again under the claim: the folder read may since have been swapped for another.
             folder.checkUnchanged();
             point.discardUnfinished();
             if (point.lastComplete().isPresent() && point.finished()) {

@@ -92,4 +92,76 @@ class HostileInputCommandTest {
                 "genetic-reanimation evolve: --resume continues with the run's own settings and folder; "
                         + "it cannot be combined with --seed, --lifespan");
     }
+
+    @Test
+    void numbersNoRunCanUseAreRefusedWithTheirFileAndLine() throws Exception {
+        Path experiment = Files.writeString(temp.resolve("gen.properties"), "seeds = 1\ngenerations = 20000000\n[a]\n");
+        assertRefused(GeneticReanimation.run("experiment", experiment.toString(), "--out", temp.resolve("x").toString(),
+                "--tasks"), experiment + ":2: generations must be in 1..10000000, was 20000000");
+        Path run = SmallRuns.run(SmallRuns.config(4, 3, 10, 1), temp.resolve("run"));
+        Path stats = run.resolve(RunFolder.STATS);
+        java.util.List<String> lines = new java.util.ArrayList<>(Files.readAllLines(stats));
+        lines.set(4, "3,-1.0E308,1.0E308,1.0E308,0");
+        Files.writeString(stats, String.join("\n", lines) + "\n");
+        assertRefused(GeneticReanimation.run("plot", run.toString(), "--out", temp.resolve("p.png").toString()),
+                stats + ":5: records fitness -1.0E308, which no life of this run can score");
+        assertThat(temp.resolve("p.png")).doesNotExist();
+    }
+
+    @Test
+    void tasksOfAPathWithALineBreakAreRefusedRatherThanSplit() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("two\nlines"));
+        Path experiment = Files.writeString(folder.resolve("e.properties"), "seeds = 1-2\n[a]\n");
+        GeneticReanimation.Result result = GeneticReanimation.run("experiment", experiment.toString(), "--out",
+                temp.resolve("x").toString(), "--tasks");
+        assertRefused(result, "genetic-reanimation experiment: the path '");
+        assertThat(result.err()).contains("holds a line break");
+        assertThat(result.out()).isEmpty();
+    }
+
+    @Test
+    void tasksOfAnExperimentReadFromAPipeAreRefused() throws Exception {
+        Path logs = temp.resolve("logs");
+        Process tasks = GeneticReanimation.start(logs, "experiment", "/dev/stdin", "--out", temp.resolve("x").toString(),
+                "--tasks");
+        try (java.io.OutputStream in = tasks.getOutputStream()) {
+            in.write("seeds = 1-2\n[a]\n".getBytes(StandardCharsets.US_ASCII));
+        }
+        assertThat(tasks.waitFor()).isEqualTo(Main.USAGE);
+        assertThat(Files.readString(logs.resolve("out.txt"))).isEmpty();
+        assertThat(Files.readString(logs.resolve("err.txt"))).hasLineCount(1).contains("/dev/stdin is not a regular"
+                + " file (a pipe?); each task reads the experiment file again");
+    }
+
+    @Test
+    void messagesNameEachThingOnceAndAsItIs() throws Exception {
+        Path experiment = Files.writeString(temp.resolve("gen0.properties"), "seeds = 1\ngenerations = 99999999999\n"
+                + "[a]\n");
+        assertRefused(GeneticReanimation.run("experiment", experiment.toString(), "--out", temp.resolve("x").toString(),
+                "--tasks"), experiment + ":2: generations must be in 1..10000000, was 99999999999");
+
+        Path empty = Files.createDirectories(temp.resolve("empty"));
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", empty.toString(), "--headless");
+        assertRefused(replay, empty + ": is a folder that holds no run");
+        assertThat(replay.err()).doesNotContain("is a run folder");
+
+        Path run = SmallRuns.run(SmallRuns.config(2, 3, 10, 1), temp.resolve("run"));
+        String[] plot = new String[23];
+        plot[0] = "plot";
+        java.util.Arrays.fill(plot, 1, 22, run.toString());
+        plot[22] = "--out=" + temp.resolve("many.png");
+        GeneticReanimation.Result many = GeneticReanimation.run(plot);
+        assertThat(many.exitCode()).as(many.err()).isZero();
+        assertThat(many.out()).contains("(800 x 8000, 21 runs)");
+
+        // Under a locale without UTF-8, a name with non-ASCII letters: one line naming the locale.
+        ProcessBuilder builder = new ProcessBuilder(GeneticReanimation.javaCommand("evolve", "--out",
+                temp.resolve("\u00e9t\u00e9").toString()));
+        builder.environment().put("LC_ALL", "C");
+        builder.environment().put("LANG", "C");
+        builder.redirectErrorStream(true).redirectOutput(temp.resolve("c.txt").toFile());
+        assertThat(builder.start().waitFor()).isEqualTo(Main.USAGE);
+        assertThat(Files.readAllLines(temp.resolve("c.txt"))).singleElement().asString()
+                .contains("cannot be a file name here: the system's character set").doesNotContain("Malformed");
+    }
 }

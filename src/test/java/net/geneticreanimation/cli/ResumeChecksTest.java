@@ -83,6 +83,37 @@ class ResumeChecksTest {
         assertRefused(folder, last + ":" + (PopulationFile.FIRST_INDIVIDUAL_LINE + 1) + ": records fitness ");
     }
 
+    /** Swaps the lines of individuals {@code a} and {@code b} in {@code file}: each keeps its own fitness. */
+    private static void swap(Path file, int a, int b) throws Exception {
+        List<String> lines = new ArrayList<>(Files.readAllLines(file, StandardCharsets.ISO_8859_1));
+        java.util.Collections.swap(lines, PopulationFile.FIRST_INDIVIDUAL_LINE - 1 + a,
+                PopulationFile.FIRST_INDIVIDUAL_LINE - 1 + b);
+        Files.writeString(file, String.join("\n", lines) + "\n", StandardCharsets.ISO_8859_1);
+    }
+
+    @Test
+    void swappedLinesInTheLastCompleteGenerationAreRefused() throws Exception {
+        Path folder = stoppedAfterTwo("swapped");
+        Path last = folder.resolve(RunFolder.generationFileName(2));
+        swap(last, 1, 2);
+        assertRefused(folder, last + ":" + (PopulationFile.FIRST_INDIVIDUAL_LINE + 1) + ": holds the individual that"
+                + " breeding generation-1.txt puts on line " + (PopulationFile.FIRST_INDIVIDUAL_LINE + 2)
+                + ": lines were moved");
+
+        // Generation 0 is checked against the run's start, the seed's random population here.
+        Path first = Folders.copy(uninterrupted, temp.resolve("swapped-first"));
+        for (int g = 1; g < GENERATIONS; g++) {
+            Files.delete(first.resolve(RunFolder.generationFileName(g)));
+            Files.delete(first.resolve(RunFolder.bestFileName(g)));
+        }
+        Path stats = first.resolve(RunFolder.STATS);
+        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 2)) + "\n");
+        swap(first.resolve(RunFolder.generationFileName(0)), 0, 3);
+        assertRefused(first, first.resolve(RunFolder.generationFileName(0)) + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE
+                + ": holds the individual that the seed's random population puts on line "
+                + (PopulationFile.FIRST_INDIVIDUAL_LINE + 3));
+    }
+
     @Test
     void aLostStatsFileIsRebuiltFromTheGenerationFilesAndNoGenerationIsLost() throws Exception {
         Path folder = stoppedAfterTwo("lost-stats");

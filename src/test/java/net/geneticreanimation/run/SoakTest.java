@@ -38,4 +38,14 @@ class SoakTest {
         Files.delete(temp.resolve("a").resolve("best-3.txt"));
         assertThat(Soak.differences(temp.resolve("a"), temp.resolve("b"))).containsExactly("stats.csv", "best-3.txt");
     }
+
+    @Test
+    void asManyPiecesAsGenerationsStopAfterEveryGeneration() throws Exception {
+        assertThat(new Soak(SmallRuns.config(10, 3, 5, 1), 10, 10, 1).stops()).containsExactly(0, 1, 2, 3, 4, 5, 6, 7, 8);
+        Soak soak = new Soak(SmallRuns.config(3, 3, 5, 1), 3, 10, 1);
+        assertThat(soak.stops()).containsExactly(0, 1);
+        soak.runWhole(temp.resolve("whole"), SmallRuns.VERSION);
+        assertThat(soak.runInPieces(temp.resolve("pieces"), SmallRuns.VERSION)).containsExactly(0, 1, 2);
+        assertThat(Soak.differences(temp.resolve("whole"), temp.resolve("pieces"))).isEmpty();
+    }
 }
