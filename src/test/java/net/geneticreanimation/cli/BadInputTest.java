@@ -95,11 +95,11 @@ class BadInputTest {
     }
 
     @Test
-    void anOutputFolderThatCannotBeCreatedFailsWithExitOne() throws IOException {
+    void anOutputFolderThatCannotBeCreatedIsRefusedWithExitTwo() throws IOException {
         Path file = dir.resolve("plain-file");
         Files.writeString(file, "not a folder");
         Cli run = Cli.run("evolve", "--out", file.resolve("run").toString(), "--generations", "1");
-        assertOneLineError(run, 1, "cannot write");
+        assertOneLineError(run, 2, "cannot create the folder");
     }
 
     @Test
@@ -107,7 +107,7 @@ class BadInputTest {
         Path out = dir.resolve("run");
         assertThat(evolve("--generations", "1", "--lifespan", "10", "--population", "2").exitCode()).isZero();
         byte[] before = Files.readAllBytes(out.resolve("generation-0.txt"));
-        assertOneLineError(evolve("--generations", "1", "--lifespan", "20"), 1, "already holds a run");
+        assertOneLineError(evolve("--generations", "1", "--lifespan", "20"), 2, "already holds a run");
         assertThat(Files.readAllBytes(out.resolve("generation-0.txt"))).isEqualTo(before);
     }
 

@@ -34,8 +34,8 @@ class DiskTroubleTest {
     void anOutFolderUnderARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
         GeneticReanimation.Result result = GeneticReanimation.run(evolve(file.resolve("run")));
-        assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
-        assertThat(result.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + file.resolve("run")
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file.resolve("run")
                 + ": cannot create the folder: Not a directory\n");
     }
 
@@ -43,8 +43,8 @@ class DiskTroubleTest {
     void anOutFolderThatIsARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
         GeneticReanimation.Result result = GeneticReanimation.run(evolve(file));
-        assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
-        assertThat(result.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + file
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file
                 + ": exists and is not a folder\n");
     }
 
@@ -53,8 +53,8 @@ class DiskTroubleTest {
         Path proc = Path.of("/proc");
         assumeThat(Files.isDirectory(proc.resolve("self"))).as("a Linux /proc").isTrue();
         GeneticReanimation.Result result = GeneticReanimation.run(evolve(proc.resolve("genetic-reanimation-run")));
-        assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
-        assertThat(result.err()).startsWith("genetic-reanimation evolve: cannot write: /proc/genetic-reanimation-run: "
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).startsWith("genetic-reanimation evolve: /proc/genetic-reanimation-run: "
                 + "cannot create the folder: ").hasLineCount(1);
     }
 

@@ -41,10 +41,15 @@ class OneWriterTest {
                     assertThat(winner).as("a second writer succeeded in round %d", round).isEqualTo(-1);
                     winner = s;
                 } else {
-                    assertThat(code).as(err).isEqualTo(Main.FAILURE);
-                    assertThat(err).hasLineCount(1).containsAnyOf(
-                            folder + ": another process is writing this run; let it finish or stop it first",
-                            folder + ": already holds a run");
+                    // Refused while the winner writes (a failure that ends with it), or after it began (bad input).
+                    assertThat(err).hasLineCount(1);
+                    if (code == Main.FAILURE) {
+                        assertThat(err).contains(folder + ": another process is writing this run; let it finish or"
+                                + " stop it first");
+                    } else {
+                        assertThat(code).as(err).isEqualTo(Main.USAGE);
+                        assertThat(err).contains(folder + ": already holds a run");
+                    }
                 }
             }
             assertThat(winner).as("no writer succeeded in round %d", round).isPositive();
