@@ -17,9 +17,9 @@ import javax.swing.filechooser.FileNameExtensionFilter;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
-import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
@@ -258,6 +258,8 @@ final class FileActions {
             AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
             PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())));
             model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
+        } catch (OutputFiles.Refused e) {
+            showProblem("Cannot save", e.getMessage());
         } catch (IOException e) {
             showProblem("Cannot save", file + ": " + e.getMessage());
         }
@@ -283,6 +285,8 @@ final class FileActions {
             OutputFiles.check("", chosen.get(), List.of());
             chart.writePng(chosen.get(), 1000, 500);
             model.setMessage("Chart saved to " + chosen.get() + ".");
+        } catch (OutputFiles.Refused e) {
+            showProblem("Cannot export", e.getMessage());
         } catch (IOException e) {
             showProblem("Cannot export", chosen.get() + ": " + e.getMessage());
         }
@@ -306,6 +310,8 @@ final class FileActions {
                 OutputFiles.check("", file, List.of());
                 int frames = ReplayGif.write(replayed.track(), file);
                 message = "Recorded " + file + " (" + frames + " frames).";
+            } catch (OutputFiles.Refused e) {
+                message = "Cannot record: " + e.getMessage();
             } catch (IOException e) {
                 message = "Cannot record " + file + ": " + e.getMessage();
             } catch (InterruptedException e) {

@@ -9,8 +9,8 @@ import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.BasicFileAttributes;
-import java.util.HashSet;
-import java.util.Set;
+import java.util.ArrayList;
+import java.util.List;
 
 /**
  * A run folder claimed for writing by this process, so that two runs never write one folder at
@@ -19,15 +19,15 @@ import java.util.Set;
  * own lock file, {@value RunFolder#LOCK}, which holds nothing. Where locks belong to the process
  * (POSIX), closing any other handle this process has on a locked file drops the lock, so this
  * process never opens the lock file of a folder it claims a second time: its claims are kept in
- * a set, asked first by {@link #take} and {@link #held}. The claim ends when closed or when the
+ * a list, asked first by {@link #take} and {@link #held}. The claim ends when closed or when the
  * process ends, however it ends, so a killed run never leaves a stale claim; the empty file
  * stays (removing it would let two processes lock two different files of one name). The lock
  * is advisory: it keeps out other instances of this program. A claim is not thread-safe; the
  * static methods are.
  */
 public final class RunClaim implements AutoCloseable {
-    /** The lock files this process holds, by file key (or real path where there is none). */
-    private static final Set<Object> HELD_HERE = new HashSet<>();
+    /** The lock files this process holds, by file key (or real path where there is none); a few at most. */
+    private static final List<Object> HELD_HERE = new ArrayList<>();
 
     private final FileChannel channel;
     private final Object key;
