@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Locale;
 import net.geneticreanimation.experiment.Experiment;
 import net.geneticreanimation.experiment.ExperimentReport;
@@ -11,6 +12,7 @@ import net.geneticreanimation.experiment.ExperimentResults;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.render.BandChart;
 import net.geneticreanimation.render.ChartLook;
 
@@ -33,6 +35,10 @@ final class ExperimentReportWriter {
             throw new InputFileException(out, 0, "no run of " + experiment.file() + " has finished yet");
         }
         Files.createDirectories(into);
+        for (String name : List.of(ExperimentReport.BEST_FITNESS_CHART, ExperimentReport.SUMMARY, ExperimentReport.RUNS,
+                ExperimentReport.MARKDOWN)) {
+            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+        }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
         AtomicFiles.write(into.resolve(ExperimentReport.SUMMARY), report.summaryCsv());
