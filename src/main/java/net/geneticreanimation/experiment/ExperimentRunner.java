@@ -24,11 +24,13 @@ import net.geneticreanimation.run.EvolutionRun;
  * machine with c cores, c runs of one thread each keep every core busy with no hand-over
  * between threads inside a generation, which is why this scales better than one run on c
  * threads (see docs/performance.md). Each run is an ordinary {@link EvolutionRun} writing an
- * ordinary run folder, so its files are exactly those {@code evolve} writes for its settings.
+ * ordinary run folder, so its files are exactly those {@code evolve} writes for its settings,
+ * and its folder is taken by the same rule ({@link RunFolder#checkNew}).
  *
  * <p>Runs already finished in the folder are skipped; runs cut short (a killed experiment, a
  * preempted cluster job) are resumed, which ends byte for byte as an uninterrupted run. A folder
- * that holds a run of other settings is refused before anything starts.
+ * that holds a run of other settings, or that no new run may take (a stale start, other files), is
+ * refused before anything starts.
  *
  * <p>Run it from one thread. Interrupting that thread stops every run; what they finished is on
  * disk. The observer is called from the runs' threads, so it must be thread-safe.
@@ -147,11 +149,12 @@ public final class ExperimentRunner {
         }
     }
 
-    /** What the folder of {@code task} holds; refuses a folder of another run. */
-    private Plan plan(Experiment.Task task) throws InputFileException, InvalidSettingException {
+    /** What the folder of {@code task} holds; refuses a folder of another run, or one no new run may take. */
+    private Plan plan(Experiment.Task task) throws InputFileException, InvalidSettingException, IOException {
         RunConfig config = experiment.config(task);
         Path folder = task.folder(out);
         if (!Files.exists(folder.resolve(RunFolder.SETTINGS))) {
+            RunFolder.checkNew(folder);
             return new Plan(task, config, 0);
         }
         ResumePoint point = ResumePoint.read(folder);

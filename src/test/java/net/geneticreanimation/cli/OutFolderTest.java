@@ -84,7 +84,7 @@ class OutFolderTest {
         assertThat(Files.readAllBytes(stale.resolve(RunFolder.INITIAL_POPULATION))).isEqualTo(population);
 
         // The experiment runner takes its runs' folders by the same rule.
-        Path experiment = Files.writeString(temp.resolve("e.properties"), "seeds = 1\ngenerations = 2\n"
+        Path experiment = Files.writeString(temp.resolve("e.properties"), "seeds = 1-2\ngenerations = 2\n"
                 + "population = 4\nlifespan = 20\n[only]\n");
         Path armRun = Files.createDirectories(temp.resolve("ex").resolve("only").resolve("seed-1"));
         Files.copy(stale.resolve(RunFolder.INITIAL_POPULATION), armRun.resolve(RunFolder.INITIAL_POPULATION));
@@ -93,6 +93,7 @@ class OutFolderTest {
         assertThat(experimented.exitCode()).as(experimented.err()).isEqualTo(Main.USAGE);
         assertThat(experimented.err()).hasLineCount(1).contains(armRun + ": holds " + RunFolder.INITIAL_POPULATION);
         assertThat(net.geneticreanimation.run.Soak.names(armRun)).containsExactly(RunFolder.INITIAL_POPULATION);
+        assertThat(armRun.resolveSibling("seed-2")).as("refused before any run starts").doesNotExist();
     }
 
     @Test
