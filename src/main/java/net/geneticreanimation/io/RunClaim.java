@@ -26,8 +26,12 @@ import java.util.List;
  * static methods are.
  */
 public final class RunClaim implements AutoCloseable {
-    /** The lock files this process holds, by file key (or real path where there is none); a few at most. */
-    private static final List<Object> HELD_HERE = new ArrayList<>();
+    /**
+     * The claims this process holds, a few at most. Held strongly: a claim nobody closed must not
+     * be dropped by the collector (which would close its channel, free its lock file's number
+     * for a new file, and leave this list naming that new file as held).
+     */
+    private static final List<RunClaim> HELD_HERE = new ArrayList<>();
 
     private final FileChannel channel;
     private final Object key;
@@ -75,9 +79,9 @@ public final class RunClaim implements AutoCloseable {
                 if (lock == null) {
                     throw new Busy(directory + ": another process is writing this run; let it finish or stop it first");
                 }
-                Object key = key(lockFile);
-                HELD_HERE.add(key);
-                return new RunClaim(channel, key);
+                RunClaim claim = new RunClaim(channel, key(lockFile));
+                HELD_HERE.add(claim);
+                return claim;
             } catch (OverlappingFileLockException e) {
                 channel.close();
                 throw new Busy(directory + ": this program is already writing this run");
@@ -116,7 +120,11 @@ public final class RunClaim implements AutoCloseable {
     /** Whether this process holds a claim on {@code lockFile}; call holding {@link #HELD_HERE}. */
     private static boolean heldHere(Path lockFile) {
         try {
-            return Files.exists(lockFile, LinkOption.NOFOLLOW_LINKS) && HELD_HERE.contains(key(lockFile));
+            if (!Files.exists(lockFile, LinkOption.NOFOLLOW_LINKS)) {
+                return false;
+            }
+            Object key = key(lockFile);
+            return HELD_HERE.stream().anyMatch(claim -> claim.key.equals(key));
         } catch (IOException e) {
             return false;
         }
@@ -131,10 +139,8 @@ public final class RunClaim implements AutoCloseable {
     @Override
     public void close() throws IOException {
         synchronized (HELD_HERE) {
-            if (channel.isOpen()) {
-                HELD_HERE.remove(key);
-                channel.close();
-            }
+            HELD_HERE.remove(this);
+            channel.close();
         }
     }
 }
