@@ -19,6 +19,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
@@ -252,9 +253,13 @@ final class FileActions {
         Path file = chosen.get();
         Path settings = SavedGenome.ownSettings(file);
         try {
+            OutputFiles.check("", file, List.of());
+            OutputFiles.check("", settings, List.of());
             AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
             PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())));
             model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
+        } catch (OutputFiles.Refused e) {
+            showProblem("Cannot save", e.getMessage());
         } catch (IOException e) {
             showProblem("Cannot save", file + ": " + e.getMessage());
         }
@@ -277,8 +282,11 @@ final class FileActions {
             return;
         }
         try {
+            OutputFiles.check("", chosen.get(), List.of());
             chart.writePng(chosen.get(), 1000, 500);
             model.setMessage("Chart saved to " + chosen.get() + ".");
+        } catch (OutputFiles.Refused e) {
+            showProblem("Cannot export", e.getMessage());
         } catch (IOException e) {
             showProblem("Cannot export", chosen.get() + ": " + e.getMessage());
         }
@@ -299,8 +307,11 @@ final class FileActions {
         background.submit(() -> {
             String message;
             try {
+                OutputFiles.check("", file, List.of());
                 int frames = ReplayGif.write(replayed.track(), file);
                 message = "Recorded " + file + " (" + frames + " frames).";
+            } catch (OutputFiles.Refused e) {
+                message = "Cannot record: " + e.getMessage();
             } catch (IOException e) {
                 message = "Cannot record " + file + ": " + e.getMessage();
             } catch (InterruptedException e) {

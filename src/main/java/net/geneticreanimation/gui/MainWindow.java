@@ -25,7 +25,7 @@ import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
 import javax.swing.ToolTipManager;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -308,8 +308,9 @@ final class MainWindow extends JFrame {
     /** A problem that keeps something from happening: a dialog, or when scripted the problem that ends the program. */
     private void report(String title, String message) {
         if (request.startsAtOnce()) {
+            // Scripted by --screenshot alone too: a problem ends the script, since no picture will come.
             problem = message;
-            closeIfScripted();
+            dispose();
         } else {
             new FileDialogs(this).problem(title, message);
         }
@@ -319,7 +320,11 @@ final class MainWindow extends JFrame {
     private void finishScripted(Generation last) {
         if (last == null || problem != null || model.runConfig().lifespan() > ReplayTrack.MAX_STEPS) {
             request.screenshot().filter(file -> problem == null).ifPresent(this::saveScreenshot);
-            closeIfScripted();
+            if (problem != null) {
+                dispose();
+            } else {
+                closeIfScripted();
+            }
             return;
         }
         finishing = true;
@@ -355,7 +360,7 @@ final class MainWindow extends JFrame {
         try {
             ByteArrayOutputStream png = new ByteArrayOutputStream();
             ImageIO.write(image, "png", png);
-            AtomicFiles.write(file, png.toByteArray());
+            OutputFiles.write("--screenshot", file, List.of(), png.toByteArray());
             model.setMessage("Screenshot saved to " + file);
         } catch (IOException e) {
             problem = "cannot write the screenshot " + file + ": " + e.getMessage();

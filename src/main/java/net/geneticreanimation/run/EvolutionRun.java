@@ -110,7 +110,11 @@ public final class EvolutionRun {
         if (point.folder() != folder || !point.config().equals(config)) {
             throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
         }
+        // The folder read may since have been swapped for another: checked before the claim
+        // (which would add a lock file to the other folder) and again under it.
+        folder.checkUnchanged();
         try (RunClaim claim = RunClaim.take(folder)) {
+            folder.checkUnchanged();
             point.discardUnfinished();
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
@@ -165,6 +169,7 @@ public final class EvolutionRun {
 
     private void finish(Generation generation, Observer observer) throws IOException, InterruptedException {
         try {
+            folder.checkUnchanged();
             observer.generationEvaluated(generation);
             folder.record(generation);
         } catch (ClosedByInterruptException e) {
