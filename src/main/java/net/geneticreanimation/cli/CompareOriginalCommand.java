@@ -65,7 +65,7 @@ public final class CompareOriginalCommand implements Callable<Integer> {
         for (Path folder : folders) {
             RunConfig config = ResumePoint.settings(folder);
             Path statsFile = folder.resolve(RunFolder.STATS);
-            List<StatsFile.Row> rows = StatsFile.read(statsFile, config.generations());
+            List<StatsFile.Row> rows = StatsFile.read(statsFile, config);
             if (rows.size() <= last) {
                 throw new InputFileException(statsFile, 0, "holds " + rows.size() + " generations; generation "
                         + last + " is not among them");
