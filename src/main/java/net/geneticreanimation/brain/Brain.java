@@ -128,6 +128,14 @@ public final class Brain {
         return weights[to * nodes + from];
     }
 
+    /** Output i's node value, in [-1, 1]: what each joint drive maps to its own command. */
+    public double output(int i) {
+        if (i < 0 || i >= layout.outputs()) {
+            throw new IndexOutOfBoundsException("output " + i);
+        }
+        return state[i];
+    }
+
     /** The target angle of output i (0 .. outputs - 1), node_i · π, in radians. */
     public double targetAngle(int i) {
         if (i < 0 || i >= layout.outputs()) {

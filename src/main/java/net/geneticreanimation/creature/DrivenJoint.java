@@ -5,8 +5,10 @@ package net.geneticreanimation.creature;
  */
 public interface DrivenJoint {
     /**
-     * Commands the joint for the next physics step towards {@code restAngle} (jbox2d's sense,
-     * relative to the left segment). Called once per step; allocates nothing.
+     * Commands the joint for the next physics step from its commands, {@code commands[first]}
+     * up to {@code commands[first + outputsPerGap - 1]} (see {@link JointDrive#outputsPerGap}):
+     * a rest angle in jbox2d's sense relative to the left segment, or the muscles' rest
+     * lengths. Called once per step; allocates nothing.
      */
-    void drive(double restAngle);
+    void drive(double[] commands, int first);
 }

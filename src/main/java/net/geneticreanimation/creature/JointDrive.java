@@ -4,15 +4,15 @@ import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.World;
 
 /**
- * How the gap between two neighbouring segments is joined and how its joint follows the rest
- * angle the effector sets. A drive is an immutable description; {@link #join} builds one gap's
+ * How the gap between two neighbouring segments is joined, how many brain outputs drive it,
+ * what each output asks for and how fast the command may follow. A drive is an immutable description; {@link #join} builds one gap's
  * joint into a world and returns the {@link DrivenJoint} that the worm commands once per step,
  * after the brain has acted and before the next physics step.
  *
  * <p>Angles here are jbox2d's (counter-clockwise positive, the mirror of the original's);
  * lengths are metres.
  */
-public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring {
+public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Muscle {
     /**
      * The original's spring constant, in its units kg·px²/s² per radian (a torque per radian of
      * error): scale it with {@link PixelScale#torque}.
@@ -25,15 +25,44 @@ public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring {
      */
     DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale);
 
+    /** Brain outputs per gap, each with its own command: 1, a rest angle; the muscles have 2. */
+    default int outputsPerGap() {
+        return 1;
+    }
+
+    /** Every command at the start, before the brain has acted: a straight worm's rest angle, 0. */
+    default double initialCommand() {
+        return 0;
+    }
+
+    /**
+     * The command an output of node value {@code node} (in [-1, 1]) asks for: the original's
+     * target angle node · π, mirrored into jbox2d's sense.
+     */
+    default double target(double node) {
+        return PixelScale.mirrorAngle(node * Math.PI);
+    }
+
+    /**
+     * The command after one step from {@code command} towards {@code target}: the original's
+     * effector, at most π/10 per step.
+     */
+    default double nextCommand(double command, double target) {
+        return Effector.ORIGINAL.nextRestAngle(command, target);
+    }
+
     /**
      * The drive of this kind, with the servo's gain and torque cap (used by {@link JointKind#SERVO}
-     * only), and its strength (the spring constant or the torque cap) times {@code strength}.
+     * only), the muscles' force cap (used by {@link JointKind#MUSCLE} only), and its strength (the
+     * spring constant, the torque cap or the force cap) times {@code strength}.
      */
-    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double strength, double timeStep) {
+    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double muscleMaxForce,
+                         double strength, double timeStep) {
         return switch (kind) {
             case ORIGINAL -> new RodSpring(ORIGINAL_SPRING_CONSTANT * strength, timeStep);
             case SERVO -> new Servo(servoGain, servoMaxTorque * strength);
             case REVOLUTE_SPRING -> new RevoluteSpring(ORIGINAL_SPRING_CONSTANT * strength);
+            case MUSCLE -> new Muscle(muscleMaxForce * strength);
         };
     }
 }

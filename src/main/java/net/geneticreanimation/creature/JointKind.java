@@ -10,12 +10,28 @@ public enum JointKind {
     /** A revolute joint whose motor is a stiff servo on the angle between the segments ({@link Servo}). */
     SERVO("servo"),
     /** A revolute joint whose motor pushes with the original spring's torque ({@link RevoluteSpring}). */
-    REVOLUTE_SPRING("revolute-spring");
+    REVOLUTE_SPRING("revolute-spring"),
+    /**
+     * Two muscles per gap, along the top and the bottom edge, each a bounded spring-damper
+     * towards a rest length its own brain output sets ({@link Muscle}): two outputs per gap.
+     */
+    MUSCLE("muscle", 2);
 
     private final String key;
+    private final int outputsPerGap;
 
     JointKind(String key) {
+        this(key, 1);
+    }
+
+    JointKind(String key, int outputsPerGap) {
         this.key = key;
+        this.outputsPerGap = outputsPerGap;
+    }
+
+    /** How many brain outputs drive one gap: 1 (a rest angle), or 2 for the muscles (two rest lengths). */
+    public int outputsPerGap() {
+        return outputsPerGap;
     }
 
     /** The name the {@code joint} setting uses. */
@@ -33,7 +49,7 @@ public enum JointKind {
         return null;
     }
 
-    /** Every name, for help texts and error messages: "original, servo, revolute-spring". */
+    /** Every name, for help texts and error messages: "original, servo, revolute-spring, muscle". */
     public static String keys() {
         StringBuilder names = new StringBuilder();
         for (JointKind kind : values()) {

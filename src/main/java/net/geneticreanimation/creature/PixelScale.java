@@ -54,6 +54,11 @@ public record PixelScale(double metresPerPixel) {
         return (float) (pxPerSecondSquared * metresPerPixel);
     }
 
+    /** A force in the original's units (kg·px/s²), in newtons. */
+    public float force(double kgPxPerSecondSquared) {
+        return (float) (kgPxPerSecondSquared * metresPerPixel);
+    }
+
     /** A torque in the original's units (kg·px²/s²), in N·m: it scales with length squared. */
     public float torque(double kgPxSquaredPerSecondSquared) {
         return (float) (kgPxSquaredPerSecondSquared * metresPerPixel * metresPerPixel);

@@ -40,7 +40,8 @@ public record RevoluteSpring(double stiffness) implements JointDrive {
         def.collideConnected = true;
         RevoluteJoint joint = (RevoluteJoint) world.createJoint(def);
         float k = scale.torque(stiffness);
-        return restAngle -> {
+        return (commands, first) -> {
+            double restAngle = commands[first];
             double error = StrictMath.asin(StrictMath.sin(restAngle - joint.getJointAngle()));
             float torque = (float) (k * Math.abs(error));
             if (!Float.isFinite(torque)) {

@@ -79,7 +79,8 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
         }
 
         @Override
-        public void drive(double restAngle) {
+        public void drive(double[] commands, int first) {
+            double restAngle = commands[first];
             Rot q1 = left.getTransform().q;
             Rot q2 = right.getTransform().q;
             Vec2 c1 = left.getPosition();

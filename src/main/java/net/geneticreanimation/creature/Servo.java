@@ -33,7 +33,7 @@ public record Servo(double gain, double maxTorque) implements JointDrive {
         def.maxMotorTorque = scale.torque(maxTorque);
         def.motorSpeed = 0f;
         RevoluteJoint joint = (RevoluteJoint) world.createJoint(def);
-        return restAngle -> joint.setMotorSpeed(motorSpeed(restAngle, joint.getJointAngle()));
+        return (commands, first) -> joint.setMotorSpeed(motorSpeed(commands[first], joint.getJointAngle()));
     }
 
     /** The motor speed that drives {@code angle} towards {@code rest}; 0 if anything is not finite. */

@@ -1,5 +1,6 @@
 package net.geneticreanimation.creature;
 
+import java.util.Arrays;
 import net.geneticreanimation.brain.Brain;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
@@ -13,7 +14,9 @@ import org.jbox2d.dynamics.contacts.ContactEdge;
 /**
  * A worm of a {@link BodyPlan}'s boxes of mass 1 lying in a row 20 px above the ground, 10 px
  * apart, each gap joined and driven by a {@link JointDrive}. Each step its {@link Sensors} read
- * the body into the brain's inputs and joint i follows brain output i. With
+ * the body into the brain's inputs, and each brain output sets one command: with one output per
+ * gap, joint i follows output i; with the muscles' two, gap i follows outputs 2i (top) and
+ * 2i + 1 (bottom). With
  * {@link Blueprint#ORIGINAL} this is the original's worm: five segments, and input i is
  * y(segment i) − y(segment i+1) in original pixels (y down), the numbers the original's brain saw.
  *
@@ -25,9 +28,16 @@ public final class Worm implements Creature, SensedBody {
     private final BodyPlan plan;
     private final Sensors sensors;
     private final Body[] segments;
+    private final JointDrive drive;
+    private final int outputsPerGap;
     private final DrivenJoint[] joints;
-    /** Rest angles in jbox2d's sense (mirrored from the original's). */
-    private final double[] restAngles;
+    /** One per brain output: rest angles in jbox2d's sense (mirrored from the original's), or rest lengths. */
+    private final double[] commands;
+    /** The centre of segment i's front end and of segment i+1's back end, in their own frames: the gap's ends. */
+    private final Vec2 frontEnd;
+    private final Vec2 backEnd;
+    private final Vec2 scratchFront = new Vec2();
+    private final Vec2 scratchBack = new Vec2();
     private final double[] inputs;
     private int steps;
 
@@ -41,8 +51,17 @@ public final class Worm implements Creature, SensedBody {
         this.sensors = blueprint.sensors();
         int count = plan.segments();
         this.segments = new Body[count];
+        this.drive = drive;
+        this.outputsPerGap = drive.outputsPerGap();
+        if (blueprint.outputsPerGap() != outputsPerGap) {
+            throw new IllegalArgumentException("the blueprint's brain has " + blueprint.outputsPerGap()
+                    + " outputs per gap, the joint needs " + outputsPerGap);
+        }
         this.joints = new DrivenJoint[plan.joints()];
-        this.restAngles = new double[plan.joints()];
+        this.commands = new double[plan.joints() * outputsPerGap];
+        Arrays.fill(commands, drive.initialCommand());
+        this.frontEnd = new Vec2(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), 0f);
+        this.backEnd = new Vec2(-scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), 0f);
         this.inputs = new double[sensors.count(plan)];
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2));
@@ -74,11 +93,24 @@ public final class Worm implements Creature, SensedBody {
         steps++;
         sensors.read(this, steps, inputs);
         brain.think(inputs);
-        for (int i = 0; i < joints.length; i++) {
-            double target = PixelScale.mirrorAngle(brain.targetAngle(i));
-            restAngles[i] = Effector.ORIGINAL.nextRestAngle(restAngles[i], target);
-            joints[i].drive(restAngles[i]);
+        for (int k = 0; k < commands.length; k++) {
+            commands[k] = drive.nextCommand(commands[k], drive.target(brain.output(k)));
         }
+        for (int i = 0; i < joints.length; i++) {
+            joints[i].drive(commands, i * outputsPerGap);
+        }
+    }
+
+    /**
+     * The length of gap i, px: the distance between the centre of segment i's front end and the
+     * centre of segment i+1's back end (10 px when the worm lies straight at the start).
+     */
+    public double gapLengthPx(int gap) {
+        segments[gap].getWorldPointToOut(frontEnd, scratchFront);
+        segments[gap + 1].getWorldPointToOut(backEnd, scratchBack);
+        double dx = scratchBack.x - scratchFront.x;
+        double dy = scratchBack.y - scratchFront.y;
+        return Math.sqrt(dx * dx + dy * dy) / scale.metresPerPixel();
     }
 
     @Override
@@ -136,15 +168,37 @@ public final class Worm implements Creature, SensedBody {
         return joints.length;
     }
 
-    /** Joint i's rest angle as last set, rad (jbox2d's sense); for open-loop benchmarks. */
+    /** Brain outputs, one command each: joints() × the drive's outputs per gap. */
+    public int outputs() {
+        return commands.length;
+    }
+
+    /**
+     * Output k's command as last set (a rest angle, rad in jbox2d's sense, or a muscle's rest
+     * length, px); for open-loop benchmarks and tests.
+     */
+    public double command(int output) {
+        return commands[output];
+    }
+
+    /** Joint i's rest angle as last set, rad (jbox2d's sense); for open-loop benchmarks of one-output joints. */
     public double restAngle(int joint) {
-        return restAngles[joint];
+        return commands[joint];
+    }
+
+    /**
+     * Sets output k's command directly, bypassing sensors, brain and effector, and drives its gap
+     * with it; for open-loop benchmarks and tests.
+     */
+    public void holdCommand(int output, double command) {
+        commands[output] = command;
+        int gap = output / outputsPerGap;
+        joints[gap].drive(commands, gap * outputsPerGap);
     }
 
     /** Drives joint i towards {@code restAngle} directly, bypassing sensors, brain and effector; for open-loop benchmarks. */
     public void holdRestAngle(int joint, double restAngle) {
-        restAngles[joint] = restAngle;
-        joints[joint].drive(restAngle);
+        holdCommand(joint, restAngle);
     }
 
     /** Places segment i at a pose (original pixels and angle) at rest; for tests of the sensors. */

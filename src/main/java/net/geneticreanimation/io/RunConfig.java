@@ -94,11 +94,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 (ModelVersion) v.get(Setting.MODEL),
                 (Double) v.get(Setting.SETAE),
                 (Double) v.get(Setting.JOINT_STRENGTH),
-                (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY));
+                (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY),
+                (Double) v.get(Setting.MUSCLE_STRENGTH));
         @SuppressWarnings("unchecked")
         Sensors sensors = new Sensors((List<SensorKind>) v.get(Setting.INPUTS), (Integer) v.get(Setting.SINE_PERIOD));
         Blueprint blueprint = new Blueprint(new BodyPlan((Integer) v.get(Setting.SEGMENTS)), sensors,
-                (Integer) v.get(Setting.FREE_NODES));
+                (Integer) v.get(Setting.FREE_NODES)).forJoint(physics.joint());
         return new RunConfig((Integer) v.get(Setting.GENERATIONS), (Long) v.get(Setting.SEED),
                 (Integer) v.get(Setting.LIFESPAN), ga, physics, blueprint);
     }
@@ -110,10 +111,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
 
     /**
      * The settings that fix the genome length and what they give, for messages about a file
-     * that does not fit: "segments=5, inputs=height, free-nodes=1: 5 nodes".
+     * that does not fit: "segments=5, inputs=height, free-nodes=1: 5 nodes" (led by "joint=muscle, " for the muscles, whose two outputs per gap change it too).
      */
     public String brainSettings() {
-        return Setting.SEGMENTS.key() + "=" + Setting.SEGMENTS.textIn(this) + ", "
+        String joint = blueprint.outputsPerGap() == 1 ? ""
+                : Setting.JOINT.key() + "=" + Setting.JOINT.textIn(this) + ", ";
+        return joint + Setting.SEGMENTS.key() + "=" + Setting.SEGMENTS.textIn(this) + ", "
                 + Setting.INPUTS.key() + "=" + Setting.INPUTS.textIn(this) + ", "
                 + Setting.FREE_NODES.key() + "=" + Setting.FREE_NODES.textIn(this) + ": "
                 + blueprint.brain().nodes() + " nodes";
@@ -128,7 +131,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
 
     /**
      * Refuses a joint strength that gravity scales beyond the stable range, or a servo whose
-     * torque cap the strength takes beyond its own: each setting is in range, their product not.
+     * torque cap (or muscle whose force cap) the strength takes beyond its own: each setting is in range, their product not.
      */
     private static void checkJointStrength(SettingValues values, Map<Setting, Object> v) throws InvalidSettingException {
         boolean scales = (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY);
@@ -146,6 +149,11 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         if (v.get(Setting.JOINT) == JointKind.SERVO && torque > PhysicsSettings.MAX_SERVO_TORQUE) {
             throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.SERVO_MAX_TORQUE.key()
                     + " x the joint strength must be at most " + PhysicsSettings.MAX_SERVO_TORQUE + ", was " + torque);
+        }
+        double force = (Double) v.get(Setting.MUSCLE_STRENGTH) * strength;
+        if (v.get(Setting.JOINT) == JointKind.MUSCLE && force > PhysicsSettings.MAX_MUSCLE_STRENGTH) {
+            throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.MUSCLE_STRENGTH.key()
+                    + " x the joint strength must be at most " + PhysicsSettings.MAX_MUSCLE_STRENGTH + ", was " + force);
         }
     }
 

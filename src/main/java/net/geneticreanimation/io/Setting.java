@@ -75,8 +75,10 @@ public enum Setting {
     JOINT("joint", Group.SIMULATION, SettingType.Named.one(List.of(JointKind.values()), JointKind::key), "original", "KIND",
             true, "How each gap between two segments is joined and driven: original (the 2009 program's joint, a "
             + "10 px rod plus a spring impulse that turns the rod), servo (a revolute joint whose motor is a stiff "
-            + "servo on the angle between the segments) or revolute-spring (a revolute joint whose motor pushes with "
-            + "the original spring's torque); see docs/model.md.", c -> c.physics().joint(), "servo"),
+            + "servo on the angle between the segments), revolute-spring (a revolute joint whose motor pushes with "
+            + "the original spring's torque) or muscle (two muscles per gap, along the top and the bottom edge, "
+            + "each a bounded spring towards a rest length its own brain output sets, so that the worm bends and "
+            + "changes its length); see docs/model.md.", c -> c.physics().joint(), "servo"),
     SERVO_GAIN("servo-gain", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_SERVO_GAIN,
             PhysicsSettings.MAX_SERVO_GAIN), "5", "PER_S", false,
             "joint=servo only: motor speed = gain x (rest angle - joint angle), in 1/s.",
@@ -88,11 +90,19 @@ public enum Setting {
             c -> c.physics().servoMaxTorque()),
     JOINT_STRENGTH("joint-strength", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_JOINT_STRENGTH,
             PhysicsSettings.MAX_JOINT_STRENGTH), "1", "FACTOR", false,
-            "Multiplies the joints' strength: the original spring's constant (joint=original, revolute-spring) or "
-            + "the servo's torque cap (joint=servo). 1 is the original's.", c -> c.physics().jointStrength(), "1"),
+            "Multiplies the joints' strength: the original spring's constant (joint=original, revolute-spring), "
+            + "the servo's torque cap (joint=servo) or the muscles' force cap (joint=muscle). 1 is the original's.",
+            c -> c.physics().jointStrength(), "1"),
     STRENGTH_SCALES_WITH_GRAVITY("strength-scales-with-gravity", Group.SIMULATION, new SettingType.Flag(), "false",
             "BOOLEAN", false, "Also multiply the joints' strength by gravity / 10, so that a heavier world has "
             + "proportionally stronger worms (the product with joint-strength at most 10).", c -> c.physics().strengthScalesWithGravity(), "false"),
+    /** No run before the setting existed had muscles, so its value then is the default, which nothing read. */
+    MUSCLE_STRENGTH("muscle-strength", Group.SIMULATION, new SettingType.Decimal(PhysicsSettings.MIN_MUSCLE_STRENGTH,
+            PhysicsSettings.MAX_MUSCLE_STRENGTH), "78.53981633974483", "FORCE", false,
+            "joint=muscle only: the largest force of one muscle, pulling or pushing, in kg px/s^2, times "
+            + "joint-strength: the servo's torque cap over the 10 px between the two muscles of a gap, so that "
+            + "bending pushes as hard as the original spring at its largest.", c -> c.physics().muscleStrength(),
+            "78.53981633974483"),
     SETAE("setae", Group.SIMULATION, new SettingType.Decimal(Setae.MIN_RATIO, Setae.MAX_RATIO), "1", "RATIO", false,
             "Bristles on the worm: the friction a segment meets sliding towards its tail over the friction sliding "
             + "towards its head, along its own axis (1: the original's ground, the same every way; 10: an "

@@ -28,12 +28,13 @@ import net.geneticreanimation.creature.Surface;
  * @param setae                the worm's bristles: friction sliding tail-wards over head-wards
  * @param jointStrength        the joints' spring constant or torque cap, times the original's
  * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
+ * @param muscleStrength       with {@code joint=muscle}: one muscle's force cap, kg·px/s², before the joint strength
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
-                              boolean strengthScalesWithGravity) {
+                              boolean strengthScalesWithGravity, double muscleStrength) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -68,6 +69,14 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * it too.
      */
     public static final double MAX_JOINT_STRENGTH = 10;
+    public static final double MIN_MUSCLE_STRENGTH = 0.01;
+    /**
+     * A hundred times a segment's weight in the original's gravity, more than the strongest
+     * push the muscle's fixed spring gives over its whole range (25 kg/s² × 16 px = 400): above
+     * it the cap changes nothing but the damping. The force times the joint strength must stay
+     * in it too; the stability sweep covers it (docs/reliability.md).
+     */
+    public static final double MAX_MUSCLE_STRENGTH = 1000;
 
     public PhysicsSettings {
         requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
@@ -87,6 +96,10 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
         if (joint == JointKind.SERVO) {
             requireIn("servo torque times the joint strength", servoMaxTorque * effective, 0, MAX_SERVO_TORQUE);
+        }
+        requireIn("muscle strength", muscleStrength, MIN_MUSCLE_STRENGTH, MAX_MUSCLE_STRENGTH);
+        if (joint == JointKind.MUSCLE) {
+            requireIn("muscle strength times the joint strength", muscleStrength * effective, 0, MAX_MUSCLE_STRENGTH);
         }
     }
 
@@ -118,45 +131,52 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** These settings with other solver iteration counts. */
     public PhysicsSettings withIterations(int velocity, int position) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocity, position, gravity, friction, joint, servoGain,
-                servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
+                servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
     }
 
     /** These settings with another gravity, px/s². */
     public PhysicsSettings withGravity(double pxPerSecondSquared) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, pxPerSecondSquared,
-                friction, joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
+                friction, joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
     }
 
     /** These settings with another joint. */
     public PhysicsSettings withJoint(JointKind kind) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                kind, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity);
+                kind, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
     }
 
     /** These settings with continuous collision on or off. */
     public PhysicsSettings withContinuousCollision(boolean on) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, on, model, setae, jointStrength, strengthScalesWithGravity);
+                joint, servoGain, servoMaxTorque, on, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
     }
 
     /** These settings with bristles of {@code ratio} on the worm. */
     public PhysicsSettings withSetae(double ratio) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
                 joint, servoGain, servoMaxTorque, continuousCollision, model, ratio, jointStrength,
-                strengthScalesWithGravity);
+                strengthScalesWithGravity, muscleStrength);
     }
 
     /** These settings with another joint strength, scaled with gravity or not. */
     public PhysicsSettings withJointStrength(double strength, boolean scalesWithGravity) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, strength, scalesWithGravity);
+                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, strength, scalesWithGravity, muscleStrength);
+    }
+
+    /** These settings with another muscle force cap, kg·px/s². */
+    public PhysicsSettings withMuscleStrength(double force) {
+        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
+                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength,
+                strengthScalesWithGravity, force);
     }
 
     /** These settings under another model version. */
     public PhysicsSettings withModel(ModelVersion version) {
         return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
                 joint, servoGain, servoMaxTorque, continuousCollision, version, setae, jointStrength,
-                strengthScalesWithGravity);
+                strengthScalesWithGravity, muscleStrength);
     }
 
     public PixelScale scale() {
@@ -169,6 +189,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     }
 
     public JointDrive drive() {
-        return JointDrive.of(joint, servoGain, servoMaxTorque, effectiveJointStrength(), timeStep);
+        return JointDrive.of(joint, servoGain, servoMaxTorque, muscleStrength, effectiveJointStrength(), timeStep);
     }
 }

@@ -79,7 +79,7 @@ class JointModesTest {
         Cli result = Cli.run("evolve", "--joint", "hinge", "--generations", "1");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
-        assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, "
+        assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, muscle, "
                 + "was 'hinge'").doesNotContain("Exception");
     }
 

@@ -57,7 +57,7 @@ class BrokenPhysicsTest {
     private static PhysicsSettings physics(double metresPerPixel, double timeStep, int iterations, double gravity,
                                            double friction, double gain, double torque) {
         return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, JointKind.SERVO,
-                gain, torque, false, ModelVersion.NEWEST, 1, 1, false);
+                gain, torque, false, ModelVersion.NEWEST, 1, 1, false, 78.53981633974483);
     }
 
     /**
@@ -88,7 +88,7 @@ class BrokenPhysicsTest {
                         physics(maxScale, longStep, 1, 1000, 10, 0.01, 0.01)),
                 Arguments.of("continuous collision with the strongest servo",
                         new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, JointKind.SERVO, 1000, maxTorque, true,
-                                ModelVersion.NEWEST, 1, 1, false)));
+                                ModelVersion.NEWEST, 1, 1, false, 78.53981633974483)));
     }
 
     @ParameterizedTest(name = "{0}")
@@ -171,7 +171,7 @@ class BrokenPhysicsTest {
     void aSoundWormOfALongLifeWithoutGravityTravelsPastTheStartBoundWithoutBeingScoredBroken() {
         // The settings of a hostile test's finding: a worm that drifts steadily, with finite values throughout.
         PhysicsSettings drifting = new PhysicsSettings(0.01, 0.0666, 1, 1, 0, 0, JointKind.SERVO, 1000, 10000, false,
-                ModelVersion.NEWEST, 1, 1, false);
+                ModelVersion.NEWEST, 1, 1, false, 78.53981633974483);
         java.util.SplittableRandom random = new java.util.SplittableRandom(1);
         Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
         Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random);

@@ -56,7 +56,7 @@ class PlatformDeterminismTest {
         }
         genomes.add(new Genome(alternating));
         PhysicsSettings physics = new PhysicsSettings(0.02, 1.0 / 60, 20, 10, 10, 0.2, JointKind.SERVO, 5, 785.3981633974483,
-                false, ModelVersion.V1, 1, 1, false);
+                false, ModelVersion.V1, 1, 1, false, 78.53981633974483);
         List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, Blueprint.ORIGINAL, 4000).fitness()).toList();
         assertThat(fitness).containsExactly(-50.287795066833496, -22.916030883789062, -59.64558124542236,
                 -45.87559700012207, -51.036953926086426);

@@ -1,11 +1,12 @@
 package net.geneticreanimation.sim;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
+import java.util.function.IntToDoubleFunction;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
@@ -13,7 +14,8 @@ import net.geneticreanimation.evolution.Score;
  * The measurement behind the physics setting ranges (docs/reliability.md): extreme genomes
  * live whole lives at every corner of the allowed ranges, with the strongest servo allowed;
  * it prints how many simulations broke. Takes about half a minute, so it is a program, not a
- * test: see docs/reliability.md for the command.
+ * test: see docs/reliability.md for the command. Arguments name the joints to sweep (all by
+ * default), e.g. {@code muscle}.
  */
 public final class StabilitySweep {
     private static final int LIFESPAN = 4000;
@@ -22,22 +24,53 @@ public final class StabilitySweep {
     }
 
     public static void main(String[] args) {
-        List<Genome> genomes = new ArrayList<>(BrokenPhysicsTest.extremeGenomes());
+        List<Genome> genomes = signGenomes(Blueprint.ORIGINAL);
+        Blueprint muscled = Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE);
+        List<Genome> muscleGenomes = signGenomes(muscled);
+        List<String> joints = args.length == 0 ? List.of("servo", "original", "revolute-spring", "muscle") : List.of(args);
+        System.out.printf("%d genomes (weights all +-1), %d steps each%n", genomes.size(), LIFESPAN);
+        if (joints.contains("servo")) {
+            sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes, Blueprint.ORIGINAL);
+        }
+        if (joints.contains("original")) {
+            sweep("original, inside the allowed ranges", corners(JointKind.ORIGINAL), genomes, Blueprint.ORIGINAL);
+        }
+        if (joints.contains("revolute-spring")) {
+            sweep("revolute-spring, inside the allowed ranges", corners(JointKind.REVOLUTE_SPRING), genomes,
+                    Blueprint.ORIGINAL);
+        }
+        if (joints.contains("muscle")) {
+            sweep("muscle, inside the allowed ranges, strongest muscles", corners(JointKind.MUSCLE), muscleGenomes,
+                    muscled);
+        }
+    }
+
+    /**
+     * The 12 genomes of every weight ±1 for {@code blueprint}'s brain: all +1, all −1,
+     * alternating both ways, rows, the diagonal, and six random sign patterns.
+     */
+    private static List<Genome> signGenomes(Blueprint blueprint) {
+        int nodes = blueprint.brain().nodes();
+        List<IntToDoubleFunction> patterns = List.of(i -> 1, i -> -1, i -> i % 2 == 0 ? 1 : -1,
+                i -> i % 2 == 0 ? -1 : 1, i -> (i / nodes) % 2 == 0 ? 1 : -1, i -> i / nodes == i % nodes ? 1 : -1);
+        List<Genome> genomes = new ArrayList<>();
+        for (IntToDoubleFunction pattern : patterns) {
+            double[] genes = new double[blueprint.genomeLength()];
+            Arrays.setAll(genes, pattern::applyAsDouble);
+            genomes.add(new Genome(genes));
+        }
         SplittableRandom random = new SplittableRandom(1);
         for (int k = 0; k < 6; k++) {
-            double[] signs = new double[Blueprint.ORIGINAL.genomeLength()];
+            double[] signs = new double[blueprint.genomeLength()];
             for (int i = 0; i < signs.length; i++) {
                 signs[i] = random.nextBoolean() ? 1 : -1;
             }
             genomes.add(new Genome(signs));
         }
-        System.out.printf("%d genomes (weights all +-1), %d steps each%n", genomes.size(), LIFESPAN);
-        sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes);
-        sweep("original, inside the allowed ranges", corners(JointKind.ORIGINAL), genomes);
-        sweep("revolute-spring, inside the allowed ranges", corners(JointKind.REVOLUTE_SPRING), genomes);
+        return genomes;
     }
 
-    /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo. */
+    /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo and muscles. */
     private static List<PhysicsSettings> corners(JointKind joint) {
         double torque = PhysicsSettings.MAX_SERVO_TORQUE;
         List<PhysicsSettings> corners = new ArrayList<>();
@@ -49,7 +82,8 @@ public final class StabilitySweep {
                             // Only the servo uses the gain.
                             for (double gain : joint == JointKind.SERVO ? new double[] {0.01, 1000} : new double[] {5}) {
                                 corners.add(new PhysicsSettings(scale, step, iterations, iterations, gravity,
-                                        friction, joint, gain, torque, false, ModelVersion.NEWEST, 1, 1, false));
+                                        friction, joint, gain, torque, false, ModelVersion.NEWEST, 1, 1, false,
+                                        PhysicsSettings.MAX_MUSCLE_STRENGTH));
                             }
                         }
                     }
@@ -59,13 +93,13 @@ public final class StabilitySweep {
         return corners;
     }
 
-    private static void sweep(String name, List<PhysicsSettings> settings, List<Genome> genomes) {
+    private static void sweep(String name, List<PhysicsSettings> settings, List<Genome> genomes, Blueprint blueprint) {
         int failed = 0;
         double farthest = 0;
         for (PhysicsSettings physics : settings) {
             int failedHere = 0;
             for (Genome genome : genomes) {
-                Score score = Trial.evaluate(genome, physics, Blueprint.ORIGINAL, LIFESPAN);
+                Score score = Trial.evaluate(genome, physics, blueprint, LIFESPAN);
                 if (score.failed()) {
                     failedHere++;
                 } else {

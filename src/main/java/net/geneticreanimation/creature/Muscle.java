@@ -1,0 +1,176 @@
+package net.geneticreanimation.creature;
+
+import org.jbox2d.common.Vec2;
+import org.jbox2d.dynamics.Body;
+import org.jbox2d.dynamics.World;
+import org.jbox2d.dynamics.joints.RopeJointDef;
+import org.jbox2d.dynamics.joints.WheelJointDef;
+
+/**
+ * {@code joint=muscle}: each gap is bridged by two muscles, one from corner to corner along the
+ * top edge of the two segments and one along the bottom edge, each driven by its own brain
+ * output. A muscle is a spring-damper towards a rest length its output sets, its force (pull or
+ * push) capped at {@code maxForce}:
+ *
+ * <pre>
+ * F = clamp(STIFFNESS · (L − rest) + DAMPING · dL/dt, −maxForce, maxForce)   (positive pulls the ends together)
+ * </pre>
+ *
+ * applied at the two anchors along the muscle, equal and opposite, once per step before the
+ * solver. Contracting one muscle bends the gap (the top one: the right segment turns
+ * counter-clockwise in jbox2d, its front end up), contracting both shortens it, relaxing both
+ * lengthens it. A spring towards a rest length rather than a force the brain sets, because a
+ * force alone makes the gap's length the integral of what the brain says: it drifts to a limit
+ * and stays there unless the brain balances it step by step, where a rest length gives every
+ * output a shape to hold, as the other joints' rest angles do. It pushes as well as pulls: it
+ * stands for the muscle together with the body fluid an earthworm's segment pushes against.
+ *
+ * <p>What keeps the segments together: a wheel joint (jbox2d's line joint, with its spring and
+ * motor off) lets the right segment's point at the gap's middle slide along the left segment's
+ * axis and turn freely about it, so a gap can bend and change its length but not shear; a rope
+ * joint between the centres of the facing ends holds the gap at most {@link #MAX_LENGTH_PX};
+ * and the two segments collide, so that they never pass through each other.
+ *
+ * <p>The brain's output node n ∈ [−1, 1] asks for the rest length
+ * {@code MAX − (n + 1) / 2 · (MAX − MIN)}: −1 relaxed ({@link #MAX_LENGTH_PX}), 0 the starting
+ * gap of 10 px, +1 fully contracted ({@link #MIN_LENGTH_PX}); the rest length moves towards it
+ * at most {@link #MAX_REST_LENGTH_STEP_PX} per step, so that the whole range takes 20 steps, as
+ * the whole range of the other joints' rest angles does. Immutable.
+ *
+ * @param maxForce the force cap of one muscle, in the original's units kg·px/s²
+ */
+public record Muscle(double maxForce) implements JointDrive {
+    /** The shortest rest length, px: fully contracted. */
+    public static final double MIN_LENGTH_PX = 2;
+    /** The longest rest length, px, and the longest gap the rope allows: relaxed. */
+    public static final double MAX_LENGTH_PX = 18;
+    /** The rest length of a muscle at the start: the worm's 10 px gaps. */
+    public static final double START_LENGTH_PX = BodyPlan.SPACING_PX - BodyPlan.SEGMENT_WIDTH_PX;
+    /** How far the rest length moves per step at most, px: the range in 20 steps. */
+    public static final double MAX_REST_LENGTH_STEP_PX = (MAX_LENGTH_PX - MIN_LENGTH_PX) / 20;
+    /**
+     * Spring constant of one muscle, kg/s² (the same in metres and pixels). With the two muscles
+     * of a gap between two 1 kg segments (reduced mass 0.5 kg) it gives 10 rad/s, 1.6 Hz; with
+     * {@link #DAMPING} the gap is critically damped. Far below the explicit limit 2 / dt at the
+     * longest step allowed (30 rad/s at 1/15 s).
+     */
+    public static final double STIFFNESS = 25;
+    /** Damping of one muscle, kg/s: critical for the gap's length mode (2 · 0.5 kg · 10 rad/s over two muscles). */
+    public static final double DAMPING = 5;
+
+    public Muscle {
+        if (!(maxForce > 0.0) || !Double.isFinite(maxForce)) {
+            throw new IllegalArgumentException("muscle force must be positive and finite, was " + maxForce);
+        }
+    }
+
+    @Override
+    public int outputsPerGap() {
+        return JointKind.MUSCLE.outputsPerGap();
+    }
+
+    @Override
+    public double initialCommand() {
+        return START_LENGTH_PX;
+    }
+
+    /** The rest length, px, that node value {@code node} asks for: see the class comment. */
+    @Override
+    public double target(double node) {
+        return MAX_LENGTH_PX - (node + 1) / 2 * (MAX_LENGTH_PX - MIN_LENGTH_PX);
+    }
+
+    @Override
+    public double nextCommand(double restLength, double target) {
+        double delta = target - restLength;
+        if (delta > MAX_REST_LENGTH_STEP_PX) {
+            return restLength + MAX_REST_LENGTH_STEP_PX;
+        }
+        if (delta < -MAX_REST_LENGTH_STEP_PX) {
+            return restLength - MAX_REST_LENGTH_STEP_PX;
+        }
+        return target;
+    }
+
+    @Override
+    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+        WheelJointDef line = new WheelJointDef();
+        line.initialize(left, right, gap.middle(), new Vec2(1f, 0f));
+        line.enableMotor = false;
+        line.frequencyHz = 0f;
+        line.dampingRatio = 0f;
+        // jbox2d lets two bodies collide only if every joint between them says so.
+        line.collideConnected = true;
+        world.createJoint(line);
+        RopeJointDef rope = new RopeJointDef();
+        rope.bodyA = left;
+        rope.bodyB = right;
+        rope.localAnchorA.set(left.getLocalPoint(gap.leftEnd()));
+        rope.localAnchorB.set(right.getLocalPoint(gap.rightEnd()));
+        rope.maxLength = scale.length(MAX_LENGTH_PX);
+        rope.collideConnected = true;
+        world.createJoint(rope);
+        float half = scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2);
+        Vec2 up = new Vec2(0f, half);
+        MuscleFibre top = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().add(up)),
+                right, right.getLocalPoint(gap.rightEnd().add(up)), scale, maxForce);
+        MuscleFibre bottom = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().sub(up)),
+                right, right.getLocalPoint(gap.rightEnd().sub(up)), scale, maxForce);
+        return (commands, first) -> {
+            top.pull(commands[first]);
+            bottom.pull(commands[first + 1]);
+        };
+    }
+
+    /** One muscle between two anchors; its scratch vectors are its own, so nothing is allocated per step. */
+    private static final class MuscleFibre {
+        private final Body left;
+        private final Vec2 leftAnchor;
+        private final Body right;
+        private final Vec2 rightAnchor;
+        private final double metresPerPixel;
+        /** The force cap, N. */
+        private final double maxForce;
+        private final Vec2 leftPoint = new Vec2();
+        private final Vec2 rightPoint = new Vec2();
+        private final Vec2 leftVelocity = new Vec2();
+        private final Vec2 rightVelocity = new Vec2();
+        private final Vec2 force = new Vec2();
+
+        MuscleFibre(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, PixelScale scale, double maxForcePx) {
+            this.left = left;
+            this.leftAnchor = leftAnchor;
+            this.right = right;
+            this.rightAnchor = rightAnchor;
+            this.metresPerPixel = scale.metresPerPixel();
+            this.maxForce = scale.force(maxForcePx);
+        }
+
+        /** Applies this step's force towards {@code restLengthPx}. */
+        void pull(double restLengthPx) {
+            left.getWorldPointToOut(leftAnchor, leftPoint);
+            right.getWorldPointToOut(rightAnchor, rightPoint);
+            double dx = rightPoint.x - leftPoint.x;
+            double dy = rightPoint.y - leftPoint.y;
+            double length = Math.sqrt(dx * dx + dy * dy);
+            if (!(length > 0)) {
+                return;
+            }
+            double ux = dx / length;
+            double uy = dy / length;
+            left.getLinearVelocityFromWorldPointToOut(leftPoint, leftVelocity);
+            right.getLinearVelocityFromWorldPointToOut(rightPoint, rightVelocity);
+            double lengthening = (rightVelocity.x - leftVelocity.x) * ux + (rightVelocity.y - leftVelocity.y) * uy;
+            double tension = STIFFNESS * (length - restLengthPx * metresPerPixel) + DAMPING * lengthening;
+            // A NaN passes no comparison: it is refused here rather than fed to the solver.
+            if (!Double.isFinite(tension)) {
+                return;
+            }
+            tension = Math.max(-maxForce, Math.min(maxForce, tension));
+            force.set((float) (ux * tension), (float) (uy * tension));
+            left.applyForce(force, leftPoint);
+            force.negateLocal();
+            right.applyForce(force, rightPoint);
+        }
+    }
+}
