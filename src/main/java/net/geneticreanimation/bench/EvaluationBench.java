@@ -42,12 +42,17 @@ public final class EvaluationBench {
                           long collections, long fullCollections) {
     }
 
-    /** Uniform random genomes, like a first generation, from the seed alone. */
+    /** Uniform random genomes of the original worm, like a first generation, from the seed alone. */
     public static List<Genome> sampleGenomes(int count, long seed) {
+        return sampleGenomes(count, seed, Blueprint.ORIGINAL);
+    }
+
+    /** Uniform random genomes for {@code blueprint}, like a first generation, from the seed alone. */
+    public static List<Genome> sampleGenomes(int count, long seed, Blueprint blueprint) {
         SplittableRandom random = new SplittableRandom(seed);
         List<Genome> genomes = new ArrayList<>(count);
         for (int i = 0; i < count; i++) {
-            genomes.add(Genome.random(Blueprint.ORIGINAL.genomeLength(), random.split()));
+            genomes.add(Genome.random(blueprint.genomeLength(), random.split()));
         }
         return genomes;
     }
@@ -71,7 +76,7 @@ public final class EvaluationBench {
         boolean identical = true;
         long collectionsBefore = 0;
         long fullBefore = 0;
-        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, Blueprint.ORIGINAL, settings.lifespan(), settings.threads())) {
+        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, OpenLoopReplay.blueprint(physics), settings.lifespan(), settings.threads())) {
             for (int round = 0; round < rounds; round++) {
                 boolean warmup = round < settings.warmups();
                 progress.accept(warmup ? "warm-up round " + (round + 1) + " of " + settings.warmups()
@@ -182,7 +187,7 @@ public final class EvaluationBench {
     }
 
     private Score evaluate(Genome genome) {
-        return Trial.evaluate(genome, settings.physics(), Blueprint.ORIGINAL, settings.lifespan());
+        return Trial.evaluate(genome, settings.physics(), OpenLoopReplay.blueprint(settings.physics()), settings.lifespan());
     }
 
     private static List<Score> evaluateInParallel(ParallelEvaluator parallel, List<Genome> genomes)
@@ -195,7 +200,7 @@ public final class EvaluationBench {
         List<Trial> built = new ArrayList<>(genomes.size());
         long bytes = MemoryCounters.allocatedByThisThread();
         for (Genome genome : genomes) {
-            built.add(new Trial(genome, physics, Blueprint.ORIGINAL));
+            built.add(new Trial(genome, physics, OpenLoopReplay.blueprint(physics)));
         }
         return (double) (MemoryCounters.allocatedByThisThread() - bytes) / built.size();
     }

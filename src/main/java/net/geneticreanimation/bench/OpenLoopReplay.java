@@ -20,8 +20,10 @@ import net.geneticreanimation.sim.Trial;
  * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
  */
 public final class OpenLoopReplay {
-    /** Benchmarks measure the original worm. */
-    static final int JOINTS = Blueprint.ORIGINAL.body().joints();
+    /** Benchmarks measure the original worm, with the joint's outputs per gap. */
+    static Blueprint blueprint(PhysicsSettings settings) {
+        return Blueprint.ORIGINAL.forJoint(settings.joint());
+    }
 
     private final Arena arena;
     private final Worm worm;
@@ -34,7 +36,7 @@ public final class OpenLoopReplay {
         this.arena = new Arena(settings);
         // Built by a Trial, brain and all, though only the worm is driven: so the floor's set-up
         // allocates what an evaluation's does, and the two differ by per-step work alone.
-        new Trial(recording.genome(), arena, Blueprint.ORIGINAL);
+        new Trial(recording.genome(), arena, blueprint(settings));
         this.worm = arena.worm();
     }
 
@@ -45,16 +47,17 @@ public final class OpenLoopReplay {
      */
     public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
         Arena arena = new Arena(settings);
-        Trial trial = new Trial(genome, arena, Blueprint.ORIGINAL);
+        Trial trial = new Trial(genome, arena, blueprint(settings));
         Worm worm = arena.worm();
-        double[] angles = new double[lifespan * JOINTS];
+        int outputs = worm.outputs();
+        double[] commands = new double[lifespan * outputs];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
-            int offset = (trial.steps() - 1) * JOINTS;
-            for (int joint = 0; joint < JOINTS; joint++) {
-                angles[offset + joint] = worm.restAngle(joint);
+            int offset = (trial.steps() - 1) * outputs;
+            for (int output = 0; output < outputs; output++) {
+                commands[offset + output] = worm.command(output);
             }
         }
-        return new RestAngleRecording(genome, trial.steps(), angles, trial.score());
+        return new RestAngleRecording(genome, trial.steps(), outputs, commands, trial.score());
     }
 
     /**
@@ -67,9 +70,10 @@ public final class OpenLoopReplay {
         int taken = 0;
         while (taken < count && steps < recording.steps()) {
             arena.step();
-            int offset = steps * JOINTS;
-            for (int joint = 0; joint < JOINTS; joint++) {
-                worm.holdRestAngle(joint, recording.restAngle(offset + joint));
+            int outputs = recording.outputs();
+            int offset = steps * outputs;
+            for (int output = 0; output < outputs; output++) {
+                worm.holdCommand(output, recording.restAngle(offset + output));
             }
             steps++;
             taken++;

@@ -6,21 +6,21 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.Trial;
 
 /**
- * The rest angles the effector set for every joint after each of a full trial's {@code steps}
- * steps, the original worm's {@code OpenLoopReplay.JOINTS} per step, and the score the trial ended with: what
- * {@link OpenLoopReplay} feeds back to the joint drives. Immutable: the angles are copied in and
- * never handed out.
+ * The commands the effector set for every brain output after each of a full trial's
+ * {@code steps} steps, {@code outputs} per step (the original worm's 4 rest angles, or its
+ * muscles' 8 rest lengths), and the score the trial ended with: what {@link OpenLoopReplay}
+ * feeds back to the joint drives. Immutable: the commands are copied in and never handed out.
  */
-public record RestAngleRecording(Genome genome, int steps, double[] restAngles, Score score) {
+public record RestAngleRecording(Genome genome, int steps, int outputs, double[] restAngles, Score score) {
     public RestAngleRecording {
-        if (steps < 0 || restAngles.length < steps * OpenLoopReplay.JOINTS) {
-            throw new IllegalArgumentException(steps + " steps need " + steps * OpenLoopReplay.JOINTS
-                    + " rest angles, got " + restAngles.length);
+        if (steps < 0 || outputs < 1 || restAngles.length < steps * outputs) {
+            throw new IllegalArgumentException(steps + " steps of " + outputs + " outputs need " + steps * outputs
+                    + " commands, got " + restAngles.length);
         }
-        restAngles = Arrays.copyOf(restAngles, steps * OpenLoopReplay.JOINTS);
+        restAngles = Arrays.copyOf(restAngles, steps * outputs);
     }
 
-    /** Rest angle number {@code index}: step {@code index / JOINTS}, joint {@code index % JOINTS}. */
+    /** Command number {@code index}: step {@code index / outputs}, output {@code index % outputs}. */
     public double restAngle(int index) {
         return restAngles[index];
     }

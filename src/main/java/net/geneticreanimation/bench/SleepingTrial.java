@@ -20,7 +20,7 @@ public final class SleepingTrial {
     public static Score evaluate(Genome genome, PhysicsSettings settings, int lifespan) {
         Arena arena = new Arena(settings);
         arena.physics().setAllowSleep(true);
-        Trial trial = new Trial(genome, arena, Blueprint.ORIGINAL);
+        Trial trial = new Trial(genome, arena, OpenLoopReplay.blueprint(settings));
         trial.advance(lifespan);
         return trial.score();
     }

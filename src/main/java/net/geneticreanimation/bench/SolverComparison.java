@@ -33,7 +33,7 @@ public final class SolverComparison {
     public record Variant(String name, PhysicsSettings physics, boolean sleeping) {
         Score evaluate(Genome genome, int lifespan) {
             return sleeping ? SleepingTrial.evaluate(genome, physics, lifespan)
-                    : Trial.evaluate(genome, physics, Blueprint.ORIGINAL, lifespan);
+                    : Trial.evaluate(genome, physics, OpenLoopReplay.blueprint(physics), lifespan);
         }
     }
 

@@ -40,7 +40,7 @@ public final class BenchCommand implements Callable<Integer> {
     Path config;
 
     @Option(names = "--joint", paramLabel = "KIND",
-            description = "The joint to measure, overriding the configured one: original, servo or revolute-spring.")
+            description = "The joint to measure, overriding the configured one: original, servo, revolute-spring or muscle.")
     String joint;
 
     @Option(names = "--lifespan", paramLabel = "STEPS",
@@ -128,7 +128,7 @@ public final class BenchCommand implements Callable<Integer> {
         SettingValues options = joint == null ? SettingValues.empty()
                 : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
         RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config), options);
-        if (!run.blueprint().equals(Blueprint.ORIGINAL)) {
+        if (!run.blueprint().equals(Blueprint.ORIGINAL.forJoint(run.physics().joint()))) {
             throw new CommandLine.ParameterException(spec.commandLine(), "bench measures the original worm: "
                     + "--config may not change segments, inputs, sine-period or free-nodes");
         }
@@ -136,7 +136,7 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
                 ? PopulationFile.read(genomesFrom, run).stream().map(PopulationFile.Entry::genome).toList()
-                : EvaluationBench.sampleGenomes(genomeCount, seed);
+                : EvaluationBench.sampleGenomes(genomeCount, seed, run.blueprint());
         return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
     }

@@ -70,7 +70,8 @@ public final class ReplayCommand implements Callable<Integer> {
     Path csvOut;
 
     @Option(names = "--trace", paramLabel = "CSV",
-            description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles to CSV.")
+            description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
+                    + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
     Path trace;
 
     @Option(names = "--gif", paramLabel = "OUT.gif",
@@ -275,6 +276,9 @@ public final class ReplayCommand implements Callable<Integer> {
         for (int i = 0; i < segments; i++) {
             header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
         }
+        for (int gap = 0; gap < segments - 1; gap++) {
+            header.append(",gap").append(gap);
+        }
         return header.append('\n').toString();
     }
 
@@ -282,6 +286,9 @@ public final class ReplayCommand implements Callable<Integer> {
         csv.append(step).append(',').append(fitness);
         for (int i = 0; i < pose.segments(); i++) {
             csv.append(',').append(pose.x(i)).append(',').append(pose.y(i)).append(',').append(pose.angle(i));
+        }
+        for (int gap = 0; gap < pose.segments() - 1; gap++) {
+            csv.append(',').append(pose.gapLengthPx(gap));
         }
         csv.append('\n');
     }

@@ -35,6 +35,25 @@ public record Pose(double[] xPx, double[] yPx, double[] angle, boolean[] touchin
         return xPx.length;
     }
 
+    /**
+     * The length of gap i, px: the distance from the centre of segment i's front end to the
+     * centre of segment i+1's back end (10 px when the worm lies straight at the start).
+     */
+    public double gapLengthPx(int gap) {
+        return gapLengthPx(xPx[gap], yPx[gap], angle[gap], xPx[gap + 1], yPx[gap + 1], angle[gap + 1]);
+    }
+
+    /**
+     * The gap between a segment at (x, y, angle) and the one in front of it at (nextX, nextY,
+     * nextAngle), original pixels and angles: see {@link #gapLengthPx(int)}.
+     */
+    static double gapLengthPx(double x, double y, double angle, double nextX, double nextY, double nextAngle) {
+        double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
+        double dx = (nextX - half * StrictMath.cos(nextAngle)) - (x + half * StrictMath.cos(angle));
+        double dy = (nextY - half * StrictMath.sin(nextAngle)) - (y + half * StrictMath.sin(angle));
+        return Math.sqrt(dx * dx + dy * dy);
+    }
+
     public double x(int i) {
         return xPx[i];
     }

@@ -33,11 +33,6 @@ public final class Worm implements Creature, SensedBody {
     private final DrivenJoint[] joints;
     /** One per brain output: rest angles in jbox2d's sense (mirrored from the original's), or rest lengths. */
     private final double[] commands;
-    /** The centre of segment i's front end and of segment i+1's back end, in their own frames: the gap's ends. */
-    private final Vec2 frontEnd;
-    private final Vec2 backEnd;
-    private final Vec2 scratchFront = new Vec2();
-    private final Vec2 scratchBack = new Vec2();
     private final double[] inputs;
     private int steps;
 
@@ -60,8 +55,6 @@ public final class Worm implements Creature, SensedBody {
         this.joints = new DrivenJoint[plan.joints()];
         this.commands = new double[plan.joints() * outputsPerGap];
         Arrays.fill(commands, drive.initialCommand());
-        this.frontEnd = new Vec2(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), 0f);
-        this.backEnd = new Vec2(-scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), 0f);
         this.inputs = new double[sensors.count(plan)];
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(BodyPlan.SEGMENT_WIDTH_PX / 2), scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2));
@@ -101,16 +94,9 @@ public final class Worm implements Creature, SensedBody {
         }
     }
 
-    /**
-     * The length of gap i, px: the distance between the centre of segment i's front end and the
-     * centre of segment i+1's back end (10 px when the worm lies straight at the start).
-     */
+    /** The length of gap i, px: see {@link Pose#gapLengthPx(int)}. */
     public double gapLengthPx(int gap) {
-        segments[gap].getWorldPointToOut(frontEnd, scratchFront);
-        segments[gap + 1].getWorldPointToOut(backEnd, scratchBack);
-        double dx = scratchBack.x - scratchFront.x;
-        double dy = scratchBack.y - scratchFront.y;
-        return Math.sqrt(dx * dx + dy * dy) / scale.metresPerPixel();
+        return Pose.gapLengthPx(xPx(gap), yPx(gap), angle(gap), xPx(gap + 1), yPx(gap + 1), angle(gap + 1));
     }
 
     @Override

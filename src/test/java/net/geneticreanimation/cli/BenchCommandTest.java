@@ -52,6 +52,18 @@ class BenchCommandTest {
     }
 
     @Test
+    void measuresTheMuscleWormWithItsOwnGenomesAndFindsOneAndAllThreadsIdentical() {
+        int code = bench("--joint", "muscle", "--lifespan", "120", "--repetitions", "1", "--genomes", "2",
+                "--threads", "2", "--no-scaling");
+
+        assertThat(code).as(err.toString()).isZero();
+        Map<String, String> kv = keyValues();
+        assertThat(kv.get("identical")).isEqualTo("true");
+        assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
+        assertThat(Double.parseDouble(kv.get("evals_per_s_all"))).isPositive();
+    }
+
+    @Test
     void reportsTheAllocationOfAnEvaluationAndOfItsWorld() {
         assertThat(bench("--lifespan", "100", "--repetitions", "1", "--genomes", "2", "--threads", "1",
                 "--no-scaling")).as(err.toString()).isZero();
