@@ -27,9 +27,10 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
  *
  * <p>What keeps the segments together: a wheel joint (jbox2d's line joint, with its spring and
  * motor off) lets the right segment's point at the gap's middle slide along the left segment's
- * axis and turn freely about it, so a gap can bend and change its length but not shear; a rope
- * joint between the centres of the facing ends holds the gap at most {@link #MAX_LENGTH_PX};
- * and the two segments collide, so that they never pass through each other.
+ * axis and turn freely about it, so a gap can bend and change its length but not shear; two rope
+ * joints along the left segment's axis hold that point between {@link #MIN_SLIDE_PX} and
+ * {@link #ROPE_LENGTH_PX} from the left segment's centre, so the gap is at most
+ * {@link #MAX_LENGTH_PX}; and the two segments collide, so that they never pass through each other.
  *
  * <p>The brain's output node n ∈ [−1, 1] asks for the rest length
  * {@code MAX − (n + 1) / 2 · (MAX − MIN)}: −1 relaxed ({@link #MAX_LENGTH_PX}), 0 the starting
@@ -55,6 +56,25 @@ public record Muscle(double maxForce) implements JointDrive {
      * longest step allowed (30 rad/s at 1/15 s).
      */
     public static final double STIFFNESS = 25;
+    /**
+     * The rope's length, px: from the left segment's centre to the right segment's point at the
+     * gap's middle, which the wheel joint keeps on the left segment's axis. Lying straight that
+     * point is half a segment plus half the gap from the centre, so the gap is
+     * {@link #MAX_LENGTH_PX} at the rope's full length, and less when bent. Not from face to
+     * face: jbox2d 2.2.1.1's rope joint leaks two of its world's pooled rotations in every step
+     * its ends are closer than its linear slop, and a world runs out of them after 50 such steps;
+     * these ends stay at least {@link #MIN_SLIDE_PX} apart.
+     */
+    static final double ROPE_LENGTH_PX = MAX_LENGTH_PX + BodyPlan.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
+    /**
+     * The least distance of that point from the left segment's centre, px: lying straight, the
+     * facing ends touch. Without it the right segment, bent a right angle, could slide back
+     * along the axis over the top of the left one. A second rope, from a point {@link #AHEAD_PX}
+     * ahead of the left segment's centre, keeps it, since a rope can only hold a distance down.
+     */
+    static final double MIN_SLIDE_PX = BodyPlan.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
+    /** Where the second rope starts, px ahead of the left segment's centre: 10 px beyond the farthest slide. */
+    static final double AHEAD_PX = ROPE_LENGTH_PX + 10;
     /** Damping of one muscle, kg/s: critical for the gap's length mode (2 · 0.5 kg · 10 rad/s over two muscles). */
     public static final double DAMPING = 5;
 
@@ -102,14 +122,9 @@ public record Muscle(double maxForce) implements JointDrive {
         // jbox2d lets two bodies collide only if every joint between them says so.
         line.collideConnected = true;
         world.createJoint(line);
-        RopeJointDef rope = new RopeJointDef();
-        rope.bodyA = left;
-        rope.bodyB = right;
-        rope.localAnchorA.set(left.getLocalPoint(gap.leftEnd()));
-        rope.localAnchorB.set(right.getLocalPoint(gap.rightEnd()));
-        rope.maxLength = scale.length(MAX_LENGTH_PX);
-        rope.collideConnected = true;
-        world.createJoint(rope);
+        Vec2 slider = right.getLocalPoint(gap.middle());
+        rope(world, left, new Vec2(), right, slider, scale.length(ROPE_LENGTH_PX));
+        rope(world, left, new Vec2(scale.length(AHEAD_PX), 0f), right, slider, scale.length(AHEAD_PX - MIN_SLIDE_PX));
         float half = scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2);
         Vec2 up = new Vec2(0f, half);
         MuscleFibre top = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().add(up)),
@@ -120,6 +135,18 @@ public record Muscle(double maxForce) implements JointDrive {
             top.pull(commands[first]);
             bottom.pull(commands[first + 1]);
         };
+    }
+
+    /** A rope joint from {@code leftAnchor} to {@code rightAnchor} (local points), at most {@code maxLength} metres. */
+    private static void rope(World world, Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float maxLength) {
+        RopeJointDef rope = new RopeJointDef();
+        rope.bodyA = left;
+        rope.bodyB = right;
+        rope.localAnchorA.set(leftAnchor);
+        rope.localAnchorB.set(rightAnchor);
+        rope.maxLength = maxLength;
+        rope.collideConnected = true;
+        world.createJoint(rope);
     }
 
     /** One muscle between two anchors; its scratch vectors are its own, so nothing is allocated per step. */

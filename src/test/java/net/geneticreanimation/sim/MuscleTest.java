@@ -106,6 +106,30 @@ class MuscleTest {
     }
 
     @Test
+    void aWormHeldContractedAtTheSmallestScaleLivesAWholeLife() {
+        // The smallest scale makes jbox2d's linear slop (0.005 m) half a pixel, the strongest
+        // gravity presses the gaps shut: no rope may come that close to its own ends.
+        for (double scale : new double[] {PhysicsSettings.MIN_METRES_PER_PIXEL, 0.02}) {
+            PhysicsSettings physics = new PhysicsSettings(scale, PHYSICS.timeStep(), 1, 1, PhysicsSettings.MAX_GRAVITY,
+                    0.2, JointKind.MUSCLE, PHYSICS.servoGain(), PHYSICS.servoMaxTorque(), false, PHYSICS.model(), 1, 1,
+                    false, PhysicsSettings.MAX_MUSCLE_STRENGTH);
+            Arena arena = new Arena(physics);
+            Worm worm = arena.addWorm(MUSCLED);
+            for (int step = 0; step < 4000; step++) {
+                for (int k = 0; k < worm.outputs(); k++) {
+                    worm.holdCommand(k, Muscle.MIN_LENGTH_PX);
+                }
+                arena.step();
+            }
+            assertThat(worm.isSound(Trial.boundPx(physics, 4000), Trial.SANE_SPEED_PX_PER_S)).isTrue();
+        }
+    }
+
+    /**
+     * Also the test of jbox2d's pooled objects: with the rope between the facing ends (or no
+     * second rope), this life exhausts the world's pool of rotations within 1300 steps.
+     */
+    @Test
     void flailingMusclesNeverPassTheLimitsOrLetSegmentsOverlap() {
         SplittableRandom random = new SplittableRandom(23);
         Limits limits = new Limits();
