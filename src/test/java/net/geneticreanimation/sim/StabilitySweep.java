@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Worm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -35,6 +36,15 @@ public final class StabilitySweep {
         sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes);
         sweep("original, inside the allowed ranges", corners(JointKind.ORIGINAL), genomes);
         sweep("revolute-spring, inside the allowed ranges", corners(JointKind.REVOLUTE_SPRING), genomes);
+        for (JointKind joint : JointKind.values()) {
+            sweep(joint.key() + ", strongest joint and bristles", corners(joint).stream()
+                    .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false)).toList(), genomes);
+        }
+    }
+
+    /** The strongest joint strength allowed at {@code physics}: the servo's torque cap is at its top already. */
+    private static double strongest(PhysicsSettings physics) {
+        return physics.joint() == JointKind.SERVO ? 1 : PhysicsSettings.MAX_JOINT_STRENGTH;
     }
 
     /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo. */
