@@ -70,8 +70,8 @@ final class ChartView extends JPanel {
     }
 
     private void select() {
-        Replayable replayed = model.replayed();
-        chart.select(replayed == null || model.indexOf(replayed.generation()) < 0 ? -1 : replayed.generation());
+        int replayed = model.replayedGeneration();
+        chart.select(model.indexOf(replayed) < 0 ? -1 : replayed);
     }
 
     FitnessChart chart() {

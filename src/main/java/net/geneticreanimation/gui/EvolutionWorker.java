@@ -25,7 +25,7 @@ import net.geneticreanimation.run.EvolutionRun;
  * one, and every finished generation is already on disk. Stop interrupts the run thread,
  * which abandons the generation in progress. Thread-safe.
  */
-final class EvolutionWorker {
+final class EvolutionWorker implements RunControl {
     /** Hears of the run, always on the Event Dispatch Thread. */
     interface Listener {
         void generationStarted(int number, int evaluations);
@@ -116,28 +116,32 @@ final class EvolutionWorker {
         SwingUtilities.invokeLater(() -> listener.ended(finalGeneration, wasStopped, finalProblem));
     }
 
-    void setPaused(boolean pause) {
+    @Override
+    public void setPaused(boolean pause) {
         synchronized (pauseLock) {
             paused = pause;
             pauseLock.notifyAll();
         }
     }
 
-    boolean paused() {
+    @Override
+    public boolean paused() {
         synchronized (pauseLock) {
             return paused;
         }
     }
 
     /** Stops the run; the generation in progress is abandoned. */
-    synchronized void stop() {
+    @Override
+    public synchronized void stop() {
         if (thread != null) {
             thread.interrupt();
         }
     }
 
     /** Waits until the run thread has ended, e.g. so that the program exits only after its last write. */
-    void awaitEnd() throws InterruptedException {
+    @Override
+    public void awaitEnd() throws InterruptedException {
         Thread running;
         synchronized (this) {
             running = thread;

@@ -77,11 +77,12 @@ final class FileActions {
         this.chart = chart;
         this.version = version;
         openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile(),
-                "Replay a genome or the fittest of a population file (Ctrl+O)");
+                "Show a genome, or the fittest of a population file, with its own settings (Ctrl+O)");
         openRun = Shortcuts.action("Open run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL), e -> chooseRun(false),
                 "Show a run folder's whole history, complete, cut short or being written; writes nothing (Ctrl+R)");
         continueRun = Shortcuts.action("Continue run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL | SHIFT),
-                e -> chooseRun(true), "Continue a run that was cut short, after asking (Ctrl+Shift+R)");
+                e -> chooseRun(true), "Continue a run that was cut short (the one shown, if it was), after asking"
+                        + " (Ctrl+Shift+R)");
         evolveFrom = Shortcuts.action("Evolve from population...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | SHIFT),
                 e -> chooseStartPopulation(), "Start the next run from a saved population (Ctrl+Shift+O)");
         saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL),
@@ -111,6 +112,8 @@ final class FileActions {
         saveBest.setEnabled(model.bestSoFar() != null);
         exportChart.setEnabled(!model.generations().isEmpty());
         boolean free = !model.busy();
+        // Open genome shows the genome in place of the run shown: not while that run goes.
+        openGenome.setEnabled(free);
         openRun.setEnabled(free);
         continueRun.setEnabled(free);
         evolveFrom.setEnabled(free);
@@ -138,8 +141,8 @@ final class FileActions {
         }
         try {
             SavedGenome saved = SavedGenome.load(file.get(), Optional.empty(), Optional.empty());
-            model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
-                    + " (settings: " + saved.settingsSource() + ").");
+            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
+                    + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
         } catch (InvalidSettingException e) {
@@ -160,7 +163,7 @@ final class FileActions {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
             }
-            model.chooseStartPopulation(new ViewerModel.StartPopulation(file.get(),
+            model.chooseStartPopulation(new RunSession.StartPopulation(file.get(),
                     entries.stream().map(PopulationFile.Entry::genome).toList(), contents.bytes()));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
@@ -169,9 +172,14 @@ final class FileActions {
         }
     }
 
-    /** Chooses a run folder and shows it; to continue it, asks first. */
+    /**
+     * Chooses a run folder and shows it; to continue it, asks first. Continue takes up the run
+     * shown if it was cut short, without asking for its folder again.
+     */
     private void chooseRun(boolean toContinue) {
-        Optional<Path> directory = dialogs.folder(toContinue ? "Continue a run cut short" : "Open a run folder");
+        Optional<Path> shown = toContinue ? model.continuableFolder() : Optional.empty();
+        Optional<Path> directory = shown.isPresent() ? shown
+                : dialogs.folder(toContinue ? "Continue a run cut short" : "Open a run folder");
         directory.ifPresent(d -> readRun(d, history -> {
             if (toContinue) {
                 continueAfterAsking(history);

@@ -147,8 +147,7 @@ final class GenerationList extends JScrollPane {
     }
 
     private void highlightReplayed() {
-        Replayable replayed = model.replayed();
-        int index = replayed == null ? -1 : model.indexOf(replayed.generation());
+        int index = model.indexOf(model.replayedGeneration());
         quiet = true;
         try {
             if (index < 0) {

@@ -82,11 +82,14 @@ final class MainWindow extends JFrame {
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
                 e -> model.stop(), "Stop the run, or stop watching one; finished generations stay on disk (Shift+F5)");
-        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        setDefaultCloseOperation(DO_NOTHING_ON_CLOSE);
         addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
-                model.stop();
+                if (mayClose()) {
+                    model.stop();
+                    dispose();
+                }
             }
 
             @Override
@@ -145,8 +148,7 @@ final class MainWindow extends JFrame {
         setVisible(true);
         replay.world().requestFocusInWindow();
         request.replay().ifPresent(saved -> {
-            settings.show(saved.config(), request.threads());
-            model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
+            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
                     + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         });
         request.show().ifPresent(history -> {
@@ -169,6 +171,17 @@ final class MainWindow extends JFrame {
         } else if (request.startsAtOnce() && request.show().isEmpty()) {
             startRun();
         }
+    }
+
+    /** Closing while a run evolves here stops it, so the user is asked first (unless scripted). */
+    private boolean mayClose() {
+        if (!model.evolving() || request.startsAtOnce()) {
+            return true;
+        }
+        return new FileDialogs(this).confirm("Stop the run and close?", "A run is evolving into\n"
+                + model.runDirectory() + "\nClosing stops it: the generation in progress is lost, every finished one"
+                + " stays on disk,\nand " + StatusLine.CONTINUE_ACTION + " continues it later.", "Stop and close",
+                "Cancel");
     }
 
     private JMenuBar menus() {
@@ -267,9 +280,9 @@ final class MainWindow extends JFrame {
         boolean busy = model.busy();
         start.setEnabled(!busy);
         pause.setEnabled(model.evolving());
-        pause.putValue(Action.NAME, model.state() == ViewerModel.RunState.PAUSED ? "Continue" : "Pause");
+        pause.putValue(Action.NAME, model.state() == RunSession.RunState.PAUSED ? "Continue" : "Pause");
         stop.setEnabled(busy);
-        stop.putValue(Action.NAME, model.state() == ViewerModel.RunState.WATCHED ? "Stop watching" : "Stop");
+        stop.putValue(Action.NAME, model.state() == RunSession.RunState.WATCHED ? "Stop watching" : "Stop");
         settings.setEditable(!busy);
         if (wasBusy && !busy) {
             // The next run gets a new folder: never the one just written or watched.
@@ -377,5 +390,13 @@ final class MainWindow extends JFrame {
 
     FileActions files() {
         return files;
+    }
+
+    SettingsPanel settingsPanel() {
+        return settings;
+    }
+
+    ChartView chartView() {
+        return chart;
     }
 }

@@ -6,24 +6,21 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.Consumer;
-import javax.swing.Timer;
+import java.util.function.Function;
 import net.geneticreanimation.render.ReplayFrame;
 import net.geneticreanimation.render.ReplayTrack;
 
 /**
  * Plays a {@link ReplayTrack}: a replay thread simulates the track at full speed, and a
- * {@link Timer} on the Event Dispatch Thread moves the shown step forward by the speed's steps
- * per frame, 60 times a second, never past what is simulated. So the EDT only reads finished
- * frames; it never simulates and never waits.
+ * {@link FrameClock} (in the window a Swing timer) moves the shown step forward by the speed's
+ * steps per frame, 60 times a second, never past what is simulated. So the Event Dispatch
+ * Thread only reads finished frames; it never simulates and never waits.
  *
- * <p>Confined to the Event Dispatch Thread, apart from the replay thread it owns.
+ * <p>Confined to the Event Dispatch Thread (or the one thread that drives its clock), apart
+ * from the replay thread it owns.
  */
 final class ReplayPlayer {
-    private final ExecutorService simulator = Executors.newSingleThreadExecutor(task -> {
-        Thread thread = new Thread(task, "replay");
-        thread.setDaemon(true);
-        return thread;
-    });
+    private final ExecutorService simulator;
     /** 17, 17 and 16 ms: three frames in 50 ms, 60 frames/s exactly, with a timer that counts whole ms. */
     private static final int[] FRAME_DELAYS_MS = {17, 17, 16};
     /** Frames per second while a run evolves: cinema's 24. */
@@ -31,7 +28,7 @@ final class ReplayPlayer {
     /** 42, 42 and 41 ms: 24 frames/s exactly. */
     private static final int[] RUN_RATE_FRAME_DELAYS_MS = {42, 42, 41};
 
-    private final Timer timer = new Timer(frameDelayMs(0, false), e -> tick());
+    private final FrameClock timer;
     private int frames;
     private boolean runRate;
     private final List<Consumer<ReplayFrame>> views = new ArrayList<>();
@@ -45,13 +42,28 @@ final class ReplayPlayer {
     private boolean playing;
     private boolean announcedEnd;
 
-    /** @param onEnd told once when a replay has shown its last step */
+    /** A player on a Swing timer, simulating on a replay thread of its own; {@code onEnd} as below. */
     ReplayPlayer(Runnable onEnd) {
-        this.onEnd = onEnd;
-        timer.setCoalesce(true);
+        this(onEnd, FrameClock::swing, Executors.newSingleThreadExecutor(task -> {
+            Thread thread = new Thread(task, "replay");
+            thread.setDaemon(true);
+            return thread;
+        }));
     }
 
-    /** {@code view} is shown each frame as it comes up. */
+    /**
+     * @param onEnd     told once when a replay has shown its last step
+     * @param clock     makes the clock that calls its argument once a frame
+     * @param simulator where tracks are simulated; shut down by {@link #dispose}
+     */
+    ReplayPlayer(Runnable onEnd, Function<Runnable, FrameClock> clock, ExecutorService simulator) {
+        this.onEnd = onEnd;
+        this.simulator = simulator;
+        this.timer = clock.apply(this::tick);
+        timer.setDelay(frameDelayMs(0, false));
+    }
+
+    /** {@code view} is shown each frame as it comes up, and null when the replay is cleared. */
     void addView(Consumer<ReplayFrame> view) {
         views.add(view);
     }
@@ -96,6 +108,21 @@ final class ReplayPlayer {
         announcedEnd = false;
         playing = true;
         timer.start();
+        stateChanged();
+    }
+
+    /** Stops and forgets the replay: the views show nothing until the next {@link #play}. */
+    void clear() {
+        if (simulation != null) {
+            simulation.cancel(true);
+            simulation = null;
+        }
+        track = null;
+        companions = List.of();
+        step = 0;
+        playing = false;
+        timer.stop();
+        views.forEach(view -> view.accept(null));
         stateChanged();
     }
 

@@ -1,7 +1,9 @@
 package net.geneticreanimation.gui;
 
 import java.util.Objects;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.render.ReplayTrack;
@@ -10,19 +12,36 @@ import net.geneticreanimation.render.ReplayTrack;
  * A genome the viewer can replay, with the settings it was evaluated under and the fitness it
  * was recorded with. Immutable.
  *
- * @param caption         shown in the view, e.g. "generation 3, best"
- * @param generation      the generation of the run shown it comes from, or -1 (e.g. from a file)
+ * @param caption         shown in the view, e.g. "seed4: generation 3, best"
+ * @param run             the run whose generation it comes from, or null (e.g. from a file)
+ * @param generation      its generation in that run, or -1
  * @param recordedFitness NaN if none is recorded
  */
-record Replayable(String caption, int generation, Genome genome, double recordedFitness, RunConfig config) {
+record Replayable(String caption, RunIdentity run, int generation, Genome genome, double recordedFitness,
+                  RunConfig config) {
     Replayable {
         Objects.requireNonNull(genome, "genome");
         Objects.requireNonNull(config, "config");
+        if ((run == null) != (generation < 0)) {
+            throw new IllegalArgumentException("a generation belongs to a run: run " + run + ", generation " + generation);
+        }
     }
 
     /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
     static Replayable of(SavedGenome saved) {
-        return new Replayable(ReplayTrack.captionOf(saved), -1, saved.genome(), saved.recordedFitness(), saved.config());
+        return new Replayable(ReplayTrack.captionOf(saved), null, -1, saved.genome(), saved.recordedFitness(),
+                saved.config());
+    }
+
+    /** The best of {@code generation} of the run {@code run}, captioned with the run's name. */
+    static Replayable best(Generation generation, RunIdentity run, RunConfig config) {
+        return of(generation.best(), "generation " + generation.number() + ", best", run, generation.number(), config);
+    }
+
+    /** {@code individual} of {@code run}'s generation {@code number}, captioned "RUN: what". */
+    static Replayable of(Individual individual, String what, RunIdentity run, int number, RunConfig config) {
+        String caption = run.name().isEmpty() ? what : run.name() + ": " + what;
+        return new Replayable(caption, run, number, individual.genome(), individual.fitness(), config);
     }
 
     /** Whether its life span fits a {@link ReplayTrack}. */

@@ -105,6 +105,11 @@ class WindowInteractionTest {
         scenario("shortcuts", complete.toString(), focus);
     }
 
+    @Test
+    void oneRunIsShownAtATimeAfterAClickOnAnOldGenerationF5OpenRunAndOpenGenomeReplaceIt() throws Exception {
+        scenario("one-run-shown", complete.toString(), Path.of("recordings/tumbler/best.txt").toAbsolutePath().toString());
+    }
+
     /** Every file's name, size and modification time. */
     private static Map<String, String> listing(Path folder) throws IOException {
         Map<String, String> files = new TreeMap<>();

@@ -55,6 +55,7 @@ final class WindowScenarios {
                 case "layout" -> everythingIsReachableAtTheMinimumSize(Path.of(args[1]));
                 case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
                 case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
+                case "one-run-shown" -> oneRunIsShownAtATime(Path.of(args[1]), Path.of(args[2]));
                 default -> throw new IllegalArgumentException("no scenario " + args[0]);
             }
             System.out.println("PASS");
@@ -87,7 +88,7 @@ final class WindowScenarios {
         ViewerModel model = window.model();
         int expected = RunHistory.read(run).config().generations();
         await("every generation listed", () -> onEdt(() -> window.generationList().rows().getModel().getSize() == expected));
-        check(onEdt(() -> model.state() == ViewerModel.RunState.AT_REST), "the complete run is at rest");
+        check(onEdt(() -> model.state() == RunSession.RunState.AT_REST), "the complete run is at rest");
         checkEveryRowShownWhole();
         // Choose the generation in the list, as a click does.
         SwingUtilities.invokeAndWait(() -> window.generationList().rows().setSelectedIndex(generation));
@@ -322,15 +323,111 @@ final class WindowScenarios {
         key(KeyEvent.VK_F5, 0);
         await("F5 starts a run", () -> onEdt(model::evolving));
         key(KeyEvent.VK_F6, 0);
-        await("F6 pauses it", () -> onEdt(() -> model.state() == ViewerModel.RunState.PAUSED));
+        await("F6 pauses it", () -> onEdt(() -> model.state() == RunSession.RunState.PAUSED));
         key(KeyEvent.VK_F6, 0);
-        await("F6 continues it", () -> onEdt(() -> model.state() == ViewerModel.RunState.EVOLVING));
+        await("F6 continues it", () -> onEdt(() -> model.state() == RunSession.RunState.EVOLVING));
         key(KeyEvent.VK_F5, shift);
         await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
 
         key(KeyEvent.VK_Q, ctrl);
         await("Ctrl+Q closes the window", () -> onEdt(() -> !window.isDisplayable()));
         window.awaitRunEnd();
+    }
+
+    /**
+     * After a click on an old generation, F5 and Open run replace the world view's worm (its
+     * caption names the run shown), and Open genome replaces the settings, list and chart.
+     */
+    static void oneRunIsShownAtATime(Path run, Path genome) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        clickRow(1);
+        await("generation 1 replayed", () -> onEdt(() -> model.replayedGeneration() == 1));
+        check(onEdt(() -> !model.followsNewest()), "a click turns following off");
+
+        key(KeyEvent.VK_F5, 0);
+        await("F5 starts a run", () -> onEdt(model::evolving));
+        String newRun = onEdt(() -> model.runIdentity().name());
+        check(!newRun.equals(run.getFileName().toString()), "the new run has a folder of its own: " + newRun);
+        check(onEdt(() -> worldCaption() == null || worldCaption().startsWith(newRun + ": ")),
+                "the world shows nothing of the run before: " + onEdt(WindowScenarios::worldCaption));
+        await("the world replays the new run's first generation", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().startsWith(newRun + ": generation 0")));
+        await("a second generation", () -> onEdt(() -> model.generations().size() >= 2));
+        SwingUtilities.invokeLater(() -> window.dispatchEvent(new java.awt.event.WindowEvent(window,
+                java.awt.event.WindowEvent.WINDOW_CLOSING)));
+        JDialog closing = awaitDialog("Stop the run and close?");
+        press(closing, "Cancel");
+        await("the question is gone", () -> onEdt(() -> !closing.isShowing()));
+        check(onEdt(() -> window.isDisplayable() && model.evolving()), "Cancel keeps the window and the run");
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK);
+        await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
+        check(onEdt(() -> model.status().contains(StatusLine.CONTINUE_ACTION)), "the status says how to continue: "
+                + onEdt(model::status));
+        key(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK);
+        JDialog question = awaitDialog("Continue this run?");
+        check(messageOf(question).contains(onEdt(() -> model.runDirectory().toString())),
+                "Continue asks about the run shown, without a folder to choose: " + messageOf(question));
+        press(question, "Cancel");
+        await("the question is gone", () -> onEdt(() -> !question.isShowing()));
+        await("the run is shown again, at rest", () -> onEdt(() -> !model.busy() && model.replayed() != null));
+        refocus(window.replayPanel().world());
+        // Shown again, the run replays its newest generation: a click on generation 0 chooses an old one.
+        clickRow(0);
+        await("the new run's generation 0 chosen", () -> onEdt(() -> model.replayedGeneration() == 0
+                && !model.followsNewest()));
+
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK);
+        choose(awaitDialog("Open a run folder"), run);
+        String opened = run.getFileName().toString();
+        int newest = RunHistory.read(run).generations().size() - 1;
+        await("Open run replaces the world's worm", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().startsWith(opened + ": generation " + newest + ", best")));
+        check(onEdt(() -> model.runDirectory().equals(run)), "the opened run is shown");
+
+        SavedGenome saved = SavedGenome.load(genome, Optional.empty(), Optional.empty());
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK);
+        choose(awaitDialog("Open a genome or population file"), genome);
+        await("Open genome replaces the world's worm", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().equals(net.geneticreanimation.render.ReplayTrack.captionOf(saved))));
+        check(onEdt(() -> window.generationList().rows().getModel().getSize() == 0), "the list is empty");
+        check(onEdt(() -> window.chartView().chart().generations() == 0), "the chart is empty");
+        RunConfig fields = onEdt(() -> window.settingsPanel().config());
+        check(fields.equals(saved.config()), "the settings are the genome's: " + fields + " against " + saved.config());
+        check(!saved.config().equals(RunHistory.read(run).config()), "(the genome's settings differ from the run's)");
+    }
+
+    private static String worldCaption() {
+        ReplayFrame frame = window.replayPanel().world().frame();
+        return frame == null ? null : frame.caption();
+    }
+
+    /** Clicks row {@code index} of the generation list with the real mouse; the pointer stays over the list. */
+    private static void clickRow(int index) throws Exception {
+        java.awt.Point at = onEdt(() -> {
+            JList<Generation> rows = window.generationList().rows();
+            java.awt.Rectangle cell = rows.getCellBounds(index, index);
+            java.awt.Point origin = rows.getLocationOnScreen();
+            return new java.awt.Point(origin.x + cell.x + cell.width / 2, origin.y + cell.y + cell.height / 2);
+        });
+        robot.mouseMove(at.x, at.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+    }
+
+    /** Chooses {@code file} in the file chooser of {@code dialog}, as typing its name and Enter does. */
+    private static void choose(JDialog dialog, Path file) throws Exception {
+        JFileChooser chooser = find(dialog, JFileChooser.class);
+        SwingUtilities.invokeLater(() -> {
+            chooser.setSelectedFile(file.toFile());
+            chooser.approveSelection();
+        });
+        await("the chooser is gone", () -> onEdt(() -> !dialog.isShowing()));
     }
 
     // ---- helpers ----------------------------------------------------------------------------

@@ -1,0 +1,217 @@
+package net.geneticreanimation.gui;
+
+import java.util.ArrayList;
+import java.util.EnumSet;
+import java.util.List;
+import java.util.Optional;
+import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.render.ReplayTrack;
+
+/**
+ * What the world view replays, and why: the {@link Replayable} chosen (a generation's best of
+ * the run shown, or a genome from a file), whether the newest generation is followed, whether
+ * the pointer holds the list still, and, with the whole generation shown, the worms replayed
+ * beside it. A replay belongs to the run shown only if its {@link RunIdentity} is the shown
+ * one's; when another run is shown, the replay of the one before goes at once.
+ *
+ * <p>Confined to one thread: the Event Dispatch Thread in the window.
+ */
+final class ReplaySelection {
+    /** What the selection tells the rest of the model. */
+    interface Events {
+        void changed(ViewerModel.Change change);
+
+        void problem(String title, String text);
+
+        /** Something else is replayed, captioned so. */
+        void replaying(String caption);
+    }
+
+    private final RunSession session;
+    private final ReplayPlayer player;
+    private final Events events;
+    private final EnumSet<View> shown = EnumSet.noneOf(View.class);
+    private Replayable replayed;
+    private boolean followNewest = true;
+    private boolean held;
+
+    ReplaySelection(RunSession session, ReplayPlayer player, Events events) {
+        this.session = session;
+        this.player = player;
+        this.events = events;
+    }
+
+    /**
+     * Another run is shown: nothing of the one before stays in the world view, and with {@code
+     * follow} its newest generation is replayed at once (even under the pointer: what it
+     * pointed at has gone).
+     */
+    void runShown(boolean follow) {
+        replayed = null;
+        player.clear();
+        events.changed(ViewerModel.Change.REPLAYED);
+        if (follow != followNewest) {
+            followNewest = follow;
+            events.changed(ViewerModel.Change.FOLLOW);
+        }
+        followNewest(true, true);
+    }
+
+    /**
+     * A generation was added to the run shown. The first a new run evolved is shown whatever
+     * plays and wherever the pointer is (the world view is empty until then); any other only if
+     * the replay is idle and the pointer elsewhere.
+     */
+    void generationAdded(boolean first) {
+        followNewest(first || idle(), first);
+    }
+
+    /** The replay ended: the newest generation's best comes next if followed. */
+    void replayEnded() {
+        followNewestIfIdle(true);
+    }
+
+    private boolean idle() {
+        return player.track() == null || player.atEnd();
+    }
+
+    /** Replays the newest generation's best if following, {@code idle} and the pointer is elsewhere. */
+    private void followNewestIfIdle(boolean idle) {
+        followNewest(idle, false);
+    }
+
+    /** Replays the newest generation's best if following and {@code idle}; under a held pointer only if {@code evenHeld}. */
+    private void followNewest(boolean idle, boolean evenHeld) {
+        if (followNewest && (evenHeld || !held) && idle) {
+            session.newest().ifPresent(newest -> {
+                if (replayedGeneration() != newest.number()) {
+                    replayGeneration(newest.number());
+                }
+            });
+        }
+    }
+
+    /** The user chose generation {@code number}: replay its best, and stop following the newest. */
+    void chooseGeneration(int number) {
+        setFollowNewest(false);
+        replayGeneration(number);
+    }
+
+    /** The user chose {@code chosen} (say from a file): replay it, and stop following the newest. */
+    void replayChosen(Replayable chosen) {
+        setFollowNewest(false);
+        replay(chosen);
+    }
+
+    /** Replays the previous ({@code delta} −1) or next (+1) generation's best. */
+    void stepGeneration(int delta) {
+        List<Generation> generations = session.generations();
+        if (generations.isEmpty()) {
+            return;
+        }
+        int first = generations.get(0).number();
+        int newest = generations.get(generations.size() - 1).number();
+        int current = replayedGeneration() >= 0 ? replayedGeneration() : newest;
+        chooseGeneration(Math.max(first, Math.min(current + delta, newest)));
+    }
+
+    void replayGeneration(int number) {
+        session.generation(number).ifPresent(generation -> replay(Replayable.best(generation, session.identity(),
+                session.runConfig())));
+    }
+
+    /** Replays {@code next} from its start. */
+    void replay(Replayable next) {
+        if (!next.replayable()) {
+            events.problem("Cannot replay", "a life span of " + next.config().lifespan()
+                    + " steps is too long to replay; at most " + ReplayTrack.MAX_STEPS);
+            return;
+        }
+        replayed = next;
+        ReplayTrack kept = ofRunShown(next) ? session.keptLife(next.generation(), next.genome()) : null;
+        player.play(kept != null ? kept.as(next.caption(), next.recordedFitness()) : next.track(), companionsOf(next));
+        events.changed(ViewerModel.Change.REPLAYED);
+        events.replaying(next.caption());
+    }
+
+    /** Whether {@code replayable} is a generation's of the run shown. */
+    private boolean ofRunShown(Replayable replayable) {
+        return replayable.generation() >= 0 && session.identity().equals(replayable.run());
+    }
+
+    /** With the whole generation shown, the replays of its other worms; else none. */
+    private List<ReplayTrack> companionsOf(Replayable next) {
+        if (!shown.contains(View.WHOLE_GENERATION) || !ofRunShown(next)) {
+            return List.of();
+        }
+        Optional<Generation> generation = session.generation(next.generation());
+        if (generation.isEmpty()) {
+            return List.of();
+        }
+        RunConfig config = session.runConfig();
+        List<Individual> individuals = generation.get().individuals();
+        int best = generation.get().bestIndex();
+        List<ReplayTrack> tracks = new ArrayList<>(individuals.size() - 1);
+        for (int i = 0; i < individuals.size(); i++) {
+            if (i != best) {
+                Individual other = individuals.get(i);
+                ReplayTrack kept = session.keptLife(next.generation(), i);
+                tracks.add(kept != null ? kept : new ReplayTrack("", other.genome(), config.physics(),
+                        config.blueprint(), config.lifespan(), other.fitness()));
+            }
+        }
+        return tracks;
+    }
+
+    /** Shows or hides an optional view; showing the whole generation replays the current one with it. */
+    void setShown(View view, boolean show) {
+        boolean changed = show ? shown.add(view) : shown.remove(view);
+        if (changed) {
+            events.changed(ViewerModel.Change.VIEWS);
+            if (view == View.WHOLE_GENERATION && replayed != null && ofRunShown(replayed)) {
+                replay(replayed);
+            }
+        }
+    }
+
+    boolean shows(View view) {
+        return shown.contains(view);
+    }
+
+    void setFollowNewest(boolean follow) {
+        if (follow != followNewest) {
+            followNewest = follow;
+            events.changed(ViewerModel.Change.FOLLOW);
+            followNewestIfIdle(idle());
+        }
+    }
+
+    boolean followsNewest() {
+        return followNewest;
+    }
+
+    /**
+     * Whether the pointer is over the generation list or the chart: while it is, following the
+     * newest generation never changes what is replayed or highlighted, so nothing moves under it.
+     */
+    void setHeld(boolean pointerOver) {
+        if (pointerOver != held) {
+            held = pointerOver;
+            if (!held) {
+                followNewestIfIdle(idle());
+            }
+        }
+    }
+
+    /** What is replayed now, or null. */
+    Replayable replayed() {
+        return replayed;
+    }
+
+    /** The generation of the run shown that is replayed, or -1 (nothing, or a genome from elsewhere). */
+    int replayedGeneration() {
+        return replayed != null && ofRunShown(replayed) ? replayed.generation() : -1;
+    }
+}

@@ -1,0 +1,49 @@
+package net.geneticreanimation.gui;
+
+import java.util.List;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.ResumePoint;
+import net.geneticreanimation.render.RecordingLife;
+import net.geneticreanimation.run.EvolutionRun;
+
+/** A run carried out on a thread of its own: what the window may ask of it. Thread-safe. */
+interface RunControl {
+    boolean paused();
+
+    /** Makes the run wait before its next generation, or go on. */
+    void setPaused(boolean pause);
+
+    /** Stops the run; the generation in progress is abandoned. */
+    void stop();
+
+    /** Waits until the run's thread has ended; never on the Event Dispatch Thread. */
+    void awaitEnd() throws InterruptedException;
+
+    /** Starts the thread that carries out a run; the window's starts an {@link EvolutionWorker}. */
+    interface Starter {
+        /** Starts {@code run} from {@code start} (null: from the seed), reporting to {@code listener}. */
+        RunControl start(EvolutionRun run, List<Genome> start, RecordingLife lives, EvolutionWorker.Listener listener);
+
+        /** Continues the run saved in {@code point}. */
+        RunControl resume(EvolutionRun run, ResumePoint point, RecordingLife lives, EvolutionWorker.Listener listener);
+
+        /** Each run on an {@link EvolutionWorker} thread. */
+        Starter WORKER = new Starter() {
+            @Override
+            public RunControl start(EvolutionRun run, List<Genome> start, RecordingLife lives,
+                                    EvolutionWorker.Listener listener) {
+                EvolutionWorker worker = new EvolutionWorker(run, start, lives, listener);
+                worker.start();
+                return worker;
+            }
+
+            @Override
+            public RunControl resume(EvolutionRun run, ResumePoint point, RecordingLife lives,
+                                     EvolutionWorker.Listener listener) {
+                EvolutionWorker worker = new EvolutionWorker(run, point, lives, listener);
+                worker.start();
+                return worker;
+            }
+        };
+    }
+}
