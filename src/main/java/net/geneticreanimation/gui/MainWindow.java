@@ -137,6 +137,7 @@ final class MainWindow extends JFrame {
         add(layoutContent(), BorderLayout.CENTER);
         add(status, BorderLayout.SOUTH);
         Shortcuts.reserve(getContentPane(), allActions);
+        Shortcuts.bindOtherKeys(getRootPane(), allActions);
         runStateChanged();
         setMinimumSize(new Dimension(900, 600));
         setSize(1200, 780);
@@ -195,10 +196,21 @@ final class MainWindow extends JFrame {
                 Shortcuts.unlessTyping("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
                         e -> player.togglePlaying()),
                 Shortcuts.unlessTyping("Restart", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), e -> player.restart()),
-                Shortcuts.unlessTyping("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
-                        e -> replay.changeSpeed(true)),
-                Shortcuts.unlessTyping("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
-                        e -> replay.changeSpeed(false)),
+                Shortcuts.withOtherKeys(Shortcuts.unlessTyping("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
+                        e -> replay.changeSpeed(true)), KeyStroke.getKeyStroke(KeyEvent.VK_ADD, 0),
+                        KeyStroke.getKeyStroke(KeyEvent.VK_PLUS, 0),
+                        KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.SHIFT_DOWN_MASK)),
+                Shortcuts.withOtherKeys(Shortcuts.unlessTyping("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
+                        e -> replay.changeSpeed(false)), KeyStroke.getKeyStroke(KeyEvent.VK_SUBTRACT, 0)),
+                null,
+                Shortcuts.unlessTyping("Step back", KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, 0),
+                        e -> replay.step(-1, false)),
+                Shortcuts.unlessTyping("Step on", KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, 0),
+                        e -> replay.step(1, false)),
+                Shortcuts.unlessTyping("Back one second", KeyStroke.getKeyStroke(KeyEvent.VK_LEFT,
+                        InputEvent.SHIFT_DOWN_MASK), e -> replay.step(-1, true)),
+                Shortcuts.unlessTyping("On one second", KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT,
+                        InputEvent.SHIFT_DOWN_MASK), e -> replay.step(1, true)),
                 null,
                 Shortcuts.action("Previous generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0),
                         e -> model.stepGeneration(-1)),
@@ -216,7 +228,9 @@ final class MainWindow extends JFrame {
                 Shortcuts.action("Zoom out", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, InputEvent.CTRL_DOWN_MASK),
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
-                        e -> world.setZoom(1)));
+                        e -> world.setZoom(1)),
+                Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
+                        e -> world.follow()));
         for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }

@@ -7,14 +7,15 @@ import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import javax.swing.JSlider;
 import net.geneticreanimation.render.ReplayFrame;
 import net.geneticreanimation.render.ReplayTrack;
 
 /**
- * The world view, the brain view beside it when shown, and the replay controls:
- * play/pause, restart, speed, and
- * whether to follow the newest generation. It draws what the {@link ViewerModel}'s player
- * shows and only calls the model. Confined to the Event Dispatch Thread.
+ * The world view, the brain view beside it when shown, and the replay controls: play/pause,
+ * restart, speed, whether to follow the newest generation, and a seek bar over the replay's
+ * steps with the step and time shown. It draws what the {@link ViewerModel}'s player shows and
+ * only calls the model. Confined to the Event Dispatch Thread.
  */
 final class ReplayPanel extends JPanel {
     private final ViewerModel model;
@@ -25,6 +26,22 @@ final class ReplayPanel extends JPanel {
     private final JButton restart = new JButton("Restart");
     private final JComboBox<ReplaySpeed> speed = new JComboBox<>(ReplaySpeed.values());
     private final JCheckBox followNewest = new JCheckBox("Follow newest", true);
+    /** The replay's steps, 0 to its life span; dragging it seeks. */
+    private final JSlider seek = new JSlider(0, 1, 0);
+    /** Its own validate root, of a fixed size: a new text redraws the label alone, not the window's layout. */
+    private final JLabel readout = new JLabel(readoutText(0, 0, 0)) {
+        @Override
+        public boolean isValidateRoot() {
+            return true;
+        }
+    };
+    /**
+     * While a replay plays, the seek bar and readout follow it every few frames only (4 to 10
+     * times a second): each update is drawing time, which a run evolving here shares.
+     */
+    static final int FRAMES_PER_SEEK_UPDATE = 6;
+    private int framesSinceUpdate;
+    private boolean quiet;
 
     ReplayPanel(ViewerModel model) {
         super(new BorderLayout());
@@ -48,6 +65,19 @@ final class ReplayPanel extends JPanel {
         followNewest.setToolTipText("When a replay ends, replay the best of the newest finished generation"
                 + " (never while the pointer is over the list or the chart)");
         followNewest.addActionListener(e -> model.setFollowNewest(followNewest.isSelected()));
+        readout.setName("readout");
+        java.awt.Dimension widest = new JLabel(readoutText(ReplayTrack.MAX_STEPS, ReplayTrack.MAX_STEPS, 0.07)).getPreferredSize();
+        readout.setPreferredSize(widest);
+        readout.setMinimumSize(widest);
+        seek.setName("seek");
+        seek.setFocusable(false);
+        seek.setToolTipText("The replay's steps: drag to any step simulated so far (Left / Right: one step back"
+                + " or on, Shift: one second)");
+        seek.addChangeListener(e -> {
+            if (!quiet) {
+                player.seek(seek.getValue());
+            }
+        });
         model.addListener(new ViewerModel.Listener() {
             @Override
             public void changed(ViewerModel.Change change) {
@@ -66,10 +96,14 @@ final class ReplayPanel extends JPanel {
         controls.add(new JLabel("Speed"));
         controls.add(speed);
         controls.add(followNewest);
+        controls.add(readout);
+        JPanel south = new JPanel(new BorderLayout());
+        south.add(seek, BorderLayout.NORTH);
+        south.add(controls, BorderLayout.CENTER);
         add(world, BorderLayout.CENTER);
         add(brain, BorderLayout.EAST);
         brain.setVisible(model.shows(View.BRAIN));
-        add(controls, BorderLayout.SOUTH);
+        add(south, BorderLayout.SOUTH);
         refresh();
     }
 
@@ -90,8 +124,55 @@ final class ReplayPanel extends JPanel {
         player.setSpeed(faster ? current.faster() : current.slower());
     }
 
+    JSlider seekBar() {
+        return seek;
+    }
+
+    /** Steps one physics step ({@code seconds} false) or one second of them back ({@code delta} −1) or on (+1). */
+    void step(int delta, boolean seconds) {
+        Replayable replayed = model.replayed();
+        int steps = seconds && replayed != null
+                ? (int) Math.max(1, Math.round(1 / replayed.config().physics().timeStep())) : 1;
+        player.stepBy(delta * steps);
+    }
+
     private void showFrame(ReplayFrame frame) {
         world.show(frame);
+        framesSinceUpdate++;
+        if (frame == null || !player.playing() || framesSinceUpdate >= FRAMES_PER_SEEK_UPDATE) {
+            showStep();
+        }
+    }
+
+    /** The seek bar and the readout at the step shown. */
+    private void showStep() {
+        framesSinceUpdate = 0;
+        ReplayTrack track = player.track();
+        int lifespan = track == null ? 0 : track.lifespan();
+        int step = track == null ? 0 : player.step();
+        quiet = true;
+        try {
+            if (seek.getMaximum() != Math.max(1, lifespan)) {
+                seek.setMaximum(Math.max(1, lifespan));
+            }
+            if (!seek.getValueIsAdjusting() && seek.getValue() != step) {
+                seek.setValue(step);
+            }
+        } finally {
+            quiet = false;
+        }
+        seek.setEnabled(track != null);
+        Replayable replayed = model.replayed();
+        double timeStep = replayed == null ? 0 : replayed.config().physics().timeStep();
+        String text = readoutText(step, lifespan, timeStep);
+        if (!text.equals(readout.getText())) {
+            readout.setText(text);
+        }
+    }
+
+    /** E.g. "step 1200 / 4000, 20.00 s"; the time is the simulated time at that step. */
+    static String readoutText(int step, int lifespan, double timeStep) {
+        return String.format(java.util.Locale.ROOT, "step %d / %d, %.2f s", step, lifespan, step * timeStep);
     }
 
     private void refresh() {
@@ -102,5 +183,6 @@ final class ReplayPanel extends JPanel {
         if (speed.getSelectedItem() != player.speed()) {
             speed.setSelectedItem(player.speed());
         }
+        showStep();
     }
 }

@@ -158,6 +158,33 @@ final class ReplayPlayer {
         stateChanged();
     }
 
+    /**
+     * Shows step {@code target} (within what is simulated so far), playing on from there if it
+     * was playing. The frame shown is the track's own at that step, so seeking is exact: the
+     * same as a replay played to that step.
+     */
+    void seek(int target) {
+        if (track == null || track.available() == 0) {
+            return;
+        }
+        step = Math.max(0, Math.min(target, track.available() - 1));
+        if (step < track.lastStep()) {
+            announcedEnd = false;
+        }
+        show();
+        stateChanged();
+    }
+
+    /** Pauses, then shows the step {@code delta} steps on (or back), within what is simulated. */
+    void stepBy(int delta) {
+        if (track == null) {
+            return;
+        }
+        playing = false;
+        timer.stop();
+        seek((int) Math.max(Integer.MIN_VALUE, Math.min(Integer.MAX_VALUE, (long) step + delta)));
+    }
+
     void setSpeed(ReplaySpeed newSpeed) {
         speed = newSpeed;
         stateChanged();

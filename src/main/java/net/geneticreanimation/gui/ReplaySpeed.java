@@ -11,6 +11,7 @@ public enum ReplaySpeed {
     NORMAL("1x", 8),
     DOUBLE("2x", 16),
     QUADRUPLE("4x", 32),
+    EIGHT("8x", 64),
     SIXTEEN("16x", 128),
     /** The newest step simulated so far: the replay as fast as the simulation runs. */
     FASTEST("max", Integer.MAX_VALUE);

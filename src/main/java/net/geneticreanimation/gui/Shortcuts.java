@@ -5,6 +5,7 @@ import java.awt.Container;
 import java.awt.EventQueue;
 import java.awt.KeyboardFocusManager;
 import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.util.ArrayList;
 import java.util.List;
@@ -18,6 +19,7 @@ import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JMenuBar;
 import javax.swing.JMenuItem;
+import javax.swing.JRootPane;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
 import javax.swing.text.JTextComponent;
@@ -50,17 +52,50 @@ final class Shortcuts {
         return action;
     }
 
+    /** The action's keys besides its menu's accelerator (a {@code KeyStroke[]}), e.g. the numpad's +. */
+    static final String OTHER_KEYS = "otherKeys";
+
+    /** {@code action}, also fired by {@code keys} wherever the focus is (once {@link #bindOtherKeys} is called). */
+    static Action withOtherKeys(Action action, KeyStroke... keys) {
+        action.putValue(OTHER_KEYS, keys.clone());
+        return action;
+    }
+
+    /** Binds the {@link #OTHER_KEYS} of {@code actions} on the window, as a menu binds an accelerator. */
+    static void bindOtherKeys(JRootPane root, List<Action> actions) {
+        InputMap map = root.getInputMap(JComponent.WHEN_IN_FOCUSED_WINDOW);
+        for (Action action : actions) {
+            if (action != null && action.getValue(OTHER_KEYS) instanceof KeyStroke[] others) {
+                for (KeyStroke key : others) {
+                    map.put(key, action);
+                }
+                root.getActionMap().put(action, action);
+            }
+        }
+    }
+
     /**
      * Makes the shortcuts of {@code actions} work wherever the focus is in {@code root}: their
      * menu items bind them on the window ({@code WHEN_IN_FOCUSED_WINDOW}), which Swing asks
-     * last, after the focused component and its ancestors; so every component but a text field
-     * (where Home, Space, = and - edit the text) is told to let them pass. Otherwise a list
-     * would take Home and Page Down for itself, a split pane F6 and Home, a button Space.
+     * last, after the focused component and its ancestors; so every component is told to let
+     * them pass, but a text field only those with Ctrl (where Home, Space, =, - and the arrows
+     * edit the text). Otherwise a list would take Home and Page Down for itself, a split pane F6
+     * and Home, a button Space, and a text field Ctrl+Shift+O (which turns its text right to left).
      */
     static void reserve(Container root, List<Action> actions) {
         List<KeyStroke> keys = new ArrayList<>();
         for (Action action : actions) {
-            if (action != null && action.getValue(Action.ACCELERATOR_KEY) instanceof KeyStroke key) {
+            if (action == null) {
+                continue;
+            }
+            List<KeyStroke> all = new ArrayList<>();
+            if (action.getValue(Action.ACCELERATOR_KEY) instanceof KeyStroke key) {
+                all.add(key);
+            }
+            if (action.getValue(OTHER_KEYS) instanceof KeyStroke[] others) {
+                all.addAll(List.of(others));
+            }
+            for (KeyStroke key : all) {
                 keys.add(key);
                 keys.add(KeyStroke.getKeyStroke(key.getKeyCode(), key.getModifiers(), true));
             }
@@ -69,7 +104,14 @@ final class Shortcuts {
     }
 
     private static void reserve(Component component, List<KeyStroke> keys) {
-        if (component instanceof JComponent c && !(component instanceof JTextComponent)) {
+        if (component instanceof JTextComponent text) {
+            InputMap map = text.getInputMap(JComponent.WHEN_FOCUSED);
+            for (KeyStroke key : keys) {
+                if ((key.getModifiers() & InputEvent.CTRL_DOWN_MASK) != 0) {
+                    map.put(key, "none");
+                }
+            }
+        } else if (component instanceof JComponent c) {
             for (int condition : new int[] {JComponent.WHEN_FOCUSED, JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT}) {
                 InputMap map = c.getInputMap(condition);
                 for (KeyStroke key : keys) {

@@ -18,7 +18,9 @@ import net.geneticreanimation.render.WorldPainter;
  * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}, with
  * the other worms of its generation when those are shown. The view follows the worm at any
  * zoom: the mouse wheel or Ctrl+= and Ctrl+- zoom in and out, Ctrl+0 goes back to the
- * original's 250 px of height. Confined to the Event Dispatch Thread.
+ * original's 250 px of height. Dragging with the mouse moves the view away from the worm (it
+ * then keeps that offset as the worm moves); F follows the worm again. Confined to the Event
+ * Dispatch Thread.
  */
 final class WorldView extends JComponent {
     /** Zoom limits: from twice the original's height in view to a 100 px tall close-up. */
@@ -32,6 +34,10 @@ final class WorldView extends JComponent {
     private double zoom = 1;
     private ReplayFrame frame;
     private final SoftwareBuffer buffer = new SoftwareBuffer();
+    /** How far the user dragged the view from where it follows the worm, in original pixels. */
+    private double panXPx;
+    private double panYPx;
+    private java.awt.Point dragFrom;
 
     /** @param others the frames to draw beside the shown one, at its step */
     WorldView(Supplier<List<ReplayFrame>> others) {
@@ -46,6 +52,23 @@ final class WorldView extends JComponent {
             @Override
             public void mousePressed(MouseEvent e) {
                 requestFocusInWindow();
+                dragFrom = e.getPoint();
+            }
+
+            @Override
+            public void mouseReleased(MouseEvent e) {
+                dragFrom = null;
+            }
+        });
+        addMouseMotionListener(new MouseAdapter() {
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                if (dragFrom != null && getHeight() > 0) {
+                    // The world moves with the pointer: the view moves the other way.
+                    double screenPxPerWorldPx = getHeight() / painter.viewHeightPx();
+                    pan(-(e.getX() - dragFrom.x) / screenPxPerWorldPx, -(e.getY() - dragFrom.y) / screenPxPerWorldPx);
+                    dragFrom = e.getPoint();
+                }
             }
         });
         addMouseWheelListener(e -> zoomBy(Math.pow(WHEEL_STEP, -e.getPreciseWheelRotation())));
@@ -108,13 +131,38 @@ final class WorldView extends JComponent {
         return zoom;
     }
 
+    /** Moves the view by {@code dxPx}, {@code dyPx} original pixels away from where it follows the worm. */
+    void pan(double dxPx, double dyPx) {
+        panXPx += dxPx;
+        panYPx += dyPx;
+        repaint();
+    }
+
+    /** Follows the worm again, undoing any drag. */
+    void follow() {
+        panXPx = 0;
+        panYPx = 0;
+        repaint();
+    }
+
+    /** Whether the view was dragged away from the worm. */
+    boolean panned() {
+        return panXPx != 0 || panYPx != 0;
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         buffer.paint(this, g, this::paintWorld);
     }
 
     private void paintWorld(Graphics2D g2) {
-        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get());
+        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(), panXPx, panYPx);
+        if (frame != null && panned()) {
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g2.setColor(WorldPainter.TEXT);
+            g2.setFont(getFont().deriveFont(Font.PLAIN, 12f));
+            g2.drawString("Dragged away from the worm: F follows it again", 6, 36);
+        }
         if (frame == null) {
             // What a newcomer sees first: how to get a worm onto this empty stage.
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);

@@ -91,6 +91,11 @@ public final class WorldPainter {
         this.showContact = showContact;
     }
 
+    /** How many original pixels of height the view shows. */
+    public double viewHeightPx() {
+        return viewHeightPx;
+    }
+
     /** Paints {@code frame} over the whole {@code width} x {@code height} area at the origin of {@code g}. */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame) {
         paint(g, width, height, frame, List.of());
@@ -103,6 +108,16 @@ public final class WorldPainter {
      * follows {@code frame}'s worm, which is drawn opaque and labelled in the highlight colour.
      */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others) {
+        paint(g, width, height, frame, others, 0, 0);
+    }
+
+    /**
+     * Paints as {@link #paint(Graphics2D, int, int, ReplayFrame, List)} does, with the view moved
+     * {@code panXPx} original pixels right and {@code panYPx} down from where it follows the worm
+     * (the window's view, dragged by the user).
+     */
+    public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others,
+                      double panXPx, double panYPx) {
         Graphics2D g2 = (Graphics2D) g.create();
         try {
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -110,7 +125,8 @@ public final class WorldPainter {
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
             double zoom = height / viewHeightPx;
-            Camera camera = Camera.following(frame == null ? null : frame.pose(), width / zoom, viewHeightPx);
+            Camera following = Camera.following(frame == null ? null : frame.pose(), width / zoom, viewHeightPx);
+            Camera camera = new Camera(following.leftPx() + panXPx, following.topPx() + panYPx);
             paintWorld(g2, camera, zoom, width);
             if (frame != null) {
                 paintScale(g2, camera, zoom, width, height, frame);

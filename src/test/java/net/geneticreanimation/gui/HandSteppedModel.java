@@ -110,7 +110,7 @@ final class HandSteppedModel {
     }
 
     /** Runs each task at once on the calling thread: a replay is simulated when it is chosen. */
-    private static final class SameThread extends AbstractExecutorService {
+    static final class SameThread extends AbstractExecutorService {
         private boolean shut;
 
         @Override

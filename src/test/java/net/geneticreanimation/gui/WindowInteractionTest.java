@@ -110,6 +110,16 @@ class WindowInteractionTest {
         scenario("one-run-shown", complete.toString(), Path.of("recordings/tumbler/best.txt").toAbsolutePath().toString());
     }
 
+    @Test
+    void aReplayIsExaminedWithTheSeekBarSingleStepsSpeedKeysAndADragThatPans() throws Exception {
+        scenario("look-closely", complete.toString(), "2000");
+    }
+
+    @Test
+    void inASettingsFieldCtrlShiftOActsAndTheArrowsMoveTheCaret() throws Exception {
+        scenario("settings-field", complete.toString());
+    }
+
     /** Every file's name, size and modification time. */
     private static Map<String, String> listing(Path folder) throws IOException {
         Map<String, String> files = new TreeMap<>();

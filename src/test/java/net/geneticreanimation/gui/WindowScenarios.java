@@ -56,6 +56,8 @@ final class WindowScenarios {
                 case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
                 case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
                 case "one-run-shown" -> oneRunIsShownAtATime(Path.of(args[1]), Path.of(args[2]));
+                case "look-closely" -> lookClosely(Path.of(args[1]), Integer.parseInt(args[2]));
+                case "settings-field" -> shortcutsInASettingsField(Path.of(args[1]));
                 default -> throw new IllegalArgumentException("no scenario " + args[0]);
             }
             System.out.println("PASS");
@@ -399,6 +401,124 @@ final class WindowScenarios {
         RunConfig fields = onEdt(() -> window.settingsPanel().config());
         check(fields.equals(saved.config()), "the settings are the genome's: " + fields + " against " + saved.config());
         check(!saved.config().equals(RunHistory.read(run).config()), "(the genome's settings differ from the run's)");
+    }
+
+    /**
+     * The tools to look closely, with the real mouse and keys: the seek bar dragged, then single
+     * steps to step {@code target}, whose frame equals a replay's of its own stopped there; the
+     * numpad's + and - change the speed; a drag pans the world view and F follows the worm again.
+     */
+    static void lookClosely(Path run, int target) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        ReplayPlayer player = model.player();
+        WorldView world = window.replayPanel().world();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null && player.step() > 0));
+        refocus(world);
+        key(KeyEvent.VK_SPACE, 0);
+        await("Space pauses", () -> onEdt(() -> !player.playing()));
+        await("the replay is simulated to its end", () -> onEdt(() -> player.track().complete()));
+
+        javax.swing.JSlider seek = window.replayPanel().seekBar();
+        java.awt.Point from = onEdt(() -> sliderPoint(seek, seek.getValue()));
+        java.awt.Point to = onEdt(() -> sliderPoint(seek, target));
+        robot.mouseMove(from.x, from.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 10; i++) {
+            robot.mouseMove(from.x + (to.x - from.x) * i / 10, to.y);
+        }
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        int dragged = onEdt(player::step);
+        check(Math.abs(dragged - target) < 100, "the drag seeks near step " + target + ": " + dragged);
+        check(onEdt(() -> !player.playing()), "seeking keeps the replay paused");
+        refocus(world);
+        int steps = 0;
+        while (onEdt(player::step) != target && steps++ < 200) {
+            int delta = target - onEdt(player::step);
+            int shift = Math.abs(delta) >= 60 ? InputEvent.SHIFT_DOWN_MASK : 0;
+            key(delta > 0 ? KeyEvent.VK_RIGHT : KeyEvent.VK_LEFT, shift);
+        }
+        check(onEdt(player::step) == target, "Left and Right step to " + target + ": " + onEdt(player::step));
+        ReplayFrame seen = onEdt(world::frame);
+        net.geneticreanimation.render.ReplayTrack alone = onEdt(() -> model.replayed().track());
+        alone.simulate();
+        ReplayFrame stopped = alone.frame(target);
+        check(seen.step() == target && Double.compare(seen.fitness(), stopped.fitness()) == 0
+                && java.util.Arrays.equals(seen.pose().xPx(), stopped.pose().xPx())
+                && java.util.Arrays.equals(seen.pose().yPx(), stopped.pose().yPx())
+                && java.util.Arrays.equals(seen.pose().angle(), stopped.pose().angle())
+                && java.util.Arrays.equals(seen.brain().nodes(), stopped.brain().nodes()),
+                "the frame at step " + target + " is a replay's stopped at " + target);
+        String readout = onEdt(() -> find(window.replayPanel(), javax.swing.JLabel.class, "readout").getText());
+        check(readout.startsWith("step " + target + " / "), "the readout says the step: " + readout);
+
+        SwingUtilities.invokeAndWait(() -> player.setSpeed(ReplaySpeed.QUADRUPLE));
+        key(KeyEvent.VK_ADD, 0);
+        await("numpad + is faster: 8x", () -> onEdt(() -> player.speed() == ReplaySpeed.EIGHT));
+        key(KeyEvent.VK_SUBTRACT, 0);
+        await("numpad - is slower", () -> onEdt(() -> player.speed() == ReplaySpeed.QUADRUPLE));
+        key(KeyEvent.VK_EQUALS, InputEvent.SHIFT_DOWN_MASK);
+        await("+ is faster", () -> onEdt(() -> player.speed() == ReplaySpeed.EIGHT));
+
+        java.awt.Point centre = onEdt(() -> {
+            java.awt.Point origin = world.getLocationOnScreen();
+            return new java.awt.Point(origin.x + world.getWidth() / 2, origin.y + world.getHeight() / 2);
+        });
+        robot.mouseMove(centre.x, centre.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 10; i++) {
+            robot.mouseMove(centre.x - 15 * i, centre.y);
+        }
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        await("a drag pans the world", () -> onEdt(world::panned));
+        key(KeyEvent.VK_F, 0);
+        await("F follows the worm again", () -> onEdt(() -> !world.panned()));
+    }
+
+    /**
+     * In a settings field, Ctrl+Shift+O opens its dialog (instead of turning the text right to
+     * left), and the arrows move the caret (instead of stepping the replay).
+     */
+    static void shortcutsInASettingsField(Path run) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        javax.swing.JTextField field = onEdt(() -> all(window.settingsPanel(), javax.swing.JTextField.class).get(0));
+        refocus(field);
+        dialogKey(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK,
+                "Evolve from a population file", field);
+        check(onEdt(() -> field.getComponentOrientation().isLeftToRight()), "the field's text stays left to right");
+        SwingUtilities.invokeAndWait(() -> {
+            model.player().stepBy(0);
+            field.setCaretPosition(0);
+        });
+        int step = onEdt(model.player()::step);
+        key(KeyEvent.VK_RIGHT, 0);
+        check(onEdt(field::getCaretPosition) == 1, "Right moves the caret");
+        check(onEdt(model.player()::step) == step, "and leaves the replay where it was");
+    }
+
+    /** The point on screen of {@code slider}'s track at {@code value}. */
+    private static java.awt.Point sliderPoint(javax.swing.JSlider slider, int value) {
+        javax.swing.plaf.basic.BasicSliderUI ui = (javax.swing.plaf.basic.BasicSliderUI) slider.getUI();
+        int x = 0;
+        while (x < slider.getWidth() && ui.valueForXPosition(x) < value) {
+            x++;
+        }
+        java.awt.Point origin = slider.getLocationOnScreen();
+        return new java.awt.Point(origin.x + x, origin.y + slider.getHeight() / 2);
+    }
+
+    /** The component of {@code type} named {@code name} in {@code root}. */
+    static <T extends Component> T find(Container root, Class<T> type, String name) {
+        for (T c : all(root, type)) {
+            if (name.equals(c.getName())) {
+                return c;
+            }
+        }
+        throw new AssertionError("no " + type.getSimpleName() + " named " + name);
     }
 
     private static String worldCaption() {
