@@ -189,7 +189,23 @@ final class FileActions {
         }));
     }
 
-    /** Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there. */
+    /**
+     * The saved worm in {@code directory} if it holds one and no whole run: a {@code best.txt}
+     * and no generation files, as each folder of {@code recordings/} does; else empty.
+     */
+    static Optional<Path> recordingIn(Path directory) {
+        Path best = directory.resolve("best.txt");
+        if (!java.nio.file.Files.isRegularFile(best)
+                || java.nio.file.Files.exists(directory.resolve(net.geneticreanimation.io.RunFolder.generationFileName(0)))) {
+            return Optional.empty();
+        }
+        return Optional.of(best);
+    }
+
+    /**
+     * Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there;
+     * a folder that holds a saved worm and no whole run opens that worm as Open genome does.
+     */
     void readRun(Path directory, Consumer<RunHistory> then) {
         openRun.setEnabled(false);
         continueRun.setEnabled(false);
@@ -198,8 +214,15 @@ final class FileActions {
         background.submit(() -> {
             Runnable next;
             try {
-                RunHistory history = RunHistory.read(directory);
-                next = () -> then.accept(history);
+                Optional<Path> recording = recordingIn(directory);
+                if (recording.isPresent()) {
+                    SavedGenome saved = SavedGenome.load(recording.get(), Optional.empty(), Optional.empty());
+                    next = () -> model.openGenome(Replayable.of(saved), directory + " holds a saved worm, not a whole"
+                            + " run: replaying " + saved.file() + " (settings: " + saved.settingsSource() + ").");
+                } else {
+                    RunHistory history = RunHistory.read(directory);
+                    next = () -> then.accept(history);
+                }
             } catch (InputFileException | InvalidSettingException e) {
                 next = () -> {
                     model.setMessage("Cannot open " + directory + ".");

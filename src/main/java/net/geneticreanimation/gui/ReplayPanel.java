@@ -2,6 +2,7 @@ package net.geneticreanimation.gui;
 
 import java.awt.BorderLayout;
 import java.awt.FlowLayout;
+import java.util.List;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
@@ -83,6 +84,8 @@ final class ReplayPanel extends JPanel {
             public void changed(ViewerModel.Change change) {
                 if (change == ViewerModel.Change.FOLLOW) {
                     followNewest.setSelected(model.followsNewest());
+                } else if (change == ViewerModel.Change.RUN_STATE) {
+                    world.setHint(hintFor(model.state()));
                 } else if (change == ViewerModel.Change.VIEWS) {
                     brain.setVisible(model.shows(View.BRAIN));
                     revalidate();
@@ -122,6 +125,15 @@ final class ReplayPanel extends JPanel {
     void changeSpeed(boolean faster) {
         ReplaySpeed current = player.speed();
         player.setSpeed(faster ? current.faster() : current.slower());
+    }
+
+    /** The world view's lines while nothing is replayed, for the run's {@code state}. */
+    static List<String> hintFor(RunSession.RunState state) {
+        return switch (state) {
+            case EVOLVING, PAUSED -> WorldView.EVOLVING_HINT;
+            case WATCHED -> WorldView.WATCHING_HINT;
+            case AT_REST -> WorldView.START_HINT;
+        };
     }
 
     JSlider seekBar() {

@@ -31,7 +31,7 @@ final class StatusBar extends JPanel {
         this.model = model;
         setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         progress.setStringPainted(true);
-        progress.setPreferredSize(new Dimension(240, 18));
+        progress.setPreferredSize(new Dimension(300, 18));
         progress.setToolTipText("Creatures evaluated in the running generation; the elite keeps its fitness"
                 + " and is not evaluated again");
         status.setName("status");
@@ -95,8 +95,18 @@ final class StatusBar extends JPanel {
         int total = Math.max(1, model.evaluations());
         progress.setMaximum(total);
         progress.setValue(model.evaluated());
-        progress.setString("generation " + running + ": " + model.evaluated() + " of " + model.evaluations()
-                + " evaluated");
+        progress.setString(progressText(running, model.evaluated(), model.evaluations(),
+                model.runConfig().ga().populationSize()));
+    }
+
+    /**
+     * E.g. "generation 3: 8 of 9 evaluated, 1 elite kept": the elite keeps its fitness and is not
+     * evaluated again, which is why a population of 10 shows 9 to evaluate.
+     */
+    static String progressText(int running, int evaluated, int evaluations, int population) {
+        int kept = population - evaluations;
+        return "generation " + running + ": " + evaluated + " of " + evaluations + " evaluated"
+                + (kept > 0 ? ", " + kept + " elite kept" : "");
     }
 
     private void showStatus() {

@@ -27,8 +27,16 @@ final class WorldView extends JComponent {
     static final double MIN_ZOOM = 0.5;
     static final double MAX_ZOOM = 2.5;
     private static final double WHEEL_STEP = 1.15;
-    private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left, Ctrl+R to",
-            "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
+    /** What a newcomer sees first: how to get a worm onto this empty stage. */
+    static final List<String> START_HINT = List.of("Press F5 to evolve worms with the settings on the left, Ctrl+R to",
+            "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt).");
+    /** While the first generation of a run is evaluated, nothing can be replayed yet. */
+    static final List<String> EVOLVING_HINT = List.of("Evolving the first generation: its best worm appears here as soon",
+            "as every worm of it is evaluated.");
+    /** While a run another process writes has no generation yet. */
+    static final List<String> WATCHING_HINT = List.of("Watching the run: its best worm appears here as soon as",
+            "its first generation is written.");
+    private List<String> hint = START_HINT;
     private final Supplier<List<ReplayFrame>> others;
     private WorldPainter painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true);
     private double zoom = 1;
@@ -131,6 +139,20 @@ final class WorldView extends JComponent {
         return zoom;
     }
 
+    /** The lines shown while nothing is replayed. */
+    void setHint(List<String> lines) {
+        if (!lines.equals(hint)) {
+            hint = List.copyOf(lines);
+            if (frame == null) {
+                repaint();
+            }
+        }
+    }
+
+    List<String> hint() {
+        return hint;
+    }
+
     /** Moves the view by {@code dxPx}, {@code dyPx} original pixels away from where it follows the worm. */
     void pan(double dxPx, double dyPx) {
         panXPx += dxPx;
@@ -164,13 +186,12 @@ final class WorldView extends JComponent {
             g2.drawString("Dragged away from the worm: F follows it again", 6, 36);
         }
         if (frame == null) {
-            // What a newcomer sees first: how to get a worm onto this empty stage.
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);
             g2.setFont(getFont().deriveFont(Font.PLAIN, 14f));
             FontMetrics metrics = g2.getFontMetrics();
             int y = getHeight() / 3;
-            for (String line : HINT) {
+            for (String line : hint) {
                 g2.drawString(line, Math.max(4, (getWidth() - metrics.stringWidth(line)) / 2), y);
                 y += metrics.getHeight();
             }

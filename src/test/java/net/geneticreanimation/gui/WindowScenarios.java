@@ -354,6 +354,8 @@ final class WindowScenarios {
         check(!newRun.equals(run.getFileName().toString()), "the new run has a folder of its own: " + newRun);
         check(onEdt(() -> worldCaption() == null || worldCaption().startsWith(newRun + ": ")),
                 "the world shows nothing of the run before: " + onEdt(WindowScenarios::worldCaption));
+        check(onEdt(() -> window.replayPanel().world().hint().equals(WorldView.EVOLVING_HINT)),
+                "the empty world says the first generation is being evolved, not to press F5");
         await("the world replays the new run's first generation", () -> onEdt(() -> worldCaption() != null
                 && worldCaption().startsWith(newRun + ": generation 0")));
         await("a second generation", () -> onEdt(() -> model.generations().size() >= 2));
@@ -401,6 +403,16 @@ final class WindowScenarios {
         RunConfig fields = onEdt(() -> window.settingsPanel().config());
         check(fields.equals(saved.config()), "the settings are the genome's: " + fields + " against " + saved.config());
         check(!saved.config().equals(RunHistory.read(run).config()), "(the genome's settings differ from the run's)");
+
+        // A folder of recordings/ holds a saved worm, not a whole run: Open run replays that worm.
+        RunHistory again = RunHistory.read(run);
+        SwingUtilities.invokeAndWait(() -> model.open(again));
+        await("the run is shown again", () -> onEdt(() -> !model.generations().isEmpty()));
+        SwingUtilities.invokeAndWait(() -> window.files().readRun(genome.getParent(), model::open));
+        await("Open run on a recording replays its worm", () -> onEdt(() -> model.generations().isEmpty()
+                && net.geneticreanimation.render.ReplayTrack.captionOf(saved).equals(worldCaption())));
+        check(onEdt(() -> model.status().contains("holds a saved worm, not a whole run")), "the status says why: "
+                + onEdt(model::status));
     }
 
     /**
