@@ -8,12 +8,14 @@ import javax.swing.JComponent;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.render.BrainPainter;
 import net.geneticreanimation.render.BrainReading;
+import net.geneticreanimation.render.NodeRoles;
 import net.geneticreanimation.render.ReplayFrame;
 
 /**
  * The replayed worm's brain beside the world, stepping with the replay: drawn by
- * {@link BrainPainter} from the frame shown and the replayed genome's weights. Confined to the
- * Event Dispatch Thread.
+ * {@link BrainPainter} from the frame shown and the replayed genome's weights, with its legend;
+ * pointing at a node names its role ({@link NodeRoles}) and value. Confined to the Event
+ * Dispatch Thread.
  */
 final class BrainView extends JComponent {
     private final BrainPainter painter = new BrainPainter();
@@ -22,6 +24,8 @@ final class BrainView extends JComponent {
     private final SoftwareBuffer buffer = new SoftwareBuffer();
     private BufferedImage weights;
     private Genome weightsGenome;
+    private NodeRoles roles;
+    private net.geneticreanimation.creature.Blueprint rolesOf;
 
     BrainView(ViewerModel model) {
         this.model = model;
@@ -29,6 +33,8 @@ final class BrainView extends JComponent {
         setPreferredSize(new Dimension(240, 240));
         setMinimumSize(new Dimension(160, 160));
         setOpaque(true);
+        // Registers the view with the tooltip manager; the text comes from getToolTipText(MouseEvent).
+        setToolTipText("");
         model.player().addView(next -> {
             frame = next;
             if (isShowing()) {
@@ -41,6 +47,38 @@ final class BrainView extends JComponent {
         return frame;
     }
 
+    /** The role and value of the node under the pointer, or null. */
+    @Override
+    public String getToolTipText(java.awt.event.MouseEvent event) {
+        return describe(event.getX(), event.getY());
+    }
+
+    /** What the node at ({@code x}, {@code y}) is for, and its value now; null where there is none. */
+    String describe(int x, int y) {
+        Replayable replayed = model.replayed();
+        if (replayed == null) {
+            return null;
+        }
+        int nodes = net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length());
+        int node = BrainPainter.nodeAt(x, y, nodes, getWidth(), getHeight());
+        if (node < 0) {
+            return null;
+        }
+        BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
+        String value = reading.size() == nodes ? String.format(java.util.Locale.ROOT, "; value %+.3f", reading.node(node))
+                : "";
+        return roles(replayed).describe(node) + value;
+    }
+
+    /** The roles of {@code replayed}'s brain, worked out once per body and brain. */
+    private NodeRoles roles(Replayable replayed) {
+        if (roles == null || !replayed.config().blueprint().equals(rolesOf)) {
+            rolesOf = replayed.config().blueprint();
+            roles = NodeRoles.of(rolesOf);
+        }
+        return roles;
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         buffer.paint(this, g, this::paintBrain);
@@ -50,7 +88,7 @@ final class BrainView extends JComponent {
         Replayable replayed = model.replayed();
         Genome genome = replayed == null ? null : replayed.genome();
         BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
-        int outputs = frame == null ? 0 : frame.pose().segments() - 1;
+        NodeRoles roles = replayed == null ? null : roles(replayed);
         // The weights never change during a replay: drawn once per genome and size, then copied.
         if (weights == null || weightsGenome != genome || weights.getWidth() != getWidth()
                 || weights.getHeight() != getHeight()) {
@@ -61,6 +99,6 @@ final class BrainView extends JComponent {
             weightsGenome = genome;
         }
         g.drawImage(weights, 0, 0, null);
-        painter.paintState(g, getWidth(), getHeight(), genome, reading, outputs);
+        painter.paintState(g, getWidth(), getHeight(), genome, reading, roles);
     }
 }

@@ -21,7 +21,10 @@ import net.geneticreanimation.evolution.Genome;
  * node's arc to itself), amber for positive and blue for negative, the stronger the thicker
  * and more opaque, with a dot where it arrives; each input, as the node receives it, in a small
  * square outside its node; and each joint's target angle (node value times π) as a needle
- * from its node. Any number of nodes: the count comes from the genome.
+ * from its node. A legend at the bottom says what colour, line width, square and needle mean.
+ * Each node is labelled with its number and value where the label has room: labels never
+ * overlap, and where one would, it moves outside the ring or is left out (a view names each
+ * node's role on hover, {@link NodeRoles}). Any number of nodes: the count comes from the genome.
  *
  * <p>Needs no display. Stateless and thread-safe.
  */
@@ -33,19 +36,86 @@ public final class BrainPainter {
     private static final Color LABEL = Palette.LABEL;
     private static final Color NEEDLE = new Color(235, 237, 245);
 
+    /** The legend's lines, at the bottom of the view. */
+    static final String[] LEGEND = {"colour: value -1", "line: weight j->i, dot at i; wider: stronger",
+            "square: input; needle: joint target angle"};
+    private static final int LINE_PX = 12;
+    /** The height the legend takes at the bottom of the view. */
+    public static final int LEGEND_HEIGHT_PX = LEGEND.length * LINE_PX + 4;
+
     /** Where node {@code i} of {@code nodes} sits in a {@code width} x {@code height} view. */
     public static Point2D.Double nodeCentre(int i, int nodes, int width, int height) {
         double cx = width / 2.0;
-        double cy = height / 2.0 + 6;
+        double cy = ringCentreY(height);
         double radius = ringRadius(width, height);
         // Node 0 at the top, then clockwise.
         double angle = -Math.PI / 2 + 2 * Math.PI * i / nodes;
         return new Point2D.Double(cx + radius * Math.cos(angle), cy + radius * Math.sin(angle));
     }
 
+    private static double ringCentreY(int height) {
+        return (height - LEGEND_HEIGHT_PX) / 2.0 + 6;
+    }
+
     private static double ringRadius(int width, int height) {
         // Room outside the ring for each node's input square and label.
-        return Math.max(10, Math.min(width, height - 16) / 2.0 - 46);
+        return Math.max(10, Math.min(width, height - LEGEND_HEIGHT_PX - 16) / 2.0 - 46);
+    }
+
+    /** The node under the point ({@code x}, {@code y}) of the view, or -1. */
+    public static int nodeAt(double x, double y, int nodes, int width, int height) {
+        double radius = nodeRadius(width, height, nodes);
+        for (int i = 0; i < nodes; i++) {
+            if (nodeCentre(i, nodes, width, height).distance(x, y) <= radius + 2) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * Where each node's label goes (its text's box; null where it is left out), for labels as
+     * wide as {@code labelWidth} and {@code labelHeight} tall: beside the node inside the ring,
+     * else outside it beyond the input square, else left out; no two boxes overlap, and each
+     * lies within the view above the legend.
+     */
+    public static Rectangle2D.Double[] labelBoxes(int nodes, int width, int height, double labelWidth,
+                                                  double labelHeight) {
+        Rectangle2D.Double[] boxes = new Rectangle2D.Double[nodes];
+        double radius = nodeRadius(width, height, nodes);
+        double centreY = ringCentreY(height);
+        Rectangle2D.Double room = new Rectangle2D.Double(1, 16, width - 2, height - LEGEND_HEIGHT_PX - 17);
+        for (int i = 0; i < nodes; i++) {
+            Point2D.Double c = nodeCentre(i, nodes, width, height);
+            double dx = c.x - width / 2.0;
+            double dy = c.y - centreY;
+            double length = Math.max(1e-9, Math.hypot(dx, dy));
+            double ux = dx / length;
+            double uy = dy / length;
+            double inputReach = radius + Math.max(6, radius * 0.9) * 2 + 2;
+            double[] reaches = {-(radius + 4), inputReach};
+            for (double reach : reaches) {
+                // The box's centre lies along the radius, pushed by half its size the way it points.
+                double bx = c.x + ux * (Math.abs(reach) + labelWidth / 2) * Math.signum(reach);
+                double by = c.y + uy * (Math.abs(reach) + labelHeight / 2) * Math.signum(reach);
+                Rectangle2D.Double box = new Rectangle2D.Double(bx - labelWidth / 2, by - labelHeight / 2, labelWidth,
+                        labelHeight);
+                if (room.contains(box) && !overlapsAny(box, boxes)) {
+                    boxes[i] = box;
+                    break;
+                }
+            }
+        }
+        return boxes;
+    }
+
+    private static boolean overlapsAny(Rectangle2D.Double box, Rectangle2D.Double[] placed) {
+        for (Rectangle2D.Double other : placed) {
+            if (other != null && other.intersects(box)) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** The colour of a value in [-1, 1]. */
@@ -81,7 +151,8 @@ public final class BrainPainter {
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
             g2.setColor(LABEL);
-            g2.drawString("brain: nodes, weights, inputs, joint targets", 6, 13);
+            g2.drawString("brain (point at a node for its role)", 6, 13);
+            paintLegend(g2, width, height);
             if (genome == null) {
                 return;
             }
@@ -101,8 +172,48 @@ public final class BrainPainter {
         }
     }
 
+    /** What the colours, lines, squares and needles mean, in the bottom {@link #LEGEND_HEIGHT_PX}. */
+    private static void paintLegend(Graphics2D g, int width, int height) {
+        FontMetrics metrics = g.getFontMetrics();
+        float y = height - LEGEND_HEIGHT_PX + 2 + metrics.getAscent();
+        g.setColor(LABEL);
+        g.drawString(LEGEND[0], 6, y);
+        // The value scale: -1, 0 and +1 as swatches after the words.
+        float x = 6 + metrics.stringWidth(LEGEND[0]) + 4;
+        String[] marks = {"", " 0", " +1"};
+        double[] values = {-1, 0, 1};
+        for (int k = 0; k < values.length; k++) {
+            g.setColor(LABEL);
+            g.drawString(marks[k], x, y);
+            x += metrics.stringWidth(marks[k]) + 2;
+            g.setColor(colourOf(values[k]));
+            g.fill(new Rectangle2D.Double(x, y - metrics.getAscent() + 2, 9, 9));
+            g.setColor(LABEL);
+            g.draw(new Rectangle2D.Double(x, y - metrics.getAscent() + 2, 9, 9));
+            x += 12;
+        }
+        for (int line = 1; line < LEGEND.length; line++) {
+            g.drawString(LEGEND[line], 6, y + line * LINE_PX);
+        }
+    }
+
     /** The part that changes step by step: nodes, inputs and the joints' target angles, over {@link #paintWeights}. */
     public void paintState(Graphics2D g, int width, int height, Genome genome, BrainReading reading, int outputs) {
+        paintState(g, width, height, genome, reading, genome == null ? null : originalRoles(genome, outputs));
+    }
+
+    /** The roles the original's layout gives: inputs to all nodes but the last, the first {@code outputs} drive joints. */
+    private static NodeRoles originalRoles(Genome genome, int outputs) {
+        int nodes = Brain.sideOf(genome.length());
+        java.util.List<String> inputs = new java.util.ArrayList<>();
+        for (int i = 0; i < nodes; i++) {
+            inputs.add(i < nodes - 1 ? "input " + (i + 1) : null);
+        }
+        return new NodeRoles(inputs, outputs);
+    }
+
+    /** As {@link #paintState(Graphics2D, int, int, Genome, BrainReading, int)}, each node drawn as {@code roles} say. */
+    public void paintState(Graphics2D g, int width, int height, Genome genome, BrainReading reading, NodeRoles roles) {
         if (genome == null) {
             return;
         }
@@ -111,13 +222,31 @@ public final class BrainPainter {
             int nodes = Brain.sideOf(genome.length());
             double nodeRadius = nodeRadius(width, height, nodes);
             boolean read = reading.size() == nodes;
+            boolean known = roles != null && roles.nodes() == nodes;
+            FontMetrics metrics = g2.getFontMetrics();
+            Rectangle2D.Double[] labels = labelBoxes(nodes, width, height, labelWidth(metrics, nodes),
+                    metrics.getAscent() + metrics.getDescent());
             for (int i = 0; i < nodes; i++) {
-                paintNode(g2, width, height, nodes, i, read ? reading.node(i) : 0, read ? reading.input(i) : 0,
-                        i < nodes - 1, i < outputs, nodeRadius);
+                double value = read ? reading.node(i) : 0;
+                paintNode(g2, width, height, nodes, i, value, read ? reading.input(i) : 0,
+                        known ? roles.hasInput(i) : i < nodes - 1, known && roles.drivesJoint(i), nodeRadius);
+                if (labels[i] != null) {
+                    g2.setColor(LABEL);
+                    g2.drawString(label(i, value), (float) labels[i].x, (float) (labels[i].y + metrics.getAscent()));
+                }
             }
         } finally {
             g2.dispose();
         }
+    }
+
+    private static String label(int i, double value) {
+        return String.format(Locale.ROOT, "%d: %+.2f", i, value);
+    }
+
+    /** The widest label of {@code nodes} nodes: the widest number with the widest value. */
+    static double labelWidth(FontMetrics metrics, int nodes) {
+        return Math.max(metrics.stringWidth(label(nodes - 1, -1)), metrics.stringWidth(label(nodes - 1, 1)));
     }
 
     private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 10);
@@ -142,7 +271,7 @@ public final class BrainPainter {
         g.setStroke(new BasicStroke((float) (0.5 + 3.0 * magnitude), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         Point2D.Double a = nodeCentre(from, nodes, width, height);
         Point2D.Double b = nodeCentre(to, nodes, width, height);
-        Point2D.Double centre = new Point2D.Double(width / 2.0, height / 2.0 + 6);
+        Point2D.Double centre = new Point2D.Double(width / 2.0, ringCentreY(height));
         if (from == to) {
             // A loop just outside the ring.
             double dx = a.x - centre.x;
@@ -173,7 +302,7 @@ public final class BrainPainter {
     private static void paintNode(Graphics2D g, int width, int height, int nodes, int i, double value, double input,
                                   boolean hasInput, boolean drivesJoint, double radius) {
         Point2D.Double c = nodeCentre(i, nodes, width, height);
-        Point2D.Double centre = new Point2D.Double(width / 2.0, height / 2.0 + 6);
+        Point2D.Double centre = new Point2D.Double(width / 2.0, ringCentreY(height));
         double dx = c.x - centre.x;
         double dy = c.y - centre.y;
         double length = Math.max(1e-9, Math.hypot(dx, dy));
@@ -205,12 +334,5 @@ public final class BrainPainter {
             g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
             g.draw(new Line2D.Double(c.x, c.y, c.x + Math.cos(angle) * radius * 0.95, c.y + Math.sin(angle) * radius * 0.95));
         }
-        String label = String.format(Locale.ROOT, "%d: %+.2f", i, value);
-        FontMetrics metrics = g.getFontMetrics();
-        double lx = c.x - ux * (radius + 4) - metrics.stringWidth(label) / 2.0 * (1 + ux);
-        double ly = c.y - uy * (radius + 4) + metrics.getAscent() / 2.0 * (1 - uy);
-        g.setColor(LABEL);
-        g.drawString(label, (float) Math.max(2, Math.min(width - metrics.stringWidth(label) - 2, lx)),
-                (float) Math.max(metrics.getAscent() + 14, Math.min(height - 2, ly)));
     }
 }

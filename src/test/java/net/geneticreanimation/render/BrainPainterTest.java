@@ -80,4 +80,42 @@ class BrainPainterTest {
             }
         }
     }
+
+    @Test
+    void nodeLabelsNeverOverlapForAnyBrainSizeAndTheOriginalsAreAllShown() {
+        java.awt.FontMetrics metrics = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics()
+                .getFontMetrics(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 10));
+        for (int size : new int[] {160, 240, 400}) {
+            for (int nodes = 1; nodes <= 90; nodes++) {
+                java.awt.geom.Rectangle2D.Double[] boxes = BrainPainter.labelBoxes(nodes, size, size,
+                        BrainPainter.labelWidth(metrics, nodes), metrics.getHeight());
+                for (int i = 0; i < nodes; i++) {
+                    for (int j = i + 1; j < nodes; j++) {
+                        if (boxes[i] != null && boxes[j] != null) {
+                            assertThat(boxes[i].intersects(boxes[j])).as("labels %d and %d of %d nodes at %d px",
+                                    i, j, nodes, size).isFalse();
+                        }
+                    }
+                }
+            }
+        }
+        java.awt.geom.Rectangle2D.Double[] original = BrainPainter.labelBoxes(5, SIZE, SIZE,
+                BrainPainter.labelWidth(metrics, 5), metrics.getHeight());
+        assertThat(original).as("every node of the original brain is labelled").doesNotContainNull();
+    }
+
+    @Test
+    void eachNodeIsNamedByItsRole() {
+        NodeRoles roles = NodeRoles.of(Blueprint.ORIGINAL);
+        assertThat(roles.nodes()).isEqualTo(5);
+        assertThat(roles.describe(0)).isEqualTo("node 0: input height at joint 1, drives joint 1");
+        assertThat(roles.describe(3)).isEqualTo("node 3: input height at joint 4, drives joint 4");
+        assertThat(roles.describe(4)).isEqualTo("node 4: free (only feeds back)");
+    }
+
+    @Test
+    void theLegendSaysWhatColourLineSquareAndNeedleMean() {
+        assertThat(String.join(" ", BrainPainter.LEGEND)).contains("colour: value", "weight", "wider: stronger",
+                "square: input", "needle: joint target");
+    }
 }

@@ -1,0 +1,68 @@
+package net.geneticreanimation.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import net.geneticreanimation.brain.BrainLayout;
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.SensorKind;
+
+/**
+ * What each node of a brain is for, in words: the input it receives (its kind and which joint
+ * or segment it senses), the joint it drives, or neither (a free node). Input k goes to node k
+ * and joint k is driven by node k ({@link BrainLayout}). Immutable.
+ *
+ * @param inputs the input each node receives, or null where none
+ * @param joints how many joints the brain drives: nodes 0..joints-1
+ */
+public record NodeRoles(List<String> inputs, int joints) {
+    public NodeRoles {
+        inputs = java.util.Collections.unmodifiableList(new ArrayList<>(inputs));
+    }
+
+    /** The roles of the brain of a worm built from {@code blueprint}. */
+    public static NodeRoles of(Blueprint blueprint) {
+        BrainLayout layout = blueprint.brain();
+        List<String> inputs = new ArrayList<>();
+        for (SensorKind kind : blueprint.sensors().kinds()) {
+            int count = kind.count(blueprint.body());
+            for (int k = 1; k <= count; k++) {
+                inputs.add(switch (kind) {
+                    case HEIGHT -> "height at joint " + k;
+                    case ANGLES -> "angle of joint " + k;
+                    case CONTACT -> "ground contact of segment " + k;
+                    case HEADING -> "heading " + (k == 1 ? "(cos)" : "(sin)");
+                    case SINE -> "sine clock";
+                });
+            }
+        }
+        while (inputs.size() < layout.nodes()) {
+            inputs.add(null);
+        }
+        return new NodeRoles(inputs, layout.outputs());
+    }
+
+    public int nodes() {
+        return inputs.size();
+    }
+
+    /** Whether node {@code i} drives a joint. */
+    public boolean drivesJoint(int i) {
+        return i < joints;
+    }
+
+    public boolean hasInput(int i) {
+        return inputs.get(i) != null;
+    }
+
+    /** E.g. "node 2: input height at joint 3, drives joint 3", or "node 4: free". */
+    public String describe(int i) {
+        List<String> parts = new ArrayList<>();
+        if (hasInput(i)) {
+            parts.add("input " + inputs.get(i));
+        }
+        if (drivesJoint(i)) {
+            parts.add("drives joint " + (i + 1));
+        }
+        return "node " + i + ": " + (parts.isEmpty() ? "free (only feeds back)" : String.join(", ", parts));
+    }
+}
