@@ -12,6 +12,7 @@ import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import net.geneticreanimation.creature.BodyPlan;
@@ -47,6 +48,8 @@ public final class WorldPainter {
     static final Color OTHERS_LABEL = new Color(170, 190, 160);
     /** How opaque the other worms of a whole generation are drawn. */
     public static final float OTHERS_ALPHA = 0.35f;
+    /** How many of a generation's other worms are labelled with their fitness: the fittest, where there is room. */
+    public static final int LABELLED_OTHERS = 5;
     /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
     public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
@@ -135,14 +138,18 @@ public final class WorldPainter {
                     g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
                     paintCrowd(g2, camera, zoom, others);
                     g2.setComposite(opaque);
-                    g2.setFont(labelFont(height));
-                    for (ReplayFrame other : others) {
-                        label(g2, camera, zoom, other, OTHERS_LABEL);
-                    }
                 }
                 paintWorm(g2, camera, zoom, frame.pose(), showContact);
                 if (!others.isEmpty()) {
-                    label(g2, camera, zoom, frame, HIGHLIGHT);
+                    g2.setFont(labelFont(height));
+                    Crowd crowd = Crowd.of(frame, others);
+                    List<Rectangle2D> placed = new ArrayList<>();
+                    String best = label(frame) + (crowd.clonesOfBest() > 0 ? " (+" + crowd.clonesOfBest()
+                            + " identical under it)" : "");
+                    label(g2, camera, zoom, frame, best, HIGHLIGHT, placed);
+                    for (int index : crowd.labelled()) {
+                        label(g2, camera, zoom, others.get(index), label(others.get(index)), OTHERS_LABEL, placed);
+                    }
                 }
                 paintText(g2, width, height, frame);
             }
@@ -151,8 +158,14 @@ public final class WorldPainter {
         }
     }
 
-    /** A worm's fitness so far, above its highest segment. */
-    private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, Color colour) {
+    /** A worm's fitness so far, as its label says it. */
+    private static String label(ReplayFrame frame) {
+        return frame.failed() ? "broke" : Long.toString(Math.round(frame.fitness()));
+    }
+
+    /** {@code text} above the worm's highest segment, unless it would overlap a label {@code placed} already. */
+    private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, String text, Color colour,
+                              List<Rectangle2D> placed) {
         Pose pose = frame.pose();
         double centre = 0;
         double top = Double.POSITIVE_INFINITY;
@@ -160,11 +173,58 @@ public final class WorldPainter {
             centre += pose.x(i) / pose.segments();
             top = Math.min(top, pose.y(i));
         }
-        String text = frame.failed() ? "broke" : Long.toString(Math.round(frame.fitness()));
         FontMetrics metrics = g.getFontMetrics();
+        float x = (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0);
+        float y = (float) (camera.y(top - BodyPlan.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent());
+        Rectangle2D box = new Rectangle2D.Double(x - 2, y - metrics.getAscent(), metrics.stringWidth(text) + 4,
+                metrics.getHeight());
+        for (Rectangle2D other : placed) {
+            if (other.intersects(box)) {
+                return;
+            }
+        }
+        placed.add(box);
         g.setColor(colour);
-        g.drawString(text, (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0),
-                (float) (camera.y(top - BodyPlan.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent()));
+        g.drawString(text, x, y);
+    }
+
+    /**
+     * Which of a generation's other worms are labelled: the fittest few ({@link #LABELLED_OTHERS}),
+     * one per group of identical worms (clones of one genome move alike, so they lie exactly on
+     * each other), and how many lie hidden under the best. Immutable.
+     *
+     * @param labelled     indices into the others, fittest first
+     * @param clonesOfBest how many others lie exactly where the best does
+     */
+    public record Crowd(List<Integer> labelled, int clonesOfBest) {
+        public Crowd {
+            labelled = List.copyOf(labelled);
+        }
+
+        public static Crowd of(ReplayFrame best, List<ReplayFrame> others) {
+            // Fittest first, so only the few labelled are compared with each other: drawn every frame.
+            List<Integer> order = new ArrayList<>(others.size());
+            for (int i = 0; i < others.size(); i++) {
+                order.add(i);
+            }
+            order.sort((a, b) -> Double.compare(others.get(b).fitness(), others.get(a).fitness()));
+            int clones = 0;
+            List<Integer> labelled = new ArrayList<>(LABELLED_OTHERS);
+            for (int i : order) {
+                if (samePlace(others.get(i), best)) {
+                    clones++;
+                } else if (labelled.size() < LABELLED_OTHERS
+                        && labelled.stream().noneMatch(j -> samePlace(others.get(i), others.get(j)))) {
+                    labelled.add(i);
+                }
+            }
+            return new Crowd(labelled, clones);
+        }
+
+        private static boolean samePlace(ReplayFrame a, ReplayFrame b) {
+            return java.util.Arrays.equals(a.pose().xPx(), b.pose().xPx())
+                    && java.util.Arrays.equals(a.pose().yPx(), b.pose().yPx());
+        }
     }
 
     /** The part of the world in view: its left and top edges in original pixels. */

@@ -75,4 +75,46 @@ class WholeGenerationPaintingTest {
         assertThat(wormsIn(image, WorldPainter.WORM_OUTLINE)).as("opaque worms").isEqualTo(1);
         assertThat(Pixels.count(image, WorldPainter.HIGHLIGHT, 10)).as("the best's label").isGreaterThan(10);
     }
+
+    @Test
+    void onlyTheFittestFewOthersAreLabelledOnePerGroupOfIdenticalWorms() {
+        ReplayFrame best = wormAt(0, 500);
+        List<ReplayFrame> others = new ArrayList<>();
+        for (int k = 1; k <= 40; k++) {
+            others.add(wormAt(APART_PX * k, k));
+        }
+        others.add(wormAt(APART_PX * 40, 40));
+        WorldPainter.Crowd crowd = WorldPainter.Crowd.of(best, others);
+        assertThat(crowd.labelled()).as("the fittest five, the clone of the fittest once").containsExactly(39, 38, 37,
+                36, 35);
+        assertThat(crowd.clonesOfBest()).isZero();
+    }
+
+    @Test
+    void clonesOfTheBestAreCountedNotLabelled() {
+        ReplayFrame best = wormAt(0, 500);
+        List<ReplayFrame> others = new ArrayList<>();
+        for (int k = 0; k < 9; k++) {
+            others.add(wormAt(0, 500));
+        }
+        others.add(wormAt(APART_PX, 100));
+        WorldPainter.Crowd crowd = WorldPainter.Crowd.of(best, others);
+        assertThat(crowd.clonesOfBest()).isEqualTo(9);
+        assertThat(crowd.labelled()).containsExactly(9);
+
+        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, best, others);
+        g.dispose();
+        assertThat(Pixels.count(image, WorldPainter.HIGHLIGHT, 10)).as("the best's label names its clones")
+                .isGreaterThan(Pixels.count(paintAlone(best, others.subList(9, 10)), WorldPainter.HIGHLIGHT, 10));
+    }
+
+    private static BufferedImage paintAlone(ReplayFrame best, List<ReplayFrame> others) {
+        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, best, others);
+        g.dispose();
+        return image;
+    }
 }
