@@ -234,11 +234,15 @@ final class MainWindow extends JFrame {
         for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
+        // Read when asked, so the list of keys includes the Help menu's own.
+        List<Action> help = HelpMenu.actions(this, allActions, request.version());
+        allActions.addAll(help);
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, file),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, evolution),
                 Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
-                Shortcuts.menu("View", KeyEvent.VK_V, view));
+                Shortcuts.menu("View", KeyEvent.VK_V, view),
+                Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
     /** A check-box action that shows or hides {@code view}, following the model. */
@@ -262,7 +266,7 @@ final class MainWindow extends JFrame {
         JPanel left = new JPanel(new BorderLayout());
         left.add(settings, BorderLayout.NORTH);
         left.add(generationList, BorderLayout.CENTER);
-        left.setPreferredSize(new Dimension(300, 600));
+        left.setPreferredSize(new Dimension(340, 600));
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chart);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);

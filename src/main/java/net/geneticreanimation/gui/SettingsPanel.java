@@ -26,12 +26,16 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * run's config is the window's base settings overridden by the fields and checked by
  * {@link RunConfig#from}, so a bad value is reported as {@code <field> field: problem}, the
  * way the command line reports {@code --option: problem}. The fields are the settings declared
- * {@link Setting#inWindow}, in declaration order, each with its help as a tooltip; the others
- * (physics, tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
+ * {@link Setting#inWindow}, in declaration order, each a control that suits it ({@link
+ * SettingInput}: a list for {@code joint}, check boxes for {@code inputs}), labelled with its
+ * unit, its help a wrapped tooltip on label and control alike; the others (physics,
+ * tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
  * Confined to the Event Dispatch Thread.
  */
 final class SettingsPanel extends JPanel implements FileActions.Fields {
-    private final Map<Setting, JTextField> fields = new EnumMap<>(Setting.class);
+    private final Map<Setting, SettingInput> fields = new EnumMap<>(Setting.class);
+    /** Tooltips wrap at this width, in pixels, so no line runs off the screen. */
+    static final int TOOLTIP_WIDTH_PX = 320;
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
     private final JButton chooseFolder = new JButton("...");
@@ -46,15 +50,19 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
             if (!setting.inWindow()) {
                 continue;
             }
-            JTextField field = new JTextField(8);
-            field.setName(setting.key());
-            field.setToolTipText(setting.help() + " Allowed: " + setting.type().range() + ".");
+            SettingInput field = SettingInput.of(setting);
+            String help = wrapped(setting.help() + " Allowed: " + setting.type().range() + ". On the command line: --"
+                    + setting.key() + ".");
+            field.component().setToolTipText(help);
             fields.put(setting, field);
-            addRow(row++, setting.key(), field);
+            addRow(row++, label(setting), field.component()).setToolTipText(help);
         }
         threads.setName("threads");
-        addRow(row++, "threads", threads);
-        folder.setToolTipText("Run folder to write; empty: a new folder under runs/");
+        String threadsHelp = wrapped("Evaluation threads; any number gives the same results, bit for bit (all cores"
+                + " by default). On the command line: --threads.");
+        threads.setToolTipText(threadsHelp);
+        addRow(row++, "threads", threads).setToolTipText(threadsHelp);
+        folder.setToolTipText(wrapped("Run folder to write; empty: a new folder under runs/"));
         folder.setName("run folder");
         chooseFolder.setToolTipText("Choose the run folder");
         chooseFolder.addActionListener(e -> chooseFolder());
@@ -69,12 +77,33 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         runFolder.ifPresent(p -> folder.setText(p.toString()));
     }
 
-    private void addRow(int row, String label, Component field) {
-        add(new JLabel(label), constraints(0, row));
+    /** The label of {@code setting}'s control: its name in words, with its unit where it has one. */
+    static String label(Setting setting) {
+        return switch (setting) {
+            case POPULATION -> "population (worms)";
+            case CROSSOVER_RATE -> "crossover (0-1)";
+            case MUTATION_RATE -> "mutation (per gene)";
+            case LIFESPAN -> "life span (steps)";
+            case SINE_PERIOD -> "sine period (steps)";
+            case FREE_NODES -> "free brain nodes";
+            default -> setting.key().replace('-', ' ');
+        };
+    }
+
+    /** {@code text} as a tooltip that wraps at {@link #TOOLTIP_WIDTH_PX}. */
+    static String wrapped(String text) {
+        String escaped = text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+        return "<html><body style='width: " + TOOLTIP_WIDTH_PX + "px'>" + escaped + "</body></html>";
+    }
+
+    private JLabel addRow(int row, String label, Component field) {
+        JLabel name = new JLabel(label);
+        add(name, constraints(0, row));
         GridBagConstraints c = constraints(1, row);
         c.fill = GridBagConstraints.HORIZONTAL;
         c.weightx = 1;
         add(field, c);
+        return name;
     }
 
     private static GridBagConstraints constraints(int x, int y) {
@@ -96,7 +125,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
 
     /** Shows a population size that a starting population file dictates, and locks it. */
     void fixPopulation(int size) {
-        JTextField field = fields.get(Setting.POPULATION);
+        SettingInput field = fields.get(Setting.POPULATION);
         field.setText(Integer.toString(size));
         field.setEditable(false);
         origin.setText("population: from the starting file");
@@ -119,8 +148,8 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     @Override
     public RunConfig config() throws InvalidSettingException {
         SettingValues values = base.toSettingValues("settings");
-        for (Map.Entry<Setting, JTextField> e : fields.entrySet()) {
-            values = values.with(e.getKey(), e.getValue().getText().strip(), e.getKey().key() + " field");
+        for (Map.Entry<Setting, SettingInput> e : fields.entrySet()) {
+            values = values.with(e.getKey(), e.getValue().text(), e.getKey().key() + " field");
         }
         return RunConfig.from(values);
     }
@@ -140,6 +169,11 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
                     + ParallelEvaluator.MAX_THREADS + ", was '" + shown + "'");
         }
         return value;
+    }
+
+    /** The control of {@code setting}. */
+    SettingInput input(Setting setting) {
+        return fields.get(setting);
     }
 
     /** The run folder typed or chosen, if any. */

@@ -195,7 +195,12 @@ public sealed interface SettingType {
         }
 
         private String names() {
-            return String.join(", ", values.stream().map(name).toList());
+            return String.join(", ", valueNames());
+        }
+
+        /** The values' names, in their order: what a list or check boxes offer. */
+        public List<String> valueNames() {
+            return values.stream().map(name).toList();
         }
 
         @Override

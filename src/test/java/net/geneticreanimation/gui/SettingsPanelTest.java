@@ -9,6 +9,7 @@ import java.util.Optional;
 import javax.swing.JTextField;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
 import org.junit.jupiter.api.Test;
 
 /** The settings fields as the window reads them; the panel needs no display. */
@@ -83,13 +84,16 @@ class SettingsPanelTest {
     @Test
     void theBodyAndBrainSettingsHaveFieldsThatARunTakes() throws InvalidSettingException {
         assertThat(field("segments").getText()).isEqualTo("5");
-        assertThat(field("inputs").getText()).isEqualTo("height");
+        assertThat(panel.input(Setting.INPUTS).text()).isEqualTo("height");
         assertThat(field("sine-period").getText()).isEqualTo("60");
         assertThat(field("free-nodes").getText()).isEqualTo("1");
         assertThat(field("segments").getToolTipText()).contains("2..12");
 
         field("segments").setText("7");
-        field("inputs").setText("contact, sine");
+        SettingInput.Choices inputs = (SettingInput.Choices) panel.input(Setting.INPUTS);
+        inputs.box("contact").doClick();
+        inputs.box("sine").doClick();
+        inputs.box("height").doClick();
 
         RunConfig config = panel.config();
         assertThat(config.blueprint().body().segments()).isEqualTo(7);
@@ -98,11 +102,42 @@ class SettingsPanelTest {
     }
 
     @Test
-    void aBadInputListIsReportedByItsField() {
-        field("inputs").setText("height,smell");
+    void withNoInputCheckedTheInputsAreReportedByTheirField() {
+        ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("height").doClick();
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("inputs field: inputs must list names from height, angles, contact, heading, sine, "
-                        + "separated by commas; 'smell' is none of them");
+                .hasMessage("inputs field: inputs must name at least one of height, angles, contact, heading, sine,"
+                        + " was empty");
+    }
+
+    @Test
+    void theInputsKeepTheOrderOfTheRunShownAndACheckedOneComesLast() throws InvalidSettingException {
+        RunConfig shown = RunConfig.from(net.geneticreanimation.io.SettingsFile.defaults()
+                .with(Setting.INPUTS, "sine,height", "test"));
+        panel.show(shown, 1);
+        ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("contact").doClick();
+
+        assertThat(panel.input(Setting.INPUTS).text()).isEqualTo("sine,height,contact");
+    }
+
+    @Test
+    void theJointIsChosenFromItsListOfNames() throws InvalidSettingException {
+        javax.swing.JComboBox<?> joint = (javax.swing.JComboBox<?>) panel.input(Setting.JOINT).component();
+        assertThat(java.util.stream.IntStream.range(0, joint.getItemCount()).mapToObj(i -> (Object) joint.getItemAt(i)))
+                .containsExactly("original", "servo", "revolute-spring");
+        joint.setSelectedItem("servo");
+        assertThat(panel.config().physics().joint().key()).isEqualTo("servo");
+    }
+
+    @Test
+    void labelsGiveUnitsAndTooltipsWrapOnLabelsAndControlsAlike() {
+        assertThat(SettingsPanel.label(Setting.LIFESPAN)).isEqualTo("life span (steps)");
+        assertThat(SettingsPanel.label(Setting.POPULATION)).isEqualTo("population (worms)");
+        String tip = panel.input(Setting.INPUTS).component().getToolTipText();
+        assertThat(tip).startsWith("<html><body style='width: " + SettingsPanel.TOOLTIP_WIDTH_PX + "px'>")
+                .contains("What the brain senses").contains("--inputs");
+        javax.swing.JLabel label = WindowScenarios.all(panel, javax.swing.JLabel.class).stream()
+                .filter(l -> l.getText().equals("inputs")).findFirst().orElseThrow();
+        assertThat(label.getToolTipText()).isEqualTo(tip);
     }
 }

@@ -510,6 +510,13 @@ final class WindowScenarios {
         key(KeyEvent.VK_RIGHT, 0);
         check(onEdt(field::getCaretPosition) == 1, "Right moves the caret");
         check(onEdt(model.player()::step) == step, "and leaves the replay where it was");
+
+        key(KeyEvent.VK_F1, 0);
+        JDialog keys = awaitDialog("Keys");
+        String listed = messageOf(keys).replace('\n', ' ');
+        check(listed.contains("Ctrl+Shift+R: Continue run") && listed.contains("F1: Keys")
+                && listed.contains("Right: Step on"), "Help > Keys lists every key: " + listed);
+        close(keys);
     }
 
     /** The point on screen of {@code slider}'s track at {@code value}. */

@@ -1,0 +1,70 @@
+package net.geneticreanimation.gui;
+
+import java.awt.Component;
+import java.awt.event.KeyEvent;
+import java.util.ArrayList;
+import java.util.List;
+import javax.swing.Action;
+import javax.swing.KeyStroke;
+
+/**
+ * The Help menu's actions: every key the window answers to (listed from the actions
+ * themselves, so it is never out of date), the model in short, where the documentation is,
+ * and the version. Confined to the Event Dispatch Thread.
+ */
+final class HelpMenu {
+    /** The model in a few lines; docs/model.md says it all. */
+    static final String MODEL = "A worm of segments joined at their gaps moves along the ground; its brain is a"
+            + " Hopfield-style net, every node connected to every node, whose first nodes receive the senses"
+            + " (by default each joint's height) and set each joint's target angle (node value times pi). A"
+            + " genome is the net's weights. Each generation, every worm lives for the life span (4000 steps of"
+            + " 1/60 s by default) and its fitness is how far its front segment travelled, in the original's"
+            + " pixels. The genetic algorithm keeps the elite, then breeds the rest by tournament selection,"
+            + " crossover and mutation. The same seed gives the same run, bit for bit, on any number of threads.";
+    /** The documentation's files, relative to the program's folder. */
+    static final List<String> DOCS = List.of("README.md: what the program does, the commands",
+            "docs/gui.md: this window, its views, files and keys", "docs/model.md: the worm, brain, world and GA",
+            "docs/experiments.md: plot, experiments and their reports",
+            "docs/reliability.md: what is guaranteed and how it is tested",
+            "docs/performance.md: speed, and how it is measured");
+
+    private HelpMenu() {
+    }
+
+    /** The menu's actions; {@code shortcuts} are the window's actions whose keys the first lists. */
+    static List<Action> actions(Component parent, List<Action> shortcuts, String version) {
+        FileDialogs dialogs = new FileDialogs(parent);
+        return List.of(
+                Shortcuts.action("Keys", KeyStroke.getKeyStroke(KeyEvent.VK_F1, 0),
+                        e -> dialogs.note("Keys", keys(shortcuts)), "Every key the window answers to (F1)"),
+                Shortcuts.action("The model in short", null, e -> dialogs.note("The model in short", MODEL)),
+                Shortcuts.action("Documentation", null, e -> dialogs.note("Documentation",
+                        "The documentation is in the program's folder:\n" + String.join("\n", DOCS))),
+                Shortcuts.action("Version", null, e -> dialogs.note("Version", "Genetic Reanimation " + version)));
+    }
+
+    /** One line per action with a key: its keys, then what it does, e.g. "F5: Start". */
+    static String keys(List<Action> actions) {
+        List<String> lines = new ArrayList<>();
+        for (Action action : actions) {
+            if (action == null || !(action.getValue(Action.ACCELERATOR_KEY) instanceof KeyStroke key)) {
+                continue;
+            }
+            StringBuilder line = new StringBuilder(text(key));
+            if (action.getValue(Shortcuts.OTHER_KEYS) instanceof KeyStroke[] others) {
+                for (KeyStroke other : others) {
+                    line.append(", ").append(text(other));
+                }
+            }
+            lines.add(line + ": " + String.valueOf(action.getValue(Action.NAME)).replace("...", ""));
+        }
+        return String.join("\n", lines);
+    }
+
+    /** E.g. "Ctrl+Shift+R", "F5", "NumPad +". */
+    static String text(KeyStroke key) {
+        String modifiers = java.awt.event.InputEvent.getModifiersExText(key.getModifiers());
+        String name = KeyEvent.getKeyText(key.getKeyCode());
+        return modifiers.isEmpty() ? name : modifiers + "+" + name;
+    }
+}

@@ -1,0 +1,179 @@
+package net.geneticreanimation.gui;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JPanel;
+import javax.swing.JTextField;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingType;
+
+/**
+ * The control that edits one setting in the window, read and written as the setting's text
+ * (so {@link net.geneticreanimation.io.RunConfig#from} checks it as it checks a file): a text
+ * field for numbers, a list for one of a few names ({@code joint}), check boxes for a list of
+ * names ({@code inputs}). Confined to the Event Dispatch Thread.
+ */
+abstract class SettingInput {
+    abstract JComponent component();
+
+    abstract String text();
+
+    abstract void setText(String text);
+
+    abstract void setEditable(boolean editable);
+
+    abstract boolean editable();
+
+    /** The control that suits {@code setting}'s type. */
+    static SettingInput of(Setting setting) {
+        if (setting.type() instanceof SettingType.Named<?> named) {
+            return named.list() ? new Choices(setting, named.valueNames()) : new Choice(setting, named.valueNames());
+        }
+        return new Text(setting);
+    }
+
+    /** Free text, checked when a run starts. */
+    static final class Text extends SettingInput {
+        private final JTextField field = new JTextField(8);
+
+        Text(Setting setting) {
+            field.setName(setting.key());
+        }
+
+        @Override
+        JComponent component() {
+            return field;
+        }
+
+        @Override
+        String text() {
+            return field.getText().strip();
+        }
+
+        @Override
+        void setText(String text) {
+            field.setText(text);
+        }
+
+        @Override
+        void setEditable(boolean editable) {
+            field.setEditable(editable);
+        }
+
+        @Override
+        boolean editable() {
+            return field.isEditable();
+        }
+    }
+
+    /** One of a few names, from a list: nothing else can be chosen. */
+    static final class Choice extends SettingInput {
+        private final JComboBox<String> list;
+
+        Choice(Setting setting, List<String> names) {
+            list = new JComboBox<>(names.toArray(String[]::new));
+            list.setName(setting.key());
+        }
+
+        @Override
+        JComponent component() {
+            return list;
+        }
+
+        @Override
+        String text() {
+            return String.valueOf(list.getSelectedItem());
+        }
+
+        @Override
+        void setText(String text) {
+            list.setSelectedItem(text);
+        }
+
+        @Override
+        void setEditable(boolean editable) {
+            list.setEnabled(editable);
+        }
+
+        @Override
+        boolean editable() {
+            return list.isEnabled();
+        }
+    }
+
+    /**
+     * Names chosen with a check box each. Their order matters (inputs feed the brain's nodes in
+     * order), so the order of the text last shown is kept, and a name checked since comes after.
+     */
+    static final class Choices extends SettingInput {
+        /** Two columns: narrow enough for the settings column at the window's minimum size. */
+        private final JPanel panel = new JPanel(new java.awt.GridLayout(0, 2, 2, 0));
+        private final Map<String, JCheckBox> boxes = new LinkedHashMap<>();
+        private final List<String> order = new ArrayList<>();
+
+        Choices(Setting setting, List<String> names) {
+            panel.setName(setting.key());
+            for (String name : names) {
+                JCheckBox box = new JCheckBox(name);
+                box.setName(setting.key() + ":" + name);
+                box.addActionListener(e -> {
+                    order.remove(name);
+                    if (box.isSelected()) {
+                        order.add(name);
+                    }
+                });
+                boxes.put(name, box);
+                panel.add(box);
+            }
+        }
+
+        @Override
+        JComponent component() {
+            return panel;
+        }
+
+        @Override
+        String text() {
+            List<String> chosen = new ArrayList<>();
+            for (String name : order) {
+                if (boxes.get(name).isSelected()) {
+                    chosen.add(name);
+                }
+            }
+            return String.join(",", chosen);
+        }
+
+        @Override
+        void setText(String text) {
+            order.clear();
+            boxes.values().forEach(box -> box.setSelected(false));
+            for (String part : text.split(",")) {
+                JCheckBox box = boxes.get(part.strip());
+                if (box != null && !order.contains(part.strip())) {
+                    box.setSelected(true);
+                    order.add(part.strip());
+                }
+            }
+        }
+
+        @Override
+        void setEditable(boolean editable) {
+            boxes.values().forEach(box -> box.setEnabled(editable));
+        }
+
+        @Override
+        boolean editable() {
+            return boxes.values().iterator().next().isEnabled();
+        }
+
+        /** The check box of {@code name}. */
+        JCheckBox box(String name) {
+            return boxes.get(name);
+        }
+    }
+}
