@@ -13,6 +13,7 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
 import net.geneticreanimation.render.ChartLook;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.FitnessOverlay;
 import net.geneticreanimation.render.FitnessPlot;
 import org.jfree.chart.JFreeChart;
@@ -52,8 +53,21 @@ public final class PlotCommand implements Callable<Integer> {
             + DEFAULT_PANEL_HEIGHT + " per panel).")
     Integer height;
 
+    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title (default: the run folder's "
+            + "name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
+    String title;
+
+    @Option(names = "--theme", paramLabel = "THEME", description = "dark (as the window shows it, the default) or "
+            + "light (white, for print).")
+    String theme = ChartTheme.DARK.key();
+
     @Override
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
+        ChartTheme look = ChartTheme.byKey(theme);
+        if (look == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--theme must be dark or light, was '"
+                    + theme + "'");
+        }
         int panels = overlay ? 1 : folders.size();
         int w = size("--width", width, DEFAULT_WIDTH, 1);
         int h = size("--height", height, DEFAULT_PANEL_HEIGHT * panels, panels);
@@ -66,13 +80,15 @@ public final class PlotCommand implements Callable<Integer> {
             if (overlay) {
                 runs.add(new FitnessOverlay.Run(name, rows));
             } else {
-                charts.add(FitnessPlot.of(name, config.ga().populationSize(), rows).chart());
+                String panelTitle = title == null ? name : folders.size() == 1 ? title : title + ": " + name;
+                charts.add(ChartLook.restyled(FitnessPlot.of(name, config.ga().populationSize(), rows).chart(),
+                        panelTitle, look));
             }
         }
         if (overlay) {
-            charts.add(FitnessOverlay.chart(null, runs));
+            charts.add(ChartLook.restyled(FitnessOverlay.chart(null, runs), title, look));
         }
-        ChartLook.writePng(out, ChartLook.stack(charts, w, h));
+        ChartLook.writePng(out, ChartLook.stack(charts, w, h, look));
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %d run%s)%n", out, w, h, folders.size(),
                 folders.size() == 1 ? "" : "s");
         return Main.OK;

@@ -24,6 +24,7 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.ReplayGif;
 import net.geneticreanimation.render.ReplayTrack;
 
@@ -301,18 +302,42 @@ final class FileActions {
                 ? Optional.of(track.finalScore()) : Optional.empty();
     }
 
+    /**
+     * Asks where to export the chart, titled (by default with the run folder's name) and dark as
+     * shown or light for print.
+     */
     private void exportChartPng() {
+        String name = model.runIdentity().name();
+        javax.swing.JTextField title = new javax.swing.JTextField(name, 14);
+        title.setName("chart title");
+        javax.swing.JCheckBox light = new javax.swing.JCheckBox("Light, for print");
+        light.setName("light");
+        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
+        options.setBorder(javax.swing.BorderFactory.createTitledBorder("Chart"));
+        options.add(new javax.swing.JLabel("Title"));
+        options.add(title);
+        options.add(light);
         Optional<Path> chosen = dialogs.save("Export the fitness chart",
-                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null);
+                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null,
+                (name.isEmpty() ? "fitness" : name + "-fitness") + ".png", wrapTop(options));
         if (chosen.isEmpty()) {
             return;
         }
         try {
-            chart.writePng(chosen.get(), 1000, 500);
+            String text = title.getText().strip();
+            chart.writePng(chosen.get(), 1000, 500, text.isEmpty() ? null : text,
+                    light.isSelected() ? ChartTheme.LIGHT : ChartTheme.DARK);
             model.setMessage("Chart saved to " + chosen.get() + ".");
         } catch (IOException e) {
             showProblem("Cannot export", chosen.get() + ": " + e.getMessage());
         }
+    }
+
+    /** {@code options} at the top of a panel, so a tall file chooser does not stretch them. */
+    private static javax.swing.JComponent wrapTop(javax.swing.JComponent options) {
+        javax.swing.JPanel top = new javax.swing.JPanel(new java.awt.BorderLayout());
+        top.add(options, java.awt.BorderLayout.NORTH);
+        return top;
     }
 
     private void recordReplayGif() {

@@ -51,6 +51,15 @@ final class FileDialogs {
      * lets the user choose again.
      */
     Optional<Path> save(String title, FileNameExtensionFilter filter, String extension, UnaryOperator<Path> companion) {
+        return save(title, filter, extension, companion, null, null);
+    }
+
+    /**
+     * As {@link #save(String, FileNameExtensionFilter, String, UnaryOperator)}, the name {@code
+     * suggested} filled in (null: none) and {@code options} beside the files (null: none).
+     */
+    Optional<Path> save(String title, FileNameExtensionFilter filter, String extension, UnaryOperator<Path> companion,
+                        String suggested, javax.swing.JComponent options) {
         JFileChooser chooser = new JFileChooser(lastFolder) {
             @Override
             public void approveSelection() {
@@ -69,6 +78,12 @@ final class FileDialogs {
         };
         chooser.setDialogTitle(title);
         chooser.setFileFilter(filter);
+        if (suggested != null) {
+            chooser.setSelectedFile(chooser.getCurrentDirectory().toPath().resolve(suggested).toFile());
+        }
+        if (options != null) {
+            chooser.setAccessory(options);
+        }
         return answer(chooser, chooser.showSaveDialog(parent));
     }
 

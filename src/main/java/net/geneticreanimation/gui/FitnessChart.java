@@ -5,19 +5,19 @@ import java.awt.Color;
 import java.awt.event.MouseEvent;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.function.IntConsumer;
 import javax.swing.Timer;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.StatsFile;
+import net.geneticreanimation.render.ChartLook;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.FitnessPlot;
 import org.jfree.chart.ChartMouseEvent;
 import org.jfree.chart.ChartMouseListener;
 import org.jfree.chart.ChartPanel;
-import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.plot.XYPlot;
@@ -116,22 +116,22 @@ public final class FitnessChart {
         return fitness.render(width, height);
     }
 
-    /** Writes the chart as a PNG, atomically. */
-    public void writePng(Path file, int width, int height) throws IOException {
-        ByteArrayOutputStream png = new ByteArrayOutputStream();
+    /** Writes the chart, titled {@code title} (null: none) in {@code theme}, as a PNG, atomically. */
+    public void writePng(Path file, int width, int height, String title, ChartTheme theme) throws IOException {
         // The picture shows the run, not which generation the window replays.
         ValueMarker marker = selected;
         if (marker != null) {
             plot.removeDomainMarker(0, marker, Layer.BACKGROUND, false);
         }
+        JFreeChart picture;
         try {
-            ChartUtils.writeChartAsPNG(png, chart, width, height);
+            picture = ChartLook.restyled(chart, title, theme);
         } finally {
             if (marker != null) {
                 plot.addDomainMarker(0, marker, Layer.BACKGROUND, false);
             }
         }
-        AtomicFiles.write(file, png.toByteArray());
+        ChartLook.writePng(file, ChartLook.stack(List.of(picture), width, height, theme));
     }
 
     /** The generation whose points lie nearest {@code x} on {@code panel}, which shows this chart (-1 left of them). */

@@ -30,33 +30,77 @@ public final class ChartLook {
     /** A chart of {@code plot} in the shared look, with a legend, titled {@code title} (null: none). */
     public static JFreeChart chart(String title, XYPlot plot) {
         JFreeChart chart = new JFreeChart(title, TITLE_FONT, plot, true);
-        chart.setBackgroundPaint(Palette.BACKGROUND);
-        TextTitle text = chart.getTitle();
-        if (text != null) {
-            text.setPaint(Palette.LABEL);
-        }
-        plot.setBackgroundPaint(Palette.PLOT_BACKGROUND);
-        plot.setDomainGridlinePaint(Palette.GRID);
-        plot.setRangeGridlinePaint(Palette.GRID);
-        plot.setOutlinePaint(Palette.GRID);
-        for (int i = 0; i < plot.getRangeAxisCount(); i++) {
-            style(plot.getRangeAxis(i));
-        }
-        style(plot.getDomainAxis());
-        LegendTitle legend = chart.getLegend();
-        legend.setBackgroundPaint(Palette.BACKGROUND);
-        legend.setItemPaint(Palette.LABEL);
+        style(chart, ChartTheme.DARK, ChartTheme.DARK);
         return chart;
     }
 
-    private static void style(ValueAxis axis) {
+    /**
+     * {@code chart} (drawn in the dark theme) as a new chart titled {@code title} (null: none) in
+     * {@code theme}; the chart itself is left as it is, so a window may export what it shows.
+     */
+    public static JFreeChart restyled(JFreeChart chart, String title, ChartTheme theme) {
+        JFreeChart copy;
+        try {
+            copy = (JFreeChart) chart.clone();
+        } catch (CloneNotSupportedException e) {
+            throw new IllegalStateException("a JFreeChart is cloneable", e);
+        }
+        copy.setTitle(title == null ? null : new TextTitle(title, TITLE_FONT));
+        if (copy.getLegend() != null) {
+            // A cloned legend still lists the original's series: this one lists the copy's.
+            LegendTitle legend = new LegendTitle(copy.getXYPlot());
+            legend.setPosition(copy.getLegend().getPosition());
+            copy.removeLegend();
+            copy.addLegend(legend);
+        }
+        style(copy, ChartTheme.DARK, theme);
+        return copy;
+    }
+
+    /** Gives {@code chart}, whose series are coloured for {@code from}, the colours of {@code to}. */
+    private static void style(JFreeChart chart, ChartTheme from, ChartTheme to) {
+        chart.setBackgroundPaint(to.background());
+        TextTitle text = chart.getTitle();
+        if (text != null) {
+            text.setPaint(to.label());
+        }
+        XYPlot plot = chart.getXYPlot();
+        plot.setBackgroundPaint(to.plotBackground());
+        plot.setDomainGridlinePaint(to.grid());
+        plot.setRangeGridlinePaint(to.grid());
+        plot.setOutlinePaint(to.grid());
+        for (int i = 0; i < plot.getRangeAxisCount(); i++) {
+            style(plot.getRangeAxis(i), to);
+        }
+        style(plot.getDomainAxis(), to);
+        LegendTitle legend = chart.getLegend();
+        if (legend != null) {
+            legend.setBackgroundPaint(to.background());
+            legend.setItemPaint(to.label());
+        }
+        if (from != to) {
+            for (int r = 0; r < plot.getRendererCount(); r++) {
+                org.jfree.chart.renderer.xy.XYItemRenderer renderer = plot.getRenderer(r);
+                if (renderer == null || plot.getDataset(r) == null) {
+                    continue;
+                }
+                for (int s = 0; s < plot.getDataset(r).getSeriesCount(); s++) {
+                    if (renderer.getSeriesPaint(s) instanceof java.awt.Color colour) {
+                        renderer.setSeriesPaint(s, to.series(colour));
+                    }
+                }
+            }
+        }
+    }
+
+    private static void style(ValueAxis axis, ChartTheme theme) {
         if (axis == null) {
             return;
         }
-        axis.setLabelPaint(Palette.LABEL);
-        axis.setTickLabelPaint(Palette.LABEL);
-        axis.setAxisLinePaint(Palette.GRID);
-        axis.setTickMarkPaint(Palette.GRID);
+        axis.setLabelPaint(theme.label());
+        axis.setTickLabelPaint(theme.label());
+        axis.setAxisLinePaint(theme.grid());
+        axis.setTickMarkPaint(theme.grid());
     }
 
     /** {@code chart} drawn into a new image of {@code width} x {@code height} pixels. */
@@ -69,13 +113,18 @@ public final class ChartLook {
      * pixels, each in an equal share of the height (the last takes what rounding leaves).
      */
     public static BufferedImage stack(List<JFreeChart> charts, int width, int height) {
+        return stack(charts, width, height, ChartTheme.DARK);
+    }
+
+    /** As {@link #stack(List, int, int)}, on {@code theme}'s background. */
+    public static BufferedImage stack(List<JFreeChart> charts, int width, int height, ChartTheme theme) {
         if (charts.isEmpty() || width < 1 || height < charts.size()) {
             throw new IllegalArgumentException(charts.size() + " charts cannot share " + width + " x " + height + " pixels");
         }
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = image.createGraphics();
         try {
-            g.setPaint(Palette.BACKGROUND);
+            g.setPaint(theme.background());
             g.fillRect(0, 0, width, height);
             int share = height / charts.size();
             for (int i = 0; i < charts.size(); i++) {

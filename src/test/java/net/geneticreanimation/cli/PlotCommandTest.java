@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Pixels;
@@ -125,5 +126,50 @@ class PlotCommandTest {
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--height must be in 32..8000 pixels for 2 panels, was 20");
+    }
+
+    @Test
+    void aLightChartForPrintCarriesTheTitleGiven() throws Exception {
+        Path light = temp.resolve("light.png");
+        Path titled = temp.resolve("titled.png");
+
+        var result = GeneticReanimation.run("plot", first.toString(), "--out", light.toString(), "--theme", "light");
+        var longer = GeneticReanimation.run("plot", first.toString(), "--out", titled.toString(), "--theme", "light",
+                "--title", "Seed 1, a title much longer than the run folder's name");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(longer.exitCode()).as(longer.err()).isZero();
+        BufferedImage image = read(light);
+        assertThat(image.getRGB(2, 2) & 0xFFFFFF).as("white paper").isEqualTo(0xFFFFFF);
+        assertThat(Pixels.solidBlocks(image, new Rectangle(0, 0, image.getWidth(), image.getHeight() - 40),
+                ChartTheme.LIGHT.series(Palette.MAX), 4)).as("a max marker per generation, darkened").isEqualTo(GENERATIONS);
+        Rectangle titleStrip = new Rectangle(0, 0, image.getWidth(), 24);
+        int nameInk = ink(image, titleStrip);
+        int titleInk = ink(read(titled), titleStrip);
+        assertThat(nameInk).as("the run's name as the default title").isGreaterThan(20);
+        assertThat(titleInk).as("the longer title given").isGreaterThan(2 * nameInk);
+    }
+
+    @Test
+    void anUnknownThemeIsOneLineAndExitTwo() {
+        var result = GeneticReanimation.run("plot", first.toString(), "--out", temp.resolve("x.png").toString(),
+                "--theme", "sepia");
+        assertThat(result.exitCode()).isEqualTo(2);
+        assertThat(result.err()).contains("--theme must be dark or light, was 'sepia'");
+        assertThat(temp.resolve("x.png")).doesNotExist();
+    }
+
+    /** Pixels of {@code area} far from white: the ink of text on light paper. */
+    private static int ink(BufferedImage image, Rectangle area) {
+        int count = 0;
+        for (int y = area.y; y < area.y + area.height; y++) {
+            for (int x = area.x; x < area.x + area.width; x++) {
+                int rgb = image.getRGB(x, y);
+                if (((rgb >> 16) & 0xFF) + ((rgb >> 8) & 0xFF) + (rgb & 0xFF) < 3 * 140) {
+                    count++;
+                }
+            }
+        }
+        return count;
     }
 }

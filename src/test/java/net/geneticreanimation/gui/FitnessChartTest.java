@@ -16,6 +16,7 @@ import javax.imageio.ImageIO;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.render.ReplayTrackTest;
 import net.geneticreanimation.testing.Pixels;
@@ -116,12 +117,28 @@ class FitnessChartTest {
     void theChartIsExportedAsAPng(@TempDir Path folder) throws IOException {
         Path file = folder.resolve("chart.png");
 
-        chartOf(generation(0, Score.of(1), Score.of(2))).writePng(file, 640, 320);
+        chartOf(generation(0, Score.of(1), Score.of(2))).writePng(file, 640, 320, "run", ChartTheme.DARK);
 
         BufferedImage read = ImageIO.read(file.toFile());
         assertThat(read.getWidth()).isEqualTo(640);
         assertThat(read.getHeight()).isEqualTo(320);
         assertThat(Files.list(folder)).containsExactly(file);
+    }
+
+    @Test
+    void aLightExportLeavesTheWindowsChartAsItIs(@TempDir Path folder) throws IOException {
+        FitnessChart chart = chartOf(generation(0, Score.of(1), Score.of(2)), generation(1, Score.of(2), Score.of(3)));
+        Path file = folder.resolve("light.png");
+
+        chart.writePng(file, 640, 320, "for print", ChartTheme.LIGHT);
+
+        BufferedImage light = ImageIO.read(file.toFile());
+        assertThat(light.getRGB(1, 1) & 0xFFFFFF).isEqualTo(0xFFFFFF);
+        assertThat(Pixels.solidBlocks(light, new Rectangle(0, 0, 640, 280), ChartTheme.LIGHT.series(Palette.MAX), 4))
+                .as("the max markers, darkened; the legend below left out").isEqualTo(2);
+        BufferedImage shown = chart.render(800, 400);
+        assertThat(shown.getRGB(1, 1) & 0xFFFFFF).isEqualTo(Palette.BACKGROUND.getRGB() & 0xFFFFFF);
+        assertThat(Pixels.solidBlocks(shown, PLOT, Palette.MAX, 4)).as("still the window's colours").isEqualTo(2);
     }
 
     private static double averageRow(BufferedImage image, Color colour) {
