@@ -14,6 +14,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.StatsFile;
 import net.geneticreanimation.render.ChartLook;
 import net.geneticreanimation.render.ChartTheme;
+import net.geneticreanimation.render.FitnessBands;
 import net.geneticreanimation.render.FitnessPlot;
 import org.jfree.chart.ChartMouseEvent;
 import org.jfree.chart.ChartMouseListener;
@@ -66,6 +67,7 @@ public final class FitnessChart {
             }
         }
         fitness.add(StatsFile.Row.of(generation));
+        FitnessBands.of(generation.individuals()).ifPresent(bands -> fitness.addBands(generation.number(), bands));
     }
 
     /** Removes every point, for a new run of {@code populationSize} worms per generation. */
@@ -101,6 +103,11 @@ public final class FitnessChart {
             selected = new ValueMarker(number, new Color(220, 222, 230, 150), new BasicStroke(1f));
             plot.addDomainMarker(selected, Layer.BACKGROUND);
         }
+    }
+
+    /** The chart's plot, drawn by the render package. */
+    FitnessPlot plot() {
+        return fitness;
     }
 
     public int generations() {

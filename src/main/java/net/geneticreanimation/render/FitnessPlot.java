@@ -36,6 +36,10 @@ public final class FitnessPlot {
     private final XYSeries mean = new XYSeries("mean", true, false);
     private final XYSeries min = new XYSeries("min", true, false);
     private final XYSeries failed = new XYSeries("failed", true, false);
+    /** The middle 80 and 50 per cent of each generation's fitness, where the worms are known. */
+    private final org.jfree.data.xy.YIntervalSeries outer = new org.jfree.data.xy.YIntervalSeries("10-90 %", true, false);
+    private final org.jfree.data.xy.YIntervalSeries inner = new org.jfree.data.xy.YIntervalSeries("25-75 %, median",
+            true, false);
     private final NumberAxis generationAxis = new NumberAxis("generation");
     private final NumberAxis failedAxis = new NumberAxis("failed");
     private final XYPlot plot;
@@ -78,6 +82,25 @@ public final class FitnessPlot {
         bars.setDefaultCreateEntities(false);
         bars.setSeriesPaint(0, new Color(Palette.FAILED.getRed(), Palette.FAILED.getGreen(), Palette.FAILED.getBlue(), 140));
         plot.setRenderer(1, bars);
+        org.jfree.data.xy.YIntervalSeriesCollection bands = new org.jfree.data.xy.YIntervalSeriesCollection();
+        bands.addSeries(outer);
+        bands.addSeries(inner);
+        plot.setDataset(2, bands);
+        plot.mapDatasetToRangeAxis(2, 0);
+        // Behind the lines (the plot draws its last dataset first); the median a thin dashed line.
+        org.jfree.chart.renderer.xy.DeviationRenderer spread = new org.jfree.chart.renderer.xy.DeviationRenderer(true,
+                false);
+        spread.setAlpha(0.22f);
+        spread.setDefaultCreateEntities(false);
+        spread.setDrawSeriesLineAsPath(true);
+        for (int i = 0; i < 2; i++) {
+            spread.setSeriesPaint(i, Palette.BAND);
+            spread.setSeriesFillPaint(i, Palette.BAND);
+        }
+        spread.setSeriesLinesVisible(0, false);
+        spread.setSeriesStroke(1, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 1f,
+                new float[] {4f, 3f}, 0f));
+        plot.setRenderer(2, spread);
         chart = ChartLook.chart(title, plot);
         clear(populationSize);
     }
@@ -110,6 +133,37 @@ public final class FitnessPlot {
         }
     }
 
+    /** Adds (or replaces) how generation {@code number}'s fitness is spread. */
+    public void addBands(int number, FitnessBands bands) {
+        for (org.jfree.data.xy.YIntervalSeries series : List.of(outer, inner)) {
+            withoutGeneration(series, number);
+        }
+        outer.add(number, bands.p50(), bands.p10(), bands.p90());
+        inner.add(number, bands.p50(), bands.p25(), bands.p75());
+    }
+
+    /** Removes generation {@code number}'s item from {@code series}, if it has one (rare: a generation added again). */
+    private static void withoutGeneration(org.jfree.data.xy.YIntervalSeries series, int number) {
+        int known = series.indexOf((double) number);
+        if (known < 0) {
+            return;
+        }
+        List<double[]> kept = new java.util.ArrayList<>();
+        for (int i = 0; i < series.getItemCount(); i++) {
+            if (i != known) {
+                kept.add(new double[] {series.getX(i).doubleValue(), series.getYValue(i), series.getYLowValue(i),
+                        series.getYHighValue(i)});
+            }
+        }
+        series.clear();
+        kept.forEach(item -> series.add(item[0], item[1], item[2], item[3]));
+    }
+
+    /** The bands shown: the 10-90 % band (series 0) and the 25-75 % one (series 1), median as y. */
+    public org.jfree.data.xy.YIntervalSeriesCollection bands() {
+        return (org.jfree.data.xy.YIntervalSeriesCollection) plot.getDataset(2);
+    }
+
     /**
      * The failed-count axis spans three times the most failures so far, so its bars stay in the
      * bottom third; with none, it is not shown at all (a 0 to 30 axis over nothing says nothing).
@@ -130,6 +184,8 @@ public final class FitnessPlot {
         mean.clear();
         min.clear();
         failed.clear();
+        outer.clear();
+        inner.clear();
     }
 
     /** How many generations the chart shows. */

@@ -17,6 +17,8 @@ public final class Palette {
     public static final Color MEAN = new Color(235, 190, 80);
     public static final Color MIN = new Color(225, 95, 95);
     public static final Color FAILED = new Color(150, 150, 175);
+    /** A generation's spread of fitness, behind its lines. */
+    public static final Color BAND = new Color(140, 170, 235);
 
     /**
      * Distinct colours for series that stand for different things of the same kind (runs of an

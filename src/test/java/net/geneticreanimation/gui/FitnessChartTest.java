@@ -126,6 +126,17 @@ class FitnessChartTest {
     }
 
     @Test
+    void eachGenerationsSpreadIsShownAsBandsAroundItsMedian() {
+        FitnessChart chart = chartOf(generation(0, Score.of(1), Score.of(2), Score.of(3), Score.of(4), Score.of(5)));
+        org.jfree.data.xy.YIntervalSeriesCollection bands = chart.plot().bands();
+        assertThat(bands.getYValue(0, 0)).as("median").isEqualTo(3);
+        assertThat(bands.getStartYValue(0, 0)).as("10 %").isEqualTo(1.4, org.assertj.core.data.Offset.offset(1e-9));
+        assertThat(bands.getEndYValue(1, 0)).as("75 %").isEqualTo(4);
+        BufferedImage image = chart.render(800, 400);
+        assertThat(Pixels.count(image, PLOT, Palette.BAND, 90)).as("the bands are drawn").isGreaterThan(0);
+    }
+
+    @Test
     void aLightExportLeavesTheWindowsChartAsItIs(@TempDir Path folder) throws IOException {
         FitnessChart chart = chartOf(generation(0, Score.of(1), Score.of(2)), generation(1, Score.of(2), Score.of(3)));
         Path file = folder.resolve("light.png");
