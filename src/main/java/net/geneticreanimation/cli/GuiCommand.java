@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.gui.DisplayScale;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
 import net.geneticreanimation.gui.ViewerRequest;
@@ -149,6 +150,7 @@ public final class GuiCommand implements Callable<Integer> {
 
     private static int open(CommandLine.Model.CommandSpec spec, ViewerRequest request) throws InterruptedException {
         String name = spec.qualifiedName();
+        DisplayScale.chooseBeforeTheToolkit();
         Optional<String> noDisplay = displayProblem();
         if (noDisplay.isPresent()) {
             spec.commandLine().getErr().println(name + ": " + noDisplay.get()

@@ -46,6 +46,11 @@ class WindowInteractionTest {
 
     /** Runs a scenario in its own process (working in {@code temp}), returning what it printed. */
     private String scenario(String... args) throws Exception {
+        return scenarioWith(null, args);
+    }
+
+    /** As {@link #scenario(String...)}, with the display's X resources {@code resources} (null: as they are). */
+    private String scenarioWith(String resources, String... args) throws Exception {
         List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-cp", System.getProperty("java.class.path"), WindowScenarios.class.getName()));
         command.addAll(List.of(args));
@@ -54,14 +59,50 @@ class WindowInteractionTest {
             ProcessBuilder builder = new ProcessBuilder(command).directory(temp.toFile()).redirectErrorStream(true)
                     .redirectOutput(log.toFile());
             builder.environment().put("DISPLAY", display.name());
-            Process process = builder.start();
-            // A bound for a hung window, not a measurement.
-            assertThat(process.waitFor(5, TimeUnit.MINUTES)).as("the scenario ended").isTrue();
-            String output = Files.readString(log, StandardCharsets.UTF_8);
-            assertThat(process.exitValue()).as(output).isZero();
-            assertThat(output).contains("PASS");
-            return output;
+            builder.environment().remove("GDK_SCALE");
+            // Xvfb forgets the resources when its last client leaves: one stays connected till the end.
+            Process holder = resources == null ? null : setResources(display, resources);
+            try {
+                Process process = builder.start();
+                // A bound for a hung window, not a measurement.
+                assertThat(process.waitFor(5, TimeUnit.MINUTES)).as("the scenario ended").isTrue();
+                String output = Files.readString(log, StandardCharsets.UTF_8);
+                assertThat(process.exitValue()).as(output).isZero();
+                assertThat(output).contains("PASS");
+                return output;
+            } finally {
+                if (holder != null) {
+                    holder.destroy();
+                }
+            }
         }
+    }
+
+    /**
+     * Sets the X resources of {@code display} to {@code resources}, and returns the client that
+     * keeps them there (a display without clients resets); skips the test without xprop.
+     */
+    private static Process setResources(VirtualDisplay display, String resources) throws Exception {
+        Process holder;
+        try {
+            ProcessBuilder spy = new ProcessBuilder("xprop", "-root", "-spy", "RESOURCE_MANAGER")
+                    .redirectErrorStream(true);
+            spy.environment().put("DISPLAY", display.name());
+            holder = spy.start();
+            // Its first line comes once it is connected.
+            new java.io.BufferedReader(new java.io.InputStreamReader(holder.getInputStream(), StandardCharsets.UTF_8))
+                    .readLine();
+        } catch (IOException e) {
+            org.junit.jupiter.api.Assumptions.abort("xprop (x11-utils) is needed to set the display's resources: "
+                    + e.getMessage());
+            throw e;
+        }
+        ProcessBuilder set = new ProcessBuilder("xprop", "-root", "-f", "RESOURCE_MANAGER", "8s", "-set",
+                "RESOURCE_MANAGER", resources).inheritIO();
+        set.environment().put("DISPLAY", display.name());
+        Process xprop = set.start();
+        assertThat(xprop.waitFor(30, TimeUnit.SECONDS) && xprop.exitValue() == 0).as("xprop set the resources").isTrue();
+        return holder;
     }
 
     @Test
@@ -118,6 +159,11 @@ class WindowInteractionTest {
     @Test
     void inASettingsFieldCtrlShiftOActsAndTheArrowsMoveTheCaret() throws Exception {
         scenario("settings-field", complete.toString());
+    }
+
+    @Test
+    void onAScreenOf192DpiTheWindowScalesTwiceWithNothingSet() throws Exception {
+        scenarioWith("Xft.dpi:\t192\nXft.antialias:\t1\n", "hidpi", "2");
     }
 
     /** Every file's name, size and modification time. */

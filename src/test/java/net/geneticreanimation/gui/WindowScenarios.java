@@ -46,6 +46,16 @@ final class WindowScenarios {
 
     public static void main(String[] args) throws Exception {
         try {
+            if (args[0].equals("hidpi")) {
+                // Before anything starts the toolkit, as the program does.
+                DisplayScale.chooseBeforeTheToolkit();
+                double scale = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice()
+                        .getDefaultConfiguration().getDefaultTransform().getScaleX();
+                check(scale == Double.parseDouble(args[1]), "the window scales by " + args[1] + ": " + scale);
+                System.out.println("PASS");
+                System.out.flush();
+                System.exit(0);
+            }
             robot = new Robot();
             robot.setAutoDelay(20);
             switch (args[0]) {
