@@ -14,6 +14,7 @@ import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
@@ -333,6 +334,22 @@ final class FileActions {
         }
     }
 
+    /** The GIF sizes offered: 1, 2 and 3 image pixels per original pixel. */
+    static final String[] GIF_SIZES = {"480 x 160", "960 x 320", "1440 x 480"};
+
+    /**
+     * The name suggested for a GIF of {@code replayed}: its run and generation, e.g.
+     * "seed4-generation-12.gif", or for a genome from a file its caption's words, e.g.
+     * "tumbler-best-0.gif".
+     */
+    static String gifName(Replayable replayed) {
+        String name = replayed.run() != null && !replayed.run().name().isEmpty()
+                ? replayed.run().name() + "-generation-" + replayed.generation()
+                : replayed.caption().replaceAll("\\.txt\\b", "");
+        String plain = name.replaceAll("[^A-Za-z0-9._-]+", "-").replaceAll("^-+|-+$", "");
+        return (plain.isEmpty() ? "replay" : plain) + ".gif";
+    }
+
     /** {@code options} at the top of a panel, so a tall file chooser does not stretch them. */
     private static javax.swing.JComponent wrapTop(javax.swing.JComponent options) {
         javax.swing.JPanel top = new javax.swing.JPanel(new java.awt.BorderLayout());
@@ -345,17 +362,48 @@ final class FileActions {
         if (replayed == null) {
             return;
         }
+        javax.swing.JComboBox<String> size = new javax.swing.JComboBox<>(GIF_SIZES);
+        size.setName("gif size");
+        javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {"the worm alone",
+            "its whole generation"});
+        show.setName("gif shows");
+        Optional<Generation> generation = model.replayedGeneration() < 0 ? Optional.empty()
+                : model.generation(model.replayedGeneration());
+        show.setEnabled(generation.isPresent());
+        javax.swing.JCheckBox brain = new javax.swing.JCheckBox("with its brain");
+        brain.setName("gif brain");
+        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
+        options.setBorder(javax.swing.BorderFactory.createTitledBorder("GIF"));
+        options.add(new javax.swing.JLabel("Size"));
+        options.add(size);
+        options.add(new javax.swing.JLabel("Shows"));
+        options.add(show);
+        options.add(brain);
         Optional<Path> chosen = dialogs.save("Record the replay as a GIF",
-                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null);
+                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null, gifName(replayed),
+                wrapTop(options));
         if (chosen.isEmpty()) {
             return;
         }
         Path file = chosen.get();
-        model.setMessage("Recording " + file + " ...");
+        // Fresh tracks, simulated on the file-worker thread: those the replay shows belong to the replay thread.
+        List<ReplayTrack> others = new java.util.ArrayList<>();
+        if (show.getSelectedIndex() == 1 && generation.isPresent()) {
+            List<Individual> individuals = generation.get().individuals();
+            for (int i = 0; i < individuals.size(); i++) {
+                if (i != generation.get().bestIndex()) {
+                    others.add(new Replayable("", null, -1, individuals.get(i).genome(), individuals.get(i).fitness(),
+                            replayed.config()).track());
+                }
+            }
+        }
+        ReplayGif.Options gif = new ReplayGif.Options(size.getSelectedIndex() + 1, others,
+                brain.isSelected() ? net.geneticreanimation.render.NodeRoles.of(replayed.config().blueprint()) : null);
+        model.setMessage("Recording " + file + (others.isEmpty() ? "" : ", simulating its generation") + " ...");
         background.submit(() -> {
             String message;
             try {
-                int frames = ReplayGif.write(replayed.track(), file);
+                int frames = ReplayGif.write(replayed.track(), gif, file);
                 message = "Recorded " + file + " (" + frames + " frames).";
             } catch (IOException e) {
                 message = "Cannot record " + file + ": " + e.getMessage();

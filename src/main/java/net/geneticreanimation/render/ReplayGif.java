@@ -12,10 +12,40 @@ import net.geneticreanimation.io.AtomicFiles;
  * {@link #STEPS_PER_FRAME} steps per frame for {@link #DELAY_CENTISECONDS} cs, which is the
  * same 480 steps/s with a third of the frames, so a whole life of 4000 steps is 168 frames and
  * a few hundred kilobytes. It shows the world at the original's size, one image pixel per
- * original pixel, 480 x 160 of it. The last frame (the final and recorded fitness) is always shown.
- * Needs no display. Stateless and thread-safe.
+ * original pixel, 480 x 160 of it, unless {@link Options} ask for it larger (2 or 3 image pixels
+ * per original pixel), with the rest of its generation, or with its brain beside it. The last
+ * frame (the final and recorded fitness) is always shown. Needs no display. Stateless and
+ * thread-safe.
  */
 public final class ReplayGif {
+    /**
+     * What a GIF shows, and how large. Immutable.
+     *
+     * @param scale  image pixels per original pixel: 1 (480 x 160), 2 (960 x 320) or 3 (1440 x 480)
+     * @param others the rest of the generation, drawn translucent beside the worm; empty for the worm alone
+     * @param brain  the roles of the brain's nodes, to draw it beside the world; null for no brain
+     */
+    public record Options(int scale, java.util.List<ReplayTrack> others, NodeRoles brain) {
+        /** The worm alone at the original's size. */
+        public static final Options ORIGINAL = new Options(1, java.util.List.of(), null);
+
+        public Options {
+            if (scale < 1 || scale > 3) {
+                throw new IllegalArgumentException("a GIF's scale is 1, 2 or 3, was " + scale);
+            }
+            others = java.util.List.copyOf(others);
+        }
+
+        /** The picture's width: the world's, and the brain's square beside it if shown. */
+        public int width() {
+            return (WIDTH + (brain == null ? 0 : HEIGHT)) * scale;
+        }
+
+        public int height() {
+            return HEIGHT * scale;
+        }
+    }
+
     public static final int STEPS_PER_FRAME = 24;
     public static final int DELAY_CENTISECONDS = 5;
     public static final int WIDTH = 480;
@@ -33,24 +63,56 @@ public final class ReplayGif {
      * @return the number of frames written
      */
     public static int write(ReplayTrack track, Path file) throws IOException, InterruptedException {
+        return write(track, Options.ORIGINAL, file);
+    }
+
+    /**
+     * As {@link #write(ReplayTrack, Path)}, as {@code options} say; the other worms are simulated
+     * too unless complete (so none may be simulating on another thread either).
+     */
+    public static int write(ReplayTrack track, Options options, Path file) throws IOException, InterruptedException {
         if (!track.complete()) {
             track.simulate();
         }
-        byte[] gif = encode(track);
+        for (ReplayTrack other : options.others()) {
+            if (!other.complete()) {
+                other.simulate();
+            }
+        }
+        byte[] gif = encode(track, options);
         AtomicFiles.write(file, gif);
         return frameCount(track.lastStep());
     }
 
     /** The GIF of a simulated track. */
     static byte[] encode(ReplayTrack track) throws IOException {
+        return encode(track, Options.ORIGINAL);
+    }
+
+    static byte[] encode(ReplayTrack track, Options options) throws IOException {
         WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
+        BrainPainter brain = new BrainPainter();
         GifPalette palette = GifPalette.ofWorldView();
-        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        int worldWidth = WIDTH * options.scale();
+        int height = options.height();
+        BufferedImage image = new BufferedImage(options.width(), height, BufferedImage.TYPE_INT_RGB);
+        java.util.List<ReplayFrame> others = new java.util.ArrayList<>(options.others().size());
         try (GifWriter gif = new GifWriter(DELAY_CENTISECONDS)) {
             int last = track.lastStep();
             for (int step = 0; ; step = Math.min(step + STEPS_PER_FRAME, last)) {
+                others.clear();
+                for (ReplayTrack other : options.others()) {
+                    others.add(other.frame(Math.min(step, other.lastStep())));
+                }
                 Graphics2D g = image.createGraphics();
-                painter.paint(g, WIDTH, HEIGHT, track.frame(step));
+                ReplayFrame frame = track.frame(step);
+                painter.paint(g, worldWidth, height, frame, others);
+                if (options.brain() != null) {
+                    Graphics2D side = (Graphics2D) g.create(worldWidth, 0, height, height);
+                    brain.paintWeights(side, height, height, track.genome());
+                    brain.paintState(side, height, height, track.genome(), frame.brain(), options.brain());
+                    side.dispose();
+                }
                 g.dispose();
                 gif.add(palette.index(image));
                 if (step == last) {

@@ -104,4 +104,27 @@ class GifWriterTest {
         assertThat(ReplayGif.STEPS_PER_FRAME * 100.0 / ReplayGif.DELAY_CENTISECONDS)
                 .isEqualTo(ReplaySpeed.NORMAL.stepsPerFrame() * ReplaySpeed.FRAMES_PER_SECOND);
     }
+
+    @Test
+    void aLargerGifWithTheWholeGenerationAndTheBrainIsAskedFor() throws Exception {
+        ReplayTrack track = new ReplayTrack("gif", ReplayTrackTest.genome(4), ReplayTrackTest.PHYSICS, Blueprint.ORIGINAL,
+                50, Double.NaN);
+        java.util.List<ReplayTrack> others = new java.util.ArrayList<>();
+        for (int k = 5; k < 8; k++) {
+            others.add(new ReplayTrack("", ReplayTrackTest.genome(k), ReplayTrackTest.PHYSICS, Blueprint.ORIGINAL, 50,
+                    Double.NaN));
+        }
+        java.nio.file.Path file = java.nio.file.Files.createTempFile("whole", ".gif");
+        ReplayGif.write(track, new ReplayGif.Options(2, others, NodeRoles.of(Blueprint.ORIGINAL)), file);
+
+        ReadGif read = ReadGif.of(java.nio.file.Files.readAllBytes(file));
+        java.nio.file.Files.delete(file);
+        assertThat(read.width()).as("960 px of world, 320 of brain").isEqualTo(1280);
+        assertThat(read.height()).isEqualTo(320);
+        assertThat(others).allMatch(ReplayTrack::complete);
+        ReadGif alone = ReadGif.of(ReplayGif.encode(track, new ReplayGif.Options(2, java.util.List.of(), null)));
+        assertThat(alone.width()).isEqualTo(960);
+        assertThat(Pixels.count(read.first(), BrainPainter.NEUTRAL, 8)).as("the brain's resting nodes")
+                .isGreaterThan(Pixels.count(alone.first(), BrainPainter.NEUTRAL, 8));
+    }
 }
