@@ -58,8 +58,8 @@ public final class GuiCommand implements Callable<Integer> {
             description = "Start evolving at once; when the run is done, replay the last generation's best to its end and save a PNG picture of the window.")
     Path screenshot;
 
-    @Option(names = "--show", paramLabel = "VIEW", split = ",",
-            description = "Views to show from the start: brain (the replayed worm's brain at work), generation (every worm of the replayed generation at once).")
+    @Option(names = "--show", paramLabel = "VIEW", split = ",", completionCandidates = View.Keys.class,
+            description = "Views to show from the start, any of: ${COMPLETION-CANDIDATES} (the View menu says what each shows).")
     List<String> show = List.of();
 
     @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
@@ -109,9 +109,8 @@ public final class GuiCommand implements Callable<Integer> {
     private Set<View> views() {
         Set<View> views = EnumSet.noneOf(View.class);
         for (String name : show) {
-            View view = Arrays.stream(View.values()).filter(v -> v.key().equals(name.strip())).findFirst()
-                    .orElseThrow(() -> new CommandLine.ParameterException(spec.commandLine(), "--show: no view '"
-                            + name + "'; the views are brain and generation"));
+            View view = View.byKey(name.strip()).orElseThrow(() -> new CommandLine.ParameterException(
+                    spec.commandLine(), "--show: no view '" + name + "'; the views are " + View.keys()));
             views.add(view);
         }
         return views;

@@ -217,12 +217,11 @@ final class MainWindow extends JFrame {
                 Shortcuts.action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
                         e -> model.stepGeneration(1)));
         WorldView world = replay.world();
-        List<Action> view = Arrays.asList(
-                toggle("Brain", KeyEvent.VK_B, View.BRAIN,
-                        "The replayed worm's brain at work beside the world (B)"),
-                toggle("Whole generation", KeyEvent.VK_W, View.WHOLE_GENERATION,
-                        "Every worm of the replayed generation at once, the best highlighted (W)"),
-                null,
+        List<Action> view = new ArrayList<>();
+        for (View optional : View.values()) {
+            view.add(toggle(optional));
+        }
+        view.addAll(Arrays.asList(null,
                 Shortcuts.action("Zoom in", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK),
                         e -> world.zoomBy(1.25)),
                 Shortcuts.action("Zoom out", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, InputEvent.CTRL_DOWN_MASK),
@@ -230,7 +229,7 @@ final class MainWindow extends JFrame {
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                         e -> world.setZoom(1)),
                 Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
-                        e -> world.follow()));
+                        e -> world.follow())));
         for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
@@ -245,11 +244,11 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
-    /** A check-box action that shows or hides {@code view}, following the model. */
-    private Action toggle(String name, int key, View view, String description) {
-        Action action = Shortcuts.unlessTyping(name, KeyStroke.getKeyStroke(key, 0),
+    /** A check-box action that shows or hides {@code view}, as its registry entry says, following the model. */
+    private Action toggle(View view) {
+        Action action = Shortcuts.unlessTyping(view.label(), KeyStroke.getKeyStroke(view.keyCode(), 0),
                 e -> model.setShown(view, !model.shows(view)));
-        action.putValue(Action.SHORT_DESCRIPTION, description);
+        action.putValue(Action.SHORT_DESCRIPTION, view.tooltip());
         action.putValue(Action.SELECTED_KEY, model.shows(view));
         model.addListener(new ViewerModel.Listener() {
             @Override

@@ -1,20 +1,70 @@
 package net.geneticreanimation.gui;
 
-/** The window's optional views, which the user may show or hide. Immutable. */
+import java.awt.event.KeyEvent;
+import java.util.Arrays;
+import java.util.Iterator;
+import java.util.Optional;
+
+/**
+ * The window's optional views, which the user may show or hide: the one registry of them. The
+ * View menu's check boxes (name, key, tooltip) and {@code gui --show} (its names, in its help
+ * and its errors) are made from these entries, so a new view is one entry here plus what it
+ * draws. Immutable.
+ */
 public enum View {
     /** The brain at work beside the world. */
-    BRAIN("brain"),
+    BRAIN("brain", "Brain", KeyEvent.VK_B, "The replayed worm's brain at work beside the world"),
     /** Every worm of the replayed generation at once, not its best alone. */
-    WHOLE_GENERATION("generation");
+    WHOLE_GENERATION("generation", "Whole generation", KeyEvent.VK_W,
+            "Every worm of the replayed generation at once, the best on top and labelled");
 
     private final String key;
+    private final String label;
+    private final int keyCode;
+    private final String tooltip;
 
-    View(String key) {
+    View(String key, String label, int keyCode, String tooltip) {
         this.key = key;
+        this.label = label;
+        this.keyCode = keyCode;
+        this.tooltip = tooltip;
     }
 
     /** The name the command line uses, e.g. {@code gui --show brain,generation}. */
     public String key() {
         return key;
+    }
+
+    /** Its name in the View menu. */
+    String label() {
+        return label;
+    }
+
+    /** The key that shows or hides it (a {@link KeyEvent} code, without modifiers). */
+    int keyCode() {
+        return keyCode;
+    }
+
+    /** Its tooltip in the View menu, naming its key. */
+    String tooltip() {
+        return tooltip + " (" + KeyEvent.getKeyText(keyCode) + ")";
+    }
+
+    /** The view named {@code key} on the command line, if any. */
+    public static Optional<View> byKey(String key) {
+        return Arrays.stream(values()).filter(view -> view.key.equals(key)).findFirst();
+    }
+
+    /** The command-line names of the views, e.g. "brain, generation". */
+    public static String keys() {
+        return String.join(", ", Arrays.stream(values()).map(View::key).toList());
+    }
+
+    /** The command-line names, for picocli's help ({@code ${COMPLETION-CANDIDATES}}). */
+    public static final class Keys implements Iterable<String> {
+        @Override
+        public Iterator<String> iterator() {
+            return Arrays.stream(values()).map(View::key).iterator();
+        }
     }
 }
