@@ -1,8 +1,5 @@
 package net.geneticreanimation.gui;
 
-import java.io.IOException;
-import java.nio.file.DirectoryStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumSet;
@@ -208,27 +205,19 @@ final class ViewerModel {
         session.stop();
     }
 
-    /** Why a new run must not write into {@code directory}, or null: only a new or empty folder will do. */
+    /**
+     * Why a new run must not write into {@code directory} ({@link RunFolder#whyNotNew}, in the
+     * window's words), or null: only a new or empty folder will do.
+     */
     static String whyNotNewRunFolder(Path directory) {
-        if (!Files.exists(directory)) {
-            return null;
-        }
-        if (!Files.isDirectory(directory)) {
-            return directory + ": is a file, not a folder; choose a new or empty run folder";
-        }
-        if (Files.exists(directory.resolve(RunFolder.SETTINGS))) {
-            return directory + ": already holds a run; choose a new or empty run folder, or open that run"
+        return RunFolder.whyNotNew(directory).map(notNew -> directory + ": " + switch (notNew.reason()) {
+            case NOT_A_FOLDER -> "is a file, not a folder; choose a new or empty run folder";
+            case HOLDS_A_RUN -> "already holds a run; choose a new or empty run folder, or open that run"
                     + " (File > Open run) to look at it or continue it";
-        }
-        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
-            if (files.iterator().hasNext()) {
-                return directory + ": is not empty and is not a run folder; a new run needs a new or empty folder,"
-                        + " so that it never writes among other files";
-            }
-        } catch (IOException e) {
-            return directory + ": cannot read the folder: " + e.getMessage();
-        }
-        return null;
+            case HOLDS_OTHER_FILES -> "is not empty (" + notNew.detail() + " is there) and is not a run folder;"
+                    + " a new run needs a new or empty folder, so that it never writes among other files";
+            case UNREADABLE -> "cannot read the folder: " + notNew.detail();
+        }).orElse(null);
     }
 
     // ---- the replay -------------------------------------------------------------------------

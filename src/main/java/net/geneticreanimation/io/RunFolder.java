@@ -9,6 +9,7 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.Generation;
@@ -99,11 +100,17 @@ public final class RunFolder {
         // that writes the folder (see #claim), so that no other process can slip in between.
         RunClaim claim = RunClaim.take(directory);
         try {
-            if (Files.exists(directory.resolve(SETTINGS))) {
-                throw new IOException(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
-                        + " --out, or continue that run with --resume");
+            Optional<NotNew> notNew = whyNotNew(directory);
+            if (notNew.isPresent()) {
+                throw new IOException(directory + ": " + switch (notNew.get().reason()) {
+                    case HOLDS_A_RUN -> "already holds a run (" + SETTINGS + " exists); choose another --out, or"
+                            + " continue that run with --resume";
+                    case HOLDS_OTHER_FILES -> "is not empty and holds no run (" + SETTINGS + " is missing, "
+                            + notNew.get().detail() + " is there); choose a new or empty folder";
+                    case NOT_A_FOLDER -> "exists and is not a folder";
+                    case UNREADABLE -> "cannot read the folder: " + notNew.get().detail();
+                });
             }
-            refuseForeignFiles(directory);
             if (initialPopulation != null) {
                 AtomicFiles.write(directory.resolve(INITIAL_POPULATION), initialPopulation);
             }
@@ -136,15 +143,54 @@ public final class RunFolder {
      * exists (a run killed while it was being created): the user's own files would be
      * overwritten or mixed into the run.
      */
-    private static void refuseForeignFiles(Path directory) throws IOException {
+    /**
+     * Why a folder cannot take a new run, as a reason each user interface words its own way
+     * (the command line names its options, the window its menus). Immutable.
+     *
+     * @param detail the file that is in the way, or why the folder cannot be read; else empty
+     */
+    public record NotNew(Reason reason, String detail) {
+        public enum Reason {
+            /** A file, not a folder. */
+            NOT_A_FOLDER,
+            /** It holds a run: {@code run.properties} is there. */
+            HOLDS_A_RUN,
+            /** It holds files no run's creation leaves, so a run would write among them. */
+            HOLDS_OTHER_FILES,
+            UNREADABLE
+        }
+    }
+
+    /**
+     * Why a new run must not be created in {@code directory}, or empty if it may: the folder
+     * is missing, empty, or holds only what an interrupted creation leaves (the lock, the
+     * starting population's copy, temporary files). The one rule for the command line and the
+     * window alike.
+     */
+    public static Optional<NotNew> whyNotNew(Path directory) {
+        if (!Files.exists(directory)) {
+            return Optional.empty();
+        }
+        if (!Files.isDirectory(directory)) {
+            return Optional.of(new NotNew(NotNew.Reason.NOT_A_FOLDER, ""));
+        }
+        if (Files.exists(directory.resolve(SETTINGS))) {
+            return Optional.of(new NotNew(NotNew.Reason.HOLDS_A_RUN, ""));
+        }
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            List<String> others = new ArrayList<>();
             for (Path file : files) {
                 String name = file.getFileName().toString();
                 if (!name.equals(LOCK) && !name.equals(INITIAL_POPULATION) && !isTemporary(name)) {
-                    throw new IOException(directory + ": is not empty and holds no run (" + SETTINGS + " is missing,"
-                            + " " + name + " is there); choose a new or empty folder");
+                    others.add(name);
                 }
             }
+            // The first by name, so the message is the same whatever order the folder lists in.
+            others.sort(null);
+            return others.isEmpty() ? Optional.empty()
+                    : Optional.of(new NotNew(NotNew.Reason.HOLDS_OTHER_FILES, others.get(0)));
+        } catch (IOException e) {
+            return Optional.of(new NotNew(NotNew.Reason.UNREADABLE, AtomicFiles.reason(e)));
         }
     }
 

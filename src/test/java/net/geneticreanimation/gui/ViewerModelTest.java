@@ -202,4 +202,16 @@ class ViewerModelTest {
         assertThat(model.status()).isEqualTo(opened);
         assertThat(model.message().kind()).isEqualTo(StatusLine.Kind.NOTE);
     }
+
+    @Test
+    void aNewRunIsRefusedAFolderOfOtherFilesInTheWindowsWords() throws Exception {
+        Path mine = java.nio.file.Files.createDirectory(temp.resolve("mine"));
+        java.nio.file.Files.writeString(mine.resolve("notes.txt"), "mine");
+
+        model.startRun(five.config(), 1, mine);
+
+        assertThat(hand.problems).containsExactly("Cannot start: " + mine + ": is not empty (notes.txt is there) and is"
+                + " not a run folder; a new run needs a new or empty folder, so that it never writes among other files");
+        assertThat(model.busy()).isFalse();
+    }
 }
