@@ -39,12 +39,25 @@ public final class BrainPainter {
     /** The legend's lines, at the bottom of the view. */
     static final String[] LEGEND = {"colour: value -1", "line: weight j->i, dot at i; wider: stronger",
             "square: input; needle: joint target angle"};
+    /** The legend of a brain drawn as a matrix. */
+    static final String[] MATRIX_LEGEND = {"colour: value -1", "cell in row i, column j: weight j->i",
+            "left: input, node; outlined: drives a joint"};
+    /**
+     * From this many nodes the brain is drawn as a matrix of its weights, a row per node with
+     * its input and value at the left: a ring of that many nodes, every pair joined twice, is a
+     * tangle no one can read.
+     */
+    public static final int MATRIX_FROM_NODES = 13;
     private static final int LINE_PX = 12;
     /** The height the legend takes at the bottom of the view. */
     public static final int LEGEND_HEIGHT_PX = LEGEND.length * LINE_PX + 4;
 
     /** Where node {@code i} of {@code nodes} sits in a {@code width} x {@code height} view. */
     public static Point2D.Double nodeCentre(int i, int nodes, int width, int height) {
+        if (nodes >= MATRIX_FROM_NODES) {
+            Matrix m = Matrix.of(nodes, width, height);
+            return new Point2D.Double(m.nodeX() + m.cell() / 2, m.rowY(i) + m.cell() / 2);
+        }
         double cx = width / 2.0;
         double cy = ringCentreY(height);
         double radius = ringRadius(width, height);
@@ -62,8 +75,42 @@ public final class BrainPainter {
         return Math.max(10, Math.min(width, height - LEGEND_HEIGHT_PX - 16) / 2.0 - 46);
     }
 
+    /**
+     * The matrix a large brain is drawn as: the input column, the node column, a gap, then a
+     * column per node whose weights arrive in each row. Immutable.
+     */
+    record Matrix(double x0, double top, double cell) {
+        static Matrix of(int nodes, int width, int height) {
+            double top = 18;
+            double cell = Math.max(1, Math.floor(Math.min((width - 8) / (nodes + 2.5),
+                    (height - LEGEND_HEIGHT_PX - top - 2) / nodes)));
+            return new Matrix(4, top, cell);
+        }
+
+        double inputX() {
+            return x0;
+        }
+
+        double nodeX() {
+            return x0 + cell;
+        }
+
+        double weightX(int from) {
+            return x0 + (2.5 + from) * cell;
+        }
+
+        double rowY(int i) {
+            return top + i * cell;
+        }
+    }
+
     /** The node under the point ({@code x}, {@code y}) of the view, or -1. */
     public static int nodeAt(double x, double y, int nodes, int width, int height) {
+        if (nodes >= MATRIX_FROM_NODES) {
+            Matrix m = Matrix.of(nodes, width, height);
+            int row = (int) Math.floor((y - m.top()) / m.cell());
+            return row >= 0 && row < nodes && x >= m.x0() && x < m.weightX(nodes) ? row : -1;
+        }
         double radius = nodeRadius(width, height, nodes);
         for (int i = 0; i < nodes; i++) {
             if (nodeCentre(i, nodes, width, height).distance(x, y) <= radius + 2) {
@@ -82,6 +129,10 @@ public final class BrainPainter {
     public static Rectangle2D.Double[] labelBoxes(int nodes, int width, int height, double labelWidth,
                                                   double labelHeight) {
         Rectangle2D.Double[] boxes = new Rectangle2D.Double[nodes];
+        if (nodes >= MATRIX_FROM_NODES) {
+            // A matrix names its nodes on hover only.
+            return boxes;
+        }
         double radius = nodeRadius(width, height, nodes);
         double centreY = ringCentreY(height);
         Rectangle2D.Double room = new Rectangle2D.Double(1, 16, width - 2, height - LEGEND_HEIGHT_PX - 17);
@@ -152,14 +203,26 @@ public final class BrainPainter {
             g2.fillRect(0, 0, width, height);
             g2.setColor(LABEL);
             g2.drawString("brain (point at a node for its role)", 6, 13);
-            paintLegend(g2, width, height);
+            int nodes = genome == null ? 0 : Brain.sideOf(genome.length());
+            paintLegend(g2, width, height, nodes >= MATRIX_FROM_NODES ? MATRIX_LEGEND : LEGEND);
             if (genome == null) {
                 return;
             }
-            int nodes = Brain.sideOf(genome.length());
             double strongest = 1e-9;
             for (int k = 0; k < genome.length(); k++) {
                 strongest = Math.max(strongest, Math.abs(genome.gene(k)));
+            }
+            if (nodes >= MATRIX_FROM_NODES) {
+                Matrix m = Matrix.of(nodes, width, height);
+                for (int to = 0; to < nodes; to++) {
+                    for (int from = 0; from < nodes; from++) {
+                        double strength = genome.gene(to * nodes + from) / strongest;
+                        g2.setColor(strength >= 0 ? mix(NEUTRAL, POSITIVE, Math.min(1, strength))
+                                : mix(NEUTRAL, NEGATIVE, Math.min(1, -strength)));
+                        g2.fill(new Rectangle2D.Double(m.weightX(from), m.rowY(to), m.cell(), m.cell()));
+                    }
+                }
+                return;
             }
             double nodeRadius = nodeRadius(width, height, nodes);
             for (int to = 0; to < nodes; to++) {
@@ -173,13 +236,13 @@ public final class BrainPainter {
     }
 
     /** What the colours, lines, squares and needles mean, in the bottom {@link #LEGEND_HEIGHT_PX}. */
-    private static void paintLegend(Graphics2D g, int width, int height) {
+    private static void paintLegend(Graphics2D g, int width, int height, String[] legend) {
         FontMetrics metrics = g.getFontMetrics();
         float y = height - LEGEND_HEIGHT_PX + 2 + metrics.getAscent();
         g.setColor(LABEL);
-        g.drawString(LEGEND[0], 6, y);
+        g.drawString(legend[0], 6, y);
         // The value scale: -1, 0 and +1 as swatches after the words.
-        float x = 6 + metrics.stringWidth(LEGEND[0]) + 4;
+        float x = 6 + metrics.stringWidth(legend[0]) + 4;
         String[] marks = {"", " 0", " +1"};
         double[] values = {-1, 0, 1};
         for (int k = 0; k < values.length; k++) {
@@ -192,8 +255,8 @@ public final class BrainPainter {
             g.draw(new Rectangle2D.Double(x, y - metrics.getAscent() + 2, 9, 9));
             x += 12;
         }
-        for (int line = 1; line < LEGEND.length; line++) {
-            g.drawString(LEGEND[line], 6, y + line * LINE_PX);
+        for (int line = 1; line < legend.length; line++) {
+            g.drawString(legend[line], 6, y + line * LINE_PX);
         }
     }
 
@@ -223,6 +286,25 @@ public final class BrainPainter {
             double nodeRadius = nodeRadius(width, height, nodes);
             boolean read = reading.size() == nodes;
             boolean known = roles != null && roles.nodes() == nodes;
+            if (nodes >= MATRIX_FROM_NODES) {
+                Matrix m = Matrix.of(nodes, width, height);
+                for (int i = 0; i < nodes; i++) {
+                    boolean hasInput = known ? roles.hasInput(i) : i < nodes - 1;
+                    if (hasInput) {
+                        g2.setColor(colourOf(read ? reading.input(i) : 0));
+                        g2.fill(new Rectangle2D.Double(m.inputX(), m.rowY(i), m.cell(), m.cell()));
+                    }
+                    g2.setColor(colourOf(read ? reading.node(i) : 0));
+                    Rectangle2D.Double node = new Rectangle2D.Double(m.nodeX(), m.rowY(i), m.cell(), m.cell());
+                    g2.fill(node);
+                    if (known && roles.drivesJoint(i)) {
+                        g2.setColor(NEEDLE);
+                        g2.setStroke(new BasicStroke(1f));
+                        g2.draw(new Rectangle2D.Double(node.x + 0.5, node.y + 0.5, node.width - 1, node.height - 1));
+                    }
+                }
+                return;
+            }
             FontMetrics metrics = g2.getFontMetrics();
             Rectangle2D.Double[] labels = labelBoxes(nodes, width, height, labelWidth(metrics, nodes),
                     metrics.getAscent() + metrics.getDescent());

@@ -118,4 +118,35 @@ class BrainPainterTest {
         assertThat(String.join(" ", BrainPainter.LEGEND)).contains("colour: value", "weight", "wider: stronger",
                 "square: input", "needle: joint target");
     }
+
+    @Test
+    void aLargeBrainIsAMatrixOfItsWeightsWithEachNodesValueAtTheLeftOfItsRow() {
+        int nodes = 28;
+        int size = 400;
+        double[] genes = new double[nodes * nodes];
+        for (int k = 0; k < genes.length; k++) {
+            genes[k] = k % 2 == 0 ? 1 : -1;
+        }
+        double[] values = new double[nodes];
+        for (int i = 0; i < nodes; i++) {
+            values[i] = i % 3 == 0 ? 1 : -1;
+        }
+        BufferedImage image = new BufferedImage(size, size, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new BrainPainter().paint(g, size, size, new Genome(genes), new BrainReading(values, new double[nodes]), 0);
+        g.dispose();
+        for (int i = 0; i < nodes; i++) {
+            Point2D.Double c = BrainPainter.nodeCentre(i, nodes, size, size);
+            assertThat(image.getRGB((int) c.x, (int) c.y) & 0xFFFFFF).as("node %d's value", i)
+                    .isEqualTo(BrainPainter.colourOf(values[i]).getRGB() & 0xFFFFFF);
+            assertThat(BrainPainter.nodeAt(c.x, c.y, nodes, size, size)).isEqualTo(i);
+        }
+        BrainPainter.Matrix m = BrainPainter.Matrix.of(nodes, size, size);
+        // Row 0, column 0 holds gene 0 (+1): amber; column 1, gene 1 (-1): blue.
+        assertThat(image.getRGB((int) (m.weightX(0) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
+                .isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
+        assertThat(image.getRGB((int) (m.weightX(1) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
+                .isEqualTo(BrainPainter.NEGATIVE.getRGB() & 0xFFFFFF);
+        assertThat(BrainPainter.labelBoxes(nodes, size, size, 30, 12)).containsOnlyNulls();
+    }
 }
