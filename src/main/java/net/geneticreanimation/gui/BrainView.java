@@ -25,16 +25,31 @@ final class BrainView extends JComponent {
     private BufferedImage weights;
     private Genome weightsGenome;
     private NodeRoles roles;
+    private final java.util.function.IntConsumer onJoint;
     private net.geneticreanimation.creature.Blueprint rolesOf;
 
-    BrainView(ViewerModel model) {
+    /** @param onJoint told the joint that the node under the pointer drives (0-based), or -1 */
+    BrainView(ViewerModel model, java.util.function.IntConsumer onJoint) {
         this.model = model;
+        this.onJoint = onJoint;
         setName("brain");
         setPreferredSize(new Dimension(240, 240));
         setMinimumSize(new Dimension(160, 160));
         setOpaque(true);
         // Registers the view with the tooltip manager; the text comes from getToolTipText(MouseEvent).
         setToolTipText("");
+        addMouseMotionListener(new java.awt.event.MouseMotionAdapter() {
+            @Override
+            public void mouseMoved(java.awt.event.MouseEvent e) {
+                pointAt(e.getX(), e.getY());
+            }
+        });
+        addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mouseExited(java.awt.event.MouseEvent e) {
+                onJoint.accept(-1);
+            }
+        });
         model.player().addView(next -> {
             frame = next;
             if (isShowing()) {
@@ -45,6 +60,14 @@ final class BrainView extends JComponent {
 
     ReplayFrame frame() {
         return frame;
+    }
+
+    /** The pointer is at ({@code x}, {@code y}): the joint its node drives is ringed in the world. */
+    void pointAt(int x, int y) {
+        Replayable replayed = model.replayed();
+        int node = replayed == null ? -1 : BrainPainter.nodeAt(x, y,
+                net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length()), getWidth(), getHeight());
+        onJoint.accept(node >= 0 && roles(replayed).drivesJoint(node) ? node : -1);
     }
 
     /** The role and value of the node under the pointer, or null. */

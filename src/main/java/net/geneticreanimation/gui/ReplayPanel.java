@@ -49,7 +49,7 @@ final class ReplayPanel extends JPanel {
         this.model = model;
         this.player = model.player();
         this.world = new WorldView(player::companionFrames);
-        this.brain = new BrainView(model);
+        this.brain = new BrainView(model, world::setHighlightedJoint);
         player.addView(this::showFrame);
         player.addStateListener(this::refresh);
         speed.setSelectedItem(ReplaySpeed.NORMAL);

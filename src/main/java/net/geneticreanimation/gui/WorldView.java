@@ -46,6 +46,8 @@ final class WorldView extends JComponent {
     private double panXPx;
     private double panYPx;
     private java.awt.Point dragFrom;
+    /** The worm's joint ringed (the one the brain node under the pointer drives), or -1. */
+    private int highlightedJoint = -1;
 
     /** @param others the frames to draw beside the shown one, at its step */
     WorldView(Supplier<List<ReplayFrame>> others) {
@@ -160,6 +162,18 @@ final class WorldView extends JComponent {
         repaint();
     }
 
+    /** Rings joint {@code joint} of the worm (0: between its first two segments), or none with -1. */
+    void setHighlightedJoint(int joint) {
+        if (joint != highlightedJoint) {
+            highlightedJoint = joint;
+            repaint();
+        }
+    }
+
+    int highlightedJoint() {
+        return highlightedJoint;
+    }
+
     /** Follows the worm again, undoing any drag. */
     void follow() {
         panXPx = 0;
@@ -178,7 +192,8 @@ final class WorldView extends JComponent {
     }
 
     private void paintWorld(Graphics2D g2) {
-        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(), panXPx, panYPx);
+        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(), panXPx, panYPx,
+                highlightedJoint);
         if (frame != null && panned()) {
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);

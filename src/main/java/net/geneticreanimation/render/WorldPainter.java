@@ -121,6 +121,16 @@ public final class WorldPainter {
      */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others,
                       double panXPx, double panYPx) {
+        paint(g, width, height, frame, others, panXPx, panYPx, -1);
+    }
+
+    /**
+     * As {@link #paint(Graphics2D, int, int, ReplayFrame, List, double, double)}, with joint
+     * {@code joint} of the worm (0: between its first two segments; -1: none) ringed in the
+     * highlight colour: the joint a brain node drives, pointed at in the brain view.
+     */
+    public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others,
+                      double panXPx, double panYPx, int joint) {
         Graphics2D g2 = (Graphics2D) g.create();
         try {
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -150,6 +160,14 @@ public final class WorldPainter {
                     for (int index : crowd.labelled()) {
                         label(g2, camera, zoom, others.get(index), label(others.get(index)), OTHERS_LABEL, placed);
                     }
+                }
+                if (joint >= 0 && joint + 1 < frame.pose().segments()) {
+                    Pin pin = Pin.between(frame.pose(), joint);
+                    double ring = Math.max(7, 9 * zoom);
+                    g2.setColor(HIGHLIGHT);
+                    g2.setStroke(new BasicStroke((float) Math.max(2, zoom * 1.5)));
+                    g2.draw(new Ellipse2D.Double(camera.x(pin.jointX(), zoom) - ring, camera.y(pin.jointY(), zoom) - ring,
+                            2 * ring, 2 * ring));
                 }
                 paintText(g2, width, height, frame);
             }

@@ -238,6 +238,25 @@ final class WindowScenarios {
             pictures.add(onEdt(() -> nodeColours(brain)));
         }
         check(pictures.size() > 1, "the brain's node colours change as the replay steps: " + pictures + " at " + steps);
+
+        // Pointing at node 1 names its role and rings the joint it drives in the world view.
+        java.awt.Point node = onEdt(() -> {
+            int nodes = net.geneticreanimation.brain.Brain.sideOf(model.replayed().genome().length());
+            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(1, nodes,
+                    brain.getWidth(), brain.getHeight());
+            java.awt.Point origin = brain.getLocationOnScreen();
+            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
+        });
+        robot.mouseMove(node.x, node.y);
+        robot.waitForIdle();
+        WorldView view = window.replayPanel().world();
+        await("the joint node 1 drives is ringed", () -> onEdt(() -> view.highlightedJoint() == 1));
+        String role = onEdt(() -> brain.describe(node.x - brain.getLocationOnScreen().x,
+                node.y - brain.getLocationOnScreen().y));
+        check(role.startsWith("node 1: input height at joint 2, drives joint 2; value "), "the node's role: " + role);
+        java.awt.Point away = onEdt(() -> view.getLocationOnScreen());
+        robot.mouseMove(away.x + 20, away.y + 20);
+        await("no joint is ringed once the pointer leaves", () -> onEdt(() -> view.highlightedJoint() == -1));
     }
 
     /** The colour in the middle of each node of the brain view, as it draws itself now. */

@@ -117,4 +117,19 @@ class WholeGenerationPaintingTest {
         g.dispose();
         return image;
     }
+
+    @Test
+    void theJointABrainNodeDrivesIsRingedWhenAsked() {
+        ReplayFrame worm = wormAt(0, 100);
+        BufferedImage plain = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        BufferedImage ringed = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = plain.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, worm, List.of(), 0, 0, -1);
+        g.dispose();
+        g = ringed.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, worm, List.of(), 0, 0, 2);
+        g.dispose();
+        assertThat(Pixels.count(ringed, WorldPainter.HIGHLIGHT, 10) - Pixels.count(plain, WorldPainter.HIGHLIGHT, 10))
+                .as("a ring in the highlight colour").isGreaterThan(30);
+    }
 }
