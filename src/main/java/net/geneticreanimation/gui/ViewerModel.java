@@ -192,7 +192,10 @@ final class ViewerModel {
     void openGenome(Replayable chosen, String text) {
         if (session.openGenome(chosen.config())) {
             selection.replayChosen(chosen);
-            setMessage(new StatusLine.Message(StatusLine.Kind.REPLAYING, text));
+            if (selection.replayed() == chosen) {
+                // Else the reason it cannot be replayed stays on the line.
+                setMessage(new StatusLine.Message(StatusLine.Kind.REPLAYING, text));
+            }
         }
     }
 
