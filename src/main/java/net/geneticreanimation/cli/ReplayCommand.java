@@ -20,10 +20,10 @@ import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.render.ReplayGif;
-import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Motion;
 import net.geneticreanimation.sim.MotionSummary;
+import net.geneticreanimation.sim.ReplayTrack;
 import net.geneticreanimation.sim.Trial;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -296,7 +296,7 @@ public final class ReplayCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(), "a life span of " + saved.config().lifespan()
                     + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
         }
-        ReplayTrack track = ReplayTrack.of(saved);
+        ReplayTrack track = saved.track();
         int frames = ReplayGif.write(track, gif);
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d frames)%n", gif, frames);
         return track.finalScore();

@@ -7,9 +7,9 @@ import java.awt.image.BufferedImage;
 import javax.swing.JComponent;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.render.BrainPainter;
-import net.geneticreanimation.render.BrainReading;
 import net.geneticreanimation.render.NodeRoles;
-import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.sim.BrainReading;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * The replayed worm's brain beside the world, stepping with the replay: drawn by

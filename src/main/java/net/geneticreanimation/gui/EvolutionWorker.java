@@ -11,9 +11,9 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
-import net.geneticreanimation.render.RecordingLife;
-import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.sim.RecordingLife;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * Runs one {@link EvolutionRun}, new or resumed, on its own thread, so evolving never waits

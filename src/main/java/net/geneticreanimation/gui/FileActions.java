@@ -27,7 +27,7 @@ import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.ReplayGif;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The window's file actions: open a genome to replay, open a run folder, continue a run cut

@@ -29,7 +29,7 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The viewer's window: settings and generations on the left, the replayed worm above the

@@ -9,8 +9,8 @@ import javax.swing.JComboBox;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
-import net.geneticreanimation.render.ReplayFrame;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The world view, the brain view beside it when shown, and the replay controls: play/pause,

@@ -7,8 +7,8 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.Consumer;
 import java.util.function.Function;
-import net.geneticreanimation.render.ReplayFrame;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * Plays a {@link ReplayTrack}: a replay thread simulates the track at full speed, and a

@@ -7,7 +7,7 @@ import java.util.Optional;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * What the world view replays, and why: the {@link Replayable} chosen (a generation's best of

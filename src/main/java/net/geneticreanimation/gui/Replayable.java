@@ -6,7 +6,7 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SavedGenome;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * A genome the viewer can replay, with the settings it was evaluated under and the fitness it
@@ -29,7 +29,7 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
 
     /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
     static Replayable of(SavedGenome saved) {
-        return new Replayable(ReplayTrack.captionOf(saved), null, -1, saved.genome(), saved.recordedFitness(),
+        return new Replayable(saved.caption(), null, -1, saved.genome(), saved.recordedFitness(),
                 saved.config());
     }
 

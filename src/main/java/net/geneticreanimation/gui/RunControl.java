@@ -3,8 +3,8 @@ package net.geneticreanimation.gui;
 import java.util.List;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.ResumePoint;
-import net.geneticreanimation.render.RecordingLife;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.sim.RecordingLife;
 
 /** A run carried out on a thread of its own: what the window may ask of it. Thread-safe. */
 interface RunControl {

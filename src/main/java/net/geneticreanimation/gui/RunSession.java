@@ -13,9 +13,9 @@ import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
-import net.geneticreanimation.render.RecordingLife;
-import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.sim.RecordingLife;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The run the window shows, and its control: which run it is ({@link RunIdentity}), its

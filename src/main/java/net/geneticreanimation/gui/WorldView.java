@@ -11,8 +11,8 @@ import java.awt.event.MouseEvent;
 import java.util.List;
 import java.util.function.Supplier;
 import javax.swing.JComponent;
-import net.geneticreanimation.render.ReplayFrame;
 import net.geneticreanimation.render.WorldPainter;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}, with

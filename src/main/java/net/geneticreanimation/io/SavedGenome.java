@@ -8,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * A genome picked from a saved population or genome file, with the settings to replay it:
@@ -78,6 +79,19 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         }
         // The settings first: they say how long the genomes in the file must be.
         return new Settings(RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty()), source);
+    }
+
+    /** Its caption: its folder, file name and index, e.g. "tumbler/best.txt #0". */
+    public String caption() {
+        Path absolute = file.toAbsolutePath().normalize();
+        Path folder = absolute.getParent() == null ? null : absolute.getParent().getFileName();
+        return (folder == null ? "" : folder + "/") + absolute.getFileName() + " #" + index;
+    }
+
+    /** Its replay, to be simulated, captioned with {@link #caption()}. */
+    public ReplayTrack track() {
+        return new ReplayTrack(caption(), genome, config.physics(), config.blueprint(), config.lifespan(),
+                recordedFitness);
     }
 
     /**

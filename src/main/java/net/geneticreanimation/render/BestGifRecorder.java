@@ -6,6 +6,7 @@ import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * Records the best of each finished generation as {@code best-<g>.gif} in the run folder, as

@@ -14,6 +14,7 @@ import java.awt.geom.Rectangle2D;
 import java.util.Locale;
 import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.sim.BrainReading;
 
 /**
  * Draws the brain at work: its nodes on a circle, each filled with its value's colour (blue

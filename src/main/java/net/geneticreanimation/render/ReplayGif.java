@@ -5,6 +5,8 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * Records a replay to an animated GIF that loops, at the viewer's 1x pace: the original

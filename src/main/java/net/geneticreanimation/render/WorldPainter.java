@@ -21,6 +21,7 @@ import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.sim.Arena;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the

@@ -4,8 +4,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Color;
 import java.awt.Graphics2D;
-import java.awt.event.MouseEvent;
 import java.awt.Rectangle;
+import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -18,7 +18,7 @@ import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.Palette;
-import net.geneticreanimation.render.ReplayTrackTest;
+import net.geneticreanimation.sim.ReplayTrackTest;
 import net.geneticreanimation.testing.Pixels;
 import org.jfree.chart.ChartPanel;
 import org.jfree.chart.plot.XYPlot;

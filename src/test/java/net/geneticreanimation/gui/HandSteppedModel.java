@@ -6,8 +6,8 @@ import java.util.concurrent.AbstractExecutorService;
 import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.ResumePoint;
-import net.geneticreanimation.render.RecordingLife;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.sim.RecordingLife;
 
 /**
  * A {@link ViewerModel} driven by hand on the test's thread, without a display: its replay's

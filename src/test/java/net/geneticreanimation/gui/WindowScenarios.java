@@ -26,7 +26,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
-import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * Scripted sessions with the real window, each run as a program of its own on a (virtual) X
@@ -426,7 +426,7 @@ final class WindowScenarios {
         key(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK);
         choose(awaitDialog("Open a genome or population file"), genome);
         await("Open genome replaces the world's worm", () -> onEdt(() -> worldCaption() != null
-                && worldCaption().equals(net.geneticreanimation.render.ReplayTrack.captionOf(saved))));
+                && worldCaption().equals(saved.caption())));
         check(onEdt(() -> window.generationList().rows().getModel().getSize() == 0), "the list is empty");
         check(onEdt(() -> window.chartView().chart().generations() == 0), "the chart is empty");
         RunConfig fields = onEdt(() -> window.settingsPanel().config());
@@ -439,7 +439,7 @@ final class WindowScenarios {
         await("the run is shown again", () -> onEdt(() -> !model.generations().isEmpty()));
         SwingUtilities.invokeAndWait(() -> window.files().readRun(genome.getParent(), model::open));
         await("Open run on a recording replays its worm", () -> onEdt(() -> model.generations().isEmpty()
-                && net.geneticreanimation.render.ReplayTrack.captionOf(saved).equals(worldCaption())));
+                && saved.caption().equals(worldCaption())));
         check(onEdt(() -> model.status().contains("holds a saved worm, not a whole run")), "the status says why: "
                 + onEdt(model::status));
     }
@@ -482,7 +482,7 @@ final class WindowScenarios {
         }
         check(onEdt(player::step) == target, "Left and Right step to " + target + ": " + onEdt(player::step));
         ReplayFrame seen = onEdt(world::frame);
-        net.geneticreanimation.render.ReplayTrack alone = onEdt(() -> model.replayed().track());
+        net.geneticreanimation.sim.ReplayTrack alone = onEdt(() -> model.replayed().track());
         alone.simulate();
         ReplayFrame stopped = alone.frame(target);
         check(seen.step() == target && Double.compare(seen.fitness(), stopped.fitness()) == 0

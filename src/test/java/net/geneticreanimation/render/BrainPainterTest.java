@@ -10,6 +10,10 @@ import java.util.Set;
 import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.sim.BrainReading;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.sim.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrackTest;
 import org.junit.jupiter.api.Test;
 
 /** The brain drawn from a replay: node colours follow the node values step by step. */

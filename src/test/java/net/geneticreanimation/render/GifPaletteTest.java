@@ -7,6 +7,7 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.sim.ReplayFrame;
 import org.junit.jupiter.api.Test;
 
 class GifPaletteTest {

@@ -13,10 +13,12 @@ import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.gui.ReplaySpeed;
+import net.geneticreanimation.sim.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrackTest;
 import net.geneticreanimation.testing.Pixels;
 import org.junit.jupiter.api.Test;
-import net.geneticreanimation.creature.Blueprint;
 
 /** GIFs read back with ImageIO: frames, per-frame delay and the loop extension. */
 class GifWriterTest {

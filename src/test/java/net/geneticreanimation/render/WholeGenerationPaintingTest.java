@@ -8,6 +8,7 @@ import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.testing.Pixels;
 import net.geneticreanimation.testing.StraightWorm;
 import org.junit.jupiter.api.Test;

@@ -1,4 +1,4 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.offset;
@@ -10,12 +10,10 @@ import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.sim.PhysicsSettings;
-import net.geneticreanimation.sim.Trial;
 import org.junit.jupiter.api.Test;
 
 public class ReplayTrackTest {
-    static final PhysicsSettings PHYSICS = RunConfig.defaults().physics();
+    public static final PhysicsSettings PHYSICS = RunConfig.defaults().physics();
 
     public static Genome genome(long seed) {
         SplittableRandom random = new SplittableRandom(seed);

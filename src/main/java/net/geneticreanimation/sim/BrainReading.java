@@ -1,4 +1,4 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
 /**
  * The brain at one step of a replay: each node's value and each input as the nodes received

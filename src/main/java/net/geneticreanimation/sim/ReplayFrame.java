@@ -1,4 +1,4 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.Pose;
 

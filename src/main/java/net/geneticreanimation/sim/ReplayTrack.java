@@ -1,14 +1,10 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
-import java.nio.file.Path;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.SensedBody;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.io.SavedGenome;
-import net.geneticreanimation.sim.PhysicsSettings;
-import net.geneticreanimation.sim.Trial;
 
 /**
  * A whole replay, simulated once with {@link Trial} (the class evaluation uses, so the final
@@ -114,20 +110,6 @@ public final class ReplayTrack {
             throw new IllegalStateException("the replay is still being simulated");
         }
         return new ReplayTrack(this, newCaption, newRecordedFitness);
-    }
-
-    /** The replay of a genome read from a file, captioned with the file's name and the genome's index. */
-    public static ReplayTrack of(SavedGenome saved) {
-        return new ReplayTrack(captionOf(saved), saved.genome(), saved.config().physics(), saved.config().blueprint(),
-                saved.config().lifespan(),
-                saved.recordedFitness());
-    }
-
-    /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
-    public static String captionOf(SavedGenome saved) {
-        Path file = saved.file().toAbsolutePath().normalize();
-        Path folder = file.getParent() == null ? null : file.getParent().getFileName();
-        return (folder == null ? "" : folder + "/") + file.getFileName() + " #" + saved.index();
     }
 
     /**

@@ -1,17 +1,15 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Evaluator;
+import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.sim.Life;
-import net.geneticreanimation.sim.ParallelEvaluator;
 import org.junit.jupiter.api.Test;
 
 /** The window keeps each generation's lives as they are evaluated; keeping must change nothing. */

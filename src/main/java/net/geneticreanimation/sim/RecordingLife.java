@@ -1,7 +1,7 @@
-package net.geneticreanimation.render;
+package net.geneticreanimation.sim;
 
 import java.util.ArrayList;
-import java.util.HashSet;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
@@ -11,8 +11,6 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.sim.Life;
-import net.geneticreanimation.sim.PhysicsSettings;
 
 /**
  * A {@link Life} that keeps the lives it simulates, while told to, as {@link ReplayTrack}s, so
@@ -86,7 +84,8 @@ public final class RecordingLife implements Life {
     public List<ReplayTrack> take(Generation generation) {
         List<Individual> individuals = generation.individuals();
         List<ReplayTrack> tracks = new ArrayList<>(individuals.size());
-        Set<Genome> present = new HashSet<>();
+        // Only asked what it holds; linked, as everything in the simulation core, so no order is left to hashing.
+        Set<Genome> present = new LinkedHashSet<>();
         for (int i = 0; i < individuals.size(); i++) {
             Individual individual = individuals.get(i);
             present.add(individual.genome());
