@@ -14,6 +14,7 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
 import net.geneticreanimation.render.ChartLook;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.FitnessOverlay;
 import net.geneticreanimation.render.FitnessPlot;
 import org.jfree.chart.JFreeChart;
@@ -53,8 +54,21 @@ public final class PlotCommand implements Callable<Integer> {
             + DEFAULT_PANEL_HEIGHT + " per panel, at most " + MAX_PIXELS + " in all).")
     Integer height;
 
+    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title (default: the run folder's "
+            + "name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
+    String title;
+
+    @Option(names = "--theme", paramLabel = "THEME", description = "dark (as the window shows it, the default) or "
+            + "light (white, for print).")
+    String theme = ChartTheme.DARK.key();
+
     @Override
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
+        ChartTheme look = ChartTheme.byKey(theme);
+        if (look == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--theme must be dark or light, was '"
+                    + theme + "'");
+        }
         int panels = overlay ? 1 : folders.size();
         if (16 * panels > MAX_PIXELS) {
             throw new CommandLine.ParameterException(spec.commandLine(), folders.size() + " run folders do not fit"
@@ -77,14 +91,16 @@ public final class PlotCommand implements Callable<Integer> {
             if (overlay) {
                 runs.add(new FitnessOverlay.Run(name, rows));
             } else {
-                charts.add(FitnessPlot.of(name, config.ga().populationSize(), rows).chart());
+                String panelTitle = title == null ? name : folders.size() == 1 ? title : title + ": " + name;
+                charts.add(ChartLook.restyled(FitnessPlot.of(name, config.ga().populationSize(), rows).chart(),
+                        panelTitle, look));
             }
         }
         if (overlay) {
-            charts.add(FitnessOverlay.chart(null, runs));
+            charts.add(ChartLook.restyled(FitnessOverlay.chart(null, runs), title, look));
         }
         OutputFiles.check("--out", out, inputs);
-        ChartLook.writePng(out, ChartLook.stack(charts, w, h));
+        ChartLook.writePng(out, ChartLook.stack(charts, w, h, look));
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %d run%s)%n", out, w, h, folders.size(),
                 folders.size() == 1 ? "" : "s");
         return Main.OK;

@@ -29,8 +29,8 @@ import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.render.ReplayTrack;
 import net.geneticreanimation.render.WormIcon;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The viewer's window: settings and generations on the left, the replayed worm above the
@@ -83,11 +83,14 @@ final class MainWindow extends JFrame {
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
                 e -> model.stop(), "Stop the run, or stop watching one; finished generations stay on disk (Shift+F5)");
-        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        setDefaultCloseOperation(DO_NOTHING_ON_CLOSE);
         addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
-                model.stop();
+                if (mayClose()) {
+                    model.stop();
+                    dispose();
+                }
             }
 
             @Override
@@ -136,6 +139,7 @@ final class MainWindow extends JFrame {
         add(layoutContent(), BorderLayout.CENTER);
         add(status, BorderLayout.SOUTH);
         Shortcuts.reserve(getContentPane(), allActions);
+        Shortcuts.bindOtherKeys(getRootPane(), allActions);
         runStateChanged();
         setMinimumSize(new Dimension(900, 600));
         setSize(1200, 780);
@@ -147,8 +151,7 @@ final class MainWindow extends JFrame {
         setVisible(true);
         replay.world().requestFocusInWindow();
         request.replay().ifPresent(saved -> {
-            settings.show(saved.config(), request.threads());
-            model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
+            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
                     + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         });
         request.show().ifPresent(history -> {
@@ -173,6 +176,17 @@ final class MainWindow extends JFrame {
         }
     }
 
+    /** Closing while a run evolves here stops it, so the user is asked first (unless scripted). */
+    private boolean mayClose() {
+        if (!model.evolving() || request.startsAtOnce()) {
+            return true;
+        }
+        return new FileDialogs(this).confirm("Stop the run and close?", "A run is evolving into\n"
+                + model.runDirectory() + "\nClosing stops it: the generation in progress is lost, every finished one"
+                + " stays on disk,\nand " + StatusLine.CONTINUE_ACTION + " continues it later.", "Stop and close",
+                "Cancel");
+    }
+
     private JMenuBar menus() {
         ReplayPlayer player = model.player();
         Action quit = Shortcuts.action("Quit", KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK),
@@ -184,32 +198,46 @@ final class MainWindow extends JFrame {
                 Shortcuts.unlessTyping("Play / pause", KeyStroke.getKeyStroke(KeyEvent.VK_SPACE, 0),
                         e -> player.togglePlaying()),
                 Shortcuts.unlessTyping("Restart", KeyStroke.getKeyStroke(KeyEvent.VK_HOME, 0), e -> player.restart()),
-                Shortcuts.unlessTyping("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
-                        e -> replay.changeSpeed(true)),
-                Shortcuts.unlessTyping("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
-                        e -> replay.changeSpeed(false)),
+                Shortcuts.withOtherKeys(Shortcuts.unlessTyping("Faster", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, 0),
+                        e -> replay.changeSpeed(true)), KeyStroke.getKeyStroke(KeyEvent.VK_ADD, 0),
+                        KeyStroke.getKeyStroke(KeyEvent.VK_PLUS, 0),
+                        KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.SHIFT_DOWN_MASK)),
+                Shortcuts.withOtherKeys(Shortcuts.unlessTyping("Slower", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, 0),
+                        e -> replay.changeSpeed(false)), KeyStroke.getKeyStroke(KeyEvent.VK_SUBTRACT, 0)),
+                null,
+                Shortcuts.unlessTyping("Step back", KeyStroke.getKeyStroke(KeyEvent.VK_LEFT, 0),
+                        e -> replay.step(-1, false)),
+                Shortcuts.unlessTyping("Step on", KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT, 0),
+                        e -> replay.step(1, false)),
+                Shortcuts.unlessTyping("Back one second", KeyStroke.getKeyStroke(KeyEvent.VK_LEFT,
+                        InputEvent.SHIFT_DOWN_MASK), e -> replay.step(-1, true)),
+                Shortcuts.unlessTyping("On one second", KeyStroke.getKeyStroke(KeyEvent.VK_RIGHT,
+                        InputEvent.SHIFT_DOWN_MASK), e -> replay.step(1, true)),
                 null,
                 Shortcuts.action("Previous generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_UP, 0),
                         e -> model.stepGeneration(-1)),
                 Shortcuts.action("Next generation", KeyStroke.getKeyStroke(KeyEvent.VK_PAGE_DOWN, 0),
                         e -> model.stepGeneration(1)));
         WorldView world = replay.world();
-        List<Action> view = Arrays.asList(
-                toggle("Brain", KeyEvent.VK_B, View.BRAIN,
-                        "The replayed worm's brain at work beside the world (B)"),
-                toggle("Whole generation", KeyEvent.VK_W, View.WHOLE_GENERATION,
-                        "Every worm of the replayed generation at once, the best highlighted (W)"),
-                null,
+        List<Action> view = new ArrayList<>();
+        for (View optional : View.values()) {
+            view.add(toggle(optional));
+        }
+        view.addAll(Arrays.asList(null,
                 Shortcuts.action("Zoom in", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK),
                         e -> world.zoomBy(1.25)),
                 Shortcuts.action("Zoom out", KeyStroke.getKeyStroke(KeyEvent.VK_MINUS, InputEvent.CTRL_DOWN_MASK),
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
-                        e -> world.setZoom(1)));
-        List<Action> help = List.of(Shortcuts.action("About", null, e -> About.show(this, request.version())));
-        for (List<Action> menu : List.of(file, evolution, replaying, view, help)) {
+                        e -> world.setZoom(1)),
+                Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
+                        e -> world.follow())));
+        for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
+        // Read when asked, so the list of keys includes the Help menu's own.
+        List<Action> help = HelpMenu.actions(this, allActions, request.version());
+        allActions.addAll(help);
         return Shortcuts.menuBar(
                 Shortcuts.menu("File", KeyEvent.VK_F, file),
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, evolution),
@@ -218,11 +246,11 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
-    /** A check-box action that shows or hides {@code view}, following the model. */
-    private Action toggle(String name, int key, View view, String description) {
-        Action action = Shortcuts.unlessTyping(name, KeyStroke.getKeyStroke(key, 0),
+    /** A check-box action that shows or hides {@code view}, as its registry entry says, following the model. */
+    private Action toggle(View view) {
+        Action action = Shortcuts.unlessTyping(view.label(), KeyStroke.getKeyStroke(view.keyCode(), 0),
                 e -> model.setShown(view, !model.shows(view)));
-        action.putValue(Action.SHORT_DESCRIPTION, description);
+        action.putValue(Action.SHORT_DESCRIPTION, view.tooltip());
         action.putValue(Action.SELECTED_KEY, model.shows(view));
         model.addListener(new ViewerModel.Listener() {
             @Override
@@ -239,7 +267,7 @@ final class MainWindow extends JFrame {
         JPanel left = new JPanel(new BorderLayout());
         left.add(settings, BorderLayout.NORTH);
         left.add(generationList, BorderLayout.CENTER);
-        left.setPreferredSize(new Dimension(300, 600));
+        left.setPreferredSize(new Dimension(340, 600));
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chart);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);
@@ -271,9 +299,9 @@ final class MainWindow extends JFrame {
         boolean busy = model.busy();
         start.setEnabled(!busy);
         pause.setEnabled(model.evolving());
-        pause.putValue(Action.NAME, model.state() == ViewerModel.RunState.PAUSED ? "Continue" : "Pause");
+        pause.putValue(Action.NAME, model.state() == RunSession.RunState.PAUSED ? "Continue" : "Pause");
         stop.setEnabled(busy);
-        stop.putValue(Action.NAME, model.state() == ViewerModel.RunState.WATCHED ? "Stop watching" : "Stop");
+        stop.putValue(Action.NAME, model.state() == RunSession.RunState.WATCHED ? "Stop watching" : "Stop");
         settings.setEditable(!busy);
         if (wasBusy && !busy) {
             // The next run gets a new folder: never the one just written or watched.
@@ -386,5 +414,13 @@ final class MainWindow extends JFrame {
 
     FileActions files() {
         return files;
+    }
+
+    SettingsPanel settingsPanel() {
+        return settings;
+    }
+
+    ChartView chartView() {
+        return chart;
     }
 }

@@ -11,27 +11,43 @@ import java.awt.event.MouseEvent;
 import java.util.List;
 import java.util.function.Supplier;
 import javax.swing.JComponent;
-import net.geneticreanimation.render.ReplayFrame;
 import net.geneticreanimation.render.WorldPainter;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}, with
  * the other worms of its generation when those are shown. The view follows the worm at any
  * zoom: the mouse wheel or Ctrl+= and Ctrl+- zoom in and out, Ctrl+0 goes back to the
- * original's 250 px of height. Confined to the Event Dispatch Thread.
+ * original's 250 px of height. Dragging with the mouse moves the view away from the worm (it
+ * then keeps that offset as the worm moves); F follows the worm again. Confined to the Event
+ * Dispatch Thread.
  */
 final class WorldView extends JComponent {
     /** Zoom limits: from twice the original's height in view to a 100 px tall close-up. */
     static final double MIN_ZOOM = 0.5;
     static final double MAX_ZOOM = 2.5;
     private static final double WHEEL_STEP = 1.15;
-    private static final String[] HINT = {"Press F5 to evolve worms with the settings on the left, Ctrl+R to",
-            "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt)."};
+    /** What a newcomer sees first: how to get a worm onto this empty stage. */
+    static final List<String> START_HINT = List.of("Press F5 to evolve worms with the settings on the left, Ctrl+R to",
+            "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt).");
+    /** While the first generation of a run is evaluated, nothing can be replayed yet. */
+    static final List<String> EVOLVING_HINT = List.of("Evolving the first generation: its best worm appears here as soon",
+            "as every worm of it is evaluated.");
+    /** While a run another process writes has no generation yet. */
+    static final List<String> WATCHING_HINT = List.of("Watching the run: its best worm appears here as soon as",
+            "its first generation is written.");
+    private List<String> hint = START_HINT;
     private final Supplier<List<ReplayFrame>> others;
     private WorldPainter painter = new WorldPainter(WorldPainter.ORIGINAL_VIEW_HEIGHT_PX, true);
     private double zoom = 1;
     private ReplayFrame frame;
     private final SoftwareBuffer buffer = new SoftwareBuffer();
+    /** How far the user dragged the view from where it follows the worm, in original pixels. */
+    private double panXPx;
+    private double panYPx;
+    private java.awt.Point dragFrom;
+    /** The worm's joint ringed (the one the brain node under the pointer drives), or -1. */
+    private int highlightedJoint = -1;
 
     /** @param others the frames to draw beside the shown one, at its step */
     WorldView(Supplier<List<ReplayFrame>> others) {
@@ -46,6 +62,23 @@ final class WorldView extends JComponent {
             @Override
             public void mousePressed(MouseEvent e) {
                 requestFocusInWindow();
+                dragFrom = e.getPoint();
+            }
+
+            @Override
+            public void mouseReleased(MouseEvent e) {
+                dragFrom = null;
+            }
+        });
+        addMouseMotionListener(new MouseAdapter() {
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                if (dragFrom != null && getHeight() > 0) {
+                    // The world moves with the pointer: the view moves the other way.
+                    double screenPxPerWorldPx = getHeight() / painter.viewHeightPx();
+                    pan(-(e.getX() - dragFrom.x) / screenPxPerWorldPx, -(e.getY() - dragFrom.y) / screenPxPerWorldPx);
+                    dragFrom = e.getPoint();
+                }
             }
         });
         addMouseWheelListener(e -> zoomBy(Math.pow(WHEEL_STEP, -e.getPreciseWheelRotation())));
@@ -108,21 +141,72 @@ final class WorldView extends JComponent {
         return zoom;
     }
 
+    /** The lines shown while nothing is replayed. */
+    void setHint(List<String> lines) {
+        if (!lines.equals(hint)) {
+            hint = List.copyOf(lines);
+            if (frame == null) {
+                repaint();
+            }
+        }
+    }
+
+    List<String> hint() {
+        return hint;
+    }
+
+    /** Moves the view by {@code dxPx}, {@code dyPx} original pixels away from where it follows the worm. */
+    void pan(double dxPx, double dyPx) {
+        panXPx += dxPx;
+        panYPx += dyPx;
+        repaint();
+    }
+
+    /** Rings joint {@code joint} of the worm (0: between its first two segments), or none with -1. */
+    void setHighlightedJoint(int joint) {
+        if (joint != highlightedJoint) {
+            highlightedJoint = joint;
+            repaint();
+        }
+    }
+
+    int highlightedJoint() {
+        return highlightedJoint;
+    }
+
+    /** Follows the worm again, undoing any drag. */
+    void follow() {
+        panXPx = 0;
+        panYPx = 0;
+        repaint();
+    }
+
+    /** Whether the view was dragged away from the worm. */
+    boolean panned() {
+        return panXPx != 0 || panYPx != 0;
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         buffer.paint(this, g, this::paintWorld);
     }
 
     private void paintWorld(Graphics2D g2) {
-        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get());
+        painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(), panXPx, panYPx,
+                highlightedJoint);
+        if (frame != null && panned()) {
+            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g2.setColor(WorldPainter.TEXT);
+            g2.setFont(getFont().deriveFont(Font.PLAIN, 12f));
+            g2.drawString("Dragged away from the worm: F follows it again", 6, 36);
+        }
         if (frame == null) {
-            // What a newcomer sees first: how to get a worm onto this empty stage.
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);
             g2.setFont(getFont().deriveFont(Font.PLAIN, 14f));
             FontMetrics metrics = g2.getFontMetrics();
             int y = getHeight() / 3;
-            for (String line : HINT) {
+            for (String line : hint) {
                 g2.drawString(line, Math.max(4, (getWidth() - metrics.stringWidth(line)) / 2), y);
                 y += metrics.getHeight();
             }

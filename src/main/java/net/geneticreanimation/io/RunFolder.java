@@ -11,6 +11,7 @@ import java.time.LocalDateTime;
 import java.time.format.DateTimeFormatter;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.Generation;
@@ -129,41 +130,24 @@ public final class RunFolder {
      * @throws OutputFiles.Refused saying why
      */
     public static void checkNew(Path directory) throws OutputFiles.Refused {
-        if (directory.toString().isEmpty()) {
-            throw new OutputFiles.Refused("the run folder's path is empty; name a folder");
-        }
-        if (Files.isSymbolicLink(directory) && !Files.exists(directory)) {
-            throw new OutputFiles.Refused(directory + ": is a symbolic link that leads nowhere (its target is missing,"
-                    + " or links form a loop)");
-        }
-        if (!Files.exists(directory)) {
+        Optional<NotNew> notNew = whyNotNew(directory);
+        if (notNew.isEmpty()) {
             return;
         }
-        if (!Files.isDirectory(directory)) {
-            throw new OutputFiles.Refused(directory + ": exists and is not a folder");
-        }
-        if (Files.exists(directory.resolve(SETTINGS), LinkOption.NOFOLLOW_LINKS)) {
-            throw new OutputFiles.Refused(directory + ": already holds a run (" + SETTINGS + " exists); choose another"
-                    + " --out, or continue that run with --resume");
-        }
-        if (Files.exists(directory.resolve(INITIAL_POPULATION), LinkOption.NOFOLLOW_LINKS)) {
-            throw new OutputFiles.Refused(directory + ": holds " + INITIAL_POPULATION + " but no " + SETTINGS + ": a"
-                    + " run from a population file was stopped before it began; a new run here would start from that"
-                    + " population, so remove the folder (or that file) first, or choose another");
-        }
-        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
-            for (Path file : files) {
-                String name = file.getFileName().toString();
-                if (!name.equals(LOCK) && !isTemporary(name)) {
-                    throw new OutputFiles.Refused(directory + ": is not empty and holds no run (" + SETTINGS
-                            + " is missing, " + name + " is there); choose a new or empty folder");
-                }
-            }
-        } catch (OutputFiles.Refused e) {
-            throw e;
-        } catch (IOException e) {
-            throw new OutputFiles.Refused(directory + ": cannot read the folder: " + AtomicFiles.reason(e));
-        }
+        throw new OutputFiles.Refused(switch (notNew.get().reason()) {
+            case EMPTY_PATH -> "the run folder's path is empty; name a folder";
+            case DANGLING_LINK -> directory + ": is a symbolic link that leads nowhere (its target is missing, or"
+                    + " links form a loop)";
+            case NOT_A_FOLDER -> directory + ": exists and is not a folder";
+            case HOLDS_A_RUN -> directory + ": already holds a run (" + SETTINGS + " exists); choose another --out,"
+                    + " or continue that run with --resume";
+            case STALE_START -> directory + ": holds " + INITIAL_POPULATION + " but no " + SETTINGS + ": a run from a"
+                    + " population file was stopped before it began; a new run here would start from that population,"
+                    + " so remove the folder (or that file) first, or choose another";
+            case HOLDS_OTHER_FILES -> directory + ": is not empty and holds no run (" + SETTINGS + " is missing, "
+                    + notNew.get().detail() + " is there); choose a new or empty folder";
+            case UNREADABLE -> directory + ": cannot read the folder: " + notNew.get().detail();
+        });
     }
 
     /** Removes the temporary files an interrupted creation of a run left (the new run writes its own). */
@@ -218,6 +202,75 @@ public final class RunFolder {
         RunClaim held = claim;
         claim = null;
         return held != null ? held : RunClaim.take(directory);
+    }
+
+    /**
+     * Why a folder cannot take a new run, as a reason each user interface words its own way
+     * (the command line names its options, the window its menus). Immutable.
+     *
+     * @param detail the file that is in the way, or why the folder cannot be read; else empty
+     */
+    public record NotNew(Reason reason, String detail) {
+        public enum Reason {
+            /** The path is empty. */
+            EMPTY_PATH,
+            /** A symbolic link whose target is missing, or links that form a loop. */
+            DANGLING_LINK,
+            /** A file, not a folder. */
+            NOT_A_FOLDER,
+            /** It holds a run: {@code run.properties} is there. */
+            HOLDS_A_RUN,
+            /**
+             * The start of a run: a starting population without {@code run.properties}, left by a
+             * run from a population file stopped before it began, whose population a new run
+             * would otherwise take as its own.
+             */
+            STALE_START,
+            /** It holds files no run's creation leaves, so a run would write among them. */
+            HOLDS_OTHER_FILES,
+            UNREADABLE
+        }
+    }
+
+    /**
+     * Why a new run must not be created in {@code directory}, or empty if it may: the folder
+     * is missing, empty, or holds only a lone {@code run.lock} and temporary files of a run's
+     * files (which the new run removes). The one rule for the command line and the window alike.
+     */
+    public static Optional<NotNew> whyNotNew(Path directory) {
+        if (directory.toString().isEmpty()) {
+            return Optional.of(new NotNew(NotNew.Reason.EMPTY_PATH, ""));
+        }
+        if (Files.isSymbolicLink(directory) && !Files.exists(directory)) {
+            return Optional.of(new NotNew(NotNew.Reason.DANGLING_LINK, ""));
+        }
+        if (!Files.exists(directory)) {
+            return Optional.empty();
+        }
+        if (!Files.isDirectory(directory)) {
+            return Optional.of(new NotNew(NotNew.Reason.NOT_A_FOLDER, ""));
+        }
+        if (Files.exists(directory.resolve(SETTINGS), LinkOption.NOFOLLOW_LINKS)) {
+            return Optional.of(new NotNew(NotNew.Reason.HOLDS_A_RUN, ""));
+        }
+        if (Files.exists(directory.resolve(INITIAL_POPULATION), LinkOption.NOFOLLOW_LINKS)) {
+            return Optional.of(new NotNew(NotNew.Reason.STALE_START, INITIAL_POPULATION));
+        }
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
+            List<String> others = new ArrayList<>();
+            for (Path file : files) {
+                String name = file.getFileName().toString();
+                if (!name.equals(LOCK) && !isTemporary(name)) {
+                    others.add(name);
+                }
+            }
+            // The first by name, so the message is the same whatever order the folder lists in.
+            others.sort(null);
+            return others.isEmpty() ? Optional.empty()
+                    : Optional.of(new NotNew(NotNew.Reason.HOLDS_OTHER_FILES, others.get(0)));
+        } catch (IOException e) {
+            return Optional.of(new NotNew(NotNew.Reason.UNREADABLE, AtomicFiles.reason(e)));
+        }
     }
 
     /** The statistics of the generations recorded so far, as {@code stats.csv} holds them. */

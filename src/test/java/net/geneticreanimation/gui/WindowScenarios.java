@@ -26,7 +26,7 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
-import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * Scripted sessions with the real window, each run as a program of its own on a (virtual) X
@@ -46,6 +46,16 @@ final class WindowScenarios {
 
     public static void main(String[] args) throws Exception {
         try {
+            if (args[0].equals("hidpi")) {
+                // Before anything starts the toolkit, as the program does.
+                DisplayScale.chooseBeforeTheToolkit();
+                double scale = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice()
+                        .getDefaultConfiguration().getDefaultTransform().getScaleX();
+                check(scale == Double.parseDouble(args[1]), "the window scales by " + args[1] + ": " + scale);
+                System.out.println("PASS");
+                System.out.flush();
+                System.exit(0);
+            }
             robot = new Robot();
             robot.setAutoDelay(20);
             switch (args[0]) {
@@ -55,6 +65,9 @@ final class WindowScenarios {
                 case "layout" -> everythingIsReachableAtTheMinimumSize(Path.of(args[1]));
                 case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
                 case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
+                case "one-run-shown" -> oneRunIsShownAtATime(Path.of(args[1]), Path.of(args[2]));
+                case "look-closely" -> lookClosely(Path.of(args[1]), Integer.parseInt(args[2]));
+                case "settings-field" -> shortcutsInASettingsField(Path.of(args[1]));
                 default -> throw new IllegalArgumentException("no scenario " + args[0]);
             }
             System.out.println("PASS");
@@ -87,7 +100,7 @@ final class WindowScenarios {
         ViewerModel model = window.model();
         int expected = RunHistory.read(run).config().generations();
         await("every generation listed", () -> onEdt(() -> window.generationList().rows().getModel().getSize() == expected));
-        check(onEdt(() -> model.state() == ViewerModel.RunState.AT_REST), "the complete run is at rest");
+        check(onEdt(() -> model.state() == RunSession.RunState.AT_REST), "the complete run is at rest");
         checkEveryRowShownWhole();
         // Choose the generation in the list, as a click does.
         SwingUtilities.invokeAndWait(() -> window.generationList().rows().setSelectedIndex(generation));
@@ -225,6 +238,25 @@ final class WindowScenarios {
             pictures.add(onEdt(() -> nodeColours(brain)));
         }
         check(pictures.size() > 1, "the brain's node colours change as the replay steps: " + pictures + " at " + steps);
+
+        // Pointing at node 1 names its role and rings the joint it drives in the world view.
+        java.awt.Point node = onEdt(() -> {
+            int nodes = net.geneticreanimation.brain.Brain.sideOf(model.replayed().genome().length());
+            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(1, nodes,
+                    brain.getWidth(), brain.getHeight());
+            java.awt.Point origin = brain.getLocationOnScreen();
+            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
+        });
+        robot.mouseMove(node.x, node.y);
+        robot.waitForIdle();
+        WorldView view = window.replayPanel().world();
+        await("the joint node 1 drives is ringed", () -> onEdt(() -> view.highlightedJoint() == 1));
+        String role = onEdt(() -> brain.describe(node.x - brain.getLocationOnScreen().x,
+                node.y - brain.getLocationOnScreen().y));
+        check(role.startsWith("node 1: input height at joint 2, drives joint 2; value "), "the node's role: " + role);
+        java.awt.Point away = onEdt(() -> view.getLocationOnScreen());
+        robot.mouseMove(away.x + 20, away.y + 20);
+        await("no joint is ringed once the pointer leaves", () -> onEdt(() -> view.highlightedJoint() == -1));
     }
 
     /** The colour in the middle of each node of the brain view, as it draws itself now. */
@@ -322,15 +354,248 @@ final class WindowScenarios {
         key(KeyEvent.VK_F5, 0);
         await("F5 starts a run", () -> onEdt(model::evolving));
         key(KeyEvent.VK_F6, 0);
-        await("F6 pauses it", () -> onEdt(() -> model.state() == ViewerModel.RunState.PAUSED));
+        await("F6 pauses it", () -> onEdt(() -> model.state() == RunSession.RunState.PAUSED));
         key(KeyEvent.VK_F6, 0);
-        await("F6 continues it", () -> onEdt(() -> model.state() == ViewerModel.RunState.EVOLVING));
+        await("F6 continues it", () -> onEdt(() -> model.state() == RunSession.RunState.EVOLVING));
         key(KeyEvent.VK_F5, shift);
         await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
 
         key(KeyEvent.VK_Q, ctrl);
         await("Ctrl+Q closes the window", () -> onEdt(() -> !window.isDisplayable()));
         window.awaitRunEnd();
+    }
+
+    /**
+     * After a click on an old generation, F5 and Open run replace the world view's worm (its
+     * caption names the run shown), and Open genome replaces the settings, list and chart.
+     */
+    static void oneRunIsShownAtATime(Path run, Path genome) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        clickRow(1);
+        await("generation 1 replayed", () -> onEdt(() -> model.replayedGeneration() == 1));
+        check(onEdt(() -> !model.followsNewest()), "a click turns following off");
+
+        key(KeyEvent.VK_F5, 0);
+        await("F5 starts a run", () -> onEdt(model::evolving));
+        String newRun = onEdt(() -> model.runIdentity().name());
+        check(!newRun.equals(run.getFileName().toString()), "the new run has a folder of its own: " + newRun);
+        check(onEdt(() -> worldCaption() == null || worldCaption().startsWith(newRun + ": ")),
+                "the world shows nothing of the run before: " + onEdt(WindowScenarios::worldCaption));
+        check(onEdt(() -> window.replayPanel().world().hint().equals(WorldView.EVOLVING_HINT)),
+                "the empty world says the first generation is being evolved, not to press F5");
+        await("the world replays the new run's first generation", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().startsWith(newRun + ": generation 0")));
+        await("a second generation", () -> onEdt(() -> model.generations().size() >= 2));
+        SwingUtilities.invokeLater(() -> window.dispatchEvent(new java.awt.event.WindowEvent(window,
+                java.awt.event.WindowEvent.WINDOW_CLOSING)));
+        JDialog closing = awaitDialog("Stop the run and close?");
+        press(closing, "Cancel");
+        await("the question is gone", () -> onEdt(() -> !closing.isShowing()));
+        check(onEdt(() -> window.isDisplayable() && model.evolving()), "Cancel keeps the window and the run");
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK);
+        await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
+        check(onEdt(() -> model.status().contains(StatusLine.CONTINUE_ACTION)), "the status says how to continue: "
+                + onEdt(model::status));
+        key(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK);
+        JDialog question = awaitDialog("Continue this run?");
+        check(messageOf(question).contains(onEdt(() -> model.runDirectory().toString())),
+                "Continue asks about the run shown, without a folder to choose: " + messageOf(question));
+        press(question, "Cancel");
+        await("the question is gone", () -> onEdt(() -> !question.isShowing()));
+        await("the run is shown again, at rest", () -> onEdt(() -> !model.busy() && model.replayed() != null));
+        refocus(window.replayPanel().world());
+        // Shown again, the run replays its newest generation: a click on generation 0 chooses an old one.
+        clickRow(0);
+        await("the new run's generation 0 chosen", () -> onEdt(() -> model.replayedGeneration() == 0
+                && !model.followsNewest()));
+
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_R, InputEvent.CTRL_DOWN_MASK);
+        choose(awaitDialog("Open a run folder"), run);
+        String opened = run.getFileName().toString();
+        int newest = RunHistory.read(run).generations().size() - 1;
+        await("Open run replaces the world's worm", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().startsWith(opened + ": generation " + newest + ", best")));
+        check(onEdt(() -> model.runDirectory().equals(run)), "the opened run is shown");
+
+        SavedGenome saved = SavedGenome.load(genome, Optional.empty(), Optional.empty());
+        refocus(window.replayPanel().world());
+        key(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK);
+        choose(awaitDialog("Open a genome or population file"), genome);
+        await("Open genome replaces the world's worm", () -> onEdt(() -> worldCaption() != null
+                && worldCaption().equals(saved.caption())));
+        check(onEdt(() -> window.generationList().rows().getModel().getSize() == 0), "the list is empty");
+        check(onEdt(() -> window.chartView().chart().generations() == 0), "the chart is empty");
+        RunConfig fields = onEdt(() -> window.settingsPanel().config());
+        check(fields.equals(saved.config()), "the settings are the genome's: " + fields + " against " + saved.config());
+        check(!saved.config().equals(RunHistory.read(run).config()), "(the genome's settings differ from the run's)");
+
+        // A folder of recordings/ holds a saved worm, not a whole run: Open run replays that worm.
+        RunHistory again = RunHistory.read(run);
+        SwingUtilities.invokeAndWait(() -> model.open(again));
+        await("the run is shown again", () -> onEdt(() -> !model.generations().isEmpty()));
+        SwingUtilities.invokeAndWait(() -> window.files().readRun(genome.getParent(), model::open));
+        await("Open run on a recording replays its worm", () -> onEdt(() -> model.generations().isEmpty()
+                && saved.caption().equals(worldCaption())));
+        check(onEdt(() -> model.status().contains("holds a saved worm, not a whole run")), "the status says why: "
+                + onEdt(model::status));
+    }
+
+    /**
+     * The tools to look closely, with the real mouse and keys: the seek bar dragged, then single
+     * steps to step {@code target}, whose frame equals a replay's of its own stopped there; the
+     * numpad's + and - change the speed; a drag pans the world view and F follows the worm again.
+     */
+    static void lookClosely(Path run, int target) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        ReplayPlayer player = model.player();
+        WorldView world = window.replayPanel().world();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null && player.step() > 0));
+        refocus(world);
+        key(KeyEvent.VK_SPACE, 0);
+        await("Space pauses", () -> onEdt(() -> !player.playing()));
+        await("the replay is simulated to its end", () -> onEdt(() -> player.track().complete()));
+
+        javax.swing.JSlider seek = window.replayPanel().seekBar();
+        java.awt.Point from = onEdt(() -> sliderPoint(seek, seek.getValue()));
+        java.awt.Point to = onEdt(() -> sliderPoint(seek, target));
+        robot.mouseMove(from.x, from.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 10; i++) {
+            robot.mouseMove(from.x + (to.x - from.x) * i / 10, to.y);
+        }
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        int dragged = onEdt(player::step);
+        check(Math.abs(dragged - target) < 100, "the drag seeks near step " + target + ": " + dragged);
+        check(onEdt(() -> !player.playing()), "seeking keeps the replay paused");
+        refocus(world);
+        int steps = 0;
+        while (onEdt(player::step) != target && steps++ < 200) {
+            int delta = target - onEdt(player::step);
+            int shift = Math.abs(delta) >= 60 ? InputEvent.SHIFT_DOWN_MASK : 0;
+            key(delta > 0 ? KeyEvent.VK_RIGHT : KeyEvent.VK_LEFT, shift);
+        }
+        check(onEdt(player::step) == target, "Left and Right step to " + target + ": " + onEdt(player::step));
+        ReplayFrame seen = onEdt(world::frame);
+        net.geneticreanimation.sim.ReplayTrack alone = onEdt(() -> model.replayed().track());
+        alone.simulate();
+        ReplayFrame stopped = alone.frame(target);
+        check(seen.step() == target && Double.compare(seen.fitness(), stopped.fitness()) == 0
+                && java.util.Arrays.equals(seen.pose().xPx(), stopped.pose().xPx())
+                && java.util.Arrays.equals(seen.pose().yPx(), stopped.pose().yPx())
+                && java.util.Arrays.equals(seen.pose().angle(), stopped.pose().angle())
+                && java.util.Arrays.equals(seen.brain().nodes(), stopped.brain().nodes()),
+                "the frame at step " + target + " is a replay's stopped at " + target);
+        String readout = onEdt(() -> find(window.replayPanel(), javax.swing.JLabel.class, "readout").getText());
+        check(readout.startsWith("step " + target + " / "), "the readout says the step: " + readout);
+
+        SwingUtilities.invokeAndWait(() -> player.setSpeed(ReplaySpeed.QUADRUPLE));
+        key(KeyEvent.VK_ADD, 0);
+        await("numpad + is faster: 8x", () -> onEdt(() -> player.speed() == ReplaySpeed.EIGHT));
+        key(KeyEvent.VK_SUBTRACT, 0);
+        await("numpad - is slower", () -> onEdt(() -> player.speed() == ReplaySpeed.QUADRUPLE));
+        key(KeyEvent.VK_EQUALS, InputEvent.SHIFT_DOWN_MASK);
+        await("+ is faster", () -> onEdt(() -> player.speed() == ReplaySpeed.EIGHT));
+
+        java.awt.Point centre = onEdt(() -> {
+            java.awt.Point origin = world.getLocationOnScreen();
+            return new java.awt.Point(origin.x + world.getWidth() / 2, origin.y + world.getHeight() / 2);
+        });
+        robot.mouseMove(centre.x, centre.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        for (int i = 1; i <= 10; i++) {
+            robot.mouseMove(centre.x - 15 * i, centre.y);
+        }
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        await("a drag pans the world", () -> onEdt(world::panned));
+        key(KeyEvent.VK_F, 0);
+        await("F follows the worm again", () -> onEdt(() -> !world.panned()));
+    }
+
+    /**
+     * In a settings field, Ctrl+Shift+O opens its dialog (instead of turning the text right to
+     * left), and the arrows move the caret (instead of stepping the replay).
+     */
+    static void shortcutsInASettingsField(Path run) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        javax.swing.JTextField field = onEdt(() -> all(window.settingsPanel(), javax.swing.JTextField.class).get(0));
+        refocus(field);
+        dialogKey(KeyEvent.VK_O, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK,
+                "Evolve from a population file", field);
+        check(onEdt(() -> field.getComponentOrientation().isLeftToRight()), "the field's text stays left to right");
+        SwingUtilities.invokeAndWait(() -> {
+            model.player().stepBy(0);
+            field.setCaretPosition(0);
+        });
+        int step = onEdt(model.player()::step);
+        key(KeyEvent.VK_RIGHT, 0);
+        check(onEdt(field::getCaretPosition) == 1, "Right moves the caret");
+        check(onEdt(model.player()::step) == step, "and leaves the replay where it was");
+
+        key(KeyEvent.VK_F1, 0);
+        JDialog keys = awaitDialog("Keys");
+        String listed = messageOf(keys).replace('\n', ' ');
+        check(listed.contains("Ctrl+Shift+R: Continue run") && listed.contains("F1: Keys")
+                && listed.contains("Right: Step on"), "Help > Keys lists every key: " + listed);
+        close(keys);
+    }
+
+    /** The point on screen of {@code slider}'s track at {@code value}. */
+    private static java.awt.Point sliderPoint(javax.swing.JSlider slider, int value) {
+        javax.swing.plaf.basic.BasicSliderUI ui = (javax.swing.plaf.basic.BasicSliderUI) slider.getUI();
+        int x = 0;
+        while (x < slider.getWidth() && ui.valueForXPosition(x) < value) {
+            x++;
+        }
+        java.awt.Point origin = slider.getLocationOnScreen();
+        return new java.awt.Point(origin.x + x, origin.y + slider.getHeight() / 2);
+    }
+
+    /** The component of {@code type} named {@code name} in {@code root}. */
+    static <T extends Component> T find(Container root, Class<T> type, String name) {
+        for (T c : all(root, type)) {
+            if (name.equals(c.getName())) {
+                return c;
+            }
+        }
+        throw new AssertionError("no " + type.getSimpleName() + " named " + name);
+    }
+
+    private static String worldCaption() {
+        ReplayFrame frame = window.replayPanel().world().frame();
+        return frame == null ? null : frame.caption();
+    }
+
+    /** Clicks row {@code index} of the generation list with the real mouse; the pointer stays over the list. */
+    private static void clickRow(int index) throws Exception {
+        java.awt.Point at = onEdt(() -> {
+            JList<Generation> rows = window.generationList().rows();
+            java.awt.Rectangle cell = rows.getCellBounds(index, index);
+            java.awt.Point origin = rows.getLocationOnScreen();
+            return new java.awt.Point(origin.x + cell.x + cell.width / 2, origin.y + cell.y + cell.height / 2);
+        });
+        robot.mouseMove(at.x, at.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+    }
+
+    /** Chooses {@code file} in the file chooser of {@code dialog}, as typing its name and Enter does. */
+    private static void choose(JDialog dialog, Path file) throws Exception {
+        JFileChooser chooser = find(dialog, JFileChooser.class);
+        SwingUtilities.invokeLater(() -> {
+            chooser.setSelectedFile(file.toFile());
+            chooser.approveSelection();
+        });
+        await("the chooser is gone", () -> onEdt(() -> !dialog.isShowing()));
     }
 
     // ---- helpers ----------------------------------------------------------------------------
