@@ -7,13 +7,15 @@ import java.awt.image.BufferedImage;
 import javax.swing.JComponent;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.render.BrainPainter;
-import net.geneticreanimation.render.BrainReading;
-import net.geneticreanimation.render.ReplayFrame;
+import net.geneticreanimation.render.NodeRoles;
+import net.geneticreanimation.sim.BrainReading;
+import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * The replayed worm's brain beside the world, stepping with the replay: drawn by
- * {@link BrainPainter} from the frame shown and the replayed genome's weights. Confined to the
- * Event Dispatch Thread.
+ * {@link BrainPainter} from the frame shown and the replayed genome's weights, with its legend;
+ * pointing at a node names its role ({@link NodeRoles}) and value. Confined to the Event
+ * Dispatch Thread.
  */
 final class BrainView extends JComponent {
     private final BrainPainter painter = new BrainPainter();
@@ -22,13 +24,32 @@ final class BrainView extends JComponent {
     private final SoftwareBuffer buffer = new SoftwareBuffer();
     private BufferedImage weights;
     private Genome weightsGenome;
+    private NodeRoles roles;
+    private final java.util.function.IntConsumer onJoint;
+    private net.geneticreanimation.creature.Blueprint rolesOf;
 
-    BrainView(ViewerModel model) {
+    /** @param onJoint told the joint that the node under the pointer drives (0-based), or -1 */
+    BrainView(ViewerModel model, java.util.function.IntConsumer onJoint) {
         this.model = model;
+        this.onJoint = onJoint;
         setName("brain");
         setPreferredSize(new Dimension(240, 240));
         setMinimumSize(new Dimension(160, 160));
         setOpaque(true);
+        // Registers the view with the tooltip manager; the text comes from getToolTipText(MouseEvent).
+        setToolTipText("");
+        addMouseMotionListener(new java.awt.event.MouseMotionAdapter() {
+            @Override
+            public void mouseMoved(java.awt.event.MouseEvent e) {
+                pointAt(e.getX(), e.getY());
+            }
+        });
+        addMouseListener(new java.awt.event.MouseAdapter() {
+            @Override
+            public void mouseExited(java.awt.event.MouseEvent e) {
+                onJoint.accept(-1);
+            }
+        });
         model.player().addView(next -> {
             frame = next;
             if (isShowing()) {
@@ -41,6 +62,46 @@ final class BrainView extends JComponent {
         return frame;
     }
 
+    /** The pointer is at ({@code x}, {@code y}): the joint its node drives is ringed in the world. */
+    void pointAt(int x, int y) {
+        Replayable replayed = model.replayed();
+        int node = replayed == null ? -1 : BrainPainter.nodeAt(x, y,
+                net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length()), getWidth(), getHeight());
+        onJoint.accept(node >= 0 && roles(replayed).drivesJoint(node) ? node : -1);
+    }
+
+    /** The role and value of the node under the pointer, or null. */
+    @Override
+    public String getToolTipText(java.awt.event.MouseEvent event) {
+        return describe(event.getX(), event.getY());
+    }
+
+    /** What the node at ({@code x}, {@code y}) is for, and its value now; null where there is none. */
+    String describe(int x, int y) {
+        Replayable replayed = model.replayed();
+        if (replayed == null) {
+            return null;
+        }
+        int nodes = net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length());
+        int node = BrainPainter.nodeAt(x, y, nodes, getWidth(), getHeight());
+        if (node < 0) {
+            return null;
+        }
+        BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
+        String value = reading.size() == nodes ? String.format(java.util.Locale.ROOT, "; value %+.3f", reading.node(node))
+                : "";
+        return roles(replayed).describe(node) + value;
+    }
+
+    /** The roles of {@code replayed}'s brain, worked out once per body and brain. */
+    private NodeRoles roles(Replayable replayed) {
+        if (roles == null || !replayed.config().blueprint().equals(rolesOf)) {
+            rolesOf = replayed.config().blueprint();
+            roles = NodeRoles.of(rolesOf);
+        }
+        return roles;
+    }
+
     @Override
     protected void paintComponent(Graphics g) {
         buffer.paint(this, g, this::paintBrain);
@@ -50,7 +111,7 @@ final class BrainView extends JComponent {
         Replayable replayed = model.replayed();
         Genome genome = replayed == null ? null : replayed.genome();
         BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
-        int outputs = frame == null ? 0 : frame.pose().segments() - 1;
+        NodeRoles roles = replayed == null ? null : roles(replayed);
         // The weights never change during a replay: drawn once per genome and size, then copied.
         if (weights == null || weightsGenome != genome || weights.getWidth() != getWidth()
                 || weights.getHeight() != getHeight()) {
@@ -61,6 +122,6 @@ final class BrainView extends JComponent {
             weightsGenome = genome;
         }
         g.drawImage(weights, 0, 0, null);
-        painter.paintState(g, getWidth(), getHeight(), genome, reading, outputs);
+        painter.paintState(g, getWidth(), getHeight(), genome, reading, roles);
     }
 }

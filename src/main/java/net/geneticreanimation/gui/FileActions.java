@@ -14,6 +14,7 @@ import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
@@ -25,8 +26,9 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.render.ChartTheme;
 import net.geneticreanimation.render.ReplayGif;
-import net.geneticreanimation.render.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The window's file actions: open a genome to replay, open a run folder, continue a run cut
@@ -78,11 +80,12 @@ final class FileActions {
         this.chart = chart;
         this.version = version;
         openGenome = Shortcuts.action("Open genome...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL), e -> replayFromFile(),
-                "Replay a genome or the fittest of a population file (Ctrl+O)");
+                "Show a genome, or the fittest of a population file, with its own settings (Ctrl+O)");
         openRun = Shortcuts.action("Open run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL), e -> chooseRun(false),
                 "Show a run folder's whole history, complete, cut short or being written; writes nothing (Ctrl+R)");
         continueRun = Shortcuts.action("Continue run...", KeyStroke.getKeyStroke(KeyEvent.VK_R, CTRL | SHIFT),
-                e -> chooseRun(true), "Continue a run that was cut short, after asking (Ctrl+Shift+R)");
+                e -> chooseRun(true), "Continue a run that was cut short (the one shown, if it was), after asking"
+                        + " (Ctrl+Shift+R)");
         evolveFrom = Shortcuts.action("Evolve from population...", KeyStroke.getKeyStroke(KeyEvent.VK_O, CTRL | SHIFT),
                 e -> chooseStartPopulation(), "Start the next run from a saved population (Ctrl+Shift+O)");
         saveGenome = Shortcuts.action("Save genome...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL),
@@ -112,6 +115,8 @@ final class FileActions {
         saveBest.setEnabled(model.bestSoFar() != null);
         exportChart.setEnabled(!model.generations().isEmpty());
         boolean free = !model.busy();
+        // Open genome shows the genome in place of the run shown: not while that run goes.
+        openGenome.setEnabled(free);
         openRun.setEnabled(free);
         continueRun.setEnabled(free);
         evolveFrom.setEnabled(free);
@@ -139,8 +144,8 @@ final class FileActions {
         }
         try {
             SavedGenome saved = SavedGenome.load(file.get(), Optional.empty(), Optional.empty());
-            model.replayChosen(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
-                    + " (settings: " + saved.settingsSource() + ").");
+            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
+                    + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
         } catch (InvalidSettingException e) {
@@ -161,7 +166,7 @@ final class FileActions {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
             }
-            model.chooseStartPopulation(new ViewerModel.StartPopulation(file.get(),
+            model.chooseStartPopulation(new RunSession.StartPopulation(file.get(),
                     entries.stream().map(PopulationFile.Entry::genome).toList(), contents.bytes()));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
@@ -170,9 +175,14 @@ final class FileActions {
         }
     }
 
-    /** Chooses a run folder and shows it; to continue it, asks first. */
+    /**
+     * Chooses a run folder and shows it; to continue it, asks first. Continue takes up the run
+     * shown if it was cut short, without asking for its folder again.
+     */
     private void chooseRun(boolean toContinue) {
-        Optional<Path> directory = dialogs.folder(toContinue ? "Continue a run cut short" : "Open a run folder");
+        Optional<Path> shown = toContinue ? model.continuableFolder() : Optional.empty();
+        Optional<Path> directory = shown.isPresent() ? shown
+                : dialogs.folder(toContinue ? "Continue a run cut short" : "Open a run folder");
         directory.ifPresent(d -> readRun(d, history -> {
             if (toContinue) {
                 continueAfterAsking(history);
@@ -182,7 +192,23 @@ final class FileActions {
         }));
     }
 
-    /** Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there. */
+    /**
+     * The saved worm in {@code directory} if it holds one and no whole run: a {@code best.txt}
+     * and no generation files, as each folder of {@code recordings/} does; else empty.
+     */
+    static Optional<Path> recordingIn(Path directory) {
+        Path best = directory.resolve("best.txt");
+        if (!java.nio.file.Files.isRegularFile(best)
+                || java.nio.file.Files.exists(directory.resolve(net.geneticreanimation.io.RunFolder.generationFileName(0)))) {
+            return Optional.empty();
+        }
+        return Optional.of(best);
+    }
+
+    /**
+     * Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there;
+     * a folder that holds a saved worm and no whole run opens that worm as Open genome does.
+     */
     void readRun(Path directory, Consumer<RunHistory> then) {
         openRun.setEnabled(false);
         continueRun.setEnabled(false);
@@ -191,8 +217,15 @@ final class FileActions {
         background.submit(() -> {
             Runnable next;
             try {
-                RunHistory history = RunHistory.read(directory);
-                next = () -> then.accept(history);
+                Optional<Path> recording = recordingIn(directory);
+                if (recording.isPresent()) {
+                    SavedGenome saved = SavedGenome.load(recording.get(), Optional.empty(), Optional.empty());
+                    next = () -> model.openGenome(Replayable.of(saved), directory + " holds a saved worm, not a whole"
+                            + " run: replaying " + saved.file() + " (settings: " + saved.settingsSource() + ").");
+                } else {
+                    RunHistory history = RunHistory.read(directory);
+                    next = () -> then.accept(history);
+                }
             } catch (InputFileException | InvalidSettingException e) {
                 next = () -> {
                     model.setMessage("Cannot open " + directory + ".");
@@ -275,15 +308,32 @@ final class FileActions {
                 ? Optional.of(track.finalScore()) : Optional.empty();
     }
 
+    /**
+     * Asks where to export the chart, titled (by default with the run folder's name) and dark as
+     * shown or light for print.
+     */
     private void exportChartPng() {
+        String name = model.runIdentity().name();
+        javax.swing.JTextField title = new javax.swing.JTextField(name, 14);
+        title.setName("chart title");
+        javax.swing.JCheckBox light = new javax.swing.JCheckBox("Light, for print");
+        light.setName("light");
+        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
+        options.setBorder(javax.swing.BorderFactory.createTitledBorder("Chart"));
+        options.add(new javax.swing.JLabel("Title"));
+        options.add(title);
+        options.add(light);
         Optional<Path> chosen = dialogs.save("Export the fitness chart",
-                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null);
+                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null,
+                (name.isEmpty() ? "fitness" : name + "-fitness") + ".png", wrapTop(options));
         if (chosen.isEmpty()) {
             return;
         }
         try {
             OutputFiles.check("", chosen.get(), List.of());
-            chart.writePng(chosen.get(), 1000, 500);
+            String text = title.getText().strip();
+            chart.writePng(chosen.get(), 1000, 500, text.isEmpty() ? null : text,
+                    light.isSelected() ? ChartTheme.LIGHT : ChartTheme.DARK);
             model.setMessage("Chart saved to " + chosen.get() + ".");
         } catch (OutputFiles.Refused e) {
             showProblem("Cannot export", e.getMessage());
@@ -292,23 +342,77 @@ final class FileActions {
         }
     }
 
+    /** The GIF sizes offered: 1, 2 and 3 image pixels per original pixel. */
+    static final String[] GIF_SIZES = {"480 x 160", "960 x 320", "1440 x 480"};
+
+    /**
+     * The name suggested for a GIF of {@code replayed}: its run and generation, e.g.
+     * "seed4-generation-12.gif", or for a genome from a file its caption's words, e.g.
+     * "tumbler-best-0.gif".
+     */
+    static String gifName(Replayable replayed) {
+        String name = replayed.run() != null && !replayed.run().name().isEmpty()
+                ? replayed.run().name() + "-generation-" + replayed.generation()
+                : replayed.caption().replaceAll("\\.txt\\b", "");
+        String plain = name.replaceAll("[^A-Za-z0-9._-]+", "-").replaceAll("^-+|-+$", "");
+        return (plain.isEmpty() ? "replay" : plain) + ".gif";
+    }
+
+    /** {@code options} at the top of a panel, so a tall file chooser does not stretch them. */
+    private static javax.swing.JComponent wrapTop(javax.swing.JComponent options) {
+        javax.swing.JPanel top = new javax.swing.JPanel(new java.awt.BorderLayout());
+        top.add(options, java.awt.BorderLayout.NORTH);
+        return top;
+    }
+
     private void recordReplayGif() {
         Replayable replayed = model.replayed();
         if (replayed == null) {
             return;
         }
+        javax.swing.JComboBox<String> size = new javax.swing.JComboBox<>(GIF_SIZES);
+        size.setName("gif size");
+        javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {"the worm alone",
+            "its whole generation"});
+        show.setName("gif shows");
+        Optional<Generation> generation = model.replayedGeneration() < 0 ? Optional.empty()
+                : model.generation(model.replayedGeneration());
+        show.setEnabled(generation.isPresent());
+        javax.swing.JCheckBox brain = new javax.swing.JCheckBox("with its brain");
+        brain.setName("gif brain");
+        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
+        options.setBorder(javax.swing.BorderFactory.createTitledBorder("GIF"));
+        options.add(new javax.swing.JLabel("Size"));
+        options.add(size);
+        options.add(new javax.swing.JLabel("Shows"));
+        options.add(show);
+        options.add(brain);
         Optional<Path> chosen = dialogs.save("Record the replay as a GIF",
-                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null);
+                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null, gifName(replayed),
+                wrapTop(options));
         if (chosen.isEmpty()) {
             return;
         }
         Path file = chosen.get();
-        model.setMessage("Recording " + file + " ...");
+        // Fresh tracks, simulated on the file-worker thread: those the replay shows belong to the replay thread.
+        List<ReplayTrack> others = new java.util.ArrayList<>();
+        if (show.getSelectedIndex() == 1 && generation.isPresent()) {
+            List<Individual> individuals = generation.get().individuals();
+            for (int i = 0; i < individuals.size(); i++) {
+                if (i != generation.get().bestIndex()) {
+                    others.add(new Replayable("", null, -1, individuals.get(i).genome(), individuals.get(i).fitness(),
+                            replayed.config()).track());
+                }
+            }
+        }
+        ReplayGif.Options gif = new ReplayGif.Options(size.getSelectedIndex() + 1, others,
+                brain.isSelected() ? net.geneticreanimation.render.NodeRoles.of(replayed.config().blueprint()) : null);
+        model.setMessage("Recording " + file + (others.isEmpty() ? "" : ", simulating its generation") + " ...");
         background.submit(() -> {
             String message;
             try {
                 OutputFiles.check("", file, List.of());
-                int frames = ReplayGif.write(replayed.track(), file);
+                int frames = ReplayGif.write(replayed.track(), gif, file);
                 message = "Recorded " + file + " (" + frames + " frames).";
             } catch (OutputFiles.Refused e) {
                 message = "Cannot record: " + e.getMessage();

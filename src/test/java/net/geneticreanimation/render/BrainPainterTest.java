@@ -10,6 +10,10 @@ import java.util.Set;
 import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.sim.BrainReading;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.sim.ReplayTrack;
+import net.geneticreanimation.sim.ReplayTrackTest;
 import org.junit.jupiter.api.Test;
 
 /** The brain drawn from a replay: node colours follow the node values step by step. */
@@ -79,5 +83,84 @@ class BrainPainterTest {
                 assertThat(colour).isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
             }
         }
+    }
+
+    @Test
+    void nodeLabelsNeverOverlapForAnyBrainSizeAndTheOriginalsAreAllShown() {
+        java.awt.FontMetrics metrics = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB).createGraphics()
+                .getFontMetrics(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 10));
+        for (int size : new int[] {160, 240, 400}) {
+            for (int nodes = 1; nodes <= 90; nodes++) {
+                java.awt.geom.Rectangle2D.Double[] boxes = BrainPainter.labelBoxes(nodes, size, size,
+                        BrainPainter.labelWidth(metrics, nodes), metrics.getHeight());
+                for (int i = 0; i < nodes; i++) {
+                    for (int j = i + 1; j < nodes; j++) {
+                        if (boxes[i] != null && boxes[j] != null) {
+                            assertThat(boxes[i].intersects(boxes[j])).as("labels %d and %d of %d nodes at %d px",
+                                    i, j, nodes, size).isFalse();
+                        }
+                    }
+                }
+            }
+        }
+        java.awt.geom.Rectangle2D.Double[] original = BrainPainter.labelBoxes(5, SIZE, SIZE,
+                BrainPainter.labelWidth(metrics, 5), metrics.getHeight());
+        assertThat(original).as("every node of the original brain is labelled").doesNotContainNull();
+    }
+
+    @Test
+    void eachNodeIsNamedByItsRole() {
+        NodeRoles roles = NodeRoles.of(Blueprint.ORIGINAL);
+        assertThat(roles.nodes()).isEqualTo(5);
+        assertThat(roles.describe(0)).isEqualTo("node 0: input height at joint 1, drives joint 1");
+        assertThat(roles.describe(3)).isEqualTo("node 3: input height at joint 4, drives joint 4");
+        assertThat(roles.describe(4)).isEqualTo("node 4: free (only feeds back)");
+    }
+
+    @Test
+    void aMuscleWormsNodesAreNamedByTheMuscleTheyDrive() {
+        NodeRoles roles = NodeRoles.of(Blueprint.ORIGINAL.forJoint(net.geneticreanimation.creature.JointKind.MUSCLE));
+        assertThat(roles.nodes()).isEqualTo(9);
+        assertThat(roles.describe(0)).isEqualTo("node 0: input height at joint 1, drives the top muscle of joint 1");
+        assertThat(roles.describe(3)).isEqualTo("node 3: input height at joint 4, drives the bottom muscle of joint 2");
+        assertThat(roles.describe(7)).isEqualTo("node 7: drives the bottom muscle of joint 4");
+        assertThat(roles.describe(8)).isEqualTo("node 8: free (only feeds back)");
+    }
+
+    @Test
+    void theLegendSaysWhatColourLineSquareAndNeedleMean() {
+        assertThat(String.join(" ", BrainPainter.LEGEND)).contains("colour: value", "weight", "wider: stronger",
+                "square: input", "needle: joint target");
+    }
+
+    @Test
+    void aLargeBrainIsAMatrixOfItsWeightsWithEachNodesValueAtTheLeftOfItsRow() {
+        int nodes = 28;
+        int size = 400;
+        double[] genes = new double[nodes * nodes];
+        for (int k = 0; k < genes.length; k++) {
+            genes[k] = k % 2 == 0 ? 1 : -1;
+        }
+        double[] values = new double[nodes];
+        for (int i = 0; i < nodes; i++) {
+            values[i] = i % 3 == 0 ? 1 : -1;
+        }
+        BufferedImage image = new BufferedImage(size, size, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new BrainPainter().paint(g, size, size, new Genome(genes), new BrainReading(values, new double[nodes]), 0);
+        g.dispose();
+        for (int i = 0; i < nodes; i++) {
+            Point2D.Double c = BrainPainter.nodeCentre(i, nodes, size, size);
+            assertThat(image.getRGB((int) c.x, (int) c.y) & 0xFFFFFF).as("node %d's value", i)
+                    .isEqualTo(BrainPainter.colourOf(values[i]).getRGB() & 0xFFFFFF);
+            assertThat(BrainPainter.nodeAt(c.x, c.y, nodes, size, size)).isEqualTo(i);
+        }
+        BrainPainter.Matrix m = BrainPainter.Matrix.of(nodes, size, size);
+        // Row 0, column 0 holds gene 0 (+1): amber; column 1, gene 1 (-1): blue.
+        assertThat(image.getRGB((int) (m.weightX(0) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
+                .isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
+        assertThat(image.getRGB((int) (m.weightX(1) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
+                .isEqualTo(BrainPainter.NEGATIVE.getRGB() & 0xFFFFFF);
+        assertThat(BrainPainter.labelBoxes(nodes, size, size, 30, 12)).containsOnlyNulls();
     }
 }

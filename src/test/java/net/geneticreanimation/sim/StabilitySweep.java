@@ -7,6 +7,7 @@ import java.util.SplittableRandom;
 import java.util.function.IntToDoubleFunction;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
@@ -43,6 +44,14 @@ public final class StabilitySweep {
             sweep("muscle, inside the allowed ranges, strongest muscles", corners(JointKind.MUSCLE), muscleGenomes,
                     muscled);
         }
+        for (JointKind joint : JointKind.values()) {
+            if (joints.contains(joint.key())) {
+                boolean muscle = joint == JointKind.MUSCLE;
+                sweep(joint.key() + ", strongest joint and bristles", corners(joint).stream()
+                        .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false)).toList(),
+                        muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
+            }
+        }
     }
 
     /**
@@ -68,6 +77,15 @@ public final class StabilitySweep {
             genomes.add(new Genome(signs));
         }
         return genomes;
+    }
+
+    /**
+     * The strongest joint strength allowed at {@code physics}: the servo's torque cap and the
+     * muscles' force cap are at their tops already.
+     */
+    private static double strongest(PhysicsSettings physics) {
+        return physics.joint() == JointKind.SERVO || physics.joint() == JointKind.MUSCLE ? 1
+                : PhysicsSettings.MAX_JOINT_STRENGTH;
     }
 
     /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo and muscles. */
