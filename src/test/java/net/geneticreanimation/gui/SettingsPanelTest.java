@@ -124,7 +124,7 @@ class SettingsPanelTest {
     void theJointIsChosenFromItsListOfNames() throws InvalidSettingException {
         javax.swing.JComboBox<?> joint = (javax.swing.JComboBox<?>) panel.input(Setting.JOINT).component();
         assertThat(java.util.stream.IntStream.range(0, joint.getItemCount()).mapToObj(i -> (Object) joint.getItemAt(i)))
-                .containsExactly("original", "servo", "revolute-spring");
+                .containsExactly("original", "servo", "revolute-spring", "muscle");
         joint.setSelectedItem("servo");
         assertThat(panel.config().physics().joint().key()).isEqualTo("servo");
     }
