@@ -51,11 +51,7 @@ class EffectorOptionsTest {
     }
 
     private void assertRefusedInOneLine(String expected, String... args) {
-        Cli result = Cli.run(args);
-
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
-        assertThat(result.err().strip()).isEqualTo(expected);
-        assertThat(temp.resolve("refused")).doesNotExist();
+        Cli.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
     }
 
     @Test

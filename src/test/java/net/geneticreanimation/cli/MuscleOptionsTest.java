@@ -102,11 +102,7 @@ class MuscleOptionsTest {
     }
 
     private void assertRefusedInOneLine(String expected, String... args) {
-        Cli result = Cli.run(args);
-
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
-        assertThat(result.err().strip()).isEqualTo(expected);
-        assertThat(temp.resolve("refused")).doesNotExist();
+        Cli.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
     }
 
     @Test
