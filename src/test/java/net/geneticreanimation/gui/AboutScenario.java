@@ -1,6 +1,9 @@
 package net.geneticreanimation.gui;
 
-import java.awt.Window;
+import static net.geneticreanimation.gui.WindowScenarios.await;
+import static net.geneticreanimation.gui.WindowScenarios.awaitDialog;
+import static net.geneticreanimation.gui.WindowScenarios.check;
+
 import java.util.Optional;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.JDialog;
@@ -19,7 +22,6 @@ import net.geneticreanimation.render.WormIcon;
  * {@code PASS} and exits 0, or prints what went wrong and exits 1.
  */
 final class AboutScenario {
-    private static final long PATIENCE_MS = 60_000;
 
     private AboutScenario() {
     }
@@ -61,40 +63,5 @@ final class AboutScenario {
             System.out.flush();
             System.exit(1);
         }
-    }
-
-    private static void check(boolean holds, String otherwise) {
-        if (!holds) {
-            throw new AssertionError(otherwise);
-        }
-    }
-
-    private interface Check {
-        boolean holds() throws Exception;
-    }
-
-    /** Waits for a state of the window; the bound is for a hung window, not a measurement. */
-    private static void await(String what, Check condition) throws Exception {
-        long end = System.nanoTime() + PATIENCE_MS * 1_000_000;
-        while (!condition.holds()) {
-            if (System.nanoTime() > end) {
-                throw new AssertionError("never happened: " + what);
-            }
-            Thread.sleep(20);
-        }
-    }
-
-    private static JDialog awaitDialog(String title) throws Exception {
-        AtomicReference<JDialog> found = new AtomicReference<>();
-        await("a dialog '" + title + "'", () -> WindowScenarios.onEdt(() -> {
-            for (Window w : Window.getWindows()) {
-                if (w instanceof JDialog d && d.isShowing() && title.equals(d.getTitle())) {
-                    found.set(d);
-                    return true;
-                }
-            }
-            return false;
-        }));
-        return found.get();
     }
 }

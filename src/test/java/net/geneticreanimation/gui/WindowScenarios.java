@@ -636,7 +636,7 @@ final class WindowScenarios {
         robot.waitForIdle();
     }
 
-    private static JDialog awaitDialog(String title) throws Exception {
+    static JDialog awaitDialog(String title) throws Exception {
         AtomicReference<JDialog> found = new AtomicReference<>();
         await("a dialog '" + title + "'", () -> onEdt(() -> {
             for (Window w : Window.getWindows()) {
@@ -696,7 +696,7 @@ final class WindowScenarios {
         boolean holds() throws Exception;
     }
 
-    private static void await(String what, Check condition) throws Exception {
+    static void await(String what, Check condition) throws Exception {
         long end = System.nanoTime() + PATIENCE_MS * 1_000_000;
         while (!condition.holds()) {
             if (System.nanoTime() > end) {
@@ -706,7 +706,7 @@ final class WindowScenarios {
         }
     }
 
-    private static void check(boolean condition, String what) {
+    static void check(boolean condition, String what) {
         if (!condition) {
             throw new AssertionError("not so: " + what);
         }
