@@ -1,30 +1,30 @@
 package net.geneticreanimation.creature;
 
 /**
- * The original's effector: each step a joint's rest angle moves towards the brain's target
- * angle by at most {@code maxRestAngleStep}. Whatever drives the joint then follows the rest
- * angle. Immutable.
+ * The original's effector: each step a joint's command (its rest angle; a muscle's rest
+ * length) moves towards the brain's target by at most {@code maxStep}. Whatever drives the
+ * joint then follows the command. Immutable.
  *
- * @param maxRestAngleStep how far the rest angle may move towards the target per step, rad
+ * @param maxStep how far the command may move towards the target per step (rad for an angle)
  */
-public record Effector(double maxRestAngleStep) {
+public record Effector(double maxStep) {
     /** The original's effector: the rest angle moves at most π/10 per physics step. */
     public static final Effector ORIGINAL = new Effector(Math.PI / 10);
 
     public Effector {
-        if (!(maxRestAngleStep > 0.0) || !Double.isFinite(maxRestAngleStep)) {
-            throw new IllegalArgumentException("rest angle step must be positive and finite, was " + maxRestAngleStep);
+        if (!(maxStep > 0.0) || !Double.isFinite(maxStep)) {
+            throw new IllegalArgumentException("effector step must be positive and finite, was " + maxStep);
         }
     }
 
-    /** The rest angle after one step towards {@code target}. */
-    public double nextRestAngle(double rest, double target) {
-        double delta = target - rest;
-        if (delta > maxRestAngleStep) {
-            return rest + maxRestAngleStep;
+    /** The command after one step from {@code command} towards {@code target}. */
+    public double next(double command, double target) {
+        double delta = target - command;
+        if (delta > maxStep) {
+            return command + maxStep;
         }
-        if (delta < -maxRestAngleStep) {
-            return rest - maxRestAngleStep;
+        if (delta < -maxStep) {
+            return command - maxStep;
         }
         return target;
     }

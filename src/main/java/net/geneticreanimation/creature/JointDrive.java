@@ -48,7 +48,7 @@ public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Mus
      * effector, at most π/10 per step.
      */
     default double nextCommand(double command, double target) {
-        return Effector.ORIGINAL.nextRestAngle(command, target);
+        return Effector.ORIGINAL.next(command, target);
     }
 
     /**

@@ -49,6 +49,7 @@ public record Muscle(double maxForce) implements JointDrive {
     public static final double START_LENGTH_PX = BodyPlan.SPACING_PX - BodyPlan.SEGMENT_WIDTH_PX;
     /** How far the rest length moves per step at most, px: the range in 20 steps. */
     public static final double MAX_REST_LENGTH_STEP_PX = (MAX_LENGTH_PX - MIN_LENGTH_PX) / 20;
+    private static final Effector REST_LENGTH_EFFECTOR = new Effector(MAX_REST_LENGTH_STEP_PX);
     /**
      * Spring constant of one muscle, kg/s² (the same in metres and pixels). With the two muscles
      * of a gap between two 1 kg segments (reduced mass 0.5 kg) it gives 10 rad/s, 1.6 Hz; with
@@ -102,14 +103,7 @@ public record Muscle(double maxForce) implements JointDrive {
 
     @Override
     public double nextCommand(double restLength, double target) {
-        double delta = target - restLength;
-        if (delta > MAX_REST_LENGTH_STEP_PX) {
-            return restLength + MAX_REST_LENGTH_STEP_PX;
-        }
-        if (delta < -MAX_REST_LENGTH_STEP_PX) {
-            return restLength - MAX_REST_LENGTH_STEP_PX;
-        }
-        return target;
+        return REST_LENGTH_EFFECTOR.next(restLength, target);
     }
 
     @Override
