@@ -6,17 +6,15 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.experiment.EvolutionComparison;
+import net.geneticreanimation.experiment.ExperimentResults;
 import net.geneticreanimation.experiment.OriginalEvolution;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
-import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
-import net.geneticreanimation.sim.Motion;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -71,24 +69,12 @@ public final class CompareOriginalCommand implements Callable<Integer> {
                         + last + " is not among them");
             }
             ours.add(rows.stream().mapToDouble(StatsFile.Row::max).toArray());
-            rolling += rolls(folder.resolve(RunFolder.bestFileName(last)), config) ? 1 : 0;
+            rolling += ExperimentResults.replayBest(folder.resolve(RunFolder.bestFileName(last)), config).rolls() ? 1 : 0;
         }
         EvolutionComparison comparison = EvolutionComparison.of(compared,
                 g -> ours.stream().mapToDouble(b -> b[g]).toArray(), theirs::bestsOf);
         print(spec.commandLine().getOut(), comparison, theirs, rolling);
         return Main.OK;
-    }
-
-    /** Replays a final best and tells whether it rolls; its fitness must be the recorded one. */
-    private static boolean rolls(Path best, RunConfig config) throws InputFileException {
-        PopulationFile.Entry entry = PopulationFile.read(best, config).get(0);
-        Genome genome = entry.genome();
-        Motion motion = Motion.of(genome, config.physics(), config.blueprint(), config.lifespan());
-        if (Double.compare(motion.fitness(), entry.recordedFitness()) != 0) {
-            throw new InputFileException(best, 0, "replays to fitness " + motion.fitness() + ", not the recorded "
-                    + entry.recordedFitness());
-        }
-        return motion.rolls();
     }
 
     private void print(PrintWriter out, EvolutionComparison comparison, OriginalEvolution theirs, int rolling) {

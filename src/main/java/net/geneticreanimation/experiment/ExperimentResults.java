@@ -62,17 +62,22 @@ public final class ExperimentResults {
             return null;
         }
         Path best = folder.resolve(RunFolder.bestFileName(config.generations() - 1));
-        PopulationFile.Entry entry = PopulationFile.read(best, config).get(0);
-        return new RunResult(task, rows, gait(best, entry, config));
+        return new RunResult(task, rows, replayBest(best, config).gait());
     }
 
-    /** Replays the final best and names its gait, checking that it reproduces its recorded fitness. */
-    private static String gait(Path file, PopulationFile.Entry entry, RunConfig config) throws InputFileException {
+    /**
+     * How the genome of a best file ({@code best-<g>.txt} of a run of {@code config}) moved,
+     * replayed, checking that it reproduces its recorded fitness.
+     *
+     * @throws InputFileException if the file cannot be read, or the replay scores otherwise
+     */
+    public static Motion replayBest(Path file, RunConfig config) throws InputFileException {
+        PopulationFile.Entry entry = PopulationFile.read(file, config).get(0);
         Motion motion = Motion.of(entry.genome(), config.physics(), config.blueprint(), config.lifespan());
         if (Double.compare(motion.fitness(), entry.recordedFitness()) != 0) {
             throw new InputFileException(file, 0, "replays to fitness " + motion.fitness() + ", not the "
                     + "recorded " + entry.recordedFitness() + "; was the run made by another version of the model?");
         }
-        return motion.gait();
+        return motion;
     }
 }
