@@ -250,24 +250,23 @@ public final class RunFolder {
         if (!Files.isDirectory(directory)) {
             return Optional.of(new NotNew(NotNew.Reason.NOT_A_FOLDER, ""));
         }
-        if (Files.exists(directory.resolve(SETTINGS), LinkOption.NOFOLLOW_LINKS)) {
-            return Optional.of(new NotNew(NotNew.Reason.HOLDS_A_RUN, ""));
-        }
-        if (Files.exists(directory.resolve(INITIAL_POPULATION), LinkOption.NOFOLLOW_LINKS)) {
-            return Optional.of(new NotNew(NotNew.Reason.STALE_START, INITIAL_POPULATION));
-        }
+        // One listing decides, so that a run another process creates meanwhile reads as a run
+        // (its run.properties) and never as a stranger's file.
         try (DirectoryStream<Path> files = Files.newDirectoryStream(directory)) {
-            List<String> others = new ArrayList<>();
+            List<String> names = new ArrayList<>();
             for (Path file : files) {
-                String name = file.getFileName().toString();
-                if (!name.equals(LOCK) && !isTemporary(name)) {
-                    others.add(name);
-                }
+                names.add(file.getFileName().toString());
+            }
+            if (names.contains(SETTINGS)) {
+                return Optional.of(new NotNew(NotNew.Reason.HOLDS_A_RUN, ""));
+            }
+            if (names.contains(INITIAL_POPULATION)) {
+                return Optional.of(new NotNew(NotNew.Reason.STALE_START, INITIAL_POPULATION));
             }
             // The first by name, so the message is the same whatever order the folder lists in.
-            others.sort(null);
-            return others.isEmpty() ? Optional.empty()
-                    : Optional.of(new NotNew(NotNew.Reason.HOLDS_OTHER_FILES, others.get(0)));
+            Optional<String> other = names.stream().filter(name -> !name.equals(LOCK) && !isTemporary(name)).sorted()
+                    .findFirst();
+            return other.map(name -> new NotNew(NotNew.Reason.HOLDS_OTHER_FILES, name));
         } catch (IOException e) {
             return Optional.of(new NotNew(NotNew.Reason.UNREADABLE, AtomicFiles.reason(e)));
         }
