@@ -67,7 +67,7 @@ final class BrainView extends JComponent {
         Replayable replayed = model.replayed();
         int node = replayed == null ? -1 : BrainPainter.nodeAt(x, y,
                 net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length()), getWidth(), getHeight());
-        onJoint.accept(node >= 0 && roles(replayed).drivesJoint(node) ? node : -1);
+        onJoint.accept(node >= 0 ? roles(replayed).jointOf(node) : -1);
     }
 
     /** The role and value of the node under the pointer, or null. */

@@ -68,12 +68,18 @@ final class GifPalette {
         Color joint = WorldPainter.JOINT;
         Color scaleOnGround = over(WorldPainter.SCALE, groundFill);
         Color scaleOnSky = over(WorldPainter.SCALE, background);
-        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text, joint},
+        Color relaxed = WorldPainter.MUSCLE_RELAXED;
+        Color contracted = WorldPainter.MUSCLE_CONTRACTED;
+        Color bristle = WorldPainter.BRISTLE;
+        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text, joint,
+                        relaxed, contracted, bristle},
                 new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
                         groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
                         background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
                         groundLine, wormFill, groundFill, text, wormFill, text,
-                        joint, wormFill, joint, background, joint, groundFill, joint, wormLine});
+                        joint, wormFill, joint, background, joint, groundFill, joint, wormLine,
+                        // The muscles' range of contraction, and the bristles on the sky and the ground.
+                        relaxed, contracted, bristle, background, bristle, groundFill});
     }
 
     /** {@code image}, an RGB picture, as an indexed picture in this palette. */

@@ -58,6 +58,14 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         return i < joints;
     }
 
+    /**
+     * The joint node {@code i} drives (0: between the first two segments), or -1 if it drives
+     * none: with the muscles' two outputs per joint, nodes 2j and 2j + 1 both drive joint j.
+     */
+    public int jointOf(int i) {
+        return drivesJoint(i) ? i / outputsPerGap : -1;
+    }
+
     public boolean hasInput(int i) {
         return inputs.get(i) != null;
     }

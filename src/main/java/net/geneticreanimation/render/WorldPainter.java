@@ -16,6 +16,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
@@ -52,6 +54,13 @@ public final class WorldPainter {
     /** How many of a generation's other worms are labelled with their fitness: the fittest, where there is room. */
     public static final int LABELLED_OTHERS = 5;
     /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
+    /** A relaxed muscle (at its longest). */
+    public static final Color MUSCLE_RELAXED = new Color(230, 200, 180);
+    /** A fully contracted muscle. */
+    public static final Color MUSCLE_CONTRACTED = new Color(235, 70, 60);
+    /** The bristles under a segment touching the ground. */
+    public static final Color BRISTLE = new Color(255, 160, 40);
+    private static final int BRISTLES_PER_SEGMENT = 4;
     public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
@@ -150,7 +159,7 @@ public final class WorldPainter {
                     paintCrowd(g2, camera, zoom, others);
                     g2.setComposite(opaque);
                 }
-                paintWorm(g2, camera, zoom, frame.pose(), showContact);
+                paintWorm(g2, camera, zoom, frame.pose(), showContact, frame.effectors());
                 if (!others.isEmpty()) {
                     g2.setFont(labelFont(height));
                     Crowd crowd = Crowd.of(frame, others);
@@ -303,11 +312,15 @@ public final class WorldPainter {
      * dozens. Segments touching the ground go in a second path with the contact fill when
      * {@code showContact}.
      */
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean showContact) {
+    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean showContact,
+                                  ReplayFrame.Effectors effectors) {
         Path2D.Double bodies = new Path2D.Double();
         Path2D.Double touching = new Path2D.Double();
         for (int i = 0; i < pose.segments(); i++) {
             appendSegment(showContact && pose.touches(i) ? touching : bodies, camera, zoom, pose, i);
+        }
+        if (effectors.bristles()) {
+            paintBristles(g, camera, zoom, pose, effectors.setae());
         }
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
         g.setColor(WORM_FILL);
@@ -317,7 +330,88 @@ public final class WorldPainter {
         g.setColor(WORM_OUTLINE);
         g.draw(bodies);
         g.draw(touching);
-        paintJoints(g, camera, zoom, pose);
+        if (effectors.joint() == JointKind.MUSCLE) {
+            paintMuscles(g, camera, zoom, pose);
+        } else {
+            paintJoints(g, camera, zoom, pose);
+        }
+    }
+
+    /**
+     * Each gap's two muscles, the top one from corner to corner along the segments' top edges and
+     * the bottom one along their bottom edges, as {@code creature.Muscle} anchors them. A muscle's
+     * colour and thickness show how far it is contracted: pale and thin at its longest
+     * ({@link Muscle#MAX_LENGTH_PX}), red and thick at its shortest ({@link Muscle#MIN_LENGTH_PX}).
+     */
+    private static void paintMuscles(Graphics2D g, Camera camera, double zoom, Pose pose) {
+        for (int i = 0; i + 1 < pose.segments(); i++) {
+            for (int side = -1; side <= 1; side += 2) {
+                double[] from = corner(pose, i, +1, side);
+                double[] to = corner(pose, i + 1, -1, side);
+                double length = Math.hypot(to[0] - from[0], to[1] - from[1]);
+                float contraction = (float) Math.max(0, Math.min(1,
+                        (Muscle.MAX_LENGTH_PX - length) / (Muscle.MAX_LENGTH_PX - Muscle.MIN_LENGTH_PX)));
+                g.setColor(muscleColour(contraction));
+                g.setStroke(new BasicStroke((float) Math.max(1, zoom * (1 + 2.5 * contraction)),
+                        BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+                g.draw(new Line2D.Double(camera.x(from[0], zoom), camera.y(from[1], zoom),
+                        camera.x(to[0], zoom), camera.y(to[1], zoom)));
+            }
+        }
+    }
+
+    /** A muscle's colour at {@code contraction} from 0 (relaxed) to 1 (fully contracted). */
+    static Color muscleColour(float contraction) {
+        return new Color(
+                Math.round(MUSCLE_RELAXED.getRed() + contraction * (MUSCLE_CONTRACTED.getRed() - MUSCLE_RELAXED.getRed())),
+                Math.round(MUSCLE_RELAXED.getGreen()
+                        + contraction * (MUSCLE_CONTRACTED.getGreen() - MUSCLE_RELAXED.getGreen())),
+                Math.round(MUSCLE_RELAXED.getBlue()
+                        + contraction * (MUSCLE_CONTRACTED.getBlue() - MUSCLE_RELAXED.getBlue())));
+    }
+
+    /**
+     * A corner of segment {@code i}, world pixels: its head end ({@code end} +1) or tail end (−1),
+     * on its top edge ({@code side} −1, screen y pointing down) or bottom edge (+1).
+     */
+    private static double[] corner(Pose pose, int i, int end, int side) {
+        double cos = Math.cos(pose.angle(i));
+        double sin = Math.sin(pose.angle(i));
+        double along = end * BodyPlan.SEGMENT_WIDTH_PX / 2;
+        double across = side * BodyPlan.SEGMENT_HEIGHT_PX / 2;
+        return new double[] {pose.x(i) + cos * along - sin * across, pose.y(i) + sin * along + cos * across};
+    }
+
+    /**
+     * The bristles of every segment touching the ground: short strokes under its bottom edge,
+     * slanting towards its tail when sliding tail-wards is the harder way ({@code setae} above 1,
+     * an earthworm's), towards its head when below 1; longer the more the two frictions differ.
+     */
+    private static void paintBristles(Graphics2D g, Camera camera, double zoom, Pose pose, double setae) {
+        double slant = setae > 1 ? -1 : 1;
+        double lengthPx = Math.min(6, 3 + Math.abs(Math.log10(setae)) * 1.5);
+        Path2D.Double strokes = new Path2D.Double();
+        for (int i = 0; i < pose.segments(); i++) {
+            if (!pose.touches(i)) {
+                continue;
+            }
+            double cos = Math.cos(pose.angle(i));
+            double sin = Math.sin(pose.angle(i));
+            for (int k = 0; k < BRISTLES_PER_SEGMENT; k++) {
+                double along = BodyPlan.SEGMENT_WIDTH_PX * ((k + 0.5) / BRISTLES_PER_SEGMENT - 0.5);
+                double across = BodyPlan.SEGMENT_HEIGHT_PX / 2;
+                double rootX = pose.x(i) + cos * along - sin * across;
+                double rootY = pose.y(i) + sin * along + cos * across;
+                // Outwards from the bottom edge, leaning along the axis: 45 degrees.
+                double tipX = rootX + lengthPx * 0.7 * (slant * cos - sin);
+                double tipY = rootY + lengthPx * 0.7 * (slant * sin + cos);
+                strokes.moveTo(camera.x(rootX, zoom), camera.y(rootY, zoom));
+                strokes.lineTo(camera.x(tipX, zoom), camera.y(tipY, zoom));
+            }
+        }
+        g.setColor(BRISTLE);
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom * 0.6), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(strokes);
     }
 
     /**

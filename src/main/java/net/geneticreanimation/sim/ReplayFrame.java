@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
 
 /**
@@ -18,11 +19,40 @@ import net.geneticreanimation.creature.Pose;
  * @param recordedFitness the fitness the file or run recorded, NaN if none
  * @param metresPerPixel  the run's scale, for the metre bar
  * @param brain           the brain after {@code step} steps ({@link BrainReading#NONE} if not recorded)
+ * @param effectors       what joins the segments and what the ground feels like, for drawing them
  */
 public record ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                           boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
-                          BrainReading brain) {
-    /** A frame without a brain reading. */
+                          BrainReading brain, Effectors effectors) {
+    /**
+     * What a picture needs to know of the worm's effectors: its joint (muscles are drawn as
+     * muscles, the other joints as pins) and its bristles' ratio (drawn under the segments that
+     * touch the ground when it is not 1).
+     */
+    public record Effectors(JointKind joint, double setae) {
+        /** The original's: the rod and spring, the same friction every way. */
+        public static final Effectors ORIGINAL = new Effectors(JointKind.ORIGINAL, 1);
+
+        /** Those of a world of {@code physics}. */
+        public static Effectors of(PhysicsSettings physics) {
+            return new Effectors(physics.joint(), physics.setae());
+        }
+
+        /** Whether the worm has bristles: friction differs tail-wards and head-wards. */
+        public boolean bristles() {
+            return setae != 1;
+        }
+    }
+
+    /** A frame of the original's effectors. */
+    public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
+                       boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
+                       BrainReading brain) {
+        this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,
+                brain, Effectors.ORIGINAL);
+    }
+
+    /** A frame of the original's effectors without a brain reading. */
     public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                        boolean failed, boolean finished, double recordedFitness, double metresPerPixel) {
         this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,

@@ -34,6 +34,7 @@ public final class ReplayTrack {
     private final String caption;
     private final Genome genome;
     private final PhysicsSettings physics;
+    private final ReplayFrame.Effectors effectors;
     private final Blueprint blueprint;
     private final int segments;
     private final int lifespan;
@@ -62,6 +63,7 @@ public final class ReplayTrack {
         this.caption = caption;
         this.genome = genome;
         this.physics = physics;
+        this.effectors = ReplayFrame.Effectors.of(physics);
         this.blueprint = blueprint;
         this.segments = blueprint.body().segments();
         this.lifespan = lifespan;
@@ -78,6 +80,7 @@ public final class ReplayTrack {
         this.caption = caption;
         this.genome = finished.genome;
         this.physics = finished.physics;
+        this.effectors = finished.effectors;
         this.blueprint = finished.blueprint;
         this.segments = finished.segments;
         this.lifespan = finished.lifespan;
@@ -233,6 +236,6 @@ public final class ReplayTrack {
             inputs[i] = brain[brainBase + brainNodes + i];
         }
         return new ReplayFrame(caption, new Pose(x, y, angle, touching), startXPx, step, lifespan, shownFitness, failed,
-                finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs));
+                finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs), effectors);
     }
 }

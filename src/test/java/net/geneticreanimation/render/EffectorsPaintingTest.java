@@ -1,0 +1,134 @@
+package net.geneticreanimation.render;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Graphics2D;
+import java.awt.Rectangle;
+import java.awt.image.BufferedImage;
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.sim.ReplayFrame;
+import net.geneticreanimation.testing.Pixels;
+import org.junit.jupiter.api.Test;
+
+/**
+ * Muscles and bristles as the window and GIFs draw them, read back from the pixels: a muscle's
+ * contraction shows in its colour, bristles show only where a segment touches the ground and
+ * lean the way the harder friction is.
+ */
+class EffectorsPaintingTest {
+    private static final int WIDTH = 800;
+    private static final int HEIGHT = 250;
+    /** Where the worm lies: segment i's centre at image x 40 + i * spacing at a scale of 1. */
+    private static final int Y = 170;
+
+    /** Five segments in a row {@code gapPx} apart, face to face, all touching the ground. */
+    private static ReplayFrame row(double gapPx, JointKind joint, double setae) {
+        int segments = 5;
+        double[] x = new double[segments];
+        double[] y = new double[segments];
+        boolean[] touches = new boolean[segments];
+        for (int i = 0; i < segments; i++) {
+            x[i] = BodyPlan.startXPx(0) + i * (BodyPlan.SEGMENT_WIDTH_PX + gapPx);
+            y[i] = Y;
+            touches[i] = i != 2;
+        }
+        return new ReplayFrame("row", new Pose(x, y, new double[segments], touches), x[0], 10, 100, 0, false, false,
+                Double.NaN, 0.02, net.geneticreanimation.sim.BrainReading.NONE,
+                new ReplayFrame.Effectors(joint, setae));
+    }
+
+    private static BufferedImage paint(ReplayFrame frame) {
+        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, frame);
+        g.dispose();
+        return image;
+    }
+
+    /** The first gap, between segment 0's head end and segment 1's tail end, a little taller than the worm. */
+    private static Rectangle firstGap(double gapPx) {
+        int from = (int) (BodyPlan.startXPx(0) + 400 + BodyPlan.SEGMENT_WIDTH_PX / 2);
+        return new Rectangle(from, Y - 8, (int) Math.ceil(gapPx), 17);
+    }
+
+    @Test
+    void aContractedMuscleIsRedAndARelaxedOnePale() {
+        BufferedImage contracted = paint(row(Muscle.MIN_LENGTH_PX, JointKind.MUSCLE, 1));
+        BufferedImage relaxed = paint(row(Muscle.MAX_LENGTH_PX, JointKind.MUSCLE, 1));
+
+        Rectangle shortGap = firstGap(Muscle.MIN_LENGTH_PX);
+        Rectangle longGap = firstGap(Muscle.MAX_LENGTH_PX);
+        assertThat(Pixels.count(contracted, shortGap, WorldPainter.MUSCLE_CONTRACTED, 30)).isGreaterThan(3);
+        assertThat(Pixels.count(relaxed, longGap, WorldPainter.MUSCLE_RELAXED, 30)).isGreaterThan(10);
+        assertThat(Pixels.count(relaxed, longGap, WorldPainter.MUSCLE_CONTRACTED, 60)).isZero();
+        assertThat(Pixels.count(contracted, WorldPainter.JOINT, 10)).as("no pins between muscles").isZero();
+    }
+
+    @Test
+    void theOtherJointsKeepTheirPinsAndHaveNoMuscles() {
+        BufferedImage pinned = paint(row(10, JointKind.ORIGINAL, 1));
+
+        assertThat(Pixels.count(pinned, firstGap(10), WorldPainter.JOINT, 10)).isGreaterThan(5);
+        assertThat(Pixels.count(pinned, WorldPainter.MUSCLE_RELAXED, 20)).isZero();
+        assertThat(Pixels.count(pinned, WorldPainter.MUSCLE_CONTRACTED, 60)).isZero();
+    }
+
+    /** The bristle pixels under segment {@code i} (the strip below its bottom edge). */
+    private static Rectangle under(int i) {
+        int centre = (int) (BodyPlan.startXPx(0) + 400 + i * (BodyPlan.SEGMENT_WIDTH_PX + 10));
+        return new Rectangle(centre - 16, Y + 5, 32, 8);
+    }
+
+    @Test
+    void bristlesShowUnderTheSegmentsOnTheGroundOnly() {
+        BufferedImage bristly = paint(row(10, JointKind.ORIGINAL, 10));
+        BufferedImage smooth = paint(row(10, JointKind.ORIGINAL, 1));
+
+        assertThat(Pixels.count(bristly, under(0), WorldPainter.BRISTLE, 60)).isGreaterThan(3);
+        assertThat(Pixels.count(bristly, under(2), WorldPainter.BRISTLE, 40)).as("segment 2 is in the air").isZero();
+        assertThat(Pixels.count(smooth, WorldPainter.BRISTLE, 40)).as("setae 1: no bristles").isZero();
+    }
+
+    @Test
+    void bristlesLeanTowardsTheTailWhenSlidingTailwardsIsHarder() {
+        double rearPointing = meanBristleX(paint(row(10, JointKind.MUSCLE, 10)), 0);
+        double forePointing = meanBristleX(paint(row(10, JointKind.MUSCLE, 0.1)), 0);
+
+        double centre = BodyPlan.startXPx(0) + 400;
+        assertThat(rearPointing).isLessThan(centre - 0.5);
+        assertThat(forePointing).isGreaterThan(centre + 0.5);
+    }
+
+    private static double meanBristleX(BufferedImage image, int segment) {
+        Rectangle area = under(segment);
+        double sum = 0;
+        int count = 0;
+        for (int y = area.y + 1; y < area.y + area.height; y++) {
+            for (int x = area.x; x < area.x + area.width; x++) {
+                if (Pixels.near(image.getRGB(x, y), WorldPainter.BRISTLE, 60)) {
+                    sum += x;
+                    count++;
+                }
+            }
+        }
+        assertThat(count).isGreaterThan(3);
+        return sum / count;
+    }
+
+    @Test
+    void aMuscleNodeRingsTheJointItsPairDrives() {
+        NodeRoles muscles = NodeRoles.of(Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE));
+        NodeRoles rods = NodeRoles.of(Blueprint.ORIGINAL);
+
+        assertThat(muscles.jointOf(0)).isZero();
+        assertThat(muscles.jointOf(3)).isEqualTo(1);
+        assertThat(muscles.jointOf(7)).isEqualTo(3);
+        assertThat(muscles.jointOf(8)).as("the free node").isEqualTo(-1);
+        assertThat(rods.jointOf(2)).isEqualTo(2);
+        assertThat(rods.jointOf(4)).as("the free node").isEqualTo(-1);
+    }
+}
