@@ -2,20 +2,15 @@ package net.geneticreanimation.gui;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
-import java.awt.Graphics2D;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
-import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.function.Consumer;
-import javax.imageio.ImageIO;
 import javax.swing.Action;
 import javax.swing.JFrame;
 import javax.swing.JMenuBar;
@@ -25,19 +20,17 @@ import javax.swing.JSplitPane;
 import javax.swing.KeyStroke;
 import javax.swing.ToolTipManager;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.render.WormIcon;
-import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The viewer's window: settings and generations on the left, the replayed worm above the
  * fitness chart, a status line at the bottom, and menus whose shortcuts drive everything,
  * wherever the focus is. It builds the views over one {@link ViewerModel} and wires the
- * actions to the model's methods; the views draw from the model, and this class itself only
- * does what the window is asked to do when scripted (start at once, screenshot, close).
+ * actions to the model's methods; the views draw from the model, and what the window does when
+ * scripted (start at once, screenshot, close) is its {@link Script}'s.
  *
  * <p>Confined to the Event Dispatch Thread.
  */
@@ -56,10 +49,8 @@ final class MainWindow extends JFrame {
     private final Action pause;
     private final Action stop;
     private final List<Action> allActions = new ArrayList<>();
-    /** Scripted: replaying the last generation's best to its end before the screenshot. */
-    private boolean finishing;
+    private final Script script;
     private boolean wasBusy;
-    private String problem;
 
     /** @param onClosed told, once the window is gone, the problem that ended a scripted run (null if none) */
     MainWindow(ViewerRequest request, Consumer<String> onClosed) {
@@ -79,6 +70,7 @@ final class MainWindow extends JFrame {
         this.chart = new ChartView(model);
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
+        this.script = new Script(request, this, model, chart);
         pause = Shortcuts.action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> model.togglePause(),
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
@@ -97,7 +89,7 @@ final class MainWindow extends JFrame {
             public void windowClosed(WindowEvent e) {
                 model.dispose();
                 files.dispose();
-                MainWindow.this.onClosed.accept(problem);
+                MainWindow.this.onClosed.accept(script.problem());
             }
         });
         model.addListener(new ViewerModel.Listener() {
@@ -119,18 +111,12 @@ final class MainWindow extends JFrame {
 
             @Override
             public void runEnded(Generation last, String runProblem) {
-                if (runProblem != null) {
-                    problem = runProblem;
-                    if (!request.startsAtOnce()) {
-                        new FileDialogs(MainWindow.this).problem("Run failed", runProblem);
-                    }
+                if (runProblem != null && !script.active()) {
+                    new FileDialogs(MainWindow.this).problem("Run failed", runProblem);
                 }
-                if (request.startsAtOnce()) {
-                    finishScripted(last);
-                }
+                script.runEnded(last, runProblem);
             }
         });
-        model.player().addStateListener(this::replayStateChanged);
         setIconImages(WormIcon.all());
         setJMenuBar(menus());
         List<Action> tools = new ArrayList<>(Arrays.asList(start, pause, stop, null));
@@ -156,11 +142,7 @@ final class MainWindow extends JFrame {
         });
         request.show().ifPresent(history -> {
             model.open(history);
-            if (request.startsAtOnce()) {
-                // Scripted: show the newest generation's best to its end, as at the end of a run.
-                finishScripted(history.generations().isEmpty() ? null
-                        : history.generations().get(history.generations().size() - 1));
-            }
+            script.opened(history);
         });
         if (request.resume().isPresent()) {
             int threads;
@@ -171,14 +153,14 @@ final class MainWindow extends JFrame {
                 return;
             }
             model.continueRun(request.resume().get(), threads);
-        } else if (request.startsAtOnce() && request.show().isEmpty()) {
+        } else if (script.active() && request.show().isEmpty()) {
             startRun();
         }
     }
 
     /** Closing while a run evolves here stops it, so the user is asked first (unless scripted). */
     private boolean mayClose() {
-        if (!model.evolving() || request.startsAtOnce()) {
+        if (!model.evolving() || script.active()) {
             return true;
         }
         return new FileDialogs(this).confirm("Stop the run and close?", "A run is evolving into\n"
@@ -333,65 +315,12 @@ final class MainWindow extends JFrame {
                 () -> settings.releasePopulation(!model.busy()));
     }
 
-    /** A problem that keeps something from happening: a dialog, or when scripted the problem that ends the program. */
+    /** A problem that keeps something from happening: a dialog, or when scripted the problem that ends the script. */
     private void report(String title, String message) {
-        if (request.startsAtOnce()) {
-            // Scripted by --screenshot alone too: a problem ends the script, since no picture will come.
-            problem = message;
-            dispose();
+        if (script.active()) {
+            script.fail(message);
         } else {
             new FileDialogs(this).problem(title, message);
-        }
-    }
-
-    /** A scripted run is over: replay the last best to its end, then screenshot and exit (see {@link #replayStateChanged}). */
-    private void finishScripted(Generation last) {
-        if (last == null || problem != null || model.runConfig().lifespan() > ReplayTrack.MAX_STEPS) {
-            request.screenshot().filter(file -> problem == null).ifPresent(this::saveScreenshot);
-            if (problem != null) {
-                dispose();
-            } else {
-                closeIfScripted();
-            }
-            return;
-        }
-        finishing = true;
-        model.player().setSpeed(ReplaySpeed.FASTEST);
-        model.replayGeneration(last.number());
-    }
-
-    private void replayStateChanged() {
-        ReplayPlayer player = model.player();
-        if (finishing && player.atEnd()) {
-            finishing = false;
-            player.setSpeed(ReplaySpeed.NORMAL);
-            player.showEnd();
-            request.screenshot().ifPresent(this::saveScreenshot);
-            closeIfScripted();
-        }
-    }
-
-    private void closeIfScripted() {
-        if (request.exitWhenDone()) {
-            dispose();
-        }
-    }
-
-    private void saveScreenshot(Path file) {
-        chart.chart().hold(false);
-        validate();
-        BufferedImage image = new BufferedImage(getRootPane().getWidth(), getRootPane().getHeight(),
-                BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = image.createGraphics();
-        getRootPane().paint(g);
-        g.dispose();
-        try {
-            ByteArrayOutputStream png = new ByteArrayOutputStream();
-            ImageIO.write(image, "png", png);
-            OutputFiles.write("--screenshot", file, List.of(), png.toByteArray());
-            model.setMessage("Screenshot saved to " + file);
-        } catch (IOException e) {
-            problem = "cannot write the screenshot " + file + ": " + e.getMessage();
         }
     }
 
