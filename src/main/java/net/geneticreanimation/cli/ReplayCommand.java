@@ -131,7 +131,7 @@ public final class ReplayCommand implements Callable<Integer> {
         Gait gait = null;
         if (headless || trace != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
-            gait = new Gait(saved.config().blueprint().body());
+            gait = new Gait(saved.config().blueprint().body(), saved.config().physics().joint());
             if (trace != null) {
                 // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
                 Gait observed = gait;

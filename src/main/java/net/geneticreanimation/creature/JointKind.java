@@ -15,18 +15,28 @@ public enum JointKind {
      * Two muscles per gap, along the top and the bottom edge, each a bounded spring-damper
      * towards a rest length its own brain output sets ({@link Muscle}): two outputs per gap.
      */
-    MUSCLE("muscle", 2);
+    MUSCLE("muscle", 2, true);
 
     private final String key;
     private final int outputsPerGap;
+    private final boolean changesLength;
 
     JointKind(String key) {
-        this(key, 1);
+        this(key, 1, false);
     }
 
-    JointKind(String key, int outputsPerGap) {
+    JointKind(String key, int outputsPerGap, boolean changesLength) {
         this.key = key;
         this.outputsPerGap = outputsPerGap;
+        this.changesLength = changesLength;
+    }
+
+    /**
+     * Whether the brain can change a gap's length, not only its bend: the muscles can; the rod
+     * keeps its 10 px, and a revolute joint's gap shortens only as it bends.
+     */
+    public boolean changesLength() {
+        return changesLength;
     }
 
     /** How many brain outputs drive one gap: 1 (a rest angle), or 2 for the muscles (two rest lengths). */

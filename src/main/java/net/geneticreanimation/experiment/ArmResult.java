@@ -1,7 +1,6 @@
 package net.geneticreanimation.experiment;
 
 import java.util.List;
-import net.geneticreanimation.sim.Motion;
 
 /**
  * The finished runs of one arm, and what the report says of them. Immutable.
@@ -9,9 +8,6 @@ import net.geneticreanimation.sim.Motion;
  * @param expected how many runs the arm has in all, finished or not
  */
 public record ArmResult(Arm arm, List<RunResult> runs, int expected) {
-    /** The gaits counted in reports, in this order; a final best whose replay fails counts as "failed". */
-    public static final List<String> GAITS = List.of("rolling", "hop-rolling", "crawling", "twitching", Motion.FAILED);
-
     public ArmResult {
         runs = List.copyOf(runs);
     }

@@ -3,6 +3,7 @@ package net.geneticreanimation.experiment;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import net.geneticreanimation.sim.Gait;
 
 /**
  * The numbers and text of an experiment's report, from its finished runs: per arm the final
@@ -116,12 +117,12 @@ public final class ExperimentReport {
         }
         md.append("\n## Gaits of the final bests\n\n");
         md.append("Each run's last best worm replayed and named by its motion (see docs/model.md).\n\n");
-        md.append("| arm | ").append(String.join(" | ", ArmResult.GAITS)).append(" |\n| ---");
-        ArmResult.GAITS.forEach(g -> md.append(" | ---"));
+        md.append("| arm | ").append(String.join(" | ", Gait.NAMES)).append(" |\n| ---");
+        Gait.NAMES.forEach(g -> md.append(" | ---"));
         md.append(" |\n");
         for (ArmResult arm : arms) {
             md.append("| ").append(arm.arm().name());
-            for (String gait : ArmResult.GAITS) {
+            for (String gait : Gait.NAMES) {
                 md.append(" | ").append(arm.gaitCount(gait));
             }
             md.append(" |\n");
@@ -133,7 +134,7 @@ public final class ExperimentReport {
     public String summaryCsv() {
         StringBuilder csv = new StringBuilder("arm,runs,expected_runs,median,q1,q3,min,max,failed_share,"
                 + "p_value,holm_p_value,vargha_delaney_a");
-        ArmResult.GAITS.forEach(g -> csv.append(',').append(g.replace('-', '_')));
+        Gait.NAMES.forEach(g -> csv.append(',').append(g.replace('-', '_')));
         csv.append('\n');
         for (int i = 0; i < arms.size(); i++) {
             ArmResult arm = arms.get(i);
@@ -143,7 +144,7 @@ public final class ExperimentReport {
                     Statistics.percentile(v, 75), min(v), max(v), arm.failedShare(), p[i], holm[i], a[i]}) {
                 csv.append(',').append(Double.isNaN(value) ? "" : Double.toString(value));
             }
-            for (String gait : ArmResult.GAITS) {
+            for (String gait : Gait.NAMES) {
                 csv.append(',').append(arm.gaitCount(gait));
             }
             csv.append('\n');

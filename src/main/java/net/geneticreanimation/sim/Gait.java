@@ -1,6 +1,8 @@
 package net.geneticreanimation.sim;
 
+import java.util.List;
 import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Pose;
 
@@ -49,8 +51,19 @@ public final class Gait {
      * length, in original pixels. Other bodies use their own length.
      */
     public static final double CRAWLING_DISTANCE_PX = BodyPlan.ORIGINAL.lengthPx();
+    /**
+     * How far the gaps' lengths must swing (the median over the gaps of each one's 10th to 90th
+     * percentile, after the start) for a crawl to be peristaltic, px. Set from the worms of
+     * config/effectors-pilot.properties (docs/model.md, "Results: the gaits").
+     */
+    public static final double PERISTALTIC_SWING_PX = 4.0;
+    /** Every gait's name, in the order reports count them; a broken simulation is {@link Motion#FAILED}. */
+    public static final List<String> NAMES = List.of("rolling", "hop-rolling", "peristaltic", "crawling", "twitching",
+            Motion.FAILED);
 
     private final BodyPlan plan;
+    private final boolean lengthsChange;
+    private final LengthWaves waves;
 
     private int steps;
     private int airborneSteps;
@@ -71,9 +84,24 @@ public final class Gait {
         this(BodyPlan.ORIGINAL);
     }
 
-    /** A summary for a worm of {@code plan}'s shape. */
+    /** A summary for a worm of {@code plan}'s shape whose joints only bend. */
     public Gait(BodyPlan plan) {
+        this(plan, false);
+    }
+
+    /**
+     * A summary for a worm of {@code plan}'s shape joined by {@code joint}: only joints that
+     * {@link JointKind#changesLength() change length} can make a peristaltic gait, since the
+     * gaps of the others change length only as they bend, a wave of bending and not of length.
+     */
+    public Gait(BodyPlan plan, JointKind joint) {
+        this(plan, joint.changesLength());
+    }
+
+    private Gait(BodyPlan plan, boolean lengthsChange) {
         this.plan = plan;
+        this.lengthsChange = lengthsChange;
+        this.waves = new LengthWaves(plan.segments());
     }
 
     /** Takes the pose after one more step. */
@@ -100,6 +128,9 @@ public final class Gait {
         if (settled) {
             settledSteps++;
             observeBends(pose);
+            if (lengthsChange) {
+                waves.observe(pose);
+            }
         }
         if (lowestClearance > CLEARANCE_PX) {
             airborneSteps++;
@@ -157,6 +188,24 @@ public final class Gait {
         return settledJointSteps == 0 ? 0 : (double) settledFoldedJointSteps / settledJointSteps;
     }
 
+    /** The median over the gaps of how far each gap's length swung after the start, px (see {@link LengthWaves}). */
+    public double settledLengthSwingPx() {
+        return waves.medianSwingPx();
+    }
+
+    /**
+     * Whether after the start one wave of length ran the whole worm: the delay from each gap's
+     * swings to the next gap's at least one step, the same way for every pair (see {@link LengthWaves}).
+     */
+    public boolean lengthWaveTravels() {
+        return waves.travels();
+    }
+
+    /** The delays from each gap's swings to the next gap's, steps: positive runs tail to head. */
+    public int[] lengthWaveLags() {
+        return waves.lags();
+    }
+
     /** How far the worm's centre moved to the right, in original pixels. */
     public double distancePx() {
         return lastCentreX - firstCentreX;
@@ -164,20 +213,35 @@ public final class Gait {
 
     /**
      * "hop-rolling" (when a jump after the start lifted it at least {@link #HOP_HEIGHT_PX}) or
-     * "rolling" when it turned over at least once; otherwise "crawling" when it
-     * still travelled its own length forward, else "twitching" (spasmodic or stuck).
+     * "rolling" when it turned over at least once; otherwise, when it still travelled its own
+     * length forward, "peristaltic" if its joints change length and its gaps' lengths swung at least
+     * {@link #PERISTALTIC_SWING_PX} in a wave running the whole worm, else "crawling"; else
+     * "twitching" (spasmodic or stuck).
      */
     public String name() {
         if (Math.abs(turns()) < ROLLING_TURNS) {
-            return distancePx() >= plan.lengthPx() ? "crawling" : "twitching";
+            if (distancePx() < plan.lengthPx()) {
+                return "twitching";
+            }
+            return lengthsChange && settledLengthSwingPx() >= PERISTALTIC_SWING_PX && lengthWaveTravels()
+                    ? "peristaltic" : "crawling";
         }
         return settledHighestJumpPx >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
     }
 
     @Override
     public String toString() {
-        return String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump "
-                        + "%.0f px after step %d)", name(), turns(), 100 * settledAirborneShare(), settledHighestJumpPx,
+        String text = String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump "
+                        + "%.0f px after step %d", name(), turns(), 100 * settledAirborneShare(), settledHighestJumpPx,
                 SETTLING_STEPS);
+        if (lengthsChange) {
+            StringBuilder lags = new StringBuilder();
+            for (int lag : lengthWaveLags()) {
+                lags.append(lags.length() == 0 ? "" : " ").append(lag);
+            }
+            text += String.format(java.util.Locale.ROOT, "; gaps swing %.1f px, wave lags %s steps",
+                    settledLengthSwingPx(), lags.length() == 0 ? "none" : lags);
+        }
+        return text + ")";
     }
 }

@@ -27,7 +27,7 @@ import java.util.Map;
  * @param largestBend           the largest bend of any gap of any worm after the start, rad
  * @param foldedShare           share of all joint-steps after the start bent past {@link Gait#FOLDED_BEND}
  * @param gaits                 how many worms have each gait, in the order rolling, hop-rolling,
- *                              crawling, twitching, failed
+ *                              peristaltic, crawling, twitching, failed ({@link Gait#NAMES})
  */
 public record MotionSummary(int worms, int failed, double fitnessP10, double fitnessMedian, double fitnessP90,
                             double movingShare, double farShare, double settledAirborneMedian,
@@ -39,8 +39,7 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
     public static final double FAR_PX = 50;
     /** "Jumping" means the whole worm this far off the ground after the start, px: a segment's length. */
     public static final double JUMP_PX = 20;
-    private static final List<String> GAIT_ORDER = List.of("rolling", "hop-rolling", "crawling", "twitching",
-            Motion.FAILED);
+    private static final List<String> GAIT_ORDER = Gait.NAMES;
 
     public MotionSummary {
         gaits = Collections.unmodifiableMap(new LinkedHashMap<>(gaits));
@@ -72,7 +71,7 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
         return gaits.getOrDefault(name, 0);
     }
 
-    /** The gait counts as "rolling / hop-rolling / crawling / twitching / failed" numbers. */
+    /** The gait counts as "rolling / hop-rolling / peristaltic / crawling / twitching / failed" numbers. */
     public String gaitCounts() {
         StringBuilder text = new StringBuilder();
         for (String name : GAIT_ORDER) {

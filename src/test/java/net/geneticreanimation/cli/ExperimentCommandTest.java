@@ -252,7 +252,7 @@ class ExperimentCommandTest {
                 String[] row = runs.get(1 + a * SEEDS.length + s).split(",");
                 assertThat(row[0]).isEqualTo(ARMS[a]);
                 assertThat(Double.parseDouble(row[3])).as("final best of " + stats).isEqualTo(finals[a][s]);
-                assertThat(row[6]).isIn("rolling", "hop-rolling", "crawling", "twitching", "failed");
+                assertThat(row[6]).isIn(net.geneticreanimation.sim.Gait.NAMES.toArray());
             }
         }
         List<String> summary = Files.readAllLines(report.resolve("summary.csv"));

@@ -44,10 +44,10 @@ class ReplayAllTest {
             assertThat(fields[0]).isEqualTo(population.toString());
             assertThat(fields[1]).isEqualTo(Integer.toString(i - 1));
             assertThat(fields[3]).as("recomputed equals recorded").isEqualTo(fields[2]);
-            assertThat(fields[5]).isIn("rolling", "hop-rolling", "crawling", "twitching");
+            assertThat(fields[5]).isIn(net.geneticreanimation.sim.Gait.NAMES.toArray());
         }
         assertThat(result.out()).contains("4 worms, 0 failed").contains("fitness median")
-                .contains("gaits rolling / hop-rolling / crawling / twitching / failed: ")
+                .contains("gaits rolling / hop-rolling / peristaltic / crawling / twitching / failed: ")
                 .contains("every recomputed fitness matches the recorded one exactly");
     }
 
