@@ -61,6 +61,27 @@ class CrashAndResumeTest {
     }
 
     @Test
+    void aBristledMuscleWormKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
+        String[] muscles = {"--joint", "muscle", "--setae", "5", "--seed", "5", "--population", "4", "--lifespan", "60",
+                "--mutation-rate", "0.2", "--generations", "40", "--threads", "1"};
+        Path whole = temp.resolve("whole");
+        assertThat(GeneticReanimation.run(GeneticReanimation.args("evolve", muscles, "--out", whole.toString()))
+                .exitCode()).isZero();
+        Path folder = Files.createDirectories(temp.resolve("killed-muscles"));
+        Process process = GeneticReanimation.start(temp.resolve("logs"),
+                GeneticReanimation.args("evolve", muscles, "--out", folder.toString()));
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process::isAlive)).isTrue();
+        process.destroyForcibly();
+        assertThat(process.waitFor()).isEqualTo(128 + 9);
+        assertThat(folder.resolve(RunFolder.bestFileName(39))).as("killed before the end").doesNotExist();
+
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
+
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertIdentical(folder, whole);
+    }
+
+    @Test
     void aTerminatedRunStopsCleanlySaysHowToResumeAndResumesToTheSameBytes() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
