@@ -37,15 +37,15 @@ work=$(mktemp -d)
 cleanup() {
     for pid in ${evolve:-} ${window:-}; do kill -CONT "$pid" 2>/dev/null || true; kill "$pid" 2>/dev/null || true; done
     [ -n "${xvfb:-}" ] && kill "$xvfb" 2>/dev/null
-    rm -rf "$work"
+    if [ -n "${keep:-}" ]; then echo "kept $work for a look" >&2; else rm -rf "$work"; fi
 }
 trap cleanup EXIT
 . scripts/virtual-display.sh "$work"
 
-java -jar "$jar" evolve "${settings[@]}" --out "$work/evolve" >/dev/null 2>&1 &
+java -jar "$jar" evolve "${settings[@]}" --out "$work/evolve" >"$work/evolve.log" 2>&1 &
 evolve=$!
 kill -STOP "$evolve"
-java ${WINDOW_JAVA_OPTIONS:-} -jar "$jar" gui "${settings[@]}" --show "${WINDOW_SHOW:-generation}" --exit-when-done --out "$work/window" >/dev/null 2>&1 &
+java ${WINDOW_JAVA_OPTIONS:-} -jar "$jar" gui "${settings[@]}" --show "${WINDOW_SHOW:-generation}" --exit-when-done --out "$work/window" >"$work/window.log" 2>&1 &
 window=$!
 
 # Processor time so far of process $1 by kind of thread: "evaluators swing jit rest x-server".
@@ -62,15 +62,27 @@ cpu() {
         END { print e + 0, s + 0, j + 0, r + 0, x }' <<<"$threads"
 }
 
+# Program $1 (called $2) ended by itself: say how, keep its folder and output to look at, and stop.
+ended() {
+    local status=0
+    wait "$1" || status=$?
+    echo "the $2 program ended by itself after $(cat "$work/$2.slices" 2>/dev/null | wc -l) slices," \
+        "exit status $status; the last lines it wrote:" >&2
+    tail -n 20 "$work/$2.log" >&2
+    keep=1
+    exit 1
+}
+
 # Runs $1 for one slice, the other stopped; appends "start end" to $work/$2.slices and the
 # slice's processor time (as cpu gives it) to $work/$2.cpu.
 run_slice() {
-    local pid=$1 name=$2 start end before
+    local pid=$1 name=$2 start end before status
+    kill -0 "$pid" 2>/dev/null || ended "$pid" "$name"
     before=$(cpu "$pid")
     start=$(date +%s.%N)
     kill -CONT "$pid"
     sleep "$slice"
-    kill -STOP "$pid"
+    kill -STOP "$pid" 2>/dev/null || ended "$pid" "$name"
     end=$(date +%s.%N)
     echo "$start $end" >>"$work/$name.slices"
     paste -d' ' <(echo "$before") <(cpu "$pid") >>"$work/$name.cpu"
