@@ -16,7 +16,7 @@ public record BodyPlan(int segments) {
     public static final int MIN_SEGMENTS = 2;
     /**
      * Twelve segments at the original's spacing put the front one's centre at x = -30 px; see
-     * docs/model.md for what was measured from 2 to 12.
+     * docs/results.md for what was measured from 2 to 12.
      */
     public static final int MAX_SEGMENTS = 12;
     public static final double SEGMENT_WIDTH_PX = 20;

@@ -25,6 +25,7 @@ final class HelpMenu {
     static final List<String> DOCS = List.of("README.md: what the program does, the commands",
             "docs/gui.md: this window, its views, files and keys", "docs/model.md: the worm, brain, world and GA",
             "docs/experiments.md: plot, experiments and their reports",
+            "docs/results.md: what was measured: against the original, the gaits, the studies",
             "docs/reliability.md: what is guaranteed and how it is tested",
             "docs/performance.md: speed, and how it is measured");
 

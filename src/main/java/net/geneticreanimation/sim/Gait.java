@@ -40,7 +40,7 @@ public final class Gait {
     /**
      * How high a jump after the start must lift the whole worm to call a rolling gait
      * hop-rolling: the worm's own thickness, one segment height, in original pixels. Measured in
-     * the 2009 program (docs/model.md, "Gaits"): its rollers never lift 20 px, but some rise more
+     * the 2009 program (docs/results.md, "The gaits"): its rollers never lift 20 px, but some rise more
      * than their own thickness after the start (13 and 19 px) while others stay within 7 px.
      */
     public static final double HOP_HEIGHT_PX = BodyPlan.SEGMENT_HEIGHT_PX;
@@ -54,7 +54,7 @@ public final class Gait {
     /**
      * How far the gaps' lengths must swing (the median over the gaps of each one's 10th to 90th
      * percentile, after the start) for a crawl to be peristaltic, px. Set from the worms of
-     * config/effectors-pilot.properties (docs/model.md, "Results: the gaits").
+     * config/effectors-pilot.properties (docs/results.md, "The gaits").
      */
     public static final double PERISTALTIC_SWING_PX = 4.0;
     /** Every gait's name, in the order reports count them; a broken simulation is {@link Motion#FAILED}. */

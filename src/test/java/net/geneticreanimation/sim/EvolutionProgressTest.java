@@ -31,7 +31,7 @@ class EvolutionProgressTest {
 
     /**
      * With the original's joint (the default) worms move far less, as in the 2009 program
-     * (its median best of 12 seeds after 10 generations: 81 px; here 38 px, see docs/model.md),
+     * (its median best of 12 seeds after 10 generations: 81 px; here 38 px, see docs/results.md),
      * but evolution still finds forward movers: seeds 1 to 3 go from a best of -12, -14 and
      * -18 px in generation 0 to 120, 172 and 13 px in generation 9.
      */

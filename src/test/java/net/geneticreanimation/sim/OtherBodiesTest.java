@@ -15,7 +15,7 @@ import org.junit.jupiter.params.provider.CsvSource;
 /**
  * The shortest and the longest body, fed every input, live whole lives with either joint
  * without a broken simulation, and the same genome gives the same bits twice. (Whole
- * evolutions of 2, 3, 7 and 12 segments are measured in docs/model.md.)
+ * evolutions of 2, 3, 7 and 12 segments are measured in docs/results.md.)
  */
 class OtherBodiesTest {
     private static final int LIFESPAN = 4000;
