@@ -85,7 +85,7 @@ final class LengthWaves {
 
     /**
      * The τ at which b[t] best matches a[t − τ]: of the peaks of the correlation over τ that
-     * reach {@link #PEAK_SHARE} of the highest, the one nearest τ = 0. A wave repeats, so its
+     * reach {@link #PEAK_SHARE} of the highest, the one nearest τ = 0 (0 if there is none). A wave repeats, so its
      * correlation peaks once per period; the nearest peak is its delay within half a period.
      */
     private int lag(double[] a, double[] b) {
@@ -102,11 +102,11 @@ final class LengthWaves {
         }
         int best = 0;
         boolean found = false;
-        for (int i = 0; i < correlation.length; i++) {
+        // Only inside the window: a correlation still rising at ±MAX_LAG_STEPS has no peak there.
+        for (int i = 1; i + 1 < correlation.length; i++) {
             double c = correlation[i];
             // A flat series (NaN) has no peak.
-            boolean peak = c >= PEAK_SHARE * highest && (i == 0 || c >= correlation[i - 1])
-                    && (i == correlation.length - 1 || c >= correlation[i + 1]);
+            boolean peak = c >= PEAK_SHARE * highest && c >= correlation[i - 1] && c >= correlation[i + 1];
             int tau = i - MAX_LAG_STEPS;
             if (peak && (!found || Math.abs(tau) < Math.abs(best))) {
                 best = tau;
