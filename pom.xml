@@ -128,7 +128,27 @@
         <version>3.5.4</version>
         <configuration>
           <trimStackTrace>false</trimStackTrace>
+          <!-- The window tests run in their own JVM, on a display: the execution below. -->
+          <excludedGroups>window</excludedGroups>
         </configuration>
+        <executions>
+          <execution>
+            <id>window-tests</id>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <groups>window</groups>
+              <excludedGroups>none</excludedGroups>
+              <!-- The properties of jqwik are no window tests. -->
+              <excludeJUnit5Engines>jqwik</excludeJUnit5Engines>
+              <!-- Starts a private Xvfb for the JVM when no DISPLAY is set. -->
+              <jvm>${project.basedir}/scripts/on-display/bin/java</jvm>
+              <!-- Runs started in the window (F5) go to the default folder runs/..., under here. -->
+              <workingDirectory>${project.build.directory}/window-tests</workingDirectory>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

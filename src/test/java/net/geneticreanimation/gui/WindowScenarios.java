@@ -29,11 +29,11 @@ import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.sim.ReplayFrame;
 
 /**
- * Scripted sessions with the real window, each run as a program of its own on a (virtual) X
- * display by {@link WindowInteractionTest}: real key presses through {@link Robot}, real
- * dialogs found among the open windows. A scenario prints {@code PASS} and exits 0, or prints
- * what went wrong and exits 1. Waits are bounded only against a hung window; every wait is
- * for a state of the window, never for a time.
+ * Sessions with the real window, run by {@link WindowInteractionTest} in its own JVM on a
+ * (virtual) X display: real key presses through {@link Robot}, real dialogs found among the
+ * open windows. Each scenario checks as it goes and throws an {@link AssertionError} naming
+ * what was not so. Waits are bounded only against a hung window; every wait is for a state of
+ * the window, never for a time.
  */
 final class WindowScenarios {
     /** A bound for a hung window, not a measurement. */
@@ -44,32 +44,17 @@ final class WindowScenarios {
     private WindowScenarios() {
     }
 
-    public static void main(String[] args) throws Exception {
+    /**
+     * The one scenario that needs a program of its own ({@link HiDpiWindowTest}): the scale is
+     * chosen before the toolkit starts, once per JVM. Prints {@code PASS} and exits 0, or prints
+     * what went wrong and exits 1.
+     */
+    public static void main(String[] args) {
         try {
-            if (args[0].equals("hidpi")) {
-                // Before anything starts the toolkit, as the program does.
-                DisplayScale.chooseBeforeTheToolkit();
-                double scale = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice()
-                        .getDefaultConfiguration().getDefaultTransform().getScaleX();
-                check(scale == Double.parseDouble(args[1]), "the window scales by " + args[1] + ": " + scale);
-                System.out.println("PASS");
-                System.out.flush();
-                System.exit(0);
-            }
-            robot = new Robot();
-            robot.setAutoDelay(20);
-            switch (args[0]) {
-                case "open-run" -> openRunAndReplayGeneration(Path.of(args[1]), Integer.parseInt(args[2]));
-                case "refuse-foreign" -> refuseForeignRunFolder(Path.of(args[1]));
-                case "save-asks" -> saveOverAnExistingFileAsks(Path.of(args[1]), Path.of(args[2]));
-                case "layout" -> everythingIsReachableAtTheMinimumSize(Path.of(args[1]));
-                case "views" -> wholeGenerationAndBrain(Path.of(args[1]));
-                case "shortcuts" -> shortcutsWorkWhereverTheFocusIs(Path.of(args[1]), args[2]);
-                case "one-run-shown" -> oneRunIsShownAtATime(Path.of(args[1]), Path.of(args[2]));
-                case "look-closely" -> lookClosely(Path.of(args[1]), Integer.parseInt(args[2]));
-                case "settings-field" -> shortcutsInASettingsField(Path.of(args[1]));
-                default -> throw new IllegalArgumentException("no scenario " + args[0]);
-            }
+            DisplayScale.chooseBeforeTheToolkit();
+            double scale = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getDefaultScreenDevice()
+                    .getDefaultConfiguration().getDefaultTransform().getScaleX();
+            check(scale == Double.parseDouble(args[0]), "the window scales by " + args[0] + ": " + scale);
             System.out.println("PASS");
             System.out.flush();
             System.exit(0);
@@ -81,7 +66,21 @@ final class WindowScenarios {
         }
     }
 
+    /** Closes every window a scenario left open: the next one starts on an empty screen. */
+    static void closeAll() throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            for (Window open : Window.getWindows()) {
+                open.dispose();
+            }
+        });
+        window = null;
+    }
+
     private static void openWindow(ViewerRequest request) throws Exception {
+        if (robot == null) {
+            robot = new Robot();
+            robot.setAutoDelay(20);
+        }
         SwingUtilities.invokeAndWait(() -> {
             window = new MainWindow(request, problem -> { });
             window.open();
