@@ -15,6 +15,7 @@ import net.geneticreanimation.bench.MemoryCounters;
 import net.geneticreanimation.bench.Spread;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
@@ -39,8 +40,8 @@ public final class BenchCommand implements Callable<Integer> {
             description = "Settings file overriding the built-in physics, population and life span.")
     Path config;
 
-    @Option(names = "--joint", paramLabel = "KIND",
-            description = "The joint to measure, overriding the configured one: original, servo, revolute-spring or muscle.")
+    @Option(names = "--joint", paramLabel = "KIND", completionCandidates = JointKind.Keys.class,
+            description = "The joint to measure, overriding the configured one: one of ${COMPLETION-CANDIDATES}.")
     String joint;
 
     @Option(names = "--lifespan", paramLabel = "STEPS",

@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.gui.DisplayScale;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
@@ -125,7 +126,7 @@ public final class GuiCommand implements Callable<Integer> {
     private Set<View> views() {
         Set<View> views = EnumSet.noneOf(View.class);
         for (String name : show) {
-            View view = View.byKey(name.strip()).orElseThrow(() -> new CommandLine.ParameterException(
+            View view = Keyed.byKey(View.class, name.strip()).orElseThrow(() -> new CommandLine.ParameterException(
                     spec.commandLine(), "--show: no view '" + name + "'; the views are " + View.keys()));
             views.add(view);
         }

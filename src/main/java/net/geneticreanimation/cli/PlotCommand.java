@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
@@ -64,11 +65,8 @@ public final class PlotCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
-        ChartTheme look = ChartTheme.byKey(theme);
-        if (look == null) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--theme must be dark or light, was '"
-                    + theme + "'");
-        }
+        ChartTheme look = Keyed.byKey(ChartTheme.class, theme).orElseThrow(() -> new CommandLine.ParameterException(
+                spec.commandLine(), "--theme must be dark or light, was '" + theme + "'"));
         int panels = overlay ? 1 : folders.size();
         if (16 * panels > MAX_PIXELS) {
             throw new CommandLine.ParameterException(spec.commandLine(), folders.size() + " run folders do not fit"

@@ -32,10 +32,8 @@ public final class SettingsOptions {
         @Override
         public String defaultValue(CommandLine.Model.ArgSpec argSpec) {
             if (argSpec instanceof CommandLine.Model.OptionSpec option) {
-                Setting setting = Setting.ofKey(option.longestName().replaceFirst("^--", ""));
-                if (setting != null) {
-                    return setting.defaultText();
-                }
+                return Setting.ofKey(option.longestName().replaceFirst("^--", "")).map(Setting::defaultText)
+                        .orElse(null);
             }
             return null;
         }
@@ -47,7 +45,7 @@ public final class SettingsOptions {
     }
 
     /** Whether {@code setting}'s option was given on the command line. */
-    public boolean given(Setting setting) {
+    public boolean given(Setting<?> setting) {
         return mixee.commandLine().getParseResult().hasMatchedOption(option(setting));
     }
 
@@ -66,7 +64,7 @@ public final class SettingsOptions {
      */
     public void refuseWithRun(String doing, List<String> others) {
         List<String> conflicting = new ArrayList<>();
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (given(setting)) {
                 conflicting.add(option(setting));
             }
@@ -87,7 +85,7 @@ public final class SettingsOptions {
     private SettingValues explicitOptions() {
         SettingValues values = SettingValues.empty();
         CommandLine.ParseResult parsed = mixee.commandLine().getParseResult();
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (given(setting)) {
                 Object value = parsed.matchedOptionValue(option(setting), null);
                 values = values.with(setting, String.valueOf(value), option(setting));
@@ -96,7 +94,7 @@ public final class SettingsOptions {
         return values;
     }
 
-    private static String option(Setting setting) {
+    private static String option(Setting<?> setting) {
         return "--" + setting.key();
     }
 
@@ -109,12 +107,12 @@ public final class SettingsOptions {
         for (CommandLine command : root.getSubcommands().values()) {
             CommandSpec spec = command.getCommandSpec();
             boolean mixesThese = spec.mixins().values().stream().anyMatch(m -> m.userObject() instanceof SettingsOptions);
-            if (mixesThese && spec.findOption(option(Setting.values()[0])) == null) {
+            if (mixesThese && spec.findOption(option(Setting.values().get(0))) == null) {
                 for (Setting.Group group : Setting.Group.values()) {
                     CommandLine.Model.ArgGroupSpec.Builder section = CommandLine.Model.ArgGroupSpec.builder()
                             .heading("%nSettings: " + group.title() + ":%n")
                             .exclusive(false).validate(false).multiplicity("0..1");
-                    for (Setting setting : Setting.values()) {
+                    for (Setting<?> setting : Setting.values()) {
                         if (setting.group() == group) {
                             section.addArg(CommandLine.Model.OptionSpec.builder(option(setting))
                                     .paramLabel(setting.paramLabel())

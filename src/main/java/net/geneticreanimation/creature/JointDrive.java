@@ -51,18 +51,9 @@ public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Mus
         return Effector.ORIGINAL.next(command, target);
     }
 
-    /**
-     * The drive of this kind, with the servo's gain and torque cap (used by {@link JointKind#SERVO}
-     * only), the muscles' force cap (used by {@link JointKind#MUSCLE} only), and its strength (the
-     * spring constant, the torque cap or the force cap) times {@code strength}.
-     */
-    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double muscleMaxForce,
-                         double strength, double timeStep) {
-        return switch (kind) {
-            case ORIGINAL -> new RodSpring(ORIGINAL_SPRING_CONSTANT * strength, timeStep);
-            case SERVO -> new Servo(servoGain, servoMaxTorque * strength);
-            case REVOLUTE_SPRING -> new RevoluteSpring(ORIGINAL_SPRING_CONSTANT * strength);
-            case MUSCLE -> new Muscle(muscleMaxForce * strength);
-        };
+    /** Builds a kind's drive: see {@link JointKind#drive}. */
+    @FunctionalInterface
+    interface Factory {
+        JointDrive create(DriveSettings settings, double strength, double timeStep);
     }
 }

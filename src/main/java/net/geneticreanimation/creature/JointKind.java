@@ -1,32 +1,53 @@
 package net.geneticreanimation.creature;
 
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Iterator;
+import java.util.List;
+
 /**
  * The ways a gap between two segments can be joined and driven, by the name the {@code joint}
- * setting gives them. See {@link JointDrive} for what each one computes.
+ * setting gives them: each with what it is (for help texts), the parameters its drive declares
+ * and the factory that builds its {@link JointDrive}. Adding a joint is its drive class plus an
+ * entry here; the settings, help texts and the window follow.
  */
-public enum JointKind {
+public enum JointKind implements Keyed {
     /** The 2009 program's mechanism: a 10 px rod plus a spring impulse that turns the rod ({@link RodSpring}). */
-    ORIGINAL("original"),
+    ORIGINAL("original", "the 2009 program's joint, a 10 px rod plus a spring impulse that turns the rod",
+            List.of(), (parameters, strength, timeStep) ->
+                    new RodSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength, timeStep)),
     /** A revolute joint whose motor is a stiff servo on the angle between the segments ({@link Servo}). */
-    SERVO("servo"),
+    SERVO("servo", "a revolute joint whose motor is a stiff servo on the angle between the segments",
+            Servo.PARAMETERS, Servo::of),
     /** A revolute joint whose motor pushes with the original spring's torque ({@link RevoluteSpring}). */
-    REVOLUTE_SPRING("revolute-spring"),
+    REVOLUTE_SPRING("revolute-spring", "a revolute joint whose motor pushes with the original spring's torque",
+            List.of(), (parameters, strength, timeStep) ->
+                    new RevoluteSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength)),
     /**
      * Two muscles per gap, along the top and the bottom edge, each a bounded spring-damper
      * towards a rest length its own brain output sets ({@link Muscle}): two outputs per gap.
      */
-    MUSCLE("muscle", 2, true);
+    MUSCLE("muscle", "two muscles per gap, along the top and the bottom edge, each a bounded spring towards a rest "
+            + "length its own brain output sets, so that the worm bends and changes its length",
+            Muscle.PARAMETERS, Muscle::of, 2, true);
 
     private final String key;
+    private final String description;
+    private final List<DriveParameter> parameters;
+    private final JointDrive.Factory factory;
     private final int outputsPerGap;
     private final boolean changesLength;
 
-    JointKind(String key) {
-        this(key, 1, false);
+    JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory) {
+        this(key, description, parameters, factory, 1, false);
     }
 
-    JointKind(String key, int outputsPerGap, boolean changesLength) {
+    JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory,
+              int outputsPerGap, boolean changesLength) {
         this.key = key;
+        this.description = description;
+        this.parameters = List.copyOf(parameters);
+        this.factory = factory;
         this.outputsPerGap = outputsPerGap;
         this.changesLength = changesLength;
     }
@@ -45,26 +66,48 @@ public enum JointKind {
     }
 
     /** The name the {@code joint} setting uses. */
+    @Override
     public String key() {
         return key;
     }
 
-    /** The kind with this name, or null. */
-    public static JointKind ofKey(String key) {
-        for (JointKind kind : values()) {
-            if (kind.key.equals(key)) {
-                return kind;
-            }
-        }
-        return null;
+    /** What it is, in a phrase, for help texts. */
+    public String description() {
+        return description;
     }
 
-    /** Every name, for help texts and error messages: "original, servo, revolute-spring, muscle". */
-    public static String keys() {
-        StringBuilder names = new StringBuilder();
+    /** The settings its drive takes, as the drive declares them. */
+    public List<DriveParameter> parameters() {
+        return parameters;
+    }
+
+    /**
+     * Its drive, with its parameters from {@code settings} and its strength (the spring
+     * constant, the torque cap or the force cap) times {@code strength}.
+     */
+    public JointDrive drive(DriveSettings settings, double strength, double timeStep) {
+        return factory.create(settings, strength, timeStep);
+    }
+
+    /** Every kind's parameters, kind after kind. */
+    public static List<DriveParameter> allParameters() {
+        List<DriveParameter> all = new ArrayList<>();
         for (JointKind kind : values()) {
-            names.append(names.length() == 0 ? "" : ", ").append(kind.key);
+            all.addAll(kind.parameters);
         }
-        return names.toString();
+        return List.copyOf(all);
+    }
+
+    /** Every kind as "key (what it is)", the last after "or": for help texts. */
+    public static String described() {
+        return Keyed.described(List.of(values()), JointKind::description, " or ");
+    }
+
+    /** The kinds' keys, for a command-line option's candidates (picocli's {@code completionCandidates}). */
+    public static final class Keys implements Iterable<String> {
+        @Override
+        public Iterator<String> iterator() {
+            return Arrays.stream(values()).map(JointKind::key).iterator();
+        }
     }
 }

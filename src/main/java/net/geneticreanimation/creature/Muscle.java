@@ -1,5 +1,6 @@
 package net.geneticreanimation.creature;
 
+import java.util.List;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.World;
@@ -41,6 +42,18 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
  * @param maxForce the force cap of one muscle, in the original's units kg·px/s²
  */
 public record Muscle(double maxForce) implements JointDrive {
+    /**
+     * The {@code muscle-strength} setting: {@link #maxForce} before the joint strength. Its
+     * largest value, a hundred times a segment's weight in the original's gravity, is more than
+     * the strongest push the muscle's fixed spring gives over its whole range (25 kg/s² × 16 px =
+     * 400): above it the cap changes nothing but the damping (docs/reliability.md).
+     */
+    public static final DriveParameter STRENGTH = new DriveParameter("muscle-strength", 0.01, 1000,
+            "78.53981633974483", "FORCE", "joint=muscle only: the largest force of one muscle, pulling or pushing, "
+            + "in kg px/s^2, times joint-strength: the servo's torque cap over the 10 px between the two muscles "
+            + "of a gap, so that bending pushes as hard as the original spring at its largest.", true, false);
+    /** What the muscles take from the settings. */
+    public static final List<DriveParameter> PARAMETERS = List.of(STRENGTH);
     /** The shortest rest length, px: fully contracted. */
     public static final double MIN_LENGTH_PX = 2;
     /** The longest rest length, px, and the longest gap the rope allows: relaxed. */
@@ -83,6 +96,11 @@ public record Muscle(double maxForce) implements JointDrive {
         if (!(maxForce > 0.0) || !Double.isFinite(maxForce)) {
             throw new IllegalArgumentException("muscle force must be positive and finite, was " + maxForce);
         }
+    }
+
+    /** The muscles of {@code settings}, their force cap times {@code strength}. */
+    static Muscle of(DriveSettings settings, double strength, double timeStep) {
+        return new Muscle(settings.get(STRENGTH) * strength);
     }
 
     @Override

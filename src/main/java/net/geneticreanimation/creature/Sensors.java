@@ -17,7 +17,6 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
     /** One second at the original's 60 steps per second. */
     public static final int DEFAULT_SINE_PERIOD = 60;
     public static final Sensors ORIGINAL = new Sensors(List.of(SensorKind.HEIGHT), DEFAULT_SINE_PERIOD);
-    private static final double TWO_PI = 2 * Math.PI;
 
     public Sensors {
         kinds = List.copyOf(kinds);
@@ -44,47 +43,10 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
      * {@code inputs}, which must hold {@link #count} values.
      */
     public void read(SensedBody body, int step, double[] inputs) {
-        int n = body.segments();
         int k = 0;
         // Indexed, not for-each: an iterator per step would be the only allocation of a life.
         for (int kindIndex = 0; kindIndex < kinds.size(); kindIndex++) {
-            switch (kinds.get(kindIndex)) {
-                case HEIGHT -> {
-                    for (int i = 0; i < n - 1; i++) {
-                        inputs[k++] = body.yPx(i) - body.yPx(i + 1);
-                    }
-                }
-                case ANGLES -> {
-                    for (int i = 0; i < n - 1; i++) {
-                        inputs[k++] = wrap(body.angle(i + 1) - body.angle(i));
-                    }
-                }
-                case CONTACT -> {
-                    for (int i = 0; i < n; i++) {
-                        inputs[k++] = body.touchesGround(i) ? 1.0 : 0.0;
-                    }
-                }
-                case HEADING -> {
-                    double dx = body.xPx(n - 1) - body.xPx(0);
-                    double up = body.yPx(0) - body.yPx(n - 1);
-                    double length = Math.sqrt(dx * dx + up * up);
-                    boolean defined = length > 0 && Double.isFinite(length);
-                    inputs[k++] = defined ? dx / length : 1.0;
-                    inputs[k++] = defined ? up / length : 0.0;
-                }
-                case SINE -> inputs[k++] = StrictMath.sin(TWO_PI * (step % sinePeriodSteps) / sinePeriodSteps);
-            }
+            k = kinds.get(kindIndex).read(body, step, sinePeriodSteps, inputs, k);
         }
-    }
-
-    /** {@code radians} wrapped into (−π, π]. */
-    static double wrap(double radians) {
-        double a = radians % TWO_PI;
-        if (a > Math.PI) {
-            a -= TWO_PI;
-        } else if (a <= -Math.PI) {
-            a += TWO_PI;
-        }
-        return a;
     }
 }

@@ -1,5 +1,6 @@
 package net.geneticreanimation.creature;
 
+import java.util.List;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.joints.RevoluteJoint;
@@ -16,6 +17,20 @@ import org.jbox2d.dynamics.joints.RevoluteJointDef;
  * @param maxTorque torque cap, in the original's units kg·px²/s² (scale-free)
  */
 public record Servo(double gain, double maxTorque) implements JointDrive {
+    /** The {@code servo-gain} setting: {@link #gain}. */
+    public static final DriveParameter GAIN = new DriveParameter("servo-gain", 0.01, 1000, "5", "PER_S",
+            "joint=servo only: motor speed = gain x (rest angle - joint angle), in 1/s.", false, true);
+    /**
+     * The {@code servo-max-torque} setting: {@link #maxTorque} before the joint strength. Its
+     * largest value, about 13 times the original spring's strongest push (785), is the one
+     * measured stable over the corners of the allowed ranges (docs/reliability.md).
+     */
+    public static final DriveParameter MAX_TORQUE = new DriveParameter("servo-max-torque", 0.01, 1.0e4,
+            "785.3981633974483", "TORQUE", "joint=servo only: torque cap in kg px^2/s^2: the original spring "
+            + "(constant 500) at its largest push, 500 x pi/2.", true, true);
+    /** What the servo takes from the settings. */
+    public static final List<DriveParameter> PARAMETERS = List.of(GAIN, MAX_TORQUE);
+
     public Servo {
         if (!(gain > 0.0) || !Double.isFinite(gain)) {
             throw new IllegalArgumentException("servo gain must be positive and finite, was " + gain);
@@ -23,6 +38,11 @@ public record Servo(double gain, double maxTorque) implements JointDrive {
         if (!(maxTorque > 0.0) || !Double.isFinite(maxTorque)) {
             throw new IllegalArgumentException("servo torque must be positive and finite, was " + maxTorque);
         }
+    }
+
+    /** The servo of {@code settings}, its torque cap times {@code strength}. */
+    static Servo of(DriveSettings settings, double strength, double timeStep) {
+        return new Servo(settings.get(GAIN), settings.get(MAX_TORQUE) * strength);
     }
 
     @Override

@@ -3,7 +3,7 @@ package net.geneticreanimation.experiment;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.EnumSet;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import net.geneticreanimation.io.InputFileException;
@@ -52,8 +52,8 @@ public final class ExperimentFile {
         String armName = null;
         SettingValues armValues = null;
         List<String> armChanges = null;
-        Set<Setting> setAbove = EnumSet.noneOf(Setting.class);
-        Set<Setting> setInArm = EnumSet.noneOf(Setting.class);
+        Set<Setting<?>> setAbove = new HashSet<>();
+        Set<Setting<?>> setInArm = new HashSet<>();
         for (int i = 0; i < lines.size(); i++) {
             int number = i + 1;
             String line = withoutComment(lines.get(i)).strip();
@@ -103,11 +103,8 @@ public final class ExperimentFile {
                 }
                 continue;
             }
-            Setting setting = Setting.ofKey(key);
-            if (setting == null) {
-                throw new InputFileException(file, number, "unknown setting '" + excerpt(key)
-                        + "' (the keys are those of config/default.properties, and seeds)");
-            }
+            Setting<?> setting = Setting.ofKey(key).orElseThrow(() -> new InputFileException(file, number,
+                    "unknown setting '" + excerpt(key) + "' (the keys are those of config/default.properties, and seeds)"));
             if (setting == Setting.SEED) {
                 throw new InputFileException(file, number, "each run's seed comes from 'seeds'; set seeds = A-B instead");
             }
@@ -151,7 +148,7 @@ public final class ExperimentFile {
     /** The experiment's generations, checked as every setting is: its origin (file:line) and its range. */
     private static int generations(SettingValues base) throws InvalidSettingException {
         SettingValues.Value value = base.get(Setting.GENERATIONS);
-        return (Integer) Setting.GENERATIONS.type().parse(Setting.GENERATIONS.key(), value.text(), value.origin());
+        return Setting.GENERATIONS.parse(value);
     }
 
     private static String withoutComment(String line) {

@@ -30,8 +30,8 @@ abstract class SettingInput {
     abstract boolean editable();
 
     /** The control that suits {@code setting}'s type. */
-    static SettingInput of(Setting setting) {
-        if (setting.type() instanceof SettingType.Named<?> named) {
+    static SettingInput of(Setting<?> setting) {
+        if (setting.type() instanceof SettingType.Named<?, ?> named) {
             return named.list() ? new Choices(setting, named.valueNames()) : new Choice(setting, named.valueNames());
         }
         return new Text(setting);
@@ -41,7 +41,7 @@ abstract class SettingInput {
     static final class Text extends SettingInput {
         private final JTextField field = new JTextField(8);
 
-        Text(Setting setting) {
+        Text(Setting<?> setting) {
             field.setName(setting.key());
         }
 
@@ -75,7 +75,7 @@ abstract class SettingInput {
     static final class Choice extends SettingInput {
         private final JComboBox<String> list;
 
-        Choice(Setting setting, List<String> names) {
+        Choice(Setting<?> setting, List<String> names) {
             list = new JComboBox<>(names.toArray(String[]::new));
             list.setName(setting.key());
         }
@@ -116,7 +116,7 @@ abstract class SettingInput {
         private final Map<String, JCheckBox> boxes = new LinkedHashMap<>();
         private final List<String> order = new ArrayList<>();
 
-        Choices(Setting setting, List<String> names) {
+        Choices(Setting<?> setting, List<String> names) {
             panel.setName(setting.key());
             for (String name : names) {
                 JCheckBox box = new JCheckBox(name);

@@ -6,7 +6,7 @@ import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
 import java.nio.file.Path;
-import java.util.EnumMap;
+import java.util.LinkedHashMap;
 import java.util.Map;
 import java.util.Optional;
 import javax.swing.BorderFactory;
@@ -34,9 +34,17 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * Confined to the Event Dispatch Thread.
  */
 final class SettingsPanel extends JPanel implements FileActions.Fields {
-    private final Map<Setting, SettingInput> fields = new EnumMap<>(Setting.class);
+    private final Map<Setting<?>, SettingInput> fields = new LinkedHashMap<>();
     /** Tooltips wrap at this width, in pixels, so no line runs off the screen. */
     static final int TOOLTIP_WIDTH_PX = 320;
+    /** Labels other than the key in words: with a unit, or shorter. */
+    private static final Map<Setting<?>, String> LABELS = Map.of(
+            Setting.POPULATION, "population (worms)",
+            Setting.CROSSOVER_RATE, "crossover (0-1)",
+            Setting.MUTATION_RATE, "mutation (per gene)",
+            Setting.LIFESPAN, "life span (steps)",
+            Setting.SINE_PERIOD, "sine period (steps)",
+            Setting.FREE_NODES, "free brain nodes");
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
     private final JButton chooseFolder = new JButton("...");
@@ -47,7 +55,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         super(new GridBagLayout());
         setBorder(BorderFactory.createTitledBorder("Settings"));
         int row = 0;
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (!setting.inWindow()) {
                 continue;
             }
@@ -79,16 +87,8 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     }
 
     /** The label of {@code setting}'s control: its name in words, with its unit where it has one. */
-    static String label(Setting setting) {
-        return switch (setting) {
-            case POPULATION -> "population (worms)";
-            case CROSSOVER_RATE -> "crossover (0-1)";
-            case MUTATION_RATE -> "mutation (per gene)";
-            case LIFESPAN -> "life span (steps)";
-            case SINE_PERIOD -> "sine period (steps)";
-            case FREE_NODES -> "free brain nodes";
-            default -> setting.key().replace('-', ' ');
-        };
+    static String label(Setting<?> setting) {
+        return LABELS.getOrDefault(setting, setting.key().replace('-', ' '));
     }
 
     /** {@code text} as a tooltip that wraps at {@link #TOOLTIP_WIDTH_PX}. */
@@ -119,7 +119,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     /** Shows {@code config}'s values, which become the base of the next run. */
     void show(RunConfig config, int threadCount) {
         base = config;
-        Map<Setting, String> values = config.toValues();
+        Map<Setting<?>, String> values = config.toValues();
         fields.forEach((setting, field) -> field.setText(values.get(setting)));
         threads.setText(Integer.toString(threadCount));
     }
@@ -149,7 +149,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     @Override
     public RunConfig config() throws InvalidSettingException {
         SettingValues values = base.toSettingValues("settings");
-        for (Map.Entry<Setting, SettingInput> e : fields.entrySet()) {
+        for (Map.Entry<Setting<?>, SettingInput> e : fields.entrySet()) {
             values = values.with(e.getKey(), e.getValue().text(), e.getKey().key() + " field");
         }
         return RunConfig.from(values);
@@ -173,7 +173,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     }
 
     /** The control of {@code setting}. */
-    SettingInput input(Setting setting) {
+    SettingInput input(Setting<?> setting) {
         return fields.get(setting);
     }
 

@@ -3,7 +3,8 @@ package net.geneticreanimation.gui;
 import java.awt.event.KeyEvent;
 import java.util.Arrays;
 import java.util.Iterator;
-import java.util.Optional;
+import java.util.List;
+import net.geneticreanimation.creature.Keyed;
 
 /**
  * The window's optional views, which the user may show or hide: the one registry of them. The
@@ -11,7 +12,7 @@ import java.util.Optional;
  * and its errors) are made from these entries, so a new view is one entry here plus what it
  * draws. Immutable.
  */
-public enum View {
+public enum View implements Keyed {
     /** The brain at work beside the world. */
     BRAIN("brain", "Brain", KeyEvent.VK_B, "The replayed worm's brain at work beside the world"),
     /** Every worm of the replayed generation at once, not its best alone. */
@@ -31,6 +32,7 @@ public enum View {
     }
 
     /** The name the command line uses, e.g. {@code gui --show brain,generation}. */
+    @Override
     public String key() {
         return key;
     }
@@ -50,14 +52,9 @@ public enum View {
         return tooltip + " (" + KeyEvent.getKeyText(keyCode) + ")";
     }
 
-    /** The view named {@code key} on the command line, if any. */
-    public static Optional<View> byKey(String key) {
-        return Arrays.stream(values()).filter(view -> view.key.equals(key)).findFirst();
-    }
-
     /** The command-line names of the views, e.g. "brain, generation". */
     public static String keys() {
-        return String.join(", ", Arrays.stream(values()).map(View::key).toList());
+        return Keyed.keys(List.of(values()));
     }
 
     /** The command-line names, for picocli's help ({@code ${COMPLETION-CANDIDATES}}). */

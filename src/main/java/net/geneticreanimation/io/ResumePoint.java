@@ -304,7 +304,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             throw new InputFileException(file.getParent(), 0, "is not a run folder: it has no " + RunFolder.SETTINGS);
         }
         SettingValues values = SettingsFile.readRun(file);
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (!values.has(setting)) {
                 // A default would silently change the run; a run's settings must all be its own.
                 throw new InputFileException(file, 0, "lacks '" + setting.key() + "', which a run's settings must hold");

@@ -1,16 +1,16 @@
 package net.geneticreanimation.io;
 
 import java.nio.file.Path;
-import java.util.Arrays;
-import java.util.EnumMap;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.DriveParameter;
+import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
-import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
@@ -67,41 +67,41 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     /** Checks and converts raw values, which must hold every setting, the model version among them. */
     public static RunConfig from(SettingValues values) throws InvalidSettingException {
         checkModel(values.get(Setting.MODEL));
-        Map<Setting, Object> v = new EnumMap<>(Setting.class);
-        for (Setting setting : Setting.values()) {
-            v.put(setting, setting.parse(values.get(setting)));
+        Draft draft = new Draft();
+        for (Setting<?> setting : Setting.values()) {
+            setting.parseInto(values.get(setting), draft);
         }
-        int populationSize = (Integer) v.get(Setting.POPULATION);
-        int elite = (Integer) v.get(Setting.ELITE);
-        if (elite > populationSize) {
+        if (draft.elite > draft.population) {
             throw new InvalidSettingException(values.get(Setting.ELITE).origin(),
-                    Setting.ELITE.key() + " must be in 0.." + populationSize + ", was " + elite);
+                    Setting.ELITE.key() + " must be in 0.." + draft.population + ", was " + draft.elite);
         }
-        checkJointStrength(values, v);
-        GaSettings ga = new GaSettings(populationSize, (Double) v.get(Setting.CROSSOVER_RATE),
-                (Double) v.get(Setting.MUTATION_RATE), (Integer) v.get(Setting.TOURNAMENT_SIZE), elite);
-        PhysicsSettings physics = new PhysicsSettings(
-                (Double) v.get(Setting.METRES_PER_PIXEL),
-                (Double) v.get(Setting.TIME_STEP),
-                (Integer) v.get(Setting.VELOCITY_ITERATIONS),
-                (Integer) v.get(Setting.POSITION_ITERATIONS),
-                (Double) v.get(Setting.GRAVITY),
-                (Double) v.get(Setting.FRICTION),
-                (JointKind) v.get(Setting.JOINT),
-                (Double) v.get(Setting.SERVO_GAIN),
-                (Double) v.get(Setting.SERVO_MAX_TORQUE),
-                (Boolean) v.get(Setting.CONTINUOUS_COLLISION),
-                (ModelVersion) v.get(Setting.MODEL),
-                (Double) v.get(Setting.SETAE),
-                (Double) v.get(Setting.JOINT_STRENGTH),
-                (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY),
-                (Double) v.get(Setting.MUSCLE_STRENGTH));
-        @SuppressWarnings("unchecked")
-        Sensors sensors = new Sensors((List<SensorKind>) v.get(Setting.INPUTS), (Integer) v.get(Setting.SINE_PERIOD));
-        Blueprint blueprint = new Blueprint(new BodyPlan((Integer) v.get(Setting.SEGMENTS)), sensors,
-                (Integer) v.get(Setting.FREE_NODES)).forJoint(physics.joint());
-        return new RunConfig((Integer) v.get(Setting.GENERATIONS), (Long) v.get(Setting.SEED),
-                (Integer) v.get(Setting.LIFESPAN), ga, physics, blueprint);
+        checkJointStrength(values);
+        GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
+                draft.elite);
+        PhysicsSettings physics = draft.physics.build();
+        Blueprint blueprint = new Blueprint(new BodyPlan(draft.segments), new Sensors(draft.inputs, draft.sinePeriod),
+                draft.freeNodes).forJoint(physics.joint());
+        return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
+    }
+
+    /**
+     * A run config being built from checked values: each {@link Setting} puts its value in its
+     * place. Not thread-safe: it lives inside one call of {@link #from}.
+     */
+    static final class Draft {
+        int generations;
+        long seed;
+        int lifespan;
+        int population;
+        double crossoverRate;
+        double mutationRate;
+        int tournamentSize;
+        int elite;
+        final PhysicsSettings.Builder physics = PhysicsSettings.builder();
+        int segments;
+        List<SensorKind> inputs;
+        int sinePeriod;
+        int freeNodes;
     }
 
     /** The number of weights of every genome of this run. */
@@ -130,30 +130,30 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     }
 
     /**
-     * Refuses a joint strength that gravity scales beyond the stable range, or a servo whose
-     * torque cap (or muscle whose force cap) the strength takes beyond its own: each setting is in range, their product not.
+     * Refuses a joint strength that gravity scales beyond the stable range, or a drive's torque
+     * or force cap that the strength takes beyond its own range: each setting is in range, their
+     * product not.
      */
-    private static void checkJointStrength(SettingValues values, Map<Setting, Object> v) throws InvalidSettingException {
-        boolean scales = (Boolean) v.get(Setting.STRENGTH_SCALES_WITH_GRAVITY);
-        double strength = PhysicsSettings.effectiveJointStrength((Double) v.get(Setting.JOINT_STRENGTH), scales,
-                (Double) v.get(Setting.GRAVITY));
+    private static void checkJointStrength(SettingValues values) throws InvalidSettingException {
+        boolean scales = Setting.STRENGTH_SCALES_WITH_GRAVITY.parse(values.get(Setting.STRENGTH_SCALES_WITH_GRAVITY));
+        String origin = values.get(Setting.JOINT_STRENGTH).origin();
+        double strength = PhysicsSettings.effectiveJointStrength(Setting.JOINT_STRENGTH.parse(
+                values.get(Setting.JOINT_STRENGTH)), scales, Setting.GRAVITY.parse(values.get(Setting.GRAVITY)));
         if (scales) {
             if (!(strength >= PhysicsSettings.MIN_JOINT_STRENGTH && strength <= PhysicsSettings.MAX_JOINT_STRENGTH)) {
-                throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.JOINT_STRENGTH.key()
+                throw new InvalidSettingException(origin, Setting.JOINT_STRENGTH.key()
                         + " x gravity / 10 must be in [" + PhysicsSettings.MIN_JOINT_STRENGTH + ", "
                         + PhysicsSettings.MAX_JOINT_STRENGTH + "] with " + Setting.STRENGTH_SCALES_WITH_GRAVITY.key()
                         + "=true, was " + strength);
             }
         }
-        double torque = (Double) v.get(Setting.SERVO_MAX_TORQUE) * strength;
-        if (v.get(Setting.JOINT) == JointKind.SERVO && torque > PhysicsSettings.MAX_SERVO_TORQUE) {
-            throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.SERVO_MAX_TORQUE.key()
-                    + " x the joint strength must be at most " + PhysicsSettings.MAX_SERVO_TORQUE + ", was " + torque);
-        }
-        double force = (Double) v.get(Setting.MUSCLE_STRENGTH) * strength;
-        if (v.get(Setting.JOINT) == JointKind.MUSCLE && force > PhysicsSettings.MAX_MUSCLE_STRENGTH) {
-            throw new InvalidSettingException(values.get(Setting.JOINT_STRENGTH).origin(), Setting.MUSCLE_STRENGTH.key()
-                    + " x the joint strength must be at most " + PhysicsSettings.MAX_MUSCLE_STRENGTH + ", was " + force);
+        for (DriveParameter parameter : Setting.JOINT.parse(values.get(Setting.JOINT)).parameters()) {
+            Setting<Double> setting = Setting.of(parameter);
+            double scaled = setting.parse(values.get(setting)) * strength;
+            if (parameter.timesStrength() && scaled > parameter.max()) {
+                throw new InvalidSettingException(origin, parameter.key() + " x the joint strength must be at most "
+                        + parameter.max() + ", was " + scaled);
+            }
         }
     }
 
@@ -162,12 +162,10 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      * program's model must not be replayed differently.
      */
     private static void checkModel(SettingValues.Value model) throws InvalidSettingException {
-        for (ModelVersion version : ModelVersion.values()) {
-            if (model.text().equals(version.key())) {
-                return;
-            }
+        if (Keyed.byKey(ModelVersion.class, model.text()).isPresent()) {
+            return;
         }
-        String known = String.join(", ", Arrays.stream(ModelVersion.values()).map(ModelVersion::key).toList());
+        String known = Keyed.keys(List.of(ModelVersion.values()));
         if (model.origin().startsWith("--")) {
             throw new InvalidSettingException(model.origin(), "must be one of the model versions this program simulates, "
                     + known + "; was '" + Numbers.excerpt(model.text()) + "'");
@@ -178,9 +176,9 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     }
 
     /** Every setting as the text a settings file holds; doubles as Java prints them, so they read back exactly. */
-    public Map<Setting, String> toValues() {
-        Map<Setting, String> values = new EnumMap<>(Setting.class);
-        for (Setting setting : Setting.values()) {
+    public Map<Setting<?>, String> toValues() {
+        Map<Setting<?>, String> values = new LinkedHashMap<>();
+        for (Setting<?> setting : Setting.values()) {
             values.put(setting, setting.textIn(this));
         }
         return values;
@@ -189,7 +187,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     /** This config as raw values from {@code origin}, e.g. to layer command-line options over it. */
     public SettingValues toSettingValues(String origin) {
         SettingValues values = SettingValues.empty();
-        for (Map.Entry<Setting, String> e : toValues().entrySet()) {
+        for (Map.Entry<Setting<?>, String> e : toValues().entrySet()) {
             values = values.with(e.getKey(), e.getValue(), origin);
         }
         return values;

@@ -2,19 +2,21 @@ package net.geneticreanimation.io;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.function.Function;
+import net.geneticreanimation.creature.Keyed;
 
 /**
  * What values a {@link Setting} takes: how its text is checked and converted, how a value is
  * written back (so that it reads back to the same value), and the range shown in help. The one
  * place where a setting's range lives. Immutable and thread-safe.
+ *
+ * @param <T> the type of the values
  */
-public sealed interface SettingType {
+public sealed interface SettingType<T> {
     /** The value of {@code text}, or an error {@code origin: key problem}. */
-    Object parse(String key, String text, String origin) throws InvalidSettingException;
+    T parse(String key, String text, String origin) throws InvalidSettingException;
 
     /** The text that reads back to {@code value}. */
-    String format(Object value);
+    String format(T value);
 
     /** The allowed values, for help texts, e.g. {@code 2..12}. */
     String range();
@@ -29,9 +31,9 @@ public sealed interface SettingType {
     }
 
     /** A whole number in {@code min..max}. */
-    record Whole(long min, long max) implements SettingType {
+    record Whole(long min, long max) implements SettingType<Integer> {
         @Override
-        public Object parse(String key, String text, String origin) throws InvalidSettingException {
+        public Integer parse(String key, String text, String origin) throws InvalidSettingException {
             Long number = Numbers.integer(text);
             if (number == null) {
                 throw invalid(origin, key + " must be a whole number, was '" + Numbers.excerpt(text) + "'");
@@ -43,8 +45,8 @@ public sealed interface SettingType {
         }
 
         @Override
-        public String format(Object value) {
-            return Integer.toString((Integer) value);
+        public String format(Integer value) {
+            return Integer.toString(value);
         }
 
         @Override
@@ -59,9 +61,9 @@ public sealed interface SettingType {
     }
 
     /** Any 64-bit whole number. */
-    record Seed() implements SettingType {
+    record Seed() implements SettingType<Long> {
         @Override
-        public Object parse(String key, String text, String origin) throws InvalidSettingException {
+        public Long parse(String key, String text, String origin) throws InvalidSettingException {
             try {
                 return Long.parseLong(text);
             } catch (NumberFormatException e) {
@@ -71,8 +73,8 @@ public sealed interface SettingType {
         }
 
         @Override
-        public String format(Object value) {
-            return Long.toString((Long) value);
+        public String format(Long value) {
+            return Long.toString(value);
         }
 
         @Override
@@ -87,9 +89,9 @@ public sealed interface SettingType {
     }
 
     /** A finite decimal in {@code [min, max]}, written as Java prints doubles so that it reads back exactly. */
-    record Decimal(double min, double max) implements SettingType {
+    record Decimal(double min, double max) implements SettingType<Double> {
         @Override
-        public Object parse(String key, String text, String origin) throws InvalidSettingException {
+        public Double parse(String key, String text, String origin) throws InvalidSettingException {
             Double number = Numbers.decimal(text);
             if (number == null) {
                 throw invalid(origin, key + " must be a finite decimal number, was '" + Numbers.excerpt(text) + "'");
@@ -101,8 +103,8 @@ public sealed interface SettingType {
         }
 
         @Override
-        public String format(Object value) {
-            return Double.toString((Double) value);
+        public String format(Double value) {
+            return Double.toString(value);
         }
 
         @Override
@@ -117,9 +119,9 @@ public sealed interface SettingType {
     }
 
     /** {@code true} or {@code false}. */
-    record Flag() implements SettingType {
+    record Flag() implements SettingType<Boolean> {
         @Override
-        public Object parse(String key, String text, String origin) throws InvalidSettingException {
+        public Boolean parse(String key, String text, String origin) throws InvalidSettingException {
             return switch (text) {
                 case "true" -> true;
                 case "false" -> false;
@@ -128,8 +130,8 @@ public sealed interface SettingType {
         }
 
         @Override
-        public String format(Object value) {
-            return Boolean.toString((Boolean) value);
+        public String format(Boolean value) {
+            return Boolean.toString(value);
         }
 
         @Override
@@ -140,31 +142,30 @@ public sealed interface SettingType {
 
     /**
      * One of a fixed set of named values, or (when {@code list}) a comma-separated list of
-     * them, each at most once, in the order given. The values are of type {@code E}.
+     * them, each at most once, in the order given. The values are of type {@code E}; a value
+     * of the setting is of type {@code T}: {@code E}, or a list of {@code E}.
      */
-    record Named<E>(List<E> values, Function<E, String> name, boolean list) implements SettingType {
+    record Named<E extends Keyed, T>(List<E> values, boolean list) implements SettingType<T> {
         public Named {
             values = List.copyOf(values);
         }
 
         /** One of {@code values}. */
-        public static <E> Named<E> one(List<E> values, Function<E, String> name) {
-            return new Named<>(values, name, false);
+        public static <E extends Keyed> Named<E, E> one(List<E> values) {
+            return new Named<>(values, false);
         }
 
         /** A list of distinct {@code values}. */
-        public static <E> Named<E> listOf(List<E> values, Function<E, String> name) {
-            return new Named<>(values, name, true);
+        public static <E extends Keyed> Named<E, List<E>> listOf(List<E> values) {
+            return new Named<>(values, true);
         }
 
         @Override
-        public Object parse(String key, String text, String origin) throws InvalidSettingException {
+        @SuppressWarnings("unchecked") // one() and listOf() tie T to E or List<E>, as list says
+        public T parse(String key, String text, String origin) throws InvalidSettingException {
             if (!list) {
-                E value = byName(text);
-                if (value == null) {
-                    throw invalid(origin, key + " must be one of " + names() + ", was '" + Numbers.excerpt(text) + "'");
-                }
-                return value;
+                return (T) Keyed.byKey(values, text).orElseThrow(() -> invalid(origin, key + " must be one of "
+                        + names() + ", was '" + Numbers.excerpt(text) + "'"));
             }
             if (text.isBlank()) {
                 throw invalid(origin, key + " must name at least one of " + names() + ", was empty");
@@ -172,44 +173,31 @@ public sealed interface SettingType {
             List<E> chosen = new ArrayList<>();
             for (String part : text.split(",", -1)) {
                 String item = part.strip();
-                E value = byName(item);
-                if (value == null) {
-                    throw invalid(origin, key + " must list names from " + names() + ", separated by commas; '"
-                            + Numbers.excerpt(item) + "' is none of them");
-                }
+                E value = Keyed.byKey(values, item).orElseThrow(() -> invalid(origin, key + " must list names from "
+                        + names() + ", separated by commas; '" + Numbers.excerpt(item) + "' is none of them"));
                 if (chosen.contains(value)) {
                     throw invalid(origin, key + " names '" + item + "' twice");
                 }
                 chosen.add(value);
             }
-            return List.copyOf(chosen);
-        }
-
-        private E byName(String text) {
-            for (E value : values) {
-                if (name.apply(value).equals(text)) {
-                    return value;
-                }
-            }
-            return null;
+            return (T) List.copyOf(chosen);
         }
 
         private String names() {
-            return String.join(", ", valueNames());
+            return Keyed.keys(values);
         }
 
         /** The values' names, in their order: what a list or check boxes offer. */
         public List<String> valueNames() {
-            return values.stream().map(name).toList();
+            return values.stream().map(Keyed::key).toList();
         }
 
         @Override
-        @SuppressWarnings("unchecked")
-        public String format(Object value) {
+        public String format(T value) {
             if (!list) {
-                return name.apply((E) value);
+                return ((Keyed) value).key();
             }
-            return String.join(",", ((List<E>) value).stream().map(name).toList());
+            return String.join(",", ((List<?>) value).stream().map(item -> ((Keyed) item).key()).toList());
         }
 
         @Override

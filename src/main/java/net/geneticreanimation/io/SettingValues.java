@@ -1,6 +1,6 @@
 package net.geneticreanimation.io;
 
-import java.util.EnumMap;
+import java.util.LinkedHashMap;
 import java.util.Map;
 
 /**
@@ -12,23 +12,23 @@ public final class SettingValues {
     public record Value(String text, String origin) {
     }
 
-    private final Map<Setting, Value> values;
+    private final Map<Setting<?>, Value> values;
     private final String version;
 
-    SettingValues(Map<Setting, Value> values, String version) {
-        this.values = values.isEmpty() ? new EnumMap<>(Setting.class) : new EnumMap<>(values);
+    SettingValues(Map<Setting<?>, Value> values, String version) {
+        this.values = new LinkedHashMap<>(values);
         this.version = version;
     }
 
-    SettingValues(Map<Setting, Value> values) {
+    SettingValues(Map<Setting<?>, Value> values) {
         this(values, "");
     }
 
     public static SettingValues empty() {
-        return new SettingValues(new EnumMap<>(Setting.class));
+        return new SettingValues(new LinkedHashMap<>());
     }
 
-    public boolean has(Setting setting) {
+    public boolean has(Setting<?> setting) {
         return values.containsKey(setting);
     }
 
@@ -37,7 +37,7 @@ public final class SettingValues {
         return version;
     }
 
-    public Value get(Setting setting) {
+    public Value get(Setting<?> setting) {
         Value value = values.get(setting);
         if (value == null) {
             throw new IllegalStateException("no value for " + setting.key());
@@ -46,8 +46,8 @@ public final class SettingValues {
     }
 
     /** These values with {@code setting} set to {@code text}, from {@code origin}. */
-    public SettingValues with(Setting setting, String text, String origin) {
-        Map<Setting, Value> copy = new EnumMap<>(Setting.class);
+    public SettingValues with(Setting<?> setting, String text, String origin) {
+        Map<Setting<?>, Value> copy = new LinkedHashMap<>();
         copy.putAll(values);
         copy.put(setting, new Value(text, origin));
         return new SettingValues(copy, version);
@@ -55,7 +55,7 @@ public final class SettingValues {
 
     /** These values, with every value (and the version) that {@code overrides} has taking precedence. */
     public SettingValues overriddenBy(SettingValues overrides) {
-        Map<Setting, Value> copy = new EnumMap<>(Setting.class);
+        Map<Setting<?>, Value> copy = new LinkedHashMap<>();
         copy.putAll(values);
         copy.putAll(overrides.values);
         return new SettingValues(copy, overrides.version.isEmpty() ? version : overrides.version);

@@ -2,7 +2,7 @@ package net.geneticreanimation.io;
 
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.util.EnumMap;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
@@ -46,7 +46,7 @@ public final class SettingsFile {
     public static String defaultsText() {
         StringBuilder text = new StringBuilder(DEFAULTS_HEADER);
         Setting.Group group = null;
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (setting.group() != group) {
                 group = setting.group();
                 text.append("\n# --- ").append(group.title()).append(" ---\n");
@@ -76,7 +76,7 @@ public final class SettingsFile {
      */
     public static SettingValues readRun(Path file) throws InputFileException {
         SettingValues values = SettingValues.empty();
-        for (Setting setting : Setting.values()) {
+        for (Setting<?> setting : Setting.values()) {
             if (setting.valueBeforeItExisted() != null) {
                 values = values.with(setting, setting.valueBeforeItExisted(), file + " (no " + setting.key() + ")");
             }
@@ -91,7 +91,7 @@ public final class SettingsFile {
     }
 
     static SettingValues parse(Path file, String text) throws InputFileException {
-        Map<Setting, SettingValues.Value> values = new EnumMap<>(Setting.class);
+        Map<Setting<?>, SettingValues.Value> values = new LinkedHashMap<>();
         String version = null;
         List<String> lines = text.lines().toList();
         if (lines.size() > MAX_LINES) {
@@ -113,10 +113,8 @@ public final class SettingsFile {
                 version = version == null ? value : version;
                 continue;
             }
-            Setting setting = Setting.ofKey(key);
-            if (setting == null) {
-                throw new InputFileException(file, lineNumber, "unknown setting '" + Numbers.excerpt(key) + "'");
-            }
+            Setting<?> setting = Setting.ofKey(key).orElseThrow(() -> new InputFileException(file, lineNumber,
+                    "unknown setting '" + Numbers.excerpt(key) + "'"));
             if (values.containsKey(setting)) {
                 throw new InputFileException(file, lineNumber, "'" + key + "' is set twice");
             }
@@ -130,8 +128,8 @@ public final class SettingsFile {
         StringBuilder text = new StringBuilder();
         text.append(RUN_HEADER).append('\n');
         text.append(VERSION_KEY).append('=').append(version).append('\n');
-        Map<Setting, String> values = config.toValues();
-        for (Setting setting : Setting.values()) {
+        Map<Setting<?>, String> values = config.toValues();
+        for (Setting<?> setting : Setting.values()) {
             text.append(setting.key()).append('=').append(values.get(setting)).append('\n');
         }
         return text.toString();

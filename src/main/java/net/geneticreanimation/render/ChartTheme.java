@@ -2,12 +2,13 @@ package net.geneticreanimation.render;
 
 import java.awt.Color;
 import java.util.Locale;
+import net.geneticreanimation.creature.Keyed;
 
 /**
  * The colours around a chart's series: dark, as the window shows them, or light, for print.
  * Immutable.
  */
-public enum ChartTheme {
+public enum ChartTheme implements Keyed {
     DARK(Palette.BACKGROUND, Palette.PLOT_BACKGROUND, Palette.GRID, Palette.LABEL),
     /** White paper: dark labels, a pale grid, and each series' colour darkened to stand out on it. */
     LIGHT(Color.WHITE, new Color(250, 250, 252), new Color(205, 207, 215), new Color(35, 37, 45));
@@ -47,17 +48,8 @@ public enum ChartTheme {
     }
 
     /** Its name on the command line: {@code dark} or {@code light}. */
+    @Override
     public String key() {
         return name().toLowerCase(Locale.ROOT);
-    }
-
-    /** The theme named {@code key}, or null if none is. */
-    public static ChartTheme byKey(String key) {
-        for (ChartTheme theme : values()) {
-            if (theme.key().equals(key)) {
-                return theme;
-            }
-        }
-        return null;
     }
 }

@@ -34,13 +34,7 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         for (SensorKind kind : blueprint.sensors().kinds()) {
             int count = kind.count(blueprint.body());
             for (int k = 1; k <= count; k++) {
-                inputs.add(switch (kind) {
-                    case HEIGHT -> "height at joint " + k;
-                    case ANGLES -> "angle of joint " + k;
-                    case CONTACT -> "ground contact of segment " + k;
-                    case HEADING -> "heading " + (k == 1 ? "(cos)" : "(sin)");
-                    case SINE -> "sine clock";
-                });
+                inputs.add(kind.label(k));
             }
         }
         while (inputs.size() < layout.nodes()) {

@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Surface;
 import org.jbox2d.common.Settings;
@@ -10,7 +11,7 @@ import org.jbox2d.common.Settings;
  * keep model 1 forever. A new version is added (never an old one changed) whenever the same
  * settings would give other results. Immutable and thread-safe.
  */
-public enum ModelVersion {
+public enum ModelVersion implements Keyed {
     /**
      * Every box keeps jbox2d's own skin of {@link Settings#polygonRadius} (0.01 m, 0.5 px at the
      * default scale), so touching segments cannot fold flat. Every run before model versions
@@ -41,6 +42,7 @@ public enum ModelVersion {
     }
 
     /** The key of this version in settings files: its number. */
+    @Override
     public String key() {
         return Integer.toString(number);
     }

@@ -2,6 +2,8 @@ package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.PixelScale;
 import java.util.Objects;
+import net.geneticreanimation.creature.DriveParameter;
+import net.geneticreanimation.creature.DriveSettings;
 import net.geneticreanimation.creature.JointDrive;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Setae;
@@ -12,7 +14,9 @@ import net.geneticreanimation.creature.Surface;
  * iterations cannot be swapped. Lengths, gravity and torque are in the original's units
  * (pixels, kg·px²/s²) and converted once through {@link PixelScale}; the time step is
  * fixed. Values outside the ranges checked here are refused because the solver is not
- * stable or not meaningful there. Immutable.
+ * stable or not meaningful there. Build one with {@link #builder} or copy one with
+ * {@link #toBuilder} (or a {@code with...} method): no code lists the components in order.
+ * Immutable.
  *
  * @param metresPerPixel       the scale: metres per original pixel
  * @param timeStep             fixed physics step, seconds
@@ -21,20 +25,18 @@ import net.geneticreanimation.creature.Surface;
  * @param gravity              downward gravity, original px/s²
  * @param friction             friction coefficient of worm and ground
  * @param joint                how the segments are joined and driven
- * @param servoGain            with {@code joint=servo}: motor speed per radian of error, 1/s
- * @param servoMaxTorque       motor torque cap, kg·px²/s²
+ * @param drives               every joint drive's own parameters (the servo's gain, the muscles' force cap, ...)
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
  * @param model                what else the simulation computes (the boxes' skin)
  * @param setae                the worm's bristles: friction sliding tail-wards over head-wards
  * @param jointStrength        the joints' spring constant or torque cap, times the original's
  * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
- * @param muscleStrength       with {@code joint=muscle}: one muscle's force cap, kg·px/s², before the joint strength
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
-                              JointKind joint, double servoGain, double servoMaxTorque, boolean continuousCollision,
+                              JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
-                              boolean strengthScalesWithGravity, double muscleStrength) {
+                              boolean strengthScalesWithGravity) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -47,16 +49,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final double MIN_METRES_PER_PIXEL = 0.01;
     /** At this scale a segment is 10 x 5 m, the top of jbox2d's range. */
     public static final double MAX_METRES_PER_PIXEL = 0.5;
-    /**
-     * About 13 times the original spring's strongest push (785). Measured over the corners of
-     * the allowed ranges with 12 extreme genomes: no simulation broke at 10^4, while at 10^5,
-     * at the corner with the smallest scale, longest step, strongest gravity and one solver
-     * iteration, every worm did (they fling themselves beyond the sane bound).
-     */
-    public static final double MAX_SERVO_TORQUE = 1.0e4;
-    public static final double MIN_SERVO_TORQUE = 0.01;
-    public static final double MIN_SERVO_GAIN = 0.01;
-    public static final double MAX_SERVO_GAIN = 1000;
     public static final int MAX_ITERATIONS = 200;
     public static final double MAX_GRAVITY = 1000;
     public static final double MAX_FRICTION = 10;
@@ -69,14 +61,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * it too.
      */
     public static final double MAX_JOINT_STRENGTH = 10;
-    public static final double MIN_MUSCLE_STRENGTH = 0.01;
-    /**
-     * A hundred times a segment's weight in the original's gravity, more than the strongest
-     * push the muscle's fixed spring gives over its whole range (25 kg/s² × 16 px = 400): above
-     * it the cap changes nothing but the damping. The force times the joint strength must stay
-     * in it too; the stability sweep covers it (docs/reliability.md).
-     */
-    public static final double MAX_MUSCLE_STRENGTH = 1000;
 
     public PhysicsSettings {
         requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
@@ -86,20 +70,18 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("gravity", gravity, 0.0, MAX_GRAVITY);
         requireIn("friction", friction, 0.0, MAX_FRICTION);
         Objects.requireNonNull(joint, "joint");
-        requireIn("servo gain", servoGain, MIN_SERVO_GAIN, MAX_SERVO_GAIN);
-        requireIn("servo torque", servoMaxTorque, MIN_SERVO_TORQUE, MAX_SERVO_TORQUE);
+        Objects.requireNonNull(drives, "drives");
         Objects.requireNonNull(model, "model");
         requireIn("setae", setae, Setae.MIN_RATIO, Setae.MAX_RATIO);
         requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
         requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
-        if (joint == JointKind.SERVO) {
-            requireIn("servo torque times the joint strength", servoMaxTorque * effective, 0, MAX_SERVO_TORQUE);
-        }
-        requireIn("muscle strength", muscleStrength, MIN_MUSCLE_STRENGTH, MAX_MUSCLE_STRENGTH);
-        if (joint == JointKind.MUSCLE) {
-            requireIn("muscle strength times the joint strength", muscleStrength * effective, 0, MAX_MUSCLE_STRENGTH);
+        for (DriveParameter parameter : joint.parameters()) {
+            if (parameter.timesStrength()) {
+                requireIn(parameter.key() + " times the joint strength", drives.get(parameter) * effective, 0,
+                        parameter.max());
+            }
         }
     }
 
@@ -128,55 +110,54 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         }
     }
 
+    /** A builder with every drive parameter at its default and nothing else set: set every component. */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** A builder that starts from these settings. */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
     /** These settings with other solver iteration counts. */
     public PhysicsSettings withIterations(int velocity, int position) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocity, position, gravity, friction, joint, servoGain,
-                servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
+        return toBuilder().velocityIterations(velocity).positionIterations(position).build();
     }
 
     /** These settings with another gravity, px/s². */
     public PhysicsSettings withGravity(double pxPerSecondSquared) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, pxPerSecondSquared,
-                friction, joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
+        return toBuilder().gravity(pxPerSecondSquared).build();
     }
 
     /** These settings with another joint. */
     public PhysicsSettings withJoint(JointKind kind) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                kind, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
+        return toBuilder().joint(kind).build();
     }
 
     /** These settings with continuous collision on or off. */
     public PhysicsSettings withContinuousCollision(boolean on) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, on, model, setae, jointStrength, strengthScalesWithGravity, muscleStrength);
+        return toBuilder().continuousCollision(on).build();
     }
 
     /** These settings with bristles of {@code ratio} on the worm. */
     public PhysicsSettings withSetae(double ratio) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, model, ratio, jointStrength,
-                strengthScalesWithGravity, muscleStrength);
+        return toBuilder().setae(ratio).build();
     }
 
     /** These settings with another joint strength, scaled with gravity or not. */
     public PhysicsSettings withJointStrength(double strength, boolean scalesWithGravity) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, strength, scalesWithGravity, muscleStrength);
+        return toBuilder().jointStrength(strength).strengthScalesWithGravity(scalesWithGravity).build();
     }
 
-    /** These settings with another muscle force cap, kg·px/s². */
-    public PhysicsSettings withMuscleStrength(double force) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, model, setae, jointStrength,
-                strengthScalesWithGravity, force);
+    /** These settings with a joint drive's parameter at {@code value}. */
+    public PhysicsSettings with(DriveParameter parameter, double value) {
+        return toBuilder().drive(parameter, value).build();
     }
 
     /** These settings under another model version. */
     public PhysicsSettings withModel(ModelVersion version) {
-        return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity, friction,
-                joint, servoGain, servoMaxTorque, continuousCollision, version, setae, jointStrength,
-                strengthScalesWithGravity, muscleStrength);
+        return toBuilder().model(version).build();
     }
 
     public PixelScale scale() {
@@ -189,6 +170,123 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     }
 
     public JointDrive drive() {
-        return JointDrive.of(joint, servoGain, servoMaxTorque, muscleStrength, effectiveJointStrength(), timeStep);
+        return joint.drive(drives, effectiveJointStrength(), timeStep);
+    }
+
+    /**
+     * Physics settings by name, one component at a time; {@link #build} checks them all.
+     * Not thread-safe: a builder belongs to the code that fills it.
+     */
+    public static final class Builder {
+        private double metresPerPixel;
+        private double timeStep;
+        private int velocityIterations;
+        private int positionIterations;
+        private double gravity;
+        private double friction;
+        private JointKind joint;
+        private DriveSettings drives = DriveSettings.defaults();
+        private boolean continuousCollision;
+        private ModelVersion model;
+        private double setae;
+        private double jointStrength;
+        private boolean strengthScalesWithGravity;
+
+        private Builder() {
+        }
+
+        private Builder(PhysicsSettings from) {
+            metresPerPixel = from.metresPerPixel;
+            timeStep = from.timeStep;
+            velocityIterations = from.velocityIterations;
+            positionIterations = from.positionIterations;
+            gravity = from.gravity;
+            friction = from.friction;
+            joint = from.joint;
+            drives = from.drives;
+            continuousCollision = from.continuousCollision;
+            model = from.model;
+            setae = from.setae;
+            jointStrength = from.jointStrength;
+            strengthScalesWithGravity = from.strengthScalesWithGravity;
+        }
+
+        public Builder metresPerPixel(double value) {
+            metresPerPixel = value;
+            return this;
+        }
+
+        public Builder timeStep(double seconds) {
+            timeStep = seconds;
+            return this;
+        }
+
+        public Builder velocityIterations(int value) {
+            velocityIterations = value;
+            return this;
+        }
+
+        public Builder positionIterations(int value) {
+            positionIterations = value;
+            return this;
+        }
+
+        /** Both solver iteration counts at once. */
+        public Builder iterations(int value) {
+            return velocityIterations(value).positionIterations(value);
+        }
+
+        public Builder gravity(double pxPerSecondSquared) {
+            gravity = pxPerSecondSquared;
+            return this;
+        }
+
+        public Builder friction(double value) {
+            friction = value;
+            return this;
+        }
+
+        public Builder joint(JointKind kind) {
+            joint = kind;
+            return this;
+        }
+
+        /** A joint drive's parameter; it must be in its range. */
+        public Builder drive(DriveParameter parameter, double value) {
+            drives = drives.with(parameter, value);
+            return this;
+        }
+
+        public Builder continuousCollision(boolean on) {
+            continuousCollision = on;
+            return this;
+        }
+
+        public Builder model(ModelVersion version) {
+            model = version;
+            return this;
+        }
+
+        public Builder setae(double ratio) {
+            setae = ratio;
+            return this;
+        }
+
+        public Builder jointStrength(double factor) {
+            jointStrength = factor;
+            return this;
+        }
+
+        public Builder strengthScalesWithGravity(boolean scales) {
+            strengthScalesWithGravity = scales;
+            return this;
+        }
+
+        /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
+        public PhysicsSettings build() {
+            return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
+                    friction, joint, drives, continuousCollision, model, setae, jointStrength,
+                    strengthScalesWithGravity);
+        }
     }
 }

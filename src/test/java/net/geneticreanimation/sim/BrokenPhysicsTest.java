@@ -13,6 +13,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Servo;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -56,8 +57,9 @@ class BrokenPhysicsTest {
 
     private static PhysicsSettings physics(double metresPerPixel, double timeStep, int iterations, double gravity,
                                            double friction, double gain, double torque) {
-        return new PhysicsSettings(metresPerPixel, timeStep, iterations, iterations, gravity, friction, JointKind.SERVO,
-                gain, torque, false, ModelVersion.NEWEST, 1, 1, false, 78.53981633974483);
+        return DEFAULTS.toBuilder().metresPerPixel(metresPerPixel).timeStep(timeStep).iterations(iterations)
+                .gravity(gravity).friction(friction).joint(JointKind.SERVO).drive(Servo.GAIN, gain)
+                .drive(Servo.MAX_TORQUE, torque).build();
     }
 
     /**
@@ -65,7 +67,7 @@ class BrokenPhysicsTest {
      * smallest and largest scale and time step, strongest gravity, fewest iterations.
      */
     static Stream<Arguments> hardCorners() {
-        double maxTorque = PhysicsSettings.MAX_SERVO_TORQUE;
+        double maxTorque = Servo.MAX_TORQUE.max();
         double minScale = PhysicsSettings.MIN_METRES_PER_PIXEL;
         double maxScale = PhysicsSettings.MAX_METRES_PER_PIXEL;
         double shortStep = PhysicsSettings.MIN_TIME_STEP;
@@ -87,8 +89,7 @@ class BrokenPhysicsTest {
                 Arguments.of("weakest servo, longest step",
                         physics(maxScale, longStep, 1, 1000, 10, 0.01, 0.01)),
                 Arguments.of("continuous collision with the strongest servo",
-                        new PhysicsSettings(minScale, longStep, 20, 20, 1000, 0.2, JointKind.SERVO, 1000, maxTorque, true,
-                                ModelVersion.NEWEST, 1, 1, false, 78.53981633974483)));
+                        physics(minScale, longStep, 20, 1000, 0.2, 1000, maxTorque).withContinuousCollision(true)));
     }
 
     @ParameterizedTest(name = "{0}")
@@ -140,7 +141,7 @@ class BrokenPhysicsTest {
 
     @ParameterizedTest(name = "{0}={1} is refused")
     @MethodSource("unstableSettings")
-    void settingsOutsideTheStableRangeAreRefusedUpFront(Setting setting, String value, String problem) {
+    void settingsOutsideTheStableRangeAreRefusedUpFront(Setting<?> setting, String value, String problem) {
         var values = SettingsFile.defaults().with(setting, value, "test.properties:3");
         assertThatThrownBy(() -> RunConfig.from(values))
                 .isInstanceOf(InvalidSettingException.class)
@@ -151,10 +152,10 @@ class BrokenPhysicsTest {
         return Stream.of(
                 Arguments.of(Setting.METRES_PER_PIXEL, "0.001", "must be in [0.01, 0.5], was 0.001"),
                 Arguments.of(Setting.METRES_PER_PIXEL, "1", "must be in [0.01, 0.5], was 1.0"),
-                Arguments.of(Setting.SERVO_MAX_TORQUE, "100000", "must be in [0.01, 10000.0], was 100000.0"),
+                Arguments.of(Setting.of(Servo.MAX_TORQUE), "100000", "must be in [0.01, 10000.0], was 100000.0"),
                 Arguments.of(Setting.TIME_STEP, "0.1", "must be in [0.001, 0.06666666666666667], was 0.1"),
                 Arguments.of(Setting.TIME_STEP, "0.0001", "must be in [0.001, 0.06666666666666667], was 1.0E-4"),
-                Arguments.of(Setting.SERVO_GAIN, "1e9", "must be in [0.01, 1000.0], was 1.0E9"),
+                Arguments.of(Setting.of(Servo.GAIN), "1e9", "must be in [0.01, 1000.0], was 1.0E9"),
                 Arguments.of(Setting.GRAVITY, "-10", "must be in [0.0, 1000.0], was -10.0"),
                 Arguments.of(Setting.VELOCITY_ITERATIONS, "0", "must be in 1..200, was 0"),
                 Arguments.of(Setting.LIFESPAN, "0", "must be in 1..10000000, was 0"));
@@ -164,14 +165,13 @@ class BrokenPhysicsTest {
     void theStableRangesAdmitTheDefaults() {
         assertThat(DEFAULTS.metresPerPixel()).isBetween(PhysicsSettings.MIN_METRES_PER_PIXEL,
                 PhysicsSettings.MAX_METRES_PER_PIXEL);
-        assertThat(DEFAULTS.servoMaxTorque()).isLessThanOrEqualTo(PhysicsSettings.MAX_SERVO_TORQUE);
+        assertThat(DEFAULTS.drives().get(Servo.MAX_TORQUE)).isLessThanOrEqualTo(Servo.MAX_TORQUE.max());
     }
 
     @Test
     void aSoundWormOfALongLifeWithoutGravityTravelsPastTheStartBoundWithoutBeingScoredBroken() {
         // The settings of a hostile test's finding: a worm that drifts steadily, with finite values throughout.
-        PhysicsSettings drifting = new PhysicsSettings(0.01, 0.0666, 1, 1, 0, 0, JointKind.SERVO, 1000, 10000, false,
-                ModelVersion.NEWEST, 1, 1, false, 78.53981633974483);
+        PhysicsSettings drifting = physics(0.01, 0.0666, 1, 0, 0, 1000, 10000);
         java.util.SplittableRandom random = new java.util.SplittableRandom(1);
         Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
         Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random);

@@ -79,7 +79,7 @@ class EffectorSettingsTest {
         assertThat(physics.withJoint(JointKind.ORIGINAL).drive()).isEqualTo(new RodSpring(1000, physics.timeStep()));
         assertThat(physics.withJoint(JointKind.REVOLUTE_SPRING).drive()).isEqualTo(new RevoluteSpring(1000));
         assertThat(physics.withJoint(JointKind.SERVO).drive())
-                .isEqualTo(new Servo(physics.servoGain(), physics.servoMaxTorque() * 2));
+                .isEqualTo(new Servo(physics.drives().get(Servo.GAIN), physics.drives().get(Servo.MAX_TORQUE) * 2));
     }
 
     @Test

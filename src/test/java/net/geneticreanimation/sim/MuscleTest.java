@@ -110,9 +110,8 @@ class MuscleTest {
         // The smallest scale makes jbox2d's linear slop (0.005 m) half a pixel, the strongest
         // gravity presses the gaps shut: no rope may come that close to its own ends.
         for (double scale : new double[] {PhysicsSettings.MIN_METRES_PER_PIXEL, 0.02}) {
-            PhysicsSettings physics = new PhysicsSettings(scale, PHYSICS.timeStep(), 1, 1, PhysicsSettings.MAX_GRAVITY,
-                    0.2, JointKind.MUSCLE, PHYSICS.servoGain(), PHYSICS.servoMaxTorque(), false, PHYSICS.model(), 1, 1,
-                    false, PhysicsSettings.MAX_MUSCLE_STRENGTH);
+            PhysicsSettings physics = PHYSICS.toBuilder().metresPerPixel(scale).iterations(1)
+                    .gravity(PhysicsSettings.MAX_GRAVITY).drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).build();
             Arena arena = new Arena(physics);
             Worm worm = arena.addWorm(MUSCLED);
             for (int step = 0; step < 4000; step++) {

@@ -8,6 +8,7 @@ import java.util.SplittableRandom;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.RunConfig;
 import org.jbox2d.common.MathUtils;
 import org.jbox2d.common.Settings;
 import org.junit.jupiter.api.Test;
@@ -55,8 +56,8 @@ class PlatformDeterminismTest {
             alternating[i] = i % 2 == 0 ? 1 : -1;
         }
         genomes.add(new Genome(alternating));
-        PhysicsSettings physics = new PhysicsSettings(0.02, 1.0 / 60, 20, 10, 10, 0.2, JointKind.SERVO, 5, 785.3981633974483,
-                false, ModelVersion.V1, 1, 1, false, 78.53981633974483);
+        // Model 1's servo, as every run before model versions were recorded.
+        PhysicsSettings physics = RunConfig.defaults().physics().withJoint(JointKind.SERVO).withModel(ModelVersion.V1);
         List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, Blueprint.ORIGINAL, 4000).fitness()).toList();
         assertThat(fitness).containsExactly(-50.287795066833496, -22.916030883789062, -59.64558124542236,
                 -45.87559700012207, -51.036953926086426);

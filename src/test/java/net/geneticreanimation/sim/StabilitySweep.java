@@ -7,9 +7,12 @@ import java.util.SplittableRandom;
 import java.util.function.IntToDoubleFunction;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Servo;
 import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.RunConfig;
 
 /**
  * The measurement behind the physics setting ranges (docs/reliability.md): extreme genomes
@@ -20,6 +23,7 @@ import net.geneticreanimation.evolution.Score;
  */
 public final class StabilitySweep {
     private static final int LIFESPAN = 4000;
+    private static final PhysicsSettings BASE = RunConfig.defaults().physics();
 
     private StabilitySweep() {
     }
@@ -90,7 +94,6 @@ public final class StabilitySweep {
 
     /** Every combination of the extremes of each setting for {@code joint}, with the strongest servo and muscles. */
     private static List<PhysicsSettings> corners(JointKind joint) {
-        double torque = PhysicsSettings.MAX_SERVO_TORQUE;
         List<PhysicsSettings> corners = new ArrayList<>();
         for (double scale : new double[] {PhysicsSettings.MIN_METRES_PER_PIXEL, PhysicsSettings.MAX_METRES_PER_PIXEL}) {
             for (double step : new double[] {PhysicsSettings.MIN_TIME_STEP, 1.0 / 60, PhysicsSettings.MAX_TIME_STEP}) {
@@ -99,9 +102,10 @@ public final class StabilitySweep {
                         for (double friction : new double[] {0, 10}) {
                             // Only the servo uses the gain.
                             for (double gain : joint == JointKind.SERVO ? new double[] {0.01, 1000} : new double[] {5}) {
-                                corners.add(new PhysicsSettings(scale, step, iterations, iterations, gravity,
-                                        friction, joint, gain, torque, false, ModelVersion.NEWEST, 1, 1, false,
-                                        PhysicsSettings.MAX_MUSCLE_STRENGTH));
+                                corners.add(BASE.toBuilder().metresPerPixel(scale).timeStep(step)
+                                        .iterations(iterations).gravity(gravity).friction(friction).joint(joint)
+                                        .drive(Servo.GAIN, gain).drive(Servo.MAX_TORQUE, Servo.MAX_TORQUE.max())
+                                        .drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).build());
                             }
                         }
                     }
