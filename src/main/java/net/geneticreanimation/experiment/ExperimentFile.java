@@ -3,7 +3,7 @@ package net.geneticreanimation.experiment;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashSet;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import net.geneticreanimation.io.InputFileException;
@@ -52,8 +52,8 @@ public final class ExperimentFile {
         String armName = null;
         SettingValues armValues = null;
         List<String> armChanges = null;
-        Set<Setting<?>> setAbove = new HashSet<>();
-        Set<Setting<?>> setInArm = new HashSet<>();
+        Set<Setting<?>> setAbove = new LinkedHashSet<>();
+        Set<Setting<?>> setInArm = new LinkedHashSet<>();
         for (int i = 0; i < lines.size(); i++) {
             int number = i + 1;
             String line = withoutComment(lines.get(i)).strip();
