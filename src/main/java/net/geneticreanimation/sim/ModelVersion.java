@@ -2,7 +2,6 @@ package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.PixelScale;
-import net.geneticreanimation.creature.Surface;
 import org.jbox2d.common.Settings;
 
 /**
@@ -50,10 +49,5 @@ public enum ModelVersion implements Keyed {
     /** The skin of every box at {@code scale}, metres. */
     public float skinMetres(PixelScale scale) {
         return this == V1 ? Settings.polygonRadius : scale.length(skinPx);
-    }
-
-    /** The surface of every box of this model: {@code friction} and this version's skin. */
-    public Surface surface(PixelScale scale, double friction) {
-        return new Surface((float) friction, skinMetres(scale));
     }
 }

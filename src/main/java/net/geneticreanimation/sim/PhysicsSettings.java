@@ -166,7 +166,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
 
     /** The surface of every box, worm, ground and wall alike: the friction and the model's skin. */
     public Surface surface() {
-        return model.surface(scale(), friction);
+        return new Surface((float) friction, model.skinMetres(scale()));
     }
 
     public JointDrive drive() {
