@@ -4,32 +4,36 @@ import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.dynamics.FixtureDef;
 
 /**
- * What a box's surface is made of: its friction, and the skin jbox2d keeps around it. jbox2d
+ * What a box's surface is made of: its friction, its restitution, and the skin jbox2d keeps around it. jbox2d
  * treats every polygon as rounded by its radius (the skin): two boxes touch when their skins
  * meet, so resting boxes stay up to two skins apart. The skin is part of the model: with
  * jbox2d's own, two touching worm segments cannot fold flat against each other (see
  * docs/model.md, "The skin"). Immutable and thread-safe.
  *
- * @param friction   friction coefficient
- * @param skinMetres the polygon radius jbox2d keeps around the box, metres
+ * @param friction    friction coefficient
+ * @param restitution bounciness: the share of the speed along the contact's normal kept in a bounce, in [0, 1]
+ * @param skinMetres  the polygon radius jbox2d keeps around the box, metres
  */
-public record Surface(float friction, float skinMetres) {
+public record Surface(float friction, float restitution, float skinMetres) {
     public Surface {
         if (!(friction >= 0f) || !Float.isFinite(friction)) {
             throw new IllegalArgumentException("friction must be finite and not negative, was " + friction);
+        }
+        if (!(restitution >= 0f && restitution <= 1f)) {
+            throw new IllegalArgumentException("restitution must be in [0, 1], was " + restitution);
         }
         if (!(skinMetres > 0f) || !Float.isFinite(skinMetres)) {
             throw new IllegalArgumentException("skin must be positive and finite, was " + skinMetres);
         }
     }
 
-    /** A fixture of {@code box} with this surface, its skin set on the box, and no restitution. */
+    /** A fixture of {@code box} with this surface, its skin set on the box. */
     public FixtureDef fixture(PolygonShape box) {
         box.m_radius = skinMetres;
         FixtureDef fixture = new FixtureDef();
         fixture.shape = box;
         fixture.friction = friction;
-        fixture.restitution = 0f;
+        fixture.restitution = restitution;
         return fixture;
     }
 }

@@ -104,6 +104,12 @@ public final class Setting<T> implements Keyed {
             new SettingType.Decimal(0, PhysicsSettings.MAX_FRICTION), "0.2", "MU", false,
             "Friction of worm and ground (the original engine's default, 0.2).",
             c -> c.physics().friction(), (d, v) -> d.physics.friction(v));
+    /** Every run before the setting existed had none: jbox2d's default, the original engine's. */
+    public static final Setting<Double> RESTITUTION = new Setting<>("restitution", Group.SIMULATION,
+            new SettingType.Decimal(0, 1), "0", "E", false,
+            "Bounciness of worm and ground: the share of its speed a box keeps bouncing off (the original "
+            + "engine's 0: no bounce; 1: a perfect bounce).",
+            c -> c.physics().restitution(), (d, v) -> d.physics.restitution(v), "0");
     /** Runs from before the setting existed all used the revolute servo. */
     public static final Setting<JointKind> JOINT = new Setting<>("joint", Group.SIMULATION,
             SettingType.Named.one(List.of(JointKind.values())), "original", "KIND", true,

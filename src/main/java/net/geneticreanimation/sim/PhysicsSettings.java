@@ -24,6 +24,7 @@ import net.geneticreanimation.creature.Surface;
  * @param positionIterations   jbox2d position solver iterations per step
  * @param gravity              downward gravity, original px/s²
  * @param friction             friction coefficient of worm and ground
+ * @param restitution          bounciness of worm and ground, in [0, 1]: 0 no bounce (the original's)
  * @param joint                how the segments are joined and driven
  * @param drives               every joint drive's own parameters (the servo's gain, the muscles' force cap, ...)
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
@@ -36,7 +37,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
-                              boolean strengthScalesWithGravity) {
+                              boolean strengthScalesWithGravity, double restitution) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -74,6 +75,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         Objects.requireNonNull(model, "model");
         requireIn("setae", setae, Setae.MIN_RATIO, Setae.MAX_RATIO);
         requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
+        requireIn("restitution", restitution, 0, 1);
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
         requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
@@ -164,9 +166,9 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return new PixelScale(metresPerPixel);
     }
 
-    /** The surface of every box, worm, ground and wall alike: the friction and the model's skin. */
+    /** The surface of every box, worm, ground and wall alike: the friction, the restitution and the model's skin. */
     public Surface surface() {
-        return new Surface((float) friction, model.skinMetres(scale()));
+        return new Surface((float) friction, (float) restitution, model.skinMetres(scale()));
     }
 
     public JointDrive drive() {
@@ -191,6 +193,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private double setae;
         private double jointStrength;
         private boolean strengthScalesWithGravity;
+        private double restitution;
 
         private Builder() {
         }
@@ -209,6 +212,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             setae = from.setae;
             jointStrength = from.jointStrength;
             strengthScalesWithGravity = from.strengthScalesWithGravity;
+            restitution = from.restitution;
         }
 
         public Builder metresPerPixel(double value) {
@@ -282,11 +286,16 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder restitution(double value) {
+            restitution = value;
+            return this;
+        }
+
         /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity);
+                    strengthScalesWithGravity, restitution);
         }
     }
 }

@@ -132,7 +132,7 @@ class SensorsTest {
             fixture.shape = box;
             fixture.friction = 0.2f;
             ground.createFixture(fixture);
-            worm = new Worm(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, org.jbox2d.common.Settings.polygonRadius),
+            worm = new Worm(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, 0f, org.jbox2d.common.Settings.polygonRadius),
                     Setae.NONE);
         }
 
