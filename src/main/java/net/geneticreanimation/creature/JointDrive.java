@@ -10,9 +10,10 @@ import org.jbox2d.dynamics.World;
  * after the brain has acted and before the next physics step.
  *
  * <p>Angles here are jbox2d's (counter-clockwise positive, the mirror of the original's);
- * lengths are metres.
+ * lengths are metres. A kind of joint is a drive plus its {@link JointKind} entry, which
+ * names it, lists the parameters the drive declares and builds it.
  */
-public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Muscle {
+public interface JointDrive {
     /**
      * The original's spring constant, in its units kg·px²/s² per radian (a torque per radian of
      * error): scale it with {@link PixelScale#torque}.

@@ -277,11 +277,6 @@ public final class Setting<T> implements Keyed {
         return valueBeforeItExisted;
     }
 
-    /** This setting's value in {@code config}. */
-    public T valueIn(RunConfig config) {
-        return valueIn.apply(config);
-    }
-
     /** This setting's value in {@code config}, as a settings file writes it. */
     public String textIn(RunConfig config) {
         return type.format(valueIn.apply(config));
