@@ -10,7 +10,8 @@ import java.util.Objects;
  *
  * @param key           the setting's key, e.g. {@code servo-gain}; named after the drive
  * @param min           the smallest value allowed
- * @param max           the largest value allowed; with {@code timesStrength}, also the cap on the value times the joint strength
+ * @param max           the largest value allowed; with {@code timesStrength}, also the cap on the
+ *                      value times the joint strength
  * @param defaultText   the default, as a settings file writes it
  * @param paramLabel    the placeholder in help, e.g. {@code PER_S}
  * @param help          what it means, in a sentence or two, starting with the joint it is for
@@ -25,7 +26,8 @@ public record DriveParameter(String key, double min, double max, String defaultT
         Objects.requireNonNull(paramLabel, "paramLabel");
         Objects.requireNonNull(help, "help");
         if (!(min <= max) || !Double.isFinite(min) || !Double.isFinite(max)) {
-            throw new IllegalArgumentException(key + ": the range must be finite and not empty, was [" + min + ", " + max + "]");
+            throw new IllegalArgumentException(key + ": the range must be finite and not empty, was [" + min + ", "
+                    + max + "]");
         }
         double value = Double.parseDouble(defaultText);
         if (!(value >= min && value <= max)) {
