@@ -10,9 +10,10 @@ import org.jbox2d.dynamics.World;
  * after the brain has acted and before the next physics step.
  *
  * <p>Angles here are jbox2d's (counter-clockwise positive, the mirror of the original's);
- * lengths are metres.
+ * lengths are metres. A kind of joint is a drive plus its {@link JointKind} entry, which
+ * names it, lists the parameters the drive declares and builds it.
  */
-public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Muscle {
+public interface JointDrive {
     /**
      * The original's spring constant, in its units kg·px²/s² per radian (a torque per radian of
      * error): scale it with {@link PixelScale#torque}.
@@ -51,18 +52,9 @@ public sealed interface JointDrive permits RodSpring, Servo, RevoluteSpring, Mus
         return Effector.ORIGINAL.next(command, target);
     }
 
-    /**
-     * The drive of this kind, with the servo's gain and torque cap (used by {@link JointKind#SERVO}
-     * only), the muscles' force cap (used by {@link JointKind#MUSCLE} only), and its strength (the
-     * spring constant, the torque cap or the force cap) times {@code strength}.
-     */
-    static JointDrive of(JointKind kind, double servoGain, double servoMaxTorque, double muscleMaxForce,
-                         double strength, double timeStep) {
-        return switch (kind) {
-            case ORIGINAL -> new RodSpring(ORIGINAL_SPRING_CONSTANT * strength, timeStep);
-            case SERVO -> new Servo(servoGain, servoMaxTorque * strength);
-            case REVOLUTE_SPRING -> new RevoluteSpring(ORIGINAL_SPRING_CONSTANT * strength);
-            case MUSCLE -> new Muscle(muscleMaxForce * strength);
-        };
+    /** Builds a kind's drive: see {@link JointKind#drive}. */
+    @FunctionalInterface
+    interface Factory {
+        JointDrive create(DriveSettings settings, double strength, double timeStep);
     }
 }
