@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
+import net.geneticreanimation.io.InputFileException;
 
 /**
  * One whole benchmark run, in the order that keeps the figures comparable: evaluations
@@ -20,7 +21,8 @@ public final class Bench {
         this.progress = progress;
     }
 
-    public BenchReport run(boolean compareSolverSettings) throws IOException, InterruptedException {
+    public BenchReport run(boolean compareSolverSettings)
+            throws IOException, InterruptedException, InputFileException {
         double loadBefore = MemoryCounters.systemLoadAverage();
         EvaluationBench.Figures evaluation = new EvaluationBench(settings, progress).run();
         GenerationBench generations = new GenerationBench(settings);

@@ -9,9 +9,11 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 
 /**
  * Times whole generations end to end as {@code evolve} runs them, through the same
@@ -48,7 +50,7 @@ public final class GenerationBench {
      * steps, evaluated on {@code threads} threads.
      */
     public Figures run(int population, int lifespan, int repetitions, int threads)
-            throws IOException, InterruptedException {
+            throws IOException, InterruptedException, InputFileException {
         GaSettings base = settings.ga();
         GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
@@ -58,8 +60,8 @@ public final class GenerationBench {
         Path directory = Files.createTempDirectory("bench-run");
         try {
             Timings timings = new Timings(config.generations());
-            new EvolutionRun(config, RunFolder.create(directory, config, "bench"), threads)
-                    .execute(null, timings);
+            new EvolutionRun(RunStart.fresh(config, RunFolder.create(directory, config, "bench")), threads)
+                    .evolve(timings);
             double[] ms = new double[repetitions];
             double[] recordMs = new double[repetitions];
             for (int r = 0; r < repetitions; r++) {

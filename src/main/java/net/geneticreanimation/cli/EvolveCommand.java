@@ -19,6 +19,7 @@ import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.render.BestGifRecorder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 import net.geneticreanimation.sim.ReplayTrack;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -84,10 +85,9 @@ public final class EvolveCommand implements Callable<Integer> {
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
-        EvolutionRun run = new EvolutionRun(config, folder, threadCount);
-        List<Genome> first = start;
+        EvolutionRun run = new EvolutionRun(RunStart.fresh(config, folder, start), threadCount);
         EvolutionRun.Observer observer = observer(config, folder, report);
-        return watch(folder, report, () -> run.execute(first, observer));
+        return watch(folder, report, () -> run.evolve(observer));
     }
 
     private int resume(int threadCount) throws Exception {
@@ -103,9 +103,6 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
         refuseRecordingTooLong(config);
-        if (!point.finished()) {
-            point.checkByRecomputing(threadCount);
-        }
         if (point.statsRebuilt()) {
             console.printf(Locale.ROOT, "Note: %s was missing; rebuilt from generation files 0..%d, which hold every"
                     + " fitness.%n", RunFolder.STATS, point.nextGeneration() - 1);
@@ -126,8 +123,8 @@ public final class EvolveCommand implements Callable<Integer> {
         }
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         report.resumingAfter(point.nextGeneration() - 1);
-        EvolutionRun run = EvolutionRun.resuming(point, threadCount);
-        return watch(point.folder(), report, () -> run.resume(point, observer(config, point.folder(), report)));
+        EvolutionRun run = new EvolutionRun(RunStart.saved(point), threadCount);
+        return watch(point.folder(), report, () -> run.evolve(observer(config, point.folder(), report)));
     }
 
     private void refuseRecordingTooLong(RunConfig config) {
@@ -144,7 +141,7 @@ public final class EvolveCommand implements Callable<Integer> {
 
     /** A run to carry out: a fresh one or a resumed one. */
     private interface RunSteps {
-        Generation run() throws IOException, InterruptedException;
+        Generation run() throws IOException, InterruptedException, InputFileException;
     }
 
     /**
@@ -152,7 +149,8 @@ public final class EvolveCommand implements Callable<Integer> {
      * failed write says which generations are safe and how to go on once the disk has room.
      */
     @SuppressWarnings("try") // the signal handler is needed for its scope only, never named in it
-    private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
+    private int watch(RunFolder folder, GenerationReport report, RunSteps steps)
+            throws IOException, InputFileException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
                 report.finished(folder, steps.run());

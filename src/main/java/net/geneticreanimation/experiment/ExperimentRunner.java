@@ -18,6 +18,7 @@ import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 
 /**
  * Carries out an experiment's runs, several at once, each on one evaluation thread: on a
@@ -178,14 +179,9 @@ public final class ExperimentRunner {
         };
         if (!Files.exists(directory.resolve(RunFolder.SETTINGS))) {
             RunFolder folder = RunFolder.create(directory, plan.config(), version);
-            new EvolutionRun(plan.config(), folder, 1).execute(null, progress);
+            new EvolutionRun(RunStart.fresh(plan.config(), folder), 1).evolve(progress);
         } else {
-            ResumePoint point = ResumePoint.read(directory);
-            if (!point.finished()) {
-                // As evolve --resume does: a hand-edited folder would continue into a run unlike the one it began.
-                point.checkByRecomputing(1);
-            }
-            EvolutionRun.resuming(point, 1).resume(point, progress);
+            new EvolutionRun(RunStart.saved(ResumePoint.read(directory)), 1).evolve(progress);
         }
         observer.runDone(task);
     }

@@ -8,9 +8,7 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.swing.SwingUtilities;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
-import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.sim.RecordingLife;
 import net.geneticreanimation.sim.ReplayTrack;
@@ -43,12 +41,7 @@ final class EvolutionWorker implements RunControl {
         void ended(Generation last, boolean stopped, String problem);
     }
 
-    /** What the run thread carries out: a new run, or a resumed one. */
-    private interface Steps {
-        Generation run(EvolutionRun.Observer observer) throws IOException, InterruptedException;
-    }
-
-    private final Steps steps;
+    private final EvolutionRun run;
     private final RecordingLife lives;
     private final Listener listener;
     private final Object pauseLock = new Object();
@@ -59,31 +52,12 @@ final class EvolutionWorker implements RunControl {
     private Thread thread;
 
     /**
-     * @param start the first population, or null for a random one from the seed
+     * @param run   a new or a resumed run (a resumed one first simulates its last generation again,
+     *              here, off the Event Dispatch Thread)
      * @param lives the life {@code run} simulates its worms with, if it keeps them; else null
      */
-    EvolutionWorker(EvolutionRun run, List<Genome> start, RecordingLife lives, Listener listener) {
-        this(observer -> run.execute(start, observer), lives, listener);
-    }
-
-    /**
-     * Continues the run saved in {@code point}; {@code run} is {@code EvolutionRun.resuming(point,
-     * threads, ...)}, and {@code lives} as for a new run.
-     */
-    EvolutionWorker(EvolutionRun run, ResumePoint point, RecordingLife lives, Listener listener) {
-        this(observer -> {
-            // Here, off the Event Dispatch Thread: simulating the last generation again takes a generation's time.
-            try {
-                point.checkByRecomputing(Runtime.getRuntime().availableProcessors());
-            } catch (InputFileException e) {
-                throw new IOException(e.getMessage(), e);
-            }
-            return run.resume(point, observer);
-        }, lives, listener);
-    }
-
-    private EvolutionWorker(Steps steps, RecordingLife lives, Listener listener) {
-        this.steps = steps;
+    EvolutionWorker(EvolutionRun run, RecordingLife lives, Listener listener) {
+        this.run = run;
         this.lives = lives;
         this.listener = listener;
     }
@@ -101,12 +75,14 @@ final class EvolutionWorker implements RunControl {
         String problem = null;
         boolean stopped = false;
         try {
-            steps.run(new Observer());
+            run.evolve(new Observer());
         } catch (InterruptedException | ClosedByInterruptException e) {
             // Stop may land while a file is written: the atomic write then leaves the old file.
             stopped = true;
         } catch (IOException e) {
             problem = "cannot write the run folder: " + e.getMessage();
+        } catch (InputFileException e) {
+            problem = "cannot continue: " + e.getMessage();
         } catch (RuntimeException e) {
             problem = "the run failed: " + e;
         }

@@ -1,8 +1,5 @@
 package net.geneticreanimation.gui;
 
-import java.util.List;
-import net.geneticreanimation.evolution.Genome;
-import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.sim.RecordingLife;
 
@@ -21,29 +18,14 @@ interface RunControl {
 
     /** Starts the thread that carries out a run; the window's starts an {@link EvolutionWorker}. */
     interface Starter {
-        /** Starts {@code run} from {@code start} (null: from the seed), reporting to {@code listener}. */
-        RunControl start(EvolutionRun run, List<Genome> start, RecordingLife lives, EvolutionWorker.Listener listener);
-
-        /** Continues the run saved in {@code point}. */
-        RunControl resume(EvolutionRun run, ResumePoint point, RecordingLife lives, EvolutionWorker.Listener listener);
+        /** Starts {@code run}, new or resumed, reporting to {@code listener}. */
+        RunControl start(EvolutionRun run, RecordingLife lives, EvolutionWorker.Listener listener);
 
         /** Each run on an {@link EvolutionWorker} thread. */
-        Starter WORKER = new Starter() {
-            @Override
-            public RunControl start(EvolutionRun run, List<Genome> start, RecordingLife lives,
-                                    EvolutionWorker.Listener listener) {
-                EvolutionWorker worker = new EvolutionWorker(run, start, lives, listener);
-                worker.start();
-                return worker;
-            }
-
-            @Override
-            public RunControl resume(EvolutionRun run, ResumePoint point, RecordingLife lives,
-                                     EvolutionWorker.Listener listener) {
-                EvolutionWorker worker = new EvolutionWorker(run, point, lives, listener);
-                worker.start();
-                return worker;
-            }
+        Starter WORKER = (run, lives, listener) -> {
+            EvolutionWorker worker = new EvolutionWorker(run, lives, listener);
+            worker.start();
+            return worker;
         };
     }
 }

@@ -14,6 +14,7 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 import net.geneticreanimation.sim.RecordingLife;
 import net.geneticreanimation.sim.ReplayTrack;
 
@@ -133,9 +134,9 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         show(config, folder.directory(), List.of(), false, true);
         awaitingFirst = true;
         RecordingLife lives = keptLives(config);
-        EvolutionRun next = lives == null ? new EvolutionRun(config, folder, threads)
-                : new EvolutionRun(config, folder, threads, lives);
-        begin(() -> starter.start(next, from == null ? null : from.genomes(), lives, this),
+        RunStart runStart = RunStart.fresh(config, folder, from == null ? null : from.genomes());
+        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
+        begin(() -> starter.start(next, lives, this),
                 "Evolving into " + folder.directory() + " ...");
     }
 
@@ -168,9 +169,9 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         show(history.config(), history.directory(), history.generations(), false, true);
         awaitingFirst = history.generations().isEmpty();
         RecordingLife lives = keptLives(history.config());
-        EvolutionRun next = lives == null ? EvolutionRun.resuming(history.point(), threads)
-                : EvolutionRun.resuming(history.point(), threads, lives);
-        begin(() -> starter.resume(next, history.point(), lives, this),
+        RunStart runStart = RunStart.saved(history.point());
+        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
+        begin(() -> starter.start(next, lives, this),
                 "Continuing " + history.directory() + " at generation " + history.point().nextGeneration()
                         + " of 0.." + (history.config().generations() - 1) + " ...");
     }

@@ -12,10 +12,6 @@ import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.evolution.Evaluator;
-import net.geneticreanimation.evolution.Evolution;
-import net.geneticreanimation.evolution.GeneticAlgorithm;
-import net.geneticreanimation.sim.ParallelEvaluator;
 import net.geneticreanimation.sim.Trial;
 
 /**
@@ -29,7 +25,9 @@ import net.geneticreanimation.sim.Trial;
  * generation is the remains of one that was cut short. Reading checks that the folder tells one
  * consistent story (the last generation's file reproduces its statistics line), so a
  * hand-edited or damaged folder is refused with {@code file:line: problem} rather than
- * continued into a run that differs from an uninterrupted one.
+ * continued into a run that differs from an uninterrupted one. That the last generation is
+ * what simulating and breeding give is checked where the run continues, which simulates it
+ * again ({@code run.EvolutionRun}); this class reads and writes files only.
  *
  * <p>Every generation's randomness depends on the seed and its number alone, and a generation
  * read back from its file breeds exactly as the one in memory did (genes and fitness are
@@ -179,7 +177,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
      * its own (see {@link RunFolder#generationOf}), never anything else. Rewrites the last complete generation's best file
      * if it is missing. The files removed would be rewritten with the same bytes anyway; they go
      * so that a run stopped again before reaching them leaves no stale file. Call it holding the
-     * folder's {@link RunClaim}, as {@code EvolutionRun.resume} does.
+     * folder's {@link RunClaim}, as a resumed {@code EvolutionRun} does.
      *
      * @throws IOException if a file cannot be removed or written, or {@code stats.csv} counts
      *                     other generations than when this point was read (another run wrote it)
@@ -215,69 +213,28 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
     }
 
     /**
-     * Recomputes the last complete generation and checks that the file holds exactly what an
-     * uninterrupted run would have: simulating its individuals again, that each scores exactly
-     * the fitness the file records; then that they are, in order, those that breeding the
-     * generation before gives (generation 0: the run's starting population), since the next
-     * generation is bred from them by position. This catches lines swapped or edited by hand
-     * and a folder made by a program version that simulates differently, any of which would
-     * continue into a run unlike the original. Costs one generation's evaluation. Results do
-     * not depend on {@code threads}.
+     * Reads generation {@code number}, complete, from its file and checks it against its line of
+     * {@code stats.csv}: for a check that compares it with what the run makes of it.
      *
-     * @throws InputFileException naming the line of the first individual that differs
+     * @throws InputFileException if the file is missing, malformed or contradicts {@code stats.csv}
      */
-    public void checkByRecomputing(int threads) throws InputFileException, InterruptedException {
-        if (lastComplete.isEmpty()) {
-            return;
+    public Generation readGeneration(int number) throws InputFileException {
+        if (number < 0 || number >= nextGeneration()) {
+            throw new IllegalArgumentException("generation " + number + " is not complete in " + folder.directory());
         }
-        Generation last = lastComplete.get();
-        List<Genome> genomes = last.individuals().stream().map(Individual::genome).toList();
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(),
-                threads)) {
-            List<Score> scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
-            for (int i = 0; i < genomes.size(); i++) {
-                double recorded = last.individuals().get(i).fitness();
-                double simulated = scores.get(i).fitness();
-                if (Double.compare(recorded, simulated) != 0) {
-                    throw new InputFileException(folder.generationFile(last.number()),
-                            PopulationFile.FIRST_INDIVIDUAL_LINE + i, "records fitness " + recorded + " but simulating"
-                            + " it again gives " + simulated + ": the file was edited, or the run was made by a version"
-                            + " that simulates differently (" + (version.isEmpty() ? "unknown" : version) + ");"
-                            + " continuing it would not give the run it began");
-                }
-            }
-            // Lines moved together with their fitness pass the simulation; the order is checked by breeding.
-            checkOrder(last, new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed()));
-        }
+        Generation generation = readGeneration(folder.generationFile(number), number, config);
+        checkStatsRow(folder.directory().resolve(RunFolder.STATS), folder.statsRows(), generation);
+        return generation;
     }
 
-    /** Checks that {@code last} holds, in order, the genomes its run made for it. */
-    private void checkOrder(Generation last, Evolution evolution) throws InputFileException {
-        int number = last.number();
-        List<Genome> expected;
-        String origin;
-        if (number == 0) {
-            Optional<List<Genome>> start = readStartPopulation(folder.directory(), config);
-            expected = start.orElseGet(() -> evolution.randomPopulation(config.genomeLength()));
-            origin = start.isPresent() ? RunFolder.INITIAL_POPULATION : "the seed's random population";
-        } else {
-            Path before = folder.generationFile(number - 1);
-            Generation previous = readGeneration(before, number - 1, config);
-            checkStatsRow(folder.directory().resolve(RunFolder.STATS), folder.statsRows(), previous);
-            expected = evolution.genomesAfter(previous);
-            origin = "breeding " + RunFolder.generationFileName(number - 1);
-        }
-        for (int i = 0; i < expected.size(); i++) {
-            Genome held = last.individuals().get(i).genome();
-            if (!held.equals(expected.get(i))) {
-                int elsewhere = expected.indexOf(held);
-                throw new InputFileException(folder.generationFile(number), PopulationFile.FIRST_INDIVIDUAL_LINE + i,
-                        (elsewhere >= 0 ? "holds the individual that " + origin + " puts on line "
-                                + (PopulationFile.FIRST_INDIVIDUAL_LINE + elsewhere) + ": lines were moved"
-                                : "is not the individual that " + origin + " gives: the file was edited, or the folder"
-                                + " mixes runs") + "; continuing it would not give the run it began");
-            }
-        }
+    /**
+     * The population the run started from, {@code initial-population.txt}, read now; empty for a
+     * run that started from the seed's random population.
+     *
+     * @throws InputFileException if the file is malformed or holds another population size
+     */
+    public Optional<List<Genome>> readInitialPopulation() throws InputFileException {
+        return readStartPopulation(folder.directory(), config);
     }
 
     /** Checks that {@code generation}'s line of {@code stats.csv} gives the statistics of its file. */

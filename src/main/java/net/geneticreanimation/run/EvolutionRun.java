@@ -9,6 +9,7 @@ import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
@@ -17,36 +18,39 @@ import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
- * One evolution run from start to end, writing its {@link RunFolder} as it goes: the single
- * driver behind both {@code evolve} and the GUI, so their folders are interchangeable.
+ * One evolution run from its {@link RunStart} to its end, writing its {@link RunFolder} as it
+ * goes: the single driver behind {@code evolve}, {@code experiment} and the GUI, so their folders
+ * are interchangeable.
  *
  * <p>Runs on the calling thread and evaluates on {@code threads} worker threads. Interrupt the
  * calling thread to stop: the generation in progress is abandoned and every finished one is
- * already on disk; {@link #resume} continues it later, with the same result as if it had never
- * stopped. While it runs, it holds a {@link RunClaim} on the folder, so no other run writes
- * it at the same time. Not thread-safe; the observer is called from the calling thread, except
- * {@link Observer#evaluated}, which comes from worker threads.
+ * already on disk; a run from a {@link RunStart#saved saved start} continues it later, with the
+ * same result as if it had never stopped. While it runs, it holds a {@link RunClaim} on the
+ * folder, so no other run writes it at the same time. Not thread-safe; the observer is called
+ * from the calling thread, except {@link Observer#evaluated}, which comes from worker threads.
  */
 public final class EvolutionRun {
+    private final RunStart start;
     private final RunConfig config;
     private final RunFolder folder;
     private final int threads;
     private final Life life;
 
-    public EvolutionRun(RunConfig config, RunFolder folder, int threads) {
-        this(config, folder, threads, Life.of(config.physics(), config.blueprint(), config.lifespan()));
+    public EvolutionRun(RunStart start, int threads) {
+        this(start, threads, Life.of(start.config().physics(), start.config().blueprint(), start.config().lifespan()));
     }
 
     /**
-     * A run whose worms are simulated by {@code life}, which must be {@code config}'s life (it
+     * A run whose worms are simulated by {@code life}, which must be the start's config's life (it
      * may keep what it sees, as the window does to show the newest generation).
      */
-    public EvolutionRun(RunConfig config, RunFolder folder, int threads, Life life) {
+    public EvolutionRun(RunStart start, int threads, Life life) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
-        this.config = config;
-        this.folder = folder;
+        this.start = start;
+        this.config = start.config();
+        this.folder = start.folder();
         this.threads = threads;
         this.life = life;
     }
@@ -76,13 +80,26 @@ public final class EvolutionRun {
     }
 
     /**
-     * Evaluates {@code start} (or, if null, a random population from the seed) as generation 0
-     * and evolves until the configured number of generations is done.
+     * Evolves from the start until the configured number of generations is done. A fresh start
+     * is evaluated as generation 0. A saved one is checked first (its last complete generation
+     * simulated and bred again must give what its files hold), then what a cut-short generation
+     * left is removed, and the run goes on from the last complete generation (or evaluates
+     * generation 0 again if none is complete); the folder ends up byte for byte as if the run had
+     * never stopped.
      *
      * @return the last generation
+     * @throws InputFileException if a saved run's files do not hold what the run made
      */
+    public Generation evolve(Observer observer) throws IOException, InterruptedException, InputFileException {
+        if (start instanceof RunStart.Saved saved) {
+            return evolveSaved(saved.point(), observer);
+        }
+        return evolveFresh(((RunStart.Fresh) start).population().orElse(null), observer);
+    }
+
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
-    public Generation execute(List<Genome> start, Observer observer) throws IOException, InterruptedException {
+    private Generation evolveFresh(List<Genome> population, Observer observer)
+            throws IOException, InterruptedException {
         try (RunClaim claim = folder.claim();
              ParallelEvaluator evaluator = new ParallelEvaluator(life, threads)) {
             if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
@@ -92,29 +109,21 @@ public final class EvolutionRun {
                         + " created; continue it with --resume");
             }
             Evolution evolution = evolution(evaluator);
-            return continueFrom(evolution, evaluateFirst(evolution, start, observer), observer);
+            return continueFrom(evolution, evaluateFirst(evolution, population, observer), observer);
         }
     }
 
-    /**
-     * Continues the run saved in {@code point}, which must be this run's folder and settings
-     * (see {@link #resuming}): first removes what a cut-short generation left, then evolves from
-     * the last complete generation (or evaluates generation 0 again if none is complete) until
-     * the configured number of generations is done. The folder ends up byte for byte as if the
-     * run had never stopped.
-     *
-     * @return the last generation
-     */
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
-    public Generation resume(ResumePoint point, Observer observer) throws IOException, InterruptedException {
-        if (point.folder() != folder || !point.config().equals(config)) {
-            throw new IllegalArgumentException("the resume point belongs to another run; use EvolutionRun.resuming");
-        }
+    private Generation evolveSaved(ResumePoint point, Observer observer)
+            throws IOException, InterruptedException, InputFileException {
         // The folder read may since have been swapped for another: checked before the claim
         // (which would add a lock file to the other folder) and again under it.
         folder.checkUnchanged();
         try (RunClaim claim = RunClaim.take(folder)) {
             folder.checkUnchanged();
+            if (!point.finished()) {
+                SavedRunCheck.check(point, threads);
+            }
             point.discardUnfinished();
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
@@ -127,16 +136,6 @@ public final class EvolutionRun {
                 return continueFrom(evolution, current, observer);
             }
         }
-    }
-
-    /** The run that continues {@code point}: call {@link #resume} with the same point. */
-    public static EvolutionRun resuming(ResumePoint point, int threads) {
-        return new EvolutionRun(point.config(), point.folder(), threads);
-    }
-
-    /** The run that continues {@code point} with its worms simulated by {@code life} (see the constructor). */
-    public static EvolutionRun resuming(ResumePoint point, int threads, Life life) {
-        return new EvolutionRun(point.config(), point.folder(), threads, life);
     }
 
     private Evolution evolution(ParallelEvaluator evaluator) {

@@ -42,9 +42,10 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
     }
 
     /** Makes the run straight through into a new folder, sampling the heap as it goes. */
-    public List<HeapSample> runWhole(Path directory, String version) throws IOException, InterruptedException {
+    public List<HeapSample> runWhole(Path directory, String version)
+            throws IOException, InterruptedException, InputFileException {
         List<HeapSample> heap = new ArrayList<>();
-        new EvolutionRun(config, RunFolder.create(directory, config, version), threads).execute(null,
+        new EvolutionRun(RunStart.fresh(config, RunFolder.create(directory, config, version)), threads).evolve(
                 new EvolutionRun.Observer() {
                     @Override
                     public void generationDone(Generation generation) {
@@ -67,15 +68,15 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
             throws IOException, InputFileException, InvalidSettingException {
         List<Integer> stops = stops();
         List<Integer> ends = new ArrayList<>();
-        EvolutionRun first = new EvolutionRun(config, RunFolder.create(directory, config, version), threads);
+        EvolutionRun first = new EvolutionRun(RunStart.fresh(config, RunFolder.create(directory, config, version)),
+                threads);
         int firstStop = stops.isEmpty() ? -1 : stops.get(0);
-        piece(() -> first.execute(null, stopAfter(firstStop)));
+        piece(() -> first.evolve(stopAfter(firstStop)));
         ends.add(StatsFile.count(directory.resolve(RunFolder.STATS)) - 1);
         for (int piece = 1; piece < pieces; piece++) {
-            ResumePoint point = ResumePoint.read(directory);
-            EvolutionRun run = EvolutionRun.resuming(point, threads);
+            EvolutionRun run = new EvolutionRun(RunStart.saved(ResumePoint.read(directory)), threads);
             int stop = piece < stops.size() ? stops.get(piece) : -1;
-            piece(() -> run.resume(point, stopAfter(stop)));
+            piece(() -> run.evolve(stopAfter(stop)));
             ends.add(StatsFile.count(directory.resolve(RunFolder.STATS)) - 1);
         }
         return List.copyOf(ends);
@@ -83,10 +84,10 @@ public record Soak(RunConfig config, int pieces, int sampleEvery, int threads) {
 
     /** One piece of a run, which ends when the run is done or stopped by interrupt. */
     private interface Piece {
-        Generation run() throws IOException, InterruptedException;
+        Generation run() throws IOException, InterruptedException, InputFileException;
     }
 
-    private static void piece(Piece piece) throws IOException {
+    private static void piece(Piece piece) throws IOException, InputFileException {
         try {
             piece.run();
         } catch (InterruptedException stopped) {

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
@@ -115,8 +116,8 @@ class OutFolderTest {
         RunFolder folder = RunFolder.create(swapped, SmallRuns.config(2, 4, 20, 3), SmallRuns.VERSION);
         deleteTree(swapped);
         Files.createSymbolicLink(swapped, user);
-        EvolutionRun run = new EvolutionRun(SmallRuns.config(2, 4, 20, 3), folder, 1);
-        assertThatThrownBy(() -> run.execute(null, new EvolutionRun.Observer() {
+        EvolutionRun run = new EvolutionRun(RunStart.fresh(SmallRuns.config(2, 4, 20, 3), folder), 1);
+        assertThatThrownBy(() -> run.evolve(new EvolutionRun.Observer() {
         })).isInstanceOf(java.io.IOException.class).hasMessageContaining(swapped + ": is no longer the folder this run"
                 + " began writing");
         assertThat(net.geneticreanimation.run.Soak.names(user)).containsExactly("mine.txt");
@@ -127,7 +128,7 @@ class OutFolderTest {
         ResumePoint point = ResumePoint.read(cut);
         deleteTree(cut);
         Files.createSymbolicLink(cut, user);
-        assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
         })).hasMessageContaining(cut + ": is no longer the folder this run began writing");
         assertThat(net.geneticreanimation.run.Soak.names(user)).containsExactly("mine.txt");
     }

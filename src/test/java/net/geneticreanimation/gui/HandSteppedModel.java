@@ -4,8 +4,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.AbstractExecutorService;
 import java.util.concurrent.TimeUnit;
-import net.geneticreanimation.evolution.Genome;
-import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.sim.RecordingLife;
 
@@ -49,17 +47,11 @@ final class HandSteppedModel {
         };
         RunControl.Starter starter = new RunControl.Starter() {
             @Override
-            public RunControl start(EvolutionRun evolution, List<Genome> start, RecordingLife lives,
+            public RunControl start(EvolutionRun evolution, RecordingLife lives,
                                     EvolutionWorker.Listener listener) {
                 run = listener;
                 stopped = false;
                 return control;
-            }
-
-            @Override
-            public RunControl resume(EvolutionRun evolution, ResumePoint point, RecordingLife lives,
-                                     EvolutionWorker.Listener listener) {
-                return start(evolution, null, lives, listener);
             }
         };
         model = new ViewerModel("test", starter, tick -> {

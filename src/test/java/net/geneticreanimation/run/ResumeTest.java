@@ -48,7 +48,7 @@ class ResumeTest {
 
     private static void resume(Path folder) throws Exception {
         ResumePoint point = ResumePoint.read(folder);
-        EvolutionRun.resuming(point, 2).resume(point, new EvolutionRun.Observer() {
+        new EvolutionRun(RunStart.saved(point), 2).evolve(new EvolutionRun.Observer() {
         });
     }
 
@@ -137,8 +137,8 @@ class ResumeTest {
         for (int stopAfter : new int[] {0, 2, 4}) {
             Path folder = temp.resolve("stopped-" + stopAfter);
             RunFolder runFolder = RunFolder.create(folder, CONFIG, SmallRuns.VERSION);
-            EvolutionRun run = new EvolutionRun(CONFIG, runFolder, 2);
-            assertThatThrownBy(() -> run.execute(null, stopAfter(stopAfter)))
+            EvolutionRun run = new EvolutionRun(RunStart.fresh(CONFIG, runFolder), 2);
+            assertThatThrownBy(() -> run.evolve(stopAfter(stopAfter)))
                     .isInstanceOf(InterruptedException.class);
             Thread.interrupted();
             assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(stopAfter + 1);
@@ -185,7 +185,7 @@ class ResumeTest {
         ResumePoint point = ResumePoint.read(folder);
         AtomicInteger first = new AtomicInteger(-1);
         AtomicInteger count = new AtomicInteger();
-        EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
             @Override
             public void generationDone(Generation generation) {
                 first.compareAndSet(-1, generation.number());
@@ -263,7 +263,7 @@ class ResumeTest {
         ResumePoint point = ResumePoint.read(folder);
         Files.copy(uninterrupted.resolve(RunFolder.STATS), folder.resolve(RunFolder.STATS),
                 java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
         })).isInstanceOf(IOException.class).hasMessage(folder + ": the run changed since it was read; read it again");
     }
 
@@ -273,7 +273,7 @@ class ResumeTest {
         Path folder = crashedAfter(2, "claimed");
         ResumePoint point = ResumePoint.read(folder);
         try (RunClaim claim = RunClaim.take(point.folder())) {
-            assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+            assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
             })).isInstanceOf(RunClaim.Busy.class).hasMessage(folder + ": this program is already writing this run");
         }
         assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(3);

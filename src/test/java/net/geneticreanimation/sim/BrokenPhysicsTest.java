@@ -22,6 +22,7 @@ import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -125,7 +126,7 @@ class BrokenPhysicsTest {
         for (int lifespan : new int[] {1, 300}) {
             RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics, Blueprint.ORIGINAL);
             Path folder = temp.resolve("life-" + lifespan);
-            new EvolutionRun(config, RunFolder.create(folder, config, "test"), 2).execute(null,
+            new EvolutionRun(RunStart.fresh(config, RunFolder.create(folder, config, "test")), 2).evolve(
                     new EvolutionRun.Observer() {
                     });
             try (Stream<Path> files = Files.list(folder)) {

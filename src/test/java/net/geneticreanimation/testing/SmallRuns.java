@@ -9,10 +9,12 @@ import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 
 /** Short real runs (small population, short life span) for tests that need a run folder. */
 public final class SmallRuns {
@@ -41,11 +43,13 @@ public final class SmallRuns {
             String startText = start == null ? null
                     : PopulationFile.format(start.stream().map(g -> new Individual(g, Score.of(0))).toList());
             RunFolder folder = RunFolder.create(directory, config, VERSION, startText);
-            new EvolutionRun(config, folder, 1).execute(start, new EvolutionRun.Observer() {
+            new EvolutionRun(RunStart.fresh(config, folder, start), 1).evolve(new EvolutionRun.Observer() {
             });
             return directory;
         } catch (IOException e) {
             throw new UncheckedIOException(e);
+        } catch (InputFileException e) {
+            throw new IllegalStateException("a new run reads no run files", e);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new IllegalStateException(e);
