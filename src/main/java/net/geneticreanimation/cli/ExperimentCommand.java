@@ -16,6 +16,7 @@ import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.sim.ParallelEvaluator;
 import picocli.CommandLine;
+import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -52,16 +53,28 @@ public final class ExperimentCommand implements Callable<Integer> {
             + ParallelEvaluator.MAX_THREADS + " (default: all ${sys:available.cores} cores).")
     Integer jobs;
 
-    @Option(names = "--tasks", description = "Print one command per (arm, seed), to run elsewhere; run nothing.")
-    boolean tasks;
+    /** What the command does instead of running the experiment: at most one of these. */
+    static final class Instead {
+        @Option(names = "--tasks", description = "Print one command per (arm, seed), to run elsewhere; run nothing.")
+        boolean tasks;
 
-    @Option(names = "--report", description = "Write the report of the finished runs; run nothing.")
-    boolean report;
+        @ArgGroup(exclusive = false, multiplicity = "1")
+        Report report;
+    }
 
-    @Option(names = "--compare", paramLabel = "ARM,ARM...", split = ",", description = "With --report: report"
-            + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<arm>+<arm>..."
-            + " (say, an arm against a control that is not the file's first arm).")
-    List<String> compare;
+    /** The report, and the arms it compares; the group is there exactly when --report is given. */
+    static final class Report {
+        @Option(names = "--report", required = true, description = "Write the report of the finished runs; run nothing.")
+        boolean report;
+
+        @Option(names = "--compare", paramLabel = "ARM,ARM...", split = ",", description = "With --report: report"
+                + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<arm>+<arm>..."
+                + " (say, an arm against a control that is not the file's first arm).")
+        List<String> compare;
+    }
+
+    @ArgGroup(exclusive = true)
+    Instead instead;
 
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
@@ -69,9 +82,6 @@ public final class ExperimentCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws Exception {
-        if (tasks && report) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--tasks and --report cannot be combined");
-        }
         if (out.toString().isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
         }
@@ -80,19 +90,17 @@ public final class ExperimentCommand implements Callable<Integer> {
                     + " experiment's; choose another folder");
         }
         Experiment experiment = selected(ExperimentFile.read(file));
-        if (tasks) {
+        if (instead != null && instead.tasks) {
             printTasks(experiment);
             return Main.OK;
         }
-        if (compare != null && !report) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--compare needs --report");
-        }
-        if (report && compare != null) {
-            Experiment compared = compared(experiment);
+        Report report = instead == null ? null : instead.report;
+        if (report != null && report.compare != null) {
+            Experiment compared = compared(experiment, report.compare);
             String folder = "compare-" + String.join("+", compared.arms().stream().map(Arm::name).toList());
             return ExperimentReportWriter.write(compared, out, out.resolve(folder), spec.commandLine().getOut());
         }
-        if (report) {
+        if (report != null) {
             return ExperimentReportWriter.write(experiment, out, out, spec.commandLine().getOut());
         }
         return run(experiment);
@@ -124,7 +132,7 @@ public final class ExperimentCommand implements Callable<Integer> {
     }
 
     /** The arms {@code --compare} names, in its order. */
-    private Experiment compared(Experiment experiment) {
+    private Experiment compared(Experiment experiment, List<String> compare) {
         if (arm != null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--compare and --arm cannot be combined");
         }

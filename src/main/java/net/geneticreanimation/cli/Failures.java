@@ -26,7 +26,7 @@ final class Failures {
     private static int usage(CommandLine.ParameterException e, String[] args) {
         CommandLine command = e.getCommandLine();
         PrintWriter err = command.getErr();
-        err.println(command.getCommandSpec().qualifiedName() + ": " + e.getMessage()
+        err.println(command.getCommandSpec().qualifiedName() + ": " + GroupRules.message(e)
                 + " (see '" + command.getCommandSpec().qualifiedName() + " --help')");
         if (isVerbose(command)) {
             e.printStackTrace(err);

@@ -28,6 +28,7 @@ import net.geneticreanimation.sim.MotionSummary;
 import net.geneticreanimation.sim.ReplayTrack;
 import net.geneticreanimation.sim.Trial;
 import picocli.CommandLine;
+import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -55,45 +56,77 @@ public final class ReplayCommand implements Callable<Integer> {
     @Option(names = "--config", paramLabel = "FILE", description = "Settings file overriding run.properties or the defaults.")
     Path config;
 
-    @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
-    boolean headless;
+    /**
+     * A replay without a window: at least one of --headless and --gif, and what may be added to
+     * them (picocli refuses --check or --trace alone, naming what they need).
+     */
+    static final class Simulation {
+        @ArgGroup(exclusive = false, multiplicity = "1")
+        Output output;
 
-    @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly (with --all: every one).")
-    boolean check;
+        @Option(names = "--check", description = "With --headless or --gif: exit 1 unless the recomputed fitness equals the recorded one exactly (with --all: every one).")
+        boolean check;
 
-    @Option(names = "--all", description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
-            + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
-            + "step " + Gait.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
-    boolean all;
+        @Option(names = "--trace", paramLabel = "CSV",
+                description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
+                        + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
+        Path trace;
+    }
 
-    @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
-    Path csvOut;
+    /** Where a replay without a window goes. */
+    static final class Output {
+        @Option(names = "--headless", description = "Simulate without a window and print recomputed and recorded fitness.")
+        boolean headless;
 
-    @Option(names = "--trace", paramLabel = "CSV",
-            description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
-                    + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
-    Path trace;
+        @Option(names = "--gif", paramLabel = "OUT.gif",
+                description = "Record the replay to a looping animated GIF at the 1x pace, with no window (no display needed), and print the fitness as --headless does.")
+        Path gif;
+    }
 
-    @Option(names = "--gif", paramLabel = "OUT.gif",
-            description = "Record the replay to a looping animated GIF at the 1x pace, with no window (no display needed), and print the fitness as --headless does.")
-    Path gif;
+    /** Every individual of each file, one CSV line each: the group is there exactly when --all is given. */
+    static final class Every {
+        @Option(names = "--all", required = true, description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
+                + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
+                + "step " + Gait.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
+        boolean all;
+
+        @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
+        Path csvOut;
+    }
+
+    @ArgGroup(exclusive = false)
+    Simulation simulation;
+
+    @ArgGroup(exclusive = false)
+    Every every;
+
+    private boolean headless() {
+        return simulation != null && simulation.output.headless;
+    }
+
+    private Path gif() {
+        return simulation == null ? null : simulation.output.gif;
+    }
+
+    private Path trace() {
+        return simulation == null ? null : simulation.trace;
+    }
+
+    private boolean check() {
+        return simulation != null && simulation.check;
+    }
+
+    private Path csvOut() {
+        return every == null ? null : every.csvOut;
+    }
 
     @Override
     public Integer call() throws Exception {
         if (index != null && index < 0) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
         }
-        if (check && !headless && gif == null) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--check needs --headless or --gif");
-        }
-        if (trace != null && !headless && gif == null) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--trace needs --headless or --gif");
-        }
-        if (all) {
+        if (every != null) {
             return replayAll();
-        }
-        if (csvOut != null) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--csv needs --all");
         }
         if (files.size() > 1) {
             throw new CommandLine.ParameterException(spec.commandLine(), "several files need --all");
@@ -104,7 +137,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 throw new InputFileException(file, 0, "is a folder that holds no run (it has no " + RunFolder.SETTINGS
                         + "); give a genome or population file, or a run folder");
             }
-            if (headless || gif != null || index != null || config != null) {
+            if (headless() || gif() != null || index != null || config != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
                         + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
                         RunFolder.bestFileName(0)));
@@ -112,30 +145,30 @@ public final class ReplayCommand implements Callable<Integer> {
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
         SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
-        if (trace != null) {
-            OutputFiles.check("--trace", trace, inputs());
+        if (trace() != null) {
+            OutputFiles.check("--trace", trace(), inputs());
         }
-        if (gif != null) {
-            OutputFiles.check("--gif", gif, inputs());
+        if (gif() != null) {
+            OutputFiles.check("--gif", gif(), inputs());
         }
-        if (trace != null && gif != null && OutputFiles.sameFile(trace, gif)) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif);
+        if (trace() != null && gif() != null && OutputFiles.sameFile(trace(), gif())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif());
         }
-        if (!headless && gif == null) {
+        if (!headless() && gif() == null) {
             return GuiCommand.openWindow(spec, saved);
         }
         Score score = null;
-        if (gif != null) {
+        if (gif() != null) {
             score = recordGif(saved);
         }
         Gait gait = null;
-        if (headless || trace != null) {
+        if (headless() || trace() != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
             gait = new Gait(saved.config().blueprint().body(), saved.config().physics().joint());
-            if (trace != null) {
+            if (trace() != null) {
                 // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
                 Gait observed = gait;
-                AtomicFiles.write(trace, out -> simulate(saved, trial, observed, out));
+                AtomicFiles.write(trace(), out -> simulate(saved, trial, observed, out));
             } else {
                 simulate(saved, trial, gait, null);
             }
@@ -184,24 +217,24 @@ public final class ReplayCommand implements Callable<Integer> {
             + Gait.SETTLING_STEPS + "\n";
 
     private int replayAll() throws Exception {
-        if (!headless || index != null || gif != null || trace != null) {
+        if (!headless() || index != null || gif() != null || trace() != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
                     "--all needs --headless and takes neither --index, --gif nor --trace");
         }
-        if (csvOut != null) {
-            OutputFiles.check("--csv", csvOut, inputs());
+        if (csvOut() != null) {
+            OutputFiles.check("--csv", csvOut(), inputs());
         }
         List<List<SavedGenome>> populations = new ArrayList<>();
         for (Path file : files) {
             populations.add(SavedGenome.loadAll(file, Optional.ofNullable(config)));
         }
         PrintWriter err = spec.commandLine().getErr();
-        PrintWriter summaryOut = csvOut == null ? err : spec.commandLine().getOut();
+        PrintWriter summaryOut = csvOut() == null ? err : spec.commandLine().getOut();
         StringBuilder csv = new StringBuilder(ALL_HEADER);
         List<Motion> motions = new ArrayList<>();
         List<Double> recorded = new ArrayList<>();
         int mismatches = 0;
-        if (csvOut == null) {
+        if (csvOut() == null) {
             spec.commandLine().getOut().print(ALL_HEADER);
         }
         for (List<SavedGenome> population : populations) {
@@ -222,26 +255,26 @@ public final class ReplayCommand implements Callable<Integer> {
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
                         + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare() + '\n';
-                if (csvOut == null) {
+                if (csvOut() == null) {
                     spec.commandLine().getOut().print(line);
                 } else {
                     csv.append(line);
                 }
             }
         }
-        if (csvOut == null) {
+        if (csvOut() == null) {
             spec.commandLine().getOut().flush();
         } else {
-            OutputFiles.write("--csv", csvOut, inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
-            summaryOut.println("wrote " + csvOut);
+            OutputFiles.write("--csv", csvOut(), inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
+            summaryOut.println("wrote " + csvOut());
         }
         printSummary(summaryOut, MotionSummary.of(motions), recorded);
-        if (check) {
+        if (check()) {
             summaryOut.println(mismatches == 0 ? "  every recomputed fitness matches the recorded one exactly"
                     : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");
         }
         summaryOut.flush();
-        return check && mismatches > 0 ? Main.FAILURE : Main.OK;
+        return check() && mismatches > 0 ? Main.FAILURE : Main.OK;
     }
 
     private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded) {
@@ -299,8 +332,8 @@ public final class ReplayCommand implements Callable<Integer> {
                     + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
         }
         ReplayTrack track = saved.track();
-        int frames = ReplayGif.write(track, gif);
-        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d frames)%n", gif, frames);
+        int frames = ReplayGif.write(track, gif());
+        spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d frames)%n", gif(), frames);
         return track.finalScore();
     }
 
@@ -323,6 +356,6 @@ public final class ReplayCommand implements Callable<Integer> {
         } else {
             out.println("  MISMATCH: differs by " + (score.fitness() - recorded));
         }
-        return check && !match ? Main.FAILURE : Main.OK;
+        return check() && !match ? Main.FAILURE : Main.OK;
     }
 }
