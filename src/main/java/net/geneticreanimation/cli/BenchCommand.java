@@ -25,7 +25,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 
 /** {@code bench}: how fast evaluation runs next to the physics floor, and how it scales over cores. */
-@Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "bench",
         description = {"Measure evaluation speed against the physics floor (the same worlds "
                 + "stepped open-loop, with no brain), the parallel speed-up, whole generations, "
                 + "allocation and collections.",
@@ -35,9 +35,8 @@ public final class BenchCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
-    @Option(names = "--config", paramLabel = "FILE",
-            description = "Settings file overriding the built-in physics, population and life span.")
-    Path config;
+    @CommandLine.Mixin
+    ConfigOption config;
 
     @Option(names = "--joint", paramLabel = "KIND",
             description = "The joint to measure, overriding the configured one: original, servo, revolute-spring or muscle.")
@@ -127,7 +126,7 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--genomes", genomeCount, 1, 100_000);
         SettingValues options = joint == null ? SettingValues.empty()
                 : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
-        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config == null ? List.of() : List.of(config), options);
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
         if (!run.blueprint().equals(Blueprint.ORIGINAL.forJoint(run.physics().joint()))) {
             throw new CommandLine.ParameterException(spec.commandLine(), "bench measures the original worm: "
                     + "--config may not change segments, inputs, sine-period or free-nodes");
@@ -148,8 +147,8 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--experiment-generations", experimentGenerations, 1, RunConfig.MAX_GENERATIONS);
         int jobs = threads.count();
         SettingValues base = SettingsFile.defaults();
-        if (config != null) {
-            base = base.overriddenBy(SettingsFile.read(config));
+        if (config.file().isPresent()) {
+            base = base.overriddenBy(SettingsFile.read(config.file().get()));
         }
         if (lifespan != null) {
             base = base.with(Setting.LIFESPAN, Integer.toString(lifespan), "--lifespan");

@@ -21,7 +21,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code compare-original}: how runs here evolve next to the 2009 program's measured evolution. */
-@Command(name = "compare-original", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "compare-original",
         description = {"Compare the evolution of run folders (for example evolve --seed S --generations 20 for "
                 + "S = 1..24) with the 2009 program's, measured over its seeds: the best fitness of chosen "
                 + "generations (median and interquartile range of each side), the two-sided Mann-Whitney U test "

@@ -27,8 +27,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code evolve}: headless batch evolution into a run folder. */
-@Command(name = "evolve", mixinStandardHelpOptions = true, versionProvider = Version.class,
-        defaultValueProvider = SettingsOptions.Defaults.class,
+@Command(name = "evolve",
         description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's "
                 + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})

@@ -18,7 +18,7 @@ import picocli.CommandLine.Command;
  * are (in the checkout, or wherever the package installed them), each with the command that
  * opens it, and where new runs go.
  */
-@Command(name = "examples", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "examples",
         description = {"List the examples that come with the program, each with the command that opens it: the "
                 + "evolved worms of recordings/, the settings files of config/ (the defaults, an example experiment, "
                 + "the study), the 2009 program's results of reference/; and name the folder new runs go under."})

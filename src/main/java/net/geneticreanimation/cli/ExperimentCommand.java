@@ -22,7 +22,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code experiment}: every arm of an experiment file over many seeds, its cluster tasks, its report. */
-@Command(name = "experiment", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "experiment",
         description = {"Run an experiment: every arm (a name and the settings it changes) of FILE once per seed, each "
                 + "run an ordinary run folder DIR/<arm>/seed-<s>, several runs at once with one evaluation thread "
                 + "each. Run it again on the same DIR to continue: finished runs are skipped, cut-short ones resumed "

@@ -27,8 +27,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code gui} (and the program with no command): the viewer window. */
-@Command(name = "gui", mixinStandardHelpOptions = true, versionProvider = Version.class,
-        defaultValueProvider = SettingsOptions.Defaults.class,
+@Command(name = "gui",
         description = {"Open the viewer window: evolve live, replay any generation's best, plot fitness.",
                 "A run (F5) writes the same folder as evolve; the chart shows min, mean and max",
                 "fitness as each generation finishes. The settings below fill the window's",

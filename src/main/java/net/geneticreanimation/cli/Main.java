@@ -15,6 +15,8 @@ import picocli.CommandLine.Spec;
  * {@code --check}), 2 bad usage or bad input file, 130 an evolution stopped by Ctrl-C.
  */
 @Command(name = "genetic-reanimation",
+        // Help, version and --verbose are declared here once; every command inherits them.
+        scope = ScopeType.INHERIT,
         mixinStandardHelpOptions = true,
         versionProvider = Version.class,
         description = {"A 2D worm learns to move: a Hopfield-style brain evolved by a genetic algorithm, "

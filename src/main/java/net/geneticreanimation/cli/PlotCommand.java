@@ -24,7 +24,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code plot}: the fitness chart of one or more run folders as a PNG, with no window. */
-@Command(name = "plot", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "plot",
         description = {"Draw min, mean and max fitness per generation of run folders (from their stats.csv) "
                 + "into a PNG, as the window's chart looks: one panel per run, one below the other, or every "
                 + "run on one chart with --overlay (max solid, mean dashed, min dotted; failed counts left out).",

@@ -34,7 +34,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code replay}: simulate a saved genome again and compare with the fitness it was recorded with. */
-@Command(name = "replay", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "replay",
         description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a "
                 + "population file (the fittest by default). Settings come from the run.properties "
                 + "beside the file, else the built-in defaults; --config overrides either.",
@@ -53,8 +53,8 @@ public final class ReplayCommand implements Callable<Integer> {
             description = "Which individual of a population file, from 0 (default: the fittest recorded).")
     Integer index;
 
-    @Option(names = "--config", paramLabel = "FILE", description = "Settings file overriding run.properties or the defaults.")
-    Path config;
+    @CommandLine.Mixin
+    ConfigOption config;
 
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
@@ -137,14 +137,14 @@ public final class ReplayCommand implements Callable<Integer> {
                 throw new InputFileException(file, 0, "is a folder that holds no run (it has no " + RunFolder.SETTINGS
                         + "); give a genome or population file, or a run folder");
             }
-            if (headless() || gif() != null || index != null || config != null) {
+            if (headless() || gif() != null || index != null || config.file().isPresent()) {
                 throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
                         + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
                         RunFolder.bestFileName(0)));
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
-        SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), Optional.ofNullable(config));
+        SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), config.file());
         if (trace() != null) {
             OutputFiles.check("--trace", trace(), inputs());
         }
@@ -204,9 +204,7 @@ public final class ReplayCommand implements Callable<Integer> {
         for (Path file : files) {
             inputs.addAll(List.of(file, SavedGenome.besideSettings(file), SavedGenome.ownSettings(file)));
         }
-        if (config != null) {
-            inputs.add(config);
-        }
+        inputs.addAll(config.files());
         return inputs;
     }
 
@@ -226,7 +224,7 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         List<List<SavedGenome>> populations = new ArrayList<>();
         for (Path file : files) {
-            populations.add(SavedGenome.loadAll(file, Optional.ofNullable(config)));
+            populations.add(SavedGenome.loadAll(file, config.file()));
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter summaryOut = csvOut() == null ? err : spec.commandLine().getOut();

@@ -11,7 +11,6 @@ import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
 import picocli.CommandLine;
 import picocli.CommandLine.Model.CommandSpec;
-import picocli.CommandLine.Option;
 
 /**
  * The options that set a run's results: {@code --config FILE} and one option {@code --key} per
@@ -23,9 +22,8 @@ public final class SettingsOptions {
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE)
     private CommandSpec mixee;
 
-    @Option(names = "--config", paramLabel = "FILE",
-            description = "Settings file overriding the built-in defaults: any of the settings below, as key=value lines (the form of config/default.properties).")
-    Path config;
+    @CommandLine.Mixin
+    ConfigOption config;
 
     /** Supplies help's defaults from the built-in settings. */
     static final class Defaults implements CommandLine.IDefaultValueProvider {
@@ -43,7 +41,7 @@ public final class SettingsOptions {
 
     /** The config file given with --config, if any. */
     public Optional<Path> configFile() {
-        return Optional.ofNullable(config);
+        return config.file();
     }
 
     /** Whether {@code setting}'s option was given on the command line. */
@@ -102,7 +100,8 @@ public final class SettingsOptions {
 
     /**
      * Gives every command of {@code root} that mixes these options in an option per setting,
-     * from the setting's declaration. Options are typed as before they were declared once
+     * from the setting's declaration, and help's defaults from {@link Defaults} unless the
+     * command has its own provider. Options are typed as before they were declared once
      * (whole numbers, decimals), so that picocli's own messages for a malformed number stay.
      */
     static void addSettingOptions(CommandLine root) {
@@ -110,6 +109,9 @@ public final class SettingsOptions {
             CommandSpec spec = command.getCommandSpec();
             boolean mixesThese = spec.mixins().values().stream().anyMatch(m -> m.userObject() instanceof SettingsOptions);
             if (mixesThese && spec.findOption(option(Setting.values()[0])) == null) {
+                if (spec.defaultValueProvider() == null) {
+                    spec.defaultValueProvider(new Defaults());
+                }
                 for (Setting.Group group : Setting.Group.values()) {
                     CommandLine.Model.ArgGroupSpec.Builder section = CommandLine.Model.ArgGroupSpec.builder()
                             .heading("%nSettings: " + group.title() + ":%n")

@@ -22,7 +22,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code soak}: the long-run reliability check (heap stays flat; resuming in pieces changes nothing). */
-@Command(name = "soak", mixinStandardHelpOptions = true, versionProvider = Version.class,
+@Command(name = "soak",
         defaultValueProvider = SoakCommand.Defaults.class,
         description = {"Long-run check. Evolves once straight through, sampling the heap after a full "
                 + "garbage collection, then the same run stopped and resumed in pieces. Passes (exit 0) when "
