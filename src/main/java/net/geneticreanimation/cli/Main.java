@@ -60,6 +60,14 @@ public final class Main implements Callable<Integer> {
 
     /** Runs the command line with the given streams and returns the exit code. */
     public static int run(String[] args, PrintWriter out, PrintWriter err) {
+        int code = commandLine(out, err).execute(args);
+        out.flush();
+        err.flush();
+        return code;
+    }
+
+    /** The whole command line, every command and its options, as {@link #run} parses and executes it. */
+    static CommandLine commandLine(PrintWriter out, PrintWriter err) {
         CommandLine commandLine = new CommandLine(new Main());
         SettingsOptions.addSettingOptions(commandLine);
         commandLine.setOut(out);
@@ -67,10 +75,7 @@ public final class Main implements Callable<Integer> {
         StrictNumbers.install(commandLine);
         FileNames.install(commandLine);
         Failures.install(commandLine);
-        int code = commandLine.execute(args);
-        out.flush();
-        err.flush();
-        return code;
+        return commandLine;
     }
 
     @Override
