@@ -127,9 +127,9 @@ public final class EvolveCommand implements Callable<Integer> {
     }
 
     private void refuseRecordingTooLong(RunConfig config) {
-        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
-                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        if (record && !ReplayTrack.holds(config.lifespan())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: "
+                    + ReplayTrack.tooLong(config.lifespan(), "record"));
         }
     }
 

@@ -2,7 +2,6 @@ package net.geneticreanimation.cli;
 
 import java.io.File;
 import java.io.IOException;
-import java.net.URISyntaxException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Optional;
@@ -35,14 +34,11 @@ final class Invocation {
             return GenerationReport.shellWord(launcher.get().toAbsolutePath().toString());
         }
         String javaCommand = GenerationReport.shellWord(Path.of(System.getProperty("java.home"), "bin", "java").toString());
-        try {
-            Path location = Path.of(Main.class.getProtectionDomain().getCodeSource().getLocation().toURI());
-            if (location.getFileName() != null && location.getFileName().toString().endsWith(".jar")) {
-                return javaCommand + " -jar " + GenerationReport.shellWord(location.toAbsolutePath().toString());
-            }
-        } catch (URISyntaxException | RuntimeException e) {
-            // No readable code source: the class path says where the program is.
+        Optional<Path> jar = Installation.current().jar();
+        if (jar.isPresent()) {
+            return javaCommand + " -jar " + GenerationReport.shellWord(jar.get().toAbsolutePath().toString());
         }
+        // Not started from the jar: the class path says where the program is.
         StringBuilder classPath = new StringBuilder();
         for (String entry : System.getProperty("java.class.path").split(File.pathSeparator)) {
             classPath.append(classPath.length() == 0 ? "" : File.pathSeparator)
@@ -57,15 +53,12 @@ final class Invocation {
             return onPath(launcher.get()) ? launcher.get().getFileName().toString()
                     : GenerationReport.shellWord(launcher.get().toAbsolutePath().toString());
         }
-        try {
-            Path location = Path.of(Main.class.getProtectionDomain().getCodeSource().getLocation().toURI());
-            if (location.getFileName() != null && location.getFileName().toString().endsWith(".jar")) {
-                Path here = Path.of("").toAbsolutePath();
-                Path shown = location.startsWith(here) ? here.relativize(location) : location;
-                return "java -jar " + GenerationReport.shellWord(shown.toString());
-            }
-        } catch (URISyntaxException | RuntimeException e) {
-            // No readable code source (an unusual class loader): fall back to the program's name.
+        Optional<Path> jar = Installation.current().jar();
+        if (jar.isPresent()) {
+            Path location = jar.get().toAbsolutePath();
+            Path here = Path.of("").toAbsolutePath();
+            Path shown = location.startsWith(here) ? here.relativize(location) : location;
+            return "java -jar " + GenerationReport.shellWord(shown.toString());
         }
         return "genetic-reanimation";
     }

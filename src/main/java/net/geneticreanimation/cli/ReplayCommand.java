@@ -325,9 +325,9 @@ public final class ReplayCommand implements Callable<Integer> {
     }
 
     private Score recordGif(SavedGenome saved) throws IOException, InterruptedException {
-        if (saved.config().lifespan() > ReplayTrack.MAX_STEPS) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "a life span of " + saved.config().lifespan()
-                    + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        if (!ReplayTrack.holds(saved.config().lifespan())) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    ReplayTrack.tooLong(saved.config().lifespan(), "record"));
         }
         ReplayTrack track = saved.track();
         int frames = ReplayGif.write(track, gif());

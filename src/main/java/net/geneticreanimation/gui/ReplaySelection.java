@@ -125,8 +125,7 @@ final class ReplaySelection {
     /** Replays {@code next} from its start. */
     void replay(Replayable next) {
         if (!next.replayable()) {
-            events.problem("Cannot replay", "a life span of " + next.config().lifespan()
-                    + " steps is too long to replay; at most " + ReplayTrack.MAX_STEPS);
+            events.problem("Cannot replay", ReplayTrack.tooLong(next.config().lifespan(), "replay"));
             return;
         }
         replayed = next;

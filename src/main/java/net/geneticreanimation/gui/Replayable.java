@@ -46,7 +46,7 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
 
     /** Whether its life span fits a {@link ReplayTrack}. */
     boolean replayable() {
-        return config.lifespan() <= ReplayTrack.MAX_STEPS;
+        return ReplayTrack.holds(config.lifespan());
     }
 
     /** A new track, to be simulated. */

@@ -74,7 +74,7 @@ final class Script {
     }
 
     private void finish(Generation last) {
-        if (last == null || problem != null || model.runConfig().lifespan() > ReplayTrack.MAX_STEPS) {
+        if (last == null || problem != null || !ReplayTrack.holds(model.runConfig().lifespan())) {
             if (problem == null) {
                 request.screenshot().ifPresent(this::saveScreenshot);
             }

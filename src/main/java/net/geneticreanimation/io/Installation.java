@@ -19,10 +19,12 @@ import java.util.Optional;
  * @param launcher the installed launcher that started the program, if it was
  * @param runs     the folder new runs go under when no folder is named
  * @param examples the folder holding the shipped {@code recordings/}, {@code config/} and {@code reference/}, if found
+ * @param jar      the jar the program's classes were loaded from, if they were (not from a folder of classes):
+ *                 found here once, for every command that says how to start the program again
  *
  * <p>Immutable, thread-safe.
  */
-public record Installation(Optional<Path> launcher, Path runs, Optional<Path> examples) {
+public record Installation(Optional<Path> launcher, Path runs, Optional<Path> examples, Optional<Path> jar) {
     /** Set by every jpackage launcher to the launcher's own path. */
     public static final String LAUNCHER_PROPERTY = "jpackage.app-path";
     /** Set by this program's launcher (scripts/package.sh) to the folder its examples are installed in. */
@@ -42,16 +44,18 @@ public record Installation(Optional<Path> launcher, Path runs, Optional<Path> ex
      */
     public static Installation of(Map<?, ?> properties, Map<String, String> environment, Optional<Path> code) {
         Optional<Path> launcher = value(properties, LAUNCHER_PROPERTY).map(Path::of);
+        Optional<Path> jar = code.filter(path -> path.getFileName() != null
+                && path.getFileName().toString().endsWith(".jar"));
         if (launcher.isEmpty()) {
             // A checkout: target/genetic-reanimation.jar (or target/classes), its examples beside target/.
             Optional<Path> checkout = code.map(Path::toAbsolutePath).map(Path::getParent).map(Path::getParent)
                     .filter(folder -> Files.isDirectory(folder.resolve("recordings")));
-            return new Installation(Optional.empty(), Path.of("runs"), checkout);
+            return new Installation(Optional.empty(), Path.of("runs"), checkout, jar);
         }
         Path home = Path.of(value(properties, "user.home").orElse("."));
         String os = value(properties, "os.name").orElse("").toLowerCase(Locale.ROOT);
         return new Installation(launcher, userData(os, home, environment).resolve("runs"),
-                value(properties, EXAMPLES_PROPERTY).map(Path::of));
+                value(properties, EXAMPLES_PROPERTY).map(Path::of), jar);
     }
 
     /** Where each system keeps an application's files of a user's. */

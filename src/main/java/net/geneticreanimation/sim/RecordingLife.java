@@ -39,10 +39,7 @@ public final class RecordingLife implements Life {
     private volatile boolean keeping = true;
 
     public RecordingLife(PhysicsSettings physics, Blueprint blueprint, int lifespan) {
-        if (lifespan < 1 || lifespan > ReplayTrack.MAX_STEPS) {
-            throw new IllegalArgumentException("a replay can show 1.." + ReplayTrack.MAX_STEPS
-                    + " steps, the life span is " + lifespan);
-        }
+        ReplayTrack.requireHolds(lifespan);
         this.physics = physics;
         this.blueprint = blueprint;
         this.lifespan = lifespan;
@@ -54,7 +51,7 @@ public final class RecordingLife implements Life {
      * {@link #MAX_BYTES_PER_GENERATION} (and a replay can show them at all).
      */
     public static boolean worthIt(Blueprint blueprint, int lifespan, int population) {
-        return lifespan >= 1 && lifespan <= ReplayTrack.MAX_STEPS
+        return ReplayTrack.holds(lifespan)
                 && ReplayTrack.bytesFor(blueprint, lifespan) * population <= MAX_BYTES_PER_GENERATION;
     }
 

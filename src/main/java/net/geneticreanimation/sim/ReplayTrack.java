@@ -21,6 +21,27 @@ public final class ReplayTrack {
      * per step (113 for five segments and five nodes).
      */
     public static final int MAX_STEPS = 2_000_000;
+    /** Whether a track can hold a life of {@code lifespan} steps: the one test of {@link #MAX_STEPS}. */
+    public static boolean holds(int lifespan) {
+        return lifespan >= 1 && lifespan <= MAX_STEPS;
+    }
+
+    /** @throws IllegalArgumentException unless a track {@link #holds} a life of {@code lifespan} steps */
+    static void requireHolds(int lifespan) {
+        if (!holds(lifespan)) {
+            throw new IllegalArgumentException("a replay can show 1.." + MAX_STEPS + " steps, the life span is "
+                    + lifespan);
+        }
+    }
+
+    /**
+     * Says, for a user, that a life of {@code lifespan} steps is too long to {@code doing}
+     * ("replay", "record"), for when a track does not {@link #holds hold} it.
+     */
+    public static String tooLong(int lifespan, String doing) {
+        return "a life span of " + lifespan + " steps is too long to " + doing + "; at most " + MAX_STEPS;
+    }
+
     /** x, y and angle. */
     private static final int VALUES_PER_SEGMENT = 3;
     /**
@@ -56,10 +77,7 @@ public final class ReplayTrack {
      */
     public ReplayTrack(String caption, Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan,
                        double recordedFitness) {
-        if (lifespan < 1 || lifespan > MAX_STEPS) {
-            throw new IllegalArgumentException("a replay can show 1.." + MAX_STEPS + " steps, the life span is "
-                    + lifespan);
-        }
+        requireHolds(lifespan);
         this.caption = caption;
         this.genome = genome;
         this.physics = physics;

@@ -12,7 +12,8 @@ class AboutTest {
     @Test
     void itNamesTheVersionTheFoldersAndTheScale() {
         Installation installed = new Installation(Optional.of(Path.of("/opt/genetic-reanimation/bin/genetic-reanimation")),
-                Path.of("/home/ada/.local/share/genetic-reanimation/runs"), Optional.of(Path.of("/opt/genetic-reanimation/lib/app")));
+                Path.of("/home/ada/.local/share/genetic-reanimation/runs"), Optional.of(Path.of("/opt/genetic-reanimation/lib/app")),
+                Optional.empty());
         String text = About.text("1.2.3", installed, 2);
         assertThat(text).startsWith("Genetic Reanimation 1.2.3\n")
                 .contains("New runs go under: /home/ada/.local/share/genetic-reanimation/runs")
@@ -22,7 +23,8 @@ class AboutTest {
 
     @Test
     void withoutExamplesItSaysSo() {
-        String text = About.text("1.2.3", new Installation(Optional.empty(), Path.of("runs"), Optional.empty()), 1.5);
+        String text = About.text("1.2.3", new Installation(Optional.empty(), Path.of("runs"), Optional.empty(),
+                Optional.empty()), 1.5);
         assertThat(text).contains("New runs go under: " + Path.of("runs").toAbsolutePath())
                 .contains("Examples: not installed").contains("Display scale: 150 %");
     }

@@ -33,6 +33,14 @@ class InstallationTest {
     }
 
     @Test
+    void theJarIsKnownOnlyWhenTheClassesCameFromOne() {
+        Path jar = temp.resolve("genetic-reanimation.jar");
+        assertThat(Installation.of(Map.of(), Map.of(), Optional.of(jar)).jar()).contains(jar);
+        assertThat(Installation.of(Map.of(), Map.of(), Optional.of(temp.resolve("classes"))).jar()).isEmpty();
+        assertThat(Installation.of(installed("Linux"), Map.of(), Optional.empty()).jar()).isEmpty();
+    }
+
+    @Test
     void fromAJarOutsideACheckoutThereAreNoExamples() {
         Installation installation = Installation.of(Map.of(), Map.of(),
                 Optional.of(temp.resolve("lib").resolve("genetic-reanimation.jar")));
