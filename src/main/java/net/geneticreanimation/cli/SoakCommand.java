@@ -15,7 +15,6 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.run.Soak;
-import net.geneticreanimation.sim.ParallelEvaluator;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -32,7 +31,7 @@ public final class SoakCommand implements Callable<Integer> {
     static final String GENERATIONS = "1000";
     static final String LIFESPAN = "20";
 
-    /** Help's defaults: a long run of short lives, otherwise those of evolve. */
+    /** The defaults: a long run of short lives on one thread, otherwise those of evolve. */
     static final class Defaults implements CommandLine.IDefaultValueProvider {
         private final SettingsOptions.Defaults evolve = new SettingsOptions.Defaults();
 
@@ -44,6 +43,8 @@ public final class SoakCommand implements Callable<Integer> {
                         return GENERATIONS;
                     case "--lifespan":
                         return LIFESPAN;
+                    case "--threads":
+                        return "1";
                     default:
                         break;
                 }
@@ -69,9 +70,8 @@ public final class SoakCommand implements Callable<Integer> {
             description = "Generations between heap samples (default: ${DEFAULT-VALUE}).")
     int sampleEvery;
 
-    @Option(names = "--threads", paramLabel = "N", defaultValue = "1",
-            description = "Threads that evaluate worms (default: ${DEFAULT-VALUE}).")
-    int threads;
+    @Mixin
+    ThreadsOption threads;
 
     @Option(names = "--dir", paramLabel = "DIR",
             description = "Keep both run folders under DIR (default: a temporary folder, removed afterwards).")
@@ -86,9 +86,10 @@ public final class SoakCommand implements Callable<Integer> {
             throw new CommandLine.ParameterException(spec.commandLine(),
                     "--pieces must be in 1.." + defaults.generations() + ", was " + pieces);
         }
-        if (sampleEvery < 1 || threads < 1 || threads > ParallelEvaluator.MAX_THREADS) {
-            throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--sample-every must be at least 1 and --threads in 1.." + ParallelEvaluator.MAX_THREADS);
+        int threadCount = threads.count();
+        if (sampleEvery < 1) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--sample-every must be at least 1, was "
+                    + sampleEvery);
         }
         Path base = dir != null ? dir : Files.createTempDirectory("genetic-reanimation-soak");
         Path whole = base.resolve("uninterrupted");
@@ -103,7 +104,7 @@ public final class SoakCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "Soak: %d generations of %d worms, life span %d steps, seed %d%n",
                 defaults.generations(), defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
         out.flush();
-        Soak soak = new Soak(defaults, pieces, sampleEvery, threads);
+        Soak soak = new Soak(defaults, pieces, sampleEvery, threadCount);
         try {
             long start = System.nanoTime();
             List<Soak.HeapSample> heap = soak.runWhole(whole, Version.current());

@@ -5,7 +5,10 @@ import picocli.CommandLine;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 
-/** {@code --threads}, for the commands that evolve: how many threads evaluate worms. */
+/**
+ * {@code --threads}, for the commands that evaluate worms: how many threads do. Every core by
+ * default; a command's default value provider may say otherwise (soak: one).
+ */
 public final class ThreadsOption {
     static {
         System.setProperty("available.cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
@@ -14,13 +17,14 @@ public final class ThreadsOption {
     @CommandLine.Spec(CommandLine.Spec.Target.MIXEE)
     private CommandSpec mixee;
 
-    @Option(names = "--threads", paramLabel = "N",
-            description = "Threads that evaluate worms, 1.." + ParallelEvaluator.MAX_THREADS + " (default: all ${sys:available.cores} cores).")
-    Integer threads;
+    @Option(names = "--threads", paramLabel = "N", defaultValue = "${sys:available.cores}",
+            description = "Threads that evaluate worms, 1.." + ParallelEvaluator.MAX_THREADS
+                    + " (default: ${DEFAULT-VALUE}; this machine has ${sys:available.cores} cores).")
+    int threads;
 
-    /** The option's value, or every core if it was not given; the results are the same for any count. */
+    /** The option's value, checked; the results are the same for any count. */
     int count() {
-        int count = threads == null ? Runtime.getRuntime().availableProcessors() : threads;
+        int count = threads;
         if (count < 1 || count > ParallelEvaluator.MAX_THREADS) {
             throw new CommandLine.ParameterException(mixee.commandLine(),
                     "--threads must be in 1.." + ParallelEvaluator.MAX_THREADS + ", was " + count);
