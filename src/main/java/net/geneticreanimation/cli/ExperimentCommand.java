@@ -67,7 +67,7 @@ public final class ExperimentCommand implements Callable<Integer> {
         @Option(names = "--report", required = true, description = "Write the report of the finished runs; run nothing.")
         boolean report;
 
-        @Option(names = "--compare", paramLabel = "ARM,ARM...", split = ",", description = "With --report: report"
+        @Option(names = "--compare", paramLabel = "ARM", split = ",", description = "With --report: report"
                 + " only these arms, the first as the baseline the others are tested against, into DIR/compare-<arm>+<arm>..."
                 + " (say, an arm against a control that is not the file's first arm).")
         List<String> compare;
