@@ -16,6 +16,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
@@ -237,6 +238,23 @@ class ResumeTest {
         assertThatThrownBy(() -> ResumePoint.read(folder))
                 .isInstanceOf(InputFileException.class)
                 .hasMessage(settings + ": lacks 'seed', which a run's settings must hold");
+    }
+
+    @Test
+    void aSavedStartIsCheckedBeforeAnythingInItsFolderChanges() throws Exception {
+        Path folder = crashedAfter(2, "moved-lines");
+        Path cutShort = folder.resolve(RunFolder.bestFileName(3));
+        Files.copy(uninterrupted.resolve(RunFolder.bestFileName(3)), cutShort);
+        Path last = folder.resolve(RunFolder.generationFileName(2));
+        List<String> lines = new java.util.ArrayList<>(Files.readAllLines(last, StandardCharsets.ISO_8859_1));
+        java.util.Collections.swap(lines, PopulationFile.FIRST_INDIVIDUAL_LINE - 1,
+                PopulationFile.FIRST_INDIVIDUAL_LINE);
+        Files.writeString(last, String.join("\n", lines) + "\n", StandardCharsets.ISO_8859_1);
+
+        assertThatThrownBy(() -> resume(folder)).isInstanceOf(InputFileException.class)
+                .hasMessageContaining(last + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE + ": holds the individual that"
+                        + " breeding generation-1.txt puts on line " + (PopulationFile.FIRST_INDIVIDUAL_LINE + 1));
+        assertThat(cutShort).as("the cut-short generation's file, removed only once the check passed").exists();
     }
 
     @Test
