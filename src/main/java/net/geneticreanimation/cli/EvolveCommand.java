@@ -19,6 +19,7 @@ import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.render.BestGifRecorder;
 import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.run.RunStart;
 import net.geneticreanimation.sim.ReplayTrack;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -26,8 +27,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** {@code evolve}: headless batch evolution into a run folder. */
-@Command(name = "evolve", mixinStandardHelpOptions = true, versionProvider = Version.class,
-        defaultValueProvider = SettingsOptions.Defaults.class,
+@Command(name = "evolve",
         description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's "
                 + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})
@@ -84,10 +84,9 @@ public final class EvolveCommand implements Callable<Integer> {
                 config.generations(), config.ga().populationSize(), config.seed(), threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
-        EvolutionRun run = new EvolutionRun(config, folder, threadCount);
-        List<Genome> first = start;
+        EvolutionRun run = new EvolutionRun(RunStart.fresh(config, folder, start), threadCount);
         EvolutionRun.Observer observer = observer(config, folder, report);
-        return watch(folder, report, () -> run.execute(first, observer));
+        return watch(folder, report, () -> run.evolve(observer));
     }
 
     private int resume(int threadCount) throws Exception {
@@ -103,9 +102,6 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         RunConfig config = point.config();
         refuseRecordingTooLong(config);
-        if (!point.finished()) {
-            point.checkByRecomputing(threadCount);
-        }
         if (point.statsRebuilt()) {
             console.printf(Locale.ROOT, "Note: %s was missing; rebuilt from generation files 0..%d, which hold every"
                     + " fitness.%n", RunFolder.STATS, point.nextGeneration() - 1);
@@ -126,14 +122,14 @@ public final class EvolveCommand implements Callable<Integer> {
         }
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         report.resumingAfter(point.nextGeneration() - 1);
-        EvolutionRun run = EvolutionRun.resuming(point, threadCount);
-        return watch(point.folder(), report, () -> run.resume(point, observer(config, point.folder(), report)));
+        EvolutionRun run = new EvolutionRun(RunStart.saved(point), threadCount);
+        return watch(point.folder(), report, () -> run.evolve(observer(config, point.folder(), report)));
     }
 
     private void refuseRecordingTooLong(RunConfig config) {
-        if (record && config.lifespan() > ReplayTrack.MAX_STEPS) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "--record: a life span of "
-                    + config.lifespan() + " steps is too long to record; at most " + ReplayTrack.MAX_STEPS);
+        if (record && !ReplayTrack.holds(config.lifespan())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--record: "
+                    + ReplayTrack.tooLong(config.lifespan(), "record"));
         }
     }
 
@@ -144,7 +140,7 @@ public final class EvolveCommand implements Callable<Integer> {
 
     /** A run to carry out: a fresh one or a resumed one. */
     private interface RunSteps {
-        Generation run() throws IOException, InterruptedException;
+        Generation run() throws IOException, InterruptedException, InputFileException;
     }
 
     /**
@@ -152,7 +148,8 @@ public final class EvolveCommand implements Callable<Integer> {
      * failed write says which generations are safe and how to go on once the disk has room.
      */
     @SuppressWarnings("try") // the signal handler is needed for its scope only, never named in it
-    private int watch(RunFolder folder, GenerationReport report, RunSteps steps) throws IOException {
+    private int watch(RunFolder folder, GenerationReport report, RunSteps steps)
+            throws IOException, InputFileException {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
                 report.finished(folder, steps.run());

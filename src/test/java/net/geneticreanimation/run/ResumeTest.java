@@ -16,6 +16,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
@@ -48,7 +49,7 @@ class ResumeTest {
 
     private static void resume(Path folder) throws Exception {
         ResumePoint point = ResumePoint.read(folder);
-        EvolutionRun.resuming(point, 2).resume(point, new EvolutionRun.Observer() {
+        new EvolutionRun(RunStart.saved(point), 2).evolve(new EvolutionRun.Observer() {
         });
     }
 
@@ -137,8 +138,8 @@ class ResumeTest {
         for (int stopAfter : new int[] {0, 2, 4}) {
             Path folder = temp.resolve("stopped-" + stopAfter);
             RunFolder runFolder = RunFolder.create(folder, CONFIG, SmallRuns.VERSION);
-            EvolutionRun run = new EvolutionRun(CONFIG, runFolder, 2);
-            assertThatThrownBy(() -> run.execute(null, stopAfter(stopAfter)))
+            EvolutionRun run = new EvolutionRun(RunStart.fresh(CONFIG, runFolder), 2);
+            assertThatThrownBy(() -> run.evolve(stopAfter(stopAfter)))
                     .isInstanceOf(InterruptedException.class);
             Thread.interrupted();
             assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(stopAfter + 1);
@@ -185,7 +186,7 @@ class ResumeTest {
         ResumePoint point = ResumePoint.read(folder);
         AtomicInteger first = new AtomicInteger(-1);
         AtomicInteger count = new AtomicInteger();
-        EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
             @Override
             public void generationDone(Generation generation) {
                 first.compareAndSet(-1, generation.number());
@@ -240,6 +241,23 @@ class ResumeTest {
     }
 
     @Test
+    void aSavedStartIsCheckedBeforeAnythingInItsFolderChanges() throws Exception {
+        Path folder = crashedAfter(2, "moved-lines");
+        Path cutShort = folder.resolve(RunFolder.bestFileName(3));
+        Files.copy(uninterrupted.resolve(RunFolder.bestFileName(3)), cutShort);
+        Path last = folder.resolve(RunFolder.generationFileName(2));
+        List<String> lines = new java.util.ArrayList<>(Files.readAllLines(last, StandardCharsets.ISO_8859_1));
+        java.util.Collections.swap(lines, PopulationFile.FIRST_INDIVIDUAL_LINE - 1,
+                PopulationFile.FIRST_INDIVIDUAL_LINE);
+        Files.writeString(last, String.join("\n", lines) + "\n", StandardCharsets.ISO_8859_1);
+
+        assertThatThrownBy(() -> resume(folder)).isInstanceOf(InputFileException.class)
+                .hasMessageContaining(last + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE + ": holds the individual that"
+                        + " breeding generation-1.txt puts on line " + (PopulationFile.FIRST_INDIVIDUAL_LINE + 1));
+        assertThat(cutShort).as("the cut-short generation's file, removed only once the check passed").exists();
+    }
+
+    @Test
     void aFolderWithoutRunPropertiesIsNotARun() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("empty"));
         assertThatThrownBy(() -> ResumePoint.read(folder))
@@ -263,7 +281,7 @@ class ResumeTest {
         ResumePoint point = ResumePoint.read(folder);
         Files.copy(uninterrupted.resolve(RunFolder.STATS), folder.resolve(RunFolder.STATS),
                 java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-        assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+        assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
         })).isInstanceOf(IOException.class).hasMessage(folder + ": the run changed since it was read; read it again");
     }
 
@@ -273,7 +291,7 @@ class ResumeTest {
         Path folder = crashedAfter(2, "claimed");
         ResumePoint point = ResumePoint.read(folder);
         try (RunClaim claim = RunClaim.take(point.folder())) {
-            assertThatThrownBy(() -> EvolutionRun.resuming(point, 1).resume(point, new EvolutionRun.Observer() {
+            assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
             })).isInstanceOf(RunClaim.Busy.class).hasMessage(folder + ": this program is already writing this run");
         }
         assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(3);
