@@ -19,7 +19,7 @@ public final class SleepingTrial {
     /** Runs a whole life span with sleeping allowed and scores it. */
     public static Score evaluate(Genome genome, PhysicsSettings settings, int lifespan) {
         Arena arena = new Arena(settings);
-        arena.physics().setAllowSleep(true);
+        arena.world().setAllowSleep(true);
         Trial trial = new Trial(genome, arena, OpenLoopReplay.blueprint(settings));
         trial.advance(lifespan);
         return trial.score();

@@ -124,7 +124,7 @@ final class ReplaySelection {
 
     /** Replays {@code next} from its start. */
     void replay(Replayable next) {
-        if (!next.replayable()) {
+        if (!next.canReplay()) {
             events.problem("Cannot replay", "a life span of " + next.config().lifespan()
                     + " steps is too long to replay; at most " + ReplayTrack.MAX_STEPS);
             return;

@@ -45,7 +45,7 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
     }
 
     /** Whether its life span fits a {@link ReplayTrack}. */
-    boolean replayable() {
+    boolean canReplay() {
         return config.lifespan() <= ReplayTrack.MAX_STEPS;
     }
 

@@ -34,7 +34,7 @@ public final class Arena {
     public static final double WALL_WIDTH_PX = 20;
     public static final double WALL_HEIGHT_PX = 300;
 
-    private final org.jbox2d.dynamics.World physics;
+    private final org.jbox2d.dynamics.World world;
     private final PhysicsSettings settings;
     private final float timeStep;
     private Worm worm;
@@ -43,9 +43,9 @@ public final class Arena {
         this.settings = settings;
         this.timeStep = (float) settings.timeStep();
         PixelScale scale = settings.scale();
-        physics = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())));
-        physics.setAllowSleep(false);
-        physics.setContinuousPhysics(settings.continuousCollision());
+        world = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())));
+        world.setAllowSleep(false);
+        world.setContinuousPhysics(settings.continuousCollision());
         addStaticBox(scale, GROUND_LEFT_PX + GROUND_LENGTH_PX / 2,
                 PixelScale.GROUND_TOP_PX + GROUND_HEIGHT_PX / 2, GROUND_LENGTH_PX, GROUND_HEIGHT_PX);
         addStaticBox(scale, WALL_X_PX, WALL_Y_PX, WALL_WIDTH_PX, WALL_HEIGHT_PX);
@@ -54,15 +54,15 @@ public final class Arena {
     private void addStaticBox(PixelScale scale, double centreXPx, double centreYPx, double widthPx, double heightPx) {
         BodyDef def = new BodyDef();
         def.position.set(scale.x(centreXPx), scale.y(centreYPx));
-        Body body = physics.createBody(def);
+        Body body = world.createBody(def);
         PolygonShape box = new PolygonShape();
         box.setAsBox(scale.length(widthPx / 2), scale.length(heightPx / 2));
         body.createFixture(settings.surface().fixture(box));
     }
 
     /** The jbox2d world, for building creatures into it. */
-    public org.jbox2d.dynamics.World physics() {
-        return physics;
+    public org.jbox2d.dynamics.World world() {
+        return world;
     }
 
     /**
@@ -73,7 +73,7 @@ public final class Arena {
         if (worm != null) {
             throw new IllegalStateException("the arena already holds a worm");
         }
-        worm = new Worm(physics, blueprint, settings.scale(), settings.drive(), settings.surface(), settings.bristles());
+        worm = new Worm(world, blueprint, settings.scale(), settings.drive(), settings.surface(), settings.bristles());
         return worm;
     }
 
@@ -89,6 +89,6 @@ public final class Arena {
 
     /** Advances one fixed step. */
     public void step() {
-        physics.step(timeStep, settings.velocityIterations(), settings.positionIterations());
+        world.step(timeStep, settings.velocityIterations(), settings.positionIterations());
     }
 }

@@ -34,7 +34,7 @@ class EffectorSettingsTest {
         }
         double start = worm.xPx(2);
         float speed = physics.scale().length(pxPerSecond);
-        for (Body body = arena.physics().getBodyList(); body != null; body = body.getNext()) {
+        for (Body body = arena.world().getBodyList(); body != null; body = body.getNext()) {
             if (body.getType() == BodyType.DYNAMIC) {
                 body.setLinearVelocity(new Vec2(speed, body.getLinearVelocity().y));
                 body.setAngularVelocity(0f);

@@ -111,7 +111,7 @@ class TrialTest {
 
     private static List<Body> wormSegments(Arena arena) {
         List<Body> segments = new java.util.ArrayList<>();
-        for (Body body = arena.physics().getBodyList(); body != null; body = body.getNext()) {
+        for (Body body = arena.world().getBodyList(); body != null; body = body.getNext()) {
             if (body.getType() == BodyType.DYNAMIC) {
                 segments.add(body);
             }
