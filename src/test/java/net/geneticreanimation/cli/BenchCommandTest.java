@@ -2,10 +2,9 @@ package net.geneticreanimation.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.util.HashMap;
 import java.util.Map;
+import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -14,19 +13,13 @@ import org.junit.jupiter.api.Test;
  * machine would make them fail at random. Short runs keep the test quick.
  */
 class BenchCommandTest {
-    private final StringWriter out = new StringWriter();
-    private final StringWriter err = new StringWriter();
-
-    private int bench(String... args) {
-        String[] command = new String[args.length + 1];
-        command[0] = "bench";
-        System.arraycopy(args, 0, command, 1, args.length);
-        return Main.run(command, new PrintWriter(out), new PrintWriter(err));
+    private static GeneticReanimation.Result bench(String... args) {
+        return GeneticReanimation.run(GeneticReanimation.args("bench", args));
     }
 
-    private Map<String, String> keyValues() {
+    private static Map<String, String> keyValues(GeneticReanimation.Result result) {
         Map<String, String> values = new HashMap<>();
-        for (String line : out.toString().split("\n")) {
+        for (String line : result.out().split("\n")) {
             int eq = line.indexOf('=');
             if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_.]+")) {
                 values.put(line.substring(0, eq), line.substring(eq + 1).trim());
@@ -37,10 +30,10 @@ class BenchCommandTest {
 
     @Test
     void printsTheRatiosAsKeyValueLinesAndFindsResultsIdenticalOnAllThreads() {
-        int code = bench("--lifespan", "120", "--repetitions", "2", "--genomes", "4", "--threads", "2",
+        GeneticReanimation.Result result = bench("--lifespan", "120", "--repetitions", "2", "--genomes", "4", "--threads", "2",
                 "--scaling-lifespan", "10");
-        assertThat(code).as(err.toString()).isZero();
-        Map<String, String> kv = keyValues();
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
         assertThat(kv).containsKeys("floor_steps_per_s", "evals_per_s_1", "evals_per_s_all", "threads", "overhead",
                 "efficiency", "speedup", "generation_ms", "generation_ms_1", "generation_efficiency", "generation_ms_pop_10", "generation_ms_pop_100",
                 "generation_ms_pop_1000", "alloc_bytes_per_eval", "alloc_bytes_per_world", "gc_count", "gc_full_count");
@@ -48,16 +41,16 @@ class BenchCommandTest {
         assertThat(kv.get("identical")).isEqualTo("true");
         assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
         assertThat(Double.parseDouble(kv.get("efficiency"))).isPositive();
-        assertThat(out.toString()).contains("physics floor, open-loop", "parallel efficiency", "result: overhead");
+        assertThat(result.out()).contains("physics floor, open-loop", "parallel efficiency", "result: overhead");
     }
 
     @Test
     void measuresTheMuscleWormWithItsOwnGenomesAndFindsOneAndAllThreadsIdentical() {
-        int code = bench("--joint", "muscle", "--lifespan", "120", "--repetitions", "1", "--genomes", "2",
+        GeneticReanimation.Result result = bench("--joint", "muscle", "--lifespan", "120", "--repetitions", "1", "--genomes", "2",
                 "--threads", "2", "--no-scaling");
 
-        assertThat(code).as(err.toString()).isZero();
-        Map<String, String> kv = keyValues();
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
         assertThat(kv.get("identical")).isEqualTo("true");
         assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
         assertThat(Double.parseDouble(kv.get("evals_per_s_all"))).isPositive();
@@ -65,9 +58,10 @@ class BenchCommandTest {
 
     @Test
     void reportsTheAllocationOfAnEvaluationAndOfItsWorld() {
-        assertThat(bench("--lifespan", "100", "--repetitions", "1", "--genomes", "2", "--threads", "1",
-                "--no-scaling")).as(err.toString()).isZero();
-        Map<String, String> kv = keyValues();
+        GeneticReanimation.Result result = bench("--lifespan", "100", "--repetitions", "1", "--genomes", "2",
+                "--threads", "1", "--no-scaling");
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
         assertThat(Double.parseDouble(kv.get("alloc_bytes_per_eval"))).isPositive();
         assertThat(Double.parseDouble(kv.get("alloc_bytes_per_world"))).isPositive();
         assertThat(Double.parseDouble(kv.get("alloc_bytes_per_step"))).isNotNegative();
@@ -76,9 +70,10 @@ class BenchCommandTest {
 
     @Test
     void comparesTheSolverSettingsWhenAsked() {
-        assertThat(bench("--lifespan", "60", "--repetitions", "1", "--warmups", "0", "--genomes", "3",
-                "--no-scaling", "--compare-solver")).as(err.toString()).isZero();
-        Map<String, String> kv = keyValues();
+        GeneticReanimation.Result result = bench("--lifespan", "60", "--repetitions", "1", "--warmups", "0",
+                "--genomes", "3", "--no-scaling", "--compare-solver");
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
         assertThat(kv).containsKeys("solver_configured_20_10_speed", "solver_iterations_8_3_speed",
                 "solver_continuous_collision_on_rank_correlation", "solver_sleeping_on_mean_abs_change_px");
         assertThat(kv.get("solver_configured_20_10_mean_abs_change_px")).isEqualTo("0.0000");
@@ -86,17 +81,19 @@ class BenchCommandTest {
 
     @Test
     void refusesABadOptionWithOneLineAndExitCode2() {
-        assertThat(bench("--repetitions", "0")).isEqualTo(Main.USAGE);
-        assertThat(err.toString().strip()).doesNotContain("\n").contains("--repetitions must be in 1..1000");
-        assertThat(out.toString()).isEmpty();
+        GeneticReanimation.Result result = bench("--repetitions", "0");
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip()).doesNotContain("\n").contains("--repetitions must be in 1..1000");
+        assertThat(result.out()).isEmpty();
     }
 
     @Test
     void theExperimentMeasureTimesTheSameRunsOneAtATimeAndAtOnce() {
-        int code = bench("--experiment", "--experiment-runs", "2", "--experiment-generations", "2", "--lifespan", "30",
+        GeneticReanimation.Result result = bench("--experiment", "--experiment-runs", "2", "--experiment-generations", "2", "--lifespan", "30",
                 "--repetitions", "1", "--warmups", "0", "--threads", "2");
-        assertThat(code).as(err.toString()).isZero();
-        Map<String, String> kv = keyValues();
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
         assertThat(kv).containsEntry("experiment.runs", "2").containsEntry("experiment.jobs", "2")
                 .containsKeys("experiment.one_at_a_time_seconds", "experiment.at_once_seconds", "experiment.cpu_efficiency");
         assertThat(Double.parseDouble(kv.get("experiment.speed_up"))).isPositive();

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -20,9 +21,9 @@ import org.junit.jupiter.api.io.TempDir;
 class BodySettingsRunTest {
     private static final int GENERATIONS = 40;
     /** Seven segments, every input kind, a sine of 30 steps, two free nodes: 20 nodes, 400 weights. */
-    private static final String[] SETTINGS = {"--seed", "11", "--population", "4", "--lifespan", "80",
-            "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--segments", "7",
-            "--inputs", "sine,contact,height,heading,angles", "--sine-period", "30", "--free-nodes", "2"};
+    private static final SmallRuns.Evolve SEVEN_SEGMENTS = SmallRuns.evolve("--seed", "11", "--population", "4",
+            "--lifespan", "80", "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--segments",
+            "7", "--inputs", "sine,contact,height,heading,angles", "--sine-period", "30", "--free-nodes", "2");
 
     @TempDir
     static Path shared;
@@ -33,13 +34,7 @@ class BodySettingsRunTest {
 
     @BeforeAll
     static void runOnOneThread() {
-        oneThread = shared.resolve("one-thread");
-        GeneticReanimation.Result run = GeneticReanimation.run(evolve("--out", oneThread.toString(), "--threads", "1"));
-        assertThat(run.exitCode()).as(run.err()).isZero();
-    }
-
-    private static String[] evolve(String... more) {
-        return GeneticReanimation.args("evolve", SETTINGS, more);
+        oneThread = SEVEN_SEGMENTS.and("--threads", "1").into(shared.resolve("one-thread"));
     }
 
     @Test
@@ -55,13 +50,13 @@ class BodySettingsRunTest {
     @Test
     void twoThreadsWriteTheSameBytesAsOne() {
         Path twoThreads = temp.resolve("two-threads");
-        assertThat(GeneticReanimation.run(evolve("--out", twoThreads.toString(), "--threads", "2")).exitCode()).isZero();
+        SEVEN_SEGMENTS.and("--threads", "2").into(twoThreads);
         assertIdentical(twoThreads, oneThread);
     }
 
     @Test
     void theBestReplaysToItsRecordedFitness() {
-        Cli replay = Cli.run("replay", oneThread.resolve(RunFolder.bestFileName(GENERATIONS - 1)).toString(),
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve(RunFolder.bestFileName(GENERATIONS - 1)).toString(),
                 "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
@@ -70,7 +65,7 @@ class BodySettingsRunTest {
     @Test
     void aKilledRunResumesToTheBytesOfAnUninterruptedOne() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("killed"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString(), "--threads", "2"));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), SEVEN_SEGMENTS.and("--threads", "2").args(folder));
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(5), process::isAlive))
                 .as("generation 5 written before the process ended").isTrue();
         process.destroyForcibly();

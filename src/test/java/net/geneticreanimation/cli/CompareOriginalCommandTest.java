@@ -5,9 +5,10 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import net.geneticreanimation.experiment.OriginalEvolution;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -21,13 +22,9 @@ class CompareOriginalCommandTest {
 
     @BeforeAll
     static void evolveTwoShortRuns() {
-        first = dir.resolve("seed-1");
-        second = dir.resolve("seed-2");
-        for (Path run : List.of(first, second)) {
-            Cli made = Cli.run("evolve", "--seed", run.getFileName().toString().substring(5), "--generations", "3",
-                    "--population", "4", "--lifespan", "200", "--out", run.toString());
-            assertThat(made.exitCode()).as(made.err()).isZero();
-        }
+        SmallRuns.Evolve small = SmallRuns.evolve("--generations", "3", "--population", "4", "--lifespan", "200");
+        first = small.and("--seed", "1").into(dir.resolve("seed-1"));
+        second = small.and("--seed", "2").into(dir.resolve("seed-2"));
     }
 
     @Test
@@ -50,7 +47,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void printsTheMedianOfEachSideAndTheTestPerGeneration() {
-        Cli result = Cli.run("compare-original", first.toString(), second.toString(), "--generations", "0,2");
+        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), second.toString(), "--generations", "0,2");
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(result.out()).contains("2 runs here against 24 seeds of the 2009 program")
@@ -62,7 +59,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void aGenerationARunDoesNotHoldIsRefusedInOneLine() {
-        Cli result = Cli.run("compare-original", first.toString(), "--generations", "0,5");
+        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), "--generations", "0,5");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(first.resolve("stats.csv")
@@ -75,7 +72,7 @@ class CompareOriginalCommandTest {
         Path seed = Files.createDirectories(original.resolve("seed-1"));
         Files.writeString(seed.resolve("stats.csv"), "generation,min,mean,max,nan\n0,1,2,3,0\n1,1,2,many,0\n2,1,2,3,0\n");
 
-        Cli result = Cli.run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
+        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(seed.resolve("stats.csv") + ":3: max must be a number, was 'many'");
@@ -83,7 +80,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void aFolderThatIsNotARunIsRefusedInOneLine() {
-        Cli result = Cli.run("compare-original", dir.resolve("missing").toString());
+        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", dir.resolve("missing").toString());
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(dir.resolve("missing") + ": no such run folder");

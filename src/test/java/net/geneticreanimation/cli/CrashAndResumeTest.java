@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -17,8 +18,8 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class CrashAndResumeTest {
     private static final int GENERATIONS = 100;
-    private static final String[] SETTINGS = {"--seed", "5", "--population", "4", "--lifespan", "60",
-            "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--threads", "1"};
+    private static final SmallRuns.Evolve RUN = SmallRuns.evolve("--seed", "5", "--population", "4", "--lifespan", "60",
+            "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--threads", "1");
 
     @TempDir
     static Path shared;
@@ -29,12 +30,7 @@ class CrashAndResumeTest {
 
     @BeforeAll
     static void runUninterrupted() {
-        uninterrupted = shared.resolve("uninterrupted");
-        assertThat(GeneticReanimation.run(evolve("--out", uninterrupted.toString())).exitCode()).isZero();
-    }
-
-    private static String[] evolve(String... more) {
-        return GeneticReanimation.args("evolve", SETTINGS, more);
+        uninterrupted = RUN.into(shared.resolve("uninterrupted"));
     }
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
@@ -49,7 +45,7 @@ class CrashAndResumeTest {
     @Test
     void aRunKilledTwiceAndResumedTwiceEqualsAnUninterruptedOneByteForByte() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("killed"));
-        killAfter(GeneticReanimation.start(temp.resolve("logs-1"), evolve("--out", folder.toString())), folder, 15);
+        killAfter(GeneticReanimation.start(temp.resolve("logs-1"), RUN.args(folder)), folder, 15);
 
         killAfter(GeneticReanimation.start(temp.resolve("logs-2"), "evolve", "--resume", folder.toString(), "--threads", "2"),
                 folder, 45);
@@ -64,7 +60,7 @@ class CrashAndResumeTest {
     void aTerminatedRunStopsCleanlySaysHowToResumeAndResumesToTheSameBytes() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
-        Process process = GeneticReanimation.start(logs, evolve("--out", folder.toString()));
+        Process process = GeneticReanimation.start(logs, RUN.args(folder));
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process::isAlive)).isTrue();
         process.destroy();
         assertThat(process.waitFor()).as("exit status after SIGTERM").isEqualTo(128 + 15);
@@ -83,7 +79,7 @@ class CrashAndResumeTest {
     @Test
     void aRunThatAnotherProcessIsWritingIsNotResumedBesideIt() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("busy"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString()));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), RUN.args(folder));
         try {
             assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process::isAlive)).isTrue();
             GeneticReanimation.Result second = GeneticReanimation.run("evolve", "--resume", folder.toString());

@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -18,22 +19,17 @@ import org.junit.jupiter.api.io.TempDir;
  * problem, exit 1, and every generation written before the trouble stays intact and resumable.
  */
 class DiskTroubleTest {
-    private static final String[] SETTINGS = {"--seed", "9", "--population", "4", "--lifespan", "30",
-            "--generations", "100", "--threads", "1"};
+    private static final SmallRuns.Evolve RUN = SmallRuns.evolve("--seed", "9", "--population", "4", "--lifespan", "30",
+            "--generations", "100", "--threads", "1");
 
     @TempDir
     Path temp;
 
-    private static String[] evolve(Path out) {
-        List<String> args = new ArrayList<>(List.of("evolve", "--out", out.toString()));
-        args.addAll(List.of(SETTINGS));
-        return args.toArray(String[]::new);
-    }
 
     @Test
     void anOutFolderUnderARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
-        GeneticReanimation.Result result = GeneticReanimation.run(evolve(file.resolve("run")));
+        GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(file.resolve("run")));
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file.resolve("run")
                 + ": cannot create the folder: Not a directory\n");
@@ -42,7 +38,7 @@ class DiskTroubleTest {
     @Test
     void anOutFolderThatIsARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
-        GeneticReanimation.Result result = GeneticReanimation.run(evolve(file));
+        GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(file));
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file
                 + ": exists and is not a folder\n");
@@ -52,7 +48,7 @@ class DiskTroubleTest {
     void anOutFolderInAFileSystemThatRefusesFoldersIsOneClearError() {
         Path proc = Path.of("/proc");
         assumeThat(Files.isDirectory(proc.resolve("self"))).as("a Linux /proc").isTrue();
-        GeneticReanimation.Result result = GeneticReanimation.run(evolve(proc.resolve("genetic-reanimation-run")));
+        GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(proc.resolve("genetic-reanimation-run")));
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).startsWith("genetic-reanimation evolve: /proc/genetic-reanimation-run: "
                 + "cannot create the folder: ").hasLineCount(1);
@@ -70,7 +66,7 @@ class DiskTroubleTest {
         Path logs = temp.resolve("logs");
         Files.createDirectories(logs);
         List<String> command = new ArrayList<>(List.of(bash.toString(), "-c", "ulimit -f 4 && exec \"$@\"", "evolve"));
-        command.addAll(GeneticReanimation.javaCommand(evolve(folder)));
+        command.addAll(GeneticReanimation.javaCommand(RUN.args(folder)));
         Process process = new ProcessBuilder(command)
                 .redirectOutput(ProcessBuilder.Redirect.DISCARD)
                 .redirectError(logs.resolve("err.txt").toFile())
@@ -85,7 +81,7 @@ class DiskTroubleTest {
                 + folder + "; once it can be written, continue with: genetic-reanimation evolve --resume " + folder + "\n");
 
         Path uninterrupted = temp.resolve("uninterrupted");
-        assertThat(GeneticReanimation.run(evolve(uninterrupted)).exitCode()).isZero();
+        RUN.into(uninterrupted);
         for (int g = 0; g <= last; g++) {
             for (String name : List.of(RunFolder.generationFileName(g), RunFolder.bestFileName(g))) {
                 assertThat(folder.resolve(name)).hasSameBinaryContentAs(uninterrupted.resolve(name));

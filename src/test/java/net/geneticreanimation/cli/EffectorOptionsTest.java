@@ -6,9 +6,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -17,24 +17,20 @@ class EffectorOptionsTest {
     @TempDir
     Path temp;
 
-    private static String[] evolve(Path out, String... more) {
-        List<String> args = new ArrayList<>(List.of("evolve", "--seed", "4", "--population", "5", "--lifespan", "400",
-                "--generations", "4", "--setae", "5", "--joint-strength", "1.5", "--out", out.toString()));
-        args.addAll(List.of(more));
-        return args.toArray(String[]::new);
-    }
+    private static final SmallRuns.Evolve BRISTLED_STRONGER_WORMS = SmallRuns.evolve("--seed", "4", "--population", "5",
+            "--lifespan", "400", "--generations", "4", "--setae", "5", "--joint-strength", "1.5");
 
     @Test
     void aBristledStrongerWormRunsTheSameOnOneAndTwoThreadsAndReplaysExactly() throws IOException {
         Path one = temp.resolve("one");
         Path two = temp.resolve("two");
-        assertThat(Cli.run(evolve(one, "--threads", "1")).exitCode()).isZero();
-        assertThat(Cli.run(evolve(two, "--threads", "2")).exitCode()).isZero();
+        BRISTLED_STRONGER_WORMS.and("--threads", "1").into(one);
+        BRISTLED_STRONGER_WORMS.and("--threads", "2").into(two);
 
         assertIdentical(two, one);
         assertThat(Files.readString(one.resolve(RunFolder.SETTINGS))).contains("\nsetae=5.0\n")
                 .contains("\njoint-strength=1.5\n").contains("\nstrength-scales-with-gravity=false\n");
-        Cli replay = Cli.run("replay", one.resolve(RunFolder.bestFileName(3)).toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(3)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
     }
@@ -43,15 +39,15 @@ class EffectorOptionsTest {
     void bristlesChangeWhatTheWormsScore() throws IOException {
         Path bristled = temp.resolve("bristled");
         Path smooth = temp.resolve("smooth");
-        assertThat(Cli.run(evolve(bristled)).exitCode()).isZero();
-        assertThat(Cli.run(evolve(smooth, "--setae", "1")).exitCode()).isZero();
+        BRISTLED_STRONGER_WORMS.into(bristled);
+        BRISTLED_STRONGER_WORMS.and("--setae", "1").into(smooth);
 
         assertThat(Files.readString(bristled.resolve(RunFolder.STATS)))
                 .isNotEqualTo(Files.readString(smooth.resolve(RunFolder.STATS)));
     }
 
     private void assertRefusedInOneLine(String expected, String... args) {
-        Cli.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
+        GeneticReanimation.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
     }
 
     @Test

@@ -13,6 +13,8 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.sim.Trial;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -22,16 +24,15 @@ class EvolveCommandTest {
     static Path dir;
     private static Path oneThread;
     private static Path twoThreads;
-    private static Cli firstRun;
+    private static GeneticReanimation.Result firstRun;
 
     @BeforeAll
     static void evolveTheSameSeedOnOneAndTwoThreads() {
         oneThread = dir.resolve("one");
         twoThreads = dir.resolve("two");
-        firstRun = Cli.run("evolve", "--seed", "7", "--generations", "3", "--threads", "1", "--out", oneThread.toString());
+        firstRun = GeneticReanimation.run("evolve", "--seed", "7", "--generations", "3", "--threads", "1", "--out", oneThread.toString());
         assertThat(firstRun.exitCode()).as(firstRun.err()).isZero();
-        Cli second = Cli.run("evolve", "--seed", "7", "--generations", "3", "--threads", "2", "--out", twoThreads.toString());
-        assertThat(second.exitCode()).as(second.err()).isZero();
+        SmallRuns.evolve("--seed", "7", "--generations", "3", "--threads", "2").into(twoThreads);
     }
 
     private static List<String> fileNames(Path folder) throws IOException {
@@ -57,8 +58,8 @@ class EvolveCommandTest {
     void theSameSeedTwiceGivesIdenticalFilesAndAnotherSeedDoesNot() throws IOException {
         Path again = dir.resolve("again");
         Path other = dir.resolve("other");
-        assertThat(Cli.run("evolve", "--seed", "7", "--generations", "2", "--out", again.toString()).exitCode()).isZero();
-        assertThat(Cli.run("evolve", "--seed", "8", "--generations", "2", "--out", other.toString()).exitCode()).isZero();
+        SmallRuns.evolve("--seed", "7", "--generations", "2").into(again);
+        SmallRuns.evolve("--seed", "8", "--generations", "2").into(other);
         assertThat(Files.readString(again.resolve("generation-1.txt"))).isEqualTo(Files.readString(oneThread.resolve("generation-1.txt")));
         assertThat(Files.readString(other.resolve("generation-1.txt"))).isNotEqualTo(Files.readString(oneThread.resolve("generation-1.txt")));
     }
@@ -79,7 +80,7 @@ class EvolveCommandTest {
     @Test
     void replayCheckConfirmsEveryBestGenome() {
         for (int g = 0; g < 3; g++) {
-            Cli replay = Cli.run("replay", oneThread.resolve("best-" + g + ".txt").toString(), "--headless", "--check");
+            GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve("best-" + g + ".txt").toString(), "--headless", "--check");
             assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
             assertThat(replay.out()).contains("exact match");
         }
@@ -88,7 +89,7 @@ class EvolveCommandTest {
     @Test
     void replayTraceWritesEveryStepAndNamesTheGait() throws IOException {
         Path trace = dir.resolve("trace.csv");
-        Cli replay = Cli.run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
         assertThat(replay.exitCode()).as(replay.err()).isZero();
         assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|peristaltic|crawling|twitching) \\(");
         List<String> lines = Files.readAllLines(trace);
@@ -117,7 +118,7 @@ class EvolveCommandTest {
         String individual = lines.get(5);
         lines.set(5, "1.5" + individual.substring(individual.indexOf(' ')));
         Files.write(folder.resolve("best-2.txt"), lines);
-        Cli replay = Cli.run("replay", folder.resolve("best-2.txt").toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", folder.resolve("best-2.txt").toString(), "--headless", "--check");
         assertThat(replay.exitCode()).isEqualTo(1);
         assertThat(replay.out()).contains("MISMATCH");
     }
@@ -158,7 +159,7 @@ class EvolveCommandTest {
         Path from = dir.resolve("original-generation-9.txt");
         Files.writeString(from, original);
         Path out = dir.resolve("from");
-        Cli run = Cli.run("evolve", "--from", from.toString(), "--generations", "2", "--lifespan", "300", "--out", out.toString());
+        GeneticReanimation.Result run = GeneticReanimation.run("evolve", "--from", from.toString(), "--generations", "2", "--lifespan", "300", "--out", out.toString());
         assertThat(run.exitCode()).as(run.err()).isZero();
         assertThat(Files.readString(out.resolve("initial-population.txt"))).isEqualTo(original);
         assertThat(Files.readString(out.resolve("run.properties"))).contains("\npopulation=3\n");

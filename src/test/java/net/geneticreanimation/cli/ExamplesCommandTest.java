@@ -7,13 +7,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
+import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.Test;
 
 /** {@code examples} lists the shipped worms with the commands that open them, and each such command works. */
 class ExamplesCommandTest {
     @Test
     void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() throws IOException {
-        Cli examples = Cli.run("examples");
+        GeneticReanimation.Result examples = GeneticReanimation.run("examples");
         assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
         List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
                 && line.endsWith("best.txt")).toList();
@@ -24,14 +25,14 @@ class ExamplesCommandTest {
         assertThat(replays).hasSize((int) recordings).anyMatch(line -> line.startsWith("  roller "));
         String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
         Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
-        Cli replay = Cli.run("replay", genome.toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", genome.toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.err()).isEqualTo(Main.OK);
         assertThat(replay.out()).contains("exact match");
     }
 
     @Test
     void itNamesTheSettingsFilesAndWhereRunsGo() {
-        Cli examples = Cli.run("examples");
+        GeneticReanimation.Result examples = GeneticReanimation.run("examples");
         assertThat(examples.out()).contains(Path.of("config", "default.properties").toString())
                 .contains(Path.of("config", "study.properties").toString())
                 .contains("original-random200.txt --headless --all")

@@ -12,6 +12,7 @@ import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.Folders;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -81,17 +82,15 @@ class ExperimentCommandTest {
     @Test
     void everyRunEqualsTheSameRunMadeWithEvolve() throws Exception {
         Path heavy = Files.writeString(temp.resolve("heavy.properties"), "gravity=100\n");
+        SmallRuns.Evolve base = SmallRuns.evolve("--generations", Integer.toString(GENERATIONS), "--lifespan", "150",
+                "--population", "4", "--mutation-rate", "0.2", "--threads", "2");
         for (String arm : ARMS) {
             for (long seed : SEEDS) {
-                Path folder = temp.resolve(arm).resolve("seed-" + seed);
-                List<String> args = new ArrayList<>(List.of("evolve", "--seed", Long.toString(seed), "--generations",
-                        Integer.toString(GENERATIONS), "--lifespan", "150", "--population", "4", "--mutation-rate",
-                        "0.2", "--threads", "2", "--out", folder.toString()));
+                SmallRuns.Evolve run = base.and("--seed", Long.toString(seed));
                 if (arm.equals("heavy")) {
-                    args.addAll(List.of("--config", heavy.toString()));
+                    run = run.and("--config", heavy.toString());
                 }
-                var result = GeneticReanimation.run(args.toArray(String[]::new));
-                assertThat(result.exitCode()).as(result.err()).isZero();
+                run.into(temp.resolve(arm).resolve("seed-" + seed));
             }
         }
         assertSameRuns(temp, uninterrupted);

@@ -2,19 +2,20 @@ package net.geneticreanimation.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import net.geneticreanimation.testing.GeneticReanimation;
 import org.junit.jupiter.api.Test;
 
 class HelpTest {
     @Test
     void rootHelpListsTheCommands() {
-        Cli help = Cli.run("--help");
+        GeneticReanimation.Result help = GeneticReanimation.run("--help");
         assertThat(help.exitCode()).isZero();
         assertThat(help.out()).contains("genetic-reanimation").contains("evolve").contains("replay");
     }
 
     @Test
     void evolveHelpShowsTheBuiltInDefaults() {
-        Cli help = Cli.run("evolve", "--help");
+        GeneticReanimation.Result help = GeneticReanimation.run("evolve", "--help");
         assertThat(help.exitCode()).isZero();
         assertThat(help.out())
                 .contains("--generations=N").contains("(default: 50)")
@@ -24,7 +25,7 @@ class HelpTest {
 
     @Test
     void everyDeclaredSettingIsAnOptionWithItsRangeAndDefault() {
-        Cli help = Cli.run("evolve", "--help");
+        GeneticReanimation.Result help = GeneticReanimation.run("evolve", "--help");
         for (net.geneticreanimation.io.Setting setting : net.geneticreanimation.io.Setting.values()) {
             assertThat(help.out()).as(setting.key()).contains("--" + setting.key() + "=" + setting.paramLabel());
         }
@@ -35,7 +36,7 @@ class HelpTest {
 
     @Test
     void versionIsTheBuildVersion() {
-        Cli version = Cli.run("--version");
+        GeneticReanimation.Result version = GeneticReanimation.run("--version");
         assertThat(version.exitCode()).isZero();
         assertThat(version.out().strip()).isEqualTo("genetic-reanimation " + Version.current());
         assertThat(Version.current()).matches("\\d+\\.\\d+\\.\\d+.*");

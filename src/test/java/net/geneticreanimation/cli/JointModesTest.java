@@ -6,12 +6,12 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -24,11 +24,9 @@ class JointModesTest {
     @TempDir
     Path temp;
 
-    private static String[] evolve(JointKind joint, String... more) {
-        List<String> args = new ArrayList<>(List.of("evolve", "--joint", joint.key(), "--seed", "3", "--population",
-                "5", "--lifespan", "300", "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS)));
-        args.addAll(List.of(more));
-        return args.toArray(String[]::new);
+    private static SmallRuns.Evolve evolve(JointKind joint) {
+        return SmallRuns.evolve("--joint", joint.key(), "--seed", "3", "--population", "5", "--lifespan", "300",
+                "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS));
     }
 
     private static List<Path> files(Path folder) throws IOException {
@@ -42,8 +40,8 @@ class JointModesTest {
     void oneAndTwoThreadsGiveTheSameBytesAndEveryBestReplaysExactly(JointKind joint) throws IOException {
         Path one = temp.resolve("one");
         Path two = temp.resolve("two");
-        assertThat(Cli.run(evolve(joint, "--threads", "1", "--out", one.toString())).exitCode()).isZero();
-        assertThat(Cli.run(evolve(joint, "--threads", "2", "--out", two.toString())).exitCode()).isZero();
+        evolve(joint).and("--threads", "1").into(one);
+        evolve(joint).and("--threads", "2").into(two);
 
         assertIdentical(two, one);
         assertThat(Files.readString(one.resolve(RunFolder.SETTINGS))).contains("\njoint=" + joint.key() + "\n");
@@ -51,7 +49,7 @@ class JointModesTest {
             assertThat(Files.readString(file)).as(file.toString()).doesNotContainIgnoringCase("nan");
         }
         for (int g = 0; g < GENERATIONS; g += 7) {
-            Cli replay = Cli.run("replay", one.resolve(RunFolder.bestFileName(g)).toString(), "--headless", "--check");
+            GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(g)).toString(), "--headless", "--check");
             assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         }
     }
@@ -60,15 +58,14 @@ class JointModesTest {
     @EnumSource(JointKind.class)
     void aKilledRunResumesToTheBytesOfAnUninterruptedOne(JointKind joint) throws Exception {
         Path uninterrupted = temp.resolve("uninterrupted");
-        assertThat(Cli.run(evolve(joint, "--threads", "1", "--out", uninterrupted.toString())).exitCode()).isZero();
+        evolve(joint).and("--threads", "1").into(uninterrupted);
         Path folder = Files.createDirectories(temp.resolve("killed"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve(joint, "--threads", "2", "--out",
-                folder.toString()));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve(joint).and("--threads", "2").args(folder));
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(5), process::isAlive)).isTrue();
         process.destroyForcibly();
         process.waitFor();
 
-        Cli resumed = Cli.run("evolve", "--resume", folder.toString());
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString());
 
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertIdentical(folder, uninterrupted);
@@ -76,7 +73,7 @@ class JointModesTest {
 
     @Test
     void anUnknownJointIsAUsageErrorNamingTheChoices() {
-        Cli result = Cli.run("evolve", "--joint", "hinge", "--generations", "1");
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--joint", "hinge", "--generations", "1");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, muscle, "
@@ -85,7 +82,7 @@ class JointModesTest {
 
     @Test
     void helpNamesTheJointsAndTheDefaultTheOriginals() {
-        Cli result = Cli.run("evolve", "--help");
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--help");
 
         assertThat(result.out()).contains("--joint=KIND").contains("original").contains("revolute-spring")
                 .containsPattern("default:\\s+original\\)");

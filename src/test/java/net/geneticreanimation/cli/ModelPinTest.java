@@ -13,7 +13,9 @@ import java.util.List;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Golden;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -45,48 +47,37 @@ class ModelPinTest {
 
     @Test
     void theServoJointGivesThePinnedBytes(@TempDir Path dir) throws IOException {
-        Path run = dir.resolve("run");
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3", "--joint", "servo", "--model", "1")
+                .into(dir.resolve("run"));
 
-        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--joint", "servo", "--model", "1",
-                "--out", run.toString());
-
-        assertThat(result.exitCode()).as(result.err()).isZero();
         Golden.assertMatches(run, SERVO_SEED_7, PINNED);
     }
 
     @Test
     void modelOnesDefaultGivesItsPinnedBytes(@TempDir Path dir) throws IOException {
-        Path run = dir.resolve("run");
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3", "--model", "1").into(dir.resolve("run"));
 
-        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--model", "1", "--out", run.toString());
-
-        assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=1\n").contains("\njoint=original\n");
         Golden.assertMatches(run, ORIGINAL_SEED_7, PINNED);
     }
 
     @Test
     void theBuiltInDefaultsGiveModelTwosPinnedBytes(@TempDir Path dir) throws IOException {
-        Path run = dir.resolve("run");
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3").into(dir.resolve("run"));
 
-        Cli result = Cli.run("evolve", "--seed", "7", "--generations", "3", "--out", run.toString());
-
-        assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=2\n").contains("\njoint=original\n");
         Golden.assertMatches(run, MODEL_2_SEED_7, PINNED);
     }
 
     @Test
     void aModelOneRunCutShortResumesAsModelOne(@TempDir Path dir) throws IOException {
-        Path run = dir.resolve("run");
-        Cli made = Cli.run("evolve", "--seed", "7", "--generations", "3", "--model", "1", "--out", run.toString());
-        assertThat(made.exitCode()).as(made.err()).isZero();
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3", "--model", "1").into(dir.resolve("run"));
         Files.delete(run.resolve("generation-2.txt"));
         Files.delete(run.resolve("best-2.txt"));
         List<String> stats = Files.readAllLines(run.resolve("stats.csv"));
         Files.write(run.resolve("stats.csv"), stats.subList(0, stats.size() - 1));
 
-        Cli resumed = Cli.run("evolve", "--resume", run.toString());
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", run.toString());
 
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         Golden.assertMatches(run, ORIGINAL_SEED_7, PINNED);
@@ -97,7 +88,7 @@ class ModelPinTest {
         copyFixture("servo-seed7-run.properties", dir.resolve("run.properties"));
         Files.writeString(dir.resolve("best-2.txt"), Golden.text(SERVO_SEED_7 + "/best-2.txt"), StandardCharsets.ISO_8859_1);
 
-        Cli result = Cli.run("replay", dir.resolve("best-2.txt").toString(), "--headless", "--check");
+        GeneticReanimation.Result result = GeneticReanimation.run("replay", dir.resolve("best-2.txt").toString(), "--headless", "--check");
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         assertThat(result.out()).contains("exact match");
@@ -122,7 +113,7 @@ class ModelPinTest {
         }
         assertThat(recordings).isNotEmpty();
         for (Path best : recordings) {
-            Cli result = Cli.run("replay", best.toString(), "--headless", "--check");
+            GeneticReanimation.Result result = GeneticReanimation.run("replay", best.toString(), "--headless", "--check");
 
             assertThat(result.exitCode()).as(best + ": " + result.out() + result.err()).isZero();
             assertThat(result.out()).as(best.toString()).contains("exact match");

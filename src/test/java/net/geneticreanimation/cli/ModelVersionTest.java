@@ -6,6 +6,8 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.sim.ModelVersion;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -18,17 +20,14 @@ class ModelVersionTest {
 
     @BeforeEach
     void makeARunOfAnotherModel() throws IOException {
-        run = dir.resolve("run");
-        Cli made = Cli.run("evolve", "--out", run.toString(), "--generations", "2", "--population", "2",
-                "--lifespan", "30");
-        assertThat(made.exitCode()).as(made.err()).isZero();
+        run = SmallRuns.evolve("--generations", "2", "--population", "2", "--lifespan", "30").into(dir.resolve("run"));
         Path settings = run.resolve("run.properties");
         String text = Files.readString(settings);
         assertThat(text).contains("\nmodel=" + ModelVersion.NEWEST.key() + "\n");
         Files.writeString(settings, text.replace("\nmodel=" + ModelVersion.NEWEST.key() + "\n", "\nmodel=99\n"));
     }
 
-    private static void assertRefusedNamingBothVersions(Cli result) {
+    private static void assertRefusedNamingBothVersions(GeneticReanimation.Result result) {
         assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
         assertThat(result.err()).contains("run.properties:3: written for model version '99'")
@@ -37,17 +36,17 @@ class ModelVersionTest {
 
     @Test
     void replayRefusesIt() {
-        assertRefusedNamingBothVersions(Cli.run("replay", run.resolve("best-1.txt").toString(), "--headless"));
+        assertRefusedNamingBothVersions(GeneticReanimation.run("replay", run.resolve("best-1.txt").toString(), "--headless"));
     }
 
     @Test
     void resumeRefusesIt() {
-        assertRefusedNamingBothVersions(Cli.run("evolve", "--resume", run.toString()));
+        assertRefusedNamingBothVersions(GeneticReanimation.run("evolve", "--resume", run.toString()));
     }
 
     @Test
     void anUnknownModelOnTheCommandLineIsRefusedNamingTheKnownOnes() {
-        Cli result = Cli.run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip())

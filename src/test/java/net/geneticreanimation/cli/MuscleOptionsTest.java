@@ -6,10 +6,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -18,27 +19,22 @@ class MuscleOptionsTest {
     @TempDir
     Path temp;
 
-    private static String[] evolve(Path out, String... more) {
-        List<String> args = new ArrayList<>(List.of("evolve", "--joint", "muscle", "--setae", "5", "--seed", "1",
-                "--generations", "5", "--out", out.toString()));
-        args.addAll(List.of(more));
-        return args.toArray(String[]::new);
-    }
+    private static final SmallRuns.Evolve BRISTLED_MUSCLE_WORMS = SmallRuns.evolve("--joint", "muscle", "--setae", "5",
+            "--seed", "1", "--generations", "5");
 
     @Test
     void aBristledMuscleWormRunsTheSameOnOneAndTwoThreadsAndItsBestReplaysExactly() throws IOException {
         Path one = temp.resolve("one");
         Path two = temp.resolve("two");
-        Cli first = Cli.run(evolve(one, "--threads", "1"));
-        assertThat(first.exitCode()).as(first.err()).isZero();
-        assertThat(Cli.run(evolve(two, "--threads", "2")).exitCode()).isZero();
+        BRISTLED_MUSCLE_WORMS.and("--threads", "1").into(one);
+        BRISTLED_MUSCLE_WORMS.and("--threads", "2").into(two);
 
         assertIdentical(two, one);
         assertThat(Files.readString(one.resolve(RunFolder.SETTINGS))).contains("\njoint=muscle\n")
                 .contains("\nmuscle-strength=78.53981633974483\n").contains("\nsetae=5.0\n");
         // 4 height inputs, 8 muscle outputs, one free node: 9 nodes, 81 weights.
         assertThat(Files.readAllLines(one.resolve(RunFolder.bestFileName(4))).get(4).strip()).isEqualTo("81");
-        Cli replay = Cli.run("replay", one.resolve(RunFolder.bestFileName(4)).toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(4)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
     }
@@ -46,10 +42,10 @@ class MuscleOptionsTest {
     @Test
     void theTraceGivesEveryGapsLengthWithinTheRopesLimit() throws IOException {
         Path run = temp.resolve("run");
-        assertThat(Cli.run(evolve(run, "--generations", "2", "--lifespan", "600")).exitCode()).isZero();
+        BRISTLED_MUSCLE_WORMS.and("--generations", "2", "--lifespan", "600").into(run);
         Path trace = temp.resolve("trace.csv");
 
-        Cli replay = Cli.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--trace",
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--trace",
                 trace.toString());
 
         assertThat(replay.exitCode()).as(replay.err()).isZero();
@@ -75,14 +71,13 @@ class MuscleOptionsTest {
     @Test
     void aRunFileWithoutMuscleStrengthMeansTheDefaultAndReplaysExactly() throws IOException {
         Path run = temp.resolve("run");
-        assertThat(Cli.run("evolve", "--seed", "2", "--generations", "2", "--population", "4", "--lifespan", "300",
-                "--out", run.toString()).exitCode()).isZero();
+        SmallRuns.evolve("--seed", "2", "--generations", "2", "--population", "4", "--lifespan", "300").into(run);
         Path settings = run.resolve(RunFolder.SETTINGS);
         String text = Files.readString(settings);
         assertThat(text).contains("\nmuscle-strength=");
         Files.writeString(settings, text.replaceAll("\nmuscle-strength=[^\n]*", ""));
 
-        Cli replay = Cli.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
 
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
@@ -92,17 +87,16 @@ class MuscleOptionsTest {
     void muscleStrengthChangesWhatMuscleWormsScore() throws IOException {
         Path weak = temp.resolve("weak");
         Path strong = temp.resolve("strong");
-        assertThat(Cli.run(evolve(weak, "--muscle-strength", "20", "--generations", "2", "--lifespan", "400"))
-                .exitCode()).isZero();
-        assertThat(Cli.run(evolve(strong, "--muscle-strength", "200", "--generations", "2", "--lifespan", "400"))
-                .exitCode()).isZero();
+        SmallRuns.Evolve shortRun = BRISTLED_MUSCLE_WORMS.and("--generations", "2", "--lifespan", "400");
+        shortRun.and("--muscle-strength", "20").into(weak);
+        shortRun.and("--muscle-strength", "200").into(strong);
 
         assertThat(Files.readString(weak.resolve(RunFolder.STATS)))
                 .isNotEqualTo(Files.readString(strong.resolve(RunFolder.STATS)));
     }
 
     private void assertRefusedInOneLine(String expected, String... args) {
-        Cli.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
+        GeneticReanimation.assertRefusedInOneLine(expected, temp.resolve("refused"), args);
     }
 
     @Test

@@ -16,8 +16,8 @@ import org.junit.jupiter.api.io.TempDir;
 /** {@code evolve --record} stopped in every way still ends, once resumed, with every GIF. */
 class RecordedRunTest {
     private static final int GENERATIONS = 30;
-    private static final String[] SETTINGS = {"--seed", "6", "--population", "4", "--lifespan", "48",
-            "--generations", Integer.toString(GENERATIONS), "--threads", "1", "--record"};
+    private static final SmallRuns.Evolve RECORDED = SmallRuns.evolve("--seed", "6", "--population", "4", "--lifespan", "48",
+            "--generations", Integer.toString(GENERATIONS), "--threads", "1", "--record");
 
     @TempDir
     static Path shared;
@@ -28,19 +28,13 @@ class RecordedRunTest {
 
     @BeforeAll
     static void recordUninterrupted() {
-        uninterrupted = shared.resolve("uninterrupted");
-        GeneticReanimation.Result result = GeneticReanimation.run(evolve("--out", uninterrupted.toString()));
-        assertThat(result.exitCode()).as(result.err()).isZero();
-    }
-
-    private static String[] evolve(String... more) {
-        return GeneticReanimation.args("evolve", SETTINGS, more);
+        uninterrupted = RECORDED.into(shared.resolve("uninterrupted"));
     }
 
     @Test
     void killedWhileRecordingAndResumedItEndsWithEveryGif() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("killed"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"), evolve("--out", folder.toString()));
+        Process process = GeneticReanimation.start(temp.resolve("logs"), RECORDED.args(folder));
         // The GIF of a generation is written first: kill as the next one is being recorded.
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.bestGifFileName(8), process::isAlive)).isTrue();
         process.destroyForcibly();
@@ -54,7 +48,7 @@ class RecordedRunTest {
     void aStoppedRecordingRunSaysHowToResumeItRecordingAndNamesTheCompleteGenerations() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
-        Process process = GeneticReanimation.start(logs, evolve("--out", folder.toString()));
+        Process process = GeneticReanimation.start(logs, RECORDED.args(folder));
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.bestGifFileName(5), process::isAlive)).isTrue();
         process.destroy();
         assertThat(process.waitFor()).isEqualTo(128 + 15);

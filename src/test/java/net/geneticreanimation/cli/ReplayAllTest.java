@@ -7,6 +7,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -19,10 +21,8 @@ class ReplayAllTest {
 
     @BeforeAll
     static void evolveASmallRun() {
-        run = dir.resolve("run");
-        Cli result = Cli.run("evolve", "--seed", "2", "--population", "4", "--generations", "2", "--lifespan", "400",
-                "--out", run.toString());
-        assertThat(result.exitCode()).as(result.err()).isZero();
+        run = SmallRuns.evolve("--seed", "2", "--population", "4", "--generations", "2", "--lifespan", "400")
+                .into(dir.resolve("run"));
     }
 
     @Test
@@ -30,7 +30,7 @@ class ReplayAllTest {
         Path csv = dir.resolve("all.csv");
         Path population = run.resolve(RunFolder.generationFileName(1));
 
-        Cli result = Cli.run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
+        GeneticReanimation.Result result = GeneticReanimation.run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         List<String> lines = Files.readAllLines(csv);
@@ -53,7 +53,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesGoIntoOneTableAndTheCsvGoesToStandardOutputWithoutCsv() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless", "--all");
 
         assertThat(result.exitCode()).as(result.err()).isZero();
@@ -63,7 +63,7 @@ class ReplayAllTest {
 
     @Test
     void allNeedsHeadless() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), "--all");
+        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), "--all");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--all needs --headless");
@@ -71,7 +71,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesNeedAll() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);

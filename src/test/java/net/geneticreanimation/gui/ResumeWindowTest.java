@@ -19,6 +19,7 @@ import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Pixels;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -43,11 +44,8 @@ class ResumeWindowTest {
 
     @BeforeAll
     static void evolveOnce() {
-        complete = shared.resolve("complete");
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--seed", "5", "--population", "6",
-                "--generations", Integer.toString(GENERATIONS), "--lifespan", "300", "--threads", "2",
-                "--out", complete.toString());
-        assertThat(result.exitCode()).as(result.err()).isZero();
+        complete = SmallRuns.evolve("--seed", "5", "--population", "6", "--generations", Integer.toString(GENERATIONS),
+                "--lifespan", "300", "--threads", "2").into(shared.resolve("complete"));
     }
 
     /** The complete run as a crash during its last generation leaves it: that generation's files and stats line gone. */

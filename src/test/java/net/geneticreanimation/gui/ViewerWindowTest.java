@@ -4,21 +4,19 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
-import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import net.geneticreanimation.cli.Main;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.render.WorldPainter;
+import net.geneticreanimation.testing.Folders;
+import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Pixels;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -28,11 +26,8 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class ViewerWindowTest {
     private static Process launch(VirtualDisplay display, Path log, String... args) throws Exception {
-        List<String> command = new ArrayList<>(List.of(
-                Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), "net.geneticreanimation.cli.Main"));
-        command.addAll(List.of(args));
-        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile());
+        ProcessBuilder builder = new ProcessBuilder(GeneticReanimation.javaCommand(args)).redirectErrorStream(true)
+                .redirectOutput(log.toFile());
         builder.environment().put("DISPLAY", display.name());
         return builder.start();
     }
@@ -55,7 +50,8 @@ class ViewerWindowTest {
         assertThat(exit).as(Files.readString(log, StandardCharsets.UTF_8)).isZero();
         assertThat(Files.readAllLines(run.resolve("stats.csv"))).hasSize(3);
         // Byte for byte the folder evolve writes: GUI and command-line runs are interchangeable.
-        assertSameFolder(run, evolveAlike(folder.resolve("evolved")));
+        Folders.assertIdentical(run, SmallRuns.evolve("--seed", "1", "--population", "6", "--generations", "2",
+                "--lifespan", "600").into(folder.resolve("evolved")));
         BufferedImage image = ImageIO.read(screenshot.toFile());
         assertThat(image.getWidth()).isGreaterThan(800);
         int w = image.getWidth();
@@ -70,33 +66,10 @@ class ViewerWindowTest {
         assertThat(Pixels.solidBlocks(image, lower, Palette.MIN, 4)).as("min points").isEqualTo(2);
     }
 
-    /** The folder {@code evolve} writes with the window test's settings. */
-    private static Path evolveAlike(Path out) {
-        int exit = Main.run(new String[] {"evolve", "--seed", "1", "--population", "6", "--generations", "2",
-                "--lifespan", "600", "--out", out.toString()}, new PrintWriter(new StringWriter()),
-                new PrintWriter(new StringWriter()));
-        assertThat(exit).isZero();
-        return out;
-    }
-
-    private static void assertSameFolder(Path actual, Path expected) throws IOException {
-        try (Stream<Path> files = Files.list(expected)) {
-            List<Path> names = files.map(Path::getFileName).sorted().toList();
-            try (Stream<Path> actualFiles = Files.list(actual)) {
-                assertThat(actualFiles.map(Path::getFileName).sorted().toList()).isEqualTo(names);
-            }
-            for (Path name : names) {
-                assertThat(actual.resolve(name)).as("the window's %s", name).hasSameBinaryContentAs(expected.resolve(name));
-            }
-        }
-    }
-
     @Test
     void withADisplayThatCannotBeReachedTheGuiSaysSoAndExitsOne(@TempDir Path folder) throws Exception {
         Path log = folder.resolve("output.txt");
-        List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), "net.geneticreanimation.cli.Main", "gui");
-        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile());
+        ProcessBuilder builder = new ProcessBuilder(GeneticReanimation.javaCommand("gui")).redirectErrorStream(true).redirectOutput(log.toFile());
         // Display 32767 has no server: nobody starts that many.
         builder.environment().put("DISPLAY", ":32767");
         Process gui = builder.start();
@@ -112,7 +85,7 @@ class ViewerWindowTest {
         Path log = folder.resolve("output.txt");
         List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"),
-                "net.geneticreanimation.cli.Main", "gui");
+                Main.class.getName(), "gui");
         Process gui = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile()).start();
         assertThat(gui.waitFor(2, TimeUnit.MINUTES)).isTrue();
 

@@ -13,7 +13,7 @@ import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -37,11 +37,8 @@ class WindowInteractionTest {
 
     @BeforeAll
     static void evolveOnce() {
-        complete = shared.resolve("complete");
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--seed", "4", "--population", "6",
-                "--generations", Integer.toString(GENERATIONS), "--lifespan", "3000", "--threads", "1",
-                "--out", complete.toString());
-        assertThat(result.exitCode()).as(result.err()).isZero();
+        complete = SmallRuns.evolve("--seed", "4", "--population", "6", "--generations", Integer.toString(GENERATIONS),
+                "--lifespan", "3000", "--threads", "1").into(shared.resolve("complete"));
     }
 
     /** Runs a scenario in its own process (working in {@code temp}), returning what it printed. */

@@ -1,5 +1,7 @@
 package net.geneticreanimation.testing;
 
+import static org.assertj.core.api.Assertions.assertThat;
+
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -14,7 +16,10 @@ import java.util.concurrent.TimeUnit;
 import java.util.function.BooleanSupplier;
 import net.geneticreanimation.cli.Main;
 
-/** The program as tests run it: in this JVM through {@link Main#run}, or as a real separate process. */
+/**
+ * The program as tests run it: in this JVM through {@link Main#run}, capturing what it prints
+ * (the one in-process harness), or as a real separate process.
+ */
 public final class GeneticReanimation {
     private GeneticReanimation() {
     }
@@ -37,6 +42,18 @@ public final class GeneticReanimation {
         StringWriter err = new StringWriter();
         int code = Main.run(args, new PrintWriter(out), new PrintWriter(err));
         return new Result(code, out.toString(), err.toString());
+    }
+
+    /**
+     * Runs {@code args}, which must be refused as bad input: exit 2, {@code expected} as the one
+     * line printed, {@code unmade} not made.
+     */
+    public static void assertRefusedInOneLine(String expected, Path unmade, String... args) {
+        Result result = run(args);
+
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.err().strip()).isEqualTo(expected);
+        assertThat(unmade).doesNotExist();
     }
 
     /** The command line for a separate JVM running {@link Main} with this test's class path. */

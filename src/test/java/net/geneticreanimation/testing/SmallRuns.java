@@ -1,8 +1,11 @@
 package net.geneticreanimation.testing;
 
+import static org.assertj.core.api.Assertions.assertThat;
+
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
@@ -14,11 +17,51 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
 
-/** Short real runs (small population, short life span) for tests that need a run folder. */
+/**
+ * Short real runs (small population, short life span) for tests that need a run folder: the one
+ * fixture for "an evolved run". {@link #run} evolves a {@link RunConfig} through the API, written
+ * as version {@value #VERSION}; {@link #evolve} is the real {@code evolve} command, for tests
+ * that need its folder byte for byte or start it as a process of its own. Thread-safe (holds
+ * nothing).
+ */
 public final class SmallRuns {
     public static final String VERSION = "test";
 
     private SmallRuns() {
+    }
+
+    /** The {@code evolve} command with {@code options} (e.g. "--seed", "4"), to run by {@link Evolve#into}. */
+    public static Evolve evolve(String... options) {
+        return new Evolve(List.of(options));
+    }
+
+    /**
+     * The command line {@code evolve OPTIONS --out FOLDER}. Later options win over earlier ones,
+     * as on the command line, so a test can vary one setting of its shared ones.
+     */
+    public record Evolve(List<String> options) {
+        public Evolve {
+            options = List.copyOf(options);
+        }
+
+        /** These options, then {@code more}. */
+        public Evolve and(String... more) {
+            List<String> all = new ArrayList<>(options);
+            all.addAll(List.of(more));
+            return new Evolve(all);
+        }
+
+        /** The arguments {@code evolve OPTIONS --out out}, for {@link GeneticReanimation#start} or a run expected to fail. */
+        public String[] args(Path out) {
+            return GeneticReanimation.args("evolve", options.toArray(String[]::new), "--out", out.toString());
+        }
+
+        /** Evolves into the new folder {@code out} in this JVM; the run must succeed (its error output shown if not). */
+        public Path into(Path out) {
+            GeneticReanimation.Result result = GeneticReanimation.run(args(out));
+            assertThat(result.exitCode()).as("evolve %s: %s", String.join(" ", options), result.err()).isZero();
+            return out;
+        }
     }
 
     /** The built-in settings with a small population and a short life span. */
