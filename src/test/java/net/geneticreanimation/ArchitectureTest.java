@@ -6,6 +6,7 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -16,12 +17,18 @@ import org.junit.jupiter.api.Test;
 
 /**
  * Keeps the arrows of docs/architecture.md true by reading the sources: which of our packages
- * each package may use, that the simulation core knows nothing of Swing, JFreeChart or
- * picocli, and that nothing which affects results reads the clock or an unseeded random source.
+ * each package may use (by import or by a fully qualified name in the code), that the simulation
+ * core knows nothing of the window (Swing, AWT, JFreeChart) or picocli, and that nothing which
+ * affects results reads the clock or an unseeded random source.
  */
 class ArchitectureTest {
     private static final Path SOURCES = Path.of("src", "main", "java", "net", "geneticreanimation");
-    private static final Pattern OWN_IMPORT = Pattern.compile("(?m)^import (?:static )?net\\.geneticreanimation\\.(\\w+)\\.");
+    /** One of our packages named in code: in an import or written out in full, as {@code net.geneticreanimation.gui.Foo}. */
+    private static final Pattern OWN_PACKAGE = Pattern.compile("\\bnet\\.geneticreanimation\\.([a-z]\\w*)\\.");
+    /** What is not code: comments, text blocks, string and character literals (in the order they must be tried). */
+    private static final Pattern NOT_CODE = Pattern.compile(
+            "/\\*.*?\\*/|//[^\n]*|\"\"\"(?:\\\\.|[^\\\\])*?\"\"\"|\"(?:\\\\.|[^\"\\\\\n])*\"|'(?:\\\\.|[^'\\\\\n])*'",
+            Pattern.DOTALL);
 
     /** Our packages each package may import; a package not listed here fails the test until it is placed. */
     private static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
@@ -44,6 +51,22 @@ class ArchitectureTest {
             "new HashSet", "Collectors.toSet", "Collectors.groupingBy");
 
     private record Source(String packageName, Path path, String text) {
+        /** Our other packages this source uses, in order of first use. */
+        Set<String> usedPackages() {
+            Set<String> used = new LinkedHashSet<>();
+            Matcher names = OWN_PACKAGE.matcher(code(text));
+            while (names.find()) {
+                if (!names.group(1).equals(packageName)) {
+                    used.add(names.group(1));
+                }
+            }
+            return used;
+        }
+    }
+
+    /** {@code text} without its comments and literals, each replaced by a space. */
+    static String code(String text) {
+        return NOT_CODE.matcher(text).replaceAll(" ");
     }
 
     private static List<Source> sources() throws IOException {
@@ -58,18 +81,35 @@ class ArchitectureTest {
     }
 
     @Test
-    void everyPackageImportsOnlyThePackagesItMayUse() throws IOException {
-        for (Source source : sources()) {
+    void everyPackageUsesOnlyThePackagesItMayUse() throws IOException {
+        List<Source> sources = sources();
+        for (Source source : sources) {
             assertThat(ALLOWED).as("package of " + source.path() + " must be placed in the architecture")
                     .containsKey(source.packageName());
-            Matcher imports = OWN_IMPORT.matcher(source.text());
-            while (imports.find()) {
-                String used = imports.group(1);
-                if (!used.equals(source.packageName())) {
-                    assertThat(ALLOWED.get(source.packageName())).as(source.path() + " imports " + used).contains(used);
-                }
+            for (String used : source.usedPackages()) {
+                assertThat(ALLOWED.get(source.packageName())).as(source.path() + " uses " + used).contains(used);
             }
         }
+        // A package renamed away would leave its rule checking nothing.
+        assertThat(sources.stream().map(Source::packageName).distinct()).as("packages with sources")
+                .containsAll(ALLOWED.keySet());
+    }
+
+    @Test
+    void aFullyQualifiedNameInCodeCountsAsAUseButOneInACommentOrStringDoesNot() {
+        Source source = new Source("sim", Path.of("Example.java"), """
+                package net.geneticreanimation.sim;
+                /** See {@link net.geneticreanimation.io.RunFolder}. */
+                class Example {
+                    // net.geneticreanimation.evolution.Genome is only mentioned
+                    String name = "net.geneticreanimation.cli.Main";
+                    char c = '"';
+                    net.geneticreanimation.gui.MainWindow window;
+                    Object net = net.geneticreanimation.creature.Worm.class;
+                }
+                """);
+
+        assertThat(source.usedPackages()).containsExactly("gui", "creature");
     }
 
     @Test
@@ -101,7 +141,7 @@ class ArchitectureTest {
     void onlyTheGuiCommandImportsTheGui() throws IOException {
         for (Source source : sources()) {
             if (source.packageName().equals("cli") && !source.path().endsWith("GuiCommand.java")) {
-                assertThat(source.text()).as(source.path().toString()).doesNotContain("import net.geneticreanimation.gui.");
+                assertThat(source.usedPackages()).as(source.path().toString()).doesNotContain("gui");
             }
         }
     }

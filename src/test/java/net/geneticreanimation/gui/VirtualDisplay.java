@@ -4,12 +4,16 @@ import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import java.util.Map;
+import org.junit.jupiter.api.Assertions;
 import org.junit.jupiter.api.Assumptions;
 
 /**
  * The X display a window test draws on: the one in {@code DISPLAY} if set, else a private
  * Xvfb server started for the test. With neither, the test is skipped with a message naming
- * what is missing ({@code scripts/test.sh} installs Xvfb, so CI runs every window test). Closing stops a server it started.
+ * what is missing, except on CI ({@code CI=true}), where it fails: CI installs Xvfb (as
+ * {@code scripts/test.sh} does), so a missing display there is a broken set-up that a skip would
+ * hide. Closing stops a server it started. Not thread-safe: one test uses it.
  */
 final class VirtualDisplay implements AutoCloseable {
     private final String name;
@@ -31,10 +35,8 @@ final class VirtualDisplay implements AutoCloseable {
             server = new ProcessBuilder("Xvfb", "-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp")
                     .redirectError(ProcessBuilder.Redirect.DISCARD).start();
         } catch (IOException e) {
-            // A machine without either cannot run window tests; CI installs Xvfb and runs them.
-            Assumptions.abort("window test skipped: no DISPLAY is set and Xvfb cannot be started (install the xvfb"
-                    + " package, as scripts/test.sh does): " + e.getMessage());
-            throw e;
+            throw unavailable("no DISPLAY is set and Xvfb cannot be started (install the xvfb package, as"
+                    + " scripts/test.sh does): " + e.getMessage(), System.getenv());
         }
         BufferedReader out = new BufferedReader(new InputStreamReader(server.getInputStream(), StandardCharsets.US_ASCII));
         String number = out.readLine();
@@ -43,6 +45,19 @@ final class VirtualDisplay implements AutoCloseable {
             throw new IOException("Xvfb did not report a display number (got " + number + ")");
         }
         return new VirtualDisplay(":" + number.strip(), server);
+    }
+
+    /**
+     * Skips the window test for want of {@code what} (a part of the display it needs), or fails it
+     * when {@code environment} says this is CI ({@code CI=true}). Never returns normally; the
+     * result is for {@code throw}, so that the compiler sees the caller end.
+     */
+    static RuntimeException unavailable(String what, Map<String, String> environment) {
+        if ("true".equalsIgnoreCase(environment.get("CI"))) {
+            Assertions.fail("window test failed: CI=true, and on CI every window test must run, but " + what);
+        }
+        Assumptions.abort("window test skipped: " + what);
+        throw new IllegalStateException("abort returned");
     }
 
     /** The value for {@code DISPLAY}. */

@@ -77,7 +77,7 @@ class WindowInteractionTest {
 
     /**
      * Sets the X resources of {@code display} to {@code resources}, and returns the client that
-     * keeps them there (a display without clients resets); skips the test without xprop.
+     * keeps them there (a display without clients resets); skips the test without xprop (fails it on CI).
      */
     private static Process setResources(VirtualDisplay display, String resources) throws Exception {
         Process holder;
@@ -90,9 +90,8 @@ class WindowInteractionTest {
             new java.io.BufferedReader(new java.io.InputStreamReader(holder.getInputStream(), StandardCharsets.UTF_8))
                     .readLine();
         } catch (IOException e) {
-            org.junit.jupiter.api.Assumptions.abort("xprop (x11-utils) is needed to set the display's resources: "
-                    + e.getMessage());
-            throw e;
+            throw VirtualDisplay.unavailable("xprop (x11-utils) is needed to set the display's resources: "
+                    + e.getMessage(), System.getenv());
         }
         ProcessBuilder set = new ProcessBuilder("xprop", "-root", "-f", "RESOURCE_MANAGER", "8s", "-set",
                 "RESOURCE_MANAGER", resources).inheritIO();
