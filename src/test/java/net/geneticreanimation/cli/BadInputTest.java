@@ -1,11 +1,12 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -25,20 +26,20 @@ class BadInputTest {
         Files.writeString(badConfig, "# mine\npopulation=1\n");
     }
 
-    private static void assertOneLineError(GeneticReanimation.Result result, int expectedCode, String expectedText) {
+    private static void assertOneLineError(Result result, int expectedCode, String expectedText) {
         assertThat(result.exitCode()).as(result.err()).isEqualTo(expectedCode);
         assertThat(result.err().strip()).contains(expectedText);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
         assertThat(result.err()).doesNotContain("Exception").doesNotContain("\tat ");
     }
 
-    private GeneticReanimation.Result evolve(String... options) {
+    private Result evolve(String... options) {
         String[] args = new String[options.length + 3];
         args[0] = "evolve";
         args[1] = "--out";
         args[2] = dir.resolve("run").toString();
         System.arraycopy(options, 0, args, 3, options.length);
-        return GeneticReanimation.run(args);
+        return run(args);
     }
 
     @Test
@@ -80,26 +81,26 @@ class BadInputTest {
 
     @Test
     void aCommandLineOptionOverridesTheConfigFile() {
-        GeneticReanimation.Result run = evolve("--config", badConfig.toString(), "--population", "3", "--generations", "1", "--lifespan", "10");
+        Result run = evolve("--config", badConfig.toString(), "--population", "3", "--generations", "1", "--lifespan", "10");
         assertThat(run.exitCode()).as(run.err()).isZero();
     }
 
     @Test
     void replayOfABadFileOrIndex() throws IOException {
-        assertOneLineError(GeneticReanimation.run("replay", malformed.toString(), "--headless"), 2, malformed + ":6:");
+        assertOneLineError(run("replay", malformed.toString(), "--headless"), 2, malformed + ":6:");
         Path good = dir.resolve("good.txt");
         Files.writeString(good, "#\n#\n#\n1\n25\n1.0 " + "0.5 ".repeat(25) + "\n");
-        assertOneLineError(GeneticReanimation.run("replay", good.toString(), "--headless", "--index", "3"), 2,
+        assertOneLineError(run("replay", good.toString(), "--headless", "--index", "3"), 2,
                 good + ": has 1 individuals; index 3 is outside 0..0");
-        assertOneLineError(GeneticReanimation.run("replay", good.toString(), "--check"), 2, "--check needs --headless");
-        assertOneLineError(GeneticReanimation.run("replay"), 2, "Missing required parameter: 'FILE'");
+        assertOneLineError(run("replay", good.toString(), "--check"), 2, "--check needs --headless");
+        assertOneLineError(run("replay"), 2, "Missing required parameter: 'FILE'");
     }
 
     @Test
     void anOutputFolderThatCannotBeCreatedIsRefusedWithExitTwo() throws IOException {
         Path file = dir.resolve("plain-file");
         Files.writeString(file, "not a folder");
-        GeneticReanimation.Result run = GeneticReanimation.run("evolve", "--out", file.resolve("run").toString(), "--generations", "1");
+        Result run = run("evolve", "--out", file.resolve("run").toString(), "--generations", "1");
         assertOneLineError(run, 2, "cannot create the folder");
     }
 

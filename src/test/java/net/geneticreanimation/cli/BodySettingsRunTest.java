@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
@@ -8,6 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -56,7 +58,7 @@ class BodySettingsRunTest {
 
     @Test
     void theBestReplaysToItsRecordedFitness() {
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve(RunFolder.bestFileName(GENERATIONS - 1)).toString(),
+        Result replay = run("replay", oneThread.resolve(RunFolder.bestFileName(GENERATIONS - 1)).toString(),
                 "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
@@ -72,7 +74,7 @@ class BodySettingsRunTest {
         assertThat(process.waitFor()).isEqualTo(128 + 9);
         assertThat(folder.resolve(RunFolder.bestFileName(GENERATIONS - 1))).as("killed before the end").doesNotExist();
 
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "1");
+        Result resumed = run("evolve", "--resume", folder.toString(), "--threads", "1");
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertIdentical(folder, oneThread);
     }

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -7,7 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.experiment.OriginalEvolution;
 import net.geneticreanimation.io.InputFileException;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -47,7 +48,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void printsTheMedianOfEachSideAndTheTestPerGeneration() {
-        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), second.toString(), "--generations", "0,2");
+        Result result = run("compare-original", first.toString(), second.toString(), "--generations", "0,2");
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(result.out()).contains("2 runs here against 24 seeds of the 2009 program")
@@ -59,7 +60,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void aGenerationARunDoesNotHoldIsRefusedInOneLine() {
-        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), "--generations", "0,5");
+        Result result = run("compare-original", first.toString(), "--generations", "0,5");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(first.resolve("stats.csv")
@@ -72,7 +73,7 @@ class CompareOriginalCommandTest {
         Path seed = Files.createDirectories(original.resolve("seed-1"));
         Files.writeString(seed.resolve("stats.csv"), "generation,min,mean,max,nan\n0,1,2,3,0\n1,1,2,many,0\n2,1,2,3,0\n");
 
-        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
+        Result result = run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(seed.resolve("stats.csv") + ":3: max must be a number, was 'many'");
@@ -80,7 +81,7 @@ class CompareOriginalCommandTest {
 
     @Test
     void aFolderThatIsNotARunIsRefusedInOneLine() {
-        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", dir.resolve("missing").toString());
+        Result result = run("compare-original", dir.resolve("missing").toString());
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(dir.resolve("missing") + ": no such run folder");

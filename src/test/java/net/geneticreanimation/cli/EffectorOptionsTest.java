@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -8,6 +9,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -30,7 +32,7 @@ class EffectorOptionsTest {
         assertIdentical(two, one);
         assertThat(Files.readString(one.resolve(RunFolder.SETTINGS))).contains("\nsetae=5.0\n")
                 .contains("\njoint-strength=1.5\n").contains("\nstrength-scales-with-gravity=false\n");
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(3)).toString(), "--headless", "--check");
+        Result replay = run("replay", one.resolve(RunFolder.bestFileName(3)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
     }

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -13,7 +14,7 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.sim.Trial;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -24,13 +25,13 @@ class EvolveCommandTest {
     static Path dir;
     private static Path oneThread;
     private static Path twoThreads;
-    private static GeneticReanimation.Result firstRun;
+    private static Result firstRun;
 
     @BeforeAll
     static void evolveTheSameSeedOnOneAndTwoThreads() {
         oneThread = dir.resolve("one");
         twoThreads = dir.resolve("two");
-        firstRun = GeneticReanimation.run("evolve", "--seed", "7", "--generations", "3", "--threads", "1", "--out", oneThread.toString());
+        firstRun = run("evolve", "--seed", "7", "--generations", "3", "--threads", "1", "--out", oneThread.toString());
         assertThat(firstRun.exitCode()).as(firstRun.err()).isZero();
         SmallRuns.evolve("--seed", "7", "--generations", "3", "--threads", "2").into(twoThreads);
     }
@@ -80,7 +81,7 @@ class EvolveCommandTest {
     @Test
     void replayCheckConfirmsEveryBestGenome() {
         for (int g = 0; g < 3; g++) {
-            GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve("best-" + g + ".txt").toString(), "--headless", "--check");
+            Result replay = run("replay", oneThread.resolve("best-" + g + ".txt").toString(), "--headless", "--check");
             assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
             assertThat(replay.out()).contains("exact match");
         }
@@ -89,7 +90,7 @@ class EvolveCommandTest {
     @Test
     void replayTraceWritesEveryStepAndNamesTheGait() throws IOException {
         Path trace = dir.resolve("trace.csv");
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
+        Result replay = run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
         assertThat(replay.exitCode()).as(replay.err()).isZero();
         assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|peristaltic|crawling|twitching) \\(");
         List<String> lines = Files.readAllLines(trace);
@@ -118,7 +119,7 @@ class EvolveCommandTest {
         String individual = lines.get(5);
         lines.set(5, "1.5" + individual.substring(individual.indexOf(' ')));
         Files.write(folder.resolve("best-2.txt"), lines);
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", folder.resolve("best-2.txt").toString(), "--headless", "--check");
+        Result replay = run("replay", folder.resolve("best-2.txt").toString(), "--headless", "--check");
         assertThat(replay.exitCode()).isEqualTo(1);
         assertThat(replay.out()).contains("MISMATCH");
     }
@@ -159,7 +160,7 @@ class EvolveCommandTest {
         Path from = dir.resolve("original-generation-9.txt");
         Files.writeString(from, original);
         Path out = dir.resolve("from");
-        GeneticReanimation.Result run = GeneticReanimation.run("evolve", "--from", from.toString(), "--generations", "2", "--lifespan", "300", "--out", out.toString());
+        Result run = run("evolve", "--from", from.toString(), "--generations", "2", "--lifespan", "300", "--out", out.toString());
         assertThat(run.exitCode()).as(run.err()).isZero();
         assertThat(Files.readString(out.resolve("initial-population.txt"))).isEqualTo(original);
         assertThat(Files.readString(out.resolve("run.properties"))).contains("\npopulation=3\n");

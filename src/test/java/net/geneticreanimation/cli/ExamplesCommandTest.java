@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -7,14 +8,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import org.junit.jupiter.api.Test;
 
 /** {@code examples} lists the shipped worms with the commands that open them, and each such command works. */
 class ExamplesCommandTest {
     @Test
     void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() throws IOException {
-        GeneticReanimation.Result examples = GeneticReanimation.run("examples");
+        Result examples = run("examples");
         assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
         List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
                 && line.endsWith("best.txt")).toList();
@@ -25,14 +26,14 @@ class ExamplesCommandTest {
         assertThat(replays).hasSize((int) recordings).anyMatch(line -> line.startsWith("  roller "));
         String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
         Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", genome.toString(), "--headless", "--check");
+        Result replay = run("replay", genome.toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.err()).isEqualTo(Main.OK);
         assertThat(replay.out()).contains("exact match");
     }
 
     @Test
     void itNamesTheSettingsFilesAndWhereRunsGo() {
-        GeneticReanimation.Result examples = GeneticReanimation.run("examples");
+        Result examples = run("examples");
         assertThat(examples.out()).contains(Path.of("config", "default.properties").toString())
                 .contains(Path.of("config", "study.properties").toString())
                 .contains("original-random200.txt --headless --all")

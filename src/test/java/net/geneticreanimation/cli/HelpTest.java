@@ -1,21 +1,22 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import org.junit.jupiter.api.Test;
 
 class HelpTest {
     @Test
     void rootHelpListsTheCommands() {
-        GeneticReanimation.Result help = GeneticReanimation.run("--help");
+        Result help = run("--help");
         assertThat(help.exitCode()).isZero();
         assertThat(help.out()).contains("genetic-reanimation").contains("evolve").contains("replay");
     }
 
     @Test
     void evolveHelpShowsTheBuiltInDefaults() {
-        GeneticReanimation.Result help = GeneticReanimation.run("evolve", "--help");
+        Result help = run("evolve", "--help");
         assertThat(help.exitCode()).isZero();
         assertThat(help.out())
                 .contains("--generations=N").contains("(default: 50)")
@@ -25,7 +26,7 @@ class HelpTest {
 
     @Test
     void everyDeclaredSettingIsAnOptionWithItsRangeAndDefault() {
-        GeneticReanimation.Result help = GeneticReanimation.run("evolve", "--help");
+        Result help = run("evolve", "--help");
         for (net.geneticreanimation.io.Setting setting : net.geneticreanimation.io.Setting.values()) {
             assertThat(help.out()).as(setting.key()).contains("--" + setting.key() + "=" + setting.paramLabel());
         }
@@ -36,7 +37,7 @@ class HelpTest {
 
     @Test
     void versionIsTheBuildVersion() {
-        GeneticReanimation.Result version = GeneticReanimation.run("--version");
+        Result version = run("--version");
         assertThat(version.exitCode()).isZero();
         assertThat(version.out().strip()).isEqualTo("genetic-reanimation " + Version.current());
         assertThat(Version.current()).matches("\\d+\\.\\d+\\.\\d+.*");

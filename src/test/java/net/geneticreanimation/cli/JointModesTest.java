@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -11,6 +12,7 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -49,7 +51,7 @@ class JointModesTest {
             assertThat(Files.readString(file)).as(file.toString()).doesNotContainIgnoringCase("nan");
         }
         for (int g = 0; g < GENERATIONS; g += 7) {
-            GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(g)).toString(), "--headless", "--check");
+            Result replay = run("replay", one.resolve(RunFolder.bestFileName(g)).toString(), "--headless", "--check");
             assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         }
     }
@@ -65,7 +67,7 @@ class JointModesTest {
         process.destroyForcibly();
         process.waitFor();
 
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        Result resumed = run("evolve", "--resume", folder.toString());
 
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertIdentical(folder, uninterrupted);
@@ -73,7 +75,7 @@ class JointModesTest {
 
     @Test
     void anUnknownJointIsAUsageErrorNamingTheChoices() {
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--joint", "hinge", "--generations", "1");
+        Result result = run("evolve", "--joint", "hinge", "--generations", "1");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, muscle, "
@@ -82,7 +84,7 @@ class JointModesTest {
 
     @Test
     void helpNamesTheJointsAndTheDefaultTheOriginals() {
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--help");
+        Result result = run("evolve", "--help");
 
         assertThat(result.out()).contains("--joint=KIND").contains("original").contains("revolute-spring")
                 .containsPattern("default:\\s+original\\)");

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -13,7 +14,7 @@ import java.util.List;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.SettingsFile;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.Golden;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
@@ -77,7 +78,7 @@ class ModelPinTest {
         List<String> stats = Files.readAllLines(run.resolve("stats.csv"));
         Files.write(run.resolve("stats.csv"), stats.subList(0, stats.size() - 1));
 
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", run.toString());
+        Result resumed = run("evolve", "--resume", run.toString());
 
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         Golden.assertMatches(run, ORIGINAL_SEED_7, PINNED);
@@ -88,7 +89,7 @@ class ModelPinTest {
         copyFixture("servo-seed7-run.properties", dir.resolve("run.properties"));
         Files.writeString(dir.resolve("best-2.txt"), Golden.text(SERVO_SEED_7 + "/best-2.txt"), StandardCharsets.ISO_8859_1);
 
-        GeneticReanimation.Result result = GeneticReanimation.run("replay", dir.resolve("best-2.txt").toString(), "--headless", "--check");
+        Result result = run("replay", dir.resolve("best-2.txt").toString(), "--headless", "--check");
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         assertThat(result.out()).contains("exact match");
@@ -113,7 +114,7 @@ class ModelPinTest {
         }
         assertThat(recordings).isNotEmpty();
         for (Path best : recordings) {
-            GeneticReanimation.Result result = GeneticReanimation.run("replay", best.toString(), "--headless", "--check");
+            Result result = run("replay", best.toString(), "--headless", "--check");
 
             assertThat(result.exitCode()).as(best + ": " + result.out() + result.err()).isZero();
             assertThat(result.out()).as(best.toString()).contains("exact match");

@@ -1,12 +1,13 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.sim.ModelVersion;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -27,7 +28,7 @@ class ModelVersionTest {
         Files.writeString(settings, text.replace("\nmodel=" + ModelVersion.NEWEST.key() + "\n", "\nmodel=99\n"));
     }
 
-    private static void assertRefusedNamingBothVersions(GeneticReanimation.Result result) {
+    private static void assertRefusedNamingBothVersions(Result result) {
         assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
         assertThat(result.err()).contains("run.properties:3: written for model version '99'")
@@ -36,17 +37,17 @@ class ModelVersionTest {
 
     @Test
     void replayRefusesIt() {
-        assertRefusedNamingBothVersions(GeneticReanimation.run("replay", run.resolve("best-1.txt").toString(), "--headless"));
+        assertRefusedNamingBothVersions(run("replay", run.resolve("best-1.txt").toString(), "--headless"));
     }
 
     @Test
     void resumeRefusesIt() {
-        assertRefusedNamingBothVersions(GeneticReanimation.run("evolve", "--resume", run.toString()));
+        assertRefusedNamingBothVersions(run("evolve", "--resume", run.toString()));
     }
 
     @Test
     void anUnknownModelOnTheCommandLineIsRefusedNamingTheKnownOnes() {
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
+        Result result = run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip())

@@ -1,6 +1,7 @@
 package net.geneticreanimation.cli;
 
 import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -10,6 +11,7 @@ import java.util.List;
 import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -34,7 +36,7 @@ class MuscleOptionsTest {
                 .contains("\nmuscle-strength=78.53981633974483\n").contains("\nsetae=5.0\n");
         // 4 height inputs, 8 muscle outputs, one free node: 9 nodes, 81 weights.
         assertThat(Files.readAllLines(one.resolve(RunFolder.bestFileName(4))).get(4).strip()).isEqualTo("81");
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve(RunFolder.bestFileName(4)).toString(), "--headless", "--check");
+        Result replay = run("replay", one.resolve(RunFolder.bestFileName(4)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
     }
@@ -45,7 +47,7 @@ class MuscleOptionsTest {
         BRISTLED_MUSCLE_WORMS.and("--generations", "2", "--lifespan", "600").into(run);
         Path trace = temp.resolve("trace.csv");
 
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--trace",
+        Result replay = run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--trace",
                 trace.toString());
 
         assertThat(replay.exitCode()).as(replay.err()).isZero();
@@ -77,7 +79,7 @@ class MuscleOptionsTest {
         assertThat(text).contains("\nmuscle-strength=");
         Files.writeString(settings, text.replaceAll("\nmuscle-strength=[^\n]*", ""));
 
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
+        Result replay = run("replay", run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
 
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");

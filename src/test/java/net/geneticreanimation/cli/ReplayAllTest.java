@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -7,7 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -30,7 +31,7 @@ class ReplayAllTest {
         Path csv = dir.resolve("all.csv");
         Path population = run.resolve(RunFolder.generationFileName(1));
 
-        GeneticReanimation.Result result = GeneticReanimation.run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
+        Result result = run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         List<String> lines = Files.readAllLines(csv);
@@ -53,7 +54,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesGoIntoOneTableAndTheCsvGoesToStandardOutputWithoutCsv() {
-        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        Result result = run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless", "--all");
 
         assertThat(result.exitCode()).as(result.err()).isZero();
@@ -63,7 +64,7 @@ class ReplayAllTest {
 
     @Test
     void allNeedsHeadless() {
-        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), "--all");
+        Result result = run("replay", run.resolve("best-0.txt").toString(), "--all");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--all needs --headless");
@@ -71,7 +72,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesNeedAll() {
-        GeneticReanimation.Result result = GeneticReanimation.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        Result result = run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
