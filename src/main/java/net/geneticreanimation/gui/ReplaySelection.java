@@ -124,7 +124,7 @@ final class ReplaySelection {
 
     /** Replays {@code next} from its start. */
     void replay(Replayable next) {
-        if (!next.replayable()) {
+        if (!next.canReplay()) {
             events.problem("Cannot replay", ReplayTrack.tooLong(next.config().lifespan(), "replay"));
             return;
         }

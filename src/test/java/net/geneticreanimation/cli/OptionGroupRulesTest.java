@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import net.geneticreanimation.testing.GeneticReanimation;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.params.ParameterizedTest;
@@ -24,7 +25,7 @@ class OptionGroupRulesTest {
     })
     void aBrokenGroupRuleIsOneLineInTheUsersWords(String commandLine, String message) {
         String[] args = commandLine.strip().split(" +");
-        Cli result = Cli.run(args);
+        GeneticReanimation.Result result = GeneticReanimation.run(args);
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).hasLineCount(1).startsWith("genetic-reanimation " + args[0] + ": " + message + " (");

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -7,6 +8,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -19,10 +22,8 @@ class ReplayAllTest {
 
     @BeforeAll
     static void evolveASmallRun() {
-        run = dir.resolve("run");
-        Cli result = Cli.run("evolve", "--seed", "2", "--population", "4", "--generations", "2", "--lifespan", "400",
-                "--out", run.toString());
-        assertThat(result.exitCode()).as(result.err()).isZero();
+        run = SmallRuns.evolve("--seed", "2", "--population", "4", "--generations", "2", "--lifespan", "400")
+                .into(dir.resolve("run"));
     }
 
     @Test
@@ -30,7 +31,7 @@ class ReplayAllTest {
         Path csv = dir.resolve("all.csv");
         Path population = run.resolve(RunFolder.generationFileName(1));
 
-        Cli result = Cli.run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
+        Result result = run("replay", population.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
 
         assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
         List<String> lines = Files.readAllLines(csv);
@@ -53,7 +54,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesGoIntoOneTableAndTheCsvGoesToStandardOutputWithoutCsv() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        Result result = run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless", "--all");
 
         assertThat(result.exitCode()).as(result.err()).isZero();
@@ -63,7 +64,7 @@ class ReplayAllTest {
 
     @Test
     void allNeedsHeadless() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), "--all");
+        Result result = run("replay", run.resolve("best-0.txt").toString(), "--all");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("--all needs --headless");
@@ -71,7 +72,7 @@ class ReplayAllTest {
 
     @Test
     void severalFilesNeedAll() {
-        Cli result = Cli.run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
+        Result result = run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless");
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import net.geneticreanimation.testing.GeneticReanimation;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -17,12 +18,12 @@ class RestitutionOptionTest {
     @Test
     void aBouncyRunRecordsItsRestitutionAndReplaysExactly() throws IOException {
         Path out = temp.resolve("bouncy");
-        Cli run = Cli.run("evolve", "--seed", "4", "--population", "5", "--lifespan", "300", "--generations", "2",
+        GeneticReanimation.Result run = GeneticReanimation.run("evolve", "--seed", "4", "--population", "5", "--lifespan", "300", "--generations", "2",
                 "--restitution", "0.5", "--out", out.toString());
         assertThat(run.exitCode()).as(run.err()).isZero();
 
         assertThat(Files.readString(out.resolve(RunFolder.SETTINGS))).contains("\nrestitution=0.5\n");
-        Cli replay = Cli.run("replay", out.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", out.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
     }
@@ -30,7 +31,7 @@ class RestitutionOptionTest {
     @Test
     void aRestitutionAboveOneIsRefusedInOneLine() {
         Path out = temp.resolve("refused");
-        Cli.assertRefusedInOneLine("--restitution: restitution must be in [0.0, 1.0], was 1.5", out,
+        GeneticReanimation.assertRefusedInOneLine("--restitution: restitution must be in [0.0, 1.0], was 1.5", out,
                 "evolve", "--restitution", "1.5", "--out", out.toString());
     }
 
@@ -39,7 +40,7 @@ class RestitutionOptionTest {
         Path config = temp.resolve("bad.properties");
         Files.writeString(config, "# a bad ground\nrestitution=-0.1\n");
         Path out = temp.resolve("refused");
-        Cli.assertRefusedInOneLine(config + ":2: restitution must be in [0.0, 1.0], was -0.1", out,
+        GeneticReanimation.assertRefusedInOneLine(config + ":2: restitution must be in [0.0, 1.0], was -0.1", out,
                 "evolve", "--config", config.toString(), "--out", out.toString());
     }
 }

@@ -70,9 +70,8 @@ class HiDpiWindowTest {
             new java.io.BufferedReader(new java.io.InputStreamReader(holder.getInputStream(), StandardCharsets.UTF_8))
                     .readLine();
         } catch (IOException e) {
-            org.junit.jupiter.api.Assumptions.abort("xprop (x11-utils) is needed to set the display's resources: "
-                    + e.getMessage());
-            throw e;
+            throw VirtualDisplay.unavailable("xprop (x11-utils) is needed to set the display's resources: "
+                    + e.getMessage(), System.getenv());
         }
         ProcessBuilder set = new ProcessBuilder("xprop", "-root", "-f", "RESOURCE_MANAGER", "8s", "-set",
                 "RESOURCE_MANAGER", resources).inheritIO();

@@ -10,9 +10,8 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.stream.Stream;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
@@ -42,18 +41,11 @@ class WindowInteractionTest {
     @BeforeAll
     static void evolveOnce() {
         if (GraphicsEnvironment.isHeadless()) {
-            String why = "window tests need a display: no DISPLAY is set and Xvfb could not be started (install the"
-                    + " xvfb package, as scripts/test.sh does)";
-            if ("true".equals(System.getenv("CI"))) {
-                throw new AssertionError(why);
-            }
-            Assumptions.abort(why);
+            throw VirtualDisplay.unavailable("no DISPLAY is set and Xvfb could not be started (install the xvfb"
+                    + " package, as scripts/test.sh does)", System.getenv());
         }
-        complete = shared.resolve("complete");
-        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--seed", "4", "--population", "6",
-                "--generations", Integer.toString(GENERATIONS), "--lifespan", "3000", "--threads", "1",
-                "--out", complete.toString());
-        assertThat(result.exitCode()).as(result.err()).isZero();
+        complete = SmallRuns.evolve("--seed", "4", "--population", "6", "--generations", Integer.toString(GENERATIONS),
+                "--lifespan", "3000", "--threads", "1").into(shared.resolve("complete"));
     }
 
     @AfterEach
