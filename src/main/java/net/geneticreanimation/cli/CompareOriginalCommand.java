@@ -27,7 +27,7 @@ import picocli.CommandLine.Parameters;
                 + "generations (median and interquartile range of each side), the two-sided Mann-Whitney U test "
                 + "and the Vargha-Delaney A of the runs here against the original's, and how many final bests "
                 + "roll (replayed; each must reproduce its recorded fitness). Prints a Markdown table; writes "
-                + "nothing. See docs/model.md."})
+                + "nothing. The figures measured with it are in docs/results.md."})
 public final class CompareOriginalCommand implements Callable<Integer> {
     static final Path DEFAULT_ORIGINAL = Path.of("reference", "original-evolution");
 

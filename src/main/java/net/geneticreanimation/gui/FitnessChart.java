@@ -38,9 +38,9 @@ import org.jfree.chart.ui.Layer;
  */
 public final class FitnessChart {
     /**
-     * How long new points may wait before the chart is redrawn. Measured with generations
-     * arriving five times a second, redrawing every second took about 2 % of the machine from
-     * evolution (docs/performance.md); every two seconds halves that.
+     * How long new points may wait before the chart is redrawn: each redraw takes from
+     * evolution, so while generations arrive several times a second it is redrawn rarely
+     * (measured in docs/history/performance.md).
      */
     static final int REDRAW_DELAY_MS = 2000;
 

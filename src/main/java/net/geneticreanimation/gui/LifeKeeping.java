@@ -2,8 +2,8 @@ package net.geneticreanimation.gui;
 
 /**
  * Whether the running evolution keeps its worms' lives for the window to replay: one pure
- * decision, made again whenever what it depends on changes. Keeping every generation cost
- * evolution 1 to 4 per cent of its rate (docs/performance.md), though at 1x a replay lasts as
+ * decision, made again whenever what it depends on changes. Keeping every generation costs
+ * evolution some of its rate (measured in docs/history/performance.md), though at 1x a replay lasts as
  * long as dozens of generations take to evolve and shows only one of them; so lives are kept
  * only when they will soon be shown. A worm whose life was not kept (its generation came sooner
  * or later than foreseen) is simulated again for its replay, at the cost of one evaluation.

@@ -16,8 +16,8 @@ import javax.swing.UIManager;
 final class StatusBar extends JPanel {
     /**
      * During a run, progress and status change a dozen times a second or more (every evaluation,
-     * every generation); the bar shows them at most this often. Measured, repainting the bar at
-     * every change cost the Event Dispatch Thread more than 1 % of a core, taken from evolution.
+     * every generation); the bar shows them at most this often, since repainting it at every
+     * change took measurably from evolution (docs/history/performance.md).
      */
     static final int REFRESH_MS = 200;
     private final ViewerModel model;

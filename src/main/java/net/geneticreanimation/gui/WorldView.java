@@ -95,8 +95,7 @@ final class WorldView extends JComponent {
      * Draws the frame straight onto the window, past Swing's back buffer, as the jbox2d
      * testbed draws its frames: the world changes every frame, and the back buffer's extra
      * copy of each frame cost the X server and the Swing thread time taken from evolution
-     * (measured in the window, 1102 ticks of processor time outside evaluation against 1167
-     * through the buffer: docs/performance.md). Swing still paints the view through its
+     * (measured in docs/history/performance.md). Swing still paints the view through its
      * buffer whenever it repaints the window. Nothing Swing draws lies over the view: the
      * window's pop-ups are windows of their own ({@link MainWindow}), so this cannot draw over
      * them.

@@ -416,9 +416,9 @@ public final class WorldPainter {
 
     /**
      * The other worms of a generation, each a plain silhouette of its segments and joint pins,
-     * all in one path filled once: where two overlap they show as one. Measured, one fill of
-     * them all took a third to a half of the time that a fill and a stroke per worm took, and
-     * antialiasing them is most of a frame's drawing (docs/performance.md).
+     * all in one path filled once: where two overlap they show as one. One fill of them all is
+     * far cheaper than a fill and a stroke per worm, and antialiasing them is most of a frame's
+     * drawing (docs/history/performance.md).
      */
     private static void paintCrowd(Graphics2D g, Camera camera, double zoom, List<ReplayFrame> others) {
         Path2D.Double crowd = new Path2D.Double();

@@ -43,9 +43,9 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final double MAX_TIME_STEP = 1.0 / 15;
     /**
      * jbox2d is tuned for moving bodies of 0.1 to 10 m (its contact skin is 0.01 m and a body
-     * moves at most 2 m per step): at this scale a 20 x 10 px segment is 0.2 x 0.1 m. Below it,
-     * measured, extreme worms fly off beyond {@code Trial.SANE_BOUND_PX} (up to 12 of 12 at
-     * 0.001 m/px with the longest time step); see docs/reliability.md.
+     * moves at most 2 m per step): at this scale a 20 x 10 px segment is 0.2 x 0.1 m. Below it
+     * extreme worms fly off beyond {@code Trial.SANE_BOUND_PX} (measured in
+     * docs/history/reliability.md).
      */
     public static final double MIN_METRES_PER_PIXEL = 0.01;
     /** At this scale a segment is 10 x 5 m, the top of jbox2d's range. */

@@ -33,8 +33,8 @@ public final class RecordingLife implements Life {
     /** Keyed by genome: two individuals with the same genes live the same life. Never iterated for results. */
     private final ConcurrentMap<Genome, ReplayTrack> kept = new ConcurrentHashMap<>();
     /**
-     * Whether lives are kept now. Keeping costs the evaluation threads a few per cent (measured
-     * in the window: docs/performance.md), so a viewer keeps them only when it will soon show them.
+     * Whether lives are kept now. Keeping costs the evaluation threads time (measured in
+     * docs/history/performance.md), so a viewer keeps them only when it will soon show them.
      */
     private volatile boolean keeping = true;
 
