@@ -27,6 +27,10 @@
 #        Needs a display: DISPLAY, or Xvfb installed. WINDOW_JAVA_OPTIONS, if set, go to the
 #        window's JVM only, and WINDOW_SHOW replaces the views shown (to compare).
 set -euo pipefail
+# A hang-up (the terminal or the shell that started this closing) must not end the programs
+# midway: ignored here, it stays ignored in them. That is what ended earlier measurements
+# early with a bare "No such process".
+trap '' HUP
 cd "$(dirname "$0")/.."
 jar=${1:-target/genetic-reanimation.jar}
 slices=${2:-40}
@@ -65,7 +69,7 @@ cpu() {
 # Program $1 (called $2) ended by itself: say how, keep its folder and output to look at, and stop.
 ended() {
     local status=0
-    wait "$1" || status=$?
+    wait "$1" 2>/dev/null || status=$?
     echo "the $2 program ended by itself after $(cat "$work/$2.slices" 2>/dev/null | wc -l) slices," \
         "exit status $status; the last lines it wrote:" >&2
     tail -n 20 "$work/$2.log" >&2
