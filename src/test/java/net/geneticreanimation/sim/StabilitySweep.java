@@ -56,6 +56,14 @@ public final class StabilitySweep {
                         muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
             }
         }
+        for (JointKind joint : JointKind.values()) {
+            if (joints.contains(joint.key())) {
+                boolean muscle = joint == JointKind.MUSCLE;
+                sweep(joint.key() + ", bounciest ground (restitution 1)", corners(joint).stream()
+                        .map(p -> p.toBuilder().restitution(1).build()).toList(),
+                        muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
+            }
+        }
     }
 
     /**
