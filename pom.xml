@@ -128,27 +128,9 @@
         <version>3.5.4</version>
         <configuration>
           <trimStackTrace>false</trimStackTrace>
-          <!-- The window tests run in their own JVM, on a display: the execution below. -->
+          <!-- The window tests run in their own JVM, on a display: the profile window-tests. -->
           <excludedGroups>window</excludedGroups>
         </configuration>
-        <executions>
-          <execution>
-            <id>window-tests</id>
-            <goals>
-              <goal>test</goal>
-            </goals>
-            <configuration>
-              <groups>window</groups>
-              <excludedGroups>none</excludedGroups>
-              <!-- The properties of jqwik are no window tests. -->
-              <excludeJUnit5Engines>jqwik</excludeJUnit5Engines>
-              <!-- Starts a private Xvfb for the JVM when no DISPLAY is set. -->
-              <jvm>${project.basedir}/scripts/on-display/bin/java</jvm>
-              <!-- Runs started in the window (F5) go to the default folder runs/..., under here. -->
-              <workingDirectory>${project.build.directory}/window-tests</workingDirectory>
-            </configuration>
-          </execution>
-        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -192,6 +174,43 @@
     </plugins>
   </build>
   <profiles>
+    <!-- The window tests (tagged window) in a JVM of their own, started through a script that
+         gives it a display (a private Xvfb when none is set): on Unix-like systems, where the
+         script runs; on others they are left out. -->
+    <profile>
+      <id>window-tests</id>
+      <activation>
+        <os>
+          <family>unix</family>
+        </os>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.apache.maven.plugins</groupId>
+            <artifactId>maven-surefire-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>window-tests</id>
+                <goals>
+                  <goal>test</goal>
+                </goals>
+                <configuration>
+                  <groups>window</groups>
+                  <excludedGroups>none</excludedGroups>
+                  <!-- The properties of jqwik are no window tests. -->
+                  <excludeJUnit5Engines>jqwik</excludeJUnit5Engines>
+                  <!-- Starts a private Xvfb for the JVM when no DISPLAY is set. -->
+                  <jvm>${project.basedir}/scripts/on-display/bin/java</jvm>
+                  <!-- Runs started in the window (F5) go to the default folder runs/..., under here. -->
+                  <workingDirectory>${project.build.directory}/window-tests</workingDirectory>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <!-- JMH micro-benchmarks (src/jmh/java), off in the normal build:
          mvn -B -ntp -P jmh test-compile exec:exec            (all of them)
          mvn -B -ntp -P jmh test-compile exec:exec -Djmh.args="Brain -f 1"   (a subset, JMH options)
