@@ -22,7 +22,8 @@ import net.geneticreanimation.sim.BrainReading;
  * node's arc to itself), amber for positive and blue for negative, the stronger the thicker
  * and more opaque, with a dot where it arrives; each input, as the node receives it, in a small
  * square outside its node; and each joint's target angle (node value times π) as a needle
- * from its node. A legend at the bottom says what colour, line width, square and needle mean.
+ * from its node, or for a muscle the rest length it asks for as a bar across its node (full
+ * width relaxed, none fully contracted). A legend at the bottom says what colour, line width, square and needle mean.
  * Each node is labelled with its number and value where the label has room: labels never
  * overlap, and where one would, it moves outside the ring or is left out (a view names each
  * node's role on hover, {@link NodeRoles}). Any number of nodes: the count comes from the genome.
@@ -39,7 +40,7 @@ public final class BrainPainter {
 
     /** The legend's lines, at the bottom of the view. */
     static final String[] LEGEND = {"colour: value -1", "line: weight j->i, dot at i; wider: stronger",
-            "square: input; needle: joint target angle"};
+            "square: input; needle: target angle; bar: muscle"};
     /** The legend of a brain drawn as a matrix. */
     static final String[] MATRIX_LEGEND = {"colour: value -1", "cell in row i, column j: weight j->i",
             "left: input, node; outlined: drives a joint"};
@@ -312,7 +313,8 @@ public final class BrainPainter {
             for (int i = 0; i < nodes; i++) {
                 double value = read ? reading.node(i) : 0;
                 paintNode(g2, width, height, nodes, i, value, read ? reading.input(i) : 0,
-                        known ? roles.hasInput(i) : i < nodes - 1, known && roles.drivesJoint(i), nodeRadius);
+                        known ? roles.hasInput(i) : i < nodes - 1, known && roles.drivesJoint(i),
+                        known && roles.outputsPerGap() == 2, nodeRadius);
                 if (labels[i] != null) {
                     g2.setColor(LABEL);
                     g2.drawString(label(i, value), (float) labels[i].x, (float) (labels[i].y + metrics.getAscent()));
@@ -383,7 +385,7 @@ public final class BrainPainter {
     }
 
     private static void paintNode(Graphics2D g, int width, int height, int nodes, int i, double value, double input,
-                                  boolean hasInput, boolean drivesJoint, double radius) {
+                                  boolean hasInput, boolean drivesJoint, boolean drivesMuscle, double radius) {
         Point2D.Double c = nodeCentre(i, nodes, width, height);
         Point2D.Double centre = new Point2D.Double(width / 2.0, ringCentreY(height));
         double dx = c.x - centre.x;
@@ -410,7 +412,14 @@ public final class BrainPainter {
         g.setColor(LABEL);
         g.setStroke(new BasicStroke(1.2f));
         g.draw(disc);
-        if (drivesJoint) {
+        if (drivesMuscle) {
+            // The muscle's asked-for rest length as a bar across the node: full width relaxed
+            // (value -1, the longest), none fully contracted (+1).
+            double half = radius * 0.95 * (1 - value) / 2;
+            g.setColor(NEEDLE);
+            g.setStroke(new BasicStroke(2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND));
+            g.draw(new Line2D.Double(c.x - half, c.y, c.x + half, c.y));
+        } else if (drivesJoint) {
             // The joint's target angle, node value times pi, as a needle (0: pointing right).
             double angle = value * Math.PI;
             g.setColor(NEEDLE);

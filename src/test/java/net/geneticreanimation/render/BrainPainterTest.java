@@ -130,7 +130,7 @@ class BrainPainterTest {
     @Test
     void theLegendSaysWhatColourLineSquareAndNeedleMean() {
         assertThat(String.join(" ", BrainPainter.LEGEND)).contains("colour: value", "weight", "wider: stronger",
-                "square: input", "needle: joint target");
+                "square: input", "needle: target angle", "bar: muscle");
     }
 
     @Test

@@ -119,6 +119,34 @@ class EffectorsPaintingTest {
         return sum / count;
     }
 
+    /** Pixels of the needle's colour in a band across node 0's middle, of a muscle brain with every node at {@code value}. */
+    private static int barPixels(double value) {
+        Blueprint muscled = Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE);
+        int nodes = muscled.brain().nodes();
+        double[] values = new double[nodes];
+        java.util.Arrays.fill(values, value);
+        BufferedImage image = new BufferedImage(240, 240, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        net.geneticreanimation.evolution.Genome genome = new net.geneticreanimation.evolution.Genome(
+                new double[muscled.genomeLength()]);
+        BrainPainter painter = new BrainPainter();
+        painter.paintWeights(g, 240, 240, genome);
+        painter.paintState(g, 240, 240, genome, new net.geneticreanimation.sim.BrainReading(values, new double[nodes]),
+                NodeRoles.of(muscled));
+        g.dispose();
+        java.awt.geom.Point2D.Double c = BrainPainter.nodeCentre(0, nodes, 240, 240);
+        return Pixels.count(image, new Rectangle((int) c.x - 12, (int) c.y - 1, 25, 3), new java.awt.Color(235, 237, 245),
+                40);
+    }
+
+    @Test
+    void aMuscleNodeShowsTheRestLengthItAsksForAsABar() {
+        // The band also crosses the node's outline: count what the bar adds to it.
+        int contracted = barPixels(1);
+        assertThat(barPixels(-1) - contracted).as("relaxed: the longest bar").isGreaterThan(8);
+        assertThat(barPixels(0)).as("half way").isStrictlyBetween(contracted, barPixels(-1));
+    }
+
     @Test
     void aMuscleNodeRingsTheJointItsPairDrives() {
         NodeRoles muscles = NodeRoles.of(Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE));
