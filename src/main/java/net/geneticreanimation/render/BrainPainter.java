@@ -174,13 +174,7 @@ public final class BrainPainter {
     /** The colour of a value in [-1, 1]. */
     public static Color colourOf(double value) {
         double v = Math.max(-1, Math.min(1, Double.isFinite(value) ? value : 0));
-        return v >= 0 ? mix(NEUTRAL, POSITIVE, v) : mix(NEUTRAL, NEGATIVE, -v);
-    }
-
-    private static Color mix(Color a, Color b, double t) {
-        return new Color((int) Math.round(a.getRed() + (b.getRed() - a.getRed()) * t),
-                (int) Math.round(a.getGreen() + (b.getGreen() - a.getGreen()) * t),
-                (int) Math.round(a.getBlue() + (b.getBlue() - a.getBlue()) * t));
+        return v >= 0 ? Palette.mix(NEUTRAL, POSITIVE, v) : Palette.mix(NEUTRAL, NEGATIVE, -v);
     }
 
     /**
@@ -219,8 +213,8 @@ public final class BrainPainter {
                 for (int to = 0; to < nodes; to++) {
                     for (int from = 0; from < nodes; from++) {
                         double strength = genome.gene(to * nodes + from) / strongest;
-                        g2.setColor(strength >= 0 ? mix(NEUTRAL, POSITIVE, Math.min(1, strength))
-                                : mix(NEUTRAL, NEGATIVE, Math.min(1, -strength)));
+                        g2.setColor(strength >= 0 ? Palette.mix(NEUTRAL, POSITIVE, Math.min(1, strength))
+                                : Palette.mix(NEUTRAL, NEGATIVE, Math.min(1, -strength)));
                         g2.fill(new Rectangle2D.Double(m.weightX(from), m.rowY(to), m.cell(), m.cell()));
                     }
                 }
@@ -314,7 +308,7 @@ public final class BrainPainter {
                 double value = read ? reading.node(i) : 0;
                 paintNode(g2, width, height, nodes, i, value, read ? reading.input(i) : 0,
                         known ? roles.hasInput(i) : i < nodes - 1, known && roles.drivesJoint(i),
-                        known && roles.outputsPerGap() == 2, nodeRadius);
+                        known && roles.drivesMuscle(i), nodeRadius);
                 if (labels[i] != null) {
                     g2.setColor(LABEL);
                     g2.drawString(label(i, value), (float) labels[i].x, (float) (labels[i].y + metrics.getAscent()));

@@ -133,10 +133,7 @@ final class GifPalette {
     }
 
     private static int blend(Color from, Color to, double t) {
-        int r = (int) Math.round(from.getRed() + (to.getRed() - from.getRed()) * t);
-        int g = (int) Math.round(from.getGreen() + (to.getGreen() - from.getGreen()) * t);
-        int b = (int) Math.round(from.getBlue() + (to.getBlue() - from.getBlue()) * t);
-        return r << 16 | g << 8 | b;
+        return Palette.mix(from, to, t).getRGB() & 0xFFFFFF;
     }
 
     /** A translucent colour drawn over an opaque one. */

@@ -60,6 +60,11 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         return drivesJoint(i) ? i / outputsPerGap : -1;
     }
 
+    /** Whether node {@code i} drives one of a gap's two muscles, not a bending joint's angle. */
+    public boolean drivesMuscle(int i) {
+        return drivesJoint(i) && outputsPerGap == 2;
+    }
+
     public boolean hasInput(int i) {
         return inputs.get(i) != null;
     }
@@ -70,10 +75,10 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         if (hasInput(i)) {
             parts.add("input " + inputs.get(i));
         }
-        if (drivesJoint(i) && outputsPerGap == 1) {
-            parts.add("drives joint " + (i + 1));
+        if (drivesMuscle(i)) {
+            parts.add("drives the " + (i % 2 == 0 ? "top" : "bottom") + " muscle of joint " + (jointOf(i) + 1));
         } else if (drivesJoint(i)) {
-            parts.add("drives the " + (i % 2 == 0 ? "top" : "bottom") + " muscle of joint " + (i / 2 + 1));
+            parts.add("drives joint " + (jointOf(i) + 1));
         }
         return "node " + i + ": " + (parts.isEmpty() ? "free (only feeds back)" : String.join(", ", parts));
     }

@@ -32,6 +32,13 @@ public final class Palette {
     private Palette() {
     }
 
+    /** The colour {@code t} of the way from {@code from} (0) to {@code to} (1), each channel rounded. */
+    public static Color mix(Color from, Color to, double t) {
+        return new Color((int) Math.round(from.getRed() + (to.getRed() - from.getRed()) * t),
+                (int) Math.round(from.getGreen() + (to.getGreen() - from.getGreen()) * t),
+                (int) Math.round(from.getBlue() + (to.getBlue() - from.getBlue()) * t));
+    }
+
     /** The colour of the {@code index}-th series (0-based). */
     public static Color series(int index) {
         return SERIES[Math.floorMod(index, SERIES.length)];

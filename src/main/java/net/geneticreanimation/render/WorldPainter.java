@@ -53,7 +53,6 @@ public final class WorldPainter {
     public static final float OTHERS_ALPHA = 0.35f;
     /** How many of a generation's other worms are labelled with their fitness: the fittest, where there is room. */
     public static final int LABELLED_OTHERS = 5;
-    /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
     /** A relaxed muscle (at its longest). */
     public static final Color MUSCLE_RELAXED = new Color(230, 200, 180);
     /** A fully contracted muscle. */
@@ -61,6 +60,7 @@ public final class WorldPainter {
     /** The bristles under a segment touching the ground. */
     public static final Color BRISTLE = new Color(255, 160, 40);
     private static final int BRISTLES_PER_SEGMENT = 4;
+    /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
     public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
     static final Color SCALE = new Color(139, 120, 103, 200);
@@ -349,9 +349,9 @@ public final class WorldPainter {
                 double[] from = corner(pose, i, +1, side);
                 double[] to = corner(pose, i + 1, -1, side);
                 double length = Math.hypot(to[0] - from[0], to[1] - from[1]);
-                float contraction = (float) Math.max(0, Math.min(1,
+                double contraction = Math.max(0, Math.min(1,
                         (Muscle.MAX_LENGTH_PX - length) / (Muscle.MAX_LENGTH_PX - Muscle.MIN_LENGTH_PX)));
-                g.setColor(muscleColour(contraction));
+                g.setColor(Palette.mix(MUSCLE_RELAXED, MUSCLE_CONTRACTED, contraction));
                 g.setStroke(new BasicStroke((float) Math.max(1, zoom * (1 + 2.5 * contraction)),
                         BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
                 g.draw(new Line2D.Double(camera.x(from[0], zoom), camera.y(from[1], zoom),
@@ -360,26 +360,23 @@ public final class WorldPainter {
         }
     }
 
-    /** A muscle's colour at {@code contraction} from 0 (relaxed) to 1 (fully contracted). */
-    static Color muscleColour(float contraction) {
-        return new Color(
-                Math.round(MUSCLE_RELAXED.getRed() + contraction * (MUSCLE_CONTRACTED.getRed() - MUSCLE_RELAXED.getRed())),
-                Math.round(MUSCLE_RELAXED.getGreen()
-                        + contraction * (MUSCLE_CONTRACTED.getGreen() - MUSCLE_RELAXED.getGreen())),
-                Math.round(MUSCLE_RELAXED.getBlue()
-                        + contraction * (MUSCLE_CONTRACTED.getBlue() - MUSCLE_RELAXED.getBlue())));
+    /**
+     * The point of segment {@code i} {@code alongPx} ahead of its centre along its axis and
+     * {@code acrossPx} across it (positive: towards its bottom edge, screen y pointing down),
+     * world pixels.
+     */
+    private static double[] pointOn(Pose pose, int i, double alongPx, double acrossPx) {
+        double cos = Math.cos(pose.angle(i));
+        double sin = Math.sin(pose.angle(i));
+        return new double[] {pose.x(i) + cos * alongPx - sin * acrossPx, pose.y(i) + sin * alongPx + cos * acrossPx};
     }
 
     /**
      * A corner of segment {@code i}, world pixels: its head end ({@code end} +1) or tail end (−1),
-     * on its top edge ({@code side} −1, screen y pointing down) or bottom edge (+1).
+     * on its top edge ({@code side} −1) or bottom edge (+1).
      */
     private static double[] corner(Pose pose, int i, int end, int side) {
-        double cos = Math.cos(pose.angle(i));
-        double sin = Math.sin(pose.angle(i));
-        double along = end * BodyPlan.SEGMENT_WIDTH_PX / 2;
-        double across = side * BodyPlan.SEGMENT_HEIGHT_PX / 2;
-        return new double[] {pose.x(i) + cos * along - sin * across, pose.y(i) + sin * along + cos * across};
+        return pointOn(pose, i, end * BodyPlan.SEGMENT_WIDTH_PX / 2, side * BodyPlan.SEGMENT_HEIGHT_PX / 2);
     }
 
     /**
@@ -399,13 +396,11 @@ public final class WorldPainter {
             double sin = Math.sin(pose.angle(i));
             for (int k = 0; k < BRISTLES_PER_SEGMENT; k++) {
                 double along = BodyPlan.SEGMENT_WIDTH_PX * ((k + 0.5) / BRISTLES_PER_SEGMENT - 0.5);
-                double across = BodyPlan.SEGMENT_HEIGHT_PX / 2;
-                double rootX = pose.x(i) + cos * along - sin * across;
-                double rootY = pose.y(i) + sin * along + cos * across;
+                double[] root = pointOn(pose, i, along, BodyPlan.SEGMENT_HEIGHT_PX / 2);
                 // Outwards from the bottom edge, leaning along the axis: 45 degrees.
-                double tipX = rootX + lengthPx * 0.7 * (slant * cos - sin);
-                double tipY = rootY + lengthPx * 0.7 * (slant * sin + cos);
-                strokes.moveTo(camera.x(rootX, zoom), camera.y(rootY, zoom));
+                double tipX = root[0] + lengthPx * 0.7 * (slant * cos - sin);
+                double tipY = root[1] + lengthPx * 0.7 * (slant * sin + cos);
+                strokes.moveTo(camera.x(root[0], zoom), camera.y(root[1], zoom));
                 strokes.lineTo(camera.x(tipX, zoom), camera.y(tipY, zoom));
             }
         }
