@@ -35,11 +35,16 @@ class CrashAndResumeTest {
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
     private static void killAfter(Process process, Path folder, int g) throws Exception {
+        killAfter(process, folder, g, GENERATIONS);
+    }
+
+    /** As {@link #killAfter(Process, Path, int)}, for a run of {@code generations} generations. */
+    private static void killAfter(Process process, Path folder, int g, int generations) throws Exception {
         assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process::isAlive))
                 .as("generation %d written before the process ended", g).isTrue();
         process.destroyForcibly();
         assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
-        assertThat(folder.resolve(RunFolder.bestFileName(GENERATIONS - 1))).as("killed before the end").doesNotExist();
+        assertThat(folder.resolve(RunFolder.bestFileName(generations - 1))).as("killed before the end").doesNotExist();
     }
 
     @Test
@@ -58,18 +63,12 @@ class CrashAndResumeTest {
 
     @Test
     void aBristledMuscleWormKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
-        String[] muscles = {"--joint", "muscle", "--setae", "5", "--seed", "5", "--population", "4", "--lifespan", "60",
-                "--mutation-rate", "0.2", "--generations", "40", "--threads", "1"};
-        Path whole = temp.resolve("whole");
-        assertThat(GeneticReanimation.run(GeneticReanimation.args("evolve", muscles, "--out", whole.toString()))
-                .exitCode()).isZero();
+        int generations = 40;
+        SmallRuns.Evolve muscles = RUN.and("--joint", "muscle", "--setae", "5", "--generations",
+                Integer.toString(generations));
+        Path whole = muscles.into(temp.resolve("whole"));
         Path folder = Files.createDirectories(temp.resolve("killed-muscles"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"),
-                GeneticReanimation.args("evolve", muscles, "--out", folder.toString()));
-        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(10), process::isAlive)).isTrue();
-        process.destroyForcibly();
-        assertThat(process.waitFor()).isEqualTo(128 + 9);
-        assertThat(folder.resolve(RunFolder.bestFileName(39))).as("killed before the end").doesNotExist();
+        killAfter(GeneticReanimation.start(temp.resolve("logs"), muscles.args(folder)), folder, 10, generations);
 
         GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
 

@@ -4,10 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
+import java.time.Duration;
+import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -27,30 +26,14 @@ class HiDpiWindowTest {
     }
 
     /** Runs the scenario in its own process (working in {@code temp}) with the display's X resources {@code resources}. */
-    private String scenarioWith(String resources, String... args) throws Exception {
-        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), WindowScenarios.class.getName()));
-        command.addAll(List.of(args));
-        Path log = temp.resolve("scenario.txt");
+    private void scenarioWith(String resources, String... args) throws Exception {
         try (VirtualDisplay display = VirtualDisplay.open()) {
-            ProcessBuilder builder = new ProcessBuilder(command).directory(temp.toFile()).redirectErrorStream(true)
-                    .redirectOutput(log.toFile());
-            builder.environment().put("DISPLAY", display.name());
-            builder.environment().remove("GDK_SCALE");
             // Xvfb forgets the resources when its last client leaves: one stays connected till the end.
-            Process holder = resources == null ? null : setResources(display, resources);
+            Process holder = setResources(display, resources);
             try {
-                Process process = builder.start();
-                // A bound for a hung window, not a measurement.
-                assertThat(process.waitFor(5, TimeUnit.MINUTES)).as("the scenario ended").isTrue();
-                String output = Files.readString(log, StandardCharsets.UTF_8);
-                assertThat(process.exitValue()).as(output).isZero();
-                assertThat(output).contains("PASS");
-                return output;
+                display.runProgram(temp, Map.of(), Duration.ofMinutes(5), WindowScenarios.class, args);
             } finally {
-                if (holder != null) {
-                    holder.destroy();
-                }
+                holder.destroy();
             }
         }
     }

@@ -1,10 +1,18 @@
 package net.geneticreanimation.gui;
 
+import static org.assertj.core.api.Assertions.assertThat;
+
 import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStreamReader;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Map;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Assertions;
 import org.junit.jupiter.api.Assumptions;
 
@@ -63,6 +71,33 @@ final class VirtualDisplay implements AutoCloseable {
     /** The value for {@code DISPLAY}. */
     String name() {
         return name;
+    }
+
+    /**
+     * Runs {@code main} with {@code args} as a program of its own on this display, working in
+     * {@code folder}, with no desktop scale set (GDK_SCALE, J2D_UISCALE) but what {@code
+     * environment} adds: for a scenario that needs a fresh JVM, such as the scale chosen once per
+     * JVM. The program must end within {@code patience} (a bound for a hung window, not a
+     * measurement), exit 0 and print {@code PASS}; what it printed is returned.
+     */
+    String runProgram(Path folder, Map<String, String> environment, Duration patience, Class<?> main, String... args)
+            throws IOException, InterruptedException {
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), main.getName()));
+        command.addAll(List.of(args));
+        Path log = folder.resolve("program.txt");
+        ProcessBuilder builder = new ProcessBuilder(command).directory(folder.toFile()).redirectErrorStream(true)
+                .redirectOutput(log.toFile());
+        builder.environment().put("DISPLAY", name);
+        builder.environment().remove("GDK_SCALE");
+        builder.environment().remove("J2D_UISCALE");
+        builder.environment().putAll(environment);
+        Process process = builder.start();
+        assertThat(process.waitFor(patience.toMillis(), TimeUnit.MILLISECONDS)).as("the program ended").isTrue();
+        String output = Files.readString(log, StandardCharsets.UTF_8);
+        assertThat(process.exitValue()).as(output).isZero();
+        assertThat(output).contains("PASS");
+        return output;
     }
 
     @Override

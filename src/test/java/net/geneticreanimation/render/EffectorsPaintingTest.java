@@ -20,8 +20,6 @@ import org.junit.jupiter.api.Test;
  * lean the way the harder friction is.
  */
 class EffectorsPaintingTest {
-    private static final int WIDTH = 800;
-    private static final int HEIGHT = 250;
     /** Where the worm lies: segment i's centre at image x 40 + i * spacing at a scale of 1. */
     private static final int Y = 170;
 
@@ -41,14 +39,6 @@ class EffectorsPaintingTest {
                 new ReplayFrame.Effectors(joint, setae));
     }
 
-    private static BufferedImage paint(ReplayFrame frame) {
-        BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = image.createGraphics();
-        new WorldPainter().paint(g, WIDTH, HEIGHT, frame);
-        g.dispose();
-        return image;
-    }
-
     /** The first gap, between segment 0's head end and segment 1's tail end, a little taller than the worm. */
     private static Rectangle firstGap(double gapPx) {
         int from = (int) (BodyPlan.startXPx(0) + 400 + BodyPlan.SEGMENT_WIDTH_PX / 2);
@@ -57,8 +47,8 @@ class EffectorsPaintingTest {
 
     @Test
     void aContractedMuscleIsRedAndARelaxedOnePale() {
-        BufferedImage contracted = paint(row(Muscle.MIN_LENGTH_PX, JointKind.MUSCLE, 1));
-        BufferedImage relaxed = paint(row(Muscle.MAX_LENGTH_PX, JointKind.MUSCLE, 1));
+        BufferedImage contracted = WorldPainterTest.paint(row(Muscle.MIN_LENGTH_PX, JointKind.MUSCLE, 1));
+        BufferedImage relaxed = WorldPainterTest.paint(row(Muscle.MAX_LENGTH_PX, JointKind.MUSCLE, 1));
 
         Rectangle shortGap = firstGap(Muscle.MIN_LENGTH_PX);
         Rectangle longGap = firstGap(Muscle.MAX_LENGTH_PX);
@@ -70,7 +60,7 @@ class EffectorsPaintingTest {
 
     @Test
     void theOtherJointsKeepTheirPinsAndHaveNoMuscles() {
-        BufferedImage pinned = paint(row(10, JointKind.ORIGINAL, 1));
+        BufferedImage pinned = WorldPainterTest.paint(row(10, JointKind.ORIGINAL, 1));
 
         assertThat(Pixels.count(pinned, firstGap(10), WorldPainter.JOINT, 10)).isGreaterThan(5);
         assertThat(Pixels.count(pinned, WorldPainter.MUSCLE_RELAXED, 20)).isZero();
@@ -85,8 +75,8 @@ class EffectorsPaintingTest {
 
     @Test
     void bristlesShowUnderTheSegmentsOnTheGroundOnly() {
-        BufferedImage bristly = paint(row(10, JointKind.ORIGINAL, 10));
-        BufferedImage smooth = paint(row(10, JointKind.ORIGINAL, 1));
+        BufferedImage bristly = WorldPainterTest.paint(row(10, JointKind.ORIGINAL, 10));
+        BufferedImage smooth = WorldPainterTest.paint(row(10, JointKind.ORIGINAL, 1));
 
         assertThat(Pixels.count(bristly, under(0), WorldPainter.BRISTLE, 60)).isGreaterThan(3);
         assertThat(Pixels.count(bristly, under(2), WorldPainter.BRISTLE, 40)).as("segment 2 is in the air").isZero();
@@ -95,8 +85,8 @@ class EffectorsPaintingTest {
 
     @Test
     void bristlesLeanTowardsTheTailWhenSlidingTailwardsIsHarder() {
-        double rearPointing = meanBristleX(paint(row(10, JointKind.MUSCLE, 10)), 0);
-        double forePointing = meanBristleX(paint(row(10, JointKind.MUSCLE, 0.1)), 0);
+        double rearPointing = meanBristleX(WorldPainterTest.paint(row(10, JointKind.MUSCLE, 10)), 0);
+        double forePointing = meanBristleX(WorldPainterTest.paint(row(10, JointKind.MUSCLE, 0.1)), 0);
 
         double centre = BodyPlan.startXPx(0) + 400;
         assertThat(rearPointing).isLessThan(centre - 0.5);

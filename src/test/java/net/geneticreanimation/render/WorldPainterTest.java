@@ -21,7 +21,8 @@ class WorldPainterTest {
     private static final int WIDTH = 800;
     private static final int HEIGHT = 250;
 
-    private static BufferedImage paint(ReplayFrame frame) {
+    /** {@code frame} painted by the default painter into an 800 x 250 image. */
+    static BufferedImage paint(ReplayFrame frame) {
         BufferedImage image = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = image.createGraphics();
         new WorldPainter().paint(g, WIDTH, HEIGHT, frame);
