@@ -88,6 +88,12 @@
         <directory>src/main/resources</directory>
         <filtering>true</filtering>
       </resource>
+      <!-- The shipped bodies, read by name (body=quadruped) from the jar; config/bodies is their one copy. -->
+      <resource>
+        <directory>config/bodies</directory>
+        <targetPath>net/geneticreanimation/bodies</targetPath>
+        <filtering>false</filtering>
+      </resource>
     </resources>
     <plugins>
       <!-- Pinned, as every plugin of the build is: unpinned, Maven picks its own old defaults

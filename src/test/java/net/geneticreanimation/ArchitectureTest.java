@@ -105,7 +105,7 @@ class ArchitectureTest {
                     String name = "net.geneticreanimation.cli.Main";
                     char c = '"';
                     net.geneticreanimation.gui.MainWindow window;
-                    Object net = net.geneticreanimation.creature.Worm.class;
+                    Object net = net.geneticreanimation.creature.Animal.class;
                 }
                 """);
 

@@ -2,7 +2,7 @@ package net.geneticreanimation.bench;
 
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Animal;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.Arena;
@@ -26,7 +26,7 @@ public final class OpenLoopReplay {
     }
 
     private final Arena arena;
-    private final Worm worm;
+    private final Animal worm;
     private final RestAngleRecording recording;
     private int steps;
 
@@ -37,7 +37,7 @@ public final class OpenLoopReplay {
         // Built by a Trial, brain and all, though only the worm is driven: so the floor's set-up
         // allocates what an evaluation's does, and the two differ by per-step work alone.
         new Trial(recording.genome(), arena, blueprint(settings));
-        this.worm = arena.worm();
+        this.worm = arena.animal();
     }
 
     /**
@@ -48,7 +48,7 @@ public final class OpenLoopReplay {
     public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
         Arena arena = new Arena(settings);
         Trial trial = new Trial(genome, arena, blueprint(settings));
-        Worm worm = arena.worm();
+        Animal worm = arena.animal();
         int outputs = worm.outputs();
         double[] commands = new double[lifespan * outputs];
         while (trial.steps() < lifespan && trial.advance(1) == 1) {

@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
 import java.util.concurrent.Callable;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
@@ -182,14 +183,14 @@ public final class ReplayCommand implements Callable<Integer> {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
         StringBuilder line = new StringBuilder();
         if (csv != null) {
-            csv.write(traceHeader(saved.config().blueprint().body().segments()));
+            csv.write(traceHeader(saved.config().blueprint().body().partCount()));
         }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
             if (csv != null) {
                 line.setLength(0);
-                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose);
+                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, saved.config().blueprint().body());
                 csv.append(line);
             }
         }
@@ -313,13 +314,13 @@ public final class ReplayCommand implements Callable<Integer> {
         return header.append('\n').toString();
     }
 
-    private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose) {
+    private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose, BodyDefinition body) {
         csv.append(step).append(',').append(fitness);
-        for (int i = 0; i < pose.segments(); i++) {
+        for (int i = 0; i < pose.parts(); i++) {
             csv.append(',').append(pose.x(i)).append(',').append(pose.y(i)).append(',').append(pose.angle(i));
         }
-        for (int gap = 0; gap < pose.segments() - 1; gap++) {
-            csv.append(',').append(pose.gapLengthPx(gap));
+        for (int gap = 0; gap < body.jointCount(); gap++) {
+            csv.append(',').append(body.gapLengthPx(gap, pose));
         }
         csv.append('\n');
     }

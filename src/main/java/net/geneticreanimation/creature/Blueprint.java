@@ -4,50 +4,91 @@ import java.util.Objects;
 import net.geneticreanimation.brain.BrainLayout;
 
 /**
- * What a run's creatures are built from: the body's shape, what the brain senses, how many
- * brain outputs drive each gap (the joint's {@link JointKind#outputsPerGap}: 1, or 2 for the
- * muscles), and how many nodes the brain has beyond those its inputs and outputs need. The
- * brain's wiring, and so the genome length, follow from these in {@link #brain}. The original
- * is {@link #ORIGINAL}: 5 segments, height sensors, one output per gap, one free node, a brain
- * of 5 nodes and 25 weights. Immutable.
+ * What a run's creatures are built from: the body, what the brain senses, the run's joint (the
+ * drive of every joint the body does not give one of its own) and how many nodes the brain has
+ * beyond those its inputs and outputs need. The brain's wiring, and so the genome length,
+ * follow from these in {@link #brain}: one input per sensor value, and per joint, in the
+ * body's order, as many outputs as its drive takes (1, a rest angle; the muscles' 2). The
+ * original is {@link #ORIGINAL}: the 5-segment worm, height sensors, its rod and spring, one
+ * free node, a brain of 5 nodes and 25 weights. Immutable.
  *
- * @param body          the body's shape
- * @param sensors       what the brain is fed each step
- * @param freeNodes     nodes beyond max(inputs, outputs)
- * @param outputsPerGap brain outputs per gap, 1 or 2
+ * @param body      the body
+ * @param sensors   what the brain is fed each step
+ * @param freeNodes nodes beyond max(inputs, outputs)
+ * @param joint     the run's joint kind, for every joint without a drive of its own
  */
-public record Blueprint(BodyPlan body, Sensors sensors, int freeNodes, int outputsPerGap) {
-    public static final Blueprint ORIGINAL = new Blueprint(BodyPlan.ORIGINAL, Sensors.ORIGINAL, 1);
+public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
+    public static final Blueprint ORIGINAL = new Blueprint(BodyDefinition.WORM, Sensors.ORIGINAL, 1);
 
     public Blueprint {
         Objects.requireNonNull(body, "body");
         Objects.requireNonNull(sensors, "sensors");
-        if (outputsPerGap < 1 || outputsPerGap > 2) {
-            throw new IllegalArgumentException("a gap is driven by 1 or 2 outputs, not " + outputsPerGap);
-        }
-        brainOf(body, sensors, freeNodes, outputsPerGap);
+        Objects.requireNonNull(joint, "joint");
+        brainOf(body, sensors, freeNodes, joint);
     }
 
-    /** A blueprint whose joints take one output per gap, as every joint but the muscles does. */
-    public Blueprint(BodyPlan body, Sensors sensors, int freeNodes) {
-        this(body, sensors, freeNodes, 1);
+    /** A blueprint whose joints are the original's rod and spring (unless the body says otherwise). */
+    public Blueprint(BodyDefinition body, Sensors sensors, int freeNodes) {
+        this(body, sensors, freeNodes, JointKind.ORIGINAL);
     }
 
-    /** This blueprint for a joint of {@code kind}: with its outputs per gap. */
+    /** This blueprint with the run's joint {@code kind}. */
     public Blueprint forJoint(JointKind kind) {
-        return new Blueprint(body, sensors, freeNodes, kind.outputsPerGap());
+        return new Blueprint(body, sensors, freeNodes, kind);
     }
 
-    private static BrainLayout brainOf(BodyPlan body, Sensors sensors, int freeNodes, int outputsPerGap) {
-        return new BrainLayout(sensors.count(body), body.joints() * outputsPerGap, freeNodes);
+    /** This blueprint with another body. */
+    public Blueprint withBody(BodyDefinition other) {
+        return new Blueprint(other, sensors, freeNodes, joint);
+    }
+
+    private static BrainLayout brainOf(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
+        return new BrainLayout(sensors.count(body), body.outputs(joint), freeNodes);
+    }
+
+    /** Joint j's drive: its own, or the run's. */
+    public JointKind driveOf(int j) {
+        return body.driveOf(j, joint);
+    }
+
+    /** The joint brain output k drives. */
+    public int jointOfOutput(int output) {
+        int first = 0;
+        for (int j = 0; j < body.jointCount(); j++) {
+            int next = first + driveOf(j).outputsPerGap();
+            if (output < next) {
+                return j;
+            }
+            first = next;
+        }
+        throw new IndexOutOfBoundsException("output " + output + " of " + first);
+    }
+
+    /** Joint j's first brain output. */
+    public int firstOutput(int j) {
+        int first = 0;
+        for (int k = 0; k < j; k++) {
+            first += driveOf(k).outputsPerGap();
+        }
+        return first;
+    }
+
+    /** Whether some joint takes two outputs (muscles): the messages about brain sizes name the joint then. */
+    public boolean hasMuscles() {
+        for (int j = 0; j < body.jointCount(); j++) {
+            if (driveOf(j).outputsPerGap() != 1) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**
-     * The brain's wiring: one input per sensor value, outputs per gap times the joints (output
-     * k drives gap k / outputsPerGap), nodes = max(inputs, outputs) + free nodes.
+     * The brain's wiring: one input per sensor value, the joints' outputs in order, nodes =
+     * max(inputs, outputs) + free nodes.
      */
     public BrainLayout brain() {
-        return brainOf(body, sensors, freeNodes, outputsPerGap);
+        return brainOf(body, sensors, freeNodes, joint);
     }
 
     /** The number of weights a genome for these creatures has. */

@@ -4,7 +4,7 @@ import net.geneticreanimation.brain.Brain;
 
 /**
  * A body in a jbox2d world that a {@link Brain} drives: it senses, acts once per physics step,
- * and reports where it is. {@link Worm} is the original's creature; how long its genome is
+ * and reports where it is. {@link Animal} is the original's creature; how long its genome is
  * follows from its {@link Blueprint}. As a {@link SensedBody} it can be read segment by segment
  * without copying: a viewer that keeps every step of a life reads it so.
  */
@@ -22,9 +22,9 @@ public interface Creature extends SensedBody {
      */
     boolean isSound(double boundPx, double speedBoundPx);
 
-    /** Where every segment is now, in original pixels and angles: a copy. */
+    /** Where every part is now, in original pixels and angles: a copy. */
     default Pose pose() {
-        int count = segments();
+        int count = parts();
         double[] x = new double[count];
         double[] y = new double[count];
         double[] a = new double[count];

@@ -60,6 +60,16 @@ public enum JointKind implements Keyed {
         return changesLength;
     }
 
+    /** Whether a body file may give this kind's joints angle limits: the revolute joints can have them. */
+    public boolean hasLimits() {
+        return this == SERVO || this == REVOLUTE_SPRING;
+    }
+
+    /** The kinds whose joints can have angle limits. */
+    public static List<JointKind> withLimits() {
+        return Arrays.stream(values()).filter(JointKind::hasLimits).toList();
+    }
+
     /** How many brain outputs drive one gap: 1 (a rest angle), or 2 for the muscles (two rest lengths). */
     public int outputsPerGap() {
         return outputsPerGap;

@@ -127,7 +127,7 @@ public record Muscle(double maxForce) implements JointDrive {
     @Override
     public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
         WheelJointDef line = new WheelJointDef();
-        line.initialize(left, right, gap.middle(), new Vec2(1f, 0f));
+        line.initialize(left, right, gap.middle(), gap.axis());
         line.enableMotor = false;
         line.frequencyHz = 0f;
         line.dampingRatio = 0f;
@@ -135,10 +135,18 @@ public record Muscle(double maxForce) implements JointDrive {
         line.collideConnected = true;
         world.createJoint(line);
         Vec2 slider = right.getLocalPoint(gap.middle());
-        rope(world, left, new Vec2(), right, slider, scale.length(ROPE_LENGTH_PX));
-        rope(world, left, new Vec2(scale.length(AHEAD_PX), 0f), right, slider, scale.length(AHEAD_PX - MIN_SLIDE_PX));
+        // The ropes run along the gap's axis in the left part's frame, from a point half a worm
+        // segment behind its end (a worm's: the left segment's centre) and from AHEAD_PX beyond that.
+        double[] end = gap.leftEndInPartPx();
+        double[] axis = gap.axisInPart();
+        double behind = BodyPlan.SEGMENT_WIDTH_PX / 2;
+        rope(world, left, local(scale, end, axis, -behind), right, slider, scale.length(ROPE_LENGTH_PX));
+        rope(world, left, local(scale, end, axis, AHEAD_PX - behind), right, slider,
+                scale.length(AHEAD_PX - MIN_SLIDE_PX));
+        Vec2 along = gap.axis();
         float half = scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2);
-        Vec2 up = new Vec2(0f, half);
+        // Across the axis, counter-clockwise of it in jbox2d (up, for a worm), without negative zeros.
+        Vec2 up = new Vec2(-along.y * half + 0f, along.x * half + 0f);
         MuscleFibre top = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().add(up)),
                 right, right.getLocalPoint(gap.rightEnd().add(up)), scale, maxForce);
         MuscleFibre bottom = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().sub(up)),
@@ -147,6 +155,16 @@ public record Muscle(double maxForce) implements JointDrive {
             top.pull(commands[first]);
             bottom.pull(commands[first + 1]);
         };
+    }
+
+    /**
+     * The point {@code distancePx} along {@code axis} from {@code endPx} in a part's own frame
+     * (pixels, y down) as a jbox2d local point (metres, y up), with no negative zero.
+     */
+    private static Vec2 local(PixelScale scale, double[] endPx, double[] axis, double distancePx) {
+        double x = endPx[0] + axis[0] * distancePx;
+        double y = endPx[1] + axis[1] * distancePx;
+        return new Vec2(scale.length(x) + 0f, scale.length(-y) + 0f);
     }
 
     /** A rope joint from {@code leftAnchor} to {@code rightAnchor} (local points), at most {@code maxLength} metres. */

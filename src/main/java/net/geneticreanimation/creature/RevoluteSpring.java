@@ -34,6 +34,11 @@ public record RevoluteSpring(double stiffness) implements JointDrive {
     public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
         RevoluteJointDef def = new RevoluteJointDef();
         def.initialize(left, right, gap.middle());
+        gap.limits().ifPresent(limits -> {
+            def.enableLimit = true;
+            def.lowerAngle = limits.lower();
+            def.upperAngle = limits.upper();
+        });
         def.enableMotor = true;
         def.maxMotorTorque = 0f;
         def.motorSpeed = 0f;

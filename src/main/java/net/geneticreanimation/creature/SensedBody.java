@@ -2,21 +2,48 @@ package net.geneticreanimation.creature;
 
 /**
  * What sensors can read off a body at one instant, in the original's coordinates: centres in
- * pixels (y down), angles in the original's sense (clockwise on screen is positive), and ground
- * contact. {@link Worm} is one, read live from its world; a test can pose one by hand.
+ * pixels (y down), angles in the original's sense (clockwise on screen is positive), ground
+ * contact, and which parts each joint joins. {@link Animal} is one, read live from its world; a
+ * test can pose one by hand. The joins default to a worm's: joint j between parts j and j + 1,
+ * the front part tracked and the heading from part 0 to it.
  */
 public interface SensedBody {
-    int segments();
+    int parts();
 
-    /** x of segment i's centre, original pixels. */
+    /** x of part i's centre, original pixels. */
     double xPx(int i);
 
-    /** y of segment i's centre, original pixels, growing downwards. */
+    /** y of part i's centre, original pixels, growing downwards. */
     double yPx(int i);
 
-    /** Segment i's rotation, radians, in the original's sense. */
+    /** Part i's rotation, radians, in the original's sense. */
     double angle(int i);
 
-    /** Whether segment i touches the ground (or the wall: anything that does not move). */
+    /** Whether part i touches the ground (or the wall: anything that does not move). */
     boolean touchesGround(int i);
+
+    /** How many joints the body has. */
+    default int joints() {
+        return parts() - 1;
+    }
+
+    /** The part joint j turns relative to. */
+    default int jointPartA(int joint) {
+        return joint;
+    }
+
+    /** The other part of joint j. */
+    default int jointPartB(int joint) {
+        return joint + 1;
+    }
+
+    /** The part whose travel is the fitness. */
+    default int tracked() {
+        return parts() - 1;
+    }
+
+    /** The part the heading points from towards the tracked one, or −1 for the tracked part's own axis. */
+    default int headingRear() {
+        return 0;
+    }
 }

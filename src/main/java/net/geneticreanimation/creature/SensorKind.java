@@ -4,89 +4,99 @@ import java.util.List;
 
 /**
  * The kinds of input a brain can be given, by the name the {@code inputs} setting uses. Each
- * gives a fixed number of values for a body plan, scaled so that the brain's squashing
+ * gives a fixed number of values for a body, scaled so that the brain's squashing
  * (tanh, which saturates beyond about ±2) still tells its values apart; docs/model.md gives
  * the reasons. Each kind owns its count, its read and the names of its values, so that a new
  * input is an entry here. {@link #HEIGHT} is the original's only input. Immutable and
  * thread-safe; {@link #read} allocates nothing.
  */
 public enum SensorKind implements Keyed {
-    /** The original's: per joint i, y(segment i) − y(segment i+1) in pixels (y down); 10 px saturates. */
+    /**
+     * The original's: per joint, y(part A) − y(part B) in pixels (y down), a worm's joint i
+     * y(segment i) − y(segment i+1); 10 px saturates.
+     */
     HEIGHT("height", "per joint, the original's height differences") {
         @Override
-        public int count(BodyPlan body) {
-            return body.joints();
+        public int count(BodyDefinition body) {
+            return body.jointCount();
         }
 
         @Override
         int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
-            for (int i = 0; i < body.segments() - 1; i++) {
-                inputs[k++] = body.yPx(i) - body.yPx(i + 1);
+            for (int j = 0; j < body.joints(); j++) {
+                inputs[k++] = body.yPx(body.jointPartA(j)) - body.yPx(body.jointPartB(j));
             }
             return k;
         }
 
         @Override
-        public String label(int k) {
-            return "height at joint " + k;
+        public String label(BodyDefinition body, int k) {
+            return "height at joint " + jointName(body, k);
         }
     },
-    /** Per joint i, the angle of segment i+1 relative to segment i, radians in (−π, π]. */
+    /** Per joint, the angle of part B relative to part A, radians in (−π, π]. */
     ANGLES("angles", "per joint, its bend") {
         @Override
-        public int count(BodyPlan body) {
-            return body.joints();
+        public int count(BodyDefinition body) {
+            return body.jointCount();
         }
 
         @Override
         int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
-            for (int i = 0; i < body.segments() - 1; i++) {
-                inputs[k++] = wrap(body.angle(i + 1) - body.angle(i));
+            for (int j = 0; j < body.joints(); j++) {
+                inputs[k++] = wrap(body.angle(body.jointPartB(j)) - body.angle(body.jointPartA(j)));
             }
             return k;
         }
 
         @Override
-        public String label(int k) {
-            return "angle of joint " + k;
+        public String label(BodyDefinition body, int k) {
+            return "angle of joint " + jointName(body, k);
         }
     },
-    /** Per segment, 1 while it touches the ground (or the wall), else 0. */
-    CONTACT("contact", "per segment, touching the ground") {
+    /** Per part, 1 while it touches the ground (or the wall), else 0. */
+    CONTACT("contact", "per part, touching the ground") {
         @Override
-        public int count(BodyPlan body) {
-            return body.segments();
+        public int count(BodyDefinition body) {
+            return body.partCount();
         }
 
         @Override
         int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
-            for (int i = 0; i < body.segments(); i++) {
+            for (int i = 0; i < body.parts(); i++) {
                 inputs[k++] = body.touchesGround(i) ? 1.0 : 0.0;
             }
             return k;
         }
 
         @Override
-        public String label(int k) {
-            return "ground contact of segment " + k;
+        public String label(BodyDefinition body, int k) {
+            return body.isWorm() ? "ground contact of segment " + k : "ground contact of " + body.part(k - 1).name();
         }
     },
     /**
-     * Two values: cos φ and sin φ of the body axis, the direction from the rear segment's centre
-     * to the front one's, φ counter-clockwise from rightwards as seen on screen (so sin φ > 0
-     * while the front is higher than the rear).
+     * Two values: cos φ and sin φ of the body axis, the direction from the rear part's centre
+     * (the first part) to the tracked one's (a worm's front segment), φ counter-clockwise from
+     * rightwards as seen on screen (so sin φ > 0 while the front is higher than the rear); when
+     * the first part is the tracked one, the tracked part's own axis.
      */
     HEADING("heading", "the body axis as cos and sin") {
         @Override
-        public int count(BodyPlan body) {
+        public int count(BodyDefinition body) {
             return 2;
         }
 
         @Override
         int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
-            int n = body.segments();
-            double dx = body.xPx(n - 1) - body.xPx(0);
-            double up = body.yPx(0) - body.yPx(n - 1);
+            int front = body.tracked();
+            int rear = body.headingRear();
+            if (rear < 0) {
+                inputs[k++] = StrictMath.cos(body.angle(front));
+                inputs[k++] = -StrictMath.sin(body.angle(front));
+                return k;
+            }
+            double dx = body.xPx(front) - body.xPx(rear);
+            double up = body.yPx(rear) - body.yPx(front);
             double length = Math.sqrt(dx * dx + up * up);
             boolean defined = length > 0 && Double.isFinite(length);
             inputs[k++] = defined ? dx / length : 1.0;
@@ -95,14 +105,14 @@ public enum SensorKind implements Keyed {
         }
 
         @Override
-        public String label(int k) {
+        public String label(BodyDefinition body, int k) {
             return "heading " + (k == 1 ? "(cos)" : "(sin)");
         }
     },
     /** One value: sin(2π · step / sine-period), a clock the brain can entrain to. */
     SINE("sine", "a clock of period sine-period") {
         @Override
-        public int count(BodyPlan body) {
+        public int count(BodyDefinition body) {
             return 1;
         }
 
@@ -113,7 +123,7 @@ public enum SensorKind implements Keyed {
         }
 
         @Override
-        public String label(int k) {
+        public String label(BodyDefinition body, int k) {
             return "sine clock";
         }
     };
@@ -141,8 +151,8 @@ public enum SensorKind implements Keyed {
         return description;
     }
 
-    /** How many values this kind gives for a body of {@code body}'s shape. */
-    public abstract int count(BodyPlan body);
+    /** How many values this kind gives for {@code body}. */
+    public abstract int count(BodyDefinition body);
 
     /**
      * Writes this kind's values for {@code body} after {@code step} physics steps into
@@ -150,8 +160,16 @@ public enum SensorKind implements Keyed {
      */
     abstract int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k);
 
-    /** The name of its value number {@code k}, counting from 1: "height at joint 2". */
-    public abstract String label(int k);
+    /**
+     * The name of its value number {@code k} for {@code body}, counting from 1: a worm's "height
+     * at joint 2", another body's "height at joint hip-front".
+     */
+    public abstract String label(BodyDefinition body, int k);
+
+    /** Joint number {@code k} (from 1): a worm's by number, another body's by name. */
+    private static String jointName(BodyDefinition body, int k) {
+        return body.isWorm() ? Integer.toString(k) : body.joint(k - 1).name();
+    }
 
     /** Every kind as "key (what it gives)": for help texts. */
     public static String described() {

@@ -4,7 +4,7 @@ import java.util.List;
 
 /**
  * The brain's input vector as a function of the body's state: the chosen kinds' values, kind
- * after kind in the order chosen, each kind's values by segment or joint. Input k is fed to
+ * after kind in the order chosen, each kind's values by part or joint. Input k is fed to
  * brain node k (see {@code BrainLayout}). The original is {@link #ORIGINAL}: height alone.
  * Immutable and thread-safe; {@link #read} allocates nothing.
  *
@@ -29,8 +29,8 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
         }
     }
 
-    /** How many values {@link #read} gives for a body of {@code body}'s shape. */
-    public int count(BodyPlan body) {
+    /** How many values {@link #read} gives for {@code body}. */
+    public int count(BodyDefinition body) {
         int count = 0;
         for (SensorKind kind : kinds) {
             count += kind.count(body);

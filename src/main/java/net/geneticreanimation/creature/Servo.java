@@ -49,6 +49,11 @@ public record Servo(double gain, double maxTorque) implements JointDrive {
     public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
         RevoluteJointDef def = new RevoluteJointDef();
         def.initialize(left, right, gap.middle());
+        gap.limits().ifPresent(limits -> {
+            def.enableLimit = true;
+            def.lowerAngle = limits.lower();
+            def.upperAngle = limits.upper();
+        });
         def.enableMotor = true;
         def.maxMotorTorque = scale.torque(maxTorque);
         def.motorSpeed = 0f;

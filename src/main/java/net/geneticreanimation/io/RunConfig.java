@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.Keyed;
@@ -79,8 +80,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
                 draft.elite);
         PhysicsSettings physics = draft.physics.build();
-        Blueprint blueprint = new Blueprint(new BodyPlan(draft.segments), new Sensors(draft.inputs, draft.sinePeriod),
-                draft.freeNodes).forJoint(physics.joint());
+        Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
+                draft.freeNodes, physics.joint());
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
     }
 
@@ -98,10 +99,26 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         int tournamentSize;
         int elite;
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
+        BodyDefinition body;
         int segments;
         List<SensorKind> inputs;
         int sinePeriod;
         int freeNodes;
+    }
+
+    /**
+     * The body: the worm of {@code segments} segments, or the body named; {@code segments} other
+     * than the original's 5 belongs to the worm alone.
+     */
+    private static BodyDefinition body(Draft draft, SettingValues values) throws InvalidSettingException {
+        if (draft.body.isWorm()) {
+            return BodyDefinition.chain(draft.segments);
+        }
+        if (draft.segments != BodyPlan.ORIGINAL.segments()) {
+            throw new InvalidSettingException(values.get(Setting.SEGMENTS).origin(), Setting.SEGMENTS.key()
+                    + " applies to body=worm only; body " + draft.body.name() + " has its own parts");
+        }
+        return draft.body;
     }
 
     /** The number of weights of every genome of this run. */
@@ -114,9 +131,10 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      * that does not fit: "segments=5, inputs=height, free-nodes=1: 5 nodes" (led by "joint=muscle, " for the muscles, whose two outputs per gap change it too).
      */
     public String brainSettings() {
-        String joint = blueprint.outputsPerGap() == 1 ? ""
-                : Setting.JOINT.key() + "=" + Setting.JOINT.textIn(this) + ", ";
-        return joint + Setting.SEGMENTS.key() + "=" + Setting.SEGMENTS.textIn(this) + ", "
+        String joint = blueprint.hasMuscles() ? Setting.JOINT.key() + "=" + Setting.JOINT.textIn(this) + ", " : "";
+        String body = blueprint.body().isWorm() ? Setting.SEGMENTS.key() + "=" + Setting.SEGMENTS.textIn(this)
+                : Setting.BODY.key() + "=" + blueprint.body().name();
+        return joint + body + ", "
                 + Setting.INPUTS.key() + "=" + Setting.INPUTS.textIn(this) + ", "
                 + Setting.FREE_NODES.key() + "=" + Setting.FREE_NODES.textIn(this) + ": "
                 + blueprint.brain().nodes() + " nodes";

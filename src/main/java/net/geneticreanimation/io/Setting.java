@@ -7,6 +7,7 @@ import java.util.Optional;
 import java.util.function.BiConsumer;
 import java.util.function.Function;
 import net.geneticreanimation.brain.BrainLayout;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.JointKind;
@@ -138,10 +139,17 @@ public final class Setting<T> implements Keyed {
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
             c -> c.physics().continuousCollision(), (d, v) -> d.physics.continuousCollision(v));
 
+    public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
+            "worm", "BODY", false,
+            "The animal: worm (the original's, of the segments below), a shipped body ("
+            + String.join(", ", BodyFile.SHIPPED.subList(1, BodyFile.SHIPPED.size()))
+            + ") or a body file of your own (docs/bodies.md). A run's files keep the whole body.",
+            c -> c.blueprint().body(), (d, v) -> d.body = v, "worm");
     public static final Setting<Integer> SEGMENTS = new Setting<>("segments", Group.BODY,
             new SettingType.Whole(BodyPlan.MIN_SEGMENTS, BodyPlan.MAX_SEGMENTS), "5", "N", true,
-            "Segments of the worm, each 20 x 10 px, 30 px apart; the rightmost is the front, whose travel is "
-            + "the fitness. The original's worm has 5.", c -> c.blueprint().body().segments(),
+            "Segments of the worm (body=worm), each 20 x 10 px, 30 px apart; the rightmost is the front, whose "
+            + "travel is the fitness. The original's worm has 5.",
+            c -> c.blueprint().body().isWorm() ? c.blueprint().body().partCount() : BodyPlan.ORIGINAL.segments(),
             (d, v) -> d.segments = v, "5");
     public static final Setting<List<SensorKind>> INPUTS = new Setting<>("inputs", Group.BODY,
             SettingType.Named.listOf(SensorKind.ALL), "height", "LIST", true,

@@ -1,7 +1,11 @@
 package net.geneticreanimation.io;
 
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Keyed;
 
 /**
@@ -203,6 +207,55 @@ public sealed interface SettingType<T> {
         @Override
         public String range() {
             return list ? "a comma-separated list of " + names() : "one of " + names();
+        }
+    }
+
+    /**
+     * A body: {@code worm} (the built-in worm of the {@code segments} setting), the name of a
+     * shipped body, the path of a body file, or a whole body written inline, as run files keep
+     * it ({@link BodyFile#inline}). A body file's problem names its own file and line.
+     */
+    record Body() implements SettingType<BodyDefinition> {
+        @Override
+        public BodyDefinition parse(String key, String text, String origin) throws InvalidSettingException {
+            if (text.equals("worm")) {
+                return BodyDefinition.WORM;
+            }
+            if (BodyFile.SHIPPED.contains(text)) {
+                return BodyFile.shipped(text);
+            }
+            if (BodyFile.isInline(text)) {
+                return BodyFile.parseInline(text, origin);
+            }
+            if (text.isBlank()) {
+                throw invalid(origin, key + " must name a body (" + range() + "), was empty");
+            }
+            Path file;
+            try {
+                file = Path.of(text);
+            } catch (InvalidPathException e) {
+                throw invalid(origin, key + " must be a shipped body (" + String.join(", ", BodyFile.SHIPPED)
+                        + ") or a body file, was '" + Numbers.excerpt(text) + "'");
+            }
+            if (!text.endsWith(".body") && !Files.exists(file)) {
+                throw invalid(origin, key + " must be a shipped body (" + String.join(", ", BodyFile.SHIPPED)
+                        + ") or a body file, was '" + Numbers.excerpt(text) + "'");
+            }
+            try {
+                return BodyFile.read(file);
+            } catch (InputFileException e) {
+                throw new InvalidSettingException(e.file() + (e.line() > 0 ? ":" + e.line() : ""), e.problem());
+            }
+        }
+
+        @Override
+        public String format(BodyDefinition value) {
+            return value.isWorm() ? "worm" : BodyFile.inline(value);
+        }
+
+        @Override
+        public String range() {
+            return String.join(", ", BodyFile.SHIPPED) + " or a .body file";
         }
     }
 }

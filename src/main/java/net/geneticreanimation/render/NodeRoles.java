@@ -34,13 +34,13 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         for (SensorKind kind : blueprint.sensors().kinds()) {
             int count = kind.count(blueprint.body());
             for (int k = 1; k <= count; k++) {
-                inputs.add(kind.label(k));
+                inputs.add(kind.label(blueprint.body(), k));
             }
         }
         while (inputs.size() < layout.nodes()) {
             inputs.add(null);
         }
-        return new NodeRoles(inputs, layout.outputs(), blueprint.outputsPerGap());
+        return new NodeRoles(inputs, layout.outputs(), blueprint.hasMuscles() ? 2 : 1);
     }
 
     public int nodes() {

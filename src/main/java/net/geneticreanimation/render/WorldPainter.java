@@ -171,7 +171,7 @@ public final class WorldPainter {
                         label(g2, camera, zoom, others.get(index), label(others.get(index)), OTHERS_LABEL, placed);
                     }
                 }
-                if (joint >= 0 && joint + 1 < frame.pose().segments()) {
+                if (joint >= 0 && joint + 1 < frame.pose().parts()) {
                     Pin pin = Pin.between(frame.pose(), joint);
                     double ring = Math.max(7, 9 * zoom);
                     g2.setColor(HIGHLIGHT);
@@ -197,8 +197,8 @@ public final class WorldPainter {
         Pose pose = frame.pose();
         double centre = 0;
         double top = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < pose.segments(); i++) {
-            centre += pose.x(i) / pose.segments();
+        for (int i = 0; i < pose.parts(); i++) {
+            centre += pose.x(i) / pose.parts();
             top = Math.min(top, pose.y(i));
         }
         FontMetrics metrics = g.getFontMetrics();
@@ -264,8 +264,8 @@ public final class WorldPainter {
             }
             double centre = 0;
             double highest = Double.POSITIVE_INFINITY;
-            for (int i = 0; i < pose.segments(); i++) {
-                centre += pose.x(i) / pose.segments();
+            for (int i = 0; i < pose.parts(); i++) {
+                centre += pose.x(i) / pose.parts();
                 highest = Math.min(highest, pose.y(i));
             }
             double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
@@ -316,7 +316,7 @@ public final class WorldPainter {
                                   ReplayFrame.Effectors effectors) {
         Path2D.Double bodies = new Path2D.Double();
         Path2D.Double touching = new Path2D.Double();
-        for (int i = 0; i < pose.segments(); i++) {
+        for (int i = 0; i < pose.parts(); i++) {
             appendSegment(showContact && pose.touches(i) ? touching : bodies, camera, zoom, pose, i);
         }
         if (effectors.bristles()) {
@@ -344,7 +344,7 @@ public final class WorldPainter {
      * ({@link Muscle#MAX_LENGTH_PX}), red and thick at its shortest ({@link Muscle#MIN_LENGTH_PX}).
      */
     private static void paintMuscles(Graphics2D g, Camera camera, double zoom, Pose pose) {
-        for (int i = 0; i + 1 < pose.segments(); i++) {
+        for (int i = 0; i + 1 < pose.parts(); i++) {
             for (int side = -1; side <= 1; side += 2) {
                 double[] from = corner(pose, i, +1, side);
                 double[] to = corner(pose, i + 1, -1, side);
@@ -388,7 +388,7 @@ public final class WorldPainter {
         double slant = setae > 1 ? -1 : 1;
         double lengthPx = Math.min(6, 3 + Math.abs(Math.log10(setae)) * 1.5);
         Path2D.Double strokes = new Path2D.Double();
-        for (int i = 0; i < pose.segments(); i++) {
+        for (int i = 0; i < pose.parts(); i++) {
             if (!pose.touches(i)) {
                 continue;
             }
@@ -420,10 +420,10 @@ public final class WorldPainter {
         double pinHalfWidth = Math.max(1, zoom) / 2;
         for (ReplayFrame other : others) {
             Pose pose = other.pose();
-            for (int i = 0; i < pose.segments(); i++) {
+            for (int i = 0; i < pose.parts(); i++) {
                 appendSegment(crowd, camera, zoom, pose, i);
             }
-            for (int i = 0; i + 1 < pose.segments(); i++) {
+            for (int i = 0; i + 1 < pose.parts(); i++) {
                 Pin pin = Pin.between(pose, i);
                 appendBar(crowd, camera.x(pin.endAx(), zoom), camera.y(pin.endAy(), zoom), camera.x(pin.jointX(), zoom),
                         camera.y(pin.jointY(), zoom), pinHalfWidth);
@@ -494,7 +494,7 @@ public final class WorldPainter {
         double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
         Path2D.Double pins = new Path2D.Double();
         Path2D.Double rings = new Path2D.Double();
-        for (int i = 0; i + 1 < pose.segments(); i++) {
+        for (int i = 0; i + 1 < pose.parts(); i++) {
             Pin pin = Pin.between(pose, i);
             double jx = camera.x(pin.jointX(), zoom);
             double jy = camera.y(pin.jointY(), zoom);

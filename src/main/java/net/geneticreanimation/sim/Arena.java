@@ -2,7 +2,7 @@ package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.PixelScale;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Animal;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
@@ -37,7 +37,7 @@ public final class Arena {
     private final org.jbox2d.dynamics.World world;
     private final PhysicsSettings settings;
     private final float timeStep;
-    private Worm worm;
+    private Animal animal;
 
     public Arena(PhysicsSettings settings) {
         this.settings = settings;
@@ -66,15 +66,15 @@ public final class Arena {
     }
 
     /**
-     * Builds the arena's worm, of {@code blueprint}, joined, scaled and rubbed as the settings
+     * Builds the arena's animal, of {@code blueprint}, joined, scaled and rubbed as the settings
      * say. An arena holds one creature: a second would share its life.
      */
-    public Worm addWorm(Blueprint blueprint) {
-        if (worm != null) {
-            throw new IllegalStateException("the arena already holds a worm");
+    public Animal addAnimal(Blueprint blueprint) {
+        if (animal != null) {
+            throw new IllegalStateException("the arena already holds an animal");
         }
-        worm = new Worm(world, blueprint, settings.scale(), settings.drive(), settings.surface(), settings.bristles());
-        return worm;
+        animal = new Animal(world, blueprint, settings.scale(), settings::drive, settings.surface(), settings.bristles());
+        return animal;
     }
 
     /** The settings this arena was built with. */
@@ -82,9 +82,9 @@ public final class Arena {
         return settings;
     }
 
-    /** The worm built into this arena, or null: for benchmarks that drive it open-loop. */
-    public Worm worm() {
-        return worm;
+    /** The animal built into this arena, or null: for benchmarks that drive it open-loop. */
+    public Animal animal() {
+        return animal;
     }
 
     /** Advances one fixed step. */

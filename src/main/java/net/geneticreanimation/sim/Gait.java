@@ -1,6 +1,7 @@
 package net.geneticreanimation.sim;
 
 import java.util.List;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
@@ -61,7 +62,7 @@ public final class Gait {
     public static final List<String> NAMES = List.of("rolling", "hop-rolling", "peristaltic", "crawling", "twitching",
             Motion.FAILED);
 
-    private final BodyPlan plan;
+    private final BodyDefinition body;
     private final boolean lengthsChange;
     private final LengthWaves waves;
 
@@ -81,35 +82,45 @@ public final class Gait {
 
     /** A summary for the original's worm. */
     public Gait() {
-        this(BodyPlan.ORIGINAL);
+        this(BodyDefinition.WORM);
     }
 
-    /** A summary for a worm of {@code plan}'s shape whose joints only bend. */
-    public Gait(BodyPlan plan) {
-        this(plan, false);
+    /** A summary for {@code body} whose joints only bend. */
+    public Gait(BodyDefinition body) {
+        this(body, false);
     }
 
     /**
-     * A summary for a worm of {@code plan}'s shape joined by {@code joint}: only joints that
-     * {@link JointKind#changesLength() change length} can make a peristaltic gait, since the
-     * gaps of the others change length only as they bend, a wave of bending and not of length.
+     * A summary for {@code body} whose joints are {@code joint}'s where the body gives them no
+     * drive of their own: only joints that {@link JointKind#changesLength() change length} can
+     * make a peristaltic gait, since the gaps of the others change length only as they bend, a
+     * wave of bending and not of length.
      */
-    public Gait(BodyPlan plan, JointKind joint) {
-        this(plan, joint.changesLength());
+    public Gait(BodyDefinition body, JointKind joint) {
+        this(body, lengthsChange(body, joint));
     }
 
-    private Gait(BodyPlan plan, boolean lengthsChange) {
-        this.plan = plan;
+    private Gait(BodyDefinition body, boolean lengthsChange) {
+        this.body = body;
         this.lengthsChange = lengthsChange;
-        this.waves = new LengthWaves(plan.segments());
+        this.waves = new LengthWaves(body);
+    }
+
+    private static boolean lengthsChange(BodyDefinition body, JointKind joint) {
+        for (int j = 0; j < body.jointCount(); j++) {
+            if (body.driveOf(j, joint).changesLength()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Takes the pose after one more step. */
     public void observe(Pose pose) {
-        double middleAngle = pose.angle(pose.segments() / 2);
+        double middleAngle = pose.angle(pose.parts() / 2);
         double centreX = 0;
-        for (int i = 0; i < pose.segments(); i++) {
-            centreX += pose.x(i) / pose.segments();
+        for (int i = 0; i < pose.parts(); i++) {
+            centreX += pose.x(i) / pose.parts();
         }
         if (Double.isNaN(firstAngle)) {
             firstAngle = middleAngle;
@@ -118,9 +129,10 @@ public final class Gait {
         lastAngle = middleAngle;
         lastCentreX = centreX;
         double lowestClearance = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < pose.segments(); i++) {
-            double halfExtent = BodyPlan.SEGMENT_WIDTH_PX / 2 * Math.abs(Math.sin(pose.angle(i)))
-                    + BodyPlan.SEGMENT_HEIGHT_PX / 2 * Math.abs(Math.cos(pose.angle(i)));
+        for (int i = 0; i < pose.parts(); i++) {
+            BodyDefinition.Part part = body.part(i);
+            double halfExtent = part.widthPx() / 2 * Math.abs(Math.sin(pose.angle(i)))
+                    + part.heightPx() / 2 * Math.abs(Math.cos(pose.angle(i)));
             lowestClearance = Math.min(lowestClearance, PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent));
         }
         steps++;
@@ -143,8 +155,9 @@ public final class Gait {
     }
 
     private void observeBends(Pose pose) {
-        for (int i = 0; i + 1 < pose.segments(); i++) {
-            double bend = Math.abs(Math.IEEEremainder(pose.angle(i + 1) - pose.angle(i), 2 * Math.PI));
+        for (int j = 0; j < body.jointCount(); j++) {
+            BodyDefinition.Joint joint = body.joint(j);
+            double bend = Math.abs(Math.IEEEremainder(pose.angle(joint.partB()) - pose.angle(joint.partA()), 2 * Math.PI));
             settledLargestBend = Math.max(settledLargestBend, bend);
             settledJointSteps++;
             if (bend > FOLDED_BEND) {
@@ -220,7 +233,7 @@ public final class Gait {
      */
     public String name() {
         if (Math.abs(turns()) < ROLLING_TURNS) {
-            if (distancePx() < plan.lengthPx()) {
+            if (distancePx() < body.lengthPx()) {
                 return "twitching";
             }
             return lengthsChange && settledLengthSwingPx() >= PERISTALTIC_SWING_PX && lengthWaveTravels()

@@ -1,6 +1,7 @@
 package net.geneticreanimation.sim;
 
 import java.util.Arrays;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 
 /**
@@ -8,7 +9,7 @@ import net.geneticreanimation.creature.Pose;
  * the worm, as in an earthworm's peristalsis: how far each gap's length swings, and the delay
  * between one gap's swings and the next one's.
  *
- * <p>A gap's length is {@link Pose#gapLengthPx(int)}: from the centre of one segment's facing end
+ * <p>A gap's length is {@link BodyDefinition#gapLengthPx}: from the centre of one segment's facing end
  * to the next one's. Its <em>swing</em> is the distance between the 10th and 90th percentile of
  * its length, so that a rare jolt does not count. The <em>lag</em> from gap i to gap i + 1 is the
  * delay τ, within ±{@link #MAX_LAG_STEPS}, at which gap i + 1's length now best matches (has the
@@ -21,12 +22,14 @@ final class LengthWaves {
     /** A peak of the correlation counts if it reaches this share of the highest. */
     static final double PEAK_SHARE = 0.8;
 
+    private final BodyDefinition body;
     private final int gaps;
     private double[][] lengths;
     private int steps;
 
-    LengthWaves(int segments) {
-        this.gaps = segments - 1;
+    LengthWaves(BodyDefinition body) {
+        this.body = body;
+        this.gaps = body.jointCount();
         this.lengths = new double[gaps][256];
     }
 
@@ -37,7 +40,7 @@ final class LengthWaves {
             }
         }
         for (int gap = 0; gap < gaps; gap++) {
-            lengths[gap][steps] = pose.gapLengthPx(gap);
+            lengths[gap][steps] = body.gapLengthPx(gap, pose);
         }
         steps++;
     }

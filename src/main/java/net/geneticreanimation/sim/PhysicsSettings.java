@@ -172,7 +172,12 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     }
 
     public JointDrive drive() {
-        return joint.drive(drives, effectiveJointStrength(), timeStep);
+        return drive(joint);
+    }
+
+    /** The drive of a joint of {@code kind} (a body's joint may name its own): its parameters from these settings. */
+    public JointDrive drive(JointKind kind) {
+        return kind.drive(drives, effectiveJointStrength(), timeStep);
     }
 
     /**

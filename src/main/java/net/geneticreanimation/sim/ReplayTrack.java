@@ -83,7 +83,7 @@ public final class ReplayTrack {
         this.physics = physics;
         this.effectors = ReplayFrame.Effectors.of(physics);
         this.blueprint = blueprint;
-        this.segments = blueprint.body().segments();
+        this.segments = blueprint.body().partCount();
         this.lifespan = lifespan;
         this.recordedFitness = recordedFitness;
         this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
@@ -115,7 +115,7 @@ public final class ReplayTrack {
 
     /** The bytes a track of a {@code blueprint} worm living {@code lifespan} steps keeps. */
     public static long bytesFor(Blueprint blueprint, int lifespan) {
-        long perStep = (4L * VALUES_PER_SEGMENT + 1) * blueprint.body().segments() + 8L
+        long perStep = (4L * VALUES_PER_SEGMENT + 1) * blueprint.body().partCount() + 8L
                 + 4L * 2 * blueprint.brain().nodes();
         return perStep * (lifespan + 1L);
     }

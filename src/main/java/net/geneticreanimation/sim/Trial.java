@@ -53,7 +53,7 @@ public final class Trial {
                     + " weights, the genome has " + genome.length());
         }
         this.arena = arena;
-        this.creature = arena.addWorm(blueprint);
+        this.creature = arena.addAnimal(blueprint);
         this.brain = new Brain(blueprint.brain(), genome.genes());
         this.startXPx = creature.trackedXPx();
         this.settings = arena.settings();

@@ -53,7 +53,7 @@ class OpenLoopReplayTest {
     }
 
     private static void assertSameBits(Pose actual, Pose expected, String where) {
-        for (int i = 0; i < expected.segments(); i++) {
+        for (int i = 0; i < expected.parts(); i++) {
             assertThat(Double.doubleToRawLongBits(actual.x(i))).as(where + " x" + i)
                     .isEqualTo(Double.doubleToRawLongBits(expected.x(i)));
             assertThat(Double.doubleToRawLongBits(actual.y(i))).as(where + " y" + i)

@@ -19,7 +19,7 @@ class SensorsTest {
     /** A body posed by hand: centres in original pixels (y down), original angles, contacts. */
     private record Posed(double[] x, double[] y, double[] angle, boolean[] touching) implements SensedBody {
         @Override
-        public int segments() {
+        public int parts() {
             return x.length;
         }
 
@@ -51,7 +51,7 @@ class SensorsTest {
 
     private static double[] read(List<SensorKind> kinds, SensedBody body, int step) {
         Sensors sensors = new Sensors(kinds, 40);
-        double[] inputs = new double[sensors.count(BodyPlan.ORIGINAL)];
+        double[] inputs = new double[sensors.count(BodyDefinition.WORM)];
         sensors.read(body, step, inputs);
         return inputs;
     }
@@ -78,7 +78,7 @@ class SensorsTest {
         // Rear centre (-360, 100), front centre (-330, 60): 30 px right, 40 px up.
         Posed body = new Posed(new double[] {-360, -330}, new double[] {100, 60}, new double[2], new boolean[2]);
         Sensors sensors = new Sensors(List.of(SensorKind.HEADING), 40);
-        double[] inputs = new double[sensors.count(new BodyPlan(2))];
+        double[] inputs = new double[sensors.count(BodyDefinition.chain(2))];
         sensors.read(body, 1, inputs);
         assertThat(inputs).containsExactly(0.6, 0.8);
     }
@@ -112,14 +112,14 @@ class SensorsTest {
     void kindsAreFedInTheOrderChosenEachWithItsOwnCount() {
         Posed body = posed(new double[] {185, 180, 185, 170, 171.5}, new double[5]);
         assertThat(read(List.of(SensorKind.SINE, SensorKind.HEIGHT), body, 10)).containsExactly(1, 5, -5, 15, -1.5);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyPlan.ORIGINAL)).isEqualTo(4 + 4 + 5 + 2 + 1);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(new BodyPlan(12))).isEqualTo(11 + 11 + 12 + 2 + 1);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.WORM)).isEqualTo(4 + 4 + 5 + 2 + 1);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.chain(12))).isEqualTo(11 + 11 + 12 + 2 + 1);
     }
 
     /** A jbox2d world with the original's ground (top at y = 0 m) and gravity, and a worm in it. */
     private static final class GroundWorld {
         final World world = new World(new Vec2(0, -SCALE.acceleration(10)));
-        final Worm worm;
+        final Animal worm;
 
         GroundWorld() {
             world.setAllowSleep(false);
@@ -132,7 +132,7 @@ class SensorsTest {
             fixture.shape = box;
             fixture.friction = 0.2f;
             ground.createFixture(fixture);
-            worm = new Worm(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, 0f, org.jbox2d.common.Settings.polygonRadius),
+            worm = new Animal(world, Blueprint.ORIGINAL, SCALE, new Servo(5, 785), new Surface(0.2f, 0f, org.jbox2d.common.Settings.polygonRadius),
                     Setae.NONE);
         }
 

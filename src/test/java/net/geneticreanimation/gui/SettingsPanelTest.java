@@ -96,7 +96,7 @@ class SettingsPanelTest {
         inputs.box("height").doClick();
 
         RunConfig config = panel.config();
-        assertThat(config.blueprint().body().segments()).isEqualTo(7);
+        assertThat(config.blueprint().body().partCount()).isEqualTo(7);
         // 7 contacts and a sine against 6 joints, plus one free node: 9 nodes.
         assertThat(config.genomeLength()).isEqualTo(81);
     }

@@ -23,7 +23,7 @@ class BrainPainterTest {
     private static BufferedImage paint(Genome genome, ReplayFrame frame) {
         BufferedImage image = new BufferedImage(SIZE, SIZE, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = image.createGraphics();
-        new BrainPainter().paint(g, SIZE, SIZE, genome, frame.brain(), frame.pose().segments() - 1);
+        new BrainPainter().paint(g, SIZE, SIZE, genome, frame.brain(), frame.pose().parts() - 1);
         g.dispose();
         return image;
     }

@@ -180,7 +180,7 @@ class BrokenPhysicsTest {
         double farthest = 0;
         while (trial.steps() < 20_000 && trial.advance(1) == 1) {
             Pose pose = trial.pose();
-            for (int i = 0; i < pose.segments(); i++) {
+            for (int i = 0; i < pose.parts(); i++) {
                 farthest = Math.max(farthest, Math.max(Math.abs(pose.x(i)), Math.abs(pose.y(i))));
             }
         }

@@ -7,7 +7,7 @@ import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.RevoluteSpring;
 import net.geneticreanimation.creature.RodSpring;
 import net.geneticreanimation.creature.Servo;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Animal;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyType;
@@ -25,7 +25,7 @@ class EffectorSettingsTest {
      */
     private static double slide(PhysicsSettings physics, double pxPerSecond) {
         Arena arena = new Arena(physics.withJoint(JointKind.SERVO));
-        Worm worm = arena.addWorm(Blueprint.ORIGINAL);
+        Animal worm = arena.addAnimal(Blueprint.ORIGINAL);
         for (int step = 0; step < 240; step++) {
             for (int j = 0; j < worm.joints(); j++) {
                 worm.holdRestAngle(j, 0);

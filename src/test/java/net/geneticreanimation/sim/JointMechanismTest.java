@@ -6,7 +6,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Animal;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyType;
@@ -58,7 +58,7 @@ class JointMechanismTest {
         PhysicsSettings physics = physics(joint, 0);
         org.jbox2d.dynamics.World world = new org.jbox2d.dynamics.World(new Vec2(0, 0));
         world.setAllowSleep(false);
-        Worm worm = new Worm(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), physics.surface(), physics.bristles());
+        Animal worm = new Animal(world, Blueprint.ORIGINAL, physics.scale(), physics.drive(), physics.surface(), physics.bristles());
         double start = angularMomentum(world, physics.scale());
         double drift = 0;
         for (int step = 0; step < STEPS; step++) {

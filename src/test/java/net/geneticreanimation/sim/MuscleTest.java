@@ -8,7 +8,7 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.creature.PixelScale;
-import net.geneticreanimation.creature.Worm;
+import net.geneticreanimation.creature.Animal;
 import net.geneticreanimation.evolution.Genome;
 import org.jbox2d.common.Vec2;
 import org.junit.jupiter.api.Test;
@@ -32,9 +32,9 @@ class MuscleTest {
     private static final int BOTTOM = 1;
 
     /** A worm whose every gap's muscles are held at these rest lengths for {@code steps} steps. */
-    private static Worm hold(double topPx, double bottomPx, int steps, Limits limits) {
+    private static Animal hold(double topPx, double bottomPx, int steps, Limits limits) {
         Arena arena = new Arena(PHYSICS);
-        Worm worm = arena.addWorm(MUSCLED);
+        Animal worm = arena.addAnimal(MUSCLED);
         for (int step = 0; step < steps; step++) {
             for (int gap = 0; gap < worm.joints(); gap++) {
                 worm.holdCommand(2 * gap + TOP, topPx);
@@ -47,13 +47,13 @@ class MuscleTest {
     }
 
     /** The bend of gap i: segment i+1's angle less segment i's, in the original's sense (y down, clockwise positive). */
-    private static double bend(Worm worm, int gap) {
+    private static double bend(Animal worm, int gap) {
         return worm.angle(gap + 1) - worm.angle(gap);
     }
 
     @Test
     void aWormStartsWithEveryMuscleAtItsRestLengthAndTwoOutputsPerGap() {
-        Worm worm = new Arena(PHYSICS).addWorm(MUSCLED);
+        Animal worm = new Arena(PHYSICS).addAnimal(MUSCLED);
 
         assertThat(MUSCLED.brain().outputs()).isEqualTo(8);
         assertThat(MUSCLED.brain().nodes()).isEqualTo(9);
@@ -70,7 +70,7 @@ class MuscleTest {
     @Test
     void contractingBothMusclesShortensEveryGap() {
         Limits limits = new Limits();
-        Worm worm = hold(Muscle.MIN_LENGTH_PX, Muscle.MIN_LENGTH_PX, 300, limits);
+        Animal worm = hold(Muscle.MIN_LENGTH_PX, Muscle.MIN_LENGTH_PX, 300, limits);
 
         for (int gap = 0; gap < worm.joints(); gap++) {
             assertThat(worm.gapLengthPx(gap)).as("gap " + gap).isLessThan(4);
@@ -82,7 +82,7 @@ class MuscleTest {
     @Test
     void relaxingBothMusclesLengthensEveryGapUpToTheLimitAndNeverPast() {
         Limits limits = new Limits();
-        Worm worm = hold(Muscle.MAX_LENGTH_PX, Muscle.MAX_LENGTH_PX, 300, limits);
+        Animal worm = hold(Muscle.MAX_LENGTH_PX, Muscle.MAX_LENGTH_PX, 300, limits);
 
         for (int gap = 0; gap < worm.joints(); gap++) {
             assertThat(worm.gapLengthPx(gap)).as("gap " + gap).isGreaterThan(Muscle.MAX_LENGTH_PX - 1);
@@ -93,8 +93,8 @@ class MuscleTest {
     @Test
     void contractingTheTopMuscleCurlsTheWormUpAndTheBottomOneDown() {
         Limits limits = new Limits();
-        Worm up = hold(Muscle.MIN_LENGTH_PX, Muscle.MAX_LENGTH_PX, 300, limits);
-        Worm down = hold(Muscle.MAX_LENGTH_PX, Muscle.MIN_LENGTH_PX, 300, limits);
+        Animal up = hold(Muscle.MIN_LENGTH_PX, Muscle.MAX_LENGTH_PX, 300, limits);
+        Animal down = hold(Muscle.MAX_LENGTH_PX, Muscle.MIN_LENGTH_PX, 300, limits);
 
         // The top edges drawn together turn each segment clockwise against the one behind it in
         // jbox2d (y up): counter-clockwise, negative, in the original's angles (y down).
@@ -113,7 +113,7 @@ class MuscleTest {
             PhysicsSettings physics = PHYSICS.toBuilder().metresPerPixel(scale).iterations(1)
                     .gravity(PhysicsSettings.MAX_GRAVITY).drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).build();
             Arena arena = new Arena(physics);
-            Worm worm = arena.addWorm(MUSCLED);
+            Animal worm = arena.addAnimal(MUSCLED);
             for (int step = 0; step < 4000; step++) {
                 for (int k = 0; k < worm.outputs(); k++) {
                     worm.holdCommand(k, Muscle.MIN_LENGTH_PX);
@@ -133,7 +133,7 @@ class MuscleTest {
         SplittableRandom random = new SplittableRandom(23);
         Limits limits = new Limits();
         Arena arena = new Arena(PHYSICS.withSetae(10));
-        Worm worm = arena.addWorm(MUSCLED);
+        Animal worm = arena.addAnimal(MUSCLED);
         double[] held = new double[worm.outputs()];
         for (int step = 0; step < 3000; step++) {
             if (step % 15 == 0) {
@@ -160,7 +160,7 @@ class MuscleTest {
             Trial trial = new Trial(Genome.random(MUSCLED.genomeLength(), random), PHYSICS, MUSCLED);
             for (int step = 0; step < 1000 && !trial.failed(); step++) {
                 trial.advance(1);
-                limits.record((Worm) trial.body(), PHYSICS.scale());
+                limits.record((Animal) trial.body(), PHYSICS.scale());
             }
             assertThat(trial.failed()).isFalse();
         }
@@ -173,13 +173,13 @@ class MuscleTest {
         double longest = 0;
         double deepestOverlapPx = 0;
 
-        void record(Worm worm, PixelScale scale) {
+        void record(Animal worm, PixelScale scale) {
             for (int gap = 0; gap < worm.joints(); gap++) {
                 shortest = Math.min(shortest, worm.gapLengthPx(gap));
                 longest = Math.max(longest, worm.gapLengthPx(gap));
             }
-            for (int i = 0; i < worm.segments(); i++) {
-                for (int j = i + 1; j < worm.segments(); j++) {
+            for (int i = 0; i < worm.parts(); i++) {
+                for (int j = i + 1; j < worm.parts(); j++) {
                     deepestOverlapPx = Math.max(deepestOverlapPx, overlapPx(worm, i, j));
                 }
             }
@@ -192,7 +192,7 @@ class MuscleTest {
     }
 
     /** How deep segments i and j overlap, px (0 if apart): the least overlap over the boxes' four axes. */
-    static double overlapPx(Worm worm, int i, int j) {
+    static double overlapPx(Animal worm, int i, int j) {
         double[][] a = corners(worm, i);
         double[][] b = corners(worm, j);
         double least = Double.POSITIVE_INFINITY;
@@ -211,7 +211,7 @@ class MuscleTest {
     }
 
     /** Segment i's corners in original pixels, in order round the box. */
-    private static double[][] corners(Worm worm, int i) {
+    private static double[][] corners(Animal worm, int i) {
         double halfW = BodyPlan.SEGMENT_WIDTH_PX / 2;
         double halfH = BodyPlan.SEGMENT_HEIGHT_PX / 2;
         double angle = worm.angle(i);

@@ -4,7 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.SplittableRandom;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
@@ -23,7 +23,7 @@ class OtherBodiesTest {
     @ParameterizedTest
     @CsvSource({"2, SERVO", "2, ORIGINAL", "12, SERVO", "12, ORIGINAL"})
     void randomBrainsLiveWholeLivesSoundly(int segments, JointKind joint) {
-        Blueprint blueprint = new Blueprint(new BodyPlan(segments), new Sensors(SensorKind.ALL, 45), 2);
+        Blueprint blueprint = new Blueprint(BodyDefinition.chain(segments), new Sensors(SensorKind.ALL, 45), 2);
         PhysicsSettings physics = JointMechanismTest.physics(joint, SimulationFixtures.PHYSICS.gravity());
         SplittableRandom random = new SplittableRandom(segments);
         for (int g = 0; g < 3; g++) {
@@ -32,7 +32,7 @@ class OtherBodiesTest {
 
             assertThat(trial.advance(LIFESPAN)).as("steps of genome %d", g).isEqualTo(LIFESPAN);
             assertThat(trial.failed()).isFalse();
-            assertThat(trial.pose().segments()).isEqualTo(segments);
+            assertThat(trial.pose().parts()).isEqualTo(segments);
             assertThat(Trial.evaluate(genome, physics, blueprint, LIFESPAN)).isEqualTo(trial.score());
         }
     }

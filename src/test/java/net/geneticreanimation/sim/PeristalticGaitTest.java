@@ -39,7 +39,7 @@ class PeristalticGaitTest {
     }
 
     private static Gait observe(JointKind joint, double amplitude, int lagSteps, double speed) {
-        Gait gait = new Gait(BodyPlan.ORIGINAL, joint);
+        Gait gait = new Gait(net.geneticreanimation.creature.BodyDefinition.WORM, joint);
         for (int step = 0; step < STEPS; step++) {
             gait.observe(worm(step, amplitude, lagSteps, speed));
         }
