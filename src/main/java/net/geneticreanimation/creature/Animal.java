@@ -41,16 +41,17 @@ public final class Animal implements Creature, SensedBody {
 
     /** Builds the animal of {@code blueprint} with every joint of {@code drive}'s kind; for tests and benchmarks. */
     public Animal(World world, Blueprint blueprint, PixelScale scale, JointDrive drive, Surface surface, Setae setae) {
-        this(world, blueprint, scale, kind -> drive, surface, setae);
+        this(world, blueprint, scale, drive, kind -> drive, surface, setae);
     }
 
     /**
-     * Builds the animal of {@code blueprint} into {@code world}: each joint with the drive
-     * {@code drives} gives for its kind (its own, or the run's), every part of {@code surface}
-     * with {@code setae} on it.
+     * Builds the animal of {@code blueprint} into {@code world}: each joint the body gives a
+     * drive of its own with the drive {@code ownDrives} makes of that kind, every other joint
+     * with {@code runDrive} (the run's {@code joint}), every part of {@code surface} with
+     * {@code setae} on it.
      */
-    public Animal(World world, Blueprint blueprint, PixelScale scale, Function<JointKind, JointDrive> drives,
-                  Surface surface, Setae setae) {
+    public Animal(World world, Blueprint blueprint, PixelScale scale, JointDrive runDrive,
+                  Function<JointKind, JointDrive> ownDrives, Surface surface, Setae setae) {
         this.scale = scale;
         this.body = blueprint.body();
         this.sensors = blueprint.sensors();
@@ -59,7 +60,7 @@ public final class Animal implements Creature, SensedBody {
         this.drives = new JointDrive[body.jointCount()];
         this.firstCommand = new int[body.jointCount() + 1];
         for (int j = 0; j < this.drives.length; j++) {
-            this.drives[j] = drives.apply(blueprint.driveOf(j));
+            this.drives[j] = body.joint(j).drive().map(ownDrives).orElse(runDrive);
             if (this.drives[j].outputsPerGap() != blueprint.driveOf(j).outputsPerGap()) {
                 throw new IllegalArgumentException("joint " + body.joint(j).name() + "'s drive takes "
                         + this.drives[j].outputsPerGap() + " outputs, the blueprint's brain gives it "

@@ -73,7 +73,8 @@ public final class Arena {
         if (animal != null) {
             throw new IllegalStateException("the arena already holds an animal");
         }
-        animal = new Animal(world, blueprint, settings.scale(), settings::drive, settings.surface(), settings.bristles());
+        animal = new Animal(world, blueprint, settings.scale(), settings.drive(), settings::drive, settings.surface(),
+                settings.bristles());
         return animal;
     }
 
