@@ -288,7 +288,7 @@ public final class ReplayCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "  rolling (|turns| >= %.0f): %.1f %%%n", Gait.ROLLING_TURNS, 100 * s.rollingShare());
         out.printf(Locale.ROOT, "  folding after step %d: largest bend %.2f rad, joint-steps bent past %.1f rad: %.1f %%%n",
                 Gait.SETTLING_STEPS, s.largestBend(), Gait.FOLDED_BEND, 100 * s.foldedShare());
-        out.printf(Locale.ROOT, "  gaits %s: %s%n", MotionSummary.gaitNames(), s.gaitCounts());
+        out.printf(Locale.ROOT, "  gaits %s: %s%n", s.gaitNames(), s.gaitCounts());
         if (!recorded.isEmpty()) {
             double[] sorted = recorded.stream().mapToDouble(Double::doubleValue).sorted().toArray();
             out.printf(Locale.ROOT, "  recorded fitness median %.1f px%n", MotionSummary.percentile(sorted, 50));

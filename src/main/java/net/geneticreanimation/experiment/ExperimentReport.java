@@ -26,10 +26,15 @@ public final class ExperimentReport {
     private final double[] p;
     private final double[] holm;
     private final double[] a;
+    /** The gaits the report counts: walking and hopping only when some arm's body has feet. */
+    private final List<String> gaits;
 
     public ExperimentReport(Experiment experiment, List<ArmResult> arms) {
         this.experiment = experiment;
         this.arms = List.copyOf(arms);
+        // The body is the arm's, whatever the seed.
+        gaits = Gait.names(arms.stream().anyMatch(arm -> Gait.legged(experiment.config(
+                new Experiment.Task(arm.arm(), experiment.seeds().first())).blueprint().body())));
         p = new double[arms.size()];
         a = new double[arms.size()];
         double[] baseline = arms.get(0).finalBests();
@@ -117,12 +122,12 @@ public final class ExperimentReport {
         }
         md.append("\n## Gaits of the final bests\n\n");
         md.append("Each run's last best worm replayed and named by its motion (see docs/model.md).\n\n");
-        md.append("| arm | ").append(String.join(" | ", Gait.NAMES)).append(" |\n| ---");
-        Gait.NAMES.forEach(g -> md.append(" | ---"));
+        md.append("| arm | ").append(String.join(" | ", gaits)).append(" |\n| ---");
+        gaits.forEach(g -> md.append(" | ---"));
         md.append(" |\n");
         for (ArmResult arm : arms) {
             md.append("| ").append(arm.arm().name());
-            for (String gait : Gait.NAMES) {
+            for (String gait : gaits) {
                 md.append(" | ").append(arm.gaitCount(gait));
             }
             md.append(" |\n");
@@ -134,7 +139,7 @@ public final class ExperimentReport {
     public String summaryCsv() {
         StringBuilder csv = new StringBuilder("arm,runs,expected_runs,median,q1,q3,min,max,failed_share,"
                 + "p_value,holm_p_value,vargha_delaney_a");
-        Gait.NAMES.forEach(g -> csv.append(',').append(g.replace('-', '_')));
+        gaits.forEach(g -> csv.append(',').append(g.replace('-', '_')));
         csv.append('\n');
         for (int i = 0; i < arms.size(); i++) {
             ArmResult arm = arms.get(i);
@@ -144,7 +149,7 @@ public final class ExperimentReport {
                     Statistics.percentile(v, 75), min(v), max(v), arm.failedShare(), p[i], holm[i], a[i]}) {
                 csv.append(',').append(Double.isNaN(value) ? "" : Double.toString(value));
             }
-            for (String gait : Gait.NAMES) {
+            for (String gait : gaits) {
                 csv.append(',').append(arm.gaitCount(gait));
             }
             csv.append('\n');

@@ -20,10 +20,11 @@ import net.geneticreanimation.evolution.Score;
  * @param settledHighestJumpPx  the same after step {@link Gait#SETTLING_STEPS}, px
  * @param settledLargestBend    the largest bend of any gap after step {@link Gait#SETTLING_STEPS}, rad
  * @param settledFoldedShare    share of joint-steps after it bent past {@link Gait#FOLDED_BEND}
+ * @param legged                whether its body has {@link Gait#feet}, so that it could walk or hop
  */
 public record Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
                      double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx,
-                     double settledLargestBend, double settledFoldedShare) {
+                     double settledLargestBend, double settledFoldedShare, boolean legged) {
     public static final String FAILED = "failed";
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
@@ -36,7 +37,7 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
         Score score = trial.score();
         return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
                 gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx(),
-                gait.settledLargestBend(), gait.settledFoldedShare());
+                gait.settledLargestBend(), gait.settledFoldedShare(), gait.legged());
     }
 
     /** Whether it turned over at least once, either way. */

@@ -26,8 +26,9 @@ import java.util.Map;
  * @param rollingShare          share turning over at least once
  * @param largestBend           the largest bend of any gap of any worm after the start, rad
  * @param foldedShare           share of all joint-steps after the start bent past {@link Gait#FOLDED_BEND}
- * @param gaits                 how many worms have each gait, in the order rolling, hop-rolling,
- *                              peristaltic, crawling, twitching, failed ({@link Gait#NAMES})
+ * @param gaits                 how many worms have each gait, in the order of {@link Gait#NAMES}:
+ *                              rolling, hop-rolling, (walking, hopping, when any body has feet),
+ *                              peristaltic, crawling, twitching, failed
  */
 public record MotionSummary(int worms, int failed, double fitnessP10, double fitnessMedian, double fitnessP90,
                             double movingShare, double farShare, double settledAirborneMedian,
@@ -39,7 +40,6 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
     public static final double FAR_PX = 50;
     /** "Jumping" means the whole worm this far off the ground after the start, px: a segment's length. */
     public static final double JUMP_PX = 20;
-    private static final List<String> GAIT_ORDER = Gait.NAMES;
 
     public MotionSummary {
         gaits = Collections.unmodifiableMap(new LinkedHashMap<>(gaits));
@@ -48,7 +48,7 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
     public static MotionSummary of(List<Motion> motions) {
         List<Motion> sound = motions.stream().filter(m -> !m.failed()).toList();
         Map<String, Integer> gaits = new LinkedHashMap<>();
-        GAIT_ORDER.forEach(name -> gaits.put(name, 0));
+        Gait.names(motions.stream().anyMatch(Motion::legged)).forEach(name -> gaits.put(name, 0));
         motions.forEach(m -> gaits.merge(m.gait(), 1, Integer::sum));
         double[] fitness = sorted(sound.stream().mapToDouble(Motion::fitness).toArray());
         return new MotionSummary(motions.size(), motions.size() - sound.size(),
@@ -71,18 +71,21 @@ public record MotionSummary(int worms, int failed, double fitnessP10, double fit
         return gaits.getOrDefault(name, 0);
     }
 
-    /** The gait counts as "rolling / hop-rolling / peristaltic / crawling / twitching / failed" numbers. */
+    /** The gait counts as numbers in the order of {@link #gaitNames()}, "3 / 0 / 1 / 6 / 0 / 0". */
     public String gaitCounts() {
         StringBuilder text = new StringBuilder();
-        for (String name : GAIT_ORDER) {
+        for (String name : gaits.keySet()) {
             text.append(text.length() == 0 ? "" : " / ").append(gait(name));
         }
         return text.toString();
     }
 
-    /** The gait names in the order of {@link #gaitCounts()}. */
-    public static String gaitNames() {
-        return String.join(" / ", GAIT_ORDER);
+    /**
+     * The gait names in the order of {@link #gaitCounts()}: "rolling / hop-rolling / peristaltic /
+     * crawling / twitching / failed", with walking and hopping after hop-rolling when any body has feet.
+     */
+    public String gaitNames() {
+        return String.join(" / ", gaits.keySet());
     }
 
     private static double[] sorted(double[] values) {
