@@ -210,4 +210,17 @@ class LeggedGaitTest {
         assertThat(new Gait().legged()).isFalse();
         assertThat(new Gait().toString()).doesNotContain("torso").doesNotContain("feet");
     }
+
+    @Test
+    void aSummaryCountsWalkingAndHoppingOnlyWhereABodyHasFeet() {
+        Motion worm = new Motion(100, false, "crawling", 0, 0, 0, 0, 0, 0, 0, false);
+        Motion walker = new Motion(300, false, "walking", 0, 0, 0, 0, 0, 0, 0, true);
+
+        assertThat(MotionSummary.of(List.of(worm)).gaitNames())
+                .isEqualTo("rolling / hop-rolling / peristaltic / crawling / twitching / failed");
+        MotionSummary legged = MotionSummary.of(List.of(worm, walker));
+        assertThat(legged.gaitNames())
+                .isEqualTo("rolling / hop-rolling / walking / hopping / peristaltic / crawling / twitching / failed");
+        assertThat(legged.gaitCounts()).isEqualTo("0 / 0 / 1 / 0 / 0 / 1 / 0 / 0");
+    }
 }
