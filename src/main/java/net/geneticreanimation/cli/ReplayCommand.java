@@ -88,7 +88,8 @@ public final class ReplayCommand implements Callable<Integer> {
     static final class Every {
         @Option(names = "--all", required = true, description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
                 + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
-                + "step " + Gait.SETTLING_STEPS + "), then a summary: on standard error, or on standard output with --csv.")
+                + "step " + Gait.SETTLING_STEPS + "; for bodies with feet also torso up share, stepping feet, feet, alternating "
+                + "share and take-offs after it), then a summary: on standard error, or on standard output with --csv.")
         boolean all;
 
         @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
@@ -214,6 +215,9 @@ public final class ReplayCommand implements Callable<Integer> {
             + "highest_jump_px,airborne_share_after_step_" + Gait.SETTLING_STEPS + ",highest_jump_after_step_"
             + Gait.SETTLING_STEPS + "_px,largest_bend_after_step_" + Gait.SETTLING_STEPS + ",folded_share_after_step_"
             + Gait.SETTLING_STEPS + "\n";
+    /** The columns {@code --all} adds when some body has feet: the measures of walking and hopping. */
+    static final String LEGGED_COLUMNS = ",torso_up_share_after_step_" + Gait.SETTLING_STEPS + ",stepping_feet,feet,"
+            + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
 
     private int replayAll() throws Exception {
         if (!headless() || index != null || gif() != null || trace() != null) {
@@ -229,12 +233,14 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter summaryOut = csvOut() == null ? err : spec.commandLine().getOut();
-        StringBuilder csv = new StringBuilder(ALL_HEADER);
+        boolean legged = populations.stream().anyMatch(p -> Gait.legged(p.get(0).config().blueprint().body()));
+        String header = legged ? ALL_HEADER.replace("\n", LEGGED_COLUMNS + "\n") : ALL_HEADER;
+        StringBuilder csv = new StringBuilder(header);
         List<Motion> motions = new ArrayList<>();
         List<Double> recorded = new ArrayList<>();
         int mismatches = 0;
         if (csvOut() == null) {
-            spec.commandLine().getOut().print(ALL_HEADER);
+            spec.commandLine().getOut().print(header);
         }
         for (List<SavedGenome> population : populations) {
             SavedGenome first = population.get(0);
@@ -253,7 +259,8 @@ public final class ReplayCommand implements Callable<Integer> {
                 String line = csvField(saved.file().toString()) + ',' + saved.index() + ',' + saved.recordedFitness()
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
-                        + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare() + '\n';
+                        + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare()
+                        + (legged ? legColumns(m) : "") + '\n';
                 if (csvOut() == null) {
                     spec.commandLine().getOut().print(line);
                 } else {
@@ -274,6 +281,12 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         summaryOut.flush();
         return check() && mismatches > 0 ? Main.FAILURE : Main.OK;
+    }
+
+    /** A line's legged columns: empty fields for a body without feet among legged ones. */
+    private static String legColumns(Motion m) {
+        return m.legs().map(legs -> "," + legs.torsoUpShare() + ',' + legs.steppingFeet() + ',' + legs.feet() + ','
+                + legs.alternatingShare() + ',' + legs.takeOffs()).orElse(",,,,,");
     }
 
     private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded) {

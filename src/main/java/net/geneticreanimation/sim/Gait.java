@@ -69,7 +69,7 @@ public final class Gait {
      * the ground, its lowest corner more than {@link #CLEARANCE_PX} above it, for a walk: the
      * torso stays up. Set from the pilot (docs/results.md, "The legged gaits' thresholds").
      */
-    public static final double TORSO_UP_SHARE = 0.9;
+    public static final double TORSO_UP_SHARE = 0.8;
     /**
      * A foot steps when it spends at least this share of the settled steps on the ground (within
      * {@link #CLEARANCE_PX} of it) and at least as much off it, and lifts off at least {@link

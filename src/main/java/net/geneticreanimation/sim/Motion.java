@@ -1,5 +1,6 @@
 package net.geneticreanimation.sim;
 
+import java.util.Optional;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -20,12 +21,37 @@ import net.geneticreanimation.evolution.Score;
  * @param settledHighestJumpPx  the same after step {@link Gait#SETTLING_STEPS}, px
  * @param settledLargestBend    the largest bend of any gap after step {@link Gait#SETTLING_STEPS}, rad
  * @param settledFoldedShare    share of joint-steps after it bent past {@link Gait#FOLDED_BEND}
- * @param legged                whether its body has {@link Gait#feet}, so that it could walk or hop
+ * @param legs                  how its feet moved, when its body has {@link Gait#feet} (so that it could walk or hop)
  */
 public record Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
                      double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx,
-                     double settledLargestBend, double settledFoldedShare, boolean legged) {
+                     double settledLargestBend, double settledFoldedShare, Optional<Legs> legs) {
     public static final String FAILED = "failed";
+
+    /**
+     * How a legged body's feet and torso moved after step {@link Gait#SETTLING_STEPS}: the
+     * measures of walking and hopping. Immutable.
+     *
+     * @param torsoUpShare     {@link Gait#settledTorsoUpShare()}
+     * @param steppingFeet     how many of its feet {@linkplain Gait#steppingFeet() stepped}
+     * @param feet             how many feet it has
+     * @param alternatingShare {@link Gait#settledAlternatingShare()}
+     * @param takeOffs         {@link Gait#settledTakeOffs()}
+     */
+    public record Legs(double torsoUpShare, int steppingFeet, int feet, double alternatingShare, int takeOffs) {
+        static Optional<Legs> of(Gait gait) {
+            if (!gait.legged()) {
+                return Optional.empty();
+            }
+            boolean[] stepping = gait.steppingFeet();
+            int count = 0;
+            for (boolean foot : stepping) {
+                count += foot ? 1 : 0;
+            }
+            return Optional.of(new Legs(gait.settledTorsoUpShare(), count, stepping.length,
+                    gait.settledAlternatingShare(), gait.settledTakeOffs()));
+        }
+    }
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
     public static Motion of(Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan) {
@@ -37,7 +63,12 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
         Score score = trial.score();
         return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
                 gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx(),
-                gait.settledLargestBend(), gait.settledFoldedShare(), gait.legged());
+                gait.settledLargestBend(), gait.settledFoldedShare(), Legs.of(gait));
+    }
+
+    /** Whether its body has feet. */
+    public boolean legged() {
+        return legs.isPresent();
     }
 
     /** Whether it turned over at least once, either way. */

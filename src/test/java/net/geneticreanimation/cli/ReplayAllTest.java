@@ -78,4 +78,37 @@ class ReplayAllTest {
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err()).contains("several files need --all");
     }
+
+    @Test
+    void aLeggedBodyGetsTheMeasuresOfWalkingAndHoppingAndTheirGaitsCounted() throws IOException {
+        Path body = dir.resolve("stool.body");
+        Files.writeString(body, String.join("\n",
+                "part torso 40 10 -300 120",
+                "part thigh-1 6 18 -315 144",
+                "part shin-1 6 18 -315 172",
+                "part thigh-2 6 18 -285 144",
+                "part shin-2 6 18 -285 172",
+                "joint hip-1 torso thigh-1 -315 130 drive servo limits -1.2 1.2",
+                "joint knee-1 thigh-1 shin-1 -315 158 drive servo limits -1.5 0",
+                "joint hip-2 torso thigh-2 -285 130 drive servo limits -1.2 1.2",
+                "joint knee-2 thigh-2 shin-2 -285 158 drive servo limits -1.5 0",
+                "track torso", ""));
+        Path legged = SmallRuns.evolve("--seed", "2", "--population", "4", "--generations", "1", "--lifespan", "400",
+                "--body", body.toString()).into(dir.resolve("legged"));
+
+        Result result = run("replay", legged.resolve(RunFolder.generationFileName(0)).toString(), "--headless", "--all");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        List<String> lines = result.out().lines().toList();
+        assertThat(lines.get(0)).endsWith(",folded_share_after_step_300,torso_up_share_after_step_300,stepping_feet,"
+                + "feet,alternating_share_after_step_300,take_offs_after_step_300");
+        assertThat(lines).hasSize(5);
+        for (String line : lines.subList(1, lines.size())) {
+            String[] fields = line.split(",");
+            assertThat(fields).hasSize(18);
+            assertThat(fields[15]).as("feet").isEqualTo("2");
+        }
+        assertThat(result.err()).contains("gaits rolling / hop-rolling / walking / hopping / peristaltic / crawling / "
+                + "twitching / failed: ");
+    }
 }

@@ -213,8 +213,9 @@ class LeggedGaitTest {
 
     @Test
     void aSummaryCountsWalkingAndHoppingOnlyWhereABodyHasFeet() {
-        Motion worm = new Motion(100, false, "crawling", 0, 0, 0, 0, 0, 0, 0, false);
-        Motion walker = new Motion(300, false, "walking", 0, 0, 0, 0, 0, 0, 0, true);
+        Motion worm = new Motion(100, false, "crawling", 0, 0, 0, 0, 0, 0, 0, Optional.empty());
+        Motion walker = new Motion(300, false, "walking", 0, 0, 0, 0, 0, 0, 0,
+                Optional.of(new Motion.Legs(1, 4, 4, 1, 0)));
 
         assertThat(MotionSummary.of(List.of(worm)).gaitNames())
                 .isEqualTo("rolling / hop-rolling / peristaltic / crawling / twitching / failed");
