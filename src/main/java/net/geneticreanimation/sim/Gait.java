@@ -2,6 +2,7 @@ package net.geneticreanimation.sim;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.stream.IntStream;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
@@ -178,7 +179,7 @@ public final class Gait {
             joints[joint.partB()]++;
         }
         double torsoY = body.part(body.tracked()).yPx();
-        return java.util.stream.IntStream.range(0, body.partCount())
+        return IntStream.range(0, body.partCount())
                 .filter(i -> i != body.tracked() && joints[i] == 1 && body.part(i).yPx() > torsoY).toArray();
     }
 

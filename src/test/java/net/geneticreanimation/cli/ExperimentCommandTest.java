@@ -271,6 +271,38 @@ class ExperimentCommandTest {
     }
 
     @Test
+    void theReportCountsWalkingAndHoppingOnlyWhenAnArmsBodyHasFeet() throws Exception {
+        Path worms = copyOfTheExperiment(temp.resolve("worms"));
+        assertThat(GeneticReanimation.run("experiment", file.toString(), "--out", worms.toString(), "--report")
+                .exitCode()).isZero();
+        assertThat(Files.readAllLines(worms.resolve("summary.csv")).get(0))
+                .endsWith(",vargha_delaney_a,rolling,hop_rolling,peristaltic,crawling,twitching,failed");
+
+        Path legged = Files.writeString(temp.resolve("legged.properties"), """
+                seeds = 1
+                generations = 1
+                lifespan = 400
+                population = 4
+
+                [worm]
+
+                [stool]
+                body = stool: part torso 40 10 -300 120; part leg-1 6 18 -315 144; part leg-2 6 18 -285 144; \
+                joint hip-1 torso leg-1 -315 130; joint hip-2 torso leg-2 -285 130; track torso
+                """);
+        Path out = temp.resolve("legged");
+        var result = GeneticReanimation.run("experiment", legged.toString(), "--out", out.toString(), "--jobs", "1");
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        result = GeneticReanimation.run("experiment", legged.toString(), "--out", out.toString(), "--report");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(Files.readAllLines(out.resolve("summary.csv")).get(0))
+                .endsWith(",vargha_delaney_a,rolling,hop_rolling,walking,hopping,peristaltic,crawling,twitching,failed");
+        assertThat(Files.readString(out.resolve("report.md")))
+                .contains("| arm | rolling | hop-rolling | walking | hopping | peristaltic | crawling | twitching | failed |");
+    }
+
+    @Test
     void aComparisonTestsTheArmsItNamesAgainstItsFirstAndLeavesTheMainReportAlone() throws Exception {
         Path report = copyOfTheExperiment(temp.resolve("compared"));
 
