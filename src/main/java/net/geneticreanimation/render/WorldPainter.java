@@ -27,12 +27,14 @@ import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * Draws one {@link ReplayFrame} with Java2D, anti-aliased, in the original's colours: the
- * ground, the wall, the worm of any number of segments (in the window, each segment touching
- * the ground lighter), a distance scale along the ground (in original pixels from the
- * front segment's start, the unit of fitness), a metre bar, and the fitness so far in the top
- * right corner. The view shows a fixed height of the world (the original window's 250 px
- * unless told otherwise) scaled to the target; it follows the worm to the right and up, and
- * never shows more than the original's 400 px behind the world's centre.
+ * ground, the wall, the animal of any body (each part a box of its own size and angle, in the
+ * window each part touching the ground lighter; its joints where they are; the tracked part
+ * marked with a dot, except on the worm, whose front segment is always the tracked one), a
+ * distance scale along the ground (in original pixels from the tracked part's start, the unit
+ * of fitness), a metre bar, and the fitness so far in the top right corner. The view shows a
+ * fixed height of the world (the original window's 250 px unless told otherwise) scaled to
+ * the target; it follows the animal's centre (the mean of its parts' centres) to the right and
+ * up, and never shows more than the original's 400 px behind the world's centre.
  *
  * <p>Needs no display: it paints into any {@code Graphics2D}, a window's or a
  * {@code BufferedImage}'s. Stateless and thread-safe.
@@ -59,10 +61,18 @@ public final class WorldPainter {
     public static final Color MUSCLE_CONTRACTED = new Color(235, 70, 60);
     /** The bristles under a segment touching the ground. */
     public static final Color BRISTLE = new Color(255, 160, 40);
-    private static final int BRISTLES_PER_SEGMENT = 4;
+    /** A bristle every 5 px of a part's bottom edge: a worm's segment has four. */
+    private static final double BRISTLE_SPACING_PX = 5;
+
     /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
     public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
+    /**
+     * The dot on the tracked part of any body but the worm, in the text's colour: one the GIF
+     * palette holds already, so that the worm's GIFs keep their bytes.
+     */
+    public static final Color TRACKED_MARK = TEXT;
+    static final double TRACKED_MARK_RADIUS_PX = 2.5;
     static final Color SCALE = new Color(139, 120, 103, 200);
 
     /** The original window: 800 x 250 px, world x = 0 at its centre, 60 px of ground below its top. */
@@ -72,7 +82,10 @@ public final class WorldPainter {
     /** Distance scale: a tick every 50 px, a label every 100 px. */
     private static final int TICK_PX = 50;
     private static final int LABEL_PX = 100;
+    /** Room kept above the highest part's centre, px. */
     private static final double HEADROOM_PX = 30;
+    /** Room kept above the farthest a part reaches, px: with a worm's 10 px reach, {@link #HEADROOM_PX}. */
+    private static final double HEADROOM_BEYOND_REACH_PX = 20;
 
     private final double viewHeightPx;
     private final boolean showContact;
@@ -136,8 +149,9 @@ public final class WorldPainter {
 
     /**
      * As {@link #paint(Graphics2D, int, int, ReplayFrame, List, double, double)}, with joint
-     * {@code joint} of the worm (0: between its first two segments; -1: none) ringed in the
-     * highlight colour: the joint a brain node drives, pointed at in the brain view.
+     * {@code joint} of the body (its index; a worm's 0 is between its first two segments; -1:
+     * none) ringed in the highlight colour: the joint a brain node drives, pointed at in the
+     * brain view.
      */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others,
                       double panXPx, double panYPx, int joint) {
@@ -148,7 +162,9 @@ public final class WorldPainter {
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
             double zoom = height / viewHeightPx;
-            Camera following = Camera.following(frame == null ? null : frame.pose(), width / zoom, viewHeightPx);
+            BodyDrawing drawing = frame == null ? null : BodyDrawing.of(frame.body());
+            Camera following = frame == null ? Camera.resting(viewHeightPx)
+                    : Camera.following(frame.pose(), drawing, width / zoom, viewHeightPx);
             Camera camera = new Camera(following.leftPx() + panXPx, following.topPx() + panYPx);
             paintWorld(g2, camera, zoom, width);
             if (frame != null) {
@@ -156,27 +172,28 @@ public final class WorldPainter {
                 if (!others.isEmpty()) {
                     Composite opaque = g2.getComposite();
                     g2.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, OTHERS_ALPHA));
-                    paintCrowd(g2, camera, zoom, others);
+                    paintCrowd(g2, camera, zoom, others, drawing);
                     g2.setComposite(opaque);
                 }
-                paintWorm(g2, camera, zoom, frame.pose(), showContact, frame.effectors());
+                paintAnimal(g2, camera, zoom, frame, drawing, showContact);
                 if (!others.isEmpty()) {
                     g2.setFont(labelFont(height));
                     Crowd crowd = Crowd.of(frame, others);
                     List<Rectangle2D> placed = new ArrayList<>();
                     String best = label(frame) + (crowd.clonesOfBest() > 0 ? " (+" + crowd.clonesOfBest()
                             + " identical under it)" : "");
-                    label(g2, camera, zoom, frame, best, HIGHLIGHT, placed);
+                    label(g2, camera, zoom, frame, drawing, best, HIGHLIGHT, placed);
                     for (int index : crowd.labelled()) {
-                        label(g2, camera, zoom, others.get(index), label(others.get(index)), OTHERS_LABEL, placed);
+                        ReplayFrame other = others.get(index);
+                        label(g2, camera, zoom, other, drawingOf(other, drawing), label(other), OTHERS_LABEL, placed);
                     }
                 }
-                if (joint >= 0 && joint + 1 < frame.pose().parts()) {
-                    Pin pin = Pin.between(frame.pose(), joint);
+                if (joint >= 0 && joint < drawing.joints()) {
+                    double[] point = drawing.point(frame.pose(), joint);
                     double ring = Math.max(7, 9 * zoom);
                     g2.setColor(HIGHLIGHT);
                     g2.setStroke(new BasicStroke((float) Math.max(2, zoom * 1.5)));
-                    g2.draw(new Ellipse2D.Double(camera.x(pin.jointX(), zoom) - ring, camera.y(pin.jointY(), zoom) - ring,
+                    g2.draw(new Ellipse2D.Double(camera.x(point[0], zoom) - ring, camera.y(point[1], zoom) - ring,
                             2 * ring, 2 * ring));
                 }
                 paintText(g2, width, height, frame);
@@ -186,24 +203,33 @@ public final class WorldPainter {
         }
     }
 
+    /** The drawing of {@code other}'s body: {@code shown}'s when they share it, as a generation's frames do. */
+    private static BodyDrawing drawingOf(ReplayFrame other, BodyDrawing shown) {
+        return other.body() == shown.body() || other.body().equals(shown.body()) ? shown : BodyDrawing.of(other.body());
+    }
+
     /** A worm's fitness so far, as its label says it. */
     private static String label(ReplayFrame frame) {
         return frame.failed() ? "broke" : Long.toString(Math.round(frame.fitness()));
     }
 
-    /** {@code text} above the worm's highest segment, unless it would overlap a label {@code placed} already. */
-    private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, String text, Color colour,
-                              List<Rectangle2D> placed) {
+    /**
+     * {@code text} above the animal's highest part (at least a worm segment's height above its
+     * centre, more for a part that reaches farther), unless it would overlap a label
+     * {@code placed} already.
+     */
+    private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, BodyDrawing drawing,
+                              String text, Color colour, List<Rectangle2D> placed) {
         Pose pose = frame.pose();
         double centre = 0;
         double top = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.parts(); i++) {
             centre += pose.x(i) / pose.parts();
-            top = Math.min(top, pose.y(i));
+            top = Math.min(top, pose.y(i) - Math.max(BodyPlan.SEGMENT_HEIGHT_PX, drawing.reach(i)));
         }
         FontMetrics metrics = g.getFontMetrics();
         float x = (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0);
-        float y = (float) (camera.y(top - BodyPlan.SEGMENT_HEIGHT_PX, zoom) - metrics.getDescent());
+        float y = (float) (camera.y(top, zoom) - metrics.getDescent());
         Rectangle2D box = new Rectangle2D.Double(x - 2, y - metrics.getAscent(), metrics.stringWidth(text) + 4,
                 metrics.getHeight());
         for (Rectangle2D other : placed) {
@@ -257,19 +283,30 @@ public final class WorldPainter {
 
     /** The part of the world in view: its left and top edges in original pixels. */
     record Camera(double leftPx, double topPx) {
-        static Camera following(Pose pose, double visibleWidthPx, double visibleHeightPx) {
-            double restingTop = PixelScale.GROUND_TOP_PX + GROUND_SHOWN_PX - visibleHeightPx;
-            if (pose == null) {
-                return new Camera(VIEW_LEFT_PX, restingTop);
-            }
+        /** The view with nothing to follow: the wall at the left, the ground at the bottom. */
+        static Camera resting(double visibleHeightPx) {
+            return new Camera(VIEW_LEFT_PX, restingTop(visibleHeightPx));
+        }
+
+        private static double restingTop(double visibleHeightPx) {
+            return PixelScale.GROUND_TOP_PX + GROUND_SHOWN_PX - visibleHeightPx;
+        }
+
+        /**
+         * The view following {@code pose}: its centre (the mean of its parts' centres) in the
+         * middle, unless that would show more than the wall; up when a part comes within
+         * {@link #HEADROOM_PX} (or, for a part that reaches farther than a worm's segment, its
+         * reach plus {@link #HEADROOM_BEYOND_REACH_PX}) of the top.
+         */
+        static Camera following(Pose pose, BodyDrawing drawing, double visibleWidthPx, double visibleHeightPx) {
             double centre = 0;
             double highest = Double.POSITIVE_INFINITY;
             for (int i = 0; i < pose.parts(); i++) {
                 centre += pose.x(i) / pose.parts();
-                highest = Math.min(highest, pose.y(i));
+                highest = Math.min(highest, pose.y(i) - Math.max(HEADROOM_PX, drawing.reach(i) + HEADROOM_BEYOND_REACH_PX));
             }
             double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
-            double top = Math.min(restingTop, highest - HEADROOM_PX);
+            double top = Math.min(restingTop(visibleHeightPx), highest);
             return new Camera(left, top);
         }
 
@@ -307,20 +344,23 @@ public final class WorldPainter {
     }
 
     /**
-     * The worm shown: its segments as one path of rotated boxes, filled then outlined, then its
-     * joints. One path per colour rather than a shape per segment: a few calls per frame, not
-     * dozens. Segments touching the ground go in a second path with the contact fill when
-     * {@code showContact}.
+     * The animal shown: its parts as one path of rotated boxes, filled then outlined, then its
+     * joints (pins, or the muscles of those a muscle drives), then, on any body but the worm,
+     * the dot on its tracked part. One path per colour rather than a shape per part: a few calls
+     * per frame, not dozens. Parts touching the ground go in a second path with the contact fill
+     * when {@code showContact}.
      */
-    private static void paintWorm(Graphics2D g, Camera camera, double zoom, Pose pose, boolean showContact,
-                                  ReplayFrame.Effectors effectors) {
+    private static void paintAnimal(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, BodyDrawing drawing,
+                                    boolean showContact) {
+        Pose pose = frame.pose();
+        ReplayFrame.Effectors effectors = frame.effectors();
         Path2D.Double bodies = new Path2D.Double();
         Path2D.Double touching = new Path2D.Double();
         for (int i = 0; i < pose.parts(); i++) {
-            appendSegment(showContact && pose.touches(i) ? touching : bodies, camera, zoom, pose, i);
+            appendPart(showContact && pose.touches(i) ? touching : bodies, camera, zoom, pose, drawing, i);
         }
         if (effectors.bristles()) {
-            paintBristles(g, camera, zoom, pose, effectors.setae());
+            paintBristles(g, camera, zoom, pose, drawing, effectors.setae());
         }
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
         g.setColor(WORM_FILL);
@@ -330,24 +370,34 @@ public final class WorldPainter {
         g.setColor(WORM_OUTLINE);
         g.draw(bodies);
         g.draw(touching);
-        if (effectors.joint() == JointKind.MUSCLE) {
-            paintMuscles(g, camera, zoom, pose);
-        } else {
-            paintJoints(g, camera, zoom, pose);
+        paintMuscles(g, camera, zoom, frame, drawing);
+        paintJoints(g, camera, zoom, frame, drawing);
+        if (!drawing.worm()) {
+            int tracked = drawing.body().tracked();
+            double radius = Math.max(1.5, TRACKED_MARK_RADIUS_PX * zoom);
+            g.setColor(TRACKED_MARK);
+            g.fill(new Ellipse2D.Double(camera.x(pose.x(tracked), zoom) - radius, camera.y(pose.y(tracked), zoom) - radius,
+                    2 * radius, 2 * radius));
         }
     }
 
     /**
-     * Each gap's two muscles, the top one from corner to corner along the segments' top edges and
-     * the bottom one along their bottom edges, as {@code creature.Muscle} anchors them. A muscle's
-     * colour and thickness show how far it is contracted: pale and thin at its longest
-     * ({@link Muscle#MAX_LENGTH_PX}), red and thick at its shortest ({@link Muscle#MIN_LENGTH_PX}).
+     * The two muscles of each joint a muscle drives, the top one from anchor to anchor on the
+     * upper side of the gap (a worm's: along the segments' top edges) and the bottom one on the
+     * lower side, as {@code creature.Muscle} anchors them. A muscle's colour and thickness show
+     * how far it is contracted: pale and thin at its longest ({@link Muscle#MAX_LENGTH_PX}), red
+     * and thick at its shortest ({@link Muscle#MIN_LENGTH_PX}).
      */
-    private static void paintMuscles(Graphics2D g, Camera camera, double zoom, Pose pose) {
-        for (int i = 0; i + 1 < pose.parts(); i++) {
+    private static void paintMuscles(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, BodyDrawing drawing) {
+        Pose pose = frame.pose();
+        for (int j = 0; j < drawing.joints(); j++) {
+            if (frame.driveOf(j) != JointKind.MUSCLE) {
+                continue;
+            }
             for (int side = -1; side <= 1; side += 2) {
-                double[] from = corner(pose, i, +1, side);
-                double[] to = corner(pose, i + 1, -1, side);
+                double[][] anchors = drawing.muscle(pose, j, side);
+                double[] from = anchors[0];
+                double[] to = anchors[1];
                 double length = Math.hypot(to[0] - from[0], to[1] - from[1]);
                 double contraction = Math.max(0, Math.min(1,
                         (Muscle.MAX_LENGTH_PX - length) / (Muscle.MAX_LENGTH_PX - Muscle.MIN_LENGTH_PX)));
@@ -361,30 +411,14 @@ public final class WorldPainter {
     }
 
     /**
-     * The point of segment {@code i} {@code alongPx} ahead of its centre along its axis and
-     * {@code acrossPx} across it (positive: towards its bottom edge, screen y pointing down),
-     * world pixels.
+     * The bristles of every part touching the ground: short strokes under its bottom edge (the
+     * edge at +y in its own frame, a worm segment's underside), one every
+     * {@link #BRISTLE_SPACING_PX} along it, slanting towards its tail when sliding tail-wards is
+     * the harder way ({@code setae} above 1, an earthworm's), towards its head when below 1;
+     * longer the more the two frictions differ.
      */
-    private static double[] pointOn(Pose pose, int i, double alongPx, double acrossPx) {
-        double cos = Math.cos(pose.angle(i));
-        double sin = Math.sin(pose.angle(i));
-        return new double[] {pose.x(i) + cos * alongPx - sin * acrossPx, pose.y(i) + sin * alongPx + cos * acrossPx};
-    }
-
-    /**
-     * A corner of segment {@code i}, world pixels: its head end ({@code end} +1) or tail end (−1),
-     * on its top edge ({@code side} −1) or bottom edge (+1).
-     */
-    private static double[] corner(Pose pose, int i, int end, int side) {
-        return pointOn(pose, i, end * BodyPlan.SEGMENT_WIDTH_PX / 2, side * BodyPlan.SEGMENT_HEIGHT_PX / 2);
-    }
-
-    /**
-     * The bristles of every segment touching the ground: short strokes under its bottom edge,
-     * slanting towards its tail when sliding tail-wards is the harder way ({@code setae} above 1,
-     * an earthworm's), towards its head when below 1; longer the more the two frictions differ.
-     */
-    private static void paintBristles(Graphics2D g, Camera camera, double zoom, Pose pose, double setae) {
+    private static void paintBristles(Graphics2D g, Camera camera, double zoom, Pose pose, BodyDrawing drawing,
+                                      double setae) {
         double slant = setae > 1 ? -1 : 1;
         double lengthPx = Math.min(6, 3 + Math.abs(Math.log10(setae)) * 1.5);
         Path2D.Double strokes = new Path2D.Double();
@@ -394,9 +428,11 @@ public final class WorldPainter {
             }
             double cos = Math.cos(pose.angle(i));
             double sin = Math.sin(pose.angle(i));
-            for (int k = 0; k < BRISTLES_PER_SEGMENT; k++) {
-                double along = BodyPlan.SEGMENT_WIDTH_PX * ((k + 0.5) / BRISTLES_PER_SEGMENT - 0.5);
-                double[] root = pointOn(pose, i, along, BodyPlan.SEGMENT_HEIGHT_PX / 2);
+            double width = drawing.width(i);
+            int bristles = Math.max(1, (int) Math.round(width / BRISTLE_SPACING_PX));
+            for (int k = 0; k < bristles; k++) {
+                double along = width * ((k + 0.5) / bristles - 0.5);
+                double[] root = BodyDrawing.pointOn(pose, i, along, drawing.height(i) / 2);
                 // Outwards from the bottom edge, leaning along the axis: 45 degrees.
                 double tipX = root[0] + lengthPx * 0.7 * (slant * cos - sin);
                 double tipY = root[1] + lengthPx * 0.7 * (slant * sin + cos);
@@ -410,36 +446,41 @@ public final class WorldPainter {
     }
 
     /**
-     * The other worms of a generation, each a plain silhouette of its segments and joint pins,
+     * The other animals of a generation, each a plain silhouette of its parts and joint pins,
      * all in one path filled once: where two overlap they show as one. One fill of them all is
-     * far cheaper than a fill and a stroke per worm, and antialiasing them is most of a frame's
+     * far cheaper than a fill and a stroke per animal, and antialiasing them is most of a frame's
      * drawing (docs/history/performance.md).
      */
-    private static void paintCrowd(Graphics2D g, Camera camera, double zoom, List<ReplayFrame> others) {
+    private static void paintCrowd(Graphics2D g, Camera camera, double zoom, List<ReplayFrame> others,
+                                   BodyDrawing shown) {
         Path2D.Double crowd = new Path2D.Double();
         double pinHalfWidth = Math.max(1, zoom) / 2;
         for (ReplayFrame other : others) {
             Pose pose = other.pose();
+            BodyDrawing drawing = drawingOf(other, shown);
             for (int i = 0; i < pose.parts(); i++) {
-                appendSegment(crowd, camera, zoom, pose, i);
+                appendPart(crowd, camera, zoom, pose, drawing, i);
             }
-            for (int i = 0; i + 1 < pose.parts(); i++) {
-                Pin pin = Pin.between(pose, i);
-                appendBar(crowd, camera.x(pin.endAx(), zoom), camera.y(pin.endAy(), zoom), camera.x(pin.jointX(), zoom),
-                        camera.y(pin.jointY(), zoom), pinHalfWidth);
-                appendBar(crowd, camera.x(pin.jointX(), zoom), camera.y(pin.jointY(), zoom), camera.x(pin.endBx(), zoom),
-                        camera.y(pin.endBy(), zoom), pinHalfWidth);
+            for (int j = 0; j < drawing.joints(); j++) {
+                double[] endA = drawing.endA(pose, j);
+                double[] point = drawing.point(pose, j);
+                double[] endB = drawing.endB(pose, j);
+                appendBar(crowd, camera.x(endA[0], zoom), camera.y(endA[1], zoom), camera.x(point[0], zoom),
+                        camera.y(point[1], zoom), pinHalfWidth);
+                appendBar(crowd, camera.x(point[0], zoom), camera.y(point[1], zoom), camera.x(endB[0], zoom),
+                        camera.y(endB[1], zoom), pinHalfWidth);
             }
         }
         g.setColor(WORM_OUTLINE);
         g.fill(crowd);
     }
 
-    /** Segment {@code i} of {@code pose} as a closed outline on {@code path}, in screen pixels. */
-    private static void appendSegment(Path2D.Double path, Camera camera, double zoom, Pose pose, int i) {
+    /** Part {@code i} of {@code pose}, a box of its own size turned by its angle, as a closed outline on {@code path}, in screen pixels. */
+    private static void appendPart(Path2D.Double path, Camera camera, double zoom, Pose pose, BodyDrawing drawing,
+                                   int i) {
         // Both the original's angles and Java2D's turn with y pointing down: no mirroring here.
-        double halfWidth = BodyPlan.SEGMENT_WIDTH_PX / 2 * zoom;
-        double halfHeight = BodyPlan.SEGMENT_HEIGHT_PX / 2 * zoom;
+        double halfWidth = drawing.width(i) / 2 * zoom;
+        double halfHeight = drawing.height(i) / 2 * zoom;
         double cos = Math.cos(pose.angle(i));
         double sin = Math.sin(pose.angle(i));
         double cx = camera.x(pose.x(i), zoom);
@@ -471,37 +512,32 @@ public final class WorldPainter {
     }
 
     /**
-     * Where joint {@code i} (between segments i and i+1) is drawn, in world pixels: the pin runs
-     * from the end of segment i to the joint and on to the start of segment i+1.
+     * The pins of every joint no muscle drives: from the end of part A to the joint's point and
+     * on to the end of part B, with a ring at the point.
      */
-    private record Pin(double endAx, double endAy, double jointX, double jointY, double endBx, double endBy) {
-        static Pin between(Pose pose, int i) {
-            double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
-            double reach = BodyPlan.SPACING_PX / 2;
-            double cosA = Math.cos(pose.angle(i));
-            double sinA = Math.sin(pose.angle(i));
-            double cosB = Math.cos(pose.angle(i + 1));
-            double sinB = Math.sin(pose.angle(i + 1));
-            // Where each segment holds the joint; they coincide up to the solver's slack: draw the middle.
-            return new Pin(pose.x(i) + cosA * half, pose.y(i) + sinA * half,
-                    (pose.x(i) + cosA * reach + pose.x(i + 1) - cosB * reach) / 2,
-                    (pose.y(i) + sinA * reach + pose.y(i + 1) - sinB * reach) / 2,
-                    pose.x(i + 1) - cosB * half, pose.y(i + 1) - sinB * half);
-        }
-    }
-
-    private static void paintJoints(Graphics2D g, Camera camera, double zoom, Pose pose) {
+    private static void paintJoints(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, BodyDrawing drawing) {
+        Pose pose = frame.pose();
         double radius = Math.max(1.5, JOINT_RADIUS_PX * zoom);
         Path2D.Double pins = new Path2D.Double();
         Path2D.Double rings = new Path2D.Double();
-        for (int i = 0; i + 1 < pose.parts(); i++) {
-            Pin pin = Pin.between(pose, i);
-            double jx = camera.x(pin.jointX(), zoom);
-            double jy = camera.y(pin.jointY(), zoom);
-            pins.moveTo(camera.x(pin.endAx(), zoom), camera.y(pin.endAy(), zoom));
+        boolean any = false;
+        for (int j = 0; j < drawing.joints(); j++) {
+            if (frame.driveOf(j) == JointKind.MUSCLE) {
+                continue;
+            }
+            any = true;
+            double[] endA = drawing.endA(pose, j);
+            double[] point = drawing.point(pose, j);
+            double[] endB = drawing.endB(pose, j);
+            double jx = camera.x(point[0], zoom);
+            double jy = camera.y(point[1], zoom);
+            pins.moveTo(camera.x(endA[0], zoom), camera.y(endA[1], zoom));
             pins.lineTo(jx, jy);
-            pins.lineTo(camera.x(pin.endBx(), zoom), camera.y(pin.endBy(), zoom));
+            pins.lineTo(camera.x(endB[0], zoom), camera.y(endB[1], zoom));
             rings.append(new Ellipse2D.Double(jx - radius, jy - radius, 2 * radius, 2 * radius), false);
+        }
+        if (!any) {
+            return;
         }
         g.setStroke(new BasicStroke((float) Math.max(1, zoom), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
         g.setColor(JOINT);

@@ -1,16 +1,19 @@
 package net.geneticreanimation.sim;
 
+import java.util.Objects;
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
 
 /**
- * What one picture of a replay shows: the worm's pose after {@code step} physics steps, the
+ * What one picture of a replay shows: the animal's pose after {@code step} physics steps, the
  * fitness so far, and, once the life span is over, the fitness the genome was recorded with.
  * Immutable.
  *
  * @param caption         what is replayed, e.g. "generation 3, best"
- * @param pose            the worm after {@code step} steps
- * @param startXPx        x of the tracked segment at step 0, where the distance scale starts
+ * @param pose            the animal after {@code step} steps
+ * @param startXPx        x of the tracked part at step 0, where the distance scale starts
  * @param step            physics steps taken, from 0
  * @param lifespan        steps in a whole life
  * @param fitness         the fitness so far (the final fitness once finished)
@@ -19,32 +22,51 @@ import net.geneticreanimation.creature.Pose;
  * @param recordedFitness the fitness the file or run recorded, NaN if none
  * @param metresPerPixel  the run's scale, for the metre bar
  * @param brain           the brain after {@code step} steps ({@link BrainReading#NONE} if not recorded)
- * @param effectors       what joins the segments and what the ground feels like, for drawing them
+ * @param effectors       what joins the parts and what the ground feels like, for drawing them
+ * @param body            the body {@code pose} is of: its parts' sizes, its joints, its tracked part
  */
 public record ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                           boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
-                          BrainReading brain, Effectors effectors) {
+                          BrainReading brain, Effectors effectors, BodyDefinition body) {
+    public ReplayFrame {
+        Objects.requireNonNull(body, "body");
+        if (body.partCount() != pose.parts()) {
+            throw new IllegalArgumentException("the pose has " + pose.parts() + " parts, the body " + body.partCount());
+        }
+    }
+
     /**
-     * What a picture needs to know of the worm's effectors: its joint (muscles are drawn as
-     * muscles, the other joints as pins) and its bristles' ratio (drawn under the segments that
-     * touch the ground when it is not 1).
+     * What a picture needs to know of the animal's effectors: the run's joint, the drive of every
+     * joint without one of its own (muscles are drawn as muscles, the other joints as pins), and
+     * its bristles' ratio (drawn under the parts that touch the ground when it is not 1).
      */
     public record Effectors(JointKind joint, double setae) {
         /** The original's: the rod and spring, the same friction every way. */
         public static final Effectors ORIGINAL = new Effectors(JointKind.ORIGINAL, 1);
 
-        /** Those of a world of {@code physics}. */
-        public static Effectors of(PhysicsSettings physics) {
-            return new Effectors(physics.joint(), physics.setae());
+        /** Those of {@code blueprint}'s animals (its joint drives them) in a world of {@code physics}. */
+        public static Effectors of(Blueprint blueprint, PhysicsSettings physics) {
+            return new Effectors(blueprint.joint(), physics.setae());
         }
 
-        /** Whether the worm has bristles: friction differs tail-wards and head-wards. */
+        /** Whether the animal has bristles: friction differs tail-wards and head-wards. */
         public boolean bristles() {
             return setae != 1;
         }
     }
 
-    /** A frame of the original's effectors. */
+    /**
+     * A frame of a worm, the {@link BodyDefinition#chain} of as many segments as {@code pose}
+     * has parts (2 to 12).
+     */
+    public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
+                       boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
+                       BrainReading brain, Effectors effectors) {
+        this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,
+                brain, effectors, BodyDefinition.chain(pose.parts()));
+    }
+
+    /** A frame of a worm (as above) with the original's effectors. */
     public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                        boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
                        BrainReading brain) {
@@ -52,11 +74,16 @@ public record ReplayFrame(String caption, Pose pose, double startXPx, int step, 
                 brain, Effectors.ORIGINAL);
     }
 
-    /** A frame of the original's effectors without a brain reading. */
+    /** A frame of a worm (as above) with the original's effectors, without a brain reading. */
     public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                        boolean failed, boolean finished, double recordedFitness, double metresPerPixel) {
         this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,
                 BrainReading.NONE);
+    }
+
+    /** Joint j's drive: its own, or the run's ({@link Blueprint#driveOf}). */
+    public JointKind driveOf(int j) {
+        return body.driveOf(j, effectors.joint());
     }
 
     /** Whether the finished replay gave exactly the recorded fitness. */

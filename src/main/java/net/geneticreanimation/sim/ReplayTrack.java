@@ -81,7 +81,7 @@ public final class ReplayTrack {
         this.caption = caption;
         this.genome = genome;
         this.physics = physics;
-        this.effectors = ReplayFrame.Effectors.of(physics);
+        this.effectors = ReplayFrame.Effectors.of(blueprint, physics);
         this.blueprint = blueprint;
         this.segments = blueprint.body().partCount();
         this.lifespan = lifespan;
@@ -254,6 +254,7 @@ public final class ReplayTrack {
             inputs[i] = brain[brainBase + brainNodes + i];
         }
         return new ReplayFrame(caption, new Pose(x, y, angle, touching), startXPx, step, lifespan, shownFitness, failed,
-                finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs), effectors);
+                finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs), effectors,
+                blueprint.body());
     }
 }
