@@ -69,8 +69,10 @@ public final class ReplayCommand implements Callable<Integer> {
         boolean check;
 
         @Option(names = "--trace", paramLabel = "CSV",
-                description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
-                        + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
+                description = "With --headless or --gif: write every step's part positions (original pixels, y down) and angles, "
+                        + "and the length of every joint's gap between its two parts' facing ends (px), to CSV: a worm's "
+                        + "columns numbered (x0, ..., gap0, ...), another body's named by its parts and joints (x_torso, "
+                        + "..., gap_hip-1, ...).")
         Path trace;
     }
 
@@ -183,7 +185,7 @@ public final class ReplayCommand implements Callable<Integer> {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
         StringBuilder line = new StringBuilder();
         if (csv != null) {
-            csv.write(traceHeader(saved.config().blueprint().body().partCount()));
+            csv.write(traceHeader(saved.config().blueprint().body()));
         }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
@@ -303,13 +305,21 @@ public final class ReplayCommand implements Callable<Integer> {
         return '"' + text.replace("\"", "\"\"") + '"';
     }
 
-    private static String traceHeader(int segments) {
+    /**
+     * The CSV header of {@code --trace} for {@code body}: x, y and angle of each part, then the
+     * gap of each joint. A worm's columns are numbered (x0, y0, angle0, ..., gap0, ...); any other
+     * body's are named by its parts and joints (x_torso, ..., gap_hip-1, ...), which a body file
+     * keeps to letters, digits, - and _, so they need no quoting.
+     */
+    static String traceHeader(BodyDefinition body) {
+        boolean worm = body.isWorm();
         StringBuilder header = new StringBuilder("step,fitness");
-        for (int i = 0; i < segments; i++) {
-            header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
+        for (int i = 0; i < body.partCount(); i++) {
+            String part = worm ? Integer.toString(i) : "_" + body.part(i).name();
+            header.append(",x").append(part).append(",y").append(part).append(",angle").append(part);
         }
-        for (int gap = 0; gap < segments - 1; gap++) {
-            header.append(",gap").append(gap);
+        for (int gap = 0; gap < body.jointCount(); gap++) {
+            header.append(",gap").append(worm ? Integer.toString(gap) : "_" + body.joint(gap).name());
         }
         return header.append('\n').toString();
     }

@@ -1,25 +1,46 @@
 package net.geneticreanimation.render;
 
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 import net.geneticreanimation.brain.BrainLayout;
 import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.SensorKind;
 
 /**
  * What each node of a brain is for, in words: the input it receives (its kind and which joint
- * or segment it senses), the joint it drives, or neither (a free node). Input k goes to node k
- * and output k is read from node k ({@link BrainLayout}): with one output per gap node k drives
- * joint k; with the muscles' two, node k drives the top (k even) or bottom muscle of joint k / 2.
- * Immutable.
+ * or part it senses), the joint it drives, or neither (a free node). Input k goes to node k
+ * and output k is read from node k ({@link BrainLayout}); the outputs are the joints', joint
+ * after joint, each as many as its drive takes ({@link Blueprint#jointOfOutput}): one, a rest
+ * angle, or the muscles' two, the top muscle's then the bottom one's. A worm's joints are named
+ * by number from 1, any other body's by their names in its body file. Immutable.
  *
- * @param inputs        the input each node receives, or null where none
- * @param joints        how many outputs the brain has: nodes 0..joints-1 drive the joints
- * @param outputsPerGap outputs per joint, 1 or 2 (the muscles)
+ * @param inputs  the input each node receives, or null where none
+ * @param outputs what each output node drives, node k the k-th; the nodes after them drive nothing
  */
-public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
+public record NodeRoles(List<String> inputs, List<Output> outputs) {
+    /**
+     * What one output node drives.
+     *
+     * @param joint  the joint's index in its body (0: a worm's between its first two segments)
+     * @param name   the joint as a description names it: a worm's number from 1, another body's name
+     * @param muscle for a muscle's output, which: 0 the top muscle, 1 the bottom; −1 for a joint's angle
+     */
+    public record Output(int joint, String name, int muscle) {
+    }
+
     public NodeRoles {
-        inputs = java.util.Collections.unmodifiableList(new ArrayList<>(inputs));
+        inputs = Collections.unmodifiableList(new ArrayList<>(inputs));
+        outputs = List.copyOf(outputs);
+    }
+
+    /**
+     * Roles of a worm's brain whose {@code joints} joints each take {@code outputsPerGap}
+     * outputs (1, or the muscles' 2): {@code joints} here counts the output nodes.
+     */
+    public NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
+        this(inputs, numbered(joints, outputsPerGap));
     }
 
     /** Roles of a brain whose every joint takes one output. */
@@ -27,20 +48,38 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
         this(inputs, joints, 1);
     }
 
-    /** The roles of the brain of a worm built from {@code blueprint}. */
+    private static List<Output> numbered(int outputs, int outputsPerGap) {
+        List<Output> list = new ArrayList<>(outputs);
+        for (int k = 0; k < outputs; k++) {
+            int joint = k / outputsPerGap;
+            list.add(new Output(joint, Integer.toString(joint + 1), outputsPerGap == 2 ? k % 2 : -1));
+        }
+        return list;
+    }
+
+    /** The roles of the brain of an animal built from {@code blueprint}. */
     public static NodeRoles of(Blueprint blueprint) {
         BrainLayout layout = blueprint.brain();
+        BodyDefinition body = blueprint.body();
         List<String> inputs = new ArrayList<>();
         for (SensorKind kind : blueprint.sensors().kinds()) {
-            int count = kind.count(blueprint.body());
+            int count = kind.count(body);
             for (int k = 1; k <= count; k++) {
-                inputs.add(kind.label(blueprint.body(), k));
+                inputs.add(kind.label(body, k));
             }
         }
         while (inputs.size() < layout.nodes()) {
             inputs.add(null);
         }
-        return new NodeRoles(inputs, layout.outputs(), blueprint.hasMuscles() ? 2 : 1);
+        boolean worm = body.isWorm();
+        List<Output> outputs = new ArrayList<>(layout.outputs());
+        for (int k = 0; k < layout.outputs(); k++) {
+            int joint = blueprint.jointOfOutput(k);
+            String name = worm ? Integer.toString(joint + 1) : body.joint(joint).name();
+            boolean muscle = blueprint.driveOf(joint).outputsPerGap() == 2;
+            outputs.add(new Output(joint, name, muscle ? k - blueprint.firstOutput(joint) : -1));
+        }
+        return new NodeRoles(inputs, outputs);
     }
 
     public int nodes() {
@@ -49,20 +88,20 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
 
     /** Whether node {@code i} drives a joint. */
     public boolean drivesJoint(int i) {
-        return i < joints;
+        return i < outputs.size();
     }
 
     /**
-     * The joint node {@code i} drives (0: between the first two segments), or -1 if it drives
-     * none: with the muscles' two outputs per joint, nodes 2j and 2j + 1 both drive joint j.
+     * The joint node {@code i} drives (its index in the body; a worm's 0 is between its first
+     * two segments), or -1 if it drives none: both outputs of a muscle joint drive that joint.
      */
     public int jointOf(int i) {
-        return drivesJoint(i) ? i / outputsPerGap : -1;
+        return drivesJoint(i) ? outputs.get(i).joint() : -1;
     }
 
     /** Whether node {@code i} drives one of a gap's two muscles, not a bending joint's angle. */
     public boolean drivesMuscle(int i) {
-        return drivesJoint(i) && outputsPerGap == 2;
+        return drivesJoint(i) && outputs.get(i).muscle() >= 0;
     }
 
     public boolean hasInput(int i) {
@@ -76,9 +115,10 @@ public record NodeRoles(List<String> inputs, int joints, int outputsPerGap) {
             parts.add("input " + inputs.get(i));
         }
         if (drivesMuscle(i)) {
-            parts.add("drives the " + (i % 2 == 0 ? "top" : "bottom") + " muscle of joint " + (jointOf(i) + 1));
+            parts.add("drives the " + (outputs.get(i).muscle() == 0 ? "top" : "bottom") + " muscle of joint "
+                    + outputs.get(i).name());
         } else if (drivesJoint(i)) {
-            parts.add("drives joint " + (jointOf(i) + 1));
+            parts.add("drives joint " + outputs.get(i).name());
         }
         return "node " + i + ": " + (parts.isEmpty() ? "free (only feeds back)" : String.join(", ", parts));
     }
