@@ -9,6 +9,9 @@ import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JPanel;
 import javax.swing.JTextField;
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.io.BodyFile;
+import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingType;
 
@@ -16,7 +19,8 @@ import net.geneticreanimation.io.SettingType;
  * The control that edits one setting in the window, read and written as the setting's text
  * (so {@link net.geneticreanimation.io.RunConfig#from} checks it as it checks a file): a text
  * field for numbers, a list for one of a few names ({@code joint}), check boxes for a list of
- * names ({@code inputs}). Confined to the Event Dispatch Thread.
+ * names ({@code inputs}), a list of the shipped bodies that also takes a body file's path
+ * ({@code body}). Confined to the Event Dispatch Thread.
  */
 abstract class SettingInput {
     abstract JComponent component();
@@ -31,6 +35,9 @@ abstract class SettingInput {
 
     /** The control that suits {@code setting}'s type. */
     static SettingInput of(Setting<?> setting) {
+        if (setting.type() instanceof SettingType.Body) {
+            return new BodyChoice(setting);
+        }
         if (setting.type() instanceof SettingType.Named<?, ?> named) {
             return named.list() ? new Choices(setting, named.valueNames()) : new Choice(setting, named.valueNames());
         }
@@ -93,6 +100,82 @@ abstract class SettingInput {
         @Override
         void setText(String text) {
             list.setSelectedItem(text);
+        }
+
+        @Override
+        void setEditable(boolean editable) {
+            list.setEnabled(editable);
+        }
+
+        @Override
+        boolean editable() {
+            return list.isEnabled();
+        }
+    }
+
+    /**
+     * A body: one of the shipped ones from the list, or a body file's path typed in. A run's body
+     * that is a shipped one unchanged shows by its name; any other (a body file's, kept whole in
+     * the run's settings) shows as an item of its own, "NAME (this run's)", which stands for the
+     * whole body it was shown with.
+     */
+    static final class BodyChoice extends SettingInput {
+        private final JComboBox<String> list;
+        /** The item standing for a body that is none of the shipped ones, or null; and that body's text. */
+        private String ownItem;
+        private String ownText;
+
+        BodyChoice(Setting<?> setting) {
+            list = new JComboBox<>(BodyFile.SHIPPED.toArray(String[]::new));
+            list.setEditable(true);
+            list.setName(setting.key());
+        }
+
+        @Override
+        JComponent component() {
+            return list;
+        }
+
+        @Override
+        String text() {
+            String shown = String.valueOf(list.getEditor().getItem()).strip();
+            return shown.equals(ownItem) ? ownText : shown;
+        }
+
+        @Override
+        void setText(String text) {
+            if (ownItem != null) {
+                list.removeItem(ownItem);
+                ownItem = null;
+                ownText = null;
+            }
+            String name = shippedName(text);
+            if (name == null) {
+                ownItem = text.substring(0, text.indexOf(':')) + " (this run's)";
+                ownText = text;
+                list.addItem(ownItem);
+                name = ownItem;
+            }
+            list.setSelectedItem(name);
+            list.getEditor().setItem(name);
+        }
+
+        /** The shipped body {@code text} names or is written out in full, or null for another body. */
+        private static String shippedName(String text) {
+            if (!BodyFile.isInline(text)) {
+                return text;
+            }
+            String name = text.substring(0, text.indexOf(':'));
+            if (!BodyFile.SHIPPED.contains(name)) {
+                return null;
+            }
+            try {
+                BodyDefinition body = BodyFile.parseInline(text, "settings");
+                return BodyFile.shipped(name).equals(body) ? name : null;
+            } catch (InvalidSettingException | IllegalStateException e) {
+                // Not this program's shipped body of that name: the run's own.
+                return null;
+            }
         }
 
         @Override

@@ -140,7 +140,7 @@ public final class Setting<T> implements Keyed {
             c -> c.physics().continuousCollision(), (d, v) -> d.physics.continuousCollision(v));
 
     public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
-            "worm", "BODY", false,
+            "worm", "BODY", true,
             "The animal: worm (the original's, of the segments below), a shipped body ("
             + String.join(", ", BodyFile.SHIPPED.subList(1, BodyFile.SHIPPED.size()))
             + ") or a body file of your own (docs/bodies.md). A run's files keep the whole body.",

@@ -119,12 +119,10 @@ final class BodyDrawing {
         return body.part(i).heightPx();
     }
 
-    /**
-     * About how far part i reaches from its centre at any angle, px: half its longer side (a
-     * worm's segment: 10 px). The camera and the labels keep that much room above a part.
-     */
-    double reach(int i) {
-        return Math.max(width(i), height(i)) / 2;
+    /** How far part i of {@code pose} reaches above its centre now, px: a worm's segment 5 px lying flat, 11.2 at most. */
+    double aboveCentre(Pose pose, int i) {
+        double angle = pose.angle(i);
+        return width(i) / 2 * Math.abs(Math.sin(angle)) + height(i) / 2 * Math.abs(Math.cos(angle));
     }
 
     /** The world point, px, of part i of {@code pose} at ({@code alongPx}, {@code acrossPx}) in its own frame. */

@@ -84,8 +84,19 @@ public final class WorldPainter {
     private static final int LABEL_PX = 100;
     /** Room kept above the highest part's centre, px. */
     private static final double HEADROOM_PX = 30;
-    /** Room kept above the farthest a part reaches, px: with a worm's 10 px reach, {@link #HEADROOM_PX}. */
-    private static final double HEADROOM_BEYOND_REACH_PX = 20;
+    /**
+     * Room kept above a part's top edge, px. A worm's segment reaches at most 11.2 px above its
+     * centre, so for the worm the headroom is {@link #HEADROOM_PX}, as it always was.
+     */
+    private static final double HEADROOM_ABOVE_TOP_PX = 18;
+    /** A label's foot lies at least this far above a part's centre, px: a worm segment's height. */
+    private static final double LABEL_ABOVE_CENTRE_PX = BodyPlan.SEGMENT_HEIGHT_PX;
+    /**
+     * Or, above a part reaching higher, this far below its top edge, px (the label's descent
+     * keeps its digits clear of it): a worm's segment, at most 11.2 px, never does, so a worm's
+     * labels stay where they always were.
+     */
+    private static final double LABEL_INTO_TOP_PX = 2;
 
     private final double viewHeightPx;
     private final boolean showContact;
@@ -214,8 +225,8 @@ public final class WorldPainter {
     }
 
     /**
-     * {@code text} above the animal's highest part (at least a worm segment's height above its
-     * centre, more for a part that reaches farther), unless it would overlap a label
+     * {@code text} above the animal's highest part ({@link #LABEL_ABOVE_CENTRE_PX} above its
+     * centre, or for a part that reaches higher, at its top), unless it would overlap a label
      * {@code placed} already.
      */
     private static void label(Graphics2D g, Camera camera, double zoom, ReplayFrame frame, BodyDrawing drawing,
@@ -225,7 +236,7 @@ public final class WorldPainter {
         double top = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.parts(); i++) {
             centre += pose.x(i) / pose.parts();
-            top = Math.min(top, pose.y(i) - Math.max(BodyPlan.SEGMENT_HEIGHT_PX, drawing.reach(i)));
+            top = Math.min(top, pose.y(i) - Math.max(LABEL_ABOVE_CENTRE_PX, drawing.aboveCentre(pose, i) - LABEL_INTO_TOP_PX));
         }
         FontMetrics metrics = g.getFontMetrics();
         float x = (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0);
@@ -294,16 +305,17 @@ public final class WorldPainter {
 
         /**
          * The view following {@code pose}: its centre (the mean of its parts' centres) in the
-         * middle, unless that would show more than the wall; up when a part comes within
-         * {@link #HEADROOM_PX} (or, for a part that reaches farther than a worm's segment, its
-         * reach plus {@link #HEADROOM_BEYOND_REACH_PX}) of the top.
+         * middle, unless that would show more than the wall; up when a part's centre comes
+         * within {@link #HEADROOM_PX} of the top, or its top edge within
+         * {@link #HEADROOM_ABOVE_TOP_PX}.
          */
         static Camera following(Pose pose, BodyDrawing drawing, double visibleWidthPx, double visibleHeightPx) {
             double centre = 0;
             double highest = Double.POSITIVE_INFINITY;
             for (int i = 0; i < pose.parts(); i++) {
                 centre += pose.x(i) / pose.parts();
-                highest = Math.min(highest, pose.y(i) - Math.max(HEADROOM_PX, drawing.reach(i) + HEADROOM_BEYOND_REACH_PX));
+                highest = Math.min(highest, pose.y(i) - Math.max(HEADROOM_PX,
+                        drawing.aboveCentre(pose, i) + HEADROOM_ABOVE_TOP_PX));
             }
             double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
             double top = Math.min(restingTop(visibleHeightPx), highest);
