@@ -158,6 +158,10 @@ abstract class SettingInput {
             }
             list.setSelectedItem(name);
             list.getEditor().setItem(name);
+            // A long name shows from its start, not scrolled to its end.
+            if (list.getEditor().getEditorComponent() instanceof javax.swing.text.JTextComponent editor) {
+                editor.setCaretPosition(0);
+            }
         }
 
         /** The shipped body {@code text} names or is written out in full, or null for another body. */

@@ -258,6 +258,49 @@ final class WindowScenarios {
         await("no joint is ringed once the pointer leaves", () -> onEdt(() -> view.highlightedJoint() == -1));
     }
 
+    /**
+     * A run of a body other than the worm ({@link AnyBodyWindowTest#BODY}: a torso, a head
+     * joined by muscles, a turned tail joined by a servo): the world draws its parts and its
+     * tracked part's dot, the settings name its body, and pointing at the brain's node 2 (the
+     * hip's servo, after the neck's two muscles) names the hip and rings it, joint 1.
+     */
+    static void anyBodyRunIsShown(Path run) throws Exception {
+        openWindow(showing(run));
+        ViewerModel model = window.model();
+        await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        ReplayFrame frame = onEdt(() -> window.replayPanel().world().frame());
+        check(frame != null && frame.body().name().equals("three") && frame.pose().parts() == 3,
+                "the world shows the run's body: " + (frame == null ? null : frame.body().name()));
+        String body = onEdt(() -> String.valueOf(((javax.swing.JComboBox<?>) find(window, SettingsPanel.class)
+                .input(net.geneticreanimation.io.Setting.BODY).component()).getSelectedItem()));
+        check(body.equals("three (this run's)"), "the settings name the run's body: " + body);
+        BufferedImage world = onEdt(() -> picture(window.replayPanel().world()));
+        check(net.geneticreanimation.testing.Pixels.count(world, net.geneticreanimation.render.WorldPainter.WORM_FILL, 3)
+                > 100, "the parts are drawn");
+        check(net.geneticreanimation.testing.Pixels.count(world, net.geneticreanimation.render.WorldPainter.TRACKED_MARK,
+                20) > 3, "the tracked part is dotted");
+
+        SwingUtilities.invokeAndWait(() -> window.replayPanel().world().requestFocusInWindow());
+        await("the focus is in the world", () -> onEdt(() -> window.replayPanel().world().isFocusOwner()));
+        key(KeyEvent.VK_B, 0);
+        BrainView brain = window.replayPanel().brain();
+        await("the brain is shown", () -> onEdt(brain::isShowing));
+        java.awt.Point node = onEdt(() -> {
+            int nodes = net.geneticreanimation.brain.Brain.sideOf(model.replayed().genome().length());
+            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(2, nodes,
+                    brain.getWidth(), brain.getHeight());
+            java.awt.Point origin = brain.getLocationOnScreen();
+            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
+        });
+        robot.mouseMove(node.x, node.y);
+        robot.waitForIdle();
+        WorldView view = window.replayPanel().world();
+        await("the hip, the joint node 2 drives, is ringed", () -> onEdt(() -> view.highlightedJoint() == 1));
+        String role = onEdt(() -> brain.describe(node.x - brain.getLocationOnScreen().x,
+                node.y - brain.getLocationOnScreen().y));
+        check(role.startsWith("node 2: drives joint hip; value "), "the node's role: " + role);
+    }
+
     /** The colour in the middle of each node of the brain view, as it draws itself now. */
     private static String nodeColours(BrainView brain) {
         BufferedImage image = picture(brain);
