@@ -372,8 +372,8 @@ final class FileActions {
         }
         javax.swing.JComboBox<String> size = new javax.swing.JComboBox<>(GIF_SIZES);
         size.setName("gif size");
-        javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {"the worm alone",
-            "its whole generation"});
+        String alone = replayed.config().blueprint().body().isWorm() ? "the worm alone" : "the animal alone";
+        javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {alone, "its whole generation"});
         show.setName("gif shows");
         Optional<Generation> generation = model.replayedGeneration() < 0 ? Optional.empty()
                 : model.generation(model.replayedGeneration());
