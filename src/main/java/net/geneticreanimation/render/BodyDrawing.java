@@ -66,8 +66,22 @@ final class BodyDrawing {
         }
     }
 
+    /**
+     * The last drawing made, for the body it was made of: a replay's frames all share their
+     * track's body, so a window drawing 60 frames a second works each body out once (telling a
+     * worm from another body builds a worm to compare). Immutable, so sharing it across
+     * threads is safe.
+     */
+    private static volatile BodyDrawing last;
+
+    /** The drawing of {@code body}. */
     static BodyDrawing of(BodyDefinition body) {
-        return new BodyDrawing(body);
+        BodyDrawing drawing = last;
+        if (drawing == null || drawing.body != body) {
+            drawing = new BodyDrawing(body);
+            last = drawing;
+        }
+        return drawing;
     }
 
     private static void put(double[] into, int j, double[] xy) {
