@@ -69,8 +69,10 @@ public final class ReplayCommand implements Callable<Integer> {
         boolean check;
 
         @Option(names = "--trace", paramLabel = "CSV",
-                description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
-                        + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
+                description = "With --headless or --gif: write every step's part positions (original pixels, y down) and angles, "
+                        + "and the length of every joint's gap between its two parts' facing ends (px), to CSV: a worm's "
+                        + "columns numbered (x0, ..., gap0, ...), another body's named by its parts and joints (x_torso, "
+                        + "..., gap_hip-1, ...).")
         Path trace;
     }
 
@@ -184,7 +186,7 @@ public final class ReplayCommand implements Callable<Integer> {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
         StringBuilder line = new StringBuilder();
         if (csv != null) {
-            csv.write(traceHeader(saved.config().blueprint().body().partCount()));
+            csv.write(traceHeader(saved.config().blueprint().body()));
         }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
@@ -274,7 +276,8 @@ public final class ReplayCommand implements Callable<Integer> {
             OutputFiles.write("--csv", csvOut(), inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
             summaryOut.println("wrote " + csvOut());
         }
-        printSummary(summaryOut, MotionSummary.of(motions), recorded);
+        boolean worms = populations.stream().allMatch(p -> p.get(0).config().blueprint().body().isWorm());
+        printSummary(summaryOut, MotionSummary.of(motions), recorded, worms ? "worms" : "animals");
         if (check()) {
             summaryOut.println(mismatches == 0 ? "  every recomputed fitness matches the recorded one exactly"
                     : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");
@@ -289,8 +292,9 @@ public final class ReplayCommand implements Callable<Integer> {
                 + legs.alternatingShare() + ',' + legs.takeOffs()).orElse(",,,,,");
     }
 
-    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded) {
-        out.printf(Locale.ROOT, "%d worms, %d failed%n", s.worms(), s.failed());
+    /** The summary of {@code --all}, counting {@code what} ("worms", or "animals" of other bodies). */
+    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded, String what) {
+        out.printf(Locale.ROOT, "%d %s, %d failed%n", s.worms(), what, s.failed());
         out.printf(Locale.ROOT, "  fitness median %.1f px (p10 %.1f, p90 %.1f)%n", s.fitnessMedian(), s.fitnessP10(),
                 s.fitnessP90());
         out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %% (> %.0f px: %.1f %%)%n", MotionSummary.MOVING_PX,
@@ -316,13 +320,21 @@ public final class ReplayCommand implements Callable<Integer> {
         return '"' + text.replace("\"", "\"\"") + '"';
     }
 
-    private static String traceHeader(int segments) {
+    /**
+     * The CSV header of {@code --trace} for {@code body}: x, y and angle of each part, then the
+     * gap of each joint. A worm's columns are numbered (x0, y0, angle0, ..., gap0, ...); any other
+     * body's are named by its parts and joints (x_torso, ..., gap_hip-1, ...), which a body file
+     * keeps to letters, digits, - and _, so they need no quoting.
+     */
+    static String traceHeader(BodyDefinition body) {
+        boolean worm = body.isWorm();
         StringBuilder header = new StringBuilder("step,fitness");
-        for (int i = 0; i < segments; i++) {
-            header.append(",x").append(i).append(",y").append(i).append(",angle").append(i);
+        for (int i = 0; i < body.partCount(); i++) {
+            String part = worm ? Integer.toString(i) : "_" + body.part(i).name();
+            header.append(",x").append(part).append(",y").append(part).append(",angle").append(part);
         }
-        for (int gap = 0; gap < segments - 1; gap++) {
-            header.append(",gap").append(gap);
+        for (int gap = 0; gap < body.jointCount(); gap++) {
+            header.append(",gap").append(worm ? Integer.toString(gap) : "_" + body.joint(gap).name());
         }
         return header.append('\n').toString();
     }
