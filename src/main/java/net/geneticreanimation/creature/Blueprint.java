@@ -16,8 +16,11 @@ import net.geneticreanimation.brain.BrainLayout;
  * @param sensors   what the brain is fed each step
  * @param freeNodes nodes beyond max(inputs, outputs)
  * @param joint     the run's joint kind, for every joint without a drive of its own
+ * @param evolvesBody whether genomes carry body genes after the weights ({@link BodyGenes}):
+ *                  {@code body} is then the starting body, and each genome's own is
+ *                  {@link #expressedIn}
  */
-public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
+public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint, boolean evolvesBody) {
     public static final Blueprint ORIGINAL = new Blueprint(BodyDefinition.WORM, Sensors.ORIGINAL, 1);
 
     public Blueprint {
@@ -27,6 +30,11 @@ public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, Joi
         brainOf(body, sensors, freeNodes, joint);
     }
 
+    /** A blueprint of a fixed body. */
+    public Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
+        this(body, sensors, freeNodes, joint, false);
+    }
+
     /** A blueprint whose joints are the original's rod and spring (unless the body says otherwise). */
     public Blueprint(BodyDefinition body, Sensors sensors, int freeNodes) {
         this(body, sensors, freeNodes, JointKind.ORIGINAL);
@@ -34,12 +42,38 @@ public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, Joi
 
     /** This blueprint with the run's joint {@code kind}. */
     public Blueprint forJoint(JointKind kind) {
-        return new Blueprint(body, sensors, freeNodes, kind);
+        return new Blueprint(body, sensors, freeNodes, kind, evolvesBody);
     }
 
-    /** This blueprint with another body. */
+    /** This blueprint with another (fixed) body. */
     public Blueprint withBody(BodyDefinition other) {
-        return new Blueprint(other, sensors, freeNodes, joint);
+        return new Blueprint(other, sensors, freeNodes, joint, false);
+    }
+
+    /** This blueprint with its body evolving from {@code body} (true) or fixed (false). */
+    public Blueprint evolvingBody(boolean evolves) {
+        return new Blueprint(body, sensors, freeNodes, joint, evolves);
+    }
+
+    /** The body genes of this blueprint's genomes: {@link BodyGenes#count()} of them when the body evolves, else none. */
+    public int bodyGenes() {
+        return evolvesBody ? new BodyGenes(body).count() : 0;
+    }
+
+    /**
+     * The blueprint of the creature {@code genes} make: this one when the body is fixed, else
+     * one with the body the genes after the weights express ({@link BodyGenes}), fixed.
+     */
+    public Blueprint expressedIn(double[] genes) {
+        if (!evolvesBody) {
+            return this;
+        }
+        return withBody(new BodyGenes(body).express(genes, brain().genomeLength()));
+    }
+
+    /** The brain's weights of {@code genes}: the first {@link #brain()}'s genome length of them. */
+    public double[] weights(double[] genes) {
+        return java.util.Arrays.copyOf(genes, brain().genomeLength());
     }
 
     private static BrainLayout brainOf(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
@@ -91,8 +125,8 @@ public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, Joi
         return brainOf(body, sensors, freeNodes, joint);
     }
 
-    /** The number of weights a genome for these creatures has. */
+    /** The number of genes a genome for these creatures has: the weights, then any body genes. */
     public int genomeLength() {
-        return brain().genomeLength();
+        return brain().genomeLength() + bodyGenes();
     }
 }

@@ -289,7 +289,8 @@ final class FileActions {
             OutputFiles.check("", file, List.of());
             OutputFiles.check("", settings, List.of());
             AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
-            PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())));
+            PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())),
+                    replayable.config().blueprint().bodyGenes());
             model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
         } catch (OutputFiles.Refused e) {
             showProblem("Cannot save", e.getMessage());

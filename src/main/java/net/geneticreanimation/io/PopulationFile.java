@@ -36,6 +36,12 @@ import net.geneticreanimation.evolution.Individual;
  */
 public final class PopulationFile {
     public static final String HEADER = "#   populationeSize\n#   genotypeSize\n# * fitness genotype\n";
+    /**
+     * The fourth comment line of a file whose genomes carry body genes after the weights
+     * (evolve-body runs), followed by their count: the format's second version. The original's
+     * files, and ours of fixed bodies, have no such line.
+     */
+    public static final String BODY_GENES = "bodyGenes";
     /** Guards against absurd sizes before any memory is spent on them. */
     public static final int MAX_POPULATION = 100_000;
     public static final int MAX_GENOTYPE = 10_000;
@@ -55,13 +61,21 @@ public final class PopulationFile {
     public record Entry(double recordedFitness, Genome genome) {
     }
 
-    /** The file's text for {@code individuals}, in order. */
+    /** The file's text for {@code individuals} of fixed bodies (no body genes), in order. */
     public static String format(List<Individual> individuals) {
+        return format(individuals, 0);
+    }
+
+    /** The file's text for {@code individuals}, whose genomes end in {@code bodyGenes} body genes, in order. */
+    public static String format(List<Individual> individuals, int bodyGenes) {
         if (individuals.isEmpty()) {
             throw new IllegalArgumentException("nothing to write");
         }
         int length = individuals.get(0).genome().length();
         StringBuilder text = new StringBuilder(HEADER);
+        if (bodyGenes > 0) {
+            text.append("#   ").append(BODY_GENES).append(' ').append(bodyGenes).append('\n');
+        }
         text.append(individuals.size()).append('\n').append(length).append('\n');
         for (Individual individual : individuals) {
             if (individual.genome().length() != length) {
@@ -81,13 +95,18 @@ public final class PopulationFile {
         AtomicFiles.write(file, format(individuals));
     }
 
+    /** Writes {@code individuals}, whose genomes end in {@code bodyGenes} body genes, atomically to {@code file}. */
+    public static void write(Path file, List<Individual> individuals, int bodyGenes) throws IOException {
+        AtomicFiles.write(file, format(individuals, bodyGenes));
+    }
+
     /**
      * Reads a population file whose genomes must have {@code genomeLength} genes.
      *
      * @throws InputFileException naming the file and line of the first problem
      */
     public static List<Entry> read(Path file, int genomeLength) throws InputFileException {
-        return readKeepingBytes(file, genomeLength, "").entries();
+        return readKeepingBytes(file, genomeLength, -1, "").entries();
     }
 
     /**
@@ -115,18 +134,22 @@ public final class PopulationFile {
      * @throws InputFileException naming the file and line of the first problem
      */
     public static Contents readKeepingBytes(Path file, RunConfig config) throws InputFileException {
-        return readKeepingBytes(file, config.genomeLength(), config.brainSettings());
+        return readKeepingBytes(file, config.genomeLength(), config.blueprint().bodyGenes(), config.brainSettings());
     }
 
-    /** As {@link #readKeepingBytes(Path, RunConfig)}, for {@code genomeLength} genes that {@code settings} (or "") imply. */
-    private static Contents readKeepingBytes(Path file, int genomeLength, String settings) throws InputFileException {
+    /**
+     * As {@link #readKeepingBytes(Path, RunConfig)}, for {@code genomeLength} genes, {@code bodyGenes}
+     * of them body genes (−1: as the file says), that {@code settings} (or "") imply.
+     */
+    private static Contents readKeepingBytes(Path file, int genomeLength, int bodyGenes, String settings)
+            throws InputFileException {
         byte[] bytes = InputFiles.read(file, MAX_FILE_BYTES, "population file");
         // ISO-8859-1 maps every byte to a character, so binary junk reaches the parser and is
         // reported with its line instead of failing as a decoding error. The reader decodes as
         // it goes: the text is never held beside the bytes.
         try (BufferedReader reader = new BufferedReader(new InputStreamReader(new ByteArrayInputStream(bytes),
                 StandardCharsets.ISO_8859_1))) {
-            return new Contents(new Parser(file, reader, genomeLength, settings).parse(), bytes);
+            return new Contents(new Parser(file, reader, genomeLength, bodyGenes, settings).parse(), bytes);
         } catch (IOException e) {
             throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
         }
@@ -136,14 +159,34 @@ public final class PopulationFile {
         private final Path file;
         private final BufferedReader reader;
         private final int genomeLength;
+        private final int bodyGenes;
         private final String settings;
         private int lineNumber;
 
-        Parser(Path file, BufferedReader reader, int genomeLength, String settings) {
+        Parser(Path file, BufferedReader reader, int genomeLength, int bodyGenes, String settings) {
             this.file = file;
             this.reader = reader;
             this.genomeLength = genomeLength;
+            this.bodyGenes = bodyGenes;
             this.settings = settings;
+        }
+
+        /** The count of a fourth comment line "#   bodyGenes K", or 0 when the next line is no comment (left unread). */
+        private int readBodyGenes() throws IOException, InputFileException {
+            reader.mark(MAX_LINE_CHARS + 2);
+            String line = readLine();
+            if (line == null || !line.startsWith("#")) {
+                reader.reset();
+                return 0;
+            }
+            lineNumber++;
+            String[] words = WHITE_SPACE.split(line.substring(1).strip());
+            Long count = words.length == 2 && words[0].equals(BODY_GENES) ? Numbers.integer(words[1]) : null;
+            if (count == null || count < 1 || count > MAX_GENOTYPE) {
+                throw error("a fourth header comment line must be '#   " + BODY_GENES + " N' (the body genes after "
+                        + "the weights), found '" + Numbers.excerpt(line) + "'");
+            }
+            return (int) (long) count;
         }
 
         List<Entry> parse() throws IOException, InputFileException {
@@ -157,10 +200,22 @@ public final class PopulationFile {
                             + Numbers.excerpt(line) + "'");
                 }
             }
+            int fileBodyGenes = readBodyGenes();
             int population = readSize("population size", MAX_POPULATION);
             int genotype = readSize("genotype size", MAX_GENOTYPE);
-            if (!isSquare(genotype)) {
-                throw error("genotype size " + genotype + " is not a square N x N (the brain is fully connected)");
+            if (!isSquare(genotype - fileBodyGenes)) {
+                throw error(fileBodyGenes == 0
+                        ? "genotype size " + genotype + " is not a square N x N (the brain is fully connected)"
+                        : "genotype size " + genotype + " less its " + fileBodyGenes + " body genes is not a square "
+                        + "N x N (the brain is fully connected)");
+            }
+            if (bodyGenes >= 0 && fileBodyGenes != bodyGenes) {
+                throw error(fileBodyGenes == 0
+                        ? "holds no body genes, but these settings evolve the body and need " + bodyGenes
+                        + " after the weights (" + settings + ")"
+                        : "holds " + fileBodyGenes + " body genes (an evolve-body run's), but these settings need "
+                        + (bodyGenes == 0 ? "none (evolve-body=false)" : bodyGenes) + (settings.isEmpty() ? ""
+                        : " (" + settings + ")"));
             }
             if (genotype != genomeLength) {
                 throw error("genotype size " + genotype + " does not fit the worm, which needs "

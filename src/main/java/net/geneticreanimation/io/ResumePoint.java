@@ -87,7 +87,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             return rebuilt(directory, config, version);
         }
         List<StatsFile.Row> statsRows = StatsFile.read(statsFile, config);
-        RunFolder folder = reopen(directory, statsRows);
+        RunFolder folder = reopen(directory, config, statsRows);
         if (statsRows.isEmpty()) {
             return new ResumePoint(folder, config, Optional.empty(), readStartPopulation(directory, config), version,
                     false);
@@ -112,7 +112,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             last = readGeneration(directory.resolve(RunFolder.generationFileName(g)), g, config);
             rows.add(StatsFile.Row.of(last));
         }
-        return new ResumePoint(reopen(directory, rows), config, Optional.of(last), Optional.empty(), version,
+        return new ResumePoint(reopen(directory, config, rows), config, Optional.of(last), Optional.empty(), version,
                 true);
     }
 
@@ -208,7 +208,8 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             Files.deleteIfExists(file);
         }
         if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
-            PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()));
+            PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()),
+                    config.blueprint().bodyGenes());
         }
     }
 
@@ -248,9 +249,10 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
     }
 
-    private static RunFolder reopen(Path directory, List<StatsFile.Row> rows) throws InputFileException {
+    private static RunFolder reopen(Path directory, RunConfig config, List<StatsFile.Row> rows)
+            throws InputFileException {
         try {
-            return RunFolder.reopen(directory, rows);
+            return RunFolder.reopen(directory, config, rows);
         } catch (IOException e) {
             throw new InputFileException(directory, 0, "cannot read the folder: " + e.getMessage(), e);
         }

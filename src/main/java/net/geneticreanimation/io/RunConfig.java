@@ -81,7 +81,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 draft.elite);
         PhysicsSettings physics = draft.physics.build();
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
-                draft.freeNodes, physics.joint());
+                draft.freeNodes, physics.joint(), draft.evolveBody);
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
     }
 
@@ -100,6 +100,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         int elite;
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
+        boolean evolveBody;
         int segments;
         List<SensorKind> inputs;
         int sinePeriod;
@@ -137,7 +138,9 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         return joint + body + ", "
                 + Setting.INPUTS.key() + "=" + Setting.INPUTS.textIn(this) + ", "
                 + Setting.FREE_NODES.key() + "=" + Setting.FREE_NODES.textIn(this) + ": "
-                + blueprint.brain().nodes() + " nodes";
+                + blueprint.brain().nodes() + " nodes"
+                + (blueprint.evolvesBody() ? ", " + Setting.EVOLVE_BODY.key() + "=true: " + blueprint.bodyGenes()
+                + " body genes" : "");
     }
 
     /** This config with another population size (and the elite cut to fit it). */

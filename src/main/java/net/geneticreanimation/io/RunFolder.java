@@ -51,10 +51,13 @@ public final class RunFolder {
     /** Held from {@link #create} until {@link #claim} hands it on; null otherwise. */
     private RunClaim claim;
     private final List<StatsFile.Row> statsRows = new ArrayList<>();
+    /** The body genes at the end of every genome of the run: its population files say so in their header. */
+    private final int bodyGenes;
 
-    private RunFolder(Path directory, Object identity) {
+    private RunFolder(Path directory, Object identity, int bodyGenes) {
         this.directory = directory;
         this.identity = identity;
+        this.bodyGenes = bodyGenes;
     }
 
     /**
@@ -93,7 +96,7 @@ public final class RunFolder {
         } catch (IOException e) {
             throw new OutputFiles.Refused(directory + ": cannot create the folder: " + AtomicFiles.reason(e));
         }
-        RunFolder folder = new RunFolder(directory, identity(directory));
+        RunFolder folder = new RunFolder(directory, identity(directory), config.blueprint().bodyGenes());
         // Claimed before anything is written, so that of two runs started on one folder at once,
         // one writes it and the other is refused; the claim is handed to the run that writes the
         // folder (see #claim), so that no other process can slip in between.
@@ -284,8 +287,8 @@ public final class RunFolder {
     }
 
     /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
-    static RunFolder reopen(Path directory, List<StatsFile.Row> statsRows) throws IOException {
-        RunFolder folder = new RunFolder(directory, identity(directory));
+    static RunFolder reopen(Path directory, RunConfig config, List<StatsFile.Row> statsRows) throws IOException {
+        RunFolder folder = new RunFolder(directory, identity(directory), config.blueprint().bodyGenes());
         folder.statsRows.addAll(statsRows);
         return folder;
     }
@@ -361,8 +364,8 @@ public final class RunFolder {
     /** Writes one finished generation: its population, its best, and the statistics so far. */
     public void record(Generation generation) throws IOException {
         checkUnchanged();
-        PopulationFile.write(generationFile(generation.number()), generation.individuals());
-        PopulationFile.write(bestFile(generation.number()), List.of(generation.best()));
+        PopulationFile.write(generationFile(generation.number()), generation.individuals(), bodyGenes);
+        PopulationFile.write(bestFile(generation.number()), List.of(generation.best()), bodyGenes);
         List<StatsFile.Row> rows = new ArrayList<>(statsRows);
         rows.add(StatsFile.Row.of(generation));
         StatsFile.write(directory.resolve(STATS), rows);

@@ -151,6 +151,12 @@ public final class Setting<T> implements Keyed {
             + "travel is the fitness. The original's worm has 5.",
             c -> c.blueprint().body().isWorm() ? c.blueprint().body().partCount() : BodyPlan.ORIGINAL.segments(),
             (d, v) -> d.segments = v, "5");
+    public static final Setting<Boolean> EVOLVE_BODY = new Setting<>("evolve-body", Group.BODY, new SettingType.Flag(),
+            "false", "BOOLEAN", true,
+            "Evolve the body with the brain: each genome carries, after the weights, a width and a height gene "
+            + "per part and a place gene per joint, which make its own body from the body above (each side from "
+            + "half to one and a half times the start). See docs/bodies.md.",
+            c -> c.blueprint().evolvesBody(), (d, v) -> d.evolveBody = v, "false");
     public static final Setting<List<SensorKind>> INPUTS = new Setting<>("inputs", Group.BODY,
             SettingType.Named.listOf(SensorKind.ALL), "height", "LIST", true,
             "What the brain senses each step, fed to its first nodes in this order: " + SensorKind.described()

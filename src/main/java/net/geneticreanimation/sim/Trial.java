@@ -31,6 +31,7 @@ public final class Trial {
     public static final double SANE_SPEED_PX_PER_S = 5.0e3;
 
     private final Arena arena;
+    private final Blueprint blueprint;
     private final Creature creature;
     private final Brain brain;
     private final double startXPx;
@@ -49,12 +50,14 @@ public final class Trial {
      */
     public Trial(Genome genome, Arena arena, Blueprint blueprint) {
         if (genome.length() != blueprint.genomeLength()) {
-            throw new IllegalArgumentException("the worm needs " + blueprint.genomeLength()
-                    + " weights, the genome has " + genome.length());
+            throw new IllegalArgumentException("the creature needs " + blueprint.genomeLength()
+                    + " genes, the genome has " + genome.length());
         }
         this.arena = arena;
-        this.creature = arena.addAnimal(blueprint);
-        this.brain = new Brain(blueprint.brain(), genome.genes());
+        double[] genes = genome.genes();
+        this.blueprint = blueprint.expressedIn(genes);
+        this.creature = arena.addAnimal(this.blueprint);
+        this.brain = new Brain(blueprint.brain(), blueprint.weights(genes));
         this.startXPx = creature.trackedXPx();
         this.settings = arena.settings();
     }
@@ -128,6 +131,11 @@ public final class Trial {
     /** The creature as it is now, read live (no copy, unlike {@link #pose}); changes as the trial advances. */
     public SensedBody body() {
         return creature;
+    }
+
+    /** What the creature was built from: its own body, when the run evolves bodies. */
+    public Blueprint blueprint() {
+        return blueprint;
     }
 
     /** How many nodes the brain has. */
