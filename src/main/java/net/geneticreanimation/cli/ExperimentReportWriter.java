@@ -6,14 +6,19 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.experiment.ArmResult;
 import net.geneticreanimation.experiment.Experiment;
 import net.geneticreanimation.experiment.ExperimentReport;
 import net.geneticreanimation.experiment.ExperimentResults;
+import net.geneticreanimation.experiment.RunResult;
+import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.render.BandChart;
+import net.geneticreanimation.render.BodySheet;
 import net.geneticreanimation.render.ChartLook;
 
 /** {@code experiment --report}: writes report.md, summary.csv, runs.csv and the chart, into the experiment's folder or a comparison's. */
@@ -41,12 +46,45 @@ final class ExperimentReportWriter {
         }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
+        List<String> sheets = writeBodySheets(experiment, report, into);
         AtomicFiles.write(into.resolve(ExperimentReport.SUMMARY), report.summaryCsv());
         AtomicFiles.write(into.resolve(ExperimentReport.RUNS), report.runsCsv());
         AtomicFiles.write(into.resolve(ExperimentReport.MARKDOWN), report.markdown());
-        console.printf(Locale.ROOT, "%d of %d runs finished; wrote %s, %s, %s and %s%n", report.finished(),
+        console.printf(Locale.ROOT, "%d of %d runs finished; wrote %s, %s, %s and %s%s%n", report.finished(),
                 report.expected(), into.resolve(ExperimentReport.MARKDOWN), ExperimentReport.SUMMARY,
-                ExperimentReport.RUNS, ExperimentReport.BEST_FITNESS_CHART);
+                ExperimentReport.RUNS, ExperimentReport.BEST_FITNESS_CHART,
+                sheets.isEmpty() ? "" : ", and the final bests' bodies: " + String.join(", ", sheets));
         return Main.OK;
+    }
+
+    /** The file of an arm's final bests' bodies: for arms that evolve bodies. */
+    static String bodySheetName(String arm) {
+        return "bodies-" + arm + ".png";
+    }
+
+    /**
+     * For every arm whose runs evolve bodies, a picture of its finished runs' final bests'
+     * bodies, by seed, over the starting body; the names of the files written.
+     */
+    private static List<String> writeBodySheets(Experiment experiment, ExperimentReport report, Path into)
+            throws IOException {
+        List<String> written = new java.util.ArrayList<>();
+        for (ArmResult arm : report.arms()) {
+            if (arm.runs().isEmpty()) {
+                continue;
+            }
+            RunConfig config = experiment.config(arm.runs().get(0).task());
+            if (!config.blueprint().evolvesBody()) {
+                continue;
+            }
+            String name = bodySheetName(arm.arm().name());
+            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+            List<BodyDefinition> bodies = arm.runs().stream().map(RunResult::body).toList();
+            List<String> labels = arm.runs().stream().map(run -> String.format(Locale.ROOT, "seed %d: %.0f px",
+                    run.task().seed(), run.finalBest())).toList();
+            ChartLook.writePng(into.resolve(name), BodySheet.draw(config.blueprint().body(), bodies, labels));
+            written.add(name);
+        }
+        return written;
     }
 }

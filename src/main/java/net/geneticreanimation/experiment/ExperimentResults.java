@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
@@ -62,7 +63,10 @@ public final class ExperimentResults {
             return null;
         }
         Path best = folder.resolve(RunFolder.bestFileName(config.generations() - 1));
-        return new RunResult(task, rows, replayBest(best, config).gait());
+        Motion motion = replayBest(best, config);
+        BodyDefinition body = config.blueprint().expressedIn(PopulationFile.read(best, config).get(0).genome().genes())
+                .body();
+        return new RunResult(task, rows, motion.gait(), body);
     }
 
     /**

@@ -1,6 +1,7 @@
 package net.geneticreanimation.experiment;
 
 import java.util.List;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.io.StatsFile;
 
 /**
@@ -8,8 +9,9 @@ import net.geneticreanimation.io.StatsFile;
  * best worm. Immutable.
  *
  * @param gait the gait of the last generation's best, replayed ({@code sim.Gait} names, or "failed")
+ * @param body the body of the last generation's best: its own, when the run evolves bodies
  */
-public record RunResult(Experiment.Task task, List<StatsFile.Row> rows, String gait) {
+public record RunResult(Experiment.Task task, List<StatsFile.Row> rows, String gait, BodyDefinition body) {
     public RunResult {
         rows = List.copyOf(rows);
         if (rows.isEmpty()) {

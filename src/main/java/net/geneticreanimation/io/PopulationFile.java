@@ -162,6 +162,8 @@ public final class PopulationFile {
         private final int bodyGenes;
         private final String settings;
         private int lineNumber;
+        /** The line of the body genes' count, or 0 if the file has none. */
+        private int bodyGenesLine;
 
         Parser(Path file, BufferedReader reader, int genomeLength, int bodyGenes, String settings) {
             this.file = file;
@@ -173,13 +175,15 @@ public final class PopulationFile {
 
         /** The count of a fourth comment line "#   bodyGenes K", or 0 when the next line is no comment (left unread). */
         private int readBodyGenes() throws IOException, InputFileException {
-            reader.mark(MAX_LINE_CHARS + 2);
-            String line = readLine();
-            if (line == null || !line.startsWith("#")) {
-                reader.reset();
+            reader.mark(1);
+            int first = reader.read();
+            reader.reset();
+            if (first != '#') {
                 return 0;
             }
+            String line = readLine();
             lineNumber++;
+            bodyGenesLine = lineNumber;
             String[] words = WHITE_SPACE.split(line.substring(1).strip());
             Long count = words.length == 2 && words[0].equals(BODY_GENES) ? Numbers.integer(words[1]) : null;
             if (count == null || count < 1 || count > MAX_GENOTYPE) {
@@ -210,12 +214,13 @@ public final class PopulationFile {
                         + "N x N (the brain is fully connected)");
             }
             if (bodyGenes >= 0 && fileBodyGenes != bodyGenes) {
-                throw error(fileBodyGenes == 0
-                        ? "holds no body genes, but these settings evolve the body and need " + bodyGenes
-                        + " after the weights (" + settings + ")"
-                        : "holds " + fileBodyGenes + " body genes (an evolve-body run's), but these settings need "
-                        + (bodyGenes == 0 ? "none (evolve-body=false)" : bodyGenes) + (settings.isEmpty() ? ""
-                        : " (" + settings + ")"));
+                if (fileBodyGenes == 0) {
+                    throw error("holds no body genes, but these settings evolve the body and need " + bodyGenes
+                            + " after the weights (" + settings + ")");
+                }
+                throw new InputFileException(file, bodyGenesLine, "holds " + fileBodyGenes + " body genes (an "
+                        + "evolve-body run's), but these settings " + (bodyGenes == 0 ? "evolve no body (evolve-body="
+                        + "false)" : "need " + bodyGenes + " (" + settings + ")"));
             }
             if (genotype != genomeLength) {
                 throw error("genotype size " + genotype + " does not fit the worm, which needs "

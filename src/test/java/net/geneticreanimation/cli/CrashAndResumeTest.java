@@ -77,6 +77,21 @@ class CrashAndResumeTest {
     }
 
     @Test
+    void anEvolvingQuadrupedKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
+        int generations = 30;
+        SmallRuns.Evolve bodies = RUN.and("--body", "quadruped", "--evolve-body", "true", "--generations",
+                Integer.toString(generations));
+        Path whole = bodies.into(temp.resolve("whole"));
+        Path folder = Files.createDirectories(temp.resolve("killed-bodies"));
+        killAfter(GeneticReanimation.start(temp.resolve("logs"), bodies.args(folder)), folder, 8, generations);
+
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
+
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertIdentical(folder, whole);
+    }
+
+    @Test
     void aTerminatedRunStopsCleanlySaysHowToResumeAndResumesToTheSameBytes() throws Exception {
         Path folder = Files.createDirectories(temp.resolve("terminated"));
         Path logs = temp.resolve("logs");
