@@ -17,6 +17,7 @@ import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunFolder;
@@ -72,6 +73,11 @@ public final class ReplayCommand implements Callable<Integer> {
                 description = "With --headless or --gif: write every step's segment positions (original pixels, y down) and angles, "
                         + "and the length of every gap between neighbouring segments' facing ends (px), to CSV.")
         Path trace;
+
+        @Option(names = "--save-body", paramLabel = "OUT.body",
+                description = "With --headless or --gif: also write the genome's own body as a body file (an evolve-body "
+                        + "run's individual has a body of its own), to evolve or replay it as a fixed body.")
+        Path saveBody;
     }
 
     /** Where a replay without a window goes. */
@@ -111,6 +117,10 @@ public final class ReplayCommand implements Callable<Integer> {
 
     private Path trace() {
         return simulation == null ? null : simulation.trace;
+    }
+
+    private Path saveBody() {
+        return simulation == null ? null : simulation.saveBody;
     }
 
     private boolean check() {
@@ -154,6 +164,19 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         if (trace() != null && gif() != null && OutputFiles.sameFile(trace(), gif())) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif());
+        }
+        if (saveBody() != null) {
+            OutputFiles.check("--save-body", saveBody(), inputs());
+            for (Path other : java.util.Arrays.asList(trace(), gif())) {
+                if (other != null && OutputFiles.sameFile(saveBody(), other)) {
+                    throw new CommandLine.ParameterException(spec.commandLine(), "--save-body and another output name "
+                            + "the same file " + other);
+                }
+            }
+            BodyDefinition own = saved.config().blueprint().expressedIn(saved.genome().genes()).body();
+            AtomicFiles.write(saveBody(), "# The body of " + saved.file() + " (individual " + saved.index() + ")\n"
+                    + BodyFile.format(own));
+            spec.commandLine().getOut().println("Wrote its body to " + saveBody());
         }
         if (!headless() && gif() == null) {
             return GuiCommand.openWindow(spec, saved);
