@@ -1,0 +1,116 @@
+package net.geneticreanimation.io;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.stream.Stream;
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.sim.Trial;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.FieldSource;
+
+/**
+ * The animals shipped in config/bodies: each is read from the program and from its file alike
+ * and is a valid body; the worm and the snake are the built-in chains, the snake moving bit for
+ * bit as the worm of 12 segments; and each evolves and replays exactly.
+ */
+class ShippedBodiesTest {
+    private static final Path BODIES = Path.of("config", "bodies");
+    static final List<String> SHIPPED = BodyFile.SHIPPED;
+
+    @TempDir
+    Path temp;
+
+    @Test
+    void configBodiesHoldsExactlyTheShippedBodies() throws IOException {
+        try (Stream<Path> files = Files.list(BODIES)) {
+            assertThat(files.map(file -> file.getFileName().toString()))
+                    .containsExactlyInAnyOrderElementsOf(SHIPPED.stream().map(name -> name + ".body").toList());
+        }
+    }
+
+    @ParameterizedTest
+    @FieldSource("SHIPPED")
+    void everyShippedBodyReadsAsItsFileAndIsValid(String name) throws Exception {
+        BodyDefinition shipped = BodyFile.shipped(name);
+
+        assertThat(shipped.name()).isEqualTo(name);
+        assertThat(BodyFile.read(BODIES.resolve(name + ".body"))).as("the jar's copy is the file").isEqualTo(shipped);
+        assertThat(BodyDefinition.problem(shipped.name(), shipped.parts(), shipped.joints(), shipped.tracked())).isEmpty();
+        assertThat(shipped.partCount()).isBetween(BodyDefinition.MIN_PARTS, BodyDefinition.MAX_PARTS);
+        assertThat(BodyFile.parseInline(BodyFile.inline(shipped), "test")).as("its inline form").isEqualTo(shipped);
+    }
+
+    @Test
+    void theWormIsTheBuiltInChainOfFiveAndTheDefaultBody() throws Exception {
+        BodyDefinition worm = BodyFile.shipped("worm");
+
+        assertThat(worm).isEqualTo(BodyDefinition.chain(5)).isEqualTo(BodyDefinition.WORM);
+        assertThat(worm.isWorm()).isTrue();
+        assertThat(RunConfig.defaults().blueprint().body()).isEqualTo(worm);
+        assertThat(config("body=worm").blueprint().body()).isEqualTo(worm);
+    }
+
+    @Test
+    void theSnakeIsTheWormOfTwelveSegmentsAndMovesAsItDoesBitForBit() throws Exception {
+        assertThat(BodyFile.shipped("snake-12").named("worm")).isEqualTo(BodyDefinition.chain(12));
+
+        RunConfig snake = config("body=snake-12");
+        RunConfig worm12 = config("body=worm\nsegments=12");
+        assertThat(snake.blueprint().body().name()).isEqualTo("snake-12");
+        assertThat(worm12.blueprint().body()).isEqualTo(BodyDefinition.chain(12));
+        assertThat(snake.genomeLength()).isEqualTo(worm12.genomeLength());
+        SplittableRandom random = new SplittableRandom(24);
+        for (int g = 0; g < 2; g++) {
+            Genome genome = Genome.random(snake.genomeLength(), random.split());
+            Trial snakeTrial = new Trial(genome, snake.physics(), snake.blueprint());
+            Trial wormTrial = new Trial(genome, worm12.physics(), worm12.blueprint());
+            for (int step = 1; step <= 600; step++) {
+                snakeTrial.advance(1);
+                wormTrial.advance(1);
+                Pose a = snakeTrial.pose();
+                Pose b = wormTrial.pose();
+                assertThat(a.xPx()).as("x, genome %d, step %d", g, step).containsExactly(b.xPx());
+                assertThat(a.yPx()).as("y, genome %d, step %d", g, step).containsExactly(b.yPx());
+                assertThat(a.angle()).as("angle, genome %d, step %d", g, step).containsExactly(b.angle());
+                assertThat(a.touching()).as("contact, genome %d, step %d", g, step).containsExactly(b.touching());
+            }
+            assertThat(snakeTrial.score()).isEqualTo(wormTrial.score());
+        }
+    }
+
+    @ParameterizedTest
+    @FieldSource("SHIPPED")
+    void everyShippedBodyEvolvesAndItsBestReplaysExactly(String name) throws IOException {
+        Path run = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan", "400",
+                "--generations", "2", "--threads", "1").into(temp.resolve(name));
+
+        BodyDefinition body = BodyFile.shipped(name);
+        assertThat(Files.readAllLines(run.resolve(RunFolder.SETTINGS))).as("the run keeps the whole body, the worm its name")
+                .contains("body=" + (body.isWorm() ? "worm" : BodyFile.inline(body)));
+        List<String> stats = Files.readAllLines(run.resolve(RunFolder.STATS));
+        assertThat(stats).hasSize(3);
+        assertThat(stats.subList(1, stats.size())).as("failed simulations").allMatch(line -> line.endsWith(",0"));
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay",
+                run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
+        assertThat(replay.out()).contains("exact match");
+    }
+
+    /** The built-in defaults under the settings file {@code text}. */
+    private RunConfig config(String text) throws Exception {
+        Path file = Files.createTempFile(temp, "settings", ".properties");
+        Files.writeString(file, text + "\n");
+        return RunConfig.layered(SettingsFile.defaults(), List.of(file), SettingValues.empty());
+    }
+}
