@@ -17,6 +17,7 @@ import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunFolder;
@@ -74,6 +75,11 @@ public final class ReplayCommand implements Callable<Integer> {
                         + "columns numbered (x0, ..., gap0, ...), another body's named by its parts and joints (x_torso, "
                         + "..., gap_hip-1, ...).")
         Path trace;
+
+        @Option(names = "--save-body", paramLabel = "OUT.body",
+                description = "With --headless or --gif: also write the genome's own body as a body file (an evolve-body "
+                        + "run's individual has a body of its own), to evolve or replay it as a fixed body.")
+        Path saveBody;
     }
 
     /** Where a replay without a window goes. */
@@ -114,6 +120,10 @@ public final class ReplayCommand implements Callable<Integer> {
 
     private Path trace() {
         return simulation == null ? null : simulation.trace;
+    }
+
+    private Path saveBody() {
+        return simulation == null ? null : simulation.saveBody;
     }
 
     private boolean check() {
@@ -158,6 +168,19 @@ public final class ReplayCommand implements Callable<Integer> {
         if (trace() != null && gif() != null && OutputFiles.sameFile(trace(), gif())) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--trace and --gif name the same file " + gif());
         }
+        if (saveBody() != null) {
+            OutputFiles.check("--save-body", saveBody(), inputs());
+            for (Path other : java.util.Arrays.asList(trace(), gif())) {
+                if (other != null && OutputFiles.sameFile(saveBody(), other)) {
+                    throw new CommandLine.ParameterException(spec.commandLine(), "--save-body and another output name "
+                            + "the same file " + other);
+                }
+            }
+            BodyDefinition own = saved.config().blueprint().expressedIn(saved.genome().genes()).body();
+            AtomicFiles.write(saveBody(), "# The body of " + saved.file() + " (individual " + saved.index() + ")\n"
+                    + BodyFile.format(own));
+            spec.commandLine().getOut().println("Wrote its body to " + saveBody());
+        }
         if (!headless() && gif() == null) {
             return GuiCommand.openWindow(spec, saved);
         }
@@ -168,7 +191,7 @@ public final class ReplayCommand implements Callable<Integer> {
         Gait gait = null;
         if (headless() || trace() != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
-            gait = new Gait(saved.config().blueprint().body(), saved.config().physics().joint());
+            gait = new Gait(trial.blueprint().body(), saved.config().physics().joint());
             if (trace() != null) {
                 // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
                 Gait observed = gait;
@@ -193,7 +216,7 @@ public final class ReplayCommand implements Callable<Integer> {
             gait.observe(pose);
             if (csv != null) {
                 line.setLength(0);
-                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, saved.config().blueprint().body());
+                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body());
                 csv.append(line);
             }
         }
