@@ -1,6 +1,7 @@
 package net.geneticreanimation.sim;
 
 import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.SensedBody;
 import net.geneticreanimation.evolution.Genome;
@@ -57,6 +58,8 @@ public final class ReplayTrack {
     private final PhysicsSettings physics;
     private final ReplayFrame.Effectors effectors;
     private final Blueprint blueprint;
+    /** The body the frames show: the genome's own when the run evolves bodies. */
+    private final BodyDefinition shownBody;
     private final int segments;
     private final int lifespan;
     private final double recordedFitness;
@@ -83,6 +86,7 @@ public final class ReplayTrack {
         this.physics = physics;
         this.effectors = ReplayFrame.Effectors.of(blueprint, physics);
         this.blueprint = blueprint;
+        this.shownBody = blueprint.expressedIn(genome.genes()).body();
         this.segments = blueprint.body().partCount();
         this.lifespan = lifespan;
         this.recordedFitness = recordedFitness;
@@ -100,6 +104,7 @@ public final class ReplayTrack {
         this.physics = finished.physics;
         this.effectors = finished.effectors;
         this.blueprint = finished.blueprint;
+        this.shownBody = finished.shownBody;
         this.segments = finished.segments;
         this.lifespan = finished.lifespan;
         this.recordedFitness = recordedFitness;
@@ -255,6 +260,6 @@ public final class ReplayTrack {
         }
         return new ReplayFrame(caption, new Pose(x, y, angle, touching), startXPx, step, lifespan, shownFitness, failed,
                 finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs), effectors,
-                blueprint.body());
+                shownBody);
     }
 }
