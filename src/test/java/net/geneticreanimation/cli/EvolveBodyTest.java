@@ -55,6 +55,28 @@ class EvolveBodyTest {
     }
 
     @Test
+    void replaysShowEachIndividualsOwnBody() throws Exception {
+        Path folder = RUN.into(temp.resolve("run"));
+        RunConfig config = ResumePoint.settings(folder);
+        List<PopulationFile.Entry> entries = PopulationFile.read(folder.resolve("generation-4.txt"), config);
+        List<BodyDefinition> shown = new java.util.ArrayList<>();
+        for (PopulationFile.Entry entry : entries.subList(0, 3)) {
+            net.geneticreanimation.sim.ReplayTrack track = new net.geneticreanimation.sim.ReplayTrack("test",
+                    entry.genome(), config.physics(), config.blueprint(), config.lifespan(), entry.recordedFitness());
+            track.simulate();
+            assertThat(track.finalScore().fitness()).isEqualTo(entry.recordedFitness());
+            BodyDefinition own = config.blueprint().expressedIn(entry.genome().genes()).body();
+            assertThat(track.frame(0).body()).isEqualTo(own);
+            shown.add(own);
+        }
+        assertThat(shown.stream().distinct().count()).as("three individuals, their own bodies").isGreaterThan(1);
+
+        GeneticReanimation.Result all = GeneticReanimation.run("replay", folder.resolve("generation-4.txt").toString(),
+                "--headless", "--all", "--check");
+        assertThat(all.exitCode()).as(all.err()).isZero();
+    }
+
+    @Test
     void aBodyGenomeIsRefusedUnderFixedBodySettingsWithFileAndLine() {
         Path folder = RUN.into(temp.resolve("run"));
         GeneticReanimation.Result replay = GeneticReanimation.run("evolve", "--from",
