@@ -11,6 +11,10 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.experiment.Arm;
+import net.geneticreanimation.experiment.Experiment;
+import net.geneticreanimation.experiment.ExperimentFile;
+import net.geneticreanimation.experiment.Seeds;
 import net.geneticreanimation.sim.Trial;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
@@ -22,7 +26,8 @@ import org.junit.jupiter.params.provider.FieldSource;
 /**
  * The animals shipped in config/bodies: each is read from the program and from its file alike
  * and is a valid body; the worm and the snake are the built-in chains, the snake moving bit for
- * bit as the worm of 12 segments; and each evolves and replays exactly.
+ * bit as the worm of 12 segments; each evolves and replays exactly; and the animals study
+ * (config/animals.properties) runs each of them with the defaults otherwise.
  */
 class ShippedBodiesTest {
     private static final Path BODIES = Path.of("config", "bodies");
@@ -105,6 +110,22 @@ class ShippedBodiesTest {
                 run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
+    }
+
+    @Test
+    void theAnimalsStudyRunsEveryShippedBodyAndChangesNothingElse() throws Exception {
+        Experiment study = ExperimentFile.read(Path.of("config", "animals.properties"));
+
+        assertThat(study.arms()).extracting(Arm::name).containsExactlyElementsOf(SHIPPED);
+        assertThat(study.seeds()).isEqualTo(new Seeds(1, 10));
+        assertThat(study.generations()).isEqualTo(30);
+        for (Arm arm : study.arms()) {
+            assertThat(arm.changes()).as(arm.name()).containsExactly("body=" + arm.name());
+            RunConfig config = study.config(new Experiment.Task(arm, 1));
+            assertThat(config.blueprint().body()).as(arm.name()).isEqualTo(BodyFile.shipped(arm.name()));
+            assertThat(config.ga()).isEqualTo(RunConfig.defaults().ga());
+            assertThat(config.physics()).isEqualTo(RunConfig.defaults().physics());
+        }
     }
 
     /** The built-in defaults under the settings file {@code text}. */
