@@ -1,5 +1,6 @@
 package net.geneticreanimation.io;
 
+import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -26,7 +27,8 @@ import org.junit.jupiter.params.provider.FieldSource;
 /**
  * The animals shipped in config/bodies: each is read from the program and from its file alike
  * and is a valid body; the worm and the snake are the built-in chains, the snake moving bit for
- * bit as the worm of 12 segments; each evolves and replays exactly; and the animals study
+ * bit as the worm of 12 segments; each evolves to the same bytes on one thread and two and
+ * replays exactly; and the animals study
  * (config/animals.properties) runs each of them with the defaults otherwise.
  */
 class ShippedBodiesTest {
@@ -96,9 +98,11 @@ class ShippedBodiesTest {
 
     @ParameterizedTest
     @FieldSource("SHIPPED")
-    void everyShippedBodyEvolvesAndItsBestReplaysExactly(String name) throws IOException {
-        Path run = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan", "400",
-                "--generations", "2", "--threads", "1").into(temp.resolve(name));
+    void everyShippedBodyEvolvesOnAnyThreadsAndItsBestReplaysExactly(String name) throws IOException {
+        SmallRuns.Evolve evolve = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan",
+                "400", "--generations", "2");
+        Path run = evolve.and("--threads", "1").into(temp.resolve(name));
+        assertIdentical(evolve.and("--threads", "2").into(temp.resolve(name + "-two-threads")), run);
 
         BodyDefinition body = BodyFile.shipped(name);
         assertThat(Files.readAllLines(run.resolve(RunFolder.SETTINGS))).as("the run keeps the whole body, the worm its name")
