@@ -1,5 +1,6 @@
 package net.geneticreanimation.io;
 
+import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -11,6 +12,10 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.experiment.Arm;
+import net.geneticreanimation.experiment.Experiment;
+import net.geneticreanimation.experiment.ExperimentFile;
+import net.geneticreanimation.experiment.Seeds;
 import net.geneticreanimation.sim.Trial;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
@@ -22,7 +27,9 @@ import org.junit.jupiter.params.provider.FieldSource;
 /**
  * The animals shipped in config/bodies: each is read from the program and from its file alike
  * and is a valid body; the worm and the snake are the built-in chains, the snake moving bit for
- * bit as the worm of 12 segments; and each evolves and replays exactly.
+ * bit as the worm of 12 segments; each evolves to the same bytes on one thread and two and
+ * replays exactly; and the animals study
+ * (config/animals.properties) runs each of them with the defaults otherwise.
  */
 class ShippedBodiesTest {
     private static final Path BODIES = Path.of("config", "bodies");
@@ -91,9 +98,11 @@ class ShippedBodiesTest {
 
     @ParameterizedTest
     @FieldSource("SHIPPED")
-    void everyShippedBodyEvolvesAndItsBestReplaysExactly(String name) throws IOException {
-        Path run = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan", "400",
-                "--generations", "2", "--threads", "1").into(temp.resolve(name));
+    void everyShippedBodyEvolvesOnAnyThreadsAndItsBestReplaysExactly(String name) throws IOException {
+        SmallRuns.Evolve evolve = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan",
+                "400", "--generations", "2");
+        Path run = evolve.and("--threads", "1").into(temp.resolve(name));
+        assertIdentical(evolve.and("--threads", "2").into(temp.resolve(name + "-two-threads")), run);
 
         BodyDefinition body = BodyFile.shipped(name);
         assertThat(Files.readAllLines(run.resolve(RunFolder.SETTINGS))).as("the run keeps the whole body, the worm its name")
@@ -105,6 +114,22 @@ class ShippedBodiesTest {
                 run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
         assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
         assertThat(replay.out()).contains("exact match");
+    }
+
+    @Test
+    void theAnimalsStudyRunsEveryShippedBodyAndChangesNothingElse() throws Exception {
+        Experiment study = ExperimentFile.read(Path.of("config", "animals.properties"));
+
+        assertThat(study.arms()).extracting(Arm::name).containsExactlyElementsOf(SHIPPED);
+        assertThat(study.seeds()).isEqualTo(new Seeds(1, 10));
+        assertThat(study.generations()).isEqualTo(30);
+        for (Arm arm : study.arms()) {
+            assertThat(arm.changes()).as(arm.name()).containsExactly("body=" + arm.name());
+            RunConfig config = study.config(new Experiment.Task(arm, 1));
+            assertThat(config.blueprint().body()).as(arm.name()).isEqualTo(BodyFile.shipped(arm.name()));
+            assertThat(config.ga()).isEqualTo(RunConfig.defaults().ga());
+            assertThat(config.physics()).isEqualTo(RunConfig.defaults().physics());
+        }
     }
 
     /** The built-in defaults under the settings file {@code text}. */
