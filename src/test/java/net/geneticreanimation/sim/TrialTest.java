@@ -106,7 +106,7 @@ class TrialTest {
     @Test
     void rejectsAGenomeThatDoesNotFitTheWorm() {
         assertThatThrownBy(() -> new Trial(new Genome(new double[16]), PHYSICS, Blueprint.ORIGINAL))
-                .hasMessageContaining("needs 25 weights");
+                .hasMessageContaining("needs 25 genes");
     }
 
     private static List<Body> wormSegments(Arena arena) {
