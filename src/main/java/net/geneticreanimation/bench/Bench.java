@@ -27,15 +27,16 @@ public final class Bench {
         EvaluationBench.Figures evaluation = new EvaluationBench(settings, progress).run();
         GenerationBench generations = new GenerationBench(settings);
         int population = settings.ga().populationSize();
-        progress.accept("generations of " + population + " worms, " + settings.lifespan() + " steps");
+        String animals = settings.blueprint().body().plural();
+        progress.accept("generations of " + population + " " + animals + ", " + settings.lifespan() + " steps");
         GenerationBench.Figures defaultGeneration = generations.run(population, settings.lifespan(),
                 settings.repetitions(), settings.threads());
-        progress.accept("generations of " + population + " worms, " + settings.lifespan() + " steps, 1 thread");
+        progress.accept("generations of " + population + " " + animals + ", " + settings.lifespan() + " steps, 1 thread");
         GenerationBench.Figures defaultGenerationOneThread = generations.run(population, settings.lifespan(),
                 settings.repetitions(), 1);
         List<GenerationBench.Figures> scaling = new ArrayList<>();
         for (int size : settings.scalingPopulations()) {
-            progress.accept("generations of " + size + " worms, " + settings.scalingLifespan() + " steps");
+            progress.accept("generations of " + size + " " + animals + ", " + settings.scalingLifespan() + " steps");
             scaling.add(generations.run(size, settings.scalingLifespan(), settings.repetitions(), settings.threads()));
         }
         List<SolverComparison.Figures> solver = compareSolverSettings

@@ -5,6 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import net.geneticreanimation.creature.BodyDefinition;
 
 /**
  * Everything one benchmark run measured, as a table for people and as {@code key=value} lines
@@ -34,6 +35,10 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
                         + " %d thread%s on %d cores; Java %s", e.evaluations(), settings.lifespan(),
                 settings.repetitions(), plural(settings.repetitions()), settings.warmups(), plural(settings.warmups()),
                 threads, plural(threads), cores, javaVersion));
+        BodyDefinition body = settings.blueprint().body();
+        String one = body.isWorm() ? "worm" : "animal";
+        lines.add(String.format(Locale.ROOT, "body: %s, %d parts, %d joints; %.2f touching contacts per step on"
+                + " average", body.name(), body.partCount(), body.jointCount(), e.contactsPerStep()));
         lines.add(String.format(Locale.ROOT, "physics: solver iterations %d velocity / %d position, continuous collision %s,"
                         + " sleeping off", settings.physics().velocityIterations(), settings.physics().positionIterations(),
                 settings.physics().continuousCollision() ? "on" : "off"));
@@ -59,19 +64,19 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
                 100 * generationEfficiency()));
         for (GenerationBench.Figures g : scaling) {
             lines.add(generationRow(g));
-            lines.add(row("    per evaluated worm (ms)", g.millisecondsPerEvaluation(), "%.3f"));
+            lines.add(row("    per evaluated " + one + " (ms)", g.millisecondsPerEvaluation(), "%.3f"));
         }
         lines.add("");
         lines.add(String.format(Locale.ROOT, "allocation per evaluation: %,.0f bytes, of which %,.0f to build the world"
-                + " and worm", e.bytesPerEvaluation(), e.bytesPerWorld()));
+                + " and " + one, e.bytesPerEvaluation(), e.bytesPerWorld()));
         lines.add(String.format(Locale.ROOT, "allocation per physics step after building: %.2f bytes in a full"
                 + " evaluation, %.2f bytes open-loop", e.bytesPerStepEvaluation(), e.bytesPerStepFloor()));
         lines.add(String.format(Locale.ROOT, "garbage collections while measuring evaluations: %d (full: %d)",
                 e.collections(), e.fullCollections()));
         lines.add("results bit-identical on 1 and " + threads + " thread" + plural(threads) + ": "
                 + (e.identicalResults() ? "yes" : "NO"));
-        lines.add(String.format(Locale.ROOT, "writing a generation's files (synced to disk): %.1f ms for %d worms",
-                defaultGeneration.recordMilliseconds().median(), defaultGeneration.population()));
+        lines.add(String.format(Locale.ROOT, "writing a generation's files (synced to disk): %.1f ms for %d %s",
+                defaultGeneration.recordMilliseconds().median(), defaultGeneration.population(), body.plural()));
         if (!scaling.isEmpty()) {
             lines.add("(the population sizes are compared at a life span of " + settings.scalingLifespan()
                     + " steps so that they fit in the run)");
@@ -132,6 +137,11 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
     public Map<String, String> keyValues() {
         EvaluationBench.Figures e = evaluation;
         Map<String, String> kv = new LinkedHashMap<>();
+        BodyDefinition body = settings.blueprint().body();
+        kv.put("body", body.name());
+        kv.put("parts", Integer.toString(body.partCount()));
+        kv.put("joints", Integer.toString(body.jointCount()));
+        kv.put("contacts_per_step", format("%.3f", e.contactsPerStep()));
         kv.put("threads", Integer.toString(settings.threads()));
         kv.put("cores", Integer.toString(cores));
         kv.put("lifespan", Integer.toString(settings.lifespan()));

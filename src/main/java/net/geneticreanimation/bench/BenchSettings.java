@@ -2,6 +2,7 @@ package net.geneticreanimation.bench;
 
 import java.util.List;
 import java.util.Objects;
+import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.sim.PhysicsSettings;
@@ -10,6 +11,7 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * What one benchmark run measures and how often. Immutable; validated.
  *
  * @param physics          the physics every measurement uses
+ * @param blueprint        the animal measured (its body, sensors and brain)
  * @param ga               the genetic algorithm of the generation measurements (its population is the default one)
  * @param lifespan         steps per evaluation in the evaluation and default-generation measurements
  * @param genomes          the genomes the evaluation measurements evaluate in each round
@@ -20,7 +22,7 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * @param scalingLifespan  steps per evaluation when comparing population sizes
  * @param scalingPopulations the population sizes compared
  */
-public record BenchSettings(PhysicsSettings physics, GaSettings ga, int lifespan, List<Genome> genomes, long seed,
+public record BenchSettings(PhysicsSettings physics, Blueprint blueprint, GaSettings ga, int lifespan, List<Genome> genomes, long seed,
                             int warmups, int repetitions, int threads, int scalingLifespan,
                             List<Integer> scalingPopulations) {
     /** The population sizes whose generation times show that cost grows linearly. */
@@ -28,6 +30,7 @@ public record BenchSettings(PhysicsSettings physics, GaSettings ga, int lifespan
 
     public BenchSettings {
         Objects.requireNonNull(physics, "physics");
+        Objects.requireNonNull(blueprint, "blueprint");
         Objects.requireNonNull(ga, "ga");
         requireAtLeast("life span", lifespan, 1);
         genomes = List.copyOf(genomes);

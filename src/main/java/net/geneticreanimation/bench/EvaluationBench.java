@@ -39,7 +39,7 @@ public final class EvaluationBench {
                           Spread efficiency, double overheadBestOfRounds, double efficiencyBestOfRounds,
                           boolean identicalResults, double bytesPerEvaluation,
                           double bytesPerWorld, double bytesPerStepEvaluation, double bytesPerStepFloor,
-                          long collections, long fullCollections) {
+                          long collections, long fullCollections, double contactsPerStep) {
     }
 
     /** Uniform random genomes of the original worm, like a first generation, from the seed alone. */
@@ -63,10 +63,12 @@ public final class EvaluationBench {
         progress.accept("recording rest angles of " + genomes.size() + " evaluations");
         List<RestAngleRecording> recordings = new ArrayList<>(genomes.size());
         long stepsPerRound = 0;
+        long contacts = 0;
         for (Genome genome : genomes) {
-            RestAngleRecording recording = OpenLoopReplay.record(genome, physics, settings.lifespan());
+            RestAngleRecording recording = OpenLoopReplay.record(genome, physics, settings.blueprint(), settings.lifespan());
             recordings.add(recording);
             stepsPerRound += recording.steps();
+            contacts += recording.contacts();
         }
         List<Score> expected = recordings.stream().map(RestAngleRecording::score).toList();
         int rounds = settings.warmups() + settings.repetitions();
@@ -76,7 +78,8 @@ public final class EvaluationBench {
         boolean identical = true;
         long collectionsBefore = 0;
         long fullBefore = 0;
-        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, OpenLoopReplay.blueprint(physics), settings.lifespan(), settings.threads())) {
+        try (ParallelEvaluator parallel = new ParallelEvaluator(physics, settings.blueprint(), settings.lifespan(),
+                settings.threads())) {
             for (int round = 0; round < rounds; round++) {
                 boolean warmup = round < settings.warmups();
                 progress.accept(warmup ? "warm-up round " + (round + 1) + " of " + settings.warmups()
@@ -92,11 +95,11 @@ public final class EvaluationBench {
                     RestAngleRecording recording = recordings.get(g);
                     Genome genome = genomes.get(g);
                     if (g % 2 == 0) {
-                        floor.measure(round, g, () -> replay(recording, physics));
+                        floor.measure(round, g, () -> replay(recording, physics, settings.blueprint()));
                         scores.add(one.measure(round, g, () -> evaluate(genome)));
                     } else {
                         scores.add(one.measure(round, g, () -> evaluate(genome)));
-                        floor.measure(round, g, () -> replay(recording, physics));
+                        floor.measure(round, g, () -> replay(recording, physics, settings.blueprint()));
                     }
                 }
                 List<Score> parallelScores = all.measure(round, 0, () -> evaluateInParallel(parallel, genomes));
@@ -106,7 +109,7 @@ public final class EvaluationBench {
         long collections = MemoryCounters.collections() - collectionsBefore;
         long full = MemoryCounters.fullCollections() - fullBefore;
         int measured = settings.repetitions() * genomes.size();
-        double bytesPerWorld = bytesPerWorld(genomes, physics);
+        double bytesPerWorld = bytesPerWorld(genomes, physics, settings.blueprint());
         double stepsPerEvaluation = (double) stepsPerRound / genomes.size();
         double bytesPerEvaluation = (double) one.measuredBytes() / measured;
         double bytesPerFloorEvaluation = (double) floor.measuredBytes() / measured;
@@ -123,7 +126,7 @@ public final class EvaluationBench {
                 identical, bytesPerEvaluation, bytesPerWorld,
                 (bytesPerEvaluation - bytesPerWorld) / stepsPerEvaluation,
                 (bytesPerFloorEvaluation - bytesPerWorld) / stepsPerEvaluation,
-                collections, full);
+                collections, full, stepsPerRound == 0 ? 0 : (double) contacts / stepsPerRound);
     }
 
     /**
@@ -181,13 +184,13 @@ public final class EvaluationBench {
         T run() throws InterruptedException;
     }
 
-    private static Void replay(RestAngleRecording recording, PhysicsSettings physics) {
-        new OpenLoopReplay(recording, physics).advance(recording.steps());
+    private static Void replay(RestAngleRecording recording, PhysicsSettings physics, Blueprint blueprint) {
+        new OpenLoopReplay(recording, physics, blueprint).advance(recording.steps());
         return null;
     }
 
     private Score evaluate(Genome genome) {
-        return Trial.evaluate(genome, settings.physics(), OpenLoopReplay.blueprint(settings.physics()), settings.lifespan());
+        return Trial.evaluate(genome, settings.physics(), settings.blueprint(), settings.lifespan());
     }
 
     private static List<Score> evaluateInParallel(ParallelEvaluator parallel, List<Genome> genomes)
@@ -196,11 +199,11 @@ public final class EvaluationBench {
     }
 
     /** Bytes allocated to build one fresh world with its worm, before any step. */
-    private static double bytesPerWorld(List<Genome> genomes, PhysicsSettings physics) {
+    private static double bytesPerWorld(List<Genome> genomes, PhysicsSettings physics, Blueprint blueprint) {
         List<Trial> built = new ArrayList<>(genomes.size());
         long bytes = MemoryCounters.allocatedByThisThread();
         for (Genome genome : genomes) {
-            built.add(new Trial(genome, physics, OpenLoopReplay.blueprint(physics)));
+            built.add(new Trial(genome, physics, blueprint));
         }
         return (double) (MemoryCounters.allocatedByThisThread() - bytes) / built.size();
     }

@@ -56,7 +56,7 @@ public final class GenerationBench {
                 base.tournamentSize(), Math.min(base.eliteCount(), population));
         int first = 1 + settings.warmups();
         RunConfig config = new RunConfig(first + repetitions, settings.seed(), lifespan, ga, settings.physics(),
-                OpenLoopReplay.blueprint(settings.physics()));
+                settings.blueprint());
         Path directory = Files.createTempDirectory("bench-run");
         try {
             Timings timings = new Timings(config.generations());

@@ -8,9 +8,10 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.sim.Arena;
 import net.geneticreanimation.sim.PhysicsSettings;
 import net.geneticreanimation.sim.Trial;
+import org.jbox2d.dynamics.contacts.Contact;
 
 /**
- * The physics of the original worm's life without its brain: a fresh arena and worm whose joint
+ * The physics of an animal's life without its brain: a fresh arena and animal whose joint
  * drives are fed, open-loop, the rest angles that a full {@link Trial} of the same genome set at each step.
  * Since a fresh world is deterministic, this is the same trajectory bit for bit, so the physics
  * work (the joint drives' own few operations included) is identical and the time it takes is the
@@ -20,8 +21,8 @@ import net.geneticreanimation.sim.Trial;
  * <p>Not thread-safe: one thread steps it. Nothing is allocated per step.
  */
 public final class OpenLoopReplay {
-    /** Benchmarks measure the original worm, with the joint's outputs per gap. */
-    static Blueprint blueprint(PhysicsSettings settings) {
+    /** The original worm with the settings' joint: what benchmarks measure unless given a body. */
+    public static Blueprint blueprint(PhysicsSettings settings) {
         return Blueprint.ORIGINAL.forJoint(settings.joint());
     }
 
@@ -30,13 +31,18 @@ public final class OpenLoopReplay {
     private final RestAngleRecording recording;
     private int steps;
 
-    /** A fresh arena and worm, ready to replay {@code recording} from its first step. */
+    /** A fresh arena and original worm, ready to replay {@code recording} from its first step. */
     public OpenLoopReplay(RestAngleRecording recording, PhysicsSettings settings) {
+        this(recording, settings, blueprint(settings));
+    }
+
+    /** A fresh arena and animal of {@code blueprint}, ready to replay {@code recording} from its first step. */
+    public OpenLoopReplay(RestAngleRecording recording, PhysicsSettings settings, Blueprint blueprint) {
         this.recording = recording;
         this.arena = new Arena(settings);
-        // Built by a Trial, brain and all, though only the worm is driven: so the floor's set-up
+        // Built by a Trial, brain and all, though only the animal is driven: so the floor's set-up
         // allocates what an evaluation's does, and the two differ by per-step work alone.
-        new Trial(recording.genome(), arena, blueprint(settings));
+        new Trial(recording.genome(), arena, blueprint);
         this.worm = arena.animal();
     }
 
@@ -46,18 +52,40 @@ public final class OpenLoopReplay {
      * the simulation broke.
      */
     public static RestAngleRecording record(Genome genome, PhysicsSettings settings, int lifespan) {
+        return record(genome, settings, blueprint(settings), lifespan);
+    }
+
+    /**
+     * The same for an animal of {@code blueprint}; the recording also counts the touching
+     * contacts after each step (parts on the ground, on the wall and on each other), which
+     * the contact solver's work grows with.
+     */
+    public static RestAngleRecording record(Genome genome, PhysicsSettings settings, Blueprint blueprint,
+                                            int lifespan) {
         Arena arena = new Arena(settings);
-        Trial trial = new Trial(genome, arena, blueprint(settings));
+        Trial trial = new Trial(genome, arena, blueprint);
         Animal worm = arena.animal();
         int outputs = worm.outputs();
         double[] commands = new double[lifespan * outputs];
+        long contacts = 0;
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             int offset = (trial.steps() - 1) * outputs;
             for (int output = 0; output < outputs; output++) {
                 commands[offset + output] = worm.command(output);
             }
+            contacts += touchingContacts(arena);
         }
-        return new RestAngleRecording(genome, trial.steps(), outputs, commands, trial.score());
+        return new RestAngleRecording(genome, trial.steps(), outputs, commands, trial.score(), contacts);
+    }
+
+    private static int touchingContacts(Arena arena) {
+        int touching = 0;
+        for (Contact contact = arena.world().getContactList(); contact != null; contact = contact.getNext()) {
+            if (contact.isTouching()) {
+                touching++;
+            }
+        }
+        return touching;
     }
 
     /**

@@ -31,9 +31,9 @@ public final class SolverComparison {
 
     /** One way to run the physics; {@code sleeping} turns jbox2d's sleeping on. */
     public record Variant(String name, PhysicsSettings physics, boolean sleeping) {
-        Score evaluate(Genome genome, int lifespan) {
-            return sleeping ? SleepingTrial.evaluate(genome, physics, lifespan)
-                    : Trial.evaluate(genome, physics, OpenLoopReplay.blueprint(physics), lifespan);
+        Score evaluate(Genome genome, Blueprint blueprint, int lifespan) {
+            return sleeping ? SleepingTrial.evaluate(genome, physics, blueprint, lifespan)
+                    : Trial.evaluate(genome, physics, blueprint, lifespan);
         }
     }
 
@@ -115,7 +115,7 @@ public final class SolverComparison {
     private List<Score> evaluate(Variant variant, List<Genome> genomes) {
         List<Score> scores = new ArrayList<>(genomes.size());
         for (Genome genome : genomes) {
-            scores.add(variant.evaluate(genome, settings.lifespan()));
+            scores.add(variant.evaluate(genome, settings.blueprint(), settings.lifespan()));
         }
         return scores;
     }

@@ -2,6 +2,8 @@ package net.geneticreanimation.cli;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
@@ -9,13 +11,14 @@ import java.util.concurrent.Callable;
 import net.geneticreanimation.bench.Bench;
 import net.geneticreanimation.bench.BenchReport;
 import net.geneticreanimation.bench.BenchSettings;
+import net.geneticreanimation.bench.BodyComparison;
 import net.geneticreanimation.bench.EvaluationBench;
 import net.geneticreanimation.bench.ExperimentBench;
 import net.geneticreanimation.bench.MemoryCounters;
 import net.geneticreanimation.bench.Spread;
-import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
@@ -29,7 +32,10 @@ import picocli.CommandLine.Option;
 @Command(name = "bench",
         description = {"Measure evaluation speed against the physics floor (the same worlds "
                 + "stepped open-loop, with no brain), the parallel speed-up, whole generations, "
-                + "allocation and collections.",
+                + "allocation and collections, for the configured animal (the original worm by default) "
+                + "or the --body given.",
+                "With several --body options or --every-body, the evaluations of each body side by side instead: "
+                + "parts, joints, contacts per step, evaluations/s, the floor and the overhead.",
                 "Prints a table, then key=value lines: medians over the rounds, with min and max. "
                 + "See docs/performance.md."})
 public final class BenchCommand implements Callable<Integer> {
@@ -42,6 +48,15 @@ public final class BenchCommand implements Callable<Integer> {
     @Option(names = "--joint", paramLabel = "KIND", completionCandidates = JointKind.Keys.class,
             description = "The joint to measure, overriding the configured one: one of ${COMPLETION-CANDIDATES}.")
     String joint;
+
+    @Option(names = "--body", paramLabel = "BODY",
+            description = "The animal to measure, overriding the configured one: a shipped body ("
+                    + "${COMPLETION-CANDIDATES}) or a body file. Give it more than once to compare bodies.",
+            completionCandidates = ShippedBodies.class)
+    List<String> bodies = List.of();
+
+    @Option(names = "--every-body", description = "Compare every shipped body, side by side.")
+    boolean everyBody;
 
     @Option(names = "--lifespan", paramLabel = "STEPS",
             description = "Steps per evaluation (default: the configured life span, 4000 built in).")
@@ -103,9 +118,16 @@ public final class BenchCommand implements Callable<Integer> {
         if (experiment) {
             return experimentSpeedUp();
         }
-        BenchSettings settings = settings();
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
+        List<String> compared = everyBody ? BodyFile.SHIPPED : bodies;
+        if (everyBody && !bodies.isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--every-body and --body do not go together");
+        }
+        if (compared.size() > 1) {
+            return compareBodies(compared, out, err);
+        }
+        BenchSettings settings = settings(compared.isEmpty() ? null : compared.get(0));
         BenchReport report = new Bench(settings, step -> {
             err.println("  " + step);
             err.flush();
@@ -118,7 +140,33 @@ public final class BenchCommand implements Callable<Integer> {
         return Main.OK;
     }
 
-    private BenchSettings settings() throws Exception {
+    private int compareBodies(List<String> names, PrintWriter out, PrintWriter err) throws Exception {
+        if (genomesFrom != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--genomes-from fits one body: give one --body with it");
+        }
+        if (compareSolver) {
+            throw new CommandLine.ParameterException(spec.commandLine(),
+                    "--compare-solver measures one body: give one --body with it");
+        }
+        List<BenchSettings> settings = new ArrayList<>();
+        for (String name : names) {
+            settings.add(settings(name));
+        }
+        BodyComparison comparison = BodyComparison.measure(settings, step -> {
+            err.println("  " + step);
+            err.flush();
+        });
+        comparison.table().forEach(out::println);
+        out.println();
+        for (Map.Entry<String, String> entry : comparison.keyValues().entrySet()) {
+            out.println(entry.getKey() + "=" + entry.getValue());
+        }
+        return Main.OK;
+    }
+
+    /** The benchmark's settings for {@code body} (null: the configured one). */
+    private BenchSettings settings(String body) throws Exception {
         requireInRange("--repetitions", repetitions, 1, 1000);
         requireInRange("--warmups", warmups, 0, 1000);
         requireInRange("--scaling-lifespan", scalingLifespan, 1, RunConfig.MAX_LIFESPAN);
@@ -127,17 +175,16 @@ public final class BenchCommand implements Callable<Integer> {
         requireInRange("--genomes", genomeCount, 1, 100_000);
         SettingValues options = joint == null ? SettingValues.empty()
                 : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
-        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
-        if (!run.blueprint().equals(Blueprint.ORIGINAL.forJoint(run.physics().joint()))) {
-            throw new CommandLine.ParameterException(spec.commandLine(), "bench measures the original worm: "
-                    + "--config may not change segments, inputs, sine-period or free-nodes");
+        if (body != null) {
+            options = options.with(Setting.BODY, body, "--body");
         }
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
         int steps = lifespan == null ? run.lifespan() : lifespan;
         requireInRange("--lifespan", steps, 1, RunConfig.MAX_LIFESPAN);
         List<Genome> sample = genomesFrom != null
                 ? PopulationFile.read(genomesFrom, run).stream().map(PopulationFile.Entry::genome).toList()
                 : EvaluationBench.sampleGenomes(genomeCount, seed, run.blueprint());
-        return new BenchSettings(run.physics(), run.ga(), steps, sample, seed, warmups, repetitions,
+        return new BenchSettings(run.physics(), run.blueprint(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
     }
 
@@ -184,6 +231,14 @@ public final class BenchCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "experiment.cpu_efficiency=%.3f%n", figures.cpuEfficiency());
         out.printf(Locale.ROOT, "experiment.load_average=%.2f%n", MemoryCounters.systemLoadAverage());
         return Main.OK;
+    }
+
+    /** The shipped bodies' names, for picocli's help. */
+    static final class ShippedBodies implements Iterable<String> {
+        @Override
+        public Iterator<String> iterator() {
+            return BodyFile.SHIPPED.iterator();
+        }
     }
 
     private void requireInRange(String option, int value, int min, int max) {

@@ -85,9 +85,28 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
         return name.equals("worm") && parts.size() <= BodyPlan.MAX_SEGMENTS && equals(chain(parts.size()));
     }
 
+    /** What messages call several of these bodies: "worms" for the worm of any length, "animals" for any other. */
+    public String plural() {
+        return isWorm() ? "worms" : "animals";
+    }
+
     /** This body under another name. */
     public BodyDefinition named(String newName) {
         return new BodyDefinition(newName, parts, joints, tracked);
+    }
+
+    /**
+     * This body with every joint driven by {@code kind}, whatever drive it names: so that a
+     * sweep can try every drive on a body whose joints name their own. Angle limits are kept
+     * where {@code kind} has them and dropped where it has none.
+     */
+    public BodyDefinition withEveryDrive(JointKind kind) {
+        List<Joint> driven = new ArrayList<>();
+        for (Joint joint : joints) {
+            driven.add(new Joint(joint.name(), joint.partA(), joint.partB(), joint.xPx(), joint.yPx(),
+                    Optional.of(kind), kind.hasLimits() ? joint.limits() : Optional.empty()));
+        }
+        return new BodyDefinition(name, parts, driven, tracked);
     }
 
     public int partCount() {

@@ -1,17 +1,24 @@
 package net.geneticreanimation.sim;
 
+import java.net.URISyntaxException;
+import java.net.URL;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.function.IntToDoubleFunction;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.Servo;
 import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.BodyFile;
+import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
 
 /**
@@ -19,7 +26,8 @@ import net.geneticreanimation.io.RunConfig;
  * live whole lives at every corner of the allowed ranges, with the strongest servo allowed;
  * it prints how many simulations broke. Takes about half a minute, so it is a program, not a
  * test: see docs/reliability.md for the command. Arguments name the joints to sweep (all by
- * default), e.g. {@code muscle}.
+ * default), e.g. {@code muscle}; {@code bodies} first sweeps every shipped body and the test
+ * bodies (src/test/resources/bodies) with every joint forced to each kind instead.
  */
 public final class StabilitySweep {
     private static final int LIFESPAN = 4000;
@@ -28,7 +36,16 @@ public final class StabilitySweep {
     private StabilitySweep() {
     }
 
-    public static void main(String[] args) {
+    /** The test bodies beside the shipped ones: the plans the shipped animals follow, and the largest body allowed. */
+    private static final List<String> TEST_BODIES = List.of("test-quadruped", "test-biped", "test-starfish",
+            "test-chain-16");
+
+    public static void main(String[] args) throws InputFileException {
+        if (args.length > 0 && args[0].equals("bodies")) {
+            List<String> joints = args.length == 1 ? Arrays.stream(JointKind.values()).map(JointKind::key).toList() : List.of(args).subList(1, args.length);
+            sweepBodies(joints);
+            return;
+        }
         List<Genome> genomes = signGenomes(Blueprint.ORIGINAL);
         Blueprint muscled = Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE);
         List<Genome> muscleGenomes = signGenomes(muscled);
@@ -63,6 +80,55 @@ public final class StabilitySweep {
                         .map(p -> p.toBuilder().restitution(1).build()).toList(),
                         muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
             }
+        }
+    }
+
+    /**
+     * Every body but the worm (swept above) x every joint kind, each joint of the body forced to
+     * it ({@link BodyDefinition#withEveryDrive}), at every corner of the ranges with the
+     * strongest joint and bristles on the bounciest ground at once: the hardest of the worm's
+     * three sweeps in one, so that six bodies take minutes, not an hour.
+     */
+    private static void sweepBodies(List<String> joints) throws InputFileException {
+        List<BodyDefinition> bodies = new ArrayList<>();
+        for (String name : BodyFile.SHIPPED) {
+            if (name.equals("worm")) {
+                continue;
+            }
+            if (BodyFile.class.getResource("/net/geneticreanimation/bodies/" + name + ".body") != null) {
+                bodies.add(BodyFile.shipped(name));
+            } else {
+                System.out.printf("(shipped body %s is not in this build)%n", name);
+            }
+        }
+        for (String name : TEST_BODIES) {
+            bodies.add(BodyFile.read(testBody(name)));
+        }
+        Sensors sensors = RunConfig.defaults().blueprint().sensors();
+        for (BodyDefinition body : bodies) {
+            for (JointKind joint : JointKind.values()) {
+                if (!joints.contains(joint.key())) {
+                    continue;
+                }
+                Blueprint blueprint = new Blueprint(body.withEveryDrive(joint), sensors, 1, joint);
+                sweep(body.name() + " (" + body.partCount() + " parts), every joint " + joint.key()
+                        + ", strongest joint and bristles, restitution 1", corners(joint).stream()
+                        .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false).toBuilder()
+                                .restitution(1).build()).toList(), signGenomes(blueprint), blueprint);
+            }
+        }
+    }
+
+    /** A test body file, from the test class path. */
+    static Path testBody(String name) {
+        URL url = StabilitySweep.class.getResource("/bodies/" + name + ".body");
+        if (url == null) {
+            throw new IllegalStateException("no test body " + name);
+        }
+        try {
+            return Path.of(url.toURI());
+        } catch (URISyntaxException e) {
+            throw new IllegalStateException(e);
         }
     }
 
@@ -141,7 +207,7 @@ public final class StabilitySweep {
             }
             failed += failedHere;
         }
-        System.out.printf("%s: %d settings x %d genomes, %d broke; farthest sound worm %.0f px (bound %.0f)%n",
+        System.out.printf("%s: %d settings x %d genomes, %d broke; farthest sound life %.0f px (bound %.0f)%n",
                 name, settings.size(), genomes.size(), failed, farthest, Trial.SANE_BOUND_PX);
     }
 }
