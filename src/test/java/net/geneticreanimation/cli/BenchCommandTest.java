@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.HashMap;
 import java.util.Map;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.TestBodies;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -21,7 +22,7 @@ class BenchCommandTest {
         Map<String, String> values = new HashMap<>();
         for (String line : result.out().split("\n")) {
             int eq = line.indexOf('=');
-            if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_.]+")) {
+            if (eq > 0 && line.substring(0, eq).matches("[a-z0-9_.-]+")) {
                 values.put(line.substring(0, eq), line.substring(eq + 1).trim());
             }
         }
@@ -54,6 +55,63 @@ class BenchCommandTest {
         assertThat(kv.get("identical")).isEqualTo("true");
         assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
         assertThat(Double.parseDouble(kv.get("evals_per_s_all"))).isPositive();
+    }
+
+    @Test
+    void measuresTheBodyGivenAgainstItsOwnFloor() {
+        String quadruped = TestBodies.path("test-quadruped").toString();
+        GeneticReanimation.Result result = bench("--body", quadruped, "--lifespan", "80", "--repetitions", "1",
+                "--genomes", "2", "--threads", "2", "--no-scaling");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
+        assertThat(kv).containsEntry("body", "test-quadruped").containsEntry("parts", "9").containsEntry("joints", "8")
+                .containsEntry("identical", "true");
+        assertThat(Double.parseDouble(kv.get("contacts_per_step"))).as("its feet stand on the ground").isPositive();
+        assertThat(Double.parseDouble(kv.get("floor_steps_per_s"))).isPositive();
+        assertThat(result.out()).contains("body: test-quadruped, 9 parts, 8 joints");
+        assertThat(result.err()).contains("generations of 10 animals");
+    }
+
+    @Test
+    void measuresAShippedBodyByName() {
+        GeneticReanimation.Result result = bench("--body", "snake-12", "--lifespan", "40", "--repetitions", "1",
+                "--warmups", "0", "--genomes", "1", "--threads", "1", "--no-scaling");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        assertThat(keyValues(result)).containsEntry("body", "snake-12").containsEntry("parts", "12");
+    }
+
+    @Test
+    void comparesSeveralBodiesSideBySide() {
+        String starfish = TestBodies.path("test-starfish").toString();
+        GeneticReanimation.Result result = bench("--body", "worm", "--body", starfish, "--lifespan", "60",
+                "--repetitions", "1", "--warmups", "0", "--genomes", "2", "--threads", "2");
+
+        assertThat(result.exitCode()).as(result.err()).isZero();
+        Map<String, String> kv = keyValues(result);
+        assertThat(kv).containsEntry("body.worm.parts", "5").containsEntry("body.worm.joints", "4")
+                .containsEntry("body.test-starfish.parts", "6").containsEntry("body.test-starfish.joints", "5")
+                .containsEntry("body.worm.identical", "true").containsEntry("body.test-starfish.identical", "true")
+                .containsKeys("body.worm.floor_steps_per_s", "body.test-starfish.overhead",
+                        "body.test-starfish.contacts_per_step", "body.worm.evals_per_s_1");
+        assertThat(result.out().lines().filter(line -> line.startsWith("worm ") || line.startsWith("test-starfish "))
+                .count()).as(result.out()).isEqualTo(2);
+    }
+
+    @Test
+    void refusesABodyItCannotReadWithOneLine() throws Exception {
+        java.nio.file.Path bad = java.nio.file.Files.createTempFile("bad", ".body");
+        try {
+            java.nio.file.Files.writeString(bad, "part a 20 10 0 100\npart b 20 10 0 100\njoint j a b 0 100\ntrack a\n");
+            GeneticReanimation.Result result = bench("--body", bad.toString(), "--lifespan", "10");
+
+            assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+            assertThat(result.err().strip()).doesNotContain("\n").startsWith(bad + ":2: ").contains("overlaps");
+            assertThat(result.out()).isEmpty();
+        } finally {
+            java.nio.file.Files.delete(bad);
+        }
     }
 
     @Test

@@ -1,8 +1,5 @@
 package net.geneticreanimation.sim;
 
-import java.net.URISyntaxException;
-import java.net.URL;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -20,6 +17,7 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.testing.TestBodies;
 
 /**
  * The measurement behind the physics setting ranges (docs/reliability.md): extreme genomes
@@ -35,10 +33,6 @@ public final class StabilitySweep {
 
     private StabilitySweep() {
     }
-
-    /** The test bodies beside the shipped ones: the plans the shipped animals follow, and the largest body allowed. */
-    private static final List<String> TEST_BODIES = List.of("test-quadruped", "test-biped", "test-starfish",
-            "test-chain-16");
 
     public static void main(String[] args) throws InputFileException {
         if (args.length > 0 && args[0].equals("bodies")) {
@@ -95,14 +89,14 @@ public final class StabilitySweep {
             if (name.equals("worm")) {
                 continue;
             }
-            if (BodyFile.class.getResource("/net/geneticreanimation/bodies/" + name + ".body") != null) {
+            if (TestBodies.shipped(name)) {
                 bodies.add(BodyFile.shipped(name));
             } else {
                 System.out.printf("(shipped body %s is not in this build)%n", name);
             }
         }
-        for (String name : TEST_BODIES) {
-            bodies.add(BodyFile.read(testBody(name)));
+        for (String name : TestBodies.NAMES) {
+            bodies.add(BodyFile.read(TestBodies.path(name)));
         }
         Sensors sensors = RunConfig.defaults().blueprint().sensors();
         for (BodyDefinition body : bodies) {
@@ -116,19 +110,6 @@ public final class StabilitySweep {
                         .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false).toBuilder()
                                 .restitution(1).build()).toList(), signGenomes(blueprint), blueprint);
             }
-        }
-    }
-
-    /** A test body file, from the test class path. */
-    static Path testBody(String name) {
-        URL url = StabilitySweep.class.getResource("/bodies/" + name + ".body");
-        if (url == null) {
-            throw new IllegalStateException("no test body " + name);
-        }
-        try {
-            return Path.of(url.toURI());
-        } catch (URISyntaxException e) {
-            throw new IllegalStateException(e);
         }
     }
 
