@@ -204,8 +204,8 @@ public final class BodyFile {
             String message = found.message();
             if (found.element() == BodyDefinition.Problem.Element.PART
                     && message.contains("is not joined") && joints.size() < parts.size() - 1) {
-                message += "; it has " + joints.size() + " joints for " + parts.size() + " parts, needs "
-                        + (parts.size() - 1);
+                message += "; it has " + joints.size() + (joints.size() == 1 ? " joint" : " joints") + " for "
+                        + parts.size() + " parts, needs " + (parts.size() - 1);
             }
             throw problems.at(line, message);
         }
@@ -314,7 +314,8 @@ public final class BodyFile {
             throws E {
         Double value = Numbers.decimal(text);
         if (value == null) {
-            throw problems.at(line, what + " must be a number, was '" + Numbers.excerpt(text) + "'");
+            throw problems.at(line, what + " must be a finite decimal number, was '"
+                    + Numbers.excerpt(text) + "'");
         }
         return value;
     }
