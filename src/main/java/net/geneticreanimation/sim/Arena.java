@@ -35,6 +35,7 @@ public final class Arena {
     public static final double WALL_HEIGHT_PX = 300;
 
     private final org.jbox2d.dynamics.World world;
+    private final BalancedWorldPool pool = new BalancedWorldPool();
     private final PhysicsSettings settings;
     private final float timeStep;
     private Animal animal;
@@ -43,7 +44,8 @@ public final class Arena {
         this.settings = settings;
         this.timeStep = (float) settings.timeStep();
         PixelScale scale = settings.scale();
-        world = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())));
+        // A pool that jbox2d's leaking rope joint cannot run dry (BalancedWorldPool).
+        world = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())), pool);
         world.setAllowSleep(false);
         world.setContinuousPhysics(settings.continuousCollision());
         addStaticBox(scale, GROUND_LEFT_PX + GROUND_LENGTH_PX / 2,
@@ -90,5 +92,6 @@ public final class Arena {
     /** Advances one fixed step. */
     public void step() {
         world.step(timeStep, settings.velocityIterations(), settings.positionIterations());
+        pool.balance();
     }
 }

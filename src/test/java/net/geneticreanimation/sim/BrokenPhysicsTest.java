@@ -12,11 +12,15 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Sensors;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Servo;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -196,5 +200,29 @@ class BrokenPhysicsTest {
         double perStep = 2 * Trial.SANE_SPEED_PX_PER_S * DEFAULTS.timeStep();
         assertThat(Trial.boundPx(DEFAULTS, 1000) - Trial.boundPx(DEFAULTS, 999)).isCloseTo(perStep,
                 org.assertj.core.data.Offset.offset(1e-6));
+    }
+
+    /**
+     * Found by the stability sweep over bodies: a 12-segment snake with the strongest muscles
+     * at the smallest scale, the longest step, one iteration and the strongest gravity. Its
+     * ropes go slack below jbox2d's linear slop, and jbox2d's rope joint leaks two pooled
+     * rotations each time: after 50, jbox2d's own pool threw ArrayIndexOutOfBoundsException
+     * in the middle of the life. With the world's pool balanced after every step it lives its
+     * whole life and is scored.
+     */
+    @Test
+    void aSnakeWhoseMuscleRopesGoSlackLivesItsWholeLife() {
+        Blueprint snake = new Blueprint(BodyFile.shipped("snake-12").withEveryDrive(JointKind.MUSCLE),
+                Sensors.ORIGINAL, 1, JointKind.MUSCLE);
+        PhysicsSettings corner = DEFAULTS.toBuilder().metresPerPixel(PhysicsSettings.MIN_METRES_PER_PIXEL)
+                .timeStep(PhysicsSettings.MAX_TIME_STEP).iterations(1).gravity(1000).friction(0)
+                .joint(JointKind.MUSCLE).drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).restitution(1).build()
+                .withSetae(Setae.MAX_RATIO);
+        double[] genes = new double[snake.genomeLength()];
+        Arrays.fill(genes, -1);
+
+        Trial trial = new Trial(new Genome(genes), corner, snake);
+        assertThat(trial.advance(4000)).isEqualTo(4000);
+        assertThat(trial.score().failed()).isFalse();
     }
 }
