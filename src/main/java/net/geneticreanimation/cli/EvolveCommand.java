@@ -28,7 +28,7 @@ import picocli.CommandLine.Option;
 
 /** {@code evolve}: headless batch evolution into a run folder. */
 @Command(name = "evolve",
-        description = {"Evolve worms headless and write the run folder: generation-<g>.txt (the original's "
+        description = {"Evolve worms (or the animal of --body) headless and write the run folder: generation-<g>.txt (the original's "
                 + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})
 public final class EvolveCommand implements Callable<Integer> {
@@ -80,8 +80,9 @@ public final class EvolveCommand implements Callable<Integer> {
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now());
         RunFolder folder = RunFolder.create(folderPath, config, Version.current(), startBytes);
-        console.printf(Locale.ROOT, "Evolving %d generations of %d worms (seed %d, %d thread%s) into %s%n",
-                config.generations(), config.ga().populationSize(), config.seed(), threadCount,
+        console.printf(Locale.ROOT, "Evolving %d generations of %d %s (seed %d, %d thread%s) into %s%n",
+                config.generations(), config.ga().populationSize(), config.blueprint().body().plural(), config.seed(),
+                threadCount,
                 threadCount == 1 ? "" : "s", folder.directory());
         GenerationReport report = new GenerationReport(console, spec.commandLine().getErr(), config, record);
         EvolutionRun run = new EvolutionRun(RunStart.fresh(config, folder, start), threadCount);

@@ -55,8 +55,8 @@ final class GenerationReport implements EvolutionRun.Observer {
         if (interactive && done > lastShown.get()) {
             lastShown.set(done);
             synchronized (err) {
-                err.printf(Locale.ROOT, "\r  generation %d/%d: %d of %d worms evaluated ", number + 1,
-                        config.generations(), done, toEvaluate);
+                err.printf(Locale.ROOT, "\r  generation %d/%d: %d of %d %s evaluated ", number + 1,
+                        config.generations(), done, toEvaluate, config.blueprint().body().plural());
                 err.flush();
             }
         }

@@ -267,7 +267,8 @@ public final class ReplayCommand implements Callable<Integer> {
             OutputFiles.write("--csv", csvOut(), inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
             summaryOut.println("wrote " + csvOut());
         }
-        printSummary(summaryOut, MotionSummary.of(motions), recorded);
+        boolean worms = populations.stream().allMatch(p -> p.get(0).config().blueprint().body().isWorm());
+        printSummary(summaryOut, MotionSummary.of(motions), recorded, worms ? "worms" : "animals");
         if (check()) {
             summaryOut.println(mismatches == 0 ? "  every recomputed fitness matches the recorded one exactly"
                     : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");
@@ -276,8 +277,8 @@ public final class ReplayCommand implements Callable<Integer> {
         return check() && mismatches > 0 ? Main.FAILURE : Main.OK;
     }
 
-    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded) {
-        out.printf(Locale.ROOT, "%d worms, %d failed%n", s.worms(), s.failed());
+    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded, String individuals) {
+        out.printf(Locale.ROOT, "%d %s, %d failed%n", s.worms(), individuals, s.failed());
         out.printf(Locale.ROOT, "  fitness median %.1f px (p10 %.1f, p90 %.1f)%n", s.fitnessMedian(), s.fitnessP10(),
                 s.fitnessP90());
         out.printf(Locale.ROOT, "  moving > %.0f px forward: %.1f %% (> %.0f px: %.1f %%)%n", MotionSummary.MOVING_PX,

@@ -18,7 +18,7 @@ public final class ThreadsOption {
     private CommandSpec mixee;
 
     @Option(names = "--threads", paramLabel = "N", defaultValue = "${sys:available.cores}",
-            description = "Threads that evaluate worms, 1.." + ParallelEvaluator.MAX_THREADS
+            description = "Threads that evaluate individuals, 1.." + ParallelEvaluator.MAX_THREADS
                     + " (default: ${DEFAULT-VALUE}; this machine has ${sys:available.cores} cores).")
     int threads;
 

@@ -141,9 +141,10 @@ public final class Setting<T> implements Keyed {
 
     public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
             "worm", "BODY", false,
-            "The animal: worm (the original's, of the segments below), a shipped body ("
-            + String.join(", ", BodyFile.SHIPPED.subList(1, BodyFile.SHIPPED.size()))
-            + ") or a body file of your own (docs/bodies.md). A run's files keep the whole body.",
+            "The animal: worm (the original's, as many segments long as the segments setting says), a shipped "
+            + "body (" + String.join(", ", BodyFile.SHIPPED.subList(1, BodyFile.SHIPPED.size()))
+            + ") or the path of a body file of your own (docs/bodies.md). A run's files keep the whole body, so "
+            + "the run replays even after the file changes.",
             c -> c.blueprint().body(), (d, v) -> d.body = v, "worm");
     public static final Setting<Integer> SEGMENTS = new Setting<>("segments", Group.BODY,
             new SettingType.Whole(BodyPlan.MIN_SEGMENTS, BodyPlan.MAX_SEGMENTS), "5", "N", true,
