@@ -212,8 +212,7 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     public double mass() {
         double mass = 0;
         for (Part part : parts) {
-            mass += part.density() * part.widthPx() * part.heightPx()
-                    / (BodyPlan.SEGMENT_WIDTH_PX * BodyPlan.SEGMENT_HEIGHT_PX);
+            mass += part.mass();
         }
         return mass;
     }
@@ -250,6 +249,11 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
                 corners[2 * k + 1] = yPx + s * lx + c * ly;
             }
             return corners;
+        }
+
+        /** Its mass in the worm's segments (a 20 x 10 px segment of density 1 is 1). */
+        public double mass() {
+            return density * widthPx * heightPx / (BodyPlan.SEGMENT_WIDTH_PX * BodyPlan.SEGMENT_HEIGHT_PX);
         }
 
         /** Half its extent along x at the start, px. */

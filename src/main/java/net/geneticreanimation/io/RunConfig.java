@@ -3,12 +3,14 @@ package net.geneticreanimation.io;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
@@ -82,7 +84,38 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         PhysicsSettings physics = draft.physics.build();
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
                 draft.freeNodes, physics.joint());
+        checkOriginalJointOnLightParts(blueprint, physics, values.get(Setting.JOINT_STRENGTH).origin());
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
+    }
+
+    /**
+     * The original's joint kicks the parts it joins with a spring impulse of a fixed size, sized
+     * for the worm's segments: a part lighter than a segment turns and flies that much faster,
+     * as if the joint were stronger. The stability sweep found a quadruped's 0.36-segment lower
+     * legs flung past the sane speed at the strongest joint allowed for the worm (10), and none
+     * at 3 (docs/reliability.md). So for the original's joint the strength divided by the
+     * lightest part it joins (in segments, at most 1) must stay in the worm's range.
+     */
+    private static void checkOriginalJointOnLightParts(Blueprint blueprint, PhysicsSettings physics, String origin)
+            throws InvalidSettingException {
+        BodyDefinition body = blueprint.body();
+        double strength = physics.effectiveJointStrength();
+        for (int j = 0; j < body.jointCount(); j++) {
+            if (blueprint.driveOf(j) != JointKind.ORIGINAL) {
+                continue;
+            }
+            BodyDefinition.Joint joint = body.joint(j);
+            BodyDefinition.Part light = body.part(joint.partA()).mass() <= body.part(joint.partB()).mass()
+                    ? body.part(joint.partA()) : body.part(joint.partB());
+            double allowed = PhysicsSettings.MAX_JOINT_STRENGTH * Math.min(1, light.mass());
+            if (strength > allowed) {
+                throw new InvalidSettingException(origin, String.format(Locale.ROOT, "%s must be at most %.3g with"
+                        + " the original's joint on body %s, was %s: its part %s weighs %.3g of a worm segment, and"
+                        + " the joint's spring kicks a light part that much harder (docs/reliability.md)",
+                        Setting.JOINT_STRENGTH.key(), allowed, body.name(), strength,
+                        light.name(), light.mass()));
+            }
+        }
     }
 
     /**

@@ -36,8 +36,11 @@ public final class StabilitySweep {
 
     public static void main(String[] args) throws InputFileException {
         if (args.length > 0 && args[0].equals("bodies")) {
-            List<String> joints = args.length == 1 ? Arrays.stream(JointKind.values()).map(JointKind::key).toList() : List.of(args).subList(1, args.length);
-            sweepBodies(joints);
+            List<String> keys = Arrays.stream(JointKind.values()).map(JointKind::key).toList();
+            List<String> named = List.of(args).subList(1, args.length);
+            List<String> joints = named.stream().filter(keys::contains).toList();
+            List<String> bodies = named.stream().filter(name -> !keys.contains(name)).toList();
+            sweepBodies(joints.isEmpty() ? keys : joints, bodies);
             return;
         }
         List<Genome> genomes = signGenomes(Blueprint.ORIGINAL);
@@ -83,7 +86,7 @@ public final class StabilitySweep {
      * strongest joint and bristles on the bounciest ground at once: the hardest of the worm's
      * three sweeps in one, so that six bodies take minutes, not an hour.
      */
-    private static void sweepBodies(List<String> joints) throws InputFileException {
+    private static void sweepBodies(List<String> joints, List<String> only) throws InputFileException {
         List<BodyDefinition> bodies = new ArrayList<>();
         for (String name : BodyFile.SHIPPED) {
             if (name.equals("worm")) {
@@ -100,6 +103,9 @@ public final class StabilitySweep {
         }
         Sensors sensors = RunConfig.defaults().blueprint().sensors();
         for (BodyDefinition body : bodies) {
+            if (!only.isEmpty() && !only.contains(body.name())) {
+                continue;
+            }
             for (JointKind joint : JointKind.values()) {
                 if (!joints.contains(joint.key())) {
                     continue;
@@ -107,7 +113,7 @@ public final class StabilitySweep {
                 Blueprint blueprint = new Blueprint(body.withEveryDrive(joint), sensors, 1, joint);
                 sweep(body.name() + " (" + body.partCount() + " parts), every joint " + joint.key()
                         + ", strongest joint and bristles, restitution 1", corners(joint).stream()
-                        .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false).toBuilder()
+                        .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p, body), false).toBuilder()
                                 .restitution(1).build()).toList(), signGenomes(blueprint), blueprint);
             }
         }
@@ -136,6 +142,22 @@ public final class StabilitySweep {
             genomes.add(new Genome(signs));
         }
         return genomes;
+    }
+
+    /**
+     * The strongest joint strength a run of {@code body} may have at {@code physics}: for the
+     * original's joint, the worm's strongest times the lightest part's mass in segments, if it
+     * is lighter than one (RunConfig refuses more).
+     */
+    private static double strongest(PhysicsSettings physics, BodyDefinition body) {
+        if (physics.joint() != JointKind.ORIGINAL) {
+            return strongest(physics);
+        }
+        double lightest = 1;
+        for (BodyDefinition.Joint joint : body.joints()) {
+            lightest = Math.min(lightest, Math.min(body.part(joint.partA()).mass(), body.part(joint.partB()).mass()));
+        }
+        return PhysicsSettings.MAX_JOINT_STRENGTH * lightest;
     }
 
     /**
