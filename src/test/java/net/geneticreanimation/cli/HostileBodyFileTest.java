@@ -137,6 +137,22 @@ class HostileBodyFileTest {
         assertThat(out).doesNotExist();
     }
 
+    @Test
+    void theOriginalsJointOnLightPartsIsRefusedAboveWhatTheSweepFoundStable() {
+        Path out = temp.resolve("run");
+        String quadruped = TestBodies.path("test-quadruped").toString();
+        assertRefused(GeneticReanimation.run("evolve", "--body", quadruped, "--joint-strength", "10", "--out",
+                out.toString()), "--joint-strength: joint-strength must be at most 3.60 with the original's joint on"
+                + " body test-quadruped, was 10.0: its part fl-lower weighs 0.360 of a worm segment, and the joint's"
+                + " spring kicks a light part that much harder (docs/reliability.md)");
+        assertThat(out).doesNotExist();
+        // The same strength with servos everywhere, and the worm's range for the worm.
+        GeneticReanimation.Result servos = GeneticReanimation.run("evolve", "--body", quadruped, "--joint-strength",
+                "10", "--joint", "servo", "--generations", "1", "--population", "2", "--lifespan", "5", "--out",
+                out.toString());
+        assertThat(servos.exitCode()).as(servos.err()).isZero();
+    }
+
     private static void assertRefused(GeneticReanimation.Result result, String line) {
         assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip()).isEqualTo(line);
