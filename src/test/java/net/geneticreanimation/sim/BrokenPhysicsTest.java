@@ -101,7 +101,7 @@ class BrokenPhysicsTest {
     @MethodSource("hardCorners")
     void extremeGenomesAtTheCornersOfTheAllowedRangesLiveTheirWholeLife(String name, PhysicsSettings physics) {
         for (Genome genome : extremeGenomes()) {
-            Trial trial = new Trial(genome, physics, Blueprint.ORIGINAL);
+            Trial trial = new Trial(genome, physics, Blueprint.ORIGINAL.forJoint(physics.joint()));
             assertThat(trial.advance(2000)).as(name).isEqualTo(2000);
             assertThat(trial.failed()).as(name).isFalse();
             assertThat(Double.isFinite(trial.score().fitness())).isTrue();
@@ -129,7 +129,8 @@ class BrokenPhysicsTest {
     void anEvolutionAtTheHardestCornerWritesNoNonFiniteNumber(@TempDir Path temp) throws Exception {
         PhysicsSettings physics = (PhysicsSettings) hardCorners().skip(1).findFirst().orElseThrow().get()[1];
         for (int lifespan : new int[] {1, 300}) {
-            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics, Blueprint.ORIGINAL);
+            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics,
+                    Blueprint.ORIGINAL.forJoint(physics.joint()));
             Path folder = temp.resolve("life-" + lifespan);
             new EvolutionRun(RunStart.fresh(config, RunFolder.create(folder, config, "test")), 2).evolve(
                     new EvolutionRun.Observer() {
@@ -180,7 +181,7 @@ class BrokenPhysicsTest {
         java.util.SplittableRandom random = new java.util.SplittableRandom(1);
         Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
         Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
-        Trial trial = new Trial(genome, drifting, Blueprint.ORIGINAL);
+        Trial trial = new Trial(genome, drifting, Blueprint.ORIGINAL.forJoint(drifting.joint()));
         double farthest = 0;
         while (trial.steps() < 20_000 && trial.advance(1) == 1) {
             Pose pose = trial.pose();

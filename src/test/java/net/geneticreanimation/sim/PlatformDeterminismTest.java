@@ -58,7 +58,8 @@ class PlatformDeterminismTest {
         genomes.add(new Genome(alternating));
         // Model 1's servo, as every run before model versions were recorded.
         PhysicsSettings physics = RunConfig.defaults().physics().withJoint(JointKind.SERVO).withModel(ModelVersion.V1);
-        List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics, Blueprint.ORIGINAL, 4000).fitness()).toList();
+        List<Double> fitness = genomes.stream().map(g -> Trial.evaluate(g, physics,
+                Blueprint.ORIGINAL.forJoint(physics.joint()), 4000).fitness()).toList();
         assertThat(fitness).containsExactly(-50.287795066833496, -22.916030883789062, -59.64558124542236,
                 -45.87559700012207, -51.036953926086426);
     }

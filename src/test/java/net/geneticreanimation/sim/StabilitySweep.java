@@ -49,14 +49,15 @@ public final class StabilitySweep {
         List<String> joints = args.length == 0 ? List.of("servo", "original", "revolute-spring", "muscle") : List.of(args);
         System.out.printf("%d genomes (weights all +-1), %d steps each%n", genomes.size(), LIFESPAN);
         if (joints.contains("servo")) {
-            sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes, Blueprint.ORIGINAL);
+            sweep("servo, inside the allowed ranges", corners(JointKind.SERVO), genomes,
+                    Blueprint.ORIGINAL.forJoint(JointKind.SERVO));
         }
         if (joints.contains("original")) {
             sweep("original, inside the allowed ranges", corners(JointKind.ORIGINAL), genomes, Blueprint.ORIGINAL);
         }
         if (joints.contains("revolute-spring")) {
             sweep("revolute-spring, inside the allowed ranges", corners(JointKind.REVOLUTE_SPRING), genomes,
-                    Blueprint.ORIGINAL);
+                    Blueprint.ORIGINAL.forJoint(JointKind.REVOLUTE_SPRING));
         }
         if (joints.contains("muscle")) {
             sweep("muscle, inside the allowed ranges, strongest muscles", corners(JointKind.MUSCLE), muscleGenomes,
@@ -67,7 +68,7 @@ public final class StabilitySweep {
                 boolean muscle = joint == JointKind.MUSCLE;
                 sweep(joint.key() + ", strongest joint and bristles", corners(joint).stream()
                         .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p), false)).toList(),
-                        muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
+                        muscle ? muscleGenomes : genomes, Blueprint.ORIGINAL.forJoint(joint));
             }
         }
         for (JointKind joint : JointKind.values()) {
@@ -75,7 +76,7 @@ public final class StabilitySweep {
                 boolean muscle = joint == JointKind.MUSCLE;
                 sweep(joint.key() + ", bounciest ground (restitution 1)", corners(joint).stream()
                         .map(p -> p.toBuilder().restitution(1).build()).toList(),
-                        muscle ? muscleGenomes : genomes, muscle ? muscled : Blueprint.ORIGINAL);
+                        muscle ? muscleGenomes : genomes, Blueprint.ORIGINAL.forJoint(joint));
             }
         }
     }
