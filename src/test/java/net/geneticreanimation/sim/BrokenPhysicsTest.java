@@ -12,11 +12,15 @@ import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
+import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Sensors;
+import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Servo;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -97,7 +101,7 @@ class BrokenPhysicsTest {
     @MethodSource("hardCorners")
     void extremeGenomesAtTheCornersOfTheAllowedRangesLiveTheirWholeLife(String name, PhysicsSettings physics) {
         for (Genome genome : extremeGenomes()) {
-            Trial trial = new Trial(genome, physics, Blueprint.ORIGINAL);
+            Trial trial = new Trial(genome, physics, Blueprint.ORIGINAL.forJoint(physics.joint()));
             assertThat(trial.advance(2000)).as(name).isEqualTo(2000);
             assertThat(trial.failed()).as(name).isFalse();
             assertThat(Double.isFinite(trial.score().fitness())).isTrue();
@@ -125,7 +129,8 @@ class BrokenPhysicsTest {
     void anEvolutionAtTheHardestCornerWritesNoNonFiniteNumber(@TempDir Path temp) throws Exception {
         PhysicsSettings physics = (PhysicsSettings) hardCorners().skip(1).findFirst().orElseThrow().get()[1];
         for (int lifespan : new int[] {1, 300}) {
-            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics, Blueprint.ORIGINAL);
+            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics,
+                    Blueprint.ORIGINAL.forJoint(physics.joint()));
             Path folder = temp.resolve("life-" + lifespan);
             new EvolutionRun(RunStart.fresh(config, RunFolder.create(folder, config, "test")), 2).evolve(
                     new EvolutionRun.Observer() {
@@ -176,7 +181,7 @@ class BrokenPhysicsTest {
         java.util.SplittableRandom random = new java.util.SplittableRandom(1);
         Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
         Genome genome = Genome.random(Blueprint.ORIGINAL.genomeLength(), random);
-        Trial trial = new Trial(genome, drifting, Blueprint.ORIGINAL);
+        Trial trial = new Trial(genome, drifting, Blueprint.ORIGINAL.forJoint(drifting.joint()));
         double farthest = 0;
         while (trial.steps() < 20_000 && trial.advance(1) == 1) {
             Pose pose = trial.pose();
@@ -196,5 +201,29 @@ class BrokenPhysicsTest {
         double perStep = 2 * Trial.SANE_SPEED_PX_PER_S * DEFAULTS.timeStep();
         assertThat(Trial.boundPx(DEFAULTS, 1000) - Trial.boundPx(DEFAULTS, 999)).isCloseTo(perStep,
                 org.assertj.core.data.Offset.offset(1e-6));
+    }
+
+    /**
+     * Found by the stability sweep over bodies: a 12-segment snake with the strongest muscles
+     * at the smallest scale, the longest step, one iteration and the strongest gravity. Its
+     * ropes go slack below jbox2d's linear slop, and jbox2d's rope joint leaks two pooled
+     * rotations each time: after 50, jbox2d's own pool threw ArrayIndexOutOfBoundsException
+     * in the middle of the life. With the world's pool balanced after every step it lives its
+     * whole life and is scored.
+     */
+    @Test
+    void aSnakeWhoseMuscleRopesGoSlackLivesItsWholeLife() {
+        Blueprint snake = new Blueprint(BodyFile.shipped("snake-12").withEveryDrive(JointKind.MUSCLE),
+                Sensors.ORIGINAL, 1, JointKind.MUSCLE);
+        PhysicsSettings corner = DEFAULTS.toBuilder().metresPerPixel(PhysicsSettings.MIN_METRES_PER_PIXEL)
+                .timeStep(PhysicsSettings.MAX_TIME_STEP).iterations(1).gravity(1000).friction(0)
+                .joint(JointKind.MUSCLE).drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).restitution(1).build()
+                .withSetae(Setae.MAX_RATIO);
+        double[] genes = new double[snake.genomeLength()];
+        Arrays.fill(genes, -1);
+
+        Trial trial = new Trial(new Genome(genes), corner, snake);
+        assertThat(trial.advance(4000)).isEqualTo(4000);
+        assertThat(trial.score().failed()).isFalse();
     }
 }
