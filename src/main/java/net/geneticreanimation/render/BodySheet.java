@@ -20,7 +20,8 @@ import net.geneticreanimation.creature.BodyDefinition;
  */
 public final class BodySheet {
     static final int CELL_WIDTH = 220;
-    static final int CELL_HEIGHT = 150;
+    /** The tallest a cell gets; a flat body's cells are as tall as its bodies need. */
+    static final int MAX_CELL_HEIGHT = 150;
     static final int COLUMNS = 5;
     private static final int MARGIN = 14;
     private static final int LABEL_HEIGHT = 18;
@@ -39,19 +40,20 @@ public final class BodySheet {
         }
         int columns = Math.min(COLUMNS, bodies.size());
         int rows = (bodies.size() + columns - 1) / columns;
-        BufferedImage image = new BufferedImage(columns * CELL_WIDTH, rows * CELL_HEIGHT, BufferedImage.TYPE_INT_RGB);
+        double[] box = bounds(start, bodies);
+        double scale = Math.min((CELL_WIDTH - 2.0 * MARGIN) / (box[2] - box[0]),
+                (MAX_CELL_HEIGHT - 2.0 * MARGIN - LABEL_HEIGHT) / (box[3] - box[1]));
+        int cellHeight = (int) Math.ceil(2 * MARGIN + LABEL_HEIGHT + (box[3] - box[1]) * scale);
+        BufferedImage image = new BufferedImage(columns * CELL_WIDTH, rows * cellHeight, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = image.createGraphics();
         try {
             g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             g.setColor(Palette.BACKGROUND);
             g.fillRect(0, 0, image.getWidth(), image.getHeight());
-            double[] box = bounds(start, bodies);
-            double scale = Math.min((CELL_WIDTH - 2.0 * MARGIN) / (box[2] - box[0]),
-                    (CELL_HEIGHT - 2.0 * MARGIN - LABEL_HEIGHT) / (box[3] - box[1]));
             g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
             for (int k = 0; k < bodies.size(); k++) {
                 int left = (k % columns) * CELL_WIDTH;
-                int top = (k / columns) * CELL_HEIGHT;
+                int top = (k / columns) * cellHeight;
                 AffineTransform cell = new AffineTransform();
                 cell.translate(left + MARGIN, top + MARGIN + LABEL_HEIGHT);
                 cell.scale(scale, scale);

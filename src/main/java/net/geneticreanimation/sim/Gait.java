@@ -150,15 +150,28 @@ public final class Gait {
      * wave of bending and not of length.
      */
     public Gait(BodyDefinition body, JointKind joint) {
-        this(body, lengthsChange(body, joint));
+        this(body, body, lengthsChange(body, joint));
+    }
+
+    /**
+     * A summary for {@code body}, an individual's own body grown from {@code start} (a run that
+     * evolves bodies): which parts are feet, and which part's turns make a roll, are the
+     * starting body's, so that every individual of a run is named by the same parts.
+     */
+    public Gait(BodyDefinition body, BodyDefinition start, JointKind joint) {
+        this(body, start, lengthsChange(body, joint));
     }
 
     private Gait(BodyDefinition body, boolean lengthsChange) {
+        this(body, body, lengthsChange);
+    }
+
+    private Gait(BodyDefinition body, BodyDefinition start, boolean lengthsChange) {
         this.body = body;
         this.lengthsChange = lengthsChange;
         this.waves = new LengthWaves(body);
-        this.feet = feet(body);
-        this.turningPart = turningPart(body);
+        this.feet = feet(start);
+        this.turningPart = turningPart(start);
         this.settledFootOnSteps = new int[feet.length];
         this.settledFootLiftOffs = new int[feet.length];
         this.footWasOn = new boolean[feet.length];

@@ -70,6 +70,11 @@ class EvolveBodyTest {
             shown.add(own);
         }
         assertThat(shown.stream().distinct().count()).as("three individuals, their own bodies").isGreaterThan(1);
+        for (PopulationFile.Entry entry : entries) {
+            // A worm's grown body has no feet, however its segments came to lie: the starting body's parts are named.
+            assertThat(net.geneticreanimation.sim.Motion.of(entry.genome(), config.physics(), config.blueprint(),
+                    config.lifespan()).gait()).isNotIn("walking", "hopping");
+        }
 
         GeneticReanimation.Result all = GeneticReanimation.run("replay", folder.resolve("generation-4.txt").toString(),
                 "--headless", "--all", "--check");
