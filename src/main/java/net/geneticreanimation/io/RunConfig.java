@@ -91,10 +91,10 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     /**
      * The original's joint kicks the parts it joins with a spring impulse of a fixed size, sized
      * for the worm's segments: a part lighter than a segment turns and flies that much faster,
-     * as if the joint were stronger. The stability sweep found a quadruped's 0.36-segment lower
-     * legs flung past the sane speed at the strongest joint allowed for the worm (10), and none
-     * at 3 (docs/reliability.md). So for the original's joint the strength divided by the
-     * lightest part it joins (in segments, at most 1) must stay in the worm's range.
+     * as if the joint were stronger. The stability sweep flung light legs past the sane speed at
+     * the worm's strongest joint (docs/reliability.md). So for the original's joint the strength
+     * is held to {@link PhysicsSettings#maxOriginalJointStrength} of the lighter part of each
+     * joint it drives.
      */
     private static void checkOriginalJointOnLightParts(Blueprint blueprint, PhysicsSettings physics, String origin)
             throws InvalidSettingException {
@@ -107,7 +107,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             BodyDefinition.Joint joint = body.joint(j);
             BodyDefinition.Part light = body.part(joint.partA()).mass() <= body.part(joint.partB()).mass()
                     ? body.part(joint.partA()) : body.part(joint.partB());
-            double allowed = PhysicsSettings.MAX_JOINT_STRENGTH * Math.min(1, light.mass());
+            double allowed = PhysicsSettings.maxOriginalJointStrength(light.mass());
             if (strength > allowed) {
                 throw new InvalidSettingException(origin, String.format(Locale.ROOT, "%s must be at most %.3g with"
                         + " the original's joint on body %s, was %s: its part %s weighs %.3g of a worm segment, and"

@@ -87,6 +87,18 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         }
     }
 
+    /**
+     * The strongest effective joint strength the original's joint may have on a joint whose
+     * lighter part weighs {@code lightestMass} worm segments: the worm's {@link #MAX_JOINT_STRENGTH}
+     * times the mass squared (at most 1). Its spring impulse is sized for a segment; a part of
+     * mass m gets a speed of 1/m times a segment's from it and an energy of 1/m, and the
+     * stability sweep broke light legs at the linear allowance (docs/reliability.md).
+     */
+    public static double maxOriginalJointStrength(double lightestMass) {
+        double share = Math.min(1, lightestMass);
+        return MAX_JOINT_STRENGTH * share * share;
+    }
+
     /** The factor on the joints' strength that these three settings give: see {@link #effectiveJointStrength()}. */
     public static double effectiveJointStrength(double strength, boolean scalesWithGravity, double gravity) {
         return scalesWithGravity ? strength * (gravity / ORIGINAL_GRAVITY) : strength;

@@ -142,7 +142,7 @@ class HostileBodyFileTest {
         Path out = temp.resolve("run");
         String quadruped = TestBodies.path("test-quadruped").toString();
         assertRefused(GeneticReanimation.run("evolve", "--body", quadruped, "--joint-strength", "10", "--out",
-                out.toString()), "--joint-strength: joint-strength must be at most 3.60 with the original's joint on"
+                out.toString()), "--joint-strength: joint-strength must be at most 1.30 with the original's joint on"
                 + " body test-quadruped, was 10.0: its part fl-lower weighs 0.360 of a worm segment, and the joint's"
                 + " spring kicks a light part that much harder (docs/reliability.md)");
         assertThat(out).doesNotExist();

@@ -158,7 +158,7 @@ public final class StabilitySweep {
         for (BodyDefinition.Joint joint : body.joints()) {
             lightest = Math.min(lightest, Math.min(body.part(joint.partA()).mass(), body.part(joint.partB()).mass()));
         }
-        return PhysicsSettings.MAX_JOINT_STRENGTH * lightest;
+        return PhysicsSettings.maxOriginalJointStrength(lightest);
     }
 
     /**
