@@ -30,7 +30,7 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     public static final int MIN_PARTS = 2;
     /**
      * Sixteen parts: with every input kind a brain then has 16 contact, 15 height and 15 angle
-     * inputs, 50 nodes and 2,500 weights, and a life costs about three worms' (docs/bodies.md).
+     * inputs, 50 nodes and 2,500 weights; what a life of such a body costs is in docs/bodies.md.
      */
     public static final int MAX_PARTS = 16;
     /** A part's side may be from 1 to 400 px: a body must fit in the window's view. */
