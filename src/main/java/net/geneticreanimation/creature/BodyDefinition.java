@@ -192,11 +192,25 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
 
     /** The smallest x any part reaches at the start, px. */
     public double leftmostPx() {
+        return leftmostPx(parts);
+    }
+
+    /** The smallest x any of {@code parts} reaches, px. */
+    public static double leftmostPx(List<Part> parts) {
         double left = Double.POSITIVE_INFINITY;
         for (Part part : parts) {
             left = Math.min(left, part.xPx() - part.halfExtentX());
         }
         return left;
+    }
+
+    /** The largest y (the lowest point, y down) any of {@code parts} reaches, px. */
+    public static double lowestPx(List<Part> parts) {
+        double low = Double.NEGATIVE_INFINITY;
+        for (Part part : parts) {
+            low = Math.max(low, part.yPx() + part.halfExtentY());
+        }
+        return low;
     }
 
     /** The body's length along x at the start, px: from its leftmost to its rightmost point. */

@@ -118,8 +118,8 @@ public record BodyGenes(BodyDefinition start) {
             BodyDefinition.Part part = start.part(i);
             grown.add(new BodyDefinition.Part(part.name(), width[i], height[i], x[i], y[i], part.angle(), part.density()));
         }
-        double dx = leftmost(start.parts()) - leftmost(grown);
-        double dy = lowest(start.parts()) - lowest(grown);
+        double dx = BodyDefinition.leftmostPx(start.parts()) - BodyDefinition.leftmostPx(grown);
+        double dy = BodyDefinition.lowestPx(start.parts()) - BodyDefinition.lowestPx(grown);
         List<BodyDefinition.Part> moved = new ArrayList<>();
         for (BodyDefinition.Part part : grown) {
             moved.add(new BodyDefinition.Part(part.name(), part.widthPx(), part.heightPx(), part.xPx() + dx,
@@ -162,21 +162,5 @@ public record BodyGenes(BodyDefinition start) {
         double c = StrictMath.cos(angle);
         double s = StrictMath.sin(angle);
         return new double[] {cx + c * local[0] - s * local[1], cy + s * local[0] + c * local[1]};
-    }
-
-    private static double leftmost(List<BodyDefinition.Part> parts) {
-        double left = Double.POSITIVE_INFINITY;
-        for (BodyDefinition.Part part : parts) {
-            left = Math.min(left, part.xPx() - part.halfExtentX());
-        }
-        return left;
-    }
-
-    private static double lowest(List<BodyDefinition.Part> parts) {
-        double low = Double.NEGATIVE_INFINITY;
-        for (BodyDefinition.Part part : parts) {
-            low = Math.max(low, part.yPx() + part.halfExtentY());
-        }
-        return low;
     }
 }

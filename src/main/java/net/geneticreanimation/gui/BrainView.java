@@ -24,6 +24,9 @@ final class BrainView extends JComponent {
     private final SoftwareBuffer buffer = new SoftwareBuffer();
     private BufferedImage weights;
     private Genome weightsGenome;
+    /** The genome whose weights {@link #brainWeights} holds. */
+    private Genome weightsOfGenome;
+    private Genome brainWeights;
     private NodeRoles roles;
     private final java.util.function.IntConsumer onJoint;
     private net.geneticreanimation.creature.Blueprint rolesOf;
@@ -65,8 +68,8 @@ final class BrainView extends JComponent {
     /** The pointer is at ({@code x}, {@code y}): the joint its node drives is ringed in the world. */
     void pointAt(int x, int y) {
         Replayable replayed = model.replayed();
-        int node = replayed == null ? -1 : BrainPainter.nodeAt(x, y,
-                net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length()), getWidth(), getHeight());
+        int node = replayed == null ? -1 : BrainPainter.nodeAt(x, y, replayed.config().blueprint().brain().nodes(),
+                getWidth(), getHeight());
         onJoint.accept(node >= 0 ? roles(replayed).jointOf(node) : -1);
     }
 
@@ -82,7 +85,7 @@ final class BrainView extends JComponent {
         if (replayed == null) {
             return null;
         }
-        int nodes = net.geneticreanimation.brain.Brain.sideOf(replayed.genome().length());
+        int nodes = replayed.config().blueprint().brain().nodes();
         int node = BrainPainter.nodeAt(x, y, nodes, getWidth(), getHeight());
         if (node < 0) {
             return null;
@@ -91,6 +94,18 @@ final class BrainView extends JComponent {
         String value = reading.size() == nodes ? String.format(java.util.Locale.ROOT, "; value %+.3f", reading.node(node))
                 : "";
         return roles(replayed).describe(node) + value;
+    }
+
+    /** The brain's weights of {@code replayed}'s genome (without any body genes), worked out once per genome. */
+    private Genome brainWeights(Replayable replayed) {
+        if (replayed == null) {
+            return null;
+        }
+        if (replayed.genome() != weightsOfGenome) {
+            weightsOfGenome = replayed.genome();
+            brainWeights = replayed.brainWeights();
+        }
+        return brainWeights;
     }
 
     /** The roles of {@code replayed}'s brain, worked out once per body and brain. */
@@ -109,7 +124,7 @@ final class BrainView extends JComponent {
 
     private void paintBrain(Graphics2D g) {
         Replayable replayed = model.replayed();
-        Genome genome = replayed == null ? null : replayed.genome();
+        Genome genome = brainWeights(replayed);
         BrainReading reading = frame == null ? BrainReading.NONE : frame.brain();
         NodeRoles roles = replayed == null ? null : roles(replayed);
         // The weights never change during a replay: drawn once per genome and size, then copied.

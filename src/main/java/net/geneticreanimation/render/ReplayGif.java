@@ -1,5 +1,6 @@
 package net.geneticreanimation.render;
 
+import net.geneticreanimation.evolution.Genome;
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -101,6 +102,7 @@ public final class ReplayGif {
         java.util.List<ReplayFrame> others = new java.util.ArrayList<>(options.others().size());
         try (GifWriter gif = new GifWriter(DELAY_CENTISECONDS)) {
             int last = track.lastStep();
+            Genome weights = track.brainWeights();
             for (int step = 0; ; step = Math.min(step + STEPS_PER_FRAME, last)) {
                 others.clear();
                 for (ReplayTrack other : options.others()) {
@@ -111,8 +113,8 @@ public final class ReplayGif {
                 painter.paint(g, worldWidth, height, frame, others);
                 if (options.brain() != null) {
                     Graphics2D side = (Graphics2D) g.create(worldWidth, 0, height, height);
-                    brain.paintWeights(side, height, height, track.genome());
-                    brain.paintState(side, height, height, track.genome(), frame.brain(), options.brain());
+                    brain.paintWeights(side, height, height, weights);
+                    brain.paintState(side, height, height, weights, frame.brain(), options.brain());
                     side.dispose();
                 }
                 g.dispose();

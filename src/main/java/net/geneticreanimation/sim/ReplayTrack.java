@@ -208,6 +208,11 @@ public final class ReplayTrack {
         return lifespan;
     }
 
+    /** The brain's weights of the genome: all of it, or its first genes when the run evolves bodies. */
+    public Genome brainWeights() {
+        return blueprint.evolvesBody() ? new Genome(blueprint.weights(genome.genes())) : genome;
+    }
+
     public Genome genome() {
         return genome;
     }

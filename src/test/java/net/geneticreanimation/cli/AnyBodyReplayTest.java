@@ -19,14 +19,6 @@ import org.junit.jupiter.api.io.TempDir;
  * named by them; {@code --all} and {@code --gif} work for it as for the worm.
  */
 class AnyBodyReplayTest {
-    /** A torso, a head joined by muscles, a tail turned 0.5 rad joined by a servo; the head tracked. */
-    static final String BODY = String.join("\n",
-            "part torso 60 12 -250 150",
-            "part head 20 10 -205 150",
-            "part tail 30 8 -296 162 angle 0.5",
-            "joint neck torso head -217.5 150 drive muscle",
-            "joint hip torso tail -282 154 drive servo",
-            "track head", "");
     private static final int LIFESPAN = 60;
 
     @TempDir
@@ -35,7 +27,7 @@ class AnyBodyReplayTest {
 
     @BeforeAll
     static void evolveOneShortGeneration() throws IOException {
-        Path body = Files.writeString(dir.resolve("three.body"), BODY);
+        Path body = Files.writeString(dir.resolve("three.body"), net.geneticreanimation.testing.TestBodies.THREE_PARTS);
         run = dir.resolve("run");
         Result evolve = run("evolve", "--body", body.toString(), "--seed", "1", "--generations", "1", "--population", "6",
                 "--lifespan", Integer.toString(LIFESPAN), "--threads", "1", "--out", run.toString());

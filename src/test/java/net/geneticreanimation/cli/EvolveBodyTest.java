@@ -76,6 +76,17 @@ class EvolveBodyTest {
                     config.lifespan()).gait()).isNotIn("walking", "hopping");
         }
 
+        // A GIF with the brain beside the world: the brain is drawn from the weights alone.
+        PopulationFile.Entry best = entries.get(0);
+        net.geneticreanimation.sim.ReplayTrack track = new net.geneticreanimation.sim.ReplayTrack("best", best.genome(),
+                config.physics(), config.blueprint(), config.lifespan(), best.recordedFitness());
+        track.simulate();
+        Path gif = temp.resolve("brain.gif");
+        int frames = net.geneticreanimation.render.ReplayGif.write(track, new net.geneticreanimation.render.ReplayGif
+                .Options(1, List.of(), net.geneticreanimation.render.NodeRoles.of(config.blueprint())), gif);
+        assertThat(frames).isGreaterThan(1);
+        assertThat(Files.size(gif)).isGreaterThan(1000);
+
         GeneticReanimation.Result all = GeneticReanimation.run("replay", folder.resolve("generation-4.txt").toString(),
                 "--headless", "--all", "--check");
         assertThat(all.exitCode()).as(all.err()).isZero();

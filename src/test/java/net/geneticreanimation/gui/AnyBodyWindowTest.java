@@ -17,18 +17,11 @@ import org.junit.jupiter.api.io.TempDir;
  */
 @Tag("window")
 class AnyBodyWindowTest {
-    /** A torso, a head joined by muscles, a tail turned 0.5 rad joined by a servo; the head tracked. */
-    static final String BODY = String.join("\n",
-            "part torso 60 12 -250 150",
-            "part head 20 10 -205 150",
-            "part tail 30 8 -296 162 angle 0.5",
-            "joint neck torso head -217.5 150 drive muscle",
-            "joint hip torso tail -282 154 drive servo",
-            "track head", "");
 
     @TempDir
     static Path shared;
     private static Path run;
+    private static Path evolving;
 
     @BeforeAll
     static void evolveOnce() throws IOException {
@@ -36,9 +29,11 @@ class AnyBodyWindowTest {
             throw VirtualDisplay.unavailable("no DISPLAY is set and Xvfb could not be started (install the xvfb"
                     + " package, as scripts/test.sh does)", System.getenv());
         }
-        Path body = Files.writeString(shared.resolve("three.body"), BODY);
+        Path body = Files.writeString(shared.resolve("three.body"), net.geneticreanimation.testing.TestBodies.THREE_PARTS);
         run = SmallRuns.evolve("--body", body.toString(), "--seed", "3", "--population", "6", "--generations", "2",
                 "--lifespan", "1500", "--threads", "1").into(shared.resolve("three"));
+        evolving = SmallRuns.evolve("--body", body.toString(), "--evolve-body", "true", "--seed", "3", "--population",
+                "6", "--generations", "2", "--lifespan", "1500", "--threads", "1").into(shared.resolve("evolving"));
     }
 
     @AfterEach
@@ -49,5 +44,11 @@ class AnyBodyWindowTest {
     @Test
     void theWorldTheSettingsAndTheBrainShowTheRunsBody() throws Exception {
         WindowScenarios.anyBodyRunIsShown(run);
+    }
+
+    /** A run that evolves the body: each individual its own, its genome's brain drawn from the weights alone. */
+    @Test
+    void aRunThatEvolvesTheBodyShowsAsWell() throws Exception {
+        WindowScenarios.anyBodyRunIsShown(evolving);
     }
 }

@@ -239,13 +239,7 @@ final class WindowScenarios {
         check(pictures.size() > 1, "the brain's node colours change as the replay steps: " + pictures + " at " + steps);
 
         // Pointing at node 1 names its role and rings the joint it drives in the world view.
-        java.awt.Point node = onEdt(() -> {
-            int nodes = net.geneticreanimation.brain.Brain.sideOf(model.replayed().genome().length());
-            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(1, nodes,
-                    brain.getWidth(), brain.getHeight());
-            java.awt.Point origin = brain.getLocationOnScreen();
-            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
-        });
+        java.awt.Point node = nodeOnScreen(brain, model, 1);
         robot.mouseMove(node.x, node.y);
         robot.waitForIdle();
         WorldView view = window.replayPanel().world();
@@ -259,11 +253,23 @@ final class WindowScenarios {
     }
 
     /**
-     * A run of a body other than the worm ({@link AnyBodyWindowTest#BODY}: a torso, a head
+     * A run of a body other than the worm ({@link net.geneticreanimation.testing.TestBodies#THREE_PARTS}: a torso, a head
      * joined by muscles, a turned tail joined by a servo): the world draws its parts and its
      * tracked part's dot, the settings name its body, and pointing at the brain's node 2 (the
      * hip's servo, after the neck's two muscles) names the hip and rings it, joint 1.
      */
+    /** Where brain node {@code k} of the replayed genome is drawn, on the screen. */
+    private static java.awt.Point nodeOnScreen(BrainView brain, ViewerModel model, int k) throws Exception {
+        return onEdt(() -> {
+            int nodes = net.geneticreanimation.brain.Brain.sideOf(
+                    model.replayed().config().blueprint().brain().genomeLength());
+            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(k, nodes,
+                    brain.getWidth(), brain.getHeight());
+            java.awt.Point origin = brain.getLocationOnScreen();
+            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
+        });
+    }
+
     static void anyBodyRunIsShown(Path run) throws Exception {
         openWindow(showing(run));
         ViewerModel model = window.model();
@@ -285,13 +291,7 @@ final class WindowScenarios {
         key(KeyEvent.VK_B, 0);
         BrainView brain = window.replayPanel().brain();
         await("the brain is shown", () -> onEdt(brain::isShowing));
-        java.awt.Point node = onEdt(() -> {
-            int nodes = net.geneticreanimation.brain.Brain.sideOf(model.replayed().genome().length());
-            java.awt.geom.Point2D.Double c = net.geneticreanimation.render.BrainPainter.nodeCentre(2, nodes,
-                    brain.getWidth(), brain.getHeight());
-            java.awt.Point origin = brain.getLocationOnScreen();
-            return new java.awt.Point(origin.x + (int) c.x, origin.y + (int) c.y);
-        });
+        java.awt.Point node = nodeOnScreen(brain, model, 2);
         robot.mouseMove(node.x, node.y);
         robot.waitForIdle();
         WorldView view = window.replayPanel().world();

@@ -12,6 +12,17 @@ import java.util.List;
  */
 public final class TestBodies {
     public static final List<String> NAMES = List.of("test-quadruped", "test-biped", "test-starfish", "test-chain-16");
+    /**
+     * A body file's text of three parts: a torso, a head joined by muscles, a tail turned
+     * 0.5 rad joined by a servo; the head tracked. Saved as three.body, its body is "three".
+     */
+    public static final String THREE_PARTS = String.join("\n",
+            "part torso 60 12 -250 150",
+            "part head 20 10 -205 150",
+            "part tail 30 8 -296 162 angle 0.5",
+            "joint neck torso head -217.5 150 drive muscle",
+            "joint hip torso tail -282 154 drive servo",
+            "track head", "");
 
     private TestBodies() {
     }
