@@ -156,7 +156,7 @@ public final class Setting<T> implements Keyed {
             "false", "BOOLEAN", true,
             "Evolve the body with the brain: each genome carries, after the weights, a width and a height gene "
             + "per part and a place gene per joint, which make its own body from the body above (each side from "
-            + "half to one and a half times the start). See docs/bodies.md.",
+            + "half to one and a half times the start). See docs/evolving-bodies.md.",
             c -> c.blueprint().evolvesBody(), (d, v) -> d.evolveBody = v, "false");
     public static final Setting<List<SensorKind>> INPUTS = new Setting<>("inputs", Group.BODY,
             SettingType.Named.listOf(SensorKind.ALL), "height", "LIST", true,
