@@ -36,7 +36,7 @@ public record BenchReport(BenchSettings settings, int cores, String javaVersion,
                 settings.repetitions(), plural(settings.repetitions()), settings.warmups(), plural(settings.warmups()),
                 threads, plural(threads), cores, javaVersion));
         BodyDefinition body = settings.blueprint().body();
-        String one = body.isWorm() ? "worm" : "animal";
+        String one = body.singular();
         lines.add(String.format(Locale.ROOT, "body: %s, %d parts, %d joints; %.2f touching contacts per step on"
                 + " average", body.name(), body.partCount(), body.jointCount(), e.contactsPerStep()));
         lines.add(String.format(Locale.ROOT, "physics: solver iterations %d velocity / %d position, continuous collision %s,"

@@ -299,8 +299,8 @@ public final class ReplayCommand implements Callable<Integer> {
             OutputFiles.write("--csv", csvOut(), inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
             summaryOut.println("wrote " + csvOut());
         }
-        boolean worms = populations.stream().allMatch(p -> p.get(0).config().blueprint().body().isWorm());
-        printSummary(summaryOut, MotionSummary.of(motions), recorded, worms ? "worms" : "animals");
+        printSummary(summaryOut, MotionSummary.of(motions), recorded, BodyDefinition.plural(
+                populations.stream().map(p -> p.get(0).config().blueprint().body()).toList()));
         if (check()) {
             summaryOut.println(mismatches == 0 ? "  every recomputed fitness matches the recorded one exactly"
                     : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");

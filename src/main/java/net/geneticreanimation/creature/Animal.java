@@ -117,9 +117,7 @@ public final class Animal implements Creature, SensedBody {
                 (float) PixelScale.mirrorAngle(l.upper()) + 0f, (float) PixelScale.mirrorAngle(l.lower()) + 0f));
         double ux = dx / length;
         double uy = dy / length;
-        double[] axisInA = a.angle() == 0 ? new double[] {ux, uy}
-                : new double[] {StrictMath.cos(a.angle()) * ux + StrictMath.sin(a.angle()) * uy,
-                    -StrictMath.sin(a.angle()) * ux + StrictMath.cos(a.angle()) * uy};
+        double[] axisInA = a.intoFrame(ux, uy);
         return new Gap(new Vec2(scale.x(endA[0]), scale.y(endA[1])), new Vec2(scale.x(joint.xPx()), scale.y(joint.yPx())),
                 new Vec2(scale.x(endB[0]), scale.y(endB[1])), axis, limits, body.endInPart(joint.partA(), joint), axisInA);
     }

@@ -85,9 +85,19 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
         return name.equals("worm") && parts.size() <= BodyPlan.MAX_SEGMENTS && equals(chain(parts.size()));
     }
 
+    /** What messages call one of these bodies: "worm" for the worm of any length, "animal" for any other. */
+    public String singular() {
+        return isWorm() ? "worm" : "animal";
+    }
+
     /** What messages call several of these bodies: "worms" for the worm of any length, "animals" for any other. */
     public String plural() {
-        return isWorm() ? "worms" : "animals";
+        return singular() + "s";
+    }
+
+    /** What messages call animals of {@code bodies} together: "worms" if every one is the worm, else "animals". */
+    public static String plural(java.util.Collection<BodyDefinition> bodies) {
+        return bodies.stream().allMatch(BodyDefinition::isWorm) ? WORM.plural() : "animals";
     }
 
     /** This body under another name. */
@@ -172,14 +182,7 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     public double[] endInPart(int i, Joint joint) {
         Part part = parts.get(i);
         double[] end = part.nearestPoint(joint.xPx(), joint.yPx());
-        double dx = end[0] - part.xPx();
-        double dy = end[1] - part.yPx();
-        if (part.angle() == 0) {
-            return new double[] {dx, dy};
-        }
-        double c = StrictMath.cos(part.angle());
-        double s = StrictMath.sin(part.angle());
-        return new double[] {c * dx + s * dy, -s * dx + c * dy};
+        return part.intoFrame(end[0] - part.xPx(), end[1] - part.yPx());
     }
 
     private double[] endInWorld(int i, Joint joint, SensedBody pose) {
@@ -250,19 +253,36 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
 
         /** Its corners at the start, px, counter-clockwise in its own frame: x0, y0, x1, y1, ... */
         public double[] corners() {
-            double c = StrictMath.cos(angle);
-            double s = StrictMath.sin(angle);
             double hw = widthPx / 2;
             double hh = heightPx / 2;
             double[] signs = {-1, -1, 1, -1, 1, 1, -1, 1};
             double[] corners = new double[8];
             for (int k = 0; k < 4; k++) {
-                double lx = signs[2 * k] * hw;
-                double ly = signs[2 * k + 1] * hh;
-                corners[2 * k] = xPx + c * lx - s * ly;
-                corners[2 * k + 1] = yPx + s * lx + c * ly;
+                double[] corner = outOfFrame(xPx, yPx, signs[2 * k] * hw, signs[2 * k + 1] * hh);
+                corners[2 * k] = corner[0];
+                corners[2 * k + 1] = corner[1];
             }
             return corners;
+        }
+
+        /**
+         * A world offset (dx, dy), px, in this part's own frame at the start: turned back by its
+         * angle, and for an unrotated part left as it is, so that a worm's numbers keep their bits.
+         */
+        public double[] intoFrame(double dx, double dy) {
+            if (angle == 0) {
+                return new double[] {dx, dy};
+            }
+            double c = StrictMath.cos(angle);
+            double s = StrictMath.sin(angle);
+            return new double[] {c * dx + s * dy, -s * dx + c * dy};
+        }
+
+        /** The world point, px, of (lx, ly) in this part's own frame at its start angle, with its centre at (cx, cy). */
+        public double[] outOfFrame(double cx, double cy, double lx, double ly) {
+            double c = StrictMath.cos(angle);
+            double s = StrictMath.sin(angle);
+            return new double[] {cx + c * lx - s * ly, cy + s * lx + c * ly};
         }
 
         /** Its mass in the worm's segments (a 20 x 10 px segment of density 1 is 1). */
@@ -290,13 +310,9 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
                 return new double[] {clamp(x, xPx - widthPx / 2, xPx + widthPx / 2),
                         clamp(y, yPx - heightPx / 2, yPx + heightPx / 2)};
             }
-            double c = StrictMath.cos(angle);
-            double s = StrictMath.sin(angle);
-            double dx = x - xPx;
-            double dy = y - yPx;
-            double lx = clamp(c * dx + s * dy, -widthPx / 2, widthPx / 2);
-            double ly = clamp(-s * dx + c * dy, -heightPx / 2, heightPx / 2);
-            return new double[] {xPx + c * lx - s * ly, yPx + s * lx + c * ly};
+            double[] local = intoFrame(x - xPx, y - yPx);
+            return outOfFrame(xPx, yPx, clamp(local[0], -widthPx / 2, widthPx / 2),
+                    clamp(local[1], -heightPx / 2, heightPx / 2));
         }
 
         /** How far (x, y) is from this part, px: 0 on or inside it. */

@@ -99,7 +99,7 @@ public record BodyGenes(BodyDefinition start) {
                 double slide = SLIDE_RANGE * effect * genes[from + 2 * parts + j];
                 double[] parentEnd = end(parent, joint, width[parent], height[parent],
                         parent == joint.partA() ? slide : 0);
-                double[] parentEndWorld = world(start.part(parent).angle(), x[parent], y[parent], parentEnd);
+                double[] parentEndWorld = start.part(parent).outOfFrame(x[parent], y[parent], parentEnd[0], parentEnd[1]);
                 double[] startParentEnd = start.part(parent).nearestPoint(joint.xPx(), joint.yPx());
                 double[] startChildEnd = start.part(child).nearestPoint(joint.xPx(), joint.yPx());
                 jointX[j] = parentEndWorld[0] + (joint.xPx() - startParentEnd[0]);
@@ -107,7 +107,7 @@ public record BodyGenes(BodyDefinition start) {
                 double childEndX = jointX[j] + (startChildEnd[0] - joint.xPx());
                 double childEndY = jointY[j] + (startChildEnd[1] - joint.yPx());
                 double[] childEnd = end(child, joint, width[child], height[child], child == joint.partA() ? slide : 0);
-                double[] offset = world(start.part(child).angle(), 0, 0, childEnd);
+                double[] offset = start.part(child).outOfFrame(0, 0, childEnd[0], childEnd[1]);
                 x[child] = childEndX - offset[0];
                 y[child] = childEndY - offset[1];
                 placed[child] = true;
@@ -156,11 +156,5 @@ public record BodyGenes(BodyDefinition start) {
 
     private static double clamp(double share) {
         return Math.max(-1, Math.min(1, share));
-    }
-
-    private static double[] world(double angle, double cx, double cy, double[] local) {
-        double c = StrictMath.cos(angle);
-        double s = StrictMath.sin(angle);
-        return new double[] {cx + c * local[0] - s * local[1], cy + s * local[0] + c * local[1]};
     }
 }

@@ -373,7 +373,7 @@ final class FileActions {
         }
         javax.swing.JComboBox<String> size = new javax.swing.JComboBox<>(GIF_SIZES);
         size.setName("gif size");
-        String alone = replayed.config().blueprint().body().isWorm() ? "the worm alone" : "the animal alone";
+        String alone = "the " + replayed.config().blueprint().body().singular() + " alone";
         javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {alone, "its whole generation"});
         show.setName("gif shows");
         Optional<Generation> generation = model.replayedGeneration() < 0 ? Optional.empty()

@@ -30,7 +30,7 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
     /** A genome from a file, captioned with its folder, file name and index, e.g. "tumbler/best.txt #0". */
     /** The brain's weights of the genome: all of it, or its first genes when the run evolves bodies. */
     Genome brainWeights() {
-        return config.blueprint().evolvesBody() ? new Genome(config.blueprint().weights(genome.genes())) : genome;
+        return net.geneticreanimation.sim.ReplayTrack.brainWeights(genome, config.blueprint());
     }
 
     static Replayable of(SavedGenome saved) {

@@ -197,7 +197,7 @@ final class WorldView extends JComponent {
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);
             g2.setFont(getFont().deriveFont(Font.PLAIN, 12f));
-            g2.drawString("Dragged away from the " + (frame.body().isWorm() ? "worm" : "animal") + ": F follows it again",
+            g2.drawString("Dragged away from the " + frame.body().singular() + ": F follows it again",
                     6, 36);
         }
         if (frame == null) {

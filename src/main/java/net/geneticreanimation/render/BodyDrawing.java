@@ -53,8 +53,8 @@ final class BodyDrawing {
             double dy = worldB[1] - worldA[1];
             double length = Math.sqrt(dx * dx + dy * dy);
             double[] across = {-dy / length, dx / length};
-            double[] acrossInA = rotatedInto(a, across);
-            double[] acrossInB = rotatedInto(b, across);
+            double[] acrossInA = a.intoFrame(across[0], across[1]);
+            double[] acrossInB = b.intoFrame(across[0], across[1]);
             double half = BodyPlan.SEGMENT_HEIGHT_PX / 2;
             for (int side = 0; side < 2; side++) {
                 double s = side == 0 ? -half : half;
@@ -91,17 +91,7 @@ final class BodyDrawing {
 
     /** The point (x, y) in {@code part}'s own frame at the start, px. */
     private static double[] inFrame(BodyDefinition.Part part, double x, double y) {
-        return rotatedInto(part, new double[] {x - part.xPx(), y - part.yPx()});
-    }
-
-    /** A world direction or offset in {@code part}'s own frame at the start (unturned for an unrotated part). */
-    private static double[] rotatedInto(BodyDefinition.Part part, double[] v) {
-        if (part.angle() == 0) {
-            return v;
-        }
-        double c = StrictMath.cos(part.angle());
-        double s = StrictMath.sin(part.angle());
-        return new double[] {c * v[0] + s * v[1], -s * v[0] + c * v[1]};
+        return part.intoFrame(x - part.xPx(), y - part.yPx());
     }
 
     BodyDefinition body() {

@@ -109,6 +109,8 @@ public final class Gait {
     private final boolean lengthsChange;
     private final LengthWaves waves;
     private final int[] feet;
+    /** Each part's clearance above the ground in the step observed last, px ({@link #clearancePx}). */
+    private final double[] clearances;
     private final int turningPart;
 
     private int steps;
@@ -171,6 +173,7 @@ public final class Gait {
         this.lengthsChange = lengthsChange;
         this.waves = new LengthWaves(body);
         this.feet = feet(start);
+        this.clearances = new double[body.partCount()];
         this.turningPart = turningPart(start);
         this.settledFootOnSteps = new int[feet.length];
         this.settledFootLiftOffs = new int[feet.length];
@@ -273,7 +276,8 @@ public final class Gait {
         lastCentreX = centreX;
         double lowestClearance = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.parts(); i++) {
-            lowestClearance = Math.min(lowestClearance, clearancePx(i, pose));
+            clearances[i] = clearancePx(i, pose);
+            lowestClearance = Math.min(lowestClearance, clearances[i]);
         }
         steps++;
         boolean settled = steps > SETTLING_STEPS;
@@ -284,7 +288,7 @@ public final class Gait {
                 waves.observe(pose);
             }
             if (feet.length > 0) {
-                observeFeet(pose, lowestClearance > CLEARANCE_PX);
+                observeFeet(lowestClearance > CLEARANCE_PX);
             }
         }
         wasAirborne = lowestClearance > CLEARANCE_PX;
@@ -306,14 +310,14 @@ public final class Gait {
         return PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent);
     }
 
-    /** A settled step of a legged body: is the torso up, which feet are down, did it take off. */
-    private void observeFeet(Pose pose, boolean airborne) {
-        if (clearancePx(body.tracked(), pose) > CLEARANCE_PX) {
+    /** A settled step of a legged body, its parts' {@link #clearances} taken: is the torso up, which feet are down, did it take off. */
+    private void observeFeet(boolean airborne) {
+        if (clearances[body.tracked()] > CLEARANCE_PX) {
             settledTorsoUpSteps++;
         }
         int on = 0;
         for (int f = 0; f < feet.length; f++) {
-            boolean footOn = clearancePx(feet[f], pose) <= CLEARANCE_PX;
+            boolean footOn = clearances[feet[f]] <= CLEARANCE_PX;
             if (footOn) {
                 settledFootOnSteps[f]++;
                 on |= 1 << f;

@@ -208,8 +208,13 @@ public final class ReplayTrack {
         return lifespan;
     }
 
-    /** The brain's weights of the genome: all of it, or its first genes when the run evolves bodies. */
+    /** The brain's weights of the genome: see {@link #brainWeights(Genome, Blueprint)}. */
     public Genome brainWeights() {
+        return brainWeights(genome, blueprint);
+    }
+
+    /** The brain's weights of {@code genome} for {@code blueprint}: all of it, or its first genes when the body evolves. */
+    public static Genome brainWeights(Genome genome, Blueprint blueprint) {
         return blueprint.evolvesBody() ? new Genome(blueprint.weights(genome.genes())) : genome;
     }
 
