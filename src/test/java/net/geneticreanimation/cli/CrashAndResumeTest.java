@@ -63,27 +63,24 @@ class CrashAndResumeTest {
 
     @Test
     void aBristledMuscleWormKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
-        int generations = 40;
-        SmallRuns.Evolve muscles = RUN.and("--joint", "muscle", "--setae", "5", "--generations",
-                Integer.toString(generations));
-        Path whole = muscles.into(temp.resolve("whole"));
-        Path folder = Files.createDirectories(temp.resolve("killed-muscles"));
-        killAfter(GeneticReanimation.start(temp.resolve("logs"), muscles.args(folder)), folder, 10, generations);
-
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
-
-        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
-        assertIdentical(folder, whole);
+        assertKilledAndResumedIsUninterrupted(40, 10, "--joint", "muscle", "--setae", "5");
     }
 
     @Test
     void anEvolvingQuadrupedKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
-        int generations = 30;
-        SmallRuns.Evolve bodies = RUN.and("--body", "quadruped", "--evolve-body", "true", "--generations",
-                Integer.toString(generations));
-        Path whole = bodies.into(temp.resolve("whole"));
-        Path folder = Files.createDirectories(temp.resolve("killed-bodies"));
-        killAfter(GeneticReanimation.start(temp.resolve("logs"), bodies.args(folder)), folder, 8, generations);
+        assertKilledAndResumedIsUninterrupted(30, 8, "--body", "quadruped", "--evolve-body", "true");
+    }
+
+    /**
+     * A run of {@code generations} generations with {@code options}, killed after generation
+     * {@code killedAfter} and resumed on 2 threads, ends byte for byte as the same run uninterrupted.
+     */
+    private void assertKilledAndResumedIsUninterrupted(int generations, int killedAfter, String... options)
+            throws Exception {
+        SmallRuns.Evolve run = RUN.and(options).and("--generations", Integer.toString(generations));
+        Path whole = run.into(temp.resolve("whole"));
+        Path folder = Files.createDirectories(temp.resolve("killed"));
+        killAfter(GeneticReanimation.start(temp.resolve("logs"), run.args(folder)), folder, killedAfter, generations);
 
         GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
 
