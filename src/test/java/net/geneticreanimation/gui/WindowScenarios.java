@@ -274,6 +274,8 @@ final class WindowScenarios {
         openWindow(showing(run));
         ViewerModel model = window.model();
         await("a generation is replayed", () -> onEdt(() -> model.replayed() != null));
+        // The world shows its first frame a moment after the replay is chosen.
+        await("the world shows a frame", () -> onEdt(() -> window.replayPanel().world().frame() != null));
         ReplayFrame frame = onEdt(() -> window.replayPanel().world().frame());
         check(frame != null && frame.body().name().equals("three") && frame.pose().parts() == 3,
                 "the world shows the run's body: " + (frame == null ? null : frame.body().name()));
