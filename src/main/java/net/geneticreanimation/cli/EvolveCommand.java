@@ -9,7 +9,11 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.io.CreatureCard;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunClaim;
@@ -20,6 +24,7 @@ import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.render.BestGifRecorder;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.run.RunStart;
+import net.geneticreanimation.run.SeededPopulation;
 import net.geneticreanimation.sim.ReplayTrack;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -45,6 +50,12 @@ public final class EvolveCommand implements Callable<Integer> {
             description = "Start from a saved population file (ours or the original program's) instead of a random one.")
     Path from;
 
+    @Option(names = "--from-card", paramLabel = "FILE.creature",
+            description = "Start from a creature card: its genome first, the seed's random population filling the "
+                    + "rest; the card's settings are the run's, and --config and the settings options given override "
+                    + "them (none may change its genome's length). See docs/cards.md.")
+    Path fromCard;
+
     @Option(names = "--out", paramLabel = "DIR",
             description = "Run folder to write: a new or empty folder (default: a new folder under runs/, or, installed, under the user's runs folder that the examples command names).")
     Path out;
@@ -63,7 +74,12 @@ public final class EvolveCommand implements Callable<Integer> {
         if (resume != null) {
             return resume(threadCount);
         }
-        RunConfig config = settings.resolve(SettingsFile.defaults());
+        if (from != null && fromCard != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--from and --from-card both name a start;"
+                    + " give one");
+        }
+        CreatureCard card = fromCard == null ? null : CreatureCard.read(fromCard);
+        RunConfig config = card == null ? settings.resolve(SettingsFile.defaults()) : cardConfig(card);
         refuseRecordingTooLong(config);
         if (out != null && out.toString().isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--out: the path is empty; name a folder");
@@ -76,6 +92,12 @@ public final class EvolveCommand implements Callable<Integer> {
             config = withPopulationOf(config, contents.entries().size());
             start = contents.entries().stream().map(PopulationFile.Entry::genome).toList();
             startBytes = contents.bytes();
+        }
+        if (card != null) {
+            start = SeededPopulation.of(config, List.of(card.genome()));
+            List<Individual> individuals = start.stream().map(g -> new Individual(g, Score.of(0))).toList();
+            startBytes = PopulationFile.format(individuals, config.blueprint().bodyGenes())
+                    .getBytes(java.nio.charset.StandardCharsets.UTF_8);
         }
         PrintWriter console = spec.commandLine().getOut();
         Path folderPath = out != null ? out : RunFolder.newDefaultPath(config.seed(), java.time.LocalDateTime.now());
@@ -90,10 +112,27 @@ public final class EvolveCommand implements Callable<Integer> {
         return watch(folder, report, () -> run.evolve(observer));
     }
 
+    /**
+     * The settings of a run from {@code card}: the card's, overridden by --config and the options
+     * given, which must leave its genome's length as it is.
+     */
+    private RunConfig cardConfig(CreatureCard card) throws InputFileException, InvalidSettingException {
+        RunConfig config = settings.resolve(card.config().toSettingValues(fromCard.toString()));
+        if (config.genomeLength() != card.genome().length()) {
+            throw new InputFileException(fromCard, 0, "its genome has " + card.genome().length() + " genes, but "
+                    + "the settings given with it need " + config.genomeLength() + " (" + config.brainSettings()
+                    + "): options that change the body or the brain do not apply to a card");
+        }
+        return config;
+    }
+
     private int resume(int threadCount) throws Exception {
         List<String> conflicting = new ArrayList<>();
         if (from != null) {
             conflicting.add("--from");
+        }
+        if (fromCard != null) {
+            conflicting.add("--from-card");
         }
         if (out != null) {
             conflicting.add("--out");

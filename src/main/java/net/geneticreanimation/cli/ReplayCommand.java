@@ -18,6 +18,7 @@ import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.BodyFile;
+import net.geneticreanimation.io.CreatureCard;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunFolder;
@@ -37,8 +38,8 @@ import picocli.CommandLine.Parameters;
 
 /** {@code replay}: simulate a saved genome again and compare with the fitness it was recorded with. */
 @Command(name = "replay",
-        description = {"Re-simulate a saved genome: a best-<g>.txt genome file, or one individual of a "
-                + "population file (the fittest by default). Settings come from the run.properties "
+        description = {"Re-simulate a saved genome: a best-<g>.txt genome file, one individual of a "
+                + "population file (the fittest by default), or a creature card (*.creature, with its own settings). Settings come from the run.properties "
                 + "beside the file, else the built-in defaults; --config overrides either.",
                 "Opens the viewer window on it, unless --headless or --gif is given.",
                 "With --headless --all: simulates every individual of one or more population files and "
@@ -57,6 +58,19 @@ public final class ReplayCommand implements Callable<Integer> {
 
     @CommandLine.Mixin
     ConfigOption config;
+
+    @Option(names = "--save-card", paramLabel = "OUT.creature",
+            description = "Write the individual as a creature card, one file holding everything its replay needs "
+                    + "(docs/cards.md); then stop, unless --headless or --gif is given too.")
+    Path saveCard;
+
+    @Option(names = "--name", paramLabel = "NAME", description = "With --save-card: the card's name (default: "
+            + "the file's folder and name).")
+    String cardName;
+
+    @Option(names = "--note", paramLabel = "TEXT", description = "With --save-card: the card's note (default: "
+            + "where it was saved from).")
+    String cardNote;
 
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
@@ -139,7 +153,13 @@ public final class ReplayCommand implements Callable<Integer> {
         if (index != null && index < 0) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--index must be at least 0, was " + index);
         }
+        if ((cardName != null || cardNote != null) && saveCard == null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--name and --note need --save-card");
+        }
         if (every != null) {
+            if (saveCard != null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--all takes no --save-card");
+            }
             return replayAll();
         }
         if (files.size() > 1) {
@@ -151,9 +171,9 @@ public final class ReplayCommand implements Callable<Integer> {
                 throw new InputFileException(file, 0, "is a folder that holds no run (it has no " + RunFolder.SETTINGS
                         + "); give a genome or population file, or a run folder");
             }
-            if (headless() || gif() != null || index != null || config.file().isPresent()) {
+            if (headless() || gif() != null || index != null || config.file().isPresent() || saveCard != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
-                        + " --gif, --index and --config take one of its genome files, e.g. " + file.resolve(
+                        + " --gif, --index, --config and --save-card take one of its genome files, e.g. " + file.resolve(
                         RunFolder.bestFileName(0)));
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
@@ -181,6 +201,12 @@ public final class ReplayCommand implements Callable<Integer> {
                     + BodyFile.format(own));
             spec.commandLine().getOut().println("Wrote its body to " + saveBody());
         }
+        if (saveCard != null) {
+            writeCard(saved);
+            if (!headless() && gif() == null) {
+                return Main.OK;
+            }
+        }
         if (!headless() && gif() == null) {
             return GuiCommand.openWindow(spec, saved);
         }
@@ -202,6 +228,29 @@ public final class ReplayCommand implements Callable<Integer> {
             score = trial.score();
         }
         return report(saved, score, gait);
+    }
+
+    /** Writes {@code saved} as the card of --save-card, named and noted as given or as it suggests. */
+    private void writeCard(SavedGenome saved) throws Exception {
+        OutputFiles.check("--save-card", saveCard, inputs());
+        for (Path other : java.util.Arrays.asList(trace(), gif(), saveBody())) {
+            if (other != null && OutputFiles.sameFile(saveCard, other)) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--save-card and another output name "
+                        + "the same file " + other);
+            }
+        }
+        CreatureCard from = CreatureCard.isCard(saved.file()) ? CreatureCard.read(saved.file()) : null;
+        String name = cardName != null ? cardName : from != null ? from.name() : CreatureCard.suggestedName(saved);
+        String note = cardNote != null ? cardNote : from != null ? from.note() : "Saved from " + saved.caption();
+        for (String why : java.util.Arrays.asList(CreatureCard.whyNotName(name), CreatureCard.whyNotNote(note))) {
+            if (why != null) {
+                throw new CommandLine.ParameterException(spec.commandLine(), (why.contains("name") ? "--name: "
+                        : "--note: ") + why);
+            }
+        }
+        new CreatureCard(name, note, saved.config(), saved.genome(), saved.recordedFitness())
+                .write(saveCard, Version.current());
+        spec.commandLine().getOut().println("Wrote the card " + saveCard + " (" + name.strip() + ")");
     }
 
     /** Simulates the whole life, each step observed by {@code gait} and, unless null, traced to {@code out}. */

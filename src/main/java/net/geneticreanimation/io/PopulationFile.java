@@ -254,24 +254,12 @@ public final class PopulationFile {
                 throw error("expected " + (genotype + 1) + " numbers (fitness and " + genotype
                         + " weights), found " + tokens.length);
             }
-            double fitness = tokens[0].equals("NaN") ? Double.NaN : number(tokens[0], "fitness");
+            double fitness = recordedFitness(file, lineNumber, tokens[0]);
             double[] genes = new double[genotype];
             for (int i = 0; i < genotype; i++) {
-                genes[i] = number(tokens[i + 1], "weight " + (i + 1));
-                String problem = Genome.geneProblem(genes[i]);
-                if (problem != null) {
-                    throw error("weight " + (i + 1) + " " + problem);
-                }
+                genes[i] = gene(file, lineNumber, tokens[i + 1], i + 1);
             }
             return new Entry(fitness, new Genome(genes));
-        }
-
-        private double number(String token, String what) throws InputFileException {
-            Double value = Numbers.decimal(token);
-            if (value == null) {
-                throw error(what + " is not a finite decimal number: '" + Numbers.excerpt(token) + "'");
-            }
-            return value;
         }
 
         private int readSize(String what, int max) throws IOException, InputFileException {
@@ -326,6 +314,36 @@ public final class PopulationFile {
         private InputFileException error(String problem) {
             return new InputFileException(file, lineNumber, problem);
         }
+    }
+
+    /**
+     * A recorded fitness as every file of genomes reads one ({@code file}'s line {@code line}):
+     * a finite decimal number, or {@code NaN} (the original wrote that for a vanished worm).
+     */
+    static double recordedFitness(Path file, int line, String token) throws InputFileException {
+        return token.equals("NaN") ? Double.NaN : number(file, line, token, "fitness");
+    }
+
+    /**
+     * Weight {@code position} (from 1) as every file of genomes reads one ({@code file}'s line
+     * {@code line}): a finite decimal number in the range {@link Genome} allows.
+     */
+    static double gene(Path file, int line, String token, int position) throws InputFileException {
+        double value = number(file, line, token, "weight " + position);
+        String problem = Genome.geneProblem(value);
+        if (problem != null) {
+            throw new InputFileException(file, line, "weight " + position + " " + problem);
+        }
+        return value;
+    }
+
+    private static double number(Path file, int line, String token, String what) throws InputFileException {
+        Double value = Numbers.decimal(token);
+        if (value == null) {
+            throw new InputFileException(file, line, what + " is not a finite decimal number: '"
+                    + Numbers.excerpt(token) + "'");
+        }
+        return value;
     }
 
     private static boolean isSquare(int n) {

@@ -215,7 +215,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      * Refuses a model version this program does not simulate, naming it: a file of a newer
      * program's model must not be replayed differently.
      */
-    private static void checkModel(SettingValues.Value model) throws InvalidSettingException {
+    static void checkModel(SettingValues.Value model) throws InvalidSettingException {
         if (Keyed.byKey(ModelVersion.class, model.text()).isPresent()) {
             return;
         }

@@ -34,6 +34,9 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
      */
     public static SavedGenome load(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        if (CreatureCard.isCard(file)) {
+            return fromCard(file, index, configOverride);
+        }
         Settings settings = settings(file, configOverride);
         List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
         int chosen = index.orElseGet(() -> fittest(entries));
@@ -49,6 +52,9 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
     /** Every individual of {@code file}, in order, each with the settings {@link #load} would give it. */
     public static List<SavedGenome> loadAll(Path file, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        if (CreatureCard.isCard(file)) {
+            return List.of(fromCard(file, Optional.empty(), configOverride));
+        }
         Settings settings = settings(file, configOverride);
         List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
         List<SavedGenome> all = new ArrayList<>(entries.size());
@@ -58,6 +64,20 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
                     settings.source()));
         }
         return all;
+    }
+
+    /** The one individual of a creature card, with the card's own settings, which no other file overrides. */
+    private static SavedGenome fromCard(Path file, Optional<Integer> index, Optional<Path> configOverride)
+            throws InputFileException, InvalidSettingException {
+        if (configOverride.isPresent()) {
+            throw new InvalidSettingException("--config", "a creature card holds every setting of its life; "
+                    + "--config does not apply to " + file);
+        }
+        if (index.isPresent() && index.get() != 0) {
+            throw new InputFileException(file, 0, "a creature card holds 1 individual; index " + index.get()
+                    + " is outside 0..0");
+        }
+        return CreatureCard.read(file).saved(file);
     }
 
     private record Settings(RunConfig config, String source) {
