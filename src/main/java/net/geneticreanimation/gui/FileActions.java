@@ -45,6 +45,9 @@ final class FileActions {
     private static final int CTRL = InputEvent.CTRL_DOWN_MASK;
     private static final int SHIFT = InputEvent.SHIFT_DOWN_MASK;
     private static final FileNameExtensionFilter TEXT = new FileNameExtensionFilter("Genome and population files (*.txt)", "txt");
+    /** What Open genome offers: genome and population files, and creature cards (docs/cards.md). */
+    private static final FileNameExtensionFilter GENOMES = new FileNameExtensionFilter(
+            "Genomes, populations and creature cards (*.txt, *.creature)", "txt", "creature");
 
     /** The settings fields, which may hold bad values. */
     interface Fields {
@@ -138,7 +141,7 @@ final class FileActions {
     }
 
     private void replayFromFile() {
-        Optional<Path> file = dialogs.open("Open a genome or population file", TEXT);
+        Optional<Path> file = dialogs.open("Open a genome or population file", GENOMES);
         if (file.isEmpty()) {
             return;
         }

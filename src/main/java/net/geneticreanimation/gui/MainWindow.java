@@ -44,6 +44,7 @@ final class MainWindow extends JFrame {
     private final ChartView chart;
     private final StatusBar status;
     private final FileActions files;
+    private final CardActions cards;
     private final Action start = Shortcuts.action("Start", KeyStroke.getKeyStroke(KeyEvent.VK_F5, 0), e -> startRun(),
             "Start evolving with these settings (F5)");
     private final Action pause;
@@ -71,6 +72,8 @@ final class MainWindow extends JFrame {
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         this.script = new Script(request, this, model, chart);
+        this.cards = new CardActions(model, this, request.version(),
+                CardActions.Shelves.of(net.geneticreanimation.io.Installation.current()));
         pause = Shortcuts.action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> model.togglePause(),
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
@@ -89,6 +92,7 @@ final class MainWindow extends JFrame {
             public void windowClosed(WindowEvent e) {
                 model.dispose();
                 files.dispose();
+                cards.dispose();
                 MainWindow.this.onClosed.accept(script.problem());
             }
         });
@@ -124,6 +128,7 @@ final class MainWindow extends JFrame {
         add(Shortcuts.toolBar(tools), BorderLayout.NORTH);
         add(layoutContent(), BorderLayout.CENTER);
         add(status, BorderLayout.SOUTH);
+        cards.acceptDrops(getRootPane());
         Shortcuts.reserve(getContentPane(), allActions);
         Shortcuts.bindOtherKeys(getRootPane(), allActions);
         runStateChanged();
@@ -174,6 +179,8 @@ final class MainWindow extends JFrame {
         Action quit = Shortcuts.action("Quit", KeyStroke.getKeyStroke(KeyEvent.VK_Q, InputEvent.CTRL_DOWN_MASK),
                 e -> dispatchEvent(new WindowEvent(this, WindowEvent.WINDOW_CLOSING)));
         List<Action> file = new ArrayList<>(files.menu());
+        file.add(null);
+        file.addAll(cards.menu());
         file.addAll(Arrays.asList(null, quit));
         List<Action> evolution = List.of(start, pause, stop);
         List<Action> replaying = Arrays.asList(
@@ -343,6 +350,10 @@ final class MainWindow extends JFrame {
 
     FileActions files() {
         return files;
+    }
+
+    CardActions cards() {
+        return cards;
     }
 
     SettingsPanel settingsPanel() {

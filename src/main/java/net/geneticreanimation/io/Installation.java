@@ -58,6 +58,15 @@ public record Installation(Optional<Path> launcher, Path runs, Optional<Path> ex
                 value(properties, EXAMPLES_PROPERTY).map(Path::of), jar);
     }
 
+    /**
+     * The folder of the user's creature cards, beside the runs folder: the window saves cards
+     * there and its gallery shows them ({@code cards/} in a checkout's working folder, else in
+     * the user's data folder).
+     */
+    public Path cards() {
+        return runs.resolveSibling("cards");
+    }
+
     /** Where each system keeps an application's files of a user's. */
     private static Path userData(String os, Path home, Map<String, String> environment) {
         if (os.startsWith("windows")) {

@@ -33,6 +33,15 @@ class InstallationTest {
     }
 
     @Test
+    void creatureCardsGoBesideTheRunsInACheckoutAndInTheUsersDataFolder() {
+        assertThat(Installation.of(Map.of(), Map.of(), Optional.empty()).cards()).isEqualTo(Path.of("cards"));
+        assertThat(Installation.of(installed("Linux"), Map.of(), Optional.empty()).cards())
+                .isEqualTo(Path.of("/home/ada/.local/share/genetic-reanimation/cards"));
+        assertThat(Installation.of(installed("Windows 11"), Map.of("LOCALAPPDATA", "C:/Users/ada/AppData/Local"),
+                Optional.empty()).cards()).isEqualTo(Path.of("C:/Users/ada/AppData/Local/Genetic Reanimation/cards"));
+    }
+
+    @Test
     void theJarIsKnownOnlyWhenTheClassesCameFromOne() {
         Path jar = temp.resolve("genetic-reanimation.jar");
         assertThat(Installation.of(Map.of(), Map.of(), Optional.of(jar)).jar()).contains(jar);
