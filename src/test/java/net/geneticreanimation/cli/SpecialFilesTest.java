@@ -62,6 +62,11 @@ class SpecialFilesTest {
         refusedAtOnce(Main.USAGE, notRegular, "evolve", "--from", fifo.toString(), "--out", temp.resolve("a").toString());
         refusedAtOnce(Main.USAGE, notRegular, "evolve", "--config", fifo.toString(), "--out", temp.resolve("b").toString());
         refusedAtOnce(Main.USAGE, notRegular, "replay", best(), "--headless", "--config", fifo.toString());
+        Path card = fifo(temp.resolve("fifo.creature"));
+        String cardNotRegular = card + ": is not a regular file";
+        refusedAtOnce(Main.USAGE, cardNotRegular, "replay", card.toString(), "--headless");
+        refusedAtOnce(Main.USAGE, cardNotRegular, "evolve", "--from-card", card.toString(), "--out",
+                temp.resolve("c").toString());
     }
 
     @Test

@@ -97,6 +97,40 @@ class ReaderPropertyTest {
         Statistics.coverage(BOTH_OUTCOMES);
     }
 
+    @Property(tries = 200, seed = "20095")
+    void theCardReaderLoadsOrRefusesRandomBytes(@ForAll("randomBytes") byte[] bytes) {
+        checkCardReader(bytes);
+    }
+
+    /** Edited, then sealed with a right checksum, so that the edits reach the reader past the checksum. */
+    @Property(tries = 600, seed = "20096")
+    void theCardReaderLoadsOrRefusesMutatedCardsWithARightChecksum(@ForAll("mutatedCards") String text) {
+        Statistics.collect(checkCardReader(CreatureCardTest.sealed(text).getBytes(StandardCharsets.ISO_8859_1)));
+        Statistics.coverage(BOTH_OUTCOMES);
+    }
+
+    /** @return "loaded" or "refused" */
+    private static String checkCardReader(byte[] bytes) {
+        Path file = write(bytes);
+        try {
+            CreatureCard card = CreatureCard.read(file);
+            assertThat(card.genome().length()).isEqualTo(card.config().genomeLength());
+            assertThat(CreatureCard.whyNotName(card.name())).isNull();
+            assertThat(Double.isInfinite(card.recordedFitness())).isFalse();
+            return LOADED;
+        } catch (InputFileException | InvalidSettingException e) {
+            assertOneLineProblem(e, file);
+            return REFUSED;
+        }
+    }
+
+    @Provide
+    Arbitrary<String> mutatedCards() {
+        String card = new CreatureCard("Rita", "a note", RunConfig.defaults(), Genome.random(
+                Blueprint.ORIGINAL.genomeLength(), new SplittableRandom(7)), 12.5).format("1.0.0");
+        return mutated(Arbitraries.just(card.substring(0, card.lastIndexOf(CreatureCard.CHECKSUM_PREFIX))));
+    }
+
     /** @return "loaded" or "refused" */
     private static String checkPopulationReader(byte[] bytes) {
         Path file = write(bytes);
