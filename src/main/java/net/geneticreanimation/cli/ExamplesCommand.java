@@ -21,7 +21,8 @@ import picocli.CommandLine.Command;
 @Command(name = "examples",
         description = {"List the examples that come with the program, each with the command that opens it: the "
                 + "evolved worms of recordings/, the settings files of config/ (the defaults, an example experiment, "
-                + "the study), the 2009 program's results of reference/; and name the folder new runs go under."})
+                + "the study), the 2009 program's results of reference/; and name the folders new runs and creature cards "
+                + "go into."})
 public final class ExamplesCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -56,6 +57,8 @@ public final class ExamplesCommand implements Callable<Integer> {
             out.println("  " + program + " replay " + word(reference) + " --headless --all");
         }
         out.println("New runs go under " + installation.runs().toAbsolutePath() + " unless --out names a folder.");
+        out.println("Creature cards exported from the window go into " + installation.cards().toAbsolutePath()
+                + ", which File > Gallery shows beside the recordings (docs/cards.md).");
         return Main.OK;
     }
 

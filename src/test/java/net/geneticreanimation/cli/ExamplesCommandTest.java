@@ -37,6 +37,7 @@ class ExamplesCommandTest {
         assertThat(examples.out()).contains(Path.of("config", "default.properties").toString())
                 .contains(Path.of("config", "study.properties").toString())
                 .contains("original-random200.txt --headless --all")
-                .contains("New runs go under " + Path.of("runs").toAbsolutePath());
+                .contains("New runs go under " + Path.of("runs").toAbsolutePath())
+                .contains("Creature cards exported from the window go into " + Path.of("cards").toAbsolutePath());
     }
 }
