@@ -242,11 +242,11 @@ public final class ReplayCommand implements Callable<Integer> {
         CreatureCard from = CreatureCard.isCard(saved.file()) ? CreatureCard.read(saved.file()) : null;
         String name = cardName != null ? cardName : from != null ? from.name() : CreatureCard.suggestedName(saved);
         String note = cardNote != null ? cardNote : from != null ? from.note() : "Saved from " + saved.caption();
-        for (String why : java.util.Arrays.asList(CreatureCard.whyNotName(name), CreatureCard.whyNotNote(note))) {
-            if (why != null) {
-                throw new CommandLine.ParameterException(spec.commandLine(), (why.contains("name") ? "--name: "
-                        : "--note: ") + why);
-            }
+        String whyNotName = CreatureCard.whyNotName(name);
+        String whyNotNote = CreatureCard.whyNotNote(note);
+        if (whyNotName != null || whyNotNote != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), whyNotName != null ? "--name: " + whyNotName
+                    : "--note: " + whyNotNote);
         }
         new CreatureCard(name, note, saved.config(), saved.genome(), saved.recordedFitness())
                 .write(saveCard, Version.current());

@@ -140,8 +140,14 @@ final class CardActions {
             return;
         }
         double fitness = replayed.recordedFitness();
-        ReplayTrack track = model.player().track();
-        if (Double.isNaN(fitness) && track != null && track.complete()) {
+        if (Double.isNaN(fitness)) {
+            // A genome saved without its fitness: the card records the replay's own, once it has ended.
+            ReplayTrack track = model.player().track();
+            if (track == null || !track.complete()) {
+                dialogs.note("Not yet", "the genome has no recorded fitness and its replay is still being simulated;"
+                        + " export it once the replay has ended");
+                return;
+            }
             fitness = track.finalScore().fitness();
         }
         JTextField name = new JTextField(replayed.caption(), 16);
@@ -179,6 +185,11 @@ final class CardActions {
             new CreatureCard(name.getText(), note.getText(), replayed.config(), replayed.genome(), fitness)
                     .write(file, version);
             model.setMessage("Saved the card " + file + ".");
+            if (gallery() != null) {
+                // The gallery open shows the card just saved.
+                shown.dispose();
+                showGallery();
+            }
         } catch (OutputFiles.Refused e) {
             dialogs.problem("Cannot export", e.getMessage());
         } catch (IOException e) {

@@ -9,11 +9,14 @@ import java.nio.file.Path;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
+import java.util.function.UnaryOperator;
 import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.Genome;
 
@@ -107,7 +110,7 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
     /** Whether {@code file} is named as a card is, {@code *.creature} (any case). */
     public static boolean isCard(Path file) {
         Path name = file.getFileName();
-        return name != null && name.toString().toLowerCase(java.util.Locale.ROOT).endsWith(EXTENSION);
+        return name != null && name.toString().toLowerCase(Locale.ROOT).endsWith(EXTENSION);
     }
 
     /**
@@ -207,8 +210,8 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
             }
         }
         RunConfig config = RunConfig.from(values);
-        String name = text(file, at.get(NAME_KEY), value(lines, at.get(NAME_KEY)), whyName());
-        String note = text(file, at.get(NOTE_KEY), value(lines, at.get(NOTE_KEY)), whyNote());
+        String name = text(file, at.get(NAME_KEY), value(lines, at.get(NAME_KEY)), CreatureCard::whyNotName);
+        String note = text(file, at.get(NOTE_KEY), value(lines, at.get(NOTE_KEY)), CreatureCard::whyNotNote);
         int fitnessLine = at.get(FITNESS_KEY);
         double fitness = PopulationFile.recordedFitness(file, fitnessLine, value(lines, fitnessLine));
         Genome genome = genome(file, at.get(GENOME_KEY), value(lines, at.get(GENOME_KEY)), config);
@@ -229,7 +232,7 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
                     + " end, found '" + Numbers.excerpt(sum) + "'");
         }
         int start = bytes.length - line.length() - 1;
-        byte[] rest = java.util.Arrays.copyOf(bytes, start);
+        byte[] rest = Arrays.copyOf(bytes, start);
         if (start < 1 || rest[start - 1] != '\n' || !sha256(rest).equals(sum)) {
             throw new InputFileException(file, last, "the checksum does not match the card: it was changed or damaged"
                     + " after it was written (a card is checked byte for byte; carry it as a binary file)");
@@ -263,20 +266,9 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
         return (int) (long) format;
     }
 
-    private interface Check {
-        String why(String text);
-    }
-
-    private static Check whyName() {
-        return CreatureCard::whyNotName;
-    }
-
-    private static Check whyNote() {
-        return CreatureCard::whyNotNote;
-    }
-
-    /** A line's text as UTF-8, checked by {@code check}. */
-    private static String text(Path file, int line, String value, Check check) throws InputFileException {
+    /** A line's text as UTF-8, checked by {@code why} (which says why not, or null). */
+    private static String text(Path file, int line, String value, UnaryOperator<String> why)
+            throws InputFileException {
         String decoded;
         try {
             decoded = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
@@ -285,9 +277,9 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
         } catch (CharacterCodingException e) {
             throw new InputFileException(file, line, "is not UTF-8 text");
         }
-        String why = check.why(decoded);
-        if (why != null) {
-            throw new InputFileException(file, line, why);
+        String problem = why.apply(decoded);
+        if (problem != null) {
+            throw new InputFileException(file, line, problem);
         }
         return decoded;
     }
