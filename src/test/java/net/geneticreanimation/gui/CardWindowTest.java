@@ -148,6 +148,10 @@ class CardWindowTest {
                 card.getFileName() + " #0")));
         replaysExactly("the opened card");
 
+        // As `replay CARD` opens the window.
+        openReplaying(card);
+        replaysExactly("the card the window was opened on");
+
         openReplaying(RECORDINGS.resolve("roller").resolve("best.txt"));
         TransferHandler drop = onEdt(() -> window.getRootPane().getTransferHandler());
         boolean taken = onEdt(() -> drop.importData(new TransferHandler.TransferSupport(window.getRootPane(),
