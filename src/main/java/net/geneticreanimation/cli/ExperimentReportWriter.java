@@ -17,6 +17,7 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.render.BandChart;
 import net.geneticreanimation.render.BodySheet;
 import net.geneticreanimation.render.ChartLook;
@@ -42,7 +43,7 @@ final class ExperimentReportWriter {
         Files.createDirectories(into);
         for (String name : List.of(ExperimentReport.BEST_FITNESS_CHART, ExperimentReport.SUMMARY, ExperimentReport.RUNS,
                 ExperimentReport.MARKDOWN)) {
-            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+            OutputFiles.check("--report", into.resolve(name), reads(experiment));
         }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
@@ -55,6 +56,13 @@ final class ExperimentReportWriter {
                 ExperimentReport.RUNS, ExperimentReport.BEST_FITNESS_CHART,
                 sheets.isEmpty() ? "" : ", and the final bests' bodies: " + String.join(", ", sheets));
         return Main.OK;
+    }
+
+    /** What a report reads besides the runs: the experiment file and the body files it names. */
+    private static ReadFiles reads(Experiment experiment) {
+        ReadFiles reads = ReadFiles.of(experiment.file()).values(experiment.base());
+        experiment.arms().forEach(arm -> reads.values(arm.overrides()));
+        return reads;
     }
 
     /** The file of an arm's final bests' bodies: for arms that evolve bodies. */
@@ -78,7 +86,7 @@ final class ExperimentReportWriter {
                 continue;
             }
             String name = bodySheetName(arm.arm().name());
-            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+            OutputFiles.check("--report", into.resolve(name), reads(experiment));
             List<BodyDefinition> bodies = arm.runs().stream().map(RunResult::body).toList();
             List<String> labels = arm.runs().stream().map(run -> String.format(Locale.ROOT, "seed %d: %.0f px",
                     run.task().seed(), run.finalBest())).toList();

@@ -4,7 +4,6 @@ import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.awt.HeadlessException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.EnumSet;
 import java.util.List;
@@ -17,6 +16,7 @@ import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
 import net.geneticreanimation.gui.ViewerRequest;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
@@ -71,28 +71,29 @@ public final class GuiCommand implements Callable<Integer> {
     @Override
     public Integer call() throws Exception {
         int threadCount = threads.count();
+        Set<View> views = views();
         if (screenshot != null) {
-            List<Path> shown = new ArrayList<>();
+            ReadFiles reads = settings.addReadsTo(new ReadFiles());
             for (Path folder : new Path[] {runFolder, resume}) {
                 if (folder != null) {
-                    shown.addAll(List.of(folder, folder.resolve(RunFolder.SETTINGS), folder.resolve(RunFolder.STATS)));
+                    reads.runFolder(folder);
                 }
             }
-            OutputFiles.check("--screenshot", screenshot, shown);
+            OutputFiles.check("--screenshot", screenshot, reads);
         }
         if (resume != null) {
             if (runFolder != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), "give a run folder to show or"
                         + " --resume DIR to continue, not both");
             }
-            return resume(threadCount);
+            return resume(threadCount, views);
         }
         if (runFolder != null) {
             settings.refuseWithRun("a run folder is shown", out != null ? List.of("--out") : List.of());
             ViewerRequest request = ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current());
             return open(spec, new ViewerRequest(request.settings(), threadCount, Optional.empty(), Optional.empty(),
                     Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.empty(), request.show(),
-                    views()));
+                    views));
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         if ((screenshot != null || exitWhenDone) && out != null) {
@@ -100,11 +101,11 @@ public final class GuiCommand implements Callable<Integer> {
             RunFolder.checkNew(out);
         }
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
-                Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views()));
+                Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views));
     }
 
     /** The window continuing the run in {@code resume}, read and checked before any window opens. */
-    private int resume(int threadCount) throws Exception {
+    private int resume(int threadCount, Set<View> views) throws Exception {
         settings.refuseWithResume(out != null ? List.of("--out") : List.of());
         RunHistory saved = RunHistory.read(resume);
         if (saved.complete()) {
@@ -118,7 +119,7 @@ public final class GuiCommand implements Callable<Integer> {
         }
         return open(spec, new ViewerRequest(saved.config(), threadCount, Optional.empty(), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved),
-                Optional.empty(), views()));
+                Optional.empty(), views));
     }
 
     /** The views given with --show. */

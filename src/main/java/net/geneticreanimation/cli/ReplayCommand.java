@@ -20,6 +20,7 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
@@ -225,13 +226,16 @@ public final class ReplayCommand implements Callable<Integer> {
         }
     }
 
-    /** What this replay reads: the files, the settings beside each and its --config (outputs must be none of them). */
-    private List<Path> inputs() {
-        List<Path> inputs = new ArrayList<>();
+    /**
+     * What this replay reads: the files, the settings beside each, its --config, and the body
+     * files these name (outputs must be none of them).
+     */
+    private ReadFiles inputs() {
+        ReadFiles inputs = new ReadFiles();
         for (Path file : files) {
-            inputs.addAll(List.of(file, SavedGenome.besideSettings(file), SavedGenome.ownSettings(file)));
+            inputs.genome(file);
         }
-        inputs.addAll(config.files());
+        config.files().forEach(inputs::settings);
         return inputs;
     }
 

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Optional;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingValues;
@@ -78,6 +79,12 @@ public final class SettingsOptions {
     /** The run config: {@code base}, overridden by --config, overridden by the options given. */
     public RunConfig resolve(SettingValues base) throws InputFileException, InvalidSettingException {
         return RunConfig.layered(base, configFile().stream().toList(), explicitOptions());
+    }
+
+    /** Adds to {@code reads} what these options read: the --config file and the body file it or --body names. */
+    public ReadFiles addReadsTo(ReadFiles reads) {
+        configFile().ifPresent(reads::settings);
+        return reads.values(explicitOptions());
     }
 
     private SettingValues explicitOptions() {

@@ -45,6 +45,15 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     /** The wall's right face and the ground's top, px: a body starts between them, above the ground. */
     public static final double WALL_FACE_X_PX = -390;
     public static final double GROUND_TOP_Y_PX = PixelScale.GROUND_TOP_PX;
+    /**
+     * How far right of the wall's face and how high above the ground a body may start, px: the
+     * arena's start area. It leaves room for the largest body ({@link #MAX_PARTS} parts of
+     * {@link #MAX_SIDE_PX} in a row, grown by half by body genes) and for a drop that lands below
+     * the sane speed a life is checked against even under the strongest gravity; a body beyond it
+     * would fall too fast, or start so far away, that every life were scored broken.
+     */
+    public static final double START_AREA_WIDTH_PX = 20_000;
+    public static final double START_AREA_HEIGHT_PX = 10_000;
     private static final Pattern NAME = Pattern.compile("[A-Za-z][A-Za-z0-9_-]{0,39}");
 
     /** The original's worm: five segments. */
@@ -427,6 +436,14 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
         if (part.xPx() - part.halfExtentX() < WALL_FACE_X_PX) {
             return partError(i, what + " reaches into the wall, whose right face is at x = " + num(WALL_FACE_X_PX)
                     + " px");
+        }
+        if (part.xPx() + part.halfExtentX() > WALL_FACE_X_PX + START_AREA_WIDTH_PX
+                || part.yPx() - part.halfExtentY() < GROUND_TOP_Y_PX - START_AREA_HEIGHT_PX) {
+            return partError(i, what + " at x = " + num(part.xPx()) + ", y = " + num(part.yPx()) + " px lies outside"
+                    + " the arena's start area: every part must lie within x = " + num(WALL_FACE_X_PX) + ".."
+                    + num(WALL_FACE_X_PX + START_AREA_WIDTH_PX) + " px (the wall's face and right of it) and y = "
+                    + num(GROUND_TOP_Y_PX - START_AREA_HEIGHT_PX) + ".." + num(GROUND_TOP_Y_PX)
+                    + " px (above the ground's top)");
         }
         for (int k = 0; k < i; k++) {
             if (overlap(parts.get(k), part)) {

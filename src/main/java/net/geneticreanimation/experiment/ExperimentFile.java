@@ -6,6 +6,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InputFiles;
 import net.geneticreanimation.io.InvalidSettingException;
@@ -108,6 +109,10 @@ public final class ExperimentFile {
             if (setting == Setting.SEED) {
                 throw new InputFileException(file, number, "each run's seed comes from 'seeds'; set seeds = A-B instead");
             }
+            String given = value;
+            if (setting == Setting.BODY) {
+                value = besideTheFile(file, value);
+            }
             if (armName == null) {
                 if (!setAbove.add(setting)) {
                     throw new InputFileException(file, number, "'" + key + "' is set twice");
@@ -122,7 +127,7 @@ public final class ExperimentFile {
                     throw new InputFileException(file, number, "'" + key + "' is set twice in arm '" + armName + "'");
                 }
                 armValues = armValues.with(setting, value, origin);
-                armChanges.add(key + "=" + value);
+                armChanges.add(key + "=" + given);
             }
         }
         if (seeds == null) {
@@ -149,6 +154,15 @@ public final class ExperimentFile {
     private static int generations(SettingValues base) throws InvalidSettingException {
         SettingValues.Value value = base.get(Setting.GENERATIONS);
         return Setting.GENERATIONS.parse(value);
+    }
+
+    /**
+     * A body file's path as the runs read it: a relative one is the experiment file's neighbour,
+     * whatever folder a run (or a task of {@code --tasks}) starts in; anything else as it is.
+     */
+    private static String besideTheFile(Path file, String value) {
+        return BodyFile.pathIn(value).filter(path -> !path.isAbsolute())
+                .map(path -> file.toAbsolutePath().resolveSibling(path).normalize().toString()).orElse(value);
     }
 
     private static String withoutComment(String line) {

@@ -70,9 +70,29 @@ public final class BodyFile {
         }
     }
 
-    /** Whether {@code text} is a body written {@link #inline}. */
+    /**
+     * Whether {@code text} is a body written {@link #inline}: a name, a colon and lines joined by
+     * "; " (every body has at least three lines, so a file named like {@code colon: name.body},
+     * which holds no ';', is a file's name).
+     */
     public static boolean isInline(String text) {
-        return INLINE.matcher(text).matches();
+        return INLINE.matcher(text).matches() && text.indexOf(';') >= 0;
+    }
+
+    /**
+     * The body file that the {@code body} setting's {@code text} names, if it names one: not
+     * {@code worm}, a shipped body, a body written inline or nothing (the setting's check says
+     * whether the file is there and a body).
+     */
+    public static Optional<Path> pathIn(String text) {
+        if (text.equals("worm") || SHIPPED.contains(text) || isInline(text) || text.isBlank()) {
+            return Optional.empty();
+        }
+        try {
+            return Optional.of(Path.of(text));
+        } catch (java.nio.file.InvalidPathException e) {
+            return Optional.empty();
+        }
     }
 
     /** The body written {@link #inline} in {@code text}; a problem names its line of the definition. */

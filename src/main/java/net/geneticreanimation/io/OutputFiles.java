@@ -10,7 +10,8 @@ import java.util.Collection;
  * The one rule for a file a command writes because the user named it ({@code replay --csv},
  * {@code --trace}, {@code --gif}, {@code plot --out}, {@code gui --screenshot}, the window's
  * exports): it must be a regular file or nothing yet, in a folder that exists and can be
- * written; never a file the command reads; and never a file of a run folder (a folder holding
+ * written; never a file the command reads (its {@link ReadFiles}: genomes, settings, body and
+ * experiment files and every file they name); and never a file of a run folder (a folder holding
  * {@value RunFolder#SETTINGS} or {@value RunFolder#LOCK}), which only the run itself writes,
  * so that no chart, trace or table can replace a run's settings, statistics, genomes or lock.
  * A run writing its own folder goes through {@link RunFolder}, never through this rule.
@@ -60,6 +61,16 @@ public final class OutputFiles {
                 throw new Refused(prefix + target + " is also an input of this command; choose another file");
             }
         }
+    }
+
+    /** Refuses {@code target} as an output of a command that reads {@code reads}, by the rule above. */
+    public static void check(String option, Path target, ReadFiles reads) throws Refused {
+        check(option, target, reads.list());
+    }
+
+    /** Checks {@code target} as {@link #check} does, then writes it atomically. */
+    public static void write(String option, Path target, ReadFiles reads, byte[] content) throws IOException {
+        write(option, target, reads.list(), content);
     }
 
     /** Checks {@code target} as {@link #check} does, then writes it atomically (see {@link AtomicFiles}). */

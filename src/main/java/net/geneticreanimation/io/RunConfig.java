@@ -142,10 +142,11 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
 
     /**
      * The body: the worm of {@code segments} segments, or the body named; {@code segments} other
-     * than the original's 5 belongs to the worm alone.
+     * than the original's 5 belongs to the worm alone. The worm is {@code body=worm} by name: a body
+     * file (say {@code worm.body}) or one written inline is that body as it is, whatever it is called.
      */
     private static BodyDefinition body(Draft draft, SettingValues values) throws InvalidSettingException {
-        if (draft.body.isWorm()) {
+        if (values.get(Setting.BODY).text().strip().equals("worm")) {
             return BodyDefinition.chain(draft.segments);
         }
         if (draft.segments != BodyPlan.ORIGINAL.segments()) {
