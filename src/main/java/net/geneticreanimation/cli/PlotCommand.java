@@ -35,6 +35,8 @@ public final class PlotCommand implements Callable<Integer> {
     static final int DEFAULT_WIDTH = 800;
     static final int DEFAULT_PANEL_HEIGHT = 400;
     private static final int MAX_PIXELS = 8000;
+    /** A title is a line or two above the chart (longer ones are refused; the chart wraps and cuts the rest). */
+    static final int MAX_TITLE = 200;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -55,8 +57,8 @@ public final class PlotCommand implements Callable<Integer> {
             + DEFAULT_PANEL_HEIGHT + " per panel, at most " + MAX_PIXELS + " in all).")
     Integer height;
 
-    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title (default: the run folder's "
-            + "name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
+    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title, at most " + MAX_TITLE
+            + " characters, wrapped to two lines at most (default: the run folder's name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
     String title;
 
     @Option(names = "--theme", paramLabel = "THEME", description = "dark (as the window shows it, the default) or "
@@ -67,6 +69,10 @@ public final class PlotCommand implements Callable<Integer> {
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
         ChartTheme look = Keyed.byKey(ChartTheme.class, theme).orElseThrow(() -> new CommandLine.ParameterException(
                 spec.commandLine(), "--theme must be dark or light, was '" + theme + "'"));
+        if (title != null && title.length() > MAX_TITLE) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--title: at most " + MAX_TITLE
+                    + " characters, was " + title.length());
+        }
         int panels = overlay ? 1 : folders.size();
         if (16 * panels > MAX_PIXELS) {
             throw new CommandLine.ParameterException(spec.commandLine(), folders.size() + " run folders do not fit"

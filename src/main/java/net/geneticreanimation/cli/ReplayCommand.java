@@ -178,7 +178,9 @@ public final class ReplayCommand implements Callable<Integer> {
                 }
             }
             BodyDefinition own = saved.config().blueprint().expressedIn(saved.genome().genes()).body();
-            AtomicFiles.write(saveBody(), "# The body of " + saved.file() + " (individual " + saved.index() + ")\n"
+            // The path on one comment line: a line break in it would make the rest of it a line of the body.
+            String from = saved.file().toString().replaceAll("[\r\n]", "?");
+            AtomicFiles.write(saveBody(), "# The body of " + from + " (individual " + saved.index() + ")\n"
                     + BodyFile.format(own));
             spec.commandLine().getOut().println("Wrote its body to " + saveBody());
         }
@@ -249,9 +251,9 @@ public final class ReplayCommand implements Callable<Integer> {
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
 
     private int replayAll() throws Exception {
-        if (!headless() || index != null || gif() != null || trace() != null) {
+        if (!headless() || index != null || gif() != null || trace() != null || saveBody() != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--all needs --headless and takes neither --index, --gif nor --trace");
+                    "--all needs --headless and takes neither --index, --gif, --trace nor --save-body");
         }
         if (csvOut() != null) {
             OutputFiles.check("--csv", csvOut(), inputs());

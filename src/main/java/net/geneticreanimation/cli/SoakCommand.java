@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.stream.Stream;
+import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.SettingsFile;
@@ -90,6 +91,10 @@ public final class SoakCommand implements Callable<Integer> {
         if (sampleEvery < 1) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--sample-every must be at least 1, was "
                     + sampleEvery);
+        }
+        if (dir != null && OutputFiles.isRunFolder(dir)) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--dir " + dir + " is a run folder, which"
+                    + " only its run writes; choose another folder for the soak's two runs");
         }
         Path base = dir != null ? dir : Files.createTempDirectory("genetic-reanimation-soak");
         Path whole = base.resolve("uninterrupted");

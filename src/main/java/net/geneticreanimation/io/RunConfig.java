@@ -75,7 +75,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             setting.parseInto(values.get(setting), draft);
         }
         if (draft.elite > draft.population) {
-            throw new InvalidSettingException(values.get(Setting.ELITE).origin(),
+            throw new InvalidSettingException(blamed(values, Setting.ELITE, Setting.POPULATION),
                     Setting.ELITE.key() + " must be in 0.." + draft.population + ", was " + draft.elite);
         }
         checkJointStrength(values);
@@ -84,7 +84,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         PhysicsSettings physics = draft.physics.build();
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
                 draft.freeNodes, physics.joint(), draft.evolveBody);
-        checkOriginalJointOnLightParts(blueprint, physics, values.get(Setting.JOINT_STRENGTH).origin());
+        checkOriginalJointOnLightParts(blueprint, physics, blamed(values, Setting.JOINT_STRENGTH, Setting.BODY,
+                Setting.JOINT, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY));
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
     }
 
@@ -108,6 +109,13 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             BodyDefinition.Part light = body.part(joint.partA()).mass() <= body.part(joint.partB()).mass()
                     ? body.part(joint.partA()) : body.part(joint.partB());
             double allowed = PhysicsSettings.maxOriginalJointStrength(light.mass());
+            if (allowed < PhysicsSettings.MIN_JOINT_STRENGTH) {
+                throw new InvalidSettingException(origin, String.format(Locale.ROOT, "the original's joint cannot"
+                        + " drive body %s: its part %s weighs %.3g of a worm segment, so no %s (at least %s) is"
+                        + " gentle enough for it (docs/reliability.md); choose another %s (servo, revolute-spring,"
+                        + " muscle) or make the part larger or denser", body.name(), light.name(), light.mass(),
+                        Setting.JOINT_STRENGTH.key(), PhysicsSettings.MIN_JOINT_STRENGTH, Setting.JOINT.key()));
+            }
             if (strength > allowed) {
                 throw new InvalidSettingException(origin, String.format(Locale.ROOT, "%s must be at most %.3g with"
                         + " the original's joint on body %s, was %s: its part %s weighs %.3g of a worm segment, and"
@@ -191,7 +199,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      */
     private static void checkJointStrength(SettingValues values) throws InvalidSettingException {
         boolean scales = Setting.STRENGTH_SCALES_WITH_GRAVITY.parse(values.get(Setting.STRENGTH_SCALES_WITH_GRAVITY));
-        String origin = values.get(Setting.JOINT_STRENGTH).origin();
+        String origin = blamed(values, Setting.JOINT_STRENGTH, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY);
         double strength = PhysicsSettings.effectiveJointStrength(Setting.JOINT_STRENGTH.parse(
                 values.get(Setting.JOINT_STRENGTH)), scales, Setting.GRAVITY.parse(values.get(Setting.GRAVITY)));
         if (scales) {
@@ -206,10 +214,27 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             Setting<Double> setting = Setting.of(parameter);
             double scaled = setting.parse(values.get(setting)) * strength;
             if (parameter.timesStrength() && scaled > parameter.max()) {
-                throw new InvalidSettingException(origin, parameter.key() + " x the joint strength must be at most "
+                throw new InvalidSettingException(blamed(values, setting, Setting.JOINT_STRENGTH, Setting.GRAVITY,
+                        Setting.STRENGTH_SCALES_WITH_GRAVITY, Setting.JOINT), parameter.key() + " x the joint strength must be at most "
                         + parameter.max() + ", was " + scaled);
             }
         }
+    }
+
+    /**
+     * Where a refusal that depends on several settings points: the first of {@code involved}
+     * that the user set (an option, a settings file), never the built-in defaults' file when
+     * any was set, since the user never named that file; the first's own origin otherwise.
+     */
+    private static String blamed(SettingValues values, Setting<?>... involved) {
+        String builtIn = SettingsFile.DEFAULTS_FILE + ":";
+        for (Setting<?> setting : involved) {
+            String origin = values.get(setting).origin();
+            if (!origin.startsWith(builtIn)) {
+                return origin;
+            }
+        }
+        return values.get(involved[0]).origin();
     }
 
     /**

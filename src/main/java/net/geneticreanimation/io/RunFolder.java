@@ -91,11 +91,7 @@ public final class RunFolder {
         // Checked before anything is made, so that a refused folder is left exactly as it was
         // (not even a lock file added to it).
         checkNew(directory);
-        try {
-            Files.createDirectories(directory);
-        } catch (IOException e) {
-            throw new OutputFiles.Refused(directory + ": cannot create the folder: " + AtomicFiles.reason(e));
-        }
+        createFolders(directory);
         RunFolder folder = new RunFolder(directory, identity(directory), config.blueprint().bodyGenes());
         // Claimed before anything is written, so that of two runs started on one folder at once,
         // one writes it and the other is refused; the claim is handed to the run that writes the
@@ -119,6 +115,31 @@ public final class RunFolder {
         } catch (IOException | RuntimeException e) {
             claim.close();
             throw e;
+        }
+    }
+
+    /**
+     * Creates {@code directory} and the folders above it that are missing; if that fails (a name
+     * too long, a path too deep), removes again the folders it made, so a refused {@code --out}
+     * leaves nothing behind.
+     */
+    static void createFolders(Path directory) throws OutputFiles.Refused {
+        List<Path> made = new ArrayList<>();
+        for (Path folder = directory.toAbsolutePath(); folder != null && !Files.exists(folder, LinkOption.NOFOLLOW_LINKS);
+             folder = folder.getParent()) {
+            made.add(folder);
+        }
+        try {
+            Files.createDirectories(directory);
+        } catch (IOException e) {
+            for (Path folder : made) {
+                try {
+                    Files.deleteIfExists(folder);
+                } catch (IOException stillThere) {
+                    // Not empty, or not ours to remove: left as it is.
+                }
+            }
+            throw new OutputFiles.Refused(directory + ": cannot create the folder: " + AtomicFiles.reason(e));
         }
     }
 

@@ -38,6 +38,9 @@ public final class ChartLook {
      * {@code chart} (drawn in the dark theme) as a new chart titled {@code title} (null: none) in
      * {@code theme}; the chart itself is left as it is, so a window may export what it shows.
      */
+    /** The lines a chart's title may take; the rest is cut. */
+    public static final int MAX_TITLE_LINES = 2;
+
     public static JFreeChart restyled(JFreeChart chart, String title, ChartTheme theme) {
         JFreeChart copy;
         try {
@@ -45,7 +48,14 @@ public final class ChartLook {
         } catch (CloneNotSupportedException e) {
             throw new IllegalStateException("a JFreeChart is cloneable", e);
         }
-        copy.setTitle(title == null ? null : new TextTitle(title, TITLE_FONT));
+        if (title != null) {
+            // Wrapped to at most two lines, so that a long title never covers the chart.
+            TextTitle text = new TextTitle(title, TITLE_FONT);
+            text.setMaximumLinesToDisplay(MAX_TITLE_LINES);
+            copy.setTitle(text);
+        } else {
+            copy.setTitle((TextTitle) null);
+        }
         if (copy.getLegend() != null) {
             // A cloned legend still lists the original's series: this one lists the copy's.
             LegendTitle legend = new LegendTitle(copy.getXYPlot());

@@ -5,6 +5,7 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.sim.ReplayTrack;
@@ -92,8 +93,26 @@ public final class ReplayGif {
         return encode(track, Options.ORIGINAL);
     }
 
+    /**
+     * The world's height a GIF shows: {@link #VIEW_HEIGHT_PX}, or more for a body too tall or too
+     * long for it, so that the whole body at its start fits, with the ground below and room above.
+     */
+    static double viewHeightPx(BodyDefinition body) {
+        double top = Double.POSITIVE_INFINITY;
+        for (BodyDefinition.Part part : body.parts()) {
+            top = Math.min(top, part.yPx() - part.halfExtentY());
+        }
+        double tall = BodyDefinition.lowestPx(body.parts()) - top + WorldPainter.GROUND_SHOWN_PX + ROOM_ABOVE_PX;
+        double wide = body.lengthPx() * ROOM_AROUND * HEIGHT / WIDTH;
+        return Math.max(VIEW_HEIGHT_PX, Math.max(tall, wide));
+    }
+
+    /** Room above a body's top, px, and the share of the width a body's length may take at most. */
+    private static final double ROOM_ABOVE_PX = 30;
+    private static final double ROOM_AROUND = 1.25;
+
     static byte[] encode(ReplayTrack track, Options options) throws IOException {
-        WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
+        WorldPainter painter = new WorldPainter(viewHeightPx(track.frame(0).body()));
         BrainPainter brain = new BrainPainter();
         GifPalette palette = GifPalette.ofWorldView();
         int worldWidth = WIDTH * options.scale();
