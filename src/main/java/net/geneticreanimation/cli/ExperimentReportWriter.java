@@ -45,6 +45,10 @@ final class ExperimentReportWriter {
                 ExperimentReport.MARKDOWN)) {
             OutputFiles.check("--report", into.resolve(name), reads(experiment));
         }
+        for (ArmResult arm : report.arms()) {
+            // Every file checked before the first is written, so a refused report writes nothing.
+            OutputFiles.check("--report", into.resolve(bodySheetName(arm.arm().name())), reads(experiment));
+        }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
         List<String> sheets = writeBodySheets(experiment, report, into);
