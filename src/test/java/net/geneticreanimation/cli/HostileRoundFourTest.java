@@ -25,6 +25,7 @@ import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import net.geneticreanimation.testing.TestBodies;
 import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -44,15 +45,19 @@ class HostileRoundFourTest {
     @TempDir
     static Path dir;
     private static Path wormRun;
-    private static Path bodyFile;
-    private static Path settingsFile;
     private static String wormText;
+    /** A body file and a settings file naming it, new for each test: what the outputs must leave alone. */
+    private Path bodyFile;
+    private Path settingsFile;
 
     @BeforeAll
-    static void aSmallRunAndASettingsFileNamingABodyFile() throws IOException {
+    static void aSmallRun() throws IOException {
         wormRun = SmallRuns.evolve(SMALL).into(dir.resolve("worm-run"));
         wormText = Files.readString(Path.of("config", "bodies", "worm.body"));
-        Path own = Files.createDirectories(dir.resolve("own"));
+    }
+
+    @BeforeEach
+    void aSettingsFileNamingABodyFile(@TempDir Path own) throws IOException {
         bodyFile = Files.writeString(own.resolve("b.body"), wormText);
         settingsFile = Files.writeString(own.resolve("c.properties"), "body=" + bodyFile.toAbsolutePath() + "\n");
     }
@@ -417,7 +422,8 @@ class HostileRoundFourTest {
     void p09bAPathTooDeepLeavesNoFolders() {
         Path top = dir.resolve("p09b");
         Path deep = top;
-        for (int i = 0; i < 25; i++) {
+        // Just past the longest path the system takes (4096 bytes): every folder but the last can be made.
+        while (deep.toAbsolutePath().toString().length() < 4100) {
             deep = deep.resolve("d".repeat(200));
         }
         Result result = run(small("--out", deep.toString()));
@@ -523,12 +529,12 @@ class HostileRoundFourTest {
                 ground++;
             }
         }
-        assertThat(ground).as("pixels of ground in the bottom row of the first frame").isGreaterThan(first.getWidth() / 4);
+        assertThat(ground).as("pixels of ground in the bottom row of the first frame").isGreaterThan(first.getWidth() / 2);
     }
 
     private static boolean close(int rgb, int other) {
         for (int shift = 0; shift <= 16; shift += 8) {
-            if (Math.abs(((rgb >> shift) & 0xff) - ((other >> shift) & 0xff)) > 12) {
+            if (Math.abs(((rgb >> shift) & 0xff) - ((other >> shift) & 0xff)) > 3) {
                 return false;
             }
         }
