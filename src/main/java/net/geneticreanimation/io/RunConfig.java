@@ -214,7 +214,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             Setting<Double> setting = Setting.of(parameter);
             double scaled = setting.parse(values.get(setting)) * strength;
             if (parameter.timesStrength() && scaled > parameter.max()) {
-                throw new InvalidSettingException(blamed(values, setting, Setting.JOINT_STRENGTH, Setting.GRAVITY,
+                throw new InvalidSettingException(blamed(values, Setting.JOINT_STRENGTH, setting, Setting.GRAVITY,
                         Setting.STRENGTH_SCALES_WITH_GRAVITY, Setting.JOINT), parameter.key() + " x the joint strength must be at most "
                         + parameter.max() + ", was " + scaled);
             }
