@@ -159,7 +159,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         }
         if (draft.segments != BodyPlan.ORIGINAL.segments()) {
             throw new InvalidSettingException(values.get(Setting.SEGMENTS).origin(), Setting.SEGMENTS.key()
-                    + " applies to body=worm only; body " + draft.body.name() + " has its own parts");
+                    + " applies to body=worm only; body " + (draft.body.name().equals("worm")
+                    ? values.get(Setting.BODY).text() : draft.body.name()) + " has its own parts");
         }
         return draft.body;
     }
