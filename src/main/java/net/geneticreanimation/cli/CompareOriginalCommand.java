@@ -33,7 +33,10 @@ import picocli.CommandLine.Parameters;
                 + "generations (median and interquartile range of each side), the two-sided Mann-Whitney U test "
                 + "and the Vargha-Delaney A of the runs here against the original's, and how many final bests "
                 + "roll (replayed; each must reproduce its recorded fitness). Prints a Markdown table; writes "
-                + "nothing. The figures measured with it are in docs/results.md."})
+                + "nothing. The figures measured with it are in docs/results.md.",
+                "The runs must be of the worm (not another or an evolving body), differ in their seed only, and "
+                        + "each be named once; every compared generation's best must be the one its stats.csv "
+                        + "records. The first line names the settings in which they differ from the 2009 program's."})
 public final class CompareOriginalCommand implements Callable<Integer> {
     static final Path DEFAULT_ORIGINAL = Path.of("reference", "original-evolution");
 

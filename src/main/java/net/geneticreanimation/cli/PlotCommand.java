@@ -10,6 +10,7 @@ import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -81,10 +82,8 @@ public final class PlotCommand implements Callable<Integer> {
         int w = size("--width", width, DEFAULT_WIDTH, 1);
         // The default shrinks the panels to fit, so that many folders never fail on a height nobody gave.
         int h = size("--height", height, Math.min(DEFAULT_PANEL_HEIGHT * panels, MAX_PIXELS), panels);
-        List<Path> inputs = new ArrayList<>();
-        for (Path folder : folders) {
-            inputs.addAll(List.of(folder, folder.resolve(RunFolder.SETTINGS), folder.resolve(RunFolder.STATS)));
-        }
+        ReadFiles inputs = new ReadFiles();
+        folders.forEach(inputs::runFolder);
         OutputFiles.check("--out", out, inputs);
         List<JFreeChart> charts = new ArrayList<>();
         List<FitnessOverlay.Run> runs = new ArrayList<>();
