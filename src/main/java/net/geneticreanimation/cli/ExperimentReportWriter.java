@@ -45,7 +45,7 @@ final class ExperimentReportWriter {
                 ExperimentReport.MARKDOWN)) {
             OutputFiles.check("--report", into.resolve(name), reads(experiment));
         }
-        for (ArmResult arm : report.arms()) {
+        for (ArmResult arm : sheetArms(experiment, report)) {
             // Every file checked before the first is written, so a refused report writes nothing.
             OutputFiles.check("--report", into.resolve(bodySheetName(arm.arm().name())), reads(experiment));
         }
@@ -69,6 +69,12 @@ final class ExperimentReportWriter {
         return reads;
     }
 
+    /** The arms with finished runs that evolve bodies: those that get a sheet of their bodies. */
+    private static List<ArmResult> sheetArms(Experiment experiment, ExperimentReport report) {
+        return report.arms().stream().filter(arm -> !arm.runs().isEmpty()
+                && experiment.config(arm.runs().get(0).task()).blueprint().evolvesBody()).toList();
+    }
+
     /** The file of an arm's final bests' bodies: for arms that evolve bodies. */
     static String bodySheetName(String arm) {
         return "bodies-" + arm + ".png";
@@ -81,14 +87,8 @@ final class ExperimentReportWriter {
     private static List<String> writeBodySheets(Experiment experiment, ExperimentReport report, Path into)
             throws IOException {
         List<String> written = new java.util.ArrayList<>();
-        for (ArmResult arm : report.arms()) {
-            if (arm.runs().isEmpty()) {
-                continue;
-            }
+        for (ArmResult arm : sheetArms(experiment, report)) {
             RunConfig config = experiment.config(arm.runs().get(0).task());
-            if (!config.blueprint().evolvesBody()) {
-                continue;
-            }
             String name = bodySheetName(arm.arm().name());
             OutputFiles.check("--report", into.resolve(name), reads(experiment));
             List<BodyDefinition> bodies = arm.runs().stream().map(RunResult::body).toList();
