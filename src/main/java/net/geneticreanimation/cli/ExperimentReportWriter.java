@@ -17,6 +17,7 @@ import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.render.BandChart;
 import net.geneticreanimation.render.BodySheet;
 import net.geneticreanimation.render.ChartLook;
@@ -42,7 +43,11 @@ final class ExperimentReportWriter {
         Files.createDirectories(into);
         for (String name : List.of(ExperimentReport.BEST_FITNESS_CHART, ExperimentReport.SUMMARY, ExperimentReport.RUNS,
                 ExperimentReport.MARKDOWN)) {
-            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+            OutputFiles.check("--report", into.resolve(name), reads(experiment));
+        }
+        for (ArmResult arm : sheetArms(experiment, report)) {
+            // Every file checked before the first is written, so a refused report writes nothing.
+            OutputFiles.check("--report", into.resolve(bodySheetName(arm.arm().name())), reads(experiment));
         }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
                 ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
@@ -57,6 +62,19 @@ final class ExperimentReportWriter {
         return Main.OK;
     }
 
+    /** What a report reads besides the runs: the experiment file and the body files it names. */
+    private static ReadFiles reads(Experiment experiment) {
+        ReadFiles reads = ReadFiles.of(experiment.file()).values(experiment.base());
+        experiment.arms().forEach(arm -> reads.values(arm.overrides()));
+        return reads;
+    }
+
+    /** The arms with finished runs that evolve bodies: those that get a sheet of their bodies. */
+    private static List<ArmResult> sheetArms(Experiment experiment, ExperimentReport report) {
+        return report.arms().stream().filter(arm -> !arm.runs().isEmpty()
+                && experiment.config(arm.runs().get(0).task()).blueprint().evolvesBody()).toList();
+    }
+
     /** The file of an arm's final bests' bodies: for arms that evolve bodies. */
     static String bodySheetName(String arm) {
         return "bodies-" + arm + ".png";
@@ -69,16 +87,10 @@ final class ExperimentReportWriter {
     private static List<String> writeBodySheets(Experiment experiment, ExperimentReport report, Path into)
             throws IOException {
         List<String> written = new java.util.ArrayList<>();
-        for (ArmResult arm : report.arms()) {
-            if (arm.runs().isEmpty()) {
-                continue;
-            }
+        for (ArmResult arm : sheetArms(experiment, report)) {
             RunConfig config = experiment.config(arm.runs().get(0).task());
-            if (!config.blueprint().evolvesBody()) {
-                continue;
-            }
             String name = bodySheetName(arm.arm().name());
-            OutputFiles.check("--report", into.resolve(name), List.of(experiment.file()));
+            OutputFiles.check("--report", into.resolve(name), reads(experiment));
             List<BodyDefinition> bodies = arm.runs().stream().map(RunResult::body).toList();
             List<String> labels = arm.runs().stream().map(run -> String.format(Locale.ROOT, "seed %d: %.0f px",
                     run.task().seed(), run.finalBest())).toList();

@@ -10,6 +10,7 @@ import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -35,6 +36,8 @@ public final class PlotCommand implements Callable<Integer> {
     static final int DEFAULT_WIDTH = 800;
     static final int DEFAULT_PANEL_HEIGHT = 400;
     private static final int MAX_PIXELS = 8000;
+    /** A title is a line or two above the chart (longer ones are refused; the chart wraps and cuts the rest). */
+    static final int MAX_TITLE = 200;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -55,8 +58,8 @@ public final class PlotCommand implements Callable<Integer> {
             + DEFAULT_PANEL_HEIGHT + " per panel, at most " + MAX_PIXELS + " in all).")
     Integer height;
 
-    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title (default: the run folder's "
-            + "name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
+    @Option(names = "--title", paramLabel = "TEXT", description = "The chart's title, at most " + MAX_TITLE
+            + " characters, wrapped to two lines at most (default: the run folder's name; with several panels, each panel is titled TEXT: its run's name; an overlay has none).")
     String title;
 
     @Option(names = "--theme", paramLabel = "THEME", description = "dark (as the window shows it, the default) or "
@@ -67,6 +70,10 @@ public final class PlotCommand implements Callable<Integer> {
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
         ChartTheme look = Keyed.byKey(ChartTheme.class, theme).orElseThrow(() -> new CommandLine.ParameterException(
                 spec.commandLine(), "--theme must be dark or light, was '" + theme + "'"));
+        if (title != null && title.length() > MAX_TITLE) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--title: at most " + MAX_TITLE
+                    + " characters, was " + title.length());
+        }
         int panels = overlay ? 1 : folders.size();
         if (16 * panels > MAX_PIXELS) {
             throw new CommandLine.ParameterException(spec.commandLine(), folders.size() + " run folders do not fit"
@@ -75,10 +82,8 @@ public final class PlotCommand implements Callable<Integer> {
         int w = size("--width", width, DEFAULT_WIDTH, 1);
         // The default shrinks the panels to fit, so that many folders never fail on a height nobody gave.
         int h = size("--height", height, Math.min(DEFAULT_PANEL_HEIGHT * panels, MAX_PIXELS), panels);
-        List<Path> inputs = new ArrayList<>();
-        for (Path folder : folders) {
-            inputs.addAll(List.of(folder, folder.resolve(RunFolder.SETTINGS), folder.resolve(RunFolder.STATS)));
-        }
+        ReadFiles inputs = new ReadFiles();
+        folders.forEach(inputs::runFolder);
         OutputFiles.check("--out", out, inputs);
         List<JFreeChart> charts = new ArrayList<>();
         List<FitnessOverlay.Run> runs = new ArrayList<>();

@@ -21,6 +21,7 @@ import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.CreatureCard;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.ReadFiles;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
@@ -197,7 +198,9 @@ public final class ReplayCommand implements Callable<Integer> {
                 }
             }
             BodyDefinition own = saved.config().blueprint().expressedIn(saved.genome().genes()).body();
-            AtomicFiles.write(saveBody(), "# The body of " + saved.file() + " (individual " + saved.index() + ")\n"
+            // The path on one comment line: a line break in it would make the rest of it a line of the body.
+            String from = saved.file().toString().replaceAll("[\r\n]", "?");
+            AtomicFiles.write(saveBody(), "# The body of " + from + " (individual " + saved.index() + ")\n"
                     + BodyFile.format(own));
             spec.commandLine().getOut().println("Wrote its body to " + saveBody());
         }
@@ -274,13 +277,16 @@ public final class ReplayCommand implements Callable<Integer> {
         }
     }
 
-    /** What this replay reads: the files, the settings beside each and its --config (outputs must be none of them). */
-    private List<Path> inputs() {
-        List<Path> inputs = new ArrayList<>();
+    /**
+     * What this replay reads: the files, the settings beside each, its --config, and the body
+     * files these name (outputs must be none of them).
+     */
+    private ReadFiles inputs() {
+        ReadFiles inputs = new ReadFiles();
         for (Path file : files) {
-            inputs.addAll(List.of(file, SavedGenome.besideSettings(file), SavedGenome.ownSettings(file)));
+            inputs.genome(file);
         }
-        inputs.addAll(config.files());
+        config.files().forEach(inputs::settings);
         return inputs;
     }
 
@@ -294,9 +300,9 @@ public final class ReplayCommand implements Callable<Integer> {
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
 
     private int replayAll() throws Exception {
-        if (!headless() || index != null || gif() != null || trace() != null) {
+        if (!headless() || index != null || gif() != null || trace() != null || saveBody() != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--all needs --headless and takes neither --index, --gif nor --trace");
+                    "--all needs --headless and takes neither --index, --gif, --trace nor --save-body");
         }
         if (csvOut() != null) {
             OutputFiles.check("--csv", csvOut(), inputs());
