@@ -3,6 +3,7 @@ package net.geneticreanimation.cli;
 import java.awt.AWTError;
 import java.awt.GraphicsEnvironment;
 import java.awt.HeadlessException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -16,6 +17,8 @@ import net.geneticreanimation.gui.DisplayScale;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
 import net.geneticreanimation.gui.ViewerRequest;
+import net.geneticreanimation.gui.editor.BodyDraft;
+import net.geneticreanimation.gui.editor.BodyText;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -68,9 +71,16 @@ public final class GuiCommand implements Callable<Integer> {
     @Option(names = "--exit-when-done", description = "Start evolving at once and close the window when the run is done (after --screenshot); exit 0 if the run and the screenshot succeeded.")
     boolean exitWhenDone;
 
+    @Option(names = "--edit", paramLabel = "FILE",
+            description = "Open the body editor on the body file FILE (a new body if FILE does not exist yet; Save writes it there). With --screenshot, a picture of the editor; with --exit-when-done, close once it is taken.")
+    Path edit;
+
     @Override
     public Integer call() throws Exception {
         int threadCount = threads.count();
+        if (edit != null) {
+            return edit(threadCount);
+        }
         if (screenshot != null) {
             List<Path> shown = new ArrayList<>();
             for (Path folder : new Path[] {runFolder, resume}) {
@@ -101,6 +111,35 @@ public final class GuiCommand implements Callable<Integer> {
         }
         return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
                 Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views()));
+    }
+
+    /** The window with the body editor on {@code edit}: its settings the window's, scripted by --screenshot and --exit-when-done. */
+    private int edit(int threadCount) throws Exception {
+        if (runFolder != null || resume != null || out != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--edit opens the body editor: give no run"
+                    + " folder, --resume or --out with it");
+        }
+        if (screenshot != null) {
+            OutputFiles.check("--screenshot", screenshot, List.of(edit));
+        }
+        BodyDraft draft = Files.exists(edit) ? BodyText.open(edit) : BodyDraft.empty(BodyText.nameOf(edit));
+        RunConfig config = settings.resolve(SettingsFile.defaults());
+        ViewerRequest request = new ViewerRequest(config, threadCount, Optional.empty(), Optional.empty(),
+                Optional.empty(), false, Version.current()).showingViews(views());
+        String name = spec.qualifiedName();
+        DisplayScale.chooseBeforeTheToolkit();
+        Optional<String> noDisplay = displayProblem();
+        if (noDisplay.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + noDisplay.get());
+            return Main.FAILURE;
+        }
+        Optional<String> problem = Viewer.edit(request, draft, Optional.of(edit), Optional.ofNullable(screenshot),
+                exitWhenDone);
+        if (problem.isPresent()) {
+            spec.commandLine().getErr().println(name + ": " + problem.get());
+            return Main.FAILURE;
+        }
+        return Main.OK;
     }
 
     /** The window continuing the run in {@code resume}, read and checked before any window opens. */

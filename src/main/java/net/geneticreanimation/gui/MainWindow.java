@@ -50,6 +50,7 @@ final class MainWindow extends JFrame {
     private final Action stop;
     private final List<Action> allActions = new ArrayList<>();
     private final Script script;
+    private final BodyMenu bodies;
     private boolean wasBusy;
 
     /** @param onClosed told, once the window is gone, the problem that ended a scripted run (null if none) */
@@ -71,6 +72,7 @@ final class MainWindow extends JFrame {
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         this.script = new Script(request, this, model, chart);
+        this.bodies = new BodyMenu(this, settings, model);
         pause = Shortcuts.action("Pause", KeyStroke.getKeyStroke(KeyEvent.VK_F6, 0), e -> model.togglePause(),
                 "Pause after the running generation, or continue (F6)");
         stop = Shortcuts.action("Stop", KeyStroke.getKeyStroke(KeyEvent.VK_F5, InputEvent.SHIFT_DOWN_MASK),
@@ -214,7 +216,8 @@ final class MainWindow extends JFrame {
                         e -> world.setZoom(1)),
                 Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
                         e -> world.follow())));
-        for (List<Action> menu : List.of(file, evolution, replaying, view)) {
+        List<Action> body = bodies.actions();
+        for (List<Action> menu : List.of(file, evolution, replaying, view, body)) {
             allActions.addAll(menu);
         }
         // Read when asked, so the list of keys includes the Help menu's own.
@@ -225,6 +228,7 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Evolution", KeyEvent.VK_E, evolution),
                 Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
                 Shortcuts.menu("View", KeyEvent.VK_V, view),
+                Shortcuts.menu("Body", KeyEvent.VK_B, body),
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
@@ -257,6 +261,16 @@ final class MainWindow extends JFrame {
         content.add(left, BorderLayout.WEST);
         content.add(views, BorderLayout.CENTER);
         return content;
+    }
+
+    /** Starts a run with the settings in the fields, as Start does: for the body editor's Evolve this body. */
+    void startEvolving() {
+        startRun();
+    }
+
+    /** The Body menu, which opens the body editor. */
+    BodyMenu bodies() {
+        return bodies;
     }
 
     private void startRun() {

@@ -30,6 +30,13 @@ public final class BodyText {
         return BodyDraft.of(body, header(text));
     }
 
+    /** The name of the body in {@code file}, as the reader names it: the file's name without {@code .body}, or "body". */
+    public static String nameOf(Path file) {
+        String name = file.getFileName() == null ? "body" : file.getFileName().toString();
+        name = name.endsWith(".body") ? name.substring(0, name.length() - ".body".length()) : name;
+        return name.matches("[A-Za-z][A-Za-z0-9_-]{0,39}") ? name : "body";
+    }
+
     /** The comment and blank lines before the first line that is neither (a file read as a body has one). */
     static List<String> header(String text) {
         List<String> header = new ArrayList<>();

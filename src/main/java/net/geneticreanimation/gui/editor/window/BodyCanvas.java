@@ -1,0 +1,602 @@
+package net.geneticreanimation.gui.editor.window;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Cursor;
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.Point;
+import java.awt.RenderingHints;
+import java.awt.event.InputEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.geom.Path2D;
+import java.awt.geom.Point2D;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import java.util.function.Consumer;
+import javax.swing.JComponent;
+import javax.swing.SwingUtilities;
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.creature.BodyDefinition.Joint;
+import net.geneticreanimation.creature.BodyDefinition.Part;
+import net.geneticreanimation.creature.BodyDefinition.Problem;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.gui.editor.BodyDraft;
+import net.geneticreanimation.gui.editor.BodyEditor;
+import net.geneticreanimation.gui.editor.Selection;
+
+/**
+ * The body drawn in the arena's pixels (y down, the ground's top at y = 190, the wall's face at
+ * x = −390) over a grid, zoomed and panned, and edited with the pointer: drag on empty ground to
+ * add a part (in the part tool) or to select the parts inside the box; drag a part (or the
+ * selection) to move it; drag a selected part's corner handles to resize it and its round
+ * handle to turn it; drag a joint's point; the part or joint at fault is outlined in red. The
+ * wheel zooms about the pointer; the middle or right button pans. Confined to the Event
+ * Dispatch Thread.
+ */
+final class BodyCanvas extends JComponent {
+    /** What a press and drag does. */
+    enum Tool { SELECT, PART, JOINT }
+
+    private static final Color GROUND = new Color(0xC8B89A);
+    private static final Color WALL = new Color(0x9A9A9A);
+    private static final Color GRID = new Color(0xE6E9EE);
+    private static final Color PART = new Color(0xA9C8E8);
+    private static final Color TRACKED = new Color(0x5C93C8);
+    private static final Color SELECTED = new Color(0x1F5FBF);
+    private static final Color FAULT = new Color(0xD62020);
+    private static final int HANDLE = 4;
+    private static final int ROTATE_REACH = 14;
+
+    private final BodyEditor editor;
+    private Tool tool = Tool.SELECT;
+    private boolean snapping = true;
+    private int gridStep = 10;
+    /** Screen pixels per arena pixel, and the arena point at the component's top left. */
+    private double scale = 3;
+    private double originX = -400;
+    private double originY = 60;
+    private Consumer<String> hint = text -> { };
+    private Pose ghost;
+    private final Pointer pointer;
+
+    BodyCanvas(BodyEditor editor) {
+        this.editor = editor;
+        setName("body canvas");
+        setFocusable(true);
+        setOpaque(true);
+        setBackground(Color.WHITE);
+        setPreferredSize(new Dimension(760, 480));
+        pointer = new Pointer();
+        addMouseListener(pointer);
+        addMouseMotionListener(pointer);
+        addMouseWheelListener(pointer);
+        editor.addListener(this::repaint);
+    }
+
+    void onHint(Consumer<String> shown) {
+        hint = shown;
+    }
+
+    Tool tool() {
+        return tool;
+    }
+
+    void setTool(Tool chosen) {
+        tool = chosen;
+        setCursor(Cursor.getPredefinedCursor(chosen == Tool.SELECT ? Cursor.DEFAULT_CURSOR : Cursor.CROSSHAIR_CURSOR));
+        hint.accept(switch (chosen) {
+            case SELECT -> "Select: click a part or joint (Shift: several), drag to move; drag on empty ground to"
+                    + " select a box of parts";
+            case PART -> "Add part: drag a box";
+            case JOINT -> "Add joint: click its point in the gap between the two selected parts";
+        });
+        repaint();
+    }
+
+    boolean snapping() {
+        return snapping;
+    }
+
+    void setSnapping(boolean on) {
+        snapping = on;
+        repaint();
+    }
+
+    int gridStep() {
+        return gridStep;
+    }
+
+    void setGridStep(int step) {
+        gridStep = step;
+        repaint();
+    }
+
+    /** The pose a try-out ended in, drawn faintly over the body, or null for none. */
+    void showGhost(Pose pose) {
+        ghost = pose;
+        repaint();
+    }
+
+    // ---- view -------------------------------------------------------------------------------
+
+    double scale() {
+        return scale;
+    }
+
+    /** Zooms by {@code factor} keeping the arena point under screen point (sx, sy) in place. */
+    void zoomBy(double factor, double sx, double sy) {
+        double next = Math.max(0.25, Math.min(40, scale * factor));
+        double ax = originX + sx / scale;
+        double ay = originY + sy / scale;
+        scale = next;
+        originX = ax - sx / scale;
+        originY = ay - sy / scale;
+        repaint();
+    }
+
+    void zoomBy(double factor) {
+        zoomBy(factor, getWidth() / 2.0, getHeight() / 2.0);
+    }
+
+    /** Pans by (dx, dy) screen pixels. */
+    void panBy(double dx, double dy) {
+        originX -= dx / scale;
+        originY -= dy / scale;
+        repaint();
+    }
+
+    /** Zooms and pans so that the whole body (or the arena's corner by the wall, when empty) fills the view. */
+    void fit() {
+        List<Part> parts = editor.draft().parts();
+        double left = -400;
+        double right = -150;
+        double top = 60;
+        double bottom = 200;
+        if (!parts.isEmpty()) {
+            left = Double.POSITIVE_INFINITY;
+            right = Double.NEGATIVE_INFINITY;
+            top = Double.POSITIVE_INFINITY;
+            bottom = BodyDefinition.GROUND_TOP_Y_PX + 10;
+            for (Part p : parts) {
+                if (Double.isFinite(p.xPx()) && Double.isFinite(p.yPx()) && Double.isFinite(p.halfExtentX())
+                        && Double.isFinite(p.halfExtentY())) {
+                    left = Math.min(left, p.xPx() - p.halfExtentX());
+                    right = Math.max(right, p.xPx() + p.halfExtentX());
+                    top = Math.min(top, p.yPx() - p.halfExtentY());
+                    bottom = Math.max(bottom, p.yPx() + p.halfExtentY());
+                }
+            }
+            if (!Double.isFinite(left)) {
+                left = -400;
+                right = -150;
+                top = 60;
+            }
+            double margin = Math.max(20, 0.25 * Math.max(right - left, bottom - top));
+            left -= margin;
+            right += margin;
+            top -= margin;
+            bottom += margin / 2;
+        }
+        int width = Math.max(getWidth(), getPreferredSize().width);
+        int height = Math.max(getHeight(), getPreferredSize().height);
+        if (getWidth() > 0) {
+            width = getWidth();
+            height = getHeight();
+        }
+        scale = Math.max(0.25, Math.min(40, Math.min(width / (right - left), height / (bottom - top))));
+        originX = (left + right) / 2 - width / 2.0 / scale;
+        originY = (top + bottom) / 2 - height / 2.0 / scale;
+        repaint();
+    }
+
+    /** The screen point of arena point (x, y). */
+    Point2D.Double toScreen(double x, double y) {
+        return new Point2D.Double((x - originX) * scale, (y - originY) * scale);
+    }
+
+    /** The arena point of screen point (sx, sy). */
+    Point2D.Double toArena(double sx, double sy) {
+        return new Point2D.Double(originX + sx / scale, originY + sy / scale);
+    }
+
+    /** An arena coordinate rounded to a whole pixel, or to the grid when snapping. */
+    double snap(double value) {
+        double step = snapping ? gridStep : 1;
+        return Math.rint(value / step) * step;
+    }
+
+    // ---- drawing ------------------------------------------------------------------------------
+
+    @Override
+    protected void paintComponent(Graphics graphics) {
+        Graphics2D g = (Graphics2D) graphics.create();
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setColor(getBackground());
+        g.fillRect(0, 0, getWidth(), getHeight());
+        paintGrid(g);
+        Point2D.Double groundTop = toScreen(0, BodyDefinition.GROUND_TOP_Y_PX);
+        g.setColor(GROUND);
+        g.fillRect(0, (int) Math.round(groundTop.y), getWidth(), getHeight());
+        Point2D.Double wall = toScreen(BodyDefinition.WALL_FACE_X_PX, 0);
+        g.setColor(WALL);
+        g.fillRect(0, 0, (int) Math.round(wall.x), getHeight());
+        BodyDraft draft = editor.draft();
+        Optional<Problem> problem = draft.problem();
+        Selection selection = editor.selection();
+        for (int i = 0; i < draft.parts().size(); i++) {
+            Path2D outline = outline(draft.parts().get(i));
+            if (outline == null) {
+                continue;
+            }
+            g.setColor(i == draft.tracked() ? TRACKED : PART);
+            g.fill(outline);
+            boolean fault = problem.isPresent() && problem.get().element() == Problem.Element.PART
+                    && problem.get().index() == i;
+            g.setStroke(new BasicStroke(fault || selection.hasPart(i) ? 2.5f : 1f));
+            g.setColor(fault ? FAULT : selection.hasPart(i) ? SELECTED : Color.DARK_GRAY);
+            g.draw(outline);
+        }
+        for (int j = 0; j < draft.joints().size(); j++) {
+            paintJoint(g, draft, j, problem.isPresent() && problem.get().element() == Problem.Element.JOINT
+                    && problem.get().index() == j, selection.hasJoint(j));
+        }
+        if (ghost != null && ghost.parts() == draft.parts().size()) {
+            g.setColor(new Color(0x80404040, true));
+            g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {4, 3}, 0));
+            for (int i = 0; i < ghost.parts(); i++) {
+                Part p = draft.parts().get(i);
+                Path2D shape = outline(new Part(p.name(), p.widthPx(), p.heightPx(), ghost.xPx(i), ghost.yPx(i),
+                        ghost.angle(i), p.density()));
+                if (shape != null) {
+                    g.draw(shape);
+                }
+            }
+        }
+        paintHandles(g, draft, selection);
+        pointer.paintBox(g);
+        g.dispose();
+    }
+
+    private void paintGrid(Graphics2D g) {
+        double step = gridStep;
+        while (step * scale < 6) {
+            step *= 2;
+        }
+        g.setColor(GRID);
+        g.setStroke(new BasicStroke(1f));
+        Point2D.Double topLeft = toArena(0, 0);
+        Point2D.Double bottomRight = toArena(getWidth(), getHeight());
+        for (double x = Math.floor(topLeft.x / step) * step; x <= bottomRight.x; x += step) {
+            int sx = (int) Math.round(toScreen(x, 0).x);
+            g.drawLine(sx, 0, sx, getHeight());
+        }
+        for (double y = Math.floor(topLeft.y / step) * step; y <= bottomRight.y; y += step) {
+            int sy = (int) Math.round(toScreen(0, y).y);
+            g.drawLine(0, sy, getWidth(), sy);
+        }
+    }
+
+    private void paintJoint(Graphics2D g, BodyDraft draft, int j, boolean fault, boolean selected) {
+        Joint joint = draft.joints().get(j);
+        if (!Double.isFinite(joint.xPx()) || !Double.isFinite(joint.yPx())) {
+            return;
+        }
+        Point2D.Double point = toScreen(joint.xPx(), joint.yPx());
+        g.setStroke(new BasicStroke(1.5f));
+        g.setColor(fault ? FAULT : selected ? SELECTED : Color.BLACK);
+        for (int side : new int[] {joint.partA(), joint.partB()}) {
+            if (side >= 0 && side < draft.parts().size() && Double.isFinite(draft.parts().get(side).xPx())) {
+                double[] end = draft.parts().get(side).nearestPoint(joint.xPx(), joint.yPx());
+                Point2D.Double e = toScreen(end[0], end[1]);
+                g.drawLine((int) Math.round(point.x), (int) Math.round(point.y), (int) Math.round(e.x),
+                        (int) Math.round(e.y));
+            }
+        }
+        int r = fault || selected ? 5 : 4;
+        g.setColor(fault ? FAULT : selected ? SELECTED : new Color(0xF2C14E));
+        g.fillOval((int) Math.round(point.x) - r, (int) Math.round(point.y) - r, 2 * r, 2 * r);
+        g.setColor(fault ? FAULT : Color.BLACK);
+        g.setStroke(new BasicStroke(fault ? 2.5f : 1f));
+        g.drawOval((int) Math.round(point.x) - r, (int) Math.round(point.y) - r, 2 * r, 2 * r);
+    }
+
+    private void paintHandles(Graphics2D g, BodyDraft draft, Selection selection) {
+        if (selection.parts().size() != 1 || !selection.joints().isEmpty()) {
+            return;
+        }
+        Part part = draft.parts().get(selection.parts().get(0));
+        if (outline(part) == null) {
+            return;
+        }
+        g.setStroke(new BasicStroke(1f));
+        for (Point2D.Double corner : corners(part)) {
+            g.setColor(Color.WHITE);
+            g.fillRect((int) Math.round(corner.x) - HANDLE, (int) Math.round(corner.y) - HANDLE, 2 * HANDLE, 2 * HANDLE);
+            g.setColor(SELECTED);
+            g.drawRect((int) Math.round(corner.x) - HANDLE, (int) Math.round(corner.y) - HANDLE, 2 * HANDLE, 2 * HANDLE);
+        }
+        Point2D.Double end = rotateHandle(part);
+        Point2D.Double centreEnd = toScreen(part.outOfFrame(part.xPx(), part.yPx(), part.widthPx() / 2, 0)[0],
+                part.outOfFrame(part.xPx(), part.yPx(), part.widthPx() / 2, 0)[1]);
+        g.drawLine((int) Math.round(centreEnd.x), (int) Math.round(centreEnd.y), (int) Math.round(end.x),
+                (int) Math.round(end.y));
+        g.setColor(Color.WHITE);
+        g.fillOval((int) Math.round(end.x) - HANDLE, (int) Math.round(end.y) - HANDLE, 2 * HANDLE, 2 * HANDLE);
+        g.setColor(SELECTED);
+        g.drawOval((int) Math.round(end.x) - HANDLE, (int) Math.round(end.y) - HANDLE, 2 * HANDLE, 2 * HANDLE);
+    }
+
+    /** A part's outline on the screen, or null if it cannot be drawn (a position or size not finite). */
+    private Path2D outline(Part part) {
+        double[] c = part.corners();
+        for (double v : c) {
+            if (!Double.isFinite(v) || Math.abs(v) > 1e7) {
+                return null;
+            }
+        }
+        Path2D.Double path = new Path2D.Double();
+        for (int k = 0; k < 4; k++) {
+            Point2D.Double s = toScreen(c[2 * k], c[2 * k + 1]);
+            if (k == 0) {
+                path.moveTo(s.x, s.y);
+            } else {
+                path.lineTo(s.x, s.y);
+            }
+        }
+        path.closePath();
+        return path;
+    }
+
+    /** A part's corners on the screen, in {@link Part#corners}'s order. */
+    List<Point2D.Double> corners(Part part) {
+        double[] c = part.corners();
+        List<Point2D.Double> corners = new ArrayList<>();
+        for (int k = 0; k < 4; k++) {
+            corners.add(toScreen(c[2 * k], c[2 * k + 1]));
+        }
+        return corners;
+    }
+
+    /** Where the turning handle of a part is on the screen: beyond its head (+x) end. */
+    Point2D.Double rotateHandle(Part part) {
+        double[] end = part.outOfFrame(part.xPx(), part.yPx(), part.widthPx() / 2 + ROTATE_REACH / scale, 0);
+        return toScreen(end[0], end[1]);
+    }
+
+    /** The part under screen point p, the last drawn first, or −1. */
+    int partAt(Point p) {
+        BodyDraft draft = editor.draft();
+        for (int i = draft.parts().size() - 1; i >= 0; i--) {
+            Path2D outline = outline(draft.parts().get(i));
+            if (outline != null && outline.contains(p.x, p.y)) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /** The joint whose point is within a few screen pixels of p, or −1. */
+    int jointAt(Point p) {
+        BodyDraft draft = editor.draft();
+        for (int j = draft.joints().size() - 1; j >= 0; j--) {
+            Joint joint = draft.joints().get(j);
+            Point2D.Double s = toScreen(joint.xPx(), joint.yPx());
+            if (s.distance(p) <= 6) {
+                return j;
+            }
+        }
+        return -1;
+    }
+
+    /** The pointer's gestures: each press starts one, each release ends it as one edit. */
+    private final class Pointer extends MouseAdapter {
+        private enum Gesture { NONE, MOVE, RESIZE, ROTATE, JOINT, NEW_PART, BOX, PAN }
+
+        private Gesture gesture = Gesture.NONE;
+        private Point press;
+        private Point last;
+        private Point2D.Double pressArena;
+        private BodyDraft start;
+        private int index;
+        private int corner;
+
+        @Override
+        public void mousePressed(MouseEvent e) {
+            requestFocusInWindow();
+            press = e.getPoint();
+            last = press;
+            pressArena = toArena(press.x, press.y);
+            start = editor.draft();
+            if (SwingUtilities.isMiddleMouseButton(e) || SwingUtilities.isRightMouseButton(e)) {
+                gesture = Gesture.PAN;
+                return;
+            }
+            boolean adding = (e.getModifiersEx() & (InputEvent.SHIFT_DOWN_MASK | InputEvent.CTRL_DOWN_MASK)) != 0;
+            Selection selection = editor.selection();
+            if (tool == Tool.JOINT) {
+                placeJoint();
+                return;
+            }
+            if (tool == Tool.SELECT && selection.parts().size() == 1 && selection.joints().isEmpty()) {
+                Part part = start.parts().get(selection.parts().get(0));
+                if (outline(part) != null) {
+                    if (rotateHandle(part).distance(press) <= HANDLE + 2) {
+                        gesture = Gesture.ROTATE;
+                        index = selection.parts().get(0);
+                        return;
+                    }
+                    List<Point2D.Double> corners = corners(part);
+                    for (int k = 0; k < 4; k++) {
+                        if (corners.get(k).distance(press) <= HANDLE + 2) {
+                            gesture = Gesture.RESIZE;
+                            index = selection.parts().get(0);
+                            corner = k;
+                            return;
+                        }
+                    }
+                }
+            }
+            int joint = jointAt(press);
+            int part = partAt(press);
+            if (tool == Tool.SELECT && joint >= 0) {
+                editor.select(adding ? selection.toggleJoint(joint) : selection.hasJoint(joint) ? selection
+                        : Selection.joint(joint));
+                gesture = Gesture.JOINT;
+                index = joint;
+            } else if (tool == Tool.SELECT && part >= 0) {
+                if (adding) {
+                    editor.select(selection.togglePart(part));
+                } else if (!selection.hasPart(part)) {
+                    editor.select(Selection.part(part));
+                }
+                gesture = editor.selection().hasPart(part) ? Gesture.MOVE : Gesture.NONE;
+            } else if (tool == Tool.PART) {
+                gesture = Gesture.NEW_PART;
+            } else {
+                if (!adding) {
+                    editor.select(Selection.NONE);
+                }
+                gesture = Gesture.BOX;
+            }
+        }
+
+        private void placeJoint() {
+            Selection selection = editor.selection();
+            gesture = Gesture.NONE;
+            if (selection.parts().size() != 2) {
+                hint.accept("Add joint: select two parts first (Shift+click the second)");
+                setTool(Tool.SELECT);
+                return;
+            }
+            int a = selection.parts().get(0);
+            int b = selection.parts().get(1);
+            double x = Math.rint(pressArena.x);
+            double y = Math.rint(pressArena.y);
+            editor.edit(d -> d.addJoint(a, b, x, y), before -> Selection.joint(before.joints().size()));
+            setTool(Tool.SELECT);
+        }
+
+        @Override
+        public void mouseDragged(MouseEvent e) {
+            Point now = e.getPoint();
+            Point2D.Double at = toArena(now.x, now.y);
+            switch (gesture) {
+                case PAN -> panBy(now.x - last.x, now.y - last.y);
+                case MOVE -> editor.gesture(start.move(editor.selection(), snap(at.x - pressArena.x),
+                        snap(at.y - pressArena.y)));
+                case JOINT -> {
+                    Joint joint = start.joints().get(index);
+                    editor.gesture(start.placeJoint(index, Math.rint(joint.xPx() + at.x - pressArena.x),
+                            Math.rint(joint.yPx() + at.y - pressArena.y)));
+                }
+                case ROTATE -> {
+                    Part part = start.parts().get(index);
+                    double angle = Math.atan2(at.y - part.yPx(), at.x - part.xPx());
+                    double step = snapping ? Math.PI / 36 : 0.01;
+                    angle = Math.rint(angle / step) * step;
+                    angle = Math.round(angle * 100) / 100.0;
+                    if (angle <= -Math.PI) {
+                        angle += 2 * Math.PI;
+                    }
+                    editor.gesture(start.rotatePart(index, Math.min(angle, Math.PI)));
+                }
+                case RESIZE -> editor.gesture(resized(at));
+                default -> {
+                }
+            }
+            last = now;
+            repaint();
+        }
+
+        /** The part dragged by a corner: the opposite corner stays, the size is whole pixels (or grid steps). */
+        private BodyDraft resized(Point2D.Double at) {
+            Part part = start.parts().get(index);
+            double[] signs = {-1, -1, 1, -1, 1, 1, -1, 1};
+            double sx = signs[2 * corner];
+            double sy = signs[2 * corner + 1];
+            double[] fixed = part.outOfFrame(part.xPx(), part.yPx(), -sx * part.widthPx() / 2,
+                    -sy * part.heightPx() / 2);
+            double[] local = part.intoFrame(at.x - fixed[0], at.y - fixed[1]);
+            double width = Math.max(1, snap(Math.abs(local[0])));
+            double height = Math.max(1, snap(Math.abs(local[1])));
+            double[] centre = part.outOfFrame(fixed[0], fixed[1], sx * width / 2, sy * height / 2);
+            double cx = Math.rint(centre[0] * 2) / 2;
+            double cy = Math.rint(centre[1] * 2) / 2;
+            return start.resizePart(index, width, height).placePart(index, cx, cy);
+        }
+
+        @Override
+        public void mouseReleased(MouseEvent e) {
+            Point2D.Double at = toArena(e.getX(), e.getY());
+            switch (gesture) {
+                case NEW_PART -> {
+                    double x0 = snap(Math.min(pressArena.x, at.x));
+                    double x1 = snap(Math.max(pressArena.x, at.x));
+                    double y0 = snap(Math.min(pressArena.y, at.y));
+                    double y1 = snap(Math.max(pressArena.y, at.y));
+                    if (x1 > x0 && y1 > y0) {
+                        editor.edit(d -> d.addPart(x1 - x0, y1 - y0, (x0 + x1) / 2, (y0 + y1) / 2),
+                                before -> Selection.part(before.parts().size()));
+                    }
+                }
+                case BOX -> selectBox(at);
+                default -> editor.endGesture();
+            }
+            gesture = Gesture.NONE;
+            repaint();
+        }
+
+        private void selectBox(Point2D.Double at) {
+            double x0 = Math.min(pressArena.x, at.x);
+            double x1 = Math.max(pressArena.x, at.x);
+            double y0 = Math.min(pressArena.y, at.y);
+            double y1 = Math.max(pressArena.y, at.y);
+            BodyDraft draft = editor.draft();
+            List<Integer> parts = new ArrayList<>(editor.selection().parts());
+            for (int i = 0; i < draft.parts().size(); i++) {
+                Part p = draft.parts().get(i);
+                if (p.xPx() >= x0 && p.xPx() <= x1 && p.yPx() >= y0 && p.yPx() <= y1) {
+                    parts.add(i);
+                }
+            }
+            List<Integer> joints = new ArrayList<>(editor.selection().joints());
+            for (int j = 0; j < draft.joints().size(); j++) {
+                Joint k = draft.joints().get(j);
+                if (k.xPx() >= x0 && k.xPx() <= x1 && k.yPx() >= y0 && k.yPx() <= y1) {
+                    joints.add(j);
+                }
+            }
+            if (x1 > x0 || y1 > y0) {
+                editor.select(new Selection(parts, joints));
+            }
+        }
+
+        @Override
+        public void mouseWheelMoved(MouseWheelEvent e) {
+            zoomBy(Math.pow(1.15, -e.getPreciseWheelRotation()), e.getX(), e.getY());
+        }
+
+        void paintBox(Graphics2D g) {
+            if ((gesture != Gesture.NEW_PART && gesture != Gesture.BOX) || press == null || last == null) {
+                return;
+            }
+            g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {4, 3}, 0));
+            g.setColor(gesture == Gesture.NEW_PART ? SELECTED : Color.GRAY);
+            if (gesture == Gesture.NEW_PART) {
+                Point2D.Double at = toArena(last.x, last.y);
+                Point2D.Double a = toScreen(snap(Math.min(pressArena.x, at.x)), snap(Math.min(pressArena.y, at.y)));
+                Point2D.Double b = toScreen(snap(Math.max(pressArena.x, at.x)), snap(Math.max(pressArena.y, at.y)));
+                g.drawRect((int) Math.round(a.x), (int) Math.round(a.y), (int) Math.round(b.x - a.x),
+                        (int) Math.round(b.y - a.y));
+            } else {
+                g.drawRect(Math.min(press.x, last.x), Math.min(press.y, last.y), Math.abs(last.x - press.x),
+                        Math.abs(last.y - press.y));
+            }
+        }
+    }
+}

@@ -1,0 +1,589 @@
+package net.geneticreanimation.gui.editor.window;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Graphics2D;
+import java.awt.KeyboardFocusManager;
+import java.awt.event.ActionEvent;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.awt.image.BufferedImage;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.Optional;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.function.Consumer;
+import javax.imageio.ImageIO;
+import javax.swing.AbstractAction;
+import javax.swing.Action;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JComponent;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JOptionPane;
+import javax.swing.JPanel;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.SwingUtilities;
+import javax.swing.Timer;
+import javax.swing.filechooser.FileNameExtensionFilter;
+import javax.swing.text.JTextComponent;
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.creature.BodyDefinition.Problem;
+import net.geneticreanimation.gui.editor.BodyDraft;
+import net.geneticreanimation.gui.editor.BodyEditor;
+import net.geneticreanimation.gui.editor.BodyRun;
+import net.geneticreanimation.gui.editor.BodyText;
+import net.geneticreanimation.gui.editor.Selection;
+import net.geneticreanimation.gui.editor.TryOut;
+import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.OutputFiles;
+import net.geneticreanimation.io.RunConfig;
+
+/**
+ * The body editor's window (Body > New body, Body > Edit body, {@code gui --edit FILE}): the
+ * {@link BodyCanvas}, the {@link Inspector}'s fields, the problem line and the menus, every
+ * action in a menu with its key. Saving, trying and evolving wait for a body without problems.
+ * A try-out runs on a thread of its own and plays its drop back when done. Confined to the
+ * Event Dispatch Thread.
+ */
+public final class EditorWindow extends JFrame {
+    /** What the editor needs of the window that opened it. */
+    public interface Host {
+        /** The settings a body is tried and evolved with: the window's fields. */
+        RunConfig settings() throws InvalidSettingException;
+
+        /** Starts a run of {@code config} in the window. */
+        void evolve(RunConfig config);
+    }
+
+    private final BodyEditor editor;
+    private final Host host;
+    private final BodyCanvas canvas;
+    private final JLabel problem = new JLabel(" ");
+    private final JLabel status = new JLabel(" ");
+    private final List<Action> actions = new ArrayList<>();
+    private final Action save;
+    private final Action tryIt;
+    private final Action evolve;
+    private final Action undo;
+    private final Action redo;
+    private final ExecutorService tryThread = Executors.newSingleThreadExecutor(r -> {
+        Thread thread = new Thread(r, "try-out");
+        thread.setDaemon(true);
+        return thread;
+    });
+    private Future<?> trying;
+    private Timer playback;
+    private TryOut.Result lastTry;
+    /** The draft {@link #lastTry} dropped: its drop is shown until the draft changes. */
+    private BodyDraft triedDraft;
+    private boolean scripted;
+
+    /** An editor of {@code draft}, from {@code file} (empty for a new body). */
+    public EditorWindow(BodyDraft draft, Optional<Path> file, Host host) {
+        super("Body editor");
+        this.editor = new BodyEditor(draft, file);
+        this.host = host;
+        this.canvas = new BodyCanvas(editor);
+        canvas.onHint(this::hint);
+        save = action("Save", key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), e -> save(false));
+        tryIt = action("Try it", key(KeyEvent.VK_F9, 0), e -> tryIt());
+        tryIt.putValue(Action.SHORT_DESCRIPTION, "Drop the body under gravity, its drives holding their rest angles,"
+                + " for " + (int) TryOut.SECONDS + " s (F9)");
+        evolve = action("Evolve this body", key(KeyEvent.VK_F5, 0), e -> evolve());
+        evolve.putValue(Action.SHORT_DESCRIPTION, "Start a run with this body and the window's settings (F5)");
+        undo = action("Undo", key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK), e -> editor.undo());
+        redo = action("Redo", key(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK), e -> editor.redo());
+        setJMenuBar(menus());
+        bindNudges();
+        add(toolBar(), BorderLayout.NORTH);
+        add(canvas, BorderLayout.CENTER);
+        Inspector inspector = new Inspector(editor);
+        inspector.setPreferredSize(new Dimension(250, 300));
+        add(inspector, BorderLayout.EAST);
+        JPanel south = new JPanel(new BorderLayout());
+        problem.setName("problem");
+        problem.setBorder(BorderFactory.createEmptyBorder(3, 6, 0, 6));
+        status.setName("status");
+        status.setBorder(BorderFactory.createEmptyBorder(2, 6, 3, 6));
+        south.add(problem, BorderLayout.NORTH);
+        south.add(status, BorderLayout.SOUTH);
+        add(south, BorderLayout.SOUTH);
+        editor.addListener(this::changed);
+        setDefaultCloseOperation(DO_NOTHING_ON_CLOSE);
+        addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosing(WindowEvent e) {
+                close();
+            }
+
+            @Override
+            public void windowClosed(WindowEvent e) {
+                tryThread.shutdownNow();
+                if (playback != null) {
+                    playback.stop();
+                }
+            }
+        });
+        setSize(1100, 680);
+        setLocationByPlatform(true);
+        changed();
+        canvas.setTool(BodyCanvas.Tool.SELECT);
+    }
+
+    /** Shows the window with the body fitted into the view. */
+    public void open() {
+        setVisible(true);
+        validate();
+        canvas.fit();
+        canvas.requestFocusInWindow();
+    }
+
+    /** Scripted: no dialogs; problems are shown on the status line only. */
+    public void setScripted(boolean on) {
+        scripted = on;
+    }
+
+    public BodyEditor editor() {
+        return editor;
+    }
+
+    JComponent canvas() {
+        return canvas;
+    }
+
+    BodyCanvas bodyCanvas() {
+        return canvas;
+    }
+
+    /** The latest try-out's result, or null. */
+    public TryOut.Result lastTry() {
+        return lastTry;
+    }
+
+    public String problemText() {
+        return problem.getText();
+    }
+
+    public String statusText() {
+        return status.getText();
+    }
+
+    // ---- menus ----------------------------------------------------------------------------------
+
+    private JMenuBar menus() {
+        int ctrl = InputEvent.CTRL_DOWN_MASK;
+        int shift = InputEvent.SHIFT_DOWN_MASK;
+        List<Action> file = Arrays.asList(
+                action("New body", key(KeyEvent.VK_N, ctrl), e -> openAnother(BodyDraft.empty("body"), Optional.empty())),
+                action("Open body...", key(KeyEvent.VK_O, ctrl), e -> chooseAndOpen()),
+                save,
+                action("Save as...", key(KeyEvent.VK_S, ctrl | shift), e -> save(true)),
+                null,
+                action("Close", key(KeyEvent.VK_W, ctrl), e -> close()));
+        List<Action> edit = Arrays.asList(undo, redo,
+                null,
+                unlessTyping("Delete", key(KeyEvent.VK_DELETE, 0), e -> editor.edit(d -> d.delete(editor.selection()),
+                        before -> Selection.NONE)),
+                action("Duplicate", key(KeyEvent.VK_D, ctrl), e -> duplicate()),
+                action("Mirror to the other side", key(KeyEvent.VK_M, ctrl), e -> mirror()),
+                unlessTyping("Mark tracked", key(KeyEvent.VK_T, 0), e -> track()),
+                null,
+                unlessTyping("Select all", key(KeyEvent.VK_A, ctrl), e -> editor.selectAll()),
+                action("Select none", key(KeyEvent.VK_ESCAPE, 0), e -> {
+                    editor.select(Selection.NONE);
+                    canvas.setTool(BodyCanvas.Tool.SELECT);
+                }));
+        List<Action> add = Arrays.asList(
+                unlessTyping("Select tool", key(KeyEvent.VK_V, 0), e -> canvas.setTool(BodyCanvas.Tool.SELECT)),
+                unlessTyping("Add part (drag a box)", key(KeyEvent.VK_P, 0), e -> canvas.setTool(BodyCanvas.Tool.PART)),
+                unlessTyping("Add joint between the two selected parts", key(KeyEvent.VK_J, 0), e -> addJoint()));
+        List<Action> view = Arrays.asList(
+                action("Zoom in", key(KeyEvent.VK_EQUALS, ctrl), e -> canvas.zoomBy(1.25)),
+                action("Zoom out", key(KeyEvent.VK_MINUS, ctrl), e -> canvas.zoomBy(1 / 1.25)),
+                action("Fit the body", key(KeyEvent.VK_0, ctrl), e -> canvas.fit()),
+                unlessTyping("Pan left", key(KeyEvent.VK_LEFT, ctrl), e -> canvas.panBy(40, 0)),
+                unlessTyping("Pan right", key(KeyEvent.VK_RIGHT, ctrl), e -> canvas.panBy(-40, 0)),
+                unlessTyping("Pan up", key(KeyEvent.VK_UP, ctrl), e -> canvas.panBy(0, 40)),
+                unlessTyping("Pan down", key(KeyEvent.VK_DOWN, ctrl), e -> canvas.panBy(0, -40)),
+                null,
+                unlessTyping("Snap to the grid", key(KeyEvent.VK_G, 0), e -> {
+                    canvas.setSnapping(!canvas.snapping());
+                    hint("Snapping to the grid " + (canvas.snapping() ? "on (" + canvas.gridStep() + " px)" : "off (1 px)"));
+                }),
+                unlessTyping("Finer grid", key(KeyEvent.VK_OPEN_BRACKET, 0), e -> gridStep(-1)),
+                unlessTyping("Coarser grid", key(KeyEvent.VK_CLOSE_BRACKET, 0), e -> gridStep(1)));
+        List<Action> body = Arrays.asList(tryIt, evolve);
+        JMenuBar bar = new JMenuBar();
+        bar.add(menu("File", KeyEvent.VK_F, file));
+        bar.add(menu("Edit", KeyEvent.VK_E, edit));
+        bar.add(menu("Add", KeyEvent.VK_A, add));
+        bar.add(menu("View", KeyEvent.VK_V, view));
+        bar.add(menu("Body", KeyEvent.VK_B, body));
+        return bar;
+    }
+
+    private JToolBar toolBar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        for (Action action : Arrays.asList(undo, redo, null, actionNamed("Select tool"), actionNamed("Add part (drag a box)"),
+                actionNamed("Add joint between the two selected parts"), null, actionNamed("Mirror to the other side"),
+                null, save, tryIt, evolve)) {
+            if (action == null) {
+                bar.addSeparator();
+            } else {
+                JButton button = bar.add(action);
+                button.setFocusable(false);
+                button.setText(((String) action.getValue(Action.NAME)).replace(" (drag a box)", "")
+                        .replace(" between the two selected parts", "").replace(" to the other side", ""));
+            }
+        }
+        return bar;
+    }
+
+    private Action actionNamed(String name) {
+        return actions.stream().filter(a -> name.equals(a.getValue(Action.NAME))).findFirst().orElseThrow();
+    }
+
+    private static JMenu menu(String name, int mnemonic, List<Action> items) {
+        JMenu menu = new JMenu(name);
+        menu.setMnemonic(mnemonic);
+        for (Action action : items) {
+            if (action == null) {
+                menu.addSeparator();
+            } else {
+                menu.add(new JMenuItem(action));
+            }
+        }
+        return menu;
+    }
+
+    private static KeyStroke key(int code, int modifiers) {
+        return KeyStroke.getKeyStroke(code, modifiers);
+    }
+
+    private Action action(String name, KeyStroke key, Consumer<ActionEvent> body) {
+        Action action = new AbstractAction(name) {
+            @Override
+            public void actionPerformed(ActionEvent e) {
+                body.accept(e);
+            }
+        };
+        action.putValue(Action.ACCELERATOR_KEY, key);
+        actions.add(action);
+        return action;
+    }
+
+    /** An action whose key does nothing while a text field has the focus (the key is the field's then). */
+    private Action unlessTyping(String name, KeyStroke key, Consumer<ActionEvent> body) {
+        return action(name, key, e -> {
+            boolean typing = KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner()
+                    instanceof JTextComponent;
+            if (!typing || e.getSource() instanceof JMenuItem || e.getSource() instanceof JButton) {
+                body.accept(e);
+            }
+        });
+    }
+
+    /** Arrows move the selection by a pixel, Shift+arrows by a grid step; not while typing. */
+    private void bindNudges() {
+        int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, -1},
+            {KeyEvent.VK_DOWN, 0, 1}};
+        for (int[] arrow : arrows) {
+            for (boolean shifted : new boolean[] {false, true}) {
+                String name = "nudge " + arrow[0] + (shifted ? " shifted" : "");
+                KeyStroke stroke = key(arrow[0], shifted ? InputEvent.SHIFT_DOWN_MASK : 0);
+                canvas.getInputMap(JComponent.WHEN_FOCUSED).put(stroke, name);
+                canvas.getActionMap().put(name, new AbstractAction() {
+                    @Override
+                    public void actionPerformed(ActionEvent e) {
+                        int step = shifted ? canvas.gridStep() : 1;
+                        editor.edit(d -> d.move(editor.selection(), arrow[1] * step, arrow[2] * step));
+                    }
+                });
+            }
+        }
+    }
+
+    // ---- commands ------------------------------------------------------------------------------
+
+    private void duplicate() {
+        BodyDraft before = editor.draft();
+        int step = canvas.gridStep();
+        editor.edit(d -> d.duplicate(editor.selection(), step, -step), b -> copies(before, editor.draft()));
+    }
+
+    private void mirror() {
+        BodyDraft before = editor.draft();
+        if (editor.selection().parts().isEmpty()) {
+            hint("Mirror: select the parts to copy to the other side first");
+            return;
+        }
+        editor.edit(d -> d.mirror(editor.selection()), b -> copies(before, editor.draft()));
+    }
+
+    /** The parts and joints {@code after} has beyond {@code before}'s: what a copy made. */
+    private static Selection copies(BodyDraft before, BodyDraft after) {
+        List<Integer> parts = new ArrayList<>();
+        for (int i = before.parts().size(); i < after.parts().size(); i++) {
+            parts.add(i);
+        }
+        return new Selection(parts, List.of());
+    }
+
+    private void track() {
+        Selection selection = editor.selection();
+        if (selection.parts().size() == 1) {
+            editor.edit(d -> d.track(selection.parts().get(0)));
+        } else {
+            hint("Mark tracked: select one part first");
+        }
+    }
+
+    private void addJoint() {
+        if (editor.selection().parts().size() != 2) {
+            hint("Add joint: select two parts first (Shift+click the second)");
+            return;
+        }
+        canvas.setTool(BodyCanvas.Tool.JOINT);
+    }
+
+    private void gridStep(int direction) {
+        int[] steps = {1, 2, 5, 10, 20, 50};
+        int k = Arrays.binarySearch(steps, canvas.gridStep());
+        k = Math.max(0, Math.min(steps.length - 1, (k < 0 ? -k - 1 : k) + direction));
+        canvas.setGridStep(steps[k]);
+        hint("Grid step " + steps[k] + " px");
+    }
+
+    private void changed() {
+        BodyDraft draft = editor.draft();
+        Optional<Problem> found = draft.problem();
+        if (found.isPresent()) {
+            problem.setForeground(new Color(0xB00000));
+            problem.setText(where(draft, found.get()) + found.get().message());
+        } else {
+            BodyDefinition body = draft.body().orElseThrow();
+            problem.setForeground(new Color(0x1E6B2E));
+            problem.setText(String.format(Locale.ROOT, "A body: %d parts, %d joints, %.2f segments of mass; tracked: %s",
+                    body.partCount(), body.jointCount(), body.mass(), body.part(body.tracked()).name()));
+        }
+        boolean valid = found.isEmpty();
+        save.setEnabled(valid);
+        tryIt.setEnabled(valid);
+        evolve.setEnabled(valid);
+        undo.setEnabled(editor.canUndo());
+        redo.setEnabled(editor.canRedo());
+        setTitle("Body editor: " + draft.name() + editor.file().map(f -> " (" + f + ")").orElse(" (not saved)")
+                + (editor.unsaved() ? " *" : ""));
+        if (lastTry != null && !draft.equals(triedDraft)) {
+            lastTry = null;
+            canvas.showGhost(null);
+        }
+    }
+
+    /** The element at fault, as the problem list names it. */
+    private static String where(BodyDraft draft, Problem problem) {
+        return switch (problem.element()) {
+            case PART -> problem.index() < draft.parts().size() ? "Part " + draft.parts().get(problem.index()).name()
+                    + ": " : "Parts: ";
+            case JOINT -> "Joint " + draft.joints().get(problem.index()).name() + ": ";
+            case TRACK -> "Track: ";
+            case BODY -> "Body: ";
+        };
+    }
+
+    private void hint(String text) {
+        status.setText(text);
+    }
+
+    private void report(String title, String message) {
+        hint(message);
+        if (!scripted) {
+            JOptionPane.showMessageDialog(this, message, title, JOptionPane.WARNING_MESSAGE);
+        }
+    }
+
+    // ---- files ---------------------------------------------------------------------------------
+
+    /** Saves to the body's file (or, with {@code choose} or none yet, one chosen); true if saved. */
+    public boolean save(boolean choose) {
+        if (editor.draft().problem().isPresent()) {
+            report("Cannot save", "Cannot save: " + problem.getText());
+            return false;
+        }
+        Optional<Path> target = choose || editor.file().isEmpty() ? chooseTarget() : editor.file();
+        if (target.isEmpty()) {
+            return false;
+        }
+        return saveTo(target.get());
+    }
+
+    /** Saves to {@code target}, atomically; true if saved. */
+    public boolean saveTo(Path target) {
+        try {
+            BodyDraft written = BodyText.save(editor.draft(), target);
+            editor.saved(target, written);
+            hint("Saved " + target);
+            return true;
+        } catch (IOException e) {
+            report("Cannot save", "Cannot save " + target + ": " + e.getMessage());
+        } catch (InputFileException e) {
+            report("Cannot save", "Saved, but it does not read back: " + e.getMessage());
+        }
+        return false;
+    }
+
+    private Optional<Path> chooseTarget() {
+        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
+        chooser.setFileFilter(new FileNameExtensionFilter("Body files (*.body)", "body"));
+        chooser.setDialogTitle("Save body");
+        if (chooser.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) {
+            return Optional.empty();
+        }
+        Path chosen = chooser.getSelectedFile().toPath();
+        if (!chosen.getFileName().toString().endsWith(".body")) {
+            chosen = chosen.resolveSibling(chosen.getFileName() + ".body");
+        }
+        if (Files.exists(chosen) && !chosen.equals(editor.file().orElse(null))
+                && JOptionPane.showConfirmDialog(this, chosen + " exists. Replace it?", "Replace the file?",
+                JOptionPane.OK_CANCEL_OPTION) != JOptionPane.OK_OPTION) {
+            return Optional.empty();
+        }
+        return Optional.of(chosen);
+    }
+
+    private void chooseAndOpen() {
+        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
+        chooser.setFileFilter(new FileNameExtensionFilter("Body files (*.body)", "body"));
+        chooser.setDialogTitle("Open body");
+        if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            Path file = chooser.getSelectedFile().toPath();
+            try {
+                openAnother(BodyText.open(file), Optional.of(file));
+            } catch (InputFileException e) {
+                report("Cannot open the body", e.getMessage());
+            }
+        }
+    }
+
+    private void openAnother(BodyDraft draft, Optional<Path> file) {
+        EditorWindow other = new EditorWindow(draft, file, host);
+        other.open();
+    }
+
+    /** Closes the window, asking first if there are unsaved edits (unless scripted). */
+    public void close() {
+        if (editor.unsaved() && !scripted && JOptionPane.showConfirmDialog(this, "The body has edits not saved."
+                + " Close it and lose them?", "Close the body?", JOptionPane.OK_CANCEL_OPTION) != JOptionPane.OK_OPTION) {
+            return;
+        }
+        dispose();
+    }
+
+    // ---- trying and evolving -------------------------------------------------------------------
+
+    private Optional<RunConfig> runConfig(String title) {
+        Optional<BodyDefinition> body = editor.draft().body();
+        if (body.isEmpty()) {
+            report(title, title + ": " + problem.getText());
+            return Optional.empty();
+        }
+        try {
+            return Optional.of(BodyRun.config(host.settings(), body.get()));
+        } catch (InvalidSettingException e) {
+            report(title, e.getMessage());
+            return Optional.empty();
+        }
+    }
+
+    private void tryIt() {
+        Optional<RunConfig> config = runConfig("Cannot try the body");
+        if (config.isEmpty()) {
+            return;
+        }
+        if (trying != null) {
+            trying.cancel(true);
+        }
+        BodyDraft tried = editor.draft();
+        hint("Trying: dropping the body for " + (int) TryOut.SECONDS + " s...");
+        trying = tryThread.submit(() -> {
+            TryOut.Result result = TryOut.drop(config.get(), () -> Thread.currentThread().isInterrupted());
+            SwingUtilities.invokeLater(() -> tried(tried, config.get(), result));
+        });
+    }
+
+    private void tried(BodyDraft tried, RunConfig config, TryOut.Result result) {
+        if (!editor.draft().equals(tried) || Thread.currentThread().isInterrupted()) {
+            return;
+        }
+        BodyDefinition body = config.blueprint().body();
+        String verdict = result.broke()
+                ? String.format(Locale.ROOT, "a part broke the sane-speed rule (%.0f px/s) at step %d (%.2f s)",
+                Math.max(result.fastest(), 0), result.brokeAt(), result.brokeAt() * config.physics().timeStep())
+                : String.format(Locale.ROOT, "no part broke the sane-speed rule (fastest %.0f px/s, allowed %.0f)",
+                result.fastest(), net.geneticreanimation.sim.Trial.SANE_SPEED_PX_PER_S);
+        hint(String.format(Locale.ROOT, "Tried %.1f s: %s's centre %.1f px above the ground at the start, %.1f at"
+                        + " the end (lowest %.1f); %s", result.seconds(), body.part(body.tracked()).name(),
+                result.startHeight(), result.endHeight(), result.lowest(), verdict));
+        lastTry = result;
+        triedDraft = tried;
+        if (playback != null) {
+            playback.stop();
+        }
+        int[] shown = {0};
+        playback = new Timer(33, e -> {
+            if (lastTry != result) {
+                ((Timer) e.getSource()).stop();
+                return;
+            }
+            canvas.showGhost(result.poses().get(Math.min(shown[0], result.poses().size() - 1)));
+            shown[0]++;
+            if (shown[0] >= result.poses().size()) {
+                ((Timer) e.getSource()).stop();
+            }
+        });
+        playback.start();
+    }
+
+    private void evolve() {
+        Optional<RunConfig> config = runConfig("Cannot evolve the body");
+        if (config.isPresent()) {
+            host.evolve(config.get());
+            hint("Evolving " + editor.draft().name() + " in the main window");
+        }
+    }
+
+    // ---- scripting -----------------------------------------------------------------------------
+
+    /** Saves a PNG picture of the window to {@code file}, atomically, refusing to overwrite the body's file. */
+    public void saveScreenshot(Path file) throws IOException {
+        validate();
+        BufferedImage image = new BufferedImage(getRootPane().getWidth(), getRootPane().getHeight(),
+                BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        getRootPane().paint(g);
+        g.dispose();
+        ByteArrayOutputStream png = new ByteArrayOutputStream();
+        ImageIO.write(image, "png", png);
+        OutputFiles.write("--screenshot", file, editor.file().map(List::of).orElse(List.of()), png.toByteArray());
+    }
+}
