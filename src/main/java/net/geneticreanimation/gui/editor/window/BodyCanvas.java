@@ -48,7 +48,8 @@ final class BodyCanvas extends JComponent {
     private static final Color PART = new Color(0xA9C8E8);
     private static final Color TRACKED = new Color(0x5C93C8);
     private static final Color SELECTED = new Color(0x1F5FBF);
-    private static final Color FAULT = new Color(0xD62020);
+    /** The outline of the part or joint at fault. */
+    static final Color FAULT = new Color(0xD62020);
     private static final int HANDLE = 4;
     private static final int ROTATE_REACH = 14;
 

@@ -179,6 +179,30 @@ public final class EditorWindow extends JFrame {
         return lastTry;
     }
 
+    /** The screen point where arena point (x, y) is drawn now: for driving the pointer from tests and scripts. */
+    public java.awt.Point pointOnScreen(double x, double y) {
+        java.awt.geom.Point2D.Double at = canvas.toScreen(x, y);
+        java.awt.Point origin = canvas.getLocationOnScreen();
+        return new java.awt.Point(origin.x + (int) Math.round(at.x), origin.y + (int) Math.round(at.y));
+    }
+
+    /** The canvas as it is drawn now. */
+    public BufferedImage canvasPicture() {
+        BufferedImage image = new BufferedImage(canvas.getWidth(), canvas.getHeight(), BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        canvas.paint(g);
+        g.dispose();
+        return image;
+    }
+
+    /** The colour the part or joint at fault is outlined in. */
+    public static final Color FAULT = BodyCanvas.FAULT;
+
+    /** Whether Save (and so Try it and Evolve this body) can be chosen now. */
+    public boolean canSave() {
+        return save.isEnabled();
+    }
+
     public String problemText() {
         return problem.getText();
     }
@@ -532,7 +556,7 @@ public final class EditorWindow extends JFrame {
     }
 
     private void tried(BodyDraft tried, RunConfig config, TryOut.Result result) {
-        if (!editor.draft().equals(tried) || Thread.currentThread().isInterrupted()) {
+        if (!editor.draft().equals(tried)) {
             return;
         }
         BodyDefinition body = config.blueprint().body();
