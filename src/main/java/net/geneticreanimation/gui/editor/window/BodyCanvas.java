@@ -45,8 +45,8 @@ final class BodyCanvas extends JComponent {
     private static final Color GROUND = new Color(0xC8B89A);
     private static final Color WALL = new Color(0x9A9A9A);
     private static final Color GRID = new Color(0xE6E9EE);
-    private static final Color PART = new Color(0xA9C8E8);
-    private static final Color TRACKED = new Color(0x5C93C8);
+    static final Color PART = new Color(0xA9C8E8);
+    static final Color TRACKED = new Color(0x5C93C8);
     private static final Color SELECTED = new Color(0x1F5FBF);
     /** The outline of the part or joint at fault. */
     static final Color FAULT = new Color(0xD62020);

@@ -197,6 +197,9 @@ public final class EditorWindow extends JFrame {
 
     /** The colour the part or joint at fault is outlined in. */
     public static final Color FAULT = BodyCanvas.FAULT;
+    /** The colours parts are filled with: the tracked one, and the others. */
+    public static final Color TRACKED_FILL = BodyCanvas.TRACKED;
+    public static final Color PART_FILL = BodyCanvas.PART;
 
     /** Whether Save (and so Try it and Evolve this body) can be chosen now. */
     public boolean canSave() {
