@@ -125,6 +125,19 @@ class BodyEditorWindowTest {
         byte[] bytes = Files.readAllBytes(file);
         FileTime written = Files.getLastModifiedTime(file);
 
+        // A selected part's corner handle resizes it (the opposite corner stays), its round handle turns it.
+        click(-300, 135, 0);
+        drag(-260, 140, -250, 140);
+        check(draft().parts().get(0).equals(new BodyDefinition.Part("p0", 90, 10, -295, 135, 0, 1)),
+                "resized by its corner: " + draft().parts().get(0));
+        key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
+        Point end = onEdt(() -> editor.pointOnScreen(-260, 135));
+        Point up = onEdt(() -> editor.pointOnScreen(-260, 125));
+        drag(new Point(end.x + 14, end.y), up);
+        check(draft().parts().get(0).angle() == -0.26, "turned by its handle: " + draft().parts().get(0));
+        key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
+        check(draft().body().orElseThrow().equals(saved), "the resizing and turning undone");
+
         // The arrows nudge the selection by a pixel, with Shift by a grid step; Try it drops the body.
         click(-300, 135, 0);
         key(KeyEvent.VK_RIGHT, 0);
@@ -152,6 +165,25 @@ class BodyEditorWindowTest {
                 .equals(written), "nothing saved");
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         check(onEdt(() -> editor.canSave()), "undone, the body can be saved again");
+
+        // Zoomed in about the middle, and panned by a drag of the right button.
+        Point a = onEdt(() -> editor.pointOnScreen(-300, 135));
+        Point b = onEdt(() -> editor.pointOnScreen(-200, 135));
+        key(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK);
+        Point zoomedA = onEdt(() -> editor.pointOnScreen(-300, 135));
+        Point zoomedB = onEdt(() -> editor.pointOnScreen(-200, 135));
+        check(Math.abs((zoomedB.x - zoomedA.x) - 1.25 * (b.x - a.x)) <= 2, "zoomed by 1.25: " + (b.x - a.x) + " px to "
+                + (zoomedB.x - zoomedA.x));
+        robot.mouseMove(zoomedA.x, zoomedA.y + 100);
+        robot.mousePress(InputEvent.BUTTON3_DOWN_MASK);
+        robot.mouseMove(zoomedA.x + 20, zoomedA.y + 100);
+        robot.mouseMove(zoomedA.x + 40, zoomedA.y + 130);
+        robot.mouseRelease(InputEvent.BUTTON3_DOWN_MASK);
+        robot.waitForIdle();
+        Point panned = onEdt(() -> editor.pointOnScreen(-300, 135));
+        check(panned.x == zoomedA.x + 40 && panned.y == zoomedA.y + 30, "panned by the drag: " + zoomedA + " to "
+                + panned);
+        check(draft().body().orElseThrow().equals(saved), "zooming and panning change no body");
 
         // Evolve this body: a run in the main window whose run.properties holds the body.
         key(KeyEvent.VK_F5, 0);
@@ -213,8 +245,10 @@ class BodyEditorWindowTest {
 
     /** A drag with the left button from one arena point to another, in steps, as a hand moves. */
     private void drag(double x0, double y0, double x1, double y1) throws Exception {
-        Point from = onEdt(() -> editor.pointOnScreen(x0, y0));
-        Point to = onEdt(() -> editor.pointOnScreen(x1, y1));
+        drag(onEdt(() -> editor.pointOnScreen(x0, y0)), onEdt(() -> editor.pointOnScreen(x1, y1)));
+    }
+
+    private void drag(Point from, Point to) {
         robot.mouseMove(from.x, from.y);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         for (int k = 1; k <= 8; k++) {
