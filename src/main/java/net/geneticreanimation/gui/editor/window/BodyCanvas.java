@@ -241,6 +241,7 @@ final class BodyCanvas extends JComponent {
             g.setStroke(new BasicStroke(fault || selection.hasPart(i) ? 2.5f : 1f));
             g.setColor(fault ? FAULT : selection.hasPart(i) ? SELECTED : Color.DARK_GRAY);
             g.draw(outline);
+            label(g, draft.parts().get(i), outline);
         }
         for (int j = 0; j < draft.joints().size(); j++) {
             paintJoint(g, draft, j, problem.isPresent() && problem.get().element() == Problem.Element.JOINT
@@ -261,6 +262,19 @@ final class BodyCanvas extends JComponent {
         paintHandles(g, draft, selection);
         pointer.paintBox(g);
         g.dispose();
+    }
+
+    /** A part's name across it, where it fits (unturned parts only, and the tracked one marked). */
+    private void label(Graphics2D g, Part part, Path2D outline) {
+        String text = part.name();
+        java.awt.FontMetrics metrics = g.getFontMetrics();
+        java.awt.Rectangle box = outline.getBounds();
+        int width = metrics.stringWidth(text);
+        if (width + 4 > box.width || metrics.getAscent() + 2 > box.height) {
+            return;
+        }
+        g.setColor(Color.BLACK);
+        g.drawString(text, box.x + (box.width - width) / 2, box.y + (box.height + metrics.getAscent()) / 2 - 1);
     }
 
     private void paintGrid(Graphics2D g) {
