@@ -6,11 +6,10 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
 import javax.swing.Action;
-import javax.swing.JFileChooser;
 import javax.swing.KeyStroke;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import net.geneticreanimation.gui.editor.BodyDraft;
 import net.geneticreanimation.gui.editor.BodyText;
+import net.geneticreanimation.gui.editor.window.BodyChooser;
 import net.geneticreanimation.gui.editor.window.EditorWindow;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
@@ -50,13 +49,10 @@ final class BodyMenu {
     }
 
     private void chooseAndEdit() {
-        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
-        chooser.setFileFilter(new FileNameExtensionFilter("Body files (*.body)", "body"));
-        chooser.setDialogTitle("Edit body");
-        if (chooser.showOpenDialog(window) == JFileChooser.APPROVE_OPTION) {
-            Path file = chooser.getSelectedFile().toPath();
+        Optional<Path> file = BodyChooser.toOpen(window, "Edit body");
+        if (file.isPresent()) {
             try {
-                edit(BodyText.open(file), Optional.of(file));
+                edit(BodyText.open(file.get()), file);
             } catch (InputFileException e) {
                 new FileDialogs(window).problem("Cannot open the body", e.getMessage());
             }

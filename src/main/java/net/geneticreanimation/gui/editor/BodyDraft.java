@@ -1,6 +1,7 @@
 package net.geneticreanimation.gui.editor;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Objects;
@@ -248,7 +249,7 @@ public record BodyDraft(String name, List<Part> parts, List<Joint> joints, int t
         List<Part> more = new ArrayList<>(parts);
         Set<String> partNames = partNames();
         int[] copyOf = new int[parts.size()];
-        java.util.Arrays.fill(copyOf, -1);
+        Arrays.fill(copyOf, -1);
         for (int i : selection.parts()) {
             Part p = parts.get(i);
             String copyName = freeName(mirrored ? mirroredName(p.name()) : p.name(), partNames);

@@ -7,6 +7,7 @@ import java.util.Deque;
 import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
+import java.util.function.Function;
 import java.util.function.UnaryOperator;
 import net.geneticreanimation.creature.BodyDefinition.Problem;
 
@@ -92,7 +93,7 @@ public final class BodyEditor {
     }
 
     /** One edit that also selects: {@code select} is told the draft before and gives the new selection. */
-    public void edit(UnaryOperator<BodyDraft> command, java.util.function.Function<BodyDraft, Selection> select) {
+    public void edit(UnaryOperator<BodyDraft> command, Function<BodyDraft, Selection> select) {
         BodyDraft before = draft;
         edit(command);
         if (draft != before) {

@@ -4,9 +4,11 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Cursor;
 import java.awt.Dimension;
+import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.awt.Point;
+import java.awt.Rectangle;
 import java.awt.RenderingHints;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseAdapter;
@@ -267,8 +269,8 @@ final class BodyCanvas extends JComponent {
     /** A part's name across it, where it fits (unturned parts only, and the tracked one marked). */
     private void label(Graphics2D g, Part part, Path2D outline) {
         String text = part.name();
-        java.awt.FontMetrics metrics = g.getFontMetrics();
-        java.awt.Rectangle box = outline.getBounds();
+        FontMetrics metrics = g.getFontMetrics();
+        Rectangle box = outline.getBounds();
         int width = metrics.stringWidth(text);
         if (width + 4 > box.width || metrics.getAscent() + 2 > box.height) {
             return;

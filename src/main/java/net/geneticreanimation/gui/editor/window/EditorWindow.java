@@ -5,24 +5,22 @@ import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.Graphics2D;
 import java.awt.KeyboardFocusManager;
+import java.awt.Point;
 import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
+import java.awt.geom.Point2D;
 import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import java.util.function.Consumer;
 import javax.imageio.ImageIO;
 import javax.swing.AbstractAction;
@@ -30,7 +28,6 @@ import javax.swing.Action;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JComponent;
-import javax.swing.JFileChooser;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
 import javax.swing.JMenu;
@@ -40,9 +37,6 @@ import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import javax.swing.SwingUtilities;
-import javax.swing.Timer;
-import javax.swing.filechooser.FileNameExtensionFilter;
 import javax.swing.text.JTextComponent;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyDefinition.Problem;
@@ -85,16 +79,7 @@ public final class EditorWindow extends JFrame {
     private final Action evolve;
     private final Action undo;
     private final Action redo;
-    private final ExecutorService tryThread = Executors.newSingleThreadExecutor(r -> {
-        Thread thread = new Thread(r, "try-out");
-        thread.setDaemon(true);
-        return thread;
-    });
-    private Future<?> trying;
-    private Timer playback;
-    private TryOut.Result lastTry;
-    /** The draft {@link #lastTry} dropped: its drop is shown until the draft changes. */
-    private BodyDraft triedDraft;
+    private final TryOutPlayer tries;
     private boolean scripted;
 
     /** An editor of {@code draft}, from {@code file} (empty for a new body). */
@@ -104,6 +89,7 @@ public final class EditorWindow extends JFrame {
         this.host = host;
         this.canvas = new BodyCanvas(editor);
         canvas.onHint(this::hint);
+        tries = new TryOutPlayer(editor, canvas, this::hint);
         save = action("Save", key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), e -> save(false));
         tryIt = action("Try it", key(KeyEvent.VK_F9, 0), e -> tryIt());
         tryIt.putValue(Action.SHORT_DESCRIPTION, "Drop the body under gravity, its drives holding their rest angles,"
@@ -137,10 +123,7 @@ public final class EditorWindow extends JFrame {
 
             @Override
             public void windowClosed(WindowEvent e) {
-                tryThread.shutdownNow();
-                if (playback != null) {
-                    playback.stop();
-                }
+                tries.dispose();
             }
         });
         setSize(1100, 680);
@@ -176,14 +159,14 @@ public final class EditorWindow extends JFrame {
 
     /** The latest try-out's result, or null. */
     public TryOut.Result lastTry() {
-        return lastTry;
+        return tries.last();
     }
 
     /** The screen point where arena point (x, y) is drawn now: for driving the pointer from tests and scripts. */
-    public java.awt.Point pointOnScreen(double x, double y) {
-        java.awt.geom.Point2D.Double at = canvas.toScreen(x, y);
-        java.awt.Point origin = canvas.getLocationOnScreen();
-        return new java.awt.Point(origin.x + (int) Math.round(at.x), origin.y + (int) Math.round(at.y));
+    public Point pointOnScreen(double x, double y) {
+        Point2D.Double at = canvas.toScreen(x, y);
+        Point origin = canvas.getLocationOnScreen();
+        return new Point(origin.x + (int) Math.round(at.x), origin.y + (int) Math.round(at.y));
     }
 
     /** The canvas as it is drawn now. */
@@ -421,10 +404,6 @@ public final class EditorWindow extends JFrame {
         redo.setEnabled(editor.canRedo());
         setTitle("Body editor: " + draft.name() + editor.file().map(f -> " (" + f + ")").orElse(" (not saved)")
                 + (editor.unsaved() ? " *" : ""));
-        if (lastTry != null && !draft.equals(triedDraft)) {
-            lastTry = null;
-            canvas.showGhost(null);
-        }
     }
 
     /** The element at fault, as the problem list names it. */
@@ -457,7 +436,8 @@ public final class EditorWindow extends JFrame {
             report("Cannot save", "Cannot save: " + problem.getText());
             return false;
         }
-        Optional<Path> target = choose || editor.file().isEmpty() ? chooseTarget() : editor.file();
+        Optional<Path> target = choose || editor.file().isEmpty() ? BodyChooser.toSave(this, editor.file())
+                : editor.file();
         if (target.isEmpty()) {
             return false;
         }
@@ -479,33 +459,11 @@ public final class EditorWindow extends JFrame {
         return false;
     }
 
-    private Optional<Path> chooseTarget() {
-        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
-        chooser.setFileFilter(new FileNameExtensionFilter("Body files (*.body)", "body"));
-        chooser.setDialogTitle("Save body");
-        if (chooser.showSaveDialog(this) != JFileChooser.APPROVE_OPTION) {
-            return Optional.empty();
-        }
-        Path chosen = chooser.getSelectedFile().toPath();
-        if (!chosen.getFileName().toString().endsWith(".body")) {
-            chosen = chosen.resolveSibling(chosen.getFileName() + ".body");
-        }
-        if (Files.exists(chosen) && !chosen.equals(editor.file().orElse(null))
-                && JOptionPane.showConfirmDialog(this, chosen + " exists. Replace it?", "Replace the file?",
-                JOptionPane.OK_CANCEL_OPTION) != JOptionPane.OK_OPTION) {
-            return Optional.empty();
-        }
-        return Optional.of(chosen);
-    }
-
     private void chooseAndOpen() {
-        JFileChooser chooser = new JFileChooser(Path.of("").toAbsolutePath().toFile());
-        chooser.setFileFilter(new FileNameExtensionFilter("Body files (*.body)", "body"));
-        chooser.setDialogTitle("Open body");
-        if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
-            Path file = chooser.getSelectedFile().toPath();
+        Optional<Path> file = BodyChooser.toOpen(this, "Open body");
+        if (file.isPresent()) {
             try {
-                openAnother(BodyText.open(file), Optional.of(file));
+                openAnother(BodyText.open(file.get()), file);
             } catch (InputFileException e) {
                 report("Cannot open the body", e.getMessage());
             }
@@ -543,52 +501,7 @@ public final class EditorWindow extends JFrame {
     }
 
     private void tryIt() {
-        Optional<RunConfig> config = runConfig("Cannot try the body");
-        if (config.isEmpty()) {
-            return;
-        }
-        if (trying != null) {
-            trying.cancel(true);
-        }
-        BodyDraft tried = editor.draft();
-        hint("Trying: dropping the body for " + (int) TryOut.SECONDS + " s...");
-        trying = tryThread.submit(() -> {
-            TryOut.Result result = TryOut.drop(config.get(), () -> Thread.currentThread().isInterrupted());
-            SwingUtilities.invokeLater(() -> tried(tried, config.get(), result));
-        });
-    }
-
-    private void tried(BodyDraft tried, RunConfig config, TryOut.Result result) {
-        if (!editor.draft().equals(tried)) {
-            return;
-        }
-        BodyDefinition body = config.blueprint().body();
-        String verdict = result.broke()
-                ? String.format(Locale.ROOT, "a part broke the sane-speed rule (%.0f px/s) at step %d (%.2f s)",
-                Math.max(result.fastest(), 0), result.brokeAt(), result.brokeAt() * config.physics().timeStep())
-                : String.format(Locale.ROOT, "no part broke the sane-speed rule (fastest %.0f px/s, allowed %.0f)",
-                result.fastest(), net.geneticreanimation.sim.Trial.SANE_SPEED_PX_PER_S);
-        hint(String.format(Locale.ROOT, "Tried %.1f s: %s's centre %.1f px above the ground at the start, %.1f at"
-                        + " the end (lowest %.1f); %s", result.seconds(), body.part(body.tracked()).name(),
-                result.startHeight(), result.endHeight(), result.lowest(), verdict));
-        lastTry = result;
-        triedDraft = tried;
-        if (playback != null) {
-            playback.stop();
-        }
-        int[] shown = {0};
-        playback = new Timer(33, e -> {
-            if (lastTry != result) {
-                ((Timer) e.getSource()).stop();
-                return;
-            }
-            canvas.showGhost(result.poses().get(Math.min(shown[0], result.poses().size() - 1)));
-            shown[0]++;
-            if (shown[0] >= result.poses().size()) {
-                ((Timer) e.getSource()).stop();
-            }
-        });
-        playback.start();
+        runConfig("Cannot try the body").ifPresent(tries::start);
     }
 
     private void evolve() {

@@ -1,7 +1,6 @@
 package net.geneticreanimation.gui.editor.window;
 
 import java.awt.CardLayout;
-import java.awt.Component;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
@@ -12,7 +11,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import java.util.function.BiFunction;
+import java.util.function.Consumer;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import javax.swing.BorderFactory;
 import javax.swing.JCheckBox;
 import javax.swing.JComboBox;
@@ -184,8 +185,8 @@ final class Inspector extends JPanel {
         return value == Math.rint(value) && Math.abs(value) < 1e15 ? Long.toString((long) value) : Double.toString(value);
     }
 
-    private int field(JPanel panel, int row, String label, String name, java.util.function.Supplier<String> value,
-                      java.util.function.Consumer<String> typed) {
+    private int field(JPanel panel, int row, String label, String name, Supplier<String> value,
+                      Consumer<String> typed) {
         JTextField field = new JTextField(9);
         field.setName(name);
         Runnable commit = () -> {
@@ -258,25 +259,5 @@ final class Inspector extends JPanel {
         } finally {
             refreshing = false;
         }
-    }
-
-    /** The field called {@code name}, for tests. */
-    Component fieldNamed(String name) {
-        return find(this, name);
-    }
-
-    private static Component find(java.awt.Container root, String name) {
-        for (Component c : root.getComponents()) {
-            if (name.equals(c.getName())) {
-                return c;
-            }
-            if (c instanceof java.awt.Container inner) {
-                Component found = find(inner, name);
-                if (found != null) {
-                    return found;
-                }
-            }
-        }
-        return null;
     }
 }
