@@ -147,6 +147,24 @@ class BodyEditorWindowTest {
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         check(draft().body().orElseThrow().equals(saved), "the nudges undone");
+        // Exact values in the fields: a part's density, a joint's drive and limits.
+        click(-300, 135, 0);
+        typeInto("part density", "2.5");
+        check(draft().parts().get(0).density() == 2.5, "the density typed: " + draft().parts().get(0));
+        click(-335, 145, 0);
+        check(onEdt(() -> editor.editor().selection().joints()).equals(List.of(0)), "the hip selected");
+        SwingUtilities.invokeAndWait(() -> WindowScenarios.find(editor.getContentPane(), javax.swing.JComboBox.class,
+                "drive").setSelectedItem("servo"));
+        clickOn(WindowScenarios.find(editor.getContentPane(), javax.swing.JCheckBox.class, "limits"));
+        typeInto("lower limit", "-0.5");
+        check(draft().joints().get(0).drive().equals(Optional.of(net.geneticreanimation.creature.JointKind.SERVO))
+                && draft().joints().get(0).limits().equals(Optional.of(
+                new BodyDefinition.AngleLimits(-0.5, 1))), "the drive and limits chosen: " + draft().joints().get(0));
+        for (int k = 0; k < 4; k++) {
+            key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
+        }
+        check(draft().body().orElseThrow().equals(saved), "the typed values undone");
+        click(-200, 80, 0);
         key(KeyEvent.VK_F9, 0);
         await("the body is tried", () -> onEdt(() -> editor.lastTry() != null));
         check(!onEdt(() -> editor.lastTry().broke()) && onEdt(() -> editor.statusText())
@@ -213,6 +231,27 @@ class BodyEditorWindowTest {
 
     private java.awt.Component editorCanvas() {
         return WindowScenarios.find(editor.getContentPane(), javax.swing.JComponent.class, "body canvas");
+    }
+
+    /** A click on the field called {@code name}, its text replaced by {@code text} typed, then Enter. */
+    private void typeInto(String name, String text) throws Exception {
+        clickOn(WindowScenarios.find(editor.getContentPane(), javax.swing.JTextField.class, name));
+        key(KeyEvent.VK_A, InputEvent.CTRL_DOWN_MASK);
+        for (char c : text.toCharArray()) {
+            key(c == '-' ? KeyEvent.VK_MINUS : c == '.' ? KeyEvent.VK_PERIOD : KeyEvent.VK_0 + (c - '0'), 0);
+        }
+        key(KeyEvent.VK_ENTER, 0);
+    }
+
+    private void clickOn(java.awt.Component component) throws Exception {
+        Point p = onEdt(() -> {
+            Point on = component.getLocationOnScreen();
+            return new Point(on.x + component.getWidth() / 2, on.y + component.getHeight() / 2);
+        });
+        robot.mouseMove(p.x, p.y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
     }
 
     private void join(int a, int b, double x, double y) throws Exception {

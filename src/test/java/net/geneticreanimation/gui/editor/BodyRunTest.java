@@ -1,0 +1,47 @@
+package net.geneticreanimation.gui.editor;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.io.BodyFile;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
+import org.junit.jupiter.api.Test;
+
+class BodyRunTest {
+    private static RunConfig wormOf(int segments) throws InvalidSettingException {
+        return RunConfig.from(RunConfig.defaults().toSettingValues("test").with(Setting.SEGMENTS,
+                Integer.toString(segments), "test"));
+    }
+
+    @Test
+    void aBodyTakesThePlaceOfAWormOfAnyLength() throws Exception {
+        RunConfig config = BodyRun.config(wormOf(7), BodyFile.shipped("biped"));
+
+        assertThat(config.blueprint().body()).isEqualTo(BodyFile.shipped("biped"));
+        assertThat(config.seed()).isEqualTo(RunConfig.defaults().seed());
+    }
+
+    @Test
+    void theWormStaysTheWormOfItsLength() throws Exception {
+        RunConfig config = BodyRun.config(RunConfig.defaults(), BodyDefinition.chain(7));
+
+        assertThat(config.blueprint().body().isWorm()).isTrue();
+        assertThat(config.toValues().get(Setting.SEGMENTS)).isEqualTo("7");
+        assertThat(config.toValues().get(Setting.BODY)).isEqualTo("worm");
+    }
+
+    @Test
+    void aBodyTheRunsSettingsCannotDriveIsRefusedAsTheSettingsAre() {
+        // A part of 4 x 4 px at density 0.01 weighs 0.0008 of a segment: too light for the original's joint.
+        BodyDefinition light = BodyDraft.empty("light").addPart(20, 10, -330, 170).addPart(4, 4, -310, 170)
+                .addJoint(0, 1, -316, 170).body().orElseThrow();
+        BodyDefinition tiny = new BodyDefinition("light", java.util.List.of(light.part(0),
+                new BodyDefinition.Part("p1", 4, 4, -310, 170, 0, 0.01)), light.joints(), 0);
+
+        assertThatThrownBy(() -> BodyRun.config(RunConfig.defaults(), tiny)).isInstanceOf(InvalidSettingException.class)
+                .hasMessageContaining("joint-strength must be at most").hasMessageContaining("its part p1 weighs");
+    }
+}
