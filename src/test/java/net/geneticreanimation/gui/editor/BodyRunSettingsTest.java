@@ -10,7 +10,8 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
 import org.junit.jupiter.api.Test;
 
-class BodyRunTest {
+/** {@link BodyRun}: the window's settings with the editor's body, checked as any run's. */
+class BodyRunSettingsTest {
     private static RunConfig wormOf(int segments) throws InvalidSettingException {
         return RunConfig.from(RunConfig.defaults().toSettingValues("test").with(Setting.SEGMENTS,
                 Integer.toString(segments), "test"));
@@ -36,10 +37,8 @@ class BodyRunTest {
     @Test
     void aBodyTheRunsSettingsCannotDriveIsRefusedAsTheSettingsAre() {
         // A part of 4 x 4 px at density 0.01 weighs 0.0008 of a segment: too light for the original's joint.
-        BodyDefinition light = BodyDraft.empty("light").addPart(20, 10, -330, 170).addPart(4, 4, -310, 170)
-                .addJoint(0, 1, -316, 170).body().orElseThrow();
-        BodyDefinition tiny = new BodyDefinition("light", java.util.List.of(light.part(0),
-                new BodyDefinition.Part("p1", 4, 4, -310, 170, 0, 0.01)), light.joints(), 0);
+        BodyDefinition tiny = BodyDraft.empty("light").addPart(20, 10, -330, 170).addPart(4, 4, -310, 170)
+                .densityOf(1, 0.01).addJoint(0, 1, -316, 170).body().orElseThrow();
 
         assertThatThrownBy(() -> BodyRun.config(RunConfig.defaults(), tiny)).isInstanceOf(InvalidSettingException.class)
                 .hasMessageContaining("joint-strength must be at most").hasMessageContaining("its part p1 weighs");
