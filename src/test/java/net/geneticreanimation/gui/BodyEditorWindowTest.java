@@ -215,6 +215,32 @@ class BodyEditorWindowTest {
                 .into(temp.resolve("command-line-run")));
     }
 
+    @Test
+    void ctrlBInTheMainWindowOpensTheEditorOnANewBody() throws Exception {
+        if (GraphicsEnvironment.isHeadless()) {
+            throw VirtualDisplay.unavailable("no DISPLAY is set and Xvfb could not be started", System.getenv());
+        }
+        robot = new Robot();
+        AtomicReference<MainWindow> main = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            main.set(new MainWindow(new ViewerRequest(SmallRuns.config(2, 6, 300, 1), 1, Optional.empty(),
+                    Optional.empty(), Optional.empty(), false, Version.current()), problem -> { }));
+            main.get().open();
+        });
+        await("the window has the focus", () -> onEdt(() -> main.get().isFocused()));
+
+        key(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK);
+
+        await("an editor opens", () -> onEdt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
+                .anyMatch(w -> w instanceof EditorWindow e && e.isShowing())));
+        EditorWindow opened = onEdt(() -> (EditorWindow) java.util.Arrays.stream(java.awt.Window.getWindows())
+                .filter(w -> w instanceof EditorWindow e && e.isShowing()).findFirst().orElseThrow());
+        check(onEdt(() -> opened.editor().draft().parts().isEmpty() && opened.editor().file().isEmpty()),
+                "a new body, of no file yet");
+        check(onEdt(() -> !opened.canSave() && opened.problemText().contains("a body needs at least 2 parts")),
+                "an empty body cannot be saved: " + onEdt(opened::problemText));
+    }
+
     private BodyDraft draft() throws Exception {
         return onEdt(() -> editor.editor().draft());
     }
