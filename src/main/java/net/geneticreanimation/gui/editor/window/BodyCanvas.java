@@ -10,10 +10,6 @@ import java.awt.Graphics2D;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.RenderingHints;
-import java.awt.event.InputEvent;
-import java.awt.event.MouseAdapter;
-import java.awt.event.MouseEvent;
-import java.awt.event.MouseWheelEvent;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.util.ArrayList;
@@ -21,7 +17,6 @@ import java.util.List;
 import java.util.Optional;
 import java.util.function.Consumer;
 import javax.swing.JComponent;
-import javax.swing.SwingUtilities;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyDefinition.Joint;
 import net.geneticreanimation.creature.BodyDefinition.Part;
@@ -33,7 +28,7 @@ import net.geneticreanimation.gui.editor.Selection;
 
 /**
  * The body drawn in the arena's pixels (y down, the ground's top at y = 190, the wall's face at
- * x = −390) over a grid, zoomed and panned, and edited with the pointer: drag on empty ground to
+ * x = −390) over a grid, zoomed and panned, and edited with the pointer ({@link CanvasPointer}): drag on empty ground to
  * add a part (in the part tool) or to select the parts inside the box; drag a part (or the
  * selection) to move it; drag a selected part's corner handles to resize it and its round
  * handle to turn it; drag a joint's point; the part or joint at fault is outlined in red. The
@@ -49,10 +44,10 @@ final class BodyCanvas extends JComponent {
     private static final Color GRID = new Color(0xE6E9EE);
     static final Color PART = new Color(0xA9C8E8);
     static final Color TRACKED = new Color(0x5C93C8);
-    private static final Color SELECTED = new Color(0x1F5FBF);
+    static final Color SELECTED = new Color(0x1F5FBF);
     /** The outline of the part or joint at fault. */
     static final Color FAULT = new Color(0xD62020);
-    private static final int HANDLE = 4;
+    static final int HANDLE = 4;
     private static final int ROTATE_REACH = 14;
 
     private final BodyEditor editor;
@@ -65,7 +60,7 @@ final class BodyCanvas extends JComponent {
     private double originY = 60;
     private Consumer<String> hint = text -> { };
     private Pose ghost;
-    private final Pointer pointer;
+    private final CanvasPointer pointer;
 
     BodyCanvas(BodyEditor editor) {
         this.editor = editor;
@@ -74,11 +69,16 @@ final class BodyCanvas extends JComponent {
         setOpaque(true);
         setBackground(Color.WHITE);
         setPreferredSize(new Dimension(760, 480));
-        pointer = new Pointer();
+        pointer = new CanvasPointer(this, editor);
         addMouseListener(pointer);
         addMouseMotionListener(pointer);
         addMouseWheelListener(pointer);
         editor.addListener(this::repaint);
+    }
+
+    /** Says {@code text} on the window's hint line. */
+    void hint(String text) {
+        hint.accept(text);
     }
 
     void onHint(Consumer<String> shown) {
@@ -349,7 +349,7 @@ final class BodyCanvas extends JComponent {
     }
 
     /** A part's outline on the screen, or null if it cannot be drawn (a position or size not finite). */
-    private Path2D outline(Part part) {
+    Path2D outline(Part part) {
         double[] c = part.corners();
         for (double v : c) {
             if (!Double.isFinite(v) || Math.abs(v) > 1e7) {
@@ -408,212 +408,5 @@ final class BodyCanvas extends JComponent {
             }
         }
         return -1;
-    }
-
-    /** The pointer's gestures: each press starts one, each release ends it as one edit. */
-    private final class Pointer extends MouseAdapter {
-        private enum Gesture { NONE, MOVE, RESIZE, ROTATE, JOINT, NEW_PART, BOX, PAN }
-
-        private Gesture gesture = Gesture.NONE;
-        private Point press;
-        private Point last;
-        private Point2D.Double pressArena;
-        private BodyDraft start;
-        private int index;
-        private int corner;
-
-        @Override
-        public void mousePressed(MouseEvent e) {
-            requestFocusInWindow();
-            press = e.getPoint();
-            last = press;
-            pressArena = toArena(press.x, press.y);
-            start = editor.draft();
-            if (SwingUtilities.isMiddleMouseButton(e) || SwingUtilities.isRightMouseButton(e)) {
-                gesture = Gesture.PAN;
-                return;
-            }
-            boolean adding = (e.getModifiersEx() & (InputEvent.SHIFT_DOWN_MASK | InputEvent.CTRL_DOWN_MASK)) != 0;
-            Selection selection = editor.selection();
-            if (tool == Tool.JOINT) {
-                placeJoint();
-                return;
-            }
-            if (tool == Tool.SELECT && selection.parts().size() == 1 && selection.joints().isEmpty()) {
-                Part part = start.parts().get(selection.parts().get(0));
-                if (outline(part) != null) {
-                    if (rotateHandle(part).distance(press) <= HANDLE + 2) {
-                        gesture = Gesture.ROTATE;
-                        index = selection.parts().get(0);
-                        return;
-                    }
-                    List<Point2D.Double> corners = corners(part);
-                    for (int k = 0; k < 4; k++) {
-                        if (corners.get(k).distance(press) <= HANDLE + 2) {
-                            gesture = Gesture.RESIZE;
-                            index = selection.parts().get(0);
-                            corner = k;
-                            return;
-                        }
-                    }
-                }
-            }
-            int joint = jointAt(press);
-            int part = partAt(press);
-            if (tool == Tool.SELECT && joint >= 0) {
-                editor.select(adding ? selection.toggleJoint(joint) : selection.hasJoint(joint) ? selection
-                        : Selection.joint(joint));
-                gesture = Gesture.JOINT;
-                index = joint;
-            } else if (tool == Tool.SELECT && part >= 0) {
-                if (adding) {
-                    editor.select(selection.togglePart(part));
-                } else if (!selection.hasPart(part)) {
-                    editor.select(Selection.part(part));
-                }
-                gesture = editor.selection().hasPart(part) ? Gesture.MOVE : Gesture.NONE;
-            } else if (tool == Tool.PART) {
-                gesture = Gesture.NEW_PART;
-            } else {
-                if (!adding) {
-                    editor.select(Selection.NONE);
-                }
-                gesture = Gesture.BOX;
-            }
-        }
-
-        private void placeJoint() {
-            Selection selection = editor.selection();
-            gesture = Gesture.NONE;
-            if (selection.parts().size() != 2) {
-                hint.accept("Add joint: select two parts first (Shift+click the second)");
-                setTool(Tool.SELECT);
-                return;
-            }
-            int a = selection.parts().get(0);
-            int b = selection.parts().get(1);
-            double x = Math.rint(pressArena.x);
-            double y = Math.rint(pressArena.y);
-            editor.edit(d -> d.addJoint(a, b, x, y), before -> Selection.joint(before.joints().size()));
-            setTool(Tool.SELECT);
-        }
-
-        @Override
-        public void mouseDragged(MouseEvent e) {
-            Point now = e.getPoint();
-            Point2D.Double at = toArena(now.x, now.y);
-            switch (gesture) {
-                case PAN -> panBy(now.x - last.x, now.y - last.y);
-                case MOVE -> editor.gesture(start.move(editor.selection(), snap(at.x - pressArena.x),
-                        snap(at.y - pressArena.y)));
-                case JOINT -> {
-                    Joint joint = start.joints().get(index);
-                    editor.gesture(start.placeJoint(index, Math.rint(joint.xPx() + at.x - pressArena.x),
-                            Math.rint(joint.yPx() + at.y - pressArena.y)));
-                }
-                case ROTATE -> {
-                    Part part = start.parts().get(index);
-                    double angle = Math.atan2(at.y - part.yPx(), at.x - part.xPx());
-                    double step = snapping ? Math.PI / 36 : 0.01;
-                    angle = Math.rint(angle / step) * step;
-                    angle = Math.round(angle * 100) / 100.0;
-                    if (angle <= -Math.PI) {
-                        angle += 2 * Math.PI;
-                    }
-                    editor.gesture(start.rotatePart(index, Math.min(angle, Math.PI)));
-                }
-                case RESIZE -> editor.gesture(resized(at));
-                default -> {
-                }
-            }
-            last = now;
-            repaint();
-        }
-
-        /** The part dragged by a corner: the opposite corner stays, the size is whole pixels (or grid steps). */
-        private BodyDraft resized(Point2D.Double at) {
-            Part part = start.parts().get(index);
-            double[] signs = {-1, -1, 1, -1, 1, 1, -1, 1};
-            double sx = signs[2 * corner];
-            double sy = signs[2 * corner + 1];
-            double[] fixed = part.outOfFrame(part.xPx(), part.yPx(), -sx * part.widthPx() / 2,
-                    -sy * part.heightPx() / 2);
-            double[] local = part.intoFrame(at.x - fixed[0], at.y - fixed[1]);
-            double width = Math.max(1, snap(Math.abs(local[0])));
-            double height = Math.max(1, snap(Math.abs(local[1])));
-            double[] centre = part.outOfFrame(fixed[0], fixed[1], sx * width / 2, sy * height / 2);
-            double cx = Math.rint(centre[0] * 2) / 2;
-            double cy = Math.rint(centre[1] * 2) / 2;
-            return start.resizePart(index, width, height).placePart(index, cx, cy);
-        }
-
-        @Override
-        public void mouseReleased(MouseEvent e) {
-            Point2D.Double at = toArena(e.getX(), e.getY());
-            switch (gesture) {
-                case NEW_PART -> {
-                    double x0 = snap(Math.min(pressArena.x, at.x));
-                    double x1 = snap(Math.max(pressArena.x, at.x));
-                    double y0 = snap(Math.min(pressArena.y, at.y));
-                    double y1 = snap(Math.max(pressArena.y, at.y));
-                    if (x1 > x0 && y1 > y0) {
-                        editor.edit(d -> d.addPart(x1 - x0, y1 - y0, (x0 + x1) / 2, (y0 + y1) / 2),
-                                before -> Selection.part(before.parts().size()));
-                    }
-                }
-                case BOX -> selectBox(at);
-                default -> editor.endGesture();
-            }
-            gesture = Gesture.NONE;
-            repaint();
-        }
-
-        private void selectBox(Point2D.Double at) {
-            double x0 = Math.min(pressArena.x, at.x);
-            double x1 = Math.max(pressArena.x, at.x);
-            double y0 = Math.min(pressArena.y, at.y);
-            double y1 = Math.max(pressArena.y, at.y);
-            BodyDraft draft = editor.draft();
-            List<Integer> parts = new ArrayList<>(editor.selection().parts());
-            for (int i = 0; i < draft.parts().size(); i++) {
-                Part p = draft.parts().get(i);
-                if (p.xPx() >= x0 && p.xPx() <= x1 && p.yPx() >= y0 && p.yPx() <= y1) {
-                    parts.add(i);
-                }
-            }
-            List<Integer> joints = new ArrayList<>(editor.selection().joints());
-            for (int j = 0; j < draft.joints().size(); j++) {
-                Joint k = draft.joints().get(j);
-                if (k.xPx() >= x0 && k.xPx() <= x1 && k.yPx() >= y0 && k.yPx() <= y1) {
-                    joints.add(j);
-                }
-            }
-            if (x1 > x0 || y1 > y0) {
-                editor.select(new Selection(parts, joints));
-            }
-        }
-
-        @Override
-        public void mouseWheelMoved(MouseWheelEvent e) {
-            zoomBy(Math.pow(1.15, -e.getPreciseWheelRotation()), e.getX(), e.getY());
-        }
-
-        void paintBox(Graphics2D g) {
-            if ((gesture != Gesture.NEW_PART && gesture != Gesture.BOX) || press == null || last == null) {
-                return;
-            }
-            g.setStroke(new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {4, 3}, 0));
-            g.setColor(gesture == Gesture.NEW_PART ? SELECTED : Color.GRAY);
-            if (gesture == Gesture.NEW_PART) {
-                Point2D.Double at = toArena(last.x, last.y);
-                Point2D.Double a = toScreen(snap(Math.min(pressArena.x, at.x)), snap(Math.min(pressArena.y, at.y)));
-                Point2D.Double b = toScreen(snap(Math.max(pressArena.x, at.x)), snap(Math.max(pressArena.y, at.y)));
-                g.drawRect((int) Math.round(a.x), (int) Math.round(a.y), (int) Math.round(b.x - a.x),
-                        (int) Math.round(b.y - a.y));
-            } else {
-                g.drawRect(Math.min(press.x, last.x), Math.min(press.y, last.y), Math.abs(last.x - press.x),
-                        Math.abs(last.y - press.y));
-            }
-        }
     }
 }
