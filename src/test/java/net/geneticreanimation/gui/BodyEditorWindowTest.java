@@ -178,6 +178,10 @@ class BodyEditorWindowTest {
         Rectangle around = new Rectangle(shin.x - 30, shin.y - 30, 60, 60);
         check(Pixels.count(canvas, around, EditorWindow.FAULT, 10) > 20, "the part at fault is outlined in red");
         check(!onEdt(() -> editor.canSave()), "Save is off");
+        click(-200, 80, 0);
+        key(KeyEvent.VK_F8, 0);
+        check(onEdt(() -> editor.editor().selection()).equals(
+                net.geneticreanimation.gui.editor.Selection.part(4)), "F8 selects the part at fault");
         key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK);
         check(java.util.Arrays.equals(Files.readAllBytes(file), bytes) && Files.getLastModifiedTime(file)
                 .equals(written), "nothing saved");

@@ -28,8 +28,9 @@ import net.geneticreanimation.gui.editor.Selection;
 
 /**
  * The body drawn in the arena's pixels (y down, the ground's top at y = 190, the wall's face at
- * x = −390) over a grid, zoomed and panned, and edited with the pointer ({@link CanvasPointer}): drag on empty ground to
- * add a part (in the part tool) or to select the parts inside the box; drag a part (or the
+ * x = −390) over a grid, zoomed and panned, and edited with the pointer ({@link CanvasPointer}):
+ * drag on empty ground to add a part (in the part tool) or to select the parts inside the box;
+ * drag a part (or the
  * selection) to move it; drag a selected part's corner handles to resize it and its round
  * handle to turn it; drag a joint's point; the part or joint at fault is outlined in red. The
  * wheel zooms about the pointer; the middle or right button pans. Confined to the Event

@@ -218,6 +218,7 @@ public final class EditorWindow extends JFrame {
                 unlessTyping("Mark tracked", key(KeyEvent.VK_T, 0), e -> track()),
                 null,
                 unlessTyping("Select all", key(KeyEvent.VK_A, ctrl), e -> editor.selectAll()),
+                action("Select what is at fault", key(KeyEvent.VK_F8, 0), e -> selectFault()),
                 action("Select none", key(KeyEvent.VK_ESCAPE, 0), e -> {
                     editor.select(Selection.NONE);
                     canvas.setTool(BodyCanvas.Tool.SELECT);
@@ -357,6 +358,17 @@ public final class EditorWindow extends JFrame {
             parts.add(i);
         }
         return new Selection(parts, List.of());
+    }
+
+    /** Selects the part or joint the problem line names, if it names one. */
+    private void selectFault() {
+        Optional<Problem> found = editor.draft().problem();
+        if (found.isPresent() && found.get().element() == Problem.Element.PART
+                && found.get().index() < editor.draft().parts().size()) {
+            editor.select(Selection.part(found.get().index()));
+        } else if (found.isPresent() && found.get().element() == Problem.Element.JOINT) {
+            editor.select(Selection.joint(found.get().index()));
+        }
     }
 
     private void track() {
