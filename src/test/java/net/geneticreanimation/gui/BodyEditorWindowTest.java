@@ -4,23 +4,32 @@ import static net.geneticreanimation.gui.WindowScenarios.await;
 import static net.geneticreanimation.gui.WindowScenarios.check;
 import static net.geneticreanimation.gui.WindowScenarios.onEdt;
 
+import java.awt.Component;
 import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.Window;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Optional;
 import java.util.concurrent.atomic.AtomicReference;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JTextField;
 import javax.swing.SwingUtilities;
 import net.geneticreanimation.cli.Version;
 import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.gui.editor.BodyDraft;
+import net.geneticreanimation.gui.editor.Selection;
 import net.geneticreanimation.gui.editor.window.EditorWindow;
 import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.RunFolder;
@@ -147,17 +156,28 @@ class BodyEditorWindowTest {
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         check(draft().body().orElseThrow().equals(saved), "the nudges undone");
+        // A box dragged on empty ground selects the leg (and its knee); a drag moves them together.
+        drag(-347, 147, -323, 183);
+        check(onEdt(() -> editor.editor().selection()).equals(new Selection(
+                List.of(1, 2), List.of(1))), "the leg selected: " + onEdt(() -> editor.editor().selection()));
+        drag(-335, 155, -345, 155);
+        check(draft().parts().get(1).xPx() == -345 && draft().parts().get(2).xPx() == -345
+                && draft().joints().get(1).xPx() == -345 && draft().joints().get(0).xPx() == -335,
+                "the leg and its knee moved together, the hip not: " + draft());
+        key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
+        check(draft().body().orElseThrow().equals(saved), "the move undone");
+
         // Exact values in the fields: a part's density, a joint's drive and limits.
         click(-300, 135, 0);
         typeInto("part density", "2.5");
         check(draft().parts().get(0).density() == 2.5, "the density typed: " + draft().parts().get(0));
         click(-335, 145, 0);
         check(onEdt(() -> editor.editor().selection().joints()).equals(List.of(0)), "the hip selected");
-        SwingUtilities.invokeAndWait(() -> WindowScenarios.find(editor.getContentPane(), javax.swing.JComboBox.class,
+        SwingUtilities.invokeAndWait(() -> WindowScenarios.find(editor.getContentPane(), JComboBox.class,
                 "drive").setSelectedItem("servo"));
-        clickOn(WindowScenarios.find(editor.getContentPane(), javax.swing.JCheckBox.class, "limits"));
+        clickOn(WindowScenarios.find(editor.getContentPane(), JCheckBox.class, "limits"));
         typeInto("lower limit", "-0.5");
-        check(draft().joints().get(0).drive().equals(Optional.of(net.geneticreanimation.creature.JointKind.SERVO))
+        check(draft().joints().get(0).drive().equals(Optional.of(JointKind.SERVO))
                 && draft().joints().get(0).limits().equals(Optional.of(
                 new BodyDefinition.AngleLimits(-0.5, 1))), "the drive and limits chosen: " + draft().joints().get(0));
         for (int k = 0; k < 4; k++) {
@@ -181,9 +201,9 @@ class BodyEditorWindowTest {
         click(-200, 80, 0);
         key(KeyEvent.VK_F8, 0);
         check(onEdt(() -> editor.editor().selection()).equals(
-                net.geneticreanimation.gui.editor.Selection.part(4)), "F8 selects the part at fault");
+                Selection.part(4)), "F8 selects the part at fault");
         key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK);
-        check(java.util.Arrays.equals(Files.readAllBytes(file), bytes) && Files.getLastModifiedTime(file)
+        check(Arrays.equals(Files.readAllBytes(file), bytes) && Files.getLastModifiedTime(file)
                 .equals(written), "nothing saved");
         key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK);
         check(onEdt(() -> editor.canSave()), "undone, the body can be saved again");
@@ -235,9 +255,9 @@ class BodyEditorWindowTest {
 
         key(KeyEvent.VK_B, InputEvent.CTRL_DOWN_MASK);
 
-        await("an editor opens", () -> onEdt(() -> java.util.Arrays.stream(java.awt.Window.getWindows())
+        await("an editor opens", () -> onEdt(() -> Arrays.stream(Window.getWindows())
                 .anyMatch(w -> w instanceof EditorWindow e && e.isShowing())));
-        EditorWindow opened = onEdt(() -> (EditorWindow) java.util.Arrays.stream(java.awt.Window.getWindows())
+        EditorWindow opened = onEdt(() -> (EditorWindow) Arrays.stream(Window.getWindows())
                 .filter(w -> w instanceof EditorWindow e && e.isShowing()).findFirst().orElseThrow());
         check(onEdt(() -> opened.editor().draft().parts().isEmpty() && opened.editor().file().isEmpty()),
                 "a new body, of no file yet");
@@ -259,13 +279,13 @@ class BodyEditorWindowTest {
         return screen;
     }
 
-    private java.awt.Component editorCanvas() {
-        return WindowScenarios.find(editor.getContentPane(), javax.swing.JComponent.class, "body canvas");
+    private Component editorCanvas() {
+        return WindowScenarios.find(editor.getContentPane(), JComponent.class, "body canvas");
     }
 
     /** A click on the field called {@code name}, its text replaced by {@code text} typed, then Enter. */
     private void typeInto(String name, String text) throws Exception {
-        clickOn(WindowScenarios.find(editor.getContentPane(), javax.swing.JTextField.class, name));
+        clickOn(WindowScenarios.find(editor.getContentPane(), JTextField.class, name));
         key(KeyEvent.VK_A, InputEvent.CTRL_DOWN_MASK);
         for (char c : text.toCharArray()) {
             key(c == '-' ? KeyEvent.VK_MINUS : c == '.' ? KeyEvent.VK_PERIOD : KeyEvent.VK_0 + (c - '0'), 0);
@@ -273,7 +293,7 @@ class BodyEditorWindowTest {
         key(KeyEvent.VK_ENTER, 0);
     }
 
-    private void clickOn(java.awt.Component component) throws Exception {
+    private void clickOn(Component component) throws Exception {
         Point p = onEdt(() -> {
             Point on = component.getLocationOnScreen();
             return new Point(on.x + component.getWidth() / 2, on.y + component.getHeight() / 2);
