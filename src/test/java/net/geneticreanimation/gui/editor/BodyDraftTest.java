@@ -124,7 +124,7 @@ class BodyDraftTest {
     }
 
     @Test
-    void mirroringTheQuadrupedsRearLeftLegGivesItsFrontRightLeg() throws Exception {
+    void mirroringTheQuadrupedsRearLeftLegPutsALegWhereItsFrontRightOneStands() throws Exception {
         BodyDraft quadruped = BodyText.open(Path.of("config", "bodies", "quadruped.body"));
         // The torso and the rear left leg only: the legs' middle is the torso's.
         BodyDraft leg = quadruped.delete(new Selection(List.of(3, 4, 5, 6, 7, 8), List.of()));
