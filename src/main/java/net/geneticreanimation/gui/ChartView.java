@@ -1,8 +1,6 @@
 package net.geneticreanimation.gui;
 
 import java.awt.BorderLayout;
-import java.awt.event.MouseAdapter;
-import java.awt.event.MouseEvent;
 import javax.swing.BorderFactory;
 import javax.swing.JPanel;
 import net.geneticreanimation.evolution.Generation;
@@ -10,8 +8,8 @@ import org.jfree.chart.ChartPanel;
 
 /**
  * The {@link FitnessChart} of the run the {@link ViewerModel} shows, kept up to date from the
- * model's events; a click replays the nearest generation's best. While the pointer is over
- * the chart, new generations wait (the chart neither grows nor rescales) and the model does
+ * model's events; a click replays the nearest generation's best. While the pointer moves over
+ * the chart ({@link PointerHold}), new generations wait (the chart neither grows nor rescales) and the model does
  * not follow the newest generation, so what the tooltip names is what a click replays.
  * Confined to the Event Dispatch Thread.
  */
@@ -23,22 +21,10 @@ final class ChartView extends JPanel {
         super(new BorderLayout());
         this.model = model;
         ChartPanel panel = chart.component(model::chooseGeneration);
-        // Held on a move, not on entering: a window that opens under a resting pointer holds nothing.
-        MouseAdapter pointer = new MouseAdapter() {
-            @Override
-            public void mouseMoved(MouseEvent e) {
-                chart.hold(true);
-                model.setHeld(true);
-            }
-
-            @Override
-            public void mouseExited(MouseEvent e) {
-                chart.hold(false);
-                model.setHeld(false);
-            }
-        };
-        panel.addMouseListener(pointer);
-        panel.addMouseMotionListener(pointer);
+        PointerHold.on(panel, held -> {
+            chart.hold(held);
+            model.setHeld(held);
+        });
         add(panel, BorderLayout.CENTER);
         setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
         model.addListener(new ViewerModel.Listener() {

@@ -3,8 +3,6 @@ package net.geneticreanimation.gui;
 import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.Font;
-import java.awt.event.MouseAdapter;
-import java.awt.event.MouseEvent;
 import java.util.Locale;
 import javax.swing.AbstractListModel;
 import javax.swing.BorderFactory;
@@ -12,14 +10,15 @@ import javax.swing.DefaultListCellRenderer;
 import javax.swing.JList;
 import javax.swing.JScrollPane;
 import javax.swing.ListSelectionModel;
+import javax.swing.border.TitledBorder;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 
 /**
  * The finished generations of the run shown, newest last, read from the {@link ViewerModel}
  * (which stores them; this list keeps none of its own). Choosing one asks the model to replay
- * its best; the one replayed is highlighted. While the pointer is over the list the model
- * holds still, so a running evolution never scrolls or changes what is under the pointer.
+ * its best; the one replayed is highlighted. While the pointer moves over the list the model
+ * holds still ({@link PointerHold}), so a running evolution never scrolls or changes what is under the pointer.
  * Confined to the Event Dispatch Thread.
  */
 final class GenerationList extends JScrollPane {
@@ -36,6 +35,9 @@ final class GenerationList extends JScrollPane {
             return super.getListCellRendererComponent(l, text, index, selected, focus);
         }
     };
+    private static final String TITLE = "Generations";
+    private final TitledBorder title = BorderFactory.createTitledBorder(TITLE);
+    private final PointerHold hold;
     private boolean quiet;
 
     /** The model's generations as list rows. */
@@ -77,22 +79,14 @@ final class GenerationList extends JScrollPane {
                 model.chooseGeneration(list.getSelectedValue().number());
             }
         });
-        MouseAdapter pointer = new MouseAdapter() {
-            @Override
-            public void mouseMoved(MouseEvent e) {
-                model.setHeld(true);
-            }
-
-            @Override
-            public void mouseExited(MouseEvent e) {
-                model.setHeld(false);
-            }
-        };
-        // Held on a move, not on entering: a window that opens under a resting pointer holds nothing.
-        list.addMouseListener(pointer);
-        list.addMouseMotionListener(pointer);
+        hold = PointerHold.on(list, held -> {
+            model.setHeld(held);
+            // Say so on screen: while the pointer moves here, following waits.
+            title.setTitle(held ? TITLE + " (held while the pointer moves)" : TITLE);
+            repaint();
+        });
         setViewportView(list);
-        setBorder(BorderFactory.createTitledBorder("Generations"));
+        setBorder(title);
         model.addListener(new ViewerModel.Listener() {
             @Override
             public void changed(ViewerModel.Change change) {
@@ -140,6 +134,11 @@ final class GenerationList extends JScrollPane {
         if (widest != list.getFixedCellWidth()) {
             list.setFixedCellWidth(widest);
         }
+    }
+
+    /** Whether the pointer, moving over the list, holds what is replayed still. */
+    boolean held() {
+        return hold.held();
     }
 
     JList<Generation> rows() {

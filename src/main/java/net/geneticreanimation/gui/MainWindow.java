@@ -126,6 +126,7 @@ final class MainWindow extends JFrame {
         add(status, BorderLayout.SOUTH);
         Shortcuts.reserve(getContentPane(), allActions);
         Shortcuts.bindOtherKeys(getRootPane(), allActions);
+        FocusCues.install(getContentPane());
         runStateChanged();
         setMinimumSize(new Dimension(900, 600));
         setSize(1200, 780);

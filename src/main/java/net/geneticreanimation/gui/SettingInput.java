@@ -19,7 +19,7 @@ import net.geneticreanimation.io.SettingType;
  * The control that edits one setting in the window, read and written as the setting's text
  * (so {@link net.geneticreanimation.io.RunConfig#from} checks it as it checks a file): a text
  * field for numbers, a list for one of a few names ({@code joint}), check boxes for a list of
- * names ({@code inputs}), a list of the shipped bodies that also takes a body file's path
+ * names ({@code inputs}), a check box for yes or no ({@code evolve-body}), a list of the shipped bodies that also takes a body file's path
  * ({@code body}). Confined to the Event Dispatch Thread.
  */
 abstract class SettingInput {
@@ -37,6 +37,9 @@ abstract class SettingInput {
     static SettingInput of(Setting<?> setting) {
         if (setting.type() instanceof SettingType.Body) {
             return new BodyChoice(setting);
+        }
+        if (setting.type() instanceof SettingType.Flag) {
+            return new FlagInput(setting);
         }
         if (setting.type() instanceof SettingType.Named<?, ?> named) {
             return named.list() ? new Choices(setting, named.valueNames()) : new Choice(setting, named.valueNames());
@@ -81,6 +84,9 @@ abstract class SettingInput {
     /** One of a few names, from a list: nothing else can be chosen. */
     static final class Choice extends SettingInput {
         private final JComboBox<String> list;
+        /** Shown in place of the value while the setting does not apply, or null; and the value it hides. */
+        private String instead;
+        private String hidden;
 
         Choice(Setting<?> setting, List<String> names) {
             list = new JComboBox<>(names.toArray(String[]::new));
@@ -94,12 +100,43 @@ abstract class SettingInput {
 
         @Override
         String text() {
-            return String.valueOf(list.getSelectedItem());
+            return instead != null ? hidden : String.valueOf(list.getSelectedItem());
         }
 
         @Override
         void setText(String text) {
-            list.setSelectedItem(text);
+            if (instead != null) {
+                hidden = text;
+            } else {
+                list.setSelectedItem(text);
+            }
+        }
+
+        /**
+         * Shows {@code words} (say "servo (the body's own)") in place of the value, which {@link
+         * #text} still gives; null shows the value again.
+         */
+        void showInstead(String words) {
+            if (java.util.Objects.equals(words, instead)) {
+                return;
+            }
+            String value = text();
+            if (instead != null) {
+                list.removeItem(instead);
+            }
+            instead = words;
+            hidden = value;
+            if (words != null) {
+                list.addItem(words);
+                list.setSelectedItem(words);
+            } else {
+                list.setSelectedItem(value);
+            }
+        }
+
+        /** What the list shows now. */
+        String shown() {
+            return String.valueOf(list.getSelectedItem());
         }
 
         @Override
@@ -129,6 +166,11 @@ abstract class SettingInput {
             list = new JComboBox<>(BodyFile.SHIPPED.toArray(String[]::new));
             list.setEditable(true);
             list.setName(setting.key());
+        }
+
+        /** Tells {@code then} whenever the user chooses a body from the list or confirms one typed in. */
+        void onChange(Runnable then) {
+            list.addActionListener(e -> then.run());
         }
 
         @Override

@@ -39,7 +39,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     static final int TOOLTIP_WIDTH_PX = 320;
     /** Labels other than the key in words: with a unit, or shorter. */
     private static final Map<Setting<?>, String> LABELS = Map.of(
-            Setting.POPULATION, "population (worms)",
+            Setting.POPULATION, BodyRules.populationLabel(net.geneticreanimation.creature.BodyDefinition.WORM),
             Setting.CROSSOVER_RATE, "crossover (0-1)",
             Setting.MUTATION_RATE, "mutation (per gene)",
             Setting.LIFESPAN, "life span (steps)",
@@ -49,6 +49,13 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     private final JTextField folder = new JTextField(14);
     private final JButton chooseFolder = new JButton("...");
     private final JLabel origin = new JLabel(" ");
+    /** Each field's label, and its help (the tooltip it has while it applies). */
+    private final Map<Setting<?>, JLabel> labels = new LinkedHashMap<>();
+    private final Map<Setting<?>, String> helps = new LinkedHashMap<>();
+    /** The fields that do not apply to the body chosen, with why. */
+    private final Map<Setting<?>, String> notApplying = new LinkedHashMap<>();
+    private final BodyPreview preview = new BodyPreview();
+    private boolean editable = true;
     private RunConfig base;
 
     SettingsPanel(RunConfig initial, int threadCount, Optional<Path> runFolder) {
@@ -64,7 +71,19 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
                     + setting.key() + ".");
             field.component().setToolTipText(help);
             fields.put(setting, field);
-            addRow(row++, label(setting), field.component()).setToolTipText(help);
+            helps.put(setting, help);
+            java.awt.Component control = field.component();
+            if (field instanceof SettingInput.BodyChoice body) {
+                control = withBrowse(body);
+                body.onChange(this::applyBody);
+            }
+            JLabel name = addRow(row++, label(setting), control);
+            name.setToolTipText(help);
+            labels.put(setting, name);
+            if (setting == Setting.BODY) {
+                GridBagConstraints c = constraints(1, row++);
+                add(preview, c);
+            }
         }
         threads.setName("threads");
         String threadsHelp = wrapped("Evaluation threads; any number gives the same results, bit for bit (all cores"
@@ -82,6 +101,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         GridBagConstraints c = constraints(0, row);
         c.gridwidth = 2;
         add(origin, c);
+        origin.setName("settings origin");
         show(initial, threadCount);
         runFolder.ifPresent(p -> folder.setText(p.toString()));
     }
@@ -122,6 +142,76 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         Map<Setting<?>, String> values = config.toValues();
         fields.forEach((setting, field) -> field.setText(values.get(setting)));
         threads.setText(Integer.toString(threadCount));
+        java.util.List<String> carried = BodyRules.carriedUnseen(config);
+        origin.setText(carried.isEmpty() ? " " : "<html><body style='width: 300px'>Also carried into the next run"
+                + " (no field here): " + String.join(", ", carried) + "</body></html>");
+        applyBody();
+    }
+
+    /** The text of the note under the fields: settings carried unseen, or a starting file's population. */
+    String originNote() {
+        return origin.getText();
+    }
+
+    /** A body field with a button beside it to choose a body file. */
+    private JPanel withBrowse(SettingInput.BodyChoice body) {
+        JButton browse = new JButton("...");
+        browse.setName("choose body");
+        browse.setToolTipText("Choose a body file (docs/bodies.md)");
+        browse.addActionListener(e -> {
+            JFileChooser chooser = new JFileChooser(Installation.current().examples()
+                    .orElse(Path.of("")).toAbsolutePath().toFile());
+            chooser.setDialogTitle("Choose a body file");
+            chooser.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("Body files (*.body)", "body"));
+            if (chooser.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+                body.setText(chooser.getSelectedFile().toPath().toString());
+                applyBody();
+            }
+        });
+        bodyBrowse = browse;
+        JPanel row = new JPanel(new BorderLayout(2, 0));
+        row.add(body.component(), BorderLayout.CENTER);
+        row.add(browse, BorderLayout.EAST);
+        return row;
+    }
+
+    private JButton bodyBrowse;
+
+    /**
+     * The body chosen now, or null if the body field names none that can be read: the fields
+     * that do not apply to it are disabled and say why, the population is labelled with its
+     * plural and the preview draws it.
+     */
+    net.geneticreanimation.creature.BodyDefinition applyBody() {
+        SettingInput body = fields.get(Setting.BODY);
+        net.geneticreanimation.creature.BodyDefinition chosen;
+        try {
+            chosen = Setting.BODY.type().parse(Setting.BODY.key(), body.text(), "body field");
+        } catch (InvalidSettingException | RuntimeException e) {
+            preview.show(null, body.text());
+            return null;
+        }
+        preview.show(chosen, body.text());
+        labels.get(Setting.POPULATION).setText(BodyRules.populationLabel(chosen));
+        notApplying.clear();
+        fields.forEach((setting, field) -> {
+            java.util.Optional<String> why = BodyRules.whyNot(setting, chosen);
+            why.ifPresent(reason -> notApplying.put(setting, reason));
+            String tip = why.map(reason -> wrapped("Does not apply: " + reason + ".")).orElse(helps.get(setting));
+            field.component().setToolTipText(tip);
+            labels.get(setting).setToolTipText(tip);
+            labels.get(setting).setEnabled(why.isEmpty());
+            if (field instanceof SettingInput.Choice choice && setting == Setting.JOINT) {
+                choice.showInstead(why.isPresent() ? BodyRules.ownDrivesShown(chosen) : null);
+            }
+            field.setEditable(editable && why.isEmpty());
+        });
+        return chosen;
+    }
+
+    /** Why {@code setting}'s field does not apply to the body chosen, or null if it does. */
+    String whyNotApplying(Setting<?> setting) {
+        return notApplying.get(setting);
     }
 
     /** Shows a population size that a starting population file dictates, and locks it. */
@@ -139,7 +229,11 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     }
 
     void setEditable(boolean editable) {
-        fields.forEach((setting, field) -> field.setEditable(editable));
+        this.editable = editable;
+        fields.forEach((setting, field) -> field.setEditable(editable && !notApplying.containsKey(setting)));
+        if (bodyBrowse != null) {
+            bodyBrowse.setEnabled(editable);
+        }
         threads.setEditable(editable);
         folder.setEditable(editable);
         chooseFolder.setEnabled(editable);
@@ -148,11 +242,34 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
     /** The config the fields describe. */
     @Override
     public RunConfig config() throws InvalidSettingException {
+        applyBody();
         SettingValues values = base.toSettingValues("settings");
         for (Map.Entry<Setting<?>, SettingInput> e : fields.entrySet()) {
-            values = values.with(e.getKey(), e.getValue().text(), e.getKey().key() + " field");
+            if (!notApplying.containsKey(e.getKey())) {
+                // One that does not apply keeps the base's value, which changes nothing for this body.
+                values = values.with(e.getKey(), e.getValue().text(), e.getKey().key() + " field");
+            }
         }
-        return RunConfig.from(values);
+        try {
+            return RunConfig.from(values);
+        } catch (InvalidSettingException e) {
+            throw inFieldWords(e);
+        }
+    }
+
+    /**
+     * {@code e} worded for the window: the field named once ("population field: must be in
+     * 2..100000, was 1"), and a body file's problem under the body field.
+     */
+    static InvalidSettingException inFieldWords(InvalidSettingException e) {
+        String origin = e.origin();
+        String problem = e.getMessage().substring(Math.min(e.getMessage().length(), origin.length() + 2));
+        if (origin.endsWith(" field")) {
+            String key = origin.substring(0, origin.length() - " field".length());
+            return problem.startsWith(key + " ") ? new InvalidSettingException(origin,
+                    problem.substring(key.length() + 1)) : e;
+        }
+        return new InvalidSettingException(Setting.BODY.key() + " field", e.getMessage());
     }
 
     @Override
@@ -166,7 +283,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         }
         if (value < 1 || value > ParallelEvaluator.MAX_THREADS) {
             String shown = text.length() > 20 ? text.substring(0, 20) + "..." : text;
-            throw new InvalidSettingException("threads field", "threads must be a whole number in 1.."
+            throw new InvalidSettingException("threads field", "must be a whole number in 1.."
                     + ParallelEvaluator.MAX_THREADS + ", was '" + shown + "'");
         }
         return value;

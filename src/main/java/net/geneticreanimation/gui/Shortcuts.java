@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 import javax.swing.AbstractAction;
+import javax.swing.AbstractButton;
 import javax.swing.Action;
 import javax.swing.InputMap;
 import javax.swing.JComponent;
@@ -79,7 +80,7 @@ final class Shortcuts {
      * menu items bind them on the window ({@code WHEN_IN_FOCUSED_WINDOW}), which Swing asks
      * last, after the focused component and its ancestors; so every component is told to let
      * them pass, but a text field only those with Ctrl (where Home, Space, =, - and the arrows
-     * edit the text). Otherwise a list would take Home and Page Down for itself, a split pane F6
+     * edit the text), and a check box Space (which ticks it). Otherwise a list would take Home and Page Down for itself, a split pane F6
      * and Home, a button Space, and a text field Ctrl+Shift+O (which turns its text right to left).
      */
     static void reserve(Container root, List<Action> actions) {
@@ -115,7 +116,10 @@ final class Shortcuts {
             for (int condition : new int[] {JComponent.WHEN_FOCUSED, JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT}) {
                 InputMap map = c.getInputMap(condition);
                 for (KeyStroke key : keys) {
-                    map.put(key, "none");
+                    if (!(c instanceof AbstractButton && c.isFocusable() && key.getKeyCode() == KeyEvent.VK_SPACE
+                            && key.getModifiers() == 0)) {
+                        map.put(key, "none");
+                    }
                 }
             }
         }

@@ -69,6 +69,30 @@ public final class BodySheet {
         return image;
     }
 
+    /**
+     * Draws {@code body} at rest, as its definition places its parts, fitted and centred in
+     * the box {@code x}, {@code y}, {@code width} x {@code height} of {@code g}: a preview or a
+     * thumbnail. {@code g}'s colour, stroke and hints are left as they were.
+     */
+    public static void drawFitted(Graphics2D g, BodyDefinition body, double x, double y, double width,
+                                  double height) {
+        double[] box = bounds(body, List.of());
+        double w = Math.max(1, box[2] - box[0]);
+        double h = Math.max(1, box[3] - box[1]);
+        double scale = Math.min(width / w, height / h);
+        AffineTransform cell = new AffineTransform();
+        cell.translate(x + (width - w * scale) / 2, y + (height - h * scale) / 2);
+        cell.scale(scale, scale);
+        cell.translate(-box[0], -box[1]);
+        Graphics2D g2 = (Graphics2D) g.create();
+        try {
+            g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            paint(g2, cell, body, false);
+        } finally {
+            g2.dispose();
+        }
+    }
+
     /** The box around every body, px: left, top, right, bottom. */
     private static double[] bounds(BodyDefinition start, List<BodyDefinition> bodies) {
         double[] box = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,

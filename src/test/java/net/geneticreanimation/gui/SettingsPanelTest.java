@@ -62,7 +62,7 @@ class SettingsPanelTest {
         field("population").setText("1");
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("population field: population must be in 2..100000, was 1");
+                .hasMessage("population field: must be in 2..100000, was 1");
     }
 
     @Test
@@ -70,7 +70,7 @@ class SettingsPanelTest {
         field("threads").setText("many");
 
         assertThatThrownBy(panel::threads).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("threads field: threads must be a whole number in 1..1024, was 'many'");
+                .hasMessage("threads field: must be a whole number in 1..1024, was 'many'");
     }
 
     @Test
@@ -106,7 +106,7 @@ class SettingsPanelTest {
         ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("height").doClick();
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("inputs field: inputs must name at least one of height, angles, contact, heading, sine,"
+                .hasMessage("inputs field: must name at least one of height, angles, contact, heading, sine,"
                         + " was empty");
     }
 
