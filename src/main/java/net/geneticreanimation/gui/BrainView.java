@@ -79,13 +79,23 @@ final class BrainView extends JComponent {
         return describe(event.getX(), event.getY());
     }
 
-    /** What the node at ({@code x}, {@code y}) is for, and its value now; null where there is none. */
+    /**
+     * What the node at ({@code x}, {@code y}) is for, and its value now, or in a matrix the weight
+     * of the cell there (j->i); null where there is none.
+     */
     String describe(int x, int y) {
         Replayable replayed = model.replayed();
         if (replayed == null) {
             return null;
         }
         int nodes = replayed.config().blueprint().brain().nodes();
+        java.util.Optional<int[]> weight = BrainPainter.weightAt(x, y, nodes, getWidth(), getHeight());
+        if (weight.isPresent()) {
+            int to = weight.get()[0];
+            int from = weight.get()[1];
+            return String.format(java.util.Locale.ROOT, "weight from node %d to node %d: %+.3f", from, to,
+                    brainWeights(replayed).gene(to * nodes + from));
+        }
         int node = BrainPainter.nodeAt(x, y, nodes, getWidth(), getHeight());
         if (node < 0) {
             return null;

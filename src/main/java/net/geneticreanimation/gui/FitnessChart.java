@@ -125,20 +125,26 @@ public final class FitnessChart {
 
     /** Writes the chart, titled {@code title} (null: none) in {@code theme}, as a PNG, atomically. */
     public void writePng(Path file, int width, int height, String title, ChartTheme theme) throws IOException {
-        // The picture shows the run, not which generation the window replays.
+        ChartLook.writePng(file, picture(width, height, title, theme));
+    }
+
+    /**
+     * The chart as exported: it shows the run, not which generation the window replays, so the
+     * replayed generation's marker is left out. It is put back only once the picture is drawn,
+     * since a copy of the chart shares its plot's lists of markers.
+     */
+    BufferedImage picture(int width, int height, String title, ChartTheme theme) {
         ValueMarker marker = selected;
         if (marker != null) {
             plot.removeDomainMarker(0, marker, Layer.BACKGROUND, false);
         }
-        JFreeChart picture;
         try {
-            picture = ChartLook.restyled(chart, title, theme);
+            return ChartLook.stack(List.of(ChartLook.restyled(chart, title, theme)), width, height, theme);
         } finally {
             if (marker != null) {
                 plot.addDomainMarker(0, marker, Layer.BACKGROUND, false);
             }
         }
-        ChartLook.writePng(file, ChartLook.stack(List.of(picture), width, height, theme));
     }
 
     /** The generation whose points lie nearest {@code x} on {@code panel}, which shows this chart (-1 left of them). */

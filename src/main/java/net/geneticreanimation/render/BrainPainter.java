@@ -35,21 +35,21 @@ public final class BrainPainter {
     public static final Color NEGATIVE = new Color(90, 160, 240);
     public static final Color POSITIVE = new Color(235, 170, 60);
     public static final Color NEUTRAL = new Color(45, 48, 58);
-    private static final Color LABEL = Palette.LABEL;
-    private static final Color NEEDLE = new Color(235, 237, 245);
+    static final Color LABEL = Palette.LABEL;
+    static final Color NEEDLE = new Color(235, 237, 245);
 
     /** The legend's lines, at the bottom of the view. */
     static final String[] LEGEND = {"colour: value -1", "line: weight j->i, dot at i; wider: stronger",
             "square: input; needle: target angle; bar: muscle"};
     /** The legend of a brain drawn as a matrix. */
-    static final String[] MATRIX_LEGEND = {"colour: value -1", "cell in row i, column j: weight j->i",
-            "left: input, node; outlined: drives a joint"};
+    static final String[] MATRIX_LEGEND = {"colour: value -1", "row i, column j: weight j->i",
+            "left: input, node; outlined: drives"};
     /**
      * From this many nodes the brain is drawn as a matrix of its weights, a row per node with
      * its input and value at the left: a ring of that many nodes, every pair joined twice, is a
      * tangle no one can read.
      */
-    public static final int MATRIX_FROM_NODES = 13;
+    public static final int MATRIX_FROM_NODES = 9;
     private static final int LINE_PX = 12;
     /** The height the legend takes at the bottom of the view. */
     public static final int LEGEND_HEIGHT_PX = LEGEND.length * LINE_PX + 4;
@@ -57,7 +57,7 @@ public final class BrainPainter {
     /** Where node {@code i} of {@code nodes} sits in a {@code width} x {@code height} view. */
     public static Point2D.Double nodeCentre(int i, int nodes, int width, int height) {
         if (nodes >= MATRIX_FROM_NODES) {
-            Matrix m = Matrix.of(nodes, width, height);
+            BrainMatrix m = BrainMatrix.of(nodes, width, height);
             return new Point2D.Double(m.nodeX() + m.cell() / 2, m.rowY(i) + m.cell() / 2);
         }
         double cx = width / 2.0;
@@ -77,41 +77,18 @@ public final class BrainPainter {
         return Math.max(10, Math.min(width, height - LEGEND_HEIGHT_PX - 16) / 2.0 - 46);
     }
 
-    /**
-     * The matrix a large brain is drawn as: the input column, the node column, a gap, then a
-     * column per node whose weights arrive in each row. Immutable.
-     */
-    record Matrix(double x0, double top, double cell) {
-        static Matrix of(int nodes, int width, int height) {
-            double top = 18;
-            double cell = Math.max(1, Math.floor(Math.min((width - 8) / (nodes + 2.5),
-                    (height - LEGEND_HEIGHT_PX - top - 2) / nodes)));
-            return new Matrix(4, top, cell);
-        }
-
-        double inputX() {
-            return x0;
-        }
-
-        double nodeX() {
-            return x0 + cell;
-        }
-
-        double weightX(int from) {
-            return x0 + (2.5 + from) * cell;
-        }
-
-        double rowY(int i) {
-            return top + i * cell;
-        }
+    /** The weight under the point ({@code x}, {@code y}) of a brain drawn as a matrix: {to, from}; else empty. */
+    public static java.util.Optional<int[]> weightAt(double x, double y, int nodes, int width, int height) {
+        return nodes >= MATRIX_FROM_NODES ? BrainMatrix.of(nodes, width, height).weightAt(x, y, nodes)
+                : java.util.Optional.empty();
     }
 
     /** The node under the point ({@code x}, {@code y}) of the view, or -1. */
     public static int nodeAt(double x, double y, int nodes, int width, int height) {
         if (nodes >= MATRIX_FROM_NODES) {
-            Matrix m = Matrix.of(nodes, width, height);
-            int row = (int) Math.floor((y - m.top()) / m.cell());
-            return row >= 0 && row < nodes && x >= m.x0() && x < m.weightX(nodes) ? row : -1;
+            BrainMatrix m = BrainMatrix.of(nodes, width, height);
+            int row = m.rowAt(y, nodes);
+            return row >= 0 && x >= m.inputX() && x < m.weightX(0) ? row : -1;
         }
         double radius = nodeRadius(width, height, nodes);
         for (int i = 0; i < nodes; i++) {
@@ -193,12 +170,20 @@ public final class BrainPainter {
      * arcs. A view may draw it once into an image and then only {@link #paintState} per frame.
      */
     public void paintWeights(Graphics2D g, int width, int height, Genome genome) {
+        paintWeights(g, width, height, genome, HEADER);
+    }
+
+    /** The header of the window's brain view, which names each node's role on hover. */
+    public static final String HEADER = "brain (point at a node for its role)";
+
+    /** As {@link #paintWeights(Graphics2D, int, int, Genome)}, headed {@code header} (a GIF's cannot be pointed at). */
+    public void paintWeights(Graphics2D g, int width, int height, Genome genome, String header) {
         Graphics2D g2 = prepare(g);
         try {
             g2.setColor(BACKGROUND);
             g2.fillRect(0, 0, width, height);
             g2.setColor(LABEL);
-            g2.drawString("brain (point at a node for its role)", 6, 13);
+            g2.drawString(header, 6, 13);
             int nodes = genome == null ? 0 : Brain.sideOf(genome.length());
             paintLegend(g2, width, height, nodes >= MATRIX_FROM_NODES ? MATRIX_LEGEND : LEGEND);
             if (genome == null) {
@@ -209,15 +194,7 @@ public final class BrainPainter {
                 strongest = Math.max(strongest, Math.abs(genome.gene(k)));
             }
             if (nodes >= MATRIX_FROM_NODES) {
-                Matrix m = Matrix.of(nodes, width, height);
-                for (int to = 0; to < nodes; to++) {
-                    for (int from = 0; from < nodes; from++) {
-                        double strength = genome.gene(to * nodes + from) / strongest;
-                        g2.setColor(strength >= 0 ? Palette.mix(NEUTRAL, POSITIVE, Math.min(1, strength))
-                                : Palette.mix(NEUTRAL, NEGATIVE, Math.min(1, -strength)));
-                        g2.fill(new Rectangle2D.Double(m.weightX(from), m.rowY(to), m.cell(), m.cell()));
-                    }
-                }
+                BrainMatrix.of(nodes, width, height).paintWeights(g2, genome, strongest);
                 return;
             }
             double nodeRadius = nodeRadius(width, height, nodes);
@@ -283,22 +260,7 @@ public final class BrainPainter {
             boolean read = reading.size() == nodes;
             boolean known = roles != null && roles.nodes() == nodes;
             if (nodes >= MATRIX_FROM_NODES) {
-                Matrix m = Matrix.of(nodes, width, height);
-                for (int i = 0; i < nodes; i++) {
-                    boolean hasInput = known ? roles.hasInput(i) : i < nodes - 1;
-                    if (hasInput) {
-                        g2.setColor(colourOf(read ? reading.input(i) : 0));
-                        g2.fill(new Rectangle2D.Double(m.inputX(), m.rowY(i), m.cell(), m.cell()));
-                    }
-                    g2.setColor(colourOf(read ? reading.node(i) : 0));
-                    Rectangle2D.Double node = new Rectangle2D.Double(m.nodeX(), m.rowY(i), m.cell(), m.cell());
-                    g2.fill(node);
-                    if (known && roles.drivesJoint(i)) {
-                        g2.setColor(NEEDLE);
-                        g2.setStroke(new BasicStroke(1f));
-                        g2.draw(new Rectangle2D.Double(node.x + 0.5, node.y + 0.5, node.width - 1, node.height - 1));
-                    }
-                }
+                BrainMatrix.of(nodes, width, height).paintState(g2, nodes, reading, roles, read, known);
                 return;
             }
             FontMetrics metrics = g2.getFontMetrics();

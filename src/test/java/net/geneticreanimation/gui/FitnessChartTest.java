@@ -152,6 +152,32 @@ class FitnessChartTest {
         assertThat(Pixels.solidBlocks(shown, PLOT, Palette.MAX, 4)).as("still the window's colours").isEqualTo(2);
     }
 
+    /** The exported chart, dark or light, carries no marker of the generation replayed: its pixels are the unmarked chart's. */
+    @Test
+    void anExportedChartCarriesNoMarkerInEitherTheme(@TempDir Path temp) throws IOException {
+        for (ChartTheme theme : ChartTheme.values()) {
+            FitnessChart chart = chartOf(generation(0, Score.of(1), Score.of(5)), generation(1, Score.of(2), Score.of(9)),
+                    generation(2, Score.of(3), Score.of(12)));
+            Path unmarked = temp.resolve("unmarked-" + theme + ".png");
+            chart.writePng(unmarked, 640, 320, "run", theme);
+            chart.select(1);
+            Path marked = temp.resolve("marked-" + theme + ".png");
+            chart.writePng(marked, 640, 320, "run", theme);
+            chart.writePng(temp.resolve("again-" + theme + ".png"), 640, 320, "run", theme);
+
+            assertThat(pixelsOf(marked)).as(theme + " export").isEqualTo(pixelsOf(unmarked));
+            assertThat(pixelsOf(temp.resolve("again-" + theme + ".png"))).as(theme + " second export")
+                    .isEqualTo(pixelsOf(unmarked));
+            assertThat(chart.plot().plot().getDomainMarkers(org.jfree.chart.ui.Layer.BACKGROUND))
+                    .as("the window's chart keeps its marker").hasSize(1);
+        }
+    }
+
+    private static int[] pixelsOf(Path png) throws IOException {
+        BufferedImage image = ImageIO.read(png.toFile());
+        return image.getRGB(0, 0, image.getWidth(), image.getHeight(), null, 0, image.getWidth());
+    }
+
     private static double averageRow(BufferedImage image, Color colour) {
         long sum = 0;
         int count = 0;

@@ -155,12 +155,50 @@ class BrainPainterTest {
                     .isEqualTo(BrainPainter.colourOf(values[i]).getRGB() & 0xFFFFFF);
             assertThat(BrainPainter.nodeAt(c.x, c.y, nodes, size, size)).isEqualTo(i);
         }
-        BrainPainter.Matrix m = BrainPainter.Matrix.of(nodes, size, size);
+        BrainMatrix m = BrainMatrix.of(nodes, size, size);
         // Row 0, column 0 holds gene 0 (+1): amber; column 1, gene 1 (-1): blue.
         assertThat(image.getRGB((int) (m.weightX(0) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
                 .isEqualTo(BrainPainter.POSITIVE.getRGB() & 0xFFFFFF);
         assertThat(image.getRGB((int) (m.weightX(1) + m.cell() / 2), (int) (m.rowY(0) + m.cell() / 2)) & 0xFFFFFF)
                 .isEqualTo(BrainPainter.NEGATIVE.getRGB() & 0xFFFFFF);
         assertThat(BrainPainter.labelBoxes(nodes, size, size, 30, 12)).containsOnlyNulls();
+    }
+
+    /** From 9 nodes (the quadruped's, the starfish's) the brain is a matrix, numbered, whose cells say their weight j->i. */
+    @Test
+    void aBrainOfNineNodesIsAMatrixWhoseCellsAreNumberedAndFoundUnderThePointer() {
+        int nodes = 9;
+        int size = 240;
+        assertThat(nodes).isGreaterThanOrEqualTo(BrainPainter.MATRIX_FROM_NODES);
+        double[] genes = new double[nodes * nodes];
+        genes[3 * nodes + 7] = -1;
+        genes[0] = 1;
+        BufferedImage image = new BufferedImage(size, size, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = image.createGraphics();
+        new BrainPainter().paint(g, size, size, new Genome(genes), BrainReading.NONE, 0);
+        g.dispose();
+        BrainMatrix m = BrainMatrix.of(nodes, size, size);
+        double x = m.weightX(7) + m.cell() / 2;
+        double y = m.rowY(3) + m.cell() / 2;
+        assertThat(BrainPainter.weightAt(x, y, nodes, size, size)).hasValueSatisfying(w ->
+                assertThat(w).containsExactly(3, 7));
+        assertThat(image.getRGB((int) x, (int) y) & 0xFFFFFF).isEqualTo(BrainPainter.NEGATIVE.getRGB() & 0xFFFFFF);
+        // The numbers above the columns and left of the rows are drawn in the label's colour.
+        int labelled = 0;
+        for (int px = (int) m.weightX(0); px < m.weightX(nodes); px++) {
+            for (int py = (int) (m.top() - BrainMatrix.NUMBER_HEIGHT); py < m.top(); py++) {
+                labelled += (image.getRGB(px, py) & 0xFFFFFF) == (BrainPainter.BACKGROUND.getRGB() & 0xFFFFFF) ? 0 : 1;
+            }
+        }
+        assertThat(labelled).as("pixels of column numbers").isGreaterThan(nodes * 3);
+        int rowNumbers = 0;
+        for (int px = (int) m.x0(); px < m.inputX(); px++) {
+            for (int py = (int) m.rowY(0); py < m.rowY(nodes); py++) {
+                rowNumbers += (image.getRGB(px, py) & 0xFFFFFF) == (BrainPainter.BACKGROUND.getRGB() & 0xFFFFFF) ? 0 : 1;
+            }
+        }
+        assertThat(rowNumbers).as("pixels of row numbers").isGreaterThan(nodes * 3);
+        assertThat(BrainPainter.weightAt(m.nodeX() + 1, y, nodes, size, size)).isEmpty();
+        assertThat(BrainPainter.nodeAt(m.nodeX() + 1, y, nodes, size, size)).isEqualTo(3);
     }
 }
