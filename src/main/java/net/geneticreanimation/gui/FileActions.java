@@ -14,7 +14,6 @@ import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
-import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
@@ -26,14 +25,12 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.io.SettingsFile;
-import net.geneticreanimation.render.ChartTheme;
-import net.geneticreanimation.render.ReplayGif;
 import net.geneticreanimation.sim.ReplayTrack;
 
 /**
  * The window's file actions: open a genome to replay, open a run folder, continue a run cut
  * short, evolve from a population file, save the replayed genome or the run's best so far,
- * export the chart, record the replay as a GIF. Each reads what the user chose completely and
+ * and, through {@link PictureActions}, export the chart and record the replay as a GIF. Each reads what the user chose completely and
  * checks it before it calls the {@link ViewerModel}, so a bad file gets a dialog naming the
  * file, line and problem and changes nothing. Nothing is written without the user choosing
  * where, and nothing is overwritten without asking ({@link FileDialogs}). Actions with nothing
@@ -94,10 +91,11 @@ final class FileActions {
         saveBest = Shortcuts.action("Save best so far...", KeyStroke.getKeyStroke(KeyEvent.VK_S, CTRL | SHIFT),
                 e -> save(model.bestSoFar(), "the run's best genome so far"),
                 "Save the run's fittest genome so far with its settings (Ctrl+Shift+S)");
-        exportChart = Shortcuts.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL), e -> exportChartPng(),
-                "Save the fitness chart as a PNG (Ctrl+E)");
-        recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL), e -> recordReplayGif(),
-                "Record the replayed worm as an animated GIF (Ctrl+G)");
+        PictureActions pictures = new PictureActions(model, dialogs, chart, background);
+        exportChart = Shortcuts.action("Export chart...", KeyStroke.getKeyStroke(KeyEvent.VK_E, CTRL),
+                e -> pictures.exportChart(), "Save the fitness chart as a PNG (Ctrl+E)");
+        recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL),
+                e -> pictures.recordGif(), "Record the replay as an animated GIF (Ctrl+G)");
         model.addListener(new ViewerModel.Listener() {
             @Override
             public void changed(ViewerModel.Change change) {
@@ -307,125 +305,6 @@ final class FileActions {
         ReplayTrack track = model.player().track();
         return track != null && replayable == model.replayed() && track.complete()
                 ? Optional.of(track.finalScore()) : Optional.empty();
-    }
-
-    /**
-     * Asks where to export the chart, titled (by default with the run folder's name) and dark as
-     * shown or light for print.
-     */
-    private void exportChartPng() {
-        String name = model.runIdentity().name();
-        javax.swing.JTextField title = new javax.swing.JTextField(name, 14);
-        title.setName("chart title");
-        javax.swing.JCheckBox light = new javax.swing.JCheckBox("Light, for print");
-        light.setName("light");
-        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
-        options.setBorder(javax.swing.BorderFactory.createTitledBorder("Chart"));
-        options.add(new javax.swing.JLabel("Title"));
-        options.add(title);
-        options.add(light);
-        Optional<Path> chosen = dialogs.save("Export the fitness chart",
-                new FileNameExtensionFilter("PNG images (*.png)", "png"), ".png", null,
-                (name.isEmpty() ? "fitness" : name + "-fitness") + ".png", wrapTop(options));
-        if (chosen.isEmpty()) {
-            return;
-        }
-        try {
-            OutputFiles.check("", chosen.get(), List.of());
-            String text = title.getText().strip();
-            chart.writePng(chosen.get(), 1000, 500, text.isEmpty() ? null : text,
-                    light.isSelected() ? ChartTheme.LIGHT : ChartTheme.DARK);
-            model.setMessage("Chart saved to " + chosen.get() + ".");
-        } catch (OutputFiles.Refused e) {
-            showProblem("Cannot export", e.getMessage());
-        } catch (IOException e) {
-            showProblem("Cannot export", chosen.get() + ": " + e.getMessage());
-        }
-    }
-
-    /** The GIF sizes offered: 1, 2 and 3 image pixels per original pixel. */
-    static final String[] GIF_SIZES = {"480 x 160", "960 x 320", "1440 x 480"};
-
-    /**
-     * The name suggested for a GIF of {@code replayed}: its run and generation, e.g.
-     * "seed4-generation-12.gif", or for a genome from a file its caption's words, e.g.
-     * "tumbler-best-0.gif".
-     */
-    static String gifName(Replayable replayed) {
-        String name = replayed.run() != null && !replayed.run().name().isEmpty()
-                ? replayed.run().name() + "-generation-" + replayed.generation()
-                : replayed.caption().replaceAll("\\.txt\\b", "");
-        String plain = name.replaceAll("[^A-Za-z0-9._-]+", "-").replaceAll("^-+|-+$", "");
-        return (plain.isEmpty() ? "replay" : plain) + ".gif";
-    }
-
-    /** {@code options} at the top of a panel, so a tall file chooser does not stretch them. */
-    private static javax.swing.JComponent wrapTop(javax.swing.JComponent options) {
-        javax.swing.JPanel top = new javax.swing.JPanel(new java.awt.BorderLayout());
-        top.add(options, java.awt.BorderLayout.NORTH);
-        return top;
-    }
-
-    private void recordReplayGif() {
-        Replayable replayed = model.replayed();
-        if (replayed == null) {
-            return;
-        }
-        javax.swing.JComboBox<String> size = new javax.swing.JComboBox<>(GIF_SIZES);
-        size.setName("gif size");
-        String alone = "the " + replayed.config().blueprint().body().singular() + " alone";
-        javax.swing.JComboBox<String> show = new javax.swing.JComboBox<>(new String[] {alone, "its whole generation"});
-        show.setName("gif shows");
-        Optional<Generation> generation = model.replayedGeneration() < 0 ? Optional.empty()
-                : model.generation(model.replayedGeneration());
-        show.setEnabled(generation.isPresent());
-        javax.swing.JCheckBox brain = new javax.swing.JCheckBox("with its brain");
-        brain.setName("gif brain");
-        javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
-        options.setBorder(javax.swing.BorderFactory.createTitledBorder("GIF"));
-        options.add(new javax.swing.JLabel("Size"));
-        options.add(size);
-        options.add(new javax.swing.JLabel("Shows"));
-        options.add(show);
-        options.add(brain);
-        Optional<Path> chosen = dialogs.save("Record the replay as a GIF",
-                new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null, gifName(replayed),
-                wrapTop(options));
-        if (chosen.isEmpty()) {
-            return;
-        }
-        Path file = chosen.get();
-        // Fresh tracks, simulated on the file-worker thread: those the replay shows belong to the replay thread.
-        List<ReplayTrack> others = new java.util.ArrayList<>();
-        if (show.getSelectedIndex() == 1 && generation.isPresent()) {
-            List<Individual> individuals = generation.get().individuals();
-            for (int i = 0; i < individuals.size(); i++) {
-                if (i != generation.get().bestIndex()) {
-                    others.add(new Replayable("", null, -1, individuals.get(i).genome(), individuals.get(i).fitness(),
-                            replayed.config()).track());
-                }
-            }
-        }
-        ReplayGif.Options gif = new ReplayGif.Options(size.getSelectedIndex() + 1, others,
-                brain.isSelected() ? net.geneticreanimation.render.NodeRoles.of(replayed.config().blueprint()) : null);
-        model.setMessage("Recording " + file + (others.isEmpty() ? "" : ", simulating its generation") + " ...");
-        background.submit(() -> {
-            String message;
-            try {
-                OutputFiles.check("", file, List.of());
-                int frames = ReplayGif.write(replayed.track(), gif, file);
-                message = "Recorded " + file + " (" + frames + " frames).";
-            } catch (OutputFiles.Refused e) {
-                message = "Cannot record: " + e.getMessage();
-            } catch (IOException e) {
-                message = "Cannot record " + file + ": " + e.getMessage();
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                return;
-            }
-            String shown = message;
-            SwingUtilities.invokeLater(() -> model.setMessage(shown));
-        });
     }
 
     void dispose() {

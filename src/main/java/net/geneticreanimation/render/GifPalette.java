@@ -27,13 +27,18 @@ final class GifPalette {
 
     /** A palette holding {@code colours} and the blends of each pair in {@code pairs} (as colours, two by two). */
     GifPalette(Color[] colours, Color[] pairs) {
+        this(colours, pairs, BLEND_STEPS);
+    }
+
+    /** As {@link #GifPalette(Color[], Color[])}, with {@code blendSteps} - 1 blends per pair. */
+    private GifPalette(Color[] colours, Color[] pairs, int blendSteps) {
         Set<Integer> rgb = new LinkedHashSet<>();
         for (Color c : colours) {
             rgb.add(c.getRGB() & 0xFFFFFF);
         }
         for (int i = 0; i + 1 < pairs.length; i += 2) {
-            for (int step = 1; step < BLEND_STEPS; step++) {
-                rgb.add(blend(pairs[i], pairs[i + 1], step / (double) BLEND_STEPS));
+            for (int step = 1; step < blendSteps; step++) {
+                rgb.add(blend(pairs[i], pairs[i + 1], step / (double) blendSteps));
             }
         }
         if (rgb.size() > 256) {
@@ -59,6 +64,40 @@ final class GifPalette {
 
     /** The palette of {@link WorldPainter}'s pictures. */
     static GifPalette ofWorldView() {
+        return new GifPalette(WORLD_COLOURS, WORLD_PAIRS);
+    }
+
+    /**
+     * The palette of a world beside its brain ({@link BrainPainter}): the world's colours with
+     * fewer blends, and the brain's, blue for -1 and negative weights included, with the blends
+     * of each towards the background and the neutral dark.
+     */
+    static GifPalette ofWorldAndBrain() {
+        Color back = BrainPainter.BACKGROUND;
+        Color neutral = BrainPainter.NEUTRAL;
+        Color negative = BrainPainter.NEGATIVE;
+        Color positive = BrainPainter.POSITIVE;
+        Color needle = BrainPainter.NEEDLE;
+        Color label = BrainPainter.LABEL;
+        Color[] colours = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_COLOURS),
+                java.util.stream.Stream.of(neutral, negative, positive, needle, label)).toArray(Color[]::new);
+        Color[] brain = {neutral, negative, neutral, positive, back, negative, back, positive, back, label,
+            back, needle, neutral, needle, negative, needle, positive, needle};
+        Color[] pairs = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_PAIRS),
+                java.util.stream.Stream.of(brain)).toArray(Color[]::new);
+        return new GifPalette(colours, pairs, 6);
+    }
+
+    private static final Color[] WORLD_COLOURS = worldColours();
+    private static final Color[] WORLD_PAIRS = worldPairs();
+
+    private static Color[] worldColours() {
+        return new Color[] {WorldPainter.BACKGROUND, WorldPainter.GROUND_FILL, WorldPainter.GROUND_OUTLINE,
+            WorldPainter.WORM_FILL, WorldPainter.WORM_OUTLINE, WorldPainter.TEXT, WorldPainter.JOINT,
+            WorldPainter.MUSCLE_RELAXED, WorldPainter.MUSCLE_CONTRACTED, WorldPainter.BRISTLE};
+    }
+
+    private static Color[] worldPairs() {
         Color background = WorldPainter.BACKGROUND;
         Color groundFill = WorldPainter.GROUND_FILL;
         Color groundLine = WorldPainter.GROUND_OUTLINE;
@@ -71,15 +110,13 @@ final class GifPalette {
         Color relaxed = WorldPainter.MUSCLE_RELAXED;
         Color contracted = WorldPainter.MUSCLE_CONTRACTED;
         Color bristle = WorldPainter.BRISTLE;
-        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text, joint,
-                        relaxed, contracted, bristle},
-                new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
+        return new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
                         groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
                         background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
                         groundLine, wormFill, groundFill, text, wormFill, text,
                         joint, wormFill, joint, background, joint, groundFill, joint, wormLine,
                         // The muscles' range of contraction, and the bristles on the sky and the ground.
-                        relaxed, contracted, bristle, background, bristle, groundFill});
+                        relaxed, contracted, bristle, background, bristle, groundFill};
     }
 
     /** {@code image}, an RGB picture, as an indexed picture in this palette. */

@@ -16,7 +16,8 @@ import net.geneticreanimation.sim.ReplayTrack;
  * same 480 steps/s with a third of the frames, so a whole life of 4000 steps is 168 frames and
  * a few hundred kilobytes. It shows the world at the original's size, one image pixel per
  * original pixel, 480 x 160 of it, unless {@link Options} ask for it larger (2 or 3 image pixels
- * per original pixel), with the rest of its generation, or with its brain beside it. The last
+ * per original pixel), with the rest of its generation, or with its brain beside it (a square
+ * as tall as the world, at least {@link #MIN_BRAIN_PX}, in a palette that holds its blues). The last
  * frame (the final and recorded fitness) is always shown. Needs no display. Stateless and
  * thread-safe.
  */
@@ -41,11 +42,21 @@ public final class ReplayGif {
 
         /** The picture's width: the world's, and the brain's square beside it if shown. */
         public int width() {
-            return (WIDTH + (brain == null ? 0 : HEIGHT)) * scale;
+            return WIDTH * scale + brainSide();
         }
 
+        /** The world's height, or the brain's square's if taller. */
         public int height() {
-            return HEIGHT * scale;
+            return Math.max(HEIGHT * scale, brainSide());
+        }
+
+        /**
+         * The side of the brain's square: as tall as the world, and never less than {@link
+         * #MIN_BRAIN_PX}, where its header, ring and legend fit (below a world less tall, the
+         * ground goes on); 0 without the brain.
+         */
+        public int brainSide() {
+            return brain == null ? 0 : Math.max(HEIGHT * scale, MIN_BRAIN_PX);
         }
     }
 
@@ -53,6 +64,10 @@ public final class ReplayGif {
     public static final int DELAY_CENTISECONDS = 5;
     public static final int WIDTH = 480;
     public static final int HEIGHT = 160;
+    /** The smallest brain a GIF draws, px: its legend's lines and a ring a node's label fits beside. */
+    public static final int MIN_BRAIN_PX = 240;
+    /** A GIF's brain is not pointed at: its header says no more than what it is. */
+    static final String BRAIN_HEADER = "brain";
     /** The GIF shows 160 px of the world's height at full size: the worm as large as in the original window. */
     static final double VIEW_HEIGHT_PX = HEIGHT;
 
@@ -95,9 +110,11 @@ public final class ReplayGif {
     static byte[] encode(ReplayTrack track, Options options) throws IOException {
         WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
         BrainPainter brain = new BrainPainter();
-        GifPalette palette = GifPalette.ofWorldView();
+        GifPalette palette = options.brain() == null ? GifPalette.ofWorldView() : GifPalette.ofWorldAndBrain();
         int worldWidth = WIDTH * options.scale();
+        int worldHeight = HEIGHT * options.scale();
         int height = options.height();
+        int side = options.brainSide();
         BufferedImage image = new BufferedImage(options.width(), height, BufferedImage.TYPE_INT_RGB);
         java.util.List<ReplayFrame> others = new java.util.ArrayList<>(options.others().size());
         try (GifWriter gif = new GifWriter(DELAY_CENTISECONDS)) {
@@ -110,12 +127,16 @@ public final class ReplayGif {
                 }
                 Graphics2D g = image.createGraphics();
                 ReplayFrame frame = track.frame(step);
-                painter.paint(g, worldWidth, height, frame, others);
+                painter.paint(g, worldWidth, worldHeight, frame, others);
+                if (height > worldHeight) {
+                    g.setColor(WorldPainter.GROUND_FILL);
+                    g.fillRect(0, worldHeight, worldWidth, height - worldHeight);
+                }
                 if (options.brain() != null) {
-                    Graphics2D side = (Graphics2D) g.create(worldWidth, 0, height, height);
-                    brain.paintWeights(side, height, height, weights);
-                    brain.paintState(side, height, height, weights, frame.brain(), options.brain());
-                    side.dispose();
+                    Graphics2D beside = (Graphics2D) g.create(worldWidth, 0, side, side);
+                    brain.paintWeights(beside, side, side, weights, BRAIN_HEADER);
+                    brain.paintState(beside, side, side, weights, frame.brain(), options.brain());
+                    beside.dispose();
                 }
                 g.dispose();
                 gif.add(palette.index(image));

@@ -15,12 +15,12 @@ class GifNameTest {
     void aGenerationsGifIsNamedAfterItsRunAndGeneration() {
         Replayable replayed = new Replayable("seed4: generation 12, best", new RunIdentity(3, Path.of("runs/seed4")), 12,
                 GENOME, 1, RunConfig.defaults());
-        assertThat(FileActions.gifName(replayed)).isEqualTo("seed4-generation-12.gif");
+        assertThat(PictureActions.gifName(replayed)).isEqualTo("seed4-generation-12.gif");
     }
 
     @Test
     void aGenomeFromAFileIsNamedAfterItsCaption() {
         Replayable replayed = new Replayable("tumbler/best.txt #0", null, -1, GENOME, 1, RunConfig.defaults());
-        assertThat(FileActions.gifName(replayed)).isEqualTo("tumbler-best-0.gif");
+        assertThat(PictureActions.gifName(replayed)).isEqualTo("tumbler-best-0.gif");
     }
 }
