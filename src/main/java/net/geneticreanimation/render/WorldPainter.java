@@ -53,6 +53,8 @@ public final class WorldPainter {
     static final Color OTHERS_LABEL = new Color(170, 190, 160);
     /** How opaque the other worms of a whole generation are drawn. */
     public static final float OTHERS_ALPHA = 0.35f;
+    /** Each other animal's outline, opaque over the translucent crowd, so each body can be told apart. */
+    public static final Color OTHERS_EDGE = new Color(128, 138, 160);
     /** How many of a generation's other worms are labelled with their fitness: the fittest, where there is room. */
     public static final int LABELLED_OTHERS = 5;
     /** A relaxed muscle (at its longest). */
@@ -241,7 +243,9 @@ public final class WorldPainter {
         FontMetrics metrics = g.getFontMetrics();
         float x = (float) (camera.x(centre, zoom) - metrics.stringWidth(text) / 2.0);
         float y = (float) (camera.y(top, zoom) - metrics.getDescent());
-        Rectangle2D box = new Rectangle2D.Double(x - 2, y - metrics.getAscent(), metrics.stringWidth(text) + 4,
+        // A space's width clear on each side, so that two labels never read as one number.
+        double pad = Math.max(3, metrics.stringWidth(" "));
+        Rectangle2D box = new Rectangle2D.Double(x - pad, y - metrics.getAscent(), metrics.stringWidth(text) + 2 * pad,
                 metrics.getHeight());
         for (Rectangle2D other : placed) {
             if (other.intersects(box)) {
@@ -466,12 +470,14 @@ public final class WorldPainter {
     private static void paintCrowd(Graphics2D g, Camera camera, double zoom, List<ReplayFrame> others,
                                    BodyDrawing shown) {
         Path2D.Double crowd = new Path2D.Double();
+        Path2D.Double edges = new Path2D.Double();
         double pinHalfWidth = Math.max(1, zoom) / 2;
         for (ReplayFrame other : others) {
             Pose pose = other.pose();
             BodyDrawing drawing = drawingOf(other, shown);
             for (int i = 0; i < pose.parts(); i++) {
                 appendPart(crowd, camera, zoom, pose, drawing, i);
+                appendPart(edges, camera, zoom, pose, drawing, i);
             }
             for (int j = 0; j < drawing.joints(); j++) {
                 double[] endA = drawing.endA(pose, j);
@@ -485,6 +491,13 @@ public final class WorldPainter {
         }
         g.setColor(WORM_OUTLINE);
         g.fill(crowd);
+        // The outlines opaque, each part's its own: where bodies overlap, each still shows its edges.
+        Composite translucent = g.getComposite();
+        g.setComposite(AlphaComposite.SrcOver);
+        g.setColor(OTHERS_EDGE);
+        g.setStroke(new BasicStroke((float) Math.max(1, zoom * 0.75)));
+        g.draw(edges);
+        g.setComposite(translucent);
     }
 
     /** Part {@code i} of {@code pose}, a box of its own size turned by its angle, as a closed outline on {@code path}, in screen pixels. */

@@ -109,9 +109,15 @@ class EffectorsPaintingTest {
         return sum / count;
     }
 
-    /** Pixels of the needle's colour in a band across node 0's middle, of a muscle brain with every node at {@code value}. */
+    /**
+     * Pixels of the needle's colour in a band across node 0's middle, of a muscle brain with every
+     * node at {@code value}: a 3-segment worm's, whose 5 nodes are drawn on a ring (the 5-segment
+     * muscle worm's 9 are a matrix).
+     */
     private static int barPixels(double value) {
-        Blueprint muscled = Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE);
+        Blueprint muscled = Blueprint.ORIGINAL.withBody(net.geneticreanimation.creature.BodyDefinition.chain(3))
+                .forJoint(JointKind.MUSCLE);
+        assertThat(muscled.brain().nodes()).isLessThan(BrainPainter.MATRIX_FROM_NODES);
         int nodes = muscled.brain().nodes();
         double[] values = new double[nodes];
         java.util.Arrays.fill(values, value);

@@ -133,4 +133,23 @@ class WholeGenerationPaintingTest {
         assertThat(Pixels.count(ringed, WorldPainter.HIGHLIGHT, 10) - Pixels.count(plain, WorldPainter.HIGHLIGHT, 10))
                 .as("a ring in the highlight colour").isGreaterThan(30);
     }
+
+    /** Overlapping others each keep their own outline: two overlapping worms show twice one worm's edges. */
+    @Test
+    void overlappingOthersEachShowTheirOwnOutline() {
+        ReplayFrame best = wormAt(APART_PX * 4, 300);
+        BufferedImage one = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = one.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, best, List.of(wormAt(APART_PX * 2, 10)));
+        g.dispose();
+        BufferedImage two = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
+        g = two.createGraphics();
+        new WorldPainter().paint(g, WIDTH, HEIGHT, best, List.of(wormAt(APART_PX * 2, 10), wormAt(APART_PX * 2 + 7, 12)));
+        g.dispose();
+
+        int edgesOfOne = Pixels.count(one, WorldPainter.OTHERS_EDGE, 12);
+        assertThat(edgesOfOne).as("one worm's outline").isGreaterThan(50);
+        assertThat(Pixels.count(two, WorldPainter.OTHERS_EDGE, 12)).as("two overlapping worms' outlines")
+                .isGreaterThan(edgesOfOne * 3 / 2);
+    }
 }
