@@ -36,8 +36,16 @@ final class BrainView extends JComponent {
         this.model = model;
         this.onJoint = onJoint;
         setName("brain");
-        setPreferredSize(new Dimension(240, 240));
         setMinimumSize(new Dimension(160, 160));
+        // A square as tall as the room it is given: its width follows its height.
+        addComponentListener(new java.awt.event.ComponentAdapter() {
+            @Override
+            public void componentResized(java.awt.event.ComponentEvent e) {
+                if (Math.abs(getWidth() - getPreferredSize().width) > 1) {
+                    revalidate();
+                }
+            }
+        });
         setOpaque(true);
         // Registers the view with the tooltip manager; the text comes from getToolTipText(MouseEvent).
         setToolTipText("");
@@ -59,6 +67,17 @@ final class BrainView extends JComponent {
                 repaint();
             }
         });
+    }
+
+    /**
+     * A square as tall as the view is (at least 240 px before it is laid out), never wider than
+     * half of its parent, so the world keeps the larger share.
+     */
+    @Override
+    public Dimension getPreferredSize() {
+        int side = getHeight() > 0 ? getHeight() : 240;
+        int half = getParent() == null || getParent().getWidth() == 0 ? side : getParent().getWidth() / 2;
+        return new Dimension(Math.max(160, Math.min(side, half)), side);
     }
 
     ReplayFrame frame() {

@@ -54,8 +54,13 @@ public final class FitnessChart {
     private boolean held;
     private ValueMarker selected;
 
+    /** What the chart says before its first generation. */
+    static final String EMPTY = "No generations yet: Start (F5) evolves a run; File > Open run (Ctrl+R) shows one";
+
     public FitnessChart() {
         redraw.setRepeats(false);
+        plot.setNoDataMessage(EMPTY);
+        plot.setNoDataMessagePaint(net.geneticreanimation.render.Palette.LABEL);
     }
 
     /** Adds (or replaces) one generation's points. */

@@ -36,6 +36,8 @@ final class GenerationList extends JScrollPane {
         }
     };
     private static final String TITLE = "Generations";
+    /** The fewest rows the list shows, at the window's minimum size too. */
+    static final int MIN_ROWS = 6;
     private final TitledBorder title = BorderFactory.createTitledBorder(TITLE);
     private final PointerHold hold;
     private boolean quiet;
@@ -74,6 +76,8 @@ final class GenerationList extends JScrollPane {
         // thread): every row is as high as a sample, and as wide as the widest so far, measured
         // once per row as it arrives.
         list.setFixedCellHeight(rowSize(SAMPLE_ROW).height);
+        // Room for a few rows whatever the window's height: the settings above scroll instead.
+        setMinimumSize(new Dimension(0, MIN_ROWS * list.getFixedCellHeight() + 40));
         list.addListSelectionListener(e -> {
             if (!quiet && !e.getValueIsAdjusting() && list.getSelectedValue() != null) {
                 model.chooseGeneration(list.getSelectedValue().number());

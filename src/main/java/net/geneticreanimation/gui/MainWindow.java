@@ -129,7 +129,9 @@ final class MainWindow extends JFrame {
         FocusCues.install(getContentPane());
         runStateChanged();
         setMinimumSize(new Dimension(900, 600));
-        setSize(1200, 780);
+        // Never larger than the screen's room for windows (1366 x 768 leaves less than 780 px).
+        java.awt.Rectangle room = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+        setSize(Math.max(900, Math.min(1200, room.width)), Math.max(600, Math.min(780, room.height)));
         setLocationByPlatform(true);
     }
 
@@ -247,10 +249,18 @@ final class MainWindow extends JFrame {
     }
 
     private JPanel layoutContent() {
-        JPanel left = new JPanel(new BorderLayout());
-        left.add(settings, BorderLayout.NORTH);
-        left.add(generationList, BorderLayout.CENTER);
-        left.setPreferredSize(new Dimension(340, 600));
+        // The settings scroll when the window is too low for them and the list's rows at once.
+        javax.swing.JScrollPane settingsScroll = new javax.swing.JScrollPane(settings,
+                javax.swing.JScrollPane.VERTICAL_SCROLLBAR_AS_NEEDED, javax.swing.JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
+        settingsScroll.setName("settings scroll");
+        settingsScroll.setBorder(null);
+        settingsScroll.getVerticalScrollBar().setUnitIncrement(16);
+        settingsScroll.setMinimumSize(new Dimension(0, 120));
+        JPanel left = new JPanel(new StackLayout());
+        left.add(settingsScroll);
+        left.add(generationList);
+        // Room for the settings and a scroll bar beside them.
+        left.setPreferredSize(new Dimension(Math.max(340, settings.getPreferredSize().width + 20), 600));
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chart);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);

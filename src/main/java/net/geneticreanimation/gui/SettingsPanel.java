@@ -33,7 +33,7 @@ import net.geneticreanimation.sim.ParallelEvaluator;
  * tournament, elite) come from the base: the built-in defaults, or a {@code --config} file.
  * Confined to the Event Dispatch Thread.
  */
-final class SettingsPanel extends JPanel implements FileActions.Fields {
+final class SettingsPanel extends JPanel implements FileActions.Fields, javax.swing.Scrollable {
     private final Map<Setting<?>, SettingInput> fields = new LinkedHashMap<>();
     /** Tooltips wrap at this width, in pixels, so no line runs off the screen. */
     static final int TOOLTIP_WIDTH_PX = 320;
@@ -317,5 +317,32 @@ final class SettingsPanel extends JPanel implements FileActions.Fields {
         if (chooser.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
             folder.setText(chooser.getSelectedFile().toPath().toString());
         }
+    }
+
+    // ---- in a scroll pane: as wide as it is shown, scrolled up and down --------------------
+
+    @Override
+    public java.awt.Dimension getPreferredScrollableViewportSize() {
+        return getPreferredSize();
+    }
+
+    @Override
+    public int getScrollableUnitIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+        return 16;
+    }
+
+    @Override
+    public int getScrollableBlockIncrement(java.awt.Rectangle visible, int orientation, int direction) {
+        return Math.max(16, visible.height - 16);
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportWidth() {
+        return true;
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportHeight() {
+        return false;
     }
 }

@@ -31,7 +31,11 @@ final class StatusBar extends JPanel {
         this.model = model;
         setBorder(BorderFactory.createEmptyBorder(2, 6, 2, 6));
         progress.setStringPainted(true);
-        progress.setPreferredSize(new Dimension(300, 18));
+        // As wide as the longest progress text, so it is never cut ("eneration 13: ... kep").
+        int widest = progress.getFontMetrics(progress.getFont()).stringWidth(progressText(99_999, 99_999, 99_999,
+                100_099));
+        progress.setPreferredSize(new Dimension(Math.max(300, widest + 24), Math.max(18,
+                progress.getFontMetrics(progress.getFont()).getHeight() + 4)));
         progress.setToolTipText("Creatures evaluated in the running generation; the elite keeps its fitness"
                 + " and is not evaluated again");
         status.setName("status");

@@ -590,10 +590,11 @@ public final class WorldPainter {
             double tick = (labelled ? 8 : 4) * zoom;
             g.setColor(distance == 0 ? WORM_OUTLINE : SCALE);
             g.draw(new Line2D.Double(x, groundY, x, groundY + tick));
-            if (labelled) {
-                String label = Long.toString(distance);
-                g.drawString(label, (float) (x - metrics.stringWidth(label) / 2.0),
-                        (float) (groundY + tick + metrics.getAscent() + 1));
+            String label = Long.toString(distance);
+            double labelLeft = x - metrics.stringWidth(label) / 2.0;
+            // A label the view's edge would cut is left out: "100" cut to "00" misleads.
+            if (labelled && labelLeft >= 0 && labelLeft + metrics.stringWidth(label) <= width) {
+                g.drawString(label, (float) labelLeft, (float) (groundY + tick + metrics.getAscent() + 1));
             }
         }
         double metrePx = 1.0 / frame.metresPerPixel();

@@ -153,6 +153,48 @@ class KeysAndPointerWindowTest {
         await("Space in the world plays or pauses", () -> onEdt(() -> model.player().playing() != playing));
     }
 
+    /** At the edges: rows of the list at 900 x 600, the brain as tall as the world at 1600 x 975, the window on screen. */
+    @Test
+    void theLayoutHoldsAtTheMinimumAndAtALargeSize() throws Exception {
+        open(ViewerRequest.showing(RunHistory.read(complete), 1, "test").showingViews(EnumSet.of(View.BRAIN)));
+        java.awt.Rectangle room = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+        check(onEdt(() -> window.getWidth() <= Math.max(900, room.width) && window.getHeight() <= Math.max(600,
+                room.height)), "the window opens no larger than the screen's room " + room);
+        SwingUtilities.invokeAndWait(() -> {
+            window.setSize(900, 600);
+            window.validate();
+        });
+        await("the window is 900 x 600", () -> onEdt(() -> window.getWidth() == 900 && window.getHeight() == 600));
+        int rows = onEdt(() -> {
+            JList<?> list = window.generationList().rows();
+            return window.generationList().getViewport().getHeight() / list.getFixedCellHeight();
+        });
+        check(rows >= GenerationList.MIN_ROWS - 1, "the list shows at least " + (GenerationList.MIN_ROWS - 1)
+                + " rows at 900 x 600: " + rows);
+        SwingUtilities.invokeAndWait(() -> {
+            window.setSize(1600, 975);
+            window.validate();
+        });
+        await("the window is 1600 x 975", () -> onEdt(() -> window.getWidth() == 1600 && window.getHeight() == 975));
+        await("the brain is as tall as it is wide, and larger than 240 px", () -> onEdt(() -> {
+            window.validate();
+            BrainView brain = window.replayPanel().brain();
+            return brain.getHeight() > 300 && Math.abs(brain.getWidth() - brain.getHeight()) <= 2;
+        }));
+    }
+
+    /** The chart says what to do before there is a generation to draw. */
+    @Test
+    void theEmptyChartSaysWhatToDo() throws Exception {
+        open(new ViewerRequest(net.geneticreanimation.io.RunConfig.defaults(), 1, java.util.Optional.empty(),
+                java.util.Optional.empty(), java.util.Optional.empty(), false, "test"));
+        String message = onEdt(() -> window.chartView().chart().plot().plot().getNoDataMessage());
+        check(FitnessChart.EMPTY.equals(message), "the chart's message: " + message);
+        java.awt.image.BufferedImage picture = onEdt(() -> window.chartView().chart().render(800, 400));
+        check(net.geneticreanimation.testing.Pixels.count(picture, net.geneticreanimation.render.Palette.LABEL, 30) > 100,
+                "the message is drawn");
+    }
+
     private static void key(int code) {
         robot.keyPress(code);
         robot.keyRelease(code);

@@ -196,7 +196,10 @@ final class WindowScenarios {
                 }
                 java.awt.Rectangle bounds = SwingUtilities.convertRectangle(c.getParent(), c.getBounds(),
                         window.getRootPane());
-                boolean whole = c.isShowing() && visible.contains(bounds)
+                // The settings scroll at this height: a control there is reachable inside its scroll pane.
+                java.awt.Container scroll = SwingUtilities.getAncestorOfClass(javax.swing.JScrollPane.class, c);
+                boolean scrolled = scroll != null && "settings scroll".equals(scroll.getName());
+                boolean whole = c.isShowing() && (scrolled || visible.contains(bounds))
                         && c.getWidth() >= c.getPreferredSize().width - 1;
                 if (!whole) {
                     problems.add(c.getClass().getSimpleName() + " '" + (c instanceof AbstractButton b ? b.getText() : "")
