@@ -142,8 +142,7 @@ final class FileActions {
         }
         try {
             SavedGenome saved = SavedGenome.load(file.get(), Optional.empty(), Optional.empty());
-            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
-                    + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
+            model.openGenome(Replayable.of(saved), MainWindow.replayingText(saved));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));
         } catch (InvalidSettingException e) {
@@ -277,7 +276,8 @@ final class FileActions {
                     + " save it once the replay has ended");
             return;
         }
-        Optional<Path> chosen = dialogs.save("Save " + what, TEXT, ".txt", SavedGenome::ownSettings);
+        Optional<Path> chosen = dialogs.save("Save " + what, TEXT, ".txt", SavedGenome::ownSettings,
+                PictureActions.gifName(replayable).replaceAll("\\.gif$", ".txt"), null);
         if (chosen.isEmpty()) {
             return;
         }

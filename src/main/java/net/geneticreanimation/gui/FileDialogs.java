@@ -17,7 +17,8 @@ import net.geneticreanimation.io.Installation;
 /**
  * The window's dialogs: choosing files and folders, problems, notes and questions. A file to
  * save is never replaced without asking, together with any companion file it writes (a
- * genome's settings). Messages are wrapped to a readable width, so a long path never makes a
+ * genome's settings). Opening starts in the folder last opened from (the runs folder at
+ * first); saving always in the runs folder. Messages are wrapped to a readable width, so a long path never makes a
  * dialog as wide as the screen. Confined to the Event Dispatch Thread.
  */
 final class FileDialogs {
@@ -26,8 +27,13 @@ final class FileDialogs {
 
     private final Component parent;
     /** At first the folder new runs go under, where a run to open most likely is; else the working folder. */
-    private File lastFolder = (Files.isDirectory(Installation.current().runs()) ? Installation.current().runs()
-            : Path.of("")).toAbsolutePath().toFile();
+    private File lastFolder = runsFolder();
+
+    /** The folder new runs go under, if it exists, else the working folder: where files to save are offered. */
+    static File runsFolder() {
+        return (Files.isDirectory(Installation.current().runs()) ? Installation.current().runs()
+                : Path.of("")).toAbsolutePath().toFile();
+    }
 
     FileDialogs(Component parent) {
         this.parent = parent;
@@ -63,7 +69,8 @@ final class FileDialogs {
      */
     Optional<Path> save(String title, FileNameExtensionFilter filter, String extension, UnaryOperator<Path> companion,
                         String suggested, javax.swing.JComponent options) {
-        JFileChooser chooser = new JFileChooser(lastFolder) {
+        // Files to save are offered in the runs folder, never in the folder something was last opened from.
+        JFileChooser chooser = new JFileChooser(runsFolder()) {
             @Override
             public void approveSelection() {
                 Path file = withExtension(getSelectedFile().toPath(), extension);

@@ -14,12 +14,14 @@ import javax.swing.KeyStroke;
  */
 final class HelpMenu {
     /** The model in a few lines; docs/model.md says it all. */
-    static final String MODEL = "A worm of segments joined at their gaps moves along the ground; its brain is a"
+    static final String MODEL = "An animal of boxes joined at their gaps moves along the ground: by default the"
+            + " original's worm of segments, or another body (the setting body: a shipped one, a body file of your"
+            + " own, docs/bodies.md; with evolve-body each genome also shapes its own body). Its brain is a"
             + " Hopfield-style net, every node connected to every node, whose first nodes receive the senses"
-            + " (by default each joint's height) and set each joint's target angle (node value times pi). A"
-            + " genome is the net's weights. Each generation, every worm lives for the life span (4000 steps of"
-            + " 1/60 s by default) and its fitness is how far its front segment travelled, in the original's"
-            + " pixels. The genetic algorithm keeps the elite, then breeds the rest by tournament selection,"
+            + " (by default each joint's height) and set each joint's drive (for a servo, the target angle: node"
+            + " value times pi). A genome is the net's weights. Each generation, every animal lives for the life"
+            + " span (4000 steps of 1/60 s by default) and its fitness is how far its tracked part (the worm's"
+            + " front segment) travelled, in the original's pixels. The genetic algorithm keeps the elite, then breeds the rest by tournament selection,"
             + " crossover and mutation. The same seed gives the same run, bit for bit, on any number of threads.";
     /** The documentation's files, relative to the program's folder. */
     static final List<String> DOCS = List.of("README.md: what the program does, the commands",
@@ -27,7 +29,18 @@ final class HelpMenu {
             "docs/experiments.md: plot, experiments and their reports",
             "docs/results.md: what was measured: against the original, the gaits, the studies",
             "docs/reliability.md: what is guaranteed and how it is tested",
-            "docs/performance.md: speed, and how it is measured");
+            "docs/performance.md: speed, and how it is measured",
+            "docs/bodies.md: the shipped animals and body files of your own",
+            "docs/evolving-bodies.md: evolving the body with the brain",
+            "docs/install.md: installing, and where runs and examples go");
+    /** What the pointer does, which no menu shows. */
+    static final List<String> POINTER = List.of("Mouse wheel over the world: zoom in / out",
+            "Drag the world: move the view off the animal (F follows it again)",
+            "Click a generation in the list or the chart: replay its best",
+            "Click an animal in the whole generation: replay it",
+            "Point at a brain node: its role and value, its joint ringed in the world",
+            "Point at a matrix cell: its weight j->i",
+            "Drag the seek bar: show any step simulated so far");
 
     private HelpMenu() {
     }
@@ -39,7 +52,8 @@ final class HelpMenu {
                 Shortcuts.action("About", null, e -> About.show(parent, version),
                         "The version, where the examples are and where new runs go"),
                 Shortcuts.action("Keys", KeyStroke.getKeyStroke(KeyEvent.VK_F1, 0),
-                        e -> dialogs.note("Keys", keys(shortcuts)), "Every key the window answers to (F1)"),
+                        e -> dialogs.note("Keys", keys(shortcuts) + "\n\nThe pointer:\n" + String.join("\n", POINTER)),
+                        "Every key and mouse gesture the window answers to (F1)"),
                 Shortcuts.action("The model in short", null, e -> dialogs.note("The model in short", MODEL)),
                 Shortcuts.action("Documentation", null, e -> dialogs.note("Documentation",
                         "The documentation is in the program's folder:\n" + String.join("\n", DOCS))));

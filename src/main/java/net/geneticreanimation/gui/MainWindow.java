@@ -140,8 +140,7 @@ final class MainWindow extends JFrame {
         setVisible(true);
         replay.world().requestFocusInWindow();
         request.replay().ifPresent(saved -> {
-            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
-                    + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
+            model.openGenome(Replayable.of(saved), replayingText(saved));
         });
         request.show().ifPresent(history -> {
             model.open(history);
@@ -159,6 +158,12 @@ final class MainWindow extends JFrame {
         } else if (script.active() && request.show().isEmpty()) {
             startRun();
         }
+    }
+
+    /** What the status line says of a genome file replayed: which of its individuals, and whose settings. */
+    static String replayingText(net.geneticreanimation.io.SavedGenome saved) {
+        return "Replaying " + saved.file() + ", its individual " + saved.index() + " (counted from 0; settings: "
+                + saved.settingsSource() + "). Press F5 to evolve with these settings.";
     }
 
     /** Closing while a run evolves here stops it, so the user is asked first (unless scripted). */
@@ -215,8 +220,7 @@ final class MainWindow extends JFrame {
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                         e -> world.setZoom(1)),
-                Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
-                        e -> world.follow())));
+                follow(world)));
         for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
@@ -229,6 +233,21 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
                 Shortcuts.menu("View", KeyEvent.VK_V, view),
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
+    }
+
+    /** F: follow the animal again, named after the body replayed ("Follow the worm", "Follow the animal"). */
+    private Action follow(WorldView world) {
+        Action action = Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
+                e -> world.follow());
+        model.addListener(new ViewerModel.Listener() {
+            @Override
+            public void changed(ViewerModel.Change change) {
+                if (change == ViewerModel.Change.REPLAYED && model.replayed() != null) {
+                    action.putValue(Action.NAME, "Follow the " + model.replayed().config().blueprint().body().singular());
+                }
+            }
+        });
+        return action;
     }
 
     /** A check-box action that shows or hides {@code view}, as its registry entry says, following the model. */

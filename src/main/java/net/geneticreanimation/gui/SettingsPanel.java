@@ -67,7 +67,10 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
                 continue;
             }
             SettingInput field = SettingInput.of(setting);
-            String help = wrapped(setting.help() + " Allowed: " + setting.type().range() + ". On the command line: --"
+            String help = wrapped(field instanceof SettingInput.Choices ? setting.help() + " Tick each one to feed:"
+                    + " they feed the nodes in the order shown by the run, a sense ticked since comes last. On the"
+                    + " command line: --" + setting.key() + ", a comma-separated list."
+                    : setting.help() + " Allowed: " + setting.type().range() + ". On the command line: --"
                     + setting.key() + ".");
             field.component().setToolTipText(help);
             fields.put(setting, field);
@@ -266,8 +269,13 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
         String problem = e.getMessage().substring(Math.min(e.getMessage().length(), origin.length() + 2));
         if (origin.endsWith(" field")) {
             String key = origin.substring(0, origin.length() - " field".length());
-            return problem.startsWith(key + " ") ? new InvalidSettingException(origin,
-                    problem.substring(key.length() + 1)) : e;
+            String own = problem.startsWith(key + " ") ? problem.substring(key.length() + 1) : problem;
+            // The inputs are check boxes here, not a list typed in.
+            if (key.equals(Setting.INPUTS.key()) && own.startsWith("must name at least one of ")) {
+                own = "tick at least one of " + own.substring("must name at least one of ".length())
+                        .replaceAll(",? was empty$", "");
+            }
+            return new InvalidSettingException(origin, own);
         }
         return new InvalidSettingException(Setting.BODY.key() + " field", e.getMessage());
     }

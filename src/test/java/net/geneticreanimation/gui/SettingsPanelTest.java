@@ -106,8 +106,7 @@ class SettingsPanelTest {
         ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("height").doClick();
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("inputs field: must name at least one of height, angles, contact, heading, sine,"
-                        + " was empty");
+                .hasMessage("inputs field: tick at least one of height, angles, contact, heading, sine");
     }
 
     @Test
