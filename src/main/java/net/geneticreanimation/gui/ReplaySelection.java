@@ -34,6 +34,8 @@ final class ReplaySelection {
     private final Events events;
     private final EnumSet<View> shown = EnumSet.noneOf(View.class);
     private Replayable replayed;
+    /** Which individual of its generation {@link #replayed} is (an index into its individuals), or -1 for none of them. */
+    private int replayedIndividual = -1;
     private boolean followNewest = true;
     private boolean held;
 
@@ -119,16 +121,35 @@ final class ReplaySelection {
 
     void replayGeneration(int number) {
         session.generation(number).ifPresent(generation -> replay(Replayable.best(generation, session.identity(),
-                session.runConfig())));
+                session.runConfig()), generation.bestIndex()));
     }
 
-    /** Replays {@code next} from its start. */
+    /**
+     * The user picked individual {@code index} (its position in the generation's file) of
+     * generation {@code number}: replay it, and stop following the newest.
+     */
+    void chooseIndividual(int number, int index) {
+        session.generation(number).ifPresent(generation -> {
+            if (index >= 0 && index < generation.individuals().size()) {
+                setFollowNewest(false);
+                replay(Replayable.individual(generation, index, session.identity(), session.runConfig()), index);
+            }
+        });
+    }
+
+    /** Replays {@code next}, which is none of a generation's individuals, from its start. */
     void replay(Replayable next) {
+        replay(next, -1);
+    }
+
+    /** Replays {@code next}, individual {@code individual} of its generation (-1: none), from its start. */
+    private void replay(Replayable next, int individual) {
         if (!next.canReplay()) {
             events.problem("Cannot replay", ReplayTrack.tooLong(next.config().lifespan(), "replay"));
             return;
         }
         replayed = next;
+        replayedIndividual = ofRunShown(next) ? individual : -1;
         ReplayTrack kept = ofRunShown(next) ? session.keptLife(next.generation(), next.genome()) : null;
         player.play(kept != null ? kept.as(next.caption(), next.recordedFitness()) : next.track(), companionsOf(next));
         events.changed(ViewerModel.Change.REPLAYED);
@@ -151,10 +172,12 @@ final class ReplaySelection {
         }
         RunConfig config = session.runConfig();
         List<Individual> individuals = generation.get().individuals();
-        int best = generation.get().bestIndex();
+        int shownIndex = replayedIndividual >= 0 ? replayedIndividual : generation.get().bestIndex();
         List<ReplayTrack> tracks = new ArrayList<>(individuals.size() - 1);
+        companionIndices.clear();
         for (int i = 0; i < individuals.size(); i++) {
-            if (i != best) {
+            if (i != shownIndex) {
+                companionIndices.add(i);
                 Individual other = individuals.get(i);
                 ReplayTrack kept = session.keptLife(next.generation(), i);
                 tracks.add(kept != null ? kept : new ReplayTrack("", other.genome(), config.physics(),
@@ -164,13 +187,16 @@ final class ReplaySelection {
         return tracks;
     }
 
+    /** Which individual of its generation each companion replayed beside it is, in the player's order. */
+    private final List<Integer> companionIndices = new ArrayList<>();
+
     /** Shows or hides an optional view; showing the whole generation replays the current one with it. */
     void setShown(View view, boolean show) {
         boolean changed = show ? shown.add(view) : shown.remove(view);
         if (changed) {
             events.changed(ViewerModel.Change.VIEWS);
             if (view == View.WHOLE_GENERATION && replayed != null && ofRunShown(replayed)) {
-                replay(replayed);
+                replay(replayed, replayedIndividual);
             }
         }
     }
@@ -207,6 +233,16 @@ final class ReplaySelection {
     /** What is replayed now, or null. */
     Replayable replayed() {
         return replayed;
+    }
+
+    /** Which individual of its generation is replayed (its index in the generation), or -1. */
+    int replayedIndividual() {
+        return replayedIndividual;
+    }
+
+    /** The individual that companion {@code k} (in the order the player was given them) is, or -1. */
+    int companionIndividual(int k) {
+        return k >= 0 && k < companionIndices.size() ? companionIndices.get(k) : -1;
     }
 
     /** The generation of the run shown that is replayed, or -1 (nothing, or a genome from elsewhere). */

@@ -43,6 +43,19 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
         return of(generation.best(), "generation " + generation.number() + ", best", run, generation.number(), config);
     }
 
+    /**
+     * Individual {@code index} of {@code generation} (its position in the generation's file),
+     * captioned with its rank: "generation 3, rank 2 of 10 (#7)", or "best" for the best.
+     */
+    static Replayable individual(Generation generation, int index, RunIdentity run, RunConfig config) {
+        if (index == generation.bestIndex()) {
+            return best(generation, run, config);
+        }
+        return of(generation.individuals().get(index), "generation " + generation.number() + ", rank "
+                + (PopulationRanks.of(generation).rankOf(index) + 1) + " of " + generation.individuals().size() + " (#"
+                + index + ")", run, generation.number(), config);
+    }
+
     /** {@code individual} of {@code run}'s generation {@code number}, captioned "RUN: what". */
     static Replayable of(Individual individual, String what, RunIdentity run, int number, RunConfig config) {
         String caption = run.name().isEmpty() ? what : run.name() + ": " + what;

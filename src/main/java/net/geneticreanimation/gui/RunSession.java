@@ -111,7 +111,7 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
             events.problem("Cannot start", "a run is going; stop it first");
             return;
         }
-        String why = ViewerModel.whyNotNewRunFolder(directory);
+        String why = RunFolderWords.whyNotNew(directory);
         if (why != null) {
             events.problem("Cannot start", why);
             return;

@@ -10,7 +10,6 @@ import java.util.concurrent.ExecutorService;
 import java.util.function.Function;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 
 /**
@@ -208,25 +207,6 @@ final class ViewerModel {
         session.stop();
     }
 
-    /**
-     * Why a new run must not write into {@code directory} ({@link RunFolder#whyNotNew}, in the
-     * window's words), or null: only a new or empty folder will do.
-     */
-    static String whyNotNewRunFolder(Path directory) {
-        return RunFolder.whyNotNew(directory).map(notNew -> directory + ": " + switch (notNew.reason()) {
-            case EMPTY_PATH -> "is no folder; choose a new or empty run folder";
-            case DANGLING_LINK -> "is a link that leads nowhere; choose a new or empty run folder";
-            case NOT_A_FOLDER -> "is a file, not a folder; choose a new or empty run folder";
-            case STALE_START -> "holds the start of a run that never began (" + notNew.detail() + " without its"
-                    + " settings); remove it, or choose a new or empty run folder";
-            case HOLDS_A_RUN -> "already holds a run; choose a new or empty run folder, or open that run"
-                    + " (File > Open run) to look at it or continue it";
-            case HOLDS_OTHER_FILES -> "is not empty (" + notNew.detail() + " is there) and is not a run folder;"
-                    + " a new run needs a new or empty folder, so that it never writes among other files";
-            case UNREADABLE -> "cannot read the folder: " + notNew.detail();
-        }).orElse(null);
-    }
-
     // ---- the replay -------------------------------------------------------------------------
 
     /** The user chose generation {@code number}: replay its best, and stop following the newest. */
@@ -241,6 +221,21 @@ final class ViewerModel {
 
     void replayGeneration(int number) {
         selection.replayGeneration(number);
+    }
+
+    /** See {@link ReplaySelection#chooseIndividual}. */
+    void chooseIndividual(int number, int index) {
+        selection.chooseIndividual(number, index);
+    }
+
+    /** See {@link ReplaySelection#replayedIndividual}. */
+    int replayedIndividual() {
+        return selection.replayedIndividual();
+    }
+
+    /** See {@link ReplaySelection#companionIndividual}. */
+    int companionIndividual(int k) {
+        return selection.companionIndividual(k);
     }
 
     /** Shows or hides an optional view; showing the whole generation replays the current one with it. */
