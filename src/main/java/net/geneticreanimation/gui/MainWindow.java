@@ -42,6 +42,7 @@ final class MainWindow extends JFrame {
     private final GenerationList generationList;
     private final ReplayPanel replay;
     private final ChartView chart;
+    private final PopulationView population;
     private final StatusBar status;
     private final FileActions files;
     private final Action start = Shortcuts.action("Start", KeyStroke.getKeyStroke(KeyEvent.VK_F5, 0), e -> startRun(),
@@ -68,6 +69,7 @@ final class MainWindow extends JFrame {
         this.generationList = new GenerationList(model);
         this.replay = new ReplayPanel(model);
         this.chart = new ChartView(model);
+        this.population = new PopulationView(model);
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         this.script = new Script(request, this, model, chart);
@@ -211,7 +213,7 @@ final class MainWindow extends JFrame {
         WorldView world = replay.world();
         List<Action> view = new ArrayList<>();
         for (View optional : View.values()) {
-            view.add(toggle(optional));
+            view.add(ViewActions.toggle(model, optional));
         }
         view.addAll(Arrays.asList(null,
                 Shortcuts.action("Zoom in", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK),
@@ -220,7 +222,7 @@ final class MainWindow extends JFrame {
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                         e -> world.setZoom(1)),
-                follow(world)));
+                ViewActions.follow(model, world)));
         for (List<Action> menu : List.of(file, evolution, replaying, view)) {
             allActions.addAll(menu);
         }
@@ -233,38 +235,6 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Replay", KeyEvent.VK_R, replaying),
                 Shortcuts.menu("View", KeyEvent.VK_V, view),
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
-    }
-
-    /** F: follow the animal again, named after the body replayed ("Follow the worm", "Follow the animal"). */
-    private Action follow(WorldView world) {
-        Action action = Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
-                e -> world.follow());
-        model.addListener(new ViewerModel.Listener() {
-            @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.REPLAYED && model.replayed() != null) {
-                    action.putValue(Action.NAME, "Follow the " + model.replayed().config().blueprint().body().singular());
-                }
-            }
-        });
-        return action;
-    }
-
-    /** A check-box action that shows or hides {@code view}, as its registry entry says, following the model. */
-    private Action toggle(View view) {
-        Action action = Shortcuts.unlessTyping(view.label(), KeyStroke.getKeyStroke(view.keyCode(), 0),
-                e -> model.setShown(view, !model.shows(view)));
-        action.putValue(Action.SHORT_DESCRIPTION, view.tooltip());
-        action.putValue(Action.SELECTED_KEY, model.shows(view));
-        model.addListener(new ViewerModel.Listener() {
-            @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.VIEWS) {
-                    action.putValue(Action.SELECTED_KEY, model.shows(view));
-                }
-            }
-        });
-        return action;
     }
 
     private JPanel layoutContent() {
@@ -280,7 +250,11 @@ final class MainWindow extends JFrame {
         left.add(generationList);
         // Room for the settings and a scroll bar beside them.
         left.setPreferredSize(new Dimension(Math.max(340, settings.getPreferredSize().width + 20), 600));
-        JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chart);
+        // The population at a glance beside the chart, when shown.
+        JPanel below = new JPanel(new BorderLayout());
+        below.add(chart, BorderLayout.CENTER);
+        below.add(population, BorderLayout.EAST);
+        JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, below);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);
         JPanel content = new JPanel(new BorderLayout());
@@ -381,5 +355,9 @@ final class MainWindow extends JFrame {
 
     ChartView chartView() {
         return chart;
+    }
+
+    PopulationView populationView() {
+        return population;
     }
 }

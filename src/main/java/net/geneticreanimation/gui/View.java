@@ -17,7 +17,11 @@ public enum View implements Keyed {
     BRAIN("brain", "Brain", KeyEvent.VK_B, "The replayed worm's brain at work beside the world"),
     /** Every worm of the replayed generation at once, not its best alone. */
     WHOLE_GENERATION("generation", "Whole generation", KeyEvent.VK_W,
-            "Every worm of the replayed generation at once, the best on top and labelled");
+            "Every worm of the replayed generation at once, the best on top and labelled"),
+    /** The replayed generation at a glance: its fitness histogram, a thumbnail and a table row per individual. */
+    POPULATION("population", "Population", KeyEvent.VK_P,
+            "The replayed generation at a glance: its fitness histogram and every individual, fittest first, as a"
+            + " thumbnail and a table row; click one to replay it");
 
     private final String key;
     private final String label;
