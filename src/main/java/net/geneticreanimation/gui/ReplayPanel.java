@@ -49,6 +49,13 @@ final class ReplayPanel extends JPanel {
         this.model = model;
         this.player = model.player();
         this.world = new WorldView(player::companionFrames);
+        // A click on another animal of the whole generation replays that one.
+        world.onPick(k -> {
+            int individual = model.companionIndividual(player.companionShown(k));
+            if (individual >= 0 && model.replayedGeneration() >= 0) {
+                model.chooseIndividual(model.replayedGeneration(), individual);
+            }
+        });
         this.brain = new BrainView(model, world::setHighlightedJoint);
         player.addView(this::showFrame);
         player.addStateListener(this::refresh);

@@ -217,14 +217,24 @@ final class ReplayPlayer {
      */
     List<ReplayFrame> companionFrames() {
         List<ReplayFrame> frames = new ArrayList<>(companions.size());
-        for (ReplayTrack other : companions) {
+        shownCompanions.clear();
+        for (int t = 0; t < companions.size(); t++) {
+            ReplayTrack other = companions.get(t);
             int ready = other.available();
             if (ready > step || (other.complete() && ready > 0)) {
                 frames.add(other.frame(Math.min(step, ready - 1)));
+                shownCompanions.add(t);
             }
         }
         return frames;
     }
+
+    /** Which track beside the replay frame {@code k} of the latest {@link #companionFrames} is, or -1. */
+    int companionShown(int k) {
+        return k >= 0 && k < shownCompanions.size() ? shownCompanions.get(k) : -1;
+    }
+
+    private final List<Integer> shownCompanions = new ArrayList<>();
 
     /** How many tracks are shown beside the replay. */
     int companions() {

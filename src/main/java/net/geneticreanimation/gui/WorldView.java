@@ -12,6 +12,7 @@ import java.util.List;
 import java.util.function.Supplier;
 import javax.swing.JComponent;
 import net.geneticreanimation.render.WorldPainter;
+import net.geneticreanimation.render.WorldPicking;
 import net.geneticreanimation.sim.ReplayFrame;
 
 /**
@@ -49,6 +50,20 @@ final class WorldView extends JComponent {
     /** The worm's joint ringed (the one the brain node under the pointer drives), or -1. */
     private int highlightedJoint = -1;
 
+    /** Told which of the others was clicked (its position among them). */
+    private java.util.function.IntConsumer onPick = k -> { };
+
+    /** Which of the frames beside the shown one lies under ({@code x}, {@code y}) as drawn now, or -1. */
+    int otherAt(int x, int y) {
+        return WorldPicking.otherAt(painter, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(),
+                panXPx, panYPx, x, y);
+    }
+
+    /** Tells {@code then} which of the others a click picks (its position among the frames beside the shown one). */
+    void onPick(java.util.function.IntConsumer then) {
+        onPick = then;
+    }
+
     /** @param others the frames to draw beside the shown one, at its step */
     WorldView(Supplier<List<ReplayFrame>> others) {
         this.others = others;
@@ -68,6 +83,14 @@ final class WorldView extends JComponent {
             @Override
             public void mouseReleased(MouseEvent e) {
                 dragFrom = null;
+            }
+
+            @Override
+            public void mouseClicked(MouseEvent e) {
+                int k = otherAt(e.getX(), e.getY());
+                if (k >= 0) {
+                    onPick.accept(k);
+                }
             }
         });
         addMouseMotionListener(new MouseAdapter() {

@@ -195,6 +195,44 @@ class KeysAndPointerWindowTest {
                 "the message is drawn");
     }
 
+    /** A real click on another animal of the whole generation replays that one, exactly. */
+    @Test
+    void clickingAnAnimalOfTheWholeGenerationReplaysIt() throws Exception {
+        open(ViewerRequest.showing(RunHistory.read(complete), 1, "test").showingViews(EnumSet.of(View.WHOLE_GENERATION)));
+        ViewerModel model = window.model();
+        await("the newest is replayed", () -> onEdt(() -> model.replayedGeneration() == 3));
+        SwingUtilities.invokeAndWait(() -> model.player().setSpeed(ReplaySpeed.FASTEST));
+        await("the replay and its generation end", () -> onEdt(() -> model.player().atEnd()
+                && model.player().companionFrames().size() == model.player().companions()));
+        WorldView world = onEdt(() -> window.replayPanel().world());
+        // A point of the view over another animal, found as the view draws it now.
+        Point spot = onEdt(() -> {
+            for (int y = 0; y < world.getHeight(); y += 2) {
+                for (int x = 0; x < world.getWidth(); x += 2) {
+                    if (world.otherAt(x, y) >= 0) {
+                        return new Point(x, y);
+                    }
+                }
+            }
+            return null;
+        });
+        check(spot != null, "another animal is in view");
+        check(onEdt(() -> !model.player().playing()), "the replay rests at its end");
+        int expected = onEdt(() -> model.companionIndividual(model.player().companionShown(world.otherAt(spot.x,
+                spot.y))));
+        Point origin = onEdt(world::getLocationOnScreen);
+        robot.mouseMove(origin.x + spot.x, origin.y + spot.y);
+        robot.mousePress(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(java.awt.event.InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+        await("the animal clicked is replayed", () -> onEdt(() -> model.replayedIndividual() == expected));
+        SwingUtilities.invokeAndWait(() -> model.player().setSpeed(ReplaySpeed.FASTEST));
+        await("its replay ends", () -> onEdt(() -> model.player().atEnd()));
+        double recorded = onEdt(() -> model.generation(3).orElseThrow().individuals().get(expected).fitness());
+        double replayed = onEdt(() -> window.replayPanel().world().frame().fitness());
+        check(Double.compare(recorded, replayed) == 0, "replayed " + replayed + " is the recorded " + recorded);
+    }
+
     private static void key(int code) {
         robot.keyPress(code);
         robot.keyRelease(code);
