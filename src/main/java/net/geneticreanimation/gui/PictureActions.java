@@ -119,6 +119,8 @@ final class PictureActions {
         // What the window shows is offered first.
         show.setSelectedIndex(generation.isPresent() && model.shows(View.WHOLE_GENERATION) ? 1 : 0);
         javax.swing.JCheckBox brain = new javax.swing.JCheckBox("with its brain", model.shows(View.BRAIN));
+        javax.swing.JCheckBox debug = new javax.swing.JCheckBox("with debug drawing", model.shows(View.DEBUG));
+        debug.setName("gif debug");
         brain.setName("gif brain");
         javax.swing.JPanel options = new javax.swing.JPanel(new java.awt.GridLayout(0, 1, 0, 2));
         options.setBorder(javax.swing.BorderFactory.createTitledBorder("GIF"));
@@ -127,6 +129,7 @@ final class PictureActions {
         options.add(new javax.swing.JLabel("Shows"));
         options.add(show);
         options.add(brain);
+        options.add(debug);
         Optional<Path> chosen = dialogs.save("Record the replay as a GIF",
                 new FileNameExtensionFilter("GIF animations (*.gif)", "gif"), ".gif", null, gifName(replayed),
                 wrapTop(options));
@@ -146,7 +149,8 @@ final class PictureActions {
             }
         }
         ReplayGif.Options gif = new ReplayGif.Options(size.getSelectedIndex() + 1, others,
-                brain.isSelected() ? net.geneticreanimation.render.NodeRoles.of(replayed.config().blueprint()) : null);
+                brain.isSelected() ? net.geneticreanimation.render.NodeRoles.of(replayed.config().blueprint()) : null,
+                debug.isSelected());
         model.setMessage("Recording " + file + (others.isEmpty() ? "" : ", simulating its generation") + " ...");
         background.submit(() -> {
             String message;

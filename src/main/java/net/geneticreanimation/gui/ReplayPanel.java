@@ -49,6 +49,7 @@ final class ReplayPanel extends JPanel {
         this.model = model;
         this.player = model.player();
         this.world = new WorldView(player::companionFrames);
+        world.setDebug(() -> model.shows(View.DEBUG), player::track);
         // A click on another animal of the whole generation replays that one.
         world.onPick(k -> {
             int individual = model.companionIndividual(player.companionShown(k));

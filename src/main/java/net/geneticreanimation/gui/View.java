@@ -21,7 +21,11 @@ public enum View implements Keyed {
     /** The replayed generation at a glance: its fitness histogram, a thumbnail and a table row per individual. */
     POPULATION("population", "Population", KeyEvent.VK_P,
             "The replayed generation at a glance: its fitness histogram and every individual, fittest first, as a"
-            + " thumbnail and a table row; click one to replay it");
+            + " thumbnail and a table row; click one to replay it"),
+    /** Debug drawing over the world, as the jbox2d testbed's: contacts, centres of mass, joints, the path. */
+    DEBUG("debug", "Debug drawing", KeyEvent.VK_D,
+            "Over the world: contact points, each part's centre of mass, joint anchors and limits, and the tracked"
+            + " part's path");
 
     private final String key;
     private final String label;

@@ -50,6 +50,17 @@ final class WorldView extends JComponent {
     /** The worm's joint ringed (the one the brain node under the pointer drives), or -1. */
     private int highlightedJoint = -1;
 
+    /** Whether debug drawing is shown, and the track whose tracked part's path it draws. */
+    private java.util.function.BooleanSupplier debug = () -> false;
+    private Supplier<net.geneticreanimation.sim.ReplayTrack> debugTrack = () -> null;
+    private final net.geneticreanimation.render.TrackedPath path = new net.geneticreanimation.render.TrackedPath();
+
+    /** Draws the debug overlay while {@code shown} says so, the path of {@code track}'s tracked part with it. */
+    void setDebug(java.util.function.BooleanSupplier shown, Supplier<net.geneticreanimation.sim.ReplayTrack> track) {
+        debug = shown;
+        debugTrack = track;
+    }
+
     /** Told which of the others was clicked (its position among them). */
     private java.util.function.IntConsumer onPick = k -> { };
 
@@ -216,6 +227,13 @@ final class WorldView extends JComponent {
     private void paintWorld(Graphics2D g2) {
         painter.paint(g2, getWidth(), getHeight(), frame, frame == null ? List.of() : others.get(), panXPx, panYPx,
                 highlightedJoint);
+        if (frame != null && debug.getAsBoolean()) {
+            net.geneticreanimation.sim.ReplayTrack track = debugTrack.get();
+            double[] trail = track != null && track.available() > frame.step() ? path.upTo(track, frame.step())
+                    : new double[0];
+            net.geneticreanimation.render.DebugOverlay.paint(g2, painter, getWidth(), getHeight(), frame, panXPx,
+                    panYPx, trail);
+        }
         if (frame != null && panned()) {
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g2.setColor(WorldPainter.TEXT);

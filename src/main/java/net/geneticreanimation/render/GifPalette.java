@@ -68,9 +68,10 @@ final class GifPalette {
     }
 
     /**
-     * The palette of a world beside its brain ({@link BrainPainter}): the world's colours with
-     * fewer blends, and the brain's, blue for -1 and negative weights included, with the blends
-     * of each towards the background and the neutral dark.
+     * The palette of a world beside its brain ({@link BrainPainter}) or under debug drawing
+     * ({@link DebugOverlay}): the world's colours with fewer blends, and the brain's, blue for -1
+     * and negative weights included, and the overlay's, with the blends of each towards the
+     * background and the neutral dark.
      */
     static GifPalette ofWorldAndBrain() {
         Color back = BrainPainter.BACKGROUND;
@@ -79,10 +80,13 @@ final class GifPalette {
         Color positive = BrainPainter.POSITIVE;
         Color needle = BrainPainter.NEEDLE;
         Color label = BrainPainter.LABEL;
-        Color[] colours = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_COLOURS),
-                java.util.stream.Stream.of(neutral, negative, positive, needle, label)).toArray(Color[]::new);
+        Color[] colours = java.util.stream.Stream.of(java.util.Arrays.stream(WORLD_COLOURS),
+                java.util.stream.Stream.of(neutral, negative, positive, needle, label),
+                java.util.Arrays.stream(DebugOverlay.COLOURS)).flatMap(c -> c).toArray(Color[]::new);
         Color[] brain = {neutral, negative, neutral, positive, back, negative, back, positive, back, label,
-            back, needle, neutral, needle, negative, needle, positive, needle};
+            back, needle, neutral, needle, negative, needle, positive, needle,
+            // The debug overlay's colours over the sky.
+            back, DebugOverlay.PATH, back, DebugOverlay.CENTRE, back, DebugOverlay.ANCHOR, back, DebugOverlay.CONTACT};
         Color[] pairs = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_PAIRS),
                 java.util.stream.Stream.of(brain)).toArray(Color[]::new);
         return new GifPalette(colours, pairs, 6);

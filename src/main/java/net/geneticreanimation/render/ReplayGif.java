@@ -28,8 +28,9 @@ public final class ReplayGif {
      * @param scale  image pixels per original pixel: 1 (480 x 160), 2 (960 x 320) or 3 (1440 x 480)
      * @param others the rest of the generation, drawn translucent beside the worm; empty for the worm alone
      * @param brain  the roles of the brain's nodes, to draw it beside the world; null for no brain
+     * @param debug  whether to draw {@link DebugOverlay} over the world
      */
-    public record Options(int scale, java.util.List<ReplayTrack> others, NodeRoles brain) {
+    public record Options(int scale, java.util.List<ReplayTrack> others, NodeRoles brain, boolean debug) {
         /** The worm alone at the original's size. */
         public static final Options ORIGINAL = new Options(1, java.util.List.of(), null);
 
@@ -38,6 +39,11 @@ public final class ReplayGif {
                 throw new IllegalArgumentException("a GIF's scale is 1, 2 or 3, was " + scale);
             }
             others = java.util.List.copyOf(others);
+        }
+
+        /** Without debug drawing. */
+        public Options(int scale, java.util.List<ReplayTrack> others, NodeRoles brain) {
+            this(scale, others, brain, false);
         }
 
         /** The picture's width: the world's, and the brain's square beside it if shown. */
@@ -110,7 +116,9 @@ public final class ReplayGif {
     static byte[] encode(ReplayTrack track, Options options) throws IOException {
         WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
         BrainPainter brain = new BrainPainter();
-        GifPalette palette = options.brain() == null ? GifPalette.ofWorldView() : GifPalette.ofWorldAndBrain();
+        GifPalette palette = options.brain() == null && !options.debug() ? GifPalette.ofWorldView()
+                : GifPalette.ofWorldAndBrain();
+        TrackedPath path = new TrackedPath();
         int worldWidth = WIDTH * options.scale();
         int worldHeight = HEIGHT * options.scale();
         int height = options.height();
@@ -128,6 +136,9 @@ public final class ReplayGif {
                 Graphics2D g = image.createGraphics();
                 ReplayFrame frame = track.frame(step);
                 painter.paint(g, worldWidth, worldHeight, frame, others);
+                if (options.debug()) {
+                    DebugOverlay.paint(g, painter, worldWidth, worldHeight, frame, 0, 0, path.upTo(track, step));
+                }
                 if (height > worldHeight) {
                     g.setColor(WorldPainter.GROUND_FILL);
                     g.fillRect(0, worldHeight, worldWidth, height - worldHeight);

@@ -29,9 +29,7 @@ public final class WorldPicking {
         }
         double zoom = height / painter.viewHeightPx();
         BodyDrawing drawing = BodyDrawing.of(frame.body());
-        WorldPainter.Camera following = WorldPainter.Camera.following(frame.pose(), drawing, width / zoom,
-                painter.viewHeightPx());
-        WorldPainter.Camera camera = new WorldPainter.Camera(following.leftPx() + panXPx, following.topPx() + panYPx);
+        WorldPainter.Camera camera = camera(painter, width, height, frame, drawing, panXPx, panYPx);
         // Back into the world's pixels.
         double wx = camera.leftPx() + x / zoom;
         double wy = camera.topPx() + y / zoom;
@@ -47,6 +45,15 @@ public final class WorldPicking {
             }
         }
         return -1;
+    }
+
+    /** The view {@code painter} paints {@code frame} through, moved by the pan. */
+    static WorldPainter.Camera camera(WorldPainter painter, int width, int height, ReplayFrame frame,
+                                      BodyDrawing drawing, double panXPx, double panYPx) {
+        double zoom = height / painter.viewHeightPx();
+        WorldPainter.Camera following = WorldPainter.Camera.following(frame.pose(), drawing, width / zoom,
+                painter.viewHeightPx());
+        return new WorldPainter.Camera(following.leftPx() + panXPx, following.topPx() + panYPx);
     }
 
     private static boolean covers(ReplayFrame frame, BodyDrawing drawing, double wx, double wy, double slack) {
