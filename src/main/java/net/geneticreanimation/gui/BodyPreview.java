@@ -20,6 +20,8 @@ final class BodyPreview extends JComponent {
     BodyPreview() {
         setName("body preview");
         setPreferredSize(new Dimension(180, 44));
+        // A grid bag short of room lays out minimum sizes: the preview keeps its height.
+        setMinimumSize(new Dimension(120, 44));
     }
 
     /** Shows {@code shown} (null: none can be read from {@code text}). */

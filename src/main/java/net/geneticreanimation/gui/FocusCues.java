@@ -62,6 +62,11 @@ final class FocusCues {
     private static void ring(JComponent c) {
         c.putClientProperty(INSTALLED, Boolean.TRUE);
         Border own = c.getBorder();
+        if (c instanceof AbstractButton button && !button.isBorderPainted() && own != null) {
+            // A check box paints no border of its own: keep its room, draw only the ring.
+            Insets room = own.getBorderInsets(c);
+            own = BorderFactory.createEmptyBorder(room.top, room.left, room.bottom, room.right);
+        }
         c.setBorder(new Ring(own == null ? BorderFactory.createEmptyBorder() : own));
         if (c instanceof AbstractButton button) {
             button.setBorderPainted(true);

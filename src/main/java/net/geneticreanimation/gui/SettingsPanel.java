@@ -85,6 +85,7 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
             labels.put(setting, name);
             if (setting == Setting.BODY) {
                 GridBagConstraints c = constraints(1, row++);
+                c.fill = GridBagConstraints.HORIZONTAL;
                 add(preview, c);
             }
         }
