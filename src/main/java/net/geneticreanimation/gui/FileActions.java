@@ -163,7 +163,7 @@ final class FileActions {
                 throw new InputFileException(file.get(), 0, "holds " + entries.size()
                         + " individual; a population needs at least 2");
             }
-            model.chooseStartPopulation(new RunSession.StartPopulation(file.get(),
+            model.chooseStartPopulation(new StartPopulation(file.get(),
                     entries.stream().map(PopulationFile.Entry::genome).toList(), contents.bytes()));
         } catch (InputFileException e) {
             showProblem("Cannot open", Problems.forPerson(e));

@@ -87,7 +87,7 @@ final class ReplaySelection {
     /** Replays the newest generation's best if following and {@code idle}; under a held pointer only if {@code evenHeld}. */
     private void followNewest(boolean idle, boolean evenHeld) {
         if (followNewest && (evenHeld || !held) && idle) {
-            session.newest().ifPresent(newest -> {
+            session.history().newest().ifPresent(newest -> {
                 if (replayedGeneration() != newest.number()) {
                     replayGeneration(newest.number());
                 }
@@ -109,7 +109,7 @@ final class ReplaySelection {
 
     /** Replays the previous ({@code delta} −1) or next (+1) generation's best. */
     void stepGeneration(int delta) {
-        List<Generation> generations = session.generations();
+        List<Generation> generations = session.history().generations();
         if (generations.isEmpty()) {
             return;
         }
@@ -120,7 +120,7 @@ final class ReplaySelection {
     }
 
     void replayGeneration(int number) {
-        session.generation(number).ifPresent(generation -> replay(Replayable.best(generation, session.identity(),
+        session.history().generation(number).ifPresent(generation -> replay(Replayable.best(generation, session.identity(),
                 session.runConfig()), generation.bestIndex()));
     }
 
@@ -129,7 +129,7 @@ final class ReplaySelection {
      * generation {@code number}: replay it, and stop following the newest.
      */
     void chooseIndividual(int number, int index) {
-        session.generation(number).ifPresent(generation -> {
+        session.history().generation(number).ifPresent(generation -> {
             if (index >= 0 && index < generation.individuals().size()) {
                 setFollowNewest(false);
                 replay(Replayable.individual(generation, index, session.identity(), session.runConfig()), index);
@@ -150,7 +150,7 @@ final class ReplaySelection {
         }
         replayed = next;
         replayedIndividual = ofRunShown(next) ? individual : -1;
-        ReplayTrack kept = ofRunShown(next) ? session.keptLife(next.generation(), next.genome()) : null;
+        ReplayTrack kept = ofRunShown(next) ? session.history().keptLife(next.generation(), next.genome()) : null;
         player.play(kept != null ? kept.as(next.caption(), next.recordedFitness()) : next.track(), companionsOf(next));
         events.changed(ViewerModel.Change.REPLAYED);
         events.replaying(next.caption());
@@ -166,7 +166,7 @@ final class ReplaySelection {
         if (!shown.contains(View.WHOLE_GENERATION) || !ofRunShown(next)) {
             return List.of();
         }
-        Optional<Generation> generation = session.generation(next.generation());
+        Optional<Generation> generation = session.history().generation(next.generation());
         if (generation.isEmpty()) {
             return List.of();
         }
@@ -179,7 +179,7 @@ final class ReplaySelection {
             if (i != shownIndex) {
                 companionIndices.add(i);
                 Individual other = individuals.get(i);
-                ReplayTrack kept = session.keptLife(next.generation(), i);
+                ReplayTrack kept = session.history().keptLife(next.generation(), i);
                 tracks.add(kept != null ? kept : new ReplayTrack("", other.genome(), config.physics(),
                         config.blueprint(), config.lifespan(), other.fitness()));
             }

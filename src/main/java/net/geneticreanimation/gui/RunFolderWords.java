@@ -26,4 +26,20 @@ final class RunFolderWords {
             case UNREADABLE -> "cannot read the folder: " + notNew.detail();
         }).orElse(null);
     }
+
+    /**
+     * Why the run folder {@code folder} cannot be written now, or null. It is claimed and let go
+     * at once, so that a folder another process writes changes nothing here; a run claims it
+     * again for as long as it writes.
+     */
+    static String whyNotClaimed(RunFolder folder) {
+        try {
+            net.geneticreanimation.io.RunClaim.take(folder).close();
+            return null;
+        } catch (net.geneticreanimation.io.RunClaim.Busy e) {
+            return e.getMessage();
+        } catch (java.io.IOException e) {
+            return "cannot write the run folder: " + e.getMessage();
+        }
+    }
 }

@@ -2,14 +2,9 @@ package net.geneticreanimation.gui;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 import java.util.Optional;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.evolution.Genome;
-import net.geneticreanimation.evolution.Individual;
-import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
@@ -60,23 +55,14 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         WATCHED
     }
 
-    /** A population read from a file for the next run to start from. */
-    /** The bytes are the file's as read, kept for the run folder's copy; shared, not copied: read them only. */
-    record StartPopulation(Path file, List<Genome> genomes, byte[] bytes) {
-        StartPopulation {
-            genomes = List.copyOf(genomes);
-        }
-    }
-
     private final String version;
     private final RunControl.Starter starter;
     private final Events events;
-    private final List<Generation> generations = new ArrayList<>();
+    /** The generations of the run shown, its best so far and the newest generation's kept lives. */
+    private final ShownHistory history = new ShownHistory();
     private RunIdentity identity = new RunIdentity(0, null);
     private RunState state = RunState.AT_REST;
     private RunConfig runConfig;
-    private Individual bestSoFar;
-    private int bestSoFarGeneration;
     /** Whether the run shown is one of this program's, cut short, that nobody writes: Continue may take it up. */
     private boolean continuable;
     private boolean awaitingFirst;
@@ -84,15 +70,7 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
     /** The latest run, for the thread that waits for the window to close. */
     private volatile RunControl lastRun;
     private RunWatcher watcher;
-    /** The running evolution's lives, kept only when the replay will soon want them; null if none. */
-    private RecordingLife keptLives;
-    /** The newest generation's lives as the run simulated them, by individual (null where not kept). */
-    private List<ReplayTrack> newestLives = List.of();
-    private int newestLivesGeneration = -1;
-    private int running = -1;
-    private int evaluated;
-    private int evaluations;
-    private double evaluationsPerSecond;
+    private final RunProgress progress = new RunProgress();
     private StartPopulation start;
 
     RunSession(String version, RunControl.Starter starter, Events events) {
@@ -117,9 +95,8 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
             return;
         }
         StartPopulation from = start;
-        if (from != null && from.genomes().get(0).length() != config.genomeLength()) {
-            events.problem("Cannot start", from.file() + " holds genomes of " + from.genomes().get(0).length()
-                    + " weights, but the settings need " + config.genomeLength() + " (" + config.brainSettings() + ")");
+        if (from != null && from.whyNotFor(config) != null) {
+            events.problem("Cannot start", from.whyNotFor(config));
             return;
         }
         RunFolder folder;
@@ -133,10 +110,7 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         events.changed(ViewerModel.Change.START_POPULATION);
         show(config, folder.directory(), List.of(), false, true);
         awaitingFirst = true;
-        RecordingLife lives = keptLives(config);
-        RunStart runStart = RunStart.fresh(config, folder, from == null ? null : from.genomes());
-        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
-        begin(() -> starter.start(next, lives, this),
+        launch(config, RunStart.fresh(config, folder, from == null ? null : from.genomes()), threads,
                 "Evolving into " + folder.directory() + " ...");
     }
 
@@ -153,25 +127,16 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
             events.problem("Nothing to continue", history.completeText());
             return;
         }
-        try {
-            // Claimed and let go at once, so that a folder another process writes changes nothing here;
-            // the run claims it again for as long as it writes.
-            RunClaim.take(history.point().folder()).close();
-        } catch (RunClaim.Busy e) {
-            events.problem("Cannot continue", e.getMessage());
-            return;
-        } catch (IOException e) {
-            events.problem("Cannot continue", "cannot write the run folder: " + e.getMessage());
+        String claim = RunFolderWords.whyNotClaimed(history.point().folder());
+        if (claim != null) {
+            events.problem("Cannot continue", claim);
             return;
         }
         start = null;
         events.changed(ViewerModel.Change.START_POPULATION);
         show(history.config(), history.directory(), history.generations(), false, true);
         awaitingFirst = history.generations().isEmpty();
-        RecordingLife lives = keptLives(history.config());
-        RunStart runStart = RunStart.saved(history.point());
-        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
-        begin(() -> starter.start(next, lives, this),
+        launch(history.config(), RunStart.saved(history.point()), threads,
                 "Continuing " + history.directory() + " at generation " + history.point().nextGeneration()
                         + " of 0.." + (history.config().generations() - 1) + " ...");
     }
@@ -215,64 +180,38 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         return true;
     }
 
-    /**
-     * A life that keeps a generation's worms as they are evaluated, so the newest generation
-     * replays without being simulated again; null if a generation of them would take too much
-     * memory. It keeps them only when told ({@link #keepLives}).
-     */
-    private RecordingLife keptLives(RunConfig config) {
-        keptLives = RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
-                ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
-                : null;
-        return keptLives;
-    }
-
     /** Whether the running evolution keeps its worms' lives from now on (see {@link LifeKeeping}). */
     void keepLives(boolean keep) {
-        if (keptLives != null) {
-            keptLives.keep(keep);
-        }
+        history.keepLives(keep);
     }
 
     private void show(RunConfig config, Path directory, List<Generation> history, boolean cutShort, boolean follow) {
         stopWatching();
         identity = new RunIdentity(identity.serial() + 1, directory);
-        newestLives = List.of();
-        newestLivesGeneration = -1;
-        keptLives = null;
         runConfig = config;
         continuable = cutShort;
         awaitingFirst = false;
-        generations.clear();
-        bestSoFar = null;
-        running = -1;
-        evaluationsPerSecond = 0;
-        history.forEach(this::remember);
+        this.history.clear();
+        progress.reset();
+        history.forEach(this.history::remember);
         events.runShown(follow);
         events.changed(ViewerModel.Change.HISTORY);
     }
 
-    private void begin(java.util.function.Supplier<RunControl> starting, String text) {
+    /** Starts evolving from {@code runStart}, keeping lives for the replay where worth it, saying {@code text}. */
+    private void launch(RunConfig config, RunStart runStart, int threads, String text) {
+        RecordingLife lives = history.recordingFor(config);
+        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
         state = RunState.EVOLVING;
         events.message(StatusLine.note(text));
-        run = starting.get();
+        run = starter.start(next, lives, this);
         lastRun = run;
         events.changed(ViewerModel.Change.RUN_STATE);
         events.changed(ViewerModel.Change.STATUS);
     }
 
-    /** Adds a finished generation and keeps the best so far: the first to reach the top fitness. */
-    private void remember(Generation generation) {
-        generations.add(generation);
-        Individual best = generation.best();
-        if (bestSoFar == null || best.fitness() > bestSoFar.fitness()) {
-            bestSoFar = best;
-            bestSoFarGeneration = generation.number();
-        }
-    }
-
     private void add(Generation generation) {
-        remember(generation);
+        history.remember(generation);
         events.changed(ViewerModel.Change.GENERATION_ADDED);
         boolean first = awaitingFirst;
         awaitingFirst = false;
@@ -311,25 +250,21 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
 
     @Override
     public void generationStarted(int number, int count) {
-        running = number;
-        evaluated = 0;
-        evaluations = count;
+        progress.started(number, count);
         events.changed(ViewerModel.Change.PROGRESS);
         events.changed(ViewerModel.Change.STATUS);
     }
 
     @Override
     public void evaluated(int done) {
-        evaluated = done;
+        progress.evaluated(done);
         events.changed(ViewerModel.Change.PROGRESS);
     }
 
     @Override
     public void generationDone(Generation generation, double rate, List<ReplayTrack> lives) {
-        newestLives = lives;
-        newestLivesGeneration = generation.number();
-        evaluated = evaluations;
-        evaluationsPerSecond = rate;
+        history.keepLives(generation.number(), lives);
+        progress.done(rate);
         add(generation);
         events.changed(ViewerModel.Change.PROGRESS);
         events.changed(ViewerModel.Change.STATUS);
@@ -338,11 +273,11 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
     @Override
     public void ended(Generation last, boolean stopped, String runProblem) {
         run = null;
-        running = -1;
+        progress.ended();
         state = RunState.AT_REST;
-        continuable = generations.size() < runConfig.generations();
-        events.message(StatusLine.ended(generations.size(), stopped, runProblem, best(), identity.folder(),
-                continuable));
+        continuable = history.generations().size() < runConfig.generations();
+        events.message(StatusLine.ended(history.generations().size(), stopped, runProblem, history.best(),
+                identity.folder(), continuable));
         events.changed(ViewerModel.Change.RUN_STATE);
         events.changed(ViewerModel.Change.PROGRESS);
         events.runEnded(last, runProblem);
@@ -395,30 +330,9 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         return identity;
     }
 
-    /** The generations of the run shown, oldest first; unmodifiable, and live. */
-    List<Generation> generations() {
-        return Collections.unmodifiableList(generations);
-    }
-
-    Optional<Generation> generation(int number) {
-        int index = indexOf(number);
-        return index < 0 ? Optional.empty() : Optional.of(generations.get(index));
-    }
-
-    /** The position of generation {@code number} in {@link #generations()}, or -1. */
-    int indexOf(int number) {
-        if (!generations.isEmpty()) {
-            int index = number - generations.get(0).number();
-            if (index >= 0 && index < generations.size() && generations.get(index).number() == number) {
-                return index;
-            }
-        }
-        return -1;
-    }
-
-    /** The newest generation, if any. */
-    Optional<Generation> newest() {
-        return generations.isEmpty() ? Optional.empty() : Optional.of(generations.get(generations.size() - 1));
+    /** The generations of the run shown, its best so far and the newest generation's kept lives. */
+    ShownHistory history() {
+        return history;
     }
 
     RunState state() {
@@ -449,63 +363,20 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         return continuable && !busy() && identity.folder() != null ? Optional.of(identity.folder()) : Optional.empty();
     }
 
-    /** The fittest genome of the run shown so far, and its generation; null before its first generation. */
-    Individual bestSoFar() {
-        return bestSoFar;
-    }
-
-    int bestSoFarGeneration() {
-        return bestSoFarGeneration;
-    }
-
-    StatusLine.Best best() {
-        return bestSoFar == null ? null : new StatusLine.Best(bestSoFar.fitness(), bestSoFarGeneration);
-    }
-
-    /** The generation running now, or -1. */
-    int runningGeneration() {
-        return running;
-    }
-
-    /** Creatures evaluated so far in the running generation, and how many it evaluates. */
-    int evaluated() {
-        return evaluated;
-    }
-
-    int evaluations() {
-        return evaluations;
-    }
-
-    double evaluationsPerSecond() {
-        return evaluationsPerSecond;
+    /** The running generation's progress. */
+    RunProgress counts() {
+        return progress;
     }
 
     /** The running run's progress for the status line, or null unless a run evolves here and a generation runs. */
     StatusLine.Progress progress() {
+        int running = progress.running();
         if (run == null || running < 0) {
             return null;
         }
-        boolean finished = newest().map(g -> g.number() == running).orElse(false);
+        boolean finished = history.newest().map(g -> g.number() == running).orElse(false);
         return new StatusLine.Progress(running, runConfig.generations(), run.paused(), finished,
-                evaluationsPerSecond, best());
-    }
-
-    /** The life of {@code genome} in generation {@code number} as the run simulated it, or null. */
-    ReplayTrack keptLife(int number, Genome genome) {
-        if (number != newestLivesGeneration) {
-            return null;
-        }
-        for (ReplayTrack kept : newestLives) {
-            if (kept != null && kept.genome().equals(genome)) {
-                return kept;
-            }
-        }
-        return null;
-    }
-
-    /** Individual {@code index}'s life in generation {@code number} as the run simulated it, or null. */
-    ReplayTrack keptLife(int number, int index) {
-        return number == newestLivesGeneration && index < newestLives.size() ? newestLives.get(index) : null;
+                progress.evaluationsPerSecond(), history.best());
     }
 
     /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */

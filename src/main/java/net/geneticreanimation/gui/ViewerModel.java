@@ -152,8 +152,8 @@ final class ViewerModel {
         }
         if (KEEPING_DEPENDS_ON.contains(change)) {
             session.keepLives(LifeKeeping.worthKeeping(selection.shows(View.WHOLE_GENERATION),
-                    selection.followsNewest(), player.secondsLeft(), session.evaluations(),
-                    session.evaluationsPerSecond()));
+                    selection.followsNewest(), player.secondsLeft(), session.counts().evaluations(),
+                    session.counts().evaluationsPerSecond()));
         }
         for (Listener listener : List.copyOf(listeners)) {
             listener.changed(change);
@@ -258,11 +258,11 @@ final class ViewerModel {
 
     // ---- the next run's start ---------------------------------------------------------------
 
-    void chooseStartPopulation(RunSession.StartPopulation population) {
+    void chooseStartPopulation(StartPopulation population) {
         session.chooseStartPopulation(population);
     }
 
-    Optional<RunSession.StartPopulation> startPopulation() {
+    Optional<StartPopulation> startPopulation() {
         return session.startPopulation();
     }
 
@@ -275,16 +275,16 @@ final class ViewerModel {
 
     /** The generations of the run shown, oldest first; unmodifiable, and live. */
     List<Generation> generations() {
-        return session.generations();
+        return session.history().generations();
     }
 
     Optional<Generation> generation(int number) {
-        return session.generation(number);
+        return session.history().generation(number);
     }
 
     /** The position of generation {@code number} in {@link #generations()}, or -1. */
     int indexOf(int number) {
-        return session.indexOf(number);
+        return session.history().indexOf(number);
     }
 
     RunSession.RunState state() {
@@ -335,23 +335,23 @@ final class ViewerModel {
 
     /** The fittest genome of the run shown so far, or null before its first generation. */
     Replayable bestSoFar() {
-        return session.bestSoFar() == null ? null : Replayable.of(session.bestSoFar(),
-                "best so far (generation " + session.bestSoFarGeneration() + ")", session.identity(),
-                session.bestSoFarGeneration(), session.runConfig());
+        return session.history().bestSoFar() == null ? null : Replayable.of(session.history().bestSoFar(),
+                "best so far (generation " + session.history().bestSoFarGeneration() + ")", session.identity(),
+                session.history().bestSoFarGeneration(), session.runConfig());
     }
 
     /** The generation running now, or -1. */
     int runningGeneration() {
-        return session.runningGeneration();
+        return session.counts().running();
     }
 
     /** Creatures evaluated so far in the running generation, and how many it evaluates. */
     int evaluated() {
-        return session.evaluated();
+        return session.counts().evaluated();
     }
 
     int evaluations() {
-        return session.evaluations();
+        return session.counts().evaluations();
     }
 
     /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */
