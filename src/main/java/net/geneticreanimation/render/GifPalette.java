@@ -27,11 +27,17 @@ final class GifPalette {
 
     /** A palette holding {@code colours} and the blends of each pair in {@code pairs} (as colours, two by two). */
     GifPalette(Color[] colours, Color[] pairs) {
-        this(colours, pairs, BLEND_STEPS);
+        this(colours, pairs, BLEND_STEPS, false);
     }
 
-    /** As {@link #GifPalette(Color[], Color[])}, with {@code blendSteps} - 1 blends per pair. */
-    private GifPalette(Color[] colours, Color[] pairs, int blendSteps) {
+    /** The index no picture's colour maps to, for pixels a frame leaves as the one before; -1 if none. */
+    private final int transparent;
+
+    /**
+     * As {@link #GifPalette(Color[], Color[])}, with {@code blendSteps} - 1 blends per pair, and
+     * with {@code reserve} one index more that no colour maps to ({@link #transparent()}).
+     */
+    private GifPalette(Color[] colours, Color[] pairs, int blendSteps, boolean reserve) {
         Set<Integer> rgb = new LinkedHashSet<>();
         for (Color c : colours) {
             rgb.add(c.getRGB() & 0xFFFFFF);
@@ -41,10 +47,12 @@ final class GifPalette {
                 rgb.add(blend(pairs[i], pairs[i + 1], step / (double) blendSteps));
             }
         }
-        if (rgb.size() > 256) {
+        if (rgb.size() + (reserve ? 1 : 0) > 256) {
             throw new IllegalArgumentException("a GIF palette holds 256 colours, these make " + rgb.size());
         }
-        int[] entries = rgb.stream().mapToInt(Integer::intValue).toArray();
+        int[] colourEntries = rgb.stream().mapToInt(Integer::intValue).toArray();
+        int[] entries = java.util.Arrays.copyOf(colourEntries, colourEntries.length + (reserve ? 1 : 0));
+        transparent = reserve ? colourEntries.length : -1;
         byte[] r = new byte[entries.length];
         byte[] g = new byte[entries.length];
         byte[] b = new byte[entries.length];
@@ -54,11 +62,11 @@ final class GifPalette {
             b[i] = (byte) entries[i];
         }
         model = new IndexColorModel(8, entries.length, r, g, b);
-        for (int i = 0; i < entries.length; i++) {
-            exact.put(entries[i], (byte) i);
+        for (int i = 0; i < colourEntries.length; i++) {
+            exact.put(colourEntries[i], (byte) i);
         }
         for (int key = 0; key < nearest.length; key++) {
-            nearest[key] = (byte) closest(entries, key);
+            nearest[key] = (byte) closest(colourEntries, key);
         }
     }
 
@@ -89,7 +97,7 @@ final class GifPalette {
             back, DebugOverlay.PATH, back, DebugOverlay.CENTRE, back, DebugOverlay.ANCHOR, back, DebugOverlay.CONTACT};
         Color[] pairs = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_PAIRS),
                 java.util.stream.Stream.of(brain)).toArray(Color[]::new);
-        return new GifPalette(colours, pairs, 6);
+        return new GifPalette(colours, pairs, 6, true);
     }
 
     private static final Color[] WORLD_COLOURS = worldColours();
@@ -152,6 +160,36 @@ final class GifPalette {
 
     int size() {
         return model.getMapSize();
+    }
+
+    /** The index no colour maps to, which a GIF may declare transparent; -1 if this palette has none. */
+    int transparent() {
+        return transparent;
+    }
+
+    /**
+     * {@code frame}, indexed in this palette, with every pixel that is as in {@code previous}
+     * (the frame before, indexed) set to {@link #transparent()}: a GIF that shows frames over
+     * each other draws the same picture, and long runs of one index compress far better.
+     */
+    BufferedImage unchangedTransparent(BufferedImage frame, BufferedImage previous) {
+        int width = frame.getWidth();
+        BufferedImage out = new BufferedImage(width, frame.getHeight(), BufferedImage.TYPE_BYTE_INDEXED, model);
+        byte[] now = new byte[width];
+        byte[] before = new byte[width];
+        for (int y = 0; y < frame.getHeight(); y++) {
+            frame.getRaster().getDataElements(0, y, width, 1, now);
+            previous.getRaster().getDataElements(0, y, width, 1, before);
+            for (int x = 0; x < width; x++) {
+                if (now[x] == before[x]) {
+                    before[x] = (byte) transparent;
+                } else {
+                    before[x] = now[x];
+                }
+            }
+            out.getRaster().setDataElements(0, y, width, 1, before);
+        }
+        return out;
     }
 
     private static int closest(int[] entries, int key) {

@@ -53,6 +53,14 @@ public final class GifWriter implements AutoCloseable {
 
     /** Appends a frame. */
     public void add(BufferedImage image) throws IOException {
+        add(image, -1);
+    }
+
+    /**
+     * Appends a frame drawn over the one before, its pixels of index {@code transparentIndex}
+     * (-1: none) leaving that one's showing.
+     */
+    public void add(BufferedImage image, int transparentIndex) throws IOException {
         if (finished) {
             throw new IllegalStateException("the GIF is finished");
         }
@@ -64,9 +72,9 @@ public final class GifWriter implements AutoCloseable {
         IIOMetadataNode control = child(root, "GraphicControlExtension");
         control.setAttribute("disposalMethod", "none");
         control.setAttribute("userInputFlag", "FALSE");
-        control.setAttribute("transparentColorFlag", "FALSE");
+        control.setAttribute("transparentColorFlag", transparentIndex >= 0 ? "TRUE" : "FALSE");
         control.setAttribute("delayTime", Integer.toString(delayCentiseconds));
-        control.setAttribute("transparentColorIndex", "0");
+        control.setAttribute("transparentColorIndex", Integer.toString(Math.max(0, transparentIndex)));
         if (frames == 0) {
             IIOMetadataNode application = new IIOMetadataNode("ApplicationExtension");
             application.setAttribute("applicationID", "NETSCAPE");

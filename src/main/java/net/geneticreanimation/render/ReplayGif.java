@@ -114,11 +114,17 @@ public final class ReplayGif {
     }
 
     static byte[] encode(ReplayTrack track, Options options) throws IOException {
+        return encode(track, options, true);
+    }
+
+    /** As {@link #encode(ReplayTrack, Options)}; without {@code overPrevious} every frame is drawn whole. */
+    static byte[] encode(ReplayTrack track, Options options, boolean overPrevious) throws IOException {
         WorldPainter painter = new WorldPainter(VIEW_HEIGHT_PX);
         BrainPainter brain = new BrainPainter();
         GifPalette palette = options.brain() == null && !options.debug() ? GifPalette.ofWorldView()
                 : GifPalette.ofWorldAndBrain();
         TrackedPath path = new TrackedPath();
+        BufferedImage previous = null;
         int worldWidth = WIDTH * options.scale();
         int worldHeight = HEIGHT * options.scale();
         int height = options.height();
@@ -150,7 +156,14 @@ public final class ReplayGif {
                     beside.dispose();
                 }
                 g.dispose();
-                gif.add(palette.index(image));
+                BufferedImage indexed = palette.index(image);
+                if (overPrevious && previous != null && palette.transparent() >= 0) {
+                    // Only what changed is drawn over the frame before: the brain's weights stay put.
+                    gif.add(palette.unchangedTransparent(indexed, previous), palette.transparent());
+                } else {
+                    gif.add(indexed);
+                }
+                previous = indexed;
                 if (step == last) {
                     break;
                 }

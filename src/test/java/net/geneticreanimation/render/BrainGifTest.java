@@ -55,4 +55,50 @@ class BrainGifTest {
         assertThat(large.width()).isEqualTo(4 * 480);
         assertThat(new ReplayGif.Options(1, List.of(), null).height()).isEqualTo(ReplayGif.HEIGHT);
     }
+
+    /**
+     * A GIF with the brain draws each frame over the one before, leaving what did not change:
+     * shown as a viewer shows it, every frame is the frame drawn whole, and the file is smaller.
+     */
+    @Test
+    void framesDrawnOverTheOneBeforeShowWhatWholeFramesShow() throws Exception {
+        ReplayTrack track = new ReplayTrack("gif", ReplayTrackTest.genome(4), ReplayTrackTest.PHYSICS,
+                Blueprint.ORIGINAL, 200, Double.NaN);
+        track.simulate();
+        ReplayGif.Options options = new ReplayGif.Options(1, List.of(), NodeRoles.of(Blueprint.ORIGINAL));
+        byte[] over = ReplayGif.encode(track, options, true);
+        byte[] whole = ReplayGif.encode(track, options, false);
+
+        List<BufferedImage> shown = frames(over);
+        List<BufferedImage> drawn = frames(whole);
+        assertThat(shown).hasSameSizeAs(drawn);
+        BufferedImage canvas = new BufferedImage(options.width(), options.height(), BufferedImage.TYPE_INT_RGB);
+        for (int f = 0; f < shown.size(); f++) {
+            java.awt.Graphics2D g = canvas.createGraphics();
+            g.drawImage(shown.get(f), 0, 0, null);
+            g.dispose();
+            BufferedImage expected = drawn.get(f);
+            for (int y = 0; y < canvas.getHeight(); y += 3) {
+                for (int x = 0; x < canvas.getWidth(); x += 3) {
+                    assertThat(canvas.getRGB(x, y) & 0xFFFFFF).as("frame %d at %d, %d", f, x, y)
+                            .isEqualTo(expected.getRGB(x, y) & 0xFFFFFF);
+                }
+            }
+        }
+        assertThat(over.length).as("bytes drawn over the one before").isLessThan(whole.length);
+    }
+
+    private static List<BufferedImage> frames(byte[] gif) throws IOException {
+        javax.imageio.ImageReader reader = ImageIO.getImageReadersByFormatName("gif").next();
+        try (javax.imageio.stream.ImageInputStream in = ImageIO.createImageInputStream(new ByteArrayInputStream(gif))) {
+            reader.setInput(in);
+            List<BufferedImage> frames = new java.util.ArrayList<>();
+            for (int i = 0; i < reader.getNumImages(true); i++) {
+                frames.add(reader.read(i));
+            }
+            return frames;
+        } finally {
+            reader.dispose();
+        }
+    }
 }
