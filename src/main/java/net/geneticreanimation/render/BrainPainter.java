@@ -51,8 +51,8 @@ public final class BrainPainter {
      */
     public static final int MATRIX_FROM_NODES = 9;
     private static final int LINE_PX = 12;
-    /** The height the legend takes at the bottom of the view. */
-    public static final int LEGEND_HEIGHT_PX = LEGEND.length * LINE_PX + 4;
+    /** The height the legend takes at the bottom of the view, with room for its last line's descenders at any scale. */
+    public static final int LEGEND_HEIGHT_PX = LEGEND.length * LINE_PX + 8;
 
     /** Where node {@code i} of {@code nodes} sits in a {@code width} x {@code height} view. */
     public static Point2D.Double nodeCentre(int i, int nodes, int width, int height) {
