@@ -20,7 +20,8 @@ import net.geneticreanimation.render.PopulationPainter;
  * The population at a glance (View > Population, P): the fitness histogram of the generation
  * replayed (or the newest), and every one of its individuals, fittest first, as a thumbnail of
  * its own body ({@link PopulationGrid}) and as a table row (rank, number in the generation's
- * file, fitness, and the body's size when the body evolves). Clicking a thumbnail or a row
+ * file, fitness, the gait once the individual has been replayed to its end, and the body's
+ * size when the body evolves). Clicking a thumbnail or a row
  * replays that individual exactly. All of it is read from the run's files: nothing is
  * simulated here. Confined to the Event Dispatch Thread.
  */
@@ -32,6 +33,8 @@ final class PopulationView extends JPanel {
     private final JTable rowsTable = new JTable(table);
     private PopulationRows rows;
     private RunIdentity rowsOf;
+    /** The gaits known of the rows' individuals, by rank: those replayed to their end here. */
+    private final java.util.Map<Integer, String> gaits = new java.util.HashMap<>();
     private boolean quiet;
 
     PopulationView(ViewerModel model) {
@@ -58,6 +61,7 @@ final class PopulationView extends JPanel {
         add(tabs, BorderLayout.CENTER);
         setPreferredSize(new Dimension(380, 300));
         setVisible(model.shows(View.POPULATION));
+        model.player().addStateListener(this::noteGait);
         model.addListener(new ViewerModel.Listener() {
             @Override
             public void changed(ViewerModel.Change change) {
@@ -95,6 +99,7 @@ final class PopulationView extends JPanel {
                 || !model.runIdentity().equals(rowsOf)) {
             rows = PopulationRows.of(generation.get(), model.runConfig().blueprint());
             rowsOf = model.runIdentity();
+            gaits.clear();
             table.fireTableStructureChanged();
         }
         int marked = rows == null || model.replayedGeneration() != rows.generation() || model.replayedIndividual() < 0
@@ -111,6 +116,34 @@ final class PopulationView extends JPanel {
         } finally {
             quiet = false;
         }
+    }
+
+    /**
+     * Once the individual replayed has been replayed to its end, its gait is known: read from
+     * the replay's recorded steps (nothing is simulated again), and shown in its row.
+     */
+    private void noteGait() {
+        net.geneticreanimation.sim.ReplayTrack track = model.player().track();
+        if (rows == null || track == null || !track.complete() || model.replayedIndividual() < 0
+                || model.replayedGeneration() != rows.generation() || model.runConfig() == null) {
+            return;
+        }
+        int rank = rows.ranks().rankOf(model.replayedIndividual());
+        if (gaits.containsKey(rank)) {
+            return;
+        }
+        net.geneticreanimation.sim.Gait gait = new net.geneticreanimation.sim.Gait(track.frame(0).body(),
+                model.runConfig().blueprint().body(), model.runConfig().physics().joint());
+        for (int step = 0; step <= track.lastStep(); step++) {
+            gait.observe(track.frame(step).pose());
+        }
+        gaits.put(rank, gait.name());
+        table.fireTableRowsUpdated(rank, rank);
+    }
+
+    /** The gait shown for the row ranked {@code rank}, or empty until it is known. */
+    String gaitOf(int rank) {
+        return gaits.getOrDefault(rank, "");
     }
 
     private void pick(int rank) {
@@ -158,12 +191,12 @@ final class PopulationView extends JPanel {
 
         @Override
         public int getColumnCount() {
-            return rows != null && rows.evolves() ? 4 : 3;
+            return rows != null && rows.evolves() ? 5 : 4;
         }
 
         @Override
         public String getColumnName(int column) {
-            return new String[] {"rank", "#", "fitness", "body size"}[column];
+            return new String[] {"rank", "#", "fitness", "gait", "body size"}[column];
         }
 
         @Override
@@ -173,6 +206,7 @@ final class PopulationView extends JPanel {
                 case 0 -> row + 1;
                 case 1 -> rows.indexAt(row);
                 case 2 -> Double.isNaN(fitness) ? "broke" : String.format(java.util.Locale.ROOT, "%.2f", fitness);
+                case 3 -> gaitOf(row);
                 default -> rows.size(row);
             };
         }

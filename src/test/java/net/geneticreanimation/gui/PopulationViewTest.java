@@ -75,9 +75,9 @@ class PopulationViewTest {
         PopulationView view = everyoneIsListedSortedAndPickable(evolving, 100);
         long distinct = view.rows().cells().stream().map(PopulationPainter.Cell::body).distinct().count();
         assertThat(distinct).as("distinct bodies among 100").isGreaterThan(50);
-        assertThat(view.table().getColumnCount()).isEqualTo(4);
-        assertThat(view.table().getColumnName(3)).isEqualTo("body size");
-        assertThat(String.valueOf(view.table().getValueAt(0, 3))).matches("x\\d\\.\\d\\d");
+        assertThat(view.table().getColumnCount()).isEqualTo(5);
+        assertThat(view.table().getColumnName(4)).isEqualTo("body size");
+        assertThat(String.valueOf(view.table().getValueAt(0, 4))).matches("x\\d\\.\\d\\d");
     }
 
     private static PopulationView everyoneIsListedSortedAndPickable(RunHistory history, int population) {
@@ -104,6 +104,11 @@ class PopulationViewTest {
         assertThat(hand.model.player().track().complete()).isTrue();
         assertThat(Double.compare(hand.model.player().track().finalScore().fitness(),
                 generation.individuals().get(rows.indexAt(rank)).fitness())).isZero();
+        // Replayed to its end, its gait is known and shown in its row; the others' are not yet.
+        hand.playToEnd(100_000);
+        assertThat(net.geneticreanimation.sim.Gait.NAMES).contains(view.gaitOf(rank));
+        assertThat(view.table().getValueAt(rank, 3)).isEqualTo(view.gaitOf(rank));
+        assertThat(view.gaitOf(rank == 0 ? 1 : 0)).isEmpty();
         return view;
     }
 }
