@@ -36,8 +36,16 @@ final class BrainView extends JComponent {
         this.model = model;
         this.onJoint = onJoint;
         setName("brain");
-        setPreferredSize(new Dimension(240, 240));
         setMinimumSize(new Dimension(160, 160));
+        // A square as tall as the room it is given: its width follows its height.
+        addComponentListener(new java.awt.event.ComponentAdapter() {
+            @Override
+            public void componentResized(java.awt.event.ComponentEvent e) {
+                if (Math.abs(getWidth() - getPreferredSize().width) > 1) {
+                    revalidate();
+                }
+            }
+        });
         setOpaque(true);
         // Registers the view with the tooltip manager; the text comes from getToolTipText(MouseEvent).
         setToolTipText("");
@@ -61,6 +69,17 @@ final class BrainView extends JComponent {
         });
     }
 
+    /**
+     * A square as tall as the view is (at least 240 px before it is laid out), never wider than
+     * half of its parent, so the world keeps the larger share.
+     */
+    @Override
+    public Dimension getPreferredSize() {
+        int side = getHeight() > 0 ? getHeight() : 240;
+        int half = getParent() == null || getParent().getWidth() == 0 ? side : getParent().getWidth() / 2;
+        return new Dimension(Math.max(160, Math.min(side, half)), side);
+    }
+
     ReplayFrame frame() {
         return frame;
     }
@@ -79,13 +98,23 @@ final class BrainView extends JComponent {
         return describe(event.getX(), event.getY());
     }
 
-    /** What the node at ({@code x}, {@code y}) is for, and its value now; null where there is none. */
+    /**
+     * What the node at ({@code x}, {@code y}) is for, and its value now, or in a matrix the weight
+     * of the cell there (j->i); null where there is none.
+     */
     String describe(int x, int y) {
         Replayable replayed = model.replayed();
         if (replayed == null) {
             return null;
         }
         int nodes = replayed.config().blueprint().brain().nodes();
+        java.util.Optional<int[]> weight = BrainPainter.weightAt(x, y, nodes, getWidth(), getHeight());
+        if (weight.isPresent()) {
+            int to = weight.get()[0];
+            int from = weight.get()[1];
+            return String.format(java.util.Locale.ROOT, "weight from node %d to node %d: %+.3f", from, to,
+                    brainWeights(replayed).gene(to * nodes + from));
+        }
         int node = BrainPainter.nodeAt(x, y, nodes, getWidth(), getHeight());
         if (node < 0) {
             return null;

@@ -42,6 +42,7 @@ final class MainWindow extends JFrame {
     private final GenerationList generationList;
     private final ReplayPanel replay;
     private final ChartView chart;
+    private final PopulationView population;
     private final StatusBar status;
     private final FileActions files;
     private final CardActions cards;
@@ -70,6 +71,7 @@ final class MainWindow extends JFrame {
         this.generationList = new GenerationList(model);
         this.replay = new ReplayPanel(model);
         this.chart = new ChartView(model);
+        this.population = new PopulationView(model);
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         this.script = new Script(request, this, model, chart);
@@ -133,9 +135,12 @@ final class MainWindow extends JFrame {
         cards.acceptDrops(getRootPane());
         Shortcuts.reserve(getContentPane(), allActions);
         Shortcuts.bindOtherKeys(getRootPane(), allActions);
+        FocusCues.install(getContentPane());
         runStateChanged();
         setMinimumSize(new Dimension(900, 600));
-        setSize(1200, 780);
+        // Never larger than the screen's room for windows (1366 x 768 leaves less than 780 px).
+        java.awt.Rectangle room = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+        setSize(Math.max(900, Math.min(1200, room.width)), Math.max(600, Math.min(780, room.height)));
         setLocationByPlatform(true);
     }
 
@@ -144,8 +149,7 @@ final class MainWindow extends JFrame {
         setVisible(true);
         replay.world().requestFocusInWindow();
         request.replay().ifPresent(saved -> {
-            model.openGenome(Replayable.of(saved), "Replaying " + saved.file() + " #" + saved.index()
-                    + " (settings: " + saved.settingsSource() + "). Press F5 to evolve with these settings.");
+            model.openGenome(Replayable.of(saved), replayingText(saved));
         });
         request.show().ifPresent(history -> {
             model.open(history);
@@ -163,6 +167,12 @@ final class MainWindow extends JFrame {
         } else if (script.active() && request.show().isEmpty()) {
             startRun();
         }
+    }
+
+    /** What the status line says of a genome file replayed: which of its individuals, and whose settings. */
+    static String replayingText(net.geneticreanimation.io.SavedGenome saved) {
+        return "Replaying " + saved.file() + ", its individual " + saved.index() + " (counted from 0; settings: "
+                + saved.settingsSource() + "). Press F5 to evolve with these settings.";
     }
 
     /** Closing while a run evolves here stops it, so the user is asked first (unless scripted). */
@@ -212,7 +222,7 @@ final class MainWindow extends JFrame {
         WorldView world = replay.world();
         List<Action> view = new ArrayList<>();
         for (View optional : View.values()) {
-            view.add(toggle(optional));
+            view.add(ViewActions.toggle(model, optional));
         }
         view.addAll(Arrays.asList(null,
                 Shortcuts.action("Zoom in", KeyStroke.getKeyStroke(KeyEvent.VK_EQUALS, InputEvent.CTRL_DOWN_MASK),
@@ -221,8 +231,7 @@ final class MainWindow extends JFrame {
                         e -> world.zoomBy(1 / 1.25)),
                 Shortcuts.action("Original size", KeyStroke.getKeyStroke(KeyEvent.VK_0, InputEvent.CTRL_DOWN_MASK),
                         e -> world.setZoom(1)),
-                Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
-                        e -> world.follow())));
+                ViewActions.follow(model, world)));
         List<Action> body = bodies.actions();
         for (List<Action> menu : List.of(file, evolution, replaying, view, body)) {
             allActions.addAll(menu);
@@ -239,29 +248,24 @@ final class MainWindow extends JFrame {
                 Shortcuts.menu("Help", KeyEvent.VK_H, help));
     }
 
-    /** A check-box action that shows or hides {@code view}, as its registry entry says, following the model. */
-    private Action toggle(View view) {
-        Action action = Shortcuts.unlessTyping(view.label(), KeyStroke.getKeyStroke(view.keyCode(), 0),
-                e -> model.setShown(view, !model.shows(view)));
-        action.putValue(Action.SHORT_DESCRIPTION, view.tooltip());
-        action.putValue(Action.SELECTED_KEY, model.shows(view));
-        model.addListener(new ViewerModel.Listener() {
-            @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.VIEWS) {
-                    action.putValue(Action.SELECTED_KEY, model.shows(view));
-                }
-            }
-        });
-        return action;
-    }
-
     private JPanel layoutContent() {
-        JPanel left = new JPanel(new BorderLayout());
-        left.add(settings, BorderLayout.NORTH);
-        left.add(generationList, BorderLayout.CENTER);
-        left.setPreferredSize(new Dimension(340, 600));
-        JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, chart);
+        // The settings scroll when the window is too low for them and the list's rows at once.
+        javax.swing.JScrollPane settingsScroll = new javax.swing.JScrollPane(settings,
+                javax.swing.JScrollPane.VERTICAL_SCROLLBAR_AS_NEEDED, javax.swing.JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
+        settingsScroll.setName("settings scroll");
+        settingsScroll.setBorder(null);
+        settingsScroll.getVerticalScrollBar().setUnitIncrement(16);
+        settingsScroll.setMinimumSize(new Dimension(0, 120));
+        JPanel left = new JPanel(new StackLayout());
+        left.add(settingsScroll);
+        left.add(generationList);
+        // Room for the settings and a scroll bar beside them.
+        left.setPreferredSize(new Dimension(Math.max(340, settings.getPreferredSize().width + 20), 600));
+        // The population at a glance beside the chart, when shown.
+        JPanel below = new JPanel(new BorderLayout());
+        below.add(chart, BorderLayout.CENTER);
+        below.add(population, BorderLayout.EAST);
+        JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, below);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);
         JPanel content = new JPanel(new BorderLayout());
@@ -376,5 +380,9 @@ final class MainWindow extends JFrame {
 
     ChartView chartView() {
         return chart;
+    }
+
+    PopulationView populationView() {
+        return population;
     }
 }

@@ -10,7 +10,6 @@ import java.util.concurrent.ExecutorService;
 import java.util.function.Function;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
-import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 
 /**
@@ -153,8 +152,8 @@ final class ViewerModel {
         }
         if (KEEPING_DEPENDS_ON.contains(change)) {
             session.keepLives(LifeKeeping.worthKeeping(selection.shows(View.WHOLE_GENERATION),
-                    selection.followsNewest(), player.secondsLeft(), session.evaluations(),
-                    session.evaluationsPerSecond()));
+                    selection.followsNewest(), player.secondsLeft(), session.counts().evaluations(),
+                    session.counts().evaluationsPerSecond()));
         }
         for (Listener listener : List.copyOf(listeners)) {
             listener.changed(change);
@@ -208,25 +207,6 @@ final class ViewerModel {
         session.stop();
     }
 
-    /**
-     * Why a new run must not write into {@code directory} ({@link RunFolder#whyNotNew}, in the
-     * window's words), or null: only a new or empty folder will do.
-     */
-    static String whyNotNewRunFolder(Path directory) {
-        return RunFolder.whyNotNew(directory).map(notNew -> directory + ": " + switch (notNew.reason()) {
-            case EMPTY_PATH -> "is no folder; choose a new or empty run folder";
-            case DANGLING_LINK -> "is a link that leads nowhere; choose a new or empty run folder";
-            case NOT_A_FOLDER -> "is a file, not a folder; choose a new or empty run folder";
-            case STALE_START -> "holds the start of a run that never began (" + notNew.detail() + " without its"
-                    + " settings); remove it, or choose a new or empty run folder";
-            case HOLDS_A_RUN -> "already holds a run; choose a new or empty run folder, or open that run"
-                    + " (File > Open run) to look at it or continue it";
-            case HOLDS_OTHER_FILES -> "is not empty (" + notNew.detail() + " is there) and is not a run folder;"
-                    + " a new run needs a new or empty folder, so that it never writes among other files";
-            case UNREADABLE -> "cannot read the folder: " + notNew.detail();
-        }).orElse(null);
-    }
-
     // ---- the replay -------------------------------------------------------------------------
 
     /** The user chose generation {@code number}: replay its best, and stop following the newest. */
@@ -241,6 +221,21 @@ final class ViewerModel {
 
     void replayGeneration(int number) {
         selection.replayGeneration(number);
+    }
+
+    /** See {@link ReplaySelection#chooseIndividual}. */
+    void chooseIndividual(int number, int index) {
+        selection.chooseIndividual(number, index);
+    }
+
+    /** See {@link ReplaySelection#replayedIndividual}. */
+    int replayedIndividual() {
+        return selection.replayedIndividual();
+    }
+
+    /** See {@link ReplaySelection#companionIndividual}. */
+    int companionIndividual(int k) {
+        return selection.companionIndividual(k);
     }
 
     /** Shows or hides an optional view; showing the whole generation replays the current one with it. */
@@ -263,11 +258,11 @@ final class ViewerModel {
 
     // ---- the next run's start ---------------------------------------------------------------
 
-    void chooseStartPopulation(RunSession.StartPopulation population) {
+    void chooseStartPopulation(StartPopulation population) {
         session.chooseStartPopulation(population);
     }
 
-    Optional<RunSession.StartPopulation> startPopulation() {
+    Optional<StartPopulation> startPopulation() {
         return session.startPopulation();
     }
 
@@ -280,16 +275,16 @@ final class ViewerModel {
 
     /** The generations of the run shown, oldest first; unmodifiable, and live. */
     List<Generation> generations() {
-        return session.generations();
+        return session.history().generations();
     }
 
     Optional<Generation> generation(int number) {
-        return session.generation(number);
+        return session.history().generation(number);
     }
 
     /** The position of generation {@code number} in {@link #generations()}, or -1. */
     int indexOf(int number) {
-        return session.indexOf(number);
+        return session.history().indexOf(number);
     }
 
     RunSession.RunState state() {
@@ -340,23 +335,23 @@ final class ViewerModel {
 
     /** The fittest genome of the run shown so far, or null before its first generation. */
     Replayable bestSoFar() {
-        return session.bestSoFar() == null ? null : Replayable.of(session.bestSoFar(),
-                "best so far (generation " + session.bestSoFarGeneration() + ")", session.identity(),
-                session.bestSoFarGeneration(), session.runConfig());
+        return session.history().bestSoFar() == null ? null : Replayable.of(session.history().bestSoFar(),
+                "best so far (generation " + session.history().bestSoFarGeneration() + ")", session.identity(),
+                session.history().bestSoFarGeneration(), session.runConfig());
     }
 
     /** The generation running now, or -1. */
     int runningGeneration() {
-        return session.runningGeneration();
+        return session.counts().running();
     }
 
     /** Creatures evaluated so far in the running generation, and how many it evaluates. */
     int evaluated() {
-        return session.evaluated();
+        return session.counts().evaluated();
     }
 
     int evaluations() {
-        return session.evaluations();
+        return session.counts().evaluations();
     }
 
     /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */

@@ -27,19 +27,32 @@ final class GifPalette {
 
     /** A palette holding {@code colours} and the blends of each pair in {@code pairs} (as colours, two by two). */
     GifPalette(Color[] colours, Color[] pairs) {
+        this(colours, pairs, BLEND_STEPS, false);
+    }
+
+    /** The index no picture's colour maps to, for pixels a frame leaves as the one before; -1 if none. */
+    private final int transparent;
+
+    /**
+     * As {@link #GifPalette(Color[], Color[])}, with {@code blendSteps} - 1 blends per pair, and
+     * with {@code reserve} one index more that no colour maps to ({@link #transparent()}).
+     */
+    private GifPalette(Color[] colours, Color[] pairs, int blendSteps, boolean reserve) {
         Set<Integer> rgb = new LinkedHashSet<>();
         for (Color c : colours) {
             rgb.add(c.getRGB() & 0xFFFFFF);
         }
         for (int i = 0; i + 1 < pairs.length; i += 2) {
-            for (int step = 1; step < BLEND_STEPS; step++) {
-                rgb.add(blend(pairs[i], pairs[i + 1], step / (double) BLEND_STEPS));
+            for (int step = 1; step < blendSteps; step++) {
+                rgb.add(blend(pairs[i], pairs[i + 1], step / (double) blendSteps));
             }
         }
-        if (rgb.size() > 256) {
+        if (rgb.size() + (reserve ? 1 : 0) > 256) {
             throw new IllegalArgumentException("a GIF palette holds 256 colours, these make " + rgb.size());
         }
-        int[] entries = rgb.stream().mapToInt(Integer::intValue).toArray();
+        int[] colourEntries = rgb.stream().mapToInt(Integer::intValue).toArray();
+        int[] entries = java.util.Arrays.copyOf(colourEntries, colourEntries.length + (reserve ? 1 : 0));
+        transparent = reserve ? colourEntries.length : -1;
         byte[] r = new byte[entries.length];
         byte[] g = new byte[entries.length];
         byte[] b = new byte[entries.length];
@@ -49,16 +62,54 @@ final class GifPalette {
             b[i] = (byte) entries[i];
         }
         model = new IndexColorModel(8, entries.length, r, g, b);
-        for (int i = 0; i < entries.length; i++) {
-            exact.put(entries[i], (byte) i);
+        for (int i = 0; i < colourEntries.length; i++) {
+            exact.put(colourEntries[i], (byte) i);
         }
         for (int key = 0; key < nearest.length; key++) {
-            nearest[key] = (byte) closest(entries, key);
+            nearest[key] = (byte) closest(colourEntries, key);
         }
     }
 
     /** The palette of {@link WorldPainter}'s pictures. */
     static GifPalette ofWorldView() {
+        return new GifPalette(WORLD_COLOURS, WORLD_PAIRS);
+    }
+
+    /**
+     * The palette of a world beside its brain ({@link BrainPainter}) or under debug drawing
+     * ({@link DebugOverlay}): the world's colours with fewer blends, and the brain's, blue for -1
+     * and negative weights included, and the overlay's, with the blends of each towards the
+     * background and the neutral dark.
+     */
+    static GifPalette ofWorldAndBrain() {
+        Color back = BrainPainter.BACKGROUND;
+        Color neutral = BrainPainter.NEUTRAL;
+        Color negative = BrainPainter.NEGATIVE;
+        Color positive = BrainPainter.POSITIVE;
+        Color needle = BrainPainter.NEEDLE;
+        Color label = BrainPainter.LABEL;
+        Color[] colours = java.util.stream.Stream.of(java.util.Arrays.stream(WORLD_COLOURS),
+                java.util.stream.Stream.of(neutral, negative, positive, needle, label),
+                java.util.Arrays.stream(DebugOverlay.COLOURS)).flatMap(c -> c).toArray(Color[]::new);
+        Color[] brain = {neutral, negative, neutral, positive, back, negative, back, positive, back, label,
+            back, needle, neutral, needle, negative, needle, positive, needle,
+            // The debug overlay's colours over the sky.
+            back, DebugOverlay.PATH, back, DebugOverlay.CENTRE, back, DebugOverlay.ANCHOR, back, DebugOverlay.CONTACT};
+        Color[] pairs = java.util.stream.Stream.concat(java.util.Arrays.stream(WORLD_PAIRS),
+                java.util.stream.Stream.of(brain)).toArray(Color[]::new);
+        return new GifPalette(colours, pairs, 6, true);
+    }
+
+    private static final Color[] WORLD_COLOURS = worldColours();
+    private static final Color[] WORLD_PAIRS = worldPairs();
+
+    private static Color[] worldColours() {
+        return new Color[] {WorldPainter.BACKGROUND, WorldPainter.GROUND_FILL, WorldPainter.GROUND_OUTLINE,
+            WorldPainter.WORM_FILL, WorldPainter.WORM_OUTLINE, WorldPainter.TEXT, WorldPainter.JOINT,
+            WorldPainter.MUSCLE_RELAXED, WorldPainter.MUSCLE_CONTRACTED, WorldPainter.BRISTLE};
+    }
+
+    private static Color[] worldPairs() {
         Color background = WorldPainter.BACKGROUND;
         Color groundFill = WorldPainter.GROUND_FILL;
         Color groundLine = WorldPainter.GROUND_OUTLINE;
@@ -71,15 +122,13 @@ final class GifPalette {
         Color relaxed = WorldPainter.MUSCLE_RELAXED;
         Color contracted = WorldPainter.MUSCLE_CONTRACTED;
         Color bristle = WorldPainter.BRISTLE;
-        return new GifPalette(new Color[] {background, groundFill, groundLine, wormFill, wormLine, text, joint,
-                        relaxed, contracted, bristle},
-                new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
+        return new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
                         groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
                         background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
                         groundLine, wormFill, groundFill, text, wormFill, text,
                         joint, wormFill, joint, background, joint, groundFill, joint, wormLine,
                         // The muscles' range of contraction, and the bristles on the sky and the ground.
-                        relaxed, contracted, bristle, background, bristle, groundFill});
+                        relaxed, contracted, bristle, background, bristle, groundFill};
     }
 
     /** {@code image}, an RGB picture, as an indexed picture in this palette. */
@@ -111,6 +160,36 @@ final class GifPalette {
 
     int size() {
         return model.getMapSize();
+    }
+
+    /** The index no colour maps to, which a GIF may declare transparent; -1 if this palette has none. */
+    int transparent() {
+        return transparent;
+    }
+
+    /**
+     * {@code frame}, indexed in this palette, with every pixel that is as in {@code previous}
+     * (the frame before, indexed) set to {@link #transparent()}: a GIF that shows frames over
+     * each other draws the same picture, and long runs of one index compress far better.
+     */
+    BufferedImage unchangedTransparent(BufferedImage frame, BufferedImage previous) {
+        int width = frame.getWidth();
+        BufferedImage out = new BufferedImage(width, frame.getHeight(), BufferedImage.TYPE_BYTE_INDEXED, model);
+        byte[] now = new byte[width];
+        byte[] before = new byte[width];
+        for (int y = 0; y < frame.getHeight(); y++) {
+            frame.getRaster().getDataElements(0, y, width, 1, now);
+            previous.getRaster().getDataElements(0, y, width, 1, before);
+            for (int x = 0; x < width; x++) {
+                if (now[x] == before[x]) {
+                    before[x] = (byte) transparent;
+                } else {
+                    before[x] = now[x];
+                }
+            }
+            out.getRaster().setDataElements(0, y, width, 1, before);
+        }
+        return out;
     }
 
     private static int closest(int[] entries, int key) {
