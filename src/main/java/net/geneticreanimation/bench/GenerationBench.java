@@ -52,8 +52,7 @@ public final class GenerationBench {
     public Figures run(int population, int lifespan, int repetitions, int threads)
             throws IOException, InterruptedException, InputFileException {
         GaSettings base = settings.ga();
-        GaSettings ga = new GaSettings(population, base.crossoverRate(), base.mutationRate(),
-                base.tournamentSize(), Math.min(base.eliteCount(), population));
+        GaSettings ga = base.withPopulation(population);
         int first = 1 + settings.warmups();
         RunConfig config = new RunConfig(first + repetitions, settings.seed(), lifespan, ga, settings.physics(),
                 settings.blueprint());

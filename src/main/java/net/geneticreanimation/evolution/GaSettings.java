@@ -8,11 +8,28 @@ package net.geneticreanimation.evolution;
  * @param mutationRate   probability that one gene is replaced, in [0, 1]
  * @param tournamentSize individuals drawn (with replacement) per tournament, at least 1
  * @param eliteCount     fittest individuals copied unchanged, in [0, populationSize]
+ * @param selection      how parents and copies are picked
+ * @param crossover      how two parents make a child
+ * @param mutation       how a touched gene changes
+ * @param mutationSigma  the Gaussian mutation's step, in (0, {@link MutationKind#MAX_SIGMA}]
  */
 public record GaSettings(int populationSize, double crossoverRate, double mutationRate,
-                         int tournamentSize, int eliteCount) {
-    /** The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1. */
+                         int tournamentSize, int eliteCount, SelectionKind selection, CrossoverKind crossover,
+                         MutationKind mutation, double mutationSigma) {
+    /** The Gaussian mutation's default step. */
+    public static final double DEFAULT_MUTATION_SIGMA = 0.1;
+    /**
+     * The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1;
+     * tournament selection, one-point crossover, uniform mutation.
+     */
     public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1);
+
+    /** The original's operators with these numbers. */
+    public GaSettings(int populationSize, double crossoverRate, double mutationRate, int tournamentSize,
+                      int eliteCount) {
+        this(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, SelectionKind.TOURNAMENT,
+                CrossoverKind.ONE_POINT, MutationKind.UNIFORM, DEFAULT_MUTATION_SIGMA);
+    }
     public static final int MIN_POPULATION = 2;
     /** More than any population a tournament is drawn from in practice; settings are refused above it. */
     public static final int MAX_TOURNAMENT_SIZE = 1000;
@@ -30,6 +47,16 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
             throw new IllegalArgumentException(
                     "elite must be in [0, population " + populationSize + "], was " + eliteCount);
         }
+        java.util.Objects.requireNonNull(selection, "selection");
+        java.util.Objects.requireNonNull(crossover, "crossover");
+        java.util.Objects.requireNonNull(mutation, "mutation");
+        MutationKind.requireSigma(mutationSigma);
+    }
+
+    /** These settings with another population size (and the elite cut to fit it). */
+    public GaSettings withPopulation(int size) {
+        return new GaSettings(size, crossoverRate, mutationRate, tournamentSize, Math.min(eliteCount, size),
+                selection, crossover, mutation, mutationSigma);
     }
 
     private static void requireRate(String name, double rate) {

@@ -16,7 +16,9 @@ import java.util.stream.IntStream;
  * <li>fill up with tournament winners (copies);</li>
  * <li>mutate everyone but the elite.</li>
  * </ol>
- * With the defaults that is 1 elite + 8 children + 1 copy.
+ * With the defaults that is 1 elite + 8 children + 1 copy. Parents and copies are picked by the
+ * settings' {@link SelectionKind}, children made by its {@link CrossoverKind} and mutated by its
+ * {@link MutationKind}; the defaults are the original's tournament, one-point cut and uniform reset.
  *
  * <p>Randomness: the caller passes one generator per generation. Parents are drawn from it in
  * a fixed order, and each newcomer's crossover and mutation use a generator split from it in
@@ -25,13 +27,9 @@ import java.util.stream.IntStream;
  */
 public final class GeneticAlgorithm {
     private final GaSettings settings;
-    private final Tournament tournament;
-    private final Mutation mutation;
 
     public GeneticAlgorithm(GaSettings settings) {
         this.settings = settings;
-        this.tournament = new Tournament(settings.tournamentSize());
-        this.mutation = new Mutation(settings.mutationRate());
     }
 
     public GaSettings settings() {
@@ -56,22 +54,27 @@ public final class GeneticAlgorithm {
         List<Genome> unmutated = new ArrayList<>(size - elite.size());
         int children = crossoverChildren(size, settings.crossoverRate(), elite.size());
         while (unmutated.size() < children) {
-            Genome first = tournament.select(parents, random).genome();
-            Genome second = tournament.select(parents, random).genome();
-            unmutated.add(Crossover.cross(first, second, random));
+            Genome first = select(parents, random).genome();
+            Genome second = select(parents, random).genome();
+            unmutated.add(settings.crossover().cross(first, second, random));
             if (unmutated.size() < children) {
-                unmutated.add(Crossover.cross(second, first, random));
+                unmutated.add(settings.crossover().cross(second, first, random));
             }
         }
         while (elite.size() + unmutated.size() < size) {
-            unmutated.add(tournament.select(parents, random).genome());
+            unmutated.add(select(parents, random).genome());
         }
 
         List<Genome> newcomers = new ArrayList<>(unmutated.size());
         for (Genome genome : unmutated) {
-            newcomers.add(mutation.mutate(genome, random.split()));
+            newcomers.add(settings.mutation().mutate(genome, settings.mutationRate(), settings.mutationSigma(),
+                    random.split()));
         }
         return new Offspring(elite, newcomers);
+    }
+
+    private Individual select(List<Individual> parents, SplittableRandom random) {
+        return settings.selection().select(parents, settings.tournamentSize(), random);
     }
 
     /**
@@ -89,12 +92,16 @@ public final class GeneticAlgorithm {
 
     /** The {@code count} fittest, best first; ties keep population order. */
     static List<Individual> elite(List<Individual> population, int count) {
+        return IntStream.of(bestFirst(population)).limit(count).mapToObj(population::get).toList();
+    }
+
+    /** The indices of {@code population}, fittest first; ties keep population order. */
+    static int[] bestFirst(List<Individual> population) {
         return IntStream.range(0, population.size())
                 .boxed()
                 .sorted(Comparator.<Integer>comparingDouble(i -> population.get(i).fitness()).reversed()
                         .thenComparing(Comparator.naturalOrder()))
-                .limit(count)
-                .map(population::get)
-                .toList();
+                .mapToInt(Integer::intValue)
+                .toArray();
     }
 }

@@ -14,7 +14,10 @@ import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
+import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.evolution.MutationKind;
+import net.geneticreanimation.evolution.SelectionKind;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -78,9 +81,15 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             throw new InvalidSettingException(values.get(Setting.ELITE).origin(),
                     Setting.ELITE.key() + " must be in 0.." + draft.population + ", was " + draft.elite);
         }
+        String sigmaProblem = MutationKind.sigmaProblem(draft.mutationSigma);
+        if (sigmaProblem != null) {
+            throw new InvalidSettingException(values.get(Setting.MUTATION_SIGMA).origin(),
+                    Setting.MUTATION_SIGMA.key() + " " + sigmaProblem);
+        }
         checkJointStrength(values);
         GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
-                draft.elite);
+                draft.elite, draft.selection.value(), draft.crossover.value(), draft.mutation.value(),
+                draft.mutationSigma);
         PhysicsSettings physics = draft.physics.build();
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
                 draft.freeNodes, physics.joint(), draft.evolveBody);
@@ -131,6 +140,10 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         double mutationRate;
         int tournamentSize;
         int elite;
+        Choice<SelectionKind> selection;
+        Choice<CrossoverKind> crossover;
+        Choice<MutationKind> mutation;
+        double mutationSigma;
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
         boolean evolveBody;
@@ -178,9 +191,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
 
     /** This config with another population size (and the elite cut to fit it). */
     public RunConfig withPopulation(int size) {
-        int elite = Math.min(ga.eliteCount(), size);
-        return new RunConfig(generations, seed, lifespan, new GaSettings(size, ga.crossoverRate(),
-                ga.mutationRate(), ga.tournamentSize(), elite), physics, blueprint);
+        return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint);
     }
 
     /**

@@ -15,7 +15,10 @@ import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.Setae;
+import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.evolution.MutationKind;
+import net.geneticreanimation.evolution.SelectionKind;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -76,6 +79,33 @@ public final class Setting<T> implements Keyed {
     public static final Setting<Long> SEED = new Setting<>("seed", Group.GA, new SettingType.Seed(), "1", "SEED", true,
             "Seed of the run's single random source: the same seed gives the same run, bit for bit.", RunConfig::seed,
             (d, v) -> d.seed = v);
+    /** Runs from before the setting existed all used the original's tournament. */
+    public static final Setting<Choice<SelectionKind>> SELECTION = new Setting<>("selection", Group.GA,
+            SettingType.Named.one(Choice.all(SelectionKind.values(), SelectionKind::key)), "tournament", "KIND", false,
+            "How parents (and the copies that fill up a generation) are picked: "
+            + Keyed.described(Choice.all(SelectionKind.values(), SelectionKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().selection(), SelectionKind::key), (d, v) -> d.selection = v,
+            "tournament");
+    /** Runs from before the setting existed all used the original's one cut. */
+    public static final Setting<Choice<CrossoverKind>> CROSSOVER = new Setting<>("crossover", Group.GA,
+            SettingType.Named.one(Choice.all(CrossoverKind.values(), CrossoverKind::key)), "one-point", "KIND", false,
+            "How two parents make a child: "
+            + Keyed.described(Choice.all(CrossoverKind.values(), CrossoverKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().crossover(), CrossoverKind::key), (d, v) -> d.crossover = v,
+            "one-point");
+    /** Runs from before the setting existed all used the original's uniform reset. */
+    public static final Setting<Choice<MutationKind>> MUTATION = new Setting<>("mutation", Group.GA,
+            SettingType.Named.one(Choice.all(MutationKind.values(), MutationKind::key)), "uniform", "KIND", false,
+            "How a weight that mutation-rate picks changes: "
+            + Keyed.described(Choice.all(MutationKind.values(), MutationKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().mutation(), MutationKind::key), (d, v) -> d.mutation = v,
+            "uniform");
+    /** Every run before the setting existed mutated uniformly, which does not read it. */
+    public static final Setting<Double> MUTATION_SIGMA = new Setting<>("mutation-sigma", Group.GA,
+            new SettingType.Decimal(0, MutationKind.MAX_SIGMA), Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA),
+            "SIGMA", false, "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.",
+            c -> c.ga().mutationSigma(), (d, v) -> d.mutationSigma = v,
+            Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA));
 
     public static final Setting<Integer> LIFESPAN = new Setting<>("lifespan", Group.SIMULATION,
             new SettingType.Whole(1, RunConfig.MAX_LIFESPAN), "4000", "STEPS", true,

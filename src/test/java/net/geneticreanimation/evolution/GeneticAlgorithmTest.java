@@ -42,6 +42,32 @@ class GeneticAlgorithmTest {
     }
 
     @Test
+    void everyOperatorKindBreedsAFullPopulationTheSameWayTwiceAndUniformSelectionIgnoresTheElite() {
+        Generation parents = ranked(10);
+        for (SelectionKind selection : SelectionKind.values()) {
+            for (CrossoverKind crossover : CrossoverKind.values()) {
+                for (MutationKind mutation : MutationKind.values()) {
+                    GaSettings settings = new GaSettings(10, 0.7, 0.2, 3, 1, selection, crossover, mutation, 0.3);
+                    Offspring once = new GeneticAlgorithm(settings).breed(parents, new SplittableRandom(4));
+                    Offspring again = new GeneticAlgorithm(settings).breed(parents, new SplittableRandom(4));
+                    assertThat(once).isEqualTo(again);
+                    assertThat(once.size()).isEqualTo(10);
+                    assertThat(once.elite()).containsExactly(parents.individuals().get(9));
+                }
+            }
+        }
+    }
+
+    @Test
+    void theDefaultOperatorsAreTheOriginals() {
+        GaSettings original = new GaSettings(10, 0.7, 0.01, 3, 1);
+        assertThat(original).isEqualTo(GaSettings.ORIGINAL);
+        assertThat(original.selection()).isEqualTo(SelectionKind.TOURNAMENT);
+        assertThat(original.crossover()).isEqualTo(CrossoverKind.ONE_POINT);
+        assertThat(original.mutation()).isEqualTo(MutationKind.UNIFORM);
+    }
+
+    @Test
     void withoutCrossoverOrMutationNewcomersAreCopiesOfParents() {
         GaSettings copiesOnly = new GaSettings(10, 0.0, 0.0, 3, 1);
         Generation parents = ranked(10);
