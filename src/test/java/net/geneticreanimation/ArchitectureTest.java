@@ -34,17 +34,18 @@ class ArchitectureTest {
     private static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
             Map.entry("brain", Set.of()),
             Map.entry("evolution", Set.of()),
+            Map.entry("search", Set.of("evolution")),
             Map.entry("creature", Set.of("brain")),
             Map.entry("sim", Set.of("creature", "brain", "evolution")),
             Map.entry("io", Set.of("evolution", "brain", "creature", "sim")),
-            Map.entry("run", Set.of("sim", "evolution", "io", "creature", "brain")),
-            Map.entry("experiment", Set.of("sim", "evolution", "io", "run", "creature", "brain")),
-            Map.entry("render", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment")),
-            Map.entry("gui", Set.of("sim", "evolution", "io", "run", "creature", "brain", "render")),
-            Map.entry("bench", Set.of("sim", "evolution", "io", "run", "creature", "brain", "experiment")),
-            Map.entry("cli", Set.of("sim", "evolution", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
+            Map.entry("run", Set.of("sim", "evolution", "search", "io", "creature", "brain")),
+            Map.entry("experiment", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain")),
+            Map.entry("render", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
+            Map.entry("gui", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "render")),
+            Map.entry("bench", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
+            Map.entry("cli", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
 
-    private static final Set<String> CORE = Set.of("brain", "evolution", "creature", "sim", "io", "run", "experiment");
+    private static final Set<String> CORE = Set.of("brain", "evolution", "search", "creature", "sim", "io", "run", "experiment");
     private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");
     private static final List<String> NONDETERMINISM = List.of("Math.random", "new Random(", "ThreadLocalRandom",
             "System.currentTimeMillis", "System.nanoTime", "Instant.now", "LocalDateTime.now", "new HashMap",
