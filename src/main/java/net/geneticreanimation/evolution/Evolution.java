@@ -13,11 +13,11 @@ import java.util.List;
  * abandons the generation in progress. Not thread-safe.
  */
 public final class Evolution {
-    private final GeneticAlgorithm algorithm;
+    private final Breeder algorithm;
     private final Evaluator evaluator;
     private final long seed;
 
-    public Evolution(GeneticAlgorithm algorithm, Evaluator evaluator, long seed) {
+    public Evolution(Breeder algorithm, Evaluator evaluator, long seed) {
         this.algorithm = algorithm;
         this.evaluator = evaluator;
         this.seed = seed;

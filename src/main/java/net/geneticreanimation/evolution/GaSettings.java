@@ -12,10 +12,16 @@ package net.geneticreanimation.evolution;
  * @param crossover      how two parents make a child
  * @param mutation       how a touched gene changes
  * @param mutationSigma  the Gaussian mutation's step, in (0, {@link MutationKind#MAX_SIGMA}]
+ * @param algorithm      the search that breeds each generation; only {@link Algorithm#GA} reads the operators
+ * @param cmaSigma       CMA-ES's first step size, in (0, {@link #MAX_CMA_SIGMA}]
  */
 public record GaSettings(int populationSize, double crossoverRate, double mutationRate,
                          int tournamentSize, int eliteCount, SelectionKind selection, CrossoverKind crossover,
-                         MutationKind mutation, double mutationSigma) {
+                         MutationKind mutation, double mutationSigma, Algorithm algorithm, double cmaSigma) {
+    /** CMA-ES's default first step size: a third of the gene range's half width. */
+    public static final double DEFAULT_CMA_SIGMA = 0.3;
+    /** The largest first step size of CMA-ES: the width of the gene range. */
+    public static final double MAX_CMA_SIGMA = 2.0;
     /** The Gaussian mutation's default step. */
     public static final double DEFAULT_MUTATION_SIGMA = 0.1;
     /**
@@ -29,6 +35,14 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
                       int eliteCount) {
         this(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, SelectionKind.TOURNAMENT,
                 CrossoverKind.ONE_POINT, MutationKind.UNIFORM, DEFAULT_MUTATION_SIGMA);
+    }
+
+    /** The genetic algorithm with these numbers and operators. */
+    public GaSettings(int populationSize, double crossoverRate, double mutationRate, int tournamentSize,
+                      int eliteCount, SelectionKind selection, CrossoverKind crossover, MutationKind mutation,
+                      double mutationSigma) {
+        this(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, selection, crossover, mutation,
+                mutationSigma, Algorithm.GA, DEFAULT_CMA_SIGMA);
     }
     public static final int MIN_POPULATION = 2;
     /** More than any population a tournament is drawn from in practice; settings are refused above it. */
@@ -51,12 +65,27 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
         java.util.Objects.requireNonNull(crossover, "crossover");
         java.util.Objects.requireNonNull(mutation, "mutation");
         MutationKind.requireSigma(mutationSigma);
+        java.util.Objects.requireNonNull(algorithm, "algorithm");
+        String cmaProblem = cmaSigmaProblem(cmaSigma);
+        if (cmaProblem != null) {
+            throw new IllegalArgumentException("CMA-ES sigma " + cmaProblem);
+        }
+    }
+
+    /** Why {@code sigma} is not a first step size of CMA-ES, or null if it is: the one place that rule lives. */
+    public static String cmaSigmaProblem(double sigma) {
+        return sigma > 0 && sigma <= MAX_CMA_SIGMA ? null : "must be in (0, " + MAX_CMA_SIGMA + "], was " + sigma;
+    }
+
+    /** How many genomes of each generation after the first are new: all but the elite (all for other searches). */
+    public int newcomersPerGeneration() {
+        return algorithm == Algorithm.GA ? populationSize - Math.min(eliteCount, populationSize) : populationSize;
     }
 
     /** These settings with another population size (and the elite cut to fit it). */
     public GaSettings withPopulation(int size) {
         return new GaSettings(size, crossoverRate, mutationRate, tournamentSize, Math.min(eliteCount, size),
-                selection, crossover, mutation, mutationSigma);
+                selection, crossover, mutation, mutationSigma, algorithm, cmaSigma);
     }
 
     private static void requireRate(String name, double rate) {

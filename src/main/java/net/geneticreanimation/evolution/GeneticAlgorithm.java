@@ -25,7 +25,7 @@ import java.util.stream.IntStream;
  * population order, so the result depends on the seed and the input alone. Stateless apart
  * from its settings; thread-safe.
  */
-public final class GeneticAlgorithm {
+public final class GeneticAlgorithm implements Breeder {
     private final GaSettings settings;
 
     public GeneticAlgorithm(GaSettings settings) {
@@ -37,6 +37,7 @@ public final class GeneticAlgorithm {
     }
 
     /** A random first population of {@code genomeLength} genes each; one split generator per genome. */
+    @Override
     public List<Genome> initialPopulation(int genomeLength, SplittableRandom random) {
         List<Genome> genomes = new ArrayList<>(settings.populationSize());
         for (int i = 0; i < settings.populationSize(); i++) {
@@ -46,6 +47,7 @@ public final class GeneticAlgorithm {
     }
 
     /** Breeds the next population from an evaluated one. */
+    @Override
     public Offspring breed(Generation previous, SplittableRandom random) {
         List<Individual> parents = previous.individuals();
         int size = settings.populationSize();

@@ -14,6 +14,7 @@ import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
+import net.geneticreanimation.evolution.Algorithm;
 import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
@@ -86,10 +87,15 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             throw new InvalidSettingException(values.get(Setting.MUTATION_SIGMA).origin(),
                     Setting.MUTATION_SIGMA.key() + " " + sigmaProblem);
         }
+        String cmaSigmaProblem = GaSettings.cmaSigmaProblem(draft.cmaSigma);
+        if (cmaSigmaProblem != null) {
+            throw new InvalidSettingException(values.get(Setting.CMA_ES_SIGMA).origin(),
+                    Setting.CMA_ES_SIGMA.key() + " " + cmaSigmaProblem);
+        }
         checkJointStrength(values);
         GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
                 draft.elite, draft.selection.value(), draft.crossover.value(), draft.mutation.value(),
-                draft.mutationSigma);
+                draft.mutationSigma, draft.algorithm.value(), draft.cmaSigma);
         PhysicsSettings physics = draft.physics.build();
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
                 draft.freeNodes, physics.joint(), draft.evolveBody);
@@ -144,6 +150,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         Choice<CrossoverKind> crossover;
         Choice<MutationKind> mutation;
         double mutationSigma;
+        Choice<Algorithm> algorithm;
+        double cmaSigma;
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
         boolean evolveBody;

@@ -15,6 +15,7 @@ import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.Setae;
+import net.geneticreanimation.evolution.Algorithm;
 import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
@@ -106,6 +107,18 @@ public final class Setting<T> implements Keyed {
             "SIGMA", false, "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.",
             c -> c.ga().mutationSigma(), (d, v) -> d.mutationSigma = v,
             Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA));
+    /** Runs from before the setting existed all used the original's genetic algorithm. */
+    public static final Setting<Choice<Algorithm>> ALGORITHM = new Setting<>("algorithm", Group.GA,
+            SettingType.Named.one(Choice.all(Algorithm.values(), Algorithm::key)), "ga", "NAME", false,
+            "The search that breeds each generation: "
+            + Keyed.described(Choice.all(Algorithm.values(), Algorithm::key), c -> c.value().description(), " or ")
+            + ". See docs/search.md.", c -> Choice.of(c.ga().algorithm(), Algorithm::key), (d, v) -> d.algorithm = v,
+            "ga");
+    /** Every run before the setting existed used the GA, which does not read it. */
+    public static final Setting<Double> CMA_ES_SIGMA = new Setting<>("cma-es-sigma", Group.GA,
+            new SettingType.Decimal(0, GaSettings.MAX_CMA_SIGMA), Double.toString(GaSettings.DEFAULT_CMA_SIGMA),
+            "SIGMA", false, "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.",
+            c -> c.ga().cmaSigma(), (d, v) -> d.cmaSigma = v, Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
 
     public static final Setting<Integer> LIFESPAN = new Setting<>("lifespan", Group.SIMULATION,
             new SettingType.Whole(1, RunConfig.MAX_LIFESPAN), "4000", "STEPS", true,

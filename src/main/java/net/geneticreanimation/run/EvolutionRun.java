@@ -7,7 +7,6 @@ import java.util.List;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.ResumePoint;
@@ -15,6 +14,7 @@ import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.sim.Life;
+import net.geneticreanimation.search.Breeders;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
@@ -91,10 +91,16 @@ public final class EvolutionRun {
      * @throws InputFileException if a saved run's files do not hold what the run made
      */
     public Generation evolve(Observer observer) throws IOException, InterruptedException, InputFileException {
-        if (start instanceof RunStart.Saved saved) {
-            return evolveSaved(saved.point(), observer);
+        try {
+            if (start instanceof RunStart.Saved saved) {
+                return evolveSaved(saved.point(), observer);
+            }
+            return evolveFresh(((RunStart.Fresh) start).population().orElse(null), observer);
+        } catch (FolderStates.Unreadable e) {
+            throw e.problem();
+        } catch (java.io.UncheckedIOException e) {
+            throw e.getCause();
         }
-        return evolveFresh(((RunStart.Fresh) start).population().orElse(null), observer);
     }
 
     @SuppressWarnings("try") // the claim is held for its scope, never named in it
@@ -139,7 +145,8 @@ public final class EvolutionRun {
     }
 
     private Evolution evolution(ParallelEvaluator evaluator) {
-        return new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed());
+        return new Evolution(Breeders.of(config.ga(), config.genomeLength(), new FolderStates(folder)), evaluator,
+                config.seed());
     }
 
     private Generation evaluateFirst(Evolution evolution, List<Genome> start, Observer observer)
@@ -153,8 +160,7 @@ public final class EvolutionRun {
 
     private Generation continueFrom(Evolution evolution, Generation current, Observer observer)
             throws IOException, InterruptedException {
-        int evaluationsPerGeneration = config.ga().populationSize() - Math.min(config.ga().eliteCount(),
-                config.ga().populationSize());
+        int evaluationsPerGeneration = config.ga().newcomersPerGeneration();
         while (current.number() < config.generations() - 1) {
             if (Thread.currentThread().isInterrupted()) {
                 throw new InterruptedException("stopped after generation " + current.number());

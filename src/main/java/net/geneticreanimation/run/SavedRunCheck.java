@@ -5,7 +5,6 @@ import java.util.Optional;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Evolution;
 import net.geneticreanimation.evolution.Generation;
-import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -14,6 +13,7 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.search.Breeders;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
@@ -54,7 +54,12 @@ final class SavedRunCheck {
                 }
             }
             // Lines moved together with their fitness pass the simulation; the order is checked by breeding.
-            checkOrder(point, last, new Evolution(new GeneticAlgorithm(config.ga()), evaluator, config.seed()));
+            try {
+                checkOrder(point, last, new Evolution(Breeders.of(config.ga(), config.genomeLength(),
+                        new FolderStates(point.folder())), evaluator, config.seed()));
+            } catch (FolderStates.Unreadable e) {
+                throw e.problem();
+            }
         }
     }
 

@@ -1,0 +1,30 @@
+package net.geneticreanimation.evolution;
+
+/**
+ * The search that breeds each generation, by the name the {@code algorithm} setting uses.
+ * {@link #GA} is the original's genetic algorithm; the others are built outside this package
+ * (the search package), from these names. Immutable.
+ */
+public enum Algorithm {
+    GA("ga", "the original's genetic algorithm, with the operators above"),
+    CMA_ES("cma-es", "the covariance matrix adaptation evolution strategy, population as its lambda, from the"
+            + " mean 0 with step cma-es-sigma; no elite");
+
+    private final String key;
+    private final String description;
+
+    Algorithm(String key, String description) {
+        this.key = key;
+        this.description = description;
+    }
+
+    /** The name the {@code algorithm} setting uses. */
+    public String key() {
+        return key;
+    }
+
+    /** What it is, in a few words, for help texts. */
+    public String description() {
+        return description;
+    }
+}
