@@ -15,6 +15,7 @@ import net.geneticreanimation.bench.BodyComparison;
 import net.geneticreanimation.bench.EvaluationBench;
 import net.geneticreanimation.bench.ExperimentBench;
 import net.geneticreanimation.bench.MemoryCounters;
+import net.geneticreanimation.bench.SearchOverheadBench;
 import net.geneticreanimation.bench.Spread;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.creature.JointKind;
@@ -102,6 +103,19 @@ public final class BenchCommand implements Callable<Integer> {
             + "--experiment-generations generations, the configured population and life span.")
     boolean experiment;
 
+    @Option(names = "--search", description = "Instead, measure in one run of --search-generations generations of the "
+            + "configured algorithm (--config, or --algorithm) and population how long breeding takes against "
+            + "evaluating: search.breed_over_evaluate.")
+    boolean search;
+
+    @Option(names = "--search-generations", paramLabel = "N", defaultValue = "20",
+            description = "Generations of the run with --search (default: ${DEFAULT-VALUE}).")
+    int searchGenerations;
+
+    @Option(names = "--algorithm", paramLabel = "NAME",
+            description = "With --search: the algorithm setting to time, over the configured one.")
+    String algorithm;
+
     @Option(names = "--experiment-runs", paramLabel = "N", defaultValue = "4",
             description = "Runs per round with --experiment (default: ${DEFAULT-VALUE}).")
     int experimentRuns;
@@ -117,6 +131,9 @@ public final class BenchCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         if (experiment) {
             return experimentSpeedUp();
+        }
+        if (search) {
+            return searchOverhead();
         }
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
@@ -186,6 +203,29 @@ public final class BenchCommand implements Callable<Integer> {
                 : EvaluationBench.sampleGenomes(genomeCount, seed, run.blueprint());
         return new BenchSettings(run.physics(), run.blueprint(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
+    }
+
+    private int searchOverhead() throws Exception {
+        requireInRange("--search-generations", searchGenerations, 2, RunConfig.MAX_GENERATIONS);
+        SettingValues options = SettingValues.empty().with(Setting.GENERATIONS, Integer.toString(searchGenerations),
+                "--search-generations");
+        if (algorithm != null) {
+            options = options.with(Setting.ALGORITHM, algorithm, "--algorithm");
+        }
+        if (lifespan != null) {
+            options = options.with(Setting.LIFESPAN, Integer.toString(lifespan), "--lifespan");
+        }
+        RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
+        SearchOverheadBench.Figures figures = SearchOverheadBench.measure(run, threads.count());
+        PrintWriter out = spec.commandLine().getOut();
+        out.printf(Locale.ROOT, "%s, population %d, %d generations timed: breeding %.4f ms, evaluating %.1f ms per "
+                + "generation (medians): breeding is %.4f %% of evaluating%n", figures.algorithm(), figures.population(),
+                figures.generations() - 1, figures.breedNanos() / 1e6, figures.evaluateNanos() / 1e6,
+                100 * figures.ratio());
+        for (Map.Entry<String, String> entry : figures.keyValues().entrySet()) {
+            out.println(entry.getKey() + "=" + entry.getValue());
+        }
+        return Main.OK;
     }
 
     private int experimentSpeedUp() throws Exception {
