@@ -6,7 +6,7 @@ package net.geneticreanimation.evolution;
  * (the search package), from these names. Immutable.
  */
 public enum Algorithm {
-    GA("ga", "the original's genetic algorithm, with the operators above"),
+    GA("ga", "the original's genetic algorithm, with the selection, crossover and mutation settings"),
     CMA_ES("cma-es", "the covariance matrix adaptation evolution strategy, population as its lambda, from the"
             + " mean 0 with step cma-es-sigma; no elite");
 
