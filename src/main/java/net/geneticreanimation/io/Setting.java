@@ -80,45 +80,6 @@ public final class Setting<T> implements Keyed {
     public static final Setting<Long> SEED = new Setting<>("seed", Group.GA, new SettingType.Seed(), "1", "SEED", true,
             "Seed of the run's single random source: the same seed gives the same run, bit for bit.", RunConfig::seed,
             (d, v) -> d.seed = v);
-    /** Runs from before the setting existed all used the original's tournament. */
-    public static final Setting<Choice<SelectionKind>> SELECTION = new Setting<>("selection", Group.GA,
-            SettingType.Named.one(Choice.all(SelectionKind.values(), SelectionKind::key)), "tournament", "KIND", false,
-            "How parents (and the copies that fill up a generation) are picked: "
-            + Keyed.described(Choice.all(SelectionKind.values(), SelectionKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().selection(), SelectionKind::key), (d, v) -> d.selection = v,
-            "tournament");
-    /** Runs from before the setting existed all used the original's one cut. */
-    public static final Setting<Choice<CrossoverKind>> CROSSOVER = new Setting<>("crossover", Group.GA,
-            SettingType.Named.one(Choice.all(CrossoverKind.values(), CrossoverKind::key)), "one-point", "KIND", false,
-            "How two parents make a child: "
-            + Keyed.described(Choice.all(CrossoverKind.values(), CrossoverKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().crossover(), CrossoverKind::key), (d, v) -> d.crossover = v,
-            "one-point");
-    /** Runs from before the setting existed all used the original's uniform reset. */
-    public static final Setting<Choice<MutationKind>> MUTATION = new Setting<>("mutation", Group.GA,
-            SettingType.Named.one(Choice.all(MutationKind.values(), MutationKind::key)), "uniform", "KIND", false,
-            "How a weight that mutation-rate picks changes: "
-            + Keyed.described(Choice.all(MutationKind.values(), MutationKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().mutation(), MutationKind::key), (d, v) -> d.mutation = v,
-            "uniform");
-    /** Every run before the setting existed mutated uniformly, which does not read it. */
-    public static final Setting<Double> MUTATION_SIGMA = new Setting<>("mutation-sigma", Group.GA,
-            new SettingType.Decimal(0, MutationKind.MAX_SIGMA), Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA),
-            "SIGMA", false, "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.",
-            c -> c.ga().mutationSigma(), (d, v) -> d.mutationSigma = v,
-            Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA));
-    /** Runs from before the setting existed all used the original's genetic algorithm. */
-    public static final Setting<Choice<Algorithm>> ALGORITHM = new Setting<>("algorithm", Group.GA,
-            SettingType.Named.one(Choice.all(Algorithm.values(), Algorithm::key)), "ga", "NAME", false,
-            "The search that breeds each generation: "
-            + Keyed.described(Choice.all(Algorithm.values(), Algorithm::key), c -> c.value().description(), " or ")
-            + ". See docs/search.md.", c -> Choice.of(c.ga().algorithm(), Algorithm::key), (d, v) -> d.algorithm = v,
-            "ga");
-    /** Every run before the setting existed used the GA, which does not read it. */
-    public static final Setting<Double> CMA_ES_SIGMA = new Setting<>("cma-es-sigma", Group.GA,
-            new SettingType.Decimal(0, GaSettings.MAX_CMA_SIGMA), Double.toString(GaSettings.DEFAULT_CMA_SIGMA),
-            "SIGMA", false, "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.",
-            c -> c.ga().cmaSigma(), (d, v) -> d.cmaSigma = v, Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
 
     public static final Setting<Integer> LIFESPAN = new Setting<>("lifespan", Group.SIMULATION,
             new SettingType.Whole(1, RunConfig.MAX_LIFESPAN), "4000", "STEPS", true,
@@ -217,6 +178,46 @@ public final class Setting<T> implements Keyed {
             + "original's 1 gives its 5 nodes). Every node connects to every node.",
             c -> c.blueprint().freeNodes(), (d, v) -> d.freeNodes = v, "1");
 
+    /** Runs from before the setting existed all used the original's tournament. */
+    public static final Setting<Choice<SelectionKind>> SELECTION = new Setting<>("selection", Group.SEARCH,
+            SettingType.Named.one(Choice.all(SelectionKind.values(), SelectionKind::key)), "tournament", "KIND", false,
+            "How parents (and the copies that fill up a generation) are picked: "
+            + Keyed.described(Choice.all(SelectionKind.values(), SelectionKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().selection(), SelectionKind::key), (d, v) -> d.selection = v,
+            "tournament");
+    /** Runs from before the setting existed all used the original's one cut. */
+    public static final Setting<Choice<CrossoverKind>> CROSSOVER = new Setting<>("crossover", Group.SEARCH,
+            SettingType.Named.one(Choice.all(CrossoverKind.values(), CrossoverKind::key)), "one-point", "KIND", false,
+            "How two parents make a child: "
+            + Keyed.described(Choice.all(CrossoverKind.values(), CrossoverKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().crossover(), CrossoverKind::key), (d, v) -> d.crossover = v,
+            "one-point");
+    /** Runs from before the setting existed all used the original's uniform reset. */
+    public static final Setting<Choice<MutationKind>> MUTATION = new Setting<>("mutation", Group.SEARCH,
+            SettingType.Named.one(Choice.all(MutationKind.values(), MutationKind::key)), "uniform", "KIND", false,
+            "How a weight that mutation-rate picks changes: "
+            + Keyed.described(Choice.all(MutationKind.values(), MutationKind::key), c -> c.value().description(),
+            " or ") + ".", c -> Choice.of(c.ga().mutation(), MutationKind::key), (d, v) -> d.mutation = v,
+            "uniform");
+    /** Every run before the setting existed mutated uniformly, which does not read it. */
+    public static final Setting<Double> MUTATION_SIGMA = new Setting<>("mutation-sigma", Group.SEARCH,
+            new SettingType.Decimal(0, MutationKind.MAX_SIGMA), Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA),
+            "SIGMA", false, "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.",
+            c -> c.ga().mutationSigma(), (d, v) -> d.mutationSigma = v,
+            Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA));
+    /** Runs from before the setting existed all used the original's genetic algorithm. */
+    public static final Setting<Choice<Algorithm>> ALGORITHM = new Setting<>("algorithm", Group.SEARCH,
+            SettingType.Named.one(Choice.all(Algorithm.values(), Algorithm::key)), "ga", "NAME", false,
+            "The search that breeds each generation: "
+            + Keyed.described(Choice.all(Algorithm.values(), Algorithm::key), c -> c.value().description(), " or ")
+            + ". See docs/search.md.", c -> Choice.of(c.ga().algorithm(), Algorithm::key), (d, v) -> d.algorithm = v,
+            "ga");
+    /** Every run before the setting existed used the GA, which does not read it. */
+    public static final Setting<Double> CMA_ES_SIGMA = new Setting<>("cma-es-sigma", Group.SEARCH,
+            new SettingType.Decimal(0, GaSettings.MAX_CMA_SIGMA), Double.toString(GaSettings.DEFAULT_CMA_SIGMA),
+            "SIGMA", false, "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.",
+            c -> c.ga().cmaSigma(), (d, v) -> d.cmaSigma = v, Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
+
     private static final List<Setting<?>> ALL = Collections.unmodifiableList(DECLARED);
 
     /** The sections of {@code config/default.properties}, in order. */
@@ -224,7 +225,8 @@ public final class Setting<T> implements Keyed {
         MODEL("Model version"),
         GA("Genetic algorithm (the original's defaults)"),
         SIMULATION("Simulation"),
-        BODY("Body and brain (the original's 5-segment worm and 5-node brain by default)");
+        BODY("Body and brain (the original's 5-segment worm and 5-node brain by default)"),
+        SEARCH("Search: the algorithm and the GA's operators (the original's by default; docs/search.md)");
 
         private final String title;
 
