@@ -94,6 +94,12 @@
         <targetPath>net/geneticreanimation/bodies</targetPath>
         <filtering>false</filtering>
       </resource>
+      <!-- The shipped terrains (terrain=hills), as the bodies: config/terrains is their one copy. -->
+      <resource>
+        <directory>config/terrains</directory>
+        <targetPath>net/geneticreanimation/terrains</targetPath>
+        <filtering>false</filtering>
+      </resource>
     </resources>
     <plugins>
       <!-- Pinned, as every plugin of the build is: unpinned, Maven picks its own old defaults

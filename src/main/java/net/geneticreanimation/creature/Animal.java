@@ -37,6 +37,12 @@ public final class Animal implements Creature, SensedBody {
     /** One per brain output: rest angles in jbox2d's sense (mirrored from the original's), or rest lengths. */
     private final double[] commands;
     private final double[] inputs;
+    /** The ground under the animal, for the sensors that see it. */
+    private final Terrain terrain;
+    /** The water's drag on each part, or null in air; each part's half extents in metres. */
+    private final Medium.Drag drag;
+    private final float[] halfWidths;
+    private final float[] halfHeights;
     private int steps;
 
     /** Builds the animal of {@code blueprint} with every joint of {@code drive}'s kind; for tests and benchmarks. */
@@ -52,8 +58,20 @@ public final class Animal implements Creature, SensedBody {
      */
     public Animal(World world, Blueprint blueprint, PixelScale scale, JointDrive runDrive,
                   Function<JointKind, JointDrive> ownDrives, Surface surface, Setae setae) {
+        this(world, blueprint, scale, runDrive, ownDrives, surface, setae, Terrain.FLAT, Medium.AIR, 0);
+    }
+
+    /**
+     * Builds the animal as above, standing on {@code terrain}'s start (which the world's ground
+     * must be), in {@code medium} with water's {@code dragPx} (kg/(px s)).
+     */
+    public Animal(World world, Blueprint blueprint, PixelScale scale, JointDrive runDrive,
+                  Function<JointKind, JointDrive> ownDrives, Surface surface, Setae setae, Terrain terrain,
+                  Medium medium, double dragPx) {
         this.scale = scale;
-        this.body = blueprint.body();
+        this.terrain = terrain;
+        this.drag = medium == Medium.WATER ? new Medium.Drag(dragPx, scale) : null;
+        this.body = terrain.placed(blueprint.body());
         this.sensors = blueprint.sensors();
         int count = body.partCount();
         this.parts = new Body[count];
@@ -74,8 +92,12 @@ public final class Animal implements Creature, SensedBody {
             Arrays.fill(commands, firstCommand[j], firstCommand[j + 1], this.drives[j].initialCommand());
         }
         this.inputs = new double[sensors.count(body)];
+        this.halfWidths = new float[count];
+        this.halfHeights = new float[count];
         for (int i = 0; i < count; i++) {
             BodyDefinition.Part part = body.part(i);
+            halfWidths[i] = scale.length(part.widthPx() / 2);
+            halfHeights[i] = scale.length(part.heightPx() / 2);
             PolygonShape box = new PolygonShape();
             box.setAsBox(scale.length(part.widthPx() / 2), scale.length(part.heightPx() / 2));
             FixtureDef fixture = surface.fixture(box);
@@ -120,6 +142,21 @@ public final class Animal implements Creature, SensedBody {
         double[] axisInA = a.intoFrame(ux, uy);
         return new Gap(new Vec2(scale.x(endA[0]), scale.y(endA[1])), new Vec2(scale.x(joint.xPx()), scale.y(joint.yPx())),
                 new Vec2(scale.x(endB[0]), scale.y(endB[1])), axis, limits, body.endInPart(joint.partA(), joint), axisInA);
+    }
+
+    /** In water, pushes each part with the drag on its faces for the coming step; in air, nothing. */
+    public void meetMedium() {
+        if (drag == null) {
+            return;
+        }
+        for (int i = 0; i < parts.length; i++) {
+            drag.push(parts[i], halfWidths[i], halfHeights[i]);
+        }
+    }
+
+    @Override
+    public double groundYPx(double xPx) {
+        return terrain.groundYPx(xPx);
     }
 
     @Override

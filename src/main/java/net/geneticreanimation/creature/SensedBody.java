@@ -22,6 +22,11 @@ public interface SensedBody {
     /** Whether part i touches the ground (or the wall: anything that does not move). */
     boolean touchesGround(int i);
 
+    /** The ground's y at x, original pixels (y down): the original's level ground unless the world has a terrain. */
+    default double groundYPx(double xPx) {
+        return PixelScale.GROUND_TOP_PX;
+    }
+
     /** How many joints the body has. */
     default int joints() {
         return parts() - 1;

@@ -126,7 +126,37 @@ public enum SensorKind implements Keyed {
         public String label(BodyDefinition body, int k) {
             return "sine clock";
         }
+    },
+    /**
+     * Three values: how far the ground lies below the tracked part's centre at
+     * {@link #GROUND_AHEAD_PX} ahead of it (rightwards), px / 10: positive while the ground ahead is
+     * below the part, negative where it rises above it.
+     */
+    GROUND_AHEAD("ground-ahead", "the ground's depth below the tracked part at 3 points ahead") {
+        @Override
+        public int count(BodyDefinition body) {
+            return GROUND_AHEAD_PX.length;
+        }
+
+        @Override
+        int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
+            int tracked = body.tracked();
+            double x = body.xPx(tracked);
+            double y = body.yPx(tracked);
+            for (double ahead : GROUND_AHEAD_PX) {
+                inputs[k++] = (body.groundYPx(x + ahead) - y) / 10;
+            }
+            return k;
+        }
+
+        @Override
+        public String label(BodyDefinition body, int k) {
+            return "ground " + (int) GROUND_AHEAD_PX[k - 1] + " px ahead";
+        }
     };
+
+    /** Where {@link #GROUND_AHEAD} looks, px ahead of the tracked part. */
+    private static final double[] GROUND_AHEAD_PX = {30, 60, 120};
 
     /** Every kind, in declaration order. */
     public static final List<SensorKind> ALL = List.of(values());

@@ -17,6 +17,22 @@ public interface Evaluator {
      */
     List<Score> evaluate(List<Genome> genomes, Progress progress) throws InterruptedException;
 
+    /**
+     * Scores the genomes of generation {@code generation}: as {@link #evaluate(List, Progress)}
+     * unless the world {@link #variesByGeneration varies}, when each generation has its own.
+     */
+    default List<Score> evaluate(int generation, List<Genome> genomes, Progress progress) throws InterruptedException {
+        return evaluate(genomes, progress);
+    }
+
+    /**
+     * Whether the world genomes are scored in changes with the generation: then an elite's score
+     * from an earlier generation says nothing of this one's world, and it is scored again.
+     */
+    default boolean variesByGeneration() {
+        return false;
+    }
+
     /** Receives the number of finished evaluations; must be thread-safe. */
     @FunctionalInterface
     interface Progress {

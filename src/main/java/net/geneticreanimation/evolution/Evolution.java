@@ -30,7 +30,7 @@ public final class Evolution {
 
     /** Evaluates a first population as generation 0. */
     public Generation first(List<Genome> population, Evaluator.Progress progress) throws InterruptedException {
-        List<Score> scores = evaluator.evaluate(population, progress);
+        List<Score> scores = evaluator.evaluate(0, population, progress);
         List<Individual> individuals = new ArrayList<>(population.size());
         for (int i = 0; i < population.size(); i++) {
             individuals.add(new Individual(population.get(i), scores.get(i)));
@@ -59,6 +59,18 @@ public final class Evolution {
     public Generation next(Generation previous, Evaluator.Progress progress) throws InterruptedException {
         int number = previous.number() + 1;
         Offspring offspring = breed(previous);
+        if (evaluator.variesByGeneration()) {
+            // A new world: the elite is scored in it too, so every score of a generation is of its world.
+            List<Genome> all = new ArrayList<>(offspring.elite().size() + offspring.newcomers().size());
+            offspring.elite().forEach(individual -> all.add(individual.genome()));
+            all.addAll(offspring.newcomers());
+            List<Score> scores = evaluator.evaluate(number, all, progress);
+            List<Individual> individuals = new ArrayList<>(all.size());
+            for (int i = 0; i < all.size(); i++) {
+                individuals.add(new Individual(all.get(i), scores.get(i)));
+            }
+            return new Generation(number, individuals);
+        }
         List<Score> scores = evaluator.evaluate(offspring.newcomers(), progress);
         List<Individual> individuals = new ArrayList<>(offspring.elite());
         for (int i = 0; i < scores.size(); i++) {

@@ -176,6 +176,20 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 + " body genes" : "");
     }
 
+    /** Whether each generation lives on its own drawing of the terrain ({@code terrain-varies=generation}). */
+    public boolean variesByGeneration() {
+        return physics.habitat().varies() != net.geneticreanimation.sim.Habitat.Varies.NEVER;
+    }
+
+    /**
+     * The settings generation {@code generation}'s genomes were evaluated with: these, or with a
+     * varying terrain its drawing for that generation, written out so that it no longer varies.
+     */
+    public RunConfig inGeneration(int generation) {
+        return variesByGeneration() ? new RunConfig(generations, seed, lifespan, ga,
+                physics.inGeneration(seed, generation), blueprint) : this;
+    }
+
     /** This config with another population size (and the elite cut to fit it). */
     public RunConfig withPopulation(int size) {
         int elite = Math.min(ga.eliteCount(), size);

@@ -78,7 +78,14 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             source = source + " + " + configOverride.get();
         }
         // The settings first: they say how long the genomes in the file must be.
-        return new Settings(RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty()), source);
+        RunConfig config = RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty());
+        int generation = file.getFileName() == null ? -1 : RunFolder.generationOf(file.getFileName().toString());
+        if (config.variesByGeneration() && generation >= 0) {
+            // A genome of a run whose terrain varies lives in its own generation's world.
+            config = config.inGeneration(generation);
+            source = source + ", generation " + generation + "'s terrain";
+        }
+        return new Settings(config, source);
     }
 
     /** Its caption: its folder, file name and index, e.g. "tumbler/best.txt #0". */

@@ -12,10 +12,13 @@ import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.creature.Medium;
+import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.evolution.GaSettings;
+import net.geneticreanimation.sim.Habitat;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -138,6 +141,28 @@ public final class Setting<T> implements Keyed {
             new SettingType.Flag(), "false", "BOOLEAN", false,
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.",
             c -> c.physics().continuousCollision(), (d, v) -> d.physics.continuousCollision(v));
+
+    /** Every run before terrains existed lived on the original's flat ground, in air. */
+    public static final Setting<Terrain> TERRAIN = new Setting<>("terrain", Group.SIMULATION,
+            new SettingType.Ground(), "flat", "TERRAIN", false,
+            "The ground: flat (the original's), a shipped terrain (" + String.join(", ",
+            TerrainFile.SHIPPED.subList(1, TerrainFile.SHIPPED.size())) + ") or the path of a terrain file of your"
+            + " own (docs/terrains.md). A run's files keep the whole terrain.",
+            c -> c.physics().habitat().terrain(), (d, v) -> d.physics.terrain(v), "flat");
+    public static final Setting<Habitat.Varies> TERRAIN_VARIES = new Setting<>("terrain-varies", Group.SIMULATION,
+            SettingType.Named.one(Habitat.Varies.ALL), "never", "WHEN", false,
+            "Whether each generation gets its own ground: " + Habitat.Varies.described()
+            + "; only the terrain's random generators (hills, rough) change.",
+            c -> c.physics().habitat().varies(), (d, v) -> d.physics.terrainVaries(v), "never");
+    public static final Setting<Medium> MEDIUM = new Setting<>("medium", Group.SIMULATION,
+            SettingType.Named.one(Medium.ALL), "air", "MEDIUM", false,
+            "What the animal moves through: " + Medium.described() + " (docs/terrains.md).",
+            c -> c.physics().habitat().medium(), (d, v) -> d.physics.medium(v), "air");
+    public static final Setting<Double> DRAG = new Setting<>("drag", Group.SIMULATION,
+            new SettingType.Decimal(0, Medium.MAX_DRAG), Double.toString(Habitat.DEFAULT_DRAG), "KG_PER_PX_S", false,
+            "Water's viscous drag (medium=water): the force on a part's face per px/s of its speed into the water"
+            + " and per px of its length.", c -> c.physics().habitat().drag(), (d, v) -> d.physics.drag(v),
+            Double.toString(Habitat.DEFAULT_DRAG));
 
     public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
             "worm", "BODY", true,

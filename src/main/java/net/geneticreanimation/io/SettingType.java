@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.creature.Terrain;
 
 /**
  * What values a {@link Setting} takes: how its text is checked and converted, how a value is
@@ -256,6 +257,50 @@ public sealed interface SettingType<T> {
         @Override
         public String range() {
             return String.join(", ", BodyFile.SHIPPED) + " or a .body file";
+        }
+    }
+    /**
+     * A terrain: {@code flat} (the original's ground), the name of a shipped terrain, the path of a
+     * terrain file, or a whole terrain written inline, as run files keep it
+     * ({@link TerrainFile#inline}). A terrain file's problem names its own file and line.
+     */
+    record Ground() implements SettingType<Terrain> {
+        @Override
+        public Terrain parse(String key, String text, String origin) throws InvalidSettingException {
+            if (TerrainFile.SHIPPED.contains(text)) {
+                return TerrainFile.shipped(text);
+            }
+            if (TerrainFile.isInline(text)) {
+                return TerrainFile.parseInline(text, origin);
+            }
+            if (text.isBlank()) {
+                throw invalid(origin, key + " must name a terrain (" + range() + "), was empty");
+            }
+            Path file;
+            try {
+                file = Path.of(text);
+            } catch (InvalidPathException e) {
+                file = null;
+            }
+            if (file == null || (!text.endsWith(".terrain") && !Files.exists(file))) {
+                throw invalid(origin, key + " must be a shipped terrain (" + String.join(", ", TerrainFile.SHIPPED)
+                        + ") or a terrain file, was '" + Numbers.excerpt(text) + "'");
+            }
+            try {
+                return TerrainFile.read(file);
+            } catch (InputFileException e) {
+                throw new InvalidSettingException(e.file() + (e.line() > 0 ? ":" + e.line() : ""), e.problem());
+            }
+        }
+
+        @Override
+        public String format(Terrain value) {
+            return value.isFlat() ? "flat" : TerrainFile.inline(value);
+        }
+
+        @Override
+        public String range() {
+            return String.join(", ", TerrainFile.SHIPPED) + " or a .terrain file";
         }
     }
 }

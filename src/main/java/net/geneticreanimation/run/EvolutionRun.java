@@ -55,6 +55,15 @@ public final class EvolutionRun {
         this.life = life;
     }
 
+    /** The evaluator of a run of {@code config} whose life is {@code life} while the world stays the same. */
+    static ParallelEvaluator evaluator(RunConfig config, Life life, int threads) {
+        if (!config.variesByGeneration()) {
+            return new ParallelEvaluator(life, threads);
+        }
+        return new ParallelEvaluator(generation -> Life.of(config.inGeneration(generation).physics(),
+                config.blueprint(), config.lifespan()), true, threads);
+    }
+
     /** Hears of a run's progress. */
     public interface Observer {
         /** Generation {@code number} starts; {@code evaluations} worms are to be simulated. */
@@ -101,7 +110,7 @@ public final class EvolutionRun {
     private Generation evolveFresh(List<Genome> population, Observer observer)
             throws IOException, InterruptedException {
         try (RunClaim claim = folder.claim();
-             ParallelEvaluator evaluator = new ParallelEvaluator(life, threads)) {
+             ParallelEvaluator evaluator = evaluator(config, life, threads)) {
             if (Files.exists(folder.directory().resolve(RunFolder.STATS))) {
                 // A folder not claimed since its creation, resumed by another process meanwhile:
                 // starting again would undo that process's work.
@@ -128,7 +137,7 @@ public final class EvolutionRun {
             if (point.lastComplete().isPresent() && point.finished()) {
                 return point.lastComplete().get();
             }
-            try (ParallelEvaluator evaluator = new ParallelEvaluator(life, threads)) {
+            try (ParallelEvaluator evaluator = evaluator(config, life, threads)) {
                 Evolution evolution = evolution(evaluator);
                 Generation current = point.lastComplete().isPresent()
                         ? point.lastComplete().get()
@@ -153,8 +162,8 @@ public final class EvolutionRun {
 
     private Generation continueFrom(Evolution evolution, Generation current, Observer observer)
             throws IOException, InterruptedException {
-        int evaluationsPerGeneration = config.ga().populationSize() - Math.min(config.ga().eliteCount(),
-                config.ga().populationSize());
+        int evaluationsPerGeneration = config.variesByGeneration() ? config.ga().populationSize()
+                : config.ga().populationSize() - Math.min(config.ga().eliteCount(), config.ga().populationSize());
         while (current.number() < config.generations() - 1) {
             if (Thread.currentThread().isInterrupted()) {
                 throw new InterruptedException("stopped after generation " + current.number());

@@ -14,6 +14,7 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
@@ -38,9 +39,9 @@ final class SavedRunCheck {
         RunConfig config = point.config();
         Generation last = point.lastComplete().get();
         List<Genome> genomes = last.individuals().stream().map(Individual::genome).toList();
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(),
-                threads)) {
-            List<Score> scores = evaluator.evaluate(genomes, Evaluator.Progress.NONE);
+        try (ParallelEvaluator evaluator = EvolutionRun.evaluator(config, Life.of(config.physics(), config.blueprint(),
+                config.lifespan()), threads)) {
+            List<Score> scores = evaluator.evaluate(last.number(), genomes, Evaluator.Progress.NONE);
             for (int i = 0; i < genomes.size(); i++) {
                 double recorded = last.individuals().get(i).fitness();
                 double simulated = scores.get(i).fitness();

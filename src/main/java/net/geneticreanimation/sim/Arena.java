@@ -3,6 +3,7 @@ package net.geneticreanimation.sim;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Animal;
+import net.geneticreanimation.creature.Terrain;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
@@ -12,7 +13,8 @@ import org.jbox2d.dynamics.BodyDef;
  * The arena a creature lives its life in, the original's world in a fresh jbox2d world (named
  * apart from jbox2d's {@code World}, which it holds): gravity, a static box ground whose top is the
  * original's y = 190 px, and a static box wall at the left so the worm cannot escape
- * backwards. Stepped at a fixed time step only.
+ * backwards; or, with a terrain, the terrain's ground ({@link Terrain#build}), and in water no
+ * gravity and the water's drag on every part before each step. Stepped at a fixed time step only.
  *
  * <p>Choices that keep results reproducible: a fresh jbox2d world per evaluation (a reused one
  * remembers what ran in it), sleeping off (a sleeping worm's velocities are zeroed on a timer
@@ -21,7 +23,7 @@ import org.jbox2d.dynamics.BodyDef;
  */
 public final class Arena {
     /** The original's ground: 8000 x 100 px centred at (400, 240). Its left end is kept. */
-    public static final double GROUND_LEFT_PX = 400 - 8000 / 2.0;
+    public static final double GROUND_LEFT_PX = Terrain.LEFT_PX;
     /**
      * The ground is longer than the original's 8000 px so that good worms, which travel
      * thousands of pixels, never run off its end (see docs/model.md).
@@ -45,11 +47,17 @@ public final class Arena {
         this.timeStep = (float) settings.timeStep();
         PixelScale scale = settings.scale();
         // A pool that jbox2d's leaking rope joint cannot run dry (BalancedWorldPool).
-        world = new org.jbox2d.dynamics.World(new Vec2(0f, -scale.acceleration(settings.gravity())), pool);
+        Habitat habitat = settings.habitat();
+        world = new org.jbox2d.dynamics.World(new Vec2(0f,
+                -scale.acceleration(habitat.medium().gravity(settings.gravity()))), pool);
         world.setAllowSleep(false);
         world.setContinuousPhysics(settings.continuousCollision());
-        addStaticBox(scale, GROUND_LEFT_PX + GROUND_LENGTH_PX / 2,
-                PixelScale.GROUND_TOP_PX + GROUND_HEIGHT_PX / 2, GROUND_LENGTH_PX, GROUND_HEIGHT_PX);
+        if (habitat.terrain().isFlat()) {
+            addStaticBox(scale, GROUND_LEFT_PX + GROUND_LENGTH_PX / 2,
+                    PixelScale.GROUND_TOP_PX + GROUND_HEIGHT_PX / 2, GROUND_LENGTH_PX, GROUND_HEIGHT_PX);
+        } else {
+            habitat.terrain().build(world, scale, settings.surface());
+        }
         addStaticBox(scale, WALL_X_PX, WALL_Y_PX, WALL_WIDTH_PX, WALL_HEIGHT_PX);
     }
 
@@ -75,8 +83,9 @@ public final class Arena {
         if (animal != null) {
             throw new IllegalStateException("the arena already holds an animal");
         }
+        Habitat habitat = settings.habitat();
         animal = new Animal(world, blueprint, settings.scale(), settings.drive(), settings::drive, settings.surface(),
-                settings.bristles());
+                settings.bristles(), habitat.terrain(), habitat.medium(), habitat.drag());
         return animal;
     }
 
@@ -92,6 +101,9 @@ public final class Arena {
 
     /** Advances one fixed step. */
     public void step() {
+        if (animal != null) {
+            animal.meetMedium();
+        }
         world.step(timeStep, settings.velocityIterations(), settings.positionIterations());
         pool.balance();
     }

@@ -8,6 +8,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.IntFunction;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.Evaluator;
 import net.geneticreanimation.evolution.Genome;
@@ -22,7 +23,8 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
     /** The most threads a user may ask for: far more than any machine here has cores. */
     public static final int MAX_THREADS = 1024;
 
-    private final Life life;
+    private final IntFunction<Life> lifeIn;
+    private final boolean varies;
     private final int threads;
     private final ExecutorService pool;
 
@@ -32,10 +34,19 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
 
     /** Evaluates each genome with {@code life}, which must be thread-safe. */
     public ParallelEvaluator(Life life, int threads) {
+        this(generation -> life, false, threads);
+    }
+
+    /**
+     * Evaluates each genome of generation g with {@code lifeIn.apply(g)}, which must be
+     * thread-safe; {@code varies} says whether the world changes with the generation.
+     */
+    public ParallelEvaluator(IntFunction<Life> lifeIn, boolean varies, int threads) {
         if (threads < 1) {
             throw new IllegalArgumentException("threads must be at least 1, was " + threads);
         }
-        this.life = life;
+        this.lifeIn = lifeIn;
+        this.varies = varies;
         this.threads = threads;
         this.pool = Executors.newFixedThreadPool(threads, daemonThreads());
     }
@@ -55,6 +66,17 @@ public final class ParallelEvaluator implements Evaluator, AutoCloseable {
 
     @Override
     public List<Score> evaluate(List<Genome> genomes, Progress progress) throws InterruptedException {
+        return evaluate(0, genomes, progress);
+    }
+
+    @Override
+    public boolean variesByGeneration() {
+        return varies;
+    }
+
+    @Override
+    public List<Score> evaluate(int generation, List<Genome> genomes, Progress progress) throws InterruptedException {
+        Life life = lifeIn.apply(generation);
         AtomicInteger done = new AtomicInteger();
         List<Future<Score>> futures = new ArrayList<>(genomes.size());
         for (Genome genome : genomes) {

@@ -32,12 +32,13 @@ import net.geneticreanimation.creature.Surface;
  * @param setae                the worm's bristles: friction sliding tail-wards over head-wards
  * @param jointStrength        the joints' spring constant or torque cap, times the original's
  * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
+ * @param habitat              the ground's shape and what the animal moves through (flat, in air: the original's)
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
-                              boolean strengthScalesWithGravity, double restitution) {
+                              boolean strengthScalesWithGravity, double restitution, Habitat habitat) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -76,6 +77,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("setae", setae, Setae.MIN_RATIO, Setae.MAX_RATIO);
         requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
         requireIn("restitution", restitution, 0, 1);
+        Objects.requireNonNull(habitat, "habitat");
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
         requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
@@ -174,6 +176,12 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return toBuilder().model(version).build();
     }
 
+    /** These settings in the world of generation {@code generation} of a run of {@code runSeed}: see {@link Habitat#inGeneration}. */
+    public PhysicsSettings inGeneration(long runSeed, int generation) {
+        Habitat own = habitat.inGeneration(runSeed, generation);
+        return own == habitat ? this : toBuilder().habitat(own).build();
+    }
+
     public PixelScale scale() {
         return new PixelScale(metresPerPixel);
     }
@@ -211,6 +219,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private double jointStrength;
         private boolean strengthScalesWithGravity;
         private double restitution;
+        private Habitat habitat = Habitat.ORIGINAL;
 
         private Builder() {
         }
@@ -230,6 +239,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             jointStrength = from.jointStrength;
             strengthScalesWithGravity = from.strengthScalesWithGravity;
             restitution = from.restitution;
+            habitat = from.habitat;
         }
 
         public Builder metresPerPixel(double value) {
@@ -308,11 +318,36 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder habitat(Habitat value) {
+            habitat = value;
+            return this;
+        }
+
+        public Builder terrain(net.geneticreanimation.creature.Terrain terrain) {
+            habitat = new Habitat(terrain, habitat.varies(), habitat.medium(), habitat.drag());
+            return this;
+        }
+
+        public Builder terrainVaries(Habitat.Varies varies) {
+            habitat = new Habitat(habitat.terrain(), varies, habitat.medium(), habitat.drag());
+            return this;
+        }
+
+        public Builder medium(net.geneticreanimation.creature.Medium medium) {
+            habitat = new Habitat(habitat.terrain(), habitat.varies(), medium, habitat.drag());
+            return this;
+        }
+
+        public Builder drag(double value) {
+            habitat = new Habitat(habitat.terrain(), habitat.varies(), habitat.medium(), value);
+            return this;
+        }
+
         /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity, restitution);
+                    strengthScalesWithGravity, restitution, habitat);
         }
     }
 }
