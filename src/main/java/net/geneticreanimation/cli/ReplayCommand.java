@@ -15,10 +15,14 @@ import java.util.Optional;
 import java.util.concurrent.Callable;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
 import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.InputFileException;
+import net.geneticreanimation.io.InvalidSettingException;
+import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.Setting;
 import net.geneticreanimation.io.OutputFiles;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
@@ -57,6 +61,11 @@ public final class ReplayCommand implements Callable<Integer> {
 
     @CommandLine.Mixin
     ConfigOption config;
+
+    @Option(names = "--terrain", paramLabel = "TERRAIN", description = "Simulate on this terrain (a shipped one or a"
+            + " terrain file, docs/terrains.md) instead of the run's own: how far what evolved on one world carries to"
+            + " another. The recorded fitness stays the one on the run's terrain.")
+    String terrain;
 
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
@@ -158,7 +167,7 @@ public final class ReplayCommand implements Callable<Integer> {
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
-        SavedGenome saved = SavedGenome.load(file, Optional.ofNullable(index), config.file());
+        SavedGenome saved = onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file()));
         if (trace() != null) {
             OutputFiles.check("--trace", trace(), inputs());
         }
@@ -191,7 +200,8 @@ public final class ReplayCommand implements Callable<Integer> {
         Gait gait = null;
         if (headless() || trace() != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
-            gait = new Gait(trial.blueprint().body(), saved.config().blueprint().body(), saved.config().physics().joint());
+            gait = new Gait(trial.blueprint().body(), saved.config().blueprint().body(), saved.config().physics().joint(),
+                    saved.config().physics().habitat().terrain());
             if (trace() != null) {
                 // Streamed to the file as it is simulated: a life of millions of steps never sits in memory.
                 Gait observed = gait;
@@ -209,20 +219,32 @@ public final class ReplayCommand implements Callable<Integer> {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
         StringBuilder line = new StringBuilder();
         if (csv != null) {
-            csv.write(traceHeader(saved.config().blueprint().body()));
+            csv.write(traceHeader(saved.config().blueprint().body(), ground(saved)));
         }
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
             if (csv != null) {
                 line.setLength(0);
-                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body());
+                appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body(),
+                        ground(saved));
                 csv.append(line);
             }
         }
         if (csv != null) {
             csv.flush();
         }
+    }
+
+    /** {@code saved} on the terrain of {@code --terrain}, or as it is without it. */
+    private SavedGenome onTerrain(SavedGenome saved) throws InvalidSettingException {
+        if (terrain == null) {
+            return saved;
+        }
+        RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
+                .with(Setting.TERRAIN, terrain, "--terrain").with(Setting.TERRAIN_VARIES, "never", "--terrain"));
+        return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
+                saved.settingsSource() + ", on terrain " + other.physics().habitat().terrain().name());
     }
 
     /** What this replay reads: the files, the settings beside each and its --config (outputs must be none of them). */
@@ -254,7 +276,11 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         List<List<SavedGenome>> populations = new ArrayList<>();
         for (Path file : files) {
-            populations.add(SavedGenome.loadAll(file, config.file()));
+            List<SavedGenome> population = new ArrayList<>();
+            for (SavedGenome saved : SavedGenome.loadAll(file, config.file())) {
+                population.add(onTerrain(saved));
+            }
+            populations.add(population);
         }
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter summaryOut = csvOut() == null ? err : spec.commandLine().getOut();
@@ -349,7 +375,18 @@ public final class ReplayCommand implements Callable<Integer> {
      * body's are named by its parts and joints (x_torso, ..., gap_hip-1, ...), which a body file
      * keeps to letters, digits, - and _, so they need no quoting.
      */
+    /** The terrain a trace gives the ground height under each part of, or null on flat ground (no such columns). */
+    private static Terrain ground(SavedGenome saved) {
+        Terrain ground = saved.config().physics().habitat().terrain();
+        return ground.isFlat() ? null : ground;
+    }
+
     static String traceHeader(BodyDefinition body) {
+        return traceHeader(body, null);
+    }
+
+    /** The trace's header; with a terrain, a column of the ground's y under each part's centre after the gaps. */
+    static String traceHeader(BodyDefinition body, Terrain ground) {
         boolean worm = body.isWorm();
         StringBuilder header = new StringBuilder("step,fitness");
         for (int i = 0; i < body.partCount(); i++) {
@@ -359,16 +396,23 @@ public final class ReplayCommand implements Callable<Integer> {
         for (int gap = 0; gap < body.jointCount(); gap++) {
             header.append(",gap").append(worm ? Integer.toString(gap) : "_" + body.joint(gap).name());
         }
+        for (int i = 0; ground != null && i < body.partCount(); i++) {
+            header.append(",ground").append(worm ? Integer.toString(i) : "_" + body.part(i).name());
+        }
         return header.append('\n').toString();
     }
 
-    private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose, BodyDefinition body) {
+    private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose, BodyDefinition body,
+                                        Terrain ground) {
         csv.append(step).append(',').append(fitness);
         for (int i = 0; i < pose.parts(); i++) {
             csv.append(',').append(pose.x(i)).append(',').append(pose.y(i)).append(',').append(pose.angle(i));
         }
         for (int gap = 0; gap < body.jointCount(); gap++) {
             csv.append(',').append(body.gapLengthPx(gap, pose));
+        }
+        for (int i = 0; ground != null && i < pose.parts(); i++) {
+            csv.append(',').append(ground.groundYPx(pose.x(i)));
         }
         csv.append('\n');
     }

@@ -7,6 +7,7 @@ import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.Pose;
 
 /**
@@ -134,6 +135,8 @@ public final class Gait {
     private final int[] settledStepsByFeetOn;
     private int settledTakeOffs;
     private boolean wasAirborne;
+    /** The ground clearances are measured against: the highest ground under each part. */
+    private Terrain ground = Terrain.FLAT;
 
     /** A summary for the original's worm. */
     public Gait() {
@@ -162,6 +165,12 @@ public final class Gait {
      */
     public Gait(BodyDefinition body, BodyDefinition start, JointKind joint) {
         this(body, start, lengthsChange(body, joint));
+    }
+
+    /** As {@link #Gait(BodyDefinition, BodyDefinition, JointKind)}, on {@code ground}: airborne, jumps and contact against the ground under each part. */
+    public Gait(BodyDefinition body, BodyDefinition start, JointKind joint, Terrain ground) {
+        this(body, start, joint);
+        this.ground = ground;
     }
 
     private Gait(BodyDefinition body, boolean lengthsChange) {
@@ -302,12 +311,17 @@ public final class Gait {
         }
     }
 
-    /** How far part i's lowest corner is above the ground's top in {@code pose}, px (negative: below it). */
+    /** How far part i's lowest corner is above the highest ground under it in {@code pose}, px (negative: below it). */
     private double clearancePx(int i, Pose pose) {
         BodyDefinition.Part part = body.part(i);
         double halfExtent = part.widthPx() / 2 * Math.abs(Math.sin(pose.angle(i)))
                 + part.heightPx() / 2 * Math.abs(Math.cos(pose.angle(i)));
-        return PixelScale.GROUND_TOP_PX - (pose.y(i) + halfExtent);
+        double groundY = ground.isFlat() ? PixelScale.GROUND_TOP_PX : ground.highestYPx(
+                pose.x(i) - part.widthPx() / 2 * Math.abs(Math.cos(pose.angle(i)))
+                        - part.heightPx() / 2 * Math.abs(Math.sin(pose.angle(i))),
+                pose.x(i) + part.widthPx() / 2 * Math.abs(Math.cos(pose.angle(i)))
+                        + part.heightPx() / 2 * Math.abs(Math.sin(pose.angle(i))));
+        return groundY - (pose.y(i) + halfExtent);
     }
 
     /** A settled step of a legged body, its parts' {@link #clearances} taken: is the torso up, which feet are down, did it take off. */

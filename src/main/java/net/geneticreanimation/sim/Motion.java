@@ -56,7 +56,7 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
     public static Motion of(Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan) {
         Trial trial = new Trial(genome, physics, blueprint);
-        Gait gait = new Gait(trial.blueprint().body(), blueprint.body(), physics.joint());
+        Gait gait = new Gait(trial.blueprint().body(), blueprint.body(), physics.joint(), physics.habitat().terrain());
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             gait.observe(trial.pose());
         }
