@@ -49,6 +49,13 @@ public final class BenchCommand implements Callable<Integer> {
             description = "The joint to measure, overriding the configured one: one of ${COMPLETION-CANDIDATES}.")
     String joint;
 
+    @Option(names = "--terrain", paramLabel = "TERRAIN",
+            description = "The terrain to measure on, overriding the configured one: a shipped terrain or a terrain file.")
+    String terrain;
+
+    @Option(names = "--medium", paramLabel = "MEDIUM", description = "Measure in air or water, overriding the configured medium.")
+    String medium;
+
     @Option(names = "--body", paramLabel = "BODY",
             description = "The animal to measure, overriding the configured one: a shipped body ("
                     + "${COMPLETION-CANDIDATES}) or a body file. Give it more than once to compare bodies.",
@@ -177,6 +184,12 @@ public final class BenchCommand implements Callable<Integer> {
                 : SettingValues.empty().with(Setting.JOINT, joint, "--joint");
         if (body != null) {
             options = options.with(Setting.BODY, body, "--body");
+        }
+        if (terrain != null) {
+            options = options.with(Setting.TERRAIN, terrain, "--terrain");
+        }
+        if (medium != null) {
+            options = options.with(Setting.MEDIUM, medium, "--medium");
         }
         RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
         int steps = lifespan == null ? run.lifespan() : lifespan;

@@ -18,11 +18,14 @@ import java.util.Locale;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
+import net.geneticreanimation.creature.Medium;
 import net.geneticreanimation.creature.PixelScale;
+import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.sim.Arena;
+import net.geneticreanimation.sim.Habitat;
 import net.geneticreanimation.sim.ReplayFrame;
 
 /**
@@ -170,14 +173,19 @@ public final class WorldPainter {
         try {
             g2.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
             g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-            g2.setColor(BACKGROUND);
-            g2.fillRect(0, 0, width, height);
             double zoom = height / viewHeightPx;
             BodyDrawing drawing = frame == null ? null : BodyDrawing.of(frame.body());
+            Habitat habitat = frame == null ? Habitat.ORIGINAL : frame.effectors().habitat();
             Camera following = frame == null ? Camera.resting(viewHeightPx)
-                    : Camera.following(frame.pose(), drawing, width / zoom, viewHeightPx);
+                    : Camera.following(frame.pose(), drawing, width / zoom, viewHeightPx, habitat.terrain());
             Camera camera = new Camera(following.leftPx() + panXPx, following.topPx() + panYPx);
-            paintWorld(g2, camera, zoom, width);
+            if (habitat.medium() == Medium.WATER) {
+                WaterPainter.paint(g2, camera, zoom, width, height);
+            } else {
+                g2.setColor(BACKGROUND);
+                g2.fillRect(0, 0, width, height);
+            }
+            paintWorld(g2, camera, zoom, width, habitat.terrain());
             if (frame != null) {
                 paintScale(g2, camera, zoom, width, height, frame);
                 if (!others.isEmpty()) {
@@ -300,16 +308,27 @@ public final class WorldPainter {
         }
 
         private static double restingTop(double visibleHeightPx) {
-            return PixelScale.GROUND_TOP_PX + GROUND_SHOWN_PX - visibleHeightPx;
+            return restingTop(visibleHeightPx, PixelScale.GROUND_TOP_PX);
+        }
+
+        /** The top that shows {@link #GROUND_SHOWN_PX} below ground whose top is at {@code groundYPx}. */
+        private static double restingTop(double visibleHeightPx, double groundYPx) {
+            return groundYPx + GROUND_SHOWN_PX - visibleHeightPx;
         }
 
         /**
          * The view following {@code pose}: its centre (the mean of its parts' centres) in the
          * middle, unless that would show more than the wall; up when a part's centre comes
          * within {@link #HEADROOM_PX} of the top, or its top edge within
-         * {@link #HEADROOM_ABOVE_TOP_PX}.
+         * {@link #HEADROOM_ABOVE_TOP_PX}; on a terrain, with the highest ground in view where the
+         * original's ground top would be, so that slopes and steps stay in view.
          */
         static Camera following(Pose pose, BodyDrawing drawing, double visibleWidthPx, double visibleHeightPx) {
+            return following(pose, drawing, visibleWidthPx, visibleHeightPx, Terrain.FLAT);
+        }
+
+        static Camera following(Pose pose, BodyDrawing drawing, double visibleWidthPx, double visibleHeightPx,
+                                Terrain ground) {
             double centre = 0;
             double highest = Double.POSITIVE_INFINITY;
             for (int i = 0; i < pose.parts(); i++) {
@@ -318,7 +337,9 @@ public final class WorldPainter {
                         drawing.aboveCentre(pose, i) + HEADROOM_ABOVE_TOP_PX));
             }
             double left = Math.max(VIEW_LEFT_PX, centre - visibleWidthPx / 2);
-            double top = Math.min(restingTop(visibleHeightPx), highest);
+            double groundY = ground.isFlat() ? PixelScale.GROUND_TOP_PX
+                    : ground.highestYPx(left, left + visibleWidthPx);
+            double top = Math.min(restingTop(visibleHeightPx, groundY), highest);
             return new Camera(left, top);
         }
 
@@ -331,13 +352,17 @@ public final class WorldPainter {
         }
     }
 
-    private static void paintWorld(Graphics2D g, Camera camera, double zoom, int width) {
+    private static void paintWorld(Graphics2D g, Camera camera, double zoom, int width, Terrain terrain) {
         g.setStroke(new BasicStroke((float) Math.max(1, zoom)));
         double groundLeft = Math.max(Arena.GROUND_LEFT_PX, camera.leftPx() - 10);
         double groundRight = Math.min(Arena.GROUND_LEFT_PX + Arena.GROUND_LENGTH_PX,
                 camera.leftPx() + width / zoom + 10);
-        box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft, Arena.GROUND_HEIGHT_PX,
-                GROUND_FILL, GROUND_OUTLINE);
+        if (terrain.isFlat()) {
+            box(g, camera, zoom, groundLeft, PixelScale.GROUND_TOP_PX, groundRight - groundLeft,
+                    Arena.GROUND_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
+        } else {
+            TerrainPainter.paint(g, camera, zoom, groundLeft, groundRight, terrain, GROUND_FILL, GROUND_OUTLINE);
+        }
         box(g, camera, zoom, Arena.WALL_X_PX - Arena.WALL_WIDTH_PX / 2, Arena.WALL_Y_PX - Arena.WALL_HEIGHT_PX / 2,
                 Arena.WALL_WIDTH_PX, Arena.WALL_HEIGHT_PX, GROUND_FILL, GROUND_OUTLINE);
     }
@@ -566,13 +591,14 @@ public final class WorldPainter {
         g.setFont(font);
         FontMetrics metrics = g.getFontMetrics();
         g.setStroke(new BasicStroke(1f));
-        double groundY = camera.y(PixelScale.GROUND_TOP_PX, zoom);
+        Terrain terrain = frame.effectors().habitat().terrain();
         double start = frame.startXPx();
         long first = (long) Math.floor((camera.leftPx() - start) / TICK_PX);
         long last = (long) Math.ceil((camera.leftPx() + width / zoom - start) / TICK_PX);
         for (long k = first; k <= last; k++) {
             long distance = k * TICK_PX;
             double x = camera.x(start + distance, zoom);
+            double groundY = camera.y(terrain.groundYPx(start + distance), zoom);
             boolean labelled = distance % LABEL_PX == 0;
             double tick = (labelled ? 8 : 4) * zoom;
             g.setColor(distance == 0 ? WORM_OUTLINE : SCALE);

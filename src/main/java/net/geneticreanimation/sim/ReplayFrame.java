@@ -40,13 +40,22 @@ public record ReplayFrame(String caption, Pose pose, double startXPx, int step, 
      * joint without one of its own (muscles are drawn as muscles, the other joints as pins), and
      * its bristles' ratio (drawn under the parts that touch the ground when it is not 1).
      */
-    public record Effectors(JointKind joint, double setae) {
-        /** The original's: the rod and spring, the same friction every way. */
+    public record Effectors(JointKind joint, double setae, Habitat habitat) {
+        /** The original's: the rod and spring, the same friction every way, on flat ground in air. */
         public static final Effectors ORIGINAL = new Effectors(JointKind.ORIGINAL, 1);
+
+        public Effectors {
+            Objects.requireNonNull(habitat, "habitat");
+        }
+
+        /** Effectors on the original's flat ground, in air. */
+        public Effectors(JointKind joint, double setae) {
+            this(joint, setae, Habitat.ORIGINAL);
+        }
 
         /** Those of {@code blueprint}'s animals (its joint drives them) in a world of {@code physics}. */
         public static Effectors of(Blueprint blueprint, PhysicsSettings physics) {
-            return new Effectors(blueprint.joint(), physics.setae());
+            return new Effectors(blueprint.joint(), physics.setae(), physics.habitat());
         }
 
         /** Whether the animal has bristles: friction differs tail-wards and head-wards. */

@@ -71,6 +71,12 @@ class CrashAndResumeTest {
         assertKilledAndResumedIsUninterrupted(30, 8, "--body", "quadruped", "--evolve-body", "true");
     }
 
+    @Test
+    void aRunOnHillsDrawnAnewEachGenerationKilledAndResumedEqualsAnUninterruptedOne() throws Exception {
+        assertKilledAndResumedIsUninterrupted(30, 8, "--terrain", "hills", "--terrain-varies", "generation",
+                "--lifespan", "400");
+    }
+
     /**
      * A run of {@code generations} generations with {@code options}, killed after generation
      * {@code killedAfter} and resumed on 2 threads, ends byte for byte as the same run uninterrupted.
