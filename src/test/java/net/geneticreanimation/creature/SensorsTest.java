@@ -112,8 +112,50 @@ class SensorsTest {
     void kindsAreFedInTheOrderChosenEachWithItsOwnCount() {
         Posed body = posed(new double[] {185, 180, 185, 170, 171.5}, new double[5]);
         assertThat(read(List.of(SensorKind.SINE, SensorKind.HEIGHT), body, 10)).containsExactly(1, 5, -5, 15, -1.5);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.WORM)).isEqualTo(4 + 4 + 5 + 2 + 1);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.chain(12))).isEqualTo(11 + 11 + 12 + 2 + 1);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.WORM)).isEqualTo(4 + 4 + 5 + 2 + 1 + 3);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.chain(12))).isEqualTo(11 + 11 + 12 + 2 + 1 + 3);
+    }
+
+    @Test
+    void groundAheadIsTheGroundsDepthBelowTheTrackedPartAtThreePointsAheadInTenthsOfAPixel() {
+        Posed front = posed(new double[] {185, 185, 185, 185, 180}, new double[5]);
+        assertThat(read(List.of(SensorKind.GROUND_AHEAD), front, 1)).containsExactly(1, 1, 1);
+        Terrain steps = Terrain.of("steps", 1, List.of(), List.of(new Terrain.Feature(TerrainFeature.STEPS_UP,
+                List.of(20.0, 40.0, 3.0, -200.0))));
+        SensedBody onSteps = new SensedBody() {
+            @Override
+            public int parts() {
+                return 5;
+            }
+
+            @Override
+            public double xPx(int i) {
+                return front.xPx(i);
+            }
+
+            @Override
+            public double yPx(int i) {
+                return front.yPx(i);
+            }
+
+            @Override
+            public double angle(int i) {
+                return 0;
+            }
+
+            @Override
+            public boolean touchesGround(int i) {
+                return false;
+            }
+
+            @Override
+            public double groundYPx(double xPx) {
+                return steps.groundYPx(xPx);
+            }
+        };
+        // The front at x = -240, y = 180: 30 px ahead the level start (190), 60 px ahead the first step's top
+        // (170), 120 px ahead the face of the third (its top, 130).
+        assertThat(read(List.of(SensorKind.GROUND_AHEAD), onSteps, 1)).containsExactly(1, -1, -5);
     }
 
     /** A jbox2d world with the original's ground (top at y = 0 m) and gravity, and a worm in it. */
