@@ -149,7 +149,7 @@ final class ReplaySelection {
         if (generation.isEmpty()) {
             return List.of();
         }
-        RunConfig config = session.runConfig();
+        RunConfig config = session.runConfig().inGeneration(next.generation());
         List<Individual> individuals = generation.get().individuals();
         int best = generation.get().bestIndex();
         List<ReplayTrack> tracks = new ArrayList<>(individuals.size() - 1);

@@ -46,7 +46,8 @@ record Replayable(String caption, RunIdentity run, int generation, Genome genome
     /** {@code individual} of {@code run}'s generation {@code number}, captioned "RUN: what". */
     static Replayable of(Individual individual, String what, RunIdentity run, int number, RunConfig config) {
         String caption = run.name().isEmpty() ? what : run.name() + ": " + what;
-        return new Replayable(caption, run, number, individual.genome(), individual.fitness(), config);
+        return new Replayable(caption, run, number, individual.genome(), individual.fitness(),
+                config.inGeneration(number));
     }
 
     /** Whether its life span fits a {@link ReplayTrack}. */

@@ -221,7 +221,9 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
      * memory. It keeps them only when told ({@link #keepLives}).
      */
     private RecordingLife keptLives(RunConfig config) {
-        keptLives = RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
+        // A terrain drawn anew each generation is not the config's: those lives are simulated again when shown.
+        keptLives = !config.variesByGeneration()
+                && RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
                 ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
                 : null;
         return keptLives;
