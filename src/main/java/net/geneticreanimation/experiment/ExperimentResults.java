@@ -77,7 +77,10 @@ public final class ExperimentResults {
      */
     public static Motion replayBest(Path file, RunConfig config) throws InputFileException {
         PopulationFile.Entry entry = PopulationFile.read(file, config).get(0);
-        Motion motion = Motion.of(entry.genome(), config.physics(), config.blueprint(), config.lifespan());
+        // A run whose terrain varies evaluated generation g's best on generation g's terrain.
+        int generation = file.getFileName() == null ? -1 : RunFolder.generationOf(file.getFileName().toString());
+        RunConfig own = generation >= 0 ? config.inGeneration(generation) : config;
+        Motion motion = Motion.of(entry.genome(), own.physics(), own.blueprint(), own.lifespan());
         if (Double.compare(motion.fitness(), entry.recordedFitness()) != 0) {
             throw new InputFileException(file, 0, "replays to fitness " + motion.fitness() + ", not the "
                     + "recorded " + entry.recordedFitness() + "; was the run made by another version of the model?");

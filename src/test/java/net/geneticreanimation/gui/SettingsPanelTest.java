@@ -107,7 +107,7 @@ class SettingsPanelTest {
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
                 .hasMessage("inputs field: inputs must name at least one of height, angles, contact, heading, sine,"
-                        + " was empty");
+                        + " ground-ahead, was empty");
     }
 
     @Test
