@@ -42,7 +42,9 @@ final class ShownHistory {
      * memory. It keeps them only when told ({@link #keepLives(boolean)}).
      */
     RecordingLife recordingFor(RunConfig config) {
-        keptLives = RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
+        // A terrain drawn anew each generation is not the config's: those lives are simulated again when shown.
+        keptLives = !config.variesByGeneration()
+                && RecordingLife.worthIt(config.blueprint(), config.lifespan(), config.ga().populationSize())
                 ? new RecordingLife(config.physics(), config.blueprint(), config.lifespan())
                 : null;
         return keptLives;
