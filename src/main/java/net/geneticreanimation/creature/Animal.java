@@ -34,6 +34,8 @@ public final class Animal implements Creature, SensedBody {
     /** Joint j's first command: the commands of joint j are firstCommand[j] .. firstCommand[j + 1] - 1. */
     private final int[] firstCommand;
     private final DrivenJoint[] joints;
+    /** The task's target, px along x; NaN when it has none. */
+    private double targetXPx = Double.NaN;
     /** One per brain output: rest angles in jbox2d's sense (mirrored from the original's), or rest lengths. */
     private final double[] commands;
     private final double[] inputs;
@@ -178,6 +180,25 @@ public final class Animal implements Creature, SensedBody {
     /** The length of joint j's gap, px: see {@link BodyDefinition#gapLengthPx}. */
     public double gapLengthPx(int joint) {
         return body.gapLengthPx(joint, this);
+    }
+
+    @Override
+    public double workPx() {
+        double joules = 0;
+        for (DrivenJoint joint : joints) {
+            joules += joint.workJoules();
+        }
+        return joules / (scale.metresPerPixel() * scale.metresPerPixel());
+    }
+
+    @Override
+    public void aimAt(double xPx) {
+        targetXPx = xPx;
+    }
+
+    @Override
+    public double targetXPx() {
+        return targetXPx;
     }
 
     @Override

@@ -16,6 +16,18 @@ public interface Creature extends SensedBody {
     double trackedXPx();
 
     /**
+     * The mechanical work its drives have done so far, in the original's units kg·px²/s²: each
+     * joint's {@link DrivenJoint#workJoules}, summed. Measuring it changes nothing.
+     */
+    default double workPx() {
+        return 0;
+    }
+
+    /** Shows the creature where its task's target is now, px along x (NaN: no target), for the {@code target} input. */
+    default void aimAt(double targetXPx) {
+    }
+
+    /**
      * Whether the simulation of this creature is still sound: every position and velocity
      * finite, every body within {@code boundPx} original pixels of the origin on each axis and
      * slower than {@code speedBoundPx} original pixels per second on each axis.

@@ -11,4 +11,13 @@ public interface DrivenJoint {
      * lengths. Called once per step; allocates nothing.
      */
     void drive(double[] commands, int first);
+
+    /**
+     * The mechanical work this joint's drive has done so far, joules (N·m), counted as the
+     * absolute value of each step's: each kind's own power (see docs/model.md). Reading it
+     * changes nothing in the world.
+     */
+    default double workJoules() {
+        return 0;
+    }
 }

@@ -151,9 +151,17 @@ public record Muscle(double maxForce) implements JointDrive {
                 right, right.getLocalPoint(gap.rightEnd().add(up)), scale, maxForce);
         MuscleFibre bottom = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().sub(up)),
                 right, right.getLocalPoint(gap.rightEnd().sub(up)), scale, maxForce);
-        return (commands, first) -> {
-            top.pull(commands[first]);
-            bottom.pull(commands[first + 1]);
+        return new DrivenJoint() {
+            @Override
+            public void drive(double[] commands, int first) {
+                top.pull(commands[first]);
+                bottom.pull(commands[first + 1]);
+            }
+
+            @Override
+            public double workJoules() {
+                return top.work + bottom.work;
+            }
         };
     }
 
@@ -193,6 +201,11 @@ public record Muscle(double maxForce) implements JointDrive {
         private final Vec2 leftVelocity = new Vec2();
         private final Vec2 rightVelocity = new Vec2();
         private final Vec2 force = new Vec2();
+        /** The work done so far, J: each step's |force × the length it shortened by|. */
+        private double work;
+        /** The force of the step under way (tension, N) and the length at its start, m; NaN before the first. */
+        private double lastTension;
+        private double lastLength = Double.NaN;
 
         MuscleFibre(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, PixelScale scale, double maxForcePx) {
             this.left = left;
@@ -210,6 +223,12 @@ public record Muscle(double maxForce) implements JointDrive {
             double dx = rightPoint.x - leftPoint.x;
             double dy = rightPoint.y - leftPoint.y;
             double length = Math.sqrt(dx * dx + dy * dy);
+            if (!Double.isNaN(lastLength)) {
+                double done = Math.abs(lastTension * (length - lastLength));
+                work += Double.isFinite(done) ? done : 0;
+            }
+            lastLength = length;
+            lastTension = 0;
             if (!(length > 0)) {
                 return;
             }
@@ -224,6 +243,7 @@ public record Muscle(double maxForce) implements JointDrive {
                 return;
             }
             tension = Math.max(-maxForce, Math.min(maxForce, tension));
+            lastTension = tension;
             force.set((float) (ux * tension), (float) (uy * tension));
             left.applyForce(force, leftPoint);
             force.negateLocal();

@@ -45,7 +45,16 @@ public record RevoluteSpring(double stiffness) implements JointDrive {
         def.collideConnected = true;
         RevoluteJoint joint = (RevoluteJoint) world.createJoint(def);
         float k = scale.torque(stiffness);
-        return (commands, first) -> {
+        MotorWork work = new MotorWork(joint);
+        return new DrivenJoint() {
+            @Override
+            public double workJoules() {
+                return work.joules();
+            }
+
+            @Override
+            public void drive(double[] commands, int first) {
+            work.add();
             double restAngle = commands[first];
             double error = StrictMath.asin(StrictMath.sin(restAngle - joint.getJointAngle()));
             float torque = (float) (k * Math.abs(error));
@@ -56,6 +65,7 @@ public record RevoluteSpring(double stiffness) implements JointDrive {
             }
             joint.setMaxMotorTorque(torque);
             joint.setMotorSpeed(error > 0 ? TARGET_SPEED : error < 0 ? -TARGET_SPEED : 0f);
+            }
         };
     }
 }

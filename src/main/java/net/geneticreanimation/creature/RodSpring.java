@@ -54,7 +54,7 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
         def.collideConnected = true;
         world.createJoint(def);
         return new Rod(left, left.getLocalPoint(gap.leftEnd()), right, right.getLocalPoint(gap.rightEnd()),
-                scale.torque(stiffness) * (float) timeStep);
+                scale.torque(stiffness) * (float) timeStep, timeStep);
     }
 
     /** One gap's rod and spring; in float, as the original computed it. */
@@ -67,8 +67,17 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
         private final float rightAnchorY;
         /** k · dt, N·m·s per radian. */
         private final float stiffnessTimesStep;
+        /** k / L · the error of the step under way: the spring's torque on the rod times dt / L... see {@link #workJoules}. */
+        private double lastTorqueImpulse;
+        /** The rod's heading when the push under way was given, radians; NaN before the first. */
+        private double lastHeading = Double.NaN;
+        /** The work done so far, J: each step's |spring impulse × the rod's turn|. */
+        private double work;
 
-        Rod(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float stiffnessTimesStep) {
+        private final double timeStep;
+
+        Rod(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float stiffnessTimesStep, double timeStep) {
+            this.timeStep = timeStep;
             this.left = left;
             this.right = right;
             this.leftAnchorX = leftAnchor.x;
@@ -97,6 +106,7 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
             }
             float ux = dpx / length;
             float uy = dpy / length;
+            measure(dpx, dpy);
             double heading = restAngle + left.getAngle();
             float vx = (float) StrictMath.cos(heading);
             float vy = (float) StrictMath.sin(heading);
@@ -107,6 +117,8 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
             if (!Float.isFinite(push)) {
                 return;
             }
+            // The impulse's moment about the rod's end, N·m·s: push · L; over dt it is the spring's torque.
+            lastTorqueImpulse = (double) push * length;
             float jx = push * uy;
             float jy = -push * ux;
             left.m_linearVelocity.x += jx * left.m_invMass;
@@ -115,6 +127,27 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
             right.m_linearVelocity.x -= jx * right.m_invMass;
             right.m_linearVelocity.y -= jy * right.m_invMass;
             right.m_angularVelocity -= (r2x * jy - r2y * jx) * right.m_invI;
+        }
+
+        /**
+         * Adds the work of the push under way: its torque (impulse moment / dt) times the rod's
+         * turn over the step (in its heading from {@code dpx, dpy}), that is the spring's impulse
+         * moment times the rod's turn over dt; so J = impulse moment × turn / dt.
+         */
+        private void measure(float dpx, float dpy) {
+            double heading = StrictMath.atan2(dpy, dpx);
+            if (!Double.isNaN(lastHeading)) {
+                double turn = StrictMath.IEEEremainder(heading - lastHeading, 2 * Math.PI);
+                double done = Math.abs(lastTorqueImpulse * turn) / timeStep;
+                work += Double.isFinite(done) ? done : 0;
+            }
+            lastHeading = heading;
+            lastTorqueImpulse = 0;
+        }
+
+        @Override
+        public double workJoules() {
+            return work;
         }
     }
 }

@@ -28,6 +28,11 @@ public interface SensedBody {
     }
 
     /** How many joints the body has. */
+    /** Where the task's target is, px along x, or NaN if the task has none. */
+    default double targetXPx() {
+        return Double.NaN;
+    }
+
     default int joints() {
         return parts() - 1;
     }

@@ -58,7 +58,19 @@ public record Servo(double gain, double maxTorque) implements JointDrive {
         def.maxMotorTorque = scale.torque(maxTorque);
         def.motorSpeed = 0f;
         RevoluteJoint joint = (RevoluteJoint) world.createJoint(def);
-        return (commands, first) -> joint.setMotorSpeed(motorSpeed(commands[first], joint.getJointAngle()));
+        MotorWork work = new MotorWork(joint);
+        return new DrivenJoint() {
+            @Override
+            public void drive(double[] commands, int first) {
+                work.add();
+                joint.setMotorSpeed(motorSpeed(commands[first], joint.getJointAngle()));
+            }
+
+            @Override
+            public double workJoules() {
+                return work.joules();
+            }
+        };
     }
 
     /** The motor speed that drives {@code angle} towards {@code rest}; 0 if anything is not finite. */

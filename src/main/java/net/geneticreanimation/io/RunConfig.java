@@ -81,11 +81,29 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         checkJointStrength(values);
         GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
                 draft.elite);
-        PhysicsSettings physics = draft.physics.build();
+        PhysicsSettings physics = taskChecked(draft.physics.build(), values);
         Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
                 draft.freeNodes, physics.joint(), draft.evolveBody);
         checkOriginalJointOnLightParts(blueprint, physics, values.get(Setting.JOINT_STRENGTH).origin());
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
+    }
+
+    /**
+     * The settings with the task's default ground when the terrain is the built-in default (climb:
+     * steps-up), refused in one line when the task cannot be run on them (climb on flat ground given).
+     */
+    private static PhysicsSettings taskChecked(PhysicsSettings physics, SettingValues values)
+            throws InvalidSettingException {
+        net.geneticreanimation.sim.Task task = physics.task();
+        if (task == net.geneticreanimation.sim.Task.CLIMB && physics.habitat().terrain().isFlat()
+                && values.get(Setting.TERRAIN).origin().startsWith(SettingsFile.DEFAULTS_FILE.toString())) {
+            physics = physics.toBuilder().terrain(TerrainFile.shipped("steps-up")).build();
+        }
+        java.util.Optional<String> problem = task.problem(physics);
+        if (problem.isPresent()) {
+            throw new InvalidSettingException(values.get(Setting.TERRAIN).origin(), problem.get());
+        }
+        return physics;
     }
 
     /**

@@ -21,6 +21,7 @@ import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.sim.Habitat;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
+import net.geneticreanimation.sim.Task;
 
 /**
  * Every setting that affects a run's results, each declared once: its key (in
@@ -163,6 +164,15 @@ public final class Setting<T> implements Keyed {
             "Water's viscous drag (medium=water): the force on a part's face per px/s of its speed into the water"
             + " and per px of its length.", c -> c.physics().habitat().drag(), (d, v) -> d.physics.drag(v),
             Double.toString(Habitat.DEFAULT_DRAG));
+    public static final Setting<Task> TASK = new Setting<>("task", Group.SIMULATION,
+            SettingType.Named.one(Task.ALL), "distance", "TASK", true,
+            "What a life's fitness measures: " + Task.described() + " (docs/model.md).",
+            c -> c.physics().task(), (d, v) -> d.physics.task(v), "distance");
+    public static final Setting<Integer> FOLLOW_PERIOD = new Setting<>("follow-period", Group.SIMULATION,
+            new SettingType.Whole(1, PhysicsSettings.MAX_FOLLOW_PERIOD), Integer.toString(Task.DEFAULT_FOLLOW_PERIOD),
+            "STEPS", false, "task=follow only: steps between moves of the target to a seeded side.",
+            c -> c.physics().followPeriod(), (d, v) -> d.physics.followPeriod(v),
+            Integer.toString(Task.DEFAULT_FOLLOW_PERIOD));
 
     public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
             "worm", "BODY", true,

@@ -33,12 +33,15 @@ import net.geneticreanimation.creature.Surface;
  * @param jointStrength        the joints' spring constant or torque cap, times the original's
  * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
  * @param habitat              the ground's shape and what the animal moves through (flat, in air: the original's)
+ * @param task                 what turns a life into its fitness (distance: the original's)
+ * @param followPeriod         steps between moves of the follow task's target
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
-                              boolean strengthScalesWithGravity, double restitution, Habitat habitat) {
+                              boolean strengthScalesWithGravity, double restitution, Habitat habitat,
+                              Task task, int followPeriod) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -63,6 +66,8 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * it too.
      */
     public static final double MAX_JOINT_STRENGTH = 10;
+    /** The longest follow period, steps: the longest life. */
+    public static final int MAX_FOLLOW_PERIOD = 10_000_000;
 
     public PhysicsSettings {
         requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
@@ -78,6 +83,8 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
         requireIn("restitution", restitution, 0, 1);
         Objects.requireNonNull(habitat, "habitat");
+        Objects.requireNonNull(task, "task");
+        requireIn("follow period", followPeriod, 1, MAX_FOLLOW_PERIOD);
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
         requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
@@ -171,6 +178,11 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return toBuilder().drive(parameter, value).build();
     }
 
+    /** These settings with another task. */
+    public PhysicsSettings withTask(Task value) {
+        return toBuilder().task(value).build();
+    }
+
     /** These settings under another model version. */
     public PhysicsSettings withModel(ModelVersion version) {
         return toBuilder().model(version).build();
@@ -220,6 +232,8 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private boolean strengthScalesWithGravity;
         private double restitution;
         private Habitat habitat = Habitat.ORIGINAL;
+        private Task task = Task.DISTANCE;
+        private int followPeriod = Task.DEFAULT_FOLLOW_PERIOD;
 
         private Builder() {
         }
@@ -240,6 +254,8 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             strengthScalesWithGravity = from.strengthScalesWithGravity;
             restitution = from.restitution;
             habitat = from.habitat;
+            task = from.task;
+            followPeriod = from.followPeriod;
         }
 
         public Builder metresPerPixel(double value) {
@@ -343,11 +359,21 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder task(Task value) {
+            task = value;
+            return this;
+        }
+
+        public Builder followPeriod(int steps) {
+            followPeriod = steps;
+            return this;
+        }
+
         /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity, restitution, habitat);
+                    strengthScalesWithGravity, restitution, habitat, task, followPeriod);
         }
     }
 }

@@ -14,8 +14,8 @@ import net.geneticreanimation.evolution.Score;
  * a broken one stops at once and scores {@link Score#failure()}. Evaluation and replay both
  * use this class, so a replay is the evaluation, step for step.
  *
- * <p>Fitness is the x displacement of the front segment, in original pixels (positive is
- * rightwards, away from the wall). Not thread-safe.
+ * <p>Fitness is the settings' {@link Task}'s: by default the x displacement of the front segment, in
+ * original pixels (positive is rightwards, away from the wall). Not thread-safe.
  */
 public final class Trial {
     /**
@@ -34,7 +34,7 @@ public final class Trial {
     private final Blueprint blueprint;
     private final Creature creature;
     private final Brain brain;
-    private final double startXPx;
+    private final Task.Tally tally;
     private final PhysicsSettings settings;
     private int steps;
     private boolean failed;
@@ -58,8 +58,9 @@ public final class Trial {
         this.blueprint = blueprint.expressedIn(genes);
         this.creature = arena.addAnimal(this.blueprint);
         this.brain = new Brain(blueprint.brain(), blueprint.weights(genes));
-        this.startXPx = creature.trackedXPx();
         this.settings = arena.settings();
+        this.tally = settings.task().start(creature, settings);
+        creature.aimAt(tally.targetXPx());
     }
 
     /**
@@ -106,14 +107,26 @@ public final class Trial {
                 failed = true;
                 break;
             }
+            tally.step(creature);
+            creature.aimAt(tally.targetXPx());
             creature.act(brain);
         }
         return taken;
     }
 
-    /** The score so far: the front segment's displacement, or the failure score. */
+    /** The score so far: the task's fitness (the original's: the front segment's displacement), or the failure score. */
     public Score score() {
-        return failed ? Score.failure() : Score.of(creature.trackedXPx() - startXPx);
+        return failed ? Score.failure() : Score.of(tally.fitness(creature, creature.workPx()));
+    }
+
+    /** The mechanical work the drives have done so far, kg·px²/s²: see {@link Creature#workPx}. */
+    public double workPx() {
+        return creature.workPx();
+    }
+
+    /** The task's target now, px along x, or NaN if the task has none. */
+    public double targetXPx() {
+        return tally.targetXPx();
     }
 
     public int steps() {
