@@ -198,6 +198,7 @@ public final class ReplayCommand implements Callable<Integer> {
             score = recordGif(saved);
         }
         Gait gait = null;
+        work = Double.NaN;
         if (headless() || trace() != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
             gait = new Gait(trial.blueprint().body(), saved.config().blueprint().body(), saved.config().physics().joint(),
@@ -210,6 +211,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 simulate(saved, trial, gait, null);
             }
             score = trial.score();
+            work = trial.workPx();
         }
         return report(saved, score, gait);
     }
@@ -228,6 +230,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 line.setLength(0);
                 appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body(),
                         ground(saved));
+                line.insert(line.length() - 1, "," + trial.workPx());
                 csv.append(line);
             }
         }
@@ -261,7 +264,7 @@ public final class ReplayCommand implements Callable<Integer> {
     static final String ALL_HEADER = "file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
             + "highest_jump_px,airborne_share_after_step_" + Gait.SETTLING_STEPS + ",highest_jump_after_step_"
             + Gait.SETTLING_STEPS + "_px,largest_bend_after_step_" + Gait.SETTLING_STEPS + ",folded_share_after_step_"
-            + Gait.SETTLING_STEPS + "\n";
+            + Gait.SETTLING_STEPS + ",work_px\n";
     /** The columns {@code --all} adds when some body has feet: the measures of walking and hopping. */
     static final String LEGGED_COLUMNS = ",torso_up_share_after_step_" + Gait.SETTLING_STEPS + ",stepping_feet,feet,"
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
@@ -311,7 +314,7 @@ public final class ReplayCommand implements Callable<Integer> {
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
                         + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare()
-                        + (legged ? legColumns(m) : "") + '\n';
+                        + ',' + m.workPx() + (legged ? legColumns(m) : "") + '\n';
                 if (csvOut() == null) {
                     spec.commandLine().getOut().print(line);
                 } else {
@@ -399,7 +402,7 @@ public final class ReplayCommand implements Callable<Integer> {
         for (int i = 0; ground != null && i < body.partCount(); i++) {
             header.append(",ground").append(worm ? Integer.toString(i) : "_" + body.part(i).name());
         }
-        return header.append('\n').toString();
+        return header.append(",work_px\n").toString();
     }
 
     private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose, BodyDefinition body,
@@ -428,6 +431,9 @@ public final class ReplayCommand implements Callable<Integer> {
         return track.finalScore();
     }
 
+    /** The work the drives did in the headless replay, kg·px²/s², or NaN. */
+    private double work = Double.NaN;
+
     /** Prints recomputed and recorded fitness (and the gait, when {@code gait} is not null). */
     private int report(SavedGenome saved, Score score, Gait gait) {
         PrintWriter out = spec.commandLine().getOut();
@@ -435,10 +441,14 @@ public final class ReplayCommand implements Callable<Integer> {
         boolean match = Double.compare(score.fitness(), recorded) == 0;
         out.printf(Locale.ROOT, "%s #%d (settings: %s, %d steps)%n", saved.file(), saved.index(), saved.settingsSource(),
                 saved.config().lifespan());
+        out.println("  task: " + saved.config().physics().task().key() + " (" + saved.config().physics().task().unit() + ")");
         out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
         out.println("  recorded fitness:   " + recorded);
         if (gait != null) {
             out.println("  gait: " + gait);
+        }
+        if (!Double.isNaN(work)) {
+            out.println("  work of the drives: " + work + " kg px^2/s^2");
         }
         if (match) {
             out.println("  exact match");

@@ -22,11 +22,21 @@ import net.geneticreanimation.evolution.Score;
  * @param settledLargestBend    the largest bend of any gap after step {@link Gait#SETTLING_STEPS}, rad
  * @param settledFoldedShare    share of joint-steps after it bent past {@link Gait#FOLDED_BEND}
  * @param legs                  how its feet moved, when its body has {@link Gait#feet} (so that it could walk or hop)
+ * @param workPx                the mechanical work its drives did, kg·px²/s² ({@link Trial#workPx})
  */
 public record Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
                      double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx,
-                     double settledLargestBend, double settledFoldedShare, Optional<Legs> legs) {
+                     double settledLargestBend, double settledFoldedShare, Optional<Legs> legs,
+                     double workPx) {
     public static final String FAILED = "failed";
+
+    /** A motion whose work was not measured (NaN). */
+    public Motion(double fitness, boolean failed, String gait, double turns, double airborneShare,
+                  double highestJumpPx, double settledAirborneShare, double settledHighestJumpPx,
+                  double settledLargestBend, double settledFoldedShare, Optional<Legs> legs) {
+        this(fitness, failed, gait, turns, airborneShare, highestJumpPx, settledAirborneShare, settledHighestJumpPx,
+                settledLargestBend, settledFoldedShare, legs, Double.NaN);
+    }
 
     /**
      * How a legged body's feet and torso moved after step {@link Gait#SETTLING_STEPS}: the
@@ -63,7 +73,7 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
         Score score = trial.score();
         return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
                 gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx(),
-                gait.settledLargestBend(), gait.settledFoldedShare(), Legs.of(gait));
+                gait.settledLargestBend(), gait.settledFoldedShare(), Legs.of(gait), trial.workPx());
     }
 
     /** Whether its body has feet. */

@@ -71,13 +71,13 @@ public enum Task implements Keyed {
             return new FollowTally(body, settings.followPeriod(), settings.timeStep());
         }
     },
-    /** Distance over the work the drives did: px per kg·px²/s². */
-    DISTANCE_PER_ENERGY("distance-per-energy", "px per kg px^2/s^2",
+    /** Distance over the work the drives did: px per 1000 kg·px²/s². */
+    DISTANCE_PER_ENERGY("distance-per-energy", "px per 1000 kg px^2/s^2",
             "the tracked part's x displacement over the work the drives did (0 when they did none)") {
         @Override
         public Tally start(SensedBody body, PhysicsSettings settings) {
             double startX = body.xPx(body.tracked());
-            return (b, workPx) -> workPx > MIN_WORK_PX ? (b.xPx(b.tracked()) - startX) / workPx : 0.0;
+            return (b, workPx) -> workPx > MIN_WORK_PX ? (b.xPx(b.tracked()) - startX) / (workPx / WORK_UNIT_PX) : 0.0;
         }
     };
 
@@ -85,6 +85,8 @@ public enum Task implements Keyed {
     public static final List<Task> ALL = List.of(values());
     /** The start's drop and first wriggle that {@link #JUMP} leaves out: 1 s at the default step. */
     public static final int JUMP_SETTLING_STEPS = 60;
+    /** The work unit of {@link #DISTANCE_PER_ENERGY}, kg·px²/s²: about what an evolved worm's drives do in a second. */
+    public static final double WORK_UNIT_PX = 1000;
     /** Less work than this, kg·px²/s², counts as none for {@link #DISTANCE_PER_ENERGY}. */
     public static final double MIN_WORK_PX = 1.0e-9;
     /** The follow target's distance from the tracked part when it moves, px: at least this... */

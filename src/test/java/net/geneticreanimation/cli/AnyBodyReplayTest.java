@@ -58,7 +58,7 @@ class AnyBodyReplayTest {
     @Test
     void theWormsTraceHeaderKeepsItsNumberedColumns() {
         assertThat(ReplayCommand.traceHeader(BodyDefinition.chain(3)))
-                .isEqualTo("step,fitness,x0,y0,angle0,x1,y1,angle1,x2,y2,angle2,gap0,gap1\n");
+                .isEqualTo("step,fitness,x0,y0,angle0,x1,y1,angle1,x2,y2,angle2,gap0,gap1,work_px\n");
     }
 
     @Test
