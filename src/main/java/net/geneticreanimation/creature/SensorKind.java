@@ -153,7 +153,41 @@ public enum SensorKind implements Keyed {
         public String label(BodyDefinition body, int k) {
             return "ground " + (int) GROUND_AHEAD_PX[k - 1] + " px ahead";
         }
+    },
+    /**
+     * The task's target (task=follow) in the tracked part's frame: its bearing from the part's
+     * axis, radians in (−π, π] (original's sense), and its distance over 100 px; 0 and 0 when
+     * the task has none.
+     */
+    TARGET("target", "the follow target's bearing and distance from the tracked part") {
+        @Override
+        public int count(BodyDefinition body) {
+            return 2;
+        }
+
+        @Override
+        int read(SensedBody body, int step, int sinePeriodSteps, double[] inputs, int k) {
+            double target = body.targetXPx();
+            int tracked = body.tracked();
+            double dx = target - body.xPx(tracked);
+            if (!Double.isFinite(dx)) {
+                inputs[k++] = 0.0;
+                inputs[k++] = 0.0;
+                return k;
+            }
+            inputs[k++] = wrap((dx >= 0 ? 0.0 : Math.PI) - body.angle(tracked));
+            inputs[k++] = Math.abs(dx) / TARGET_DISTANCE_SCALE_PX;
+            return k;
+        }
+
+        @Override
+        public String label(BodyDefinition body, int k) {
+            return k == 1 ? "target bearing" : "target distance";
+        }
     };
+
+    /** The target's distance that {@link #TARGET} gives as 1, px. */
+    public static final double TARGET_DISTANCE_SCALE_PX = 100;
 
     /** Where {@link #GROUND_AHEAD} looks, px ahead of the tracked part. */
     private static final double[] GROUND_AHEAD_PX = {30, 60, 120};
