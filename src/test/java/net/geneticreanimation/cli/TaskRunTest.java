@@ -1,0 +1,81 @@
+package net.geneticreanimation.cli;
+
+import static net.geneticreanimation.testing.Folders.assertIdentical;
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.sim.Task;
+import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.SmallRuns;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Every task through the real command line, on short lives: {@code evolve --task T --seed 1
+ * --generations 5} the same on 1 and 2 threads, its {@code best-4.txt} replaying exactly, a run
+ * killed with SIGKILL and resumed ending as the uninterrupted one, and bad values refused.
+ */
+class TaskRunTest {
+    private static final SmallRuns.Evolve SMALL = SmallRuns.evolve("--seed", "1", "--generations", "5",
+            "--population", "6", "--lifespan", "200");
+    private static final int KILLED_GENERATIONS = 30;
+
+    @TempDir
+    Path temp;
+
+    @Test
+    void everyTaskIsTheSameOnOneAndTwoThreadsAndItsBestReplaysExactly() throws Exception {
+        for (Task task : Task.ALL) {
+            Path one = SMALL.and("--task", task.key(), "--threads", "1").into(temp.resolve(task.key() + "-1"));
+            Path two = SMALL.and("--task", task.key(), "--threads", "2").into(temp.resolve(task.key() + "-2"));
+            assertIdentical(one, two);
+            assertThat(Files.readString(one.resolve("run.properties"))).contains("\ntask=" + task.key() + "\n");
+            GeneticReanimation.Result replay = GeneticReanimation.run("replay", one.resolve("best-4.txt").toString(),
+                    "--headless", "--check");
+            assertThat(replay.exitCode()).as(task.key() + ": " + replay.out() + replay.err()).isZero();
+            assertThat(replay.out()).contains("exact match").contains("task: " + task.key())
+                    .contains("work of the drives: ");
+        }
+    }
+
+    @Test
+    void everyTaskKilledAndResumedEqualsAnUninterruptedRun() throws Exception {
+        for (Task task : Task.ALL) {
+            SmallRuns.Evolve run = SMALL.and("--task", task.key(), "--population", "4", "--generations",
+                    Integer.toString(KILLED_GENERATIONS), "--threads", "1");
+            Path whole = run.into(temp.resolve(task.key() + "-whole"));
+            Path folder = Files.createDirectories(temp.resolve(task.key() + "-killed"));
+            Process process = GeneticReanimation.start(temp.resolve(task.key() + "-logs"), run.args(folder));
+            assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process::isAlive))
+                    .as("%s: generation 3 written before the process ended", task.key()).isTrue();
+            process.destroyForcibly();
+            assertThat(process.waitFor()).isEqualTo(128 + 9);
+            assertThat(folder.resolve(RunFolder.bestFileName(KILLED_GENERATIONS - 1))).doesNotExist();
+
+            GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(),
+                    "--threads", "2");
+            assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+            assertIdentical(folder, whole);
+        }
+    }
+
+    @Test
+    void climbWithoutATerrainGetsStepsUp() throws Exception {
+        Path run = SMALL.and("--task", "climb", "--generations", "1").into(temp.resolve("climb"));
+        assertThat(Files.readString(run.resolve("run.properties"))).contains("\nterrain=steps-up: ");
+    }
+
+    @Test
+    void badTaskValuesAreRefusedInOneLine() {
+        Path unmade = temp.resolve("unmade");
+        GeneticReanimation.assertRefusedInOneLine("--task: task must be one of distance, jump, climb, follow,"
+                + " distance-per-energy, was 'fly'", unmade, SMALL.and("--task", "fly").args(unmade));
+        GeneticReanimation.assertRefusedInOneLine("--terrain: task climb needs a terrain that rises (such as"
+                + " steps-up): on flat ground no height can be gained", unmade,
+                SMALL.and("--task", "climb", "--terrain", "flat").args(unmade));
+        GeneticReanimation.assertRefusedInOneLine("--follow-period: follow-period must be in 1..10000000, was 0",
+                unmade, SMALL.and("--task", "follow", "--follow-period", "0").args(unmade));
+    }
+}
