@@ -89,15 +89,15 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     }
 
     /**
-     * The settings with the task's default ground when the terrain is the built-in default (climb:
-     * steps-up), refused in one line when the task cannot be run on them (climb on flat ground given).
+     * The settings with the task's {@linkplain net.geneticreanimation.sim.Task#defaultTerrain default ground}
+     * when the terrain is the built-in default (climb: steps-up), refused in one line when the task cannot be run on them (climb on flat ground given).
      */
     private static PhysicsSettings taskChecked(PhysicsSettings physics, SettingValues values)
             throws InvalidSettingException {
         net.geneticreanimation.sim.Task task = physics.task();
-        if (task == net.geneticreanimation.sim.Task.CLIMB && physics.habitat().terrain().isFlat()
+        if (task.defaultTerrain().isPresent() && physics.habitat().terrain().isFlat()
                 && values.get(Setting.TERRAIN).origin().startsWith(SettingsFile.DEFAULTS_FILE.toString())) {
-            physics = physics.toBuilder().terrain(TerrainFile.shipped("steps-up")).build();
+            physics = physics.toBuilder().terrain(TerrainFile.shipped(task.defaultTerrain().get())).build();
         }
         java.util.Optional<String> problem = task.problem(physics);
         if (problem.isPresent()) {

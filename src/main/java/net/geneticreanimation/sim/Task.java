@@ -54,6 +54,11 @@ public enum Task implements Keyed {
         }
 
         @Override
+        public Optional<String> defaultTerrain() {
+            return Optional.of("steps-up");
+        }
+
+        @Override
         public Optional<String> problem(PhysicsSettings settings) {
             return settings.habitat().terrain().isFlat()
                     ? Optional.of("task climb needs a terrain that rises (such as steps-up): on flat ground"
@@ -127,6 +132,11 @@ public enum Task implements Keyed {
 
     /** Why this task cannot be run under {@code settings}, worded for a user; empty if it can. */
     public Optional<String> problem(PhysicsSettings settings) {
+        return Optional.empty();
+    }
+
+    /** The shipped terrain the task runs on when the terrain is not given (empty: the default's flat ground). */
+    public Optional<String> defaultTerrain() {
         return Optional.empty();
     }
 
