@@ -62,6 +62,11 @@ public final class CompareOriginalCommand implements Callable<Integer> {
         int rolling = 0;
         for (Path folder : folders) {
             RunConfig config = ResumePoint.settings(folder);
+            if (config.physics().task() != net.geneticreanimation.sim.Task.DISTANCE) {
+                throw new InputFileException(folder.resolve(RunFolder.SETTINGS), 0, "is a run of task "
+                        + config.physics().task().key() + ": the original's results are of task distance, so there"
+                        + " is nothing to compare it with");
+            }
             Path statsFile = folder.resolve(RunFolder.STATS);
             List<StatsFile.Row> rows = StatsFile.read(statsFile, config);
             if (rows.size() <= last) {

@@ -67,6 +67,10 @@ public final class ReplayCommand implements Callable<Integer> {
             + " another. The recorded fitness stays the one on the run's terrain.")
     String terrain;
 
+    @Option(names = "--task", paramLabel = "TASK", description = "Score under this task (docs/model.md) instead of"
+            + " the run's own; not with --check, since the recorded fitness is the run's task's.")
+    String task;
+
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
      * them (picocli refuses --check or --trace alone, naming what they need).
@@ -167,7 +171,7 @@ public final class ReplayCommand implements Callable<Integer> {
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
-        SavedGenome saved = onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file()));
+        SavedGenome saved = underTask(onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file())));
         if (trace() != null) {
             OutputFiles.check("--trace", trace(), inputs());
         }
@@ -250,6 +254,26 @@ public final class ReplayCommand implements Callable<Integer> {
                 saved.settingsSource() + ", on terrain " + other.physics().habitat().terrain().name());
     }
 
+    /** {@code saved} scored under {@code --task}, or as it is without it. */
+    private SavedGenome underTask(SavedGenome saved) throws InvalidSettingException {
+        if (task == null) {
+            return saved;
+        }
+        if (net.geneticreanimation.sim.Task.ofKey(task).isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--task must be one of "
+                    + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.sim.Task.ALL) + ", was '"
+                    + task + "'");
+        }
+        if (check()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--task re-scores under another task: the"
+                    + " recorded fitness is the run's own task's, so it takes no --check");
+        }
+        RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
+                .with(Setting.TASK, task, "--task"));
+        return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
+                saved.settingsSource() + ", under task " + task);
+    }
+
     /** What this replay reads: the files, the settings beside each and its --config (outputs must be none of them). */
     private List<Path> inputs() {
         List<Path> inputs = new ArrayList<>();
@@ -281,7 +305,7 @@ public final class ReplayCommand implements Callable<Integer> {
         for (Path file : files) {
             List<SavedGenome> population = new ArrayList<>();
             for (SavedGenome saved : SavedGenome.loadAll(file, config.file())) {
-                population.add(onTerrain(saved));
+                population.add(underTask(onTerrain(saved)));
             }
             populations.add(population);
         }

@@ -112,8 +112,8 @@ class SensorsTest {
     void kindsAreFedInTheOrderChosenEachWithItsOwnCount() {
         Posed body = posed(new double[] {185, 180, 185, 170, 171.5}, new double[5]);
         assertThat(read(List.of(SensorKind.SINE, SensorKind.HEIGHT), body, 10)).containsExactly(1, 5, -5, 15, -1.5);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.WORM)).isEqualTo(4 + 4 + 5 + 2 + 1 + 3);
-        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.chain(12))).isEqualTo(11 + 11 + 12 + 2 + 1 + 3);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.WORM)).isEqualTo(4 + 4 + 5 + 2 + 1 + 3 + 2);
+        assertThat(new Sensors(SensorKind.ALL, 40).count(BodyDefinition.chain(12))).isEqualTo(11 + 11 + 12 + 2 + 1 + 3 + 2);
     }
 
     @Test
