@@ -53,6 +53,10 @@ public final class BenchCommand implements Callable<Integer> {
             description = "The terrain to measure on, overriding the configured one: a shipped terrain or a terrain file.")
     String terrain;
 
+    @Option(names = "--task", paramLabel = "TASK", description = "The task to score by, overriding the configured one"
+            + " (distance, jump, climb, follow, distance-per-energy): what the task's tally costs.")
+    String task;
+
     @Option(names = "--medium", paramLabel = "MEDIUM", description = "Measure in air or water, overriding the configured medium.")
     String medium;
 
@@ -190,6 +194,9 @@ public final class BenchCommand implements Callable<Integer> {
         }
         if (medium != null) {
             options = options.with(Setting.MEDIUM, medium, "--medium");
+        }
+        if (task != null) {
+            options = options.with(Setting.TASK, task, "--task");
         }
         RunConfig run = RunConfig.layered(SettingsFile.defaults(), config.files(), options);
         int steps = lifespan == null ? run.lifespan() : lifespan;

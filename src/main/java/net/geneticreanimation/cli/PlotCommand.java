@@ -90,7 +90,8 @@ public final class PlotCommand implements Callable<Integer> {
                 runs.add(new FitnessOverlay.Run(name, rows));
             } else {
                 String panelTitle = title == null ? name : folders.size() == 1 ? title : title + ": " + name;
-                charts.add(ChartLook.restyled(FitnessPlot.of(name, config.ga().populationSize(), rows).chart(),
+                charts.add(ChartLook.restyled(FitnessPlot.of(name, config.ga().populationSize(), rows)
+                        .inUnit(config.physics().task().unit()).chart(),
                         panelTitle, look));
             }
         }

@@ -159,7 +159,7 @@ public enum SensorKind implements Keyed {
      * axis, radians in (−π, π] (original's sense), and its distance over 100 px; 0 and 0 when
      * the task has none.
      */
-    TARGET("target", "the follow target's bearing and distance from the tracked part") {
+    TARGET("target", "bearing and distance to the follow target") {
         @Override
         public int count(BodyDefinition body) {
             return 2;

@@ -62,6 +62,7 @@ final class ChartView extends JPanel {
 
     private void showHistory() {
         chart.clear(model.runConfig() == null ? 1 : model.runConfig().ga().populationSize());
+        chart.unit(model.runConfig() == null ? "px" : model.runConfig().physics().task().unit());
         for (Generation generation : model.generations()) {
             chart.add(generation);
         }

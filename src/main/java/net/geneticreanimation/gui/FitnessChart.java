@@ -70,6 +70,11 @@ public final class FitnessChart {
         FitnessBands.of(generation.individuals()).ifPresent(bands -> fitness.addBands(generation.number(), bands));
     }
 
+    /** Names the fitness axis with {@code unit}, the run's task's. */
+    public void unit(String unit) {
+        fitness.inUnit(unit);
+    }
+
     /** Removes every point, for a new run of {@code populationSize} worms per generation. */
     public void clear(int populationSize) {
         fitness.clear(populationSize);

@@ -106,6 +106,12 @@ public final class FitnessPlot {
     }
 
     /** The chart of a whole {@code stats.csv}. */
+    /** The fitness axis named with {@code unit}, the run's task's (px by default); returns this plot. */
+    public FitnessPlot inUnit(String unit) {
+        plot.getRangeAxis().setLabel("fitness (" + unit + ")");
+        return this;
+    }
+
     public static FitnessPlot of(String title, int populationSize, List<StatsFile.Row> rows) {
         FitnessPlot plot = new FitnessPlot(title, populationSize);
         rows.forEach(plot::add);

@@ -45,7 +45,7 @@ class AnyBodyReplayTest {
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines).hasSize(LIFESPAN + 1);
         assertThat(lines.get(0)).isEqualTo("step,fitness,x_torso,y_torso,angle_torso,x_head,y_head,angle_head,"
-                + "x_tail,y_tail,angle_tail,gap_neck,gap_hip");
+                + "x_tail,y_tail,angle_tail,gap_neck,gap_hip,work_px");
         String[] first = lines.get(1).split(",");
         assertThat(first).hasSize(13);
         // The servo's hip is a pivot at the joint's point, 2 px from the torso's end and 9.7 px from the

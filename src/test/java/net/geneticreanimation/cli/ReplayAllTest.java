@@ -38,7 +38,7 @@ class ReplayAllTest {
         assertThat(lines).hasSize(5);
         assertThat(lines.get(0)).isEqualTo("file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
                 + "highest_jump_px,airborne_share_after_step_300,highest_jump_after_step_300_px,"
-                + "largest_bend_after_step_300,folded_share_after_step_300");
+                + "largest_bend_after_step_300,folded_share_after_step_300,work_px");
         for (int i = 1; i < lines.size(); i++) {
             String[] fields = lines.get(i).split(",");
             assertThat(fields).hasSize(13);

@@ -68,6 +68,32 @@ class TaskRunTest {
     }
 
     @Test
+    void replayTaskReScoresUnderAnotherTaskButNotForACheck() throws Exception {
+        Path run = SMALL.and("--generations", "1").into(temp.resolve("distance"));
+        String best = run.resolve("best-0.txt").toString();
+        GeneticReanimation.Result jump = GeneticReanimation.run("replay", best, "--headless", "--task", "jump");
+        assertThat(jump.exitCode()).as(jump.err()).isZero();
+        assertThat(jump.out()).contains("task: jump (px)").contains("under task jump");
+        GeneticReanimation.Result checked = GeneticReanimation.run("replay", best, "--headless", "--check", "--task",
+                "jump");
+        assertThat(checked.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(checked.err()).contains("--task re-scores under another task").hasLineCount(1);
+        GeneticReanimation.Result fly = GeneticReanimation.run("replay", best, "--headless", "--task", "fly");
+        assertThat(fly.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(fly.err()).contains("--task must be one of distance, jump").hasLineCount(1);
+    }
+
+    @Test
+    void compareOriginalRefusesARunOfAnotherTask() {
+        Path run = SMALL.and("--task", "jump", "--generations", "1").into(temp.resolve("jump"));
+        GeneticReanimation.Result result = GeneticReanimation.run("compare-original", run.toString(), "--generations",
+                "0");
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).contains("is a run of task jump: the original's results are of task distance")
+                .hasLineCount(1);
+    }
+
+    @Test
     void badTaskValuesAreRefusedInOneLine() {
         Path unmade = temp.resolve("unmade");
         GeneticReanimation.assertRefusedInOneLine("--task: task must be one of distance, jump, climb, follow,"
