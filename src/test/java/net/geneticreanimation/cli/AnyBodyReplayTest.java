@@ -47,7 +47,7 @@ class AnyBodyReplayTest {
         assertThat(lines.get(0)).isEqualTo("step,fitness,x_torso,y_torso,angle_torso,x_head,y_head,angle_head,"
                 + "x_tail,y_tail,angle_tail,gap_neck,gap_hip,work_px");
         String[] first = lines.get(1).split(",");
-        assertThat(first).hasSize(13);
+        assertThat(first).hasSize(14);
         // The servo's hip is a pivot at the joint's point, 2 px from the torso's end and 9.7 px from the
         // tail's: however it bends, its gap stays between their difference and their sum.
         for (String line : lines.subList(1, lines.size())) {

@@ -95,12 +95,12 @@ class EvolveCommandTest {
         assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|peristaltic|crawling|twitching) \\(");
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines).hasSize(4001);
-        assertThat(lines.get(0)).startsWith("step,fitness,x0,y0,angle0,").endsWith(",x4,y4,angle4,gap0,gap1,gap2,gap3");
+        assertThat(lines.get(0)).startsWith("step,fitness,x0,y0,angle0,").endsWith(",x4,y4,angle4,gap0,gap1,gap2,gap3,work_px");
         assertThat(lines.get(4000)).startsWith("4000," + firstRunBestFitness() + ",");
         // The original's joint is a 10 px rod between the facing ends: every gap stays 10 px long.
         String[] last = lines.get(4000).split(",");
         for (int gap = 0; gap < 4; gap++) {
-            assertThat(Double.parseDouble(last[last.length - 4 + gap])).isCloseTo(10.0,
+            assertThat(Double.parseDouble(last[last.length - 5 + gap])).isCloseTo(10.0,
                     org.assertj.core.api.Assertions.within(0.1));
         }
     }

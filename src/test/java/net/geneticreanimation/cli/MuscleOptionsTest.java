@@ -52,14 +52,14 @@ class MuscleOptionsTest {
 
         assertThat(replay.exitCode()).as(replay.err()).isZero();
         List<String> lines = Files.readAllLines(trace);
-        assertThat(lines.get(0)).endsWith(",angle4,gap0,gap1,gap2,gap3");
+        assertThat(lines.get(0)).endsWith(",angle4,gap0,gap1,gap2,gap3,work_px");
         assertThat(lines).hasSize(601);
         double shortest = Double.POSITIVE_INFINITY;
         double longest = 0;
         for (String line : lines.subList(1, lines.size())) {
             String[] fields = line.split(",");
             for (int gap = 0; gap < 4; gap++) {
-                double length = Double.parseDouble(fields[fields.length - 4 + gap]);
+                double length = Double.parseDouble(fields[fields.length - 5 + gap]);
                 shortest = Math.min(shortest, length);
                 longest = Math.max(longest, length);
             }

@@ -41,7 +41,7 @@ class ReplayAllTest {
                 + "largest_bend_after_step_300,folded_share_after_step_300,work_px");
         for (int i = 1; i < lines.size(); i++) {
             String[] fields = lines.get(i).split(",");
-            assertThat(fields).hasSize(13);
+            assertThat(fields).hasSize(14);
             assertThat(fields[0]).isEqualTo(population.toString());
             assertThat(fields[1]).isEqualTo(Integer.toString(i - 1));
             assertThat(fields[3]).as("recomputed equals recorded").isEqualTo(fields[2]);

@@ -106,8 +106,9 @@ class SettingsPanelTest {
         ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("height").doClick();
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("inputs field: inputs must name at least one of height, angles, contact, heading, sine,"
-                        + " was empty");
+                .hasMessage("inputs field: inputs must name at least one of "
+                        + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL)
+                        + ", was empty");
     }
 
     @Test
