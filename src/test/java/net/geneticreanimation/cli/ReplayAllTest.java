@@ -100,13 +100,13 @@ class ReplayAllTest {
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         List<String> lines = result.out().lines().toList();
-        assertThat(lines.get(0)).endsWith(",folded_share_after_step_300,torso_up_share_after_step_300,stepping_feet,"
+        assertThat(lines.get(0)).endsWith(",folded_share_after_step_300,work_px,torso_up_share_after_step_300,stepping_feet,"
                 + "feet,alternating_share_after_step_300,take_offs_after_step_300");
         assertThat(lines).hasSize(5);
         for (String line : lines.subList(1, lines.size())) {
             String[] fields = line.split(",");
-            assertThat(fields).hasSize(18);
-            assertThat(fields[15]).as("feet").isEqualTo("2");
+            assertThat(fields).hasSize(19);
+            assertThat(fields[16]).as("feet").isEqualTo("2");
         }
         assertThat(result.err()).contains("gaits rolling / hop-rolling / walking / hopping / peristaltic / crawling / "
                 + "twitching / failed: ");

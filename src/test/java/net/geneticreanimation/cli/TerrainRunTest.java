@@ -98,9 +98,9 @@ class TerrainRunTest {
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         List<String> lines = Files.readAllLines(trace);
-        assertThat(lines.get(0)).endsWith(",gap3,ground0,ground1,ground2,ground3,ground4");
+        assertThat(lines.get(0)).endsWith(",gap3,ground0,ground1,ground2,ground3,ground4,work_px");
         String[] first = lines.get(1).split(",");
-        assertThat(Double.parseDouble(first[first.length - 1])).isEqualTo(190.0);
+        assertThat(Double.parseDouble(first[first.length - 2])).isEqualTo(190.0);
     }
 
     private static String recomputed(String out) {
