@@ -80,6 +80,11 @@ public final class CompareOriginalCommand implements Callable<Integer> {
                 }
             }
             RunConfig config = ResumePoint.settings(folder);
+            if (config.physics().task() != net.geneticreanimation.sim.Task.DISTANCE) {
+                throw new InputFileException(folder.resolve(RunFolder.SETTINGS), 0, "is a run of task "
+                        + config.physics().task().key() + ": the original's results are of task distance, so there"
+                        + " is nothing to compare it with");
+            }
             if (first == null) {
                 first = config;
                 Optional<String> notComparable = notComparable(config);

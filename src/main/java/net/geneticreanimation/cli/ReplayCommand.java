@@ -82,6 +82,10 @@ public final class ReplayCommand implements Callable<Integer> {
             + " another. The recorded fitness stays the one on the run's terrain.")
     String terrain;
 
+    @Option(names = "--task", paramLabel = "TASK", description = "Score under this task (docs/model.md) instead of"
+            + " the run's own; not with --check, since the recorded fitness is the run's task's.")
+    String task;
+
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
      * them (picocli refuses --check or --trace alone, naming what they need).
@@ -188,7 +192,7 @@ public final class ReplayCommand implements Callable<Integer> {
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
-        SavedGenome saved = onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file()));
+        SavedGenome saved = underTask(onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file())));
         if (trace() != null) {
             OutputFiles.check("--trace", trace(), inputs());
         }
@@ -227,6 +231,7 @@ public final class ReplayCommand implements Callable<Integer> {
             score = recordGif(saved);
         }
         Gait gait = null;
+        work = Double.NaN;
         if (headless() || trace() != null) {
             Trial trial = new Trial(saved.genome(), saved.config().physics(), saved.config().blueprint());
             gait = new Gait(trial.blueprint().body(), saved.config().blueprint().body(), saved.config().physics().joint(),
@@ -239,6 +244,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 simulate(saved, trial, gait, null);
             }
             score = trial.score();
+            work = trial.workPx();
         }
         return report(saved, score, gait);
     }
@@ -280,6 +286,7 @@ public final class ReplayCommand implements Callable<Integer> {
                 line.setLength(0);
                 appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body(),
                         ground(saved));
+                line.insert(line.length() - 1, "," + trial.workPx());
                 csv.append(line);
             }
         }
@@ -299,6 +306,26 @@ public final class ReplayCommand implements Callable<Integer> {
                 saved.settingsSource() + ", on terrain " + other.physics().habitat().terrain().name());
     }
 
+    /** {@code saved} scored under {@code --task}, or as it is without it. */
+    private SavedGenome underTask(SavedGenome saved) throws InvalidSettingException {
+        if (task == null) {
+            return saved;
+        }
+        if (net.geneticreanimation.sim.Task.ofKey(task).isEmpty()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--task must be one of "
+                    + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.sim.Task.ALL) + ", was '"
+                    + task + "'");
+        }
+        if (check()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--task re-scores under another task: the"
+                    + " recorded fitness is the run's own task's, so it takes no --check");
+        }
+        RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
+                .with(Setting.TASK, task, "--task"));
+        return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
+                saved.settingsSource() + ", under task " + task);
+    }
+
     /**
      * What this replay reads: the files, the settings beside each, its --config, and the body
      * files these name (outputs must be none of them).
@@ -316,7 +343,7 @@ public final class ReplayCommand implements Callable<Integer> {
     static final String ALL_HEADER = "file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
             + "highest_jump_px,airborne_share_after_step_" + Gait.SETTLING_STEPS + ",highest_jump_after_step_"
             + Gait.SETTLING_STEPS + "_px,largest_bend_after_step_" + Gait.SETTLING_STEPS + ",folded_share_after_step_"
-            + Gait.SETTLING_STEPS + "\n";
+            + Gait.SETTLING_STEPS + ",work_px\n";
     /** The columns {@code --all} adds when some body has feet: the measures of walking and hopping. */
     static final String LEGGED_COLUMNS = ",torso_up_share_after_step_" + Gait.SETTLING_STEPS + ",stepping_feet,feet,"
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
@@ -333,7 +360,7 @@ public final class ReplayCommand implements Callable<Integer> {
         for (Path file : files) {
             List<SavedGenome> population = new ArrayList<>();
             for (SavedGenome saved : SavedGenome.loadAll(file, config.file())) {
-                population.add(onTerrain(saved));
+                population.add(underTask(onTerrain(saved)));
             }
             populations.add(population);
         }
@@ -366,7 +393,7 @@ public final class ReplayCommand implements Callable<Integer> {
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
                         + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare()
-                        + (legged ? legColumns(m) : "") + '\n';
+                        + ',' + m.workPx() + (legged ? legColumns(m) : "") + '\n';
                 if (csvOut() == null) {
                     spec.commandLine().getOut().print(line);
                 } else {
@@ -454,7 +481,7 @@ public final class ReplayCommand implements Callable<Integer> {
         for (int i = 0; ground != null && i < body.partCount(); i++) {
             header.append(",ground").append(worm ? Integer.toString(i) : "_" + body.part(i).name());
         }
-        return header.append('\n').toString();
+        return header.append(",work_px\n").toString();
     }
 
     private static void appendTraceLine(StringBuilder csv, int step, double fitness, Pose pose, BodyDefinition body,
@@ -483,6 +510,9 @@ public final class ReplayCommand implements Callable<Integer> {
         return track.finalScore();
     }
 
+    /** The work the drives did in the headless replay, kg·px²/s², or NaN. */
+    private double work = Double.NaN;
+
     /** Prints recomputed and recorded fitness (and the gait, when {@code gait} is not null). */
     private int report(SavedGenome saved, Score score, Gait gait) {
         PrintWriter out = spec.commandLine().getOut();
@@ -490,10 +520,14 @@ public final class ReplayCommand implements Callable<Integer> {
         boolean match = Double.compare(score.fitness(), recorded) == 0;
         out.printf(Locale.ROOT, "%s #%d (settings: %s, %d steps)%n", saved.file(), saved.index(), saved.settingsSource(),
                 saved.config().lifespan());
+        out.println("  task: " + saved.config().physics().task().key() + " (" + saved.config().physics().task().unit() + ")");
         out.println("  recomputed fitness: " + score.fitness() + (score.failed() ? " (simulation failed)" : ""));
         out.println("  recorded fitness:   " + recorded);
         if (gait != null) {
             out.println("  gait: " + gait);
+        }
+        if (!Double.isNaN(work)) {
+            out.println("  work of the drives: " + work + " kg px^2/s^2");
         }
         if (match) {
             out.println("  exact match");

@@ -45,9 +45,9 @@ class AnyBodyReplayTest {
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines).hasSize(LIFESPAN + 1);
         assertThat(lines.get(0)).isEqualTo("step,fitness,x_torso,y_torso,angle_torso,x_head,y_head,angle_head,"
-                + "x_tail,y_tail,angle_tail,gap_neck,gap_hip");
+                + "x_tail,y_tail,angle_tail,gap_neck,gap_hip,work_px");
         String[] first = lines.get(1).split(",");
-        assertThat(first).hasSize(13);
+        assertThat(first).hasSize(14);
         // The servo's hip is a pivot at the joint's point, 2 px from the torso's end and 9.7 px from the
         // tail's: however it bends, its gap stays between their difference and their sum.
         for (String line : lines.subList(1, lines.size())) {
@@ -58,7 +58,7 @@ class AnyBodyReplayTest {
     @Test
     void theWormsTraceHeaderKeepsItsNumberedColumns() {
         assertThat(ReplayCommand.traceHeader(BodyDefinition.chain(3)))
-                .isEqualTo("step,fitness,x0,y0,angle0,x1,y1,angle1,x2,y2,angle2,gap0,gap1\n");
+                .isEqualTo("step,fitness,x0,y0,angle0,x1,y1,angle1,x2,y2,angle2,gap0,gap1,work_px\n");
     }
 
     @Test

@@ -38,10 +38,10 @@ class ReplayAllTest {
         assertThat(lines).hasSize(5);
         assertThat(lines.get(0)).isEqualTo("file,index,recorded_fitness,fitness,failed,gait,turns,airborne_share,"
                 + "highest_jump_px,airborne_share_after_step_300,highest_jump_after_step_300_px,"
-                + "largest_bend_after_step_300,folded_share_after_step_300");
+                + "largest_bend_after_step_300,folded_share_after_step_300,work_px");
         for (int i = 1; i < lines.size(); i++) {
             String[] fields = lines.get(i).split(",");
-            assertThat(fields).hasSize(13);
+            assertThat(fields).hasSize(14);
             assertThat(fields[0]).isEqualTo(population.toString());
             assertThat(fields[1]).isEqualTo(Integer.toString(i - 1));
             assertThat(fields[3]).as("recomputed equals recorded").isEqualTo(fields[2]);
@@ -100,13 +100,13 @@ class ReplayAllTest {
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         List<String> lines = result.out().lines().toList();
-        assertThat(lines.get(0)).endsWith(",folded_share_after_step_300,torso_up_share_after_step_300,stepping_feet,"
+        assertThat(lines.get(0)).endsWith(",folded_share_after_step_300,work_px,torso_up_share_after_step_300,stepping_feet,"
                 + "feet,alternating_share_after_step_300,take_offs_after_step_300");
         assertThat(lines).hasSize(5);
         for (String line : lines.subList(1, lines.size())) {
             String[] fields = line.split(",");
-            assertThat(fields).hasSize(18);
-            assertThat(fields[15]).as("feet").isEqualTo("2");
+            assertThat(fields).hasSize(19);
+            assertThat(fields[16]).as("feet").isEqualTo("2");
         }
         assertThat(result.err()).contains("gaits rolling / hop-rolling / walking / hopping / peristaltic / crawling / "
                 + "twitching / failed: ");

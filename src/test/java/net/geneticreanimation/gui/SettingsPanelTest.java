@@ -106,7 +106,8 @@ class SettingsPanelTest {
         ((SettingInput.Choices) panel.input(Setting.INPUTS)).box("height").doClick();
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
-                .hasMessage("inputs field: tick at least one of height, angles, contact, heading, sine, ground-ahead");
+                .hasMessage("inputs field: tick at least one of "
+                        + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL));
     }
 
     @Test
