@@ -85,13 +85,14 @@ record GalleryEntry(String name, boolean shipped, SavedGenome saved) {
 
     /** What it was evolved for. */
     String task() {
-        return CreatureCard.TASK;
+        return saved.config().physics().task().key();
     }
 
     /** Its recorded fitness, in the chart's words. */
     String fitness() {
         double fitness = saved.recordedFitness();
-        return Double.isNaN(fitness) ? "not recorded" : String.format(java.util.Locale.ROOT, "%.1f px", fitness);
+        return Double.isNaN(fitness) ? "not recorded" : String.format(java.util.Locale.ROOT, "%.1f %s", fitness,
+                saved.config().physics().task().unit());
     }
 
     /** Its thumbnail: its body at rest, the body it started from faint behind an evolved one. Slow: not on the EDT. */

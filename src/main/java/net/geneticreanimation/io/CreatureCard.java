@@ -40,8 +40,6 @@ public record CreatureCard(String name, String note, RunConfig config, Genome ge
     public static final String EXTENSION = ".creature";
     /** The card format this program reads and writes; a card of a later one is refused. */
     public static final int FORMAT = 1;
-    /** What every creature is evolved for today: distance travelled (the settings have no other task yet). */
-    public static final String TASK = "distance";
     public static final int MAX_NAME = 80;
     public static final int MAX_NOTE = 2000;
     /** Room for the longest genome a population file allows, each gene printed in full, and every setting. */

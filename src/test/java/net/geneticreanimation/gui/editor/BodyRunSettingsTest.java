@@ -41,6 +41,6 @@ class BodyRunSettingsTest {
                 .densityOf(1, 0.01).addJoint(0, 1, -316, 170).body().orElseThrow();
 
         assertThatThrownBy(() -> BodyRun.config(RunConfig.defaults(), tiny)).isInstanceOf(InvalidSettingException.class)
-                .hasMessageContaining("joint-strength must be at most").hasMessageContaining("its part p1 weighs");
+                .hasMessageContaining("its part p1 weighs").hasMessageContaining("choose another joint");
     }
 }
