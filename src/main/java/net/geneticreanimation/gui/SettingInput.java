@@ -240,8 +240,11 @@ abstract class SettingInput {
      * order), so the order of the text last shown is kept, and a name checked since comes after.
      */
     static final class Choices extends SettingInput {
-        /** Two columns: narrow enough for the settings column at the window's minimum size. */
-        private final JPanel panel = new JPanel(new java.awt.GridLayout(0, 2, 2, 0));
+        /**
+         * One column: two of "ground-ahead"'s width no longer fit the settings column at the
+         * window's minimum size; the settings scroll, so a taller list costs nothing.
+         */
+        private final JPanel panel = new JPanel(new java.awt.GridLayout(0, 1, 0, 0));
         private final Map<String, JCheckBox> boxes = new LinkedHashMap<>();
         private final List<String> order = new ArrayList<>();
 
