@@ -121,45 +121,31 @@ public final class BodyFile {
     private static List<String> lines(BodyDefinition body) {
         List<String> lines = new ArrayList<>();
         for (BodyDefinition.Part part : body.parts()) {
-            StringBuilder line = new StringBuilder("part ").append(part.name()).append(' ').append(num(part.widthPx()))
-                    .append(' ').append(num(part.heightPx())).append(' ').append(num(part.xPx())).append(' ')
-                    .append(num(part.yPx()));
+            StringBuilder line = new StringBuilder("part ").append(part.name()).append(' ').append(Numbers.shortest(part.widthPx()))
+                    .append(' ').append(Numbers.shortest(part.heightPx())).append(' ').append(Numbers.shortest(part.xPx())).append(' ')
+                    .append(Numbers.shortest(part.yPx()));
             if (part.angle() != 0) {
-                line.append(" angle ").append(num(part.angle()));
+                line.append(" angle ").append(Numbers.shortest(part.angle()));
             }
             if (part.density() != 1) {
-                line.append(" density ").append(num(part.density()));
+                line.append(" density ").append(Numbers.shortest(part.density()));
             }
             lines.add(line.toString());
         }
         for (BodyDefinition.Joint joint : body.joints()) {
             StringBuilder line = new StringBuilder("joint ").append(joint.name()).append(' ')
                     .append(body.part(joint.partA()).name()).append(' ').append(body.part(joint.partB()).name())
-                    .append(' ').append(num(joint.xPx())).append(' ').append(num(joint.yPx()));
+                    .append(' ').append(Numbers.shortest(joint.xPx())).append(' ').append(Numbers.shortest(joint.yPx()));
             joint.drive().ifPresent(drive -> line.append(" drive ").append(drive.key()));
-            joint.limits().ifPresent(limits -> line.append(" limits ").append(num(limits.lower())).append(' ')
-                    .append(num(limits.upper())));
+            joint.limits().ifPresent(limits -> line.append(" limits ").append(Numbers.shortest(limits.lower())).append(' ')
+                    .append(Numbers.shortest(limits.upper())));
             lines.add(line.toString());
         }
         lines.add("track " + body.part(body.tracked()).name());
         return lines;
     }
 
-    /** A number as the shortest text that reads back to it exactly. */
-    private static String num(double value) {
-        if (value == Math.rint(value) && Math.abs(value) < 1e15) {
-            return Long.toString((long) value);
-        }
-        return Double.toString(value);
-    }
-
-    /** Builds the exception for a problem on a line (0: the file as a whole). */
-    @FunctionalInterface
-    private interface Problems<E extends Exception> {
-        E at(int line, String problem);
-    }
-
-    private static <E extends Exception> BodyDefinition parse(String name, List<String> lines, Problems<E> problems)
+    private static <E extends Exception> BodyDefinition parse(String name, List<String> lines, LineProblems<E> problems)
             throws E {
         List<BodyDefinition.Part> parts = new ArrayList<>();
         List<Integer> partLines = new ArrayList<>();
@@ -232,7 +218,7 @@ public final class BodyFile {
         return new BodyDefinition(name, parts, joints, tracked);
     }
 
-    private static <E extends Exception> BodyDefinition.Part part(String[] words, int line, Problems<E> problems)
+    private static <E extends Exception> BodyDefinition.Part part(String[] words, int line, LineProblems<E> problems)
             throws E {
         if (words.length < 6) {
             throw problems.at(line, "a part line is 'part NAME WIDTH HEIGHT X Y [angle A] [density D]'");
@@ -273,7 +259,7 @@ public final class BodyFile {
     }
 
     private static <E extends Exception> BodyDefinition.Joint joint(String[] words, List<BodyDefinition.Part> parts,
-                                                                   int line, Problems<E> problems) throws E {
+                                                                   int line, LineProblems<E> problems) throws E {
         if (words.length < 6) {
             throw problems.at(line, "a joint line is 'joint NAME PART-A PART-B X Y [drive DRIVE] [limits LOWER UPPER]'");
         }
@@ -321,7 +307,7 @@ public final class BodyFile {
     }
 
     private static <E extends Exception> int partOf(String name, List<BodyDefinition.Part> parts, int line,
-                                                    Problems<E> problems) throws E {
+                                                    LineProblems<E> problems) throws E {
         for (int i = 0; i < parts.size(); i++) {
             if (parts.get(i).name().equals(name)) {
                 return i;
@@ -330,7 +316,7 @@ public final class BodyFile {
         throw problems.at(line, "there is no part '" + Numbers.excerpt(name) + "' above this line");
     }
 
-    private static <E extends Exception> double number(String text, String what, int line, Problems<E> problems)
+    private static <E extends Exception> double number(String text, String what, int line, LineProblems<E> problems)
             throws E {
         Double value = Numbers.decimal(text);
         if (value == null) {

@@ -33,6 +33,14 @@ public final class Numbers {
     private static final String BYTE_ORDER_MARK = "\u00ef\u00bb\u00bf";
 
     /** {@code firstLine} without a leading UTF-8 byte order mark. */
+    /** A number as the shortest text that reads back to it exactly (the body and terrain files write so). */
+    static String shortest(double value) {
+        if (value == Math.rint(value) && Math.abs(value) < 1e15) {
+            return Long.toString((long) value);
+        }
+        return Double.toString(value);
+    }
+
     static String withoutByteOrderMark(String firstLine) {
         return firstLine.startsWith(BYTE_ORDER_MARK) ? firstLine.substring(BYTE_ORDER_MARK.length()) : firstLine;
     }

@@ -106,34 +106,20 @@ public final class TerrainFile {
         List<String> lines = new ArrayList<>();
         lines.add("seed " + terrain.seed());
         for (Terrain.Point p : terrain.points()) {
-            lines.add("point " + num(p.xPx()) + " " + num(p.yPx()));
+            lines.add("point " + Numbers.shortest(p.xPx()) + " " + Numbers.shortest(p.yPx()));
         }
         for (Terrain.Feature feature : terrain.features()) {
             StringBuilder line = new StringBuilder(feature.kind().key());
             for (int i = 0; i < feature.values().size(); i++) {
                 line.append(' ').append(feature.kind().parameters().get(i).key()).append(' ')
-                        .append(num(feature.values().get(i)));
+                        .append(Numbers.shortest(feature.values().get(i)));
             }
             lines.add(line.toString());
         }
         return lines;
     }
 
-    /** A number as the shortest text that reads back to it exactly. */
-    private static String num(double value) {
-        if (value == Math.rint(value) && Math.abs(value) < 1e15) {
-            return Long.toString((long) value);
-        }
-        return Double.toString(value);
-    }
-
-    /** Builds the exception for a problem on a line (0: the file as a whole). */
-    @FunctionalInterface
-    private interface Problems<E extends Exception> {
-        E at(int line, String problem);
-    }
-
-    private static <E extends Exception> Terrain parse(String name, List<String> lines, Problems<E> problems)
+    private static <E extends Exception> Terrain parse(String name, List<String> lines, LineProblems<E> problems)
             throws E {
         Long seed = null;
         int seedLine = 0;
@@ -195,7 +181,7 @@ public final class TerrainFile {
         return Terrain.of(name, chosen, points, features);
     }
 
-    private static <E extends Exception> double number(String word, String what, int line, Problems<E> problems)
+    private static <E extends Exception> double number(String word, String what, int line, LineProblems<E> problems)
             throws E {
         Double value = Numbers.decimal(word);
         if (value == null || !Double.isFinite(value)) {
@@ -204,7 +190,7 @@ public final class TerrainFile {
         return value;
     }
 
-    private static <E extends Exception> Terrain.Feature feature(String[] words, int line, Problems<E> problems)
+    private static <E extends Exception> Terrain.Feature feature(String[] words, int line, LineProblems<E> problems)
             throws E {
         TerrainFeature kind = Keyed.byKey(TerrainFeature.class, words[0]).orElseThrow(() -> problems.at(line, "'"
                 + Numbers.excerpt(words[0]) + "' is no kind of line: a terrain file has seed, point and generator"
@@ -232,8 +218,8 @@ public final class TerrainFile {
             TerrainFeature.Parameter parameter = parameters.get(index);
             double value = number(words[w + 1], kind.key() + " " + parameter.key(), line, problems);
             if (!(value >= parameter.min() && value <= parameter.max())) {
-                throw problems.at(line, kind.key() + " " + parameter.key() + " must be in [" + num(parameter.min())
-                        + ", " + num(parameter.max()) + "], was " + num(value));
+                throw problems.at(line, kind.key() + " " + parameter.key() + " must be in [" + Numbers.shortest(parameter.min())
+                        + ", " + Numbers.shortest(parameter.max()) + "], was " + Numbers.shortest(value));
             }
             if (parameter.whole() && value != Math.rint(value)) {
                 throw problems.at(line, kind.key() + " " + parameter.key() + " must be a whole number, was " + value);
