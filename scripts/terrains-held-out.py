@@ -1,6 +1,6 @@
 # The worlds study's held-out test (docs/results.md): reads the CSVs of replay --all --terrain on each
 # held-out terrain (DIR/hills-*.csv), prints each arm's held-out score and share kept, and the planned tests.
-# Usage: python3 scripts/terrains-held-out.py DIR FIRST-SEED LAST-SEED
+# Usage: python3 scripts/terrains-held-out.py DIR FIRST-SEED LAST-SEED   (needs Python 3 with scipy)
 import csv, glob, re, sys, statistics as st
 from scipy.stats import mannwhitneyu
 out = sys.argv[1]
