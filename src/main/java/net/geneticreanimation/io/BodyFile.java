@@ -1,14 +1,10 @@
 package net.geneticreanimation.io;
 
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import java.util.regex.Pattern;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Keyed;
@@ -34,7 +30,6 @@ public final class BodyFile {
     public static final List<String> SHIPPED = List.of("worm", "snake-12", "quadruped", "biped", "starfish");
     /** A body file is a few lines; anything far larger is not one. */
     public static final long MAX_BYTES = 64 * 1024;
-    private static final Pattern INLINE = Pattern.compile("[A-Za-z][A-Za-z0-9_-]{0,39}: .*", Pattern.DOTALL);
     private static final String RESOURCES = "/net/geneticreanimation/bodies/";
 
     private BodyFile() {
@@ -42,15 +37,9 @@ public final class BodyFile {
 
     /** The body in {@code file}, named after it. */
     public static BodyDefinition read(Path file) throws InputFileException {
-        byte[] bytes = InputFiles.read(file, MAX_BYTES, "body file");
-        String text = new String(bytes, StandardCharsets.ISO_8859_1);
-        String name = file.getFileName() == null ? "body" : file.getFileName().toString();
-        name = name.endsWith(".body") ? name.substring(0, name.length() - ".body".length()) : name;
-        if (!Pattern.matches("[A-Za-z][A-Za-z0-9_-]{0,39}", name)) {
-            name = "body";
-        }
-        List<String> lines = List.of(text.split("\r?\n", -1));
-        return parse(name, lines, (line, problem) -> new InputFileException(file, line, problem));
+        List<String> lines = DefinitionText.readLines(file, MAX_BYTES, "body file");
+        return parse(DefinitionText.nameOf(file, ".body", "body"), lines,
+                (line, problem) -> new InputFileException(file, line, problem));
     }
 
     /** The shipped body {@code name}, one of {@link #SHIPPED}. */
@@ -58,16 +47,8 @@ public final class BodyFile {
         if (!SHIPPED.contains(name)) {
             throw new IllegalArgumentException("no shipped body " + name);
         }
-        try (InputStream in = BodyFile.class.getResourceAsStream(RESOURCES + name + ".body")) {
-            if (in == null) {
-                throw new IllegalStateException("the shipped body " + name + " is missing from the program");
-            }
-            String text = new String(in.readAllBytes(), StandardCharsets.ISO_8859_1);
-            return parse(name, List.of(text.split("\r?\n", -1)),
-                    (line, problem) -> new IllegalStateException("shipped body " + name + ":" + line + ": " + problem));
-        } catch (IOException e) {
-            throw new IllegalStateException("cannot read the shipped body " + name, e);
-        }
+        return parse(name, DefinitionText.shippedLines(RESOURCES + name + ".body", "body", name),
+                (line, problem) -> new IllegalStateException("shipped body " + name + ":" + line + ": " + problem));
     }
 
     /**
@@ -76,7 +57,7 @@ public final class BodyFile {
      * which holds no ';', is a file's name).
      */
     public static boolean isInline(String text) {
-        return INLINE.matcher(text).matches() && text.indexOf(';') >= 0;
+        return DefinitionText.INLINE.matcher(text).matches() && text.indexOf(';') >= 0;
     }
 
     /**
@@ -97,25 +78,19 @@ public final class BodyFile {
 
     /** The body written {@link #inline} in {@code text}; a problem names its line of the definition. */
     public static BodyDefinition parseInline(String text, String origin) throws InvalidSettingException {
-        int colon = text.indexOf(':');
-        String name = text.substring(0, colon);
-        List<String> lines = List.of(text.substring(colon + 1).split(";", -1));
-        return parse(name, lines, (line, problem) -> new InvalidSettingException(origin,
+        String name = DefinitionText.inlineName(text);
+        return parse(name, DefinitionText.inlineLines(text), (line, problem) -> new InvalidSettingException(origin,
                 "body " + name + ", line " + line + " of its definition: " + problem));
     }
 
     /** {@code body} as the lines of a body file. */
     public static String format(BodyDefinition body) {
-        StringBuilder text = new StringBuilder();
-        for (String line : lines(body)) {
-            text.append(line).append('\n');
-        }
-        return text.toString();
+        return DefinitionText.format(lines(body));
     }
 
     /** {@code body} on one line, as {@code run.properties} keeps it: "name: line; line; ...". */
     public static String inline(BodyDefinition body) {
-        return body.name() + ": " + String.join("; ", lines(body));
+        return DefinitionText.inline(body.name(), lines(body));
     }
 
     private static List<String> lines(BodyDefinition body) {

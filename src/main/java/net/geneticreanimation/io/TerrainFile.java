@@ -1,12 +1,8 @@
 package net.geneticreanimation.io;
 
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.regex.Pattern;
 import net.geneticreanimation.creature.Keyed;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.TerrainFeature;
@@ -33,8 +29,6 @@ public final class TerrainFile {
             "hurdles", "slope-up", "slope-down");
     /** A terrain file is a few lines, or a few thousand points; anything far larger is not one. */
     public static final long MAX_BYTES = 1024 * 1024;
-    private static final Pattern NAME = Pattern.compile("[A-Za-z][A-Za-z0-9_-]{0,39}");
-    private static final Pattern INLINE = Pattern.compile("[A-Za-z][A-Za-z0-9_-]{0,39}: .*", Pattern.DOTALL);
     private static final String RESOURCES = "/net/geneticreanimation/terrains/";
 
     private TerrainFile() {
@@ -42,15 +36,9 @@ public final class TerrainFile {
 
     /** The terrain in {@code file}, named after it. */
     public static Terrain read(Path file) throws InputFileException {
-        byte[] bytes = InputFiles.read(file, MAX_BYTES, "terrain file");
-        String text = new String(bytes, StandardCharsets.ISO_8859_1);
-        String name = file.getFileName() == null ? "terrain" : file.getFileName().toString();
-        name = name.endsWith(".terrain") ? name.substring(0, name.length() - ".terrain".length()) : name;
-        if (!NAME.matcher(name).matches()) {
-            name = "terrain";
-        }
-        return parse(name, List.of(text.split("\r?\n", -1)), (line, problem) -> new InputFileException(file, line,
-                problem));
+        List<String> lines = DefinitionText.readLines(file, MAX_BYTES, "terrain file");
+        return parse(DefinitionText.nameOf(file, ".terrain", "terrain"), lines,
+                (line, problem) -> new InputFileException(file, line, problem));
     }
 
     /** The shipped terrain {@code name}, one of {@link #SHIPPED}. */
@@ -61,45 +49,31 @@ public final class TerrainFile {
         if (!SHIPPED.contains(name)) {
             throw new IllegalArgumentException("no shipped terrain " + name);
         }
-        try (InputStream in = TerrainFile.class.getResourceAsStream(RESOURCES + name + ".terrain")) {
-            if (in == null) {
-                throw new IllegalStateException("the shipped terrain " + name + " is missing from the program");
-            }
-            String text = new String(in.readAllBytes(), StandardCharsets.ISO_8859_1);
-            return parse(name, List.of(text.split("\r?\n", -1)),
-                    (line, problem) -> new IllegalStateException("shipped terrain " + name + ":" + line + ": "
-                            + problem));
-        } catch (IOException e) {
-            throw new IllegalStateException("cannot read the shipped terrain " + name, e);
-        }
+        return parse(name, DefinitionText.shippedLines(RESOURCES + name + ".terrain", "terrain", name),
+                (line, problem) -> new IllegalStateException("shipped terrain " + name + ":" + line + ": " + problem));
     }
 
     /** Whether {@code text} is a terrain written {@link #inline}. */
     public static boolean isInline(String text) {
-        return INLINE.matcher(text).matches();
+        return DefinitionText.INLINE.matcher(text).matches();
     }
 
     /** The terrain written {@link #inline} in {@code text}; a problem names its line of the definition. */
     public static Terrain parseInline(String text, String origin) throws InvalidSettingException {
-        int colon = text.indexOf(':');
-        String name = text.substring(0, colon);
-        return parse(name, List.of(text.substring(colon + 1).split(";", -1)), (line, problem) ->
+        String name = DefinitionText.inlineName(text);
+        return parse(name, DefinitionText.inlineLines(text), (line, problem) ->
                 new InvalidSettingException(origin, "terrain " + name + ", line " + line + " of its definition: "
                         + problem));
     }
 
     /** {@code terrain} as the lines of a terrain file. */
     public static String format(Terrain terrain) {
-        StringBuilder text = new StringBuilder();
-        for (String line : lines(terrain)) {
-            text.append(line).append('\n');
-        }
-        return text.toString();
+        return DefinitionText.format(lines(terrain));
     }
 
     /** {@code terrain} on one line, as {@code run.properties} keeps it: "name: line; line; ...". */
     public static String inline(Terrain terrain) {
-        return terrain.name() + ": " + String.join("; ", lines(terrain));
+        return DefinitionText.inline(terrain.name(), lines(terrain));
     }
 
     private static List<String> lines(Terrain terrain) {
