@@ -49,19 +49,7 @@ class CmaEsRunTest {
 
     @Test
     void aCmaEsRunKilledAfterGenerationTwoAndResumedEqualsTheUninterruptedOne() throws Exception {
-        SmallRuns.Evolve run = RUN.and("--generations", "12");
-        Path whole = run.into(temp.resolve("whole"));
-        Path folder = Files.createDirectories(temp.resolve("killed"));
-        Process process = GeneticReanimation.start(temp.resolve("logs"), run.args(folder));
-        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(2), process::isAlive)).isTrue();
-        process.destroyForcibly();
-        assertThat(process.waitFor()).isEqualTo(128 + 9);
-        assertThat(folder.resolve(RunFolder.bestFileName(11))).as("killed before the end").doesNotExist();
-
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
-
-        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
-        assertIdentical(folder, whole);
+        RUN.assertKilledAndResumedIsUninterrupted(12, 2, temp);
     }
 
     @Test

@@ -35,16 +35,7 @@ class CrashAndResumeTest {
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
     private static void killAfter(Process process, Path folder, int g) throws Exception {
-        killAfter(process, folder, g, GENERATIONS);
-    }
-
-    /** As {@link #killAfter(Process, Path, int)}, for a run of {@code generations} generations. */
-    private static void killAfter(Process process, Path folder, int g, int generations) throws Exception {
-        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process::isAlive))
-                .as("generation %d written before the process ended", g).isTrue();
-        process.destroyForcibly();
-        assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
-        assertThat(folder.resolve(RunFolder.bestFileName(generations - 1))).as("killed before the end").doesNotExist();
+        SmallRuns.killAfter(process, folder, g, GENERATIONS);
     }
 
     @Test
@@ -77,21 +68,9 @@ class CrashAndResumeTest {
                 "--lifespan", "400");
     }
 
-    /**
-     * A run of {@code generations} generations with {@code options}, killed after generation
-     * {@code killedAfter} and resumed on 2 threads, ends byte for byte as the same run uninterrupted.
-     */
     private void assertKilledAndResumedIsUninterrupted(int generations, int killedAfter, String... options)
             throws Exception {
-        SmallRuns.Evolve run = RUN.and(options).and("--generations", Integer.toString(generations));
-        Path whole = run.into(temp.resolve("whole"));
-        Path folder = Files.createDirectories(temp.resolve("killed"));
-        killAfter(GeneticReanimation.start(temp.resolve("logs"), run.args(folder)), folder, killedAfter, generations);
-
-        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--threads", "2");
-
-        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
-        assertIdentical(folder, whole);
+        RUN.and(options).assertKilledAndResumedIsUninterrupted(generations, killedAfter, temp);
     }
 
     @Test

@@ -5,7 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.sim.Task;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
@@ -43,21 +42,8 @@ class TaskRunTest {
     @Test
     void everyTaskKilledAndResumedEqualsAnUninterruptedRun() throws Exception {
         for (Task task : Task.ALL) {
-            SmallRuns.Evolve run = SMALL.and("--task", task.key(), "--population", "4", "--generations",
-                    Integer.toString(KILLED_GENERATIONS), "--threads", "1");
-            Path whole = run.into(temp.resolve(task.key() + "-whole"));
-            Path folder = Files.createDirectories(temp.resolve(task.key() + "-killed"));
-            Process process = GeneticReanimation.start(temp.resolve(task.key() + "-logs"), run.args(folder));
-            assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process::isAlive))
-                    .as("%s: generation 3 written before the process ended", task.key()).isTrue();
-            process.destroyForcibly();
-            assertThat(process.waitFor()).isEqualTo(128 + 9);
-            assertThat(folder.resolve(RunFolder.bestFileName(KILLED_GENERATIONS - 1))).doesNotExist();
-
-            GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(),
-                    "--threads", "2");
-            assertThat(resumed.exitCode()).as(resumed.err()).isZero();
-            assertIdentical(folder, whole);
+            SMALL.and("--task", task.key(), "--population", "4", "--threads", "1")
+                    .assertKilledAndResumedIsUninterrupted(KILLED_GENERATIONS, 3, temp.resolve(task.key()));
         }
     }
 

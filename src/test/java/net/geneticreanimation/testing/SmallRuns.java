@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -64,6 +65,36 @@ public final class SmallRuns {
             assertThat(result.exitCode()).as("evolve %s: %s", String.join(" ", options), result.err()).isZero();
             return out;
         }
+
+        /**
+         * This run of {@code generations} generations, started as a process of its own in {@code work}'s
+         * "killed" folder, killed with SIGKILL once generation {@code killedAfter} is written and resumed on
+         * 2 threads, ends byte for byte as the same run uninterrupted (evolved into {@code work}'s "whole").
+         */
+        public void assertKilledAndResumedIsUninterrupted(int generations, int killedAfter, Path work) throws Exception {
+            Evolve run = and("--generations", Integer.toString(generations));
+            Path whole = run.into(work.resolve("whole"));
+            Path folder = Files.createDirectories(work.resolve("killed"));
+            killAfter(GeneticReanimation.start(work.resolve("logs"), run.args(folder)), folder, killedAfter, generations);
+
+            GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(),
+                    "--threads", "2");
+
+            assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+            Folders.assertIdentical(folder, whole);
+        }
+    }
+
+    /**
+     * Waits until {@code process}, evolving {@code generations} generations into {@code folder}, has
+     * written generation {@code g}, then kills it with SIGKILL, before its run could end.
+     */
+    public static void killAfter(Process process, Path folder, int g, int generations) throws Exception {
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(g), process::isAlive))
+                .as("%s: generation %d written before the process ended", folder, g).isTrue();
+        process.destroyForcibly();
+        assertThat(process.waitFor()).as("exit status of a killed JVM").isEqualTo(128 + 9);
+        assertThat(folder.resolve(RunFolder.bestFileName(generations - 1))).as("killed before the end").doesNotExist();
     }
 
     /** The built-in settings with a small population and a short life span. */
