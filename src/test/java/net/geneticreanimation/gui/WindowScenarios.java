@@ -361,7 +361,15 @@ final class WindowScenarios {
         await("the replay moves on", () -> onEdt(() -> player.step() > 200 || player.atEnd()));
         int before = onEdt(player::step);
         key(KeyEvent.VK_HOME, 0);
-        await("Home restarts the replay", () -> onEdt(() -> player.step() < before && player.playing()));
+        try {
+            await("Home restarts the replay", () -> onEdt(() -> player.step() < before && player.playing()));
+        } catch (AssertionError e) {
+            // Say what the window was doing instead, for a failure seen only now and then.
+            throw new AssertionError(e.getMessage() + " (step " + before + " before Home; now step "
+                    + onEdt(player::step) + ", playing " + onEdt(player::playing) + ", at end " + onEdt(player::atEnd)
+                    + ", focus on " + onEdt(() -> String.valueOf(java.awt.KeyboardFocusManager
+                            .getCurrentKeyboardFocusManager().getFocusOwner())).replaceAll("\\[.*", "") + ")", e);
+        }
 
         int shown = onEdt(() -> model.replayed().generation());
         key(KeyEvent.VK_PAGE_UP, 0);
