@@ -360,9 +360,18 @@ final class WindowScenarios {
 
         await("the replay moves on", () -> onEdt(() -> player.step() > 200 || player.atEnd()));
         int before = onEdt(player::step);
+        // Heard as it happens: key() waits for the window to be idle, which under load takes
+        // long enough for the restarted replay to pass the step it was restarted from again.
+        net.geneticreanimation.sim.ReplayTrack replayed = onEdt(player::track);
+        java.util.concurrent.atomic.AtomicBoolean restarted = new java.util.concurrent.atomic.AtomicBoolean();
+        SwingUtilities.invokeAndWait(() -> player.addStateListener(() -> {
+            if (player.track() == replayed && player.step() < before && player.playing()) {
+                restarted.set(true);
+            }
+        }));
         key(KeyEvent.VK_HOME, 0);
         try {
-            await("Home restarts the replay", () -> onEdt(() -> player.step() < before && player.playing()));
+            await("Home restarts the replay", restarted::get);
         } catch (AssertionError e) {
             // Say what the window was doing instead, for a failure seen only now and then.
             throw new AssertionError(e.getMessage() + " (step " + before + " before Home; now step "
