@@ -100,18 +100,16 @@ public final class GuiCommand implements Callable<Integer> {
         }
         if (runFolder != null) {
             settings.refuseWithRun("a run folder is shown", out != null ? List.of("--out") : List.of());
-            ViewerRequest request = ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current());
-            return open(spec, new ViewerRequest(request.settings(), threadCount, Optional.empty(), Optional.empty(),
-                    Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.empty(), request.show(),
-                    views));
+            return open(spec, ViewerRequest.showing(RunHistory.read(runFolder), threadCount, Version.current())
+                    .scripted(Optional.ofNullable(screenshot), exitWhenDone).showingViews(views));
         }
         RunConfig config = settings.resolve(SettingsFile.defaults());
         if ((screenshot != null || exitWhenDone) && out != null) {
             // Nobody is there to read a dialog: a folder the run cannot take is refused here, as evolve refuses it.
             RunFolder.checkNew(out);
         }
-        return open(spec, new ViewerRequest(config, threadCount, Optional.ofNullable(out), Optional.empty(),
-                Optional.ofNullable(screenshot), exitWhenDone, Version.current()).showingViews(views));
+        return open(spec, ViewerRequest.starting(config, threadCount, Optional.ofNullable(out), Version.current())
+                .scripted(Optional.ofNullable(screenshot), exitWhenDone).showingViews(views));
     }
 
     /** The window with the body editor on {@code edit}: its settings the window's, scripted by --screenshot and --exit-when-done. */
@@ -125,8 +123,8 @@ public final class GuiCommand implements Callable<Integer> {
         }
         BodyDraft draft = Files.exists(edit) ? BodyText.open(edit) : BodyDraft.empty(BodyText.nameOf(edit));
         RunConfig config = settings.resolve(SettingsFile.defaults());
-        ViewerRequest request = new ViewerRequest(config, threadCount, Optional.empty(), Optional.empty(),
-                Optional.empty(), false, Version.current()).showingViews(views());
+        ViewerRequest request = ViewerRequest.starting(config, threadCount, Optional.empty(), Version.current())
+                .showingViews(views());
         String name = spec.qualifiedName();
         DisplayScale.chooseBeforeTheToolkit();
         Optional<String> noDisplay = displayProblem();
@@ -156,9 +154,8 @@ public final class GuiCommand implements Callable<Integer> {
         if (!saved.foreignFiles().isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), saved.whyNotContinuable());
         }
-        return open(spec, new ViewerRequest(saved.config(), threadCount, Optional.empty(), Optional.empty(),
-                Optional.ofNullable(screenshot), exitWhenDone, Version.current(), Optional.of(saved),
-                Optional.empty(), views));
+        return open(spec, ViewerRequest.resuming(saved, threadCount, Version.current())
+                .scripted(Optional.ofNullable(screenshot), exitWhenDone).showingViews(views));
     }
 
     /** The views given with --show. */
@@ -180,14 +177,14 @@ public final class GuiCommand implements Callable<Integer> {
 
     /** The window with the built-in defaults: what the program does with no command. */
     static int openWithDefaults(CommandLine.Model.CommandSpec spec) throws InterruptedException {
-        return open(spec, new ViewerRequest(RunConfig.defaults(), Runtime.getRuntime().availableProcessors(),
-                Optional.empty(), Optional.empty(), Optional.empty(), false, Version.current()));
+        return open(spec, ViewerRequest.starting(RunConfig.defaults(), Runtime.getRuntime().availableProcessors(),
+                Optional.empty(), Version.current()));
     }
 
     /** The window replaying {@code saved}, with its settings in the fields. */
     static int openWindow(CommandLine.Model.CommandSpec spec, SavedGenome saved) throws InterruptedException {
-        return open(spec, new ViewerRequest(saved.config(), Runtime.getRuntime().availableProcessors(),
-                Optional.empty(), Optional.of(saved), Optional.empty(), false, Version.current()));
+        return open(spec, ViewerRequest.replaying(saved, Runtime.getRuntime().availableProcessors(),
+                Version.current()));
     }
 
     /** Why no window can be opened, if so: no display at all, or one that cannot be reached. */

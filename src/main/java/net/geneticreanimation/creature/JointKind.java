@@ -9,7 +9,8 @@ import java.util.List;
  * The ways a gap between two segments can be joined and driven, by the name the {@code joint}
  * setting gives them: each with what it is (for help texts), the parameters its drive declares
  * and the factory that builds its {@link JointDrive}. Adding a joint is its drive class plus an
- * entry here; the settings, help texts and the window follow.
+ * entry here (whose joints may have angle limits, {@code Limits.ANGLE}, if the joint is
+ * revolute); the settings, help texts and the window follow.
  */
 public enum JointKind implements Keyed {
     /** The 2009 program's mechanism: a 10 px rod plus a spring impulse that turns the rod ({@link RodSpring}). */
@@ -18,11 +19,11 @@ public enum JointKind implements Keyed {
                     new RodSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength, timeStep)),
     /** A revolute joint whose motor is a stiff servo on the angle between the segments ({@link Servo}). */
     SERVO("servo", "a revolute joint whose motor is a stiff servo on the angle between the segments",
-            Servo.PARAMETERS, Servo::of),
+            Servo.PARAMETERS, Servo::of, Limits.ANGLE),
     /** A revolute joint whose motor pushes with the original spring's torque ({@link RevoluteSpring}). */
     REVOLUTE_SPRING("revolute-spring", "a revolute joint whose motor pushes with the original spring's torque",
             List.of(), (parameters, strength, timeStep) ->
-                    new RevoluteSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength)),
+                    new RevoluteSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength), Limits.ANGLE),
     /**
      * Two muscles per gap, along the top and the bottom edge, each a bounded spring-damper
      * towards a rest length its own brain output sets ({@link Muscle}): two outputs per gap.
@@ -37,19 +38,39 @@ public enum JointKind implements Keyed {
     private final JointDrive.Factory factory;
     private final int outputsPerGap;
     private final boolean changesLength;
+    private final Limits limits;
+
+    /** Whether a kind's joints may have limits, and of what. */
+    private enum Limits {
+        /** None: the joint keeps no angle a body file could bound. */
+        NONE,
+        /** Angle limits, as a revolute joint has them. */
+        ANGLE
+    }
 
     JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory) {
-        this(key, description, parameters, factory, 1, false);
+        this(key, description, parameters, factory, 1, false, Limits.NONE);
+    }
+
+    JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory,
+              Limits limits) {
+        this(key, description, parameters, factory, 1, false, limits);
     }
 
     JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory,
               int outputsPerGap, boolean changesLength) {
+        this(key, description, parameters, factory, outputsPerGap, changesLength, Limits.NONE);
+    }
+
+    JointKind(String key, String description, List<DriveParameter> parameters, JointDrive.Factory factory,
+              int outputsPerGap, boolean changesLength, Limits limits) {
         this.key = key;
         this.description = description;
         this.parameters = List.copyOf(parameters);
         this.factory = factory;
         this.outputsPerGap = outputsPerGap;
         this.changesLength = changesLength;
+        this.limits = limits;
     }
 
     /**
@@ -60,9 +81,9 @@ public enum JointKind implements Keyed {
         return changesLength;
     }
 
-    /** Whether a body file may give this kind's joints angle limits: the revolute joints can have them. */
+    /** Whether a body file may give this kind's joints angle limits, as its entry says: the revolute joints can. */
     public boolean hasLimits() {
-        return this == SERVO || this == REVOLUTE_SPRING;
+        return limits == Limits.ANGLE;
     }
 
     /** The kinds whose joints can have angle limits. */

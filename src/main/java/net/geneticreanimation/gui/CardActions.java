@@ -74,9 +74,9 @@ final class CardActions {
         gallery = Shortcuts.action("Gallery...", KeyStroke.getKeyStroke(KeyEvent.VK_G,
                 InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK), e -> showGallery(),
                 "The shipped recordings and your creature cards; click one to replay it (Ctrl+Shift+G)");
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
+            public void replayedChanged() {
                 export.setEnabled(model.replayed() != null);
             }
         });

@@ -27,20 +27,26 @@ final class ChartView extends JPanel {
         });
         add(panel, BorderLayout.CENTER);
         setBorder(BorderFactory.createEmptyBorder(2, 2, 2, 2));
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                switch (change) {
-                    case HISTORY -> showHistory();
-                    case GENERATION_ADDED -> chart.add(model.generations().get(model.generations().size() - 1));
-                    case REPLAYED -> select();
-                    case RUN_STATE -> {
-                        if (!model.busy()) {
-                            chart.flush();
-                        }
-                    }
-                    default -> {
-                    }
+            public void historyShown() {
+                showHistory();
+            }
+
+            @Override
+            public void generationAdded(Generation generation) {
+                chart.add(generation);
+            }
+
+            @Override
+            public void replayedChanged() {
+                select();
+            }
+
+            @Override
+            public void runStateChanged() {
+                if (!model.busy()) {
+                    chart.flush();
                 }
             }
         });

@@ -14,6 +14,7 @@ import javax.swing.Action;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.AtomicFiles;
@@ -99,9 +100,25 @@ final class FileActions {
                 e -> pictures.exportChart(), "Save the fitness chart as a PNG (Ctrl+E)");
         recordGif = Shortcuts.action("Record GIF...", KeyStroke.getKeyStroke(KeyEvent.VK_G, CTRL),
                 e -> pictures.recordGif(), "Record the replay as an animated GIF (Ctrl+G)");
-        model.addListener(new ViewerModel.Listener() {
+        // What is replayed, the run's generations and whether it goes: all the actions depend on.
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
+            public void replayedChanged() {
+                updateEnabled();
+            }
+
+            @Override
+            public void historyShown() {
+                updateEnabled();
+            }
+
+            @Override
+            public void generationAdded(Generation generation) {
+                updateEnabled();
+            }
+
+            @Override
+            public void runStateChanged() {
                 updateEnabled();
             }
         });

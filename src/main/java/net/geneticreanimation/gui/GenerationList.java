@@ -91,23 +91,23 @@ final class GenerationList extends JScrollPane {
         });
         setViewportView(list);
         setBorder(title);
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                switch (change) {
-                    case HISTORY -> {
-                        fitWidthFrom(0);
-                        rows.replaced();
-                        highlightReplayed();
-                    }
-                    case GENERATION_ADDED -> {
-                        fitWidthFrom(rows.getSize() - 1);
-                        rows.added();
-                    }
-                    case REPLAYED -> highlightReplayed();
-                    default -> {
-                    }
-                }
+            public void historyShown() {
+                fitWidthFrom(0);
+                rows.replaced();
+                highlightReplayed();
+            }
+
+            @Override
+            public void generationAdded(Generation generation) {
+                fitWidthFrom(rows.getSize() - 1);
+                rows.added();
+            }
+
+            @Override
+            public void replayedChanged() {
+                highlightReplayed();
             }
         });
     }

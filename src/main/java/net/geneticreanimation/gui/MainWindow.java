@@ -42,7 +42,8 @@ final class MainWindow extends JFrame {
     private final GenerationList generationList;
     private final ReplayPanel replay;
     private final ChartView chart;
-    private final PopulationView population;
+    /** The views placed beside the chart, as their registry entries say. */
+    private final PlacedViews besideChart;
     private final StatusBar status;
     private final FileActions files;
     private final CardActions cards;
@@ -71,7 +72,7 @@ final class MainWindow extends JFrame {
         this.generationList = new GenerationList(model);
         this.replay = new ReplayPanel(model);
         this.chart = new ChartView(model);
-        this.population = new PopulationView(model);
+        this.besideChart = new PlacedViews(View.Place.BESIDE_CHART, model, replay.world());
         this.status = new StatusBar(model);
         this.files = new FileActions(model, this, settings, chart.chart(), request.version());
         this.script = new Script(request, this, model, chart);
@@ -100,16 +101,20 @@ final class MainWindow extends JFrame {
                 MainWindow.this.onClosed.accept(script.problem());
             }
         });
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                switch (change) {
-                    case RUN_STATE -> runStateChanged();
-                    case HISTORY -> showRunSettings();
-                    case START_POPULATION -> showStartPopulation();
-                    default -> {
-                    }
-                }
+            public void runStateChanged() {
+                MainWindow.this.runStateChanged();
+            }
+
+            @Override
+            public void historyShown() {
+                showRunSettings();
+            }
+
+            @Override
+            public void startPopulationChanged() {
+                showStartPopulation();
             }
 
             @Override
@@ -148,14 +153,11 @@ final class MainWindow extends JFrame {
     void open() {
         setVisible(true);
         replay.world().requestFocusInWindow();
-        request.replay().ifPresent(saved -> {
-            model.openGenome(Replayable.of(saved), replayingText(saved));
-        });
-        request.show().ifPresent(history -> {
-            model.open(history);
-            script.opened(history);
-        });
-        if (request.resume().isPresent()) {
+        ViewerRequest.Opening opening = request.opening();
+        if (opening instanceof ViewerRequest.Show show) {
+            model.open(show.run());
+            script.opened(show.run());
+        } else if (opening instanceof ViewerRequest.Resume resume) {
             int threads;
             try {
                 threads = settings.threads();
@@ -163,9 +165,14 @@ final class MainWindow extends JFrame {
                 report("Cannot continue", e.getMessage());
                 return;
             }
-            model.continueRun(request.resume().get(), threads);
-        } else if (script.active() && request.show().isEmpty()) {
-            startRun();
+            model.continueRun(resume.run(), threads);
+        } else {
+            if (opening instanceof ViewerRequest.Replay replayed) {
+                model.openGenome(Replayable.of(replayed.genome()), replayingText(replayed.genome()));
+            }
+            if (script.active()) {
+                startRun();
+            }
         }
     }
 
@@ -261,10 +268,10 @@ final class MainWindow extends JFrame {
         left.add(generationList);
         // Room for the settings and a scroll bar beside them.
         left.setPreferredSize(new Dimension(Math.max(340, settings.getPreferredSize().width + 20), 600));
-        // The population at a glance beside the chart, when shown.
+        // The views placed beside the chart (the population at a glance), when shown.
         JPanel below = new JPanel(new BorderLayout());
         below.add(chart, BorderLayout.CENTER);
-        below.add(population, BorderLayout.EAST);
+        below.add(besideChart, BorderLayout.EAST);
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, below);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);
@@ -306,9 +313,9 @@ final class MainWindow extends JFrame {
         boolean busy = model.busy();
         start.setEnabled(!busy);
         pause.setEnabled(model.evolving());
-        pause.putValue(Action.NAME, model.state() == RunSession.RunState.PAUSED ? "Continue" : "Pause");
+        pause.putValue(Action.NAME, model.state() == RunState.PAUSED ? "Continue" : "Pause");
         stop.setEnabled(busy);
-        stop.putValue(Action.NAME, model.state() == RunSession.RunState.WATCHED ? "Stop watching" : "Stop");
+        stop.putValue(Action.NAME, model.state() == RunState.WATCHED ? "Stop watching" : "Stop");
         settings.setEditable(!busy);
         if (wasBusy && !busy) {
             // The next run gets a new folder: never the one just written or watched.
@@ -383,6 +390,6 @@ final class MainWindow extends JFrame {
     }
 
     PopulationView populationView() {
-        return population;
+        return (PopulationView) besideChart.get(View.POPULATION);
     }
 }

@@ -60,20 +60,26 @@ final class PopulationView extends JPanel {
         add(histogram, BorderLayout.NORTH);
         add(tabs, BorderLayout.CENTER);
         setPreferredSize(new Dimension(380, 300));
-        setVisible(model.shows(View.POPULATION));
         model.player().addStateListener(this::noteGait);
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                switch (change) {
-                    case VIEWS -> {
-                        setVisible(model.shows(View.POPULATION));
-                        refresh();
-                    }
-                    case HISTORY, REPLAYED, GENERATION_ADDED -> refresh();
-                    default -> {
-                    }
-                }
+            public void viewsChanged() {
+                refresh();
+            }
+
+            @Override
+            public void historyShown() {
+                refresh();
+            }
+
+            @Override
+            public void replayedChanged() {
+                refresh();
+            }
+
+            @Override
+            public void generationAdded(Generation generation) {
+                refresh();
             }
         });
     }

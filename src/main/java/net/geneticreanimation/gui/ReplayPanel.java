@@ -13,7 +13,7 @@ import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.sim.ReplayTrack;
 
 /**
- * The world view, the brain view beside it when shown, and the replay controls: play/pause,
+ * The world view, the views placed beside it ({@link View.Place#BESIDE_WORLD}), and the replay controls: play/pause,
  * restart, speed, whether to follow the newest generation, and a seek bar over the replay's
  * steps with the step and time shown. It draws what the {@link ViewerModel}'s player shows and
  * only calls the model. Confined to the Event Dispatch Thread.
@@ -22,7 +22,8 @@ final class ReplayPanel extends JPanel {
     private final ViewerModel model;
     private final ReplayPlayer player;
     private final WorldView world;
-    private final BrainView brain;
+    /** The views placed beside the world, as their registry entries say. */
+    private final PlacedViews beside;
     private final JButton playPause = new JButton("Pause");
     private final JButton restart = new JButton("Restart");
     private final JComboBox<ReplaySpeed> speed = new JComboBox<>(ReplaySpeed.values());
@@ -57,7 +58,7 @@ final class ReplayPanel extends JPanel {
                 model.chooseIndividual(model.replayedGeneration(), individual);
             }
         });
-        this.brain = new BrainView(model, world::setHighlightedJoint);
+        this.beside = new PlacedViews(View.Place.BESIDE_WORLD, model, world);
         player.addView(this::showFrame);
         player.addStateListener(this::refresh);
         speed.setSelectedItem(ReplaySpeed.NORMAL);
@@ -87,18 +88,15 @@ final class ReplayPanel extends JPanel {
                 player.seek(seek.getValue());
             }
         });
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.FOLLOW) {
-                    followNewest.setSelected(model.followsNewest());
-                } else if (change == ViewerModel.Change.RUN_STATE) {
-                    world.setHint(hintFor(model.state()));
-                } else if (change == ViewerModel.Change.VIEWS) {
-                    brain.setVisible(model.shows(View.BRAIN));
-                    revalidate();
-                    repaint();
-                }
+            public void followChanged() {
+                followNewest.setSelected(model.followsNewest());
+            }
+
+            @Override
+            public void runStateChanged() {
+                world.setHint(hintFor(model.state()));
             }
         });
         JPanel controls = new JPanel(new WrapLayout(FlowLayout.LEFT, 6, 2));
@@ -112,8 +110,7 @@ final class ReplayPanel extends JPanel {
         south.add(seek, BorderLayout.NORTH);
         south.add(controls, BorderLayout.CENTER);
         add(world, BorderLayout.CENTER);
-        add(brain, BorderLayout.EAST);
-        brain.setVisible(model.shows(View.BRAIN));
+        add(beside, BorderLayout.EAST);
         add(south, BorderLayout.SOUTH);
         refresh();
     }
@@ -123,7 +120,7 @@ final class ReplayPanel extends JPanel {
     }
 
     BrainView brain() {
-        return brain;
+        return (BrainView) beside.get(View.BRAIN);
     }
 
     JButton playButton() {
@@ -136,7 +133,7 @@ final class ReplayPanel extends JPanel {
     }
 
     /** The world view's lines while nothing is replayed, for the run's {@code state}. */
-    static List<String> hintFor(RunSession.RunState state) {
+    static List<String> hintFor(RunState state) {
         return switch (state) {
             case EVOLVING, PAUSED -> WorldView.EVOLVING_HINT;
             case WATCHED -> WorldView.WATCHING_HINT;

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Optional;
+import java.util.function.Consumer;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.io.RunConfig;
@@ -18,20 +19,12 @@ import net.geneticreanimation.sim.ReplayTrack;
  *
  * <p>Confined to one thread: the Event Dispatch Thread in the window.
  */
-final class ReplaySelection {
-    /** What the selection tells the rest of the model. */
-    interface Events {
-        void changed(ViewerModel.Change change);
-
-        void problem(String title, String text);
-
-        /** Something else is replayed, captioned so. */
-        void replaying(String caption);
-    }
-
+final class ReplaySelection implements RunSession.Follower {
     private final RunSession session;
     private final ReplayPlayer player;
-    private final Events events;
+    private final ModelListener listeners;
+    /** Told the caption of what is replayed next. */
+    private final Consumer<String> replaying;
     private final EnumSet<View> shown = EnumSet.noneOf(View.class);
     private Replayable replayed;
     /** Which individual of its generation {@link #replayed} is (an index into its individuals), or -1 for none of them. */
@@ -39,10 +32,11 @@ final class ReplaySelection {
     private boolean followNewest = true;
     private boolean held;
 
-    ReplaySelection(RunSession session, ReplayPlayer player, Events events) {
+    ReplaySelection(RunSession session, ReplayPlayer player, ModelListener listeners, Consumer<String> replaying) {
         this.session = session;
         this.player = player;
-        this.events = events;
+        this.listeners = listeners;
+        this.replaying = replaying;
     }
 
     /**
@@ -50,13 +44,14 @@ final class ReplaySelection {
      * follow} its newest generation is replayed at once (even under the pointer: what it
      * pointed at has gone).
      */
-    void runShown(boolean follow) {
+    @Override
+    public void runShown(boolean follow) {
         replayed = null;
         player.clear();
-        events.changed(ViewerModel.Change.REPLAYED);
+        listeners.replayedChanged();
         if (follow != followNewest) {
             followNewest = follow;
-            events.changed(ViewerModel.Change.FOLLOW);
+            listeners.followChanged();
         }
         followNewest(true, true);
     }
@@ -66,7 +61,8 @@ final class ReplaySelection {
      * plays and wherever the pointer is (the world view is empty until then); any other only if
      * the replay is idle and the pointer elsewhere.
      */
-    void generationAdded(boolean first) {
+    @Override
+    public void generationAdded(boolean first) {
         followNewest(first || idle(), first);
     }
 
@@ -145,15 +141,15 @@ final class ReplaySelection {
     /** Replays {@code next}, individual {@code individual} of its generation (-1: none), from its start. */
     private void replay(Replayable next, int individual) {
         if (!next.canReplay()) {
-            events.problem("Cannot replay", ReplayTrack.tooLong(next.config().lifespan(), "replay"));
+            listeners.problem("Cannot replay", ReplayTrack.tooLong(next.config().lifespan(), "replay"));
             return;
         }
         replayed = next;
         replayedIndividual = ofRunShown(next) ? individual : -1;
         ReplayTrack kept = ofRunShown(next) ? session.history().keptLife(next.generation(), next.genome()) : null;
         player.play(kept != null ? kept.as(next.caption(), next.recordedFitness()) : next.track(), companionsOf(next));
-        events.changed(ViewerModel.Change.REPLAYED);
-        events.replaying(next.caption());
+        listeners.replayedChanged();
+        replaying.accept(next.caption());
     }
 
     /** Whether {@code replayable} is a generation's of the run shown. */
@@ -194,7 +190,7 @@ final class ReplaySelection {
     void setShown(View view, boolean show) {
         boolean changed = show ? shown.add(view) : shown.remove(view);
         if (changed) {
-            events.changed(ViewerModel.Change.VIEWS);
+            listeners.viewsChanged();
             if (view == View.WHOLE_GENERATION && replayed != null && ofRunShown(replayed)) {
                 replay(replayed, replayedIndividual);
             }
@@ -208,13 +204,18 @@ final class ReplaySelection {
     void setFollowNewest(boolean follow) {
         if (follow != followNewest) {
             followNewest = follow;
-            events.changed(ViewerModel.Change.FOLLOW);
+            listeners.followChanged();
             followNewestIfIdle(idle());
         }
     }
 
     boolean followsNewest() {
         return followNewest;
+    }
+
+    /** Whether the whole generation is shown and the newest generation followed: only then may kept lives be shown. */
+    boolean followsTheWholeGeneration() {
+        return followNewest && shown.contains(View.WHOLE_GENERATION);
     }
 
     /**

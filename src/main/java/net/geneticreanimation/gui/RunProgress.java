@@ -56,4 +56,18 @@ final class RunProgress {
     double evaluationsPerSecond() {
         return evaluationsPerSecond;
     }
+
+    /** What the status line says of the running generation of a run of {@code generations}, or null if none runs. */
+    StatusLine.Progress forStatus(int generations, boolean paused, ShownHistory history) {
+        if (running < 0) {
+            return null;
+        }
+        boolean finished = history.newest().map(g -> g.number() == running).orElse(false);
+        return new StatusLine.Progress(running, generations, paused, finished, evaluationsPerSecond, history.best());
+    }
+
+    /** How long a generation takes to evaluate, in seconds at the latest rate: infinite before any rate is known. */
+    double secondsPerGeneration() {
+        return evaluationsPerSecond > 0 ? evaluations / evaluationsPerSecond : Double.POSITIVE_INFINITY;
+    }
 }

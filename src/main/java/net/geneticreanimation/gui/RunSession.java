@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
+import java.util.function.Consumer;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
@@ -14,69 +15,48 @@ import net.geneticreanimation.sim.RecordingLife;
 import net.geneticreanimation.sim.ReplayTrack;
 
 /**
- * The run the window shows, and its control: which run it is ({@link RunIdentity}), its
- * settings, folder and generations (each stored here once), whether it evolves here, is paused,
- * is watched while another process writes it, or is at rest; the running generation's progress;
- * the next run's starting population. Starting, continuing, opening a run or a genome on its
- * own each shows another run, whose identity is new. It is the only listener of the evolution
- * run ({@link RunControl}) and of the {@link RunWatcher}, and tells its {@link Events} of all.
- *
- * <p>Confined to one thread: the Event Dispatch Thread in the window, where the run and the
- * watcher report.
+ * The run the window shows: which run it is ({@link RunIdentity}), its settings and whether
+ * Continue may take it up. Its parts hold the rest, each by what its state is: the run control
+ * ({@link RunActivity}), the generations and kept lives ({@link ShownHistory}), the running
+ * generation's progress ({@link RunProgress}) and the next run's start ({@link NextStart}).
+ * Starting, continuing, opening a run or a genome on its own each shows another run, whose
+ * identity is new. It is the only listener of the evolution run and of the {@link RunWatcher},
+ * and tells its {@link ModelListener} what changed. Confined to one thread: the Event Dispatch
+ * Thread in the window, where the run and the watcher report.
  */
 final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener {
-    /** What the session tells the rest of the model. */
-    interface Events {
-        void changed(ViewerModel.Change change);
-
-        /** Something the user asked for cannot be done. */
-        void problem(String title, String text);
-
-        void message(StatusLine.Message message);
-
+    /** What the replay does when the run shown changes. */
+    interface Follower {
         /** Another run is shown (its identity new); {@code follow}: replay its newest generations as they come. */
         void runShown(boolean follow);
 
         /** A generation was added to the run shown; {@code first}: the first a new run evolved. */
-        void generationAdded(Generation generation, boolean first);
-
-        /** A run evolved here ended; {@code problem} is null unless it failed. */
-        void runEnded(Generation last, String problem);
-    }
-
-    /** What the run shown is doing. */
-    enum RunState {
-        /** Nothing runs: no run, or a run finished, stopped or opened from a folder. */
-        AT_REST,
-        EVOLVING,
-        /** Evolving, but waiting before the next generation. */
-        PAUSED,
-        /** Another process writes the run; its new generations are shown as they appear. */
-        WATCHED
+        void generationAdded(boolean first);
     }
 
     private final String version;
-    private final RunControl.Starter starter;
-    private final Events events;
-    /** The generations of the run shown, its best so far and the newest generation's kept lives. */
+    private final ModelListener listeners;
+    private final Consumer<StatusLine.Message> news;
+    private final Follower follower;
+    private final RunActivity activity;
     private final ShownHistory history = new ShownHistory();
+    private final RunProgress progress = new RunProgress();
+    private final NextStart next;
     private RunIdentity identity = new RunIdentity(0, null);
-    private RunState state = RunState.AT_REST;
     private RunConfig runConfig;
     /** Whether the run shown is one of this program's, cut short, that nobody writes: Continue may take it up. */
     private boolean continuable;
     private boolean awaitingFirst;
-    private RunControl run;
-    /** The latest run, for the thread that waits for the window to close. */
-    private volatile RunControl lastRun;
-    private RunWatcher watcher;
-    private final RunProgress progress = new RunProgress();
-    private StartPopulation start;
 
-    RunSession(String version, RunControl.Starter starter, Events events) {
+    /** Tells {@code listeners} of every change, {@code news} the status line's next text, the replay of another run shown. */
+    RunSession(String version, RunActivity activity, NextStart next, ModelListener listeners,
+               Consumer<StatusLine.Message> news, Follower follower) {
         this.version = version;
-        this.starter = starter;
-        this.events = events;
+        this.activity = activity;
+        this.next = next;
+        this.listeners = listeners;
+        this.news = news;
+        this.follower = follower;
     }
 
     /**
@@ -85,29 +65,23 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
      * from the seed.
      */
     void startRun(RunConfig config, int threads, Path directory) {
-        if (busy()) {
-            events.problem("Cannot start", "a run is going; stop it first");
-            return;
+        StartPopulation from = next.chosen().orElse(null);
+        String why = activity.busy() ? "a run is going; stop it first" : RunFolderWords.whyNotNew(directory);
+        if (why == null && from != null) {
+            why = from.whyNotFor(config);
         }
-        String why = RunFolderWords.whyNotNew(directory);
         if (why != null) {
-            events.problem("Cannot start", why);
-            return;
-        }
-        StartPopulation from = start;
-        if (from != null && from.whyNotFor(config) != null) {
-            events.problem("Cannot start", from.whyNotFor(config));
+            listeners.problem("Cannot start", why);
             return;
         }
         RunFolder folder;
         try {
             folder = RunFolder.create(directory, config, version, from == null ? null : from.bytes());
         } catch (IOException e) {
-            events.problem("Cannot start", e.getMessage());
+            listeners.problem("Cannot start", e.getMessage());
             return;
         }
-        start = null;
-        events.changed(ViewerModel.Change.START_POPULATION);
+        next.take();
         show(config, folder.directory(), List.of(), false, true);
         awaitingFirst = true;
         launch(config, RunStart.fresh(config, folder, from == null ? null : from.genomes()), threads,
@@ -119,21 +93,19 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
      * threads, as {@code evolve --resume} does; the caller has asked the user.
      */
     void continueRun(RunHistory history, int threads) {
-        if (busy()) {
-            events.problem("Cannot continue", "a run is going; stop it first");
+        if (refusedWhileBusy("Cannot continue")) {
             return;
         }
         if (history.complete()) {
-            events.problem("Nothing to continue", history.completeText());
+            listeners.problem("Nothing to continue", history.completeText());
             return;
         }
         String claim = RunFolderWords.whyNotClaimed(history.point().folder());
         if (claim != null) {
-            events.problem("Cannot continue", claim);
+            listeners.problem("Cannot continue", claim);
             return;
         }
-        start = null;
-        events.changed(ViewerModel.Change.START_POPULATION);
+        next.take();
         show(history.config(), history.directory(), history.generations(), false, true);
         awaitingFirst = history.generations().isEmpty();
         launch(history.config(), RunStart.saved(history.point()), threads,
@@ -146,22 +118,19 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
      * while another process writes it, new generations as they appear.
      */
     void open(RunHistory history) {
-        if (busy()) {
-            events.problem("Cannot open", "a run is going; stop it first");
+        if (refusedWhileBusy("Cannot open")) {
             return;
         }
         show(history.config(), history.directory(), history.generations(), history.continuable(), true);
         if (history.beingWritten()) {
-            state = RunState.WATCHED;
-            watcher = new RunWatcher(history, this);
-            watcher.start();
-            events.message(StatusLine.note("Watching " + history.directory() + ": another process is writing it;"
+            activity.watch(history, this);
+            news.accept(StatusLine.note("Watching " + history.directory() + ": another process is writing it;"
                     + " new generations appear as they are written. Nothing is written here."));
         } else {
-            events.message(StatusLine.note("Opened " + history.directory() + ": " + history.describe() + "."
+            news.accept(StatusLine.note("Opened " + history.directory() + ": " + history.describe() + "."
                     + (history.continuable() ? " " + StatusLine.CONTINUE_ACTION + " continues it." : "")));
         }
-        events.changed(ViewerModel.Change.RUN_STATE);
+        listeners.runStateChanged();
     }
 
     /**
@@ -171,94 +140,81 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
      * @return whether it is shown
      */
     boolean openGenome(RunConfig config) {
-        if (busy()) {
-            events.problem("Cannot open", "a run is going; stop it first");
+        if (refusedWhileBusy("Cannot open")) {
             return false;
         }
         show(config, null, List.of(), false, false);
-        events.changed(ViewerModel.Change.RUN_STATE);
+        listeners.runStateChanged();
         return true;
     }
 
-    /** Whether the running evolution keeps its worms' lives from now on (see {@link LifeKeeping}). */
-    void keepLives(boolean keep) {
-        history.keepLives(keep);
+    /** Whether a run goes, so that {@code title} is refused (and said so). */
+    private boolean refusedWhileBusy(String title) {
+        if (activity.busy()) {
+            listeners.problem(title, "a run is going; stop it first");
+        }
+        return activity.busy();
     }
 
-    private void show(RunConfig config, Path directory, List<Generation> history, boolean cutShort, boolean follow) {
-        stopWatching();
+    private void show(RunConfig config, Path directory, List<Generation> generations, boolean cutShort,
+                      boolean follow) {
+        activity.stopWatching();
         identity = new RunIdentity(identity.serial() + 1, directory);
         runConfig = config;
         continuable = cutShort;
         awaitingFirst = false;
-        this.history.clear();
+        history.clear();
         progress.reset();
-        history.forEach(this.history::remember);
-        events.runShown(follow);
-        events.changed(ViewerModel.Change.HISTORY);
+        generations.forEach(history::remember);
+        follower.runShown(follow);
+        listeners.historyShown();
     }
 
     /** Starts evolving from {@code runStart}, keeping lives for the replay where worth it, saying {@code text}. */
     private void launch(RunConfig config, RunStart runStart, int threads, String text) {
         RecordingLife lives = history.recordingFor(config);
-        EvolutionRun next = lives == null ? new EvolutionRun(runStart, threads) : new EvolutionRun(runStart, threads, lives);
-        state = RunState.EVOLVING;
-        events.message(StatusLine.note(text));
-        run = starter.start(next, lives, this);
-        lastRun = run;
-        events.changed(ViewerModel.Change.RUN_STATE);
-        events.changed(ViewerModel.Change.STATUS);
+        EvolutionRun evolution = lives == null ? new EvolutionRun(runStart, threads)
+                : new EvolutionRun(runStart, threads, lives);
+        news.accept(StatusLine.note(text));
+        activity.launch(evolution, lives, this);
+        listeners.runStateChanged();
+        listeners.statusChanged();
     }
 
     private void add(Generation generation) {
         history.remember(generation);
-        events.changed(ViewerModel.Change.GENERATION_ADDED);
+        listeners.generationAdded(generation);
         boolean first = awaitingFirst;
         awaitingFirst = false;
-        events.generationAdded(generation, first);
+        follower.generationAdded(first);
     }
 
     void togglePause() {
-        if (run == null) {
-            return;
+        if (activity.togglePause()) {
+            listeners.runStateChanged();
+            listeners.statusChanged();
         }
-        boolean nowPaused = !run.paused();
-        run.setPaused(nowPaused);
-        state = nowPaused ? RunState.PAUSED : RunState.EVOLVING;
-        events.changed(ViewerModel.Change.RUN_STATE);
-        events.changed(ViewerModel.Change.STATUS);
     }
 
     /** Stops a run evolving here (the generation in progress is abandoned), or stops watching one. */
     void stop() {
-        if (run != null) {
-            run.stop();
-        } else if (watcher != null) {
-            stopWatching();
-            events.message(StatusLine.note("Stopped watching " + identity.folder() + "."));
-            events.changed(ViewerModel.Change.RUN_STATE);
-        }
-    }
-
-    private void stopWatching() {
-        if (watcher != null) {
-            watcher.stop();
-            watcher = null;
-            state = RunState.AT_REST;
+        if (!activity.stopRun() && activity.stopWatching()) {
+            news.accept(StatusLine.note("Stopped watching " + identity.folder() + "."));
+            listeners.runStateChanged();
         }
     }
 
     @Override
     public void generationStarted(int number, int count) {
         progress.started(number, count);
-        events.changed(ViewerModel.Change.PROGRESS);
-        events.changed(ViewerModel.Change.STATUS);
+        listeners.progressed();
+        listeners.statusChanged();
     }
 
     @Override
     public void evaluated(int done) {
         progress.evaluated(done);
-        events.changed(ViewerModel.Change.PROGRESS);
+        listeners.progressed();
     }
 
     @Override
@@ -266,62 +222,41 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         history.keepLives(generation.number(), lives);
         progress.done(rate);
         add(generation);
-        events.changed(ViewerModel.Change.PROGRESS);
-        events.changed(ViewerModel.Change.STATUS);
+        listeners.progressed();
+        listeners.statusChanged();
     }
 
     @Override
     public void ended(Generation last, boolean stopped, String runProblem) {
-        run = null;
+        activity.ended();
         progress.ended();
-        state = RunState.AT_REST;
         continuable = history.generations().size() < runConfig.generations();
-        events.message(StatusLine.ended(history.generations().size(), stopped, runProblem, history.best(),
+        news.accept(StatusLine.ended(history.generations().size(), stopped, runProblem, history.best(),
                 identity.folder(), continuable));
-        events.changed(ViewerModel.Change.RUN_STATE);
-        events.changed(ViewerModel.Change.PROGRESS);
-        events.runEnded(last, runProblem);
+        listeners.runStateChanged();
+        listeners.progressed();
+        listeners.runEnded(last, runProblem);
     }
 
     @Override
     public void appeared(List<Generation> added) {
-        if (watcher == null) {
+        if (!activity.watching()) {
             return;
         }
-        for (Generation generation : added) {
-            add(generation);
-        }
-        events.changed(ViewerModel.Change.STATUS);
+        added.forEach(this::add);
+        listeners.statusChanged();
     }
 
     @Override
     public void writerGone(RunHistory last, String how) {
-        if (watcher == null) {
+        if (!activity.watching()) {
             return;
         }
-        watcher = null;
-        state = RunState.AT_REST;
+        activity.writerGone();
         continuable = last.continuable();
-        events.message(StatusLine.note("The process writing " + identity.folder() + " " + how + ": "
+        news.accept(StatusLine.note("The process writing " + identity.folder() + " " + how + ": "
                 + last.describe() + "." + (continuable ? " " + StatusLine.CONTINUE_ACTION + " continues it." : "")));
-        events.changed(ViewerModel.Change.RUN_STATE);
-    }
-
-    // ---- the next run's start ---------------------------------------------------------------
-
-    void chooseStartPopulation(StartPopulation population) {
-        if (busy()) {
-            events.problem("Cannot change the start", "a run is going; stop it first");
-            return;
-        }
-        start = population;
-        events.changed(ViewerModel.Change.START_POPULATION);
-        events.message(StatusLine.note("The next run starts from " + population.file() + " ("
-                + population.genomes().size() + " individuals). Press F5 to start."));
-    }
-
-    Optional<StartPopulation> startPopulation() {
-        return Optional.ofNullable(start);
+        listeners.runStateChanged();
     }
 
     // ---- what the rest reads ----------------------------------------------------------------
@@ -335,32 +270,14 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
         return history;
     }
 
-    RunState state() {
-        return state;
-    }
-
-    /** Whether a run evolves here or is watched: then no other may start. */
-    boolean busy() {
-        return run != null || watcher != null;
-    }
-
-    boolean evolving() {
-        return run != null;
-    }
-
     /** The settings of the run shown, or null before any. */
     RunConfig runConfig() {
         return runConfig;
     }
 
-    /** The folder of the run shown, or null (none yet, or a genome on its own). */
-    Path runDirectory() {
-        return identity.folder();
-    }
-
     /** The folder of the run shown if Continue may take it up (one of ours, cut short, at rest); else empty. */
     Optional<Path> continuableFolder() {
-        return continuable && !busy() && identity.folder() != null ? Optional.of(identity.folder()) : Optional.empty();
+        return continuable && !activity.busy() && identity.folder() != null ? Optional.of(identity.folder()) : Optional.empty();
     }
 
     /** The running generation's progress. */
@@ -370,26 +287,11 @@ final class RunSession implements EvolutionWorker.Listener, RunWatcher.Listener 
 
     /** The running run's progress for the status line, or null unless a run evolves here and a generation runs. */
     StatusLine.Progress progress() {
-        int running = progress.running();
-        if (run == null || running < 0) {
-            return null;
-        }
-        boolean finished = history.newest().map(g -> g.number() == running).orElse(false);
-        return new StatusLine.Progress(running, runConfig.generations(), run.paused(), finished,
-                progress.evaluationsPerSecond(), history.best());
+        return activity.evolving() ? progress.forStatus(runConfig.generations(), activity.paused(), history) : null;
     }
 
-    /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */
-    void awaitRunEnd() throws InterruptedException {
-        RunControl latest = lastRun;
-        if (latest != null) {
-            latest.awaitEnd();
-        }
-    }
-
-    /** Stops the watcher and any run. */
+    /** Stops the watcher or the run. */
     void dispose() {
         stop();
-        stopWatching();
     }
 }

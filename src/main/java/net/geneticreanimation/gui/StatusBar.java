@@ -50,24 +50,31 @@ final class StatusBar extends JPanel {
         bar.add(progress, BorderLayout.NORTH);
         add(bar, BorderLayout.WEST);
         add(status, BorderLayout.CENTER);
-        model.addListener(new ViewerModel.Listener() {
+        // A run starting or ending shows at once; the changes in between, gathered.
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                switch (change) {
-                    // A run starting or ending shows at once; the changes in between, gathered.
-                    case RUN_STATE -> showAll();
-                    case PROGRESS, STATUS -> {
-                        if (!refresh.isRunning()) {
-                            refresh.start();
-                        }
-                    }
-                    default -> {
-                    }
-                }
+            public void runStateChanged() {
+                showAll();
+            }
+
+            @Override
+            public void progressed() {
+                gather();
+            }
+
+            @Override
+            public void statusChanged() {
+                gather();
             }
         });
         refresh.setRepeats(false);
         showAll();
+    }
+
+    private void gather() {
+        if (!refresh.isRunning()) {
+            refresh.start();
+        }
     }
 
     private void showAll() {
@@ -86,7 +93,8 @@ final class StatusBar extends JPanel {
     }
 
     private void showProgress() {
-        int running = model.runningGeneration();
+        RunProgress counts = model.counts();
+        int running = counts.running();
         if (!model.evolving() || running < 0) {
             progress.setMaximum(1);
             progress.setValue(0);
@@ -96,10 +104,9 @@ final class StatusBar extends JPanel {
             });
             return;
         }
-        int total = Math.max(1, model.evaluations());
-        progress.setMaximum(total);
-        progress.setValue(model.evaluated());
-        progress.setString(progressText(running, model.evaluated(), model.evaluations(),
+        progress.setMaximum(Math.max(1, counts.evaluations()));
+        progress.setValue(counts.evaluated());
+        progress.setString(progressText(running, counts.evaluated(), counts.evaluations(),
                 model.runConfig().ga().populationSize()));
     }
 

@@ -17,10 +17,10 @@ final class ViewActions {
     static Action follow(ViewerModel model, WorldView world) {
         Action action = Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
                 e -> world.follow());
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.REPLAYED && model.replayed() != null) {
+            public void replayedChanged() {
+                if (model.replayed() != null) {
                     action.putValue(Action.NAME, "Follow the " + model.replayed().config().blueprint().body().singular());
                 }
             }
@@ -34,12 +34,10 @@ final class ViewActions {
                 e -> model.setShown(view, !model.shows(view)));
         action.putValue(Action.SHORT_DESCRIPTION, view.tooltip());
         action.putValue(Action.SELECTED_KEY, model.shows(view));
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
-            public void changed(ViewerModel.Change change) {
-                if (change == ViewerModel.Change.VIEWS) {
-                    action.putValue(Action.SELECTED_KEY, model.shows(view));
-                }
+            public void viewsChanged() {
+                action.putValue(Action.SELECTED_KEY, model.shows(view));
             }
         });
         return action;

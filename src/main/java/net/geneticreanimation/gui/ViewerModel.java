@@ -1,11 +1,8 @@
 package net.geneticreanimation.gui;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.EnumSet;
 import java.util.List;
 import java.util.Optional;
-import java.util.Set;
 import java.util.concurrent.ExecutorService;
 import java.util.function.Function;
 import net.geneticreanimation.evolution.Generation;
@@ -13,58 +10,24 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunHistory;
 
 /**
- * What the window shows and runs, without a single widget, made of its parts: the {@link
- * RunSession} (the run shown and its control), the {@link ReplaySelection} (what is replayed
- * and why) and its {@link ReplayPlayer}, the status line's latest {@link StatusLine.Message},
- * and the {@link LifeKeeping} decision, taken again whenever what it depends on changes. Views
- * draw from it and hear of its {@link Change}s; actions only call its methods.
+ * The window's model: what the window shows and runs, without a single widget. It is the one
+ * object the views, the actions and the window's unit tests speak to (they drive it without a
+ * display), so none of them depends on how it is made: of the {@link RunSession} (the run
+ * shown) with its {@link RunActivity} (what runs) and {@link NextStart}, the {@link
+ * ReplaySelection} (what is replayed and why) and its {@link ReplayPlayer}, and the status
+ * line's latest {@link StatusLine.Message}. Most of its methods hand on to one part; it decides
+ * itself only what spans them: whether the running evolution keeps lives ({@link LifeKeeping}),
+ * the replay's frame rate while a run evolves, and what a replay's caption does to the status
+ * line. Views hear of it through a {@link ModelListener}.
  *
  * <p>Confined to the Event Dispatch Thread (or, in a test, the one thread that drives it and
  * its player's clock, with a run starter that reports on that thread).
  */
 final class ViewerModel {
-    /** What changed, for the views to redraw. */
-    enum Change {
-        /** The run shown is another one, or its history was replaced: redraw list and chart. */
-        HISTORY,
-        /** One generation was added at the end of {@link #generations()}. */
-        GENERATION_ADDED,
-        /** Something else is replayed ({@link #replayed()}), or nothing. */
-        REPLAYED,
-        /** The run's state changed: started, paused, continued, ended, watched. */
-        RUN_STATE,
-        /** The running generation's progress. */
-        PROGRESS,
-        /** The status line's text. */
-        STATUS,
-        /** Whether the newest generation is followed. */
-        FOLLOW,
-        /** The starting population chosen for the next run. */
-        START_POPULATION,
-        /** Which optional views are shown ({@link #shows}). */
-        VIEWS
-    }
-
-    /** The changes after which the running evolution's keeping of lives is decided again. */
-    private static final Set<Change> KEEPING_DEPENDS_ON = EnumSet.of(Change.RUN_STATE, Change.GENERATION_ADDED,
-            Change.REPLAYED, Change.VIEWS, Change.FOLLOW);
-
-    /** Hears of the model, on the Event Dispatch Thread. */
-    interface Listener {
-        default void changed(Change change) {
-        }
-
-        /** A problem the user must hear of: a dialog, or the end of a scripted run. */
-        default void problem(String title, String message) {
-        }
-
-        /** A run evolved here ended; {@code problem} is null unless it failed. */
-        default void runEnded(Generation last, String problem) {
-        }
-    }
-
-    private final List<Listener> listeners = new ArrayList<>();
+    private final ModelListeners listeners = new ModelListeners();
     private final ReplayPlayer player;
+    private final RunActivity activity;
+    private final NextStart next;
     private final RunSession session;
     private final ReplaySelection selection;
     private StatusLine.Message message = StatusLine.READY;
@@ -80,91 +43,51 @@ final class ViewerModel {
      */
     ViewerModel(String version, RunControl.Starter starter, Function<Runnable, FrameClock> clock,
                 ExecutorService simulator) {
-        Runnable ended = () -> selection().replayEnded();
+        Runnable ended = this::replayEnded;
         this.player = clock == null ? new ReplayPlayer(ended) : new ReplayPlayer(ended, clock, simulator);
-        this.session = new RunSession(version, starter, new RunSession.Events() {
+        this.activity = new RunActivity(starter);
+        this.next = new NextStart(listeners, this::setMessage, activity::busy);
+        this.session = new RunSession(version, activity, next, listeners, this::setMessage,
+                new RunSession.Follower() {
+                    @Override
+                    public void runShown(boolean follow) {
+                        selection.runShown(follow);
+                    }
+
+                    @Override
+                    public void generationAdded(boolean first) {
+                        selection.generationAdded(first);
+                    }
+                });
+        this.selection = new ReplaySelection(session, player, listeners, caption -> {
+            // Never a stale "Replaying ..." about what was replayed before; other news stays.
+            if (!activity.busy() && message.kind().givesWayToReplay()) {
+                setMessage(StatusLine.replaying(caption));
+            }
+        });
+        // Heard first, before any view: the decisions that span the parts.
+        listeners.add(new ModelListener() {
             @Override
-            public void changed(Change change) {
-                fire(change);
+            public void runStateChanged() {
+                // While a run evolves here, the replay shows 24 frames a second instead of 60: on two
+                // cores, the window's drawing takes its time from evolution (docs/performance.md).
+                player.setRunRate(activity.state() == RunState.EVOLVING);
             }
 
             @Override
             public void problem(String title, String text) {
-                ViewerModel.this.problem(title, text);
-            }
-
-            @Override
-            public void message(StatusLine.Message next) {
-                setMessage(next);
-            }
-
-            @Override
-            public void runShown(boolean follow) {
-                selection.runShown(follow);
-            }
-
-            @Override
-            public void generationAdded(Generation generation, boolean first) {
-                selection.generationAdded(first);
-            }
-
-            @Override
-            public void runEnded(Generation last, String problem) {
-                for (Listener listener : List.copyOf(listeners)) {
-                    listener.runEnded(last, problem);
-                }
+                setMessage(new StatusLine.Message(StatusLine.Kind.PROBLEM, title + ": " + text + "."));
             }
         });
-        this.selection = new ReplaySelection(session, player, new ReplaySelection.Events() {
-            @Override
-            public void changed(Change change) {
-                fire(change);
-            }
-
-            @Override
-            public void problem(String title, String text) {
-                ViewerModel.this.problem(title, text);
-            }
-
-            @Override
-            public void replaying(String caption) {
-                // Never a stale "Replaying ..." about what was replayed before; other news stays.
-                if (!session.busy() && message.kind().givesWayToReplay()) {
-                    setMessage(StatusLine.replaying(caption));
-                }
-            }
-        });
+        listeners.add(new LifeKeeping(selection, player, session));
     }
 
-    private ReplaySelection selection() {
-        return selection;
+    private void replayEnded() {
+        selection.replayEnded();
     }
 
-    void addListener(Listener listener) {
+    void addListener(ModelListener listener) {
         listeners.add(listener);
-    }
-
-    private void fire(Change change) {
-        if (change == Change.RUN_STATE) {
-            // While a run evolves here, the replay shows 24 frames a second instead of 60: on two
-            // cores, the window's drawing takes its time from evolution (docs/performance.md).
-            player.setRunRate(session.state() == RunSession.RunState.EVOLVING);
-        }
-        if (KEEPING_DEPENDS_ON.contains(change)) {
-            session.keepLives(LifeKeeping.worthKeeping(selection.shows(View.WHOLE_GENERATION),
-                    selection.followsNewest(), player.secondsLeft(), session.counts().evaluations(),
-                    session.counts().evaluationsPerSecond()));
-        }
-        for (Listener listener : List.copyOf(listeners)) {
-            listener.changed(change);
-        }
-    }
-
-    private void problem(String title, String text) {
-        setMessage(new StatusLine.Message(StatusLine.Kind.PROBLEM, title + ": " + text + "."));
-        for (Listener listener : List.copyOf(listeners)) {
-            listener.problem(title, text);
-        }
     }
 
     // ---- the run ----------------------------------------------------------------------------
@@ -198,6 +121,7 @@ final class ViewerModel {
         }
     }
 
+    /** Pauses the run evolving here, or lets it go on. */
     void togglePause() {
         session.togglePause();
     }
@@ -256,17 +180,14 @@ final class ViewerModel {
         selection.setHeld(pointerOver);
     }
 
-    // ---- the next run's start ---------------------------------------------------------------
-
+    /** See {@link NextStart#choose}. */
     void chooseStartPopulation(StartPopulation population) {
-        session.chooseStartPopulation(population);
+        next.choose(population);
     }
 
     Optional<StartPopulation> startPopulation() {
-        return session.startPopulation();
+        return next.chosen();
     }
-
-    // ---- what views read --------------------------------------------------------------------
 
     /** Which run is shown. */
     RunIdentity runIdentity() {
@@ -287,17 +208,17 @@ final class ViewerModel {
         return session.history().indexOf(number);
     }
 
-    RunSession.RunState state() {
-        return session.state();
+    RunState state() {
+        return activity.state();
     }
 
     /** Whether a run evolves here or is watched: then no other may start. */
     boolean busy() {
-        return session.busy();
+        return activity.busy();
     }
 
     boolean evolving() {
-        return session.evolving();
+        return activity.evolving();
     }
 
     /** The settings of the run shown (or of the genome shown on its own), or null before any. */
@@ -307,7 +228,7 @@ final class ViewerModel {
 
     /** The folder of the run shown, or null. */
     Path runDirectory() {
-        return session.runDirectory();
+        return session.identity().folder();
     }
 
     /** See {@link RunSession#continuableFolder}. */
@@ -340,23 +261,14 @@ final class ViewerModel {
                 session.history().bestSoFarGeneration(), session.runConfig());
     }
 
-    /** The generation running now, or -1. */
-    int runningGeneration() {
-        return session.counts().running();
-    }
-
-    /** Creatures evaluated so far in the running generation, and how many it evaluates. */
-    int evaluated() {
-        return session.counts().evaluated();
-    }
-
-    int evaluations() {
-        return session.counts().evaluations();
+    /** The running generation's progress: which runs, how many of its creatures are evaluated of how many. */
+    RunProgress counts() {
+        return session.counts();
     }
 
     /** Waits until the latest run's thread has ended; call from any thread but the EDT, after a stop. */
     void awaitRunEnd() throws InterruptedException {
-        session.awaitRunEnd();
+        activity.awaitRunEnd();
     }
 
     /** Sets the message the status line shows when no run is evolving: news of something done. */
@@ -364,9 +276,9 @@ final class ViewerModel {
         setMessage(StatusLine.note(text));
     }
 
-    private void setMessage(StatusLine.Message next) {
-        message = next;
-        fire(Change.STATUS);
+    private void setMessage(StatusLine.Message text) {
+        message = text;
+        listeners.statusChanged();
     }
 
     /** The latest message, whatever the status line shows now. */

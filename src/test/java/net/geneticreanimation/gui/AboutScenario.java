@@ -31,8 +31,7 @@ final class AboutScenario {
             String scale = args[0];
             AtomicReference<MainWindow> window = new AtomicReference<>();
             SwingUtilities.invokeAndWait(() -> {
-                window.set(new MainWindow(new ViewerRequest(RunConfig.defaults(), 1, Optional.empty(), Optional.empty(),
-                        Optional.empty(), false, "9.8.7"), problem -> { }));
+                window.set(new MainWindow(ViewerRequest.starting(RunConfig.defaults(), 1, Optional.empty(), "9.8.7"), problem -> { }));
                 window.get().open();
             });
             await("the window is shown", () -> WindowScenarios.onEdt(() -> window.get().isShowing()));

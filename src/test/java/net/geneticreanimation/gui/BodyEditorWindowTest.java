@@ -76,8 +76,8 @@ class BodyEditorWindowTest {
         Path windowRun = temp.resolve("window-run");
         AtomicReference<MainWindow> main = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
-            main.set(new MainWindow(new ViewerRequest(SmallRuns.config(2, 6, 300, 1), 1, Optional.of(windowRun),
-                    Optional.empty(), Optional.empty(), false, Version.current()), problem -> { }));
+            main.set(new MainWindow(ViewerRequest.starting(SmallRuns.config(2, 6, 300, 1), 1, Optional.of(windowRun),
+                    Version.current()), problem -> { }));
             main.get().open();
             editor = main.get().bodies().edit(BodyDraft.empty("crawler"), Optional.of(file));
         });
@@ -247,8 +247,8 @@ class BodyEditorWindowTest {
         robot = new Robot();
         AtomicReference<MainWindow> main = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
-            main.set(new MainWindow(new ViewerRequest(SmallRuns.config(2, 6, 300, 1), 1, Optional.empty(),
-                    Optional.empty(), Optional.empty(), false, Version.current()), problem -> { }));
+            main.set(new MainWindow(ViewerRequest.starting(SmallRuns.config(2, 6, 300, 1), 1, Optional.empty(),
+                    Version.current()), problem -> { }));
             main.get().open();
         });
         await("the window has the focus", () -> onEdt(() -> main.get().isFocused()));

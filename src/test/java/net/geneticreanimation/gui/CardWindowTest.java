@@ -71,8 +71,7 @@ class CardWindowTest {
         WindowScenarios.closeAll();
         SavedGenome saved = SavedGenome.load(file, Optional.empty(), Optional.empty());
         SwingUtilities.invokeAndWait(() -> {
-            window = new MainWindow(new ViewerRequest(saved.config(), 1, Optional.empty(), Optional.of(saved),
-                    Optional.empty(), false, "test"), problem -> { });
+            window = new MainWindow(ViewerRequest.replaying(saved, 1, "test"), problem -> { });
             window.cards().useShelves(new CardActions.Shelves(Optional.of(RECORDINGS), cards));
             window.open();
         });

@@ -14,8 +14,8 @@ class FirstMinuteTest {
 
     @Test
     void oncePressedF5IsNoLongerAskedFor() {
-        assertThat(ReplayPanel.hintFor(RunSession.RunState.AT_REST)).isEqualTo(WorldView.START_HINT);
-        assertThat(ReplayPanel.hintFor(RunSession.RunState.EVOLVING)).isEqualTo(WorldView.EVOLVING_HINT);
-        assertThat(ReplayPanel.hintFor(RunSession.RunState.WATCHED)).isEqualTo(WorldView.WATCHING_HINT);
+        assertThat(ReplayPanel.hintFor(RunState.AT_REST)).isEqualTo(WorldView.START_HINT);
+        assertThat(ReplayPanel.hintFor(RunState.EVOLVING)).isEqualTo(WorldView.EVOLVING_HINT);
+        assertThat(ReplayPanel.hintFor(RunState.WATCHED)).isEqualTo(WorldView.WATCHING_HINT);
     }
 }

@@ -74,7 +74,7 @@ final class HandSteppedModel {
             clocks.add(clock);
             return clock;
         }, new SameThread());
-        model.addListener(new ViewerModel.Listener() {
+        model.addListener(new ModelListener() {
             @Override
             public void problem(String title, String message) {
                 problems.add(title + ": " + message);

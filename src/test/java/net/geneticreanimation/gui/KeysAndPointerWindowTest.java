@@ -186,8 +186,8 @@ class KeysAndPointerWindowTest {
     /** The chart says what to do before there is a generation to draw. */
     @Test
     void theEmptyChartSaysWhatToDo() throws Exception {
-        open(new ViewerRequest(net.geneticreanimation.io.RunConfig.defaults(), 1, java.util.Optional.empty(),
-                java.util.Optional.empty(), java.util.Optional.empty(), false, "test"));
+        open(ViewerRequest.starting(net.geneticreanimation.io.RunConfig.defaults(), 1, java.util.Optional.empty(),
+                "test"));
         String message = onEdt(() -> window.chartView().chart().plot().plot().getNoDataMessage());
         check(FitnessChart.EMPTY.equals(message), "the chart's message: " + message);
         java.awt.image.BufferedImage picture = onEdt(() -> window.chartView().chart().render(800, 400));

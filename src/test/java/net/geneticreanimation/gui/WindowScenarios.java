@@ -99,7 +99,7 @@ final class WindowScenarios {
         ViewerModel model = window.model();
         int expected = RunHistory.read(run).config().generations();
         await("every generation listed", () -> onEdt(() -> window.generationList().rows().getModel().getSize() == expected));
-        check(onEdt(() -> model.state() == RunSession.RunState.AT_REST), "the complete run is at rest");
+        check(onEdt(() -> model.state() == RunState.AT_REST), "the complete run is at rest");
         checkEveryRowShownWhole();
         // Choose the generation in the list, as a click does.
         SwingUtilities.invokeAndWait(() -> window.generationList().rows().setSelectedIndex(generation));
@@ -132,8 +132,7 @@ final class WindowScenarios {
     }
 
     static void refuseForeignRunFolder(Path folder) throws Exception {
-        openWindow(new ViewerRequest(RunConfig.defaults(), 1, Optional.empty(), Optional.empty(), Optional.empty(),
-                false, "test"));
+        openWindow(ViewerRequest.starting(RunConfig.defaults(), 1, Optional.empty(), "test"));
         SwingUtilities.invokeAndWait(() -> window.files().readRun(folder, history -> window.model().open(history)));
         JDialog dialog = awaitDialog("Cannot open the run");
         String text = messageOf(dialog);
@@ -145,8 +144,7 @@ final class WindowScenarios {
 
     static void saveOverAnExistingFileAsks(Path genome, Path existing) throws Exception {
         SavedGenome saved = SavedGenome.load(genome, Optional.empty(), Optional.empty());
-        openWindow(new ViewerRequest(saved.config(), 1, Optional.empty(), Optional.of(saved), Optional.empty(),
-                false, "test"));
+        openWindow(ViewerRequest.replaying(saved, 1, "test"));
         byte[] before = Files.readAllBytes(existing);
         SwingUtilities.invokeLater(() -> window.files().menu().get(5).actionPerformed(null));
         JDialog chooserDialog = awaitDialog("Save the replayed genome");
@@ -418,9 +416,9 @@ final class WindowScenarios {
         key(KeyEvent.VK_F5, 0);
         await("F5 starts a run", () -> onEdt(model::evolving));
         key(KeyEvent.VK_F6, 0);
-        await("F6 pauses it", () -> onEdt(() -> model.state() == RunSession.RunState.PAUSED));
+        await("F6 pauses it", () -> onEdt(() -> model.state() == RunState.PAUSED));
         key(KeyEvent.VK_F6, 0);
-        await("F6 continues it", () -> onEdt(() -> model.state() == RunSession.RunState.EVOLVING));
+        await("F6 continues it", () -> onEdt(() -> model.state() == RunState.EVOLVING));
         key(KeyEvent.VK_F5, shift);
         await("Shift+F5 stops it", () -> onEdt(() -> !model.evolving()));
 

@@ -7,7 +7,6 @@ import java.awt.Dimension;
 import java.awt.FontMetrics;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
-import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.RenderingHints;
 import java.awt.geom.Path2D;
@@ -384,30 +383,5 @@ final class BodyCanvas extends JComponent {
     Point2D.Double rotateHandle(Part part) {
         double[] end = part.outOfFrame(part.xPx(), part.yPx(), part.widthPx() / 2 + ROTATE_REACH / scale, 0);
         return toScreen(end[0], end[1]);
-    }
-
-    /** The part under screen point p, the last drawn first, or −1. */
-    int partAt(Point p) {
-        BodyDraft draft = editor.draft();
-        for (int i = draft.parts().size() - 1; i >= 0; i--) {
-            Path2D outline = outline(draft.parts().get(i));
-            if (outline != null && outline.contains(p.x, p.y)) {
-                return i;
-            }
-        }
-        return -1;
-    }
-
-    /** The joint whose point is within a few screen pixels of p, or −1. */
-    int jointAt(Point p) {
-        BodyDraft draft = editor.draft();
-        for (int j = draft.joints().size() - 1; j >= 0; j--) {
-            Joint joint = draft.joints().get(j);
-            Point2D.Double s = toScreen(joint.xPx(), joint.yPx());
-            if (s.distance(p) <= 6) {
-                return j;
-            }
-        }
-        return -1;
     }
 }

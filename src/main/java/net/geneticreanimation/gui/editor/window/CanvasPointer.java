@@ -8,6 +8,7 @@ import java.awt.event.InputEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
+import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.util.ArrayList;
 import java.util.List;
@@ -78,8 +79,8 @@ final class CanvasPointer extends MouseAdapter {
                 }
             }
         }
-        int joint = canvas.jointAt(press);
-        int part = canvas.partAt(press);
+        int joint = jointAt(press);
+        int part = partAt(press);
         if (canvas.tool() == Tool.SELECT && joint >= 0) {
             editor.select(adding ? selection.toggleJoint(joint) : selection.hasJoint(joint) ? selection
                     : Selection.joint(joint));
@@ -234,5 +235,30 @@ final class CanvasPointer extends MouseAdapter {
             g.drawRect(Math.min(press.x, last.x), Math.min(press.y, last.y), Math.abs(last.x - press.x),
                     Math.abs(last.y - press.y));
         }
+    }
+
+    /** The part under screen point p, the last drawn first, or −1. */
+    private int partAt(Point p) {
+        BodyDraft draft = editor.draft();
+        for (int i = draft.parts().size() - 1; i >= 0; i--) {
+            Path2D outline = canvas.outline(draft.parts().get(i));
+            if (outline != null && outline.contains(p.x, p.y)) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    /** The joint whose point is within a few screen pixels of p, or −1. */
+    private int jointAt(Point p) {
+        BodyDraft draft = editor.draft();
+        for (int j = draft.joints().size() - 1; j >= 0; j--) {
+            Joint joint = draft.joints().get(j);
+            Point2D.Double s = canvas.toScreen(joint.xPx(), joint.yPx());
+            if (s.distance(p) <= 6) {
+                return j;
+            }
+        }
+        return -1;
     }
 }

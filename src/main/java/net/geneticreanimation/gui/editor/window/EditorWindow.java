@@ -4,9 +4,7 @@ import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Dimension;
 import java.awt.Graphics2D;
-import java.awt.KeyboardFocusManager;
 import java.awt.Point;
-import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.WindowAdapter;
@@ -16,28 +14,21 @@ import java.awt.image.BufferedImage;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
-import java.util.function.Consumer;
 import javax.imageio.ImageIO;
-import javax.swing.AbstractAction;
 import javax.swing.Action;
 import javax.swing.BorderFactory;
-import javax.swing.JButton;
 import javax.swing.JComponent;
 import javax.swing.JFrame;
 import javax.swing.JLabel;
-import javax.swing.JMenu;
 import javax.swing.JMenuBar;
-import javax.swing.JMenuItem;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JToolBar;
 import javax.swing.KeyStroke;
-import javax.swing.text.JTextComponent;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyDefinition.Problem;
 import net.geneticreanimation.gui.editor.BodyDraft;
@@ -73,7 +64,8 @@ public final class EditorWindow extends JFrame {
     private final BodyCanvas canvas;
     private final JLabel problem = new JLabel(" ");
     private final JLabel status = new JLabel(" ");
-    private final List<Action> actions = new ArrayList<>();
+    private final EditorActions actions = new EditorActions();
+    private final EditCommands commands;
     private final Action save;
     private final Action tryIt;
     private final Action evolve;
@@ -89,17 +81,18 @@ public final class EditorWindow extends JFrame {
         this.host = host;
         this.canvas = new BodyCanvas(editor);
         canvas.onHint(this::hint);
+        commands = new EditCommands(editor, canvas, this::hint);
         tries = new TryOutPlayer(editor, canvas, this::hint);
-        save = action("Save", key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), e -> save(false));
-        tryIt = action("Try it", key(KeyEvent.VK_F9, 0), e -> tryIt());
+        save = actions.action("Save", key(KeyEvent.VK_S, InputEvent.CTRL_DOWN_MASK), e -> save(false));
+        tryIt = actions.action("Try it", key(KeyEvent.VK_F9, 0), e -> tryIt());
         tryIt.putValue(Action.SHORT_DESCRIPTION, "Drop the body under gravity, its drives holding their rest angles,"
                 + " for " + (int) TryOut.SECONDS + " s (F9)");
-        evolve = action("Evolve this body", key(KeyEvent.VK_F5, 0), e -> evolve());
+        evolve = actions.action("Evolve this body", key(KeyEvent.VK_F5, 0), e -> evolve());
         evolve.putValue(Action.SHORT_DESCRIPTION, "Start a run with this body and the window's settings (F5)");
-        undo = action("Undo", key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK), e -> editor.undo());
-        redo = action("Redo", key(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK), e -> editor.redo());
+        undo = actions.action("Undo", key(KeyEvent.VK_Z, InputEvent.CTRL_DOWN_MASK), e -> editor.undo());
+        redo = actions.action("Redo", key(KeyEvent.VK_Y, InputEvent.CTRL_DOWN_MASK), e -> editor.redo());
         setJMenuBar(menus());
-        bindNudges();
+        commands.bindNudges();
         add(toolBar(), BorderLayout.NORTH);
         add(canvas, BorderLayout.CENTER);
         Inspector inspector = new Inspector(editor);
@@ -203,197 +196,63 @@ public final class EditorWindow extends JFrame {
         int ctrl = InputEvent.CTRL_DOWN_MASK;
         int shift = InputEvent.SHIFT_DOWN_MASK;
         List<Action> file = Arrays.asList(
-                action("New body", key(KeyEvent.VK_N, ctrl), e -> openAnother(BodyDraft.empty("body"), Optional.empty())),
-                action("Open body...", key(KeyEvent.VK_O, ctrl), e -> chooseAndOpen()),
+                actions.action("New body", key(KeyEvent.VK_N, ctrl), e -> openAnother(BodyDraft.empty("body"), Optional.empty())),
+                actions.action("Open body...", key(KeyEvent.VK_O, ctrl), e -> chooseAndOpen()),
                 save,
-                action("Save as...", key(KeyEvent.VK_S, ctrl | shift), e -> save(true)),
+                actions.action("Save as...", key(KeyEvent.VK_S, ctrl | shift), e -> save(true)),
                 null,
-                action("Close", key(KeyEvent.VK_W, ctrl), e -> close()));
+                actions.action("Close", key(KeyEvent.VK_W, ctrl), e -> close()));
         List<Action> edit = Arrays.asList(undo, redo,
                 null,
-                unlessTyping("Delete", key(KeyEvent.VK_DELETE, 0), e -> editor.edit(d -> d.delete(editor.selection()),
+                actions.unlessTyping("Delete", key(KeyEvent.VK_DELETE, 0), e -> editor.edit(d -> d.delete(editor.selection()),
                         before -> Selection.NONE)),
-                action("Duplicate", key(KeyEvent.VK_D, ctrl), e -> duplicate()),
-                action("Mirror to the other side", key(KeyEvent.VK_M, ctrl), e -> mirror()),
-                unlessTyping("Mark tracked", key(KeyEvent.VK_T, 0), e -> track()),
+                actions.action("Duplicate", key(KeyEvent.VK_D, ctrl), e -> commands.duplicate()),
+                actions.action("Mirror to the other side", key(KeyEvent.VK_M, ctrl), e -> commands.mirror()),
+                actions.unlessTyping("Mark tracked", key(KeyEvent.VK_T, 0), e -> commands.track()),
                 null,
-                unlessTyping("Select all", key(KeyEvent.VK_A, ctrl), e -> editor.selectAll()),
-                action("Select what is at fault", key(KeyEvent.VK_F8, 0), e -> selectFault()),
-                action("Select none", key(KeyEvent.VK_ESCAPE, 0), e -> {
+                actions.unlessTyping("Select all", key(KeyEvent.VK_A, ctrl), e -> editor.selectAll()),
+                actions.action("Select what is at fault", key(KeyEvent.VK_F8, 0), e -> commands.selectFault()),
+                actions.action("Select none", key(KeyEvent.VK_ESCAPE, 0), e -> {
                     editor.select(Selection.NONE);
                     canvas.setTool(BodyCanvas.Tool.SELECT);
                 }));
         List<Action> add = Arrays.asList(
-                unlessTyping("Select tool", key(KeyEvent.VK_V, 0), e -> canvas.setTool(BodyCanvas.Tool.SELECT)),
-                unlessTyping("Add part (drag a box)", key(KeyEvent.VK_P, 0), e -> canvas.setTool(BodyCanvas.Tool.PART)),
-                unlessTyping("Add joint between the two selected parts", key(KeyEvent.VK_J, 0), e -> addJoint()));
+                actions.unlessTyping("Select tool", key(KeyEvent.VK_V, 0), e -> canvas.setTool(BodyCanvas.Tool.SELECT)),
+                actions.unlessTyping("Add part (drag a box)", key(KeyEvent.VK_P, 0), e -> canvas.setTool(BodyCanvas.Tool.PART)),
+                actions.unlessTyping("Add joint between the two selected parts", key(KeyEvent.VK_J, 0), e -> commands.addJoint()));
         List<Action> view = Arrays.asList(
-                action("Zoom in", key(KeyEvent.VK_EQUALS, ctrl), e -> canvas.zoomBy(1.25)),
-                action("Zoom out", key(KeyEvent.VK_MINUS, ctrl), e -> canvas.zoomBy(1 / 1.25)),
-                action("Fit the body", key(KeyEvent.VK_0, ctrl), e -> canvas.fit()),
-                unlessTyping("Pan left", key(KeyEvent.VK_LEFT, ctrl), e -> canvas.panBy(40, 0)),
-                unlessTyping("Pan right", key(KeyEvent.VK_RIGHT, ctrl), e -> canvas.panBy(-40, 0)),
-                unlessTyping("Pan up", key(KeyEvent.VK_UP, ctrl), e -> canvas.panBy(0, 40)),
-                unlessTyping("Pan down", key(KeyEvent.VK_DOWN, ctrl), e -> canvas.panBy(0, -40)),
+                actions.action("Zoom in", key(KeyEvent.VK_EQUALS, ctrl), e -> canvas.zoomBy(1.25)),
+                actions.action("Zoom out", key(KeyEvent.VK_MINUS, ctrl), e -> canvas.zoomBy(1 / 1.25)),
+                actions.action("Fit the body", key(KeyEvent.VK_0, ctrl), e -> canvas.fit()),
+                actions.unlessTyping("Pan left", key(KeyEvent.VK_LEFT, ctrl), e -> canvas.panBy(40, 0)),
+                actions.unlessTyping("Pan right", key(KeyEvent.VK_RIGHT, ctrl), e -> canvas.panBy(-40, 0)),
+                actions.unlessTyping("Pan up", key(KeyEvent.VK_UP, ctrl), e -> canvas.panBy(0, 40)),
+                actions.unlessTyping("Pan down", key(KeyEvent.VK_DOWN, ctrl), e -> canvas.panBy(0, -40)),
                 null,
-                unlessTyping("Snap to the grid", key(KeyEvent.VK_G, 0), e -> {
+                actions.unlessTyping("Snap to the grid", key(KeyEvent.VK_G, 0), e -> {
                     canvas.setSnapping(!canvas.snapping());
                     hint("Snapping to the grid " + (canvas.snapping() ? "on (" + canvas.gridStep() + " px)" : "off (1 px)"));
                 }),
-                unlessTyping("Finer grid", key(KeyEvent.VK_OPEN_BRACKET, 0), e -> gridStep(-1)),
-                unlessTyping("Coarser grid", key(KeyEvent.VK_CLOSE_BRACKET, 0), e -> gridStep(1)));
+                actions.unlessTyping("Finer grid", key(KeyEvent.VK_OPEN_BRACKET, 0), e -> commands.gridStep(-1)),
+                actions.unlessTyping("Coarser grid", key(KeyEvent.VK_CLOSE_BRACKET, 0), e -> commands.gridStep(1)));
         List<Action> body = Arrays.asList(tryIt, evolve);
         JMenuBar bar = new JMenuBar();
-        bar.add(menu("File", KeyEvent.VK_F, file));
-        bar.add(menu("Edit", KeyEvent.VK_E, edit));
-        bar.add(menu("Add", KeyEvent.VK_A, add));
-        bar.add(menu("View", KeyEvent.VK_V, view));
-        bar.add(menu("Body", KeyEvent.VK_B, body));
+        bar.add(EditorActions.menu("File", KeyEvent.VK_F, file));
+        bar.add(EditorActions.menu("Edit", KeyEvent.VK_E, edit));
+        bar.add(EditorActions.menu("Add", KeyEvent.VK_A, add));
+        bar.add(EditorActions.menu("View", KeyEvent.VK_V, view));
+        bar.add(EditorActions.menu("Body", KeyEvent.VK_B, body));
         return bar;
     }
 
     private JToolBar toolBar() {
-        JToolBar bar = new JToolBar();
-        bar.setFloatable(false);
-        for (Action action : Arrays.asList(undo, redo, null, actionNamed("Select tool"), actionNamed("Add part (drag a box)"),
-                actionNamed("Add joint between the two selected parts"), null, actionNamed("Mirror to the other side"),
-                null, save, tryIt, evolve)) {
-            if (action == null) {
-                bar.addSeparator();
-            } else {
-                JButton button = bar.add(action);
-                button.setFocusable(false);
-                button.setText(((String) action.getValue(Action.NAME)).replace(" (drag a box)", "")
-                        .replace(" between the two selected parts", "").replace(" to the other side", ""));
-            }
-        }
-        return bar;
-    }
-
-    private Action actionNamed(String name) {
-        return actions.stream().filter(a -> name.equals(a.getValue(Action.NAME))).findFirst().orElseThrow();
-    }
-
-    private static JMenu menu(String name, int mnemonic, List<Action> items) {
-        JMenu menu = new JMenu(name);
-        menu.setMnemonic(mnemonic);
-        for (Action action : items) {
-            if (action == null) {
-                menu.addSeparator();
-            } else {
-                menu.add(new JMenuItem(action));
-            }
-        }
-        return menu;
+        return actions.toolBar(Arrays.asList(undo, redo, null, actions.named("Select tool"),
+                actions.named("Add part (drag a box)"), actions.named("Add joint between the two selected parts"), null,
+                actions.named("Mirror to the other side"), null, save, tryIt, evolve));
     }
 
     private static KeyStroke key(int code, int modifiers) {
         return KeyStroke.getKeyStroke(code, modifiers);
-    }
-
-    private Action action(String name, KeyStroke key, Consumer<ActionEvent> body) {
-        Action action = new AbstractAction(name) {
-            @Override
-            public void actionPerformed(ActionEvent e) {
-                body.accept(e);
-            }
-        };
-        action.putValue(Action.ACCELERATOR_KEY, key);
-        actions.add(action);
-        return action;
-    }
-
-    /** An action whose key does nothing while a text field has the focus (the key is the field's then). */
-    private Action unlessTyping(String name, KeyStroke key, Consumer<ActionEvent> body) {
-        return action(name, key, e -> {
-            boolean typing = KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner()
-                    instanceof JTextComponent;
-            if (!typing || e.getSource() instanceof JMenuItem || e.getSource() instanceof JButton) {
-                body.accept(e);
-            }
-        });
-    }
-
-    /** Arrows move the selection by a pixel, Shift+arrows by a grid step; not while typing. */
-    private void bindNudges() {
-        int[][] arrows = {{KeyEvent.VK_LEFT, -1, 0}, {KeyEvent.VK_RIGHT, 1, 0}, {KeyEvent.VK_UP, 0, -1},
-            {KeyEvent.VK_DOWN, 0, 1}};
-        for (int[] arrow : arrows) {
-            for (boolean shifted : new boolean[] {false, true}) {
-                String name = "nudge " + arrow[0] + (shifted ? " shifted" : "");
-                KeyStroke stroke = key(arrow[0], shifted ? InputEvent.SHIFT_DOWN_MASK : 0);
-                canvas.getInputMap(JComponent.WHEN_FOCUSED).put(stroke, name);
-                canvas.getActionMap().put(name, new AbstractAction() {
-                    @Override
-                    public void actionPerformed(ActionEvent e) {
-                        int step = shifted ? canvas.gridStep() : 1;
-                        editor.edit(d -> d.move(editor.selection(), arrow[1] * step, arrow[2] * step));
-                    }
-                });
-            }
-        }
-    }
-
-    // ---- commands ------------------------------------------------------------------------------
-
-    private void duplicate() {
-        BodyDraft before = editor.draft();
-        int step = canvas.gridStep();
-        editor.edit(d -> d.duplicate(editor.selection(), step, -step), b -> copies(before, editor.draft()));
-    }
-
-    private void mirror() {
-        BodyDraft before = editor.draft();
-        if (editor.selection().parts().isEmpty()) {
-            hint("Mirror: select the parts to copy to the other side first");
-            return;
-        }
-        editor.edit(d -> d.mirror(editor.selection()), b -> copies(before, editor.draft()));
-    }
-
-    /** The parts and joints {@code after} has beyond {@code before}'s: what a copy made. */
-    private static Selection copies(BodyDraft before, BodyDraft after) {
-        List<Integer> parts = new ArrayList<>();
-        for (int i = before.parts().size(); i < after.parts().size(); i++) {
-            parts.add(i);
-        }
-        return new Selection(parts, List.of());
-    }
-
-    /** Selects the part or joint the problem line names, if it names one. */
-    private void selectFault() {
-        Optional<Problem> found = editor.draft().problem();
-        if (found.isPresent() && found.get().element() == Problem.Element.PART
-                && found.get().index() < editor.draft().parts().size()) {
-            editor.select(Selection.part(found.get().index()));
-        } else if (found.isPresent() && found.get().element() == Problem.Element.JOINT) {
-            editor.select(Selection.joint(found.get().index()));
-        }
-    }
-
-    private void track() {
-        Selection selection = editor.selection();
-        if (selection.parts().size() == 1) {
-            editor.edit(d -> d.track(selection.parts().get(0)));
-        } else {
-            hint("Mark tracked: select one part first");
-        }
-    }
-
-    private void addJoint() {
-        if (editor.selection().parts().size() != 2) {
-            hint("Add joint: select two parts first (Shift+click the second)");
-            return;
-        }
-        canvas.setTool(BodyCanvas.Tool.JOINT);
-    }
-
-    private void gridStep(int direction) {
-        int[] steps = {1, 2, 5, 10, 20, 50};
-        int k = Arrays.binarySearch(steps, canvas.gridStep());
-        k = Math.max(0, Math.min(steps.length - 1, (k < 0 ? -k - 1 : k) + direction));
-        canvas.setGridStep(steps[k]);
-        hint("Grid step " + steps[k] + " px");
     }
 
     private void changed() {
@@ -401,7 +260,7 @@ public final class EditorWindow extends JFrame {
         Optional<Problem> found = draft.problem();
         if (found.isPresent()) {
             problem.setForeground(new Color(0xB00000));
-            problem.setText(where(draft, found.get()) + found.get().message());
+            problem.setText(EditCommands.where(draft, found.get()) + found.get().message());
         } else {
             BodyDefinition body = draft.body().orElseThrow();
             problem.setForeground(new Color(0x1E6B2E));
@@ -416,17 +275,6 @@ public final class EditorWindow extends JFrame {
         redo.setEnabled(editor.canRedo());
         setTitle("Body editor: " + draft.name() + editor.file().map(f -> " (" + f + ")").orElse(" (not saved)")
                 + (editor.unsaved() ? " *" : ""));
-    }
-
-    /** The element at fault, as the problem list names it. */
-    private static String where(BodyDraft draft, Problem problem) {
-        return switch (problem.element()) {
-            case PART -> problem.index() < draft.parts().size() ? "Part " + draft.parts().get(problem.index()).name()
-                    + ": " : "Parts: ";
-            case JOINT -> "Joint " + draft.joints().get(problem.index()).name() + ": ";
-            case TRACK -> "Track: ";
-            case BODY -> "Body: ";
-        };
     }
 
     private void hint(String text) {
