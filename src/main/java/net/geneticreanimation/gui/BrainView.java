@@ -71,12 +71,14 @@ final class BrainView extends JComponent {
 
     /**
      * A square as tall as the view is (at least 240 px before it is laid out), never wider than
-     * half of its parent, so the world keeps the larger share.
+     * half of the room its place is in (the panel that holds the world and its {@link
+     * PlacedViews}), so the world keeps the larger share.
      */
     @Override
     public Dimension getPreferredSize() {
         int side = getHeight() > 0 ? getHeight() : 240;
-        int half = getParent() == null || getParent().getWidth() == 0 ? side : getParent().getWidth() / 2;
+        java.awt.Container room = getParent() instanceof PlacedViews placed ? placed.getParent() : getParent();
+        int half = room == null || room.getWidth() == 0 ? side : room.getWidth() / 2;
         return new Dimension(Math.max(160, Math.min(side, half)), side);
     }
 
