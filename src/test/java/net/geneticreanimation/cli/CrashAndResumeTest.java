@@ -1,6 +1,5 @@
 package net.geneticreanimation.cli;
 
-import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
@@ -8,8 +7,8 @@ import java.nio.file.Path;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
@@ -21,17 +20,11 @@ class CrashAndResumeTest {
     private static final SmallRuns.Evolve RUN = SmallRuns.evolve("--seed", "5", "--population", "4", "--lifespan", "60",
             "--mutation-rate", "0.2", "--generations", Integer.toString(GENERATIONS), "--threads", "1");
 
-    @TempDir
-    static Path shared;
+    @RegisterExtension
+    static final SmallRuns.Evolved UNINTERRUPTED = RUN.evolved();
+
     @TempDir
     Path temp;
-
-    private static Path uninterrupted;
-
-    @BeforeAll
-    static void runUninterrupted() {
-        uninterrupted = RUN.into(shared.resolve("uninterrupted"));
-    }
 
     /** Waits until generation {@code g} is written, then kills the process with SIGKILL. */
     private static void killAfter(Process process, Path folder, int g) throws Exception {
@@ -49,7 +42,7 @@ class CrashAndResumeTest {
         GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString());
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
         assertThat(resumed.out()).startsWith("Resuming " + folder + " at generation ");
-        assertIdentical(folder, uninterrupted);
+        UNINTERRUPTED.assertResumedTo(folder);
     }
 
     @Test
@@ -90,7 +83,7 @@ class CrashAndResumeTest {
         assertThat(Files.readAllLines(folder.resolve(RunFolder.STATS))).hasSize(reached + 2);
 
         assertThat(GeneticReanimation.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
-        assertIdentical(folder, uninterrupted);
+        UNINTERRUPTED.assertResumedTo(folder);
     }
 
     @Test
@@ -108,6 +101,6 @@ class CrashAndResumeTest {
             process.waitFor();
         }
         assertThat(GeneticReanimation.run("evolve", "--resume", folder.toString()).exitCode()).isZero();
-        assertIdentical(folder, uninterrupted);
+        UNINTERRUPTED.assertResumedTo(folder);
     }
 }

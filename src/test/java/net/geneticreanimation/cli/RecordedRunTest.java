@@ -1,6 +1,5 @@
 package net.geneticreanimation.cli;
 
-import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
@@ -9,8 +8,8 @@ import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
 /** {@code evolve --record} stopped in every way still ends, once resumed, with every GIF. */
@@ -19,17 +18,11 @@ class RecordedRunTest {
     private static final SmallRuns.Evolve RECORDED = SmallRuns.evolve("--seed", "6", "--population", "4", "--lifespan", "48",
             "--generations", Integer.toString(GENERATIONS), "--threads", "1", "--record");
 
-    @TempDir
-    static Path shared;
+    @RegisterExtension
+    static final SmallRuns.Evolved UNINTERRUPTED = RECORDED.evolved();
+
     @TempDir
     Path temp;
-
-    private static Path uninterrupted;
-
-    @BeforeAll
-    static void recordUninterrupted() {
-        uninterrupted = RECORDED.into(shared.resolve("uninterrupted"));
-    }
 
     @Test
     void killedWhileRecordingAndResumedItEndsWithEveryGif() throws Exception {
@@ -41,7 +34,7 @@ class RecordedRunTest {
         process.waitFor();
         GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--record");
         assertThat(resumed.exitCode()).as(resumed.err()).isZero();
-        assertIdentical(folder, uninterrupted);
+        UNINTERRUPTED.assertResumedTo(folder);
     }
 
     @Test

@@ -1,6 +1,5 @@
 package net.geneticreanimation.cli;
 
-import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.charset.StandardCharsets;
@@ -11,39 +10,25 @@ import java.util.List;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
-import net.geneticreanimation.testing.Folders;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
 /** What resume refuses (fitness no simulation gives, edited weights) and what it repairs (a lost stats.csv). */
 class ResumeChecksTest {
     private static final int GENERATIONS = 5;
 
-    @TempDir
-    static Path shared;
+    @RegisterExtension
+    static final SmallRuns.Evolved RUN = SmallRuns.evolved(SmallRuns.config(GENERATIONS, 4, 40, 12));
+
     @TempDir
     Path temp;
 
-    private static Path uninterrupted;
-
-    @BeforeAll
-    static void runUninterrupted() {
-        uninterrupted = SmallRuns.run(SmallRuns.config(GENERATIONS, 4, 40, 12), shared.resolve("uninterrupted"));
-    }
-
     /** A copy of the run as a stop after generation 2 leaves it. */
-    private Path stoppedAfterTwo(String name) throws Exception {
-        Path folder = Folders.copy(uninterrupted, temp.resolve(name));
-        for (int g = 3; g < GENERATIONS; g++) {
-            Files.delete(folder.resolve(RunFolder.generationFileName(g)));
-            Files.delete(folder.resolve(RunFolder.bestFileName(g)));
-        }
-        Path stats = folder.resolve(RunFolder.STATS);
-        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 4)) + "\n");
-        return folder;
+    private Path stoppedAfterTwo(String name) {
+        return RUN.stoppedAfter(2, temp.resolve(name));
     }
 
     /** Replaces token {@code token} of individual {@code individual}'s line in {@code file}. */
@@ -101,13 +86,7 @@ class ResumeChecksTest {
                 + ": lines were moved");
 
         // Generation 0 is checked against the run's start, the seed's random population here.
-        Path first = Folders.copy(uninterrupted, temp.resolve("swapped-first"));
-        for (int g = 1; g < GENERATIONS; g++) {
-            Files.delete(first.resolve(RunFolder.generationFileName(g)));
-            Files.delete(first.resolve(RunFolder.bestFileName(g)));
-        }
-        Path stats = first.resolve(RunFolder.STATS);
-        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 2)) + "\n");
+        Path first = RUN.stoppedAfter(0, temp.resolve("swapped-first"));
         swap(first.resolve(RunFolder.generationFileName(0)), 0, 3);
         assertRefused(first, first.resolve(RunFolder.generationFileName(0)) + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE
                 + ": holds the individual that the seed's random population puts on line "
@@ -122,16 +101,16 @@ class ResumeChecksTest {
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(result.out()).contains("Note: stats.csv was missing; rebuilt from generation files 0..2")
                 .contains("at generation 3 of 5");
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
     void aFinishedRunThatLostItsStatsFileGetsItBack() throws Exception {
-        Path folder = Folders.copy(uninterrupted, temp.resolve("finished"));
+        Path folder = RUN.copy(temp.resolve("finished"));
         Files.delete(folder.resolve(RunFolder.STATS));
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(StatsFile.read(folder.resolve(RunFolder.STATS), GENERATIONS)).hasSize(GENERATIONS);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 }

@@ -20,8 +20,8 @@ import net.geneticreanimation.render.Palette;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Pixels;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
@@ -34,31 +34,17 @@ import org.junit.jupiter.api.io.TempDir;
 class ResumeWindowTest {
     private static final int GENERATIONS = 3;
 
-    @TempDir
-    static Path shared;
+    /** A complete run of 3 generations of 6 worms with a short life span. */
+    @RegisterExtension
+    static final SmallRuns.Evolved COMPLETE = SmallRuns.evolve("--seed", "5", "--population", "6",
+            "--generations", Integer.toString(GENERATIONS), "--lifespan", "300", "--threads", "2").evolved();
+
     @TempDir
     Path temp;
 
-    /** A complete run of 3 generations of 6 worms with a short life span. */
-    private static Path complete;
-
-    @BeforeAll
-    static void evolveOnce() {
-        complete = SmallRuns.evolve("--seed", "5", "--population", "6", "--generations", Integer.toString(GENERATIONS),
-                "--lifespan", "300", "--threads", "2").into(shared.resolve("complete"));
-    }
-
     /** The complete run as a crash during its last generation leaves it: that generation's files and stats line gone. */
-    private Path cutShort(String name) throws IOException {
-        Path folder = copy(complete, temp.resolve(name));
-        int last = GENERATIONS - 1;
-        Files.delete(folder.resolve(RunFolder.generationFileName(last)));
-        Files.delete(folder.resolve(RunFolder.bestFileName(last)));
-        Path stats = folder.resolve(RunFolder.STATS);
-        List<String> lines = Files.readAllLines(stats, StandardCharsets.ISO_8859_1);
-        Files.writeString(stats, String.join("\n", lines.subList(0, lines.size() - 1)) + "\n",
-                StandardCharsets.ISO_8859_1);
-        return folder;
+    private Path cutShort(String name) {
+        return COMPLETE.stoppedAfter(GENERATIONS - 2, temp.resolve(name));
     }
 
     /** Runs the command in a process of its own on {@code display}, waits for it and returns its exit code. */
@@ -84,7 +70,7 @@ class ResumeWindowTest {
         }
 
         assertThat(exit).as(Files.readString(log, StandardCharsets.UTF_8)).isZero();
-        assertIdentical(folder, complete);
+        COMPLETE.assertResumedTo(folder);
         BufferedImage image = ImageIO.read(screenshot.toFile());
         int w = image.getWidth();
         int h = image.getHeight();
@@ -174,13 +160,13 @@ class ResumeWindowTest {
 
     @Test
     void aCompleteRunHasNothingToResumeAndOpensNoWindow() {
-        GeneticReanimation.Result result = GeneticReanimation.run("gui", "--resume", complete.toString(),
+        GeneticReanimation.Result result = GeneticReanimation.run("gui", "--resume", COMPLETE.folder().toString(),
                 "--exit-when-done");
 
         assertThat(result.exitCode()).isZero();
         assertThat(result.out().lines()).singleElement().asString().startsWith("genetic-reanimation gui: the run in "
-                + complete + " is already complete (3 generations); there is nothing to continue; to look at it,"
-                + " open it with: ").endsWith(" gui " + complete);
+                + COMPLETE.folder() + " is already complete (3 generations); there is nothing to continue; to look at it,"
+                + " open it with: ").endsWith(" gui " + COMPLETE.folder());
         assertThat(result.err()).isEmpty();
     }
 }

@@ -22,8 +22,8 @@ import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
@@ -35,17 +35,11 @@ import org.junit.jupiter.api.io.TempDir;
 class ResumeTest {
     private static final RunConfig CONFIG = SmallRuns.config(6, 4, 60, 11);
 
-    @TempDir
-    static Path shared;
+    @RegisterExtension
+    static final SmallRuns.Evolved RUN = SmallRuns.evolved(CONFIG);
+
     @TempDir
     Path temp;
-
-    private static Path uninterrupted;
-
-    @BeforeAll
-    static void runOnce() {
-        uninterrupted = SmallRuns.run(CONFIG, shared.resolve("uninterrupted"));
-    }
 
     private static void resume(Path folder) throws Exception {
         ResumePoint point = ResumePoint.read(folder);
@@ -54,45 +48,34 @@ class ResumeTest {
     }
 
     /** The uninterrupted folder as a kill after generation {@code last} was complete leaves it. */
-    private Path crashedAfter(int last, String name) throws IOException {
-        Path folder = copy(uninterrupted, temp.resolve(name));
-        for (int g = last + 1; g < CONFIG.generations(); g++) {
-            Files.delete(folder.resolve(RunFolder.generationFileName(g)));
-            Files.delete(folder.resolve(RunFolder.bestFileName(g)));
-        }
-        List<String> stats = Files.readAllLines(folder.resolve(RunFolder.STATS));
-        if (last < 0) {
-            Files.delete(folder.resolve(RunFolder.STATS));
-        } else {
-            Files.writeString(folder.resolve(RunFolder.STATS), String.join("\n", stats.subList(0, last + 2)) + "\n");
-        }
-        return folder;
+    private Path crashedAfter(int last, String name) {
+        return RUN.stoppedAfter(last, temp.resolve(name));
     }
 
     @Test
     void aKillBeforeGenerationZeroIsCompleteStartsAgain() throws Exception {
         Path folder = crashedAfter(-1, "before-0");
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
     void aKillBetweenGenerationAndBestFileDiscardsTheHalfGeneration() throws Exception {
         Path folder = crashedAfter(2, "half");
-        Files.copy(uninterrupted.resolve(RunFolder.generationFileName(3)), folder.resolve(RunFolder.generationFileName(3)));
+        Files.copy(RUN.folder().resolve(RunFolder.generationFileName(3)), folder.resolve(RunFolder.generationFileName(3)));
         assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(3);
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
     void aKillBeforeStatsLineDiscardsTheGenerationAndBestFiles() throws Exception {
         Path folder = crashedAfter(2, "no-stats-line");
         for (String name : List.of(RunFolder.generationFileName(3), RunFolder.bestFileName(3))) {
-            Files.copy(uninterrupted.resolve(name), folder.resolve(name));
+            Files.copy(RUN.folder().resolve(name), folder.resolve(name));
         }
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
@@ -102,7 +85,7 @@ class ResumeTest {
         Files.writeString(folder.resolve(".generation-4.txt.tmp"), "#   populationeSize\n");
         Files.writeString(folder.resolve(".run.properties.tmp"), "seed=");
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
@@ -113,7 +96,7 @@ class ResumeTest {
         resume(folder);
         Files.delete(folder.resolve(".notes.tmp"));
         Files.delete(folder.resolve("generation-4.txt.bak"));
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
@@ -121,16 +104,16 @@ class ResumeTest {
         Path folder = crashedAfter(4, "no-best");
         Files.delete(folder.resolve(RunFolder.bestFileName(4)));
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
     void resumingAFinishedRunChangesNothing() throws Exception {
-        Path folder = copy(uninterrupted, temp.resolve("finished"));
+        Path folder = RUN.copy(temp.resolve("finished"));
         ResumePoint point = ResumePoint.read(folder);
         assertThat(point.finished()).isTrue();
         resume(folder);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
@@ -144,7 +127,7 @@ class ResumeTest {
             Thread.interrupted();
             assertThat(ResumePoint.read(folder).nextGeneration()).isEqualTo(stopAfter + 1);
             resume(folder);
-            assertIdentical(folder, uninterrupted);
+            RUN.assertResumedTo(folder);
         }
     }
 
@@ -222,7 +205,7 @@ class ResumeTest {
     @Test
     void aGenerationFileOfAnotherPopulationSizeIsRefused() throws Exception {
         Path folder = crashedAfter(3, "other-size");
-        Files.copy(uninterrupted.resolve(RunFolder.bestFileName(3)), folder.resolve(RunFolder.generationFileName(3)),
+        Files.copy(RUN.folder().resolve(RunFolder.bestFileName(3)), folder.resolve(RunFolder.generationFileName(3)),
                 java.nio.file.StandardCopyOption.REPLACE_EXISTING);
         assertThatThrownBy(() -> ResumePoint.read(folder))
                 .isInstanceOf(InputFileException.class)
@@ -244,7 +227,7 @@ class ResumeTest {
     void aSavedStartIsCheckedBeforeAnythingInItsFolderChanges() throws Exception {
         Path folder = crashedAfter(2, "moved-lines");
         Path cutShort = folder.resolve(RunFolder.bestFileName(3));
-        Files.copy(uninterrupted.resolve(RunFolder.bestFileName(3)), cutShort);
+        Files.copy(RUN.folder().resolve(RunFolder.bestFileName(3)), cutShort);
         Path last = folder.resolve(RunFolder.generationFileName(2));
         List<String> lines = new java.util.ArrayList<>(Files.readAllLines(last, StandardCharsets.ISO_8859_1));
         java.util.Collections.swap(lines, PopulationFile.FIRST_INDIVIDUAL_LINE - 1,
@@ -267,7 +250,7 @@ class ResumeTest {
 
     @Test
     void statsWithMoreGenerationsThanTheSettingsAreRefused() throws Exception {
-        Path folder = copy(uninterrupted, temp.resolve("too-many"));
+        Path folder = RUN.copy(temp.resolve("too-many"));
         Path stats = folder.resolve(RunFolder.STATS);
         Files.writeString(stats, Files.readString(stats) + "6,1,1,1,0\n", StandardCharsets.UTF_8);
         assertThatThrownBy(() -> ResumePoint.read(folder))
@@ -279,7 +262,7 @@ class ResumeTest {
     void aFolderThatChangedSinceItWasReadIsNotTouched() throws Exception {
         Path folder = crashedAfter(2, "changed");
         ResumePoint point = ResumePoint.read(folder);
-        Files.copy(uninterrupted.resolve(RunFolder.STATS), folder.resolve(RunFolder.STATS),
+        Files.copy(RUN.folder().resolve(RunFolder.STATS), folder.resolve(RunFolder.STATS),
                 java.nio.file.StandardCopyOption.REPLACE_EXISTING);
         assertThatThrownBy(() -> new EvolutionRun(RunStart.saved(point), 1).evolve(new EvolutionRun.Observer() {
         })).isInstanceOf(IOException.class).hasMessage(folder + ": the run changed since it was read; read it again");

@@ -7,7 +7,11 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.List;
+import java.util.Properties;
+import java.util.function.UnaryOperator;
+import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
@@ -19,6 +23,9 @@ import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.run.RunStart;
+import org.junit.jupiter.api.extension.AfterAllCallback;
+import org.junit.jupiter.api.extension.BeforeAllCallback;
+import org.junit.jupiter.api.extension.ExtensionContext;
 
 /**
  * Short real runs (small population, short life span) for tests that need a run folder: the one
@@ -57,6 +64,11 @@ public final class SmallRuns {
         /** The arguments {@code evolve OPTIONS --out out}, for {@link GeneticReanimation#start} or a run expected to fail. */
         public String[] args(Path out) {
             return GeneticReanimation.args("evolve", options.toArray(String[]::new), "--out", out.toString());
+        }
+
+        /** This run, evolved once for a test class by the real command: see {@link Evolved}. */
+        public Evolved evolved() {
+            return new Evolved(this::into);
         }
 
         /** Evolves into the new folder {@code out} in this JVM; the run must succeed (its error output shown if not). */
@@ -127,6 +139,93 @@ public final class SmallRuns {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new IllegalStateException(e);
+        }
+    }
+
+    /** {@code config}, evolved once for a test class through the API: see {@link Evolved}. */
+    public static Evolved evolved(RunConfig config) {
+        return new Evolved(folder -> run(config, folder));
+    }
+
+    /**
+     * The one fixture for a test class that needs a complete run and copies of it as a stop leaves
+     * it: registered as {@code @RegisterExtension static final SmallRuns.Evolved RUN = ...}, it
+     * evolves the run once before the class's tests, into a folder of its own that it removes after
+     * them. A resumed copy must end as {@link #folder()}, byte for byte ({@link #assertResumedTo}).
+     */
+    public static final class Evolved implements BeforeAllCallback, AfterAllCallback {
+        private final UnaryOperator<Path> evolve;
+        private Path root;
+        private Path folder;
+        private int generations;
+
+        Evolved(UnaryOperator<Path> evolve) {
+            this.evolve = evolve;
+        }
+
+        @Override
+        public void beforeAll(ExtensionContext context) throws IOException {
+            root = Files.createTempDirectory("evolved-run");
+            folder = evolve.apply(root.resolve("complete"));
+            Properties settings = new Properties();
+            try (var reader = Files.newBufferedReader(folder.resolve(RunFolder.SETTINGS))) {
+                settings.load(reader);
+            }
+            generations = Integer.parseInt(settings.getProperty("generations"));
+        }
+
+        @Override
+        public void afterAll(ExtensionContext context) throws IOException {
+            try (Stream<Path> files = Files.walk(root)) {
+                for (Path file : files.sorted(Comparator.reverseOrder()).toList()) {
+                    Files.delete(file);
+                }
+            }
+        }
+
+        /** The complete run's folder: not to be changed (copy it first). */
+        public Path folder() {
+            return folder;
+        }
+
+        /** How many generations the complete run has. */
+        public int generations() {
+            return generations;
+        }
+
+        /** A copy of the complete run in the new folder {@code to}. */
+        public Path copy(Path to) {
+            return Folders.copy(folder, to);
+        }
+
+        /**
+         * A copy in the new folder {@code to} as a stop after generation {@code last} was complete
+         * leaves it: the later generation and best files gone, stats.csv cut after {@code last}'s
+         * line (gone when {@code last} is -1, a stop before generation 0 was complete).
+         */
+        public Path stoppedAfter(int last, Path to) {
+            try {
+                Path copy = copy(to);
+                for (int g = last + 1; g < generations; g++) {
+                    Files.delete(copy.resolve(RunFolder.generationFileName(g)));
+                    Files.delete(copy.resolve(RunFolder.bestFileName(g)));
+                }
+                Path stats = copy.resolve(RunFolder.STATS);
+                List<String> lines = Files.readAllLines(stats);
+                if (last < 0) {
+                    Files.delete(stats);
+                } else {
+                    Files.writeString(stats, String.join("\n", lines.subList(0, last + 2)) + "\n");
+                }
+                return copy;
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        }
+
+        /** Asserts that {@code resumed} holds the complete run's files with the same bytes. */
+        public void assertResumedTo(Path resumed) {
+            Folders.assertIdentical(resumed, folder);
         }
     }
 }

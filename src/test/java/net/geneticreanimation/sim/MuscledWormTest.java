@@ -13,8 +13,8 @@ import net.geneticreanimation.evolution.Genome;
 import org.jbox2d.common.Vec2;
 import org.junit.jupiter.api.Test;
 
-/** joint=muscle on the real physics: what contracting and relaxing do, and the limits that hold. */
-class MuscleTest {
+/** A muscled worm (joint=muscle) in a real arena: what contracting and relaxing do, and the limits that hold. The muscle on one gap: creature.MuscleTest. */
+class MuscledWormTest {
     private static final PhysicsSettings PHYSICS = SimulationFixtures.PHYSICS.withJoint(JointKind.MUSCLE);
     private static final Blueprint MUSCLED = Blueprint.ORIGINAL.forJoint(JointKind.MUSCLE);
     /** Room for jbox2d's position slop (0.005 m, 0.25 px at the default scale) and a little more. */
