@@ -98,11 +98,6 @@ final class TwoSegments {
 
     /** Whether the pair's angular momentum stays within a hundredth of its turning, as it does with no torque from outside. */
     boolean keepsItsAngularMomentum() {
-        return keepsItsAngularMomentum(0.01);
-    }
-
-    /** Whether the pair's angular momentum stays within {@code share} of its turning. */
-    boolean keepsItsAngularMomentum(double share) {
-        return Math.abs(angularMomentum()) <= share * spin() + 1e-9;
+        return Math.abs(angularMomentum()) <= 0.01 * spin() + 1e-9;
     }
 }
