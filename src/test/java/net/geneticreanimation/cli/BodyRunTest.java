@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.io.BodyFile;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.testing.GeneticReanimation;
@@ -18,6 +19,7 @@ import net.geneticreanimation.testing.TestBodies;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.FieldSource;
 import org.junit.jupiter.params.provider.MethodSource;
 
 /**
@@ -109,5 +111,26 @@ class BodyRunTest {
         Matcher block = Pattern.compile("```text\n(# my\\.body.*?)```", Pattern.DOTALL).matcher(docs);
         assertThat(block.find()).as("docs/bodies.md shows the example").isTrue();
         return block.group(1);
+    }
+
+    /** Moved here from io.ShippedBodiesTest: the shipped bodies through the real evolve and replay commands. */
+    @ParameterizedTest
+    @FieldSource("net.geneticreanimation.io.BodyFile#SHIPPED")
+    void everyShippedBodyEvolvesOnAnyThreadsAndItsBestReplaysExactly(String name) throws java.io.IOException {
+        SmallRuns.Evolve evolve = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan",
+                "400", "--generations", "2");
+        Path run = evolve.and("--threads", "1").into(temp.resolve(name));
+        assertIdentical(evolve.and("--threads", "2").into(temp.resolve(name + "-two-threads")), run);
+
+        BodyDefinition body = BodyFile.shipped(name);
+        assertThat(Files.readAllLines(run.resolve(RunFolder.SETTINGS))).as("the run keeps the whole body, the worm its name")
+                .contains("body=" + (body.isWorm() ? "worm" : BodyFile.inline(body)));
+        List<String> stats = Files.readAllLines(run.resolve(RunFolder.STATS));
+        assertThat(stats).hasSize(3);
+        assertThat(stats.subList(1, stats.size())).as("failed simulations").allMatch(line -> line.endsWith(",0"));
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay",
+                run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
+        assertThat(replay.out()).contains("exact match");
     }
 }

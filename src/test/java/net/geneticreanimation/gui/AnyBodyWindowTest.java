@@ -30,10 +30,10 @@ class AnyBodyWindowTest {
                     + " package, as scripts/test.sh does)", System.getenv());
         }
         Path body = Files.writeString(shared.resolve("three.body"), net.geneticreanimation.testing.TestBodies.THREE_PARTS);
-        run = SmallRuns.evolve("--body", body.toString(), "--seed", "3", "--population", "6", "--generations", "2",
-                "--lifespan", "1500", "--threads", "1").into(shared.resolve("three"));
-        evolving = SmallRuns.evolve("--body", body.toString(), "--evolve-body", "true", "--seed", "3", "--population",
-                "6", "--generations", "2", "--lifespan", "1500", "--threads", "1").into(shared.resolve("evolving"));
+        run = SmallRuns.run(SmallRuns.settings("body=" + body, "seed=3", "population=6", "generations=2",
+                "lifespan=1500"), shared.resolve("three"));
+        evolving = SmallRuns.run(SmallRuns.settings("body=" + body, "evolve-body=true", "seed=3", "population=6",
+                "generations=2", "lifespan=1500"), shared.resolve("evolving"));
     }
 
     @AfterEach

@@ -45,8 +45,8 @@ class KeysAndPointerWindowTest {
             throw VirtualDisplay.unavailable("no DISPLAY is set and Xvfb could not be started (install the xvfb"
                     + " package, as scripts/test.sh does)", System.getenv());
         }
-        complete = SmallRuns.evolve("--seed", "4", "--population", "6", "--generations", "4",
-                "--lifespan", "1200", "--threads", "1").into(shared.resolve("complete"));
+        complete = SmallRuns.run(SmallRuns.settings("seed=4", "population=6", "generations=4", "lifespan=1200"),
+                shared.resolve("complete"));
         robot = new Robot();
         robot.setAutoDelay(20);
     }

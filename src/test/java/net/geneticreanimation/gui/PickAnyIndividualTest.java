@@ -25,11 +25,10 @@ class PickAnyIndividualTest {
 
     @BeforeAll
     static void evolve() throws Exception {
-        worm = RunHistory.read(SmallRuns.evolve("--seed", "5", "--population", "8", "--generations", "2",
-                "--lifespan", "400", "--threads", "1").into(runs.resolve("worm")));
-        quadruped = RunHistory.read(SmallRuns.evolve("--body", "quadruped", "--evolve-body", "true", "--seed", "6",
-                "--population", "8", "--generations", "2", "--lifespan", "400", "--threads", "1")
-                .into(runs.resolve("quadruped")));
+        worm = RunHistory.read(SmallRuns.run(SmallRuns.settings("seed=5", "population=8", "generations=2",
+                "lifespan=400"), runs.resolve("worm")));
+        quadruped = RunHistory.read(SmallRuns.run(SmallRuns.settings("body=quadruped", "evolve-body=true", "seed=6",
+                "population=8", "generations=2", "lifespan=400"), runs.resolve("quadruped")));
     }
 
     @Test

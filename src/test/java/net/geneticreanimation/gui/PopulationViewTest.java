@@ -29,12 +29,12 @@ class PopulationViewTest {
 
     @BeforeAll
     static void evolve() throws Exception {
-        hundred = RunHistory.read(SmallRuns.evolve("--seed", "7", "--population", "100", "--generations", "1",
-                "--lifespan", "60").into(runs.resolve("hundred")));
-        thousand = RunHistory.read(SmallRuns.evolve("--seed", "8", "--population", "1000", "--generations", "1",
-                "--lifespan", "60").into(runs.resolve("thousand")));
-        evolving = RunHistory.read(SmallRuns.evolve("--body", "quadruped", "--evolve-body", "true", "--seed", "9",
-                "--population", "100", "--generations", "1", "--lifespan", "60").into(runs.resolve("evolving")));
+        hundred = RunHistory.read(SmallRuns.run(SmallRuns.settings("seed=7", "population=100", "generations=1",
+                "lifespan=60"), runs.resolve("hundred")));
+        thousand = RunHistory.read(SmallRuns.run(SmallRuns.settings("seed=8", "population=1000", "generations=1",
+                "lifespan=60"), runs.resolve("thousand")));
+        evolving = RunHistory.read(SmallRuns.run(SmallRuns.settings("body=quadruped", "evolve-body=true", "seed=9",
+                "population=100", "generations=1", "lifespan=60"), runs.resolve("evolving")));
     }
 
     private static PopulationView shown(HandSteppedModel hand, RunHistory history) {

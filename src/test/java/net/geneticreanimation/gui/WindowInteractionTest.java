@@ -35,7 +35,7 @@ class WindowInteractionTest {
     @TempDir
     Path temp;
 
-    /** A complete run of 5 generations of 6 worms, written by {@code evolve}; a replay at 0.25x lasts 25 s. */
+    /** A complete run of 5 generations of 6 worms (the settings of {@code evolve --seed 4 ...}); a replay at 0.25x lasts 25 s. */
     private static Path complete;
 
     @BeforeAll
@@ -44,8 +44,8 @@ class WindowInteractionTest {
             throw VirtualDisplay.unavailable("no DISPLAY is set and Xvfb could not be started (install the xvfb"
                     + " package, as scripts/test.sh does)", System.getenv());
         }
-        complete = SmallRuns.evolve("--seed", "4", "--population", "6", "--generations", Integer.toString(GENERATIONS),
-                "--lifespan", "3000", "--threads", "1").into(shared.resolve("complete"));
+        complete = SmallRuns.run(SmallRuns.settings("seed=4", "population=6", "generations=" + GENERATIONS,
+                "lifespan=3000"), shared.resolve("complete"));
     }
 
     @AfterEach

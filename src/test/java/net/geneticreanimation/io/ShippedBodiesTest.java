@@ -1,6 +1,5 @@
 package net.geneticreanimation.io;
 
-import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
@@ -17,8 +16,6 @@ import net.geneticreanimation.experiment.Experiment;
 import net.geneticreanimation.experiment.ExperimentFile;
 import net.geneticreanimation.experiment.Seeds;
 import net.geneticreanimation.sim.Trial;
-import net.geneticreanimation.testing.GeneticReanimation;
-import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -94,26 +91,6 @@ class ShippedBodiesTest {
             }
             assertThat(snakeTrial.score()).isEqualTo(wormTrial.score());
         }
-    }
-
-    @ParameterizedTest
-    @FieldSource("SHIPPED")
-    void everyShippedBodyEvolvesOnAnyThreadsAndItsBestReplaysExactly(String name) throws IOException {
-        SmallRuns.Evolve evolve = SmallRuns.evolve("--body", name, "--seed", "3", "--population", "4", "--lifespan",
-                "400", "--generations", "2");
-        Path run = evolve.and("--threads", "1").into(temp.resolve(name));
-        assertIdentical(evolve.and("--threads", "2").into(temp.resolve(name + "-two-threads")), run);
-
-        BodyDefinition body = BodyFile.shipped(name);
-        assertThat(Files.readAllLines(run.resolve(RunFolder.SETTINGS))).as("the run keeps the whole body, the worm its name")
-                .contains("body=" + (body.isWorm() ? "worm" : BodyFile.inline(body)));
-        List<String> stats = Files.readAllLines(run.resolve(RunFolder.STATS));
-        assertThat(stats).hasSize(3);
-        assertThat(stats.subList(1, stats.size())).as("failed simulations").allMatch(line -> line.endsWith(",0"));
-        GeneticReanimation.Result replay = GeneticReanimation.run("replay",
-                run.resolve(RunFolder.bestFileName(1)).toString(), "--headless", "--check");
-        assertThat(replay.exitCode()).as(replay.out() + replay.err()).isZero();
-        assertThat(replay.out()).contains("exact match");
     }
 
     @Test

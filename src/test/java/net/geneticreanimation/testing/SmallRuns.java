@@ -20,7 +20,11 @@ import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingValues;
+import net.geneticreanimation.io.SettingsFile;
 import net.geneticreanimation.run.EvolutionRun;
 import net.geneticreanimation.run.RunStart;
 import org.junit.jupiter.api.extension.AfterAllCallback;
@@ -139,6 +143,26 @@ public final class SmallRuns {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new IllegalStateException(e);
+        }
+    }
+
+    /**
+     * The built-in settings with {@code settings} changed, each {@code key=value} as a settings
+     * file writes it (say {@code "body=quadruped"}), checked as {@code evolve} checks them: the
+     * settings an {@code evolve --key value ...} would run, for {@link #run} to evolve through the API.
+     */
+    public static RunConfig settings(String... settings) {
+        SettingValues values = SettingsFile.defaults();
+        for (String line : settings) {
+            int equals = line.indexOf('=');
+            Setting<?> setting = Setting.ofKey(line.substring(0, equals))
+                    .orElseThrow(() -> new IllegalArgumentException("no setting " + line));
+            values = values.with(setting, line.substring(equals + 1), "test");
+        }
+        try {
+            return RunConfig.from(values);
+        } catch (InvalidSettingException e) {
+            throw new IllegalArgumentException(String.join(" ", settings) + ": " + e.getMessage(), e);
         }
     }
 
