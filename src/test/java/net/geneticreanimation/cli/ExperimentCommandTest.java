@@ -359,18 +359,12 @@ class ExperimentCommandTest {
     }
 
     @Test
-    void badExperimentFilesAreRefusedWithFileAndLine() throws Exception {
+    void aBadExperimentFileIsRefusedInOneLineWithFileAndLineAndNothingWritten() throws Exception {
+        // Each mistake's wording: experiment.ExperimentFileTest; here the whole path, exit 2, one line, no folder.
         String[][] cases = {
                 {"seeds = 1-2\n[a]\ngravty = 100\n", ":3: unknown setting 'gravty'"},
-                {"seeds = 3-1\n[a]\n", ":1: expected seeds as A-B"},
                 {"seeds = 1-2\n[a]\ngravity = 100000\n", ":3: "},
-                {"seeds = 1-2\n[a]\n[a]\n", ":3: arm 'a' is named twice"},
-                {"seeds = 1-2\n[a]\nseed = 4\n", ":3: each run's seed comes from 'seeds'"},
-                {"seeds = 1-2\n[a/b]\n", ":2: an arm's name is its folder"},
-                {"seeds = 1-2\n[a]\ngenerations = 3\n", ":3: every arm runs the same generations"},
-                {"seeds = 1-2\njust words\n", ":2: expected key = value or [arm]"},
-                {"[a]\n", ": sets no seeds"},
-                {"seeds = 1\n", ": names no arm"}};
+                {"[a]\n", ": sets no seeds"}};
         for (String[] bad : cases) {
             Path badFile = Files.writeString(temp.resolve("bad.properties"), bad[0], StandardCharsets.UTF_8);
             var result = GeneticReanimation.run("experiment", badFile.toString(), "--out", temp.resolve("x").toString());
