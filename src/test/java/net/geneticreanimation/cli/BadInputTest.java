@@ -6,10 +6,13 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.GeneticReanimation.Result;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 
 /** Every mistake a user can make gets one line naming the problem, exit code 2, and no stack trace. */
 class BadInputTest {
@@ -147,5 +150,25 @@ class BadInputTest {
         assertOneLineError(evolve("--from", population.toString(), "--segments", "3", "--inputs", "height,contact"), 2,
                 population + ":5: genotype size 25 does not fit the worm, which needs 36 weights "
                         + "(segments=3, inputs=height,contact, free-nodes=1: 6 nodes)");
+    }
+
+    // Moved here from OptionGroupRulesTest: The modes of replay and experiment, as their option groups declare them: a broken rule is one line, exit 2, in the user's words ("--check needs --headless or --gif"), before anything is read (the files named here do not exist).
+    @ParameterizedTest(name = "{0}")
+    @CsvSource(delimiter = '|', value = {
+        "replay best.txt --check                              | --check needs --headless or --gif",
+        "replay best.txt --trace t.csv                        | --trace needs --headless or --gif",
+        "replay best.txt --check --trace t.csv                | --check and --trace need --headless or --gif",
+        "replay best.txt --headless --csv out.csv             | --csv needs --all",
+        "experiment e.properties --out x --tasks --report     | --tasks and --report cannot be combined",
+        "experiment e.properties --out x --report --compare a,b --tasks | --report and --tasks cannot be combined",
+        "experiment e.properties --out x --compare a,b        | --compare needs --report",
+        "experiment e.properties --out x --tasks --compare a,b | --compare needs --report",
+    })
+    void aBrokenGroupRuleIsOneLineInTheUsersWords(String commandLine, String message) {
+        String[] args = commandLine.strip().split(" +");
+        GeneticReanimation.Result result = GeneticReanimation.run(args);
+
+        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.err()).hasLineCount(1).startsWith("genetic-reanimation " + args[0] + ": " + message + " (");
     }
 }

@@ -6,8 +6,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import net.geneticreanimation.experiment.OriginalEvolution;
-import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.testing.GeneticReanimation.Result;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.BeforeAll;
@@ -26,24 +24,6 @@ class CompareOriginalCommandTest {
         SmallRuns.Evolve small = SmallRuns.evolve("--generations", "3", "--population", "4", "--lifespan", "200");
         first = small.and("--seed", "1").into(dir.resolve("seed-1"));
         second = small.and("--seed", "2").into(dir.resolve("seed-2"));
-    }
-
-    @Test
-    void theShippedEvolutionOfTheOriginalHoldsTwentyFourSeedsOfTwentyGenerationsInSeedOrder() throws InputFileException {
-        OriginalEvolution original = OriginalEvolution.read(ORIGINAL);
-
-        assertThat(original.seeds()).hasSize(24).isSorted().startsWith(1L, 2L, 3L).endsWith(24L);
-        assertThat(original.generations()).isEqualTo(20);
-        // seed-10's first line of stats.csv, read as written: the max column, not the printed one.
-        assertThat(original.bestsOf(0)[9]).isEqualTo(Double.parseDouble(maxOfGeneration0(ORIGINAL.resolve("seed-10"))));
-    }
-
-    private static String maxOfGeneration0(Path seed) {
-        try {
-            return Files.readAllLines(seed.resolve("stats.csv")).get(1).split(",")[3];
-        } catch (IOException e) {
-            throw new AssertionError(e);
-        }
     }
 
     @Test

@@ -1,5 +1,6 @@
 package net.geneticreanimation.cli;
 
+import static net.geneticreanimation.testing.GeneticReanimation.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
@@ -7,7 +8,10 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
+import net.geneticreanimation.gui.View;
 import net.geneticreanimation.testing.GeneticReanimation;
+import net.geneticreanimation.testing.GeneticReanimation.Result;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import picocli.CommandLine;
@@ -99,5 +103,61 @@ class EveryCommandHelpTest {
     private static void assertDescribed(String what, ArgSpec arg) {
         assertThat(arg.description()).as(what + " has a description").isNotEmpty();
         assertThat(String.join(" ", arg.description())).as(what + " has a description").isNotBlank();
+    }
+
+    // Moved here from HelpTest
+    @Test
+    void rootHelpListsTheCommands() {
+        Result help = run("--help");
+        assertThat(help.exitCode()).isZero();
+        assertThat(help.out()).contains("genetic-reanimation").contains("evolve").contains("replay");
+    }
+
+    @Test
+    void evolveHelpShowsTheBuiltInDefaults() {
+        Result help = run("evolve", "--help");
+        assertThat(help.exitCode()).isZero();
+        assertThat(help.out())
+                .contains("--generations=N").contains("(default: 50)")
+                .contains("(default: 0.7)").contains("(default: 0.01)").contains("4000)")
+                .contains("--threads").contains("--from").contains("--out").contains("--config");
+    }
+
+    @Test
+    void everyDeclaredSettingIsAnOptionWithItsRangeAndDefault() {
+        Result help = run("evolve", "--help");
+        for (net.geneticreanimation.io.Setting setting : net.geneticreanimation.io.Setting.values()) {
+            assertThat(help.out()).as(setting.key()).contains("--" + setting.key() + "=" + setting.paramLabel());
+        }
+        assertThat(help.out()).contains("Settings: Body and brain").contains("--segments=N")
+                .contains("--inputs=LIST").contains("(default: height)").contains("--sine-period=STEPS")
+                .contains("--free-nodes=N");
+    }
+
+    @Test
+    void versionIsTheBuildVersion() {
+        Result version = run("--version");
+        assertThat(version.exitCode()).isZero();
+        assertThat(version.out().strip()).isEqualTo("genetic-reanimation " + Version.current());
+        assertThat(Version.current()).matches("\\d+\\.\\d+\\.\\d+.*");
+    }
+
+    // Moved here from GuiShowOptionTest: gui --show: its names come from the registry of views.
+    @Test
+    void theHelpListsEveryViewOfTheRegistry() {
+        var result = GeneticReanimation.run("gui", "--help");
+        assertThat(result.exitCode()).isZero();
+        assertThat(result.out().replaceAll("\\s+", " ")).contains("any of: " + View.keys());
+        for (View view : View.values()) {
+            assertThat(result.out()).contains(view.key());
+        }
+    }
+
+    @Test
+    void aWrongViewNameIsOneLineAndExitTwo() {
+        var result = GeneticReanimation.run("gui", "--show", "brain,heart");
+        assertThat(result.exitCode()).isEqualTo(2);
+        assertThat(result.err().strip()).doesNotContain("\n")
+                .contains("--show: no view 'heart'; the views are " + View.keys());
     }
 }

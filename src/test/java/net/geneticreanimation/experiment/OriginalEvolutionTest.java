@@ -3,6 +3,7 @@ package net.geneticreanimation.experiment;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import net.geneticreanimation.io.InputFileException;
@@ -11,6 +12,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 /** The 2009 program's measured evolution, read from its seed folders in the order of their numbers. */
 class OriginalEvolutionTest {
+    private static final Path SHIPPED = Path.of("reference", "original-evolution");
+
     @TempDir
     Path temp;
 
@@ -52,6 +55,25 @@ class OriginalEvolutionTest {
             Path folder = seed("seed-1", bad[0]);
             assertThatThrownBy(() -> OriginalEvolution.read(temp)).as(bad[0]).isInstanceOf(InputFileException.class)
                     .hasMessageStartingWith(folder.resolve("stats.csv") + bad[1]);
+        }
+    }
+
+    /** Moved here from cli.CompareOriginalCommandTest: the shipped measurements, read through the API. */
+    @Test
+    void theShippedEvolutionOfTheOriginalHoldsTwentyFourSeedsOfTwentyGenerationsInSeedOrder() throws InputFileException {
+        OriginalEvolution original = OriginalEvolution.read(SHIPPED);
+
+        assertThat(original.seeds()).hasSize(24).isSorted().startsWith(1L, 2L, 3L).endsWith(24L);
+        assertThat(original.generations()).isEqualTo(20);
+        // seed-10's first line of stats.csv, read as written: the max column, not the printed one.
+        assertThat(original.bestsOf(0)[9]).isEqualTo(Double.parseDouble(maxOfGeneration0(SHIPPED.resolve("seed-10"))));
+    }
+
+    private static String maxOfGeneration0(Path seed) {
+        try {
+            return Files.readAllLines(seed.resolve("stats.csv")).get(1).split(",")[3];
+        } catch (IOException e) {
+            throw new AssertionError(e);
         }
     }
 }
