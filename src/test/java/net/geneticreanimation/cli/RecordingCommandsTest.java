@@ -6,6 +6,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.stream.ImageInputStream;
@@ -15,7 +17,7 @@ import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** {@code replay --gif}, {@code evolve --record} and the GUI's help, with no display. */
+/** {@code replay --gif}, {@code evolve --record}, the GUI's help with no display, and {@code examples}, whose replay commands work. */
 class RecordingCommandsTest {
     static int gifFrames(Path gif) throws IOException {
         ImageReader reader = ImageIO.getImageReadersByFormatName("gif").next();
@@ -80,5 +82,34 @@ class RecordingCommandsTest {
 
         assertThat(result.exitCode()).isZero();
         assertThat(result.out()).contains("gui").contains("With no command, opens the viewer window");
+    }
+
+    // Moved here from ExamplesCommandTest: examples lists the shipped worms with the commands that open them, and each such command works.
+    @Test
+    void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() throws IOException {
+        Result examples = run("examples");
+        assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
+        List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
+                && line.endsWith("best.txt")).toList();
+        long recordings;
+        try (Stream<Path> folders = Files.list(Path.of("recordings"))) {
+            recordings = folders.filter(folder -> Files.isRegularFile(folder.resolve("best.txt"))).count();
+        }
+        assertThat(replays).hasSize((int) recordings).anyMatch(line -> line.startsWith("  roller "));
+        String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
+        Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
+        Result replay = run("replay", genome.toString(), "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.err()).isEqualTo(Main.OK);
+        assertThat(replay.out()).contains("exact match");
+    }
+
+    @Test
+    void itNamesTheSettingsFilesAndWhereRunsGo() {
+        Result examples = run("examples");
+        assertThat(examples.out()).contains(Path.of("config", "default.properties").toString())
+                .contains(Path.of("config", "study.properties").toString())
+                .contains("original-random200.txt --headless --all")
+                .contains("New runs go under " + Path.of("runs").toAbsolutePath())
+                .contains("Creature cards exported from the window go into " + Path.of("cards").toAbsolutePath());
     }
 }
