@@ -1,6 +1,5 @@
 package net.geneticreanimation.cli;
 
-import static net.geneticreanimation.testing.Folders.assertIdentical;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.charset.StandardCharsets;
@@ -8,42 +7,29 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.atomic.AtomicReference;
 import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.StatsFile;
-import net.geneticreanimation.testing.Folders;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.extension.RegisterExtension;
 import org.junit.jupiter.api.io.TempDir;
 
-/** What resume refuses (fitness no simulation gives, edited weights) and what it repairs (a lost stats.csv). */
+/** What resume refuses (fitness no simulation gives, edited weights), what it repairs (a lost stats.csv) and what it says. */
 class ResumeChecksTest {
     private static final int GENERATIONS = 5;
 
-    @TempDir
-    static Path shared;
+    @RegisterExtension
+    static final SmallRuns.Evolved RUN = SmallRuns.evolved(SmallRuns.config(GENERATIONS, 4, 40, 12));
+
     @TempDir
     Path temp;
 
-    private static Path uninterrupted;
-
-    @BeforeAll
-    static void runUninterrupted() {
-        uninterrupted = SmallRuns.run(SmallRuns.config(GENERATIONS, 4, 40, 12), shared.resolve("uninterrupted"));
-    }
-
     /** A copy of the run as a stop after generation 2 leaves it. */
-    private Path stoppedAfterTwo(String name) throws Exception {
-        Path folder = Folders.copy(uninterrupted, temp.resolve(name));
-        for (int g = 3; g < GENERATIONS; g++) {
-            Files.delete(folder.resolve(RunFolder.generationFileName(g)));
-            Files.delete(folder.resolve(RunFolder.bestFileName(g)));
-        }
-        Path stats = folder.resolve(RunFolder.STATS);
-        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 4)) + "\n");
-        return folder;
+    private Path stoppedAfterTwo(String name) {
+        return RUN.stoppedAfter(2, temp.resolve(name));
     }
 
     /** Replaces token {@code token} of individual {@code individual}'s line in {@code file}. */
@@ -101,13 +87,7 @@ class ResumeChecksTest {
                 + ": lines were moved");
 
         // Generation 0 is checked against the run's start, the seed's random population here.
-        Path first = Folders.copy(uninterrupted, temp.resolve("swapped-first"));
-        for (int g = 1; g < GENERATIONS; g++) {
-            Files.delete(first.resolve(RunFolder.generationFileName(g)));
-            Files.delete(first.resolve(RunFolder.bestFileName(g)));
-        }
-        Path stats = first.resolve(RunFolder.STATS);
-        Files.writeString(stats, String.join("\n", Files.readAllLines(stats).subList(0, 2)) + "\n");
+        Path first = RUN.stoppedAfter(0, temp.resolve("swapped-first"));
         swap(first.resolve(RunFolder.generationFileName(0)), 0, 3);
         assertRefused(first, first.resolve(RunFolder.generationFileName(0)) + ":" + PopulationFile.FIRST_INDIVIDUAL_LINE
                 + ": holds the individual that the seed's random population puts on line "
@@ -122,16 +102,64 @@ class ResumeChecksTest {
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(result.out()).contains("Note: stats.csv was missing; rebuilt from generation files 0..2")
                 .contains("at generation 3 of 5");
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
     }
 
     @Test
     void aFinishedRunThatLostItsStatsFileGetsItBack() throws Exception {
-        Path folder = Folders.copy(uninterrupted, temp.resolve("finished"));
+        Path folder = RUN.copy(temp.resolve("finished"));
         Files.delete(folder.resolve(RunFolder.STATS));
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(StatsFile.read(folder.resolve(RunFolder.STATS), GENERATIONS)).hasSize(GENERATIONS);
-        assertIdentical(folder, uninterrupted);
+        RUN.assertResumedTo(folder);
+    }
+
+    // Moved here from ResumeCommandTest: what evolve --resume says besides evolving.
+    @Test
+    void resumingAFinishedRunSaysSoAndChangesNothing() throws Exception {
+        Path folder = SmallRuns.run(SmallRuns.config(3, 3, 10, 2), temp.resolve("done"));
+        String stats = Files.readString(folder.resolve(RunFolder.STATS));
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        assertThat(result.exitCode()).isZero();
+        assertThat(result.out()).contains("The run in " + folder + " is already complete (3 generations).");
+        assertThat(Files.readString(folder.resolve(RunFolder.STATS))).isEqualTo(stats);
+    }
+
+    @Test
+    void aRunBegunByAnotherVersionIsResumedWithANote() throws Exception {
+        Path folder = SmallRuns.run(SmallRuns.config(3, 3, 10, 2), temp.resolve("old"));
+        Files.delete(folder.resolve(RunFolder.bestFileName(2)));
+        Files.delete(folder.resolve(RunFolder.generationFileName(2)));
+        Path stats = folder.resolve(RunFolder.STATS);
+        Files.writeString(stats, Files.readString(stats).replaceAll("(?m)^2,.*\n", ""));
+        GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
+        assertThat(result.exitCode()).isZero();
+        assertThat(result.out()).contains("\nNote: version " + SmallRuns.VERSION + " began this run and this is version "
+                + Version.current() + ";");
+        assertThat(result.out()).contains("Resuming " + folder + " at generation 2 of 3");
+    }
+
+    @Test
+    void anInterruptedEvolveExitsWith130AndPrintsTheResumeCommand() throws Exception {
+        Path folder = Files.createDirectories(temp.resolve("interrupted run"));
+        AtomicReference<GeneticReanimation.Result> result = new AtomicReference<>();
+        Thread evolve = new Thread(() -> result.set(GeneticReanimation.run("evolve", "--out", folder.toString(),
+                "--generations", "500", "--population", "3", "--lifespan", "20", "--threads", "1")));
+        evolve.start();
+        assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(2), evolve::isAlive)).isTrue();
+        evolve.interrupt();
+        evolve.join();
+
+        assertThat(result.get().exitCode()).isEqualTo(Main.INTERRUPTED);
+        assertThat(result.get().out()).containsPattern("Stopped: generations 0\\.\\.\\d+ are complete in " + folder
+                + "; continue it with:\n  genetic-reanimation evolve --resume '" + folder + "'\n$");
+        assertThat(result.get().err()).isEmpty();
+    }
+
+    @Test
+    void theResumeCommandQuotesAFolderForTheShellOnlyWhenNeeded() {
+        assertThat(GenerationReport.shellWord("runs/run-20261214-seed7")).isEqualTo("runs/run-20261214-seed7");
+        assertThat(GenerationReport.shellWord("my runs/it's")).isEqualTo("'my runs/it'\\''s'");
     }
 }
