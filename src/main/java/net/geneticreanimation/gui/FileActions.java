@@ -291,7 +291,7 @@ final class FileActions {
             OutputFiles.check("", settings, List.of());
             AtomicFiles.write(settings, SettingsFile.format(replayable.config(), version));
             PopulationFile.write(file, List.of(new Individual(replayable.genome(), score.get())),
-                    replayable.config().blueprint().bodyGenes());
+                    replayable.config().blueprint().bodyGenes(), replayable.config().physics().task());
             model.setMessage("Saved " + file + " and its settings " + settings.getFileName() + ".");
         } catch (OutputFiles.Refused e) {
             showProblem("Cannot save", e.getMessage());

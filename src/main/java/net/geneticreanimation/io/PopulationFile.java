@@ -12,6 +12,7 @@ import java.util.regex.Pattern;
 import net.geneticreanimation.brain.Brain;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.sim.Task;
 
 /**
  * The original's population file, the one format for populations and single genomes:
@@ -26,7 +27,9 @@ import net.geneticreanimation.evolution.Individual;
  * Three comment lines, the population size, the genotype size, then one line per individual:
  * its fitness and its weights as Java prints doubles, each followed by a space. The header's
  * spelling is the original's, so the original program can read what we write. A genome file
- * is a population file of one individual.
+ * is a population file of one individual. A run of a task other than {@code distance} adds the
+ * comment line {@code #   task jump, fitness in px} ({@link TaskLine}) after the header's (and
+ * after the body genes' line): a file without it is of {@code distance}.
  *
  * <p>Reading is strict, since users share and hand-edit these files: every problem is reported
  * as {@code file:line: problem}. Windows line endings, trailing white space and the byte order
@@ -68,6 +71,11 @@ public final class PopulationFile {
 
     /** The file's text for {@code individuals}, whose genomes end in {@code bodyGenes} body genes, in order. */
     public static String format(List<Individual> individuals, int bodyGenes) {
+        return format(individuals, bodyGenes, Task.DISTANCE);
+    }
+
+    /** The file's text for {@code individuals}, with {@code bodyGenes} body genes, whose fitness is of {@code task}. */
+    public static String format(List<Individual> individuals, int bodyGenes, Task task) {
         if (individuals.isEmpty()) {
             throw new IllegalArgumentException("nothing to write");
         }
@@ -75,6 +83,9 @@ public final class PopulationFile {
         StringBuilder text = new StringBuilder(HEADER);
         if (bodyGenes > 0) {
             text.append("#   ").append(BODY_GENES).append(' ').append(bodyGenes).append('\n');
+        }
+        if (task != Task.DISTANCE) {
+            text.append("#   ").append(TaskLine.text(task)).append('\n');
         }
         text.append(individuals.size()).append('\n').append(length).append('\n');
         for (Individual individual : individuals) {
@@ -100,6 +111,11 @@ public final class PopulationFile {
         AtomicFiles.write(file, format(individuals, bodyGenes));
     }
 
+    /** Writes {@code individuals}, with {@code bodyGenes} body genes and fitness of {@code task}, atomically to {@code file}. */
+    public static void write(Path file, List<Individual> individuals, int bodyGenes, Task task) throws IOException {
+        AtomicFiles.write(file, format(individuals, bodyGenes, task));
+    }
+
     /**
      * Reads a population file whose genomes must have {@code genomeLength} genes.
      *
@@ -111,17 +127,23 @@ public final class PopulationFile {
 
     /**
      * Reads a population file whose genomes must have the genome length of {@code config}'s
-     * body and brain; a file of another length is refused naming both and the settings.
+     * body and brain; a file of another length is refused naming both and the settings, and so
+     * is a file whose fitness is of another task than {@code config}'s.
      */
     public static List<Entry> read(Path file, RunConfig config) throws InputFileException {
-        return readKeepingBytes(file, config).entries();
+        Contents contents = readKeepingBytes(file, config);
+        TaskLine.check(file, contents.taskLine(), contents.task(), config.physics().task(), "the settings read with it");
+        return contents.entries();
     }
 
     /**
      * A population file as read: its individuals, and its bytes exactly as they were (to keep a
      * copy). The bytes are shared, not copied, since they may be hundreds of megabytes: read them only.
+     *
+     * @param task     the task its fitness is of ({@code distance} when it says none)
+     * @param taskLine the line that says so, or where it would be
      */
-    public record Contents(List<Entry> entries, byte[] bytes) {
+    public record Contents(List<Entry> entries, byte[] bytes, Task task, int taskLine) {
         public Contents {
             entries = List.copyOf(entries);
         }
@@ -130,6 +152,7 @@ public final class PopulationFile {
     /**
      * Reads a population file once (it may be a pipe, which cannot be read twice) and keeps its
      * bytes, so that a copy of it is the file itself, byte order mark and any encoding included.
+     * Its task is not checked: a start population's fitness is not used.
      *
      * @throws InputFileException naming the file and line of the first problem
      */
@@ -149,7 +172,9 @@ public final class PopulationFile {
         // it goes: the text is never held beside the bytes.
         try (BufferedReader reader = new BufferedReader(new InputStreamReader(new ByteArrayInputStream(bytes),
                 StandardCharsets.ISO_8859_1))) {
-            return new Contents(new Parser(file, reader, genomeLength, bodyGenes, settings).parse(), bytes);
+            Parser parser = new Parser(file, reader, genomeLength, bodyGenes, settings);
+            List<Entry> entries = parser.parse();
+            return new Contents(entries, bytes, parser.task, parser.taskLine);
         } catch (IOException e) {
             throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
         }
@@ -164,6 +189,9 @@ public final class PopulationFile {
         private int lineNumber;
         /** The line of the body genes' count, or 0 if the file has none. */
         private int bodyGenesLine;
+        /** The task the file's fitness is of, and its line (where it would be if the file has none). */
+        private Task task = Task.DISTANCE;
+        private int taskLine;
 
         Parser(Path file, BufferedReader reader, int genomeLength, int bodyGenes, String settings) {
             this.file = file;
@@ -173,24 +201,56 @@ public final class PopulationFile {
             this.settings = settings;
         }
 
-        /** The count of a fourth comment line "#   bodyGenes K", or 0 when the next line is no comment (left unread). */
+        /**
+         * The count of a fourth comment line "#   bodyGenes K", or 0 when there is none; then the
+         * task's comment line, if there is one. The next line that is no comment is left unread.
+         */
         private int readBodyGenes() throws IOException, InputFileException {
-            reader.mark(1);
-            int first = reader.read();
-            reader.reset();
-            if (first != '#') {
+            taskLine = lineNumber + 1;
+            String line = nextComment();
+            if (line == null) {
                 return 0;
             }
-            String line = readLine();
-            lineNumber++;
+            if (TaskLine.isTaskLine(line.substring(1).strip())) {
+                readTask(line);
+                return 0;
+            }
             bodyGenesLine = lineNumber;
             String[] words = WHITE_SPACE.split(line.substring(1).strip());
             Long count = words.length == 2 && words[0].equals(BODY_GENES) ? Numbers.integer(words[1]) : null;
             if (count == null || count < 1 || count > MAX_GENOTYPE) {
                 throw error("a fourth header comment line must be '#   " + BODY_GENES + " N' (the body genes after "
-                        + "the weights), found '" + Numbers.excerpt(line) + "'");
+                        + "the weights) or '#   " + TaskLine.text(Task.JUMP) + "' (the task's), found '"
+                        + Numbers.excerpt(line) + "'");
+            }
+            taskLine = lineNumber + 1;
+            String next = nextComment();
+            if (next != null) {
+                if (!TaskLine.isTaskLine(next.substring(1).strip())) {
+                    throw error("the comment line after the body genes' must be the task's, '#   "
+                            + TaskLine.text(Task.JUMP) + "', found '" + Numbers.excerpt(next) + "'");
+                }
+                readTask(next);
             }
             return (int) (long) count;
+        }
+
+        /** The next line if it is a comment (read), else null (left unread). */
+        private String nextComment() throws IOException, InputFileException {
+            reader.mark(1);
+            int first = reader.read();
+            reader.reset();
+            if (first != '#') {
+                return null;
+            }
+            String line = readLine();
+            lineNumber++;
+            return line;
+        }
+
+        private void readTask(String line) throws InputFileException {
+            taskLine = lineNumber;
+            task = TaskLine.parse(file, lineNumber, line.substring(1).strip());
         }
 
         List<Entry> parse() throws IOException, InputFileException {

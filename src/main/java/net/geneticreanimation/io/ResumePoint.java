@@ -209,7 +209,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         }
         if (lastComplete.isPresent() && !Files.exists(folder.bestFile(next - 1))) {
             PopulationFile.write(folder.bestFile(next - 1), List.of(lastComplete.get().best()),
-                    config.blueprint().bodyGenes());
+                    config.blueprint().bodyGenes(), config.physics().task());
         }
     }
 
@@ -244,7 +244,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         int number = generation.number();
         StatsFile.Row expected = StatsFile.Row.of(generation);
         if (!expected.equals(statsRows.get(number))) {
-            throw new InputFileException(statsFile, number + 2, "does not match "
+            throw new InputFileException(statsFile, StatsFile.lineOf(statsFile, number), "does not match "
                     + RunFolder.generationFileName(number) + ", which gives '" + expected.line() + "'");
         }
     }
@@ -298,11 +298,17 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
         if (!Files.exists(file)) {
             return Optional.empty();
         }
-        return Optional.of(readPopulation(file, config).stream().map(PopulationFile.Entry::genome).toList());
+        // A start population's fitness is not the run's (it may come from a run of another task): not checked.
+        return Optional.of(checkSize(file, PopulationFile.readKeepingBytes(file, config).entries(), config).stream()
+                .map(PopulationFile.Entry::genome).toList());
     }
 
     private static List<PopulationFile.Entry> readPopulation(Path file, RunConfig config) throws InputFileException {
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, config);
+        return checkSize(file, PopulationFile.read(file, config), config);
+    }
+
+    private static List<PopulationFile.Entry> checkSize(Path file, List<PopulationFile.Entry> entries, RunConfig config)
+            throws InputFileException {
         if (entries.size() != config.ga().populationSize()) {
             throw new InputFileException(file, PopulationFile.SIZE_LINE, "holds " + entries.size()
                     + " individuals but the run's population is " + config.ga().populationSize());

@@ -15,6 +15,7 @@ import java.util.Optional;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import net.geneticreanimation.evolution.Generation;
+import net.geneticreanimation.sim.Task;
 
 /**
  * A run's folder, written the same way by the command line and the GUI:
@@ -54,11 +55,14 @@ public final class RunFolder {
     private final List<StatsFile.Row> statsRows = new ArrayList<>();
     /** The body genes at the end of every genome of the run: its population files say so in their header. */
     private final int bodyGenes;
+    /** The run's task: its files say which, unless it is the original's distance. */
+    private final Task task;
 
-    private RunFolder(Path directory, Object identity, int bodyGenes) {
+    private RunFolder(Path directory, Object identity, RunConfig config) {
         this.directory = directory;
         this.identity = identity;
-        this.bodyGenes = bodyGenes;
+        this.bodyGenes = config.blueprint().bodyGenes();
+        this.task = config.physics().task();
     }
 
     /**
@@ -93,7 +97,7 @@ public final class RunFolder {
         // (not even a lock file added to it).
         checkNew(directory);
         createFolders(directory);
-        RunFolder folder = new RunFolder(directory, identity(directory), config.blueprint().bodyGenes());
+        RunFolder folder = new RunFolder(directory, identity(directory), config);
         // Claimed before anything is written, so that of two runs started on one folder at once,
         // one writes it and the other is refused; the claim is handed to the run that writes the
         // folder (see #claim), so that no other process can slip in between.
@@ -304,13 +308,13 @@ public final class RunFolder {
 
     /** Writes {@code stats.csv} for the generations recorded so far: to restore a lost one. */
     void rewriteStats() throws IOException {
-        StatsFile.write(directory.resolve(STATS), statsRows);
+        StatsFile.write(directory.resolve(STATS), statsRows, task);
         AtomicFiles.forceFolder(directory);
     }
 
     /** A folder that already holds the first {@code statsRows.size()} generations, to continue it. */
     static RunFolder reopen(Path directory, RunConfig config, List<StatsFile.Row> statsRows) throws IOException {
-        RunFolder folder = new RunFolder(directory, identity(directory), config.blueprint().bodyGenes());
+        RunFolder folder = new RunFolder(directory, identity(directory), config);
         folder.statsRows.addAll(statsRows);
         return folder;
     }
@@ -396,11 +400,11 @@ public final class RunFolder {
     /** Writes one finished generation: its population, its best, and the statistics so far. */
     public void record(Generation generation) throws IOException {
         checkUnchanged();
-        PopulationFile.write(generationFile(generation.number()), generation.individuals(), bodyGenes);
-        PopulationFile.write(bestFile(generation.number()), List.of(generation.best()), bodyGenes);
+        PopulationFile.write(generationFile(generation.number()), generation.individuals(), bodyGenes, task);
+        PopulationFile.write(bestFile(generation.number()), List.of(generation.best()), bodyGenes, task);
         List<StatsFile.Row> rows = new ArrayList<>(statsRows);
         rows.add(StatsFile.Row.of(generation));
-        StatsFile.write(directory.resolve(STATS), rows);
+        StatsFile.write(directory.resolve(STATS), rows, task);
         AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.
         statsRows.add(rows.get(rows.size() - 1));

@@ -38,7 +38,9 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             return fromCard(file, index, configOverride);
         }
         Settings settings = settings(file, configOverride);
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
+        PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file, settings.config());
+        settings = ofTask(file, settings, contents);
+        List<PopulationFile.Entry> entries = contents.entries();
         int chosen = index.orElseGet(() -> fittest(entries));
         if (chosen < 0 || chosen >= entries.size()) {
             throw new InputFileException(file, 0, "has " + entries.size() + " individuals; index " + chosen
@@ -56,7 +58,9 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             return List.of(fromCard(file, Optional.empty(), configOverride));
         }
         Settings settings = settings(file, configOverride);
-        List<PopulationFile.Entry> entries = PopulationFile.read(file, settings.config());
+        PopulationFile.Contents contents = PopulationFile.readKeepingBytes(file, settings.config());
+        settings = ofTask(file, settings, contents);
+        List<PopulationFile.Entry> entries = contents.entries();
         List<SavedGenome> all = new ArrayList<>(entries.size());
         for (int i = 0; i < entries.size(); i++) {
             PopulationFile.Entry entry = entries.get(i);
@@ -80,19 +84,39 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         return CreatureCard.read(file).saved(file);
     }
 
-    private record Settings(RunConfig config, String source) {
+    private record Settings(RunConfig config, String source, boolean builtIn) {
+    }
+
+    /**
+     * {@code settings} for a file whose fitness is of {@code contents.task()}: the built-in
+     * defaults take the file's task (it is all there is to go on); settings read from a file
+     * must be of that task, or the file is refused.
+     */
+    private static Settings ofTask(Path file, Settings settings, PopulationFile.Contents contents)
+            throws InputFileException, InvalidSettingException {
+        if (settings.builtIn() && contents.task() != settings.config().physics().task()) {
+            RunConfig config = RunConfig.layered(SettingsFile.defaults(), List.of(), SettingValues.empty()
+                    .with(Setting.TASK, contents.task().key(), file + ":" + contents.taskLine()));
+            settings = new Settings(config, settings.source() + ", task " + contents.task().key() + " as the file says",
+                    true);
+        }
+        TaskLine.check(file, contents.taskLine(), contents.task(), settings.config().physics().task(),
+                "the settings read with it (" + settings.source() + ")");
+        return settings;
     }
 
     private static Settings settings(Path file, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
         SettingValues base = SettingsFile.defaults();
         String source = "built-in defaults";
+        boolean builtIn = configOverride.isEmpty();
         Path own = ownSettings(file);
         Path beside = Files.isRegularFile(own) ? own : besideSettings(file);
         // Anything of that name is read, so a folder or a FIFO there is refused rather than ignored.
         if (Files.exists(beside, LinkOption.NOFOLLOW_LINKS)) {
             base = base.overriddenBy(SettingsFile.readRun(beside));
             source = beside.toString();
+            builtIn = false;
         }
         if (configOverride.isPresent()) {
             source = source + " + " + configOverride.get();
@@ -105,7 +129,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             config = config.inGeneration(generation);
             source = source + ", generation " + generation + "'s terrain";
         }
-        return new Settings(config, source);
+        return new Settings(config, source, builtIn);
     }
 
     /** Its caption: its folder, file name and index, e.g. "tumbler/best.txt #0". */

@@ -10,6 +10,7 @@ import java.util.stream.Stream;
 import net.geneticreanimation.evolution.FitnessStats;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Score;
+import net.geneticreanimation.sim.Task;
 import net.geneticreanimation.sim.Trial;
 
 /**
@@ -21,7 +22,9 @@ import net.geneticreanimation.sim.Trial;
  *
  * <p>The reader accepts exactly what the writer writes: any other spelling of a number (a
  * hand edit) is refused with {@code file:line: problem}, since a run continued from it would
- * no longer be byte-identical to the original. Stateless and thread-safe.
+ * no longer be byte-identical to the original. A run of a task other than {@code distance}
+ * has one line before the header, {@code # task jump, fitness in px} ({@link TaskLine}); a
+ * file without it is of {@code distance}. Stateless and thread-safe.
  */
 public final class StatsFile {
     public static final String HEADER = "generation,min,mean,max,failed";
@@ -75,7 +78,16 @@ public final class StatsFile {
 
     /** The whole file's text for {@code rows}, which must be generations 0, 1, 2, ... in order. */
     public static String format(List<Row> rows) {
-        StringBuilder text = new StringBuilder(HEADER).append('\n');
+        return format(rows, Task.DISTANCE);
+    }
+
+    /** The whole file's text for {@code rows} of a run of {@code task}. */
+    public static String format(List<Row> rows, Task task) {
+        StringBuilder text = new StringBuilder();
+        if (task != Task.DISTANCE) {
+            text.append("# ").append(TaskLine.text(task)).append('\n');
+        }
+        text.append(HEADER).append('\n');
         for (int g = 0; g < rows.size(); g++) {
             Row row = rows.get(g);
             if (row.generation() != g) {
@@ -91,6 +103,11 @@ public final class StatsFile {
         AtomicFiles.write(file, format(rows));
     }
 
+    /** Writes {@code rows} of a run of {@code task} to {@code file} atomically. */
+    public static void write(Path file, List<Row> rows, Task task) throws IOException {
+        AtomicFiles.write(file, format(rows, task));
+    }
+
     /**
      * Reads the rows of {@code file}; an absent file holds none (no generation finished yet).
      *
@@ -99,38 +116,56 @@ public final class StatsFile {
      * @throws InputFileException if the file cannot be read or is not as {@link #write} writes it
      */
     public static List<Row> read(Path file, int maxGenerations) throws InputFileException {
-        return read(file, maxGenerations, Double.MAX_VALUE);
+        return read(file, maxGenerations, Double.MAX_VALUE, null);
     }
 
     /**
      * Reads the rows of {@code file} of the run of {@code config}, as {@link #read(Path, int)}
      * does, and refuses a fitness that no life of the run can score (see
      * {@link Trial#maxFitnessPx}): a value such as 1e308 came from no simulation, and would
-     * overflow every figure drawn or computed from it.
+     * overflow every figure drawn or computed from it. A file of another task than the run's is
+     * refused.
      */
     public static List<Row> read(Path file, RunConfig config) throws InputFileException {
-        return read(file, config.generations(), Trial.maxFitnessPx(config.physics(), config.lifespan()));
+        return read(file, config.generations(), Trial.maxFitnessPx(config.physics(), config.lifespan()),
+                config.physics().task());
     }
 
-    private static List<Row> read(Path file, int maxGenerations, double maxFitness) throws InputFileException {
+    /** As {@link #read(Path, RunConfig)}; {@code task} null: of any task. */
+    private static List<Row> read(Path file, int maxGenerations, double maxFitness, Task task)
+            throws InputFileException {
         if (!Files.exists(file)) {
             return List.of();
         }
         List<String> lines = readLines(file, (long) maxGenerations * MAX_LINE_BYTES + 1000);
-        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) {
-            throw new InputFileException(file, 1, "expected the header '" + HEADER + "'");
+        // The task's line, when the file has one, comes before the header.
+        int first = !lines.isEmpty() && lines.get(0).startsWith("#") ? 1 : 0;
+        Task found = Task.DISTANCE;
+        if (first == 1) {
+            String comment = lines.get(0).substring(1).strip();
+            if (!TaskLine.isTaskLine(comment) || !lines.get(0).equals("# " + comment)) {
+                throw new InputFileException(file, 1, "expected the header '" + HEADER + "', or before it '# "
+                        + TaskLine.text(Task.JUMP) + "' (the task's line)");
+            }
+            found = TaskLine.parse(file, 1, comment);
         }
-        List<String> data = lines.subList(1, lines.size());
+        if (lines.size() <= first || !lines.get(first).equals(HEADER)) {
+            throw new InputFileException(file, first + 1, "expected the header '" + HEADER + "'");
+        }
+        if (task != null) {
+            TaskLine.check(file, 1, found, task, "the run's settings (" + RunFolder.SETTINGS + ")");
+        }
+        List<String> data = lines.subList(first + 1, lines.size());
         if (data.size() > maxGenerations) {
-            throw new InputFileException(file, maxGenerations + 2, "holds more generations than the "
+            throw new InputFileException(file, first + maxGenerations + 2, "holds more generations than the "
                     + maxGenerations + " that " + RunFolder.SETTINGS + " sets");
         }
         List<Row> rows = new ArrayList<>(data.size());
         for (int g = 0; g < data.size(); g++) {
-            Row row = parse(file, g + 2, g, data.get(g));
+            Row row = parse(file, first + g + 2, g, data.get(g));
             for (double fitness : new double[] {row.min(), row.mean(), row.max()}) {
                 if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= maxFitness)) {
-                    throw new InputFileException(file, g + 2, "records fitness " + fitness + ", which no life of"
+                    throw new InputFileException(file, first + g + 2, "records fitness " + fitness + ", which no life of"
                             + " this run can score (at most " + maxFitness + " px either way, or "
                             + Score.FAILED_FITNESS + " when every worm failed)");
                 }
@@ -149,7 +184,17 @@ public final class StatsFile {
             return 0;
         }
         try (Stream<String> lines = Files.lines(file, StandardCharsets.ISO_8859_1)) {
-            return (int) Math.max(0, lines.count() - 1);
+            // Less the header and the task's line before it.
+            return (int) Math.max(0, lines.filter(line -> !line.startsWith("#")).count() - 1);
+        }
+    }
+
+    /** The line of generation {@code generation} in {@code file} as it is now: after its task's line, if it has one. */
+    static int lineOf(Path file, int generation) {
+        try (Stream<String> lines = Files.lines(file, StandardCharsets.ISO_8859_1)) {
+            return generation + 2 + (lines.findFirst().orElse("").startsWith("#") ? 1 : 0);
+        } catch (IOException | java.io.UncheckedIOException e) {
+            return generation + 2;
         }
     }
 
