@@ -86,6 +86,10 @@ public final class ReplayCommand implements Callable<Integer> {
             + " the run's own; not with --check, since the recorded fitness is the run's task's.")
     String task;
 
+    @Option(names = "--follow-seed", paramLabel = "S", description = "With task follow: place the targets by this"
+            + " seed instead of the run's, to re-score a follower on targets it did not evolve on; not with --check.")
+    String followSeed;
+
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
      * them (picocli refuses --check or --trace alone, naming what they need).
@@ -308,6 +312,7 @@ public final class ReplayCommand implements Callable<Integer> {
 
     /** {@code saved} scored under {@code --task}, or as it is without it. */
     private SavedGenome underTask(SavedGenome saved) throws InvalidSettingException {
+        saved = onFollowSeed(saved);
         if (task == null) {
             return saved;
         }
@@ -324,6 +329,26 @@ public final class ReplayCommand implements Callable<Integer> {
                 .with(Setting.TASK, task, "--task"));
         return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
                 saved.settingsSource() + ", under task " + task);
+    }
+
+    /** {@code saved} with the follow targets of {@code --follow-seed}, or as it is without it. */
+    private SavedGenome onFollowSeed(SavedGenome saved) throws InvalidSettingException {
+        if (followSeed == null) {
+            return saved;
+        }
+        if (check()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--follow-seed re-scores on other targets:"
+                    + " the recorded fitness is of the run's own, so it takes no --check");
+        }
+        String scoredUnder = task != null ? task : saved.config().physics().task().key();
+        if (!scoredUnder.equals(net.geneticreanimation.sim.Task.FOLLOW.key())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--follow-seed places the targets of task"
+                    + " follow, but this replay scores task " + scoredUnder + " (give --task follow)");
+        }
+        RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
+                .with(Setting.FOLLOW_SEED, followSeed, "--follow-seed"));
+        return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
+                saved.settingsSource() + ", follow seed " + other.physics().followSeed());
     }
 
     /**

@@ -177,6 +177,11 @@ public final class Setting<T> implements Keyed {
             "STEPS", false, "task=follow only: steps between moves of the target to a seeded side.",
             c -> c.physics().followPeriod(), (d, v) -> d.physics.followPeriod(v),
             Integer.toString(Task.DEFAULT_FOLLOW_PERIOD));
+    public static final Setting<Long> FOLLOW_SEED = new Setting<>("follow-seed", Group.SIMULATION,
+            new SettingType.Seed(), Long.toString(Task.FOLLOW_SEED), "SEED", false,
+            "task=follow only: the seed of the targets' sides and distances, the same for every life of a run (another"
+            + " seed re-scores a follower on targets it did not evolve on).",
+            c -> c.physics().followSeed(), (d, v) -> d.physics.followSeed(v), Long.toString(Task.FOLLOW_SEED));
 
     public static final Setting<BodyDefinition> BODY = new Setting<>("body", Group.BODY, new SettingType.Body(),
             "worm", "BODY", true,

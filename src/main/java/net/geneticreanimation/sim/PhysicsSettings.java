@@ -35,13 +35,14 @@ import net.geneticreanimation.creature.Surface;
  * @param habitat              the ground's shape and what the animal moves through (flat, in air: the original's)
  * @param task                 what turns a life into its fitness (distance: the original's)
  * @param followPeriod         steps between moves of the follow task's target
+ * @param followSeed           the seed of the follow task's targets' sides and distances
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
                               boolean strengthScalesWithGravity, double restitution, Habitat habitat,
-                              Task task, int followPeriod) {
+                              Task task, int followPeriod, long followSeed) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -234,6 +235,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private Habitat habitat = Habitat.ORIGINAL;
         private Task task = Task.DISTANCE;
         private int followPeriod = Task.DEFAULT_FOLLOW_PERIOD;
+        private long followSeed = Task.FOLLOW_SEED;
 
         private Builder() {
         }
@@ -256,6 +258,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             habitat = from.habitat;
             task = from.task;
             followPeriod = from.followPeriod;
+            followSeed = from.followSeed;
         }
 
         public Builder metresPerPixel(double value) {
@@ -369,11 +372,16 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder followSeed(long seed) {
+            followSeed = seed;
+            return this;
+        }
+
         /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity, restitution, habitat, task, followPeriod);
+                    strengthScalesWithGravity, restitution, habitat, task, followPeriod, followSeed);
         }
     }
 }

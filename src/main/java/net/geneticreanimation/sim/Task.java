@@ -73,7 +73,7 @@ public enum Task implements Keyed {
     FOLLOW("follow", "px/s", "the mean speed towards a target that moves to a seeded side every follow-period steps") {
         @Override
         public Tally start(SensedBody body, PhysicsSettings settings) {
-            return new FollowTally(body, settings.followPeriod(), settings.timeStep());
+            return new FollowTally(body, settings.followPeriod(), settings.timeStep(), settings.followSeed());
         }
     },
     /** Distance over the work the drives did: px per 1000 kg·px²/s². */
@@ -98,7 +98,7 @@ public enum Task implements Keyed {
     public static final double FOLLOW_NEAR_PX = 150;
     /** ...and less than this. */
     public static final double FOLLOW_FAR_PX = 300;
-    /** The seed of the follow targets' sides and distances: the same for every life. */
+    /** The default {@code follow-seed}, of the follow targets' sides and distances: the same for every life of a run. */
     public static final long FOLLOW_SEED = 0x7A46E7L;
     /** The default {@code follow-period}: 5 s at the default step. */
     public static final int DEFAULT_FOLLOW_PERIOD = 300;
@@ -162,7 +162,12 @@ public enum Task implements Keyed {
 
     /** Where the follow target is, px along x, in the period {@code k} of a life whose tracked part was at {@code fromX} when it moved. */
     public static double followTargetXPx(long k, double fromX) {
-        SplittableRandom random = new SplittableRandom(FOLLOW_SEED + k);
+        return followTargetXPx(FOLLOW_SEED, k, fromX);
+    }
+
+    /** As {@link #followTargetXPx(long, double)}, for the targets of the follow seed {@code seed}. */
+    public static double followTargetXPx(long seed, long k, double fromX) {
+        SplittableRandom random = new SplittableRandom(seed + k);
         double side = random.nextBoolean() ? 1 : -1;
         return fromX + side * (FOLLOW_NEAR_PX + random.nextDouble() * (FOLLOW_FAR_PX - FOLLOW_NEAR_PX));
     }
@@ -189,20 +194,22 @@ public enum Task implements Keyed {
     static final class FollowTally implements Tally {
         private final int period;
         private final double timeStep;
+        private final long seed;
         private int steps;
         private long moves;
         private double targetX;
         private double lastDistance;
         private double closed;
 
-        FollowTally(SensedBody body, int period, double timeStep) {
+        FollowTally(SensedBody body, int period, double timeStep, long seed) {
             this.period = period;
             this.timeStep = timeStep;
+            this.seed = seed;
             aim(body.xPx(body.tracked()));
         }
 
         private void aim(double fromX) {
-            targetX = followTargetXPx(moves++, fromX);
+            targetX = followTargetXPx(seed, moves++, fromX);
             lastDistance = Math.abs(targetX - fromX);
         }
 
