@@ -24,10 +24,11 @@ import net.geneticreanimation.creature.Pose;
  * @param brain           the brain after {@code step} steps ({@link BrainReading#NONE} if not recorded)
  * @param effectors       what joins the parts and what the ground feels like, for drawing them
  * @param body            the body {@code pose} is of: its parts' sizes, its joints, its tracked part
+ * @param targetXPx       where the task's target is, px along x (the follow task's), or NaN if it has none
  */
 public record ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
                           boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
-                          BrainReading brain, Effectors effectors, BodyDefinition body) {
+                          BrainReading brain, Effectors effectors, BodyDefinition body, double targetXPx) {
     public ReplayFrame {
         Objects.requireNonNull(body, "body");
         if (body.partCount() != pose.parts()) {
@@ -35,17 +36,32 @@ public record ReplayFrame(String caption, Pose pose, double startXPx, int step, 
         }
     }
 
+    /** A frame of a task without a target. */
+    public ReplayFrame(String caption, Pose pose, double startXPx, int step, int lifespan, double fitness,
+                       boolean failed, boolean finished, double recordedFitness, double metresPerPixel,
+                       BrainReading brain, Effectors effectors, BodyDefinition body) {
+        this(caption, pose, startXPx, step, lifespan, fitness, failed, finished, recordedFitness, metresPerPixel,
+                brain, effectors, body, Double.NaN);
+    }
+
     /**
      * What a picture needs to know of the animal's effectors: the run's joint, the drive of every
      * joint without one of its own (muscles are drawn as muscles, the other joints as pins), and
-     * its bristles' ratio (drawn under the parts that touch the ground when it is not 1).
+     * its bristles' ratio (drawn under the parts that touch the ground when it is not 1), and the
+     * task the fitness is of (a jump's height is marked).
      */
-    public record Effectors(JointKind joint, double setae, Habitat habitat) {
+    public record Effectors(JointKind joint, double setae, Habitat habitat, Task task) {
         /** The original's: the rod and spring, the same friction every way, on flat ground in air. */
         public static final Effectors ORIGINAL = new Effectors(JointKind.ORIGINAL, 1);
 
         public Effectors {
             Objects.requireNonNull(habitat, "habitat");
+            Objects.requireNonNull(task, "task");
+        }
+
+        /** Effectors in {@code habitat}, of a life scored by distance. */
+        public Effectors(JointKind joint, double setae, Habitat habitat) {
+            this(joint, setae, habitat, Task.DISTANCE);
         }
 
         /** Effectors on the original's flat ground, in air. */
@@ -55,7 +71,7 @@ public record ReplayFrame(String caption, Pose pose, double startXPx, int step, 
 
         /** Those of {@code blueprint}'s animals (its joint drives them) in a world of {@code physics}. */
         public static Effectors of(Blueprint blueprint, PhysicsSettings physics) {
-            return new Effectors(blueprint.joint(), physics.setae(), physics.habitat());
+            return new Effectors(blueprint.joint(), physics.setae(), physics.habitat(), physics.task());
         }
 
         /** Whether the animal has bristles: friction differs tail-wards and head-wards. */

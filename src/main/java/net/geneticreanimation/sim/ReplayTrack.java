@@ -67,6 +67,8 @@ public final class ReplayTrack {
     /** Per step and segment, 1 if it touches the ground. */
     private final byte[] contact;
     private final double[] fitness;
+    /** The task's target at each step, or null when the task has none. */
+    private final double[] targets;
     /** Brain nodes, then inputs, per step. */
     private final int brainNodes;
     private final float[] brain;
@@ -93,6 +95,7 @@ public final class ReplayTrack {
         this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
         this.contact = new byte[(lifespan + 1) * segments];
         this.fitness = new double[lifespan + 1];
+        this.targets = physics.task() == Task.FOLLOW ? new double[lifespan + 1] : null;
         this.brainNodes = blueprint.brain().nodes();
         this.brain = new float[(lifespan + 1) * 2 * brainNodes];
     }
@@ -111,6 +114,7 @@ public final class ReplayTrack {
         this.poses = finished.poses;
         this.contact = finished.contact;
         this.fitness = finished.fitness;
+        this.targets = finished.targets;
         this.brainNodes = finished.brainNodes;
         this.brain = finished.brain;
         this.startXPx = finished.startXPx;
@@ -181,6 +185,9 @@ public final class ReplayTrack {
             contact[step * segments + i] = (byte) (body.touchesGround(i) ? 1 : 0);
         }
         fitness[step] = trial.score().fitness();
+        if (targets != null) {
+            targets[step] = trial.targetXPx();
+        }
         int brainBase = step * 2 * brainNodes;
         for (int i = 0; i < brainNodes; i++) {
             brain[brainBase + i] = (float) trial.node(i);
@@ -270,6 +277,6 @@ public final class ReplayTrack {
         }
         return new ReplayFrame(caption, new Pose(x, y, angle, touching), startXPx, step, lifespan, shownFitness, failed,
                 finished, recordedFitness, physics.metresPerPixel(), new BrainReading(nodes, inputs), effectors,
-                shownBody);
+                shownBody, targets == null ? Double.NaN : targets[step]);
     }
 }
