@@ -119,6 +119,11 @@ public final class BenchCommand implements Callable<Integer> {
             + "evaluating: search.breed_over_evaluate.")
     boolean search;
 
+    @Option(names = "--tasks", description = "Instead, measure in one run what each task's fitness costs against"
+            + " an evaluation: the same genomes evaluated under every task (climb on its own terrain unless one is"
+            + " given), and each task's tally alone fed the bodies of those lives: task.T.tally_over_evaluation.")
+    boolean tasks;
+
     @Option(names = "--search-generations", paramLabel = "N", defaultValue = "20",
             description = "Generations of the run with --search (default: ${DEFAULT-VALUE}).")
     int searchGenerations;
@@ -145,6 +150,9 @@ public final class BenchCommand implements Callable<Integer> {
         }
         if (search) {
             return searchOverhead();
+        }
+        if (tasks) {
+            return taskCosts();
         }
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
@@ -223,6 +231,34 @@ public final class BenchCommand implements Callable<Integer> {
                 : EvaluationBench.sampleGenomes(genomeCount, seed, run.blueprint());
         return new BenchSettings(run.physics(), run.blueprint(), run.ga(), steps, sample, seed, warmups, repetitions,
                 threadCount, scalingLifespan, noScaling ? List.of() : BenchSettings.DEFAULT_SCALING_POPULATIONS);
+    }
+
+    private int taskCosts() throws Exception {
+        if (task != null || bodies.size() > 1 || everyBody || compareSolver) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--tasks measures every task of one body: it"
+                    + " takes no --task, --every-body, --compare-solver or second --body");
+        }
+        List<net.geneticreanimation.bench.TaskCostBench.Setup> setups = new ArrayList<>();
+        BenchSettings first = null;
+        for (net.geneticreanimation.sim.Task each : net.geneticreanimation.sim.Task.ALL) {
+            task = each.key();
+            BenchSettings settings = settings(bodies.isEmpty() ? null : bodies.get(0));
+            first = first == null ? settings : first;
+            setups.add(new net.geneticreanimation.bench.TaskCostBench.Setup(each, settings.physics()));
+        }
+        task = null;
+        PrintWriter out = spec.commandLine().getOut();
+        spec.commandLine().getErr().printf(Locale.ROOT, "  %d genomes x %d steps under %d tasks, %d round%s and %d"
+                        + " warm-up%s each%n", first.genomes().size(), first.lifespan(), setups.size(), repetitions,
+                repetitions == 1 ? "" : "s", warmups, warmups == 1 ? "" : "s");
+        List<net.geneticreanimation.bench.TaskCostBench.Row> rows = net.geneticreanimation.bench.TaskCostBench.measure(
+                setups, first.blueprint(), first.lifespan(), first.genomes(), warmups, repetitions);
+        net.geneticreanimation.bench.TaskCostBench.table(rows).forEach(out::println);
+        out.println();
+        for (Map.Entry<String, String> entry : net.geneticreanimation.bench.TaskCostBench.keyValues(rows).entrySet()) {
+            out.println(entry.getKey() + "=" + entry.getValue());
+        }
+        return Main.OK;
     }
 
     private int searchOverhead() throws Exception {

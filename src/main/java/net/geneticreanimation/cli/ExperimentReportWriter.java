@@ -50,7 +50,7 @@ final class ExperimentReportWriter {
             OutputFiles.check("--report", into.resolve(bodySheetName(arm.arm().name())), reads(experiment));
         }
         ChartLook.writePng(into.resolve(ExperimentReport.BEST_FITNESS_CHART),
-                ChartLook.draw(BandChart.chart(null, report.bands()), CHART_WIDTH, CHART_HEIGHT));
+                ChartLook.draw(BandChart.chart(null, report.bands(), report.unit()), CHART_WIDTH, CHART_HEIGHT));
         List<String> sheets = writeBodySheets(experiment, report, into);
         AtomicFiles.write(into.resolve(ExperimentReport.SUMMARY), report.summaryCsv());
         AtomicFiles.write(into.resolve(ExperimentReport.RUNS), report.runsCsv());

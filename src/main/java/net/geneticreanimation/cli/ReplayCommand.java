@@ -277,8 +277,15 @@ public final class ReplayCommand implements Callable<Integer> {
     }
 
     /** Simulates the whole life, each step observed by {@code gait} and, unless null, traced to {@code out}. */
-    private static void simulate(SavedGenome saved, Trial trial, Gait gait, OutputStream out) throws IOException {
+    private void simulate(SavedGenome saved, Trial trial, Gait gait, OutputStream out) throws IOException {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+        net.geneticreanimation.sim.PhysicsSettings physics = saved.config().physics();
+        sides = physics.task() == net.geneticreanimation.sim.Task.FOLLOW
+                ? new net.geneticreanimation.sim.FollowSides(physics.followPeriod()) : null;
+        int tracked = trial.blueprint().body().tracked();
+        if (sides != null) {
+            sides.observe(0, trial.body().xPx(tracked), trial.targetXPx());
+        }
         StringBuilder line = new StringBuilder();
         if (csv != null) {
             csv.write(traceHeader(saved.config().blueprint().body(), ground(saved)));
@@ -286,6 +293,9 @@ public final class ReplayCommand implements Callable<Integer> {
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
+            if (sides != null) {
+                sides.observe(trial.steps(), trial.body().xPx(tracked), trial.targetXPx());
+            }
             if (csv != null) {
                 line.setLength(0);
                 appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body(),
@@ -537,6 +547,8 @@ public final class ReplayCommand implements Callable<Integer> {
 
     /** The work the drives did in the headless replay, kg·px²/s², or NaN. */
     private double work = Double.NaN;
+    /** The follow task's targets reached on each side, of the life simulated; null for another task. */
+    private net.geneticreanimation.sim.FollowSides sides;
 
     /** Prints recomputed and recorded fitness (and the gait, when {@code gait} is not null). */
     private int report(SavedGenome saved, Score score, Gait gait) {
@@ -553,6 +565,9 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         if (!Double.isNaN(work)) {
             out.println("  work of the drives: " + work + " kg px^2/s^2");
+        }
+        if (sides != null) {
+            out.println("  follow targets reached (closed half the distance before it moved): " + sides);
         }
         if (match) {
             out.println("  exact match");

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import net.geneticreanimation.sim.Gait;
+import net.geneticreanimation.sim.Task;
 
 /**
  * The numbers and text of an experiment's report, from its finished runs: per arm the final
@@ -28,6 +29,8 @@ public final class ExperimentReport {
     private final double[] a;
     /** The gaits the report counts: walking and hopping only when some arm's body has feet. */
     private final List<String> gaits;
+    /** Each arm's task: its fitness's unit; an arm of another task than the first is not compared with it. */
+    private final List<Task> tasks;
 
     public ExperimentReport(Experiment experiment, List<ArmResult> arms) {
         this.experiment = experiment;
@@ -35,13 +38,16 @@ public final class ExperimentReport {
         // The body is the arm's, whatever the seed.
         gaits = Gait.names(arms.stream().anyMatch(arm -> Gait.legged(experiment.config(
                 new Experiment.Task(arm.arm(), experiment.seeds().first())).blueprint().body())));
+        tasks = arms.stream().map(arm -> experiment.config(new Experiment.Task(arm.arm(), experiment.seeds().first()))
+                .physics().task()).toList();
         p = new double[arms.size()];
         a = new double[arms.size()];
         double[] baseline = arms.get(0).finalBests();
         for (int i = 0; i < arms.size(); i++) {
             double[] values = arms.get(i).finalBests();
-            p[i] = i == 0 ? Double.NaN : Statistics.mannWhitneyP(values, baseline);
-            a[i] = i == 0 ? Double.NaN : Statistics.varghaDelaneyA(values, baseline);
+            boolean compared = i > 0 && tasks.get(i) == tasks.get(0);
+            p[i] = compared ? Statistics.mannWhitneyP(values, baseline) : Double.NaN;
+            a[i] = compared ? Statistics.varghaDelaneyA(values, baseline) : Double.NaN;
         }
         holm = Statistics.holm(p);
     }
@@ -65,6 +71,21 @@ public final class ExperimentReport {
         return a[i];
     }
 
+    /** Arm {@code i}'s task, whose unit its fitness is in. */
+    public Task task(int i) {
+        return tasks.get(i);
+    }
+
+    /** Whether the arms' tasks differ, so their fitnesses are in different units. */
+    public boolean mixedTasks() {
+        return tasks.stream().distinct().count() > 1;
+    }
+
+    /** The unit of every arm's fitness, or null when the arms' tasks differ. */
+    public String unit() {
+        return mixedTasks() ? null : tasks.get(0).unit();
+    }
+
     /** How many runs have finished, of how many in all. */
     public int finished() {
         return arms.stream().mapToInt(r -> r.runs().size()).sum();
@@ -81,17 +102,25 @@ public final class ExperimentReport {
         md.append(String.format(Locale.ROOT, "Seeds %s, %d generations per run, %d arm%s; %d of %d runs finished%s.%n%n",
                 experiment.seeds(), experiment.generations(), arms.size(), arms.size() == 1 ? "" : "s", finished(),
                 expected(), finished() < expected() ? " (the others are left out of everything below)" : ""));
-        md.append("| arm | settings changed | runs finished |\n| --- | --- | --- |\n");
-        for (ArmResult arm : arms) {
+        boolean mixed = mixedTasks();
+        md.append(mixed ? "| arm | settings changed | task (fitness unit) | runs finished |\n| --- | --- | --- | --- |\n"
+                : "| arm | settings changed | runs finished |\n| --- | --- | --- |\n");
+        for (int i = 0; i < arms.size(); i++) {
+            ArmResult arm = arms.get(i);
             md.append("| ").append(arm.arm().name()).append(" | ").append(arm.arm().describe().replace("|", "\\|"))
-                    .append(" | ").append(arm.runs().size()).append(" of ").append(arm.expected()).append(" |\n");
+                    .append(" | ");
+            if (mixed) {
+                md.append(tasks.get(i).key()).append(" (").append(tasks.get(i).unit()).append(") | ");
+            }
+            md.append(arm.runs().size()).append(" of ").append(arm.expected()).append(" |\n");
         }
         md.append("\n## Best fitness per generation\n\n");
         md.append("The median over the runs of each arm of the best fitness of each generation, with the band "
                 + "from the 25th to the 75th percentile.\n\n");
         md.append("![best fitness per generation](").append(BEST_FITNESS_CHART).append(")\n\n");
         md.append("## Final best fitness\n\n");
-        md.append("The best fitness of the last generation of each run, px (percentiles interpolate linearly, as "
+        md.append("The best fitness of the last generation of each run, ").append(mixed ? "in each arm's task's unit"
+                + " (above)" : unit()).append(" (percentiles interpolate linearly, as "
                 + "R's default). \"Runs with a failed worm\": runs in which at least one worm broke the "
                 + "simulation in any generation.\n\n");
         md.append("| arm | median | IQR (25th-75th) | min | max | runs with a failed worm |\n"
@@ -106,6 +135,10 @@ public final class ExperimentReport {
         if (arms.size() > 1) {
             md.append("\n## Each arm against ").append(arms.get(0).arm().name()).append("\n\n");
             long comparisons = java.util.Arrays.stream(p).filter(v -> !Double.isNaN(v)).count();
+            if (mixed) {
+                md.append("Only the arms of the first arm's task (").append(tasks.get(0).key()).append(") are compared"
+                        + " with it: the others' fitness is in another unit (n/a below).\n\n");
+            }
             md.append("Final best fitness compared with the first arm: the two-sided Mann-Whitney U test (exact "
                     + "for at most 50 runs in all without ties, else the normal approximation), its p-value "
                     + "adjusted by Holm's method over the " + comparisons + " comparison"
@@ -174,7 +207,9 @@ public final class ExperimentReport {
     /** The median and quartiles of best fitness per generation of each arm, for the chart. */
     public List<Band> bands() {
         List<Band> bands = new ArrayList<>();
-        for (ArmResult arm : arms) {
+        for (int i = 0; i < arms.size(); i++) {
+            ArmResult arm = arms.get(i);
+            String unit = mixedTasks() ? ", " + tasks.get(i).unit() : "";
             if (arm.runs().isEmpty()) {
                 continue;
             }
@@ -188,7 +223,7 @@ public final class ExperimentReport {
                 low[g] = Statistics.percentile(bests, 25);
                 high[g] = Statistics.percentile(bests, 75);
             }
-            bands.add(new Band(arm.arm().name() + " (" + arm.runs().size() + ")", median, low, high));
+            bands.add(new Band(arm.arm().name() + " (" + arm.runs().size() + unit + ")", median, low, high));
         }
         return List.copyOf(bands);
     }

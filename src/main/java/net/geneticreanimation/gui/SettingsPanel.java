@@ -254,6 +254,12 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
                 values = values.with(e.getKey(), e.getValue().text(), e.getKey().key() + " field");
             }
         }
+        if (base.physics().habitat().terrain().isFlat()) {
+            // The window has no terrain field, so its flat ground is never one chosen: a task's own
+            // ground applies (climb: steps-up), as on the command line when no terrain is given.
+            values = values.with(Setting.TERRAIN, values.get(Setting.TERRAIN).text(),
+                    net.geneticreanimation.io.SettingsFile.DEFAULTS_FILE.toString());
+        }
         try {
             return RunConfig.from(values);
         } catch (InvalidSettingException e) {

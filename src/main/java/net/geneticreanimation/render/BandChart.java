@@ -21,6 +21,11 @@ public final class BandChart {
     }
 
     public static JFreeChart chart(String title, List<ExperimentReport.Band> bands) {
+        return chart(title, bands, "px");
+    }
+
+    /** As {@link #chart(String, List)}, the fitness axis in {@code unit} (null: each arm's own, named with it). */
+    public static JFreeChart chart(String title, List<ExperimentReport.Band> bands, String unit) {
         YIntervalSeriesCollection data = new YIntervalSeriesCollection();
         DeviationRenderer renderer = new DeviationRenderer(true, false);
         renderer.setAlpha(0.18f);
@@ -44,7 +49,8 @@ public final class BandChart {
         NumberAxis generationAxis = new NumberAxis("generation");
         generationAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         generationAxis.setRange(-0.5, Math.max(generations - 1, 1) + 0.5);
-        NumberAxis fitnessAxis = new NumberAxis("best fitness (px): median and 25th-75th percentile");
+        NumberAxis fitnessAxis = new NumberAxis("best fitness (" + (unit == null ? "each arm's unit"
+                : unit) + "): median and 25th-75th percentile");
         fitnessAxis.setAutoRangeIncludesZero(false);
         return ChartLook.chart(title, new XYPlot(data, generationAxis, fitnessAxis, renderer));
     }

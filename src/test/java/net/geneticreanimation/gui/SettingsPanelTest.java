@@ -6,10 +6,13 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.awt.Component;
 import java.awt.Container;
 import java.util.Optional;
+import javax.swing.JComboBox;
 import javax.swing.JTextField;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
+import net.geneticreanimation.io.SettingsFile;
+import net.geneticreanimation.sim.Task;
 import org.junit.jupiter.api.Test;
 
 /** The settings fields as the window reads them; the panel needs no display. */
@@ -139,5 +142,46 @@ class SettingsPanelTest {
         javax.swing.JLabel label = WindowScenarios.all(panel, javax.swing.JLabel.class).stream()
                 .filter(l -> l.getText().equals("inputs")).findFirst().orElseThrow();
         assertThat(label.getToolTipText()).isEqualTo(tip);
+    }
+
+    private static JComboBox<?> list(Container container, String name) {
+        for (Component c : container.getComponents()) {
+            if (c instanceof JComboBox<?> box && name.equals(box.getName())) {
+                return box;
+            }
+            if (c instanceof Container child) {
+                JComboBox<?> found = list(child, name);
+                if (found != null) {
+                    return found;
+                }
+            }
+        }
+        return null;
+    }
+
+    @Test
+    void theTaskListOffersEveryTaskAndTheChosenOneIsTheRunsWithItsGround() throws InvalidSettingException {
+        JComboBox<?> tasks = list(panel, Setting.TASK.key());
+        assertThat(tasks).as("the task list").isNotNull();
+        assertThat(java.util.stream.IntStream.range(0, tasks.getItemCount()).mapToObj(i -> String.valueOf(tasks.getItemAt(i))))
+                .containsExactlyElementsOf(Task.ALL.stream().map(Task::key).toList());
+        tasks.setSelectedItem("jump");
+        assertThat(panel.config().physics().task()).isEqualTo(Task.JUMP);
+        // The window has no terrain field: climb gets its own ground, as evolve --task climb does.
+        tasks.setSelectedItem("climb");
+        RunConfig climb = panel.config();
+        assertThat(climb.physics().task()).isEqualTo(Task.CLIMB);
+        assertThat(climb.physics().habitat().terrain().name()).isEqualTo("steps-up");
+        tasks.setSelectedItem("distance");
+        assertThat(panel.config()).isEqualTo(RunConfig.defaults());
+    }
+
+    @Test
+    void aFollowPeriodOfNoStepsNeverReachesTheWindow() {
+        // follow-period has no field: a settings file holding 0 is refused before any window or run sees it.
+        assertThat(Setting.FOLLOW_PERIOD.inWindow()).isFalse();
+        assertThatThrownBy(() -> RunConfig.from(SettingsFile.defaults().with(Setting.FOLLOW_PERIOD, "0", "run.properties")))
+                .isInstanceOf(InvalidSettingException.class)
+                .hasMessage("run.properties: follow-period must be in 1..10000000, was 0");
     }
 }
