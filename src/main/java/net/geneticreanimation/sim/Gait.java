@@ -1,12 +1,13 @@
 package net.geneticreanimation.sim;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.stream.IntStream;
+import java.util.stream.Stream;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.Pose;
 
@@ -26,7 +27,9 @@ import net.geneticreanimation.creature.Pose;
  * the highest jump are kept for the whole life and once more for the life after the first
  * {@link #SETTLING_STEPS} observed steps, which leaves out the start's drop (the worm starts
  * 15 px above the ground); the feet, the torso and the take-offs are counted after it only.
- * Not thread-safe: feed it from one thread.
+ * What it takes from each step is declared once per measure ({@link GaitMeasure}: what, over which
+ * steps, in what unit) and the gaits are rules over those measures ({@link GaitRule}), tried in
+ * order; behaviour descriptors read the same measures. Not thread-safe: feed it from one thread.
  *
  * @see #observe(Pose)
  */
@@ -99,44 +102,23 @@ public final class Gait {
     public static final int REPEATEDLY = 5;
     /**
      * Every gait's name, in the order reports count them; a broken simulation is {@link
-     * Motion#FAILED}. Only a body with feet ({@link #feet}) can walk or hop.
+     * Motion#FAILED}. Only a body with feet ({@link #feet}) can walk or hop. The rules' order ({@link GaitRule}).
      */
-    public static final List<String> NAMES = List.of("rolling", "hop-rolling", "walking", "hopping", "peristaltic",
-            "crawling", "twitching", Motion.FAILED);
-    /** The gaits only a body with feet has. */
-    private static final List<String> LEGGED_ONLY = List.of("walking", "hopping");
+    public static final List<String> NAMES = Stream.concat(Arrays.stream(GaitRule.values()).map(GaitRule::gait),
+            Stream.of(Motion.FAILED)).toList();
 
     private final BodyDefinition body;
     private final boolean lengthsChange;
-    private final LengthWaves waves;
     private final int[] feet;
-    /** Each part's clearance above the ground in the step observed last, px ({@link #clearancePx}). */
-    private final double[] clearances;
-    private final int turningPart;
+    /** The ground clearances are measured against: the highest ground under each part. */
+    private final Terrain ground;
+    /** Each measure's tally, by {@link GaitMeasure#ordinal()}; those that take every step, and those that take the settled ones. */
+    private final GaitMeasure.Tally[] tallies = new GaitMeasure.Tally[GaitMeasure.values().length];
+    private final List<GaitMeasure.Tally> lifeTallies = new ArrayList<>();
+    private final List<GaitMeasure.Tally> settledTallies = new ArrayList<>();
 
     private int steps;
-    private int airborneSteps;
-    private double firstAngle = Double.NaN;
-    private double lastAngle;
-    private double firstCentreX;
-    private double lastCentreX;
-    private double highestJumpPx;
-    private int settledSteps;
-    private int settledAirborneSteps;
-    private double settledHighestJumpPx;
-    private double settledLargestBend;
-    private long settledJointSteps;
-    private long settledFoldedJointSteps;
-    private int settledTorsoUpSteps;
-    private final int[] settledFootOnSteps;
-    private final int[] settledFootLiftOffs;
-    private final boolean[] footWasOn;
-    /** Settled steps by which feet were on the ground: bit f of the index is foot f. */
-    private final int[] settledStepsByFeetOn;
-    private int settledTakeOffs;
     private boolean wasAirborne;
-    /** The ground clearances are measured against: the highest ground under each part. */
-    private Terrain ground = Terrain.FLAT;
 
     /** A summary for the original's worm. */
     public Gait() {
@@ -145,7 +127,7 @@ public final class Gait {
 
     /** A summary for {@code body} whose joints only bend. */
     public Gait(BodyDefinition body) {
-        this(body, false);
+        this(body, body, false, Terrain.FLAT);
     }
 
     /**
@@ -155,7 +137,7 @@ public final class Gait {
      * wave of bending and not of length.
      */
     public Gait(BodyDefinition body, JointKind joint) {
-        this(body, body, lengthsChange(body, joint));
+        this(body, body, lengthsChange(body, joint), Terrain.FLAT);
     }
 
     /**
@@ -164,31 +146,27 @@ public final class Gait {
      * starting body's, so that every individual of a run is named by the same parts.
      */
     public Gait(BodyDefinition body, BodyDefinition start, JointKind joint) {
-        this(body, start, lengthsChange(body, joint));
+        this(body, start, lengthsChange(body, joint), Terrain.FLAT);
     }
 
     /** As {@link #Gait(BodyDefinition, BodyDefinition, JointKind)}, on {@code ground}: airborne, jumps and contact against the ground under each part. */
     public Gait(BodyDefinition body, BodyDefinition start, JointKind joint, Terrain ground) {
-        this(body, start, joint);
-        this.ground = ground;
+        this(body, start, lengthsChange(body, joint), ground);
     }
 
-    private Gait(BodyDefinition body, boolean lengthsChange) {
-        this(body, body, lengthsChange);
-    }
-
-    private Gait(BodyDefinition body, BodyDefinition start, boolean lengthsChange) {
+    private Gait(BodyDefinition body, BodyDefinition start, boolean lengthsChange, Terrain ground) {
         this.body = body;
         this.lengthsChange = lengthsChange;
-        this.waves = new LengthWaves(body);
         this.feet = feet(start);
-        this.clearances = new double[body.partCount()];
-        this.turningPart = turningPart(start);
-        this.settledFootOnSteps = new int[feet.length];
-        this.settledFootLiftOffs = new int[feet.length];
-        this.footWasOn = new boolean[feet.length];
-        // At most 15 feet (a body has at most 16 parts, one of them the torso): 2^15 counts.
-        this.settledStepsByFeetOn = new int[1 << feet.length];
+        this.ground = ground;
+        GaitMeasure.Of parts = new GaitMeasure.Of(body, feet, turningPart(start));
+        for (GaitMeasure measure : GaitMeasure.values()) {
+            GaitMeasure.Tally tally = measure.tally(parts);
+            tallies[measure.ordinal()] = tally;
+            if (!measure.leggedOnly() || feet.length > 0) {
+                (measure.window() == GaitMeasure.Window.LIFE ? lifeTallies : settledTallies).add(tally);
+            }
+        }
     }
 
     /**
@@ -218,9 +196,8 @@ public final class Gait {
         if (legged) {
             return NAMES;
         }
-        List<String> names = new ArrayList<>(NAMES);
-        names.removeAll(LEGGED_ONLY);
-        return List.copyOf(names);
+        return Stream.concat(Arrays.stream(GaitRule.values()).filter(rule -> !rule.leggedOnly()).map(GaitRule::gait),
+                Stream.of(Motion.FAILED)).toList();
     }
 
     /**
@@ -272,130 +249,97 @@ public final class Gait {
 
     /** Takes the pose after one more step. */
     public void observe(Pose pose) {
-        double middleAngle = pose.angle(turningPart);
-        double centreX = 0;
+        double[] clearances = new double[pose.parts()];
+        double lowest = Double.POSITIVE_INFINITY;
         for (int i = 0; i < pose.parts(); i++) {
-            centreX += pose.x(i) / pose.parts();
+            clearances[i] = GaitStep.clearancePx(body, ground, i, pose);
+            lowest = Math.min(lowest, clearances[i]);
         }
-        if (Double.isNaN(firstAngle)) {
-            firstAngle = middleAngle;
-            firstCentreX = centreX;
-        }
-        lastAngle = middleAngle;
-        lastCentreX = centreX;
-        double lowestClearance = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < pose.parts(); i++) {
-            clearances[i] = clearancePx(i, pose);
-            lowestClearance = Math.min(lowestClearance, clearances[i]);
-        }
-        steps++;
-        boolean settled = steps > SETTLING_STEPS;
-        if (settled) {
-            settledSteps++;
-            observeBends(pose);
-            if (lengthsChange) {
-                waves.observe(pose);
-            }
-            if (feet.length > 0) {
-                observeFeet(lowestClearance > CLEARANCE_PX);
-            }
-        }
-        wasAirborne = lowestClearance > CLEARANCE_PX;
-        if (lowestClearance > CLEARANCE_PX) {
-            airborneSteps++;
-            highestJumpPx = Math.max(highestJumpPx, lowestClearance);
-            if (settled) {
-                settledAirborneSteps++;
-                settledHighestJumpPx = Math.max(settledHighestJumpPx, lowestClearance);
-            }
-        }
-    }
-
-    /** How far part i's lowest corner is above the highest ground under it in {@code pose}, px (negative: below it). */
-    private double clearancePx(int i, Pose pose) {
-        BodyDefinition.Part part = body.part(i);
-        double halfExtent = part.widthPx() / 2 * Math.abs(Math.sin(pose.angle(i)))
-                + part.heightPx() / 2 * Math.abs(Math.cos(pose.angle(i)));
-        double groundY = ground.isFlat() ? PixelScale.GROUND_TOP_PX : ground.highestYPx(
-                pose.x(i) - part.widthPx() / 2 * Math.abs(Math.cos(pose.angle(i)))
-                        - part.heightPx() / 2 * Math.abs(Math.sin(pose.angle(i))),
-                pose.x(i) + part.widthPx() / 2 * Math.abs(Math.cos(pose.angle(i)))
-                        + part.heightPx() / 2 * Math.abs(Math.sin(pose.angle(i))));
-        return groundY - (pose.y(i) + halfExtent);
-    }
-
-    /** A settled step of a legged body, its parts' {@link #clearances} taken: is the torso up, which feet are down, did it take off. */
-    private void observeFeet(boolean airborne) {
-        if (clearances[body.tracked()] > CLEARANCE_PX) {
-            settledTorsoUpSteps++;
-        }
-        int on = 0;
+        int feetOn = 0;
         for (int f = 0; f < feet.length; f++) {
-            boolean footOn = clearances[feet[f]] <= CLEARANCE_PX;
-            if (footOn) {
-                settledFootOnSteps[f]++;
-                on |= 1 << f;
-            } else if (footWasOn[f]) {
-                settledFootLiftOffs[f]++;
+            feetOn |= clearances[feet[f]] <= CLEARANCE_PX ? 1 << f : 0;
+        }
+        GaitStep step = new GaitStep(pose, clearances, lowest, GaitStep.bends(body, pose), feetOn, wasAirborne);
+        steps++;
+        for (GaitMeasure.Tally tally : lifeTallies) {
+            tally.add(step);
+        }
+        if (steps > SETTLING_STEPS) {
+            for (GaitMeasure.Tally tally : settledTallies) {
+                tally.add(step);
             }
-            footWasOn[f] = footOn;
         }
-        settledStepsByFeetOn[on]++;
-        if (airborne && !wasAirborne) {
-            settledTakeOffs++;
-        }
+        wasAirborne = step.airborne();
     }
 
-    private void observeBends(Pose pose) {
-        for (int j = 0; j < body.jointCount(); j++) {
-            BodyDefinition.Joint joint = body.joint(j);
-            double bend = Math.abs(Math.IEEEremainder(pose.angle(joint.partB()) - pose.angle(joint.partA()), 2 * Math.PI));
-            settledLargestBend = Math.max(settledLargestBend, bend);
-            settledJointSteps++;
-            if (bend > FOLDED_BEND) {
-                settledFoldedJointSteps++;
-            }
-        }
+    /** {@code measure}'s values so far: one, or one per foot ({@link GaitMeasure#perFoot}); 0 for a measure the body lacks. */
+    public double[] values(GaitMeasure measure) {
+        return tallies[measure.ordinal()].values(this);
+    }
+
+    /** {@code measure}'s value so far; for a {@linkplain GaitMeasure#perFoot per-foot} measure, its first foot's (0 without feet). */
+    public double value(GaitMeasure measure) {
+        double[] values = values(measure);
+        return values.length == 0 ? 0 : values[0];
+    }
+
+    /** The body observed. */
+    BodyDefinition body() {
+        return body;
+    }
+
+    /** Whether its joints change length, so that it can crawl peristaltically. */
+    boolean lengthsChange() {
+        return lengthsChange;
+    }
+
+    /** Whether it turned over at least {@link #ROLLING_TURNS} times, either way. */
+    boolean rolls() {
+        return !(Math.abs(turns()) < ROLLING_TURNS);
     }
 
     /** Net revolutions of the middle segment so far. */
     public double turns() {
-        return Double.isNaN(firstAngle) ? 0 : (lastAngle - firstAngle) / (2 * Math.PI);
+        return value(GaitMeasure.TURNS);
     }
 
     /** Share of observed steps with the whole worm off the ground. */
     public double airborneShare() {
-        return steps == 0 ? 0 : (double) airborneSteps / steps;
+        return value(GaitMeasure.AIRBORNE_SHARE);
     }
 
     /** The largest gap between the worm and the ground, in original pixels. */
     public double highestJumpPx() {
-        return highestJumpPx;
+        return value(GaitMeasure.HIGHEST_JUMP);
     }
 
     /** Share of the steps after the first {@link #SETTLING_STEPS} with the whole worm off the ground. */
     public double settledAirborneShare() {
-        return settledSteps == 0 ? 0 : (double) settledAirborneSteps / settledSteps;
+        return value(GaitMeasure.SETTLED_AIRBORNE_SHARE);
     }
 
     /** The largest gap between the worm and the ground after the first {@link #SETTLING_STEPS} steps, px. */
     public double settledHighestJumpPx() {
-        return settledHighestJumpPx;
+        return value(GaitMeasure.SETTLED_HIGHEST_JUMP);
     }
 
     /** The largest bend of any gap after the first {@link #SETTLING_STEPS} steps, rad in [0, π]. */
     public double settledLargestBend() {
-        return settledLargestBend;
+        return value(GaitMeasure.LARGEST_BEND);
     }
 
     /** Share of joint-steps after the first {@link #SETTLING_STEPS} steps bent past {@link #FOLDED_BEND}. */
     public double settledFoldedShare() {
-        return settledJointSteps == 0 ? 0 : (double) settledFoldedJointSteps / settledJointSteps;
+        return value(GaitMeasure.FOLDED_SHARE);
     }
 
     /** The median over the gaps of how far each gap's length swung after the start, px (see {@link LengthWaves}). */
     public double settledLengthSwingPx() {
-        return waves.medianSwingPx();
+        return value(GaitMeasure.GAP_SWING);
+    }
+
+    private LengthWaves waves() {
+        return ((GaitMeasure.Waves) tallies[GaitMeasure.GAP_SWING.ordinal()]).waves;
     }
 
     /**
@@ -403,12 +347,12 @@ public final class Gait {
      * swings to the next gap's at least one step, the same way for every pair (see {@link LengthWaves}).
      */
     public boolean lengthWaveTravels() {
-        return waves.travels();
+        return waves().travels();
     }
 
     /** The delays from each gap's swings to the next gap's, steps: positive runs tail to head. */
     public int[] lengthWaveLags() {
-        return waves.lags();
+        return waves().lags();
     }
 
     /** Whether the body has {@link #feet}. */
@@ -418,114 +362,59 @@ public final class Gait {
 
     /** Share of the settled steps with the tracked part (the torso) off the ground; 0 without feet. */
     public double settledTorsoUpShare() {
-        return feet.length == 0 || settledSteps == 0 ? 0 : (double) settledTorsoUpSteps / settledSteps;
+        return value(GaitMeasure.TORSO_UP_SHARE);
     }
 
     /** For each foot, the share of the settled steps it spent on the ground (within {@link #CLEARANCE_PX}). */
     public double[] settledFootOnShares() {
-        double[] shares = new double[feet.length];
-        for (int f = 0; f < feet.length; f++) {
-            shares[f] = settledSteps == 0 ? 0 : (double) settledFootOnSteps[f] / settledSteps;
-        }
-        return shares;
+        return values(GaitMeasure.FOOT_ON_SHARE);
     }
 
     /** For each foot, how often it left the ground after the start. */
     public int[] settledFootLiftOffs() {
-        return settledFootLiftOffs.clone();
+        double[] counts = values(GaitMeasure.FOOT_LIFT_OFFS);
+        int[] liftOffs = new int[counts.length];
+        for (int f = 0; f < counts.length; f++) {
+            liftOffs[f] = (int) counts[f];
+        }
+        return liftOffs;
     }
 
     /** Which feet step: on the ground and off it each {@link #FOOT_SHARE} of the settled steps, lifting off {@link #REPEATEDLY}. */
     public boolean[] steppingFeet() {
         double[] on = settledFootOnShares();
+        int[] liftOffs = settledFootLiftOffs();
         boolean[] stepping = new boolean[feet.length];
         for (int f = 0; f < feet.length; f++) {
-            stepping[f] = on[f] >= FOOT_SHARE && 1 - on[f] >= FOOT_SHARE && settledFootLiftOffs[f] >= REPEATEDLY;
+            stepping[f] = on[f] >= FOOT_SHARE && 1 - on[f] >= FOOT_SHARE && liftOffs[f] >= REPEATEDLY;
         }
         return stepping;
     }
 
     /** Share of the settled steps with some stepping foot on the ground and another off it; 0 with fewer than two. */
     public double settledAlternatingShare() {
-        boolean[] stepping = steppingFeet();
-        int mask = 0;
-        for (int f = 0; f < feet.length; f++) {
-            mask |= stepping[f] ? 1 << f : 0;
-        }
-        long alternating = 0;
-        for (int on = 0; on < settledStepsByFeetOn.length; on++) {
-            int steppingOn = on & mask;
-            if (steppingOn != 0 && steppingOn != mask) {
-                alternating += settledStepsByFeetOn[on];
-            }
-        }
-        return settledSteps == 0 ? 0 : (double) alternating / settledSteps;
+        return value(GaitMeasure.ALTERNATING_SHARE);
     }
 
     /** How often the whole body left the ground after the start; counted for legged bodies only. */
     public int settledTakeOffs() {
-        return settledTakeOffs;
-    }
-
-    /**
-     * Whether a legged body hopped, travel aside: in the air for {@link #HOPPING_AIRBORNE_SHARE}
-     * of the settled steps, taking off at least {@link #REPEATEDLY} times.
-     */
-    private boolean hops() {
-        return settledTakeOffs >= REPEATEDLY && settledAirborneShare() >= HOPPING_AIRBORNE_SHARE;
-    }
-
-    /**
-     * Whether a legged body walked, travel aside: its torso up for {@link #TORSO_UP_SHARE} of the
-     * settled steps, at least {@link #STEPPING_FEET} {@linkplain #steppingFeet stepping feet},
-     * and some of them on the ground while others are off for {@link #ALTERNATING_SHARE} of them.
-     */
-    private boolean walks() {
-        int stepping = 0;
-        for (boolean foot : steppingFeet()) {
-            stepping += foot ? 1 : 0;
-        }
-        return settledTorsoUpShare() >= TORSO_UP_SHARE && stepping >= STEPPING_FEET
-                && settledAlternatingShare() >= ALTERNATING_SHARE;
+        return (int) value(GaitMeasure.TAKE_OFFS);
     }
 
     /** How far the worm's centre moved to the right, in original pixels. */
     public double distancePx() {
-        return lastCentreX - firstCentreX;
+        return value(GaitMeasure.DISTANCE);
     }
 
-    /**
-     * "hop-rolling" (when a jump after the start lifted it at least {@link #HOP_HEIGHT_PX}) or
-     * "rolling" when it turned over at least once; otherwise, when it still travelled its own
-     * length forward: for a legged body "hopping" if the whole body was in the air again and
-     * again after the start ({@link #HOPPING_AIRBORNE_SHARE}, {@link #REPEATEDLY}), else
-     * "walking" if its feet stepped in turn with the torso up ({@link #TORSO_UP_SHARE},
-     * {@link #FOOT_SHARE}, {@link #STEPPING_FEET}, {@link #ALTERNATING_SHARE}); then, for
-     * any body, "peristaltic" if its joints change length and its gaps' lengths swung at least
-     * {@link #PERISTALTIC_SWING_PX} in a wave running the whole worm, else "crawling" (a legged
-     * body shuffling or dragging itself along); else "twitching" (spasmodic or stuck).
-     */
+    /** The gait of the first {@link GaitRule} that holds for the measures so far. */
     public String name() {
-        if (Math.abs(turns()) < ROLLING_TURNS) {
-            if (distancePx() < body.lengthPx()) {
-                return "twitching";
-            }
-            if (feet.length > 0 && hops()) {
-                return "hopping";
-            }
-            if (feet.length > 0 && walks()) {
-                return "walking";
-            }
-            return lengthsChange && settledLengthSwingPx() >= PERISTALTIC_SWING_PX && lengthWaveTravels()
-                    ? "peristaltic" : "crawling";
-        }
-        return settledHighestJumpPx >= HOP_HEIGHT_PX ? "hop-rolling" : "rolling";
+        return GaitRule.name(this);
     }
 
     @Override
     public String toString() {
         String text = String.format(java.util.Locale.ROOT, "%s (%.1f turns, airborne %.0f%% of the time, highest jump "
-                        + "%.0f px after step %d", name(), turns(), 100 * settledAirborneShare(), settledHighestJumpPx,
+                        + "%.0f px after step %d", name(), turns(), 100 * settledAirborneShare(), settledHighestJumpPx(),
                 SETTLING_STEPS);
         if (lengthsChange) {
             StringBuilder lags = new StringBuilder();
@@ -542,12 +431,12 @@ public final class Gait {
                         100 * on));
             }
             StringBuilder liftOffs = new StringBuilder();
-            for (int lifts : settledFootLiftOffs) {
+            for (int lifts : settledFootLiftOffs()) {
                 liftOffs.append(liftOffs.length() == 0 ? "" : " ").append(lifts);
             }
             text += String.format(java.util.Locale.ROOT, "; torso up %.0f%%, feet down %s, lift-offs %s, stepping feet "
                             + "alternate %.0f%%, %d take-offs", 100 * settledTorsoUpShare(), onShares, liftOffs,
-                    100 * settledAlternatingShare(), settledTakeOffs);
+                    100 * settledAlternatingShare(), settledTakeOffs());
         }
         return text + ")";
     }
