@@ -15,7 +15,8 @@ import net.geneticreanimation.creature.Pose;
  * A summary of how a body moved, from its pose at every step, to name its gait: the gaits the
  * original report describes, <em>rolling</em> (the body turns over and over) and
  * <em>hop-rolling</em> (rolling with jumps, the whole worm in the air for part of the time),
- * crawling and twitching, the peristaltic crawl of joints that change length, and for a body
+ * <em>leaping</em> (a body without feet taking off whole again and again, each flight some
+ * height), crawling and twitching, the peristaltic crawl of joints that change length, and for a body
  * with {@link #feet} <em>walking</em> (the feet step in turn, the torso up) and
  * <em>hopping</em> (the whole body leaves the ground again and again).
  *
@@ -101,6 +102,14 @@ public final class Gait {
      */
     public static final int REPEATEDLY = 5;
     /**
+     * How high a flight must lift the lowest part's centre above the ground ({@link
+     * Task#clearancePx}, the jump task's measure) to count as a leap, px. Set from a pilot of
+     * jump worms the study does not use (seeds 101-110, 50 generations).
+     */
+    public static final double LEAP_HEIGHT_PX = 20;
+    /** Leaps after the start that make a body without feet a leaper. Set from the same pilot. */
+    public static final int LEAPS = 1;
+    /**
      * Every gait's name, in the order reports count them; a broken simulation is {@link
      * Motion#FAILED}. Only a body with feet ({@link #feet}) can walk or hop. The rules' order ({@link GaitRule}).
      */
@@ -159,7 +168,7 @@ public final class Gait {
         this.lengthsChange = lengthsChange;
         this.feet = feet(start);
         this.ground = ground;
-        GaitMeasure.Of parts = new GaitMeasure.Of(body, feet, turningPart(start));
+        GaitMeasure.Of parts = new GaitMeasure.Of(body, feet, turningPart(start), ground);
         for (GaitMeasure measure : GaitMeasure.values()) {
             GaitMeasure.Tally tally = measure.tally(parts);
             tallies[measure.ordinal()] = tally;
@@ -399,6 +408,11 @@ public final class Gait {
     /** How often the whole body left the ground after the start; counted for legged bodies only. */
     public int settledTakeOffs() {
         return (int) value(GaitMeasure.TAKE_OFFS);
+    }
+
+    /** How often after the start a flight lifted the lowest part centre {@link #LEAP_HEIGHT_PX}. */
+    public int settledLeaps() {
+        return (int) value(GaitMeasure.LEAPS);
     }
 
     /** How far the worm's centre moved to the right, in original pixels. */

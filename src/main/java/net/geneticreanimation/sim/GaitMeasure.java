@@ -2,6 +2,9 @@ package net.geneticreanimation.sim;
 
 import java.util.function.ToDoubleFunction;
 import net.geneticreanimation.creature.BodyDefinition;
+import net.geneticreanimation.creature.Pose;
+import net.geneticreanimation.creature.SensedBody;
+import net.geneticreanimation.creature.Terrain;
 
 /**
  * What the gait analysis measures in a life, each declared once: what is taken from every step,
@@ -116,6 +119,17 @@ public enum GaitMeasure {
         Tally tally(Of body) {
             return new Count(step -> step.airborne() && !step.wasAirborne());
         }
+    },
+    /**
+     * Whole-body take-offs after the start whose flight lifted the lowest part's centre ({@link
+     * Task#clearancePx}, the jump task's measure) at least {@link Gait#LEAP_HEIGHT_PX} above the ground.
+     */
+    LEAPS("leaps", "count", Window.SETTLED, false, "how often the whole body left the ground and its lowest part"
+            + " centre rose Gait.LEAP_HEIGHT_PX") {
+        @Override
+        Tally tally(Of body) {
+            return new Leaps(body.ground());
+        }
     };
 
     /** Which steps a measure takes. */
@@ -170,7 +184,7 @@ public enum GaitMeasure {
     abstract Tally tally(Of body);
 
     /** The parts of a body the measures read. */
-    record Of(BodyDefinition body, int[] feet, int turningPart) {
+    record Of(BodyDefinition body, int[] feet, int turningPart, Terrain ground) {
     }
 
     /** What a measure accumulates, step by step; its values read at any time. Not thread-safe. */
@@ -412,6 +426,67 @@ public enum GaitMeasure {
                 }
             }
             return new double[] {steps == 0 ? 0 : (double) alternating / steps};
+        }
+    }
+
+    /** Flights (the whole body off the ground) in which the lowest part centre rose {@link Gait#LEAP_HEIGHT_PX}, each counted once. */
+    private static final class Leaps extends Tally {
+        private final Terrain ground;
+        private boolean counted;
+        private int leaps;
+
+        Leaps(Terrain ground) {
+            this.ground = ground;
+        }
+
+        @Override
+        void add(GaitStep step) {
+            if (!step.airborne() || !step.wasAirborne()) {
+                // Landed, or a new flight begins.
+                counted = false;
+            }
+            if (step.airborne() && !counted && Task.clearancePx(new OnGround(step.pose(), ground)) >= Gait.LEAP_HEIGHT_PX) {
+                leaps++;
+                counted = true;
+            }
+        }
+
+        @Override
+        double[] values(Gait gait) {
+            return new double[] {leaps};
+        }
+    }
+
+    /** A pose over its ground, as the tasks read a body. */
+    private record OnGround(Pose pose, Terrain ground) implements SensedBody {
+        @Override
+        public int parts() {
+            return pose.parts();
+        }
+
+        @Override
+        public double xPx(int i) {
+            return pose.x(i);
+        }
+
+        @Override
+        public double yPx(int i) {
+            return pose.y(i);
+        }
+
+        @Override
+        public double angle(int i) {
+            return pose.angle(i);
+        }
+
+        @Override
+        public boolean touchesGround(int i) {
+            return pose.touches(i);
+        }
+
+        @Override
+        public double groundYPx(double xPx) {
+            return ground.groundYPx(xPx);
         }
     }
 }

@@ -19,6 +19,11 @@ public enum GaitRule {
     HOP_ROLLING("hop-rolling", 10, false,
             gait -> gait.rolls() && gait.settledHighestJumpPx() >= Gait.HOP_HEIGHT_PX),
     /**
+     * A body without feet that is no roller taking off whole {@link Gait#LEAPS} times after the
+     * start, each flight lifting it {@link Gait#LEAP_HEIGHT_PX} (a body with feet that does so hops).
+     */
+    LEAPING("leaping", 25, false, gait -> !gait.legged() && gait.settledLeaps() >= Gait.LEAPS),
+    /**
      * Its torso up for {@link Gait#TORSO_UP_SHARE} of the settled steps, at least {@link
      * Gait#STEPPING_FEET} {@linkplain Gait#steppingFeet stepping feet}, and some of them on the
      * ground while others are off for {@link Gait#ALTERNATING_SHARE} of them.

@@ -92,7 +92,7 @@ class EvolveCommandTest {
         Path trace = dir.resolve("trace.csv");
         Result replay = run("replay", oneThread.resolve("best-2.txt").toString(), "--headless", "--trace", trace.toString());
         assertThat(replay.exitCode()).as(replay.err()).isZero();
-        assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|peristaltic|crawling|twitching) \\(");
+        assertThat(replay.out()).containsPattern("gait: (rolling|hop-rolling|leaping|peristaltic|crawling|twitching) \\(");
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines).hasSize(4001);
         assertThat(lines.get(0)).startsWith("step,fitness,x0,y0,angle0,").endsWith(",x4,y4,angle4,gap0,gap1,gap2,gap3,work_px");

@@ -276,7 +276,7 @@ class ExperimentCommandTest {
         assertThat(GeneticReanimation.run("experiment", file.toString(), "--out", worms.toString(), "--report")
                 .exitCode()).isZero();
         assertThat(Files.readAllLines(worms.resolve("summary.csv")).get(0))
-                .endsWith(",vargha_delaney_a,rolling,hop_rolling,peristaltic,crawling,twitching,failed");
+                .endsWith(",vargha_delaney_a,rolling,hop_rolling,leaping,peristaltic,crawling,twitching,failed");
 
         Path legged = Files.writeString(temp.resolve("legged.properties"), """
                 seeds = 1
@@ -297,9 +297,9 @@ class ExperimentCommandTest {
 
         assertThat(result.exitCode()).as(result.err()).isZero();
         assertThat(Files.readAllLines(out.resolve("summary.csv")).get(0))
-                .endsWith(",vargha_delaney_a,rolling,hop_rolling,walking,hopping,peristaltic,crawling,twitching,failed");
+                .endsWith(",vargha_delaney_a,rolling,hop_rolling,leaping,walking,hopping,peristaltic,crawling,twitching,failed");
         assertThat(Files.readString(out.resolve("report.md")))
-                .contains("| arm | rolling | hop-rolling | walking | hopping | peristaltic | crawling | twitching | failed |");
+                .contains("| arm | rolling | hop-rolling | leaping | walking | hopping | peristaltic | crawling | twitching | failed |");
     }
 
     @Test

@@ -48,7 +48,7 @@ class ReplayAllTest {
             assertThat(fields[5]).isIn(net.geneticreanimation.sim.Gait.NAMES.toArray());
         }
         assertThat(result.out()).contains("4 worms, 0 failed").contains("fitness median")
-                .contains("gaits rolling / hop-rolling / peristaltic / crawling / twitching / failed: ")
+                .contains("gaits rolling / hop-rolling / leaping / peristaltic / crawling / twitching / failed: ")
                 .contains("every recomputed fitness matches the recorded one exactly");
     }
 
@@ -108,7 +108,7 @@ class ReplayAllTest {
             assertThat(fields).hasSize(19);
             assertThat(fields[16]).as("feet").isEqualTo("2");
         }
-        assertThat(result.err()).contains("gaits rolling / hop-rolling / walking / hopping / peristaltic / crawling / "
+        assertThat(result.err()).contains("gaits rolling / hop-rolling / leaping / walking / hopping / peristaltic / crawling / "
                 + "twitching / failed: ");
     }
 }

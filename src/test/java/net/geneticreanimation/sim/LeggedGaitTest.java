@@ -203,7 +203,7 @@ class LeggedGaitTest {
             assertThat(Gait.feet(worm)).as("%d segments", segments).isEmpty();
             assertThat(Gait.turningPart(worm)).isEqualTo(segments / 2);
         }
-        assertThat(Gait.names(false)).containsExactly("rolling", "hop-rolling", "peristaltic", "crawling",
+        assertThat(Gait.names(false)).containsExactly("rolling", "hop-rolling", "leaping", "peristaltic", "crawling",
                 "twitching", "failed");
         assertThat(Gait.names(true)).isEqualTo(Gait.NAMES);
         assertThat(Gait.NAMES).containsSubsequence(Gait.names(false)).contains("walking", "hopping");
@@ -218,10 +218,10 @@ class LeggedGaitTest {
                 Optional.of(new Motion.Legs(1, 4, 4, 1, 0)));
 
         assertThat(MotionSummary.of(List.of(worm)).gaitNames())
-                .isEqualTo("rolling / hop-rolling / peristaltic / crawling / twitching / failed");
+                .isEqualTo("rolling / hop-rolling / leaping / peristaltic / crawling / twitching / failed");
         MotionSummary legged = MotionSummary.of(List.of(worm, walker));
         assertThat(legged.gaitNames())
-                .isEqualTo("rolling / hop-rolling / walking / hopping / peristaltic / crawling / twitching / failed");
-        assertThat(legged.gaitCounts()).isEqualTo("0 / 0 / 1 / 0 / 0 / 1 / 0 / 0");
+                .isEqualTo("rolling / hop-rolling / leaping / walking / hopping / peristaltic / crawling / twitching / failed");
+        assertThat(legged.gaitCounts()).isEqualTo("0 / 0 / 0 / 1 / 0 / 0 / 1 / 0 / 0");
     }
 }
