@@ -191,6 +191,17 @@ public final class TaskCostBench {
             return System.nanoTime() - start;
         }
 
+        /** The fitness a fresh tally of {@code task} gives the life played back: the life's own, if nothing is lost. */
+        double fitness(Task task, PhysicsSettings physics) {
+            at = 0;
+            Task.Tally tally = task.start(this, physics);
+            for (int s = 1; s < work.length; s++) {
+                at = s;
+                tally.step(this);
+            }
+            return tally.fitness(this, work[work.length - 1]);
+        }
+
         @Override
         public int parts() {
             return parts;
