@@ -92,7 +92,10 @@ class RecordingLifeTest {
                 fresh.simulate();
                 assertThat(track.available()).isEqualTo(fresh.available());
                 for (int step : new int[] {0, 1, 299, track.available() - 1}) {
-                    assertThat(track.frame(step)).usingRecursiveComparison().isEqualTo(fresh.frame(step));
+                    // Bit for bit, so a frame without a target (NaN) equals another.
+                    assertThat(track.frame(step)).usingRecursiveComparison()
+                            .withEqualsForType((a, b) -> Double.compare(a, b) == 0, Double.class)
+                            .isEqualTo(fresh.frame(step));
                 }
             }
         }
