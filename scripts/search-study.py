@@ -49,8 +49,10 @@ def distinct_gaits(path):
     with tempfile.NamedTemporaryFile(suffix='.csv', delete=False) as tmp:
         csv_path = tmp.name
     os.remove(csv_path)
-    subprocess.run(['java', '-jar', jar, 'replay', path, '--headless', '--all', '--csv', csv_path],
-                   check=True, stdout=subprocess.DEVNULL)
+    done = subprocess.run(['java', '-jar', jar, 'replay', path, '--headless', '--all', '--csv', csv_path],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if done.returncode != 0:  # a program that cannot replay this archive: no gaits
+        return None
     individuals = rows(csv_path)
     os.remove(csv_path)
     fittest = sorted(individuals, key=lambda r: -float(r['recorded_fitness']))[:5]
@@ -94,7 +96,7 @@ for arm in arms:
     qd = [float(v['qd']) for v in d.values() if v['qd']]
     print(f"| {arm} | {len(d)} | {iqr([v['best'] for v in d.values()])} | "
           f"{st.median(reached) if reached else '-'} ({len(reached)}/{len(d)}) | "
-          f"{st.median([v['gaits'] for v in d.values()])} | "
+          f"{st.median(g) if (g := [v['gaits'] for v in d.values() if v['gaits'] is not None]) else '-'} | "
           f"{f'{st.median(cov):.3f}' if cov else '-'} | {f'{st.median(qd):.0f}' if qd else '-'} |")
 tests = []
 for arm in arms[1:]:

@@ -132,7 +132,8 @@ public final class PopulationFile {
      */
     public static List<Entry> read(Path file, RunConfig config) throws InputFileException {
         Contents contents = readKeepingBytes(file, config);
-        TaskLine.check(file, contents.taskLine(), contents.task(), config.physics().task(), "the settings read with it");
+        TaskLine.check(file, contents.taskLine(), contents.taskStated(), contents.task(), config.physics().task(),
+                "the settings read with it");
         return contents.entries();
     }
 
@@ -142,8 +143,9 @@ public final class PopulationFile {
      *
      * @param task     the task its fitness is of ({@code distance} when it says none)
      * @param taskLine the line that says so, or where it would be
+     * @param taskStated whether the file has a task line (files of runs made before task lines have none)
      */
-    public record Contents(List<Entry> entries, byte[] bytes, Task task, int taskLine) {
+    public record Contents(List<Entry> entries, byte[] bytes, Task task, int taskLine, boolean taskStated) {
         public Contents {
             entries = List.copyOf(entries);
         }
@@ -174,7 +176,7 @@ public final class PopulationFile {
                 StandardCharsets.ISO_8859_1))) {
             Parser parser = new Parser(file, reader, genomeLength, bodyGenes, settings);
             List<Entry> entries = parser.parse();
-            return new Contents(entries, bytes, parser.task, parser.taskLine);
+            return new Contents(entries, bytes, parser.task, parser.taskLine, parser.taskStated);
         } catch (IOException e) {
             throw new InputFileException(file, 0, "cannot read: " + e.getMessage(), e);
         }
@@ -192,6 +194,7 @@ public final class PopulationFile {
         /** The task the file's fitness is of, and its line (where it would be if the file has none). */
         private Task task = Task.DISTANCE;
         private int taskLine;
+        private boolean taskStated;
 
         Parser(Path file, BufferedReader reader, int genomeLength, int bodyGenes, String settings) {
             this.file = file;
@@ -250,6 +253,7 @@ public final class PopulationFile {
 
         private void readTask(String line) throws InputFileException {
             taskLine = lineNumber;
+            taskStated = true;
             task = TaskLine.parse(file, lineNumber, line.substring(1).strip());
         }
 

@@ -100,7 +100,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
             settings = new Settings(config, settings.source() + ", task " + contents.task().key() + " as the file says",
                     true);
         }
-        TaskLine.check(file, contents.taskLine(), contents.task(), settings.config().physics().task(),
+        TaskLine.check(file, contents.taskLine(), contents.taskStated(), contents.task(), settings.config().physics().task(),
                 "the settings read with it (" + settings.source() + ")");
         return settings;
     }

@@ -153,7 +153,7 @@ public final class StatsFile {
             throw new InputFileException(file, first + 1, "expected the header '" + HEADER + "'");
         }
         if (task != null) {
-            TaskLine.check(file, 1, found, task, "the run's settings (" + RunFolder.SETTINGS + ")");
+            TaskLine.check(file, 1, first == 1, found, task, "the run's settings (" + RunFolder.SETTINGS + ")");
         }
         List<String> data = lines.subList(first + 1, lines.size());
         if (data.size() > maxGenerations) {

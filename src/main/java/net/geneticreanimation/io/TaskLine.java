@@ -8,7 +8,9 @@ import net.geneticreanimation.sim.Task;
  * The comment line by which {@code stats.csv} and the population files say which task their
  * fitness is of, and in what unit: {@code task jump, fitness in px} after the file's comment
  * mark. Written only for a task other than {@link Task#DISTANCE}, so the original's files and
- * a default run's keep their bytes; a file without it is of {@code distance}. Stateless.
+ * a default run's keep their bytes. A file without it is of the task of the settings read with
+ * it: of {@code distance} for files of runs made before tasks existed (their settings name none)
+ * and of the run's own task for runs made before the line was written. Stateless.
  */
 public final class TaskLine {
     /** The word that opens the line's text. */
@@ -53,10 +55,12 @@ public final class TaskLine {
      * {@code expected}: a fitness of one task read as another's would be compared, plotted or
      * continued in the wrong unit.
      *
-     * @param line the file's task line, or the line where it would be (a file of {@code distance} has none)
+     * @param line   the file's task line, or the line where it would be (a file of {@code distance} has none)
+     * @param stated whether the file has the line: a file without one is taken to be of {@code expected}
      */
-    static void check(Path file, int line, Task found, Task expected, String settings) throws InputFileException {
-        if (found != expected) {
+    static void check(Path file, int line, boolean stated, Task found, Task expected, String settings)
+            throws InputFileException {
+        if (stated && found != expected) {
             throw new InputFileException(file, line, "holds fitness of task " + found.key() + " (" + found.unit()
                     + "), but " + settings + " are of task " + expected.key() + " (" + expected.unit() + ")");
         }

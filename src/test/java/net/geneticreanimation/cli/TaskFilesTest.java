@@ -56,6 +56,30 @@ class TaskFilesTest {
     }
 
     @Test
+    void aRunMadeBeforeTaskLinesReadsAsItsSettingsTask() throws Exception {
+        Path run = SMALL.and("--task", "jump").into(temp.resolve("before"));
+        try (var files = Files.list(run)) {
+            for (Path file : files.filter(f -> f.toString().endsWith(".txt") || f.toString().endsWith(".csv")).toList()) {
+                List<String> lines = Files.readAllLines(file);
+                Files.write(file, lines.stream().filter(l -> !l.matches("#\\s+task jump, fitness in px")).toList());
+            }
+        }
+        assertThat(Files.readString(run.resolve("stats.csv"))).doesNotContain("task");
+
+        GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve("best-1.txt").toString(),
+                "--headless", "--check");
+        assertThat(replay.exitCode()).as(replay.err()).isZero();
+        assertThat(replay.out()).contains("task: jump (px)").contains("exact match");
+        Files.delete(run.resolve("best-1.txt"));
+        Files.delete(run.resolve("generation-1.txt"));
+        List<String> stats = Files.readAllLines(run.resolve("stats.csv"));
+        Files.write(run.resolve("stats.csv"), stats.subList(0, stats.size() - 1));
+        GeneticReanimation.Result resume = GeneticReanimation.run("evolve", "--resume", run.toString());
+        assertThat(resume.exitCode()).as(resume.err()).isZero();
+        assertThat(Files.readAllLines(run.resolve("best-1.txt")).get(3)).isEqualTo("#   task jump, fitness in px");
+    }
+
+    @Test
     void aGenomeFileReadWithTheBuiltInDefaultsTakesItsOwnTaskAndReplaysExactly() throws Exception {
         Path run = SMALL.and("--task", "jump", "--lifespan", "4000", "--generations", "1").into(temp.resolve("jump"));
         Path alone = Files.createDirectories(temp.resolve("alone")).resolve("leaper.txt");
