@@ -21,7 +21,8 @@ import net.geneticreanimation.brain.BrainLayout;
  *                  {@link #expressedIn}
  */
 public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint, boolean evolvesBody) {
-    public static final Blueprint ORIGINAL = new Blueprint(BodyDefinition.WORM, Sensors.ORIGINAL, 1);
+    public static final Blueprint ORIGINAL = new Blueprint(BodyDefinition.WORM, Sensors.ORIGINAL, 1, JointKind.ORIGINAL,
+            false);
 
     public Blueprint {
         Objects.requireNonNull(body, "body");
@@ -30,14 +31,14 @@ public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, Joi
         brainOf(body, sensors, freeNodes, joint);
     }
 
-    /** A blueprint of a fixed body. */
-    public Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint) {
-        this(body, sensors, freeNodes, joint, false);
+    /** A builder that starts from the original's blueprint ({@link #ORIGINAL}): set only what differs. */
+    public static Builder builder() {
+        return new Builder(ORIGINAL);
     }
 
-    /** A blueprint whose joints are the original's rod and spring (unless the body says otherwise). */
-    public Blueprint(BodyDefinition body, Sensors sensors, int freeNodes) {
-        this(body, sensors, freeNodes, JointKind.ORIGINAL);
+    /** A builder that starts from this blueprint. */
+    public Builder toBuilder() {
+        return new Builder(this);
     }
 
     /** This blueprint with the run's joint {@code kind}. */
@@ -128,5 +129,56 @@ public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, Joi
     /** The number of genes a genome for these creatures has: the weights, then any body genes. */
     public int genomeLength() {
         return brain().genomeLength() + bodyGenes();
+    }
+
+    /**
+     * A blueprint by name, one component at a time, the others as they started; {@link #build}
+     * checks them. Not thread-safe: a builder belongs to the code that fills it.
+     */
+    public static final class Builder {
+        private BodyDefinition body;
+        private Sensors sensors;
+        private int freeNodes;
+        private JointKind joint;
+        private boolean evolvesBody;
+
+        private Builder(Blueprint from) {
+            body = from.body;
+            sensors = from.sensors;
+            freeNodes = from.freeNodes;
+            joint = from.joint;
+            evolvesBody = from.evolvesBody;
+        }
+
+        public Builder body(BodyDefinition value) {
+            body = value;
+            return this;
+        }
+
+        public Builder sensors(Sensors value) {
+            sensors = value;
+            return this;
+        }
+
+        public Builder freeNodes(int value) {
+            freeNodes = value;
+            return this;
+        }
+
+        /** The run's joint: the drive of every joint the body does not give one of its own. */
+        public Builder joint(JointKind value) {
+            joint = value;
+            return this;
+        }
+
+        public Builder evolvesBody(boolean value) {
+            evolvesBody = value;
+            return this;
+        }
+
+        /** The blueprint, checked: an {@link IllegalArgumentException} names the first problem. */
+        public Blueprint build() {
+            return new Blueprint(body, sensors, freeNodes, joint, evolvesBody);
+        }
     }
 }

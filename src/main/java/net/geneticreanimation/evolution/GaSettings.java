@@ -24,27 +24,14 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
     public static final double MAX_CMA_SIGMA = 2.0;
     /** The Gaussian mutation's default step. */
     public static final double DEFAULT_MUTATION_SIGMA = 0.1;
+    public static final int MIN_POPULATION = 2;
     /**
      * The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1;
-     * tournament selection, one-point crossover, uniform mutation.
+     * tournament selection, one-point crossover, uniform mutation; the genetic algorithm.
      */
-    public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1);
+    public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT,
+            CrossoverKind.ONE_POINT, MutationKind.UNIFORM, DEFAULT_MUTATION_SIGMA, Algorithm.GA, DEFAULT_CMA_SIGMA);
 
-    /** The original's operators with these numbers. */
-    public GaSettings(int populationSize, double crossoverRate, double mutationRate, int tournamentSize,
-                      int eliteCount) {
-        this(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, SelectionKind.TOURNAMENT,
-                CrossoverKind.ONE_POINT, MutationKind.UNIFORM, DEFAULT_MUTATION_SIGMA);
-    }
-
-    /** The genetic algorithm with these numbers and operators. */
-    public GaSettings(int populationSize, double crossoverRate, double mutationRate, int tournamentSize,
-                      int eliteCount, SelectionKind selection, CrossoverKind crossover, MutationKind mutation,
-                      double mutationSigma) {
-        this(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, selection, crossover, mutation,
-                mutationSigma, Algorithm.GA, DEFAULT_CMA_SIGMA);
-    }
-    public static final int MIN_POPULATION = 2;
     /** More than any population a tournament is drawn from in practice; settings are refused above it. */
     public static final int MAX_TOURNAMENT_SIZE = 1000;
 
@@ -84,8 +71,110 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
 
     /** These settings with another population size (and the elite cut to fit it). */
     public GaSettings withPopulation(int size) {
-        return new GaSettings(size, crossoverRate, mutationRate, tournamentSize, Math.min(eliteCount, size),
-                selection, crossover, mutation, mutationSigma, algorithm, cmaSigma);
+        return toBuilder().populationSize(size).eliteCount(Math.min(eliteCount, size)).build();
+    }
+
+    /** A builder that starts from the original's defaults ({@link #ORIGINAL}): set only what differs. */
+    public static Builder builder() {
+        return new Builder(ORIGINAL);
+    }
+
+    /** A builder that starts from these settings. */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
+    /**
+     * GA settings by name, one component at a time, the others as they started; {@link #build}
+     * checks them all. Not thread-safe: a builder belongs to the code that fills it.
+     */
+    public static final class Builder {
+        private int populationSize;
+        private double crossoverRate;
+        private double mutationRate;
+        private int tournamentSize;
+        private int eliteCount;
+        private SelectionKind selection;
+        private CrossoverKind crossover;
+        private MutationKind mutation;
+        private double mutationSigma;
+        private Algorithm algorithm;
+        private double cmaSigma;
+
+        private Builder(GaSettings from) {
+            populationSize = from.populationSize;
+            crossoverRate = from.crossoverRate;
+            mutationRate = from.mutationRate;
+            tournamentSize = from.tournamentSize;
+            eliteCount = from.eliteCount;
+            selection = from.selection;
+            crossover = from.crossover;
+            mutation = from.mutation;
+            mutationSigma = from.mutationSigma;
+            algorithm = from.algorithm;
+            cmaSigma = from.cmaSigma;
+        }
+
+        public Builder populationSize(int value) {
+            populationSize = value;
+            return this;
+        }
+
+        public Builder crossoverRate(double value) {
+            crossoverRate = value;
+            return this;
+        }
+
+        public Builder mutationRate(double value) {
+            mutationRate = value;
+            return this;
+        }
+
+        public Builder tournamentSize(int value) {
+            tournamentSize = value;
+            return this;
+        }
+
+        public Builder eliteCount(int value) {
+            eliteCount = value;
+            return this;
+        }
+
+        public Builder selection(SelectionKind value) {
+            selection = value;
+            return this;
+        }
+
+        public Builder crossover(CrossoverKind value) {
+            crossover = value;
+            return this;
+        }
+
+        public Builder mutation(MutationKind value) {
+            mutation = value;
+            return this;
+        }
+
+        public Builder mutationSigma(double value) {
+            mutationSigma = value;
+            return this;
+        }
+
+        public Builder algorithm(Algorithm value) {
+            algorithm = value;
+            return this;
+        }
+
+        public Builder cmaSigma(double value) {
+            cmaSigma = value;
+            return this;
+        }
+
+        /** The settings, checked: an {@link IllegalArgumentException} names the first problem. */
+        public GaSettings build() {
+            return new GaSettings(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, selection,
+                    crossover, mutation, mutationSigma, algorithm, cmaSigma);
+        }
     }
 
     private static void requireRate(String name, double rate) {

@@ -40,6 +40,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         Objects.requireNonNull(ga, "ga");
         Objects.requireNonNull(physics, "physics");
         Objects.requireNonNull(blueprint, "blueprint");
+        net.geneticreanimation.sim.Arena.requireSameJoint(blueprint, physics);
         if (generations < 1 || generations > MAX_GENERATIONS) {
             throw new IllegalArgumentException("generations must be in 1.." + MAX_GENERATIONS + ", was " + generations);
         }
@@ -78,27 +79,27 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         for (Setting<?> setting : Setting.values()) {
             setting.parseInto(values.get(setting), draft);
         }
-        if (draft.elite > draft.population) {
+        int population = Setting.POPULATION.parse(values.get(Setting.POPULATION));
+        int elite = Setting.ELITE.parse(values.get(Setting.ELITE));
+        if (elite > population) {
             throw new InvalidSettingException(blamed(values, Setting.ELITE, Setting.POPULATION),
-                    Setting.ELITE.key() + " must be in 0.." + draft.population + ", was " + draft.elite);
+                    Setting.ELITE.key() + " must be in 0.." + population + ", was " + elite);
         }
-        String sigmaProblem = MutationKind.sigmaProblem(draft.mutationSigma);
+        String sigmaProblem = MutationKind.sigmaProblem(Setting.MUTATION_SIGMA.parse(values.get(Setting.MUTATION_SIGMA)));
         if (sigmaProblem != null) {
             throw new InvalidSettingException(values.get(Setting.MUTATION_SIGMA).origin(),
                     Setting.MUTATION_SIGMA.key() + " " + sigmaProblem);
         }
-        String cmaSigmaProblem = GaSettings.cmaSigmaProblem(draft.cmaSigma);
+        String cmaSigmaProblem = GaSettings.cmaSigmaProblem(Setting.CMA_ES_SIGMA.parse(values.get(Setting.CMA_ES_SIGMA)));
         if (cmaSigmaProblem != null) {
             throw new InvalidSettingException(values.get(Setting.CMA_ES_SIGMA).origin(),
                     Setting.CMA_ES_SIGMA.key() + " " + cmaSigmaProblem);
         }
         checkJointStrength(values);
-        GaSettings ga = new GaSettings(draft.population, draft.crossoverRate, draft.mutationRate, draft.tournamentSize,
-                draft.elite, draft.selection.value(), draft.crossover.value(), draft.mutation.value(),
-                draft.mutationSigma, draft.algorithm.value(), draft.cmaSigma);
+        GaSettings ga = draft.ga.build();
         PhysicsSettings physics = taskChecked(draft.physics.build(), values);
-        Blueprint blueprint = new Blueprint(body(draft, values), new Sensors(draft.inputs, draft.sinePeriod),
-                draft.freeNodes, physics.joint(), draft.evolveBody);
+        Blueprint blueprint = draft.blueprint.body(body(draft, values))
+                .sensors(new Sensors(draft.inputs, draft.sinePeriod)).joint(physics.joint()).build();
         checkOriginalJointOnLightParts(blueprint, physics, blamed(values, Setting.JOINT_STRENGTH, Setting.BODY,
                 Setting.JOINT, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY));
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
@@ -167,24 +168,13 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         int generations;
         long seed;
         int lifespan;
-        int population;
-        double crossoverRate;
-        double mutationRate;
-        int tournamentSize;
-        int elite;
-        Choice<SelectionKind> selection;
-        Choice<CrossoverKind> crossover;
-        Choice<MutationKind> mutation;
-        double mutationSigma;
-        Choice<Algorithm> algorithm;
-        double cmaSigma;
+        final GaSettings.Builder ga = GaSettings.builder();
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
-        boolean evolveBody;
         int segments;
         List<SensorKind> inputs;
         int sinePeriod;
-        int freeNodes;
+        final Blueprint.Builder blueprint = Blueprint.builder();
     }
 
     /**

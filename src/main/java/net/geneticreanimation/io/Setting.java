@@ -64,23 +64,23 @@ public final class Setting<T> implements Keyed {
             (d, v) -> d.generations = v);
     public static final Setting<Integer> POPULATION = new Setting<>("population", Group.GA,
             new SettingType.Whole(GaSettings.MIN_POPULATION, PopulationFile.MAX_POPULATION), "10", "N", true,
-            "Individuals per generation.", c -> c.ga().populationSize(), (d, v) -> d.population = v);
+            "Individuals per generation.", c -> c.ga().populationSize(), (d, v) -> d.ga.populationSize(v));
     public static final Setting<Double> CROSSOVER_RATE = new Setting<>("crossover-rate", Group.GA,
             new SettingType.Decimal(0, 1), "0.7", "RATE", true,
             "Share of each new generation made by crossover.", c -> c.ga().crossoverRate(),
-            (d, v) -> d.crossoverRate = v);
+            (d, v) -> d.ga.crossoverRate(v));
     public static final Setting<Double> MUTATION_RATE = new Setting<>("mutation-rate", Group.GA,
             new SettingType.Decimal(0, 1), "0.01", "RATE", true,
             "Probability that one weight is replaced by a new random one.", c -> c.ga().mutationRate(),
-            (d, v) -> d.mutationRate = v);
+            (d, v) -> d.ga.mutationRate(v));
     public static final Setting<Integer> TOURNAMENT_SIZE = new Setting<>("tournament-size", Group.GA,
             new SettingType.Whole(1, GaSettings.MAX_TOURNAMENT_SIZE), "3", "N", false,
             "Individuals drawn (with replacement) per tournament.", c -> c.ga().tournamentSize(),
-            (d, v) -> d.tournamentSize = v);
+            (d, v) -> d.ga.tournamentSize(v));
     public static final Setting<Integer> ELITE = new Setting<>("elite", Group.GA,
             new SettingType.Whole(0, PopulationFile.MAX_POPULATION), "1", "N", false,
             "Fittest individuals copied unchanged into the next generation, at most the population.",
-            c -> c.ga().eliteCount(), (d, v) -> d.elite = v);
+            c -> c.ga().eliteCount(), (d, v) -> d.ga.eliteCount(v));
     public static final Setting<Long> SEED = new Setting<>("seed", Group.GA, new SettingType.Seed(), "1", "SEED", true,
             "Seed of the run's single random source: the same seed gives the same run, bit for bit.", RunConfig::seed,
             (d, v) -> d.seed = v);
@@ -196,7 +196,7 @@ public final class Setting<T> implements Keyed {
             "Evolve the body with the brain: each genome carries, after the weights, a width and a height gene "
             + "per part and a place gene per joint, which make its own body from the body above (each side from "
             + "half to one and a half times the start). See docs/evolving-bodies.md.",
-            c -> c.blueprint().evolvesBody(), (d, v) -> d.evolveBody = v, "false");
+            c -> c.blueprint().evolvesBody(), (d, v) -> d.blueprint.evolvesBody(v), "false");
     public static final Setting<List<SensorKind>> INPUTS = new Setting<>("inputs", Group.BODY,
             SettingType.Named.listOf(SensorKind.ALL), "height", "LIST", true,
             "What the brain senses each step, fed to its first nodes in this order: " + SensorKind.described()
@@ -211,47 +211,47 @@ public final class Setting<T> implements Keyed {
             new SettingType.Whole(0, BrainLayout.MAX_FREE_NODES), "1", "N", true,
             "Brain nodes beyond those the inputs and joints need (nodes = max(inputs, joints) + free-nodes; the "
             + "original's 1 gives its 5 nodes). Every node connects to every node.",
-            c -> c.blueprint().freeNodes(), (d, v) -> d.freeNodes = v, "1");
+            c -> c.blueprint().freeNodes(), (d, v) -> d.blueprint.freeNodes(v), "1");
 
     /** Runs from before the setting existed all used the original's tournament. */
     public static final Setting<Choice<SelectionKind>> SELECTION = new Setting<>("selection", Group.SEARCH,
             SettingType.Named.one(Choice.all(SelectionKind.values(), SelectionKind::key)), "tournament", "KIND", false,
             "How parents (and the copies that fill up a generation) are picked: "
             + Keyed.described(Choice.all(SelectionKind.values(), SelectionKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().selection(), SelectionKind::key), (d, v) -> d.selection = v,
+            " or ") + ".", c -> Choice.of(c.ga().selection(), SelectionKind::key), (d, v) -> d.ga.selection(v.value()),
             "tournament");
     /** Runs from before the setting existed all used the original's one cut. */
     public static final Setting<Choice<CrossoverKind>> CROSSOVER = new Setting<>("crossover", Group.SEARCH,
             SettingType.Named.one(Choice.all(CrossoverKind.values(), CrossoverKind::key)), "one-point", "KIND", false,
             "How two parents make a child: "
             + Keyed.described(Choice.all(CrossoverKind.values(), CrossoverKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().crossover(), CrossoverKind::key), (d, v) -> d.crossover = v,
+            " or ") + ".", c -> Choice.of(c.ga().crossover(), CrossoverKind::key), (d, v) -> d.ga.crossover(v.value()),
             "one-point");
     /** Runs from before the setting existed all used the original's uniform reset. */
     public static final Setting<Choice<MutationKind>> MUTATION = new Setting<>("mutation", Group.SEARCH,
             SettingType.Named.one(Choice.all(MutationKind.values(), MutationKind::key)), "uniform", "KIND", false,
             "How a weight that mutation-rate picks changes: "
             + Keyed.described(Choice.all(MutationKind.values(), MutationKind::key), c -> c.value().description(),
-            " or ") + ".", c -> Choice.of(c.ga().mutation(), MutationKind::key), (d, v) -> d.mutation = v,
+            " or ") + ".", c -> Choice.of(c.ga().mutation(), MutationKind::key), (d, v) -> d.ga.mutation(v.value()),
             "uniform");
     /** Every run before the setting existed mutated uniformly, which does not read it. */
     public static final Setting<Double> MUTATION_SIGMA = new Setting<>("mutation-sigma", Group.SEARCH,
             new SettingType.Decimal(0, MutationKind.MAX_SIGMA), Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA),
             "SIGMA", false, "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.",
-            c -> c.ga().mutationSigma(), (d, v) -> d.mutationSigma = v,
+            c -> c.ga().mutationSigma(), (d, v) -> d.ga.mutationSigma(v),
             Double.toString(GaSettings.DEFAULT_MUTATION_SIGMA));
     /** Runs from before the setting existed all used the original's genetic algorithm. */
     public static final Setting<Choice<Algorithm>> ALGORITHM = new Setting<>("algorithm", Group.SEARCH,
             SettingType.Named.one(Choice.all(Algorithm.values(), Algorithm::key)), "ga", "NAME", false,
             "The search that breeds each generation: "
             + Keyed.described(Choice.all(Algorithm.values(), Algorithm::key), c -> c.value().description(), " or ")
-            + ". See docs/search.md.", c -> Choice.of(c.ga().algorithm(), Algorithm::key), (d, v) -> d.algorithm = v,
+            + ". See docs/search.md.", c -> Choice.of(c.ga().algorithm(), Algorithm::key), (d, v) -> d.ga.algorithm(v.value()),
             "ga");
     /** Every run before the setting existed used the GA, which does not read it. */
     public static final Setting<Double> CMA_ES_SIGMA = new Setting<>("cma-es-sigma", Group.SEARCH,
             new SettingType.Decimal(0, GaSettings.MAX_CMA_SIGMA), Double.toString(GaSettings.DEFAULT_CMA_SIGMA),
             "SIGMA", false, "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.",
-            c -> c.ga().cmaSigma(), (d, v) -> d.cmaSigma = v, Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
+            c -> c.ga().cmaSigma(), (d, v) -> d.ga.cmaSigma(v), Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
 
     private static final List<Setting<?>> ALL = Collections.unmodifiableList(DECLARED);
 

@@ -83,10 +83,22 @@ public final class Arena {
         if (animal != null) {
             throw new IllegalStateException("the arena already holds an animal");
         }
+        requireSameJoint(blueprint, settings);
         Habitat habitat = settings.habitat();
         animal = new Animal(world, blueprint, settings.scale(), settings.drive(), settings::drive, settings.surface(),
                 settings.bristles(), habitat.terrain(), habitat.medium(), habitat.drag());
         return animal;
+    }
+
+    /**
+     * Refuses a blueprint whose run joint is not the settings': the blueprint's joint gives the
+     * brain its outputs and the drawing, the settings' builds the drives, and the two must be one.
+     */
+    public static void requireSameJoint(Blueprint blueprint, PhysicsSettings settings) {
+        if (blueprint.joint() != settings.joint()) {
+            throw new IllegalArgumentException("the blueprint's joint is " + blueprint.joint().key()
+                    + " but the physics' joint is " + settings.joint().key() + ": they must be the same");
+        }
     }
 
     /** The settings this arena was built with. */

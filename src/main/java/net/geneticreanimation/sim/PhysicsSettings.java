@@ -133,7 +133,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         }
     }
 
-    /** A builder with every drive parameter at its default and nothing else set: set every component. */
+    /** A builder that starts from the built-in defaults (the original's world): set only what differs. */
     public static Builder builder() {
         return new Builder();
     }
@@ -213,22 +213,23 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     }
 
     /**
-     * Physics settings by name, one component at a time; {@link #build} checks them all.
+     * Physics settings by name, one component at a time, the others as they started;
+     * {@link #build} checks them all.
      * Not thread-safe: a builder belongs to the code that fills it.
      */
     public static final class Builder {
-        private double metresPerPixel;
-        private double timeStep;
-        private int velocityIterations;
-        private int positionIterations;
-        private double gravity;
-        private double friction;
-        private JointKind joint;
+        private double metresPerPixel = 0.02;
+        private double timeStep = 1.0 / 60;
+        private int velocityIterations = 20;
+        private int positionIterations = 10;
+        private double gravity = ORIGINAL_GRAVITY;
+        private double friction = 0.2;
+        private JointKind joint = JointKind.ORIGINAL;
         private DriveSettings drives = DriveSettings.defaults();
         private boolean continuousCollision;
-        private ModelVersion model;
-        private double setae;
-        private double jointStrength;
+        private ModelVersion model = ModelVersion.NEWEST;
+        private double setae = 1;
+        private double jointStrength = 1;
         private boolean strengthScalesWithGravity;
         private double restitution;
         private Habitat habitat = Habitat.ORIGINAL;

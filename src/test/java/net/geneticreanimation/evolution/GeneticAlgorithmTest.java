@@ -30,7 +30,7 @@ class GeneticAlgorithmTest {
 
     @Test
     void eliteIsTheFittestWithItsScoreAndIsNeverMutated() {
-        GaSettings everythingMutates = new GaSettings(10, 0.7, 1.0, 3, 1);
+        GaSettings everythingMutates = GaSettings.builder().mutationRate(1.0).build();
         Generation parents = ranked(10);
         Offspring offspring = new GeneticAlgorithm(everythingMutates).breed(parents, new SplittableRandom(2));
         assertThat(offspring.elite()).containsExactly(parents.individuals().get(9));
@@ -47,7 +47,8 @@ class GeneticAlgorithmTest {
         for (SelectionKind selection : SelectionKind.values()) {
             for (CrossoverKind crossover : CrossoverKind.values()) {
                 for (MutationKind mutation : MutationKind.values()) {
-                    GaSettings settings = new GaSettings(10, 0.7, 0.2, 3, 1, selection, crossover, mutation, 0.3);
+                    GaSettings settings = GaSettings.builder().mutationRate(0.2).selection(selection)
+                            .crossover(crossover).mutation(mutation).mutationSigma(0.3).build();
                     Offspring once = new GeneticAlgorithm(settings).breed(parents, new SplittableRandom(4));
                     Offspring again = new GeneticAlgorithm(settings).breed(parents, new SplittableRandom(4));
                     assertThat(once).isEqualTo(again);
@@ -60,7 +61,7 @@ class GeneticAlgorithmTest {
 
     @Test
     void theDefaultOperatorsAreTheOriginals() {
-        GaSettings original = new GaSettings(10, 0.7, 0.01, 3, 1);
+        GaSettings original = GaSettings.builder().build();
         assertThat(original).isEqualTo(GaSettings.ORIGINAL);
         assertThat(original.selection()).isEqualTo(SelectionKind.TOURNAMENT);
         assertThat(original.crossover()).isEqualTo(CrossoverKind.ONE_POINT);
@@ -69,7 +70,7 @@ class GeneticAlgorithmTest {
 
     @Test
     void withoutCrossoverOrMutationNewcomersAreCopiesOfParents() {
-        GaSettings copiesOnly = new GaSettings(10, 0.0, 0.0, 3, 1);
+        GaSettings copiesOnly = GaSettings.builder().crossoverRate(0.0).mutationRate(0.0).build();
         Generation parents = ranked(10);
         List<Genome> parentGenomes = parents.individuals().stream().map(Individual::genome).toList();
         Offspring offspring = new GeneticAlgorithm(copiesOnly).breed(parents, new SplittableRandom(3));

@@ -74,7 +74,7 @@ class MutationKindTest {
         assertThat(MutationKind.sigmaProblem(0.1)).isNull();
         assertThatThrownBy(() -> MutationKind.GAUSSIAN.mutate(parent, 0.1, 0, new SplittableRandom(1)))
                 .isInstanceOf(IllegalArgumentException.class);
-        assertThatThrownBy(() -> new GaSettings(10, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT,
-                CrossoverKind.ONE_POINT, MutationKind.GAUSSIAN, 0)).isInstanceOf(IllegalArgumentException.class);
+        assertThatThrownBy(() -> GaSettings.builder().mutation(MutationKind.GAUSSIAN)
+                .mutationSigma(0).build()).isInstanceOf(IllegalArgumentException.class);
     }
 }

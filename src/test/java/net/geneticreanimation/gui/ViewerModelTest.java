@@ -36,7 +36,7 @@ class ViewerModelTest {
     static void evolveTwoRuns() throws Exception {
         RunConfig small = SmallRuns.config(3, 4, 150, 11);
         five = RunHistory.read(SmallRuns.run(small, runs.resolve("five")));
-        RunConfig longer = new RunConfig(3, 12, 150, small.ga(), small.physics(), new net.geneticreanimation.creature.Blueprint(net.geneticreanimation.creature.BodyDefinition.chain(7), small.blueprint().sensors(), small.blueprint().freeNodes()));
+        RunConfig longer = new RunConfig(3, 12, 150, small.ga(), small.physics(), small.blueprint().withBody(net.geneticreanimation.creature.BodyDefinition.chain(7)));
         seven = RunHistory.read(SmallRuns.run(longer, runs.resolve("seven")));
         genomeFile = runs.resolve("seven").resolve("best-2.txt");
     }

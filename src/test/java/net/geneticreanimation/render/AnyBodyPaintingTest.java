@@ -159,7 +159,7 @@ class AnyBodyPaintingTest {
 
     @Test
     void aMixedBodysNodesAreNamedByItsJointsAndTheirDrives() {
-        NodeRoles roles = NodeRoles.of(new Blueprint(THREE, Sensors.ORIGINAL, 1, JointKind.ORIGINAL));
+        NodeRoles roles = NodeRoles.of(Blueprint.builder().body(THREE).build());
 
         // Heights at the two joints in; the neck's two muscles, then the hip's servo out; one free node.
         assertThat(roles.nodes()).isEqualTo(4);
@@ -175,7 +175,7 @@ class AnyBodyPaintingTest {
 
     @Test
     void theRingOfAHoveredNodesJointIsAtThatJoint() {
-        NodeRoles roles = NodeRoles.of(new Blueprint(THREE, Sensors.ORIGINAL, 1, JointKind.ORIGINAL));
+        NodeRoles roles = NodeRoles.of(Blueprint.builder().body(THREE).build());
         BufferedImage image = new BufferedImage(800, 250, BufferedImage.TYPE_INT_RGB);
         java.awt.Graphics2D g = image.createGraphics();
         new WorldPainter().paint(g, 800, 250, turned(0), List.of(), 0, 0, roles.jointOf(2));

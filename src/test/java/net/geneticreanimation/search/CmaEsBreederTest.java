@@ -95,10 +95,8 @@ class CmaEsBreederTest {
 
     @Test
     void theBreederOfEachAlgorithmIsTheOneItNames() {
-        GaSettings ga = new GaSettings(8, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT, CrossoverKind.ONE_POINT,
-                MutationKind.UNIFORM, 0.1, Algorithm.GA, 0.3);
-        GaSettings cma = new GaSettings(8, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT, CrossoverKind.ONE_POINT,
-                MutationKind.UNIFORM, 0.1, Algorithm.CMA_ES, 0.3);
+        GaSettings ga = GaSettings.builder().populationSize(8).build();
+        GaSettings cma = GaSettings.builder().populationSize(8).algorithm(Algorithm.CMA_ES).build();
         assertThat(Breeders.of(ga, GENES, new Kept())).isInstanceOf(GeneticAlgorithm.class);
         assertThat(Breeders.of(cma, GENES, new Kept())).isInstanceOf(CmaEsBreeder.class);
         assertThat(cma.newcomersPerGeneration()).isEqualTo(8);

@@ -129,7 +129,7 @@ class BrokenPhysicsTest {
     void anEvolutionAtTheHardestCornerWritesNoNonFiniteNumber(@TempDir Path temp) throws Exception {
         PhysicsSettings physics = (PhysicsSettings) hardCorners().skip(1).findFirst().orElseThrow().get()[1];
         for (int lifespan : new int[] {1, 300}) {
-            RunConfig config = new RunConfig(4, 3, lifespan, new GaSettings(6, 0.7, 0.5, 3, 1), physics,
+            RunConfig config = new RunConfig(4, 3, lifespan, GaSettings.builder().populationSize(6).mutationRate(0.5).build(), physics,
                     Blueprint.ORIGINAL.forJoint(physics.joint()));
             Path folder = temp.resolve("life-" + lifespan);
             new EvolutionRun(RunStart.fresh(config, RunFolder.create(folder, config, "test")), 2).evolve(
@@ -213,8 +213,8 @@ class BrokenPhysicsTest {
      */
     @Test
     void aSnakeWhoseMuscleRopesGoSlackLivesItsWholeLife() {
-        Blueprint snake = new Blueprint(BodyFile.shipped("snake-12").withEveryDrive(JointKind.MUSCLE),
-                Sensors.ORIGINAL, 1, JointKind.MUSCLE);
+        Blueprint snake = Blueprint.builder().body(BodyFile.shipped("snake-12").withEveryDrive(JointKind.MUSCLE))
+                .joint(JointKind.MUSCLE).build();
         PhysicsSettings corner = DEFAULTS.toBuilder().metresPerPixel(PhysicsSettings.MIN_METRES_PER_PIXEL)
                 .timeStep(PhysicsSettings.MAX_TIME_STEP).iterations(1).gravity(1000).friction(0)
                 .joint(JointKind.MUSCLE).drive(Muscle.STRENGTH, Muscle.STRENGTH.max()).restitution(1).build()

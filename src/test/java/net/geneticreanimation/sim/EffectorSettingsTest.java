@@ -25,7 +25,7 @@ class EffectorSettingsTest {
      */
     private static double slide(PhysicsSettings physics, double pxPerSecond) {
         Arena arena = new Arena(physics.withJoint(JointKind.SERVO));
-        Animal worm = arena.addAnimal(Blueprint.ORIGINAL);
+        Animal worm = arena.addAnimal(Blueprint.ORIGINAL.forJoint(JointKind.SERVO));
         for (int step = 0; step < 240; step++) {
             for (int j = 0; j < worm.joints(); j++) {
                 worm.holdRestAngle(j, 0);

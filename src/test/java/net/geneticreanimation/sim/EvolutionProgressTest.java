@@ -48,7 +48,7 @@ class EvolutionProgressTest {
 
     /** Ten generations of the original's GA, checking on the way that the maximum never decreases. */
     private static Run tenGenerations(PhysicsSettings physics, long seed) throws Exception {
-        try (ParallelEvaluator evaluator = new ParallelEvaluator(physics, Blueprint.ORIGINAL, 4000, 2)) {
+        try (ParallelEvaluator evaluator = new ParallelEvaluator(physics, Blueprint.ORIGINAL.forJoint(physics.joint()), 4000, 2)) {
             Evolution evolution = new Evolution(new GeneticAlgorithm(GaSettings.ORIGINAL), evaluator, seed);
             Generation generation = evolution.first(evolution.randomPopulation(Blueprint.ORIGINAL.genomeLength()), Evaluator.Progress.NONE);
             double firstBest = generation.best().fitness();

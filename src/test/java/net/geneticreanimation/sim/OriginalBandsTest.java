@@ -49,7 +49,8 @@ class OriginalBandsTest {
         List<PopulationFile.Entry> entries = PopulationFile.read(GENOMES, Blueprint.ORIGINAL.genomeLength());
         PhysicsSettings physics = JointMechanismTest.physics(joint, SimulationFixtures.PHYSICS.gravity());
         return MotionSummary.of(IntStream.range(0, entries.size() / every).parallel()
-                .mapToObj(i -> Motion.of(entries.get(i * every).genome(), physics, Blueprint.ORIGINAL, LIFESPAN))
+                .mapToObj(i -> Motion.of(entries.get(i * every).genome(), physics,
+                        Blueprint.ORIGINAL.forJoint(physics.joint()), LIFESPAN))
                 .toList());
     }
 

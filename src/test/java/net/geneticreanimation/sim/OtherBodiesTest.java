@@ -23,7 +23,8 @@ class OtherBodiesTest {
     @ParameterizedTest
     @CsvSource({"2, SERVO", "2, ORIGINAL", "12, SERVO", "12, ORIGINAL"})
     void randomBrainsLiveWholeLivesSoundly(int segments, JointKind joint) {
-        Blueprint blueprint = new Blueprint(BodyDefinition.chain(segments), new Sensors(SensorKind.ALL, 45), 2);
+        Blueprint blueprint = Blueprint.builder().body(BodyDefinition.chain(segments))
+                .sensors(new Sensors(SensorKind.ALL, 45)).freeNodes(2).joint(joint).build();
         PhysicsSettings physics = JointMechanismTest.physics(joint, SimulationFixtures.PHYSICS.gravity());
         SplittableRandom random = new SplittableRandom(segments);
         for (int g = 0; g < 3; g++) {

@@ -111,7 +111,8 @@ public final class StabilitySweep {
                 if (!joints.contains(joint.key())) {
                     continue;
                 }
-                Blueprint blueprint = new Blueprint(body.withEveryDrive(joint), sensors, 1, joint);
+                Blueprint blueprint = Blueprint.builder().body(body.withEveryDrive(joint)).sensors(sensors)
+                        .joint(joint).build();
                 sweep(body.name() + " (" + body.partCount() + " parts), every joint " + joint.key()
                         + ", strongest joint and bristles, restitution 1", corners(joint).stream()
                         .map(p -> p.withSetae(Setae.MAX_RATIO).withJointStrength(strongest(p, body), false).toBuilder()

@@ -100,9 +100,8 @@ public final class SmallRuns {
     /** The built-in settings with a small population and a short life span. */
     public static RunConfig config(int generations, int population, int lifespan, long seed) {
         RunConfig defaults = RunConfig.defaults();
-        GaSettings ga = defaults.ga();
         return new RunConfig(generations, seed, lifespan,
-                new GaSettings(population, ga.crossoverRate(), 0.2, ga.tournamentSize(), ga.eliteCount()),
+                defaults.ga().toBuilder().populationSize(population).mutationRate(0.2).build(),
                 defaults.physics(), Blueprint.ORIGINAL);
     }
 
