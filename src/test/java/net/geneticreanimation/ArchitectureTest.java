@@ -32,20 +32,21 @@ class ArchitectureTest {
 
     /** Our packages each package may import; a package not listed here fails the test until it is placed. */
     private static final Map<String, Set<String>> ALLOWED = Map.ofEntries(
-            Map.entry("brain", Set.of()),
-            Map.entry("evolution", Set.of()),
-            Map.entry("search", Set.of("evolution")),
-            Map.entry("creature", Set.of("brain")),
-            Map.entry("sim", Set.of("creature", "brain", "evolution")),
-            Map.entry("io", Set.of("evolution", "brain", "creature", "sim")),
-            Map.entry("run", Set.of("sim", "evolution", "search", "io", "creature", "brain")),
-            Map.entry("experiment", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain")),
-            Map.entry("render", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
-            Map.entry("gui", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "render")),
-            Map.entry("bench", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
-            Map.entry("cli", Set.of("sim", "evolution", "search", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
+            Map.entry("base", Set.of()),
+            Map.entry("brain", Set.of("base")),
+            Map.entry("evolution", Set.of("base")),
+            Map.entry("search", Set.of("base", "evolution")),
+            Map.entry("creature", Set.of("base", "brain")),
+            Map.entry("sim", Set.of("base", "creature", "brain", "evolution")),
+            Map.entry("io", Set.of("base", "evolution", "brain", "creature", "sim")),
+            Map.entry("run", Set.of("base", "sim", "evolution", "search", "io", "creature", "brain")),
+            Map.entry("experiment", Set.of("base", "sim", "evolution", "search", "io", "run", "creature", "brain")),
+            Map.entry("render", Set.of("base", "sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
+            Map.entry("gui", Set.of("base", "sim", "evolution", "search", "io", "run", "creature", "brain", "render")),
+            Map.entry("bench", Set.of("base", "sim", "evolution", "search", "io", "run", "creature", "brain", "experiment")),
+            Map.entry("cli", Set.of("base", "sim", "evolution", "search", "io", "run", "creature", "brain", "gui", "bench", "render", "experiment")));
 
-    private static final Set<String> CORE = Set.of("brain", "evolution", "search", "creature", "sim", "io", "run", "experiment");
+    private static final Set<String> CORE = Set.of("base", "brain", "evolution", "search", "creature", "sim", "io", "run", "experiment");
     private static final List<String> USER_INTERFACE_LIBRARIES = List.of("javax.swing", "java.awt", "org.jfree", "picocli");
     private static final List<String> NONDETERMINISM = List.of("Math.random", "new Random(", "ThreadLocalRandom",
             "System.currentTimeMillis", "System.nanoTime", "Instant.now", "LocalDateTime.now", "new HashMap",

@@ -165,7 +165,7 @@ public final class BenchCommand implements Callable<Integer> {
         for (Map.Entry<String, String> entry : report.keyValues().entrySet()) {
             out.println(entry.getKey() + "=" + entry.getValue());
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     private int compareBodies(List<String> names, PrintWriter out, PrintWriter err) throws Exception {
@@ -190,7 +190,7 @@ public final class BenchCommand implements Callable<Integer> {
         for (Map.Entry<String, String> entry : comparison.keyValues().entrySet()) {
             out.println(entry.getKey() + "=" + entry.getValue());
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** The benchmark's settings for {@code body} (null: the configured one). */
@@ -245,7 +245,7 @@ public final class BenchCommand implements Callable<Integer> {
         for (Map.Entry<String, String> entry : figures.keyValues().entrySet()) {
             out.println(entry.getKey() + "=" + entry.getValue());
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     private int experimentSpeedUp() throws Exception {
@@ -290,7 +290,7 @@ public final class BenchCommand implements Callable<Integer> {
         out.printf(Locale.ROOT, "experiment.efficiency=%.3f%n", figures.efficiency());
         out.printf(Locale.ROOT, "experiment.cpu_efficiency=%.3f%n", figures.cpuEfficiency());
         out.printf(Locale.ROOT, "experiment.load_average=%.2f%n", MemoryCounters.systemLoadAverage());
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** The shipped bodies' names, for picocli's help. */

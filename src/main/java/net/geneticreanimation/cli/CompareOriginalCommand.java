@@ -112,7 +112,7 @@ public final class CompareOriginalCommand implements Callable<Integer> {
                 g -> ours.stream().mapToDouble(b -> b[g]).toArray(), theirs::bestsOf);
         print(spec.commandLine().getOut(), comparison, theirs, rolling, differences(first, RunConfig.defaults(),
                 " in the 2009 program", false));
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** Settings whose runs the 2009 program's worm does not compare with at all: another body, an evolving one. */

@@ -193,17 +193,17 @@ public final class EvolveCommand implements Callable<Integer> {
         try (StopOnSignal stop = new StopOnSignal()) {
             try {
                 report.finished(folder, steps.run());
-                return Main.OK;
+                return ExitCode.OK;
             } catch (InterruptedException e) {
                 report.stopped(folder);
-                return Main.INTERRUPTED;
+                return ExitCode.INTERRUPTED;
             } catch (RunClaim.Busy e) {
                 throw e;
             } catch (IOException e) {
                 if (stop.signalled()) {
                     // A write cut off by the stop. Said here: once this scope closes, the JVM may end.
                     report.stopped(folder);
-                    return Main.INTERRUPTED;
+                    return ExitCode.INTERRUPTED;
                 }
                 throw new IOException(e.getMessage() + "; " + report.safeSoFar(folder)
                         + "; once it can be written, continue with: " + report.resumeCommand(folder), e);

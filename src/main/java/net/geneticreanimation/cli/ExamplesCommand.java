@@ -37,7 +37,7 @@ public final class ExamplesCommand implements Callable<Integer> {
             spec.commandLine().getErr().println(spec.qualifiedName() + ": the examples are not installed beside this"
                     + " program" + installation.examples().map(folder -> " (no " + folder.resolve("recordings") + ")")
                     .orElse("") + "; they are the recordings/, config/ and reference/ folders of the source");
-            return Main.FAILURE;
+            return ExitCode.FAILURE;
         }
         Path folder = examples.get().toAbsolutePath();
         out.println("The examples of genetic-reanimation " + Version.current() + ", in " + folder + ":");
@@ -59,7 +59,7 @@ public final class ExamplesCommand implements Callable<Integer> {
         out.println("New runs go under " + installation.runs().toAbsolutePath() + " unless --out names a folder.");
         out.println("Creature cards exported from the window go into " + installation.cards().toAbsolutePath()
                 + ", which File > Gallery shows beside the recordings (docs/cards.md).");
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** The entries of {@code folder} that {@code filter} accepts, by name; none if it is missing. */

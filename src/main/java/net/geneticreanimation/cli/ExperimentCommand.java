@@ -92,7 +92,7 @@ public final class ExperimentCommand implements Callable<Integer> {
         Experiment experiment = selected(ExperimentFile.read(file));
         if (instead != null && instead.tasks) {
             printTasks(experiment);
-            return Main.OK;
+            return ExitCode.OK;
         }
         Report report = instead == null ? null : instead.report;
         if (report != null && report.compare != null) {
@@ -203,12 +203,12 @@ public final class ExperimentCommand implements Callable<Integer> {
                 console.printf(Locale.ROOT, "Stopped: %d of %d runs finished, the others keep what they finished. "
                         + "Run the same command again to continue.%n", progress.runsDone(), runs);
                 console.flush();
-                return Main.INTERRUPTED;
+                return ExitCode.INTERRUPTED;
             }
         }
         console.printf(Locale.ROOT, "All %d runs finished. Report: %s experiment %s --out %s --report%n", runs,
                 Invocation.command(), GenerationReport.shellWord(file.toString()),
                 GenerationReport.shellWord(out.toString()));
-        return Main.OK;
+        return ExitCode.OK;
     }
 }

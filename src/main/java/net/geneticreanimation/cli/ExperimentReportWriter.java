@@ -59,7 +59,7 @@ final class ExperimentReportWriter {
                 report.expected(), into.resolve(ExperimentReport.MARKDOWN), ExperimentReport.SUMMARY,
                 ExperimentReport.RUNS, ExperimentReport.BEST_FITNESS_CHART,
                 sheets.isEmpty() ? "" : ", and the final bests' bodies: " + String.join(", ", sheets));
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** What a report reads besides the runs: the experiment file and the body files it names. */

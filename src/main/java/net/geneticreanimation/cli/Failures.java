@@ -31,7 +31,7 @@ final class Failures {
         if (isVerbose(command)) {
             e.printStackTrace(err);
         }
-        return Main.USAGE;
+        return ExitCode.USAGE;
     }
 
     private static int execution(Exception e, CommandLine command, CommandLine.ParseResult parseResult) {
@@ -39,20 +39,20 @@ final class Failures {
         int code;
         if (e instanceof InputFileException || e instanceof InvalidSettingException) {
             err.println(e.getMessage());
-            code = Main.USAGE;
+            code = ExitCode.USAGE;
         } else if (e instanceof OutputFiles.Refused) {
             err.println(command.getCommandSpec().qualifiedName() + ": " + e.getMessage());
-            code = Main.USAGE;
+            code = ExitCode.USAGE;
         } else if (e instanceof IOException) {
             err.println(command.getCommandSpec().qualifiedName() + ": cannot write: " + e.getMessage());
-            code = Main.FAILURE;
+            code = ExitCode.FAILURE;
         } else if (e instanceof InterruptedException) {
             err.println(command.getCommandSpec().qualifiedName() + ": interrupted");
-            code = Main.FAILURE;
+            code = ExitCode.FAILURE;
         } else {
             err.println(command.getCommandSpec().qualifiedName() + ": internal error: " + e
                     + (isVerbose(command) ? "" : " (run with --verbose for details)"));
-            code = Main.FAILURE;
+            code = ExitCode.FAILURE;
         }
         if (isVerbose(command)) {
             e.printStackTrace(err);

@@ -11,7 +11,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.Set;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.gui.DisplayScale;
 import net.geneticreanimation.gui.Viewer;
 import net.geneticreanimation.gui.View;
@@ -132,15 +132,15 @@ public final class GuiCommand implements Callable<Integer> {
         Optional<String> noDisplay = displayProblem();
         if (noDisplay.isPresent()) {
             spec.commandLine().getErr().println(name + ": " + noDisplay.get());
-            return Main.FAILURE;
+            return ExitCode.FAILURE;
         }
         Optional<String> problem = Viewer.edit(request, draft, Optional.of(edit), Optional.ofNullable(screenshot),
                 exitWhenDone);
         if (problem.isPresent()) {
             spec.commandLine().getErr().println(name + ": " + problem.get());
-            return Main.FAILURE;
+            return ExitCode.FAILURE;
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     /** The window continuing the run in {@code resume}, read and checked before any window opens. */
@@ -151,7 +151,7 @@ public final class GuiCommand implements Callable<Integer> {
             spec.commandLine().getOut().println(spec.qualifiedName() + ": " + saved.completeText()
                     + "; to look at it, open it with: " + Invocation.command() + " gui " + GenerationReport.shellWord(
                     resume.toString()));
-            return Main.OK;
+            return ExitCode.OK;
         }
         if (!saved.foreignFiles().isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), saved.whyNotContinuable());
@@ -210,13 +210,13 @@ public final class GuiCommand implements Callable<Integer> {
         if (noDisplay.isPresent()) {
             spec.commandLine().getErr().println(name + ": " + noDisplay.get()
                     + "; use 'evolve', or 'replay FILE --headless' or '--gif OUT.gif'");
-            return Main.FAILURE;
+            return ExitCode.FAILURE;
         }
         Optional<String> problem = Viewer.show(request);
         if (problem.isPresent()) {
             spec.commandLine().getErr().println(name + ": " + problem.get());
-            return Main.FAILURE;
+            return ExitCode.FAILURE;
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 }

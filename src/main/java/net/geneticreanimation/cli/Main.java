@@ -27,11 +27,11 @@ import picocli.CommandLine.Spec;
                 SoakCommand.class, ExamplesCommand.class,
                 CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {
-    public static final int OK = 0;
-    public static final int FAILURE = 1;
-    public static final int USAGE = 2;
-    /** Stopped by Ctrl-C: 128 + SIGINT, as shells report it. */
-    public static final int INTERRUPTED = 130;
+    /** The exit codes as {@link ExitCode} declares them, for the tests that run {@code main}. */
+    public static final int OK = ExitCode.OK;
+    public static final int FAILURE = ExitCode.FAILURE;
+    public static final int USAGE = ExitCode.USAGE;
+    public static final int INTERRUPTED = ExitCode.INTERRUPTED;
 
     @Spec
     private CommandLine.Model.CommandSpec spec;
@@ -53,7 +53,7 @@ public final class Main implements Callable<Integer> {
                     + (String.valueOf(e.getMessage()).contains("thread")
                     ? "; the system cannot make that many threads: use fewer --threads"
                     : "; give Java more memory (java -Xmx...) or use smaller settings"));
-            code = FAILURE;
+            code = ExitCode.FAILURE;
         }
         System.exit(code);
     }

@@ -6,7 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.OutputFiles;
@@ -107,7 +107,7 @@ public final class PlotCommand implements Callable<Integer> {
         ChartLook.writePng(out, ChartLook.stack(charts, w, h, look));
         spec.commandLine().getOut().printf(Locale.ROOT, "wrote %s (%d x %d, %d run%s)%n", out, w, h, folders.size(),
                 folders.size() == 1 ? "" : "s");
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     private int size(String option, Integer given, int fallback, int panels) {

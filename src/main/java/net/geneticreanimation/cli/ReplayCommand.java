@@ -220,7 +220,7 @@ public final class ReplayCommand implements Callable<Integer> {
         if (saveCard != null) {
             writeCard(saved);
             if (!headless() && gif() == null) {
-                return Main.OK;
+                return ExitCode.OK;
             }
         }
         if (!headless() && gif() == null) {
@@ -313,7 +313,7 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         if (net.geneticreanimation.sim.Task.ofKey(task).isEmpty()) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--task must be one of "
-                    + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.sim.Task.ALL) + ", was '"
+                    + net.geneticreanimation.base.Keyed.keys(net.geneticreanimation.sim.Task.ALL) + ", was '"
                     + task + "'");
         }
         if (check()) {
@@ -414,7 +414,7 @@ public final class ReplayCommand implements Callable<Integer> {
                     : "  MISMATCH: " + mismatches + " of " + motions.size() + " differ from the recorded fitness");
         }
         summaryOut.flush();
-        return check() && mismatches > 0 ? Main.FAILURE : Main.OK;
+        return check() && mismatches > 0 ? ExitCode.FAILURE : ExitCode.OK;
     }
 
     /** A line's legged columns: empty fields for a body without feet among legged ones. */
@@ -536,6 +536,6 @@ public final class ReplayCommand implements Callable<Integer> {
         } else {
             out.println("  MISMATCH: differs by " + (score.fitness() - recorded));
         }
-        return check() && !match ? Main.FAILURE : Main.OK;
+        return check() && !match ? ExitCode.FAILURE : ExitCode.OK;
     }
 }

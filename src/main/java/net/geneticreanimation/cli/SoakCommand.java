@@ -140,7 +140,7 @@ public final class SoakCommand implements Callable<Integer> {
             }
             boolean pass = growth < FLAT_HEAP_BYTES && differences.isEmpty() && stoppedAsPlanned;
             out.println(pass ? "PASS" : "FAIL");
-            return pass ? Main.OK : Main.FAILURE;
+            return pass ? ExitCode.OK : ExitCode.FAILURE;
         } finally {
             if (dir == null) {
                 deleteTree(base);

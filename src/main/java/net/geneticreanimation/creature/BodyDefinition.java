@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.Optional;
 import java.util.regex.Pattern;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * What an animal's body is, as data: its parts (boxes), the joints between them and the part

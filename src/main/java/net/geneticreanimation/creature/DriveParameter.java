@@ -1,6 +1,7 @@
 package net.geneticreanimation.creature;
 
 import java.util.Objects;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * A number a joint drive takes from the settings, declared by the drive itself (as

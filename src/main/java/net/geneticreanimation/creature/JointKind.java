@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The ways a gap between two segments can be joined and driven, by the name the {@code joint}

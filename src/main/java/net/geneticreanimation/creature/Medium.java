@@ -1,6 +1,7 @@
 package net.geneticreanimation.creature;
 
 import java.util.List;
+import net.geneticreanimation.base.Keyed;
 import org.jbox2d.common.Vec2;
 import org.jbox2d.dynamics.Body;
 

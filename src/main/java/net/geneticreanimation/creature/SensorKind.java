@@ -1,6 +1,7 @@
 package net.geneticreanimation.creature;
 
 import java.util.List;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The kinds of input a brain can be given, by the name the {@code inputs} setting uses. Each

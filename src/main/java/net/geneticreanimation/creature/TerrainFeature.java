@@ -2,6 +2,7 @@ package net.geneticreanimation.creature;
 
 import java.util.List;
 import java.util.SplittableRandom;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The generators of a terrain file, by the name its lines use: each shapes the ground by an

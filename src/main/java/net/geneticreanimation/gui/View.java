@@ -4,7 +4,7 @@ import java.awt.event.KeyEvent;
 import java.util.Arrays;
 import java.util.Iterator;
 import java.util.List;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The window's optional views, which the user may show or hide: the one registry of them. The

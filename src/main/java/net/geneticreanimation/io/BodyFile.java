@@ -7,7 +7,7 @@ import java.util.Locale;
 import java.util.Optional;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The body file: a body as lines of text (docs/bodies.md). Blank lines and lines starting with

@@ -4,7 +4,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Objects;
 import java.util.function.Function;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * A named value of a layer below the settings that does not know {@link Keyed} (the evolution

@@ -11,7 +11,7 @@ import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.creature.Medium;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.SensorKind;

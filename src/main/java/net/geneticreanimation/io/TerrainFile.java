@@ -3,7 +3,7 @@ package net.geneticreanimation.io;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.TerrainFeature;
 

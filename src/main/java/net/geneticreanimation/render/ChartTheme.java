@@ -2,7 +2,7 @@ package net.geneticreanimation.render;
 
 import java.awt.Color;
 import java.util.Locale;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * The colours around a chart's series: dark, as the window shows them, or light, for print.

@@ -1,6 +1,6 @@
 package net.geneticreanimation.sim;
 
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.creature.PixelScale;
 import org.jbox2d.common.Settings;
 

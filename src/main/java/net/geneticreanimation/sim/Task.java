@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import java.util.List;
 import java.util.Optional;
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.Keyed;
+import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.creature.SensedBody;
 
 /**

@@ -118,9 +118,9 @@ class BadInputTest {
         assertOneLineError(evolve("--segments", "1"), 2, "--segments: segments must be in 2..12, was 1");
         assertOneLineError(evolve("--segments", "99"), 2, "--segments: segments must be in 2..12, was 99");
         assertOneLineError(evolve("--inputs", "smell"), 2, "--inputs: inputs must list names from "
-                + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", separated by commas; 'smell' is none of them");
+                + net.geneticreanimation.base.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", separated by commas; 'smell' is none of them");
         assertOneLineError(evolve("--inputs", ""), 2, "--inputs: inputs must name at least one of "
-                + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", was empty");
+                + net.geneticreanimation.base.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", was empty");
         assertOneLineError(evolve("--inputs", "height,sine,height"), 2, "--inputs: inputs names 'height' twice");
         assertOneLineError(evolve("--sine-period", "0"), 2, "--sine-period: sine-period must be in 2..1000000, was 0");
         assertOneLineError(evolve("--free-nodes", "51"), 2, "--free-nodes: free-nodes must be in 0..50, was 51");
@@ -132,7 +132,7 @@ class BadInputTest {
         Path config = dir.resolve("inputs.properties");
         Files.writeString(config, "# no senses\ninputs =\n");
         assertOneLineError(evolve("--config", config.toString()), 2, config + ":2: inputs must name at least one of "
-                + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", was empty");
+                + net.geneticreanimation.base.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL) + ", was empty");
     }
 
     @Test

@@ -107,7 +107,7 @@ class SettingsPanelTest {
 
         assertThatThrownBy(panel::config).isInstanceOf(InvalidSettingException.class)
                 .hasMessage("inputs field: tick at least one of "
-                        + net.geneticreanimation.creature.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL));
+                        + net.geneticreanimation.base.Keyed.keys(net.geneticreanimation.creature.SensorKind.ALL));
     }
 
     @Test

@@ -1,4 +1,4 @@
-package net.geneticreanimation.creature;
+package net.geneticreanimation.base;
 
 import java.util.Arrays;
 import java.util.Collection;
