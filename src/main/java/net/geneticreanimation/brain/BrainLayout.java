@@ -1,5 +1,7 @@
 package net.geneticreanimation.brain;
 
+import net.geneticreanimation.base.Parameter;
+
 /**
  * How a brain is wired, in the original's Hopfield style: every node has a weighted arc to and
  * from every node (self included); input k is added to node k, output k is read from node k.
@@ -14,6 +16,10 @@ package net.geneticreanimation.brain;
  */
 public record BrainLayout(int inputs, int outputs, int freeNodes) {
     public static final int MAX_FREE_NODES = 50;
+
+    public static final Parameter FREE_NODES = Parameter.whole("free-nodes", 0, MAX_FREE_NODES, "1", "N",
+            "Brain nodes beyond those the inputs and joints need (nodes = max(inputs, joints) + free-nodes; the "
+            + "original's 1 gives its 5 nodes). Every node connects to every node.").labelled("free brain nodes");
     /** The original's: a worm of 5 segments, 4 height sensors, 4 joints, one node more. */
     public static final BrainLayout ORIGINAL = new BrainLayout(4, 4, 1);
 
@@ -22,9 +28,7 @@ public record BrainLayout(int inputs, int outputs, int freeNodes) {
             throw new IllegalArgumentException("a brain needs at least one input and one output, was "
                     + inputs + " and " + outputs);
         }
-        if (freeNodes < 0 || freeNodes > MAX_FREE_NODES) {
-            throw new IllegalArgumentException("free nodes must be in 0.." + MAX_FREE_NODES + ", was " + freeNodes);
-        }
+        FREE_NODES.check(freeNodes);
     }
 
     /** The original's rule for a square genome of N x N weights: N - 1 inputs and outputs, one free node. */

@@ -1,6 +1,7 @@
 package net.geneticreanimation.creature;
 
 import java.util.Objects;
+import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.brain.BrainLayout;
 
 /**
@@ -21,6 +22,14 @@ import net.geneticreanimation.brain.BrainLayout;
  *                  {@link #expressedIn}
  */
 public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint, boolean evolvesBody) {
+    /** The run's joint, for every joint without a drive of its own. */
+    public static final Parameter JOINT = Parameter.typed("joint", "original", "KIND",
+            "How each gap between two segments is joined and driven: " + JointKind.described()
+            + "; see docs/model.md.");
+    public static final Parameter EVOLVE_BODY = Parameter.typed("evolve-body", "false", "BOOLEAN",
+            "Evolve the body with the brain: each genome carries, after the weights, a width and a height gene "
+            + "per part and a place gene per joint, which make its own body from the body above (each side from "
+            + "half to one and a half times the start). See docs/evolving-bodies.md.");
     public static final Blueprint ORIGINAL = new Blueprint(BodyDefinition.WORM, Sensors.ORIGINAL, 1, JointKind.ORIGINAL,
             false);
 

@@ -1,5 +1,7 @@
 package net.geneticreanimation.creature;
 
+import net.geneticreanimation.base.Parameter;
+
 /**
  * The shape of a worm: how many segments. Every segment is the original's 20 x 10 px box of
  * mass 1, and segment i's centre starts at x = {@link #SPACING_PX} · i + {@link #FIRST_X_PX},
@@ -28,14 +30,15 @@ public record BodyPlan(int segments) {
     public static final double START_Y_PX = 170;
     /** The original kicks the worm off by spinning its front segment. */
     public static final double KICK_OFF_ANGULAR_VELOCITY = 0.5;
+
+    public static final Parameter SEGMENTS = Parameter.whole("segments", MIN_SEGMENTS, MAX_SEGMENTS, "5", "N",
+            "Segments of the worm (body=worm), each 20 x 10 px, 30 px apart; the rightmost is the front, whose "
+            + "travel is the fitness. The original's worm has 5.");
     /** The original's worm: five segments. */
     public static final BodyPlan ORIGINAL = new BodyPlan(5);
 
     public BodyPlan {
-        if (segments < MIN_SEGMENTS || segments > MAX_SEGMENTS) {
-            throw new IllegalArgumentException("a worm has " + MIN_SEGMENTS + ".." + MAX_SEGMENTS
-                    + " segments, not " + segments);
-        }
+        SEGMENTS.check(segments);
     }
 
     /** Joints, one per gap: joint i joins segments i and i+1. */

@@ -1,6 +1,7 @@
 package net.geneticreanimation.creature;
 
 import java.util.List;
+import net.geneticreanimation.base.Parameter;
 
 /**
  * The brain's input vector as a function of the body's state: the chosen kinds' values, kind
@@ -16,6 +17,13 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
     public static final int MAX_SINE_PERIOD = 1_000_000;
     /** One second at the original's 60 steps per second. */
     public static final int DEFAULT_SINE_PERIOD = 60;
+    public static final Parameter INPUTS = Parameter.typed("inputs", "height", "LIST",
+            "What the brain senses each step, fed to its first nodes in this order: " + SensorKind.described()
+            + ". See docs/model.md.");
+    public static final Parameter SINE_PERIOD = Parameter.whole("sine-period", MIN_SINE_PERIOD, MAX_SINE_PERIOD,
+            Integer.toString(DEFAULT_SINE_PERIOD), "STEPS",
+            "Period of the sine input in physics steps (60 steps = 1 s); used when inputs lists sine.")
+            .labelled("sine period (steps)");
     public static final Sensors ORIGINAL = new Sensors(List.of(SensorKind.HEIGHT), DEFAULT_SINE_PERIOD);
 
     public Sensors {
@@ -23,10 +31,7 @@ public record Sensors(List<SensorKind> kinds, int sinePeriodSteps) {
         if (kinds.isEmpty() || kinds.stream().distinct().count() != kinds.size()) {
             throw new IllegalArgumentException("sensors need at least one kind, each once: " + kinds);
         }
-        if (sinePeriodSteps < MIN_SINE_PERIOD || sinePeriodSteps > MAX_SINE_PERIOD) {
-            throw new IllegalArgumentException("sine period must be in " + MIN_SINE_PERIOD + ".." + MAX_SINE_PERIOD
-                    + " steps, was " + sinePeriodSteps);
-        }
+        SINE_PERIOD.check(sinePeriodSteps);
     }
 
     /** How many values {@link #read} gives for {@code body}. */

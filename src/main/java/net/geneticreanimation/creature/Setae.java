@@ -1,5 +1,6 @@
 package net.geneticreanimation.creature;
 
+import net.geneticreanimation.base.Parameter;
 import org.jbox2d.callbacks.ContactImpulse;
 import org.jbox2d.callbacks.ContactListener;
 import org.jbox2d.collision.Manifold;
@@ -27,13 +28,15 @@ import org.jbox2d.dynamics.contacts.Contact;
 public record Setae(double ratio) {
     public static final double MIN_RATIO = 0.01;
     public static final double MAX_RATIO = 100;
+    public static final Parameter SETAE = Parameter.decimal("setae", MIN_RATIO, MAX_RATIO, "1", "RATIO",
+            "Bristles on the worm: the friction a segment meets sliding towards its tail over the friction sliding "
+            + "towards its head, along its own axis (1: the original's ground, the same every way; 10: an "
+            + "earthworm's rear-pointing setae).");
     /** No bristles: the original's ground, the same friction every way. */
     public static final Setae NONE = new Setae(1);
 
     public Setae {
-        if (!(ratio >= MIN_RATIO && ratio <= MAX_RATIO)) {
-            throw new IllegalArgumentException("setae ratio must be in [" + MIN_RATIO + ", " + MAX_RATIO + "], was " + ratio);
-        }
+        SETAE.check(ratio);
     }
 
     /**

@@ -1,5 +1,6 @@
 package net.geneticreanimation.creature;
 
+import net.geneticreanimation.base.Parameter;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.dynamics.FixtureDef;
 
@@ -15,13 +16,16 @@ import org.jbox2d.dynamics.FixtureDef;
  * @param skinMetres  the polygon radius jbox2d keeps around the box, metres
  */
 public record Surface(float friction, float restitution, float skinMetres) {
+    public static final double MAX_FRICTION = 10;
+    public static final Parameter FRICTION = Parameter.decimal("friction", 0, MAX_FRICTION, "0.2", "MU",
+            "Friction of worm and ground (the original engine's default, 0.2).");
+    public static final Parameter RESTITUTION = Parameter.decimal("restitution", 0, 1, "0", "E",
+            "Bounciness of worm and ground: the share of its speed a box keeps bouncing off (the original "
+            + "engine's 0: no bounce; 1: a perfect bounce).");
+
     public Surface {
-        if (!(friction >= 0f) || !Float.isFinite(friction)) {
-            throw new IllegalArgumentException("friction must be finite and not negative, was " + friction);
-        }
-        if (!(restitution >= 0f && restitution <= 1f)) {
-            throw new IllegalArgumentException("restitution must be in [0, 1], was " + restitution);
-        }
+        FRICTION.check(friction);
+        RESTITUTION.check(restitution);
         if (!(skinMetres > 0f) || !Float.isFinite(skinMetres)) {
             throw new IllegalArgumentException("skin must be positive and finite, was " + skinMetres);
         }

@@ -1,11 +1,13 @@
 package net.geneticreanimation.evolution;
 
+import net.geneticreanimation.base.Keyed;
+
 /**
  * The search that breeds each generation, by the name the {@code algorithm} setting uses.
  * {@link #GA} is the original's genetic algorithm; the others are built outside this package
  * (the search package), from these names. Immutable.
  */
-public enum Algorithm {
+public enum Algorithm implements Keyed {
     GA("ga", "the original's genetic algorithm, with the selection, crossover and mutation settings"),
     CMA_ES("cma-es", "the covariance matrix adaptation evolution strategy, population as its lambda, from the"
             + " mean 0 with step cma-es-sigma; no elite");

@@ -1,6 +1,7 @@
 package net.geneticreanimation.evolution;
 
 import java.util.random.RandomGenerator;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * How two parents make a child, by the name the {@code crossover} setting uses. Each kind owns
@@ -8,7 +9,7 @@ import java.util.random.RandomGenerator;
  * draws. The child's genes come from the parents unchanged, each from one of them. Stateless and
  * thread-safe.
  */
-public enum CrossoverKind {
+public enum CrossoverKind implements Keyed {
     /** The original's: one cut c uniform in 0 .. L-1, genes before it from the first parent. */
     ONE_POINT("one-point", "the original's: one cut, the genes before it from the first parent") {
         @Override

@@ -1,7 +1,17 @@
 package net.geneticreanimation.evolution;
 
+import java.util.List;
+import java.util.Objects;
+import java.util.Optional;
+import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
+import net.geneticreanimation.base.Refusal;
+
 /**
- * The genetic algorithm's parameters. Immutable; validated on construction.
+ * The genetic algorithm's parameters, each setting declared here once ({@link Parameter}: key,
+ * range, default, help), the ranges checked by those declarations and the rule between them
+ * ({@link #problem}) kept here. Build one with {@link #builder}, which starts from the
+ * defaults. Immutable; validated on construction.
  *
  * @param populationSize individuals per generation, at least 2
  * @param crossoverRate  share of the population made by crossover, in [0, 1]
@@ -25,38 +35,74 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
     /** The Gaussian mutation's default step. */
     public static final double DEFAULT_MUTATION_SIGMA = 0.1;
     public static final int MIN_POPULATION = 2;
-    /**
-     * The original's defaults: population 10, crossover 0.7, mutation 0.01, tournament 3, elite 1;
-     * tournament selection, one-point crossover, uniform mutation; the genetic algorithm.
-     */
-    public static final GaSettings ORIGINAL = new GaSettings(10, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT,
-            CrossoverKind.ONE_POINT, MutationKind.UNIFORM, DEFAULT_MUTATION_SIGMA, Algorithm.GA, DEFAULT_CMA_SIGMA);
-
+    /** The largest population: more than any run needs, and the most a population file holds. */
+    public static final int MAX_POPULATION = 100_000;
     /** More than any population a tournament is drawn from in practice; settings are refused above it. */
     public static final int MAX_TOURNAMENT_SIZE = 1000;
 
+    public static final Parameter POPULATION = Parameter.whole("population", MIN_POPULATION, MAX_POPULATION, "10", "N",
+            "Individuals per generation.");
+    public static final Parameter CROSSOVER_RATE = Parameter.decimal("crossover-rate", 0, 1, "0.7", "RATE",
+            "Share of each new generation made by crossover.").labelled("crossover (0-1)");
+    public static final Parameter MUTATION_RATE = Parameter.decimal("mutation-rate", 0, 1, "0.01", "RATE",
+            "Probability that one weight is replaced by a new random one.").labelled("mutation (per gene)");
+    public static final Parameter TOURNAMENT_SIZE = Parameter.whole("tournament-size", 1, MAX_TOURNAMENT_SIZE, "3",
+            "N", "Individuals drawn (with replacement) per tournament.");
+    public static final Parameter ELITE = Parameter.whole("elite", 0, MAX_POPULATION, "1", "N",
+            "Fittest individuals copied unchanged into the next generation, at most the population.");
+    public static final Parameter SELECTION = Parameter.typed("selection", "tournament", "KIND",
+            "How parents (and the copies that fill up a generation) are picked: "
+            + Keyed.described(List.of(SelectionKind.values()), SelectionKind::description, " or ") + ".");
+    public static final Parameter CROSSOVER = Parameter.typed("crossover", "one-point", "KIND",
+            "How two parents make a child: "
+            + Keyed.described(List.of(CrossoverKind.values()), CrossoverKind::description, " or ") + ".");
+    public static final Parameter MUTATION = Parameter.typed("mutation", "uniform", "KIND",
+            "How a weight that mutation-rate picks changes: "
+            + Keyed.described(List.of(MutationKind.values()), MutationKind::description, " or ") + ".");
+    public static final Parameter MUTATION_SIGMA = Parameter.decimal("mutation-sigma", 0, MutationKind.MAX_SIGMA,
+            Double.toString(DEFAULT_MUTATION_SIGMA), "SIGMA",
+            "Standard deviation of the Gaussian mutation's step (mutation=gaussian), above 0.");
+    public static final Parameter ALGORITHM = Parameter.typed("algorithm", "ga", "NAME",
+            "The search that breeds each generation: "
+            + Keyed.described(List.of(Algorithm.values()), Algorithm::description, " or ") + ". See docs/search.md.");
+    public static final Parameter CMA_ES_SIGMA = Parameter.decimal("cma-es-sigma", 0, MAX_CMA_SIGMA,
+            Double.toString(DEFAULT_CMA_SIGMA), "SIGMA",
+            "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.");
+
+    /**
+     * The original's defaults, as the declarations above give them: population 10, crossover
+     * 0.7, mutation 0.01, tournament 3, elite 1; tournament selection, one-point crossover,
+     * uniform mutation; the genetic algorithm.
+     */
+    public static final GaSettings ORIGINAL = new GaSettings(POPULATION.defaultWhole(), CROSSOVER_RATE.defaultDecimal(),
+            MUTATION_RATE.defaultDecimal(), TOURNAMENT_SIZE.defaultWhole(), ELITE.defaultWhole(),
+            Keyed.byKey(SelectionKind.class, SELECTION.defaultText()).orElseThrow(),
+            Keyed.byKey(CrossoverKind.class, CROSSOVER.defaultText()).orElseThrow(),
+            Keyed.byKey(MutationKind.class, MUTATION.defaultText()).orElseThrow(), MUTATION_SIGMA.defaultDecimal(),
+            Keyed.byKey(Algorithm.class, ALGORITHM.defaultText()).orElseThrow(), CMA_ES_SIGMA.defaultDecimal());
+
     public GaSettings {
-        if (populationSize < MIN_POPULATION) {
-            throw new IllegalArgumentException("population must be at least 2, was " + populationSize);
-        }
-        requireRate("crossover rate", crossoverRate);
-        requireRate("mutation rate", mutationRate);
-        if (tournamentSize < 1) {
-            throw new IllegalArgumentException("tournament size must be at least 1, was " + tournamentSize);
-        }
-        if (eliteCount < 0 || eliteCount > populationSize) {
-            throw new IllegalArgumentException(
-                    "elite must be in [0, population " + populationSize + "], was " + eliteCount);
-        }
-        java.util.Objects.requireNonNull(selection, "selection");
-        java.util.Objects.requireNonNull(crossover, "crossover");
-        java.util.Objects.requireNonNull(mutation, "mutation");
+        POPULATION.check(populationSize);
+        CROSSOVER_RATE.check(crossoverRate);
+        MUTATION_RATE.check(mutationRate);
+        TOURNAMENT_SIZE.check(tournamentSize);
+        ELITE.check(eliteCount);
+        Refusal.check(problem(populationSize, eliteCount));
+        Objects.requireNonNull(selection, "selection");
+        Objects.requireNonNull(crossover, "crossover");
+        Objects.requireNonNull(mutation, "mutation");
         MutationKind.requireSigma(mutationSigma);
-        java.util.Objects.requireNonNull(algorithm, "algorithm");
+        Objects.requireNonNull(algorithm, "algorithm");
         String cmaProblem = cmaSigmaProblem(cmaSigma);
         if (cmaProblem != null) {
             throw new IllegalArgumentException("CMA-ES sigma " + cmaProblem);
         }
+    }
+
+    /** The rule between these settings, kept here once: the elite is at most the population. */
+    public static Optional<Refusal> problem(int populationSize, int eliteCount) {
+        return eliteCount <= populationSize ? Optional.empty() : Optional.of(Refusal.of(ELITE.key() + " must be in 0.."
+                + populationSize + ", was " + eliteCount, ELITE, POPULATION));
     }
 
     /** Why {@code sigma} is not a first step size of CMA-ES, or null if it is: the one place that rule lives. */
@@ -170,16 +216,15 @@ public record GaSettings(int populationSize, double crossoverRate, double mutati
             return this;
         }
 
+        /** Why these values do not go together, if they do not: the record's own rule ({@link GaSettings#problem}). */
+        public Optional<Refusal> problem() {
+            return GaSettings.problem(populationSize, eliteCount);
+        }
+
         /** The settings, checked: an {@link IllegalArgumentException} names the first problem. */
         public GaSettings build() {
             return new GaSettings(populationSize, crossoverRate, mutationRate, tournamentSize, eliteCount, selection,
                     crossover, mutation, mutationSigma, algorithm, cmaSigma);
-        }
-    }
-
-    private static void requireRate(String name, double rate) {
-        if (!(rate >= 0.0 && rate <= 1.0)) {
-            throw new IllegalArgumentException(name + " must be in [0, 1], was " + rate);
         }
     }
 }

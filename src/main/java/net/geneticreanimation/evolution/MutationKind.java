@@ -1,6 +1,7 @@
 package net.geneticreanimation.evolution;
 
 import java.util.random.RandomGenerator;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * How a newcomer's genes change, by the name the {@code mutation} setting uses. Every gene,
@@ -8,7 +9,7 @@ import java.util.random.RandomGenerator;
  * how. {@link #UNIFORM} is the original's and draws exactly what {@link Mutation} draws.
  * Stateless and thread-safe.
  */
-public enum MutationKind {
+public enum MutationKind implements Keyed {
     /** The original's: a touched gene is replaced by a new uniform value in [-1, 1). */
     UNIFORM("uniform", "the original's: a new uniform weight in [-1, 1)") {
         @Override
@@ -68,9 +69,7 @@ public enum MutationKind {
     }
 
     private static void requireRate(double rate) {
-        if (!(rate >= 0.0 && rate <= 1.0)) {
-            throw new IllegalArgumentException("mutation rate must be in [0, 1], was " + rate);
-        }
+        GaSettings.MUTATION_RATE.check(rate);
     }
 
     /** The name the {@code mutation} setting uses. */

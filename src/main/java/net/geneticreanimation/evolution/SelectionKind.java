@@ -2,6 +2,7 @@ package net.geneticreanimation.evolution;
 
 import java.util.List;
 import java.util.random.RandomGenerator;
+import net.geneticreanimation.base.Keyed;
 
 /**
  * How the genetic algorithm picks a parent (or a survivor copied unchanged), by the name the
@@ -10,7 +11,7 @@ import java.util.random.RandomGenerator;
  * the lowest fitness, so they lose every tournament, take the lowest rank and get no roulette
  * share unless every individual failed. Stateless and thread-safe.
  */
-public enum SelectionKind {
+public enum SelectionKind implements Keyed {
     /** The original's: {@code tournament-size} draws with replacement, the fittest kept (a tie to the later draw). */
     TOURNAMENT("tournament", "the original's: the fittest of tournament-size draws") {
         @Override

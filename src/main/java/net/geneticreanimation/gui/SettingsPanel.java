@@ -37,14 +37,6 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
     private final Map<Setting<?>, SettingInput> fields = new LinkedHashMap<>();
     /** Tooltips wrap at this width, in pixels, so no line runs off the screen. */
     static final int TOOLTIP_WIDTH_PX = 320;
-    /** Labels other than the key in words: with a unit, or shorter. */
-    private static final Map<Setting<?>, String> LABELS = Map.of(
-            Setting.POPULATION, BodyRules.populationLabel(net.geneticreanimation.creature.BodyDefinition.WORM),
-            Setting.CROSSOVER_RATE, "crossover (0-1)",
-            Setting.MUTATION_RATE, "mutation (per gene)",
-            Setting.LIFESPAN, "life span (steps)",
-            Setting.SINE_PERIOD, "sine period (steps)",
-            Setting.FREE_NODES, "free brain nodes");
     private final JTextField threads = new JTextField(6);
     private final JTextField folder = new JTextField(14);
     private final JButton chooseFolder = new JButton("...");
@@ -110,9 +102,13 @@ final class SettingsPanel extends JPanel implements FileActions.Fields, javax.sw
         runFolder.ifPresent(p -> folder.setText(p.toString()));
     }
 
-    /** The label of {@code setting}'s control: its name in words, with its unit where it has one. */
+    /**
+     * The label of {@code setting}'s control, as its declaration gives it (its name in words, with
+     * its unit where it has one); the population's names what the body is made of.
+     */
     static String label(Setting<?> setting) {
-        return LABELS.getOrDefault(setting, setting.key().replace('-', ' '));
+        return setting == Setting.POPULATION ? BodyRules.populationLabel(net.geneticreanimation.creature.BodyDefinition.WORM)
+                : setting.label();
     }
 
     /** {@code text} as a tooltip that wraps at {@link #TOOLTIP_WIDTH_PX}. */

@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Optional;
+import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.base.Keyed;
@@ -28,6 +29,11 @@ import net.geneticreanimation.base.Keyed;
 public final class BodyFile {
     /** The bodies shipped in config/bodies (and in the jar), by name. */
     public static final List<String> SHIPPED = List.of("worm", "snake-12", "quadruped", "biped", "starfish");
+    public static final Parameter BODY = Parameter.typed("body", "worm", "BODY",
+            "The animal: worm (the original's, as many segments long as the segments setting says), a shipped "
+            + "body (" + String.join(", ", SHIPPED.subList(1, SHIPPED.size()))
+            + ") or the path of a body file of your own (docs/bodies.md). A run's files keep the whole body, so "
+            + "the run replays even after the file changes.");
     /** A body file is a few lines; anything far larger is not one. */
     public static final long MAX_BYTES = 64 * 1024;
     private static final String RESOURCES = "/net/geneticreanimation/bodies/";

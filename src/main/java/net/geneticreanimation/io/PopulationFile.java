@@ -43,7 +43,7 @@ public final class PopulationFile {
      */
     public static final String BODY_GENES = "bodyGenes";
     /** Guards against absurd sizes before any memory is spent on them. */
-    public static final int MAX_POPULATION = 100_000;
+    public static final int MAX_POPULATION = net.geneticreanimation.evolution.GaSettings.MAX_POPULATION;
     public static final int MAX_GENOTYPE = 10_000;
     public static final long MAX_FILE_BYTES = 256L * 1024 * 1024;
     /** Room for an individual of the largest genotype, each number printed in full. */

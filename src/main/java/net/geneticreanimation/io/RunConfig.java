@@ -6,19 +6,19 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Optional;
+import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
+import net.geneticreanimation.base.Refusal;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.BodyPlan;
-import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.JointKind;
-import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
-import net.geneticreanimation.evolution.Algorithm;
-import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
-import net.geneticreanimation.evolution.SelectionKind;
+import net.geneticreanimation.sim.Arena;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -35,18 +35,38 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                         Blueprint blueprint) {
     public static final int MAX_GENERATIONS = 10_000_000;
     public static final int MAX_LIFESPAN = 10_000_000;
+    public static final Parameter GENERATIONS = Parameter.whole("generations", 1, MAX_GENERATIONS, "50", "N",
+            "Generations to run, counting generation 0 (the first population).");
+    public static final Parameter SEED = Parameter.typed("seed", "1", "SEED",
+            "Seed of the run's single random source: the same seed gives the same run, bit for bit.");
+    public static final Parameter LIFESPAN = Parameter.whole("lifespan", 1, MAX_LIFESPAN, "4000", "STEPS",
+            "Physics steps per creature (4000 steps = 66.7 s of simulated time at 1/60 s).")
+            .labelled("life span (steps)");
 
+    /** Checks every component and every rule between them, however the config is made. */
     public RunConfig {
         Objects.requireNonNull(ga, "ga");
         Objects.requireNonNull(physics, "physics");
         Objects.requireNonNull(blueprint, "blueprint");
-        net.geneticreanimation.sim.Arena.requireSameJoint(blueprint, physics);
-        if (generations < 1 || generations > MAX_GENERATIONS) {
-            throw new IllegalArgumentException("generations must be in 1.." + MAX_GENERATIONS + ", was " + generations);
+        GENERATIONS.check(generations);
+        LIFESPAN.check(lifespan);
+        Arena.requireSameJoint(blueprint, physics);
+        Refusal.check(problem(physics, blueprint));
+    }
+
+    /**
+     * The rules between the physics and the creatures, kept here once and run for every config
+     * (by {@link #from} first, to name the settings to blame): the task must be able to run on
+     * the ground, and the original's joint must be gentle enough for the lightest parts it drives.
+     * The first broken, or none. (Rules within the GA settings or the physics are theirs:
+     * {@link GaSettings#problem}, {@link PhysicsSettings#problem}.)
+     */
+    public static Optional<Refusal> problem(PhysicsSettings physics, Blueprint blueprint) {
+        Optional<String> task = physics.task().problem(physics);
+        if (task.isPresent()) {
+            return Optional.of(Refusal.of(task.get(), Setting.TERRAIN));
         }
-        if (lifespan < 1 || lifespan > MAX_LIFESPAN) {
-            throw new IllegalArgumentException("life span must be in 1.." + MAX_LIFESPAN + " steps, was " + lifespan);
-        }
+        return originalJointOnLightParts(blueprint, physics);
     }
 
     /** The built-in defaults, as {@link Setting} declares them. */
@@ -79,12 +99,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         for (Setting<?> setting : Setting.values()) {
             setting.parseInto(values.get(setting), draft);
         }
-        int population = Setting.POPULATION.parse(values.get(Setting.POPULATION));
-        int elite = Setting.ELITE.parse(values.get(Setting.ELITE));
-        if (elite > population) {
-            throw new InvalidSettingException(blamed(values, Setting.ELITE, Setting.POPULATION),
-                    Setting.ELITE.key() + " must be in 0.." + population + ", was " + elite);
-        }
+        refuse(values, draft.ga.problem());
         String sigmaProblem = MutationKind.sigmaProblem(Setting.MUTATION_SIGMA.parse(values.get(Setting.MUTATION_SIGMA)));
         if (sigmaProblem != null) {
             throw new InvalidSettingException(values.get(Setting.MUTATION_SIGMA).origin(),
@@ -95,13 +110,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
             throw new InvalidSettingException(values.get(Setting.CMA_ES_SIGMA).origin(),
                     Setting.CMA_ES_SIGMA.key() + " " + cmaSigmaProblem);
         }
-        checkJointStrength(values);
+        refuse(values, draft.physics.problem());
         GaSettings ga = draft.ga.build();
         PhysicsSettings physics = taskChecked(draft.physics.build(), values);
         Blueprint blueprint = draft.blueprint.body(body(draft, values))
                 .sensors(new Sensors(draft.inputs, draft.sinePeriod)).joint(physics.joint()).build();
-        checkOriginalJointOnLightParts(blueprint, physics, blamed(values, Setting.JOINT_STRENGTH, Setting.BODY,
-                Setting.JOINT, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY));
+        refuse(values, problem(physics, blueprint));
         return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
     }
 
@@ -131,8 +145,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      * is held to {@link PhysicsSettings#maxOriginalJointStrength} of the lighter part of each
      * joint it drives.
      */
-    private static void checkOriginalJointOnLightParts(Blueprint blueprint, PhysicsSettings physics, String origin)
-            throws InvalidSettingException {
+    private static Optional<Refusal> originalJointOnLightParts(Blueprint blueprint, PhysicsSettings physics) {
         BodyDefinition body = blueprint.body();
         double strength = physics.effectiveJointStrength();
         for (int j = 0; j < body.jointCount(); j++) {
@@ -144,20 +157,24 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                     ? body.part(joint.partA()) : body.part(joint.partB());
             double allowed = PhysicsSettings.maxOriginalJointStrength(light.mass());
             if (allowed < PhysicsSettings.MIN_JOINT_STRENGTH) {
-                throw new InvalidSettingException(origin, String.format(Locale.ROOT, "the original's joint cannot"
+                return Optional.of(Refusal.of(String.format(Locale.ROOT, "the original's joint cannot"
                         + " drive body %s: its part %s weighs %.3g of a worm segment, so no %s (at least %s) is"
                         + " gentle enough for it (docs/reliability.md); choose another %s (servo, revolute-spring,"
                         + " muscle) or make the part larger or denser", body.name(), light.name(), light.mass(),
-                        Setting.JOINT_STRENGTH.key(), PhysicsSettings.MIN_JOINT_STRENGTH, Setting.JOINT.key()));
+                        Setting.JOINT_STRENGTH.key(), PhysicsSettings.MIN_JOINT_STRENGTH, Setting.JOINT.key()),
+                        Setting.JOINT_STRENGTH, Setting.BODY, Setting.JOINT, Setting.GRAVITY,
+                        Setting.STRENGTH_SCALES_WITH_GRAVITY));
             }
             if (strength > allowed) {
-                throw new InvalidSettingException(origin, String.format(Locale.ROOT, "%s must be at most %.3g with"
+                return Optional.of(Refusal.of(String.format(Locale.ROOT, "%s must be at most %.3g with"
                         + " the original's joint on body %s, was %s: its part %s weighs %.3g of a worm segment, and"
                         + " the joint's spring kicks a light part that much harder (docs/reliability.md)",
                         Setting.JOINT_STRENGTH.key(), allowed, body.name(), strength,
-                        light.name(), light.mass()));
+                        light.name(), light.mass()), Setting.JOINT_STRENGTH, Setting.BODY, Setting.JOINT, Setting.GRAVITY,
+                        Setting.STRENGTH_SCALES_WITH_GRAVITY));
             }
         }
+        return Optional.empty();
     }
 
     /**
@@ -234,32 +251,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint);
     }
 
-    /**
-     * Refuses a joint strength that gravity scales beyond the stable range, or a drive's torque
-     * or force cap that the strength takes beyond its own range: each setting is in range, their
-     * product not.
-     */
-    private static void checkJointStrength(SettingValues values) throws InvalidSettingException {
-        boolean scales = Setting.STRENGTH_SCALES_WITH_GRAVITY.parse(values.get(Setting.STRENGTH_SCALES_WITH_GRAVITY));
-        String origin = blamed(values, Setting.JOINT_STRENGTH, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY);
-        double strength = PhysicsSettings.effectiveJointStrength(Setting.JOINT_STRENGTH.parse(
-                values.get(Setting.JOINT_STRENGTH)), scales, Setting.GRAVITY.parse(values.get(Setting.GRAVITY)));
-        if (scales) {
-            if (!(strength >= PhysicsSettings.MIN_JOINT_STRENGTH && strength <= PhysicsSettings.MAX_JOINT_STRENGTH)) {
-                throw new InvalidSettingException(origin, Setting.JOINT_STRENGTH.key()
-                        + " x gravity / 10 must be in [" + PhysicsSettings.MIN_JOINT_STRENGTH + ", "
-                        + PhysicsSettings.MAX_JOINT_STRENGTH + "] with " + Setting.STRENGTH_SCALES_WITH_GRAVITY.key()
-                        + "=true, was " + strength);
-            }
-        }
-        for (DriveParameter parameter : Setting.JOINT.parse(values.get(Setting.JOINT)).parameters()) {
-            Setting<Double> setting = Setting.of(parameter);
-            double scaled = setting.parse(values.get(setting)) * strength;
-            if (parameter.timesStrength() && scaled > parameter.max()) {
-                throw new InvalidSettingException(blamed(values, Setting.JOINT_STRENGTH, setting, Setting.GRAVITY,
-                        Setting.STRENGTH_SCALES_WITH_GRAVITY, Setting.JOINT), parameter.key() + " x the joint strength must be at most "
-                        + parameter.max() + ", was " + scaled);
-            }
+    /** Refuses what {@code refusal} says, if anything, blaming the first involved setting the user gave. */
+    private static void refuse(SettingValues values, Optional<Refusal> refusal) throws InvalidSettingException {
+        if (refusal.isPresent()) {
+            Setting<?>[] involved = refusal.get().involved().stream()
+                    .map(key -> Setting.ofKey(key).orElseThrow()).toArray(Setting<?>[]::new);
+            throw new InvalidSettingException(blamed(values, involved), refusal.get().reason());
         }
     }
 

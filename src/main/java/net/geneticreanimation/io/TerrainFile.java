@@ -4,6 +4,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.TerrainFeature;
 
@@ -27,6 +28,10 @@ public final class TerrainFile {
     /** The terrains shipped in config/terrains (and in the jar), by name; flat is the original's ground. */
     public static final List<String> SHIPPED = List.of("flat", "hills", "rough", "steps-up", "stairs-down", "gaps",
             "hurdles", "slope-up", "slope-down");
+    public static final Parameter TERRAIN = Parameter.typed("terrain", "flat", "TERRAIN",
+            "The ground: flat (the original's), a shipped terrain (" + String.join(", ", SHIPPED.subList(1,
+            SHIPPED.size())) + ") or the path of a terrain file of your own (docs/terrains.md). A run's files keep"
+            + " the whole terrain.");
     /** A terrain file is a few lines, or a few thousand points; anything far larger is not one. */
     public static final long MAX_BYTES = 1024 * 1024;
     private static final String RESOURCES = "/net/geneticreanimation/terrains/";

@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Objects;
 import java.util.SplittableRandom;
 import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.creature.Medium;
 import net.geneticreanimation.creature.Terrain;
 
@@ -19,15 +20,21 @@ import net.geneticreanimation.creature.Terrain;
  */
 public record Habitat(Terrain terrain, Varies varies, Medium medium, double drag) {
     public static final double DEFAULT_DRAG = 0.1;
+    public static final Parameter TERRAIN_VARIES = Parameter.typed("terrain-varies", "never", "WHEN",
+            "Whether each generation gets its own ground: " + Varies.described()
+            + "; only the terrain's random generators (hills, rough) change.");
+    public static final Parameter MEDIUM = Parameter.typed("medium", "air", "MEDIUM",
+            "What the animal moves through: " + Medium.described() + " (docs/terrains.md).");
+    public static final Parameter DRAG = Parameter.decimal("drag", 0, Medium.MAX_DRAG, Double.toString(DEFAULT_DRAG),
+            "KG_PER_PX_S", "Water's viscous drag (medium=water): the force on a part's face per px/s of its speed into"
+            + " the water and per px of its length.");
     public static final Habitat ORIGINAL = new Habitat(Terrain.FLAT, Varies.NEVER, Medium.AIR, DEFAULT_DRAG);
 
     public Habitat {
         Objects.requireNonNull(terrain, "terrain");
         Objects.requireNonNull(varies, "varies");
         Objects.requireNonNull(medium, "medium");
-        if (!(drag >= 0 && drag <= Medium.MAX_DRAG)) {
-            throw new IllegalArgumentException("drag must be in [0, " + Medium.MAX_DRAG + "], was " + drag);
-        }
+        DRAG.check(drag);
     }
 
     /** The {@code terrain-varies} setting's values. */

@@ -1,7 +1,12 @@
 package net.geneticreanimation.sim;
 
-import net.geneticreanimation.creature.PixelScale;
 import java.util.Objects;
+import java.util.Optional;
+import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
+import net.geneticreanimation.base.Refusal;
+import net.geneticreanimation.creature.Blueprint;
+import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.DriveSettings;
 import net.geneticreanimation.creature.JointDrive;
@@ -11,7 +16,9 @@ import net.geneticreanimation.creature.Surface;
 
 /**
  * Every physics constant of the worm world, with names, so that velocity and position
- * iterations cannot be swapped. Lengths, gravity and torque are in the original's units
+ * iterations cannot be swapped; each setting declared once, here or by the component it
+ * configures ({@link Surface#FRICTION}, {@link Setae#SETAE}, {@link Habitat#DRAG}, ...), which
+ * also checks its range, and the rules between them kept in {@link #problem}. Lengths, gravity and torque are in the original's units
  * (pixels, kg·px²/s²) and converted once through {@link PixelScale}; the time step is
  * fixed. Values outside the ranges checked here are refused because the solver is not
  * stable or not meaningful there. Build one with {@link #builder} or copy one with
@@ -56,7 +63,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final double MAX_METRES_PER_PIXEL = 0.5;
     public static final int MAX_ITERATIONS = 200;
     public static final double MAX_GRAVITY = 1000;
-    public static final double MAX_FRICTION = 10;
     /** The original's gravity, px/s²: the weight at which the joints have their original strength. */
     public static final double ORIGINAL_GRAVITY = 10;
     public static final double MIN_JOINT_STRENGTH = 0.01;
@@ -69,31 +75,79 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** The longest follow period, steps: the longest life. */
     public static final int MAX_FOLLOW_PERIOD = 10_000_000;
 
+    /** What the simulation computes beyond the settings. */
+    public static final Parameter MODEL = Parameter.typed("model", ModelVersion.NEWEST.key(), "VERSION",
+            "What the program computes from the settings below, "
+            + "beyond them: 2 (every box with a skin of 0.01 px, so that segments rest against each other and a "
+            + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
+            + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
+    public static final Parameter METRES_PER_PIXEL = Parameter.decimal("metres-per-pixel", MIN_METRES_PER_PIXEL,
+            MAX_METRES_PER_PIXEL, "0.02", "M", "Metres per original pixel: a 20 x 10 px segment is a 0.4 x 0.2 m box.");
+    public static final Parameter TIME_STEP = Parameter.decimal("time-step", MIN_TIME_STEP, MAX_TIME_STEP,
+            "0.016666666666666666", "SECONDS", "Fixed physics step, seconds (the original's 1/60 s).");
+    public static final Parameter VELOCITY_ITERATIONS = Parameter.whole("velocity-iterations", 1, MAX_ITERATIONS, "20",
+            "N", "jbox2d velocity solver iterations per step. The original's engine ran 20 iterations.");
+    public static final Parameter POSITION_ITERATIONS = Parameter.whole("position-iterations", 1, MAX_ITERATIONS,
+            "10", "N", "jbox2d position solver iterations per step.");
+    public static final Parameter GRAVITY = Parameter.decimal("gravity", 0, MAX_GRAVITY, "10", "PX_PER_S2",
+            "Downward gravity in px/s^2 (the original's 10: a slow, floaty world).");
+    public static final Parameter JOINT_STRENGTH = Parameter.decimal("joint-strength", MIN_JOINT_STRENGTH,
+            MAX_JOINT_STRENGTH, "1", "FACTOR", "Multiplies the joints' strength: the original spring's constant "
+            + "(joint=original, revolute-spring), the servo's torque cap (joint=servo) or the muscles' force cap "
+            + "(joint=muscle). 1 is the original's.");
+    public static final Parameter STRENGTH_SCALES_WITH_GRAVITY = Parameter.typed("strength-scales-with-gravity",
+            "false", "BOOLEAN", "Also multiply the joints' strength by gravity / 10, so that a heavier world has "
+            + "proportionally stronger worms (the product with joint-strength at most 10).");
+    public static final Parameter CONTINUOUS_COLLISION = Parameter.typed("continuous-collision", "false", "BOOLEAN",
+            "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.");
+    public static final Parameter TASK = Parameter.typed("task", "distance", "TASK",
+            "What a life's fitness measures: " + Task.described() + " (docs/model.md).");
+    public static final Parameter FOLLOW_PERIOD = Parameter.whole("follow-period", 1, MAX_FOLLOW_PERIOD,
+            Integer.toString(Task.DEFAULT_FOLLOW_PERIOD), "STEPS",
+            "task=follow only: steps between moves of the target to a seeded side.");
+
     public PhysicsSettings {
-        requireIn("metres per pixel", metresPerPixel, MIN_METRES_PER_PIXEL, MAX_METRES_PER_PIXEL);
-        requireIn("time step", timeStep, MIN_TIME_STEP, MAX_TIME_STEP);
-        requireIn("velocity iterations", velocityIterations, 1, MAX_ITERATIONS);
-        requireIn("position iterations", positionIterations, 1, MAX_ITERATIONS);
-        requireIn("gravity", gravity, 0.0, MAX_GRAVITY);
-        requireIn("friction", friction, 0.0, MAX_FRICTION);
+        METRES_PER_PIXEL.check(metresPerPixel);
+        TIME_STEP.check(timeStep);
+        VELOCITY_ITERATIONS.check(velocityIterations);
+        POSITION_ITERATIONS.check(positionIterations);
+        GRAVITY.check(gravity);
+        Surface.FRICTION.check(friction);
         Objects.requireNonNull(joint, "joint");
         Objects.requireNonNull(drives, "drives");
         Objects.requireNonNull(model, "model");
-        requireIn("setae", setae, Setae.MIN_RATIO, Setae.MAX_RATIO);
-        requireIn("joint strength", jointStrength, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
-        requireIn("restitution", restitution, 0, 1);
+        Setae.SETAE.check(setae);
+        JOINT_STRENGTH.check(jointStrength);
+        Surface.RESTITUTION.check(restitution);
         Objects.requireNonNull(habitat, "habitat");
         Objects.requireNonNull(task, "task");
-        requireIn("follow period", followPeriod, 1, MAX_FOLLOW_PERIOD);
+        FOLLOW_PERIOD.check(followPeriod);
         // The fields are not assigned yet in a compact constructor: work from the parameters.
-        double effective = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
-        requireIn("joint strength times gravity / 10", effective, MIN_JOINT_STRENGTH, MAX_JOINT_STRENGTH);
+        Refusal.check(problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives));
+    }
+
+    /**
+     * The rules between these settings, kept here once: each setting is in range, but the joint
+     * strength scaled with gravity must be too, and so must a drive's torque or force cap times the
+     * strength. The first broken, or none.
+     */
+    public static Optional<Refusal> problem(double jointStrength, boolean strengthScalesWithGravity, double gravity,
+                                            JointKind joint, DriveSettings drives) {
+        double strength = effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
+        if (strengthScalesWithGravity && !(strength >= MIN_JOINT_STRENGTH && strength <= MAX_JOINT_STRENGTH)) {
+            return Optional.of(Refusal.of(JOINT_STRENGTH.key() + " x gravity / 10 must be in [" + MIN_JOINT_STRENGTH
+                    + ", " + MAX_JOINT_STRENGTH + "] with " + STRENGTH_SCALES_WITH_GRAVITY.key() + "=true, was "
+                    + strength, JOINT_STRENGTH, GRAVITY, STRENGTH_SCALES_WITH_GRAVITY));
+        }
         for (DriveParameter parameter : joint.parameters()) {
-            if (parameter.timesStrength()) {
-                requireIn(parameter.key() + " times the joint strength", drives.get(parameter) * effective, 0,
-                        parameter.max());
+            double scaled = drives.get(parameter) * strength;
+            if (parameter.timesStrength() && scaled > parameter.max()) {
+                return Optional.of(Refusal.of(parameter.key() + " x the joint strength must be at most "
+                        + parameter.max() + ", was " + scaled, JOINT_STRENGTH, parameter, GRAVITY,
+                        STRENGTH_SCALES_WITH_GRAVITY, Blueprint.JOINT));
             }
         }
+        return Optional.empty();
     }
 
     /**
@@ -125,12 +179,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** The worm's bristles. */
     public Setae bristles() {
         return new Setae(setae);
-    }
-
-    private static void requireIn(String name, double value, double min, double max) {
-        if (!(value >= min && value <= max)) {
-            throw new IllegalArgumentException(name + " must be in [" + min + ", " + max + "], was " + value);
-        }
     }
 
     /** A builder that starts from the built-in defaults (the original's world): set only what differs. */
@@ -218,23 +266,23 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * Not thread-safe: a builder belongs to the code that fills it.
      */
     public static final class Builder {
-        private double metresPerPixel = 0.02;
-        private double timeStep = 1.0 / 60;
-        private int velocityIterations = 20;
-        private int positionIterations = 10;
-        private double gravity = ORIGINAL_GRAVITY;
-        private double friction = 0.2;
-        private JointKind joint = JointKind.ORIGINAL;
+        private double metresPerPixel = METRES_PER_PIXEL.defaultDecimal();
+        private double timeStep = TIME_STEP.defaultDecimal();
+        private int velocityIterations = VELOCITY_ITERATIONS.defaultWhole();
+        private int positionIterations = POSITION_ITERATIONS.defaultWhole();
+        private double gravity = GRAVITY.defaultDecimal();
+        private double friction = Surface.FRICTION.defaultDecimal();
+        private JointKind joint = Keyed.byKey(JointKind.class, Blueprint.JOINT.defaultText()).orElseThrow();
         private DriveSettings drives = DriveSettings.defaults();
-        private boolean continuousCollision;
-        private ModelVersion model = ModelVersion.NEWEST;
-        private double setae = 1;
-        private double jointStrength = 1;
-        private boolean strengthScalesWithGravity;
-        private double restitution;
+        private boolean continuousCollision = Boolean.parseBoolean(CONTINUOUS_COLLISION.defaultText());
+        private ModelVersion model = Keyed.byKey(ModelVersion.class, MODEL.defaultText()).orElseThrow();
+        private double setae = Setae.SETAE.defaultDecimal();
+        private double jointStrength = JOINT_STRENGTH.defaultDecimal();
+        private boolean strengthScalesWithGravity = Boolean.parseBoolean(STRENGTH_SCALES_WITH_GRAVITY.defaultText());
+        private double restitution = Surface.RESTITUTION.defaultDecimal();
         private Habitat habitat = Habitat.ORIGINAL;
-        private Task task = Task.DISTANCE;
-        private int followPeriod = Task.DEFAULT_FOLLOW_PERIOD;
+        private Task task = Keyed.byKey(Task.ALL, TASK.defaultText()).orElseThrow();
+        private int followPeriod = FOLLOW_PERIOD.defaultWhole();
 
         private Builder() {
         }
@@ -368,6 +416,11 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         public Builder followPeriod(int steps) {
             followPeriod = steps;
             return this;
+        }
+
+        /** Why these values do not go together, if they do not: the record's own rules ({@link PhysicsSettings#problem}). */
+        public Optional<Refusal> problem() {
+            return PhysicsSettings.problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives);
         }
 
         /** The settings, checked: an {@link IllegalArgumentException} names the first out of range. */
