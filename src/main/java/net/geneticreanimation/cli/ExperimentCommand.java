@@ -117,9 +117,9 @@ public final class ExperimentCommand implements Callable<Integer> {
             experiment = experiment.withSeeds(parsed);
         }
         if (generations != null) {
-            if (generations < 1 || generations > RunConfig.MAX_GENERATIONS) {
-                throw new CommandLine.ParameterException(spec.commandLine(), "--generations must be in 1.."
-                        + RunConfig.MAX_GENERATIONS + ", was " + generations);
+            if (!RunConfig.GENERATIONS.numbers().allows(generations)) {
+                throw new CommandLine.ParameterException(spec.commandLine(), "--generations must be in "
+                        + RunConfig.GENERATIONS.numbers().text() + ", was " + generations);
             }
             experiment = experiment.withGenerations(generations);
         }

@@ -27,9 +27,7 @@ public record Experiment(Path file, SettingValues base, List<Arm> arms, Seeds se
         if (arms.isEmpty()) {
             throw new IllegalArgumentException("an experiment needs an arm");
         }
-        if (generations < 1 || generations > RunConfig.MAX_GENERATIONS) {
-            throw new IllegalArgumentException("generations out of range: " + generations);
-        }
+        RunConfig.GENERATIONS.check(generations);
     }
 
     /** One run of the experiment. */
