@@ -268,13 +268,13 @@ public final class Animal implements Creature, SensedBody {
 
     @Override
     public boolean isSound(double boundPx, double speedBoundPx) {
-        for (Body segment : parts) {
-            Vec2 p = segment.getPosition();
-            Vec2 v = segment.getLinearVelocity();
+        for (Body part : parts) {
+            Vec2 p = part.getPosition();
+            Vec2 v = part.getLinearVelocity();
             // Written so that NaN fails every test: !(a < b) is true for NaN.
             if (!(Math.abs(scale.xPx(p.x)) < boundPx) || !(Math.abs(scale.yPx(p.y)) < boundPx)
                     || !(Math.abs(scale.xPx(v.x)) < speedBoundPx) || !(Math.abs(scale.xPx(v.y)) < speedBoundPx)
-                    || !Float.isFinite(segment.getAngle()) || !Float.isFinite(segment.getAngularVelocity())) {
+                    || !Float.isFinite(part.getAngle()) || !Float.isFinite(part.getAngularVelocity())) {
                 return false;
             }
         }

@@ -24,7 +24,7 @@ import net.geneticreanimation.brain.BrainLayout;
 public record Blueprint(BodyDefinition body, Sensors sensors, int freeNodes, JointKind joint, boolean evolvesBody) {
     /** The run's joint, for every joint without a drive of its own. */
     public static final Parameter JOINT = Parameter.typed("joint", "original", "KIND",
-            "How each gap between two segments is joined and driven: " + JointKind.described()
+            "How each gap between two parts is joined and driven: " + JointKind.described()
             + "; see docs/model.md.");
     public static final Parameter EVOLVE_BODY = Parameter.typed("evolve-body", "false", "BOOLEAN",
             "Evolve the body with the brain: each genome carries, after the weights, a width and a height gene "

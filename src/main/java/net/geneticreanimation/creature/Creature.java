@@ -5,14 +5,14 @@ import net.geneticreanimation.brain.Brain;
 /**
  * A body in a jbox2d world that a {@link Brain} drives: it senses, acts once per physics step,
  * and reports where it is. {@link Animal} is the original's creature; how long its genome is
- * follows from its {@link Blueprint}. As a {@link SensedBody} it can be read segment by segment
+ * follows from its {@link Blueprint}. As a {@link SensedBody} it can be read part by part
  * without copying: a viewer that keeps every step of a life reads it so.
  */
 public interface Creature extends SensedBody {
     /** Senses, thinks, and sets the motors for the next physics step. */
     void act(Brain brain);
 
-    /** x of the segment whose displacement is the fitness, in original pixels. */
+    /** x of the tracked part, whose displacement is the fitness, in original pixels. */
     double trackedXPx();
 
     /**

@@ -4,9 +4,9 @@ import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.World;
 
 /**
- * How the gap between two neighbouring segments is joined, how many brain outputs drive it,
+ * How the gap between two parts is joined, how many brain outputs drive it,
  * what each output asks for and how fast the command may follow. A drive is an immutable description; {@link #join} builds one gap's
- * joint into a world and returns the {@link DrivenJoint} that the worm commands once per step,
+ * joint into a world and returns the {@link DrivenJoint} that the animal commands once per step,
  * after the brain has acted and before the next physics step.
  *
  * <p>Angles here are jbox2d's (counter-clockwise positive, the mirror of the original's);
@@ -21,7 +21,7 @@ public interface JointDrive {
     double ORIGINAL_SPRING_CONSTANT = 500;
 
     /**
-     * Joins {@code left} (segment i) to {@code right} (segment i+1) across {@code gap} in
+     * Joins {@code left} (the joint's part A) to {@code right} (its part B) across {@code gap} in
      * {@code world}.
      */
     DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale);
@@ -31,7 +31,7 @@ public interface JointDrive {
         return 1;
     }
 
-    /** Every command at the start, before the brain has acted: a straight worm's rest angle, 0. */
+    /** Every command at the start, before the brain has acted: a straight gap's rest angle, 0. */
     default double initialCommand() {
         return 0;
     }

@@ -12,15 +12,15 @@ import org.jbox2d.dynamics.World;
 import org.jbox2d.dynamics.contacts.Contact;
 
 /**
- * The worm's bristles (setae): short rear-pointing hairs that let a segment slide towards its
- * head more easily than towards its tail, as an earthworm's do. {@code ratio} is the friction a
- * segment meets sliding towards its tail over the friction sliding towards its head, along the
- * segment's own axis; 1 is the original's ground, the same friction every way. The worm's head
- * is its rightmost segment, so a segment's head end is its own +x end.
+ * The bristles (setae) on every part: short rear-pointing hairs that let a part slide towards
+ * its head more easily than towards its tail, as an earthworm's segments do. {@code ratio} is
+ * the friction a part meets sliding towards its tail over the friction sliding towards its head,
+ * along the part's own axis; 1 is the original's ground, the same friction every way. A part's
+ * head end is its own +x end (the worm's head is its rightmost segment).
  *
- * <p>Applied per contact of a segment with anything that does not move (ground, wall), in
+ * <p>Applied per contact of a part with anything that does not move (ground, wall), in
  * jbox2d's pre-solve, before each step's solver: the contact's friction is the surfaces' own,
- * times {@code ratio} while the segment's velocity at the contact, along its axis, points
+ * times {@code ratio} while the part's velocity at the contact, along its axis, points
  * towards its tail. Immutable; {@link #grow} installs them into one world.
  *
  * @param ratio friction sliding tail-wards over friction sliding head-wards
@@ -29,7 +29,7 @@ public record Setae(double ratio) {
     public static final double MIN_RATIO = 0.01;
     public static final double MAX_RATIO = 100;
     public static final Parameter SETAE = Parameter.decimal("setae", MIN_RATIO, MAX_RATIO, "1", "RATIO",
-            "Bristles on the worm: the friction a segment meets sliding towards its tail over the friction sliding "
+            "Bristles on every part: the friction a part meets sliding towards its tail over the friction sliding "
             + "towards its head, along its own axis (1: the original's ground, the same every way; 10: an "
             + "earthworm's rear-pointing setae).");
     /** No bristles: the original's ground, the same friction every way. */
@@ -41,7 +41,7 @@ public record Setae(double ratio) {
 
     /**
      * Installs the bristles into {@code world} as its contact listener; with a ratio of 1 it
-     * installs nothing, so that a worm without bristles is simulated exactly as before they
+     * installs nothing, so that an animal without bristles is simulated exactly as before they
      * existed. A world has one listener: nothing else may set one.
      */
     public void grow(World world) {
@@ -66,11 +66,11 @@ public record Setae(double ratio) {
         public void preSolve(Contact contact, Manifold oldManifold) {
             Body a = contact.getFixtureA().getBody();
             Body b = contact.getFixtureB().getBody();
-            Body segment;
+            Body part;
             if (a.getType() == BodyType.DYNAMIC && b.getType() == BodyType.STATIC) {
-                segment = a;
+                part = a;
             } else if (b.getType() == BodyType.DYNAMIC && a.getType() == BodyType.STATIC) {
-                segment = b;
+                part = b;
             } else {
                 return;
             }
@@ -80,10 +80,10 @@ public record Setae(double ratio) {
                 return;
             }
             contact.getWorldManifold(manifold);
-            segment.getWorldVectorToOut(head, axis);
+            part.getWorldVectorToOut(head, axis);
             float along = 0;
             for (int i = 0; i < points; i++) {
-                segment.getLinearVelocityFromWorldPointToOut(manifold.points[i], velocity);
+                part.getLinearVelocityFromWorldPointToOut(manifold.points[i], velocity);
                 along += Vec2.dot(velocity, axis);
             }
             if (along < 0) {

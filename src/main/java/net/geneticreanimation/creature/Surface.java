@@ -18,9 +18,9 @@ import org.jbox2d.dynamics.FixtureDef;
 public record Surface(float friction, float restitution, float skinMetres) {
     public static final double MAX_FRICTION = 10;
     public static final Parameter FRICTION = Parameter.decimal("friction", 0, MAX_FRICTION, "0.2", "MU",
-            "Friction of worm and ground (the original engine's default, 0.2).");
+            "Friction of parts and ground (the original engine's default, 0.2).");
     public static final Parameter RESTITUTION = Parameter.decimal("restitution", 0, 1, "0", "E",
-            "Bounciness of worm and ground: the share of its speed a box keeps bouncing off (the original "
+            "Bounciness of parts and ground: the share of its speed a box keeps bouncing off (the original "
             + "engine's 0: no bounce; 1: a perfect bounce).");
 
     public Surface {

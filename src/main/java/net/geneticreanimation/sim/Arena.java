@@ -12,12 +12,12 @@ import org.jbox2d.dynamics.BodyDef;
 /**
  * The arena a creature lives its life in, the original's world in a fresh jbox2d world (named
  * apart from jbox2d's {@code World}, which it holds): gravity, a static box ground whose top is the
- * original's y = 190 px, and a static box wall at the left so the worm cannot escape
+ * original's y = 190 px, and a static box wall at the left so the animal cannot escape
  * backwards; or, with a terrain, the terrain's ground ({@link Terrain#build}), and in water no
  * gravity and the water's drag on every part before each step. Stepped at a fixed time step only.
  *
  * <p>Choices that keep results reproducible: a fresh jbox2d world per evaluation (a reused one
- * remembers what ran in it), sleeping off (a sleeping worm's velocities are zeroed on a timer
+ * remembers what ran in it), sleeping off (a sleeping body's velocities are zeroed on a timer
  * that motor commands do not reset), and box shapes only (edge shapes share static scratch
  * objects between worlds, which breaks parallel runs). Not thread-safe: one thread steps it.
  */
@@ -25,7 +25,7 @@ public final class Arena {
     /** The original's ground: 8000 x 100 px centred at (400, 240). Its left end is kept. */
     public static final double GROUND_LEFT_PX = Terrain.LEFT_PX;
     /**
-     * The ground is longer than the original's 8000 px so that good worms, which travel
+     * The ground is longer than the original's 8000 px so that good animals, which travel
      * thousands of pixels, never run off its end (see docs/model.md).
      */
     public static final double GROUND_LENGTH_PX = 80_000;

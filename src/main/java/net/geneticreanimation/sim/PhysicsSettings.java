@@ -15,7 +15,7 @@ import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Surface;
 
 /**
- * Every physics constant of the worm world, with names, so that velocity and position
+ * Every physics constant of an animal's world, with names, so that velocity and position
  * iterations cannot be swapped; each setting declared once, here or by the component it
  * configures ({@link Surface#FRICTION}, {@link Setae#SETAE}, {@link Habitat#DRAG}, ...), which
  * also checks its range, and the rules between them kept in {@link #problem}. Lengths, gravity and torque are in the original's units
@@ -30,8 +30,8 @@ import net.geneticreanimation.creature.Surface;
  * @param velocityIterations   jbox2d velocity solver iterations per step
  * @param positionIterations   jbox2d position solver iterations per step
  * @param gravity              downward gravity, original px/s²
- * @param friction             friction coefficient of worm and ground
- * @param restitution          bounciness of worm and ground, in [0, 1]: 0 no bounce (the original's)
+ * @param friction             friction coefficient of the parts and the ground
+ * @param restitution          bounciness of the parts and the ground, in [0, 1]: 0 no bounce (the original's)
  * @param joint                how the segments are joined and driven
  * @param drives               every joint drive's own parameters (the servo's gain, the muscles' force cap, ...)
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
@@ -78,7 +78,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** What the simulation computes beyond the settings. */
     public static final Parameter MODEL = Parameter.typed("model", ModelVersion.NEWEST.key(), "VERSION",
             "What the program computes from the settings below, "
-            + "beyond them: 2 (every box with a skin of 0.01 px, so that segments rest against each other and a "
+            + "beyond them: 2 (every box with a skin of 0.01 px, so that parts rest against each other and a "
             + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
             + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
     public static final Parameter METRES_PER_PIXEL = Parameter.decimal("metres-per-pixel", MIN_METRES_PER_PIXEL,
@@ -97,7 +97,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             + "(joint=muscle). 1 is the original's.");
     public static final Parameter STRENGTH_SCALES_WITH_GRAVITY = Parameter.typed("strength-scales-with-gravity",
             "false", "BOOLEAN", "Also multiply the joints' strength by gravity / 10, so that a heavier world has "
-            + "proportionally stronger worms (the product with joint-strength at most 10).");
+            + "proportionally stronger animals (the product with joint-strength at most 10).");
     public static final Parameter CONTINUOUS_COLLISION = Parameter.typed("continuous-collision", "false", "BOOLEAN",
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.");
     public static final Parameter TASK = Parameter.typed("task", "distance", "TASK",
@@ -170,7 +170,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /**
      * The factor on the joints' strength: {@code jointStrength}, and with
      * {@code strengthScalesWithGravity} times gravity over the original's 10 px/s², so that a
-     * heavier world has proportionally stronger worms.
+     * heavier world has proportionally stronger animals.
      */
     public double effectiveJointStrength() {
         return effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);

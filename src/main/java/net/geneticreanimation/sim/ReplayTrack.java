@@ -18,8 +18,8 @@ import net.geneticreanimation.evolution.Score;
  */
 public final class ReplayTrack {
     /**
-     * Longer lives are refused: the track keeps 13 bytes per segment, 8 per brain node and 8 more
-     * per step (113 for five segments and five nodes).
+     * Longer lives are refused: the track keeps 13 bytes per part, 8 per brain node and 8 more
+     * per step (113 for the worm's five segments and five nodes).
      */
     public static final int MAX_STEPS = 2_000_000;
     /** Whether a track can hold a life of {@code lifespan} steps: the one test of {@link #MAX_STEPS}. */
@@ -44,7 +44,7 @@ public final class ReplayTrack {
     }
 
     /** x, y and angle. */
-    private static final int VALUES_PER_SEGMENT = 3;
+    private static final int VALUES_PER_PART = 3;
     /**
      * Steps are published to readers this many at a time (and the last ones at the end): the
      * publication is a volatile write, a full memory fence, and while a window keeps every life
@@ -60,11 +60,11 @@ public final class ReplayTrack {
     private final Blueprint blueprint;
     /** The body the frames show: the genome's own when the run evolves bodies. */
     private final BodyDefinition shownBody;
-    private final int segments;
+    private final int parts;
     private final int lifespan;
     private final double recordedFitness;
     private final float[] poses;
-    /** Per step and segment, 1 if it touches the ground. */
+    /** Per step and part, 1 if it touches the ground. */
     private final byte[] contact;
     private final double[] fitness;
     /** Brain nodes, then inputs, per step. */
@@ -87,11 +87,11 @@ public final class ReplayTrack {
         this.effectors = ReplayFrame.Effectors.of(blueprint, physics);
         this.blueprint = blueprint;
         this.shownBody = blueprint.expressedIn(genome.genes()).body();
-        this.segments = blueprint.body().partCount();
+        this.parts = blueprint.body().partCount();
         this.lifespan = lifespan;
         this.recordedFitness = recordedFitness;
-        this.poses = new float[(lifespan + 1) * segments * VALUES_PER_SEGMENT];
-        this.contact = new byte[(lifespan + 1) * segments];
+        this.poses = new float[(lifespan + 1) * parts * VALUES_PER_PART];
+        this.contact = new byte[(lifespan + 1) * parts];
         this.fitness = new double[lifespan + 1];
         this.brainNodes = blueprint.brain().nodes();
         this.brain = new float[(lifespan + 1) * 2 * brainNodes];
@@ -105,7 +105,7 @@ public final class ReplayTrack {
         this.effectors = finished.effectors;
         this.blueprint = finished.blueprint;
         this.shownBody = finished.shownBody;
-        this.segments = finished.segments;
+        this.parts = finished.parts;
         this.lifespan = finished.lifespan;
         this.recordedFitness = recordedFitness;
         this.poses = finished.poses;
@@ -118,9 +118,9 @@ public final class ReplayTrack {
         this.finalScore = finished.finalScore;
     }
 
-    /** The bytes a track of a {@code blueprint} worm living {@code lifespan} steps keeps. */
+    /** The bytes a track of a {@code blueprint} animal living {@code lifespan} steps keeps. */
     public static long bytesFor(Blueprint blueprint, int lifespan) {
-        long perStep = (4L * VALUES_PER_SEGMENT + 1) * blueprint.body().partCount() + 8L
+        long perStep = (4L * VALUES_PER_PART + 1) * blueprint.body().partCount() + 8L
                 + 4L * 2 * blueprint.brain().nodes();
         return perStep * (lifespan + 1L);
     }
@@ -173,12 +173,12 @@ public final class ReplayTrack {
     private void store(int step, Trial trial) {
         // Read live, not through a Pose copy: in the window this runs on the evaluation threads, every step.
         SensedBody body = trial.body();
-        int base = step * segments * VALUES_PER_SEGMENT;
-        for (int i = 0; i < segments; i++) {
-            poses[base + VALUES_PER_SEGMENT * i] = (float) body.xPx(i);
-            poses[base + VALUES_PER_SEGMENT * i + 1] = (float) body.yPx(i);
-            poses[base + VALUES_PER_SEGMENT * i + 2] = (float) body.angle(i);
-            contact[step * segments + i] = (byte) (body.touchesGround(i) ? 1 : 0);
+        int base = step * parts * VALUES_PER_PART;
+        for (int i = 0; i < parts; i++) {
+            poses[base + VALUES_PER_PART * i] = (float) body.xPx(i);
+            poses[base + VALUES_PER_PART * i + 1] = (float) body.yPx(i);
+            poses[base + VALUES_PER_PART * i + 2] = (float) body.angle(i);
+            contact[step * parts + i] = (byte) (body.touchesGround(i) ? 1 : 0);
         }
         fitness[step] = trial.score().fitness();
         int brainBase = step * 2 * brainNodes;
@@ -248,16 +248,16 @@ public final class ReplayTrack {
             throw new IndexOutOfBoundsException("step " + step + " of " + ready + " available");
         }
         boolean finished = score != null && step == ready - 1;
-        double[] x = new double[segments];
-        double[] y = new double[segments];
-        double[] angle = new double[segments];
-        boolean[] touching = new boolean[segments];
-        int base = step * segments * VALUES_PER_SEGMENT;
-        for (int i = 0; i < segments; i++) {
-            x[i] = poses[base + VALUES_PER_SEGMENT * i];
-            y[i] = poses[base + VALUES_PER_SEGMENT * i + 1];
-            angle[i] = poses[base + VALUES_PER_SEGMENT * i + 2];
-            touching[i] = contact[step * segments + i] != 0;
+        double[] x = new double[parts];
+        double[] y = new double[parts];
+        double[] angle = new double[parts];
+        boolean[] touching = new boolean[parts];
+        int base = step * parts * VALUES_PER_PART;
+        for (int i = 0; i < parts; i++) {
+            x[i] = poses[base + VALUES_PER_PART * i];
+            y[i] = poses[base + VALUES_PER_PART * i + 1];
+            angle[i] = poses[base + VALUES_PER_PART * i + 2];
+            touching[i] = contact[step * parts + i] != 0;
         }
         boolean failed = finished && score.failed();
         double shownFitness = finished ? score.fitness() : fitness[step];

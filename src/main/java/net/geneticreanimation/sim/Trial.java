@@ -14,7 +14,7 @@ import net.geneticreanimation.evolution.Score;
  * a broken one stops at once and scores {@link Score#failure()}. Evaluation and replay both
  * use this class, so a replay is the evaluation, step for step.
  *
- * <p>Fitness is the settings' {@link Task}'s: by default the x displacement of the front segment, in
+ * <p>Fitness is the settings' {@link Task}'s: by default the x displacement of the tracked part (the worm's front segment), in
  * original pixels (positive is rightwards, away from the wall). Not thread-safe.
  */
 public final class Trial {
@@ -24,7 +24,7 @@ public final class Trial {
      */
     public static final double SANE_BOUND_PX = 1.0e5;
     /**
-     * A body faster than this, in original pixels per second, counts as broken. Evolved worms
+     * A body faster than this, in original pixels per second, counts as broken. Evolved animals
      * move at a few hundred px/s; jbox2d caps a body at 2 m per step (6000 px/s at the default
      * scale and step), and a solver that has blown up pins bodies at that cap.
      */
@@ -68,17 +68,17 @@ public final class Trial {
      * {@link #SANE_BOUND_PX} plus twice the way the speed bound allows in that time (twice, for
      * what the position solver moves without velocity). A body slower than the speed bound at
      * every step cannot get farther, so only a broken simulation (one that moves bodies without
-     * velocity) crosses it; a fixed bound would instead fail sound worms of long lives or no
+     * velocity) crosses it; a fixed bound would instead fail sound animals of long lives or no
      * gravity, which travel steadily. Up to 10⁵ px it is the fixed bound of before, which no
-     * sound worm of the tested ranges reached.
+     * sound animal of the tested ranges reached.
      */
     public static double boundPx(PhysicsSettings settings, int steps) {
         return SANE_BOUND_PX + 2 * SANE_SPEED_PX_PER_S * settings.timeStep() * steps;
     }
 
     /**
-     * The largest fitness magnitude a sound life of {@code lifespan} steps can score: the front
-     * segment starts near the origin and stays within {@link #boundPx}. A recorded fitness
+     * The largest fitness magnitude a sound life of {@code lifespan} steps can score: the tracked
+     * part starts near the origin and stays within {@link #boundPx}. A recorded fitness
      * beyond it (other than the failure score) came from no simulation.
      */
     public static double maxFitnessPx(PhysicsSettings settings, int lifespan) {
@@ -114,7 +114,7 @@ public final class Trial {
         return taken;
     }
 
-    /** The score so far: the task's fitness (the original's: the front segment's displacement), or the failure score. */
+    /** The score so far: the task's fitness (the original's: the tracked part's displacement), or the failure score. */
     public Score score() {
         return failed ? Score.failure() : Score.of(tally.fitness(creature, creature.workPx()));
     }

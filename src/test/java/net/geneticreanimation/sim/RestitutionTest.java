@@ -18,7 +18,7 @@ import net.geneticreanimation.io.SettingsFile;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** The {@code restitution} setting: the bounciness of worm and ground, none by default as in the original. */
+/** The {@code restitution} setting: the bounciness of parts and ground, none by default as in the original. */
 class RestitutionTest {
     private static final PhysicsSettings PHYSICS = SimulationFixtures.PHYSICS;
 
