@@ -13,7 +13,6 @@ import net.geneticreanimation.creature.BodyDefinition.Joint;
 import net.geneticreanimation.creature.BodyDefinition.Part;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
-import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.sim.BrainReading;
 import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.testing.Pixels;

@@ -8,16 +8,13 @@ import java.util.Map;
 import java.util.SplittableRandom;
 import java.util.TreeMap;
 import net.geneticreanimation.evolution.Algorithm;
-import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
-import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.evolution.Offspring;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.evolution.SelectionKind;
 import org.junit.jupiter.api.Test;
 
 class CmaEsBreederTest {

@@ -13,7 +13,6 @@ import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
-import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.creature.Setae;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Servo;

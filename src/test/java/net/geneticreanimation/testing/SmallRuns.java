@@ -9,7 +9,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
