@@ -2,6 +2,7 @@ package net.geneticreanimation.creature;
 
 import java.util.Objects;
 import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
 
 /**
  * A number a joint drive takes from the settings, declared by the drive itself (as
@@ -34,6 +35,11 @@ public record DriveParameter(String key, double min, double max, String defaultT
         if (!(value >= min && value <= max)) {
             throw new IllegalArgumentException(key + ": the default " + defaultText + " is out of its range");
         }
+    }
+
+    /** This parameter as a setting's declaration (key, range, default, placeholder, help), as every other setting is declared. */
+    public Parameter declaration() {
+        return Parameter.decimal(key, min, max, defaultText, paramLabel, help);
     }
 
     /** The default value. */

@@ -7,7 +7,7 @@ import java.util.List;
 import net.geneticreanimation.base.Keyed;
 
 /**
- * The ways a gap between two segments can be joined and driven, by the name the {@code joint}
+ * The ways a gap between two parts can be joined and driven, by the name the {@code joint}
  * setting gives them: each with what it is (for help texts), the parameters its drive declares
  * and the factory that builds its {@link JointDrive}. Adding a joint is its drive class plus an
  * entry here; the settings, help texts and the window follow.
@@ -17,8 +17,8 @@ public enum JointKind implements Keyed {
     ORIGINAL("original", "the 2009 program's joint, a 10 px rod plus a spring impulse that turns the rod",
             List.of(), (parameters, strength, timeStep) ->
                     new RodSpring(JointDrive.ORIGINAL_SPRING_CONSTANT * strength, timeStep)),
-    /** A revolute joint whose motor is a stiff servo on the angle between the segments ({@link Servo}). */
-    SERVO("servo", "a revolute joint whose motor is a stiff servo on the angle between the segments",
+    /** A revolute joint whose motor is a stiff servo on the angle between the parts ({@link Servo}). */
+    SERVO("servo", "a revolute joint whose motor is a stiff servo on the angle between the parts",
             Servo.PARAMETERS, Servo::of),
     /** A revolute joint whose motor pushes with the original spring's torque ({@link RevoluteSpring}). */
     REVOLUTE_SPRING("revolute-spring", "a revolute joint whose motor pushes with the original spring's torque",
@@ -29,7 +29,7 @@ public enum JointKind implements Keyed {
      * towards a rest length its own brain output sets ({@link Muscle}): two outputs per gap.
      */
     MUSCLE("muscle", "two muscles per gap, along the top and the bottom edge, each a bounded spring towards a rest "
-            + "length its own brain output sets, so that the worm bends and changes its length",
+            + "length its own brain output sets, so that the body bends and changes its length",
             Muscle.PARAMETERS, Muscle::of, 2, true);
 
     private final String key;

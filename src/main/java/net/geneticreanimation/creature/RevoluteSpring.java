@@ -11,8 +11,8 @@ import org.jbox2d.dynamics.joints.RevoluteJointDef;
  * far beyond any speed a joint reaches, towards the rest angle, and its torque cap to
  * {@code k · |asin(sin(rest − angle))|}: the motor then pushes with exactly that torque, the
  * torque of the original's spring for that error (weak near a half turn, as its asin was). The
- * connected segments collide, as the original's did. Equal and opposite torques on the two
- * segments conserve the worm's angular momentum, which the original's joint did not: this is the
+ * connected parts collide, as the original's did. Equal and opposite torques on the two
+ * parts conserve the animal's angular momentum, which the original's joint did not: this is the
  * closest a revolute motor comes to it. Immutable.
  *
  * @param stiffness the spring constant k, in the original's units kg·px²/s² per radian

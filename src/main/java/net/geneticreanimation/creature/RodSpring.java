@@ -9,8 +9,8 @@ import org.jbox2d.dynamics.joints.DistanceJointDef;
 /**
  * {@code joint=original}: the 2009 program's joint rebuilt in jbox2d. A rigid rod (a distance
  * joint) joins the centres of the two facing ends and pivots freely at both; nothing else
- * connects the segments, and they collide with each other. Once per step, before the solver, a
- * spring impulse turns the <em>rod</em> towards the rest angle relative to the left segment,
+ * connects the parts, and they collide with each other. Once per step, before the solver, a
+ * spring impulse turns the <em>rod</em> towards the rest angle relative to the left part,
  * exactly as the original's "springy angle" joint did in its pre-step (see docs/model.md):
  *
  * <pre>
@@ -20,12 +20,12 @@ import org.jbox2d.dynamics.joints.DistanceJointDef;
  * right: v2 −= J / m2,  ω2 −= (r2 × J) / I2
  * </pre>
  *
- * The right segment hangs free on the rod's far end. The two lever arms differ, so the pair's
- * angular momentum is not conserved: the worm can turn itself in the air, as the original's
+ * The right part hangs free on the rod's far end. The two lever arms differ, so the pair's
+ * angular momentum is not conserved: the animal can turn itself in the air, as the original's
  * could. Under jbox2d's mirrored y every 2D cross product flips sign together with every angle,
  * so the formula holds as written in metres and jbox2d angles. The one deliberate difference:
  * the argument of asin is clamped to [−1, 1], where the original's float rounding could give
- * 1.0000001 and make the worm NaN.
+ * 1.0000001 and make the animal NaN.
  *
  * <p>Adding the impulse to the velocities just before {@code world.step} is the original's
  * pre-step: jbox2d adds gravity inside the step, there is no damping, and the impulse depends on

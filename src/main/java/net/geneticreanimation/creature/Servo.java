@@ -8,10 +8,10 @@ import org.jbox2d.dynamics.joints.RevoluteJointDef;
 
 /**
  * {@code joint=servo}: a revolute joint at the middle of the gap whose motor is a servo on the
- * angle between the two segments: the motor speed is {@code gain × (rest − angle)}, with the
- * torque capped at {@code maxTorque}. The connected segments do not collide. Stiffer and
+ * angle between the two parts: the motor speed is {@code gain × (rest − angle)}, with the
+ * torque capped at {@code maxTorque}. The connected parts do not collide. Stiffer and
  * stronger than the original's spring, and like every pair of equal and opposite torques it
- * conserves the worm's angular momentum. Immutable.
+ * conserves the animal's angular momentum. Immutable.
  *
  * @param gain      motor speed per radian of error, 1/s
  * @param maxTorque torque cap, in the original's units kg·px²/s² (scale-free)

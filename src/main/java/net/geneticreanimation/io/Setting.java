@@ -239,8 +239,7 @@ public final class Setting<T> implements Keyed {
 
     /** The setting of a joint drive's parameter, as the drive declares it. */
     private static Setting<Double> declaredBy(DriveParameter parameter) {
-        return decimal(Parameter.decimal(parameter.key(), parameter.min(), parameter.max(), parameter.defaultText(),
-                parameter.paramLabel(), parameter.help()), Group.SIMULATION, false,
+        return decimal(parameter.declaration(), Group.SIMULATION, false,
                 c -> c.physics().drives().get(parameter), (d, v) -> d.physics.drive(parameter, v),
                 parameter.inFirstModel() ? IN_EVERY_RUN : parameter.defaultText());
     }
