@@ -12,15 +12,19 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Offspring;
 import net.geneticreanimation.evolution.Score;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.evolution.Individual;
+import net.geneticreanimation.run.EvolutionRun;
+import net.geneticreanimation.search.Archives;
 import net.geneticreanimation.search.Breeders;
+import net.geneticreanimation.sim.DescribedLife;
 import net.geneticreanimation.search.CmaEsBreeder;
 import net.geneticreanimation.search.CmaState;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
  * The search's own cost against the simulation's, measured in one run of a config's algorithm:
- * the time spent breeding each generation (selection and operators, or CMA-ES's ask and tell
- * with its eigendecomposition) and the time spent evaluating it, each generation after the first;
+ * the time spent breeding each generation (selection and operators, CMA-ES's ask and tell
+ * with its eigendecomposition, or adding a generation to an archive and drawing from it) and the time spent evaluating it, each generation after the first;
  * the figures are the medians over those generations (the first breeding also loads and compiles
  * the search's code, which the median leaves out). The states a search keeps stay in memory; no folder is written, so writing
  * files counts on neither side. Not thread-safe: one thread runs it.
@@ -57,6 +61,7 @@ public final class SearchOverheadBench {
             throw new IllegalArgumentException("timing breeding needs at least 2 generations");
         }
         Map<Integer, CmaState> kept = new TreeMap<>();
+        Map<Integer, String> archives = new TreeMap<>();
         Breeder breeder = Breeders.of(config.ga(), config.genomeLength(), new CmaEsBreeder.States() {
             @Override
             public void save(int generation, CmaState state) {
@@ -67,11 +72,22 @@ public final class SearchOverheadBench {
             public CmaState load(int generation) {
                 return kept.get(generation);
             }
+        }, EvolutionRun.space(config), new Archives() {
+            @Override
+            public void saveArchive(int generation, String text) {
+                archives.put(generation, text);
+            }
+
+            @Override
+            public Saved loadArchive(int generation) {
+                return new Saved(java.nio.file.Path.of("archive-" + generation + ".txt"), archives.get(generation));
+            }
         });
         int timed = config.generations() - 1;
         long[] breed = new long[timed];
         long[] evaluate = new long[timed];
         int[] at = {0, 0};
+        long[] told = {0};
         Breeder timedBreeder = new Breeder() {
             @Override
             public List<Genome> initialPopulation(int genomeLength, SplittableRandom random) {
@@ -82,20 +98,45 @@ public final class SearchOverheadBench {
             public Offspring breed(Generation previous, SplittableRandom random) {
                 long start = System.nanoTime();
                 Offspring offspring = breeder.breed(previous, random);
-                breed[at[0]++] = System.nanoTime() - start;
+                // A search's own time for a generation: adding the one before to its archive, and breeding.
+                breed[at[0]++] = System.nanoTime() - start + told[0];
                 return offspring;
             }
-        };
-        try (ParallelEvaluator parallel = new ParallelEvaluator(config.physics(), config.blueprint(),
-                config.lifespan(), threads)) {
-            boolean[] timing = {false};
-            Evaluator timedEvaluator = (genomes, progress) -> {
+
+            @Override
+            public void evaluated(Generation generation) {
                 long start = System.nanoTime();
-                List<Score> scores = parallel.evaluate(genomes, progress);
-                if (timing[0]) {
-                    evaluate[at[1]++] = System.nanoTime() - start;
+                breeder.evaluated(generation);
+                told[0] = System.nanoTime() - start;
+            }
+        };
+        try (ParallelEvaluator parallel = config.ga().algorithm().byBehaviour()
+                ? ParallelEvaluator.describing(generation -> new DescribedLife(config.physics(), config.blueprint(),
+                        config.lifespan(), config.behaviour().descriptors()), false, threads)
+                : new ParallelEvaluator(config.physics(), config.blueprint(), config.lifespan(), threads)) {
+            boolean[] timing = {false};
+            Evaluator timedEvaluator = new Evaluator() {
+                @Override
+                public List<Score> evaluate(List<Genome> genomes, Progress progress) throws InterruptedException {
+                    return evaluateIndividuals(genomes, progress).stream().map(Individual::score).toList();
                 }
-                return scores;
+
+                @Override
+                public List<Individual> evaluateIndividuals(List<Genome> genomes, Progress progress)
+                        throws InterruptedException {
+                    long start = System.nanoTime();
+                    List<Individual> individuals = parallel.evaluateIndividuals(genomes, progress);
+                    if (timing[0]) {
+                        evaluate[at[1]++] = System.nanoTime() - start;
+                    }
+                    return individuals;
+                }
+
+                @Override
+                public List<Individual> evaluateIndividuals(int generation, List<Genome> genomes, Progress progress)
+                        throws InterruptedException {
+                    return evaluateIndividuals(genomes, progress);
+                }
             };
             Evolution evolution = new Evolution(timedBreeder, timedEvaluator, config.seed());
             Generation current = evolution.first(evolution.randomPopulation(config.genomeLength()),

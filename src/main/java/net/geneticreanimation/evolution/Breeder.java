@@ -14,4 +14,11 @@ public interface Breeder {
 
     /** The next population, bred from the evaluated {@code previous}. */
     Offspring breed(Generation previous, SplittableRandom random);
+
+    /**
+     * Hears that {@code generation} was evaluated, before the run records it: a search that keeps
+     * an archive adds the generation to it here. By default nothing.
+     */
+    default void evaluated(Generation generation) {
+    }
 }

@@ -33,6 +33,28 @@ public interface Evaluator {
         return false;
     }
 
+    /**
+     * As {@link #evaluate(List, Progress)}, each genome with its score and, if this evaluator
+     * measures it, its {@link Behaviour} (by default none).
+     */
+    default List<Individual> evaluateIndividuals(List<Genome> genomes, Progress progress) throws InterruptedException {
+        return individuals(genomes, evaluate(genomes, progress));
+    }
+
+    /** As {@link #evaluate(int, List, Progress)}, each genome with its score and behaviour. */
+    default List<Individual> evaluateIndividuals(int generation, List<Genome> genomes, Progress progress)
+            throws InterruptedException {
+        return individuals(genomes, evaluate(generation, genomes, progress));
+    }
+
+    private static List<Individual> individuals(List<Genome> genomes, List<Score> scores) {
+        List<Individual> individuals = new java.util.ArrayList<>(genomes.size());
+        for (int i = 0; i < genomes.size(); i++) {
+            individuals.add(new Individual(genomes.get(i), scores.get(i)));
+        }
+        return individuals;
+    }
+
     /** Receives the number of finished evaluations; must be thread-safe. */
     @FunctionalInterface
     interface Progress {

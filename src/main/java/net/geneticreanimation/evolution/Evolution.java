@@ -30,12 +30,7 @@ public final class Evolution {
 
     /** Evaluates a first population as generation 0. */
     public Generation first(List<Genome> population, Evaluator.Progress progress) throws InterruptedException {
-        List<Score> scores = evaluator.evaluate(0, population, progress);
-        List<Individual> individuals = new ArrayList<>(population.size());
-        for (int i = 0; i < population.size(); i++) {
-            individuals.add(new Individual(population.get(i), scores.get(i)));
-        }
-        return new Generation(0, individuals);
+        return told(new Generation(0, evaluator.evaluateIndividuals(0, population, progress)));
     }
 
     /**
@@ -64,18 +59,15 @@ public final class Evolution {
             List<Genome> all = new ArrayList<>(offspring.elite().size() + offspring.newcomers().size());
             offspring.elite().forEach(individual -> all.add(individual.genome()));
             all.addAll(offspring.newcomers());
-            List<Score> scores = evaluator.evaluate(number, all, progress);
-            List<Individual> individuals = new ArrayList<>(all.size());
-            for (int i = 0; i < all.size(); i++) {
-                individuals.add(new Individual(all.get(i), scores.get(i)));
-            }
-            return new Generation(number, individuals);
+            return told(new Generation(number, evaluator.evaluateIndividuals(number, all, progress)));
         }
-        List<Score> scores = evaluator.evaluate(offspring.newcomers(), progress);
         List<Individual> individuals = new ArrayList<>(offspring.elite());
-        for (int i = 0; i < scores.size(); i++) {
-            individuals.add(new Individual(offspring.newcomers().get(i), scores.get(i)));
-        }
-        return new Generation(number, individuals);
+        individuals.addAll(evaluator.evaluateIndividuals(offspring.newcomers(), progress));
+        return told(new Generation(number, individuals));
+    }
+
+    private Generation told(Generation generation) {
+        algorithm.evaluated(generation);
+        return generation;
     }
 }

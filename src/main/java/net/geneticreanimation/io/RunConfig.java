@@ -19,6 +19,8 @@ import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.evolution.SelectionKind;
+import net.geneticreanimation.sim.BehaviourSearch;
+import net.geneticreanimation.sim.Descriptor;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -30,9 +32,10 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * @param seed        the run's single random seed
  * @param lifespan    physics steps per creature; at least 1
  * @param blueprint   the creatures' body, sensors and brain layout, which fix the genome length
+ * @param behaviour   the descriptors and parameters of the searches that breed by behaviour
  */
 public record RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics,
-                        Blueprint blueprint) {
+                        Blueprint blueprint, BehaviourSearch behaviour) {
     public static final int MAX_GENERATIONS = 10_000_000;
     public static final int MAX_LIFESPAN = 10_000_000;
 
@@ -40,12 +43,19 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         Objects.requireNonNull(ga, "ga");
         Objects.requireNonNull(physics, "physics");
         Objects.requireNonNull(blueprint, "blueprint");
+        Objects.requireNonNull(behaviour, "behaviour");
         if (generations < 1 || generations > MAX_GENERATIONS) {
             throw new IllegalArgumentException("generations must be in 1.." + MAX_GENERATIONS + ", was " + generations);
         }
         if (lifespan < 1 || lifespan > MAX_LIFESPAN) {
             throw new IllegalArgumentException("life span must be in 1.." + MAX_LIFESPAN + " steps, was " + lifespan);
         }
+    }
+
+    /** A config with the default {@link BehaviourSearch}. */
+    public RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics,
+                     Blueprint blueprint) {
+        this(generations, seed, lifespan, ga, physics, blueprint, BehaviourSearch.DEFAULT);
     }
 
     /** The built-in defaults, as {@link Setting} declares them. */
@@ -101,7 +111,8 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 draft.freeNodes, physics.joint(), draft.evolveBody);
         checkOriginalJointOnLightParts(blueprint, physics, blamed(values, Setting.JOINT_STRENGTH, Setting.BODY,
                 Setting.JOINT, Setting.GRAVITY, Setting.STRENGTH_SCALES_WITH_GRAVITY));
-        return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
+        return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint,
+                behaviourChecked(draft, values, blueprint));
     }
 
     /**
@@ -160,6 +171,41 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
     }
 
     /**
+     * The behaviour search's settings, refused in one line where the run cannot use them: a
+     * descriptor the starting body lacks (a foot's duty factor), MAP-Elites over fewer than two
+     * descriptors or on a grid of more than {@link #MAX_MAP_CELLS} cells.
+     */
+    private static BehaviourSearch behaviourChecked(Draft draft, SettingValues values, Blueprint blueprint)
+            throws InvalidSettingException {
+        Algorithm algorithm = draft.algorithm.value();
+        if (algorithm.byBehaviour()) {
+            for (Descriptor descriptor : draft.descriptors) {
+                String problem = descriptor.problemFor(blueprint.body());
+                if (problem != null) {
+                    throw new InvalidSettingException(values.get(Setting.DESCRIPTORS).origin(), problem);
+                }
+            }
+        }
+        if (algorithm == Algorithm.MAP_ELITES) {
+            if (draft.descriptors.size() < 2) {
+                throw new InvalidSettingException(values.get(Setting.DESCRIPTORS).origin(), "algorithm=map-elites"
+                        + " needs a grid over two or more descriptors; " + Setting.DESCRIPTORS.key() + " names "
+                        + draft.descriptors.size());
+            }
+            if (Math.pow(draft.mapResolution, draft.descriptors.size()) > MAX_MAP_CELLS) {
+                throw new InvalidSettingException(blamed(values, Setting.MAP_RESOLUTION, Setting.DESCRIPTORS),
+                        Setting.MAP_RESOLUTION.key() + " " + draft.mapResolution + " over " + draft.descriptors.size()
+                        + " descriptors is a grid of more than " + MAX_MAP_CELLS + " cells");
+            }
+        }
+        return new BehaviourSearch(draft.descriptors, draft.noveltyK, draft.noveltyThreshold, draft.mapResolution,
+                draft.mapCrossover);
+    }
+
+    /** The most cells a MAP-Elites grid may have. */
+    public static final int MAX_MAP_CELLS = 1_000_000;
+
+    /**
      * A run config being built from checked values: each {@link Setting} puts its value in its
      * place. Not thread-safe: it lives inside one call of {@link #from}.
      */
@@ -178,6 +224,11 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         double mutationSigma;
         Choice<Algorithm> algorithm;
         double cmaSigma;
+        List<Descriptor> descriptors;
+        int noveltyK;
+        double noveltyThreshold;
+        int mapResolution;
+        boolean mapCrossover;
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
         boolean evolveBody;
@@ -236,12 +287,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      */
     public RunConfig inGeneration(int generation) {
         return variesByGeneration() ? new RunConfig(generations, seed, lifespan, ga,
-                physics.inGeneration(seed, generation), blueprint) : this;
+                physics.inGeneration(seed, generation), blueprint, behaviour) : this;
     }
 
     /** This config with another population size (and the elite cut to fit it). */
     public RunConfig withPopulation(int size) {
-        return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint);
+        return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint, behaviour);
     }
 
     /**

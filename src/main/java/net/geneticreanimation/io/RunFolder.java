@@ -24,6 +24,8 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code best-<g>.txt}: generation g's fittest, a population file of one, replayable alone;</li>
  * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
  * <li>{@code search-<g>.txt}: with algorithm=cma-es, the state generation g was drawn from ({@code CmaState});</li>
+ * <li>{@code archive-<g>.txt}: with algorithm=novelty or map-elites, the archive after generation g
+ * ({@code NoveltyArchive}, {@code EliteMap}), written before {@code stats.csv} marks g complete;</li>
  * <li>{@code stats.csv}: generation, min, mean, max, failed (see {@link StatsFile});</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file, byte for byte;</li>
  * <li>{@code run.lock}: empty; locked while a process writes the folder ({@link RunClaim}).</li>
@@ -40,7 +42,7 @@ public final class RunFolder {
     public static final String LOCK = "run.lock";
     /** The per-generation files, named exactly as the run names them (no leading zeros). */
     private static final Pattern GENERATION_FILE = Pattern.compile(
-            "(?:generation-(0|[1-9]\\d{0,8})\\.txt|best-(0|[1-9]\\d{0,8})\\.(?:txt|gif)|search-(0|[1-9]\\d{0,8})\\.txt)");
+            "(?:generation-(0|[1-9]\\d{0,8})\\.txt|best-(0|[1-9]\\d{0,8})\\.(?:txt|gif)|search-(0|[1-9]\\d{0,8})\\.txt|archive-(0|[1-9]\\d{0,8})\\.txt)");
     /** Temporary files of {@link AtomicFiles} for the files of a run, and only those. */
     private static final Pattern TEMPORARY = Pattern.compile("\\.(?:" + GENERATION_FILE.pattern() + "|"
             + Pattern.quote(STATS) + "|" + Pattern.quote(SETTINGS) + "|" + Pattern.quote(INITIAL_POPULATION)
@@ -341,7 +343,8 @@ public final class RunFolder {
             return -1;
         }
         return Integer.parseInt(matcher.group(1) != null ? matcher.group(1)
-                : matcher.group(2) != null ? matcher.group(2) : matcher.group(3));
+                : matcher.group(2) != null ? matcher.group(2) : matcher.group(3) != null ? matcher.group(3)
+                : matcher.group(4));
     }
 
     /** Whether {@code name} is a temporary file of an interrupted write of one of the run's files. */
@@ -370,6 +373,15 @@ public final class RunFolder {
 
     public Path searchStateFile(int number) {
         return directory.resolve(searchStateFileName(number));
+    }
+
+    /** The archive after generation g of a search by behaviour (algorithm=novelty, map-elites). */
+    public static String archiveFileName(int number) {
+        return "archive-" + number + ".txt";
+    }
+
+    public Path archiveFile(int number) {
+        return directory.resolve(archiveFileName(number));
     }
 
     /** The animated GIF of generation g's best, written when a run records ({@code evolve --record}). */

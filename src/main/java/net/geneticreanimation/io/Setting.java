@@ -22,6 +22,8 @@ import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.evolution.SelectionKind;
+import net.geneticreanimation.sim.BehaviourSearch;
+import net.geneticreanimation.sim.Descriptor;
 import net.geneticreanimation.sim.Habitat;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
@@ -252,6 +254,39 @@ public final class Setting<T> implements Keyed {
             new SettingType.Decimal(0, GaSettings.MAX_CMA_SIGMA), Double.toString(GaSettings.DEFAULT_CMA_SIGMA),
             "SIGMA", false, "CMA-ES's first step size (algorithm=cma-es), in gene units, above 0.",
             c -> c.ga().cmaSigma(), (d, v) -> d.cmaSigma = v, Double.toString(GaSettings.DEFAULT_CMA_SIGMA));
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<List<Descriptor>> DESCRIPTORS = new Setting<>("descriptors", Group.SEARCH,
+            SettingType.Named.listOf(Descriptor.ALL), "airborne,turns", "LIST", false,
+            "The behaviour descriptors novelty search and MAP-Elites breed by, after the start: "
+            + Keyed.described(Descriptor.ALL.subList(0, 6), d -> d.help() + ", " + d.unit() + " in [" + d.low() + ", "
+            + d.high() + "]", ", ") + " .. duty-" + Descriptor.MAX_FOOT + ". See docs/search.md.",
+            c -> c.behaviour().descriptors(), (d, v) -> d.descriptors = v, "airborne,turns");
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Integer> NOVELTY_K = new Setting<>("novelty-k", Group.SEARCH,
+            new SettingType.Whole(1, BehaviourSearch.MAX_NOVELTY_K), Integer.toString(BehaviourSearch.DEFAULT_NOVELTY_K),
+            "K", false, "Novelty search's neighbours (algorithm=novelty): a life's novelty is the mean distance of its"
+            + " descriptors, each scaled by its range, to the k nearest in the archive and its generation.",
+            c -> c.behaviour().noveltyK(), (d, v) -> d.noveltyK = v, Integer.toString(BehaviourSearch.DEFAULT_NOVELTY_K));
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Double> NOVELTY_THRESHOLD = new Setting<>("novelty-threshold", Group.SEARCH,
+            new SettingType.Decimal(0, BehaviourSearch.MAX_NOVELTY_THRESHOLD),
+            Double.toString(BehaviourSearch.DEFAULT_NOVELTY_THRESHOLD), "NOVELTY", false,
+            "The novelty above which a life enters the novelty archive (algorithm=novelty), in range-scaled units.",
+            c -> c.behaviour().noveltyThreshold(), (d, v) -> d.noveltyThreshold = v,
+            Double.toString(BehaviourSearch.DEFAULT_NOVELTY_THRESHOLD));
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Integer> MAP_RESOLUTION = new Setting<>("map-resolution", Group.SEARCH,
+            new SettingType.Whole(1, BehaviourSearch.MAX_MAP_RESOLUTION),
+            Integer.toString(BehaviourSearch.DEFAULT_MAP_RESOLUTION), "CELLS", false,
+            "MAP-Elites' cells per descriptor (algorithm=map-elites), each descriptor's range cut into equal cells.",
+            c -> c.behaviour().mapResolution(), (d, v) -> d.mapResolution = v,
+            Integer.toString(BehaviourSearch.DEFAULT_MAP_RESOLUTION));
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Boolean> MAP_CROSSOVER = new Setting<>("map-crossover", Group.SEARCH,
+            new SettingType.Flag(), "false", "BOOLEAN", false,
+            "Whether MAP-Elites crosses two random elites (with the crossover setting) before mutating the child"
+            + " (algorithm=map-elites); else it mutates one.",
+            c -> c.behaviour().mapCrossover(), (d, v) -> d.mapCrossover = v, "false");
 
     private static final List<Setting<?>> ALL = Collections.unmodifiableList(DECLARED);
 

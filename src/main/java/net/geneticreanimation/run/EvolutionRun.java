@@ -14,7 +14,13 @@ import net.geneticreanimation.io.RunClaim;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.sim.Life;
+import net.geneticreanimation.evolution.Breeder;
+import net.geneticreanimation.search.Archives;
+import net.geneticreanimation.search.BehaviourSpace;
 import net.geneticreanimation.search.Breeders;
+import net.geneticreanimation.sim.BehaviourSearch;
+import net.geneticreanimation.sim.DescribedLife;
+import net.geneticreanimation.sim.Trial;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
 /**
@@ -57,6 +63,12 @@ public final class EvolutionRun {
 
     /** The evaluator of a run of {@code config} whose life is {@code life} while the world stays the same. */
     static ParallelEvaluator evaluator(RunConfig config, Life life, int threads) {
+        if (config.ga().algorithm().byBehaviour()) {
+            // Every life described: the window's own life (which keeps poses) is not used for these searches.
+            return ParallelEvaluator.describing(generation -> new DescribedLife(config.inGeneration(generation).physics(),
+                    config.blueprint(), config.lifespan(), config.behaviour().descriptors()),
+                    config.variesByGeneration(), threads);
+        }
         if (!config.variesByGeneration()) {
             return new ParallelEvaluator(life, threads);
         }
@@ -107,6 +119,8 @@ public final class EvolutionRun {
             return evolveFresh(((RunStart.Fresh) start).population().orElse(null), observer);
         } catch (FolderStates.Unreadable e) {
             throw e.problem();
+        } catch (Archives.Unreadable e) {
+            throw new InputFileException(e.file(), e.line(), e.problem());
         } catch (java.io.UncheckedIOException e) {
             throw e.getCause();
         }
@@ -154,8 +168,24 @@ public final class EvolutionRun {
     }
 
     private Evolution evolution(ParallelEvaluator evaluator) {
-        return new Evolution(Breeders.of(config.ga(), config.genomeLength(), new FolderStates(folder)), evaluator,
-                config.seed());
+        return new Evolution(breeder(config, folder), evaluator, config.seed());
+    }
+
+    /** The breeder of a run of {@code config} keeping its states and archives in {@code folder}. */
+    static Breeder breeder(RunConfig config, RunFolder folder) {
+        FolderStates states = new FolderStates(folder);
+        return Breeders.of(config.ga(), config.genomeLength(), states, space(config), states);
+    }
+
+    /**
+     * The behaviour space of a run of {@code config}: its descriptors with their ranges, and as the
+     * QD-score's shift the largest fitness magnitude a sound life can score ({@link Trial#maxFitnessPx}).
+     */
+    public static BehaviourSpace space(RunConfig config) {
+        BehaviourSearch behaviour = config.behaviour();
+        return new BehaviourSpace(behaviour.keys(), behaviour.low(), behaviour.high(), behaviour.noveltyK(),
+                behaviour.noveltyThreshold(), behaviour.mapResolution(), behaviour.mapCrossover(),
+                Trial.maxFitnessPx(config.physics(), config.lifespan()));
     }
 
     private Generation evaluateFirst(Evolution evolution, List<Genome> start, Observer observer)

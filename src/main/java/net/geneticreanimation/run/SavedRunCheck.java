@@ -13,7 +13,6 @@ import net.geneticreanimation.io.PopulationFile;
 import net.geneticreanimation.io.ResumePoint;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
-import net.geneticreanimation.search.Breeders;
 import net.geneticreanimation.sim.Life;
 import net.geneticreanimation.sim.ParallelEvaluator;
 
@@ -56,10 +55,12 @@ final class SavedRunCheck {
             }
             // Lines moved together with their fitness pass the simulation; the order is checked by breeding.
             try {
-                checkOrder(point, last, new Evolution(Breeders.of(config.ga(), config.genomeLength(),
-                        new FolderStates(point.folder())), evaluator, config.seed()));
+                checkOrder(point, last, new Evolution(EvolutionRun.breeder(config, point.folder()), evaluator,
+                        config.seed()));
             } catch (FolderStates.Unreadable e) {
                 throw e.problem();
+            } catch (net.geneticreanimation.search.Archives.Unreadable e) {
+                throw new InputFileException(e.file(), e.line(), e.problem());
             }
         }
     }
