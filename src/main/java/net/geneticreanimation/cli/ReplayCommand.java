@@ -30,6 +30,7 @@ import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.io.RunHistory;
 import net.geneticreanimation.io.SavedGenome;
 import net.geneticreanimation.render.ReplayGif;
+import net.geneticreanimation.sim.Descriptor;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.sim.Motion;
 import net.geneticreanimation.sim.MotionSummary;
@@ -125,7 +126,7 @@ public final class ReplayCommand implements Callable<Integer> {
         @Option(names = "--all", required = true, description = "With --headless: every individual of each FILE, one CSV line each (file, index, "
                 + "recorded and recomputed fitness, failed, gait, turns, airborne share and highest jump, both again after "
                 + "step " + Gait.SETTLING_STEPS + "; for bodies with feet also torso up share, stepping feet, feet, alternating "
-                + "share and take-offs after it), then a summary: on standard error, or on standard output with --csv.")
+                + "share and take-offs after it; for a run of algorithm novelty or map-elites its descriptors), then a summary: on standard error, or on standard output with --csv.")
         boolean all;
 
         @Option(names = "--csv", paramLabel = "OUT", description = "With --all: write the CSV lines to OUT instead of standard output.")
@@ -367,7 +368,14 @@ public final class ReplayCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         PrintWriter summaryOut = csvOut() == null ? err : spec.commandLine().getOut();
         boolean legged = populations.stream().anyMatch(p -> Gait.legged(p.get(0).config().blueprint().body()));
+        // A run that bred by behaviour: each life's descriptors too, those of the first file's run.
+        RunConfig firstConfig = populations.get(0).get(0).config();
+        List<Descriptor> descriptors = populations.stream().anyMatch(p -> p.get(0).config().ga().algorithm()
+                .byBehaviour()) ? firstConfig.behaviour().descriptors() : List.of();
         String header = legged ? ALL_HEADER.replace("\n", LEGGED_COLUMNS + "\n") : ALL_HEADER;
+        for (Descriptor descriptor : descriptors) {
+            header = header.replace("\n", ",descriptor_" + descriptor.key() + "\n");
+        }
         StringBuilder csv = new StringBuilder(header);
         List<Motion> motions = new ArrayList<>();
         List<Double> recorded = new ArrayList<>();
@@ -381,7 +389,15 @@ public final class ReplayCommand implements Callable<Integer> {
                     population.size(), first.settingsSource(), first.config().lifespan());
             summaryOut.flush();
             for (SavedGenome saved : population) {
-                Motion m = Motion.of(saved.genome(), saved.config().physics(), saved.config().blueprint(), saved.config().lifespan());
+                List<Descriptor> fitting = descriptors.stream().allMatch(d -> d.problemFor(saved.config().blueprint()
+                        .body()) == null) ? descriptors : List.of();
+                double[] values = new double[fitting.size()];
+                Motion m = Motion.of(saved.genome(), saved.config().physics(), saved.config().blueprint(),
+                        saved.config().lifespan(), fitting, values);
+                StringBuilder described = new StringBuilder();
+                for (int d = 0; d < descriptors.size(); d++) {
+                    described.append(',').append(d < values.length ? Double.toString(values[d]) : "");
+                }
                 motions.add(m);
                 if (!Double.isNaN(saved.recordedFitness())) {
                     recorded.add(saved.recordedFitness());
@@ -393,7 +409,7 @@ public final class ReplayCommand implements Callable<Integer> {
                         + ',' + m.fitness() + ',' + m.failed() + ',' + m.gait() + ',' + m.turns() + ','
                         + m.airborneShare() + ',' + m.highestJumpPx() + ',' + m.settledAirborneShare() + ','
                         + m.settledHighestJumpPx() + ',' + m.settledLargestBend() + ',' + m.settledFoldedShare()
-                        + ',' + m.workPx() + (legged ? legColumns(m) : "") + '\n';
+                        + ',' + m.workPx() + (legged ? legColumns(m) : "") + described + '\n';
                 if (csvOut() == null) {
                     spec.commandLine().getOut().print(line);
                 } else {

@@ -243,7 +243,7 @@ public record ResumePoint(RunFolder folder, RunConfig config, Optional<Generatio
             throws InputFileException {
         int number = generation.number();
         StatsFile.Row expected = StatsFile.Row.of(generation);
-        if (!expected.equals(statsRows.get(number))) {
+        if (!expected.equals(statsRows.get(number).withoutMap())) {
             throw new InputFileException(statsFile, number + 2, "does not match "
                     + RunFolder.generationFileName(number) + ", which gives '" + expected.line() + "'");
         }

@@ -407,11 +407,20 @@ public final class RunFolder {
 
     /** Writes one finished generation: its population, its best, and the statistics so far. */
     public void record(Generation generation) throws IOException {
+        record(generation, StatsFile.Row.of(generation));
+    }
+
+    /** As {@link #record(Generation)}, its {@code stats.csv} line {@code row} (a MAP-Elites run's, with the map's figures). */
+    public void record(Generation generation, StatsFile.Row row) throws IOException {
+        if (!row.withoutMap().equals(StatsFile.Row.of(generation))) {
+            throw new IllegalArgumentException("the line " + row.line() + " is not generation " + generation.number()
+                    + "'s");
+        }
         checkUnchanged();
         PopulationFile.write(generationFile(generation.number()), generation.individuals(), bodyGenes);
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()), bodyGenes);
         List<StatsFile.Row> rows = new ArrayList<>(statsRows);
-        rows.add(StatsFile.Row.of(generation));
+        rows.add(row);
         StatsFile.write(directory.resolve(STATS), rows);
         AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.

@@ -14,7 +14,8 @@ import net.geneticreanimation.sim.Trial;
 
 /**
  * The one reader and writer of a run's {@code stats.csv}: a header, then one line per finished
- * generation, {@code generation,min,mean,max,failed}, in generation order from 0. Numbers are
+ * generation, {@code generation,min,mean,max,failed} (a MAP-Elites run's add {@code coverage,qd_score}:
+ * the map's after the generation), in generation order from 0. Numbers are
  * written as Java prints them, which reads back to the same bits, so a file read and written
  * again keeps its bytes (a resumed run's file equals an uninterrupted run's). There are no
  * timings in it, so two runs with the same seed write identical files.
@@ -25,6 +26,8 @@ import net.geneticreanimation.sim.Trial;
  */
 public final class StatsFile {
     public static final String HEADER = "generation,min,mean,max,failed";
+    /** The header of a MAP-Elites run's file, whose lines add the map's coverage and QD-score after the generation. */
+    public static final String MAP_HEADER = HEADER + ",coverage,qd_score";
     /** Far above any line this program writes (five numbers of at most 24 characters each). */
     private static final int MAX_LINE_BYTES = 200;
 
@@ -39,7 +42,13 @@ public final class StatsFile {
      * @param max    their highest fitness (likewise)
      * @param failed how many worms of the generation failed
      */
-    public record Row(int generation, double min, double mean, double max, int failed) {
+    public record Row(int generation, double min, double mean, double max, int failed, double coverage,
+                      double qdScore) {
+        /** A line of a run other than MAP-Elites: no coverage and QD-score (NaN). */
+        public Row(int generation, double min, double mean, double max, int failed) {
+            this(generation, min, mean, max, failed, Double.NaN, Double.NaN);
+        }
+
         public Row {
             if (generation < 0 || failed < 0) {
                 throw new IllegalArgumentException("generation and failed must not be negative: " + generation
@@ -48,6 +57,26 @@ public final class StatsFile {
             if (!Double.isFinite(min) || !Double.isFinite(mean) || !Double.isFinite(max)) {
                 throw new IllegalArgumentException("fitness must be finite: " + min + ", " + mean + ", " + max);
             }
+            if (Double.isNaN(coverage) != Double.isNaN(qdScore) || Double.isInfinite(coverage)
+                    || Double.isInfinite(qdScore)) {
+                throw new IllegalArgumentException("coverage and QD-score are both finite or both absent: "
+                        + coverage + ", " + qdScore);
+            }
+        }
+
+        /** This line with a MAP-Elites map's coverage and QD-score after the generation. */
+        public Row withMap(double coverage, double qdScore) {
+            return new Row(generation, min, mean, max, failed, coverage, qdScore);
+        }
+
+        /** This line without them. */
+        public Row withoutMap() {
+            return new Row(generation, min, mean, max, failed);
+        }
+
+        /** Whether it holds a map's coverage and QD-score. */
+        public boolean hasMap() {
+            return !Double.isNaN(coverage);
         }
 
         public static Row of(int generation, FitnessStats stats) {
@@ -69,19 +98,22 @@ public final class StatsFile {
 
         /** The line as the file holds it, without the line break. */
         public String line() {
-            return generation + "," + min + "," + mean + "," + max + "," + failed;
+            return generation + "," + min + "," + mean + "," + max + "," + failed
+                    + (hasMap() ? "," + coverage + "," + qdScore : "");
         }
     }
 
     /** The whole file's text for {@code rows}, which must be generations 0, 1, 2, ... in order. */
     public static String format(List<Row> rows) {
-        StringBuilder text = new StringBuilder(HEADER).append('\n');
+        // A map's figures only when every line has them (lines rebuilt from generation files have none).
+        boolean map = !rows.isEmpty() && rows.stream().allMatch(Row::hasMap);
+        StringBuilder text = new StringBuilder(map ? MAP_HEADER : HEADER).append('\n');
         for (int g = 0; g < rows.size(); g++) {
             Row row = rows.get(g);
             if (row.generation() != g) {
                 throw new IllegalArgumentException("row " + g + " is of generation " + row.generation());
             }
-            text.append(row.line()).append('\n');
+            text.append((map ? row : row.withoutMap()).line()).append('\n');
         }
         return text.toString();
     }
@@ -117,9 +149,10 @@ public final class StatsFile {
             return List.of();
         }
         List<String> lines = readLines(file, (long) maxGenerations * MAX_LINE_BYTES + 1000);
-        if (lines.isEmpty() || !lines.get(0).equals(HEADER)) {
+        if (lines.isEmpty() || !lines.get(0).equals(HEADER) && !lines.get(0).equals(MAP_HEADER)) {
             throw new InputFileException(file, 1, "expected the header '" + HEADER + "'");
         }
+        boolean map = lines.get(0).equals(MAP_HEADER);
         List<String> data = lines.subList(1, lines.size());
         if (data.size() > maxGenerations) {
             throw new InputFileException(file, maxGenerations + 2, "holds more generations than the "
@@ -127,7 +160,7 @@ public final class StatsFile {
         }
         List<Row> rows = new ArrayList<>(data.size());
         for (int g = 0; g < data.size(); g++) {
-            Row row = parse(file, g + 2, g, data.get(g));
+            Row row = parse(file, g + 2, g, data.get(g), map);
             for (double fitness : new double[] {row.min(), row.mean(), row.max()}) {
                 if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= maxFitness)) {
                     throw new InputFileException(file, g + 2, "records fitness " + fitness + ", which no life of"
@@ -153,11 +186,13 @@ public final class StatsFile {
         }
     }
 
-    private static Row parse(Path file, int lineNumber, int generation, String line) throws InputFileException {
+    private static Row parse(Path file, int lineNumber, int generation, String line, boolean map)
+            throws InputFileException {
         String[] fields = line.split(",", -1);
-        if (fields.length != 5 || !fields[0].equals(Integer.toString(generation))) {
+        int count = map ? 7 : 5;
+        if (fields.length != count || !fields[0].equals(Integer.toString(generation))) {
             throw new InputFileException(file, lineNumber, "expected generation " + generation
-                    + " as 5 comma-separated values, found '" + Numbers.excerpt(line) + "'");
+                    + " as " + count + " comma-separated values, found '" + Numbers.excerpt(line) + "'");
         }
         Double min = Numbers.decimal(fields[1]);
         Double mean = Numbers.decimal(fields[2]);
@@ -168,6 +203,15 @@ public final class StatsFile {
                     + " found '" + Numbers.excerpt(line) + "'");
         }
         Row row = new Row(generation, min, mean, max, (int) (long) failed);
+        if (map) {
+            Double coverage = Numbers.decimal(fields[5]);
+            Double qdScore = Numbers.decimal(fields[6]);
+            if (coverage == null || qdScore == null || coverage < 0 || coverage > 1) {
+                throw new InputFileException(file, lineNumber, "expected a coverage in [0, 1] and a finite QD-score,"
+                        + " found '" + Numbers.excerpt(line) + "'");
+            }
+            row = row.withMap(coverage, qdScore);
+        }
         if (!row.line().equals(line)) {
             throw new InputFileException(file, lineNumber, "is not written as this program writes it ('"
                     + Numbers.excerpt(row.line()) + "'); was it edited?");

@@ -18,6 +18,9 @@ import net.geneticreanimation.evolution.Breeder;
 import net.geneticreanimation.search.Archives;
 import net.geneticreanimation.search.BehaviourSpace;
 import net.geneticreanimation.search.Breeders;
+import net.geneticreanimation.search.EliteMap;
+import net.geneticreanimation.search.MapElitesBreeder;
+import net.geneticreanimation.io.StatsFile;
 import net.geneticreanimation.sim.BehaviourSearch;
 import net.geneticreanimation.sim.DescribedLife;
 import net.geneticreanimation.sim.Trial;
@@ -41,6 +44,8 @@ public final class EvolutionRun {
     private final RunFolder folder;
     private final int threads;
     private final Life life;
+    /** The breeder of the evolution running, for a MAP-Elites map's figures in {@code stats.csv}. */
+    private Breeder breeder;
 
     public EvolutionRun(RunStart start, int threads) {
         this(start, threads, Life.of(start.config().physics(), start.config().blueprint(), start.config().lifespan()));
@@ -168,7 +173,8 @@ public final class EvolutionRun {
     }
 
     private Evolution evolution(ParallelEvaluator evaluator) {
-        return new Evolution(breeder(config, folder), evaluator, config.seed());
+        breeder = breeder(config, folder);
+        return new Evolution(breeder, evaluator, config.seed());
     }
 
     /** The breeder of a run of {@code config} keeping its states and archives in {@code folder}. */
@@ -216,7 +222,12 @@ public final class EvolutionRun {
         try {
             folder.checkUnchanged();
             observer.generationEvaluated(generation);
-            folder.record(generation);
+            StatsFile.Row row = StatsFile.Row.of(generation);
+            if (breeder instanceof MapElitesBreeder map) {
+                EliteMap elites = map.mapAfter(generation.number());
+                row = row.withMap(elites.coverage(), elites.qdScore());
+            }
+            folder.record(generation, row);
         } catch (ClosedByInterruptException e) {
             // Stopped while writing: the file being written keeps its old content (or stays absent).
             throw new InterruptedException("stopped while writing generation " + generation.number());

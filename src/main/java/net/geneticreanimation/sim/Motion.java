@@ -65,11 +65,21 @@ public record Motion(double fitness, boolean failed, String gait, double turns, 
 
     /** Simulates {@code genome} for {@code lifespan} steps and sums up how it moved. */
     public static Motion of(Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan) {
+        return of(genome, physics, blueprint, lifespan, java.util.List.of(), new double[0]);
+    }
+
+    /**
+     * As {@link #of(Genome, PhysicsSettings, Blueprint, int)}, also putting the values of {@code
+     * descriptors} (as an evaluation that describes its lives gives them) into {@code values}.
+     */
+    public static Motion of(Genome genome, PhysicsSettings physics, Blueprint blueprint, int lifespan,
+                            java.util.List<Descriptor> descriptors, double[] values) {
         Trial trial = new Trial(genome, physics, blueprint);
         Gait gait = new Gait(trial.blueprint().body(), blueprint.body(), physics.joint(), physics.habitat().terrain());
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             gait.observe(trial.pose());
         }
+        System.arraycopy(Descriptor.values(descriptors, gait), 0, values, 0, descriptors.size());
         Score score = trial.score();
         return new Motion(score.fitness(), score.failed(), score.failed() ? FAILED : gait.name(), gait.turns(),
                 gait.airborneShare(), gait.highestJumpPx(), gait.settledAirborneShare(), gait.settledHighestJumpPx(),

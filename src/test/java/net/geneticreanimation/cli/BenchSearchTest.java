@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 class BenchSearchTest {
     @Test
     void reportsBreedingOverEvaluatingForEachAlgorithm() {
-        for (String algorithm : new String[] {"ga", "cma-es"}) {
+        for (String algorithm : new String[] {"ga", "cma-es", "novelty", "map-elites"}) {
             GeneticReanimation.Result result = GeneticReanimation.run("bench", "--search", "--algorithm", algorithm,
                     "--search-generations", "4", "--lifespan", "60", "--threads", "1");
             assertThat(result.exitCode()).as(result.err()).isZero();
@@ -27,6 +27,6 @@ class BenchSearchTest {
     void anUnknownAlgorithmIsRefusedInOneLine() {
         GeneticReanimation.Result result = GeneticReanimation.run("bench", "--search", "--algorithm", "pso");
         assertThat(result.exitCode()).isEqualTo(2);
-        assertThat(result.err().strip()).isEqualTo("--algorithm: algorithm must be one of ga, cma-es, was 'pso'");
+        assertThat(result.err().strip()).isEqualTo("--algorithm: algorithm must be one of ga, cma-es, novelty, map-elites, was 'pso'");
     }
 }

@@ -70,7 +70,7 @@ class CmaEsRunTest {
     @Test
     void anUnknownAlgorithmOrACmaEsSigmaOfZeroIsRefusedInOneLine() {
         Path out = temp.resolve("refused");
-        GeneticReanimation.assertRefusedInOneLine("--algorithm: algorithm must be one of ga, cma-es, was 'pso'", out,
+        GeneticReanimation.assertRefusedInOneLine("--algorithm: algorithm must be one of ga, cma-es, novelty, map-elites, was 'pso'", out,
                 "evolve", "--algorithm", "pso", "--out", out.toString());
         GeneticReanimation.assertRefusedInOneLine("--cma-es-sigma: cma-es-sigma must be in (0, 2.0], was 0.0", out,
                 "evolve", "--algorithm", "cma-es", "--cma-es-sigma", "0", "--out", out.toString());
