@@ -19,6 +19,7 @@ import net.geneticreanimation.creature.Sensors;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.sim.Arena;
+import net.geneticreanimation.sim.BehaviourSearch;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
 
@@ -30,9 +31,10 @@ import net.geneticreanimation.sim.PhysicsSettings;
  * @param seed        the run's single random seed
  * @param lifespan    physics steps per creature; at least 1
  * @param blueprint   the creatures' body, sensors and brain layout, which fix the genome length
+ * @param behaviour   the descriptors and parameters of the searches that breed by behaviour
  */
 public record RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics,
-                        Blueprint blueprint) {
+                        Blueprint blueprint, BehaviourSearch behaviour) {
     public static final int MAX_GENERATIONS = 10_000_000;
     public static final int MAX_LIFESPAN = 10_000_000;
     public static final Parameter GENERATIONS = Parameter.whole("generations", 1, MAX_GENERATIONS, "50", "N",
@@ -48,25 +50,35 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         Objects.requireNonNull(ga, "ga");
         Objects.requireNonNull(physics, "physics");
         Objects.requireNonNull(blueprint, "blueprint");
+        Objects.requireNonNull(behaviour, "behaviour");
         GENERATIONS.check(generations);
         LIFESPAN.check(lifespan);
         Arena.requireSameJoint(blueprint, physics);
-        Refusal.check(problem(physics, blueprint));
+        Refusal.check(problem(ga, physics, blueprint, behaviour));
     }
 
     /**
-     * The rules between the physics and the creatures, kept here once and run for every config
-     * (by {@link #from} first, to name the settings to blame): the task must be able to run on
-     * the ground, and the original's joint must be gentle enough for the lightest parts it drives.
-     * The first broken, or none. (Rules within the GA settings or the physics are theirs:
+     * The rules between the records of a config, kept here once and run for every config (by
+     * {@link #from} first, to name the settings to blame): the task must be able to run on the
+     * ground, the original's joint must be gentle enough for the lightest parts it drives, and the
+     * behaviour search must fit the algorithm and the body ({@link BehaviourSearch#problem}). The
+     * first broken, or none. (Rules within the GA settings or the physics are theirs:
      * {@link GaSettings#problem}, {@link PhysicsSettings#problem}.)
      */
-    public static Optional<Refusal> problem(PhysicsSettings physics, Blueprint blueprint) {
+    public static Optional<Refusal> problem(GaSettings ga, PhysicsSettings physics, Blueprint blueprint,
+                                            BehaviourSearch behaviour) {
         Optional<String> task = physics.task().problem(physics);
         if (task.isPresent()) {
             return Optional.of(Refusal.of(task.get(), Setting.TERRAIN));
         }
-        return originalJointOnLightParts(blueprint, physics);
+        Optional<Refusal> light = originalJointOnLightParts(blueprint, physics);
+        return light.isPresent() ? light : behaviour.problem(ga.algorithm(), blueprint.body());
+    }
+
+    /** A config with the default {@link BehaviourSearch}. */
+    public RunConfig(int generations, long seed, int lifespan, GaSettings ga, PhysicsSettings physics,
+                     Blueprint blueprint) {
+        this(generations, seed, lifespan, ga, physics, blueprint, BehaviourSearch.DEFAULT);
     }
 
     /** The built-in defaults, as {@link Setting} declares them. */
@@ -115,8 +127,9 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         PhysicsSettings physics = taskChecked(draft.physics.build(), values);
         Blueprint blueprint = draft.blueprint.body(body(draft, values))
                 .sensors(new Sensors(draft.inputs, draft.sinePeriod)).joint(physics.joint()).build();
-        refuse(values, problem(physics, blueprint));
-        return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint);
+        BehaviourSearch behaviour = draft.behaviour.build();
+        refuse(values, problem(ga, physics, blueprint, behaviour));
+        return new RunConfig(draft.generations, draft.seed, draft.lifespan, ga, physics, blueprint, behaviour);
     }
 
     /**
@@ -177,6 +190,9 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         return Optional.empty();
     }
 
+    /** The most cells a MAP-Elites grid may have: {@link BehaviourSearch#MAX_MAP_CELLS}. */
+    public static final int MAX_MAP_CELLS = BehaviourSearch.MAX_MAP_CELLS;
+
     /**
      * A run config being built from checked values: each {@link Setting} puts its value in its
      * place. Not thread-safe: it lives inside one call of {@link #from}.
@@ -186,6 +202,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         long seed;
         int lifespan;
         final GaSettings.Builder ga = GaSettings.builder();
+        final BehaviourSearch.Builder behaviour = BehaviourSearch.builder();
         final PhysicsSettings.Builder physics = PhysicsSettings.builder();
         BodyDefinition body;
         int segments;
@@ -243,12 +260,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
      */
     public RunConfig inGeneration(int generation) {
         return variesByGeneration() ? new RunConfig(generations, seed, lifespan, ga,
-                physics.inGeneration(seed, generation), blueprint) : this;
+                physics.inGeneration(seed, generation), blueprint, behaviour) : this;
     }
 
     /** This config with another population size (and the elite cut to fit it). */
     public RunConfig withPopulation(int size) {
-        return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint);
+        return new RunConfig(generations, seed, lifespan, ga.withPopulation(size), physics, blueprint, behaviour);
     }
 
     /** Refuses what {@code refusal} says, if anything, blaming the first involved setting the user gave. */

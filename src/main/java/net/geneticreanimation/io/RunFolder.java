@@ -24,6 +24,8 @@ import net.geneticreanimation.evolution.Generation;
  * <li>{@code best-<g>.txt}: generation g's fittest, a population file of one, replayable alone;</li>
  * <li>{@code best-<g>.gif}: generation g's fittest replayed as an animated GIF, when the run records;</li>
  * <li>{@code search-<g>.txt}: with algorithm=cma-es, the state generation g was drawn from ({@code CmaState});</li>
+ * <li>{@code archive-<g>.txt}: with algorithm=novelty or map-elites, the archive after generation g
+ * ({@code NoveltyArchive}, {@code EliteMap}), written before {@code stats.csv} marks g complete;</li>
  * <li>{@code stats.csv}: generation, min, mean, max, failed (see {@link StatsFile});</li>
  * <li>{@code initial-population.txt}: the starting population, when it came from a file, byte for byte;</li>
  * <li>{@code run.lock}: empty; locked while a process writes the folder ({@link RunClaim}).</li>
@@ -40,7 +42,7 @@ public final class RunFolder {
     public static final String LOCK = "run.lock";
     /** The per-generation files, named exactly as the run names them (no leading zeros). */
     private static final Pattern GENERATION_FILE = Pattern.compile(
-            "(?:generation-(0|[1-9]\\d{0,8})\\.txt|best-(0|[1-9]\\d{0,8})\\.(?:txt|gif)|search-(0|[1-9]\\d{0,8})\\.txt)");
+            "(?:generation-(0|[1-9]\\d{0,8})\\.txt|best-(0|[1-9]\\d{0,8})\\.(?:txt|gif)|search-(0|[1-9]\\d{0,8})\\.txt|archive-(0|[1-9]\\d{0,8})\\.txt)");
     /** Temporary files of {@link AtomicFiles} for the files of a run, and only those. */
     private static final Pattern TEMPORARY = Pattern.compile("\\.(?:" + GENERATION_FILE.pattern() + "|"
             + Pattern.quote(STATS) + "|" + Pattern.quote(SETTINGS) + "|" + Pattern.quote(INITIAL_POPULATION)
@@ -341,7 +343,8 @@ public final class RunFolder {
             return -1;
         }
         return Integer.parseInt(matcher.group(1) != null ? matcher.group(1)
-                : matcher.group(2) != null ? matcher.group(2) : matcher.group(3));
+                : matcher.group(2) != null ? matcher.group(2) : matcher.group(3) != null ? matcher.group(3)
+                : matcher.group(4));
     }
 
     /** Whether {@code name} is a temporary file of an interrupted write of one of the run's files. */
@@ -372,6 +375,15 @@ public final class RunFolder {
         return directory.resolve(searchStateFileName(number));
     }
 
+    /** The archive after generation g of a search by behaviour (algorithm=novelty, map-elites). */
+    public static String archiveFileName(int number) {
+        return "archive-" + number + ".txt";
+    }
+
+    public Path archiveFile(int number) {
+        return directory.resolve(archiveFileName(number));
+    }
+
     /** The animated GIF of generation g's best, written when a run records ({@code evolve --record}). */
     public static String bestGifFileName(int number) {
         return "best-" + number + ".gif";
@@ -395,11 +407,20 @@ public final class RunFolder {
 
     /** Writes one finished generation: its population, its best, and the statistics so far. */
     public void record(Generation generation) throws IOException {
+        record(generation, StatsFile.Row.of(generation));
+    }
+
+    /** As {@link #record(Generation)}, its {@code stats.csv} line {@code row} (a MAP-Elites run's, with the map's figures). */
+    public void record(Generation generation, StatsFile.Row row) throws IOException {
+        if (!row.withoutMap().equals(StatsFile.Row.of(generation))) {
+            throw new IllegalArgumentException("the line " + row.line() + " is not generation " + generation.number()
+                    + "'s");
+        }
         checkUnchanged();
         PopulationFile.write(generationFile(generation.number()), generation.individuals(), bodyGenes);
         PopulationFile.write(bestFile(generation.number()), List.of(generation.best()), bodyGenes);
         List<StatsFile.Row> rows = new ArrayList<>(statsRows);
-        rows.add(StatsFile.Row.of(generation));
+        rows.add(row);
         StatsFile.write(directory.resolve(STATS), rows);
         AtomicFiles.forceFolder(directory);
         // Only now: a failed write must not leave a line in memory that the file lacks.

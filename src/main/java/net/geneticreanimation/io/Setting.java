@@ -25,6 +25,8 @@ import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.evolution.SelectionKind;
+import net.geneticreanimation.sim.BehaviourSearch;
+import net.geneticreanimation.sim.Descriptor;
 import net.geneticreanimation.sim.Habitat;
 import net.geneticreanimation.sim.ModelVersion;
 import net.geneticreanimation.sim.PhysicsSettings;
@@ -170,6 +172,25 @@ public final class Setting<T> implements Keyed {
     /** Every run before the setting existed used the GA, which does not read it. */
     public static final Setting<Double> CMA_ES_SIGMA = decimal(GaSettings.CMA_ES_SIGMA, Group.SEARCH, false,
             c -> c.ga().cmaSigma(), (d, v) -> d.ga.cmaSigma(v), GaSettings.CMA_ES_SIGMA.defaultText());
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<List<Descriptor>> DESCRIPTORS = typed(BehaviourSearch.DESCRIPTORS, Group.SEARCH,
+            SettingType.Named.listOf(Descriptor.ALL), false, c -> c.behaviour().descriptors(),
+            (d, v) -> d.behaviour.descriptors(v), "airborne,turns");
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Integer> NOVELTY_K = whole(BehaviourSearch.NOVELTY_K, Group.SEARCH, false,
+            c -> c.behaviour().noveltyK(), (d, v) -> d.behaviour.noveltyK(v), BehaviourSearch.NOVELTY_K.defaultText());
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Double> NOVELTY_THRESHOLD = decimal(BehaviourSearch.NOVELTY_THRESHOLD, Group.SEARCH,
+            false, c -> c.behaviour().noveltyThreshold(), (d, v) -> d.behaviour.noveltyThreshold(v),
+            BehaviourSearch.NOVELTY_THRESHOLD.defaultText());
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Integer> MAP_RESOLUTION = whole(BehaviourSearch.MAP_RESOLUTION, Group.SEARCH, false,
+            c -> c.behaviour().mapResolution(), (d, v) -> d.behaviour.mapResolution(v),
+            BehaviourSearch.MAP_RESOLUTION.defaultText());
+    /** Every run before the setting existed bred by fitness, which does not read it. */
+    public static final Setting<Boolean> MAP_CROSSOVER = typed(BehaviourSearch.MAP_CROSSOVER, Group.SEARCH,
+            new SettingType.Flag(), false, c -> c.behaviour().mapCrossover(), (d, v) -> d.behaviour.mapCrossover(v),
+            "false");
 
     private static final List<Setting<?>> ALL = Collections.unmodifiableList(DECLARED);
 
