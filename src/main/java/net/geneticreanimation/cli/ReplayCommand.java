@@ -87,6 +87,10 @@ public final class ReplayCommand implements Callable<Integer> {
             + " the run's own; not with --check, since the recorded fitness is the run's task's.")
     String task;
 
+    @Option(names = "--follow-seed", paramLabel = "S", description = "With task follow: place the targets by this"
+            + " seed instead of the run's, to re-score a follower on targets it did not evolve on; not with --check.")
+    String followSeed;
+
     /**
      * A replay without a window: at least one of --headless and --gif, and what may be added to
      * them (picocli refuses --check or --trace alone, naming what they need).
@@ -274,8 +278,15 @@ public final class ReplayCommand implements Callable<Integer> {
     }
 
     /** Simulates the whole life, each step observed by {@code gait} and, unless null, traced to {@code out}. */
-    private static void simulate(SavedGenome saved, Trial trial, Gait gait, OutputStream out) throws IOException {
+    private void simulate(SavedGenome saved, Trial trial, Gait gait, OutputStream out) throws IOException {
         Writer csv = out == null ? null : new OutputStreamWriter(out, StandardCharsets.US_ASCII);
+        net.geneticreanimation.sim.PhysicsSettings physics = saved.config().physics();
+        sides = physics.task() == net.geneticreanimation.sim.Task.FOLLOW
+                ? new net.geneticreanimation.sim.FollowSides(physics.followPeriod()) : null;
+        int tracked = trial.blueprint().body().tracked();
+        if (sides != null) {
+            sides.observe(0, trial.body().xPx(tracked), trial.targetXPx());
+        }
         StringBuilder line = new StringBuilder();
         if (csv != null) {
             csv.write(traceHeader(saved.config().blueprint().body(), ground(saved)));
@@ -283,6 +294,9 @@ public final class ReplayCommand implements Callable<Integer> {
         while (trial.steps() < saved.config().lifespan() && trial.advance(1) == 1) {
             Pose pose = trial.pose();
             gait.observe(pose);
+            if (sides != null) {
+                sides.observe(trial.steps(), trial.body().xPx(tracked), trial.targetXPx());
+            }
             if (csv != null) {
                 line.setLength(0);
                 appendTraceLine(line, trial.steps(), trial.score().fitness(), pose, trial.blueprint().body(),
@@ -309,6 +323,7 @@ public final class ReplayCommand implements Callable<Integer> {
 
     /** {@code saved} scored under {@code --task}, or as it is without it. */
     private SavedGenome underTask(SavedGenome saved) throws InvalidSettingException {
+        saved = onFollowSeed(saved);
         if (task == null) {
             return saved;
         }
@@ -325,6 +340,26 @@ public final class ReplayCommand implements Callable<Integer> {
                 .with(Setting.TASK, task, "--task"));
         return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
                 saved.settingsSource() + ", under task " + task);
+    }
+
+    /** {@code saved} with the follow targets of {@code --follow-seed}, or as it is without it. */
+    private SavedGenome onFollowSeed(SavedGenome saved) throws InvalidSettingException {
+        if (followSeed == null) {
+            return saved;
+        }
+        if (check()) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--follow-seed re-scores on other targets:"
+                    + " the recorded fitness is of the run's own, so it takes no --check");
+        }
+        String scoredUnder = task != null ? task : saved.config().physics().task().key();
+        if (!scoredUnder.equals(net.geneticreanimation.sim.Task.FOLLOW.key())) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--follow-seed places the targets of task"
+                    + " follow, but this replay scores task " + scoredUnder + " (give --task follow)");
+        }
+        RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
+                .with(Setting.FOLLOW_SEED, followSeed, "--follow-seed"));
+        return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
+                saved.settingsSource() + ", follow seed " + other.physics().followSeed());
     }
 
     /**
@@ -528,6 +563,8 @@ public final class ReplayCommand implements Callable<Integer> {
 
     /** The work the drives did in the headless replay, kg·px²/s², or NaN. */
     private double work = Double.NaN;
+    /** The follow task's targets reached on each side, of the life simulated; null for another task. */
+    private net.geneticreanimation.sim.FollowSides sides;
 
     /** Prints recomputed and recorded fitness (and the gait, when {@code gait} is not null). */
     private int report(SavedGenome saved, Score score, Gait gait) {
@@ -544,6 +581,9 @@ public final class ReplayCommand implements Callable<Integer> {
         }
         if (!Double.isNaN(work)) {
             out.println("  work of the drives: " + work + " kg px^2/s^2");
+        }
+        if (sides != null) {
+            out.println("  follow targets reached (closed half the distance before it moved): " + sides);
         }
         if (match) {
             out.println("  exact match");

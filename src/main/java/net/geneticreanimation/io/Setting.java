@@ -132,6 +132,9 @@ public final class Setting<T> implements Keyed {
     public static final Setting<Integer> FOLLOW_PERIOD = whole(PhysicsSettings.FOLLOW_PERIOD, Group.SIMULATION,
             false, c -> c.physics().followPeriod(), (d, v) -> d.physics.followPeriod(v),
             PhysicsSettings.FOLLOW_PERIOD.defaultText());
+    public static final Setting<Long> FOLLOW_SEED = typed(PhysicsSettings.FOLLOW_SEED, Group.SIMULATION,
+            new SettingType.Seed(), false, c -> c.physics().followSeed(), (d, v) -> d.physics.followSeed(v),
+            PhysicsSettings.FOLLOW_SEED.defaultText());
 
     public static final Setting<BodyDefinition> BODY = typed(BodyFile.BODY, Group.BODY, new SettingType.Body(), true,
             c -> c.blueprint().body(), (d, v) -> d.body = v, "worm");

@@ -42,13 +42,14 @@ import net.geneticreanimation.creature.Surface;
  * @param habitat              the ground's shape and what the animal moves through (flat, in air: the original's)
  * @param task                 what turns a life into its fitness (distance: the original's)
  * @param followPeriod         steps between moves of the follow task's target
+ * @param followSeed           the seed of the follow task's targets' sides and distances
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
                               boolean strengthScalesWithGravity, double restitution, Habitat habitat,
-                              Task task, int followPeriod) {
+                              Task task, int followPeriod, long followSeed) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -105,6 +106,9 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final Parameter FOLLOW_PERIOD = Parameter.whole("follow-period", 1, MAX_FOLLOW_PERIOD,
             Integer.toString(Task.DEFAULT_FOLLOW_PERIOD), "STEPS",
             "task=follow only: steps between moves of the target to a seeded side.");
+    public static final Parameter FOLLOW_SEED = Parameter.typed("follow-seed", Long.toString(Task.FOLLOW_SEED), "SEED",
+            "task=follow only: the seed of the targets' sides and distances, the same for every life of a run (another"
+            + " seed re-scores a follower on targets it did not evolve on).");
 
     public PhysicsSettings {
         METRES_PER_PIXEL.check(metresPerPixel);
@@ -283,6 +287,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private Habitat habitat = Habitat.ORIGINAL;
         private Task task = Keyed.byKey(Task.ALL, TASK.defaultText()).orElseThrow();
         private int followPeriod = FOLLOW_PERIOD.defaultWhole();
+        private long followSeed = Long.parseLong(FOLLOW_SEED.defaultText());
 
         private Builder() {
         }
@@ -305,6 +310,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             habitat = from.habitat;
             task = from.task;
             followPeriod = from.followPeriod;
+            followSeed = from.followSeed;
         }
 
         public Builder metresPerPixel(double value) {
@@ -418,6 +424,11 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder followSeed(long seed) {
+            followSeed = seed;
+            return this;
+        }
+
         /** Why these values do not go together, if they do not: the record's own rules ({@link PhysicsSettings#problem}). */
         public Optional<Refusal> problem() {
             return PhysicsSettings.problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives);
@@ -427,7 +438,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity, restitution, habitat, task, followPeriod);
+                    strengthScalesWithGravity, restitution, habitat, task, followPeriod, followSeed);
         }
     }
 }
