@@ -92,7 +92,10 @@ class RecordingLifeTest {
                 fresh.simulate();
                 assertThat(track.available()).isEqualTo(fresh.available());
                 for (int step : new int[] {0, 1, 299, track.available() - 1}) {
-                    assertThat(track.frame(step)).usingRecursiveComparison().isEqualTo(fresh.frame(step));
+                    // The target is NaN without a follow task, which a field-by-field comparison of doubles never matches.
+                    assertThat(track.frame(step)).usingRecursiveComparison().ignoringFields("targetXPx")
+                            .isEqualTo(fresh.frame(step));
+                    assertThat(Double.valueOf(track.frame(step).targetXPx())).isEqualTo(Double.valueOf(fresh.frame(step).targetXPx()));
                 }
             }
         }
