@@ -15,7 +15,8 @@ import net.geneticreanimation.sim.Trial;
 
 /**
  * The one reader and writer of a run's {@code stats.csv}: a header, then one line per finished
- * generation, {@code generation,min,mean,max,failed}, in generation order from 0. Numbers are
+ * generation, {@code generation,min,mean,max,failed} (a MAP-Elites run's add {@code coverage,qd_score}:
+ * the map's after the generation), in generation order from 0. Numbers are
  * written as Java prints them, which reads back to the same bits, so a file read and written
  * again keeps its bytes (a resumed run's file equals an uninterrupted run's). There are no
  * timings in it, so two runs with the same seed write identical files.
@@ -28,6 +29,8 @@ import net.geneticreanimation.sim.Trial;
  */
 public final class StatsFile {
     public static final String HEADER = "generation,min,mean,max,failed";
+    /** The header of a MAP-Elites run's file, whose lines add the map's coverage and QD-score after the generation. */
+    public static final String MAP_HEADER = HEADER + ",coverage,qd_score";
     /** Far above any line this program writes (five numbers of at most 24 characters each). */
     private static final int MAX_LINE_BYTES = 200;
 
@@ -42,7 +45,13 @@ public final class StatsFile {
      * @param max    their highest fitness (likewise)
      * @param failed how many worms of the generation failed
      */
-    public record Row(int generation, double min, double mean, double max, int failed) {
+    public record Row(int generation, double min, double mean, double max, int failed, double coverage,
+                      double qdScore) {
+        /** A line of a run other than MAP-Elites: no coverage and QD-score (NaN). */
+        public Row(int generation, double min, double mean, double max, int failed) {
+            this(generation, min, mean, max, failed, Double.NaN, Double.NaN);
+        }
+
         public Row {
             if (generation < 0 || failed < 0) {
                 throw new IllegalArgumentException("generation and failed must not be negative: " + generation
@@ -51,6 +60,26 @@ public final class StatsFile {
             if (!Double.isFinite(min) || !Double.isFinite(mean) || !Double.isFinite(max)) {
                 throw new IllegalArgumentException("fitness must be finite: " + min + ", " + mean + ", " + max);
             }
+            if (Double.isNaN(coverage) != Double.isNaN(qdScore) || Double.isInfinite(coverage)
+                    || Double.isInfinite(qdScore)) {
+                throw new IllegalArgumentException("coverage and QD-score are both finite or both absent: "
+                        + coverage + ", " + qdScore);
+            }
+        }
+
+        /** This line with a MAP-Elites map's coverage and QD-score after the generation. */
+        public Row withMap(double coverage, double qdScore) {
+            return new Row(generation, min, mean, max, failed, coverage, qdScore);
+        }
+
+        /** This line without them. */
+        public Row withoutMap() {
+            return new Row(generation, min, mean, max, failed);
+        }
+
+        /** Whether it holds a map's coverage and QD-score. */
+        public boolean hasMap() {
+            return !Double.isNaN(coverage);
         }
 
         public static Row of(int generation, FitnessStats stats) {
@@ -72,7 +101,8 @@ public final class StatsFile {
 
         /** The line as the file holds it, without the line break. */
         public String line() {
-            return generation + "," + min + "," + mean + "," + max + "," + failed;
+            return generation + "," + min + "," + mean + "," + max + "," + failed
+                    + (hasMap() ? "," + coverage + "," + qdScore : "");
         }
     }
 
@@ -87,13 +117,15 @@ public final class StatsFile {
         if (task != Task.DISTANCE) {
             text.append("# ").append(TaskLine.text(task)).append('\n');
         }
-        text.append(HEADER).append('\n');
+        // A map's figures only when every line has them (lines rebuilt from generation files have none).
+        boolean map = !rows.isEmpty() && rows.stream().allMatch(Row::hasMap);
+        text.append(map ? MAP_HEADER : HEADER).append('\n');
         for (int g = 0; g < rows.size(); g++) {
             Row row = rows.get(g);
             if (row.generation() != g) {
                 throw new IllegalArgumentException("row " + g + " is of generation " + row.generation());
             }
-            text.append(row.line()).append('\n');
+            text.append((map ? row : row.withoutMap()).line()).append('\n');
         }
         return text.toString();
     }
@@ -149,12 +181,13 @@ public final class StatsFile {
             }
             found = TaskLine.parse(file, 1, comment);
         }
-        if (lines.size() <= first || !lines.get(first).equals(HEADER)) {
+        if (lines.size() <= first || !lines.get(first).equals(HEADER) && !lines.get(first).equals(MAP_HEADER)) {
             throw new InputFileException(file, first + 1, "expected the header '" + HEADER + "'");
         }
         if (task != null) {
             TaskLine.check(file, 1, first == 1, found, task, "the run's settings (" + RunFolder.SETTINGS + ")");
         }
+        boolean map = lines.get(first).equals(MAP_HEADER);
         List<String> data = lines.subList(first + 1, lines.size());
         if (data.size() > maxGenerations) {
             throw new InputFileException(file, first + maxGenerations + 2, "holds more generations than the "
@@ -162,7 +195,7 @@ public final class StatsFile {
         }
         List<Row> rows = new ArrayList<>(data.size());
         for (int g = 0; g < data.size(); g++) {
-            Row row = parse(file, first + g + 2, g, data.get(g));
+            Row row = parse(file, first + g + 2, g, data.get(g), map);
             for (double fitness : new double[] {row.min(), row.mean(), row.max()}) {
                 if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= maxFitness)) {
                     throw new InputFileException(file, first + g + 2, "records fitness " + fitness + ", which no life of"
@@ -198,11 +231,13 @@ public final class StatsFile {
         }
     }
 
-    private static Row parse(Path file, int lineNumber, int generation, String line) throws InputFileException {
+    private static Row parse(Path file, int lineNumber, int generation, String line, boolean map)
+            throws InputFileException {
         String[] fields = line.split(",", -1);
-        if (fields.length != 5 || !fields[0].equals(Integer.toString(generation))) {
+        int count = map ? 7 : 5;
+        if (fields.length != count || !fields[0].equals(Integer.toString(generation))) {
             throw new InputFileException(file, lineNumber, "expected generation " + generation
-                    + " as 5 comma-separated values, found '" + Numbers.excerpt(line) + "'");
+                    + " as " + count + " comma-separated values, found '" + Numbers.excerpt(line) + "'");
         }
         Double min = Numbers.decimal(fields[1]);
         Double mean = Numbers.decimal(fields[2]);
@@ -213,6 +248,15 @@ public final class StatsFile {
                     + " found '" + Numbers.excerpt(line) + "'");
         }
         Row row = new Row(generation, min, mean, max, (int) (long) failed);
+        if (map) {
+            Double coverage = Numbers.decimal(fields[5]);
+            Double qdScore = Numbers.decimal(fields[6]);
+            if (coverage == null || qdScore == null || coverage < 0 || coverage > 1) {
+                throw new InputFileException(file, lineNumber, "expected a coverage in [0, 1] and a finite QD-score,"
+                        + " found '" + Numbers.excerpt(line) + "'");
+            }
+            row = row.withMap(coverage, qdScore);
+        }
         if (!row.line().equals(line)) {
             throw new InputFileException(file, lineNumber, "is not written as this program writes it ('"
                     + Numbers.excerpt(row.line()) + "'); was it edited?");

@@ -41,7 +41,7 @@ public final class TaskLine {
         Optional<Task> task = Task.ofKey(key);
         if (task.isEmpty()) {
             throw new InputFileException(file, line, "names no known task '" + Numbers.excerpt(key) + "' (one of "
-                    + net.geneticreanimation.creature.Keyed.keys(Task.ALL) + ")");
+                    + net.geneticreanimation.base.Keyed.keys(Task.ALL) + ")");
         }
         if (!text(task.get()).equals(text)) {
             throw new InputFileException(file, line, "is not written as this program writes it ('"

@@ -8,16 +8,13 @@ import java.util.Map;
 import java.util.SplittableRandom;
 import java.util.TreeMap;
 import net.geneticreanimation.evolution.Algorithm;
-import net.geneticreanimation.evolution.CrossoverKind;
 import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.GeneticAlgorithm;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
-import net.geneticreanimation.evolution.MutationKind;
 import net.geneticreanimation.evolution.Offspring;
 import net.geneticreanimation.evolution.Score;
-import net.geneticreanimation.evolution.SelectionKind;
 import org.junit.jupiter.api.Test;
 
 class CmaEsBreederTest {
@@ -95,10 +92,8 @@ class CmaEsBreederTest {
 
     @Test
     void theBreederOfEachAlgorithmIsTheOneItNames() {
-        GaSettings ga = new GaSettings(8, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT, CrossoverKind.ONE_POINT,
-                MutationKind.UNIFORM, 0.1, Algorithm.GA, 0.3);
-        GaSettings cma = new GaSettings(8, 0.7, 0.01, 3, 1, SelectionKind.TOURNAMENT, CrossoverKind.ONE_POINT,
-                MutationKind.UNIFORM, 0.1, Algorithm.CMA_ES, 0.3);
+        GaSettings ga = GaSettings.builder().populationSize(8).build();
+        GaSettings cma = GaSettings.builder().populationSize(8).algorithm(Algorithm.CMA_ES).build();
         assertThat(Breeders.of(ga, GENES, new Kept())).isInstanceOf(GeneticAlgorithm.class);
         assertThat(Breeders.of(cma, GENES, new Kept())).isInstanceOf(CmaEsBreeder.class);
         assertThat(cma.newcomersPerGeneration()).isEqualTo(8);

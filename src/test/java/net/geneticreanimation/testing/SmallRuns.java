@@ -13,7 +13,6 @@ import java.util.Properties;
 import java.util.function.UnaryOperator;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.evolution.GaSettings;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Individual;
 import net.geneticreanimation.evolution.Score;
@@ -116,9 +115,8 @@ public final class SmallRuns {
     /** The built-in settings with a small population and a short life span. */
     public static RunConfig config(int generations, int population, int lifespan, long seed) {
         RunConfig defaults = RunConfig.defaults();
-        GaSettings ga = defaults.ga();
         return new RunConfig(generations, seed, lifespan,
-                new GaSettings(population, ga.crossoverRate(), 0.2, ga.tournamentSize(), ga.eliteCount()),
+                defaults.ga().toBuilder().populationSize(population).mutationRate(0.2).build(),
                 defaults.physics(), Blueprint.ORIGINAL);
     }
 
