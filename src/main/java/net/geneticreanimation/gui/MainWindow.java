@@ -265,6 +265,7 @@ final class MainWindow extends JFrame {
         JPanel below = new JPanel(new BorderLayout());
         below.add(chart, BorderLayout.CENTER);
         below.add(population, BorderLayout.EAST);
+        below.add(MapView.inWindow(model), BorderLayout.WEST);
         JSplitPane views = new JSplitPane(JSplitPane.VERTICAL_SPLIT, replay, below);
         views.setResizeWeight(0.45);
         views.setDividerLocation(330);

@@ -25,7 +25,11 @@ public enum View implements Keyed {
     /** Debug drawing over the world, as the jbox2d testbed's: contacts, centres of mass, joints, the path. */
     DEBUG("debug", "Debug drawing", KeyEvent.VK_D,
             "Over the world: contact points, each part's centre of mass, joint anchors and limits, and the tracked"
-            + " part's path");
+            + " part's path"),
+    /** The behaviours a run found: a map-elites run's map, its elites' fitness over two descriptors; a novelty run's archive. */
+    MAP("map", "Map of behaviours", KeyEvent.VK_M,
+            "A map-elites run's map: each cell's elite, coloured by its fitness, over two of its descriptors; click a"
+            + " cell to replay its elite. A novelty run's archive: its behaviours as points");
 
     private final String key;
     private final String label;

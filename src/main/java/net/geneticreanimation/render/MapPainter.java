@@ -216,7 +216,7 @@ public final class MapPainter {
     }
 
     /** A fitness as the scale writes it. */
-    static String number(double value) {
+    public static String number(double value) {
         return String.format(Locale.ROOT, Math.abs(value) >= 100 ? "%.0f" : "%.1f", value);
     }
 
