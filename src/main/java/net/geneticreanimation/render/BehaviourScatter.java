@@ -115,7 +115,7 @@ public final class BehaviourScatter {
             }
             g2.setColor(Palette.GRID);
             g2.drawRect(plot.x - 1, plot.y - 1, plot.width + 1, plot.height + 1);
-            MapPainter.axes(g2, metrics, plot, x, y);
+            MapPainter.axes(g2, metrics, plot, x, 4, y, 4);
             int legendY = plot.y + metrics.getAscent() + 2;
             String archive = "archive " + archived;
             String newest = "newest " + (points.size() - archived);

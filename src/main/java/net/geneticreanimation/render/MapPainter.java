@@ -156,7 +156,7 @@ public final class MapPainter {
                 g2.drawRect(cell.x - 1, cell.y - 1, cell.width + 1, cell.height + 1);
                 g2.setStroke(new BasicStroke(1f));
             }
-            axes(g2, metrics, plot, grid.x(), grid.y());
+            axes(g2, metrics, plot, grid.x(), grid.columns(), grid.y(), grid.rows());
             scale(g2, metrics, plot, grid);
             if (caption != null) {
                 g2.setColor(Palette.LABEL);
@@ -167,25 +167,59 @@ public final class MapPainter {
         }
     }
 
-    /** The axes' names and their ends' values, x below the plot, y rotated on its left. */
-    static void axes(Graphics2D g2, FontMetrics metrics, Rectangle plot, DescriptorAxis x, DescriptorAxis y) {
+    /**
+     * The axes' names and values, x below the plot, y rotated on its left: a value at each end
+     * and, where there is room, at every few of the {@code xCells} (and {@code yCells}) cells'
+     * edges, each with a tick.
+     */
+    static void axes(Graphics2D g2, FontMetrics metrics, Rectangle plot, DescriptorAxis x, int xCells,
+                     DescriptorAxis y, int yCells) {
         g2.setColor(Palette.LABEL);
         int below = plot.y + plot.height + metrics.getAscent() + 3;
-        g2.drawString(x.label(x.low()), plot.x, below);
-        String high = x.label(x.high());
-        g2.drawString(high, plot.x + plot.width - metrics.stringWidth(high), below);
-        String xName = fit(metrics, x.name(), Math.max(0, plot.width - 80));
+        int xStep = step(xCells, plot.width, 56);
+        for (int k : edges(xCells, xStep)) {
+            int px = plot.x + edge(plot.width, xCells, k);
+            String text = x.label(x.low() + (x.high() - x.low()) * k / xCells);
+            int w = metrics.stringWidth(text);
+            int left = k == 0 ? px : k == xCells ? px - w : px - w / 2;
+            g2.drawString(text, left, below);
+            g2.drawLine(px, plot.y + plot.height, px, plot.y + plot.height + 2);
+        }
+        String xName = fit(metrics, x.name(), Math.max(0, plot.width));
         g2.drawString(xName, plot.x + (plot.width - metrics.stringWidth(xName)) / 2, below + metrics.getHeight());
-        String low = y.label(y.low());
-        String top = y.label(y.high());
-        g2.drawString(low, plot.x - 4 - metrics.stringWidth(low), plot.y + plot.height);
-        g2.drawString(top, plot.x - 4 - metrics.stringWidth(top), plot.y + metrics.getAscent());
-        String yName = fit(metrics, y.name(), Math.max(0, plot.height - 2 * metrics.getHeight() - 8));
+        int yStep = step(yCells, plot.height, 3 * metrics.getHeight());
+        for (int k : edges(yCells, yStep)) {
+            int py = plot.y + plot.height - edge(plot.height, yCells, k);
+            String text = y.label(y.low() + (y.high() - y.low()) * k / yCells);
+            int baseline = k == 0 ? plot.y + plot.height : k == yCells ? plot.y + metrics.getAscent()
+                    : py + metrics.getAscent() / 2;
+            g2.drawString(text, plot.x - 4 - metrics.stringWidth(text), baseline);
+            g2.drawLine(plot.x - 3, py, plot.x - 1, py);
+        }
+        String yName = fit(metrics, y.name(), Math.max(0, plot.height));
         AffineTransform before = g2.getTransform();
-        g2.translate(plot.x - 8 - metrics.getDescent(), plot.y + (plot.height + metrics.stringWidth(yName)) / 2.0);
+        g2.translate(plot.x - LEFT + 4 + metrics.getAscent(), plot.y + (plot.height + metrics.stringWidth(yName)) / 2.0);
         g2.rotate(-Math.PI / 2);
         g2.drawString(yName, 0, 0);
         g2.setTransform(before);
+    }
+
+    /** The cell edges labelled: 0, every {@code step}-th (none too near the end), and the end. */
+    private static java.util.List<Integer> edges(int cells, int step) {
+        java.util.List<Integer> edges = new java.util.ArrayList<>();
+        for (int k = 0; k < cells; k += step) {
+            if (k == 0 || 2 * (cells - k) >= step) {
+                edges.add(k);
+            }
+        }
+        edges.add(cells);
+        return edges;
+    }
+
+    /** Every how many of {@code cells} cells across {@code length} px a value is written, {@code spacing} px apart at least. */
+    private static int step(int cells, int length, int spacing) {
+        int most = Math.max(1, length / spacing);
+        return Math.max(1, (cells + most - 1) / most);
     }
 
     /** The colour scale on the right, best at its top, with both ends' fitness and how many cells are filled. */
