@@ -66,8 +66,28 @@ public final class PlotCommand implements Callable<Integer> {
             + "light (white, for print).")
     String theme = ChartTheme.DARK.key();
 
+    @Option(names = "--map", description = "Draw a map-elites run's map instead (one run folder): each cell's elite"
+            + " coloured by its fitness over two descriptors, empty cells dark; --width and --height default to "
+            + MapPlot.DEFAULT_WIDTH + " x " + MapPlot.DEFAULT_HEIGHT + ".")
+    boolean map;
+
+    @Option(names = "--generation", paramLabel = "G", description = "With --map: the map after generation G"
+            + " (default: the newest).")
+    Integer generation;
+
+    @Option(names = "--x", paramLabel = "DESCRIPTOR", description = "With --map: the descriptor along x (default:"
+            + " the run's first).")
+    String mapX;
+
+    @Option(names = "--y", paramLabel = "DESCRIPTOR", description = "With --map: the descriptor along y (default:"
+            + " the run's second, or its first when --x names the second).")
+    String mapY;
+
     @Override
     public Integer call() throws IOException, InputFileException, InvalidSettingException {
+        if (map || generation != null || mapX != null || mapY != null) {
+            return new MapPlot(this, spec.commandLine()).draw();
+        }
         ChartTheme look = Keyed.byKey(ChartTheme.class, theme).orElseThrow(() -> new CommandLine.ParameterException(
                 spec.commandLine(), "--theme must be dark or light, was '" + theme + "'"));
         if (title != null && title.length() > MAX_TITLE) {
@@ -110,7 +130,7 @@ public final class PlotCommand implements Callable<Integer> {
         return Main.OK;
     }
 
-    private int size(String option, Integer given, int fallback, int panels) {
+    int size(String option, Integer given, int fallback, int panels) {
         int value = given == null ? fallback : given;
         if (value < 16 * panels || value > MAX_PIXELS) {
             throw new CommandLine.ParameterException(spec.commandLine(), option + " must be in " + 16 * panels

@@ -18,8 +18,10 @@ import net.geneticreanimation.render.MapPainter;
  * @param x           the descriptor along x, a position in {@code descriptors}
  * @param y           the descriptor along y
  * @param elites      a cell's elite ({@code row * columns + column}), null when the cell is empty
+ * @param caption     what is written above the map: its generation, coverage and QD-score
  */
-record MapShown(int generation, List<String> descriptors, int x, int y, FitnessGrid grid, List<Elite> elites) {
+record MapShown(int generation, List<String> descriptors, int x, int y, FitnessGrid grid, List<Elite> elites,
+                String caption) {
     /** An elite: the generation it was evaluated in, its position in that generation's file, its genome. Immutable. */
     record Elite(int generation, int index, Genome genome, double fitness) {
         Elite {
@@ -34,6 +36,7 @@ record MapShown(int generation, List<String> descriptors, int x, int y, FitnessG
     MapShown {
         descriptors = List.copyOf(descriptors);
         Objects.requireNonNull(grid, "grid");
+        Objects.requireNonNull(caption, "caption");
         if (x < 0 || y < 0 || x >= descriptors.size() || y >= descriptors.size() || x == y) {
             throw new IllegalArgumentException("two descriptors of " + descriptors.size() + ", was " + x + " and " + y);
         }

@@ -19,6 +19,7 @@ import javax.swing.JComboBox;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.render.MapPainter;
@@ -37,12 +38,12 @@ final class MapView extends JPanel {
     /** What the view reads of a run folder. */
     interface Reader {
         /**
-         * The map of generation {@code generation} of the run in {@code folder}, over descriptors
-         * {@code x} and {@code y} (positions in the run's list; -1: the first two), or empty when
-         * the run keeps no map.
+         * The map of generation {@code generation} of the run in {@code folder} whose generations
+         * so far are {@code generations}, over descriptors {@code x} and {@code y} (positions in
+         * the run's list; -1: the first two), or empty when the run keeps no map.
          */
-        Optional<MapShown> read(Path folder, RunConfig config, int generation, int x, int y)
-                throws IOException, InputFileException;
+        Optional<MapShown> read(Path folder, RunConfig config, List<Generation> generations, int generation, int x,
+                                int y) throws IOException, InputFileException;
     }
 
     private final ViewerModel model;
@@ -170,13 +171,14 @@ final class MapView extends JPanel {
             show(request, null, "No run shown.");
             return;
         }
+        List<Generation> generations = List.copyOf(model.generations());
         int wantX = x;
         int wantY = y;
         reading.execute(() -> {
             MapShown map = null;
             String why;
             try {
-                map = reader.read(folder, config, generation, wantX, wantY).orElse(null);
+                map = reader.read(folder, config, generations, generation, wantX, wantY).orElse(null);
                 why = map == null ? "This run searches with algorithm=" + config.ga().algorithm().key()
                         + ": a map-elites run keeps a map." : "";
             } catch (IOException e) {
@@ -271,14 +273,6 @@ final class MapView extends JPanel {
         return canvas;
     }
 
-    /** The caption above the map: its generation, how many cells are filled, the best. */
-    static String caption(MapShown map) {
-        int cells = map.grid().columns() * map.grid().rows();
-        return "generation " + map.generation() + ": " + map.grid().filled() + " of " + cells + " cells filled"
-                + (map.grid().filled() > 0 ? ", best " + MapPainter.number(map.grid().best()) + " " + map.grid().unit()
-                : "");
-    }
-
     /** Draws the map, or the note. */
     private final class Canvas extends JComponent {
         @Override
@@ -290,7 +284,7 @@ final class MapView extends JPanel {
                 g.drawString(note, 8, 20);
                 return;
             }
-            MapPainter.paint((Graphics2D) g, getWidth(), getHeight(), shown.grid(), caption(shown), marked().orElse(null));
+            MapPainter.paint((Graphics2D) g, getWidth(), getHeight(), shown.grid(), shown.caption(), marked().orElse(null));
         }
     }
 }
