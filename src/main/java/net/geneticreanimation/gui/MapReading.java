@@ -20,7 +20,8 @@ import net.geneticreanimation.search.EliteMap;
 /**
  * The map view's reading of a run folder: the archive of a generation ({@link RunMap}), and for
  * each cell shown the generation and position whose life made its elite, found among the run's
- * generations by its genome and fitness, so that a click replays it as that generation ran it.
+ * generations by its genome and fitness (the first to hold it), so that a click replays it as
+ * that generation ran it.
  * Stateless.
  */
 final class MapReading {
@@ -39,7 +40,8 @@ final class MapReading {
         MapProjection projection = RunMap.project(map, along, up, config.physics().task().unit());
         List<EliteMap.Elite> elites = map.elites();
         int[] shown = projection.elite();
-        // The cells' elites wanted, by genome; each found in the newest generation up to this one holding it.
+        // The cells' elites wanted, by genome; each found in the first generation that holds it with its
+        // fitness: the one whose life made it (a later one may carry it on with its score).
         Map<Genome, List<Integer>> wanted = new HashMap<>();
         for (int k = 0; k < shown.length; k++) {
             if (shown[k] >= 0) {
@@ -48,11 +50,8 @@ final class MapReading {
         }
         MapShown.Elite[] found = new MapShown.Elite[shown.length];
         int missing = (int) Arrays.stream(shown).filter(e -> e >= 0).count();
-        for (int g = generations.size() - 1; g >= 0 && missing > 0; g--) {
+        for (int g = 0; g < generations.size() && generations.get(g).number() <= generation && missing > 0; g++) {
             Generation candidate = generations.get(g);
-            if (candidate.number() > generation) {
-                continue;
-            }
             List<Individual> individuals = candidate.individuals();
             for (int i = 0; i < individuals.size() && missing > 0; i++) {
                 List<Integer> cells = wanted.get(individuals.get(i).genome());

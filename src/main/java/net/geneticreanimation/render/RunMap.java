@@ -6,9 +6,12 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import net.geneticreanimation.evolution.Algorithm;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.search.EliteMap;
+import net.geneticreanimation.sim.Descriptor;
 
 /**
  * A map-elites run's map of one generation as the window and {@code plot --map} draw it: the
@@ -20,12 +23,12 @@ public final class RunMap {
 
     /** Whether {@code config}'s run keeps a map. */
     public static boolean keepsAMap(RunConfig config) {
-        return config.ga().algorithm().key().equals("map-elites");
+        return config.ga().algorithm() == Algorithm.MAP_ELITES;
     }
 
     /** The file of the archive after generation {@code generation}. */
     public static Path file(Path folder, int generation) {
-        return folder.resolve("archive-" + generation + ".txt");
+        return folder.resolve(RunFolder.archiveFileName(generation));
     }
 
     /** The archive after generation {@code generation} of the run in {@code folder}. */
@@ -45,7 +48,9 @@ public final class RunMap {
     public static MapProjection project(EliteMap map, int x, int y, String unit) {
         List<DescriptorAxis> axes = new ArrayList<>();
         for (int d = 0; d < map.descriptors().size(); d++) {
-            axes.add(new DescriptorAxis(map.descriptors().get(d), map.low()[d], map.high()[d]));
+            String key = map.descriptors().get(d);
+            String name = Descriptor.ofKey(key).map(known -> key + ", " + known.unit()).orElse(key);
+            axes.add(new DescriptorAxis(name, map.low()[d], map.high()[d]));
         }
         List<EliteMap.Elite> elites = map.elites();
         List<int[]> cells = new ArrayList<>();
