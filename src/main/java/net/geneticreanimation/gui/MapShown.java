@@ -21,7 +21,7 @@ import net.geneticreanimation.render.MapPainter;
  * @param caption     what is written above the map: its generation, coverage and QD-score
  */
 record MapShown(int generation, List<String> descriptors, int x, int y, FitnessGrid grid, List<Elite> elites,
-                String caption) {
+                String caption) implements MapView.Shown {
     /** An elite: the generation it was evaluated in, its position in that generation's file, its genome. Immutable. */
     record Elite(int generation, int index, Genome genome, double fitness) {
         Elite {

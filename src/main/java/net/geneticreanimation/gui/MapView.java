@@ -22,27 +22,44 @@ import javax.swing.JPanel;
 import net.geneticreanimation.evolution.Generation;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
+import net.geneticreanimation.render.BehaviourScatter;
 import net.geneticreanimation.render.MapPainter;
 import net.geneticreanimation.render.Palette;
 
 /**
  * The map of behaviours (View > Map of behaviours, M): a map-elites run's archive as a heat map
  * of its elites' fitness over two of its descriptors, chosen above it; clicking a filled cell
- * replays its elite exactly, as the population view replays an individual. It shows the newest
+ * replays its elite exactly, as the population view replays an individual. A novelty run's
+ * archive is a scatter of its members' behaviours instead, a click on a point replaying its life. It shows the newest
  * generation's archive, and follows each new one while the run evolves, until a generation is
  * chosen elsewhere (the list, the chart): then that generation's. A cell clicked keeps the map
  * where it is. The archive is read from the run's folder off the Event Dispatch Thread; the rest is
  * confined to it.
  */
 final class MapView extends JPanel {
+    /** What the view shows: a map-elites run's map, or a novelty run's archive. */
+    sealed interface Shown permits MapShown, ScatterShown {
+        int generation();
+
+        /** The run's descriptors, in its order. */
+        List<String> descriptors();
+
+        /** The descriptor along x, a position in {@link #descriptors}. */
+        int x();
+
+        int y();
+
+        String caption();
+    }
+
     /** What the view reads of a run folder. */
     interface Reader {
         /**
          * The map of generation {@code generation} of the run in {@code folder} whose generations
          * so far are {@code generations}, over descriptors {@code x} and {@code y} (positions in
-         * the run's list; -1: the first two), or empty when the run keeps no map.
+         * the run's list; -1: the first two), or empty when the run keeps no map or archive.
          */
-        Optional<MapShown> read(Path folder, RunConfig config, List<Generation> generations, int generation, int x,
+        Optional<Shown> read(Path folder, RunConfig config, List<Generation> generations, int generation, int x,
                                 int y) throws IOException, InputFileException;
     }
 
@@ -54,7 +71,7 @@ final class MapView extends JPanel {
     private final JComboBox<String> xChoice = new JComboBox<>();
     private final JComboBox<String> yChoice = new JComboBox<>();
     private final JPanel choices = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
-    private MapShown shown;
+    private Shown shown;
     /** What the canvas says when there is no map to draw. */
     private String note = "";
     /** The generation chosen elsewhere whose map is shown, or -1: the newest. */
@@ -175,24 +192,24 @@ final class MapView extends JPanel {
         int wantX = x;
         int wantY = y;
         reading.execute(() -> {
-            MapShown map = null;
+            Shown map = null;
             String why;
             try {
                 map = reader.read(folder, config, generations, generation, wantX, wantY).orElse(null);
                 why = map == null ? "This run searches with algorithm=" + config.ga().algorithm().key()
-                        + ": a map-elites run keeps a map." : "";
+                        + ": a map-elites run keeps a map, a novelty run an archive." : "";
             } catch (IOException e) {
                 why = "Cannot read the map of generation " + generation + ": " + e.getMessage();
             } catch (InputFileException e) {
                 why = e.getMessage();
             }
-            MapShown read = map;
+            Shown read = map;
             String text = why;
             back.accept(() -> show(request, read, text));
         });
     }
 
-    private void show(long request, MapShown map, String why) {
+    private void show(long request, Shown map, String why) {
         if (request != asked) {
             return;
         }
@@ -239,29 +256,50 @@ final class MapView extends JPanel {
         if (shown == null) {
             return;
         }
-        MapPainter.cellAt(shown.grid(), canvas.getWidth(), canvas.getHeight(), px, py).flatMap(shown::eliteAt)
-                .ifPresent(elite -> {
-                    picking = true;
-                    try {
-                        model.chooseIndividual(elite.generation(), elite.index());
-                    } finally {
-                        picking = false;
-                    }
-                    canvas.repaint();
-                });
+        Optional<MapShown.Elite> picked;
+        if (shown instanceof MapShown map) {
+            picked = MapPainter.cellAt(map.grid(), canvas.getWidth(), canvas.getHeight(), px, py).flatMap(map::eliteAt);
+        } else {
+            ScatterShown scatter = (ScatterShown) shown;
+            int k = BehaviourScatter.pointAt(scatter.xAxis(), scatter.yAxis(), canvas.getWidth(), canvas.getHeight(),
+                    scatter.points(), px, py);
+            picked = k < 0 ? Optional.empty() : Optional.of(scatter.members().get(k));
+        }
+        picked.ifPresent(elite -> {
+            picking = true;
+            try {
+                model.chooseIndividual(elite.generation(), elite.index());
+            } finally {
+                picking = false;
+            }
+            canvas.repaint();
+        });
     }
 
     /** The cell outlined: the one whose elite is replayed, if the map shown has it. */
     Optional<MapPainter.Cell> marked() {
-        if (shown == null || model.replayedIndividual() < 0) {
+        if (!(shown instanceof MapShown map) || model.replayedIndividual() < 0) {
             return Optional.empty();
         }
-        return shown.cellOf(model.replayedGeneration(), model.replayedIndividual());
+        return map.cellOf(model.replayedGeneration(), model.replayedIndividual());
     }
 
-    /** The map drawn now, or null. */
+    /** The point outlined in a novelty run's archive: the one replayed, or -1. */
+    int markedPoint() {
+        if (!(shown instanceof ScatterShown scatter) || model.replayedIndividual() < 0) {
+            return -1;
+        }
+        return scatter.pointOf(model.replayedGeneration(), model.replayedIndividual());
+    }
+
+    /** The map drawn now, or null (none, or an archive drawn). */
     MapShown shown() {
-        return shown;
+        return shown instanceof MapShown map ? map : null;
+    }
+
+    /** The novelty archive drawn now, or null. */
+    ScatterShown scatter() {
+        return shown instanceof ScatterShown scatter ? scatter : null;
     }
 
     /** What is written in place of a map, or empty. */
@@ -284,7 +322,13 @@ final class MapView extends JPanel {
                 g.drawString(note, 8, 20);
                 return;
             }
-            MapPainter.paint((Graphics2D) g, getWidth(), getHeight(), shown.grid(), shown.caption(), marked().orElse(null));
+            if (shown instanceof MapShown map) {
+                MapPainter.paint((Graphics2D) g, getWidth(), getHeight(), map.grid(), map.caption(),
+                        marked().orElse(null));
+            } else if (shown instanceof ScatterShown scatter) {
+                BehaviourScatter.paint((Graphics2D) g, getWidth(), getHeight(), scatter.xAxis(), scatter.yAxis(),
+                        scatter.points(), scatter.caption(), markedPoint());
+            }
         }
     }
 }

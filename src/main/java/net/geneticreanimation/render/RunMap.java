@@ -48,9 +48,7 @@ public final class RunMap {
     public static MapProjection project(EliteMap map, int x, int y, String unit) {
         List<DescriptorAxis> axes = new ArrayList<>();
         for (int d = 0; d < map.descriptors().size(); d++) {
-            String key = map.descriptors().get(d);
-            String name = Descriptor.ofKey(key).map(known -> key + ", " + known.unit()).orElse(key);
-            axes.add(new DescriptorAxis(name, map.low()[d], map.high()[d]));
+            axes.add(axis(map.descriptors().get(d), map.low()[d], map.high()[d]));
         }
         List<EliteMap.Elite> elites = map.elites();
         List<int[]> cells = new ArrayList<>();
@@ -60,6 +58,19 @@ public final class RunMap {
             fitness[e] = elites.get(e).fitness();
         }
         return MapProjection.of(axes, map.resolution(), cells, fitness, x, y, unit);
+    }
+
+    /** The axis of descriptor {@code key} over {@code low} to {@code high}, named with its unit ("turns, rev"). */
+    public static DescriptorAxis axis(String key, double low, double high) {
+        String name = Descriptor.ofKey(key).map(known -> key + ", " + known.unit()).orElse(key);
+        return new DescriptorAxis(name, low, high);
+    }
+
+    /** The axis of descriptor {@code key} over its declared range. */
+    public static DescriptorAxis axis(String key) {
+        Descriptor known = Descriptor.ofKey(key).orElseThrow(() -> new IllegalArgumentException(
+                "no descriptor " + key));
+        return axis(key, known.low(), known.high());
     }
 
     /** "generation 4: 37 of 100 cells (37 %), QD-score 1234.5". */

@@ -124,4 +124,36 @@ class MapViewTest {
         assertThat(view.shown()).isNull();
         assertThat(view.note()).contains("algorithm=ga");
     }
+
+    @Test
+    void aNoveltyRunsArchiveIsAScatterOfItsMembersAndAPointClickedReplaysItsLife() throws Exception {
+        Path novelty = SmallRuns.evolve(OPTIONS).and("--algorithm", "novelty").into(temp.resolve("novelty"));
+        HandSteppedModel hand = new HandSteppedModel();
+        MapView view = shown(hand);
+        hand.model.open(RunHistory.read(novelty));
+        ScatterShown scatter = view.scatter();
+        assertThat(scatter).as(view.note()).isNotNull();
+        assertThat(view.shown()).isNull();
+        net.geneticreanimation.search.NoveltyArchive archive = net.geneticreanimation.search.NoveltyArchive.read(
+                novelty.resolve(RunFolder.archiveFileName(GENERATIONS - 1)));
+        int before = net.geneticreanimation.search.NoveltyArchive.read(
+                novelty.resolve(RunFolder.archiveFileName(GENERATIONS - 2))).members().size();
+        assertThat(scatter.points()).hasSize(archive.members().size()).isNotEmpty();
+        for (int k = 0; k < archive.members().size(); k++) {
+            double[] values = archive.members().get(k).values();
+            assertThat(scatter.points().get(k)).isEqualTo(new net.geneticreanimation.render.BehaviourScatter.Point(
+                    values[0], values[1], k >= before));
+        }
+        // A click on the last member's point replays its life exactly (unless another point is drawn there too).
+        int k = archive.members().size() - 1;
+        java.awt.Point at = net.geneticreanimation.render.BehaviourScatter.position(scatter.xAxis(), scatter.yAxis(),
+                380, 260, scatter.points().get(k));
+        int picked = net.geneticreanimation.render.BehaviourScatter.pointAt(scatter.xAxis(), scatter.yAxis(), 380, 260,
+                scatter.points(), at.x, at.y);
+        view.pick(at.x, at.y);
+        MapShown.Elite life = scatter.members().get(picked);
+        assertThat(hand.model.replayed().genome()).isEqualTo(life.genome());
+        assertThat(Double.compare(hand.model.player().track().finalScore().fitness(), life.fitness())).isZero();
+        assertThat(view.markedPoint()).isEqualTo(picked);
+    }
 }
