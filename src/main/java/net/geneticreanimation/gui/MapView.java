@@ -30,11 +30,11 @@ import net.geneticreanimation.render.Palette;
  * The map of behaviours (View > Map of behaviours, M): a map-elites run's archive as a heat map
  * of its elites' fitness over two of its descriptors, chosen above it; clicking a filled cell
  * replays its elite exactly, as the population view replays an individual. A novelty run's
- * archive is a scatter of its members' behaviours instead, a click on a point replaying its life. It shows the newest
- * generation's archive, and follows each new one while the run evolves, until a generation is
- * chosen elsewhere (the list, the chart): then that generation's. A cell clicked keeps the map
- * where it is. The archive is read from the run's folder off the Event Dispatch Thread; the rest is
- * confined to it.
+ * archive is a scatter of its members' behaviours instead, a click on a point replaying its
+ * life. It shows the newest generation's archive, and follows each new one while the run
+ * evolves or is watched, until a generation is chosen elsewhere (the list, the chart): then that
+ * generation's. A click on the map does not change which generation's map is shown. The archive
+ * is read from the run's folder off the Event Dispatch Thread; the rest is confined to it.
  */
 final class MapView extends JPanel {
     /** What the view shows: a map-elites run's map, or a novelty run's archive. */
