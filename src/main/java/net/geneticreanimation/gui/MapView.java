@@ -73,7 +73,7 @@ final class MapView extends JPanel {
     private final JPanel choices = new JPanel(new FlowLayout(FlowLayout.LEFT, 4, 0));
     private Shown shown;
     /** What the canvas says when there is no map to draw. */
-    private String note = "";
+    private String note = "Reading the map...";
     /** The generation chosen elsewhere whose map is shown, or -1: the newest. */
     private int pinned = -1;
     private int x = -1;
