@@ -102,7 +102,6 @@ final class MapView extends JPanel {
         choices.add(xChoice);
         choices.add(new JLabel("y"));
         choices.add(yChoice);
-        choices.setVisible(false);
         xChoice.addActionListener(e -> chosen(xChoice.getSelectedIndex(), true));
         yChoice.addActionListener(e -> chosen(yChoice.getSelectedIndex(), false));
         canvas.setName("map cells");
@@ -112,7 +111,6 @@ final class MapView extends JPanel {
                 pick(e.getX(), e.getY());
             }
         });
-        add(choices, BorderLayout.NORTH);
         add(canvas, BorderLayout.CENTER);
         setPreferredSize(new Dimension(380, 300));
         setVisible(model.shows(View.MAP));
@@ -217,7 +215,16 @@ final class MapView extends JPanel {
         note = why;
         quiet = true;
         try {
-            choices.setVisible(map != null && map.descriptors().size() > 2);
+            // The choice of descriptors is in the view only when there is one to make.
+            boolean choose = map != null && map.descriptors().size() > 2;
+            if (choose != (choices.getParent() == this)) {
+                if (choose) {
+                    add(choices, BorderLayout.NORTH);
+                } else {
+                    remove(choices);
+                }
+                revalidate();
+            }
             if (map != null) {
                 x = map.x();
                 y = map.y();
