@@ -2,9 +2,9 @@
 # fitness in the task's unit and their gaits (T1-T3), the climbers that gained a step, the
 # followers' held-out score on follow-seed 1001-1020 (T4), and T5: [worm-distance] against
 # [worm-distance-per-energy] on the final bests' distance (Mann-Whitney U, Vargha-Delaney A).
-# Usage: python3 scripts/tasks-study.py JAR DIR [--seeds A-B] [--held-out]
+# Usage: python3 scripts/tasks-study.py JAR DIR [--seeds A-B] [--body worm|quadruped] [--held-out]
 #        (needs Python 3 with scipy; every number comes from `replay --headless --all --csv`)
-import csv, os, subprocess, sys, statistics as st, tempfile
+import csv, os, re, subprocess, sys, statistics as st, tempfile
 from scipy.stats import mannwhitneyu
 
 args = sys.argv[1:]
@@ -15,6 +15,9 @@ if held_out:
 if '--seeds' in args:
     i = args.index('--seeds'); a, b = args[i + 1].split('-'); seeds = range(int(a), int(b) + 1)
     del args[i:i + 2]
+bodies = ('worm', 'quadruped')
+if '--body' in args:
+    i = args.index('--body'); bodies = (args[i + 1],); del args[i:i + 2]
 jar, out = args[0], args[1]
 STEP_PX = 8.0
 
@@ -46,7 +49,7 @@ def iqr(xs):
 
 
 def gaits(rows):
-    names = ['rolling', 'hop-rolling', 'peristaltic', 'crawling', 'twitching', 'leaping', 'failed']
+    names = ['rolling', 'hop-rolling', 'walking', 'hopping', 'peristaltic', 'leaping', 'crawling', 'twitching', 'failed']
     counts = {g: sum(1 for r in rows if r['gait'] == g) for g in names}
     return ', '.join(f'{g} {n}' for g, n in counts.items() if n)
 
@@ -56,7 +59,7 @@ def A(x, y):
     return (gt + 0.5 * eq) / (len(x) * len(y))
 
 
-arms = [a for body in ('worm', 'quadruped')
+arms = [a for body in bodies
         for a in (f'{body}-distance', f'{body}-jump', f'{body}-climb', f'{body}-follow', f'{body}-distance-per-energy')]
 print('| arm | runs | final best, median (IQR) | work per px, median | gaits of the final bests |')
 print('| --- | --- | --- | --- | --- |')
@@ -74,6 +77,17 @@ for arm in arms:
     if arm.endswith('-climb'):
         gained = sum(1 for r in rows if float(r['fitness']) >= STEP_PX)
         print(f"T3 {arm}: {gained} of {len(rows)} end at least one step ({STEP_PX:.0f} px) higher")
+    if arm.endswith('-follow'):
+        sides = []  # (left reached, left targets, right reached, right targets) per final best
+        for f in files:
+            text = subprocess.run(['java', '-jar', jar, 'replay', f, '--headless'], capture_output=True,
+                                  text=True, check=True).stdout
+            m = re.search(r'left (\d+) of (\d+) .*right (\d+) of (\d+)', text)
+            sides.append(tuple(int(g) for g in m.groups()))
+        both = sum(1 for s in sides if s[0] > 0 and s[2] > 0)
+        print(f"T4 {arm}: targets reached, all bests together: left {sum(s[0] for s in sides)} of "
+              f"{sum(s[1] for s in sides)}, right {sum(s[2] for s in sides)} of {sum(s[3] for s in sides)}; "
+              f"bests reaching targets on both sides: {both} of {len(sides)}")
     if arm.endswith('-follow') and held_out:
         scores = {}
         for s in range(1001, 1021):
@@ -82,7 +96,7 @@ for arm in arms:
         kept = [(st.mean(scores[r['file']]), float(r['fitness'])) for r in rows]
         print(f"T4 {arm}: own {iqr([k[1] for k in kept])} px/s, held-out (follow-seed 1001-1020) "
               f"{iqr([k[0] for k in kept])} px/s")
-for body in ('worm', 'quadruped'):
+for body in bodies:
     d, e = f'{body}-distance', f'{body}-distance-per-energy'
     if d in own and e in own:
         x = [float(r['fitness']) for r in replay(bests(d), '--task', 'distance')]
