@@ -28,7 +28,7 @@ class BodyPlanTest {
     @Test
     void aWormOfFewerThanTwoOrMoreThanTwelveSegmentsIsRefused() {
         assertThatThrownBy(() -> new BodyPlan(1)).isInstanceOf(IllegalArgumentException.class)
-                .hasMessage("a worm has 2..12 segments, not 1");
+                .hasMessage("segments must be in 2..12, was 1");
         assertThatThrownBy(() -> new BodyPlan(13)).isInstanceOf(IllegalArgumentException.class);
         assertThat(new BodyPlan(2).joints()).isEqualTo(1);
     }

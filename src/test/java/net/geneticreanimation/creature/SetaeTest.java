@@ -83,7 +83,7 @@ class SetaeTest {
         assertThat(world.getContactManager().m_contactListener).isNotNull();
 
         assertThatThrownBy(() -> new Setae(Setae.MAX_RATIO * 2)).isInstanceOf(IllegalArgumentException.class)
-                .hasMessage("setae ratio must be in [0.01, 100.0], was 200.0");
+                .hasMessage("setae must be in [0.01, 100.0], was 200.0");
         assertThatThrownBy(() -> new Setae(0)).isInstanceOf(IllegalArgumentException.class);
     }
 }

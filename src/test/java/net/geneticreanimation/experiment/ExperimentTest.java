@@ -56,6 +56,6 @@ class ExperimentTest {
         assertThatThrownBy(() -> new Experiment(Path.of("e"), SettingsFile.defaults(), List.of(), new Seeds(1, 1), 3))
                 .isInstanceOf(IllegalArgumentException.class).hasMessage("an experiment needs an arm");
         assertThatThrownBy(() -> new Experiment(Path.of("e"), SettingsFile.defaults(), List.of(BASE), new Seeds(1, 1), 0))
-                .isInstanceOf(IllegalArgumentException.class).hasMessage("generations out of range: 0");
+                .isInstanceOf(IllegalArgumentException.class).hasMessage("generations must be in 1..10000000, was 0");
     }
 }
