@@ -36,82 +36,81 @@ import net.geneticreanimation.creature.Pose;
  */
 public final class Gait {
     /**
-     * How high above the ground a corner must be to count as off it, in original pixels: the
-     * 2009 program's own measure. Model 2's boxes rest on the ground as the original's did;
-     * model 1's skin holds them just under a pixel above it, still well below this
-     * (docs/model.md, "The skin").
+     * How high above the ground a corner must be to count as off it, in original pixels: the 2009 program's
+     * own measure. Model 2's boxes rest on the ground as the original's did; model 1's skin holds them just
+     * under a pixel above it, still well below this (docs/model.md, "The skin").
      */
     public static final double CLEARANCE_PX = 2.0;
     /**
-     * A gap bent further than this (segment i+1's angle relative to segment i, either way) is
-     * folded: near flat, the two segments lying on each other, as the 2009 program's worms fold
-     * to curl up and roll. A bend of π is folded flat.
+     * A gap bent further than this (segment i+1's angle relative to segment i, either way) is folded: near
+     * flat, the two segments lying on each other, as the 2009 program's worms fold to curl up and roll. A
+     * bend of π is folded flat.
      */
     public static final double FOLDED_BEND = 2.6;
     /** Turns needed to call a gait rolling. */
     public static final double ROLLING_TURNS = 1.0;
     /**
-     * How high a jump after the start must lift the whole worm to call a rolling gait
-     * hop-rolling: the worm's own thickness, one segment height, in original pixels. Measured in
-     * the 2009 program (docs/results.md, "The gaits"): its rollers never lift 20 px, but some rise more
-     * than their own thickness after the start (13 and 19 px) while others stay within 7 px.
+     * How high a jump after the start must lift the whole worm to call a rolling gait hop-rolling: the
+     * worm's own thickness, one segment height, in original pixels. Measured in the 2009 program
+     * (docs/results.md, "The gaits"): its rollers never lift 20 px, but some rise more than their own
+     * thickness after the start (13 and 19 px) while others stay within 7 px.
      */
     public static final double HOP_HEIGHT_PX = BodyPlan.SEGMENT_HEIGHT_PX;
     /** The start left out of the settled figures: the drop onto the ground is over well before. */
     public static final int SETTLING_STEPS = 300;
     /**
-     * How far the original worm must travel, if it does not roll, to call it crawling: its
-     * length, in original pixels. Other bodies use their own length.
+     * How far the original worm must travel, if it does not roll, to call it crawling: its length, in
+     * original pixels. Other bodies use their own length.
      */
     public static final double CRAWLING_DISTANCE_PX = BodyPlan.ORIGINAL.lengthPx();
     /**
-     * How far the gaps' lengths must swing (the median over the gaps of each one's 10th to 90th
-     * percentile, after the start) for a crawl to be peristaltic, px. Set from the worms of
+     * How far the gaps' lengths must swing (the median over the gaps of each one's 10th to 90th percentile,
+     * after the start) for a crawl to be peristaltic, px. Set from the worms of
      * config/effectors-pilot.properties (docs/results.md, "The gaits").
      */
     public static final double PERISTALTIC_SWING_PX = 4.0;
     /**
-     * Share of the settled steps in which the tracked part (a legged body's torso) must be off
-     * the ground, its lowest corner more than {@link #CLEARANCE_PX} above it, for a walk: the
-     * torso stays up. Set from the pilot (docs/results.md, "The legged gaits' thresholds").
+     * Share of the settled steps in which the tracked part (a legged body's torso) must be off the ground,
+     * its lowest corner more than {@link #CLEARANCE_PX} above it, for a walk: the torso stays up. Set from
+     * the pilot (docs/results.md, "The legged gaits' thresholds").
      */
     public static final double TORSO_UP_SHARE = 0.8;
     /**
-     * A foot steps when it spends at least this share of the settled steps on the ground (within
-     * {@link #CLEARANCE_PX} of it) and at least as much off it, and lifts off at least {@link
-     * #REPEATEDLY} times: not planted nor held up all the time. Set from the pilot
-     * (docs/results.md, "The legged gaits' thresholds").
+     * A foot steps when it spends at least this share of the settled steps on the ground (within {@link
+     * #CLEARANCE_PX} of it) and at least as much off it, and lifts off at least {@link #REPEATEDLY} times:
+     * not planted nor held up all the time. Set from the pilot (docs/results.md, "The legged gaits'
+     * thresholds").
      */
     public static final double FOOT_SHARE = 0.05;
     /** A walk needs this many stepping feet: feet that alternate need two. */
     public static final int STEPPING_FEET = 2;
     /**
-     * Share of the settled steps with some stepping foot on the ground and another off it for a
-     * walk: the feet alternate, not all in phase. Set from the pilot (docs/results.md, "The
-     * legged gaits' thresholds").
+     * Share of the settled steps with some stepping foot on the ground and another off it for a walk: the
+     * feet alternate, not all in phase. Set from the pilot (docs/results.md, "The legged gaits'
+     * thresholds").
      */
     public static final double ALTERNATING_SHARE = 0.2;
     /**
-     * Share of the settled steps with the whole body in the air for a hopping gait. Set from the
-     * pilot (docs/results.md, "The legged gaits' thresholds").
+     * Share of the settled steps with the whole body in the air for a hopping gait. Set from the pilot
+     * (docs/results.md, "The legged gaits' thresholds").
      */
     public static final double HOPPING_AIRBORNE_SHARE = 0.05;
     /**
-     * "Again and again": how many take-offs after the start (the whole body in the air after a
-     * step with a part on the ground) make hopping, and how many lift-offs a stepping foot needs.
+     * "Again and again": how many take-offs after the start (the whole body in the air after a step with a
+     * part on the ground) make hopping, and how many lift-offs a stepping foot needs.
      */
     public static final int REPEATEDLY = 5;
     /**
-     * How high a flight must lift the lowest part's centre above the ground ({@link
-     * Task#clearancePx}, the jump task's measure) to count as a leap, px. Set from a pilot of
-     * jump worms the study does not use (seeds 101-110, 50 generations).
+     * How high a flight must lift the lowest part's centre above the ground ({@link Task#clearancePx}, the
+     * jump task's measure) to count as a leap, px. Set from a pilot of jump worms the study does not use
+     * (seeds 101-110, 50 generations).
      */
     public static final double LEAP_HEIGHT_PX = 20;
     /** Leaps after the start that make a body without feet a leaper. Set from the same pilot. */
     public static final int LEAPS = 1;
     /**
-     * Every gait's name, in the order reports count them; a broken simulation is {@link
-     * Motion#FAILED}. Only a body with feet ({@link #feet}) can walk or hop. The rules' order ({@link GaitRule}).
+     * Every gait's name, in the order reports count them; a broken simulation is {@link Motion#FAILED}.
+     * Only a body with feet ({@link #feet}) can walk or hop. The rules' order ({@link GaitRule}).
      */
     public static final List<String> NAMES = Stream.concat(Arrays.stream(GaitRule.values()).map(GaitRule::gait),
             Stream.of(Motion.FAILED)).toList();
@@ -122,9 +121,9 @@ public final class Gait {
     /** The ground clearances are measured against: the highest ground under each part. */
     private final Terrain ground;
     /** Each measure's tally, by {@link GaitMeasure#ordinal()}; those that take every step, and those that take the settled ones. */
-    private final GaitMeasure.Tally[] tallies = new GaitMeasure.Tally[GaitMeasure.values().length];
-    private final List<GaitMeasure.Tally> lifeTallies = new ArrayList<>();
-    private final List<GaitMeasure.Tally> settledTallies = new ArrayList<>();
+    private final GaitTallies.Tally[] tallies = new GaitTallies.Tally[GaitMeasure.values().length];
+    private final List<GaitTallies.Tally> lifeTallies = new ArrayList<>();
+    private final List<GaitTallies.Tally> settledTallies = new ArrayList<>();
 
     private int steps;
     private boolean wasAirborne;
@@ -168,9 +167,9 @@ public final class Gait {
         this.lengthsChange = lengthsChange;
         this.feet = feet(start);
         this.ground = ground;
-        GaitMeasure.Of parts = new GaitMeasure.Of(body, feet, turningPart(start), ground);
+        GaitMeasure.Of parts = new GaitMeasure.Of(body, feet, GaitMeasure.turningPart(start), ground);
         for (GaitMeasure measure : GaitMeasure.values()) {
-            GaitMeasure.Tally tally = measure.tally(parts);
+            GaitTallies.Tally tally = measure.tally(parts);
             tallies[measure.ordinal()] = tally;
             if (!measure.leggedOnly() || feet.length > 0) {
                 (measure.window() == GaitMeasure.Window.LIFE ? lifeTallies : settledTallies).add(tally);
@@ -209,44 +208,6 @@ public final class Gait {
                 Stream.of(Motion.FAILED)).toList();
     }
 
-    /**
-     * The part whose turns make a roll: a legged body's torso (the tracked part); for a body
-     * without feet whose joints form one chain (a worm, a snake), its middle part along the
-     * chain (part n / 2 of a worm of n, as the 2009 program's report counts turns); for any other
-     * body the tracked part.
-     */
-    static int turningPart(BodyDefinition body) {
-        if (legged(body)) {
-            return body.tracked();
-        }
-        List<List<Integer>> neighbours = new ArrayList<>();
-        for (int i = 0; i < body.partCount(); i++) {
-            neighbours.add(new ArrayList<>());
-        }
-        for (BodyDefinition.Joint joint : body.joints()) {
-            neighbours.get(joint.partA()).add(joint.partB());
-            neighbours.get(joint.partB()).add(joint.partA());
-        }
-        int end = -1;
-        for (int i = 0; i < body.partCount(); i++) {
-            if (neighbours.get(i).size() > 2) {
-                return body.tracked();
-            }
-            if (end < 0 && neighbours.get(i).size() == 1) {
-                end = i;
-            }
-        }
-        // A chain, walked from its end of lower index (a worm's tail, part 0).
-        int previous = -1;
-        int part = end;
-        for (int k = 0; k < body.partCount() / 2; k++) {
-            int next = neighbours.get(part).get(0) == previous ? neighbours.get(part).get(1) : neighbours.get(part).get(0);
-            previous = part;
-            part = next;
-        }
-        return part;
-    }
-
     private static boolean lengthsChange(BodyDefinition body, JointKind joint) {
         for (int j = 0; j < body.jointCount(); j++) {
             if (body.driveOf(j, joint).changesLength()) {
@@ -270,11 +231,11 @@ public final class Gait {
         }
         GaitStep step = new GaitStep(pose, clearances, lowest, GaitStep.bends(body, pose), feetOn, wasAirborne);
         steps++;
-        for (GaitMeasure.Tally tally : lifeTallies) {
+        for (GaitTallies.Tally tally : lifeTallies) {
             tally.add(step);
         }
         if (steps > SETTLING_STEPS) {
-            for (GaitMeasure.Tally tally : settledTallies) {
+            for (GaitTallies.Tally tally : settledTallies) {
                 tally.add(step);
             }
         }
@@ -348,7 +309,7 @@ public final class Gait {
     }
 
     private LengthWaves waves() {
-        return ((GaitMeasure.Waves) tallies[GaitMeasure.GAP_SWING.ordinal()]).waves;
+        return ((GaitTallies.Waves) tallies[GaitMeasure.GAP_SWING.ordinal()]).waves;
     }
 
     /**

@@ -95,7 +95,7 @@ class LeggedGaitTest {
     void theQuadrupedsFeetAreItsShinsAndItsTorsoTurns() {
         assertThat(Gait.feet(QUADRUPED)).containsExactly(2, 4, 6, 8);
         assertThat(Gait.legged(QUADRUPED)).isTrue();
-        assertThat(Gait.turningPart(QUADRUPED)).isZero();
+        assertThat(GaitMeasure.turningPart(QUADRUPED)).isZero();
     }
 
     @Test
@@ -201,7 +201,7 @@ class LeggedGaitTest {
         for (int segments = 2; segments <= BodyPlan.MAX_SEGMENTS; segments++) {
             BodyDefinition worm = BodyDefinition.chain(segments);
             assertThat(Gait.feet(worm)).as("%d segments", segments).isEmpty();
-            assertThat(Gait.turningPart(worm)).isEqualTo(segments / 2);
+            assertThat(GaitMeasure.turningPart(worm)).isEqualTo(segments / 2);
         }
         assertThat(Gait.names(false)).containsExactly("rolling", "hop-rolling", "leaping", "peristaltic", "crawling",
                 "twitching", "failed");
