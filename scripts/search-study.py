@@ -6,6 +6,7 @@
 #        (needs Python 3 with scipy; the gaits come from `replay --headless --all --csv`)
 import csv, os, subprocess, sys, statistics as st, tempfile
 from scipy.stats import mannwhitneyu
+from studystats import holm, iqr, vargha_delaney_a as A
 
 TARGET_PX = 116.0
 args = sys.argv[1:]
@@ -74,16 +75,6 @@ def measure(arm):
     return result
 
 
-def A(x, y):
-    gt = sum(1 for a in x for b in y if a > b); eq = sum(1 for a in x for b in y if a == b)
-    return (gt + 0.5 * eq) / (len(x) * len(y))
-
-
-def iqr(xs):
-    xs = sorted(xs); n = len(xs)
-    return f"{st.median(xs):.1f} ({xs[int(0.25 * (n - 1))]:.1f}..{xs[int(0.75 * (n - 1))]:.1f})"
-
-
 data = {arm: measure(arm) for arm in arms}
 base = data[arms[0]]
 print('| arm | runs | final best, median (IQR) px | evaluations to 116 px, median (runs reaching) |'
@@ -102,8 +93,6 @@ tests = []
 for arm in arms[1:]:
     x = [v['best'] for v in base.values()]; y = [v['best'] for v in data[arm].values()]
     tests.append((arm, mannwhitneyu(y, x, alternative='two-sided').pvalue, A(y, x)))
-order = sorted(tests, key=lambda t: t[1]); adjusted = {}; running = 0
-for i, t in enumerate(order):
-    running = max(running, min(1, (len(order) - i) * t[1])); adjusted[t[0]] = running
+adjusted = holm({arm: p for arm, p, a in tests})
 for arm, p, a in tests:
     print(f"S1 {arm} vs {arms[0]}: U-test p={p:.4f}, Holm p={adjusted[arm]:.4f}, A({arm} > {arms[0]})={a:.2f}")

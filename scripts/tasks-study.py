@@ -6,6 +6,7 @@
 #        (needs Python 3 with scipy; every number comes from `replay --headless --all --csv`)
 import csv, os, re, subprocess, sys, statistics as st, tempfile
 from scipy.stats import mannwhitneyu
+from studystats import iqr, vargha_delaney_a as A
 
 args = sys.argv[1:]
 seeds = None
@@ -43,20 +44,10 @@ def bests(arm):
             if (seeds is None or s in seeds) and os.path.exists(os.path.join(folder, f'seed-{s}', 'best-49.txt'))]
 
 
-def iqr(xs):
-    xs = sorted(xs); n = len(xs)
-    return f"{st.median(xs):.1f} ({xs[int(0.25 * (n - 1))]:.1f}..{xs[int(0.75 * (n - 1))]:.1f})"
-
-
 def gaits(rows):
     names = ['rolling', 'hop-rolling', 'walking', 'hopping', 'peristaltic', 'leaping', 'crawling', 'twitching', 'failed']
     counts = {g: sum(1 for r in rows if r['gait'] == g) for g in names}
     return ', '.join(f'{g} {n}' for g, n in counts.items() if n)
-
-
-def A(x, y):
-    gt = sum(1 for a in x for b in y if a > b); eq = sum(1 for a in x for b in y if a == b)
-    return (gt + 0.5 * eq) / (len(x) * len(y))
 
 
 arms = [a for body in bodies

@@ -3,6 +3,7 @@
 # Usage: python3 scripts/terrains-held-out.py DIR FIRST-SEED LAST-SEED   (needs Python 3 with scipy)
 import csv, glob, re, sys, statistics as st
 from scipy.stats import mannwhitneyu
+from studystats import holm, quartiles as q, vargha_delaney_a as A
 out = sys.argv[1]
 runs = {}  # (arm, seed) -> list of held-out fitness
 own = {}
@@ -14,12 +15,6 @@ for f in sorted(glob.glob(out + '/hills-*.csv')):
         own[key] = float(row['recorded_fitness'])
 def arm(name, seeds):
     return {s: st.mean(runs[(name, s)]) for (a, s) in runs if a == name and s in seeds}
-def q(xs):
-    xs = sorted(xs); n = len(xs)
-    return st.median(xs), xs[int(0.25*(n-1))], xs[int(0.75*(n-1))]
-def A(x, y):
-    gt = sum(1 for a in x for b in y if a > b); eq = sum(1 for a in x for b in y if a == b)
-    return (gt + 0.5*eq) / (len(x)*len(y))
 seeds = set(range(int(sys.argv[2]), int(sys.argv[3]) + 1))
 for name in sorted({a for (a, s) in runs}):
     h = arm(name, seeds)
@@ -33,8 +28,6 @@ for (a, b, label) in [('hills', 'hills-varies', 'Q2'), ('flat', 'hills', 'Q2b')]
     if len(x) and len(y):
         p = mannwhitneyu(y, x, alternative='two-sided').pvalue
         tests.append((label, a, b, p, A(y, x), len(x), len(y)))
-ps = sorted(tests, key=lambda t: t[3]); m = len(ps); adj = {}; run = 0
-for i, t in enumerate(ps):
-    run = max(run, min(1, (m - i) * t[3])); adj[t[0]] = run
+adj = holm({t[0]: t[3] for t in tests})
 for t in tests:
     print(f"{t[0]}: {t[2]} vs {t[1]} (n {t[6]}, {t[5]}): U-test p={t[3]:.4f}, Holm p={adj[t[0]]:.4f}, A({t[2]} > {t[1]})={t[4]:.2f}")
