@@ -1,11 +1,9 @@
 package net.geneticreanimation.render;
 
 import java.awt.Color;
-import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
-import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
 import java.util.List;
 import java.util.Objects;
@@ -23,7 +21,6 @@ public final class BehaviourScatter {
     public static final int REACH = 6;
     public static final Color ARCHIVE = Palette.BAND;
     public static final Color NEWEST = Palette.MAX;
-    private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 11);
 
     /** A behaviour at ({@code x}, {@code y}), of the newest generation or of the archive. Immutable. */
     public record Point(double x, double y, boolean newest) {
@@ -89,14 +86,8 @@ public final class BehaviourScatter {
         Objects.requireNonNull(points, "points");
         Graphics2D g2 = (Graphics2D) g.create();
         try {
-            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-            g2.setFont(FONT);
-            FontMetrics metrics = g2.getFontMetrics();
-            g2.setColor(Palette.BACKGROUND);
-            g2.fillRect(0, 0, width, height);
             Rectangle plot = plotArea(width, height);
-            g2.setColor(Palette.PLOT_BACKGROUND);
-            g2.fillRect(plot.x, plot.y, plot.width, plot.height);
+            FontMetrics metrics = MapPainter.frame(g2, width, height, plot);
             int archived = 0;
             for (boolean newest : new boolean[] {false, true}) {
                 g2.setColor(newest ? NEWEST : ARCHIVE);

@@ -65,6 +65,20 @@ public final class MapPainter {
         return new Rectangle(LEFT, TOP, Math.max(0, width - LEFT - RIGHT), Math.max(0, height - TOP - BOTTOM));
     }
 
+    /**
+     * The frame the map and the behaviour scatter share: the picture's background, the plot's
+     * and the labels' font (antialiased); its metrics.
+     */
+    static FontMetrics frame(Graphics2D g2, int width, int height, Rectangle plot) {
+        g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g2.setFont(FONT);
+        g2.setColor(Palette.BACKGROUND);
+        g2.fillRect(0, 0, width, height);
+        g2.setColor(Palette.PLOT_BACKGROUND);
+        g2.fillRect(plot.x, plot.y, plot.width, plot.height);
+        return g2.getFontMetrics();
+    }
+
     /** The pixels of {@code cell} of {@code grid} in a picture {@code width} x {@code height}. */
     public static Rectangle cellBounds(FitnessGrid grid, int width, int height, Cell cell) {
         Rectangle plot = plotArea(width, height);
@@ -124,14 +138,8 @@ public final class MapPainter {
     public static void paint(Graphics2D g, int width, int height, FitnessGrid grid, String caption, Cell marked) {
         Graphics2D g2 = (Graphics2D) g.create();
         try {
-            g2.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-            g2.setFont(FONT);
-            FontMetrics metrics = g2.getFontMetrics();
-            g2.setColor(Palette.BACKGROUND);
-            g2.fillRect(0, 0, width, height);
             Rectangle plot = plotArea(width, height);
-            g2.setColor(Palette.PLOT_BACKGROUND);
-            g2.fillRect(plot.x, plot.y, plot.width, plot.height);
+            FontMetrics metrics = frame(g2, width, height, plot);
             boolean gaps = plot.width / grid.columns() >= 8 && plot.height / grid.rows() >= 8;
             for (int row = 0; row < grid.rows(); row++) {
                 for (int column = 0; column < grid.columns(); column++) {
