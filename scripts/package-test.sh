@@ -30,6 +30,10 @@ installed() {
 if installed; then
     fail "$name is installed on this machine already; the test installs and removes it, so remove it first"
 fi
+. scripts/apt.sh
+# An earlier test killed while installing leaves the package half-installed, and apt refuses
+# every install until it is gone.
+apt_mend "package test" "$name"
 
 missing=()
 for pair in fakeroot:fakeroot dpkg-deb:dpkg Xvfb:xvfb xwininfo:x11-utils; do
@@ -37,8 +41,7 @@ for pair in fakeroot:fakeroot dpkg-deb:dpkg Xvfb:xvfb xwininfo:x11-utils; do
 done
 if [ ${#missing[@]} -gt 0 ]; then
     echo "package test: installing ${missing[*]}"
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null \
-        || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null; }
+    apt_install "package test" "$(mktemp /tmp/package-apt.XXXXXX)" "${missing[@]}"
 fi
 
 # A step that fails without a message of its own still says where.
@@ -51,7 +54,7 @@ stop() {
     [ -z "$xvfb" ] || kill "$xvfb" 2>/dev/null || true
     # Purged, whatever state it was left in: the next run starts from a machine without it.
     if dpkg-query -W "$name" >/dev/null 2>&1; then
-        dpkg --purge "$name" >/dev/null 2>&1 || true
+        dpkg --purge --force-remove-reinstreq "$name" >/dev/null 2>&1 || true
     fi
     rm -rf "$work"
 }
@@ -159,9 +162,7 @@ exercise() {
 }
 
 # The .deb.
-DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$(realpath "$deb")" > "$work/apt.log" 2>&1 \
-    || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "$(realpath "$deb")" > "$work/apt.log" 2>&1; } \
-    || { cat "$work/apt.log" >&2; fail "apt-get install $deb"; }
+apt_install "package test" "$work/apt.log" "$(realpath "$deb")" || fail "apt-get install $deb"
 [ "$(command -v $name)" = /usr/bin/$name ] || fail "$name is not on the PATH"
 entry=/usr/share/applications/$name.desktop
 [ -f "$entry" ] || fail "no menu entry $entry"

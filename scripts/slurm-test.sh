@@ -23,8 +23,8 @@ for pair in slurmctld:slurmctld slurmd:slurmd sbatch:slurm-client munged:munge; 
 done
 if [ ${#missing[@]} -gt 0 ]; then
     echo "slurm test: installing ${missing[*]}"
-    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null \
-        || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null; }
+    . scripts/apt.sh
+    apt_install "slurm test" "$(mktemp /tmp/slurm-apt.XXXXXX)" "${missing[@]}"
 fi
 
 work=$(mktemp -d /tmp/slurm-test.XXXXXX)

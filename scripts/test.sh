@@ -13,13 +13,9 @@ command -v fc-list >/dev/null && [ -n "$(fc-list 2>/dev/null)" ] || missing+=(fo
 if [ ${#missing[@]} -gt 0 ]; then
     if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null; then
         echo "installing ${missing[*]} for the window test" >&2
-        for attempt in 1 2 3; do
-            if apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null; then
-                break
-            fi
-            echo "installing failed (attempt $attempt of 3)" >&2
-            sleep 5
-        done
+        . scripts/apt.sh
+        apt-get update -qq || true
+        apt_install "test" "$(mktemp /tmp/test-apt.XXXXXX)" "${missing[@]}" || true
     else
         echo "the window test needs: ${missing[*]}; install them (as root: apt-get install ${missing[*]})" >&2
     fi
