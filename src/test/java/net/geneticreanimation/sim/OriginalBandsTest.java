@@ -16,8 +16,8 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * The bands by which a joint "moves like the original" (docs/model.md, "The joint against the
- * original"), checked on the 200 random genomes that the 2009 program was measured on
+ * The bands by which a joint "moves like the original" (docs/results.md, "Moving like the
+ * original: the joints"), checked on the 200 random genomes that the 2009 program was measured on
  * ({@code reference/}), as {@code replay reference/original-random200.txt --headless --all}
  * measures them. A subset is too small: 9 of the 200 move more than 20 px, none of every fourth.
  */
