@@ -3,7 +3,7 @@ package net.geneticreanimation.bench;
 import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
 import net.geneticreanimation.brain.Brain;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -34,7 +34,7 @@ public class BrainBenchmark {
     public void setUp() {
         brain = new Brain(EvaluationBench.sampleGenomes(1, 1).get(0).genes());
         SplittableRandom random = new SplittableRandom(2);
-        readings = new double[READINGS][BodyPlan.ORIGINAL.joints()];
+        readings = new double[READINGS][BodyDefinition.WORM.jointCount()];
         for (double[] reading : readings) {
             for (int i = 0; i < reading.length; i++) {
                 reading[i] = random.nextDouble(-15, 15);

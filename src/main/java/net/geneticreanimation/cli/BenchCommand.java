@@ -258,7 +258,7 @@ public final class BenchCommand implements Callable<Integer> {
         for (Map.Entry<String, String> entry : net.geneticreanimation.bench.TaskCostBench.keyValues(rows).entrySet()) {
             out.println(entry.getKey() + "=" + entry.getValue());
         }
-        return Main.OK;
+        return ExitCode.OK;
     }
 
     private int searchOverhead() throws Exception {

@@ -27,11 +27,6 @@ import picocli.CommandLine.Spec;
                 SoakCommand.class, ExamplesCommand.class,
                 CommandLine.HelpCommand.class})
 public final class Main implements Callable<Integer> {
-    /** The exit codes as {@link ExitCode} declares them, for the tests that run {@code main}. */
-    public static final int OK = ExitCode.OK;
-    public static final int FAILURE = ExitCode.FAILURE;
-    public static final int USAGE = ExitCode.USAGE;
-    public static final int INTERRUPTED = ExitCode.INTERRUPTED;
 
     @Spec
     private CommandLine.Model.CommandSpec spec;

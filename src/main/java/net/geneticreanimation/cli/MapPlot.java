@@ -102,6 +102,6 @@ final class MapPlot {
         OutputFiles.write("--out", options.out, inputs, png.toByteArray());
         command.getOut().printf(Locale.ROOT, "wrote %s (%d x %d, generation %d: %d of %d cells filled)%n",
                 options.out, w, h, g, map.elites().size(), map.cells());
-        return Main.OK;
+        return ExitCode.OK;
     }
 }

@@ -26,6 +26,9 @@ import org.jbox2d.dynamics.contacts.ContactEdge;
  * allocated per step.
  */
 public final class Animal implements Creature, SensedBody {
+    /** The original kicks the worm off by spinning its front segment; every body's tracked part gets that spin. */
+    private static final double KICK_OFF_ANGULAR_VELOCITY = 0.5;
+
     private final PixelScale scale;
     private final BodyDefinition body;
     private final Sensors sensors;
@@ -103,8 +106,8 @@ public final class Animal implements Creature, SensedBody {
             PolygonShape box = new PolygonShape();
             box.setAsBox(scale.length(part.widthPx() / 2), scale.length(part.heightPx() / 2));
             FixtureDef fixture = surface.fixture(box);
-            fixture.density = (float) (part.density() * BodyPlan.SEGMENT_MASS_KG
-                    / (scale.length(BodyPlan.SEGMENT_WIDTH_PX) * scale.length(BodyPlan.SEGMENT_HEIGHT_PX)));
+            fixture.density = (float) (part.density() * BodyDefinition.SEGMENT_MASS_KG
+                    / (scale.length(BodyDefinition.SEGMENT_WIDTH_PX) * scale.length(BodyDefinition.SEGMENT_HEIGHT_PX)));
             BodyDef def = new BodyDef();
             def.type = BodyType.DYNAMIC;
             def.position.set(scale.x(part.xPx()), scale.y(part.yPx()));
@@ -114,7 +117,7 @@ public final class Animal implements Creature, SensedBody {
         }
         setae.grow(world);
         parts[body.tracked()].setAngularVelocity(
-                (float) PixelScale.mirrorAngle(BodyPlan.KICK_OFF_ANGULAR_VELOCITY));
+                (float) PixelScale.mirrorAngle(KICK_OFF_ANGULAR_VELOCITY));
         for (int j = 0; j < joints.length; j++) {
             BodyDefinition.Joint joint = body.joint(j);
             joints[j] = this.drives[j].join(world, parts[joint.partA()], parts[joint.partB()], gap(joint), scale);

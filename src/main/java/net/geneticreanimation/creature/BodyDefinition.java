@@ -6,6 +6,7 @@ import java.util.Objects;
 import java.util.Optional;
 import java.util.regex.Pattern;
 import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
 
 /**
  * What an animal's body is, as data: its parts (boxes), the joints between them and the part
@@ -57,8 +58,38 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     public static final double START_AREA_HEIGHT_PX = 10_000;
     private static final Pattern NAME = Pattern.compile("[A-Za-z][A-Za-z0-9_-]{0,39}");
 
+    /*
+     * The worm: the original's body, and the unit of every body's size and mass. Its segments are
+     * the original's 20 x 10 px boxes of mass 1, segment i's centre starting at
+     * x = SEGMENT_SPACING_PX · i + FIRST_SEGMENT_X_PX, y = WORM_Y_PX (10 px gaps, 20 px above the
+     * ground), joint i between segments i and i+1 at the middle of their gap, the rightmost segment
+     * (the front) tracked.
+     */
+    /** Fewer than two segments have no joint to move with. */
+    public static final int MIN_SEGMENTS = 2;
+    /**
+     * Twelve segments at the original's spacing put the front one's centre at x = -30 px; see
+     * docs/results.md for what was measured from 2 to 12.
+     */
+    public static final int MAX_SEGMENTS = 12;
+    /** The worm's segment, and the unit of every part's density and mass: 20 x 10 px of 1 kg. */
+    public static final double SEGMENT_WIDTH_PX = 20;
+    public static final double SEGMENT_HEIGHT_PX = 10;
+    public static final double SEGMENT_MASS_KG = 1;
+    /** Distance between the worm's neighbouring centres: 10 px gaps between 20 px segments. */
+    public static final double SEGMENT_SPACING_PX = 30;
+    /** x of the worm's segment 0 at the start, px. */
+    public static final double FIRST_SEGMENT_X_PX = -360;
+    /** y of every segment of the worm at the start, px. */
+    public static final double WORM_Y_PX = 170;
+
+    /** The {@code segments} setting: the worm's length. */
+    public static final Parameter SEGMENTS = Parameter.whole("segments", MIN_SEGMENTS, MAX_SEGMENTS, "5", "N",
+            "Segments of the worm (body=worm), each 20 x 10 px, 30 px apart; the rightmost is the front, whose "
+            + "travel is the fitness. The original's worm has 5.");
+
     /** The original's worm: five segments. */
-    public static final BodyDefinition WORM = chain(BodyPlan.ORIGINAL.segments());
+    public static final BodyDefinition WORM = chain(SEGMENTS.defaultWhole());
 
     public BodyDefinition {
         Objects.requireNonNull(name, "name");
@@ -71,28 +102,32 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
     }
 
     /**
-     * The worm of {@code segments} segments, {@link BodyPlan}'s: 20 x 10 px boxes of mass 1 in a
-     * row 20 px above the ground, 10 px apart, joined at the middle of each gap, the front
-     * (rightmost) tracked. Named "worm".
+     * The worm of {@code segments} segments ({@link #MIN_SEGMENTS}..{@link #MAX_SEGMENTS}): 20 x 10 px
+     * boxes of mass 1 in a row 20 px above the ground, 10 px apart, joined at the middle of each
+     * gap, the front (rightmost) tracked. Named "worm".
      */
     public static BodyDefinition chain(int segments) {
-        BodyPlan plan = new BodyPlan(segments);
+        SEGMENTS.check(segments);
         List<Part> parts = new ArrayList<>();
         List<Joint> joints = new ArrayList<>();
         for (int i = 0; i < segments; i++) {
-            parts.add(new Part("s" + i, BodyPlan.SEGMENT_WIDTH_PX, BodyPlan.SEGMENT_HEIGHT_PX, BodyPlan.startXPx(i),
-                    BodyPlan.START_Y_PX, 0, 1));
+            parts.add(new Part("s" + i, SEGMENT_WIDTH_PX, SEGMENT_HEIGHT_PX, segmentXPx(i), WORM_Y_PX, 0, 1));
         }
         for (int i = 0; i + 1 < segments; i++) {
-            joints.add(new Joint("j" + i, i, i + 1, (BodyPlan.startXPx(i) + BodyPlan.startXPx(i + 1)) / 2,
-                    BodyPlan.START_Y_PX, Optional.empty(), Optional.empty()));
+            joints.add(new Joint("j" + i, i, i + 1, (segmentXPx(i) + segmentXPx(i + 1)) / 2, WORM_Y_PX,
+                    Optional.empty(), Optional.empty()));
         }
-        return new BodyDefinition("worm", parts, joints, plan.tracked());
+        return new BodyDefinition("worm", parts, joints, segments - 1);
+    }
+
+    /** x of the worm's segment i's centre at the start, px. */
+    public static double segmentXPx(int i) {
+        return SEGMENT_SPACING_PX * i + FIRST_SEGMENT_X_PX;
     }
 
     /** Whether this is the built-in worm of {@link #chain}: the {@code segments} setting applies to it. */
     public boolean isWorm() {
-        return name.equals("worm") && parts.size() <= BodyPlan.MAX_SEGMENTS && equals(chain(parts.size()));
+        return name.equals("worm") && parts.size() <= MAX_SEGMENTS && equals(chain(parts.size()));
     }
 
     /** What messages call one of these bodies: "worm" for the worm of any length, "animal" for any other. */
@@ -297,7 +332,7 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
 
         /** Its mass in the worm's segments (a 20 x 10 px segment of density 1 is 1). */
         public double mass() {
-            return density * widthPx * heightPx / (BodyPlan.SEGMENT_WIDTH_PX * BodyPlan.SEGMENT_HEIGHT_PX);
+            return density * widthPx * heightPx / (SEGMENT_WIDTH_PX * SEGMENT_HEIGHT_PX);
         }
 
         /** Half its extent along x at the start, px. */

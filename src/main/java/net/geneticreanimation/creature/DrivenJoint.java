@@ -7,7 +7,7 @@ public interface DrivenJoint {
     /**
      * Commands the joint for the next physics step from its commands, {@code commands[first]}
      * up to {@code commands[first + outputsPerGap - 1]} (see {@link JointDrive#outputsPerGap}):
-     * a rest angle in jbox2d's sense relative to the left segment, or the muscles' rest
+     * a rest angle in jbox2d's sense relative to part A, or the muscles' rest
      * lengths. Called once per step; allocates nothing.
      */
     void drive(double[] commands, int first);

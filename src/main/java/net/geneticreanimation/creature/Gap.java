@@ -12,25 +12,25 @@ import org.jbox2d.common.Vec2;
  * body's pixels, not from the rounded ends, so that a worm's servo pivot keeps its bits.
  * Immutable: the vectors are copied.
  */
-public record Gap(Vec2 leftEnd, Vec2 middle, Vec2 rightEnd, Vec2 axis, Optional<Limits> limits,
-                  double[] leftEndInPartPx, double[] axisInPart) {
+public record Gap(Vec2 endA, Vec2 middle, Vec2 endB, Vec2 axis, Optional<Limits> limits,
+                  double[] endAInPartPx, double[] axisInPart) {
     /** Angle limits in jbox2d's sense (counter-clockwise), radians: lower < upper. */
     public record Limits(float lower, float upper) {
     }
 
     public Gap {
-        leftEnd = leftEnd.clone();
+        endA = endA.clone();
         middle = middle.clone();
-        rightEnd = rightEnd.clone();
+        endB = endB.clone();
         axis = axis.clone();
-        leftEndInPartPx = leftEndInPartPx.clone();
+        endAInPartPx = endAInPartPx.clone();
         axisInPart = axisInPart.clone();
     }
 
     /** Part A's end in part A's own frame, px (y down): a worm's (10, 0), half a segment ahead of its centre. */
     @Override
-    public double[] leftEndInPartPx() {
-        return leftEndInPartPx.clone();
+    public double[] endAInPartPx() {
+        return endAInPartPx.clone();
     }
 
     /** The axis in part A's own frame, px sense (y down): a worm's (1, 0). */
@@ -40,8 +40,8 @@ public record Gap(Vec2 leftEnd, Vec2 middle, Vec2 rightEnd, Vec2 axis, Optional<
     }
 
     @Override
-    public Vec2 leftEnd() {
-        return leftEnd.clone();
+    public Vec2 endA() {
+        return endA.clone();
     }
 
     @Override
@@ -50,8 +50,8 @@ public record Gap(Vec2 leftEnd, Vec2 middle, Vec2 rightEnd, Vec2 axis, Optional<
     }
 
     @Override
-    public Vec2 rightEnd() {
-        return rightEnd.clone();
+    public Vec2 endB() {
+        return endB.clone();
     }
 
     @Override

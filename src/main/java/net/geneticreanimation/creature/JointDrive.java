@@ -21,10 +21,9 @@ public interface JointDrive {
     double ORIGINAL_SPRING_CONSTANT = 500;
 
     /**
-     * Joins {@code left} (the joint's part A) to {@code right} (its part B) across {@code gap} in
-     * {@code world}.
+     * Joins the joint's {@code partA} to its {@code partB} across {@code gap} in {@code world}.
      */
-    DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale);
+    DrivenJoint join(World world, Body partA, Body partB, Gap gap, PixelScale scale);
 
     /** Brain outputs per gap, each with its own command: 1, a rest angle; the muscles have 2. */
     default int outputsPerGap() {

@@ -9,7 +9,7 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
 
 /**
  * {@code joint=muscle}: each gap is bridged by two muscles, one from corner to corner along the
- * top edge of the two segments and one along the bottom edge, each driven by its own brain
+ * top edge of the two parts and one along the bottom edge, each driven by its own brain
  * output. A muscle is a spring-damper towards a rest length its output sets, its force (pull or
  * push) capped at {@code maxForce}:
  *
@@ -18,7 +18,7 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
  * </pre>
  *
  * applied at the two anchors along the muscle, equal and opposite, once per step before the
- * solver. Contracting one muscle bends the gap (the top one: the right segment turns
+ * solver. Contracting one muscle bends the gap (the top one: part B turns
  * counter-clockwise in jbox2d, its front end up), contracting both shortens it, relaxing both
  * lengthens it. A spring towards a rest length rather than a force the brain sets, because a
  * force alone makes the gap's length the integral of what the brain says: it drifts to a limit
@@ -26,12 +26,12 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
  * output a shape to hold, as the other joints' rest angles do. It pushes as well as pulls: it
  * stands for the muscle together with the body fluid an earthworm's segment pushes against.
  *
- * <p>What keeps the segments together: a wheel joint (jbox2d's line joint, with its spring and
- * motor off) lets the right segment's point at the gap's middle slide along the left segment's
+ * <p>What keeps the parts together: a wheel joint (jbox2d's line joint, with its spring and
+ * motor off) lets part B's point at the gap's middle slide along part A's
  * axis and turn freely about it, so a gap can bend and change its length but not shear; two rope
- * joints along the left segment's axis hold that point between {@link #MIN_SLIDE_PX} and
- * {@link #ROPE_LENGTH_PX} from the left segment's centre, so the gap is at most
- * {@link #MAX_LENGTH_PX}; and the two segments collide, so that they never pass through each other.
+ * joints along part A's axis hold that point between {@link #MIN_SLIDE_PX} and
+ * {@link #ROPE_LENGTH_PX} from part A's end less half a segment (a worm's: its centre), so the gap is at most
+ * {@link #MAX_LENGTH_PX}; and the two parts collide, so that they never pass through each other.
  *
  * <p>The brain's output node n ∈ [−1, 1] asks for the rest length
  * {@code MAX − (n + 1) / 2 · (MAX − MIN)}: −1 relaxed ({@link #MAX_LENGTH_PX}), 0 the starting
@@ -44,7 +44,7 @@ import org.jbox2d.dynamics.joints.WheelJointDef;
 public record Muscle(double maxForce) implements JointDrive {
     /**
      * The {@code muscle-strength} setting: {@link #maxForce} before the joint strength. Its
-     * largest value, a hundred times a segment's weight in the original's gravity, is more than
+     * largest value, a hundred times a worm segment's weight in the original's gravity, is more than
      * the strongest push the muscle's fixed spring gives over its whole range (25 kg/s² × 16 px =
      * 400): above it the cap changes nothing but the damping (docs/reliability.md).
      */
@@ -59,35 +59,35 @@ public record Muscle(double maxForce) implements JointDrive {
     /** The longest rest length, px, and the longest gap the rope allows: relaxed. */
     public static final double MAX_LENGTH_PX = 18;
     /** The rest length of a muscle at the start: the worm's 10 px gaps. */
-    public static final double START_LENGTH_PX = BodyPlan.SPACING_PX - BodyPlan.SEGMENT_WIDTH_PX;
+    public static final double START_LENGTH_PX = BodyDefinition.SEGMENT_SPACING_PX - BodyDefinition.SEGMENT_WIDTH_PX;
     /** How far the rest length moves per step at most, px: the range in 20 steps. */
     public static final double MAX_REST_LENGTH_STEP_PX = (MAX_LENGTH_PX - MIN_LENGTH_PX) / 20;
     private static final Effector REST_LENGTH_EFFECTOR = new Effector(MAX_REST_LENGTH_STEP_PX);
     /**
      * Spring constant of one muscle, kg/s² (the same in metres and pixels). With the two muscles
-     * of a gap between two 1 kg segments (reduced mass 0.5 kg) it gives 10 rad/s, 1.6 Hz; with
+     * of a gap between two 1 kg parts, a worm's (reduced mass 0.5 kg) it gives 10 rad/s, 1.6 Hz; with
      * {@link #DAMPING} the gap is critically damped. Far below the explicit limit 2 / dt at the
      * longest step allowed (30 rad/s at 1/15 s).
      */
     public static final double STIFFNESS = 25;
     /**
-     * The rope's length, px: from the left segment's centre to the right segment's point at the
-     * gap's middle, which the wheel joint keeps on the left segment's axis. Lying straight that
+     * The rope's length, px: from part A's anchor (a worm's: its centre) to part B's point at the
+     * gap's middle, which the wheel joint keeps on part A's axis. Lying straight that
      * point is half a segment plus half the gap from the centre, so the gap is
      * {@link #MAX_LENGTH_PX} at the rope's full length, and less when bent. Not from face to
      * face: jbox2d 2.2.1.1's rope joint leaks two of its world's pooled rotations in every step
      * its ends are closer than its linear slop, and a world runs out of them after 50 such steps;
      * these ends stay at least {@link #MIN_SLIDE_PX} apart.
      */
-    static final double ROPE_LENGTH_PX = MAX_LENGTH_PX + BodyPlan.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
+    static final double ROPE_LENGTH_PX = MAX_LENGTH_PX + BodyDefinition.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
     /**
-     * The least distance of that point from the left segment's centre, px: lying straight, the
-     * facing ends touch. Without it the right segment, bent a right angle, could slide back
-     * along the axis over the top of the left one. A second rope, from a point {@link #AHEAD_PX}
-     * ahead of the left segment's centre, keeps it, since a rope can only hold a distance down.
+     * The least distance of that point from part A's anchor, px: lying straight, the
+     * facing ends touch. Without it part B, bent a right angle, could slide back
+     * along the axis over the top of part A. A second rope, from a point {@link #AHEAD_PX}
+     * ahead of part A's anchor, keeps it, since a rope can only hold a distance down.
      */
-    static final double MIN_SLIDE_PX = BodyPlan.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
-    /** Where the second rope starts, px ahead of the left segment's centre: 10 px beyond the farthest slide. */
+    static final double MIN_SLIDE_PX = BodyDefinition.SEGMENT_WIDTH_PX / 2 - START_LENGTH_PX / 2;
+    /** Where the second rope starts, px ahead of part A's anchor: 10 px beyond the farthest slide. */
     static final double AHEAD_PX = ROPE_LENGTH_PX + 10;
     /** Damping of one muscle, kg/s: critical for the gap's length mode (2 · 0.5 kg · 10 rad/s over two muscles). */
     public static final double DAMPING = 5;
@@ -125,32 +125,32 @@ public record Muscle(double maxForce) implements JointDrive {
     }
 
     @Override
-    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+    public DrivenJoint join(World world, Body partA, Body partB, Gap gap, PixelScale scale) {
         WheelJointDef line = new WheelJointDef();
-        line.initialize(left, right, gap.middle(), gap.axis());
+        line.initialize(partA, partB, gap.middle(), gap.axis());
         line.enableMotor = false;
         line.frequencyHz = 0f;
         line.dampingRatio = 0f;
         // jbox2d lets two bodies collide only if every joint between them says so.
         line.collideConnected = true;
         world.createJoint(line);
-        Vec2 slider = right.getLocalPoint(gap.middle());
-        // The ropes run along the gap's axis in the left part's frame, from a point half a worm
-        // segment behind its end (a worm's: the left segment's centre) and from AHEAD_PX beyond that.
-        double[] end = gap.leftEndInPartPx();
+        Vec2 slider = partB.getLocalPoint(gap.middle());
+        // The ropes run along the gap's axis in part A's frame, from a point half a worm
+        // segment behind its end (a worm's: part A's centre) and from AHEAD_PX beyond that.
+        double[] end = gap.endAInPartPx();
         double[] axis = gap.axisInPart();
-        double behind = BodyPlan.SEGMENT_WIDTH_PX / 2;
-        rope(world, left, local(scale, end, axis, -behind), right, slider, scale.length(ROPE_LENGTH_PX));
-        rope(world, left, local(scale, end, axis, AHEAD_PX - behind), right, slider,
+        double behind = BodyDefinition.SEGMENT_WIDTH_PX / 2;
+        rope(world, partA, local(scale, end, axis, -behind), partB, slider, scale.length(ROPE_LENGTH_PX));
+        rope(world, partA, local(scale, end, axis, AHEAD_PX - behind), partB, slider,
                 scale.length(AHEAD_PX - MIN_SLIDE_PX));
         Vec2 along = gap.axis();
-        float half = scale.length(BodyPlan.SEGMENT_HEIGHT_PX / 2);
+        float half = scale.length(BodyDefinition.SEGMENT_HEIGHT_PX / 2);
         // Across the axis, counter-clockwise of it in jbox2d (up, for a worm), without negative zeros.
         Vec2 up = new Vec2(-along.y * half + 0f, along.x * half + 0f);
-        MuscleFibre top = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().add(up)),
-                right, right.getLocalPoint(gap.rightEnd().add(up)), scale, maxForce);
-        MuscleFibre bottom = new MuscleFibre(left, left.getLocalPoint(gap.leftEnd().sub(up)),
-                right, right.getLocalPoint(gap.rightEnd().sub(up)), scale, maxForce);
+        MuscleFibre top = new MuscleFibre(partA, partA.getLocalPoint(gap.endA().add(up)),
+                partB, partB.getLocalPoint(gap.endB().add(up)), scale, maxForce);
+        MuscleFibre bottom = new MuscleFibre(partA, partA.getLocalPoint(gap.endA().sub(up)),
+                partB, partB.getLocalPoint(gap.endB().sub(up)), scale, maxForce);
         return new DrivenJoint() {
             @Override
             public void drive(double[] commands, int first) {
@@ -175,13 +175,13 @@ public record Muscle(double maxForce) implements JointDrive {
         return new Vec2(scale.length(x) + 0f, scale.length(-y) + 0f);
     }
 
-    /** A rope joint from {@code leftAnchor} to {@code rightAnchor} (local points), at most {@code maxLength} metres. */
-    private static void rope(World world, Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float maxLength) {
+    /** A rope joint from {@code anchorA} to {@code anchorB} (local points), at most {@code maxLength} metres. */
+    private static void rope(World world, Body partA, Vec2 anchorA, Body partB, Vec2 anchorB, float maxLength) {
         RopeJointDef rope = new RopeJointDef();
-        rope.bodyA = left;
-        rope.bodyB = right;
-        rope.localAnchorA.set(leftAnchor);
-        rope.localAnchorB.set(rightAnchor);
+        rope.bodyA = partA;
+        rope.bodyB = partB;
+        rope.localAnchorA.set(anchorA);
+        rope.localAnchorB.set(anchorB);
         rope.maxLength = maxLength;
         rope.collideConnected = true;
         world.createJoint(rope);
@@ -189,17 +189,17 @@ public record Muscle(double maxForce) implements JointDrive {
 
     /** One muscle between two anchors; its scratch vectors are its own, so nothing is allocated per step. */
     private static final class MuscleFibre {
-        private final Body left;
-        private final Vec2 leftAnchor;
-        private final Body right;
-        private final Vec2 rightAnchor;
+        private final Body partA;
+        private final Vec2 anchorA;
+        private final Body partB;
+        private final Vec2 anchorB;
         private final double metresPerPixel;
         /** The force cap, N. */
         private final double maxForce;
-        private final Vec2 leftPoint = new Vec2();
-        private final Vec2 rightPoint = new Vec2();
-        private final Vec2 leftVelocity = new Vec2();
-        private final Vec2 rightVelocity = new Vec2();
+        private final Vec2 pointA = new Vec2();
+        private final Vec2 pointB = new Vec2();
+        private final Vec2 velocityA = new Vec2();
+        private final Vec2 velocityB = new Vec2();
         private final Vec2 force = new Vec2();
         /** The work done so far, J: each step's |force × the length it shortened by|. */
         private double work;
@@ -207,21 +207,21 @@ public record Muscle(double maxForce) implements JointDrive {
         private double lastTension;
         private double lastLength = Double.NaN;
 
-        MuscleFibre(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, PixelScale scale, double maxForcePx) {
-            this.left = left;
-            this.leftAnchor = leftAnchor;
-            this.right = right;
-            this.rightAnchor = rightAnchor;
+        MuscleFibre(Body partA, Vec2 anchorA, Body partB, Vec2 anchorB, PixelScale scale, double maxForcePx) {
+            this.partA = partA;
+            this.anchorA = anchorA;
+            this.partB = partB;
+            this.anchorB = anchorB;
             this.metresPerPixel = scale.metresPerPixel();
             this.maxForce = scale.force(maxForcePx);
         }
 
         /** Applies this step's force towards {@code restLengthPx}. */
         void pull(double restLengthPx) {
-            left.getWorldPointToOut(leftAnchor, leftPoint);
-            right.getWorldPointToOut(rightAnchor, rightPoint);
-            double dx = rightPoint.x - leftPoint.x;
-            double dy = rightPoint.y - leftPoint.y;
+            partA.getWorldPointToOut(anchorA, pointA);
+            partB.getWorldPointToOut(anchorB, pointB);
+            double dx = pointB.x - pointA.x;
+            double dy = pointB.y - pointA.y;
             double length = Math.sqrt(dx * dx + dy * dy);
             if (!Double.isNaN(lastLength)) {
                 double done = Math.abs(lastTension * (length - lastLength));
@@ -234,9 +234,9 @@ public record Muscle(double maxForce) implements JointDrive {
             }
             double ux = dx / length;
             double uy = dy / length;
-            left.getLinearVelocityFromWorldPointToOut(leftPoint, leftVelocity);
-            right.getLinearVelocityFromWorldPointToOut(rightPoint, rightVelocity);
-            double lengthening = (rightVelocity.x - leftVelocity.x) * ux + (rightVelocity.y - leftVelocity.y) * uy;
+            partA.getLinearVelocityFromWorldPointToOut(pointA, velocityA);
+            partB.getLinearVelocityFromWorldPointToOut(pointB, velocityB);
+            double lengthening = (velocityB.x - velocityA.x) * ux + (velocityB.y - velocityA.y) * uy;
             double tension = STIFFNESS * (length - restLengthPx * metresPerPixel) + DAMPING * lengthening;
             // A NaN passes no comparison: it is refused here rather than fed to the solver.
             if (!Double.isFinite(tension)) {
@@ -245,9 +245,9 @@ public record Muscle(double maxForce) implements JointDrive {
             tension = Math.max(-maxForce, Math.min(maxForce, tension));
             lastTension = tension;
             force.set((float) (ux * tension), (float) (uy * tension));
-            left.applyForce(force, leftPoint);
+            partA.applyForce(force, pointA);
             force.negateLocal();
-            right.applyForce(force, rightPoint);
+            partB.applyForce(force, pointB);
         }
     }
 }

@@ -10,17 +10,17 @@ import org.jbox2d.dynamics.joints.DistanceJointDef;
  * {@code joint=original}: the 2009 program's joint rebuilt in jbox2d. A rigid rod (a distance
  * joint) joins the centres of the two facing ends and pivots freely at both; nothing else
  * connects the parts, and they collide with each other. Once per step, before the solver, a
- * spring impulse turns the <em>rod</em> towards the rest angle relative to the left part,
+ * spring impulse turns the <em>rod</em> towards the rest angle relative to part A,
  * exactly as the original's "springy angle" joint did in its pre-step (see docs/model.md):
  *
  * <pre>
  * dp = p2 − p1, L = |dp|, u = dp / L, V = (cos(r + θ1), sin(r + θ1))
  * e  = asin(u × V)          P = e · k · dt / L          J = P · (u.y, −u.x)
- * left:  v1 += J / m1,  ω1 += (dp × J) / I1      (the lever arm is the rod, not the anchor)
- * right: v2 −= J / m2,  ω2 −= (r2 × J) / I2
+ * A: v1 += J / m1,  ω1 += (dp × J) / I1      (the lever arm is the rod, not the anchor)
+ * B: v2 −= J / m2,  ω2 −= (r2 × J) / I2
  * </pre>
  *
- * The right part hangs free on the rod's far end. The two lever arms differ, so the pair's
+ * Part B hangs free on the rod's far end. The two lever arms differ, so the pair's
  * angular momentum is not conserved: the animal can turn itself in the air, as the original's
  * could. Under jbox2d's mirrored y every 2D cross product flips sign together with every angle,
  * so the formula holds as written in metres and jbox2d angles. The one deliberate difference:
@@ -46,25 +46,25 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
     }
 
     @Override
-    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+    public DrivenJoint join(World world, Body partA, Body partB, Gap gap, PixelScale scale) {
         DistanceJointDef def = new DistanceJointDef();
-        def.initialize(left, right, gap.leftEnd(), gap.rightEnd());
+        def.initialize(partA, partB, gap.endA(), gap.endB());
         def.frequencyHz = 0f;
         def.dampingRatio = 0f;
         def.collideConnected = true;
         world.createJoint(def);
-        return new Rod(left, left.getLocalPoint(gap.leftEnd()), right, right.getLocalPoint(gap.rightEnd()),
+        return new Rod(partA, partA.getLocalPoint(gap.endA()), partB, partB.getLocalPoint(gap.endB()),
                 scale.torque(stiffness) * (float) timeStep, timeStep);
     }
 
     /** One gap's rod and spring; in float, as the original computed it. */
     private static final class Rod implements DrivenJoint {
-        private final Body left;
-        private final Body right;
-        private final float leftAnchorX;
-        private final float leftAnchorY;
-        private final float rightAnchorX;
-        private final float rightAnchorY;
+        private final Body partA;
+        private final Body partB;
+        private final float anchorAX;
+        private final float anchorAY;
+        private final float anchorBX;
+        private final float anchorBY;
         /** k · dt, N·m·s per radian. */
         private final float stiffnessTimesStep;
         /** k / L · the error of the step under way: the spring's torque on the rod times dt / L... see {@link #workJoules}. */
@@ -76,28 +76,28 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
 
         private final double timeStep;
 
-        Rod(Body left, Vec2 leftAnchor, Body right, Vec2 rightAnchor, float stiffnessTimesStep, double timeStep) {
+        Rod(Body partA, Vec2 anchorA, Body partB, Vec2 anchorB, float stiffnessTimesStep, double timeStep) {
             this.timeStep = timeStep;
-            this.left = left;
-            this.right = right;
-            this.leftAnchorX = leftAnchor.x;
-            this.leftAnchorY = leftAnchor.y;
-            this.rightAnchorX = rightAnchor.x;
-            this.rightAnchorY = rightAnchor.y;
+            this.partA = partA;
+            this.partB = partB;
+            this.anchorAX = anchorA.x;
+            this.anchorAY = anchorA.y;
+            this.anchorBX = anchorB.x;
+            this.anchorBY = anchorB.y;
             this.stiffnessTimesStep = stiffnessTimesStep;
         }
 
         @Override
         public void drive(double[] commands, int first) {
             double restAngle = commands[first];
-            Rot q1 = left.getTransform().q;
-            Rot q2 = right.getTransform().q;
-            Vec2 c1 = left.getPosition();
-            Vec2 c2 = right.getPosition();
-            float r1x = q1.c * leftAnchorX - q1.s * leftAnchorY;
-            float r1y = q1.s * leftAnchorX + q1.c * leftAnchorY;
-            float r2x = q2.c * rightAnchorX - q2.s * rightAnchorY;
-            float r2y = q2.s * rightAnchorX + q2.c * rightAnchorY;
+            Rot q1 = partA.getTransform().q;
+            Rot q2 = partB.getTransform().q;
+            Vec2 c1 = partA.getPosition();
+            Vec2 c2 = partB.getPosition();
+            float r1x = q1.c * anchorAX - q1.s * anchorAY;
+            float r1y = q1.s * anchorAX + q1.c * anchorAY;
+            float r2x = q2.c * anchorBX - q2.s * anchorBY;
+            float r2y = q2.s * anchorBX + q2.c * anchorBY;
             float dpx = (c2.x + r2x) - (c1.x + r1x);
             float dpy = (c2.y + r2y) - (c1.y + r1y);
             float length = (float) StrictMath.sqrt(dpx * dpx + dpy * dpy);
@@ -107,7 +107,7 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
             float ux = dpx / length;
             float uy = dpy / length;
             measure(dpx, dpy);
-            double heading = restAngle + left.getAngle();
+            double heading = restAngle + partA.getAngle();
             float vx = (float) StrictMath.cos(heading);
             float vy = (float) StrictMath.sin(heading);
             float sine = ux * vy - uy * vx;
@@ -121,12 +121,12 @@ public record RodSpring(double stiffness, double timeStep) implements JointDrive
             lastTorqueImpulse = (double) push * length;
             float jx = push * uy;
             float jy = -push * ux;
-            left.m_linearVelocity.x += jx * left.m_invMass;
-            left.m_linearVelocity.y += jy * left.m_invMass;
-            left.m_angularVelocity += (dpx * jy - dpy * jx) * left.m_invI;
-            right.m_linearVelocity.x -= jx * right.m_invMass;
-            right.m_linearVelocity.y -= jy * right.m_invMass;
-            right.m_angularVelocity -= (r2x * jy - r2y * jx) * right.m_invI;
+            partA.m_linearVelocity.x += jx * partA.m_invMass;
+            partA.m_linearVelocity.y += jy * partA.m_invMass;
+            partA.m_angularVelocity += (dpx * jy - dpy * jx) * partA.m_invI;
+            partB.m_linearVelocity.x -= jx * partB.m_invMass;
+            partB.m_linearVelocity.y -= jy * partB.m_invMass;
+            partB.m_angularVelocity -= (r2x * jy - r2y * jx) * partB.m_invI;
         }
 
         /**

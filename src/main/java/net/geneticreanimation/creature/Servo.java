@@ -46,9 +46,9 @@ public record Servo(double gain, double maxTorque) implements JointDrive {
     }
 
     @Override
-    public DrivenJoint join(World world, Body left, Body right, Gap gap, PixelScale scale) {
+    public DrivenJoint join(World world, Body partA, Body partB, Gap gap, PixelScale scale) {
         RevoluteJointDef def = new RevoluteJointDef();
-        def.initialize(left, right, gap.middle());
+        def.initialize(partA, partB, gap.middle());
         gap.limits().ifPresent(limits -> {
             def.enableLimit = true;
             def.lowerAngle = limits.lower();

@@ -12,7 +12,6 @@ import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.base.Refusal;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.SensorKind;
 import net.geneticreanimation.creature.Sensors;
@@ -220,7 +219,7 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         if (values.get(Setting.BODY).text().strip().equals("worm")) {
             return BodyDefinition.chain(draft.segments);
         }
-        if (draft.segments != BodyPlan.ORIGINAL.segments()) {
+        if (draft.segments != BodyDefinition.WORM.partCount()) {
             throw new InvalidSettingException(values.get(Setting.SEGMENTS).origin(), Setting.SEGMENTS.key()
                     + " applies to body=worm only; body " + (draft.body.name().equals("worm")
                     ? values.get(Setting.BODY).text() : draft.body.name()) + " has its own parts");

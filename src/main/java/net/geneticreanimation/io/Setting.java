@@ -11,7 +11,6 @@ import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.brain.BrainLayout;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.DriveParameter;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Medium;
@@ -138,8 +137,8 @@ public final class Setting<T> implements Keyed {
 
     public static final Setting<BodyDefinition> BODY = typed(BodyFile.BODY, Group.BODY, new SettingType.Body(), true,
             c -> c.blueprint().body(), (d, v) -> d.body = v, "worm");
-    public static final Setting<Integer> SEGMENTS = whole(BodyPlan.SEGMENTS, Group.BODY, true,
-            c -> c.blueprint().body().isWorm() ? c.blueprint().body().partCount() : BodyPlan.ORIGINAL.segments(),
+    public static final Setting<Integer> SEGMENTS = whole(BodyDefinition.SEGMENTS, Group.BODY, true,
+            c -> c.blueprint().body().isWorm() ? c.blueprint().body().partCount() : BodyDefinition.WORM.partCount(),
             (d, v) -> d.segments = v, "5");
     public static final Setting<Boolean> EVOLVE_BODY = typed(Blueprint.EVOLVE_BODY, Group.BODY,
             new SettingType.Flag(), true, c -> c.blueprint().evolvesBody(), (d, v) -> d.blueprint.evolvesBody(v),

@@ -1,7 +1,6 @@
 package net.geneticreanimation.render;
 
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.Pose;
 
 /**
@@ -9,7 +8,7 @@ import net.geneticreanimation.creature.Pose;
  * each part's size, and where each joint's pieces sit in the frames of the two parts it joins,
  * as they were at the start (the points move with their parts, as the simulation's anchors do).
  * Per joint: the ends of its gap ({@link BodyDefinition#endInPart}), its point as each part
- * carries it, and the anchors of its two muscles, {@link BodyPlan#SEGMENT_HEIGHT_PX} / 2 to each
+ * carries it, and the anchors of its two muscles, {@link BodyDefinition#SEGMENT_HEIGHT_PX} / 2 to each
  * side of the gap's axis at each end, where {@code creature.Muscle} fixes them. For the worm
  * these are the numbers the painter always used (a segment's end 10 px ahead of its centre, the
  * joint 15 px), so its pictures keep their pixels. Immutable.
@@ -55,7 +54,7 @@ final class BodyDrawing {
             double[] across = {-dy / length, dx / length};
             double[] acrossInA = a.intoFrame(across[0], across[1]);
             double[] acrossInB = b.intoFrame(across[0], across[1]);
-            double half = BodyPlan.SEGMENT_HEIGHT_PX / 2;
+            double half = BodyDefinition.SEGMENT_HEIGHT_PX / 2;
             for (int side = 0; side < 2; side++) {
                 double s = side == 0 ? -half : half;
                 musclesA[4 * j + 2 * side] = ea[0] + s * acrossInA[0];

@@ -9,7 +9,7 @@ import java.awt.geom.Line2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
 import java.util.Locale;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.evolution.Score;
@@ -25,7 +25,7 @@ final class LabelPainter {
     private static final int TICK_PX = 50;
     private static final int LABEL_PX = 100;
     /** A label's foot lies at least this far above a part's centre, px: a worm segment's height. */
-    private static final double LABEL_ABOVE_CENTRE_PX = BodyPlan.SEGMENT_HEIGHT_PX;
+    private static final double LABEL_ABOVE_CENTRE_PX = BodyDefinition.SEGMENT_HEIGHT_PX;
     /**
      * Or, above a part reaching higher, this far below its top edge, px (the label's descent
      * keeps its digits clear of it): a worm's segment, at most 11.2 px, never does, so a worm's

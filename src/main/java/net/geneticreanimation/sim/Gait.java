@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.stream.IntStream;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Terrain;
 import net.geneticreanimation.creature.Pose;
@@ -14,7 +13,7 @@ import net.geneticreanimation.creature.Pose;
 /**
  * A summary of how a body moved, from its pose at every step, to name its gait: the gaits the
  * original report describes, <em>rolling</em> (the body turns over and over) and
- * <em>hop-rolling</em> (rolling with jumps, the whole worm in the air for part of the time),
+ * <em>hop-rolling</em> (rolling with jumps, the whole body in the air for part of the time),
  * <em>leaping</em> (a body without feet taking off whole again and again, each flight some
  * height), crawling and twitching, the peristaltic crawl of joints that change length, and for a body
  * with {@link #feet} <em>walking</em> (the feet step in turn, the torso up) and
@@ -22,7 +21,7 @@ import net.geneticreanimation.creature.Pose;
  *
  * <p>Turns are the net rotation of the {@linkplain #turningPart turning part} (a worm's middle
  * segment, n / 2 of n; a legged body's torso), in whole revolutions (positive is
- * clockwise on screen, which rolls the worm to the right). A part is off the ground in a step
+ * clockwise on screen, which rolls the body to the right). A part is off the ground in a step
  * when its lowest corner is more than {@link #CLEARANCE_PX} above it; the body is airborne when
  * every part is; a jump's height is then the lowest corner's clearance. The airborne share and
  * the highest jump are kept for the whole life and once more for the life after the first
@@ -42,27 +41,27 @@ public final class Gait {
      */
     public static final double CLEARANCE_PX = 2.0;
     /**
-     * A gap bent further than this (segment i+1's angle relative to segment i, either way) is folded: near
-     * flat, the two segments lying on each other, as the 2009 program's worms fold to curl up and roll. A
+     * A gap bent further than this (part B's angle relative to part A, either way) is folded: near
+     * flat, the two parts lying on each other, as the 2009 program's worms fold to curl up and roll. A
      * bend of π is folded flat.
      */
     public static final double FOLDED_BEND = 2.6;
     /** Turns needed to call a gait rolling. */
     public static final double ROLLING_TURNS = 1.0;
     /**
-     * How high a jump after the start must lift the whole worm to call a rolling gait hop-rolling: the
+     * How high a jump after the start must lift the whole body to call a rolling gait hop-rolling: the
      * worm's own thickness, one segment height, in original pixels. Measured in the 2009 program
      * (docs/results.md, "The gaits"): its rollers never lift 20 px, but some rise more than their own
      * thickness after the start (13 and 19 px) while others stay within 7 px.
      */
-    public static final double HOP_HEIGHT_PX = BodyPlan.SEGMENT_HEIGHT_PX;
+    public static final double HOP_HEIGHT_PX = BodyDefinition.SEGMENT_HEIGHT_PX;
     /** The start left out of the settled figures: the drop onto the ground is over well before. */
     public static final int SETTLING_STEPS = 300;
     /**
      * How far the original worm must travel, if it does not roll, to call it crawling: its length, in
      * original pixels. Other bodies use their own length.
      */
-    public static final double CRAWLING_DISTANCE_PX = BodyPlan.ORIGINAL.lengthPx();
+    public static final double CRAWLING_DISTANCE_PX = BodyDefinition.WORM.lengthPx();
     /**
      * How far the gaps' lengths must swing (the median over the gaps of each one's 10th to 90th percentile,
      * after the start) for a crawl to be peristaltic, px. Set from the worms of
@@ -268,27 +267,27 @@ public final class Gait {
         return !(Math.abs(turns()) < ROLLING_TURNS);
     }
 
-    /** Net revolutions of the middle segment so far. */
+    /** Net revolutions of the {@linkplain #turningPart turning part} so far. */
     public double turns() {
         return value(GaitMeasure.TURNS);
     }
 
-    /** Share of observed steps with the whole worm off the ground. */
+    /** Share of observed steps with the whole body off the ground. */
     public double airborneShare() {
         return value(GaitMeasure.AIRBORNE_SHARE);
     }
 
-    /** The largest gap between the worm and the ground, in original pixels. */
+    /** The largest gap between the body and the ground, in original pixels. */
     public double highestJumpPx() {
         return value(GaitMeasure.HIGHEST_JUMP);
     }
 
-    /** Share of the steps after the first {@link #SETTLING_STEPS} with the whole worm off the ground. */
+    /** Share of the steps after the first {@link #SETTLING_STEPS} with the whole body off the ground. */
     public double settledAirborneShare() {
         return value(GaitMeasure.SETTLED_AIRBORNE_SHARE);
     }
 
-    /** The largest gap between the worm and the ground after the first {@link #SETTLING_STEPS} steps, px. */
+    /** The largest gap between the body and the ground after the first {@link #SETTLING_STEPS} steps, px. */
     public double settledHighestJumpPx() {
         return value(GaitMeasure.SETTLED_HIGHEST_JUMP);
     }
@@ -313,7 +312,7 @@ public final class Gait {
     }
 
     /**
-     * Whether after the start one wave of length ran the whole worm: the delay from each gap's
+     * Whether after the start one wave of length ran the whole body: the delay from each gap's
      * swings to the next gap's at least one step, the same way for every pair (see {@link LengthWaves}).
      */
     public boolean lengthWaveTravels() {
@@ -376,7 +375,7 @@ public final class Gait {
         return (int) value(GaitMeasure.LEAPS);
     }
 
-    /** How far the worm's centre moved to the right, in original pixels. */
+    /** How far the body's centre moved to the right, in original pixels. */
     public double distancePx() {
         return value(GaitMeasure.DISTANCE);
     }

@@ -6,10 +6,10 @@ import net.geneticreanimation.creature.Pose;
 
 /**
  * The gaps' lengths over a life, to tell whether waves of contraction and extension run along
- * the worm, as in an earthworm's peristalsis: how far each gap's length swings, and the delay
+ * the body, as in an earthworm's peristalsis: how far each gap's length swings, and the delay
  * between one gap's swings and the next one's.
  *
- * <p>A gap's length is {@link BodyDefinition#gapLengthPx}: from the centre of one segment's facing end
+ * <p>A gap's length is {@link BodyDefinition#gapLengthPx}: from the centre of one part's facing end
  * to the next one's. Its <em>swing</em> is the distance between the 10th and 90th percentile of
  * its length, so that a rare jolt does not count. The <em>lag</em> from gap i to gap i + 1 is the
  * delay τ, within ±{@link #MAX_LAG_STEPS}, at which gap i + 1's length now best matches (has the

@@ -6,7 +6,7 @@ import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
 
 /**
- * How one worm moved in a whole life, as {@code replay --all} reports it and the comparison with
+ * How one animal moved in a whole life, as {@code replay --all} reports it and the comparison with
  * the 2009 program uses it: the fitness, the {@link Gait} of the whole life, and its airborne
  * share and highest jump once more after the start's first {@link Gait#SETTLING_STEPS} steps (the
  * worm starts 15 px above the ground and drops). Immutable.
@@ -14,8 +14,8 @@ import net.geneticreanimation.evolution.Score;
  * @param fitness               the score's fitness, px (the failure score if it failed)
  * @param failed                whether the simulation broke
  * @param gait                  {@link Gait#name()}, or "failed"
- * @param turns                 net turns of the middle segment
- * @param airborneShare         share of steps with the whole worm off the ground
+ * @param turns                 net turns of the turning part (a worm's middle segment)
+ * @param airborneShare         share of steps with the whole body off the ground
  * @param highestJumpPx         the largest clearance, px
  * @param settledAirborneShare  the same after step {@link Gait#SETTLING_STEPS}
  * @param settledHighestJumpPx  the same after step {@link Gait#SETTLING_STEPS}, px

@@ -32,11 +32,11 @@ import net.geneticreanimation.creature.Surface;
  * @param gravity              downward gravity, original px/s²
  * @param friction             friction coefficient of the parts and the ground
  * @param restitution          bounciness of the parts and the ground, in [0, 1]: 0 no bounce (the original's)
- * @param joint                how the segments are joined and driven
+ * @param joint                how the parts are joined and driven
  * @param drives               every joint drive's own parameters (the servo's gain, the muscles' force cap, ...)
  * @param continuousCollision  jbox2d's continuous collision (time of impact); off by default
  * @param model                what else the simulation computes (the boxes' skin)
- * @param setae                the worm's bristles: friction sliding tail-wards over head-wards
+ * @param setae                the bristles on every part: friction sliding tail-wards over head-wards
  * @param jointStrength        the joints' spring constant or torque cap, times the original's
  * @param strengthScalesWithGravity whether the joints' strength is also multiplied by gravity / 10
  * @param habitat              the ground's shape and what the animal moves through (flat, in air: the original's)
@@ -55,12 +55,12 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final double MAX_TIME_STEP = 1.0 / 15;
     /**
      * jbox2d is tuned for moving bodies of 0.1 to 10 m (its contact skin is 0.01 m and a body
-     * moves at most 2 m per step): at this scale a 20 x 10 px segment is 0.2 x 0.1 m. Below it
+     * moves at most 2 m per step): at this scale a worm's 20 x 10 px segment is 0.2 x 0.1 m. Below it
      * extreme worms fly off beyond {@code Trial.SANE_BOUND_PX} (measured in
      * docs/history/reliability.md).
      */
     public static final double MIN_METRES_PER_PIXEL = 0.01;
-    /** At this scale a segment is 10 x 5 m, the top of jbox2d's range. */
+    /** At this scale a worm's segment is 10 x 5 m, the top of jbox2d's range. */
     public static final double MAX_METRES_PER_PIXEL = 0.5;
     public static final int MAX_ITERATIONS = 200;
     public static final double MAX_GRAVITY = 1000;
@@ -83,7 +83,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
             + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
     public static final Parameter METRES_PER_PIXEL = Parameter.decimal("metres-per-pixel", MIN_METRES_PER_PIXEL,
-            MAX_METRES_PER_PIXEL, "0.02", "M", "Metres per original pixel: a 20 x 10 px segment is a 0.4 x 0.2 m box.");
+            MAX_METRES_PER_PIXEL, "0.02", "M", "Metres per original pixel: a 20 x 10 px part (a worm's segment) is a 0.4 x 0.2 m box.");
     public static final Parameter TIME_STEP = Parameter.decimal("time-step", MIN_TIME_STEP, MAX_TIME_STEP,
             "0.016666666666666666", "SECONDS", "Fixed physics step, seconds (the original's 1/60 s).");
     public static final Parameter VELOCITY_ITERATIONS = Parameter.whole("velocity-iterations", 1, MAX_ITERATIONS, "20",
@@ -180,7 +180,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return effectiveJointStrength(jointStrength, strengthScalesWithGravity, gravity);
     }
 
-    /** The worm's bristles. */
+    /** The bristles on every part. */
     public Setae bristles() {
         return new Setae(setae);
     }
@@ -215,7 +215,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return toBuilder().continuousCollision(on).build();
     }
 
-    /** These settings with bristles of {@code ratio} on the worm. */
+    /** These settings with bristles of {@code ratio} on every part. */
     public PhysicsSettings withSetae(double ratio) {
         return toBuilder().setae(ratio).build();
     }
@@ -250,7 +250,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         return new PixelScale(metresPerPixel);
     }
 
-    /** The surface of every box, worm, ground and wall alike: the friction, the restitution and the model's skin. */
+    /** The surface of every box, the animal's parts, ground and wall alike: the friction, the restitution and the model's skin. */
     public Surface surface() {
         return new Surface((float) friction, (float) restitution, model.skinMetres(scale()));
     }

@@ -14,7 +14,7 @@ import net.geneticreanimation.evolution.Score;
 
 /**
  * A {@link Life} that keeps the lives it simulates, while told to, as {@link ReplayTrack}s, so
- * a viewer can show the newest generation, every worm of it, without simulating it again. The score is the
+ * a viewer can show the newest generation, every animal of it, without simulating it again. The score is the
  * track's, which is {@link net.geneticreanimation.sim.Trial}'s (the track runs one), so keeping
  * changes no result.
  *

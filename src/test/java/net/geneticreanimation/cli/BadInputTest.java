@@ -168,7 +168,7 @@ class BadInputTest {
         String[] args = commandLine.strip().split(" +");
         GeneticReanimation.Result result = GeneticReanimation.run(args);
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).startsWith("genetic-reanimation " + args[0] + ": " + message + " (");
     }
 }

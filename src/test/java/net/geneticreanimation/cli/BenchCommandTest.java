@@ -108,7 +108,7 @@ class BenchCommandTest {
             java.nio.file.Files.writeString(bad, "part a 20 10 0 100\npart b 20 10 0 100\njoint j a b 0 100\ntrack a\n");
             GeneticReanimation.Result result = bench("--body", bad.toString(), "--lifespan", "10");
 
-            assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+            assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
             assertThat(result.err().strip()).doesNotContain("\n").startsWith(bad + ":2: ").contains("overlaps");
             assertThat(result.out()).isEmpty();
         } finally {
@@ -143,7 +143,7 @@ class BenchCommandTest {
     void refusesABadOptionWithOneLineAndExitCode2() {
         GeneticReanimation.Result result = bench("--repetitions", "0");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).doesNotContain("\n").contains("--repetitions must be in 1..1000");
         assertThat(result.out()).isEmpty();
     }

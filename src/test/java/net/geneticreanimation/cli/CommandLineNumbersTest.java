@@ -23,7 +23,7 @@ class CommandLineNumbersTest {
         List<String> args = new ArrayList<>(List.of(command));
         args.addAll(List.of(option, value));
         GeneticReanimation.Result result = GeneticReanimation.run(args.toArray(String[]::new));
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains("'" + option + "': '" + value + "' is not a");
     }
 
@@ -57,7 +57,7 @@ class CommandLineNumbersTest {
         Files.createDirectories(temp.resolve("uninterrupted"));
         GeneticReanimation.Result result = GeneticReanimation.run("soak", "--generations", "4", "--lifespan", "5",
                 "--dir", temp.toString());
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains("--dir " + temp + " already holds uninterrupted")
                 .contains("choose another --dir").doesNotContain("--resume").doesNotContain("--out");
     }
@@ -77,7 +77,7 @@ class CommandLineNumbersTest {
         int code = evolve.waitFor();
         String err = Files.readString(temp.resolve("logs").resolve("err.txt"));
         Assumptions.assumeFalse(err.contains("initialization of VM"), "the JVM cannot start under this limit here");
-        assertThat(code).isEqualTo(Main.FAILURE);
+        assertThat(code).isEqualTo(ExitCode.FAILURE);
         assertThat(err.lines().filter(line -> !line.contains("[warning]")).toList()).singleElement().asString()
                 .startsWith("genetic-reanimation: out of resources: unable to create native thread")
                 .endsWith("use fewer --threads");

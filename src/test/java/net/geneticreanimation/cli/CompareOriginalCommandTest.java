@@ -42,7 +42,7 @@ class CompareOriginalCommandTest {
     void aGenerationARunDoesNotHoldIsRefusedInOneLine() {
         Result result = run("compare-original", first.toString(), "--generations", "0,5");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).isEqualTo(first.resolve("stats.csv")
                 + ": holds 3 generations; generation 5 is not among them");
     }
@@ -55,7 +55,7 @@ class CompareOriginalCommandTest {
 
         Result result = run("compare-original", first.toString(), "--original", original.toString(), "--generations", "0,2");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).isEqualTo(seed.resolve("stats.csv") + ":3: max must be a number, was 'many'");
     }
 
@@ -63,7 +63,7 @@ class CompareOriginalCommandTest {
     void aFolderThatIsNotARunIsRefusedInOneLine() {
         Result result = run("compare-original", dir.resolve("missing").toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).isEqualTo(dir.resolve("missing") + ": no such run folder");
     }
 }

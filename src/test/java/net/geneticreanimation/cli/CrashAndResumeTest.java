@@ -93,7 +93,7 @@ class CrashAndResumeTest {
         try {
             assertThat(GeneticReanimation.awaitFile(folder, RunFolder.generationFileName(3), process::isAlive)).isTrue();
             GeneticReanimation.Result second = GeneticReanimation.run("evolve", "--resume", folder.toString());
-            assertThat(second.exitCode()).isEqualTo(Main.FAILURE);
+            assertThat(second.exitCode()).isEqualTo(ExitCode.FAILURE);
             assertThat(second.err()).isEqualTo("genetic-reanimation evolve: cannot write: " + folder
                     + ": another process is writing this run; let it finish or stop it first\n");
         } finally {

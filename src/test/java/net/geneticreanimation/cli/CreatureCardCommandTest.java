@@ -92,7 +92,7 @@ class CreatureCardCommandTest {
 
         Result result = run("replay", card.toString(), "--headless", "--check", "--save-card", out.toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).startsWith(card + ":" + new String(bytes, StandardCharsets.ISO_8859_1)
                 .lines().count() + ": the checksum does not match the card").doesNotContain("\n");
         assertThat(out).doesNotExist();
@@ -128,9 +128,9 @@ class CreatureCardCommandTest {
         Result twoLines = run("replay", best, "--save-card", card.toString(), "--name", "a\nb");
         Result noCard = run("replay", best, "--headless", "--name", "Rita");
 
-        assertThat(twoLines.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(twoLines.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(twoLines.err()).contains("--name: a card's name must be one line");
-        assertThat(noCard.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(noCard.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(noCard.err()).contains("--name and --note need --save-card");
         assertThat(card).doesNotExist();
     }
@@ -171,11 +171,11 @@ class CreatureCardCommandTest {
         Result both = run("evolve", "--from-card", card.toString(), "--from", card.toString(), "--out",
                 out.toString());
 
-        assertThat(body.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(body.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(body.err().strip()).isEqualTo(card + ": its genome has 25 genes, but the settings given with it"
                 + " need 49 (segments=5, inputs=height, free-nodes=3: 7 nodes): options that change the body or the"
                 + " brain do not apply to a card");
-        assertThat(both.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(both.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(both.err()).contains("--from and --from-card both name a start");
         assertThat(out).doesNotExist();
     }

@@ -30,7 +30,7 @@ class DiskTroubleTest {
     void anOutFolderUnderARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
         GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(file.resolve("run")));
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file.resolve("run")
                 + ": cannot create the folder: Not a directory\n");
     }
@@ -39,7 +39,7 @@ class DiskTroubleTest {
     void anOutFolderThatIsARegularFileIsOneClearError() throws Exception {
         Path file = Files.writeString(temp.resolve("notes.txt"), "not a folder");
         GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(file));
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).isEqualTo("genetic-reanimation evolve: " + file
                 + ": exists and is not a folder\n");
     }
@@ -49,7 +49,7 @@ class DiskTroubleTest {
         Path proc = Path.of("/proc");
         assumeThat(Files.isDirectory(proc.resolve("self"))).as("a Linux /proc").isTrue();
         GeneticReanimation.Result result = GeneticReanimation.run(RUN.args(proc.resolve("genetic-reanimation-run")));
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).startsWith("genetic-reanimation evolve: /proc/genetic-reanimation-run: "
                 + "cannot create the folder: ").hasLineCount(1);
     }
@@ -71,7 +71,7 @@ class DiskTroubleTest {
                 .redirectOutput(ProcessBuilder.Redirect.DISCARD)
                 .redirectError(logs.resolve("err.txt").toFile())
                 .start();
-        assertThat(process.waitFor()).isEqualTo(Main.FAILURE);
+        assertThat(process.waitFor()).isEqualTo(ExitCode.FAILURE);
 
         List<String> stats = Files.readAllLines(folder.resolve(RunFolder.STATS));
         int last = stats.size() - 2;

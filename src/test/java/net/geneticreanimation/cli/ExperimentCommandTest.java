@@ -226,7 +226,7 @@ class ExperimentCommandTest {
 
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", other.toString(), "--seeds", "1-2");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).startsWith(other.resolve("base/seed-1").resolve(RunFolder.SETTINGS)
                 + ": holds a run of other settings than arm 'base' with seed 1");
         assertThat(other.resolve("base/seed-2")).doesNotExist();
@@ -341,12 +341,12 @@ class ExperimentCommandTest {
         for (String[] c : cases) {
             var result = GeneticReanimation.run("experiment", file.toString(), "--out", uninterrupted.toString(),
                     "--report", "--compare", c[0]);
-            assertThat(result.exitCode()).as(c[0]).isEqualTo(Main.USAGE);
+            assertThat(result.exitCode()).as(c[0]).isEqualTo(ExitCode.USAGE);
             assertThat(result.err()).as(c[0]).contains(c[1]).doesNotContain("Exception");
         }
         var withoutReport = GeneticReanimation.run("experiment", file.toString(), "--out", temp.toString(),
                 "--compare", "base,heavy");
-        assertThat(withoutReport.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(withoutReport.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(withoutReport.err()).contains("--compare needs --report");
     }
 
@@ -354,7 +354,7 @@ class ExperimentCommandTest {
     void aReportOfAnExperimentWithNothingFinishedSaysSo() throws Exception {
         Path empty = Files.createDirectories(temp.resolve("empty"));
         var result = GeneticReanimation.run("experiment", file.toString(), "--out", empty.toString(), "--report");
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).isEqualTo(empty + ": no run of " + file + " has finished yet" + System.lineSeparator());
     }
 
@@ -368,7 +368,7 @@ class ExperimentCommandTest {
         for (String[] bad : cases) {
             Path badFile = Files.writeString(temp.resolve("bad.properties"), bad[0], StandardCharsets.UTF_8);
             var result = GeneticReanimation.run("experiment", badFile.toString(), "--out", temp.resolve("x").toString());
-            assertThat(result.exitCode()).as(bad[0]).isEqualTo(Main.USAGE);
+            assertThat(result.exitCode()).as(bad[0]).isEqualTo(ExitCode.USAGE);
             assertThat(result.err()).as(bad[0]).startsWith(badFile + bad[1]);
             assertThat(result.err().lines()).as(bad[0]).hasSize(1);
         }

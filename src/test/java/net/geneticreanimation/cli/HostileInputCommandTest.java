@@ -18,7 +18,7 @@ class HostileInputCommandTest {
     Path temp;
 
     private static void assertRefused(GeneticReanimation.Result result, String firstWords) {
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).startsWith(firstWords).hasLineCount(1).doesNotContain("Exception").doesNotContain("\tat ");
     }
 
@@ -127,7 +127,7 @@ class HostileInputCommandTest {
         try (java.io.OutputStream in = tasks.getOutputStream()) {
             in.write("seeds = 1-2\n[a]\n".getBytes(StandardCharsets.US_ASCII));
         }
-        assertThat(tasks.waitFor()).isEqualTo(Main.USAGE);
+        assertThat(tasks.waitFor()).isEqualTo(ExitCode.USAGE);
         assertThat(Files.readString(logs.resolve("out.txt"))).isEmpty();
         assertThat(Files.readString(logs.resolve("err.txt"))).hasLineCount(1).contains("/dev/stdin is not a regular"
                 + " file (a pipe?); each task reads the experiment file again");
@@ -160,7 +160,7 @@ class HostileInputCommandTest {
         builder.environment().put("LC_ALL", "C");
         builder.environment().put("LANG", "C");
         builder.redirectErrorStream(true).redirectOutput(temp.resolve("c.txt").toFile());
-        assertThat(builder.start().waitFor()).isEqualTo(Main.USAGE);
+        assertThat(builder.start().waitFor()).isEqualTo(ExitCode.USAGE);
         assertThat(Files.readAllLines(temp.resolve("c.txt"))).singleElement().asString()
                 .contains("cannot be a file name here: the system's character set").doesNotContain("Malformed");
     }

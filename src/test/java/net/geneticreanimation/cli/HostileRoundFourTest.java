@@ -63,7 +63,7 @@ class HostileRoundFourTest {
     }
 
     private static void assertRefused(Result result, String contains) {
-        assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).contains(contains).doesNotContain("\n").doesNotContain("Exception");
     }
 
@@ -414,7 +414,7 @@ class HostileRoundFourTest {
     void p09aANameTooLongLeavesNoFolders() {
         Path top = dir.resolve("p09a");
         Result result = run(small("--out", top.resolve("x").resolve("a".repeat(256)).toString()));
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(top).doesNotExist();
     }
 
@@ -427,7 +427,7 @@ class HostileRoundFourTest {
             deep = deep.resolve("d".repeat(200));
         }
         Result result = run(small("--out", deep.toString()));
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(top).doesNotExist();
     }
 

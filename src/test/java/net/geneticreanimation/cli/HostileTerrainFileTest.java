@@ -161,7 +161,7 @@ class HostileTerrainFileTest {
     }
 
     private static void assertRefused(GeneticReanimation.Result result, String line) {
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).isEqualTo(line);
         assertThat(result.err()).hasLineCount(1).doesNotContain("Exception").doesNotContain("\tat ");
         assertThat(result.out()).isEmpty();

@@ -77,7 +77,7 @@ class JointModesTest {
     void anUnknownJointIsAUsageErrorNamingTheChoices() {
         Result result = run("evolve", "--joint", "hinge", "--generations", "1");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).contains("--joint").contains("joint must be one of original, servo, revolute-spring, muscle, "
                 + "was 'hinge'").doesNotContain("Exception");
     }

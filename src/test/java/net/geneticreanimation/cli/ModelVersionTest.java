@@ -29,7 +29,7 @@ class ModelVersionTest {
     }
 
     private static void assertRefusedNamingBothVersions(Result result) {
-        assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
         assertThat(result.err()).contains("run.properties:3: written for model version '99'")
                 .contains("simulates model versions 1, 2 only").doesNotContain("\tat ");
@@ -49,7 +49,7 @@ class ModelVersionTest {
     void anUnknownModelOnTheCommandLineIsRefusedNamingTheKnownOnes() {
         Result result = run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip())
                 .isEqualTo("--model: must be one of the model versions this program simulates, 1, 2; was '3'");
         assertThat(dir.resolve("new")).doesNotExist();

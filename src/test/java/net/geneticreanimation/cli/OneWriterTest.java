@@ -37,17 +37,17 @@ class OneWriterTest {
             for (int s = 1; s <= WRITERS; s++) {
                 int code = writers.get(s - 1).waitFor();
                 String err = Files.readString(temp.resolve("logs-" + round + "-" + s).resolve("err.txt"));
-                if (code == Main.OK) {
+                if (code == ExitCode.OK) {
                     assertThat(winner).as("a second writer succeeded in round %d", round).isEqualTo(-1);
                     winner = s;
                 } else {
                     // Refused while the winner writes (a failure that ends with it), or after it began (bad input).
                     assertThat(err).hasLineCount(1);
-                    if (code == Main.FAILURE) {
+                    if (code == ExitCode.FAILURE) {
                         assertThat(err).contains(folder + ": another process is writing this run; let it finish or"
                                 + " stop it first");
                     } else {
-                        assertThat(code).as(err).isEqualTo(Main.USAGE);
+                        assertThat(code).as(err).isEqualTo(ExitCode.USAGE);
                         assertThat(err).contains(folder + ": already holds a run");
                     }
                 }
@@ -71,7 +71,7 @@ class OneWriterTest {
             // Under POSIX, closing any handle on a locked file drops the lock: this must not be that file.
             SettingsFile.read(folder.resolve(RunFolder.SETTINGS));
             Process resume = GeneticReanimation.start(temp.resolve("logs"), "evolve", "--resume", folder.toString());
-            assertThat(resume.waitFor()).isEqualTo(Main.FAILURE);
+            assertThat(resume.waitFor()).isEqualTo(ExitCode.FAILURE);
             assertThat(Files.readString(temp.resolve("logs").resolve("err.txt"))).isEqualTo("genetic-reanimation evolve: "
                     + "cannot write: " + folder + ": another process is writing this run; let it finish or stop it first\n");
         }

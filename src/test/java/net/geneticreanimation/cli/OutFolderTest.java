@@ -30,7 +30,7 @@ class OutFolderTest {
         Files.writeString(mine.resolve(RunFolder.STATS), "my own table\n");
         Files.writeString(mine.resolve(RunFolder.generationFileName(0)), "my notes\n");
         GeneticReanimation.Result result = evolve(mine.toString());
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains(mine + ": is not empty and holds no run");
         assertThat(mine.resolve(RunFolder.STATS)).hasContent("my own table");
         assertThat(mine.resolve(RunFolder.generationFileName(0))).hasContent("my notes");
@@ -40,7 +40,7 @@ class OutFolderTest {
     @Test
     void anEmptyPathIsRefused() {
         GeneticReanimation.Result result = evolve("");
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains("--out: the path is empty; name a folder");
     }
 
@@ -52,7 +52,7 @@ class OutFolderTest {
         Files.createSymbolicLink(temp.resolve("loop2"), loop);
         for (Path link : new Path[] {dangling, loop}) {
             GeneticReanimation.Result result = evolve(link.toString());
-            assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+            assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
             assertThat(result.err()).hasLineCount(1).contains(link + ": is a symbolic link that leads nowhere");
         }
     }
@@ -77,7 +77,7 @@ class OutFolderTest {
         byte[] population = Files.readAllBytes(stale.resolve(RunFolder.INITIAL_POPULATION));
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--out", stale.toString(), "--seed", "8",
                 "--generations", "2", "--lifespan", "20", "--population", "4");
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains(stale + ": holds " + RunFolder.INITIAL_POPULATION + " but no "
                 + RunFolder.SETTINGS + ": a run from a population file was stopped before it began");
         assertThat(net.geneticreanimation.run.Soak.names(stale)).containsExactly(RunFolder.INITIAL_POPULATION,
@@ -91,7 +91,7 @@ class OutFolderTest {
         Files.copy(stale.resolve(RunFolder.INITIAL_POPULATION), armRun.resolve(RunFolder.INITIAL_POPULATION));
         GeneticReanimation.Result experimented = GeneticReanimation.run("experiment", experiment.toString(), "--out",
                 temp.resolve("ex").toString(), "--jobs", "1");
-        assertThat(experimented.exitCode()).as(experimented.err()).isEqualTo(Main.USAGE);
+        assertThat(experimented.exitCode()).as(experimented.err()).isEqualTo(ExitCode.USAGE);
         assertThat(experimented.err()).hasLineCount(1).contains(armRun + ": holds " + RunFolder.INITIAL_POPULATION);
         assertThat(net.geneticreanimation.run.Soak.names(armRun)).containsExactly(RunFolder.INITIAL_POPULATION);
         assertThat(armRun.resolveSibling("seed-2")).as("refused before any run starts").doesNotExist();
@@ -102,7 +102,7 @@ class OutFolderTest {
         Path notes = Files.createDirectories(temp.resolve("n"));
         Files.writeString(notes.resolve("notes.txt"), "x\n");
         GeneticReanimation.Result result = evolve(notes.toString());
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(net.geneticreanimation.run.Soak.names(notes)).containsExactly("notes.txt");
     }
 
@@ -145,7 +145,7 @@ class OutFolderTest {
     void anExperimentWithAnEmptyOutIsRefused() throws Exception {
         Path experiment = Files.writeString(temp.resolve("e.properties"), "seeds = 1\ngenerations = 1\n[only]\n");
         GeneticReanimation.Result result = GeneticReanimation.run("experiment", experiment.toString(), "--out", "");
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains("--out: the path is empty; name a folder");
         assertThat(Path.of("only")).doesNotExist();
     }

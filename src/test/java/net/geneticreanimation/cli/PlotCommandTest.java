@@ -114,7 +114,7 @@ class PlotCommandTest {
 
         var result = GeneticReanimation.run("plot", empty.toString(), "--out", temp.resolve("x.png").toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).isEqualTo(empty + ": is not a run folder: it has no run.properties" + System.lineSeparator());
         assertThat(temp.resolve("x.png")).doesNotExist();
     }
@@ -124,7 +124,7 @@ class PlotCommandTest {
         var result = GeneticReanimation.run("plot", first.toString(), second.toString(), "--height", "20", "--out",
                 temp.resolve("x.png").toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).contains("--height must be in 32..8000 pixels for 2 panels, was 20");
     }
 

@@ -65,7 +65,7 @@ class RecordedRunTest {
         RunFolder.create(folder, SmallRuns.config(GENERATIONS, 4, 48, 6), SmallRuns.VERSION).claim().close();
         Files.createDirectories(folder.resolve(RunFolder.bestGifFileName(1)));
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString(), "--record");
-        assertThat(result.exitCode()).isEqualTo(Main.FAILURE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.FAILURE);
         assertThat(result.err()).hasLineCount(1).contains(RunFolder.bestGifFileName(1) + ": is a folder, not a regular file")
                 .contains("generation 0 is complete").endsWith(" --record\n");
         assertThat(Files.readAllLines(folder.resolve(RunFolder.STATS))).hasSize(2);

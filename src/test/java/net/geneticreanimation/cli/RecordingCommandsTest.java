@@ -63,7 +63,7 @@ class RecordingCommandsTest {
 
         Result result = run("replay", bad.toString(), "--gif", gif.toString());
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).startsWith(bad + ":6: ").doesNotContain("Exception");
         assertThat(gif).doesNotExist();
     }
@@ -88,7 +88,7 @@ class RecordingCommandsTest {
     @Test
     void itListsEveryRecordingWithAReplayCommandThatReplaysItExactly() throws IOException {
         Result examples = run("examples");
-        assertThat(examples.exitCode()).as(examples.err()).isEqualTo(Main.OK);
+        assertThat(examples.exitCode()).as(examples.err()).isEqualTo(ExitCode.OK);
         List<String> replays = examples.out().lines().filter(line -> line.contains(" replay ")
                 && line.endsWith("best.txt")).toList();
         long recordings;
@@ -99,7 +99,7 @@ class RecordingCommandsTest {
         String roller = replays.stream().filter(line -> line.startsWith("  roller ")).findFirst().orElseThrow();
         Path genome = Path.of(roller.substring(roller.indexOf(" replay ") + " replay ".length()));
         Result replay = run("replay", genome.toString(), "--headless", "--check");
-        assertThat(replay.exitCode()).as(replay.err()).isEqualTo(Main.OK);
+        assertThat(replay.exitCode()).as(replay.err()).isEqualTo(ExitCode.OK);
         assertThat(replay.out()).contains("exact match");
     }
 

@@ -66,7 +66,7 @@ class ReplayAllTest {
     void allNeedsHeadless() {
         Result result = run("replay", run.resolve("best-0.txt").toString(), "--all");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).contains("--all needs --headless");
     }
 
@@ -75,7 +75,7 @@ class ReplayAllTest {
         Result result = run("replay", run.resolve("best-0.txt").toString(), run.resolve("best-1.txt").toString(),
                 "--headless");
 
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).contains("several files need --all");
     }
 

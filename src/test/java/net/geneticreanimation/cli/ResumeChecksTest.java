@@ -45,7 +45,7 @@ class ResumeChecksTest {
     private static void assertRefused(Path folder, String message) throws Exception {
         List<String> before = net.geneticreanimation.run.Soak.names(folder);
         GeneticReanimation.Result result = GeneticReanimation.run("evolve", "--resume", folder.toString());
-        assertThat(result.exitCode()).as(result.out()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.out()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).hasLineCount(1).contains(message);
         assertThat(net.geneticreanimation.run.Soak.names(folder)).isEqualTo(before);
     }
@@ -151,7 +151,7 @@ class ResumeChecksTest {
         evolve.interrupt();
         evolve.join();
 
-        assertThat(result.get().exitCode()).isEqualTo(Main.INTERRUPTED);
+        assertThat(result.get().exitCode()).isEqualTo(ExitCode.INTERRUPTED);
         assertThat(result.get().out()).containsPattern("Stopped: generations 0\\.\\.\\d+ are complete in " + folder
                 + "; continue it with:\n  genetic-reanimation evolve --resume '" + folder + "'\n$");
         assertThat(result.get().err()).isEmpty();

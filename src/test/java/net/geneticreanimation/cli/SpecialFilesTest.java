@@ -58,14 +58,14 @@ class SpecialFilesTest {
     void aFifoAsAnyInputIsRefusedAtOnce() throws Exception {
         Path fifo = fifo(temp.resolve("fifo"));
         String notRegular = fifo + ": is not a regular file";
-        refusedAtOnce(Main.USAGE, notRegular, "replay", fifo.toString(), "--headless");
-        refusedAtOnce(Main.USAGE, notRegular, "evolve", "--from", fifo.toString(), "--out", temp.resolve("a").toString());
-        refusedAtOnce(Main.USAGE, notRegular, "evolve", "--config", fifo.toString(), "--out", temp.resolve("b").toString());
-        refusedAtOnce(Main.USAGE, notRegular, "replay", best(), "--headless", "--config", fifo.toString());
+        refusedAtOnce(ExitCode.USAGE, notRegular, "replay", fifo.toString(), "--headless");
+        refusedAtOnce(ExitCode.USAGE, notRegular, "evolve", "--from", fifo.toString(), "--out", temp.resolve("a").toString());
+        refusedAtOnce(ExitCode.USAGE, notRegular, "evolve", "--config", fifo.toString(), "--out", temp.resolve("b").toString());
+        refusedAtOnce(ExitCode.USAGE, notRegular, "replay", best(), "--headless", "--config", fifo.toString());
         Path card = fifo(temp.resolve("fifo.creature"));
         String cardNotRegular = card + ": is not a regular file";
-        refusedAtOnce(Main.USAGE, cardNotRegular, "replay", card.toString(), "--headless");
-        refusedAtOnce(Main.USAGE, cardNotRegular, "evolve", "--from-card", card.toString(), "--out",
+        refusedAtOnce(ExitCode.USAGE, cardNotRegular, "replay", card.toString(), "--headless");
+        refusedAtOnce(ExitCode.USAGE, cardNotRegular, "evolve", "--from-card", card.toString(), "--out",
                 temp.resolve("c").toString());
     }
 
@@ -75,7 +75,7 @@ class SpecialFilesTest {
             Path copy = net.geneticreanimation.testing.Folders.copy(run, temp.resolve("fifo-" + name));
             Files.delete(copy.resolve(name));
             fifo(copy.resolve(name));
-            refusedAtOnce(Main.USAGE, copy.resolve(name) + ": is not a regular file", "evolve", "--resume",
+            refusedAtOnce(ExitCode.USAGE, copy.resolve(name) + ": is not a regular file", "evolve", "--resume",
                     copy.toString());
         }
     }
@@ -93,7 +93,7 @@ class SpecialFilesTest {
         } catch (IOException closedByTheReader) {
             // The program stopped reading at its limit and ended: what is expected.
         }
-        assertThat(evolve.waitFor()).isEqualTo(Main.USAGE);
+        assertThat(evolve.waitFor()).isEqualTo(ExitCode.USAGE);
         assertThat(Files.readString(temp.resolve("logs").resolve("err.txt"))).isEqualTo(
                 "/dev/stdin: is too large for a settings file (more than 1048576 bytes; at most 1048576)\n");
         assertThat(temp.resolve("never")).doesNotExist();
@@ -102,11 +102,11 @@ class SpecialFilesTest {
     @Test
     void outputsReplaceNoFifoLinkOrDevice() throws Exception {
         Path fifo = fifo(temp.resolve("trace-fifo"));
-        refusedAtOnce(Main.USAGE, "--trace: " + fifo + ": is a special file", "replay", best(), "--headless",
+        refusedAtOnce(ExitCode.USAGE, "--trace: " + fifo + ": is a special file", "replay", best(), "--headless",
                 "--trace", fifo.toString());
         Path target = Files.writeString(temp.resolve("mine.txt"), "mine\n");
         Path link = Files.createSymbolicLink(temp.resolve("link.gif"), target);
-        refusedAtOnce(Main.USAGE, "--gif: " + link + ": is a symbolic link", "replay", best(), "--gif", link.toString());
+        refusedAtOnce(ExitCode.USAGE, "--gif: " + link + ": is a symbolic link", "replay", best(), "--gif", link.toString());
         assertThat(Files.isSymbolicLink(link)).isTrue();
         assertThat(target).hasContent("mine");
         assertThat(fifo).satisfies(f -> assertThat(Files.isRegularFile(f, LinkOption.NOFOLLOW_LINKS)).isFalse());
@@ -114,7 +114,7 @@ class SpecialFilesTest {
         // A device node of our own (a null device in this test's folder), where the system lets us make one.
         Path device = temp.resolve("mynull");
         if (new ProcessBuilder("mknod", device.toString(), "c", "1", "3").start().waitFor() == 0) {
-            refusedAtOnce(Main.USAGE, "--trace: " + device + ": is a special file", "replay", best(), "--headless",
+            refusedAtOnce(ExitCode.USAGE, "--trace: " + device + ": is a special file", "replay", best(), "--headless",
                     "--trace", device.toString());
             assertThat(Files.isRegularFile(device)).isFalse();
         }
@@ -126,14 +126,14 @@ class SpecialFilesTest {
         byte[] settings = Files.readAllBytes(run.resolve(RunFolder.SETTINGS));
         Path worm = Files.copy(Path.of(best()), temp.resolve("worm.txt"));
         Path config = Files.writeString(temp.resolve("mine.properties"), "lifespan=30\n");
-        refusedAtOnce(Main.USAGE, "is also an input of this command", "replay", worm.toString(), "--headless",
+        refusedAtOnce(ExitCode.USAGE, "is also an input of this command", "replay", worm.toString(), "--headless",
                 "--trace", worm.toString());
-        refusedAtOnce(Main.USAGE, "is also an input of this command", "replay", worm.toString(), "--config",
+        refusedAtOnce(ExitCode.USAGE, "is also an input of this command", "replay", worm.toString(), "--config",
                 config.toString(), "--gif", config.toString());
-        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace", best());
-        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--gif",
+        refusedAtOnce(ExitCode.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace", best());
+        refusedAtOnce(ExitCode.USAGE, "is in the run folder " + run, "replay", best(), "--gif",
                 run.resolve(RunFolder.SETTINGS).toString());
-        refusedAtOnce(Main.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace",
+        refusedAtOnce(ExitCode.USAGE, "is in the run folder " + run, "replay", best(), "--headless", "--trace",
                 run.resolve(RunFolder.bestFileName(1)).toString());
         assertThat(Files.readAllBytes(Path.of(best()))).isEqualTo(genome);
         assertThat(Files.readAllBytes(run.resolve(RunFolder.SETTINGS))).isEqualTo(settings);
@@ -157,7 +157,7 @@ class SpecialFilesTest {
         Path folder = Files.createDirectories(temp.resolve("odd"));
         Files.copy(Path.of(best()), folder.resolve("best.txt"));
         Files.createDirectories(folder.resolve(RunFolder.SETTINGS));
-        refusedAtOnce(Main.USAGE, folder.resolve(RunFolder.SETTINGS) + ": is a folder, not a settings file", "replay",
+        refusedAtOnce(ExitCode.USAGE, folder.resolve(RunFolder.SETTINGS) + ": is a folder, not a settings file", "replay",
                 folder.resolve("best.txt").toString(), "--headless");
     }
 
@@ -184,9 +184,9 @@ class SpecialFilesTest {
         var otherBefore = contents(other);
         for (String name : new String[] {RunFolder.STATS, RunFolder.SETTINGS, RunFolder.bestFileName(1),
                 RunFolder.generationFileName(2), RunFolder.LOCK, "chart.png"}) {
-            refusedAtOnce(Main.USAGE, "is in the run folder " + mine, "plot", mine.toString(), "--out",
+            refusedAtOnce(ExitCode.USAGE, "is in the run folder " + mine, "plot", mine.toString(), "--out",
                     mine.resolve(name).toString());
-            refusedAtOnce(Main.USAGE, "is in the run folder " + other, "plot", mine.toString(), "--out",
+            refusedAtOnce(ExitCode.USAGE, "is in the run folder " + other, "plot", mine.toString(), "--out",
                     other.resolve(name).toString());
         }
         assertUnchanged(mine, mineBefore);
@@ -203,12 +203,12 @@ class SpecialFilesTest {
         var before = contents(mine);
         String first = Files.copy(mine.resolve(RunFolder.generationFileName(2)), temp.resolve("first.txt")).toString();
         for (Path csv : new Path[] {Path.of(first), second, config}) {
-            refusedAtOnce(Main.USAGE, "--csv: " + csv + " is also an input of this command", "replay", first,
+            refusedAtOnce(ExitCode.USAGE, "--csv: " + csv + " is also an input of this command", "replay", first,
                     second.toString(), "--headless", "--all", "--config", config.toString(), "--csv", csv.toString());
         }
         for (String name : new String[] {RunFolder.generationFileName(2), RunFolder.STATS, RunFolder.SETTINGS,
                 RunFolder.bestFileName(0), RunFolder.LOCK, "motions.csv"}) {
-            refusedAtOnce(Main.USAGE, "is in the run folder " + mine, "replay", second.toString(),
+            refusedAtOnce(ExitCode.USAGE, "is in the run folder " + mine, "replay", second.toString(),
                     mine.resolve(RunFolder.generationFileName(2)).toString(), "--headless", "--all", "--csv",
                     mine.resolve(name).toString());
         }
@@ -220,7 +220,7 @@ class SpecialFilesTest {
     @Test
     void aFifoAsAnExperimentFileIsRefusedAtOnce() throws Exception {
         Path fifo = fifo(temp.resolve("experiment-fifo"));
-        refusedAtOnce(Main.USAGE, fifo + ": is not a regular file", "experiment", fifo.toString(), "--out",
+        refusedAtOnce(ExitCode.USAGE, fifo + ": is not a regular file", "experiment", fifo.toString(), "--out",
                 temp.resolve("x").toString(), "--tasks");
     }
 
@@ -240,13 +240,13 @@ class SpecialFilesTest {
         } catch (IOException closedByTheReader) {
             // The program stopped reading at its limit and ended: what is expected.
         }
-        assertThat(experiment.waitFor()).isEqualTo(Main.USAGE);
+        assertThat(experiment.waitFor()).isEqualTo(ExitCode.USAGE);
         assertThat(Files.readString(temp.resolve("logs").resolve("err.txt"))).isEqualTo(
                 "/dev/stdin: is too large for an experiment file (more than 1048576 bytes; at most 1048576)\n");
         // A zero device of our own, where the system lets us make one.
         Path zero = temp.resolve("myzero");
         if (new ProcessBuilder("mknod", zero.toString(), "c", "1", "5").start().waitFor() == 0) {
-            refusedAtOnce(Main.USAGE, zero + ": is not a regular file", "experiment", zero.toString(), "--out",
+            refusedAtOnce(ExitCode.USAGE, zero + ": is not a regular file", "experiment", zero.toString(), "--out",
                     temp.resolve("x").toString(), "--tasks");
         }
     }
@@ -271,19 +271,19 @@ class SpecialFilesTest {
     @Test
     void everyRefusedOutputExitsTwoWhateverMakesItBad() throws Exception {
         Path missing = temp.resolve("no-such-folder").resolve("trace.csv");
-        refusedAtOnce(Main.USAGE, "--trace: " + missing + ": its folder " + missing.getParent() + " does not exist",
+        refusedAtOnce(ExitCode.USAGE, "--trace: " + missing + ": its folder " + missing.getParent() + " does not exist",
                 "replay", best(), "--headless", "--trace", missing.toString());
         Path file = Files.writeString(temp.resolve("notes.txt"), "mine\n");
-        refusedAtOnce(Main.USAGE, "--gif: " + file.resolve("x.gif") + ": " + file + " is not a folder", "replay", best(),
+        refusedAtOnce(ExitCode.USAGE, "--gif: " + file.resolve("x.gif") + ": " + file + " is not a folder", "replay", best(),
                 "--gif", file.resolve("x.gif").toString());
-        refusedAtOnce(Main.USAGE, "--out: " + temp + ": is a folder", "plot", run.toString(), "--out", temp.toString());
-        refusedAtOnce(Main.USAGE, file.resolve("run") + ": cannot create the folder: Not a directory", "evolve",
+        refusedAtOnce(ExitCode.USAGE, "--out: " + temp + ": is a folder", "plot", run.toString(), "--out", temp.toString());
+        refusedAtOnce(ExitCode.USAGE, file.resolve("run") + ": cannot create the folder: Not a directory", "evolve",
                 "--out", file.resolve("run").toString());
         Path locked = Files.createDirectories(temp.resolve("locked"));
         locked.toFile().setWritable(false);
         try {
             if (!Files.isWritable(locked)) { // as root every folder is writable: nothing to see there
-                refusedAtOnce(Main.USAGE, "cannot write into " + locked + ": permission denied", "replay", best(),
+                refusedAtOnce(ExitCode.USAGE, "cannot write into " + locked + ": permission denied", "replay", best(),
                         "--headless", "--trace", locked.resolve("t.csv").toString());
             }
         } finally {

@@ -44,13 +44,13 @@ class TaskFilesTest {
         Files.writeString(settings, Files.readString(settings).replace("\ntask=jump\n", "\ntask=distance\n"));
 
         GeneticReanimation.Result resume = GeneticReanimation.run("evolve", "--resume", run.toString());
-        assertThat(resume.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(resume.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(resume.err().strip()).isEqualTo(run.resolve("stats.csv") + ":1: holds fitness of task jump (px),"
                 + " but the run's settings (run.properties) are of task distance (px)");
 
         GeneticReanimation.Result replay = GeneticReanimation.run("replay", run.resolve("best-1.txt").toString(),
                 "--headless", "--check");
-        assertThat(replay.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(replay.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(replay.err()).startsWith(run.resolve("best-1.txt") + ":4: holds fitness of task jump (px), but the"
                 + " settings read with it").hasLineCount(1);
     }
@@ -96,7 +96,7 @@ class TaskFilesTest {
         Path best = run.resolve("best-0.txt");
         Files.writeString(best, Files.readString(best).replace("task jump,", "task fly,"));
         GeneticReanimation.Result replay = GeneticReanimation.run("replay", best.toString(), "--headless");
-        assertThat(replay.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(replay.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(replay.err().strip()).isEqualTo(best + ":4: names no known task 'fly' (one of distance, jump,"
                 + " climb, follow, distance-per-energy)");
     }
@@ -115,10 +115,10 @@ class TaskFilesTest {
         assertThat(other.out()).contains("follow seed 99");
         GeneticReanimation.Result checked = GeneticReanimation.run("replay", best, "--headless", "--check",
                 "--follow-seed", "99");
-        assertThat(checked.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(checked.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(checked.err()).contains("--follow-seed re-scores on other targets").hasLineCount(1);
         GeneticReanimation.Result bad = GeneticReanimation.run("replay", best, "--headless", "--follow-seed", "x");
-        assertThat(bad.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(bad.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(bad.err()).hasLineCount(1);
     }
 }

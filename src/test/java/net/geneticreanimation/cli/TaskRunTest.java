@@ -62,10 +62,10 @@ class TaskRunTest {
         assertThat(jump.out()).contains("task: jump (px)").contains("under task jump");
         GeneticReanimation.Result checked = GeneticReanimation.run("replay", best, "--headless", "--check", "--task",
                 "jump");
-        assertThat(checked.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(checked.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(checked.err()).contains("--task re-scores under another task").hasLineCount(1);
         GeneticReanimation.Result fly = GeneticReanimation.run("replay", best, "--headless", "--task", "fly");
-        assertThat(fly.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(fly.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(fly.err()).contains("--task must be one of distance, jump").hasLineCount(1);
     }
 
@@ -74,7 +74,7 @@ class TaskRunTest {
         Path run = SMALL.and("--task", "jump", "--generations", "1").into(temp.resolve("jump"));
         GeneticReanimation.Result result = GeneticReanimation.run("compare-original", run.toString(), "--generations",
                 "0");
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err()).contains("is a run of task jump: the original's results are of task distance")
                 .hasLineCount(1);
     }

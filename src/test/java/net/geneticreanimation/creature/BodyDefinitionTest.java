@@ -162,4 +162,36 @@ class BodyDefinitionTest {
         assertThat(BodyDefinition.chain(7).named("snake").plural()).isEqualTo("animals");
         assertThat(BodyDefinition.WORM.withEveryDrive(JointKind.SERVO).isWorm()).as("its joints name a drive").isFalse();
     }
+
+    @Test
+    void theOriginalWormHasFiveSegmentsFourJointsAndItsFrontTracked() {
+        assertThat(BodyDefinition.WORM.partCount()).isEqualTo(5);
+        assertThat(BodyDefinition.WORM.jointCount()).isEqualTo(4);
+        assertThat(BodyDefinition.WORM.tracked()).isEqualTo(4);
+        assertThat(BodyDefinition.WORM.lengthPx()).as("4 spacings and a segment").isEqualTo(140);
+        assertThat(BodyDefinition.WORM.mass()).isEqualTo(5);
+    }
+
+    @Test
+    void theWormsSegmentsStartASpacingApartFromTheFirst() {
+        assertThat(BodyDefinition.segmentXPx(0)).isEqualTo(BodyDefinition.FIRST_SEGMENT_X_PX);
+        assertThat(BodyDefinition.segmentXPx(3) - BodyDefinition.segmentXPx(2)).isEqualTo(BodyDefinition.SEGMENT_SPACING_PX);
+        // The gap between neighbours is the spacing less a segment: the original's 10 px.
+        assertThat(BodyDefinition.SEGMENT_SPACING_PX - BodyDefinition.SEGMENT_WIDTH_PX).isEqualTo(10);
+        BodyDefinition longest = BodyDefinition.chain(BodyDefinition.MAX_SEGMENTS);
+        assertThat(longest.lengthPx()).isEqualTo(BodyDefinition.segmentXPx(BodyDefinition.MAX_SEGMENTS - 1)
+                - BodyDefinition.segmentXPx(0) + BodyDefinition.SEGMENT_WIDTH_PX);
+        for (int i = 0; i < longest.partCount(); i++) {
+            assertThat(longest.part(i).xPx()).isEqualTo(BodyDefinition.segmentXPx(i));
+            assertThat(longest.part(i).yPx()).isEqualTo(BodyDefinition.WORM_Y_PX);
+        }
+    }
+
+    @Test
+    void aWormOfFewerThanTwoOrMoreThanTwelveSegmentsIsRefused() {
+        assertThatThrownBy(() -> BodyDefinition.chain(1)).isInstanceOf(IllegalArgumentException.class)
+                .hasMessage("segments must be in 2..12, was 1");
+        assertThatThrownBy(() -> BodyDefinition.chain(13)).isInstanceOf(IllegalArgumentException.class);
+        assertThat(BodyDefinition.chain(2).jointCount()).isEqualTo(1);
+    }
 }

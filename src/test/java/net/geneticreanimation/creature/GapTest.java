@@ -17,11 +17,11 @@ class GapTest {
         middle.set(9, 9);
         end[0] = 99;
         gap.middle().set(7, 7);
-        gap.leftEndInPartPx()[0] = 77;
+        gap.endAInPartPx()[0] = 77;
         gap.axis().set(0, 1);
 
         assertThat(gap.middle()).isEqualTo(new Vec2(1, 2));
-        assertThat(gap.leftEndInPartPx()).containsExactly(10, 0);
+        assertThat(gap.endAInPartPx()).containsExactly(10, 0);
         assertThat(gap.axis()).isEqualTo(new Vec2(1, 0));
         assertThat(gap.axisInPart()).containsExactly(1, 0);
         assertThat(gap.limits()).contains(new Gap.Limits(-0.5f, 0.5f));

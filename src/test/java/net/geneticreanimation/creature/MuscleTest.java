@@ -12,7 +12,7 @@ import org.junit.jupiter.api.Test;
  */
 class MuscleTest {
     private static final Muscle MUSCLE = new Muscle(Muscle.STRENGTH.defaultValue());
-    private static final double START_APART_PX = BodyPlan.SPACING_PX;
+    private static final double START_APART_PX = BodyDefinition.SEGMENT_SPACING_PX;
 
     @Test
     void anOutputAsksForARestLengthFromRelaxedToFullyContracted() {
@@ -66,7 +66,7 @@ class MuscleTest {
         assertThat(contracted.bend()).isCloseTo(0, within(0.01));
         // Pushed beyond its longest, the gap stops at the rope: a segment plus the longest gap apart.
         assertThat(relaxed.centresApartPx()).isGreaterThan(START_APART_PX + 5)
-                .isLessThan(BodyPlan.SEGMENT_WIDTH_PX + Muscle.MAX_LENGTH_PX + 0.5);
+                .isLessThan(BodyDefinition.SEGMENT_WIDTH_PX + Muscle.MAX_LENGTH_PX + 0.5);
         assertThat(contracted.joint.workJoules()).isGreaterThan(0);
     }
 

@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
 /** {@code joint=original} on two real segments: a rigid 10 px rod that the spring turns towards the rest angle. */
 class RodSpringTest {
     private static final RodSpring SPRING = new RodSpring(JointDrive.ORIGINAL_SPRING_CONSTANT, TwoSegments.STEP);
-    private static final double HALF_PX = BodyPlan.SEGMENT_WIDTH_PX / 2;
+    private static final double HALF_PX = BodyDefinition.SEGMENT_WIDTH_PX / 2;
 
     /** The rod from the left segment's front end to the right one's back end, as a vector in metres. */
     private static Vec2 rod(TwoSegments pair) {
@@ -47,7 +47,7 @@ class RodSpringTest {
     @Test
     void theSpringTurnsTheRodTowardsTheRestAngleAndTheRodKeepsItsLength() {
         TwoSegments pair = new TwoSegments(SPRING);
-        double gapPx = BodyPlan.SPACING_PX - BodyPlan.SEGMENT_WIDTH_PX;
+        double gapPx = BodyDefinition.SEGMENT_SPACING_PX - BodyDefinition.SEGMENT_WIDTH_PX;
 
         double largest = 0;
         for (int step = 0; step < 30; step++) {

@@ -45,7 +45,7 @@ class ServoTest {
 
         assertThat(pair.bend()).isCloseTo(0.4, within(0.01));
         // The pivot at the gap's middle keeps the segments' centres a spacing apart, whatever the bend.
-        assertThat(pair.centresApartPx()).isLessThan(BodyPlan.SPACING_PX + 0.5);
+        assertThat(pair.centresApartPx()).isLessThan(BodyDefinition.SEGMENT_SPACING_PX + 0.5);
         assertThat(pair.joint.workJoules()).isGreaterThan(0);
     }
 

@@ -17,7 +17,7 @@ import org.jbox2d.dynamics.World;
 final class TwoSegments {
     static final PixelScale SCALE = new PixelScale(0.02);
     static final float STEP = 1f / 60;
-    /** The left segment's centre, px (the right one's is {@link BodyPlan#SPACING_PX} ahead). */
+    /** The left segment's centre, px (the right one's is {@link BodyDefinition#SEGMENT_SPACING_PX} ahead). */
     static final double LEFT_X_PX = 100;
     static final double Y_PX = 100;
 
@@ -35,10 +35,10 @@ final class TwoSegments {
     TwoSegments(JointDrive drive, Optional<Gap.Limits> limits, Vec2 gravity) {
         world = new World(gravity);
         left = segment(LEFT_X_PX);
-        right = segment(LEFT_X_PX + BodyPlan.SPACING_PX);
-        double half = BodyPlan.SEGMENT_WIDTH_PX / 2;
-        double gapMiddle = LEFT_X_PX + BodyPlan.SPACING_PX / 2;
-        Gap gap = new Gap(point(LEFT_X_PX + half), point(gapMiddle), point(LEFT_X_PX + BodyPlan.SPACING_PX - half),
+        right = segment(LEFT_X_PX + BodyDefinition.SEGMENT_SPACING_PX);
+        double half = BodyDefinition.SEGMENT_WIDTH_PX / 2;
+        double gapMiddle = LEFT_X_PX + BodyDefinition.SEGMENT_SPACING_PX / 2;
+        Gap gap = new Gap(point(LEFT_X_PX + half), point(gapMiddle), point(LEFT_X_PX + BodyDefinition.SEGMENT_SPACING_PX - half),
                 new Vec2(1, 0), limits, new double[] {half, 0}, new double[] {1, 0});
         joint = drive.join(world, left, right, gap, SCALE);
     }
@@ -53,10 +53,10 @@ final class TwoSegments {
         def.position.set(point(xPx));
         Body body = world.createBody(def);
         PolygonShape box = new PolygonShape();
-        float halfWidth = SCALE.length(BodyPlan.SEGMENT_WIDTH_PX / 2);
-        float halfHeight = SCALE.length(BodyPlan.SEGMENT_HEIGHT_PX / 2);
+        float halfWidth = SCALE.length(BodyDefinition.SEGMENT_WIDTH_PX / 2);
+        float halfHeight = SCALE.length(BodyDefinition.SEGMENT_HEIGHT_PX / 2);
         box.setAsBox(halfWidth, halfHeight);
-        body.createFixture(box, (float) (BodyPlan.SEGMENT_MASS_KG / (4 * halfWidth * halfHeight)));
+        body.createFixture(box, (float) (BodyDefinition.SEGMENT_MASS_KG / (4 * halfWidth * halfHeight)));
         return body;
     }
 

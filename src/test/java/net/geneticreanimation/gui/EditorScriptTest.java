@@ -6,9 +6,8 @@ import java.awt.image.BufferedImage;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
-import net.geneticreanimation.cli.Main;
+import net.geneticreanimation.cli.ExitCode;
 import net.geneticreanimation.gui.editor.window.EditorWindow;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.Pixels;
@@ -20,31 +19,14 @@ class EditorScriptTest {
     @TempDir
     Path temp;
 
-    private int runOn(VirtualDisplay display, Path log, String... args) throws Exception {
-        ProcessBuilder builder = new ProcessBuilder(GeneticReanimation.javaCommand(args))
-                .redirectErrorStream(true).redirectOutput(log.toFile());
-        builder.environment().put("DISPLAY", display.name());
-        Process gui = builder.start();
-        // A bound for a hung window, not a measurement.
-        boolean ended = gui.waitFor(3, TimeUnit.MINUTES);
-        if (!ended) {
-            gui.destroyForcibly();
-        }
-        assertThat(ended).as("the window closed by itself").isTrue();
-        return gui.exitValue();
-    }
-
     @Test
     void theEditorOnTheQuadrupedIsPicturedAndTheFileLeftAsItWas() throws Exception {
         Path body = Files.copy(Path.of("config", "bodies", "quadruped.body"), temp.resolve("quadruped.body"));
         byte[] before = Files.readAllBytes(body);
         Path shot = temp.resolve("editor.png");
         Path log = temp.resolve("output.txt");
-        int exit;
-        try (VirtualDisplay display = VirtualDisplay.open()) {
-            exit = runOn(display, log, "gui", "--edit", body.toString(), "--screenshot", shot.toString(),
-                    "--exit-when-done");
-        }
+        int exit = ScriptedWindow.run(log, "gui", "--edit", body.toString(), "--screenshot", shot.toString(),
+                "--exit-when-done");
 
         assertThat(exit).as(Files.readString(log, StandardCharsets.UTF_8)).isZero();
         BufferedImage image = ImageIO.read(shot.toFile());
@@ -59,10 +41,7 @@ class EditorScriptTest {
     void aNewBodysFileIsNotWrittenUntilSaved() throws Exception {
         Path body = temp.resolve("mine.body");
         Path log = temp.resolve("output.txt");
-        int exit;
-        try (VirtualDisplay display = VirtualDisplay.open()) {
-            exit = runOn(display, log, "gui", "--edit", body.toString(), "--exit-when-done");
-        }
+        int exit = ScriptedWindow.run(log, "gui", "--edit", body.toString(), "--exit-when-done");
 
         assertThat(exit).as(Files.readString(log, StandardCharsets.UTF_8)).isZero();
         assertThat(body).doesNotExist();
@@ -88,10 +67,10 @@ class EditorScriptTest {
         GeneticReanimation.Result withRun = GeneticReanimation.run("gui", "--edit", body.toString(), "--out",
                 temp.resolve("run").toString());
 
-        assertThat(overwrite.exitCode()).as(overwrite.err()).isEqualTo(Main.USAGE);
+        assertThat(overwrite.exitCode()).as(overwrite.err()).isEqualTo(ExitCode.USAGE);
         assertThat(overwrite.err().strip()).startsWith("genetic-reanimation gui: ").doesNotContain("\n");
         assertThat(Files.readAllBytes(body)).isEqualTo(before);
-        assertThat(withRun.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(withRun.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(withRun.err().strip()).isEqualTo("genetic-reanimation gui: --edit opens the body editor: give no run"
                 + " folder, --resume or --out with it (see 'genetic-reanimation gui --help')");
         assertThat(temp.resolve("run")).doesNotExist();

@@ -4,7 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import net.geneticreanimation.cli.Main;
+import net.geneticreanimation.cli.ExitCode;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
@@ -24,7 +24,7 @@ class RunClaimTest {
             assertThat(RunClaim.held(run)).isTrue();
             assertThat(RunHistory.read(run).beingWritten()).isTrue();
             Process other = GeneticReanimation.start(temp.resolve("logs"), "evolve", "--resume", run.toString());
-            assertThat(other.waitFor()).isEqualTo(Main.FAILURE);
+            assertThat(other.waitFor()).isEqualTo(ExitCode.FAILURE);
             assertThat(Files.readString(temp.resolve("logs").resolve("err.txt")))
                     .contains(run + ": another process is writing this run");
         }

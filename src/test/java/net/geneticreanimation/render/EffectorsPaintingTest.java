@@ -6,7 +6,7 @@ import java.awt.Graphics2D;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.creature.Pose;
@@ -30,7 +30,7 @@ class EffectorsPaintingTest {
         double[] y = new double[segments];
         boolean[] touches = new boolean[segments];
         for (int i = 0; i < segments; i++) {
-            x[i] = BodyPlan.startXPx(0) + i * (BodyPlan.SEGMENT_WIDTH_PX + gapPx);
+            x[i] = BodyDefinition.segmentXPx(0) + i * (BodyDefinition.SEGMENT_WIDTH_PX + gapPx);
             y[i] = Y;
             touches[i] = i != 2;
         }
@@ -41,7 +41,7 @@ class EffectorsPaintingTest {
 
     /** The first gap, between segment 0's head end and segment 1's tail end, a little taller than the worm. */
     private static Rectangle firstGap(double gapPx) {
-        int from = (int) (BodyPlan.startXPx(0) + 400 + BodyPlan.SEGMENT_WIDTH_PX / 2);
+        int from = (int) (BodyDefinition.segmentXPx(0) + 400 + BodyDefinition.SEGMENT_WIDTH_PX / 2);
         return new Rectangle(from, Y - 8, (int) Math.ceil(gapPx), 17);
     }
 
@@ -69,7 +69,7 @@ class EffectorsPaintingTest {
 
     /** The bristle pixels under segment {@code i} (the strip below its bottom edge). */
     private static Rectangle under(int i) {
-        int centre = (int) (BodyPlan.startXPx(0) + 400 + i * (BodyPlan.SEGMENT_WIDTH_PX + 10));
+        int centre = (int) (BodyDefinition.segmentXPx(0) + 400 + i * (BodyDefinition.SEGMENT_WIDTH_PX + 10));
         return new Rectangle(centre - 16, Y + 5, 32, 8);
     }
 
@@ -88,7 +88,7 @@ class EffectorsPaintingTest {
         double rearPointing = meanBristleX(WorldPainterTest.paint(row(10, JointKind.MUSCLE, 10)), 0);
         double forePointing = meanBristleX(WorldPainterTest.paint(row(10, JointKind.MUSCLE, 0.1)), 0);
 
-        double centre = BodyPlan.startXPx(0) + 400;
+        double centre = BodyDefinition.segmentXPx(0) + 400;
         assertThat(rearPointing).isLessThan(centre - 0.5);
         assertThat(forePointing).isGreaterThan(centre + 0.5);
     }

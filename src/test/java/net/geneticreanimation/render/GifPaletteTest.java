@@ -5,22 +5,22 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.sim.ReplayFrame;
 import org.junit.jupiter.api.Test;
 
 class GifPaletteTest {
     private static BufferedImage paintedWorld() {
-        double[] x = new double[BodyPlan.ORIGINAL.segments()];
-        double[] y = new double[BodyPlan.ORIGINAL.segments()];
-        double[] angle = new double[BodyPlan.ORIGINAL.segments()];
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
-            x[i] = BodyPlan.startXPx(i);
-            y[i] = BodyPlan.START_Y_PX - 20 * i;
+        double[] x = new double[BodyDefinition.WORM.partCount()];
+        double[] y = new double[BodyDefinition.WORM.partCount()];
+        double[] angle = new double[BodyDefinition.WORM.partCount()];
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
+            x[i] = BodyDefinition.segmentXPx(i);
+            y[i] = BodyDefinition.WORM_Y_PX - 20 * i;
             angle[i] = 0.3 * i;
         }
-        ReplayFrame frame = new ReplayFrame("palette", new Pose(x, y, angle), BodyPlan.startXPx(4), 100, 4000, 12.5,
+        ReplayFrame frame = new ReplayFrame("palette", new Pose(x, y, angle), BodyDefinition.segmentXPx(4), 100, 4000, 12.5,
                 false, false, 12.5, 0.02);
         BufferedImage image = new BufferedImage(480, 160, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = image.createGraphics();

@@ -5,7 +5,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.sim.BrainReading;
 import net.geneticreanimation.sim.Habitat;
@@ -19,7 +18,7 @@ import org.junit.jupiter.api.Test;
 class TaskMarkPaintingTest {
     /** A worm at the start (the view's left edge at x = -400 px, a scale of 1), fitness {@code fitness} so far. */
     private static ReplayFrame frame(Task task, double fitness, double targetXPx) {
-        return new ReplayFrame("marks", StraightWorm.poseAt(0), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 100,
+        return new ReplayFrame("marks", StraightWorm.poseAt(0), BodyDefinition.segmentXPx(BodyDefinition.WORM.tracked()), 100,
                 4000, fitness, false, false, Double.NaN, 0.02, BrainReading.NONE,
                 new ReplayFrame.Effectors(JointKind.ORIGINAL, 1, Habitat.ORIGINAL, task), BodyDefinition.chain(5),
                 targetXPx);

@@ -7,7 +7,7 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.testing.Pixels;
 import net.geneticreanimation.testing.StraightWorm;
@@ -21,7 +21,7 @@ class WholeGenerationPaintingTest {
     private static final double APART_PX = 200;
 
     private static ReplayFrame wormAt(double shiftXPx, double fitness) {
-        return new ReplayFrame("", StraightWorm.poseAt(shiftXPx), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 100, 100, fitness,
+        return new ReplayFrame("", StraightWorm.poseAt(shiftXPx), BodyDefinition.segmentXPx(BodyDefinition.WORM.tracked()), 100, 100, fitness,
                 false, true, fitness, 0.02);
     }
 

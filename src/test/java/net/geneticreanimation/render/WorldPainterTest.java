@@ -7,7 +7,7 @@ import java.awt.Graphics2D;
 import java.awt.Rectangle;
 import java.awt.image.BufferedImage;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.sim.ReplayFrame;
 import net.geneticreanimation.sim.ReplayTrack;
@@ -31,7 +31,7 @@ class WorldPainterTest {
     }
 
     private static ReplayFrame frameAt(double shiftXPx) {
-        return new ReplayFrame("test", StraightWorm.poseAt(shiftXPx), BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), 10, 100,
+        return new ReplayFrame("test", StraightWorm.poseAt(shiftXPx), BodyDefinition.segmentXPx(BodyDefinition.WORM.tracked()), 10, 100,
                 shiftXPx, false, false, Double.NaN, 0.02);
     }
 
@@ -44,8 +44,8 @@ class WorldPainterTest {
 
         // At the start the view's left edge is x = -400 px at a scale of 1: segment i's centre
         // is at image (30 i + 40, 170), a 20 x 10 box.
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
-            int centreX = (int) BodyPlan.startXPx(i) + 400;
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
+            int centreX = (int) BodyDefinition.segmentXPx(i) + 400;
             assertThat(Pixels.near(image.getRGB(centreX, 170), WorldPainter.WORM_FILL, 3))
                     .as("fill of segment %d", i).isTrue();
             Rectangle segment = new Rectangle(centreX - 11, 170 - 6, 23, 13);
@@ -101,11 +101,11 @@ class WorldPainterTest {
         double[] y = new double[segments];
         boolean[] touches = new boolean[segments];
         for (int i = 0; i < segments; i++) {
-            x[i] = BodyPlan.startXPx(i);
-            y[i] = BodyPlan.START_Y_PX;
+            x[i] = BodyDefinition.segmentXPx(i);
+            y[i] = BodyDefinition.WORM_Y_PX;
             touches[i] = i < touching.length && touching[i];
         }
-        return new ReplayFrame("row", new Pose(x, y, new double[segments], touches), BodyPlan.startXPx(segments - 1),
+        return new ReplayFrame("row", new Pose(x, y, new double[segments], touches), BodyDefinition.segmentXPx(segments - 1),
                 10, 100, 0, false, false, Double.NaN, 0.02);
     }
 
@@ -128,11 +128,11 @@ class WorldPainterTest {
 
     @Test
     void everySegmentOfALongWormIsDrawn() {
-        BufferedImage image = paint(lyingRow(BodyPlan.MAX_SEGMENTS), new WorldPainter());
+        BufferedImage image = paint(lyingRow(BodyDefinition.MAX_SEGMENTS), new WorldPainter());
 
         // The view's left edge stays at x = -400 px: the front segment, at x = -30 px, is at 370.
-        for (int i = 0; i < BodyPlan.MAX_SEGMENTS; i++) {
-            int centreX = (int) BodyPlan.startXPx(i) + 400;
+        for (int i = 0; i < BodyDefinition.MAX_SEGMENTS; i++) {
+            int centreX = (int) BodyDefinition.segmentXPx(i) + 400;
             assertThat(Pixels.near(image.getRGB(centreX, 170), WorldPainter.WORM_FILL, 3)).as("segment %d", i).isTrue();
         }
     }

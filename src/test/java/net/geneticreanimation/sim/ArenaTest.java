@@ -8,7 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import net.geneticreanimation.creature.Animal;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.PixelScale;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyType;
@@ -54,8 +54,8 @@ class ArenaTest {
             // y grows downwards: a segment lying flat has its centre half its height above the ground's top;
             // one tilted against its neighbour rests higher, but never half its length up, nor sunk in.
             assertThat(worm.yPx(i)).as("part %d", i).isGreaterThan(startY)
-                    .isBetween(PixelScale.GROUND_TOP_PX - BodyPlan.SEGMENT_WIDTH_PX / 2,
-                            PixelScale.GROUND_TOP_PX - BodyPlan.SEGMENT_HEIGHT_PX / 2 + 0.5);
+                    .isBetween(PixelScale.GROUND_TOP_PX - BodyDefinition.SEGMENT_WIDTH_PX / 2,
+                            PixelScale.GROUND_TOP_PX - BodyDefinition.SEGMENT_HEIGHT_PX / 2 + 0.5);
             assertThat(worm.touchesGround(i)).as("part %d", i).isTrue();
         }
         assertThat(arena.animal()).isSameAs(worm);

@@ -10,7 +10,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.stream.Stream;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
 import net.geneticreanimation.creature.Setae;
@@ -48,8 +48,8 @@ class BrokenPhysicsTest {
         genomes.add(pattern(i -> -1));
         genomes.add(pattern(i -> i % 2 == 0 ? 1 : -1));
         genomes.add(pattern(i -> i % 2 == 0 ? -1 : 1));
-        genomes.add(pattern(i -> (i / BodyPlan.ORIGINAL.segments()) % 2 == 0 ? 1 : -1));
-        genomes.add(pattern(i -> i / BodyPlan.ORIGINAL.segments() == i % BodyPlan.ORIGINAL.segments() ? 1 : -1));
+        genomes.add(pattern(i -> (i / BodyDefinition.WORM.partCount()) % 2 == 0 ? 1 : -1));
+        genomes.add(pattern(i -> i / BodyDefinition.WORM.partCount() == i % BodyDefinition.WORM.partCount() ? 1 : -1));
         return genomes;
     }
 
@@ -109,7 +109,7 @@ class BrokenPhysicsTest {
     }
 
     private static void assertFinite(Pose pose) {
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
             assertThat(Double.isFinite(pose.x(i)) && Double.isFinite(pose.y(i)) && Double.isFinite(pose.angle(i)))
                     .as("segment " + i + " of the pose").isTrue();
         }

@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.PixelScale;
 import net.geneticreanimation.creature.Animal;
@@ -62,7 +62,7 @@ class JointMechanismTest {
         double start = angularMomentum(world, physics.scale());
         double drift = 0;
         for (int step = 0; step < STEPS; step++) {
-            for (int i = 0; i < BodyPlan.ORIGINAL.joints(); i++) {
+            for (int i = 0; i < BodyDefinition.WORM.jointCount(); i++) {
                 worm.holdRestAngle(i, PixelScale.mirrorAngle(REST_ANGLE));
             }
             world.step((float) physics.timeStep(), physics.velocityIterations(), physics.positionIterations());

@@ -6,7 +6,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
 import org.junit.jupiter.api.Test;
@@ -198,7 +197,7 @@ class LeggedGaitTest {
 
     @Test
     void aWormHasNoFeetTurnsByItsMiddleSegmentAndNeverWalksNorHops() {
-        for (int segments = 2; segments <= BodyPlan.MAX_SEGMENTS; segments++) {
+        for (int segments = 2; segments <= BodyDefinition.MAX_SEGMENTS; segments++) {
             BodyDefinition worm = BodyDefinition.chain(segments);
             assertThat(Gait.feet(worm)).as("%d segments", segments).isEmpty();
             assertThat(GaitMeasure.turningPart(worm)).isEqualTo(segments / 2);

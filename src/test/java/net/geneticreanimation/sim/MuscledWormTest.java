@@ -3,7 +3,7 @@ package net.geneticreanimation.sim;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.SplittableRandom;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Blueprint;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Muscle;
@@ -212,8 +212,8 @@ class MuscledWormTest {
 
     /** Segment i's corners in original pixels, in order round the box. */
     private static double[][] corners(Animal worm, int i) {
-        double halfW = BodyPlan.SEGMENT_WIDTH_PX / 2;
-        double halfH = BodyPlan.SEGMENT_HEIGHT_PX / 2;
+        double halfW = BodyDefinition.SEGMENT_WIDTH_PX / 2;
+        double halfH = BodyDefinition.SEGMENT_HEIGHT_PX / 2;
         double angle = worm.angle(i);
         double c = Math.cos(angle);
         double s = Math.sin(angle);

@@ -2,7 +2,7 @@ package net.geneticreanimation.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.JointKind;
 import net.geneticreanimation.creature.Pose;
 import org.junit.jupiter.api.Test;
@@ -32,7 +32,7 @@ class PeristalticGaitTest {
             touches[i] = true;
             if (i > 0) {
                 double gap = 10 + amplitude * Math.sin(2 * Math.PI * (step - (i - 1) * lagSteps) / PERIOD);
-                x[i] = x[i - 1] + BodyPlan.SEGMENT_WIDTH_PX + gap;
+                x[i] = x[i - 1] + BodyDefinition.SEGMENT_WIDTH_PX + gap;
             }
         }
         return new Pose(x, y, new double[5], touches);

@@ -5,7 +5,7 @@ import static org.assertj.core.api.Assertions.offset;
 
 import java.util.SplittableRandom;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -52,7 +52,7 @@ public class ReplayTrackTest {
 
         Pose shown = track.frame(77).pose();
 
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
             assertThat(shown.x(i)).isEqualTo((float) expected.x(i));
             assertThat(shown.y(i)).isEqualTo((float) expected.y(i));
             assertThat(shown.angle(i)).isEqualTo((float) expected.angle(i));
@@ -70,6 +70,6 @@ public class ReplayTrackTest {
 
         assertThat(first.step()).isZero();
         assertThat(first.fitness()).isZero();
-        assertThat(first.startXPx()).isCloseTo(BodyPlan.startXPx(BodyPlan.ORIGINAL.tracked()), offset(1e-3));
+        assertThat(first.startXPx()).isCloseTo(BodyDefinition.segmentXPx(BodyDefinition.WORM.tracked()), offset(1e-3));
     }
 }

@@ -8,7 +8,7 @@ import static org.assertj.core.api.Assertions.within;
 import java.time.Duration;
 import java.util.List;
 import net.geneticreanimation.creature.Blueprint;
-import net.geneticreanimation.creature.BodyPlan;
+import net.geneticreanimation.creature.BodyDefinition;
 import net.geneticreanimation.creature.Pose;
 import net.geneticreanimation.evolution.Genome;
 import net.geneticreanimation.evolution.Score;
@@ -24,7 +24,7 @@ class TrialTest {
     @Test
     void theWormStartsAsTheOriginalsStraightRowAboveTheGround() {
         Pose pose = new Trial(ZERO_BRAIN, PHYSICS, Blueprint.ORIGINAL).pose();
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
             assertThat(pose.x(i)).isCloseTo(30 * i - 360, within(1e-3));
             assertThat(pose.y(i)).isCloseTo(170, within(1e-3));
             assertThat(pose.angle(i)).isZero();
@@ -41,9 +41,9 @@ class TrialTest {
         Pose pose = trial.pose();
         double meanX = 0;
         double meanY = 0;
-        for (int i = 0; i < BodyPlan.ORIGINAL.segments(); i++) {
-            meanX += pose.x(i) / BodyPlan.ORIGINAL.segments();
-            meanY += pose.y(i) / BodyPlan.ORIGINAL.segments();
+        for (int i = 0; i < BodyDefinition.WORM.partCount(); i++) {
+            meanX += pose.x(i) / BodyDefinition.WORM.partCount();
+            meanY += pose.y(i) / BodyDefinition.WORM.partCount();
         }
         assertThat(meanY).isCloseTo(170 + 10.0 / 3600 * 60 * 61 / 2, within(1e-3));
         assertThat(meanX).isCloseTo(-300, within(1e-3));
@@ -54,7 +54,7 @@ class TrialTest {
         Trial trial = new Trial(SimulationFixtures.randomGenomes(1, 3).get(0), PHYSICS, Blueprint.ORIGINAL);
         assertThat(trial.score()).isEqualTo(Score.of(0));
         trial.advance(500);
-        assertThat(trial.score().fitness()).isCloseTo(trial.pose().x(BodyPlan.ORIGINAL.tracked()) - (-240), within(1e-3));
+        assertThat(trial.score().fitness()).isCloseTo(trial.pose().x(BodyDefinition.WORM.tracked()) - (-240), within(1e-3));
     }
 
     @Test
@@ -116,7 +116,7 @@ class TrialTest {
                 segments.add(body);
             }
         }
-        assertThat(segments).hasSize(BodyPlan.ORIGINAL.segments());
+        assertThat(segments).hasSize(BodyDefinition.WORM.partCount());
         return segments;
     }
 }

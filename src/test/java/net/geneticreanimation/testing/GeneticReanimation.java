@@ -14,6 +14,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.function.BooleanSupplier;
+import net.geneticreanimation.cli.ExitCode;
 import net.geneticreanimation.cli.Main;
 
 /**
@@ -51,7 +52,7 @@ public final class GeneticReanimation {
     public static void assertRefusedInOneLine(String expected, Path unmade, String... args) {
         Result result = run(args);
 
-        assertThat(result.exitCode()).as(result.err()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).as(result.err()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).isEqualTo(expected);
         assertThat(unmade).doesNotExist();
     }

@@ -1,7 +1,6 @@
 package net.geneticreanimation.gui.editor;
 
 import net.geneticreanimation.creature.BodyDefinition;
-import net.geneticreanimation.creature.BodyPlan;
 import net.geneticreanimation.io.InvalidSettingException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.Setting;
@@ -24,7 +23,7 @@ public final class BodyRun {
         SettingValues values = base.toSettingValues("settings")
                 .with(Setting.BODY, Setting.BODY.type().format(body), ORIGIN)
                 .with(Setting.SEGMENTS, Integer.toString(body.isWorm() ? body.partCount()
-                        : BodyPlan.ORIGINAL.segments()), ORIGIN);
+                        : BodyDefinition.WORM.partCount()), ORIGIN);
         return RunConfig.from(values);
     }
 }
