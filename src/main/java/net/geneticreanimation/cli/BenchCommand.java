@@ -95,7 +95,7 @@ public final class BenchCommand implements Callable<Integer> {
     long seed;
 
     @Option(names = "--genomes-from", paramLabel = "FILE",
-            description = "Evaluate the genomes of this population or genome file (for example evolved worms) instead of random ones.")
+            description = "Evaluate the genomes of this population or genome file (for example evolved animals) instead of random ones.")
     Path genomesFrom;
 
     @Option(names = "--scaling-lifespan", paramLabel = "STEPS", defaultValue = "250",

@@ -33,7 +33,7 @@ import picocli.CommandLine.Option;
 
 /** {@code evolve}: headless batch evolution into a run folder. */
 @Command(name = "evolve",
-        description = {"Evolve worms (or the animal of --body) headless and write the run folder: generation-<g>.txt (the original's "
+        description = {"Evolve animals (the worm, or the body of --body) headless and write the run folder: generation-<g>.txt (the original's "
                 + "population format), best-<g>.txt, stats.csv and run.properties.",
                 "The same seed and settings give byte-identical files for any --threads."})
 public final class EvolveCommand implements Callable<Integer> {

@@ -14,13 +14,13 @@ import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
 /**
- * {@code examples}: where the shipped evolved worms, settings files and the original's results
+ * {@code examples}: where the shipped evolved animals, settings files and the original's results
  * are (in the checkout, or wherever the package installed them), each with the command that
  * opens it, and where new runs go.
  */
 @Command(name = "examples",
         description = {"List the examples that come with the program, each with the command that opens it: the "
-                + "evolved worms of recordings/, the settings files of config/ (the defaults, an example experiment, "
+                + "evolved animals of recordings/, the settings files of config/ (the defaults, an example experiment, "
                 + "the study), the 2009 program's results of reference/; and name the folders new runs and creature cards "
                 + "go into."})
 public final class ExamplesCommand implements Callable<Integer> {
@@ -41,11 +41,11 @@ public final class ExamplesCommand implements Callable<Integer> {
         }
         Path folder = examples.get().toAbsolutePath();
         out.println("The examples of genetic-reanimation " + Version.current() + ", in " + folder + ":");
-        out.println("Evolved worms (recordings/), to replay in the window:");
-        List<Path> worms = children(folder.resolve("recordings"), worm -> Files.isRegularFile(worm.resolve("best.txt")));
-        int width = worms.stream().mapToInt(worm -> worm.getFileName().toString().length()).max().orElse(0);
-        for (Path worm : worms) {
-            out.printf("  %-" + width + "s %s replay %s%n", worm.getFileName(), program, word(worm.resolve("best.txt")));
+        out.println("Evolved animals (recordings/), to replay in the window:");
+        List<Path> recordings = children(folder.resolve("recordings"), saved -> Files.isRegularFile(saved.resolve("best.txt")));
+        int width = recordings.stream().mapToInt(saved -> saved.getFileName().toString().length()).max().orElse(0);
+        for (Path saved : recordings) {
+            out.printf("  %-" + width + "s %s replay %s%n", saved.getFileName(), program, word(saved.resolve("best.txt")));
         }
         out.println("Settings files (config/): every setting with its default, an example experiment, the study:");
         for (Path settings : children(folder.resolve("config"), file -> file.toString().endsWith(".properties"))) {

@@ -106,8 +106,9 @@ public final class SoakCommand implements Callable<Integer> {
             }
         }
         PrintWriter out = spec.commandLine().getOut();
-        out.printf(Locale.ROOT, "Soak: %d generations of %d worms, life span %d steps, seed %d%n",
-                defaults.generations(), defaults.ga().populationSize(), defaults.lifespan(), defaults.seed());
+        out.printf(Locale.ROOT, "Soak: %d generations of %d %s, life span %d steps, seed %d%n",
+                defaults.generations(), defaults.ga().populationSize(), defaults.blueprint().body().plural(),
+                defaults.lifespan(), defaults.seed());
         out.flush();
         Soak soak = new Soak(defaults, pieces, sampleEvery, threadCount);
         try {

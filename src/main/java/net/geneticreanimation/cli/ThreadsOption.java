@@ -6,7 +6,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 
 /**
- * {@code --threads}, for the commands that evaluate worms: how many threads do. Every core by
+ * {@code --threads}, for the commands that evaluate animals: how many threads do. Every core by
  * default; a command's default value provider may say otherwise (soak: one).
  */
 public final class ThreadsOption {

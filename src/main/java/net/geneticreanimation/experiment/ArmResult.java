@@ -22,7 +22,7 @@ public record ArmResult(Arm arm, List<RunResult> runs, int expected) {
         return runs.stream().mapToDouble(r -> r.best(number)).toArray();
     }
 
-    /** The share of finished runs in which at least one worm broke the simulation; NaN with none finished. */
+    /** The share of finished runs in which at least one animal broke the simulation; NaN with none finished. */
     public double failedShare() {
         return runs.isEmpty() ? Double.NaN : (double) runs.stream().filter(r -> r.failedWorms() > 0).count() / runs.size();
     }

@@ -8,7 +8,7 @@ import net.geneticreanimation.sim.Task;
 
 /**
  * The numbers and text of an experiment's report, from its finished runs: per arm the final
- * best fitness (median, interquartile range, min, max), the share of runs in which a worm broke
+ * best fitness (median, interquartile range, min, max), the share of runs in which an animal broke
  * the simulation, each arm against the first (Mann–Whitney U p-value, Holm-adjusted across the
  * arms, and the Vargha–Delaney A effect size), and the gaits of the final bests. Holds no
  * clock or path of this machine, so the same runs give the same bytes anywhere. Immutable.
@@ -121,9 +121,9 @@ public final class ExperimentReport {
         md.append("## Final best fitness\n\n");
         md.append("The best fitness of the last generation of each run, ").append(mixed ? "in each arm's task's unit"
                 + " (above)" : unit()).append(" (percentiles interpolate linearly, as "
-                + "R's default). \"Runs with a failed worm\": runs in which at least one worm broke the "
+                + "R's default). \"Runs with a failed animal\": runs in which at least one animal broke the "
                 + "simulation in any generation.\n\n");
-        md.append("| arm | median | IQR (25th-75th) | min | max | runs with a failed worm |\n"
+        md.append("| arm | median | IQR (25th-75th) | min | max | runs with a failed animal |\n"
                 + "| --- | --- | --- | --- | --- | --- |\n");
         for (ArmResult arm : arms) {
             double[] v = arm.finalBests();
@@ -154,7 +154,7 @@ public final class ExperimentReport {
             }
         }
         md.append("\n## Gaits of the final bests\n\n");
-        md.append("Each run's last best worm replayed and named by its motion (see docs/model.md).\n\n");
+        md.append("Each run's last best animal replayed and named by its motion (see docs/model.md).\n\n");
         md.append("| arm | ").append(String.join(" | ", gaits)).append(" |\n| ---");
         gaits.forEach(g -> md.append(" | ---"));
         md.append(" |\n");

@@ -6,7 +6,7 @@ import net.geneticreanimation.io.StatsFile;
 
 /**
  * A finished run of an experiment: its statistics per generation and the gait of its final
- * best worm. Immutable.
+ * best animal. Immutable.
  *
  * @param gait the gait of the last generation's best, replayed ({@code sim.Gait} names, or "failed")
  * @param body the body of the last generation's best: its own, when the run evolves bodies
@@ -33,7 +33,7 @@ public record RunResult(Experiment.Task task, List<StatsFile.Row> rows, String g
         return rows.get(rows.size() - 1).mean();
     }
 
-    /** How many worms failed (broke the simulation) over the whole run. */
+    /** How many animals failed (broke the simulation) over the whole run (the CSV's {@code failed_worms}). */
     public int failedWorms() {
         return rows.stream().mapToInt(StatsFile.Row::failed).sum();
     }

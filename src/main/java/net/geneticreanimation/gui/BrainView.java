@@ -12,7 +12,7 @@ import net.geneticreanimation.sim.BrainReading;
 import net.geneticreanimation.sim.ReplayFrame;
 
 /**
- * The replayed worm's brain beside the world, stepping with the replay: drawn by
+ * The replayed animal's brain beside the world, stepping with the replay: drawn by
  * {@link BrainPainter} from the frame shown and the replayed genome's weights, with its legend;
  * pointing at a node names its role ({@link NodeRoles}) and value. Confined to the Event
  * Dispatch Thread.

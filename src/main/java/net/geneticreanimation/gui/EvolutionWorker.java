@@ -54,7 +54,7 @@ final class EvolutionWorker implements RunControl {
     /**
      * @param run   a new or a resumed run (a resumed one first simulates its last generation again,
      *              here, off the Event Dispatch Thread)
-     * @param lives the life {@code run} simulates its worms with, if it keeps them; else null
+     * @param lives the life {@code run} simulates its animals with, if it keeps them; else null
      */
     EvolutionWorker(EvolutionRun run, RecordingLife lives, Listener listener) {
         this.run = run;

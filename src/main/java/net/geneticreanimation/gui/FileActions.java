@@ -210,7 +210,7 @@ final class FileActions {
     }
 
     /**
-     * The saved worm in {@code directory} if it holds one and no whole run: a {@code best.txt}
+     * The saved genome in {@code directory} if it holds one and no whole run: a {@code best.txt}
      * and no generation files, as each folder of {@code recordings/} does; else empty.
      */
     static Optional<Path> recordingIn(Path directory) {
@@ -224,7 +224,7 @@ final class FileActions {
 
     /**
      * Reads {@code directory} off the Event Dispatch Thread, then hands it to {@code then} there;
-     * a folder that holds a saved worm and no whole run opens that worm as Open genome does.
+     * a folder that holds a saved genome and no whole run opens that genome as Open genome does.
      */
     void readRun(Path directory, Consumer<RunHistory> then) {
         openRun.setEnabled(false);
@@ -237,7 +237,7 @@ final class FileActions {
                 Optional<Path> recording = recordingIn(directory);
                 if (recording.isPresent()) {
                     SavedGenome saved = SavedGenome.load(recording.get(), Optional.empty(), Optional.empty());
-                    next = () -> model.openGenome(Replayable.of(saved), directory + " holds a saved worm, not a whole"
+                    next = () -> model.openGenome(Replayable.of(saved), directory + " holds a saved genome, not a whole"
                             + " run: replaying " + saved.file() + " (settings: " + saved.settingsSource() + ").");
                 } else {
                     RunHistory history = RunHistory.read(directory);

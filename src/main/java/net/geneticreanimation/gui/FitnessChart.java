@@ -80,7 +80,7 @@ public final class FitnessChart {
         fitness.inUnit(unit);
     }
 
-    /** Removes every point, for a new run of {@code populationSize} worms per generation. */
+    /** Removes every point, for a new run of {@code populationSize} animals per generation. */
     public void clear(int populationSize) {
         fitness.clear(populationSize);
         select(-1);

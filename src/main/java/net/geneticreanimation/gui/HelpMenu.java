@@ -25,7 +25,7 @@ final class HelpMenu {
             + " crossover and mutation. The same seed gives the same run, bit for bit, on any number of threads.";
     /** The documentation's files, relative to the program's folder. */
     static final List<String> DOCS = List.of("README.md: what the program does, the commands",
-            "docs/gui.md: this window, its views, files and keys", "docs/model.md: the worm, brain, world and GA",
+            "docs/gui.md: this window, its views, files and keys", "docs/model.md: the animal, brain, world and GA",
             "docs/experiments.md: plot, experiments and their reports",
             "docs/results.md: what was measured: against the original, the gaits, the studies",
             "docs/reliability.md: what is guaranteed and how it is tested",

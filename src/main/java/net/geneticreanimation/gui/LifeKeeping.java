@@ -3,12 +3,12 @@ package net.geneticreanimation.gui;
 import net.geneticreanimation.evolution.Generation;
 
 /**
- * Whether the running evolution keeps its worms' lives for the window to replay: one pure
+ * Whether the running evolution keeps its animals' lives for the window to replay: one pure
  * decision ({@link #worthKeeping}), made again whenever what it depends on changes (this
  * listener of the model hears of it first). Keeping every generation costs evolution some of
  * its rate (measured in docs/history/performance.md), though at 1x a replay lasts as long as
  * dozens of generations take to evolve and shows only one of them; so lives are kept only when
- * they will soon be shown. A worm whose life was not kept (its generation came sooner or later
+ * they will soon be shown. An animal whose life was not kept (its generation came sooner or later
  * than foreseen) is simulated again for its replay, at the cost of one evaluation. Confined to
  * the Event Dispatch Thread.
  */

@@ -26,7 +26,7 @@ import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.render.WormIcon;
 
 /**
- * The viewer's window: settings and generations on the left, the replayed worm above the
+ * The viewer's window: settings and generations on the left, the replayed animal above the
  * fitness chart, a status line at the bottom, and menus whose shortcuts drive everything,
  * wherever the focus is. It builds the views over one {@link ViewerModel} and wires the
  * actions to the model's methods; the views draw from the model, and what the window does when

@@ -13,7 +13,7 @@ import net.geneticreanimation.sim.ReplayTrack;
 /**
  * What the world view replays, and why: the {@link Replayable} chosen (a generation's best of
  * the run shown, or a genome from a file), whether the newest generation is followed, whether
- * the pointer holds the list still, and, with the whole generation shown, the worms replayed
+ * the pointer holds the list still, and, with the whole generation shown, the animals replayed
  * beside it. A replay belongs to the run shown only if its {@link RunIdentity} is the shown
  * one's; when another run is shown, the replay of the one before goes at once.
  *
@@ -157,7 +157,7 @@ final class ReplaySelection implements RunSession.Follower {
         return replayable.generation() >= 0 && session.identity().equals(replayable.run());
     }
 
-    /** With the whole generation shown, the replays of its other worms; else none. */
+    /** With the whole generation shown, the replays of its other animals; else none. */
     private List<ReplayTrack> companionsOf(Replayable next) {
         if (!shown.contains(View.WHOLE_GENERATION) || !ofRunShown(next)) {
             return List.of();

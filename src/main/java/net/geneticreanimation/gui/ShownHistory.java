@@ -37,7 +37,7 @@ final class ShownHistory {
     }
 
     /**
-     * A life that keeps a generation's worms as they are evaluated, so the newest generation
+     * A life that keeps a generation's animals as they are evaluated, so the newest generation
      * replays without being simulated again; null if a generation of them would take too much
      * memory. It keeps them only when told ({@link #keepLives(boolean)}).
      */
@@ -50,7 +50,7 @@ final class ShownHistory {
         return keptLives;
     }
 
-    /** Whether the running evolution keeps its worms' lives from now on (see {@link LifeKeeping}). */
+    /** Whether the running evolution keeps its animals' lives from now on (see {@link LifeKeeping}). */
     void keepLives(boolean keep) {
         if (keptLives != null) {
             keptLives.keep(keep);

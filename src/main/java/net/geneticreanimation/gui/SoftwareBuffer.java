@@ -9,7 +9,7 @@ import javax.swing.JComponent;
 
 /**
  * Paints a view that changes every frame into an image in memory, then puts that image on the
- * screen in one piece. Drawn straight to the screen, each antialiased shape of a worm goes to
+ * screen in one piece. Drawn straight to the screen, each antialiased shape of an animal goes to
  * the X server as its own small mask, which made the window's drawing slow evolution badly
  * (docs/history/performance.md). Drawn here, the same picture costs the
  * shapes' rendering in this process and one image a frame. Keeps the image between frames, at

@@ -16,11 +16,11 @@ import net.geneticreanimation.base.Keyed;
  */
 public enum View implements Keyed {
     /** The brain at work beside the world. */
-    BRAIN("brain", "Brain", KeyEvent.VK_B, "The replayed worm's brain at work beside the world", Place.BESIDE_WORLD,
+    BRAIN("brain", "Brain", KeyEvent.VK_B, "The replayed animal's brain at work beside the world", Place.BESIDE_WORLD,
             (model, world) -> new BrainView(model, world::setHighlightedJoint)),
-    /** Every worm of the replayed generation at once, not its best alone. */
+    /** Every animal of the replayed generation at once, not its best alone. */
     WHOLE_GENERATION("generation", "Whole generation", KeyEvent.VK_W,
-            "Every worm of the replayed generation at once, the best on top and labelled"),
+            "Every animal of the replayed generation at once, the best on top and labelled"),
     /** The replayed generation at a glance: its fitness histogram, a thumbnail and a table row per individual. */
     POPULATION("population", "Population", KeyEvent.VK_P,
             "The replayed generation at a glance: its fitness histogram and every individual, fittest first, as a"

@@ -17,10 +17,10 @@ import net.geneticreanimation.sim.ReplayFrame;
 
 /**
  * The world on screen: the current {@link ReplayFrame}, drawn by {@link WorldPainter}, with
- * the other worms of its generation when those are shown. The view follows the worm at any
+ * the other animals of its generation when those are shown. The view follows the animal at any
  * zoom: the mouse wheel or Ctrl+= and Ctrl+- zoom in and out, Ctrl+0 goes back to the
- * original's 250 px of height. Dragging with the mouse moves the view away from the worm (it
- * then keeps that offset as the worm moves); F follows the worm again. Confined to the Event
+ * original's 250 px of height. Dragging with the mouse moves the view away from the animal (it
+ * then keeps that offset as the animal moves); F follows the animal again. Confined to the Event
  * Dispatch Thread.
  */
 final class WorldView extends JComponent {
@@ -28,14 +28,14 @@ final class WorldView extends JComponent {
     static final double MIN_ZOOM = 0.5;
     static final double MAX_ZOOM = 2.5;
     private static final double WHEEL_STEP = 1.15;
-    /** What a newcomer sees first: how to get a worm onto this empty stage. */
-    static final List<String> START_HINT = List.of("Press F5 to evolve worms with the settings on the left, Ctrl+R to",
+    /** What a newcomer sees first: how to get an animal onto this empty stage. */
+    static final List<String> START_HINT = List.of("Press F5 to evolve animals with the settings on the left, Ctrl+R to",
             "open a run folder, or Ctrl+O to replay a saved genome (try recordings/tumbler/best.txt).");
     /** While the first generation of a run is evaluated, nothing can be replayed yet. */
-    static final List<String> EVOLVING_HINT = List.of("Evolving the first generation: its best worm appears here as soon",
-            "as every worm of it is evaluated.");
+    static final List<String> EVOLVING_HINT = List.of("Evolving the first generation: its best animal appears here as soon",
+            "as every animal of it is evaluated.");
     /** While a run another process writes has no generation yet. */
-    static final List<String> WATCHING_HINT = List.of("Watching the run: its best worm appears here as soon as",
+    static final List<String> WATCHING_HINT = List.of("Watching the run: its best animal appears here as soon as",
             "its first generation is written.");
     private List<String> hint = START_HINT;
     private final Supplier<List<ReplayFrame>> others;
@@ -43,11 +43,11 @@ final class WorldView extends JComponent {
     private double zoom = 1;
     private ReplayFrame frame;
     private final SoftwareBuffer buffer = new SoftwareBuffer();
-    /** How far the user dragged the view from where it follows the worm, in original pixels. */
+    /** How far the user dragged the view from where it follows the animal, in original pixels. */
     private double panXPx;
     private double panYPx;
     private java.awt.Point dragFrom;
-    /** The worm's joint ringed (the one the brain node under the pointer drives), or -1. */
+    /** The animal's joint ringed (the one the brain node under the pointer drives), or -1. */
     private int highlightedJoint = -1;
 
     /** Whether debug drawing is shown, and the track whose tracked part's path it draws. */
@@ -156,7 +156,7 @@ final class WorldView extends JComponent {
         return frame;
     }
 
-    /** Zooms in ({@code factor} above 1) or out, within the limits, keeping the worm in view. */
+    /** Zooms in ({@code factor} above 1) or out, within the limits, keeping the animal in view. */
     void zoomBy(double factor) {
         setZoom(zoom * factor);
     }
@@ -188,14 +188,14 @@ final class WorldView extends JComponent {
         return hint;
     }
 
-    /** Moves the view by {@code dxPx}, {@code dyPx} original pixels away from where it follows the worm. */
+    /** Moves the view by {@code dxPx}, {@code dyPx} original pixels away from where it follows the animal. */
     void pan(double dxPx, double dyPx) {
         panXPx += dxPx;
         panYPx += dyPx;
         repaint();
     }
 
-    /** Rings joint {@code joint} of the worm (0: between its first two segments), or none with -1. */
+    /** Rings joint {@code joint} of the animal (0: its first joint), or none with -1. */
     void setHighlightedJoint(int joint) {
         if (joint != highlightedJoint) {
             highlightedJoint = joint;
@@ -207,14 +207,14 @@ final class WorldView extends JComponent {
         return highlightedJoint;
     }
 
-    /** Follows the worm again, undoing any drag. */
+    /** Follows the animal again, undoing any drag. */
     void follow() {
         panXPx = 0;
         panYPx = 0;
         repaint();
     }
 
-    /** Whether the view was dragged away from the worm. */
+    /** Whether the view was dragged away from the animal. */
     boolean panned() {
         return panXPx != 0 || panYPx != 0;
     }

@@ -287,7 +287,7 @@ public final class PopulationFile {
                         + "false)" : "need " + bodyGenes + " (" + settings + ")"));
             }
             if (genotype != genomeLength) {
-                throw error("genotype size " + genotype + " does not fit the worm, which needs "
+                throw error("genotype size " + genotype + " does not fit the animal's brain, which needs "
                         + genomeLength + " weights" + (settings.isEmpty() ? "" : " (" + settings + ")"));
             }
             List<Entry> entries = new ArrayList<>(population);

@@ -40,10 +40,10 @@ public final class StatsFile {
     /**
      * One generation's line. Immutable.
      *
-     * @param min    lowest fitness of the worms whose simulation completed ({@link Score#FAILED_FITNESS} if none did)
+     * @param min    lowest fitness of the animals whose simulation completed ({@link Score#FAILED_FITNESS} if none did)
      * @param mean   their mean fitness (likewise)
      * @param max    their highest fitness (likewise)
-     * @param failed how many worms of the generation failed
+     * @param failed how many animals of the generation failed
      */
     public record Row(int generation, double min, double mean, double max, int failed, double coverage,
                       double qdScore) {
@@ -91,9 +91,9 @@ public final class StatsFile {
         }
 
         /**
-         * Whether any worm of the generation completed its life span, so that min, mean and max are
-         * fitnesses. When every worm failed they are {@link Score#FAILED_FITNESS}, which no completed
-         * worm can score.
+         * Whether any animal of the generation completed its life span, so that min, mean and max are
+         * fitnesses. When every animal failed they are {@link Score#FAILED_FITNESS}, which no completed
+         * animal can score.
          */
         public boolean anyCompleted() {
             return max != Score.FAILED_FITNESS;
@@ -200,7 +200,7 @@ public final class StatsFile {
                 if (fitness != Score.FAILED_FITNESS && !(Math.abs(fitness) <= maxFitness)) {
                     throw new InputFileException(file, first + g + 2, "records fitness " + fitness + ", which no life of"
                             + " this run can score (at most " + maxFitness + " px either way, or "
-                            + Score.FAILED_FITNESS + " when every worm failed)");
+                            + Score.FAILED_FITNESS + " when every animal failed)");
                 }
             }
             rows.add(row);

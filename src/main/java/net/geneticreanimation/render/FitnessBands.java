@@ -6,7 +6,7 @@ import net.geneticreanimation.evolution.Individual;
 
 /**
  * How a generation's fitness is spread: its 10th, 25th, 50th (median), 75th and 90th
- * percentiles over the worms whose simulation completed, each interpolated linearly between
+ * percentiles over the animals whose simulation completed, each interpolated linearly between
  * the two nearest ranks (as R's default, type 7, does). Immutable.
  */
 public record FitnessBands(double p10, double p25, double p50, double p75, double p90) {

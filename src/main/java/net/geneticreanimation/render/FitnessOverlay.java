@@ -15,7 +15,7 @@ import org.jfree.data.xy.XYSeriesCollection;
 /**
  * Several runs' fitness on one chart: each run in its own colour, its maximum as a solid line,
  * its mean dashed and its minimum dotted. Failed counts are left out (one chart of bars per run
- * would hide the lines; {@link FitnessPlot} shows them). Generations in which every worm failed
+ * would hide the lines; {@link FitnessPlot} shows them). Generations in which every animal failed
  * are gaps. Not thread-safe.
  */
 public final class FitnessOverlay {

@@ -22,9 +22,9 @@ import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
 
 /**
- * One run's fitness chart: maximum, mean and minimum fitness per generation (over the worms
- * whose simulation completed) as lines with markers, and the number of failed worms as bars on
- * a second axis. A generation in which every worm failed has a bar but no fitness points. The
+ * One run's fitness chart: maximum, mean and minimum fitness per generation (over the animals
+ * whose simulation completed) as lines with markers, and the number of failed animals as bars on
+ * a second axis. A generation in which every animal failed has a bar but no fitness points. The
  * window shows it live; {@code plot} draws it from a run's {@code stats.csv}; both through this
  * class, so they look the same.
  *
@@ -36,7 +36,7 @@ public final class FitnessPlot {
     private final XYSeries mean = new XYSeries("mean", true, false);
     private final XYSeries min = new XYSeries("min", true, false);
     private final XYSeries failed = new XYSeries("failed", true, false);
-    /** The middle 80 and 50 per cent of each generation's fitness, where the worms are known. */
+    /** The middle 80 and 50 per cent of each generation's fitness, where the animals are known. */
     private final org.jfree.data.xy.YIntervalSeries outer = new org.jfree.data.xy.YIntervalSeries("10-90 %", true, false);
     private final org.jfree.data.xy.YIntervalSeries inner = new org.jfree.data.xy.YIntervalSeries("25-75 %, median",
             true, false);
@@ -49,7 +49,7 @@ public final class FitnessPlot {
     static final int MARKERS_UP_TO = 100;
     private int mostFailed;
 
-    /** An empty chart for runs of {@code populationSize} worms per generation, titled {@code title} (null: none). */
+    /** An empty chart for runs of {@code populationSize} animals per generation, titled {@code title} (null: none). */
     public FitnessPlot(String title, int populationSize) {
         XYSeriesCollection fitness = new XYSeriesCollection();
         fitness.addSeries(max);
@@ -127,7 +127,7 @@ public final class FitnessPlot {
         double last = failed.getItemCount() == 0 ? x : Math.max(failed.getMaxX(), x);
         generationAxis.setRange(first - 0.5, Math.max(last, first + 1) + 0.5);
         boolean anyCompleted = row.anyCompleted();
-        // No point (a gap in the line) when every worm failed: FAILED_FITNESS is not a fitness.
+        // No point (a gap in the line) when every animal failed: FAILED_FITNESS is not a fitness.
         max.addOrUpdate(x, anyCompleted ? (Double) row.max() : null);
         mean.addOrUpdate(x, anyCompleted ? (Double) row.mean() : null);
         min.addOrUpdate(x, anyCompleted ? (Double) row.min() : null);
@@ -180,7 +180,7 @@ public final class FitnessPlot {
         failedAxis.setTickUnit(new NumberTickUnit(Math.max(1, mostFailed / 2)));
     }
 
-    /** Removes every point, for a new run of {@code populationSize} worms per generation. */
+    /** Removes every point, for a new run of {@code populationSize} animals per generation. */
     public void clear(int populationSize) {
         mostFailed = 0;
         showFailedAxis();
@@ -206,7 +206,7 @@ public final class FitnessPlot {
 
     /**
      * What the chart shows of generation {@code number}, for a tooltip: "generation 7: max
-     * 192.88, mean 120.31, min 40.12 px", with the failed worms if any; empty if it is not on
+     * 192.88, mean 120.31, min 40.12 px", with the failed animals if any; empty if it is not on
      * the chart.
      */
     public Optional<String> describe(int number) {
@@ -216,7 +216,7 @@ public final class FitnessPlot {
         }
         Number top = max.getY(index);
         if (top == null) {
-            return Optional.of("generation " + number + ": every worm failed");
+            return Optional.of("generation " + number + ": every animal failed");
         }
         String text = String.format(Locale.ROOT, "generation %d: max %.2f, mean %.2f, min %.2f px", number,
                 top.doubleValue(), mean.getY(index).doubleValue(), min.getY(index).doubleValue());

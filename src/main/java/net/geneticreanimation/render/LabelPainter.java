@@ -36,7 +36,7 @@ final class LabelPainter {
     private LabelPainter() {
     }
 
-    /** A worm's fitness so far, as its label says it. */
+    /** An animal's fitness so far, as its label says it. */
     static String label(ReplayFrame frame) {
         return frame.failed() ? "broke" : Long.toString(Math.round(frame.fitness()));
     }

@@ -27,12 +27,12 @@ public final class ReplayGif {
      * What a GIF shows, and how large. Immutable.
      *
      * @param scale  image pixels per original pixel: 1 (480 x 160), 2 (960 x 320) or 3 (1440 x 480)
-     * @param others the rest of the generation, drawn translucent beside the worm; empty for the worm alone
+     * @param others the rest of the generation, drawn translucent beside the animal; empty for the animal alone
      * @param brain  the roles of the brain's nodes, to draw it beside the world; null for no brain
      * @param debug  whether to draw {@link DebugOverlay} over the world
      */
     public record Options(int scale, java.util.List<ReplayTrack> others, NodeRoles brain, boolean debug) {
-        /** The worm alone at the original's size. */
+        /** The animal alone at the original's size. */
         public static final Options ORIGINAL = new Options(1, java.util.List.of(), null);
 
         public Options {
@@ -75,7 +75,7 @@ public final class ReplayGif {
     public static final int MIN_BRAIN_PX = 240;
     /** A GIF's brain is not pointed at: its header says no more than what it is. */
     static final String BRAIN_HEADER = "brain";
-    /** The GIF shows 160 px of the world's height at full size: the worm as large as in the original window. */
+    /** The GIF shows 160 px of the world's height at full size: the animal as large as the worm in the original window. */
     static final double VIEW_HEIGHT_PX = HEIGHT;
 
     private ReplayGif() {
@@ -92,7 +92,7 @@ public final class ReplayGif {
     }
 
     /**
-     * As {@link #write(ReplayTrack, Path)}, as {@code options} say; the other worms are simulated
+     * As {@link #write(ReplayTrack, Path)}, as {@code options} say; the other animals are simulated
      * too unless complete (so none may be simulating on another thread either).
      */
     public static int write(ReplayTrack track, Options options, Path file) throws IOException, InterruptedException {

@@ -35,28 +35,29 @@ public final class WorldPainter {
     public static final Color BACKGROUND = Palette.BACKGROUND;
     public static final Color GROUND_OUTLINE = new Color(139, 120, 103);
     public static final Color GROUND_FILL = new Color(50, 40, 40);
+    /** Any animal's outline and fill: the original worm's colours. */
     public static final Color WORM_OUTLINE = new Color(120, 219, 80);
     public static final Color WORM_FILL = new Color(40, 50, 40);
-    /** The joints, lighter than the segments' outline so they read as separate parts. */
+    /** The joints, lighter than the parts' outline so they read as separate parts. */
     public static final Color JOINT = new Color(200, 240, 170);
     static final double JOINT_RADIUS_PX = 3;
     /** The best of a whole generation, among the others. */
     public static final Color HIGHLIGHT = new Color(250, 230, 120);
     static final Color OTHERS_LABEL = new Color(170, 190, 160);
-    /** How opaque the other worms of a whole generation are drawn. */
+    /** How opaque the other animals of a whole generation are drawn. */
     public static final float OTHERS_ALPHA = 0.35f;
     /** Each other animal's outline, opaque over the translucent crowd, so each body can be told apart. */
     public static final Color OTHERS_EDGE = new Color(128, 138, 160);
-    /** How many of a generation's other worms are labelled with their fitness: the fittest, where there is room. */
+    /** How many of a generation's other animals are labelled with their fitness: the fittest, where there is room. */
     public static final int LABELLED_OTHERS = 5;
     /** A relaxed muscle (at its longest). */
     public static final Color MUSCLE_RELAXED = new Color(230, 200, 180);
     /** A fully contracted muscle. */
     public static final Color MUSCLE_CONTRACTED = new Color(235, 70, 60);
-    /** The bristles under a segment touching the ground. */
+    /** The bristles under a part touching the ground. */
     public static final Color BRISTLE = new Color(255, 160, 40);
 
-    /** A segment touching the ground, where contact is shown: a lighter fill in the worm's green. */
+    /** A part touching the ground, where contact is shown: a lighter fill in the animal's green. */
     public static final Color CONTACT_FILL = new Color(90, 150, 60);
     public static final Color TEXT = new Color(220, 222, 230);
     /**
@@ -89,7 +90,7 @@ public final class WorldPainter {
 
     /**
      * A painter showing {@code viewHeightPx} original pixels of height, the bottom
-     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the worm larger. Ground
+     * {@value #GROUND_SHOWN_PX} of them ground; a smaller height shows the animal larger. Ground
      * contact is not shown, so that pictures keep the original's colours (and GIFs their palette).
      */
     public WorldPainter(double viewHeightPx) {
@@ -98,7 +99,7 @@ public final class WorldPainter {
 
     /**
      * A painter showing {@code viewHeightPx} original pixels of height; with {@code showContact},
-     * a segment touching the ground is filled with {@link #CONTACT_FILL}.
+     * a part touching the ground is filled with {@link #CONTACT_FILL}.
      */
     public WorldPainter(double viewHeightPx, boolean showContact) {
         if (!(viewHeightPx > GROUND_SHOWN_PX + HEADROOM_PX) || !Double.isFinite(viewHeightPx)) {
@@ -121,9 +122,9 @@ public final class WorldPainter {
 
     /**
      * Paints {@code frame} as {@link #paint(Graphics2D, int, int, ReplayFrame)} does, with the
-     * worms of {@code others} (say, the rest of its generation, each simulated in a world of
+     * animals of {@code others} (say, the rest of its generation, each simulated in a world of
      * its own) drawn translucent behind it, each labelled with its fitness so far; the view
-     * follows {@code frame}'s worm, which is drawn opaque and labelled in the highlight colour.
+     * follows {@code frame}'s animal, which is drawn opaque and labelled in the highlight colour.
      */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others) {
         paint(g, width, height, frame, others, 0, 0);
@@ -131,7 +132,7 @@ public final class WorldPainter {
 
     /**
      * Paints as {@link #paint(Graphics2D, int, int, ReplayFrame, List)} does, with the view moved
-     * {@code panXPx} original pixels right and {@code panYPx} down from where it follows the worm
+     * {@code panXPx} original pixels right and {@code panYPx} down from where it follows the animal
      * (the window's view, dragged by the user).
      */
     public void paint(Graphics2D g, int width, int height, ReplayFrame frame, List<ReplayFrame> others,
@@ -207,8 +208,8 @@ public final class WorldPainter {
     }
 
     /**
-     * Which of a generation's other worms are labelled: the fittest few ({@link #LABELLED_OTHERS}),
-     * one per group of identical worms (clones of one genome move alike, so they lie exactly on
+     * Which of a generation's other animals are labelled: the fittest few ({@link #LABELLED_OTHERS}),
+     * one per group of identical animals (clones of one genome move alike, so they lie exactly on
      * each other), and how many lie hidden under the best. Immutable.
      *
      * @param labelled     indices into the others, fittest first

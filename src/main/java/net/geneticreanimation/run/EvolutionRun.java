@@ -52,7 +52,7 @@ public final class EvolutionRun {
     }
 
     /**
-     * A run whose worms are simulated by {@code life}, which must be the start's config's life (it
+     * A run whose animals are simulated by {@code life}, which must be the start's config's life (it
      * may keep what it sees, as the window does to show the newest generation).
      */
     public EvolutionRun(RunStart start, int threads, Life life) {
@@ -83,11 +83,11 @@ public final class EvolutionRun {
 
     /** Hears of a run's progress. */
     public interface Observer {
-        /** Generation {@code number} starts; {@code evaluations} worms are to be simulated. */
+        /** Generation {@code number} starts; {@code evaluations} animals are to be simulated. */
         default void generationStarted(int number, int evaluations) {
         }
 
-        /** {@code done} worms of the current generation are evaluated; called from worker threads. */
+        /** {@code done} animals of the current generation are evaluated; called from worker threads. */
         default void evaluated(int done) {
         }
 

@@ -148,7 +148,7 @@ class BadInputTest {
         Files.writeString(population, text);
         // Three segments, height and contact: 2 + 3 inputs against 2 joints, one free node: 6 nodes.
         assertOneLineError(evolve("--from", population.toString(), "--segments", "3", "--inputs", "height,contact"), 2,
-                population + ":5: genotype size 25 does not fit the worm, which needs 36 weights "
+                population + ":5: genotype size 25 does not fit the animal's brain, which needs 36 weights "
                         + "(segments=3, inputs=height,contact, free-nodes=1: 6 nodes)");
     }
 

@@ -40,7 +40,7 @@ class HostileInputCommandTest {
     void evolveFromAPopulationOfAnotherCreature() throws Exception {
         Path file = Files.writeString(temp.resolve("other.txt"), PopulationFile.HEADER + "2\n16\n");
         assertRefused(GeneticReanimation.run("evolve", "--from", file.toString()),
-                file + ":5: genotype size 16 does not fit the worm, which needs 25 weights");
+                file + ":5: genotype size 16 does not fit the animal's brain, which needs 25 weights");
     }
 
     @Test

@@ -87,7 +87,7 @@ class FitnessChartTest {
 
         assertThat(panel.getToolTipText(pointerAt(panel, chart, 117)))
                 .isEqualTo("generation 117: max 117.50, mean 117.25, min 117.00 px, 1 failed");
-        assertThat(panel.getToolTipText(pointerAt(panel, chart, 200))).isEqualTo("generation 200: every worm failed");
+        assertThat(panel.getToolTipText(pointerAt(panel, chart, 200))).isEqualTo("generation 200: every animal failed");
         assertThat(panel.getToolTipText(pointerAt(panel, chart, 299))).startsWith("generation 299: ");
         assertThat(panel.getToolTipText(new MouseEvent(panel, MouseEvent.MOUSE_MOVED, 0, 0, 1, 150, 0, false)))
                 .as("left of generation 0").isNull();

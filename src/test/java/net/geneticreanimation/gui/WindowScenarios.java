@@ -495,14 +495,14 @@ final class WindowScenarios {
         check(fields.equals(saved.config()), "the settings are the genome's: " + fields + " against " + saved.config());
         check(!saved.config().equals(RunHistory.read(run).config()), "(the genome's settings differ from the run's)");
 
-        // A folder of recordings/ holds a saved worm, not a whole run: Open run replays that worm.
+        // A folder of recordings/ holds a saved genome, not a whole run: Open run replays it.
         RunHistory again = RunHistory.read(run);
         SwingUtilities.invokeAndWait(() -> model.open(again));
         await("the run is shown again", () -> onEdt(() -> !model.generations().isEmpty()));
         SwingUtilities.invokeAndWait(() -> window.files().readRun(genome.getParent(), model::open));
         await("Open run on a recording replays its worm", () -> onEdt(() -> model.generations().isEmpty()
                 && saved.caption().equals(worldCaption())));
-        check(onEdt(() -> model.status().contains("holds a saved worm, not a whole run")), "the status says why: "
+        check(onEdt(() -> model.status().contains("holds a saved genome, not a whole run")), "the status says why: "
                 + onEdt(model::status));
     }
 

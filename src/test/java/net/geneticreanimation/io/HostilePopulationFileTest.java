@@ -65,7 +65,7 @@ class HostilePopulationFileTest {
                 Arguments.of("genotype not a square", HEADER + "1\n24\n", 5,
                         "genotype size 24 is not a square N x N"),
                 Arguments.of("genotype of another creature", HEADER + "1\n16\n", 5,
-                        "genotype size 16 does not fit the worm, which needs 25 weights"),
+                        "genotype size 16 does not fit the animal's brain, which needs 25 weights"),
                 Arguments.of("absurd genotype", HEADER + "1\n100000000\n", 5, "genotype size 100000000 is outside 1..10000"),
                 Arguments.of("weight Infinity", file("1", withWeight("Infinity")), 6,
                         "weight 1 is not a finite decimal number: 'Infinity'"),

@@ -128,7 +128,7 @@ class PopulationFileTest {
 
     @Test
     void rejectsAGenotypeThatDoesNotFitTheWorm() throws Exception {
-        assertRejected(PopulationFile.HEADER + "1\n16\n", ":5: genotype size 16 does not fit the worm, which needs 25 weights");
+        assertRejected(PopulationFile.HEADER + "1\n16\n", ":5: genotype size 16 does not fit the animal's brain, which needs 25 weights");
     }
 
     @Test

@@ -264,7 +264,7 @@ public final class EditorWindow extends JFrame {
         } else {
             BodyDefinition body = draft.body().orElseThrow();
             problem.setForeground(new Color(0x1E6B2E));
-            problem.setText(String.format(Locale.ROOT, "A body: %d parts, %d joints, %.2f segments of mass; tracked: %s",
+            problem.setText(String.format(Locale.ROOT, "A body: %d parts, %d joints, %.2f worm segments of mass; tracked: %s",
                     body.partCount(), body.jointCount(), body.mass(), body.part(body.tracked()).name()));
         }
         boolean valid = found.isEmpty();
