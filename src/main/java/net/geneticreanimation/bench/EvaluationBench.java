@@ -198,7 +198,7 @@ public final class EvaluationBench {
         return parallel.evaluate(genomes, Evaluator.Progress.NONE);
     }
 
-    /** Bytes allocated to build one fresh world with its worm, before any step. */
+    /** Bytes allocated to build one fresh world with its animal, before any step. */
     private static double bytesPerWorld(List<Genome> genomes, PhysicsSettings physics, Blueprint blueprint) {
         List<Trial> built = new ArrayList<>(genomes.size());
         long bytes = MemoryCounters.allocatedByThisThread();

@@ -31,7 +31,7 @@ public final class GenerationBench {
     }
 
     /**
-     * Time per generation, ms, and how many worms each generation evaluated.
+     * Time per generation, ms, and how many animals each generation evaluated.
      *
      * @param milliseconds       whole generations: breeding, evaluating and writing the files
      * @param recordMilliseconds from the last evaluation's end to the generation's files being
@@ -39,14 +39,14 @@ public final class GenerationBench {
      */
     public record Figures(int population, int lifespan, int threads, int evaluationsPerGeneration,
                           Spread milliseconds, Spread recordMilliseconds) {
-        /** Milliseconds per evaluated worm, the figure that stays flat when cost grows linearly. */
+        /** Milliseconds per evaluated animal, the figure that stays flat when cost grows linearly. */
         public Spread millisecondsPerEvaluation() {
             return milliseconds.dividedBy(evaluationsPerGeneration);
         }
     }
 
     /**
-     * Times {@code repetitions} generations of {@code population} worms living {@code lifespan}
+     * Times {@code repetitions} generations of {@code population} animals living {@code lifespan}
      * steps, evaluated on {@code threads} threads.
      */
     public Figures run(int population, int lifespan, int repetitions, int threads)

@@ -27,7 +27,7 @@ public final class OpenLoopReplay {
     }
 
     private final Arena arena;
-    private final Animal worm;
+    private final Animal animal;
     private final RestAngleRecording recording;
     private int steps;
 
@@ -43,7 +43,7 @@ public final class OpenLoopReplay {
         // Built by a Trial, brain and all, though only the animal is driven: so the floor's set-up
         // allocates what an evaluation's does, and the two differ by per-step work alone.
         new Trial(recording.genome(), arena, blueprint);
-        this.worm = arena.animal();
+        this.animal = arena.animal();
     }
 
     /**
@@ -64,14 +64,14 @@ public final class OpenLoopReplay {
                                             int lifespan) {
         Arena arena = new Arena(settings);
         Trial trial = new Trial(genome, arena, blueprint);
-        Animal worm = arena.animal();
-        int outputs = worm.outputs();
+        Animal animal = arena.animal();
+        int outputs = animal.outputs();
         double[] commands = new double[lifespan * outputs];
         long contacts = 0;
         while (trial.steps() < lifespan && trial.advance(1) == 1) {
             int offset = (trial.steps() - 1) * outputs;
             for (int output = 0; output < outputs; output++) {
-                commands[offset + output] = worm.command(output);
+                commands[offset + output] = animal.command(output);
             }
             contacts += touchingContacts(arena);
         }
@@ -101,7 +101,7 @@ public final class OpenLoopReplay {
             int outputs = recording.outputs();
             int offset = steps * outputs;
             for (int output = 0; output < outputs; output++) {
-                worm.holdCommand(output, recording.restAngle(offset + output));
+                animal.holdCommand(output, recording.restAngle(offset + output));
             }
             steps++;
             taken++;
@@ -119,9 +119,9 @@ public final class OpenLoopReplay {
         return steps == recording.steps();
     }
 
-    /** Where every segment is now. */
+    /** Where every part is now. */
     public Pose pose() {
-        return worm.pose();
+        return animal.pose();
     }
 
     /** The score the recorded trial ended with. */

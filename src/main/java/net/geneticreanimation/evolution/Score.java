@@ -4,7 +4,7 @@ package net.geneticreanimation.evolution;
  * The outcome of one evaluation: a finite fitness, and whether the simulation broke.
  *
  * <p>A broken simulation (non-finite state, or a body beyond the sane bound) is never dropped:
- * it scores {@link #FAILED_FITNESS}, which is far below anything a working worm can reach, so
+ * it scores {@link #FAILED_FITNESS}, which is far below anything a working animal can reach, so
  * selection never prefers it and a saved file keeps the fact that it failed. Immutable.
  *
  * @param fitness finite fitness; {@link #FAILED_FITNESS} exactly when failed
@@ -13,7 +13,7 @@ package net.geneticreanimation.evolution;
 public record Score(double fitness, boolean failed) {
     /**
      * The fitness of a failed creature. The simulation stops a creature that goes beyond
-     * 10^5 original pixels from the origin, so no working worm scores below -2·10^5.
+     * 10^5 original pixels from the origin, so no working animal scores below -2·10^5.
      */
     public static final double FAILED_FITNESS = -1.0e9;
 
@@ -26,7 +26,7 @@ public record Score(double fitness, boolean failed) {
         }
     }
 
-    /** The score of a worm that completed its life span. */
+    /** The score of an animal that completed its life span. */
     public static Score of(double fitness) {
         return new Score(fitness, false);
     }

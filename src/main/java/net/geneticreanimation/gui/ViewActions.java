@@ -15,7 +15,7 @@ final class ViewActions {
 
     /** F: follow the animal again, named after the body replayed ("Follow the worm", "Follow the animal"). */
     static Action follow(ViewerModel model, WorldView world) {
-        Action action = Shortcuts.unlessTyping("Follow the worm", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
+        Action action = Shortcuts.unlessTyping("Follow the animal", KeyStroke.getKeyStroke(KeyEvent.VK_F, 0),
                 e -> world.follow());
         model.addListener(new ModelListener() {
             @Override

@@ -113,8 +113,8 @@ final class GifPalette {
         Color background = WorldPainter.BACKGROUND;
         Color groundFill = WorldPainter.GROUND_FILL;
         Color groundLine = WorldPainter.GROUND_OUTLINE;
-        Color wormFill = WorldPainter.WORM_FILL;
-        Color wormLine = WorldPainter.WORM_OUTLINE;
+        Color bodyFill = WorldPainter.WORM_FILL;
+        Color bodyLine = WorldPainter.WORM_OUTLINE;
         Color text = WorldPainter.TEXT;
         Color joint = WorldPainter.JOINT;
         Color scaleOnGround = over(WorldPainter.SCALE, groundFill);
@@ -122,11 +122,11 @@ final class GifPalette {
         Color relaxed = WorldPainter.MUSCLE_RELAXED;
         Color contracted = WorldPainter.MUSCLE_CONTRACTED;
         Color bristle = WorldPainter.BRISTLE;
-        return new Color[] {background, wormLine, background, wormFill, wormFill, wormLine, background, text,
+        return new Color[] {background, bodyLine, background, bodyFill, bodyFill, bodyLine, background, text,
                         groundFill, groundLine, background, groundLine, groundFill, scaleOnGround,
-                        background, scaleOnSky, groundFill, wormLine, groundLine, wormLine, groundFill, wormFill,
-                        groundLine, wormFill, groundFill, text, wormFill, text,
-                        joint, wormFill, joint, background, joint, groundFill, joint, wormLine,
+                        background, scaleOnSky, groundFill, bodyLine, groundLine, bodyLine, groundFill, bodyFill,
+                        groundLine, bodyFill, groundFill, text, bodyFill, text,
+                        joint, bodyFill, joint, background, joint, groundFill, joint, bodyLine,
                         // The muscles' range of contraction, and the bristles on the sky and the ground.
                         relaxed, contracted, bristle, background, bristle, groundFill};
     }
