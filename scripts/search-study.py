@@ -1,9 +1,10 @@
 # The search study's tables (docs/results.md, config/search.properties): S1 the final best per arm
 # against the baseline arm (Mann-Whitney U, Holm, Vargha-Delaney A), S2 evaluations to 116 px,
-# S3 distinct gaits among each run's five fittest of its last generation, S4 MAP-Elites' coverage
-# and QD-score at the end.
+# S3 distinct gaits among each run's five fittest of its last generation (of a MAP-Elites run: the
+# five fittest elites of its final archive, and the gaits among all its elites), S4 MAP-Elites'
+# coverage and QD-score at the end.
 # Usage: python3 scripts/search-study.py JAR DIR BASELINE-ARM ARM [ARM ...] [--seeds A-B]
-#        (needs Python 3 with scipy; the gaits come from `replay --headless --all --csv`)
+#        (needs Python 3 with scipy; the gaits come from `replay --headless --all --check --csv`)
 import csv, os, subprocess, sys, statistics as st, tempfile
 from scipy.stats import mannwhitneyu
 from studystats import holm, iqr, vargha_delaney_a as A
@@ -46,18 +47,22 @@ def last_generation_file(folder):
     return os.path.join(folder, f'generation-{g}.txt')
 
 
-def distinct_gaits(path):
+def gaits(path):
+    """The gaits of the file's five fittest by recorded fitness, and of all its lives (None if not replayed)."""
     with tempfile.NamedTemporaryFile(suffix='.csv', delete=False) as tmp:
         csv_path = tmp.name
     os.remove(csv_path)
-    done = subprocess.run(['java', '-jar', jar, 'replay', path, '--headless', '--all', '--csv', csv_path],
-                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    if done.returncode != 0:  # a program that cannot replay this archive: no gaits
-        return None
+    done = subprocess.run(['java', '-jar', jar, 'replay', path, '--headless', '--all', '--check', '--csv', csv_path],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if done.returncode == 1:
+        print(f'{path}: not replayed exactly: {done.stdout.strip().splitlines()[-1]}', file=sys.stderr)
+    if not os.path.exists(csv_path):  # a program that cannot replay this file: no gaits
+        print(f'{path}: {done.stderr.strip()}', file=sys.stderr)
+        return None, None
     individuals = rows(csv_path)
     os.remove(csv_path)
     fittest = sorted(individuals, key=lambda r: -float(r['recorded_fitness']))[:5]
-    return len({r['gait'] for r in fittest})
+    return [r['gait'] for r in fittest], [r['gait'] for r in individuals]
 
 
 def measure(arm):
@@ -69,8 +74,11 @@ def measure(arm):
         best = max(float(r['max']) for r in stats)
         reach = next((int(r['generation']) for r in stats if float(r['max']) >= TARGET_PX), None)
         last = stats[-1]
+        last_file = last_generation_file(folder)
+        top, every = gaits(last_file)
         result[s] = dict(best=best, evals=None if reach is None else (reach + 1) * n,
-                         gaits=distinct_gaits(last_generation_file(folder)),
+                         gaits=None if top is None else len(set(top)),
+                         archive=os.path.basename(last_file).startswith('archive-'), every=every,
                          coverage=last.get('coverage'), qd=last.get('qd_score'))
     return result
 
@@ -96,3 +104,16 @@ for arm in arms[1:]:
 adjusted = holm({arm: p for arm, p, a in tests})
 for arm, p, a in tests:
     print(f"S1 {arm} vs {arms[0]}: U-test p={p:.4f}, Holm p={adjusted[arm]:.4f}, A({arm} > {arms[0]})={a:.2f}")
+for arm in arms:  # a MAP-Elites arm: the gaits its final maps hold
+    maps = {s: v for s, v in data[arm].items() if v['archive'] and v['every'] is not None}
+    if not maps:
+        continue
+    top = [v['gaits'] for v in maps.values()]
+    every = [len(set(v['every'])) for v in maps.values()]
+    print(f"S3 {arm}: distinct gaits among the five fittest elites of the final map, median {st.median(top)}"
+          f" ({min(top)}..{max(top)}; runs with 1, 2, 3+: {sum(g == 1 for g in top)}, {sum(g == 2 for g in top)},"
+          f" {sum(g >= 3 for g in top)}); among all its elites, median {st.median(every)} ({min(every)}..{max(every)})")
+    s = max(maps, key=lambda s: maps[s]['best'])
+    counts = {g: maps[s]['every'].count(g) for g in sorted(set(maps[s]['every']), key=maps[s]['every'].index)}
+    print(f"S3 {arm}: the best run, seed {s} ({maps[s]['best']:.1f} px), holds {len(counts)} gaits among its"
+          f" {len(maps[s]['every'])} elites: " + ', '.join(f'{g} {c}' for g, c in counts.items()))

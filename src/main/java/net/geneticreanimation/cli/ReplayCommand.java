@@ -45,11 +45,13 @@ import picocli.CommandLine.Parameters;
 /** {@code replay}: simulate a saved genome again and compare with the fitness it was recorded with. */
 @Command(name = "replay",
         description = {"Re-simulate a saved genome: a best-<g>.txt genome file, one individual of a "
-                + "population file (the fittest by default), or a creature card (*.creature, with its own settings). Settings come from the run.properties "
+                + "population file (the fittest by default), one life of a search's archive (archive-<g>.txt: the fittest,"
+                + " or --index, or --cell of a map), or a creature card (*.creature, with its own settings). Settings come from the run.properties "
                 + "beside the file, else the built-in defaults; --config overrides either.",
                 "Opens the viewer window on it, unless --headless or --gif is given.",
                 "With --headless --all: simulates every individual of one or more population files and "
-                        + "prints one CSV line each, then a summary of how they moved (see docs/model.md)."})
+                        + "prints one CSV line each, then a summary of how they moved (see docs/model.md); of an archive,"
+                        + " every life, fittest first, with its recorded descriptors (and cell), which --check compares too."})
 public final class ReplayCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -59,8 +61,13 @@ public final class ReplayCommand implements Callable<Integer> {
     List<Path> files;
 
     @Option(names = "--index", paramLabel = "I",
-            description = "Which individual of a population file, from 0 (default: the fittest recorded).")
+            description = "Which individual of a population file, from 0 (default: the fittest recorded); of a search's"
+                    + " archive (archive-<g>.txt), its place in the file, as --all lists it.")
     Integer index;
+
+    @Option(names = "--cell", paramLabel = "I,J", description = "Which elite of a MAP-Elites archive (archive-<g>.txt):"
+            + " the one in this cell, an index from 0 per descriptor (default: the fittest).")
+    String cell;
 
     @CommandLine.Mixin
     ConfigOption config;
@@ -175,6 +182,10 @@ public final class ReplayCommand implements Callable<Integer> {
         if ((cardName != null || cardNote != null) && saveCard == null) {
             throw new CommandLine.ParameterException(spec.commandLine(), "--name and --note need --save-card");
         }
+        if (cell != null && index != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--index and --cell both pick an individual;"
+                    + " give one");
+        }
         if (every != null) {
             if (saveCard != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), "--all takes no --save-card");
@@ -190,14 +201,15 @@ public final class ReplayCommand implements Callable<Integer> {
                 throw new InputFileException(file, 0, "is a folder that holds no run (it has no " + RunFolder.SETTINGS
                         + "); give a genome or population file, or a run folder");
             }
-            if (headless() || gif() != null || index != null || config.file().isPresent() || saveCard != null) {
+            if (headless() || gif() != null || index != null || cell != null || config.file().isPresent()
+                    || saveCard != null) {
                 throw new CommandLine.ParameterException(spec.commandLine(), file + " is a run folder: --headless,"
                         + " --gif, --index, --config and --save-card take one of its genome files, e.g. " + file.resolve(
                         RunFolder.bestFileName(0)));
             }
             return GuiCommand.openRun(spec, RunHistory.read(file));
         }
-        SavedGenome saved = underTask(onTerrain(SavedGenome.load(file, Optional.ofNullable(index), config.file())));
+        SavedGenome saved = underTask(onTerrain(loadOne(file)));
         if (trace() != null) {
             OutputFiles.check("--trace", trace(), inputs());
         }
@@ -252,6 +264,18 @@ public final class ReplayCommand implements Callable<Integer> {
             work = trial.workPx();
         }
         return report(saved, score, gait);
+    }
+
+    /** The individual of {@code file} that --index or --cell picks: of a population file, a card or a search's archive. */
+    private SavedGenome loadOne(Path file) throws Exception {
+        if (ArchiveReplay.isArchive(file)) {
+            return ArchiveReplay.read(file, config.file()).pick(spec.commandLine(), index, cell);
+        }
+        if (cell != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--cell picks an elite of a MAP-Elites archive"
+                    + " (archive-<g>.txt); " + file + " is not one (give --index)");
+        }
+        return SavedGenome.load(file, Optional.ofNullable(index), config.file());
     }
 
     /** Writes {@code saved} as the card of --save-card, named and noted as given or as it suggests. */
@@ -385,12 +409,15 @@ public final class ReplayCommand implements Callable<Integer> {
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
 
     private int replayAll() throws Exception {
-        if (!headless() || index != null || gif() != null || trace() != null || saveBody() != null) {
+        if (!headless() || index != null || cell != null || gif() != null || trace() != null || saveBody() != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--all needs --headless and takes neither --index, --gif, --trace nor --save-body");
+                    "--all needs --headless and takes neither --index, --cell, --gif, --trace nor --save-body");
         }
         if (csvOut() != null) {
             OutputFiles.check("--csv", csvOut(), inputs());
+        }
+        if (files.stream().anyMatch(ArchiveReplay::isArchive)) {
+            return replayArchive();
         }
         List<List<SavedGenome>> populations = new ArrayList<>();
         for (Path file : files) {
@@ -468,14 +495,30 @@ public final class ReplayCommand implements Callable<Integer> {
         return check() && mismatches > 0 ? ExitCode.FAILURE : ExitCode.OK;
     }
 
+    /** {@code --all} of a search's archive, which is listed on its own. */
+    private int replayArchive() throws Exception {
+        if (files.size() > 1) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--all lists a search's archive on its own;"
+                    + " give it as the only FILE");
+        }
+        ArchiveReplay archive = ArchiveReplay.read(files.get(0), config.file());
+        StringBuilder csv = csvOut() == null ? null : new StringBuilder();
+        int code = archive.replayAll(spec.commandLine(), saved -> underTask(onTerrain(saved)), check(), csv);
+        if (csv != null) {
+            OutputFiles.write("--csv", csvOut(), inputs(), csv.toString().getBytes(StandardCharsets.UTF_8));
+            spec.commandLine().getOut().println("wrote " + csvOut());
+        }
+        return code;
+    }
+
     /** A line's legged columns: empty fields for a body without feet among legged ones. */
-    private static String legColumns(Motion m) {
+    static String legColumns(Motion m) {
         return m.legs().map(legs -> "," + legs.torsoUpShare() + ',' + legs.steppingFeet() + ',' + legs.feet() + ','
                 + legs.alternatingShare() + ',' + legs.takeOffs()).orElse(",,,,,");
     }
 
     /** The summary of {@code --all}, counting {@code what} ("worms", or "animals" of other bodies). */
-    private static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded, String what) {
+    static void printSummary(PrintWriter out, MotionSummary s, List<Double> recorded, String what) {
         out.printf(Locale.ROOT, "%d %s, %d failed%n", s.worms(), what, s.failed());
         out.printf(Locale.ROOT, "  fitness median %.1f px (p10 %.1f, p90 %.1f)%n", s.fitnessMedian(), s.fitnessP10(),
                 s.fitnessP90());
@@ -495,7 +538,7 @@ public final class ReplayCommand implements Callable<Integer> {
     }
 
     /** A file name as a CSV field: quoted when it holds a comma, quote or line break. */
-    private static String csvField(String text) {
+    static String csvField(String text) {
         if (text.indexOf(',') < 0 && text.indexOf('"') < 0 && text.indexOf('\n') < 0 && text.indexOf('\r') < 0) {
             return text;
         }

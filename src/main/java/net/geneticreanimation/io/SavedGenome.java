@@ -70,6 +70,27 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         return all;
     }
 
+    /**
+     * {@code genomes} of {@code file}, a file of another kind (a search's archive), with their
+     * {@code recorded} fitness, each given the settings {@link #load} would give a genome of that
+     * file; every genome must have the settings' genome length, or the file is refused at line
+     * {@code genesLine} (where it states its genes).
+     */
+    public static List<SavedGenome> of(Path file, List<Genome> genomes, List<Double> recorded, int genesLine,
+                                       Optional<Path> configOverride) throws InputFileException, InvalidSettingException {
+        Settings settings = settings(file, configOverride);
+        int length = settings.config().genomeLength();
+        List<SavedGenome> all = new ArrayList<>(genomes.size());
+        for (int i = 0; i < genomes.size(); i++) {
+            if (genomes.get(i).length() != length) {
+                throw new InputFileException(file, genesLine, "holds genomes of " + genomes.get(i).length()
+                        + " genes; the settings read with it (" + settings.source() + ") need " + length);
+            }
+            all.add(new SavedGenome(file, i, genomes.get(i), recorded.get(i), settings.config(), settings.source()));
+        }
+        return all;
+    }
+
     /** The one individual of a creature card, with the card's own settings, which no other file overrides. */
     private static SavedGenome fromCard(Path file, Optional<Integer> index, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
