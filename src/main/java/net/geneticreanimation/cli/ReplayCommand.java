@@ -409,9 +409,12 @@ public final class ReplayCommand implements Callable<Integer> {
             + "alternating_share_after_step_" + Gait.SETTLING_STEPS + ",take_offs_after_step_" + Gait.SETTLING_STEPS;
 
     private int replayAll() throws Exception {
-        if (!headless() || index != null || cell != null || gif() != null || trace() != null || saveBody() != null) {
+        if (!headless() || index != null || gif() != null || trace() != null || saveBody() != null) {
             throw new CommandLine.ParameterException(spec.commandLine(),
-                    "--all needs --headless and takes neither --index, --cell, --gif, --trace nor --save-body");
+                    "--all needs --headless and takes neither --index, --gif, --trace nor --save-body");
+        }
+        if (cell != null) {
+            throw new CommandLine.ParameterException(spec.commandLine(), "--all takes no --cell: it lists every elite");
         }
         if (csvOut() != null) {
             OutputFiles.check("--csv", csvOut(), inputs());

@@ -12,6 +12,7 @@ import java.util.Comparator;
 import java.util.List;
 import net.geneticreanimation.io.RunFolder;
 import net.geneticreanimation.search.EliteMap;
+import net.geneticreanimation.search.NoveltyArchive;
 import net.geneticreanimation.sim.Gait;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.GeneticReanimation.Result;
@@ -190,6 +191,8 @@ class ArchiveReplayTest {
         GeneticReanimation.assertRefusedInOneLine("genetic-reanimation replay: --cell picks an elite of a MAP-Elites"
                 + " archive (archive-<g>.txt); " + population + " is not one (give --index)" + usage, unmade,
                 "replay", population.toString(), "--cell", cellText(elite), "--headless");
+        GeneticReanimation.assertRefusedInOneLine("genetic-reanimation replay: --all takes no --cell: it lists every"
+                + " elite" + usage, unmade, "replay", archive.toString(), "--cell", cellText(elite), "--headless", "--all");
         GeneticReanimation.assertRefusedInOneLine("genetic-reanimation replay: --all lists a search's archive on its"
                 + " own; give it as the only FILE" + usage, unmade, "replay", archive.toString(), population.toString(),
                 "--headless", "--all", "--csv", unmade.toString());
@@ -244,6 +247,36 @@ class ArchiveReplayTest {
         assertThat(wrong.exitCode()).isEqualTo(Main.USAGE);
         assertThat(wrong.err().strip()).startsWith(other + ":8: holds genomes of " + genes + " genes; the settings read"
                 + " with it (" + folder.resolve(RunFolder.SETTINGS)).doesNotContain("\n");
+    }
+
+    @Test
+    void aNoveltyArchiveIsListedAndCheckedTooAndHasNoCells() throws Exception {
+        Path novelty = SmallRuns.evolve("--algorithm", "novelty", "--seed", "6", "--population", "8", "--generations",
+                "2", "--lifespan", "800", "--threads", "2").into(temp.resolve("novelty"));
+        Path file = novelty.resolve(RunFolder.archiveFileName(1));
+        NoveltyArchive archive = NoveltyArchive.read(file);
+        assertThat(archive.members()).isNotEmpty();
+        Path csv = temp.resolve("members.csv");
+
+        Result result = run("replay", file.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
+
+        assertThat(result.exitCode()).as(result.out() + result.err()).isZero();
+        List<String> lines = Files.readAllLines(csv);
+        assertThat(lines).hasSize(1 + archive.members().size());
+        assertThat(lines.get(0)).endsWith(",recorded_descriptor_" + String.join(",recorded_descriptor_",
+                archive.descriptors())).doesNotContain("cell_");
+        double previous = Double.POSITIVE_INFINITY;
+        for (String line : lines.subList(1, lines.size())) {
+            String[] fields = line.split(",");
+            NoveltyArchive.Member member = archive.members().get(Integer.parseInt(fields[1]));
+            assertThat(Double.parseDouble(fields[2])).isEqualTo(member.fitness()).isLessThanOrEqualTo(previous);
+            previous = member.fitness();
+        }
+        assertThat(result.out()).contains(file + ": " + archive.members().size() + " members, fittest first")
+                .contains("every recomputed fitness and descriptor value matches the recorded one exactly");
+        GeneticReanimation.assertRefusedInOneLine("genetic-reanimation replay: --cell picks an elite of a MAP-Elites"
+                + " archive; " + file + " is a novelty archive (give --index) (see 'genetic-reanimation replay --help')",
+                temp.resolve("none"), "replay", file.toString(), "--cell", "0,0", "--headless");
     }
 
     /** A folder holding the run's settings and its last archive. */
