@@ -141,11 +141,6 @@ final class ArchiveReplay {
             }
             descriptors.add(descriptor);
         }
-        if (any != null && any.config().variesByGeneration()) {
-            throw new InputFileException(file, 0, "is the archive of a run whose terrain varies by generation, and"
-                    + " does not say in which generation's world each life was scored: replay it from its generation"
-                    + " file (the window's map of behaviours finds it)");
-        }
         List<Life> lives = new ArrayList<>();
         for (int i = 0; i < saved.size(); i++) {
             lives.add(new Life(saved.get(i), cells.get(i), values.get(i)));

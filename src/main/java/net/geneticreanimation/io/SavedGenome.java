@@ -74,11 +74,18 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
      * {@code genomes} of {@code file}, a file of another kind (a search's archive), with their
      * {@code recorded} fitness, each given the settings {@link #load} would give a genome of that
      * file; every genome must have the settings' genome length, or the file is refused at line
-     * {@code genesLine} (where it states its genes).
+     * {@code genesLine} (where it states its genes). Its lives may come from any generation, so a
+     * run whose terrain varies by generation is refused: the file does not say in which world each
+     * was scored.
      */
     public static List<SavedGenome> of(Path file, List<Genome> genomes, List<Double> recorded, int genesLine,
                                        Optional<Path> configOverride) throws InputFileException, InvalidSettingException {
-        Settings settings = settings(file, configOverride);
+        Settings settings = settings(file, configOverride, false);
+        if (settings.config().variesByGeneration()) {
+            throw new InputFileException(file, 0, "is the archive of a run whose terrain varies by generation, and"
+                    + " does not say in which generation's world each life was scored: replay it from its generation"
+                    + " file (the window's map of behaviours finds it)");
+        }
         int length = settings.config().genomeLength();
         List<SavedGenome> all = new ArrayList<>(genomes.size());
         for (int i = 0; i < genomes.size(); i++) {
@@ -128,6 +135,12 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
 
     private static Settings settings(Path file, Optional<Path> configOverride)
             throws InputFileException, InvalidSettingException {
+        return settings(file, configOverride, true);
+    }
+
+    /** As {@link #settings(Path, Optional)}; {@code byGeneration}: in the world of the generation the file's name says. */
+    private static Settings settings(Path file, Optional<Path> configOverride, boolean byGeneration)
+            throws InputFileException, InvalidSettingException {
         SettingValues base = SettingsFile.defaults();
         String source = "built-in defaults";
         boolean builtIn = configOverride.isEmpty();
@@ -145,7 +158,7 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         // The settings first: they say how long the genomes in the file must be.
         RunConfig config = RunConfig.layered(base, configOverride.stream().toList(), SettingValues.empty());
         int generation = file.getFileName() == null ? -1 : RunFolder.generationOf(file.getFileName().toString());
-        if (config.variesByGeneration() && generation >= 0) {
+        if (byGeneration && config.variesByGeneration() && generation >= 0) {
             // A genome of a run whose terrain varies lives in its own generation's world.
             config = config.inGeneration(generation);
             source = source + ", generation " + generation + "'s terrain";
