@@ -122,15 +122,17 @@ public final class TaskCostBench {
         private final int tracked;
         private final double[] x;
         private final double[] y;
+        private final double[] depth;
         private final double[] work;
         private final Terrain ground;
         private int at;
 
-        private Recorded(int parts, int tracked, double[] x, double[] y, double[] work, Terrain ground) {
+        private Recorded(int parts, int tracked, double[] x, double[] y, double[] depth, double[] work, Terrain ground) {
             this.parts = parts;
             this.tracked = tracked;
             this.x = x;
             this.y = y;
+            this.depth = depth;
             this.work = work;
             this.ground = ground;
         }
@@ -141,28 +143,34 @@ public final class TaskCostBench {
             int parts = body.parts();
             List<double[]> xs = new ArrayList<>();
             List<double[]> ys = new ArrayList<>();
+            List<double[]> depths = new ArrayList<>();
             List<Double> works = new ArrayList<>();
             do {
                 double[] px = new double[parts];
                 double[] py = new double[parts];
+                double[] pd = new double[parts];
                 for (int i = 0; i < parts; i++) {
                     px[i] = body.xPx(i);
                     py[i] = body.yPx(i);
+                    pd[i] = body.depthBelowCentrePx(i);
                 }
                 xs.add(px);
                 ys.add(py);
+                depths.add(pd);
                 works.add(trial.workPx());
             } while (trial.steps() < lifespan && trial.advance(1) == 1);
             int steps = xs.size();
             double[] x = new double[steps * parts];
             double[] y = new double[steps * parts];
+            double[] depth = new double[steps * parts];
             double[] work = new double[steps];
             for (int s = 0; s < steps; s++) {
                 System.arraycopy(xs.get(s), 0, x, s * parts, parts);
                 System.arraycopy(ys.get(s), 0, y, s * parts, parts);
+                System.arraycopy(depths.get(s), 0, depth, s * parts, parts);
                 work[s] = works.get(s);
             }
-            return new Recorded(parts, body.tracked(), x, y, work, physics.habitat().terrain());
+            return new Recorded(parts, body.tracked(), x, y, depth, work, physics.habitat().terrain());
         }
 
         /** Steps after the start. */
@@ -220,6 +228,11 @@ public final class TaskCostBench {
         @Override
         public double angle(int i) {
             return 0;
+        }
+
+        @Override
+        public double depthBelowCentrePx(int i) {
+            return depth[at * parts + i];
         }
 
         @Override

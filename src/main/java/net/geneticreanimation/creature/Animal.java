@@ -257,6 +257,13 @@ public final class Animal implements Creature, SensedBody {
     }
 
     @Override
+    public double depthBelowCentrePx(int i) {
+        BodyDefinition.Part part = body.part(i);
+        double angle = parts[i].getAngle();
+        return part.widthPx() / 2 * Math.abs(Math.sin(angle)) + part.heightPx() / 2 * Math.abs(Math.cos(angle));
+    }
+
+    @Override
     public boolean touchesGround(int i) {
         for (ContactEdge edge = parts[i].getContactList(); edge != null; edge = edge.next) {
             if (edge.other.getType() == BodyType.STATIC && edge.contact.isTouching()) {

@@ -27,6 +27,11 @@ public interface SensedBody {
         return PixelScale.GROUND_TOP_PX;
     }
 
+    /** How far part i reaches below its centre, original pixels: its lowest corner's depth; 0 for a body posed as points. */
+    default double depthBelowCentrePx(int i) {
+        return 0;
+    }
+
     /** How many joints the body has. */
     /** Where the task's target is, px along x, or NaN if the task has none. */
     default double targetXPx() {

@@ -22,10 +22,16 @@ public enum ModelVersion implements Keyed {
      * against each other as the original engine's did and a gap folds flat; chosen by measuring
      * evolution against the 2009 program's (docs/model.md, "The skin").
      */
-    V2(2, 0.01);
+    V2(2, 0.01),
+    /**
+     * Model 2, except that the {@code jump} task measures the body's lowest point from the step
+     * it has settled on the ground ({@link Task#JUMP}), so that the start's drop is never a jump
+     * (docs/model.md, "Tasks").
+     */
+    V3(3, 0.01);
 
     /** The model new runs get. */
-    public static final ModelVersion NEWEST = V2;
+    public static final ModelVersion NEWEST = V3;
 
     private final int number;
     private final double skinPx;
@@ -44,6 +50,14 @@ public enum ModelVersion implements Keyed {
     @Override
     public String key() {
         return Integer.toString(number);
+    }
+
+    /**
+     * Whether {@code jump} scores the lowest corner once the body has settled (model 3 on), not,
+     * as models 1 and 2 do, the lowest part centre after a fixed {@link Task#JUMP_SETTLING_STEPS}.
+     */
+    public boolean jumpsFromRest() {
+        return number >= 3;
     }
 
     /** The skin of every box at {@code scale}, metres. */

@@ -79,7 +79,8 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** What the simulation computes beyond the settings. */
     public static final Parameter MODEL = Parameter.typed("model", ModelVersion.NEWEST.key(), "VERSION",
             "What the program computes from the settings below, "
-            + "beyond them: 2 (every box with a skin of 0.01 px, so that parts rest against each other and a "
+            + "beyond them: 3 (model 2, but task jump counts once the body has settled on the ground), "
+            + "2 (every box with a skin of 0.01 px, so that parts rest against each other and a "
             + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
             + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
     public static final Parameter METRES_PER_PIXEL = Parameter.decimal("metres-per-pixel", MIN_METRES_PER_PIXEL,

@@ -22,10 +22,16 @@ public enum Task implements Keyed {
             return (b, work) -> b.xPx(b.tracked()) - startX;
         }
     },
-    /** The highest, after {@link #JUMP_SETTLING_STEPS}, of the lowest part centre's height above the ground beneath it. */
+    /**
+     * The highest, once the body has settled, of its lowest point's height above the ground beneath
+     * it ({@link JumpFromRest}); models 1 and 2: after {@link #JUMP_SETTLING_STEPS}, the lowest part centre's.
+     */
     JUMP("jump", "px", "the highest, after settling, of the lowest part's height above the ground beneath it") {
         @Override
         public Tally start(SensedBody body, PhysicsSettings settings) {
+            if (settings.model().jumpsFromRest()) {
+                return new JumpFromRest();
+            }
             return new Tally() {
                 private int steps;
                 private double highest;
@@ -88,8 +94,12 @@ public enum Task implements Keyed {
 
     /** Every task, in the order of help and the window. */
     public static final List<Task> ALL = List.of(values());
-    /** The start's drop and first wriggle that {@link #JUMP} leaves out: 1 s at the default step. */
+    /** Models 1 and 2: the steps {@link #JUMP} leaves out, meant for the start's drop (which lasts longer: docs/model.md). */
     public static final int JUMP_SETTLING_STEPS = 60;
+    /** Model 3 on: how near the ground, px, the lowest point must stay to count as resting on it: {@link Gait#CLEARANCE_PX}. */
+    public static final double JUMP_REST_PX = Gait.CLEARANCE_PX;
+    /** Model 3 on: for how many steps in a row it must, before {@link #JUMP} counts: 0.5 s at the default step. */
+    public static final int JUMP_REST_STEPS = 30;
     /** The work unit of {@link #DISTANCE_PER_ENERGY}, kg·px²/s²: about what an evolved worm's drives do in a second. */
     public static final double WORK_UNIT_PX = 1000;
     /** Less work than this, kg·px²/s², counts as none for {@link #DISTANCE_PER_ENERGY}. */
@@ -160,6 +170,15 @@ public enum Task implements Keyed {
         return lowest;
     }
 
+    /** The body's lowest point's height above the ground beneath its part, px: the lowest corner's, for a body of boxes. */
+    public static double lowestPointClearancePx(SensedBody body) {
+        double lowest = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < body.parts(); i++) {
+            lowest = Math.min(lowest, body.groundYPx(body.xPx(i)) - body.yPx(i) - body.depthBelowCentrePx(i));
+        }
+        return lowest;
+    }
+
     /** Where the follow target is, px along x, in the period {@code k} of a life whose tracked part was at {@code fromX} when it moved. */
     public static double followTargetXPx(long k, double fromX) {
         return followTargetXPx(FOLLOW_SEED, k, fromX);
@@ -187,6 +206,33 @@ public enum Task implements Keyed {
         /** The target the body is asked to reach now, px along x, or NaN if the task has none. */
         default double targetXPx() {
             return Double.NaN;
+        }
+    }
+
+    /**
+     * {@link #JUMP}'s tally from model 3 on: the highest {@link #lowestPointClearancePx} after the
+     * first step at which the lowest point has been within {@link #JUMP_REST_PX} of the ground for
+     * {@link #JUMP_REST_STEPS} steps in a row; 0 if it never was. The drop onto the ground and the
+     * bounce after it are so left out for every body, however high it starts and whatever the
+     * gravity.
+     */
+    static final class JumpFromRest implements Tally {
+        private int resting;
+        private double highest;
+
+        @Override
+        public void step(SensedBody body) {
+            double clearance = lowestPointClearancePx(body);
+            if (resting < JUMP_REST_STEPS) {
+                resting = clearance <= JUMP_REST_PX ? resting + 1 : 0;
+                return;
+            }
+            highest = Math.max(highest, clearance);
+        }
+
+        @Override
+        public double fitness(SensedBody body, double workPx) {
+            return highest;
         }
     }
 

@@ -291,7 +291,7 @@ class HostileRoundFourTest {
     @Test
     void p05cRunsOfAnotherModelAreRefused() {
         assertRefused(compareOriginal(compared("seed-1", "--seed", "1"), compared("model1", "--seed", "3",
-                "--model", "1")), "model=1 (2 there)");
+                "--model", "1")), "model=1 (3 there)");
     }
 
     @Test

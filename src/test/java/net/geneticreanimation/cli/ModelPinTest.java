@@ -34,7 +34,10 @@ class ModelPinTest {
     private static final String SERVO_SEED_7 = "evolve-seed7-servo-model1";
     /** {@code evolve --seed 7 --generations 3 --model 1}: model 1's default, with the original's joint, as it was before model 2. */
     private static final String ORIGINAL_SEED_7 = "evolve-seed7-model1";
-    /** {@code evolve --seed 7 --generations 3}: the built-in defaults, model 2. */
+    /**
+     * {@code evolve --seed 7 --generations 3}: the built-in defaults, pinned under model 2; model 3, the default
+     * since, differs from model 2 in task jump only, so its default run gives these bytes too.
+     */
     private static final String MODEL_2_SEED_7 = "evolve-seed7";
 
     private static final String FIXTURES = "/net/geneticreanimation/model/";
@@ -63,10 +66,19 @@ class ModelPinTest {
     }
 
     @Test
-    void theBuiltInDefaultsGiveModelTwosPinnedBytes(@TempDir Path dir) throws IOException {
-        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3").into(dir.resolve("run"));
+    void modelTwosDefaultGivesItsPinnedBytes(@TempDir Path dir) throws IOException {
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3", "--model", "2").into(dir.resolve("run"));
 
         assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=2\n").contains("\njoint=original\n");
+        Golden.assertMatches(run, MODEL_2_SEED_7, PINNED);
+    }
+
+    @Test
+    void theBuiltInDefaultsAreModelThreeAndGiveModelTwosPinnedBytes(@TempDir Path dir) throws IOException {
+        Path run = SmallRuns.evolve("--seed", "7", "--generations", "3").into(dir.resolve("run"));
+
+        assertThat(Files.readString(run.resolve("run.properties"))).contains("\nmodel=3\n").contains("\njoint=original\n")
+                .contains("\ntask=distance\n");
         Golden.assertMatches(run, MODEL_2_SEED_7, PINNED);
     }
 

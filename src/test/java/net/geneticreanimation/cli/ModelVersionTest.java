@@ -25,14 +25,14 @@ class ModelVersionTest {
         Path settings = run.resolve("run.properties");
         String text = Files.readString(settings);
         assertThat(text).contains("\nmodel=" + ModelVersion.NEWEST.key() + "\n");
-        Files.writeString(settings, text.replace("\nmodel=" + ModelVersion.NEWEST.key() + "\n", "\nmodel=99\n"));
+        Files.writeString(settings, text.replace("\nmodel=" + ModelVersion.NEWEST.key() + "\n", "\nmodel=4\n"));
     }
 
     private static void assertRefusedNamingBothVersions(Result result) {
         assertThat(result.exitCode()).as(result.out() + result.err()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip().lines().count()).as(result.err()).isEqualTo(1);
-        assertThat(result.err()).contains("run.properties:3: written for model version '99'")
-                .contains("simulates model versions 1, 2 only").doesNotContain("\tat ");
+        assertThat(result.err()).contains("run.properties:3: written for model version '4'")
+                .contains("simulates model versions 1, 2, 3 only").doesNotContain("\tat ");
     }
 
     @Test
@@ -47,11 +47,11 @@ class ModelVersionTest {
 
     @Test
     void anUnknownModelOnTheCommandLineIsRefusedNamingTheKnownOnes() {
-        Result result = run("evolve", "--model", "3", "--out", dir.resolve("new").toString());
+        Result result = run("evolve", "--model", "4", "--out", dir.resolve("new").toString());
 
         assertThat(result.exitCode()).isEqualTo(Main.USAGE);
         assertThat(result.err().strip())
-                .isEqualTo("--model: must be one of the model versions this program simulates, 1, 2; was '3'");
+                .isEqualTo("--model: must be one of the model versions this program simulates, 1, 2, 3; was '4'");
         assertThat(dir.resolve("new")).doesNotExist();
     }
 }

@@ -5,7 +5,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import net.geneticreanimation.sim.Task;
+import net.geneticreanimation.testing.Folders;
 import net.geneticreanimation.testing.GeneticReanimation;
 import net.geneticreanimation.testing.SmallRuns;
 import org.junit.jupiter.api.Test;
@@ -45,6 +47,31 @@ class TaskRunTest {
             SMALL.and("--task", task.key(), "--population", "4", "--threads", "1")
                     .assertKilledAndResumedIsUninterrupted(KILLED_GENERATIONS, 3, temp.resolve(task.key()));
         }
+    }
+
+    /** A model 2 jump run keeps model 2's jump when resumed, killed or cut short, and model 3's differs from it. */
+    @Test
+    void aModelTwoJumpRunResumesAsModelTwo() throws Exception {
+        SmallRuns.Evolve v2 = SMALL.and("--task", "jump", "--model", "2", "--population", "4", "--threads", "1");
+        v2.assertKilledAndResumedIsUninterrupted(KILLED_GENERATIONS, 3, temp.resolve("v2"));
+        assertThat(Files.readString(temp.resolve("v2/killed/run.properties"))).contains("\nmodel=2\n");
+
+        Path whole = temp.resolve("v2/whole");
+        Path cut = Folders.copy(whole, temp.resolve("v2-cut"));
+        for (int g = 10; g < KILLED_GENERATIONS; g++) {
+            Files.delete(cut.resolve("generation-" + g + ".txt"));
+            Files.delete(cut.resolve("best-" + g + ".txt"));
+        }
+        List<String> stats = Files.readAllLines(cut.resolve("stats.csv"));
+        Files.write(cut.resolve("stats.csv"), stats.subList(0, stats.size() - (KILLED_GENERATIONS - 10)));
+        GeneticReanimation.Result resumed = GeneticReanimation.run("evolve", "--resume", cut.toString());
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertIdentical(cut, whole);
+
+        Path v3 = SMALL.and("--task", "jump", "--population", "4", "--generations", Integer.toString(KILLED_GENERATIONS))
+                .into(temp.resolve("v3"));
+        assertThat(Files.readString(v3.resolve("run.properties"))).contains("\nmodel=3\n");
+        assertThat(Files.readString(v3.resolve("stats.csv"))).isNotEqualTo(Files.readString(whole.resolve("stats.csv")));
     }
 
     @Test

@@ -132,9 +132,9 @@ class CreatureCardTest {
                 Arguments.of("a newer card format", card.replace("card=1", "card=2"), lineOf(card, "card="),
                         "card format 2 is newer than this program reads (1); replay it with the program version that"
                                 + " wrote it"),
-                Arguments.of("a newer model", card.replace("\nmodel=2\n", "\nmodel=99\n").replace("gravity=",
+                Arguments.of("a newer model", card.replace("\nmodel=3\n", "\nmodel=99\n").replace("gravity=",
                         "terrain=hills\ngravity="), lineOf(card, "model="), "written for model version '99', but this"
-                        + " program simulates model versions 1, 2 only; replay or resume it with the program version"
+                        + " program simulates model versions 1, 2, 3 only; replay or resume it with the program version"
                         + " that wrote it"),
                 Arguments.of("a genome too short for its body", card.replace(genome, shorter), genomeLine,
                         "the genome has 24 genes, but its body and brain need 25 (segments=5, inputs=height, "

@@ -60,7 +60,7 @@ class SettingsFileTest {
         Files.writeString(file, SettingsFile.format(RunConfig.defaults(), "9.0.0").replace("model=" + ModelVersion.NEWEST.key(), "model=7"));
         assertThatThrownBy(() -> RunConfig.from(SettingsFile.read(file)))
                 .isInstanceOf(InvalidSettingException.class)
-                .hasMessage(file + ":3: written for model version '7', but this program simulates model versions 1, 2"
+                .hasMessage(file + ":3: written for model version '7', but this program simulates model versions 1, 2, 3"
                         + " only; replay or resume it with the program version that wrote it");
     }
 

@@ -6,7 +6,7 @@ import net.geneticreanimation.creature.PixelScale;
 import org.jbox2d.common.Settings;
 import org.junit.jupiter.api.Test;
 
-/** What each model version computes beyond the settings: the skin of every box. (Refusing unknown ones: cli.ModelVersionTest.) */
+/** What each model version computes beyond the settings: the skin of every box, and how jump counts. (Refusing unknown ones: cli.ModelVersionTest.) */
 class ModelVersionTest {
     @Test
     void modelOneKeepsJbox2dsSkinAndModelTwoHasAHundredthOfAPixel() {
@@ -16,6 +16,16 @@ class ModelVersionTest {
         assertThat(ModelVersion.V1.skinMetres(new PixelScale(0.1))).as("whatever the scale").isEqualTo(Settings.polygonRadius);
         assertThat(ModelVersion.V2.skinMetres(scale)).isEqualTo(scale.length(0.01));
         assertThat(ModelVersion.V2.skinMetres(new PixelScale(0.04))).isEqualTo(2 * ModelVersion.V2.skinMetres(scale));
+    }
+
+    @Test
+    void modelThreeHasModelTwosSkinAndOnlyItsJumpCountsFromRest() {
+        PixelScale scale = new PixelScale(0.02);
+
+        assertThat(ModelVersion.V3.skinMetres(scale)).isEqualTo(ModelVersion.V2.skinMetres(scale));
+        assertThat(ModelVersion.V3.jumpsFromRest()).isTrue();
+        assertThat(ModelVersion.V2.jumpsFromRest()).isFalse();
+        assertThat(ModelVersion.V1.jumpsFromRest()).isFalse();
     }
 
     @Test

@@ -19,6 +19,8 @@ class TaskTest {
     private static final class PosedBody implements SensedBody {
         final double[] x = {0, 30, 60};
         final double[] y = {GROUND, GROUND, GROUND};
+        /** How far each part reaches below its centre, px: 0 (points) unless a test gives them a size. */
+        double depth;
         double target = Double.NaN;
 
         void move(double dx, double dy) {
@@ -49,6 +51,11 @@ class TaskTest {
         }
 
         @Override
+        public double depthBelowCentrePx(int i) {
+            return depth;
+        }
+
+        @Override
         public boolean touchesGround(int i) {
             return false;
         }
@@ -69,9 +76,9 @@ class TaskTest {
     }
 
     @Test
-    void aBodyLiftedByAKnownHeightAfterSettlingScoresThatHeight() {
+    void modelTwosJumpScoresABodyLiftedByAKnownHeightAfterItsFixedSettling() {
         PosedBody body = new PosedBody();
-        Task.Tally tally = Task.JUMP.start(body, PHYSICS);
+        Task.Tally tally = Task.JUMP.start(body, PHYSICS.withModel(ModelVersion.V2));
         body.move(0, -80); // during the settling: left out
         for (int i = 0; i < Task.JUMP_SETTLING_STEPS; i++) {
             tally.step(body);
@@ -85,6 +92,67 @@ class TaskTest {
         body.move(0, 32);
         tally.step(body);
         assertThat(tally.fitness(body, 0)).isEqualTo(32.0);
+    }
+
+    /** Model 2 counts from step 61, before a drop of 104 steps has ended: the flaw model 3 mends. */
+    @Test
+    void aStillBodyDroppedOntoTheGroundScoresNothingFromModelThreeButItsDropUnderModelTwo() {
+        PhysicsSettings v2 = PHYSICS.withModel(ModelVersion.V2);
+        assertThat(PHYSICS.model()).isEqualTo(ModelVersion.NEWEST).isEqualTo(ModelVersion.V3);
+        for (ModelVersion model : new ModelVersion[] {ModelVersion.V2, ModelVersion.V3}) {
+            PosedBody body = dropped();
+            Task.Tally tally = Task.JUMP.start(body, PHYSICS.withModel(model));
+            for (int step = 1; step <= 4000; step++) {
+                body.move(0, step <= 104 ? 15.0 / 104 : 0); // 15 px down in 104 steps, then lying still
+                tally.step(body);
+            }
+            assertThat(tally.fitness(body, 0)).as("model %s", model.key())
+                    .isEqualTo(model == ModelVersion.V3 ? 0.0 : 5 + 15 - 61 * (15.0 / 104), within(1e-9));
+        }
+        assertThat(v2.model().jumpsFromRest()).isFalse();
+    }
+
+    /** A worm's 10 px thick segments held 15 px above the ground, as the worm starts. */
+    private static PosedBody dropped() {
+        PosedBody body = new PosedBody();
+        body.depth = 5;
+        body.move(0, -20);
+        return body;
+    }
+
+    @Test
+    void fromModelThreeABodyLiftedByAKnownHeightAfterRestingScoresThatHeightOfItsLowestPoint() {
+        PosedBody body = dropped();
+        Task.Tally tally = Task.JUMP.start(body, PHYSICS);
+        tally.step(body); // in the air: left out
+        body.move(0, 15);
+        for (int i = 0; i < Task.JUMP_REST_STEPS - 1; i++) {
+            tally.step(body);
+        }
+        body.move(0, -40); // one step short of rest: left out, and the count starts again
+        tally.step(body);
+        body.move(0, 40 - Task.JUMP_REST_PX); // resting within the 2 px
+        for (int i = 0; i < Task.JUMP_REST_STEPS; i++) {
+            tally.step(body);
+        }
+        assertThat(tally.fitness(body, 0)).isZero();
+        body.move(5, -30);
+        body.y[0] += 10; // the lowest part's lowest point is 20 + 2 px up
+        tally.step(body);
+        body.move(0, 30);
+        tally.step(body);
+        assertThat(tally.fitness(body, 0)).isEqualTo(22.0, within(1e-9));
+    }
+
+    @Test
+    void fromModelThreeABodyThatNeverRestsScoresNothing() {
+        PosedBody body = dropped();
+        Task.Tally tally = Task.JUMP.start(body, PHYSICS);
+        for (int i = 0; i < 4000; i++) {
+            body.move(0, i % 20 < 10 ? 2 : -2); // bouncing, never Task.JUMP_REST_STEPS on the ground
+            tally.step(body);
+        }
+        assertThat(tally.fitness(body, 0)).isZero();
     }
 
     @Test
