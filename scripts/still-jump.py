@@ -1,7 +1,8 @@
 # Task jump on a still body (docs/results.md, "The tasks study"): each shipped body with a brain
 # whose weights are all 0, so that it outputs nothing, scored by model 2 and model 3; and from
 # model 3's trace where its lowest point's drop onto the ground ends (its last step more than
-# 2 px up before it first rests) and the step model 3 starts counting (30 steps in a row within 2 px).
+# 2 px up before it first rests), the most steps in a row it was within 2 px before that, and the
+# step model 3 starts counting (30 steps in a row within 2 px).
 # Usage: python3 scripts/still-jump.py JAR   (every number comes from `replay --headless --trace`)
 import csv, math, os, re, subprocess, sys, tempfile
 
@@ -19,8 +20,8 @@ def parts(body):
         return [(line.split()[1], float(line.split()[2]), float(line.split()[3])) for line in f if line.startswith('part ')]
 
 
-print('| body | drop ends (step) | model 3 counts from (step) | still score, model 2 | model 3 |')
-print('| --- | --- | --- | --- | --- |')
+print('| body | drop ends (step) | longest rest before it (steps) | model 3 counts from (step) | still score, model 2 | model 3 |')
+print('| --- | --- | --- | --- | --- | --- |')
 with tempfile.TemporaryDirectory() as tmp:
     for body in BODIES:
         probe = os.path.join(tmp, body + '-probe')
@@ -50,4 +51,8 @@ with tempfile.TemporaryDirectory() as tmp:
                 counts = step
                 break
         ends = max((s for s, c in enumerate(lowest[:counts], 1) if c > REST_PX), default=0)
-        print(f'| {body} | {ends} | {counts + 1} | {scores["2"]:.2f} px | {scores["3"]:.2f} px |')
+        longest = run = 0
+        for clearance in lowest[:ends]:
+            run = run + 1 if clearance <= REST_PX else 0
+            longest = max(longest, run)
+        print(f'| {body} | {ends} | {longest} | {counts + 1} | {scores["2"]:.2f} px | {scores["3"]:.2f} px |')
