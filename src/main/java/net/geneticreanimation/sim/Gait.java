@@ -101,8 +101,8 @@ public final class Gait {
      */
     public static final int REPEATEDLY = 5;
     /**
-     * How high a flight must lift the lowest part's centre above the ground ({@link Task#clearancePx}, the
-     * jump task's measure) to count as a leap, px. Set from a pilot of jump worms the study does not use
+     * How high a flight must lift the lowest part's centre above the ground ({@link Task#clearancePx}, model 2's
+     * jump measure) to count as a leap, px. Set from a pilot of jump worms the study does not use
      * (seeds 101-110, 50 generations).
      */
     public static final double LEAP_HEIGHT_PX = 20;

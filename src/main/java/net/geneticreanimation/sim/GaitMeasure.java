@@ -121,7 +121,7 @@ public enum GaitMeasure {
     },
     /**
      * Whole-body take-offs after the start whose flight lifted the lowest part's centre ({@link
-     * Task#clearancePx}, the jump task's measure) at least {@link Gait#LEAP_HEIGHT_PX} above the ground.
+     * Task#clearancePx}, model 2's jump measure) at least {@link Gait#LEAP_HEIGHT_PX} above the ground.
      */
     LEAPS("leaps", "count", Window.SETTLED, false, "how often the whole body left the ground and its lowest part"
             + " centre rose Gait.LEAP_HEIGHT_PX") {
