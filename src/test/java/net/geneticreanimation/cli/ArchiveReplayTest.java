@@ -214,7 +214,7 @@ class ArchiveReplayTest {
         int genes = map.elites().get(0).genome().length();
         int d = map.descriptors().size();
         Result result = run("replay", truncated.toString(), "--headless", "--all", "--check", "--csv", csv.toString());
-        assertThat(result.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(result.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(result.err().strip()).startsWith(truncated + ":" + last + ": an elite has " + d + " cell indices,"
                 + " a fitness, " + d + " descriptor values and " + genes + " genes: " + (2 * d + 1 + genes)
                 + " numbers, not ").doesNotContain("\n");
@@ -244,7 +244,7 @@ class ArchiveReplayTest {
         Files.write(folder.resolve(RunFolder.SETTINGS), settings, StandardCharsets.UTF_8);
         Path other = folder.resolve(archive.getFileName());
         Result wrong = run("replay", other.toString(), "--headless", "--all");
-        assertThat(wrong.exitCode()).isEqualTo(Main.USAGE);
+        assertThat(wrong.exitCode()).isEqualTo(ExitCode.USAGE);
         assertThat(wrong.err().strip()).startsWith(other + ":8: holds genomes of " + genes + " genes; the settings read"
                 + " with it (" + folder.resolve(RunFolder.SETTINGS)).doesNotContain("\n");
     }
