@@ -361,7 +361,9 @@ public final class ReplayCommand implements Callable<Integer> {
                     + " recorded fitness is the run's own task's, so it takes no --check");
         }
         RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
-                .with(Setting.TASK, task, "--task"));
+                .with(Setting.TASK, task, "--task").with(Setting.FOLLOW_VARIES,
+                        task.equals(net.geneticreanimation.sim.Task.FOLLOW.key())
+                        ? Setting.FOLLOW_VARIES.textIn(saved.config()) : "never", "--task"));
         return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
                 saved.settingsSource() + ", under task " + task);
     }
@@ -381,7 +383,8 @@ public final class ReplayCommand implements Callable<Integer> {
                     + " follow, but this replay scores task " + scoredUnder + " (give --task follow)");
         }
         RunConfig other = RunConfig.from(saved.config().toSettingValues(saved.settingsSource())
-                .with(Setting.FOLLOW_SEED, followSeed, "--follow-seed"));
+                .with(Setting.FOLLOW_SEED, followSeed, "--follow-seed").with(Setting.FOLLOW_VARIES, "never",
+                        "--follow-seed"));
         return new SavedGenome(saved.file(), saved.index(), saved.genome(), saved.recordedFitness(), other,
                 saved.settingsSource() + ", follow seed " + other.physics().followSeed());
     }

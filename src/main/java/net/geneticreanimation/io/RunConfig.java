@@ -70,6 +70,12 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
         if (task.isPresent()) {
             return Optional.of(Refusal.of(task.get(), Setting.TERRAIN));
         }
+        if (physics.followVaries() != net.geneticreanimation.sim.Habitat.Varies.NEVER
+                && physics.task() != net.geneticreanimation.sim.Task.FOLLOW) {
+            return Optional.of(Refusal.of("follow-varies=" + physics.followVaries().key() + " draws the follow task's"
+                    + " targets anew, but the task is " + physics.task().key() + " (give task=follow)",
+                    Setting.FOLLOW_VARIES, Setting.TASK));
+        }
         Optional<Refusal> light = originalJointOnLightParts(blueprint, physics);
         return light.isPresent() ? light : behaviour.problem(ga.algorithm(), blueprint.body());
     }
@@ -248,14 +254,17 @@ public record RunConfig(int generations, long seed, int lifespan, GaSettings ga,
                 + " body genes" : "");
     }
 
-    /** Whether each generation lives on its own drawing of the terrain ({@code terrain-varies=generation}). */
+    /**
+     * Whether each generation lives in a world of its own: its drawing of the terrain ({@code
+     * terrain-varies=generation}) or its follow targets ({@code follow-varies=generation}).
+     */
     public boolean variesByGeneration() {
-        return physics.habitat().varies() != net.geneticreanimation.sim.Habitat.Varies.NEVER;
+        return physics.variesByGeneration();
     }
 
     /**
      * The settings generation {@code generation}'s genomes were evaluated with: these, or with a
-     * varying terrain its drawing for that generation, written out so that it no longer varies.
+     * varying terrain (or follow targets) its drawing for that generation, written out so that it no longer varies.
      */
     public RunConfig inGeneration(int generation) {
         return variesByGeneration() ? new RunConfig(generations, seed, lifespan, ga,

@@ -82,7 +82,9 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
                                        Optional<Path> configOverride) throws InputFileException, InvalidSettingException {
         Settings settings = settings(file, configOverride, false);
         if (settings.config().variesByGeneration()) {
-            throw new InputFileException(file, 0, "is the archive of a run whose terrain varies by generation, and"
+            String varies = settings.config().physics().habitat().varies() != net.geneticreanimation.sim.Habitat.Varies.NEVER
+                    ? "terrain varies" : "follow targets vary";
+            throw new InputFileException(file, 0, "is the archive of a run whose " + varies + " by generation, and"
                     + " does not say in which generation's world each life was scored: replay it from its generation"
                     + " file (the window's map of behaviours finds it)");
         }
@@ -160,8 +162,10 @@ public record SavedGenome(Path file, int index, Genome genome, double recordedFi
         int generation = file.getFileName() == null ? -1 : RunFolder.generationOf(file.getFileName().toString());
         if (byGeneration && config.variesByGeneration() && generation >= 0) {
             // A genome of a run whose terrain varies lives in its own generation's world.
+            String world = config.physics().habitat().varies() != net.geneticreanimation.sim.Habitat.Varies.NEVER
+                    ? "terrain" : "targets";
             config = config.inGeneration(generation);
-            source = source + ", generation " + generation + "'s terrain";
+            source = source + ", generation " + generation + "'s " + world;
         }
         return new Settings(config, source, builtIn);
     }

@@ -134,6 +134,9 @@ public final class Setting<T> implements Keyed {
     public static final Setting<Long> FOLLOW_SEED = typed(PhysicsSettings.FOLLOW_SEED, Group.SIMULATION,
             new SettingType.Seed(), false, c -> c.physics().followSeed(), (d, v) -> d.physics.followSeed(v),
             PhysicsSettings.FOLLOW_SEED.defaultText());
+    public static final Setting<Habitat.Varies> FOLLOW_VARIES = typed(PhysicsSettings.FOLLOW_VARIES, Group.SIMULATION,
+            SettingType.Named.one(Habitat.Varies.ALL), false, c -> c.physics().followVaries(),
+            (d, v) -> d.physics.followVaries(v), "never");
 
     public static final Setting<BodyDefinition> BODY = typed(BodyFile.BODY, Group.BODY, new SettingType.Body(), true,
             c -> c.blueprint().body(), (d, v) -> d.body = v, "worm");

@@ -43,13 +43,14 @@ import net.geneticreanimation.creature.Surface;
  * @param task                 what turns a life into its fitness (distance: the original's)
  * @param followPeriod         steps between moves of the follow task's target
  * @param followSeed           the seed of the follow task's targets' sides and distances
+ * @param followVaries         whether each generation gets its own follow targets, from a seed drawn from followSeed
  */
 public record PhysicsSettings(double metresPerPixel, double timeStep, int velocityIterations,
                               int positionIterations, double gravity, double friction,
                               JointKind joint, DriveSettings drives, boolean continuousCollision,
                               ModelVersion model, double setae, double jointStrength,
                               boolean strengthScalesWithGravity, double restitution, Habitat habitat,
-                              Task task, int followPeriod, long followSeed) {
+                              Task task, int followPeriod, long followSeed, Habitat.Varies followVaries) {
 
     public static final double MIN_TIME_STEP = 1.0 / 1000;
     public static final double MAX_TIME_STEP = 1.0 / 15;
@@ -110,6 +111,9 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     public static final Parameter FOLLOW_SEED = Parameter.typed("follow-seed", Long.toString(Task.FOLLOW_SEED), "SEED",
             "task=follow only: the seed of the targets' sides and distances, the same for every life of a run (another"
             + " seed re-scores a follower on targets it did not evolve on).");
+    public static final Parameter FOLLOW_VARIES = Parameter.typed("follow-varies", "never", "WHEN",
+            "task=follow only: whether each generation gets its own targets: never (those of follow-seed, every"
+            + " generation) or generation (those of a seed drawn from follow-seed and the generation's number).");
 
     public PhysicsSettings {
         METRES_PER_PIXEL.check(metresPerPixel);
@@ -127,6 +131,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         Objects.requireNonNull(habitat, "habitat");
         Objects.requireNonNull(task, "task");
         FOLLOW_PERIOD.check(followPeriod);
+        Objects.requireNonNull(followVaries, "followVaries");
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         Refusal.check(problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives));
     }
@@ -244,7 +249,17 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
     /** These settings in the world of generation {@code generation} of a run of {@code runSeed}: see {@link Habitat#inGeneration}. */
     public PhysicsSettings inGeneration(long runSeed, int generation) {
         Habitat own = habitat.inGeneration(runSeed, generation);
+        if (followVaries != Habitat.Varies.NEVER) {
+            // The follow targets too, with a seed of their own for that generation, no longer varying.
+            return toBuilder().habitat(own).followSeed(Task.followSeedInGeneration(followSeed, generation))
+                    .followVaries(Habitat.Varies.NEVER).build();
+        }
         return own == habitat ? this : toBuilder().habitat(own).build();
+    }
+
+    /** Whether each generation has a world of its own: its drawing of the terrain, or its follow targets. */
+    public boolean variesByGeneration() {
+        return habitat.varies() != Habitat.Varies.NEVER || followVaries != Habitat.Varies.NEVER;
     }
 
     public PixelScale scale() {
@@ -289,6 +304,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private Task task = Keyed.byKey(Task.ALL, TASK.defaultText()).orElseThrow();
         private int followPeriod = FOLLOW_PERIOD.defaultWhole();
         private long followSeed = Long.parseLong(FOLLOW_SEED.defaultText());
+        private Habitat.Varies followVaries = Habitat.Varies.NEVER;
 
         private Builder() {
         }
@@ -312,6 +328,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             task = from.task;
             followPeriod = from.followPeriod;
             followSeed = from.followSeed;
+            followVaries = from.followVaries;
         }
 
         public Builder metresPerPixel(double value) {
@@ -430,6 +447,11 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             return this;
         }
 
+        public Builder followVaries(Habitat.Varies varies) {
+            followVaries = varies;
+            return this;
+        }
+
         /** Why these values do not go together, if they do not: the record's own rules ({@link PhysicsSettings#problem}). */
         public Optional<Refusal> problem() {
             return PhysicsSettings.problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives);
@@ -439,7 +461,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         public PhysicsSettings build() {
             return new PhysicsSettings(metresPerPixel, timeStep, velocityIterations, positionIterations, gravity,
                     friction, joint, drives, continuousCollision, model, setae, jointStrength,
-                    strengthScalesWithGravity, restitution, habitat, task, followPeriod, followSeed);
+                    strengthScalesWithGravity, restitution, habitat, task, followPeriod, followSeed, followVaries);
         }
     }
 }

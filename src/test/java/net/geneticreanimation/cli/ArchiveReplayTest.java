@@ -293,6 +293,20 @@ class ArchiveReplayTest {
                 "replay", file.toString(), "--headless", "--all");
     }
 
+    @Test
+    void anArchiveOfARunWhoseFollowTargetsVaryIsRefusedSinceItDoesNotSayInWhichWorld() throws Exception {
+        Path folder = copyOfTheRun("follow-varies");
+        List<String> settings = Files.readAllLines(folder.resolve(RunFolder.SETTINGS)).stream()
+                .map(s -> s.startsWith("task=") ? "task=follow" : s.startsWith("follow-varies=")
+                        ? "follow-varies=generation" : s).toList();
+        Files.write(folder.resolve(RunFolder.SETTINGS), settings, StandardCharsets.UTF_8);
+        Path file = folder.resolve(archive.getFileName());
+        GeneticReanimation.assertRefusedInOneLine(file + ": is the archive of a run whose follow targets vary by"
+                + " generation, and does not say in which generation's world each life was scored: replay it from its"
+                + " generation file (the window's map of behaviours finds it)", temp.resolve("none"),
+                "replay", file.toString(), "--headless", "--all");
+    }
+
     /** A folder holding the run's settings and its last archive. */
     private Path copyOfTheRun(String name) throws Exception {
         Path folder = Files.createDirectories(temp.resolve(name));
