@@ -1,6 +1,7 @@
 # The tasks study's tables (docs/results.md, config/tasks.properties): per arm the final bests'
 # fitness in the task's unit and their gaits (T1-T3), the climbers that gained a step, the
-# followers' held-out score on follow-seed 1001-1020 (T4), and T5: [worm-distance] against
+# followers' held-out score on follow-seed 1001-1020 (T4; also for [worm-follow-varied], whose targets
+# were drawn anew each generation: own score on generation 49's targets), and T5: [worm-distance] against
 # [worm-distance-per-energy] on the final bests' distance (Mann-Whitney U, Vargha-Delaney A).
 # Usage: python3 scripts/tasks-study.py JAR DIR [--seeds A-B] [--body worm|quadruped] [--held-out]
 #        (needs Python 3 with scipy; every number comes from `replay --headless --all --csv`)
@@ -21,6 +22,7 @@ if '--body' in args:
     i = args.index('--body'); bodies = (args[i + 1],); del args[i:i + 2]
 jar, out = args[0], args[1]
 STEP_PX = 8.0
+FOLLOWS = ('-follow', '-follow-varied')
 
 
 def replay(files, *extra):
@@ -51,7 +53,8 @@ def gaits(rows):
 
 
 arms = [a for body in bodies
-        for a in (f'{body}-distance', f'{body}-jump', f'{body}-climb', f'{body}-follow', f'{body}-distance-per-energy')]
+        for a in (f'{body}-distance', f'{body}-jump', f'{body}-climb', f'{body}-follow', f'{body}-follow-varied',
+                   f'{body}-distance-per-energy')]
 print('| arm | runs | final best, median (IQR) | work per px, median | gaits of the final bests |')
 print('| --- | --- | --- | --- | --- |')
 own = {}
@@ -68,7 +71,7 @@ for arm in arms:
     if arm.endswith('-climb'):
         gained = sum(1 for r in rows if float(r['fitness']) >= STEP_PX)
         print(f"T3 {arm}: {gained} of {len(rows)} end at least one step ({STEP_PX:.0f} px) higher")
-    if arm.endswith('-follow'):
+    if arm.endswith(FOLLOWS):
         sides = []  # (left reached, left targets, right reached, right targets) per final best
         for f in files:
             text = subprocess.run(['java', '-jar', jar, 'replay', f, '--headless'], capture_output=True,
@@ -79,7 +82,7 @@ for arm in arms:
         print(f"T4 {arm}: targets reached, all bests together: left {sum(s[0] for s in sides)} of "
               f"{sum(s[1] for s in sides)}, right {sum(s[2] for s in sides)} of {sum(s[3] for s in sides)}; "
               f"bests reaching targets on both sides: {both} of {len(sides)}")
-    if arm.endswith('-follow') and held_out:
+    if arm.endswith(FOLLOWS) and held_out:
         scores = {}
         for s in range(1001, 1021):
             for r in replay(files, '--task', 'follow', '--follow-seed', str(s)):
