@@ -44,6 +44,17 @@ class FollowVariesRunTest {
                 "--headless", "--all", "--check");
         assertThat(all.exitCode()).as(all.err()).isZero();
         assertThat(all.err()).contains("generation 2's targets").contains("every recomputed fitness matches");
+
+        // A copy whose name gives no generation is re-scored on fixed targets or under another task.
+        Path copy = Files.copy(one.resolve("best-2.txt"), one.resolve("copy.txt"));
+        GeneticReanimation.Result heldOut = GeneticReanimation.run("replay", copy.toString(), "--headless",
+                "--follow-seed", "1001");
+        assertThat(heldOut.exitCode()).as(heldOut.err()).isZero();
+        assertThat(heldOut.out()).contains("follow seed 1001");
+        GeneticReanimation.Result distance = GeneticReanimation.run("replay", copy.toString(), "--headless",
+                "--task", "distance");
+        assertThat(distance.exitCode()).as(distance.err()).isZero();
+        assertThat(distance.out()).contains("task: distance");
     }
 
     @Test
