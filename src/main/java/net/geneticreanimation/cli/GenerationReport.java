@@ -131,8 +131,8 @@ final class GenerationReport implements EvolutionRun.Observer {
 
     void finished(RunFolder folder, Generation last) {
         int bestGeneration = last.number();
-        out.printf(Locale.ROOT, "Best fitness %.2f px (generation %d). Replay it with:%n  %s replay %s%n",
-                last.best().fitness(), bestGeneration, Invocation.command(),
+        out.printf(Locale.ROOT, "Best fitness %.2f %s (generation %d). Replay it with:%n  %s replay %s%n",
+                last.best().fitness(), config.physics().task().unit(), bestGeneration, Invocation.command(),
                 shellWord(folder.bestFile(bestGeneration).toString()));
     }
 }

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Optional;
 import java.util.function.BiConsumer;
 import java.util.function.Function;
+import net.geneticreanimation.sim.TaskParameters;
 import net.geneticreanimation.base.Keyed;
 import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.brain.BrainLayout;
@@ -59,7 +60,7 @@ public final class Setting<T> implements Keyed {
     private static final String IN_EVERY_RUN = null;
 
     /** A run's file without it is of model 1, from before model versions were recorded. */
-    public static final Setting<ModelVersion> MODEL = typed(PhysicsSettings.MODEL, Group.MODEL,
+    public static final Setting<ModelVersion> MODEL = typed(ModelVersion.MODEL, Group.MODEL,
             SettingType.Named.one(List.of(ModelVersion.values())), false, c -> c.physics().model(),
             (d, v) -> d.physics.model(v), "1");
     public static final Setting<Integer> GENERATIONS = whole(RunConfig.GENERATIONS, Group.GA, true,
@@ -126,15 +127,15 @@ public final class Setting<T> implements Keyed {
             (d, v) -> d.physics.medium(v), "air");
     public static final Setting<Double> DRAG = decimal(Habitat.DRAG, Group.SIMULATION, false,
             c -> c.physics().habitat().drag(), (d, v) -> d.physics.drag(v), Habitat.DRAG.defaultText());
-    public static final Setting<Task> TASK = typed(PhysicsSettings.TASK, Group.SIMULATION,
+    public static final Setting<Task> TASK = typed(TaskParameters.TASK, Group.SIMULATION,
             SettingType.Named.one(Task.ALL), true, c -> c.physics().task(), (d, v) -> d.physics.task(v), "distance");
-    public static final Setting<Integer> FOLLOW_PERIOD = whole(PhysicsSettings.FOLLOW_PERIOD, Group.SIMULATION,
+    public static final Setting<Integer> FOLLOW_PERIOD = whole(TaskParameters.FOLLOW_PERIOD, Group.SIMULATION,
             false, c -> c.physics().followPeriod(), (d, v) -> d.physics.followPeriod(v),
-            PhysicsSettings.FOLLOW_PERIOD.defaultText());
-    public static final Setting<Long> FOLLOW_SEED = typed(PhysicsSettings.FOLLOW_SEED, Group.SIMULATION,
+            TaskParameters.FOLLOW_PERIOD.defaultText());
+    public static final Setting<Long> FOLLOW_SEED = typed(TaskParameters.FOLLOW_SEED, Group.SIMULATION,
             new SettingType.Seed(), false, c -> c.physics().followSeed(), (d, v) -> d.physics.followSeed(v),
-            PhysicsSettings.FOLLOW_SEED.defaultText());
-    public static final Setting<Habitat.Varies> FOLLOW_VARIES = typed(PhysicsSettings.FOLLOW_VARIES, Group.SIMULATION,
+            TaskParameters.FOLLOW_SEED.defaultText());
+    public static final Setting<Habitat.Varies> FOLLOW_VARIES = typed(TaskParameters.FOLLOW_VARIES, Group.SIMULATION,
             SettingType.Named.one(Habitat.Varies.ALL), false, c -> c.physics().followVaries(),
             (d, v) -> d.physics.followVaries(v), "never");
 

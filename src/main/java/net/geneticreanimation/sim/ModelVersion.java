@@ -1,6 +1,7 @@
 package net.geneticreanimation.sim;
 
 import net.geneticreanimation.base.Keyed;
+import net.geneticreanimation.base.Parameter;
 import net.geneticreanimation.creature.PixelScale;
 import org.jbox2d.common.Settings;
 
@@ -32,6 +33,14 @@ public enum ModelVersion implements Keyed {
 
     /** The model new runs get. */
     public static final ModelVersion NEWEST = V3;
+
+    /** The {@code model} setting: what the simulation computes beyond the settings. */
+    public static final Parameter MODEL = Parameter.typed("model", ModelVersion.NEWEST.key(), "VERSION",
+            "What the program computes from the settings below, "
+            + "beyond them: 3 (model 2, but task jump counts once the body has settled on the ground), "
+            + "2 (every box with a skin of 0.01 px, so that parts rest against each other and a "
+            + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
+            + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
 
     private final int number;
     private final double skinPx;

@@ -74,16 +74,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
      * it too.
      */
     public static final double MAX_JOINT_STRENGTH = 10;
-    /** The longest follow period, steps: the longest life. */
-    public static final int MAX_FOLLOW_PERIOD = 10_000_000;
 
-    /** What the simulation computes beyond the settings. */
-    public static final Parameter MODEL = Parameter.typed("model", ModelVersion.NEWEST.key(), "VERSION",
-            "What the program computes from the settings below, "
-            + "beyond them: 3 (model 2, but task jump counts once the body has settled on the ground), "
-            + "2 (every box with a skin of 0.01 px, so that parts rest against each other and a "
-            + "gap folds flat, as in the original engine) or 1 (jbox2d's own skin of 0.01 m, 0.5 px: every run "
-            + "before model 2). A run replays and resumes with the model it was made with. See docs/model.md.");
     public static final Parameter METRES_PER_PIXEL = Parameter.decimal("metres-per-pixel", MIN_METRES_PER_PIXEL,
             MAX_METRES_PER_PIXEL, "0.02", "M", "Metres per original pixel: a 20 x 10 px part (a worm's segment) is a 0.4 x 0.2 m box.");
     public static final Parameter TIME_STEP = Parameter.decimal("time-step", MIN_TIME_STEP, MAX_TIME_STEP,
@@ -103,17 +94,6 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
             + "proportionally stronger animals (the product with joint-strength at most 10).");
     public static final Parameter CONTINUOUS_COLLISION = Parameter.typed("continuous-collision", "false", "BOOLEAN",
             "jbox2d continuous collision (time of impact). Off: the worm is too slow to tunnel, see docs.");
-    public static final Parameter TASK = Parameter.typed("task", "distance", "TASK",
-            "What a life's fitness measures: " + Task.described() + " (docs/model.md).");
-    public static final Parameter FOLLOW_PERIOD = Parameter.whole("follow-period", 1, MAX_FOLLOW_PERIOD,
-            Integer.toString(Task.DEFAULT_FOLLOW_PERIOD), "STEPS",
-            "task=follow only: steps between moves of the target to a seeded side.");
-    public static final Parameter FOLLOW_SEED = Parameter.typed("follow-seed", Long.toString(Task.FOLLOW_SEED), "SEED",
-            "task=follow only: the seed of the targets' sides and distances, the same for every life of a run (another"
-            + " seed re-scores a follower on targets it did not evolve on).");
-    public static final Parameter FOLLOW_VARIES = Parameter.typed("follow-varies", "never", "WHEN",
-            "task=follow only: whether each generation gets its own targets: never (those of follow-seed, every"
-            + " generation) or generation (those of a seed drawn from follow-seed and the generation's number).");
 
     public PhysicsSettings {
         METRES_PER_PIXEL.check(metresPerPixel);
@@ -130,7 +110,7 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         Surface.RESTITUTION.check(restitution);
         Objects.requireNonNull(habitat, "habitat");
         Objects.requireNonNull(task, "task");
-        FOLLOW_PERIOD.check(followPeriod);
+        TaskParameters.FOLLOW_PERIOD.check(followPeriod);
         Objects.requireNonNull(followVaries, "followVaries");
         // The fields are not assigned yet in a compact constructor: work from the parameters.
         Refusal.check(problem(jointStrength, strengthScalesWithGravity, gravity, joint, drives));
@@ -295,15 +275,15 @@ public record PhysicsSettings(double metresPerPixel, double timeStep, int veloci
         private JointKind joint = Keyed.byKey(JointKind.class, Blueprint.JOINT.defaultText()).orElseThrow();
         private DriveSettings drives = DriveSettings.defaults();
         private boolean continuousCollision = Boolean.parseBoolean(CONTINUOUS_COLLISION.defaultText());
-        private ModelVersion model = Keyed.byKey(ModelVersion.class, MODEL.defaultText()).orElseThrow();
+        private ModelVersion model = Keyed.byKey(ModelVersion.class, ModelVersion.MODEL.defaultText()).orElseThrow();
         private double setae = Setae.SETAE.defaultDecimal();
         private double jointStrength = JOINT_STRENGTH.defaultDecimal();
         private boolean strengthScalesWithGravity = Boolean.parseBoolean(STRENGTH_SCALES_WITH_GRAVITY.defaultText());
         private double restitution = Surface.RESTITUTION.defaultDecimal();
         private Habitat habitat = Habitat.ORIGINAL;
-        private Task task = Keyed.byKey(Task.ALL, TASK.defaultText()).orElseThrow();
-        private int followPeriod = FOLLOW_PERIOD.defaultWhole();
-        private long followSeed = Long.parseLong(FOLLOW_SEED.defaultText());
+        private Task task = Keyed.byKey(Task.ALL, TaskParameters.TASK.defaultText()).orElseThrow();
+        private int followPeriod = TaskParameters.FOLLOW_PERIOD.defaultWhole();
+        private long followSeed = Long.parseLong(TaskParameters.FOLLOW_SEED.defaultText());
         private Habitat.Varies followVaries = Habitat.Varies.NEVER;
 
         private Builder() {
