@@ -99,12 +99,17 @@ final class ArchiveReplay {
         List<Double> fitness = new ArrayList<>();
         List<int[]> cells = new ArrayList<>();
         List<double[]> values = new ArrayList<>();
-        if (text.startsWith(EliteMap.HEADER)) {
-            try {
+        NoveltyArchive archive = null;
+        try {
+            if (text.startsWith(EliteMap.HEADER)) {
                 map = EliteMap.parse(file, text);
-            } catch (EliteMap.Malformed e) {
-                throw new InputFileException(file, e.line(), e.problem());
+            } else {
+                archive = NoveltyArchive.parse(file, text);
             }
+        } catch (Archives.Unreadable e) {
+            throw new InputFileException(file, e.line(), e.problem());
+        }
+        if (map != null) {
             keys = map.descriptors();
             for (EliteMap.Elite elite : map.elites()) {
                 genomes.add(elite.genome());
@@ -113,12 +118,6 @@ final class ArchiveReplay {
                 values.add(elite.values());
             }
         } else {
-            NoveltyArchive archive;
-            try {
-                archive = NoveltyArchive.parse(file, text);
-            } catch (Archives.Unreadable e) {
-                throw new InputFileException(file, e.line(), e.problem());
-            }
             keys = archive.descriptors();
             for (NoveltyArchive.Member member : archive.members()) {
                 genomes.add(member.genome());

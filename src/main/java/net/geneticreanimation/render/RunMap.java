@@ -10,6 +10,7 @@ import net.geneticreanimation.evolution.Algorithm;
 import net.geneticreanimation.io.InputFileException;
 import net.geneticreanimation.io.RunConfig;
 import net.geneticreanimation.io.RunFolder;
+import net.geneticreanimation.search.Archives;
 import net.geneticreanimation.search.EliteMap;
 import net.geneticreanimation.sim.Descriptor;
 
@@ -39,7 +40,7 @@ public final class RunMap {
         } catch (NoSuchFileException e) {
             throw new InputFileException(file, 1, "is missing: a map-elites run keeps its map after each generation"
                     + " here");
-        } catch (EliteMap.Malformed e) {
+        } catch (Archives.Unreadable e) {
             throw new InputFileException(file, e.line(), e.problem());
         }
     }

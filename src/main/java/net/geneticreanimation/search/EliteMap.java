@@ -84,33 +84,6 @@ public final class EliteMap {
         }
     }
 
-    /** A file that is not a map: its message is one line, {@code file:line: problem}. */
-    public static final class Malformed extends Exception {
-        private final transient Path file;
-        private final int line;
-        private final String problem;
-
-        Malformed(Path file, int line, String problem) {
-            super(file + ":" + line + ": " + problem);
-            this.file = file;
-            this.line = line;
-            this.problem = problem;
-        }
-
-        public Path file() {
-            return file;
-        }
-
-        /** 1-based. */
-        public int line() {
-            return line;
-        }
-
-        public String problem() {
-            return problem;
-        }
-    }
-
     private final List<String> descriptors;
     private final int[] resolution;
     private final double[] low;
@@ -312,14 +285,14 @@ public final class EliteMap {
      * every number finite, every cell inside the grid, in ascending order and the one its values
      * fall in, every gene in [-1, 1].
      *
-     * @throws Malformed naming the file and line of the first problem
+     * @throws Archives.Unreadable naming the file and line of the first problem
      */
-    public static EliteMap read(Path file) throws IOException, Malformed {
+    public static EliteMap read(Path file) throws IOException {
         return parse(file, Files.readString(file, StandardCharsets.UTF_8));
     }
 
     /** As {@link #read}, from {@code text} said to be {@code file}'s. */
-    public static EliteMap parse(Path file, String text) throws Malformed {
+    public static EliteMap parse(Path file, String text) {
         return new Reader(file, text).map();
     }
 
@@ -333,7 +306,7 @@ public final class EliteMap {
             this.lines = text.replace("\r\n", "\n").split("\n", -1);
         }
 
-        EliteMap map() throws Malformed {
+        EliteMap map() {
             if (!next().equals(HEADER)) {
                 throw bad("is not a MAP-Elites archive: its first line must be \"" + HEADER + "\"");
             }
@@ -420,11 +393,11 @@ public final class EliteMap {
             return lines[at++];
         }
 
-        private Malformed bad(String problem) {
-            return new Malformed(file, at, problem);
+        private Archives.Unreadable bad(String problem) {
+            return new Archives.Unreadable(file, at, problem);
         }
 
-        private String value(String key) throws Malformed {
+        private String value(String key) {
             if (at >= lines.length) {
                 at++;
                 throw bad("missing: expected " + key + "=...");
@@ -436,7 +409,7 @@ public final class EliteMap {
             return line.substring(key.length() + 1).trim();
         }
 
-        private double[] numbers(String key, int expected) throws Malformed {
+        private double[] numbers(String key, int expected) {
             String[] parts = value(key).split(",", -1);
             if (parts.length != expected) {
                 throw bad(key + " needs " + expected + " values, one per descriptor; has " + parts.length);
@@ -448,7 +421,7 @@ public final class EliteMap {
             return numbers;
         }
 
-        private int count(String key) throws Malformed {
+        private int count(String key) {
             String text = value(key);
             try {
                 int count = Integer.parseInt(text);
@@ -461,7 +434,7 @@ public final class EliteMap {
             }
         }
 
-        private int parseIndex(String token, int resolution) throws Malformed {
+        private int parseIndex(String token, int resolution) {
             try {
                 int index = Integer.parseInt(token);
                 if (index < 0 || index >= resolution) {
@@ -473,7 +446,7 @@ public final class EliteMap {
             }
         }
 
-        private double parseFinite(String token) throws Malformed {
+        private double parseFinite(String token) {
             try {
                 double value = Double.parseDouble(token);
                 if (!Double.isFinite(value)) {

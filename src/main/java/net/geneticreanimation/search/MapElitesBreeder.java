@@ -82,12 +82,7 @@ public final class MapElitesBreeder implements Breeder {
             return known;
         }
         Archives.Saved saved = archives.loadArchive(generation);
-        EliteMap map;
-        try {
-            map = EliteMap.parse(saved.file(), saved.text());
-        } catch (EliteMap.Malformed e) {
-            throw new Archives.Unreadable(e.file(), e.line(), e.problem());
-        }
+        EliteMap map = EliteMap.parse(saved.file(), saved.text());
         if (!map.descriptors().equals(space.keys())) {
             throw new Archives.Unreadable(saved.file(), 3, "the map is over " + map.descriptors()
                     + ", the run's descriptors are " + space.keys());

@@ -91,8 +91,8 @@ class EliteMapTest {
     }
 
     private static void assertRefused(String text, int line, String problem) {
-        assertThatThrownBy(() -> EliteMap.parse(FILE, text)).isInstanceOf(EliteMap.Malformed.class)
-                .satisfies(e -> assertThat(((EliteMap.Malformed) e).line()).isEqualTo(line))
+        assertThatThrownBy(() -> EliteMap.parse(FILE, text)).isInstanceOf(Archives.Unreadable.class)
+                .satisfies(e -> assertThat(((Archives.Unreadable) e).line()).isEqualTo(line))
                 .hasMessageStartingWith("archive-3.txt:" + line + ": ").hasMessageContaining(problem)
                 .satisfies(e -> assertThat(e.getMessage()).doesNotContain("\n"));
     }
