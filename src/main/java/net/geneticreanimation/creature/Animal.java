@@ -261,9 +261,7 @@ public final class Animal implements Creature, SensedBody {
 
     @Override
     public double depthBelowCentrePx(int i) {
-        BodyDefinition.Part part = body.part(i);
-        double angle = parts[i].getAngle();
-        return part.widthPx() / 2 * Math.abs(Math.sin(angle)) + part.heightPx() / 2 * Math.abs(Math.cos(angle));
+        return body.part(i).verticalHalfExtentPx(parts[i].getAngle());
     }
 
     @Override

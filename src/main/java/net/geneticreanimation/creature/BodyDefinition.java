@@ -296,6 +296,11 @@ public record BodyDefinition(String name, List<Part> parts, List<Joint> joints, 
             Objects.requireNonNull(name, "name");
         }
 
+        /** How far its corners reach above and below its centre when it is turned by {@code turnedBy} (radians), px. */
+        public double verticalHalfExtentPx(double turnedBy) {
+            return widthPx / 2 * Math.abs(Math.sin(turnedBy)) + heightPx / 2 * Math.abs(Math.cos(turnedBy));
+        }
+
         /** Its corners at the start, px, counter-clockwise in its own frame: x0, y0, x1, y1, ... */
         public double[] corners() {
             double hw = widthPx / 2;

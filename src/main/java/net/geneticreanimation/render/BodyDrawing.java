@@ -124,8 +124,7 @@ final class BodyDrawing {
 
     /** How far part i of {@code pose} reaches above its centre now, px: a worm's segment 5 px lying flat, 11.2 at most. */
     double aboveCentre(Pose pose, int i) {
-        double angle = pose.angle(i);
-        return width(i) / 2 * Math.abs(Math.sin(angle)) + height(i) / 2 * Math.abs(Math.cos(angle));
+        return body.part(i).verticalHalfExtentPx(pose.angle(i));
     }
 
     /** The world point, px, of part i of {@code pose} at ({@code alongPx}, {@code acrossPx}) in its own frame. */

@@ -49,8 +49,7 @@ record GaitStep(Pose pose, double[] clearances, double lowest, double[] bends, i
     /** How far part i's lowest corner is above the highest ground under it in {@code pose}, px (negative: below it). */
     static double clearancePx(BodyDefinition body, Terrain ground, int i, Pose pose) {
         BodyDefinition.Part part = body.part(i);
-        double halfExtent = part.widthPx() / 2 * Math.abs(Math.sin(pose.angle(i)))
-                + part.heightPx() / 2 * Math.abs(Math.cos(pose.angle(i)));
+        double halfExtent = part.verticalHalfExtentPx(pose.angle(i));
         double groundY = ground.isFlat() ? PixelScale.GROUND_TOP_PX : ground.highestYPx(
                 pose.x(i) - part.widthPx() / 2 * Math.abs(Math.cos(pose.angle(i)))
                         - part.heightPx() / 2 * Math.abs(Math.sin(pose.angle(i))),
