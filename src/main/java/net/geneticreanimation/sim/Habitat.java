@@ -75,8 +75,17 @@ public record Habitat(Terrain terrain, Varies varies, Medium medium, double drag
         if (varies == Varies.NEVER) {
             return this;
         }
-        long seed = new SplittableRandom(runSeed ^ 0x7e77a1b5c0ffee00L).split().nextLong() + generation;
-        long drawn = new SplittableRandom(seed).nextLong();
-        return new Habitat(terrain.reseeded(drawn), Varies.NEVER, medium, drag);
+        return new Habitat(terrain.reseeded(seedOfGeneration(runSeed, 0x7e77a1b5c0ffee00L, generation)), Varies.NEVER,
+                medium, drag);
+    }
+
+    /**
+     * The seed of generation {@code generation}'s world drawn from {@code base}: one recipe for
+     * everything that varies by generation, each with its own {@code salt} so that two of them
+     * drawn from the same base differ.
+     */
+    static long seedOfGeneration(long base, long salt, int generation) {
+        long seed = new SplittableRandom(base ^ salt).split().nextLong() + generation;
+        return new SplittableRandom(seed).nextLong();
     }
 }

@@ -181,11 +181,10 @@ public enum Task implements Keyed {
 
     /**
      * The follow seed of generation {@code generation}'s targets under {@code follow-varies=generation}:
-     * mixed from {@code followSeed} and the number, as {@link Habitat#inGeneration} mixes a terrain's.
+     * drawn from {@code followSeed} by the recipe that draws a varying terrain ({@link Habitat#seedOfGeneration}).
      */
     public static long followSeedInGeneration(long followSeed, int generation) {
-        long seed = new SplittableRandom(followSeed ^ 0x5eed7a26e7f011L).split().nextLong() + generation;
-        return new SplittableRandom(seed).nextLong();
+        return Habitat.seedOfGeneration(followSeed, 0x5eed7a26e7f011L, generation);
     }
 
     /** Where the follow target is, px along x, in the period {@code k} of a life whose tracked part was at {@code fromX} when it moved. */
