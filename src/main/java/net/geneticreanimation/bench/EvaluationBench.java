@@ -49,12 +49,7 @@ public final class EvaluationBench {
 
     /** Uniform random genomes for {@code blueprint}, like a first generation, from the seed alone. */
     public static List<Genome> sampleGenomes(int count, long seed, Blueprint blueprint) {
-        SplittableRandom random = new SplittableRandom(seed);
-        List<Genome> genomes = new ArrayList<>(count);
-        for (int i = 0; i < count; i++) {
-            genomes.add(Genome.random(blueprint.genomeLength(), random.split()));
-        }
-        return genomes;
+        return Genome.randomPopulation(count, blueprint.genomeLength(), new SplittableRandom(seed));
     }
 
     public Figures run() throws InterruptedException {

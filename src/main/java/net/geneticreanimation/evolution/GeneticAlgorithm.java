@@ -39,11 +39,7 @@ public final class GeneticAlgorithm implements Breeder {
     /** A random first population of {@code genomeLength} genes each; one split generator per genome. */
     @Override
     public List<Genome> initialPopulation(int genomeLength, SplittableRandom random) {
-        List<Genome> genomes = new ArrayList<>(settings.populationSize());
-        for (int i = 0; i < settings.populationSize(); i++) {
-            genomes.add(Genome.random(genomeLength, random.split()));
-        }
-        return genomes;
+        return Genome.randomPopulation(settings.populationSize(), genomeLength, random);
     }
 
     /** Breeds the next population from an evaluated one. */

@@ -1,6 +1,9 @@
 package net.geneticreanimation.evolution;
 
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
 import java.util.random.RandomGenerator;
 
 /**
@@ -50,6 +53,15 @@ public final class Genome {
             genes[i] = randomGene(random);
         }
         return new Genome(genes);
+    }
+
+    /** {@code count} random genomes of {@code length} genes, a first population: one split generator per genome. */
+    public static List<Genome> randomPopulation(int count, int length, SplittableRandom random) {
+        List<Genome> genomes = new ArrayList<>(count);
+        for (int i = 0; i < count; i++) {
+            genomes.add(random(length, random.split()));
+        }
+        return genomes;
     }
 
     /** One uniform gene, used for initial genomes and for mutation. */

@@ -36,11 +36,7 @@ public final class MapElitesBreeder implements Breeder {
 
     @Override
     public List<Genome> initialPopulation(int genomeLength, SplittableRandom random) {
-        List<Genome> genomes = new ArrayList<>(settings.populationSize());
-        for (int i = 0; i < settings.populationSize(); i++) {
-            genomes.add(Genome.random(genomeLength, random.split()));
-        }
-        return genomes;
+        return Genome.randomPopulation(settings.populationSize(), genomeLength, random);
     }
 
     @Override
